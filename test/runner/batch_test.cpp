@@ -156,6 +156,33 @@ TEST(BatchTest, UnwritableOutputFolderIsAClearErrorBeforeAnyRun) {
   EXPECT_NE(result.output.find("output folder is not writable"), std::string::npos) << result.output;
 }
 
+// A full disk, imitated by a file-size limit (write() then fails with EFBIG, as it fails
+// with ENOSPC on a full disk): every run whose trace cannot be written fails with the
+// reason, the batch exits non-zero, and no partial or temporary file is left behind.
+TEST(BatchTest, FullDiskFailsTheRunsWithTheReasonAndLeavesNoPartialFile) {
+  const fs::path dir = Fresh("full");
+  std::string longer = kShort;
+  longer.replace(longer.find("duration: 0.3"), 13, "duration: 2.0");
+  const fs::path scenario = WriteScenario(dir, "long.yaml", longer);
+  const fs::path out = dir / "out";
+  const fs::path log = dir / "log.txt";
+  // 64 blocks (32 KiB in dash) holds a summary but not a 2 s trace.
+  const std::string command = "trap '' XFSZ; ulimit -f 64; " + std::string(LC3SIM_EXECUTABLE) + " run " +
+                              scenario.string() + " -o " + out.string() + " > " + log.string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  const std::string output = Read(log);
+  ASSERT_TRUE(WIFEXITED(status)) << output;
+  EXPECT_EQ(WEXITSTATUS(status), 1) << output;
+  EXPECT_NE(output.find("trace.csv: File too large"), std::string::npos) << output;
+  size_t traces = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(out)) {
+    EXPECT_EQ(entry.path().string().find(".tmp."), std::string::npos) << entry.path();
+    if (entry.path().filename() == "trace.csv") ++traces;
+  }
+  EXPECT_EQ(traces, 0u) << "a trace that could not be written completely must not exist";
+  EXPECT_NE(Read(out / "summary.csv").find("File too large"), std::string::npos);
+}
+
 // SIGINT in the middle of a batch: finished runs keep their outputs, the batch files list
 // exactly them, and no temporary (half-written) file is left anywhere.
 TEST(BatchTest, InterruptKeepsFinishedRunsAndWritesTheirSummary) {
