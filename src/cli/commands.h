@@ -68,6 +68,7 @@ struct RunOptions {
   int jobs = 0;  // 0: all cores
   std::string shard;
   std::string controllers;
+  bool no_trace = false;
 };
 struct CheckOptions {
   std::string dir;

@@ -5,18 +5,13 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <atomic>
 #include <cstdio>
-#include <mutex>
-#include <set>
 #include <sstream>
-#include <thread>
 
 #include "cli/commands.h"
-#include "lc3sim/common/atomic_file.h"
+#include "lc3sim/batch/batch.h"
 #include "lc3sim/common/input_error.h"
 #include "lc3sim/metrics/batch.h"
-#include "lc3sim/metrics/metrics.h"
 #include "lc3sim/runner/run.h"
 #include "lc3sim/scenario/scenario.h"
 
@@ -75,21 +70,6 @@ class ProgressBar {
   bool enabled_;
 };
 
-// Loads every run of every file; any bad input stops here, before a run starts.
-std::vector<scenario::RunSpec> LoadAllRuns(const std::vector<std::string>& files) {
-  std::vector<scenario::RunSpec> runs;
-  std::set<std::string> ids;
-  for (const std::string& file : files) {
-    for (scenario::RunSpec& run : scenario::LoadRuns(file)) {
-      if (!ids.insert(run.id).second) {
-        throw InputError(file, 0, "name", "run id '" + run.id + "' is also produced by another scenario file; give the scenarios distinct names");
-      }
-      runs.push_back(std::move(run));
-    }
-  }
-  return runs;
-}
-
 extern "C" void StopOnSignal(int) { runner::RequestStop(); }
 
 // SIGINT/SIGTERM: runs in progress stop, finished ones keep their outputs, and the batch
@@ -100,17 +80,6 @@ void InstallStopHandlers() {
   sigemptyset(&action.sa_mask);
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
-}
-
-// Fails early, with the system's reason, when the output folder cannot be written.
-void RequireWritableFolder(const std::string& dir) {
-  const std::string probe = dir + "/.lc3sim-write-test";
-  try {
-    WriteFileAtomically(probe, "");
-  } catch (const std::exception& error) {
-    throw InputError(dir, 0, "-o", std::string("output folder is not writable: ") + error.what());
-  }
-  std::remove(probe.c_str());
 }
 
 }  // namespace
@@ -125,6 +94,7 @@ void AddRunCommands(CLI::App& app, RunOptions& run, CheckOptions& check, MergeOp
   r->add_option("--shard", run.shard, "run only shard I of N (I/N, 0-based) of the expanded, sorted run list");
   r->add_option("--controllers", run.controllers,
                 "comma-separated controller variants or types to run (e.g. lc3,dls or lc3_robust)");
+  r->add_flag("--no-trace", run.no_trace, "write metrics.json only, no trace.csv (large statistical sweeps)");
 
   CLI::App* c = app.add_subcommand("check", "Compare a batch's metrics with a baseline; exit 3 on regression");
   c->add_option("dir", check.dir, "batch output folder")->required();
@@ -141,7 +111,7 @@ void AddRunCommands(CLI::App& app, RunOptions& run, CheckOptions& check, MergeOp
 
 int RunBatch(const RunOptions& options) {
   const std::vector<std::string> files = scenario::CollectScenarioFiles(options.paths);
-  std::vector<scenario::RunSpec> runs = LoadAllRuns(files);
+  std::vector<scenario::RunSpec> runs = batch::LoadRuns(files);
   const std::vector<std::string> wanted = SplitList(options.controllers);
   for (const std::string& w : wanted) {
     const bool known = std::any_of(runs.begin(), runs.end(), [&](const scenario::RunSpec& run) {
@@ -153,7 +123,6 @@ int RunBatch(const RunOptions& options) {
   }
   runs.erase(std::remove_if(runs.begin(), runs.end(), [&](const auto& run) { return !MatchesController(run, wanted); }),
              runs.end());
-  std::sort(runs.begin(), runs.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
   metrics::BatchInfo info;
   info.inputs = files;
   info.controllers = options.controllers;
@@ -167,55 +136,26 @@ int RunBatch(const RunOptions& options) {
     info.shard = options.shard;
   }
 
-  RequireWritableFolder(options.output_dir);
+  batch::RequireWritableFolder(options.output_dir);
   InstallStopHandlers();
-  const int jobs = options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
-  std::vector<std::string> metrics_texts(runs.size());
-  std::vector<std::string> failures(runs.size());
-  std::atomic<size_t> next{0}, done{0}, failed{0};
-  std::mutex progress_mutex;
   ProgressBar progress(runs.size());
-  auto worker = [&] {
-    for (size_t i = next++; i < runs.size() && !runner::StopRequested(); i = next++) {
-      runner::RunRecord record = runner::ExecuteRun(runs[i]);
-      if (runner::StopRequested()) break;  // an interrupted run leaves no outputs
-      try {
-        metrics_texts[i] = metrics::WriteRunOutputs(options.output_dir, runs[i], record);
-      } catch (const std::exception& error) {
-        record.failed = true;
-        record.failure = error.what();
-        metrics_texts[i] = metrics::MetricsJson(runs[i], record);
-      }
-      if (record.failed) {
-        failures[i] = record.failure;
-        ++failed;
-      }
-      ++done;
-      std::lock_guard<std::mutex> lock(progress_mutex);
-      progress.Update(done, failed);
-    }
-  };
-  std::vector<std::thread> threads;
-  for (int j = 0; j < std::min<int>(jobs, std::max<size_t>(1, runs.size())); ++j) threads.emplace_back(worker);
-  for (std::thread& thread : threads) thread.join();
+  batch::BatchOptions batch_options;
+  batch_options.output_dir = options.output_dir;
+  batch_options.jobs = options.jobs;
+  batch_options.write_traces = !options.no_trace;
+  batch_options.progress = [&](size_t done, size_t failed) { progress.Update(done, failed); };
+  const batch::BatchResult result = batch::ExecuteBatch(runs, batch_options, info);
   progress.Finish();
-
-  // Only finished runs go into the batch files (all of them, unless interrupted).
-  std::vector<std::string> finished;
-  for (const std::string& text : metrics_texts) {
-    if (!text.empty()) finished.push_back(text);
-  }
-  const std::string summary = metrics::WriteBatchOutputs(options.output_dir, finished, info);
-  if (runner::StopRequested()) {
+  if (result.interrupted) {
     std::fprintf(stderr, "lc3sim: interrupted: %zu of %zu runs finished; their outputs and a summary of them are in %s/\n",
-                 finished.size(), runs.size(), options.output_dir.c_str());
+                 result.metrics_texts.size(), result.requested, options.output_dir.c_str());
     return kExitRunFailed;
   }
-  std::printf("%s\nOutputs in %s/\n", summary.c_str(), options.output_dir.c_str());
-  for (size_t i = 0; i < runs.size(); ++i) {
-    if (!failures[i].empty()) std::fprintf(stderr, "lc3sim: run %s failed: %s\n", runs[i].id.c_str(), failures[i].c_str());
+  std::printf("%s\nOutputs in %s/\n", result.summary_md.c_str(), options.output_dir.c_str());
+  for (const auto& failure : result.failures) {
+    std::fprintf(stderr, "lc3sim: run %s failed: %s\n", failure.run_id.c_str(), failure.reason.c_str());
   }
-  return failed > 0 ? kExitRunFailed : kExitOk;
+  return result.failures.empty() ? kExitOk : kExitRunFailed;
 }
 
 int RunCheck(const CheckOptions& options) {

@@ -23,10 +23,10 @@ std::string RobotLabel(const std::string& key, int dof) {
 
 }  // namespace
 
-render::Image RenderBenchChart(const std::vector<BenchTiming>& timings, int width, int height) {
+render::Image RenderBenchChart(const std::vector<bench::MethodTiming>& timings, int width, int height) {
   std::vector<std::string> robots;
   std::vector<int> dofs;
-  for (const BenchTiming& t : timings) {
+  for (const bench::MethodTiming& t : timings) {
     bool known = false;
     for (const std::string& r : robots) known = known || r == t.robot;
     if (!known) {
@@ -35,8 +35,8 @@ render::Image RenderBenchChart(const std::vector<BenchTiming>& timings, int widt
     }
   }
   auto median = [&](const std::string& robot, const std::string& method) -> double {
-    for (const BenchTiming& t : timings) {
-      if (t.robot == robot && t.method == method) return t.median_us;
+    for (const bench::MethodTiming& t : timings) {
+      if (t.robot == robot && t.method == method) return t.timing.median_us;
     }
     return std::nan("");
   };

@@ -259,10 +259,10 @@ std::string MetricsJson(const scenario::RunSpec& run, const runner::RunRecord& r
 }
 
 std::string WriteRunOutputs(const std::string& out_dir, const scenario::RunSpec& run,
-                            const runner::RunRecord& record) {
+                            const runner::RunRecord& record, bool write_trace) {
   const std::filesystem::path folder = std::filesystem::path(out_dir) / record.id;
   const std::string metrics = MetricsJson(run, record);
-  WriteFileAtomically((folder / "trace.csv").string(), TraceCsv(record));
+  if (write_trace) WriteFileAtomically((folder / "trace.csv").string(), TraceCsv(record));
   WriteFileAtomically((folder / "metrics.json").string(), metrics);
   return metrics;
 }

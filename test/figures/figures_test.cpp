@@ -337,13 +337,20 @@ TEST(JointPlotTest, TwoByTwoGridHasTextAndLines) {
 }
 
 TEST(BenchChartTest, NormalisesToDlsLuAndNeedsIt) {
-  const Image image = RenderBenchChart({{"ur10", 6, "dls_lu", 1.0}, {"ur10", 6, "dls_svd", 3.0},
-                                        {"ur10", 6, "lc3_lu", 20.0}, {"ur10", 6, "lc3_svd", 22.0},
-                                        {"ur10", 6, "lc3_robust_lu", 9.0}});
+  auto timing = [](const char* method, double median_us) {
+    bench::MethodTiming t;
+    t.robot = "ur10";
+    t.dof = 6;
+    t.method = method;
+    t.timing.median_us = median_us;
+    return t;
+  };
+  const Image image = RenderBenchChart({timing("dls_lu", 1.0), timing("dls_svd", 3.0), timing("lc3_lu", 20.0),
+                                        timing("lc3_svd", 22.0), timing("lc3_robust_lu", 9.0)});
   EXPECT_EQ(image.width, 1280);
   EXPECT_EQ(image.height, 720);
   EXPECT_GT(DarkFraction(image), 0.002);
-  EXPECT_THROW(RenderBenchChart({{"ur10", 6, "lc3_lu", 20.0}}), std::invalid_argument);
+  EXPECT_THROW(RenderBenchChart({timing("lc3_lu", 20.0)}), std::invalid_argument);
 }
 
 // --- figure files and the commands ----------------------------------------------------

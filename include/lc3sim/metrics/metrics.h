@@ -53,9 +53,10 @@ std::string TraceCsv(const runner::RunRecord& record);
 /// metrics.json text of a run (per chain as SPEC §6, plus run identity and sweep values).
 std::string MetricsJson(const scenario::RunSpec& run, const runner::RunRecord& record);
 
-/// Writes <out>/<run-id>/metrics.json and trace.csv (atomically); returns the metrics text.
-/// Throws std::runtime_error when the folder cannot be written.
+/// Writes <out>/<run-id>/metrics.json and (unless `write_trace` is false) trace.csv,
+/// atomically; returns the metrics text. Throws std::runtime_error when the folder cannot
+/// be written.
 std::string WriteRunOutputs(const std::string& out_dir, const scenario::RunSpec& run,
-                            const runner::RunRecord& record);
+                            const runner::RunRecord& record, bool write_trace = true);
 
 }  // namespace lc3sim::metrics

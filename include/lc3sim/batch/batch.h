@@ -1,0 +1,50 @@
+#pragma once
+/// \file
+/// Executes a list of runs in parallel and writes their outputs (SPEC §6, §9): the one
+/// batch executor behind `lc3sim run` and `lc3sim report`. A failing run never stops the
+/// others; after RequestStop() (SIGINT/SIGTERM) runs in progress stop and only finished
+/// runs are written and listed.
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "lc3sim/metrics/batch.h"
+#include "lc3sim/scenario/scenario.h"
+
+namespace lc3sim::batch {
+
+/// Every run of every file, sorted by run id. Throws InputError for any bad file, or a
+/// run id two files produce, before any run starts.
+std::vector<scenario::RunSpec> LoadRuns(const std::vector<std::string>& files);
+
+struct BatchOptions {
+  std::string output_dir;
+  int jobs = 0;               ///< parallel runs; 0: all cores
+  bool write_traces = true;   ///< false: metrics.json only (large statistical sweeps)
+  /// Called (serialised) after each finished run with (finished, failed) so far.
+  std::function<void(size_t, size_t)> progress;
+};
+
+struct BatchResult {
+  std::vector<std::string> metrics_texts;  ///< of the finished runs, in run order
+  struct Failure {
+    std::string run_id, reason;
+  };
+  std::vector<Failure> failures;           ///< failed runs, in run order
+  size_t requested = 0;                    ///< runs asked for
+  bool interrupted = false;                ///< RequestStop() ended the batch early
+  std::string summary_md;                  ///< summary.md of the finished runs
+};
+
+/// Checks that `dir` can be written (InputError naming -o and the system's reason).
+void RequireWritableFolder(const std::string& dir);
+
+/// Runs `runs` with `options.jobs` threads, writes <out>/<run-id>/{metrics.json,trace.csv}
+/// per run and summary.csv, summary.md and batch.json over the finished ones. A run whose
+/// outputs cannot be written counts as failed with the reason.
+BatchResult ExecuteBatch(const std::vector<scenario::RunSpec>& runs, const BatchOptions& options,
+                         const metrics::BatchInfo& info);
+
+}  // namespace lc3sim::batch

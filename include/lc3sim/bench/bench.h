@@ -1,0 +1,59 @@
+#pragma once
+/// \file
+/// Per-step controller timing like the paper's Fig. 3 (SPEC §7): DLS-LU, DLS-SVD, LC³-LU
+/// and LC³-SVD (paper LC³ on lp_solve, as the paper), the same LP on the project's
+/// simplex, and robust LC³, for UR10 and a Baxter arm on seeded random servo states; and
+/// the growth of the step cost over synthetic chains of 6 to 48 joints. Used by
+/// `lc3sim bench` and `lc3sim report`.
+
+#include <string>
+#include <vector>
+
+namespace lc3sim::bench {
+
+struct BenchOptions {
+  int iterations = 20000;  ///< timed steps per method
+  int states = 256;        ///< seeded random states cycled through
+  unsigned seed = 1;
+  bool growth = true;      ///< also time the synthetic chains
+};
+
+/// Wall time of one controller step [µs].
+struct Timing {
+  double median_us = 0.0, p99_us = 0.0, mean_us = 0.0, max_us = 0.0;
+};
+
+struct MethodTiming {
+  std::string robot;   ///< "ur10", "baxter"
+  int dof = 0;
+  std::string method;  ///< "dls_lu", "dls_svd", "lc3_lu", "lc3_svd", "lc3_lu_simplex", …
+  std::string label;   ///< "DLS-LU", …
+  Timing timing;
+  double ratio_to_dls_lu = 0.0;  ///< median / the robot's DLS-LU median
+};
+
+struct GrowthTiming {
+  int joints = 0;
+  std::string method;
+  Timing timing;
+};
+
+struct BenchResult {
+  BenchOptions options;
+  std::vector<MethodTiming> methods;  ///< per robot, per method, in table order
+  std::vector<GrowthTiming> growth;   ///< per chain length, per method
+};
+
+/// Times every method (robots first, then growth). Deterministic inputs; times are not.
+BenchResult RunBench(const BenchOptions& options);
+
+/// The method of `robot` named `method`; throws std::out_of_range when it was not timed.
+const MethodTiming& Find(const BenchResult& result, const std::string& robot, const std::string& method);
+
+/// SPEC §7's JSON: {"robots": {"ur10": {"dls_lu": {"median_us": …}, …}, …}, "growth": …}.
+std::string BenchJson(const BenchResult& result);
+
+/// The printed tables: one row per robot and method, then the growth table.
+std::string BenchTables(const BenchResult& result);
+
+}  // namespace lc3sim::bench

@@ -1,0 +1,232 @@
+#include "lc3sim/bench/bench.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <stdexcept>
+
+#include "lc3sim/control/dls.h"
+#include "lc3sim/control/lc3.h"
+#include "lc3sim/kinematics/robot_model.h"
+#include "lc3sim/scenario/robot_library.h"
+
+namespace lc3sim::bench {
+namespace {
+
+using control::Controller;
+using control::ControllerInput;
+using control::ControllerOutput;
+using control::PseudoInverseMethod;
+
+struct BenchRobot {
+  const char* key;
+  const char* robot;
+  const char* base;
+  const char* tip;
+};
+constexpr BenchRobot kRobots[] = {{"ur10", "ur10", "base_link", "tool0"},
+                                  {"baxter", "baxter", "base", "right_hand"}};
+
+struct BenchMethod {
+  const char* key;
+  const char* label;
+  std::function<std::unique_ptr<Controller>(const kinematics::JointLimits&)> make;
+};
+
+std::vector<BenchMethod> Methods() {
+  auto dls = [](PseudoInverseMethod method) {
+    return [method](const kinematics::JointLimits& limits) -> std::unique_ptr<Controller> {
+      control::DlsParameters parameters;
+      parameters.task.pseudo_inverse = method;
+      return std::make_unique<control::DlsController>(parameters, limits);
+    };
+  };
+  auto lc3 = [](PseudoInverseMethod method, control::Lc3Parameters parameters) {
+    return [method, parameters](const kinematics::JointLimits& limits) -> std::unique_ptr<Controller> {
+      control::Lc3Parameters p = parameters;
+      p.task.pseudo_inverse = method;
+      return std::make_unique<control::Lc3Controller>(p, limits);
+    };
+  };
+  const control::Lc3Parameters paper = control::Lc3Parameters::Paper();  // lp_solve
+  control::Lc3Parameters paper_simplex = paper;
+  paper_simplex.lp_backend = control::LpBackend::kSimplex;
+  const control::Lc3Parameters robust = control::Lc3Parameters::Robust();  // simplex
+  // The first four are the paper's Fig. 3 (LC³ on lp_solve, as the paper); then the same
+  // LP on the project's simplex, then robust LC³.
+  return {
+      {"dls_lu", "DLS-LU", dls(PseudoInverseMethod::kLu)},
+      {"dls_svd", "DLS-SVD", dls(PseudoInverseMethod::kSvd)},
+      {"lc3_lu", "LC3-LU", lc3(PseudoInverseMethod::kLu, paper)},
+      {"lc3_svd", "LC3-SVD", lc3(PseudoInverseMethod::kSvd, paper)},
+      {"lc3_lu_simplex", "LC3-LU-simplex", lc3(PseudoInverseMethod::kLu, paper_simplex)},
+      {"lc3_svd_simplex", "LC3-SVD-simplex", lc3(PseudoInverseMethod::kSvd, paper_simplex)},
+      {"lc3_robust_lu", "LC3-robust-LU", lc3(PseudoInverseMethod::kLu, robust)},
+      {"lc3_robust_svd", "LC3-robust-SVD", lc3(PseudoInverseMethod::kSvd, robust)},
+  };
+}
+
+// Seeded random servo states: q inside the limits, q̇ up to half the velocity limit,
+// a reference pose reached by moving every joint up to 0.3 rad.
+std::vector<ControllerInput> RandomStates(const scenario::LoadedChain& loaded, int count,
+                                          unsigned seed) {
+  const int n = loaded.chain.dof();
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  kinematics::ChainData data(loaded.chain);
+  std::vector<ControllerInput> states;
+  for (int s = 0; s < count; ++s) {
+    ControllerInput input(n);
+    Eigen::VectorXd q_reference(n);
+    for (int i = 0; i < n; ++i) {
+      const double lo = std::max(loaded.limits.q_min[i], -M_PI);
+      const double hi = std::min(loaded.limits.q_max[i], M_PI);
+      input.q[i] = 0.5 * (lo + hi) + 0.5 * (hi - lo) * unit(rng);
+      input.dq[i] = 0.5 * loaded.limits.dq_max[i] * unit(rng);
+      q_reference[i] = std::clamp(input.q[i] + 0.3 * unit(rng), lo, hi);
+    }
+    kinematics::ForwardKinematics(loaded.chain, q_reference, data);
+    input.X_WR = data.X_BT;
+    kinematics::ForwardKinematics(loaded.chain, input.q, data);
+    kinematics::ComputeJacobian(loaded.chain, data);
+    input.X_WE = data.X_BT;
+    input.J = data.J_BT_B;
+    states.push_back(input);
+  }
+  return states;
+}
+
+// A synthetic serial arm of n revolute joints (axes cycling z, y, x; 0.1 m links), for
+// the growth of the step cost with n.
+scenario::LoadedChain SyntheticChain(int n) {
+  std::string urdf = "<robot name=\"chain" + std::to_string(n) + "\"><link name=\"link0\"/>";
+  const char* axes[] = {"0 0 1", "0 1 0", "1 0 0"};
+  for (int i = 1; i <= n; ++i) {
+    urdf += "<link name=\"link" + std::to_string(i) +
+            "\"><inertial><mass value=\"1\"/><inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"/></inertial></link>"
+            "<joint name=\"j" + std::to_string(i) + "\" type=\"revolute\"><parent link=\"link" + std::to_string(i - 1) +
+            "\"/><child link=\"link" + std::to_string(i) + "\"/><origin xyz=\"0 0 0.1\"/><axis xyz=\"" + axes[i % 3] +
+            "\"/><limit lower=\"-2.5\" upper=\"2.5\" velocity=\"2\" effort=\"100\"/></joint>";
+  }
+  urdf += "</robot>";
+  kinematics::RobotModel robot = kinematics::ParseUrdf(urdf, "synthetic chain");
+  kinematics::ChainModel chain = kinematics::MakeChain(robot, "link0", "link" + std::to_string(n));
+  kinematics::JointLimits limits = kinematics::LimitsFromChain(chain);
+  limits.ddq_max.setConstant(5.0);
+  limits.ddq_min.setConstant(-5.0);
+  return scenario::LoadedChain{std::move(robot), std::move(chain), std::move(limits)};
+}
+
+Timing TimeController(Controller& controller, const std::vector<ControllerInput>& states,
+                      int iterations) {
+  using Clock = std::chrono::steady_clock;
+  ControllerOutput output(controller.dof());
+  const int warmup = std::min(iterations, 2000);
+  for (int i = 0; i < warmup; ++i) controller.Step(states[i % states.size()], output);
+  std::vector<double> samples(iterations);
+  for (int i = 0; i < iterations; ++i) {
+    const ControllerInput& input = states[i % states.size()];
+    const auto start = Clock::now();
+    controller.Step(input, output);
+    const auto stop = Clock::now();
+    samples[i] = std::chrono::duration<double, std::micro>(stop - start).count();
+  }
+  Timing timing{};
+  for (double s : samples) timing.mean_us += s / iterations;
+  std::sort(samples.begin(), samples.end());
+  timing.median_us = samples[samples.size() / 2];
+  timing.p99_us = samples[std::min(samples.size() - 1, samples.size() * 99 / 100)];
+  timing.max_us = samples.back();
+  return timing;
+}
+
+}  // namespace
+
+BenchResult RunBench(const BenchOptions& options) {
+  BenchResult result;
+  result.options = options;
+  const std::vector<BenchMethod> methods = Methods();
+  for (const BenchRobot& robot : kRobots) {
+    const scenario::LoadedChain loaded = scenario::LoadChain(robot.robot, robot.base, robot.tip);
+    const std::vector<ControllerInput> states = RandomStates(loaded, options.states, options.seed);
+    double reference_median = 0.0;
+    for (const BenchMethod& method : methods) {
+      std::unique_ptr<Controller> controller = method.make(loaded.limits);
+      const Timing t = TimeController(*controller, states, options.iterations);
+      if (reference_median == 0.0) reference_median = t.median_us;  // DLS-LU comes first
+      result.methods.push_back({robot.key, loaded.chain.dof(), method.key, method.label, t, t.median_us / reference_median});
+    }
+  }
+  if (!options.growth) return result;
+  const int growth_iterations = std::max(100, options.iterations / 4);
+  for (int n : {6, 7, 12, 24, 48}) {
+    const scenario::LoadedChain loaded = SyntheticChain(n);
+    const std::vector<ControllerInput> states = RandomStates(loaded, options.states, options.seed);
+    for (const BenchMethod& method : methods) {
+      const std::string key = method.key;
+      if (key != "dls_lu" && key != "lc3_lu" && key != "lc3_lu_simplex" && key != "lc3_robust_lu") continue;
+      std::unique_ptr<Controller> controller = method.make(loaded.limits);
+      result.growth.push_back({n, key, TimeController(*controller, states, growth_iterations)});
+    }
+  }
+  return result;
+}
+
+const MethodTiming& Find(const BenchResult& result, const std::string& robot, const std::string& method) {
+  for (const MethodTiming& m : result.methods) {
+    if (m.robot == robot && m.method == method) return m;
+  }
+  throw std::out_of_range("bench: no timing of " + method + " on " + robot);
+}
+
+std::string BenchJson(const BenchResult& result) {
+  nlohmann::ordered_json json;
+  json["iterations"] = result.options.iterations;
+  json["states"] = result.options.states;
+  json["seed"] = result.options.seed;
+  for (const MethodTiming& m : result.methods) {
+    json["robots"][m.robot]["dof"] = m.dof;
+    json["robots"][m.robot][m.method] = {{"median_us", m.timing.median_us},
+                                         {"p99_us", m.timing.p99_us},
+                                         {"mean_us", m.timing.mean_us},
+                                         {"max_us", m.timing.max_us},
+                                         {"ratio_to_dls_lu", m.ratio_to_dls_lu}};
+  }
+  for (const GrowthTiming& g : result.growth) {
+    json["growth"][std::to_string(g.joints)][g.method] = {{"median_us", g.timing.median_us}, {"p99_us", g.timing.p99_us}};
+  }
+  return json.dump(2) + "\n";
+}
+
+std::string BenchTables(const BenchResult& result) {
+  std::string text;
+  char line[256];
+  std::snprintf(line, sizeof line, "%-8s %-16s %10s %10s %10s %10s %8s\n", "robot", "method", "median_us", "p99_us",
+                "mean_us", "max_us", "ratio");
+  text += line;
+  for (const MethodTiming& m : result.methods) {
+    std::snprintf(line, sizeof line, "%-8s %-16s %10.3f %10.3f %10.3f %10.3f %8.2f\n", m.robot.c_str(), m.label.c_str(),
+                  m.timing.median_us, m.timing.p99_us, m.timing.mean_us, m.timing.max_us, m.ratio_to_dls_lu);
+    text += line;
+  }
+  if (result.growth.empty()) return text;
+  // Growth with n on synthetic chains (README "Performance").
+  std::snprintf(line, sizeof line, "\n%-8s %10s %10s %16s %16s %10s\n", "joints", "DLS-LU", "LC3-LU", "LC3-LU-simplex",
+                "LC3-robust-LU", "ratio*");
+  text += line;
+  for (size_t i = 0; i + 3 < result.growth.size(); i += 4) {
+    const GrowthTiming* g = &result.growth[i];  // dls_lu, lc3_lu, lc3_lu_simplex, lc3_robust_lu
+    std::snprintf(line, sizeof line, "%-8d %10.3f %10.3f %16.3f %16.3f %10.2f\n", g[0].joints, g[0].timing.median_us,
+                  g[1].timing.median_us, g[2].timing.median_us, g[3].timing.median_us,
+                  g[2].timing.median_us / g[0].timing.median_us);
+    text += line;
+  }
+  text += "* LC3-LU-simplex / DLS-LU\n";
+  return text;
+}
+
+}  // namespace lc3sim::bench
