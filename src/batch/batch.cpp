@@ -52,7 +52,7 @@ BatchResult ExecuteBatch(const std::vector<scenario::RunSpec>& runs, const Batch
       runner::RunRecord record = runner::ExecuteRun(runs[i]);
       if (runner::StopRequested()) break;  // an interrupted run leaves no outputs
       try {
-        metrics_texts[i] = metrics::WriteRunOutputs(options.output_dir, runs[i], record, options.write_traces);
+        metrics_texts[i] = metrics::WriteRunOutputs(options.output_dir, runs[i], record, !options.write_trace || options.write_trace(runs[i]));
       } catch (const std::exception& error) {
         record.failed = true;
         record.failure = error.what();

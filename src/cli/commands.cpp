@@ -52,6 +52,8 @@ int Main(int argc, char** argv) {
   RenderOptions render;
   PlotOptions plot;
   AddFigureCommands(app, render, plot);
+  ReportOptions report;
+  AddReportCommand(app, report);
 
   try {
     app.parse(argc, argv);
@@ -70,6 +72,7 @@ int Main(int argc, char** argv) {
     if (app.got_subcommand("validate")) return RunValidate(validate);
     if (app.got_subcommand("render")) return RunRender(render);
     if (app.got_subcommand("plot")) return RunPlot(plot);
+    if (app.got_subcommand("report")) return RunReport(report);
   } catch (const InputError& error) {
     std::fprintf(stderr, "lc3sim: %s\n", error.what());
     return kExitBadInput;

@@ -1,6 +1,7 @@
 #pragma once
 // The subcommands of the lc3sim executable. Each Run* returns the process exit code.
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,22 @@ inline constexpr int kExitRegression = 3;
 // "--q: entry 2 is not a finite number, got 'abc'". `noun` names what an entry is.
 std::vector<double> ParseNumberList(const std::string& text, const std::string& option,
                                     const std::string& noun);
+
+// A one-line progress bar of finished runs on stderr, when stderr is a terminal.
+class ProgressBar {
+ public:
+  explicit ProgressBar(size_t total);
+  void Update(size_t done, size_t failed);
+  void Finish();
+
+ private:
+  size_t total_;
+  bool enabled_;
+};
+
+// SIGINT/SIGTERM: runs in progress stop, finished ones keep their outputs, and the batch
+// files are written for them (WriteFileAtomically never leaves a partial file).
+void InstallStopHandlers();
 
 // Parses the command line and runs the chosen subcommand.
 int Main(int argc, char** argv);
@@ -88,5 +105,14 @@ int RunBatch(const RunOptions& options);
 int RunCheck(const CheckOptions& options);
 int RunMerge(const MergeOptions& options);
 int RunValidate(const ValidateOptions& options);
+
+// lc3sim report
+struct ReportOptions {
+  std::string output_dir;
+  int jobs = 0;  // 0: all cores
+  int bench_iterations = 20000;
+};
+void AddReportCommand(CLI::App& app, ReportOptions& options);
+int RunReport(const ReportOptions& options);
 
 }  // namespace lc3sim::cli

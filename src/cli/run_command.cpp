@@ -50,27 +50,11 @@ bool MatchesController(const scenario::RunSpec& run, const std::vector<std::stri
   return false;
 }
 
-class ProgressBar {
- public:
-  explicit ProgressBar(size_t total) : total_(total), enabled_(isatty(STDERR_FILENO) == 1) {}
-  void Update(size_t done, size_t failed) {
-    if (!enabled_) return;
-    const int width = 30;
-    const int filled = total_ == 0 ? width : static_cast<int>(width * done / total_);
-    std::fprintf(stderr, "\r[%.*s%*s] %zu/%zu runs%s", filled, "==============================", width - filled, "",
-                 done, total_, failed ? (", " + std::to_string(failed) + " failed").c_str() : "");
-    std::fflush(stderr);
-  }
-  void Finish() {
-    if (enabled_) std::fprintf(stderr, "\n");
-  }
+}  // namespace
 
- private:
-  size_t total_;
-  bool enabled_;
-};
-
+namespace {
 extern "C" void StopOnSignal(int) { runner::RequestStop(); }
+}  // namespace
 
 // SIGINT/SIGTERM: runs in progress stop, finished ones keep their outputs, and the batch
 // files are written for them (WriteFileAtomically never leaves a partial file).
@@ -82,7 +66,21 @@ void InstallStopHandlers() {
   sigaction(SIGTERM, &action, nullptr);
 }
 
-}  // namespace
+
+ProgressBar::ProgressBar(size_t total) : total_(total), enabled_(isatty(STDERR_FILENO) == 1) {}
+
+void ProgressBar::Update(size_t done, size_t failed) {
+  if (!enabled_) return;
+  const int width = 30;
+  const int filled = total_ == 0 ? width : static_cast<int>(width * done / total_);
+  std::fprintf(stderr, "\r[%.*s%*s] %zu/%zu runs%s", filled, "==============================", width - filled, "",
+               done, total_, failed ? (", " + std::to_string(failed) + " failed").c_str() : "");
+  std::fflush(stderr);
+}
+
+void ProgressBar::Finish() {
+  if (enabled_) std::fprintf(stderr, "\n");
+}
 
 void AddRunCommands(CLI::App& app, RunOptions& run, CheckOptions& check, MergeOptions& merge,
                     ValidateOptions& validate) {
@@ -142,7 +140,7 @@ int RunBatch(const RunOptions& options) {
   batch::BatchOptions batch_options;
   batch_options.output_dir = options.output_dir;
   batch_options.jobs = options.jobs;
-  batch_options.write_traces = !options.no_trace;
+  if (options.no_trace) batch_options.write_trace = [](const scenario::RunSpec&) { return false; };
   batch_options.progress = [&](size_t done, size_t failed) { progress.Update(done, failed); };
   const batch::BatchResult result = batch::ExecuteBatch(runs, batch_options, info);
   progress.Finish();
@@ -167,7 +165,7 @@ int RunCheck(const CheckOptions& options) {
   const metrics::CheckResult result = metrics::CheckAgainstBaseline(options.dir, options.baseline);
   for (const std::string& line : result.moved) std::printf("moved: %s\n", line.c_str());
   for (const std::string& line : result.missing) std::printf("missing: %s\n", line.c_str());
-  for (const std::string& line : result.added) std::printf("note: run %s is not in the baseline\n", line.c_str());
+  for (const std::string& line : result.added) std::printf("note: %s is not in the baseline\n", line.c_str());
   std::printf("check: %d metrics compared, %zu moved, %zu missing: %s\n", result.compared, result.moved.size(),
               result.missing.size(), result.regression() ? "REGRESSION" : "ok");
   return result.regression() ? kExitRegression : kExitOk;

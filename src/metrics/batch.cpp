@@ -42,6 +42,9 @@ std::vector<std::pair<std::string, Json>> GatedMetrics(const Json& chain) {
                           "final_orientation_error_rad", "jerk_rms", "invalid_input_steps"}) {
     if (chain.contains(key)) out.emplace_back(key, chain[key]);
   }
+  if (chain.contains("joint_centring")) {
+    for (const auto& [name, value] : chain["joint_centring"].items()) out.emplace_back("joint_centring." + name, value);
+  }
   for (const char* group : {"violations", "max_violation", "peak_ratio"}) {
     for (const char* kind : {"commanded", "actual"}) {
       for (const auto& [name, value] : chain[group][kind].items()) {
@@ -282,14 +285,32 @@ double AsNumber(const Json& value) {
 
 }  // namespace
 
-CheckResult CheckAgainstBaseline(const std::string& dir, const std::string& baseline_path) {
-  const Json baseline = ParseJson(ReadText(baseline_path), baseline_path);
+namespace {
+
+bool IsBatch(const std::string& dir) { return fs::exists(fs::path(dir) / "batch.json"); }
+bool IsReport(const std::string& dir) { return fs::exists(fs::path(dir) / "claims.json"); }
+
+void RequireBatchOrReport(const std::string& dir) {
+  if (!IsBatch(dir) && !IsReport(dir)) {
+    throw InputError(dir, 0, "", "neither a batch folder (batch.json) nor a report folder (claims.json)");
+  }
+}
+
+Json ReadClaims(const std::string& dir) {
+  const std::string path = (fs::path(dir) / "claims.json").string();
+  const Json claims = ParseJson(ReadText(path), path);
+  if (!claims.contains("claims") || !claims["claims"].is_object()) {
+    throw InputError(path, 0, "claims", "a claims file needs a 'claims' object");
+  }
+  return claims["claims"];
+}
+
+void CheckRuns(const std::string& dir, const Json& baseline, const std::string& baseline_path, CheckResult& result) {
   if (!baseline.contains("runs") || !baseline["runs"].is_object()) {
     throw InputError(baseline_path, 0, "runs", "a baseline needs a 'runs' object");
   }
   const Json tolerances = baseline.value("tolerances", DefaultTolerances());
   const Json current = BaselineRuns(dir);
-  CheckResult result;
   for (const auto& [run_id, expected_run] : baseline["runs"].items()) {
     if (!current.contains(run_id)) {
       result.missing.push_back(run_id + ": run missing from the batch");
@@ -328,24 +349,79 @@ CheckResult CheckAgainstBaseline(const std::string& dir, const std::string& base
   }
   for (const auto& [run_id, run] : current.items()) {
     (void)run;
-    if (!baseline["runs"].contains(run_id)) result.added.push_back(run_id);
+    if (!baseline["runs"].contains(run_id)) result.added.push_back("run " + run_id);
   }
+}
+
+// Each claim: its verdict must not flip, its value must stay within the claim's tolerance.
+void CheckClaims(const std::string& dir, const Json& baseline, const std::string& baseline_path, CheckResult& result) {
+  if (!baseline.contains("claims") || !baseline["claims"].is_object()) {
+    throw InputError(baseline_path, 0, "claims", "the baseline has no 'claims' object; add one with --update");
+  }
+  const Json current = ReadClaims(dir);
+  for (const auto& [id, expected] : baseline["claims"].items()) {
+    const std::string where = "claim " + id;
+    if (!current.contains(id)) {
+      result.missing.push_back(where + ": missing from the report");
+      continue;
+    }
+    const Json& actual = current[id];
+    ++result.compared;
+    if (actual.value("reproduced", false) != expected.value("reproduced", false)) {
+      result.moved.push_back(where + ": " + (expected.value("reproduced", false) ? "reproduced" : "not reproduced") +
+                             " → " + (actual.value("reproduced", false) ? "reproduced" : "not reproduced"));
+    }
+    const double a = AsNumber(actual.value("value", Json(nullptr))), e = AsNumber(expected.value("value", Json(nullptr)));
+    const double allowed = expected.value("abs", 0.0) + expected.value("rel", 0.0) * std::abs(e);
+    if (!(std::isnan(a) && std::isnan(e)) && !(std::abs(a - e) <= allowed)) {
+      char line[512];
+      std::snprintf(line, sizeof line, "%s: value %.6g → %.6g (tolerance ±%.3g)", where.c_str(), e, a, allowed);
+      result.moved.push_back(line);
+    }
+  }
+  for (const auto& [id, claim] : current.items()) {
+    (void)claim;
+    if (!baseline["claims"].contains(id)) result.added.push_back("claim " + id);
+  }
+}
+
+}  // namespace
+
+CheckResult CheckAgainstBaseline(const std::string& dir, const std::string& baseline_path) {
+  RequireBatchOrReport(dir);
+  const Json baseline = ParseJson(ReadText(baseline_path), baseline_path);
+  CheckResult result;
+  if (IsBatch(dir)) CheckRuns(dir, baseline, baseline_path, result);
+  if (IsReport(dir)) CheckClaims(dir, baseline, baseline_path, result);
   return result;
 }
 
 void UpdateBaseline(const std::string& dir, const std::string& baseline_path) {
-  Json tolerances = DefaultTolerances();
-  if (fs::exists(baseline_path)) {
-    const Json old = ParseJson(ReadText(baseline_path), baseline_path);
-    tolerances = old.value("tolerances", tolerances);
-  }
+  RequireBatchOrReport(dir);
+  Json old = Json::object();
+  if (fs::exists(baseline_path)) old = ParseJson(ReadText(baseline_path), baseline_path);
   Json baseline;
   baseline["comment"] =
-      "lc3sim regression baseline: `lc3sim check DIR --baseline FILE` compares each gated metric "
-      "with these values; a tolerance applies to every metric whose name starts with its key "
-      "(longest key wins): allowed |actual - baseline| <= abs + rel * |baseline|. Regenerate with --update.";
-  baseline["tolerances"] = tolerances;
-  baseline["runs"] = BaselineRuns(dir);
+      "lc3sim regression baseline: `lc3sim check DIR --baseline FILE` compares a batch folder's gated run metrics "
+      "with 'runs' and a report folder's claims with 'claims'. A tolerance applies to every run metric whose name "
+      "starts with its key (longest key wins): allowed |actual - baseline| <= abs + rel * |baseline|; each claim "
+      "carries its own abs and rel, and its verdict must not change. Regenerate with --update.";
+  baseline["tolerances"] = old.value("tolerances", DefaultTolerances());
+  baseline["runs"] = IsBatch(dir) ? BaselineRuns(dir) : old.value("runs", Json::object());
+  if (IsReport(dir)) {
+    Json claims = Json::object();
+    const Json previous = old.value("claims", Json::object());
+    const Json current = ReadClaims(dir);
+    for (const auto& [id, claim] : current.items()) {
+      // A claim keeps the tolerance it had; a new one takes the report's default.
+      const Json& tolerance = previous.contains(id) ? previous[id] : claim;
+      claims[id] = {{"value", claim["value"]}, {"reproduced", claim["reproduced"]},
+                    {"abs", tolerance.value("abs", 0.0)}, {"rel", tolerance.value("rel", 0.0)}};
+    }
+    baseline["claims"] = claims;
+  } else if (old.contains("claims")) {
+    baseline["claims"] = old["claims"];
+  }
   WriteFileAtomically(baseline_path, baseline.dump(2) + "\n");
 }
 

@@ -150,6 +150,21 @@ ChainMetrics ComputeMetrics(const runner::RunRecord& record, const runner::Chain
   }
   m.jerk_rms = count > 0 ? std::sqrt(sum / count) : 0.0;
 
+  // joint centring (Eq. 17's aim) at the first and the last step
+  auto centring = [&](size_t k) {
+    double total = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double half_range = 0.5 * (c.limits.q_max[i] - c.limits.q_min[i]);
+      const double centre = 0.5 * (c.limits.q_max[i] + c.limits.q_min[i]);
+      total += half_range > 0.0 ? std::abs(c.q[k * n + i] - centre) / half_range : 0.0;
+    }
+    return n > 0 ? total / n : 0.0;
+  };
+  if (steps > 0) {
+    m.joint_centring_start = centring(0);
+    m.joint_centring_final = centring(steps - 1);
+  }
+
   // controller timing (wall clock; the one non-deterministic group)
   std::vector<double> times = c.controller_time_us;
   double total = 0.0;
@@ -247,6 +262,7 @@ std::string MetricsJson(const scenario::RunSpec& run, const runner::RunRecord& r
     j["invalid_input_steps"] = m.counters.invalid_input;
     j["path"] = {{"length_m", m.path_length_m}, {"max_deviation_m", m.path_max_deviation_m}};
     j["jerk_rms"] = m.jerk_rms;
+    j["joint_centring"] = {{"start", m.joint_centring_start}, {"final", m.joint_centring_final}};
     j["controller_time_us"] = {{"mean", m.controller_time_mean_us},
                                {"p50", m.controller_time_p50_us},
                                {"p99", m.controller_time_p99_us},

@@ -13,8 +13,10 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 
-inline CommandResult RunLc3sim(const std::string& arguments) {
-  const std::string command = std::string(LC3SIM_EXECUTABLE) + " " + arguments + " 2>&1";
+// Runs `lc3sim ARGUMENTS` in `working_dir` (default: the test's own).
+inline CommandResult RunLc3sim(const std::string& arguments, const std::string& working_dir = "") {
+  const std::string command = (working_dir.empty() ? "" : "cd '" + working_dir + "' && ") +
+                              std::string(LC3SIM_EXECUTABLE) + " " + arguments + " 2>&1";
   CommandResult result;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return result;

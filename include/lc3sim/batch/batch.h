@@ -22,7 +22,9 @@ std::vector<scenario::RunSpec> LoadRuns(const std::vector<std::string>& files);
 struct BatchOptions {
   std::string output_dir;
   int jobs = 0;               ///< parallel runs; 0: all cores
-  bool write_traces = true;   ///< false: metrics.json only (large statistical sweeps)
+  /// Which runs also get a trace.csv (default: all); the others write metrics.json only
+  /// (large statistical sweeps).
+  std::function<bool(const scenario::RunSpec&)> write_trace;
   /// Called (serialised) after each finished run with (finished, failed) so far.
   std::function<void(size_t, size_t)> progress;
 };

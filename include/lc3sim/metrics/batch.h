@@ -30,16 +30,20 @@ std::vector<std::string> ReadBatchMetrics(const std::string& dir);
 struct CheckResult {
   std::vector<std::string> moved;    ///< "run/chain/metric: 1.2 → 1.5 (tolerance ±0.1)"
   std::vector<std::string> missing;  ///< runs or metrics in the baseline but not the batch
-  std::vector<std::string> added;    ///< runs in the batch but not the baseline (a note)
+  std::vector<std::string> added;    ///< "run ID" / "claim ID" not in the baseline (a note)
   int compared = 0;                  ///< metrics compared
   bool regression() const { return !moved.empty() || !missing.empty(); }
 };
 
-/// Compares every gated metric of the batch in `dir` with `baseline_path`.
+/// Compares `dir` with `baseline_path`: a batch folder (batch.json) by every gated run
+/// metric against the baseline's "runs", a report folder (claims.json, `lc3sim report`)
+/// by each claim's value and verdict against its "claims". Throws InputError for a folder
+/// that is neither.
 CheckResult CheckAgainstBaseline(const std::string& dir, const std::string& baseline_path);
 
-/// Rewrites the baseline's values from the batch in `dir`, keeping its tolerances
-/// (default tolerances for a new file).
+/// Rewrites the section(s) of the baseline that `dir` provides ("runs" from a batch
+/// folder, "claims" from a report folder), keeping the other section and the tolerances
+/// (defaults for a new file or a new claim).
 void UpdateBaseline(const std::string& dir, const std::string& baseline_path);
 
 /// Merges shard folders: copies their run folders into out_dir and writes the batch files.

@@ -40,6 +40,9 @@ struct ChainMetrics {
   double controller_time_p99_us = 0.0, controller_time_max_us = 0.0;
   double path_length_m = 0.0, path_max_deviation_m = 0.0;
   double jerk_rms = 0.0;  ///< RMS commanded joint jerk [rad/s³]
+  /// Mean over joints of |q_a − q_c| / ((q_max − q_min)/2) at the first and the last step:
+  /// 0 when every joint is at its range centre, 1 when at a limit (Eq. 17's aim).
+  double joint_centring_start = 0.0, joint_centring_final = 0.0;
 };
 
 /// Computes the metrics of `chain` (one of record.chains) as README.md defines them.

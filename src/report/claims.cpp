@@ -1,0 +1,364 @@
+#include "lc3sim/report/claims.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <stdexcept>
+
+namespace lc3sim::report {
+namespace {
+
+using Json = nlohmann::json;
+
+// The randomised batches of the report (scenarios/report/*_random*.yaml) and the fast
+// start batch shipped with the default scenarios.
+const std::vector<std::string> kRandomScenarios = {"ur10_fast_start", "ur10_random", "ur10_random_kinematic",
+                                                   "baxter_random", "baxter_random_kinematic"};
+
+std::string Format(const char* format, ...) __attribute__((format(printf, 1, 2)));
+std::string Format(const char* format, ...) {
+  char text[1024];
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(text, sizeof text, format, args);
+  va_end(args);
+  return text;
+}
+
+class Lookup {
+ public:
+  explicit Lookup(const Evidence& evidence) : evidence_(evidence) {}
+
+  const Json& Chain(const std::string& run, const std::string& chain) const {
+    const auto found = evidence_.runs.find(run);
+    if (found == evidence_.runs.end()) throw std::out_of_range("report: run '" + run + "' is missing");
+    if (!found->second["chains"].contains(chain)) throw std::out_of_range("report: run '" + run + "' has no chain " + chain);
+    return found->second["chains"][chain];
+  }
+  bool Failed(const std::string& run) const {
+    const auto found = evidence_.runs.find(run);
+    if (found == evidence_.runs.end()) throw std::out_of_range("report: run '" + run + "' is missing");
+    return found->second["failed"].get<bool>();
+  }
+  double PeakCommandedAcceleration(const std::string& run, const std::string& chain) const {
+    return Chain(run, chain)["peak_ratio"]["commanded"]["acceleration"].get<double>();
+  }
+  // NaN when the chain did not converge.
+  double ConvergenceTime(const std::string& run, const std::string& chain) const {
+    const Json& c = Chain(run, chain);
+    return c["converged"].get<bool>() ? c["convergence_time_s"].get<double>() : std::nan("");
+  }
+  const GroupStatistics& Group(const std::string& scenario, const std::string& variant) const {
+    return FindGroup(evidence_.groups, scenario, variant);
+  }
+  // Sums `field` of the groups of `variant` over the random batches.
+  template <typename Field>
+  long long SumOverRandom(const std::string& variant, Field field) const {
+    long long total = 0;
+    for (const std::string& scenario : kRandomScenarios) {
+      // ur10_fast_start has no ablation variants; sum over those that exist.
+      for (const GroupStatistics& g : evidence_.groups) {
+        if (g.scenario == scenario && g.variant == variant) total += static_cast<long long>(field(g));
+      }
+    }
+    return total;
+  }
+  size_t ChainsOverRandom(const std::string& variant) const {
+    return static_cast<size_t>(SumOverRandom(variant, [](const GroupStatistics& g) { return g.chains; }));
+  }
+
+ private:
+  const Evidence& evidence_;
+};
+
+// The paper's reproduced runs: (run prefix, chain) of Figs. 4/5 and 6/7.
+struct FigureChain {
+  const char* scenario;
+  const char* chain;
+};
+constexpr FigureChain kFigureChains[] = {{"ur10_point", "arm"}, {"baxter_mirror", "right"}, {"baxter_mirror", "left"}};
+
+}  // namespace
+
+std::vector<Claim> EvaluateClaims(const Evidence& evidence) {
+  const Lookup at(evidence);
+  std::vector<Claim> claims;
+
+  {  // Figs. 4, 6 (d): LC³ ramps within the acceleration limits.
+    Claim c{"paper.lc3_within_acceleration_limits", "paper Figs. 4, 6 (d), §III-A",
+            "LC³ gives a limited velocity ramp, bounded by the acceleration limits", "", "", 0, false, 1e-6, 0};
+    double worst = 0.0;
+    std::string numbers;
+    for (const FigureChain& f : kFigureChains) {
+      const double peak = at.PeakCommandedAcceleration(std::string(f.scenario) + "-lc3_paper", f.chain);
+      worst = std::max(worst, peak);
+      numbers += Format("%s%s/%s %.3f", numbers.empty() ? "" : ", ", f.scenario, f.chain, peak);
+    }
+    c.metric = "largest peak commanded acceleration / limit of paper LC³ in Figs. 4, 6";
+    c.value = worst;
+    c.reproduced = worst <= 1.0 + 1e-6;
+    c.evidence = "peak commanded acceleration / limit of paper LC³: " + numbers + ".";
+    claims.push_back(c);
+  }
+  {  // Figs. 4, 6 (c): DLS starts with a velocity spike.
+    Claim c{"paper.dls_velocity_spike", "paper Figs. 4, 6 (c), §III-A",
+            "the baseline DLS generates a large initial velocity spike", "", "", 0, false, 0, 1e-3};
+    double least = INFINITY;
+    std::string numbers;
+    for (const FigureChain& f : kFigureChains) {
+      const double peak = at.PeakCommandedAcceleration(std::string(f.scenario) + "-dls", f.chain);
+      least = std::min(least, peak);
+      numbers += Format("%s%s/%s %.0f×", numbers.empty() ? "" : ", ", f.scenario, f.chain, peak);
+    }
+    c.metric = "smallest peak commanded acceleration / limit of DLS in Figs. 4, 6";
+    c.value = least;
+    c.reproduced = least > 10.0;
+    c.evidence = "DLS's first step asks for " + numbers + " the acceleration limit.";
+    claims.push_back(c);
+  }
+  {  // Figs. 4–7: both converge in about the same time.
+    Claim c{"paper.similar_convergence_time", "paper Figs. 4–7, §III-A",
+            "both LC³ and DLS converge to the target at approximately the same time", "", "", 0, false, 0.01, 0};
+    double worst = 0.0;
+    bool all = true;
+    std::string numbers;
+    for (const FigureChain& f : kFigureChains) {
+      const double lc3 = at.ConvergenceTime(std::string(f.scenario) + "-lc3_paper", f.chain);
+      const double dls = at.ConvergenceTime(std::string(f.scenario) + "-dls", f.chain);
+      all = all && std::isfinite(lc3) && std::isfinite(dls);
+      worst = std::max(worst, lc3 / dls);
+      numbers += Format("%s%s/%s %.2f s against %.2f s", numbers.empty() ? "" : "; ", f.scenario, f.chain, lc3, dls);
+    }
+    c.metric = "largest convergence time of paper LC³ / DLS in Figs. 4, 6";
+    c.value = worst;
+    c.reproduced = all && worst <= 1.25;
+    c.evidence = "paper LC³ against DLS: " + numbers + Format(" (at most %.2f×; \"about the same\" taken as ≤ 1.25×).", worst);
+    claims.push_back(c);
+  }
+  {  // Fig. 3: LC³ costs about 20× DLS.
+    Claim c{"paper.fig3_lc3_cost", "paper Fig. 3",
+            "LC³ takes about 20 times as long as DLS (7-DOF arm: LC³-LU 18.9×, LC³-SVD 21.5× DLS-LU)", "", "", 0,
+            false, 0, 0.5};
+    const bench::BenchResult& b = evidence.bench;
+    const double lu = bench::Find(b, "baxter", "lc3_lu").ratio_to_dls_lu;
+    const double svd = bench::Find(b, "baxter", "lc3_svd").ratio_to_dls_lu;
+    const double robust = bench::Find(b, "baxter", "lc3_robust_lu").ratio_to_dls_lu;
+    c.metric = "LC³-LU (lp_solve) / DLS-LU median step time, Baxter arm";
+    c.value = lu;
+    c.reproduced = lu >= 18.9 / 2 && lu <= 18.9 * 2;
+    c.evidence = Format("Baxter arm, paper LC³ on lp_solve: LC³-LU %.1f×, LC³-SVD %.1f× DLS-LU (UR10: %.1f×, %.1f×). "
+                        "Robust LC³ on lc3sim's simplex: %.1f× (UR10 %.1f×). \"About\" taken as within a factor 2 of 18.9.",
+                        lu, svd, bench::Find(b, "ur10", "lc3_lu").ratio_to_dls_lu, bench::Find(b, "ur10", "lc3_svd").ratio_to_dls_lu,
+                        robust, bench::Find(b, "ur10", "lc3_robust_lu").ratio_to_dls_lu);
+    claims.push_back(c);
+  }
+  {  // Fig. 3: all methods run at 1 kHz.
+    Claim c{"paper.fig3_fast_enough_for_1khz", "paper Fig. 3",
+            "all methods are fast enough to operate at typical control rates of 1 kHz", "", "", 0, false, 50.0, 1.0};
+    double worst = 0.0;
+    std::string where;
+    for (const bench::MethodTiming& m : evidence.bench.methods) {
+      if (m.method != "dls_lu" && m.method != "dls_svd" && m.method != "lc3_lu" && m.method != "lc3_svd") continue;
+      if (m.timing.p99_us > worst) {
+        worst = m.timing.p99_us;
+        where = m.robot + " " + m.label;
+      }
+    }
+    c.metric = "largest p99 step time of the four Fig. 3 methods [µs]";
+    c.value = worst;
+    c.reproduced = worst < 1000.0;
+    c.evidence = Format("the slowest p99 is %.1f µs (%s), %.1f%% of a 1 ms period.", worst, where.c_str(), worst / 10.0);
+    claims.push_back(c);
+  }
+  {  // §I, §IV: singularity robust.
+    Claim c{"paper.singularity_robust", "paper §I, §IV",
+            "LC³ is singularity robust by way of the damped pseudo-inverse", "", "", 0, false, 1e-6, 1e-3};
+    double worst = 0.0;
+    std::string numbers;
+    bool failed = false;
+    for (const char* variant : {"lc3_paper", "lc3_robust"}) {
+      const std::string run = std::string("ur10_singularity-") + variant;
+      failed = failed || at.Failed(run);
+      const Json& chain = at.Chain(run, "arm");
+      const double peak = chain["peak_ratio"]["commanded"]["velocity"].get<double>();
+      worst = std::max(worst, peak);
+      numbers += Format("%s%s: peak q̇_u %.2f of the limit, %lld infeasible LPs, %lld commanded acceleration violations",
+                        numbers.empty() ? "" : "; ", variant, peak, chain["lp"]["infeasible"].get<long long>(),
+                        chain["violations"]["commanded"]["acceleration"].get<long long>());
+    }
+    c.metric = "largest peak commanded velocity / limit of LC³ through the UR10 wrist singularity";
+    c.value = worst;
+    c.reproduced = !failed && worst <= 1.0 + 1e-6;
+    c.evidence = "ur10_singularity (wrist_2 through 0): " + numbers + ".";
+    claims.push_back(c);
+  }
+  {  // Eq. 17, §IV: the nullspace term centres the joints.
+    Claim c{"paper.nullspace_centres_joints", "paper Eq. (17), §III, §IV",
+            "for a redundant arm, the nullspace term moves the joints towards the centres of their ranges", "", "", 0,
+            false, 1e-4, 0};
+    double with = 0.0, without = 0.0, start = 0.0;
+    for (const char* chain : {"right", "left"}) {
+      with += 0.5 * at.Chain("baxter_nullspace-lc3_paper", chain)["joint_centring"]["final"].get<double>();
+      without += 0.5 * at.Chain("baxter_nullspace-lc3_paper_no_nullspace", chain)["joint_centring"]["final"].get<double>();
+      start += 0.5 * at.Chain("baxter_nullspace-lc3_paper", chain)["joint_centring"]["start"].get<double>();
+    }
+    c.metric = "joint_centring.final with the nullspace term − without it (Baxter mirror, mean of both arms)";
+    c.value = with - without;
+    c.reproduced = with < without;
+    c.evidence = Format("mean |q − q_c| / half range, Baxter mirror: %.3f at the start, %.3f at the end with the "
+                        "nullspace term, %.3f with k_max = 0 (%.0f%% closer to the centres).",
+                        start, with, without, 100.0 * (without - with) / without);
+    claims.push_back(c);
+  }
+  {  // Fig. 8: with a real arm's noise, DLS spikes and LC³ ramps.
+    Claim c{"paper.fig8_ramp_under_noise", "paper Fig. 8, §III-B",
+            "on the physical robot (noise, delay) DLS still produces a large velocity spike while LC³ ramps", "", "",
+            0, false, 1e-6, 0};
+    double lc3 = 0.0, dls = INFINITY;
+    for (const char* chain : {"right", "left"}) {
+      lc3 = std::max(lc3, at.PeakCommandedAcceleration("baxter_noisy-g000-lc3_robust", chain));
+      lc3 = std::max(lc3, at.PeakCommandedAcceleration("baxter_noisy-g000-lc3_paper", chain));
+      dls = std::min(dls, at.PeakCommandedAcceleration("baxter_noisy-g000-dls", chain));
+    }
+    c.metric = "largest peak commanded acceleration / limit of LC³ with noise and delay (baxter_noisy g000)";
+    c.value = lc3;
+    c.reproduced = lc3 <= 1.0 + 1e-6 && dls > 10.0;
+    c.evidence = Format("Baxter, σ_q = 0.5 mrad, σ_q̇ = 0.002 rad/s, one-step delay: LC³ (paper and robust) at most "
+                        "%.3f of the acceleration limit (relative to the measured velocity), DLS at least %.0f×.",
+                        lc3, dls);
+    claims.push_back(c);
+  }
+  {  // Fig. 8: … while converging in similar time.
+    Claim c{"paper.fig8_similar_convergence_time", "paper §III-B",
+            "on the physical robot LC³ converges in similar time to DLS", "", "", 0, false, 0.01, 0};
+    double worst = 0.0;
+    bool all = true;
+    std::string numbers;
+    for (const char* variant : {"lc3_paper", "lc3_robust"}) {
+      for (const char* chain : {"right", "left"}) {
+        const double lc3 = at.ConvergenceTime(std::string("baxter_noisy-g000-") + variant, chain);
+        const double dls = at.ConvergenceTime("baxter_noisy-g000-dls", chain);
+        all = all && std::isfinite(lc3) && std::isfinite(dls);
+        worst = std::max(worst, lc3 / dls);
+        numbers += Format("%s%s/%s %.2f s against %.2f s", numbers.empty() ? "" : "; ", variant, chain, lc3, dls);
+      }
+    }
+    c.metric = "largest convergence time of LC³ / DLS with noise and delay (baxter_noisy g000, 3 mm)";
+    c.value = worst;
+    c.reproduced = all && worst <= 1.25;
+    c.evidence = numbers + Format(" (at most %.2f×).", worst);
+    claims.push_back(c);
+  }
+  {  // §IV: acceleration-limited regardless of the initial state.
+    Claim c{"paper.acceleration_limited_from_any_state", "paper §IV",
+            "LC³ will produce acceleration-limited motion regardless of initial configurations or velocities", "", "",
+            0, false, 0, 0};
+    const auto cmd_acc = [](const GroupStatistics& g) { return g.commanded_acceleration_chains; };
+    const auto infeasible = [](const GroupStatistics& g) { return g.infeasible_steps; };
+    const long long paper = at.SumOverRandom("lc3_paper", cmd_acc);
+    c.metric = "paper-LC³ chains with a commanded acceleration violation over the random start batches";
+    c.value = static_cast<double>(paper);
+    c.reproduced = paper == 0;
+    c.evidence = Format("over the %zu random fast-start chains (ur10_fast_start, ur10_random, baxter_random, both "
+                        "engines) paper LC³ exceeds the acceleration limit in %lld chains: its LP is infeasible in "
+                        "%lld steps and it then commands q̇ = 0. Robust LC³: %lld chains.",
+                        at.ChainsOverRandom("lc3_paper"), paper, at.SumOverRandom("lc3_paper", infeasible),
+                        at.SumOverRandom("lc3_robust", cmd_acc));
+    claims.push_back(c);
+  }
+  {  // SPEC §2.5.1: always feasible.
+    Claim c{"spec.always_feasible", "SPEC §2.5.1",
+            "robust LC³ always returns a command within the acceleration limits, recovering from states outside the "
+            "envelope (where the paper's LP is infeasible), and counts the recovery steps", "", "", 0, false, 0, 0};
+    const auto steps = [](const GroupStatistics& g) { return g.commanded_acceleration_steps; };
+    const long long robust = at.SumOverRandom("lc3_robust", steps);
+    const long long recovered = at.SumOverRandom("lc3_robust", [](const GroupStatistics& g) { return g.recovered_steps; });
+    const long long paper_infeasible = at.SumOverRandom("lc3_paper", [](const GroupStatistics& g) { return g.infeasible_steps; });
+    const long long no_recovery = at.SumOverRandom("robust_no_recovery", steps);
+    c.metric = "robust-LC³ steps with a commanded acceleration violation over the random start batches";
+    c.value = static_cast<double>(robust);
+    c.reproduced = robust == 0 && recovered > 0 && paper_infeasible > 0;
+    c.evidence = Format("random start batches: paper LC³ infeasible in %lld steps with %lld acceleration-violating "
+                        "steps; robust LC³ recovered in %lld steps with %lld violating steps; robust without recovery "
+                        "%lld violating steps.",
+                        paper_infeasible, at.SumOverRandom("lc3_paper", steps), recovered, robust, no_recovery);
+    claims.push_back(c);
+  }
+  {  // SPEC §2.5.2: viable position limits.
+    Claim c{"spec.viable_position_limits", "SPEC §2.5.2",
+            "with the viability bound, zero actual position-limit violations over randomised fast start states, "
+            "where paper mode has some", "", "", 0, false, 0, 0};
+    const auto steps = [](const GroupStatistics& g) { return g.actual_position_steps; };
+    const auto chains = [](const GroupStatistics& g) { return g.actual_position_chains; };
+    const long long robust = at.SumOverRandom("lc3_robust", steps);
+    const long long paper = at.SumOverRandom("lc3_paper", steps);
+    c.metric = "robust-LC³ steps beyond a position limit (measured) over the random start batches";
+    c.value = static_cast<double>(robust);
+    c.reproduced = robust == 0 && paper > 0;
+    c.evidence = Format("actual position violations, random start batches: paper LC³ %lld steps in %lld chains, "
+                        "robust without viability %lld steps in %lld chains, DLS %lld steps in %lld chains, robust "
+                        "LC³ %lld steps.",
+                        paper, at.SumOverRandom("lc3_paper", chains), at.SumOverRandom("robust_no_viability", steps),
+                        at.SumOverRandom("robust_no_viability", chains), at.SumOverRandom("dls", steps),
+                        at.SumOverRandom("dls", chains), robust);
+    claims.push_back(c);
+  }
+  {  // SPEC §2.5.3: direction preserving, from rest.
+    Claim c{"spec.direction_preserving_from_rest", "SPEC §2.5.3",
+            "the direction objective keeps the end-effector nearer the straight line than the per-axis box (from rest)",
+            "", "", 0, false, 0, 1e-3};
+    const GroupStatistics& direction = at.Group("ur10_line", "lc3_robust");
+    const GroupStatistics& box = at.Group("ur10_line", "robust_box");
+    const GroupStatistics& paper = at.Group("ur10_line", "lc3_paper");
+    const GroupStatistics& paper_direction = at.Group("ur10_line", "paper_direction");
+    const GroupStatistics& dls = at.Group("ur10_line", "dls");
+    c.metric = "median path deviation, direction / box objective (robust LC³, ur10_line)";
+    c.value = direction.path_max_deviation_m.median / box.path_max_deviation_m.median;
+    c.reproduced = c.value < 1.0;
+    c.evidence = Format("50 straight lines from rest, median (p90) path deviation: robust LC³ with the direction "
+                        "objective %.1f (%.1f) mm, with the box %.1f (%.1f) mm; paper LC³ %.1f mm, with the direction "
+                        "objective %.1f mm; DLS %.1f mm.",
+                        1e3 * direction.path_max_deviation_m.median, 1e3 * direction.path_max_deviation_m.p90,
+                        1e3 * box.path_max_deviation_m.median, 1e3 * box.path_max_deviation_m.p90,
+                        1e3 * paper.path_max_deviation_m.median, 1e3 * paper_direction.path_max_deviation_m.median,
+                        1e3 * dls.path_max_deviation_m.median);
+    claims.push_back(c);
+  }
+  {  // SPEC §2.5.3 from fast starts.
+    Claim c{"spec.direction_preserving_from_fast_starts", "SPEC §2.5.3",
+            "the direction objective keeps the end-effector nearer the straight line than the per-axis box (from "
+            "fast start states)", "", "", 0, false, 0, 1e-3};
+    std::string numbers;
+    double worst = 0.0;
+    for (const char* scenario : {"ur10_random", "baxter_random"}) {
+      const GroupStatistics& direction = at.Group(scenario, "lc3_robust");
+      const GroupStatistics& box = at.Group(scenario, "robust_box");
+      const double ratio = direction.path_max_deviation_m.median / box.path_max_deviation_m.median;
+      worst = std::max(worst, ratio);
+      numbers += Format("%s%s %.1f mm against %.1f mm", numbers.empty() ? "" : "; ", scenario,
+                        1e3 * direction.path_max_deviation_m.median, 1e3 * box.path_max_deviation_m.median);
+    }
+    c.metric = "largest median path deviation ratio, direction / box (robust LC³, ur10_random and baxter_random)";
+    c.value = worst;
+    c.reproduced = worst < 1.0;
+    c.evidence = "median path deviation, direction against box objective: " + numbers +
+                 ". From a fast start the deviation is the braking excursion; the box brakes each workspace axis at "
+                 "its own limit, the direction objective only as fast as the slowest allows.";
+    claims.push_back(c);
+  }
+  return claims;
+}
+
+std::string ClaimsJson(const std::vector<Claim>& claims) {
+  nlohmann::ordered_json json;
+  json["comment"] = "lc3sim report claims: each claim's value is gated by `lc3sim check` against results/baseline.json";
+  for (const Claim& c : claims) {
+    json["claims"][c.id] = {{"source", c.source},       {"statement", c.statement}, {"evidence", c.evidence},
+                            {"metric", c.metric},       {"value", c.value},         {"reproduced", c.reproduced},
+                            {"abs", c.abs_tolerance},   {"rel", c.rel_tolerance}};
+  }
+  return json.dump(2) + "\n";
+}
+
+}  // namespace lc3sim::report

@@ -1,0 +1,305 @@
+#include "lc3sim/report/report.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <filesystem>
+#include <set>
+
+#include "lc3sim/bench/bench.h"
+#include "lc3sim/common/atomic_file.h"
+#include "lc3sim/figures/bench_chart.h"
+#include "lc3sim/figures/figure.h"
+#include "lc3sim/render/image.h"
+#include "lc3sim/report/statistics.h"
+#include "lc3sim/runner/run.h"
+
+namespace lc3sim::report {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+// The reproduction batch: the shipped scenarios and the report's own.
+const std::vector<std::string> kScenarioFolders = {"scenarios", "scenarios/report"};
+
+struct FigureFile {
+  const char* name;  ///< output name and render/<name>.yaml
+  const char* caption;
+};
+const FigureFile kFigures[] = {
+    {"fig4", "Fig. 4: UR10 to a point from the zero configuration; q_a (top) and q̇_u (bottom), DLS left, LC³ right."},
+    {"fig5", "Fig. 5: UR10, LC³ left and DLS right, (a) at DLS's start spike, (b) converged."},
+    {"fig6", "Fig. 6: Baxter right arm to a mirrored point from the untucked pose; DLS left, LC³ right."},
+    {"fig7", "Fig. 7: Baxter, right arm LC³ and left arm DLS, (a) at the start, (b) converged."},
+    {"fig8", "Fig. 8 analogue: Baxter with measurement noise and a one-step delay; q_a, q̇_a, q̇_u; DLS left, LC³ right."},
+};
+
+std::string Format(const char* format, ...) __attribute__((format(printf, 1, 2)));
+std::string Format(const char* format, ...) {
+  char text[2048];
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(text, sizeof text, format, args);
+  va_end(args);
+  return text;
+}
+
+// 0.731, 12.5, 839, 1403: three significant digits, no exponent.
+std::string Number(double v) { return std::abs(v) >= 1000.0 ? Format("%.0f", v) : Format("%.3g", v); }
+
+std::string Seconds(double t) { return std::isfinite(t) ? Format("%.2f s", t) : "—"; }
+
+std::string Percent(size_t part, size_t whole) {
+  return whole == 0 ? "—" : Format("%.0f%%", 100.0 * static_cast<double>(part) / static_cast<double>(whole));
+}
+
+const Json& ChainOf(const std::map<std::string, Json>& runs, const std::string& run, const std::string& chain) {
+  const auto found = runs.find(run);
+  if (found == runs.end() || !found->second["chains"].contains(chain)) {
+    throw std::out_of_range("report: run '" + run + "' chain '" + chain + "' is missing");
+  }
+  return found->second["chains"][chain];
+}
+
+// Key numbers beside Figs. 4–8: one row per run chain.
+std::string KeyNumbers(const std::map<std::string, Json>& runs, const std::vector<std::pair<std::string, std::string>>& rows) {
+  std::string md =
+      "| run | chain | peak commanded acceleration / limit | peak q̇_u / limit | converged at | final position error |\n"
+      "|---|---|---|---|---|---|\n";
+  for (const auto& [run, chain] : rows) {
+    const Json& c = ChainOf(runs, run, chain);
+    const double t = c["converged"].get<bool>() ? c["convergence_time_s"].get<double>() : std::nan("");
+    md += Format("| `%s` | %s | %s | %.2f | %s | %.2f mm |\n", run.c_str(), chain.c_str(),
+                 Number(c["peak_ratio"]["commanded"]["acceleration"].get<double>()).c_str(),
+                 c["peak_ratio"]["commanded"]["velocity"].get<double>(), Seconds(t).c_str(),
+                 1e3 * c["final_position_error_m"].get<double>());
+  }
+  return md;
+}
+
+std::string StatisticsTables(const std::vector<GroupStatistics>& groups, const std::string& scenario) {
+  std::string md =
+      "| controller | chains | commanded pos / vel / acc violations: chains (steps) | actual pos / vel / acc "
+      "violations: chains (steps) | worst overshoot | LP infeasible: chains (steps) | recovered steps |\n"
+      "|---|---|---|---|---|---|---|\n";
+  std::string task =
+      "| controller | converged | convergence time median (p90) | path deviation median (p90, max) | peak "
+      "commanded acceleration / limit median (max) |\n|---|---|---|---|---|\n";
+  for (const GroupStatistics& g : groups) {
+    if (g.scenario != scenario) continue;
+    auto cell = [](size_t chains, long long steps) { return Format("%zu (%lld)", chains, steps); };
+    md += Format("| %s | %zu | %s / %s / %s | %s / %s / %s | %s | %s | %lld |\n", g.variant.c_str(), g.chains,
+                 cell(g.commanded_position_chains, g.commanded_position_steps).c_str(),
+                 cell(g.commanded_velocity_chains, g.commanded_velocity_steps).c_str(),
+                 cell(g.commanded_acceleration_chains, g.commanded_acceleration_steps).c_str(),
+                 cell(g.actual_position_chains, g.actual_position_steps).c_str(),
+                 cell(g.actual_velocity_chains, g.actual_velocity_steps).c_str(),
+                 cell(g.actual_acceleration_chains, g.actual_acceleration_steps).c_str(),
+                 g.max_actual_position_violation_rad.count ? Format("%s mrad", Number(1e3 * g.max_actual_position_violation_rad.max).c_str()).c_str() : "—",
+                 g.mode == "baseline" ? "—" : cell(g.infeasible_chains, g.infeasible_steps).c_str(), g.recovered_steps);
+    task += Format("| %s | %s | %s (%s) | %.1f (%.1f, %.1f) mm | %s (%s) |\n", g.variant.c_str(),
+                   Percent(g.converged_chains, g.chains).c_str(),
+                   g.convergence_time_s.count ? Seconds(g.convergence_time_s.median).c_str() : "—",
+                   g.convergence_time_s.count ? Seconds(g.convergence_time_s.p90).c_str() : "—",
+                   1e3 * g.path_max_deviation_m.median, 1e3 * g.path_max_deviation_m.p90, 1e3 * g.path_max_deviation_m.max,
+                   Number(g.peak_commanded_acceleration_ratio.median).c_str(), Number(g.peak_commanded_acceleration_ratio.max).c_str());
+  }
+  return md + "\n" + task;
+}
+
+std::string EscapeCell(std::string text) {
+  for (size_t at = text.find('|'); at != std::string::npos; at = text.find('|', at + 2)) text.replace(at, 1, "\\|");
+  return text;
+}
+
+}  // namespace
+
+ReportResult GenerateReport(const ReportOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  auto log = [&](const std::string& line) {
+    if (options.log) options.log(line);
+  };
+  const fs::path out(options.output_dir);
+
+  // Everything is loaded and validated before anything runs.
+  const std::vector<std::string> files = scenario::CollectScenarioFiles(kScenarioFolders);
+  const std::vector<scenario::RunSpec> runs = batch::LoadRuns(files);
+  std::vector<figures::FigureSpec> figure_specs;
+  std::set<std::string> traced;  // runs a figure draws: only they need a trace.csv
+  for (const FigureFile& f : kFigures) {
+    figure_specs.push_back(figures::LoadFigure(std::string("render/") + f.name + ".yaml"));
+    for (const auto& column : figure_specs.back().plot.columns) traced.insert(column.run);
+    for (const auto& robot : figure_specs.back().snapshots.robots) {
+      traced.insert(robot.run);
+      for (const auto& chain : robot.chains) traced.insert(chain.run);
+    }
+  }
+  batch::RequireWritableFolder(options.output_dir);
+
+  // Fig. 3 first, on an otherwise idle process.
+  log("report: timing the controllers (Fig. 3)");
+  bench::BenchOptions bench_options;
+  bench_options.iterations = options.bench_iterations;
+  bench_options.growth = false;
+  const bench::BenchResult bench = bench::RunBench(bench_options);
+  WriteFileAtomically((out / "bench.json").string(), bench::BenchJson(bench));
+  render::WritePng((out / "fig3.png").string(), figures::RenderBenchChart(bench.methods));
+
+  log(Format("report: running %zu runs of %zu scenario files", runs.size(), files.size()));
+  batch::BatchOptions batch_options;
+  batch_options.output_dir = (out / "runs").string();
+  batch_options.jobs = options.jobs;
+  batch_options.write_trace = [&](const scenario::RunSpec& run) { return traced.count(run.id) > 0; };
+  if (options.progress) {
+    batch_options.progress = [&](size_t done, size_t failed) { options.progress(done, failed, runs.size()); };
+  }
+  metrics::BatchInfo info;
+  info.inputs = files;
+  const batch::BatchResult batch = batch::ExecuteBatch(runs, batch_options, info);
+  ReportResult result;
+  result.runs = runs.size();
+  result.failures = batch.failures;
+  result.interrupted = batch.interrupted;
+  if (batch.interrupted) return result;
+
+  log("report: rendering Figs. 4-8");
+  for (size_t i = 0; i < figure_specs.size(); ++i) {
+    const figures::RenderedFigure figure = figures::RenderFigure(figure_specs[i], batch_options.output_dir);
+    render::WritePng((out / (std::string(kFigures[i].name) + ".png")).string(), figure.image);
+  }
+
+  Evidence evidence;
+  std::vector<Json> parsed;
+  for (const std::string& text : batch.metrics_texts) {
+    parsed.push_back(Json::parse(text));
+    evidence.runs[parsed.back()["run"].get<std::string>()] = parsed.back();
+  }
+  evidence.groups = ComputeStatistics(parsed);
+  evidence.bench = bench;
+  result.claims = EvaluateClaims(evidence);
+  WriteFileAtomically((out / "claims.json").string(), ClaimsJson(result.claims));
+  WriteFileAtomically((out / "statistics.csv").string(), StatisticsCsv(evidence.groups));
+
+  // report.md
+  const double minutes = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() / 60.0;
+  size_t reproduced = 0;
+  for (const Claim& c : result.claims) reproduced += c.reproduced ? 1 : 0;
+  std::string md;
+  md += "# LC³ reproduced: paper LC³, robust LC³ and DLS\n\n";
+  md += Format("Generated by `lc3sim report -o %s` from %zu runs of the scenario files in `scenarios/` and "
+               "`scenarios/report/` (%zu failed), in %.1f minutes. Every number below comes from this batch: the run "
+               "folders, their `metrics.json` and `summary.md` are in `runs/`, the statistics in `statistics.csv`, "
+               "the claims in `claims.json` (gated by `lc3sim check`). Runs are deterministic; the timings of Fig. 3 "
+               "are not.\n\n",
+               options.output_dir.c_str(), runs.size(), batch.failures.size(), minutes);
+  md += "Controllers: **DLS**, the damped least-squares baseline; **LC³ paper**, the paper's LP (SPEC §2.4, errata "
+        "fixed, on lp_solve); **LC³ robust**, with SPEC §2.5's recovery, viability bound and direction objective "
+        "(on lc3sim's simplex). Ablations in the random batches: `robust_no_recovery`, `robust_no_viability`, "
+        "`robust_box` (robust with the paper's box objective) and `paper_direction` (paper LC³ with the direction "
+        "objective).\n\n";
+
+  md += Format("## Claims\n\n%zu of %zu claims reproduced.\n\n| # | claim | source | numbers | verdict |\n|---|---|---|---|---|\n",
+               reproduced, result.claims.size());
+  for (size_t i = 0; i < result.claims.size(); ++i) {
+    const Claim& c = result.claims[i];
+    md += Format("| %zu | %s | %s | %s | **%s** |\n", i + 1, EscapeCell(c.statement).c_str(), c.source.c_str(),
+                 EscapeCell(c.evidence).c_str(), c.reproduced ? "reproduced" : "not reproduced");
+  }
+  md += "\nEach claim's number (`claims.json`: `value`, with `metric` saying what it is) is gated in "
+        "`results/baseline.json` under `claims`; `lc3sim check " + options.output_dir +
+        " --baseline results/baseline.json` fails when a value leaves its tolerance or a verdict flips.\n\n";
+
+  md += "## Fig. 3: controller step time\n\nMedian wall time of one controller step over seeded random servo states, "
+        "normalised to DLS-LU (the paper's Fig. 3; paper: DLS-SVD 3.2×, LC³-LU 18.9×, LC³-SVD 21.5× on an i7-4790).\n\n"
+        "![Fig. 3](fig3.png)\n\n| robot | method | median | p99 | / DLS-LU |\n|---|---|---|---|---|\n";
+  for (const bench::MethodTiming& m : bench.methods) {
+    md += Format("| %s (%d DOF) | %s | %.2f µs | %.2f µs | %.2f× |\n", m.robot.c_str(), m.dof, m.label.c_str(),
+                 m.timing.median_us, m.timing.p99_us, m.ratio_to_dls_lu);
+  }
+  md += "\nLC3-LU and LC3-SVD solve the paper's LP on lp_solve, as the paper did; the `-simplex` rows solve the same LP "
+        "on lc3sim's bounded simplex; the robust rows are robust LC³ (direction objective, two LP columns).\n\n";
+
+  md += "## Figs. 4 and 5: UR10 to a point\n\n![Fig. 4](fig4.png)\n\n![Fig. 5](fig5.png)\n\n";
+  md += KeyNumbers(evidence.runs, {{"ur10_point-dls", "arm"}, {"ur10_point-lc3_paper", "arm"}, {"ur10_point-lc3_robust", "arm"}});
+  md += "\n## Figs. 6 and 7: Baxter, both arms to mirrored points\n\n![Fig. 6](fig6.png)\n\n![Fig. 7](fig7.png)\n\n";
+  md += KeyNumbers(evidence.runs, {{"baxter_mirror-dls", "right"}, {"baxter_mirror-dls", "left"},
+                                   {"baxter_mirror-lc3_paper", "right"}, {"baxter_mirror-lc3_robust", "right"}});
+  md += "\n## Fig. 8 analogue: Baxter with measurement noise and delay\n\n"
+        "The paper's Fig. 8 is the physical Baxter. `scenarios/report/baxter_noisy.yaml` adds what a real arm adds to "
+        "the mirror experiment: Gaussian noise on the measured joint positions (0.5 mrad) and velocities, and a "
+        "one-step delay. g000 has σ_q̇ = 0.002 rad/s (twice the velocity change q̈_max Δt = 0.001 rad/s the "
+        "acceleration limit allows per step), g001 σ_q̇ = 0.02 rad/s. Acceleration is measured against the "
+        "measured velocity, so DLS's noise-free command counts as violating on almost every step.\n\n![Fig. 8](fig8.png)\n\n";
+  md += KeyNumbers(evidence.runs, {{"baxter_noisy-g000-dls", "right"}, {"baxter_noisy-g000-lc3_paper", "right"},
+                                   {"baxter_noisy-g000-lc3_robust", "right"}, {"baxter_noisy-g001-dls", "right"},
+                                   {"baxter_noisy-g001-lc3_paper", "right"}, {"baxter_noisy-g001-lc3_robust", "right"}});
+  {
+    const Json& quiet = ChainOf(evidence.runs, "baxter_noisy-g000-lc3_robust", "right");
+    const Json& loud = ChainOf(evidence.runs, "baxter_noisy-g001-lc3_robust", "right");
+    md += Format("\nAs the paper notes, LC³'s command carries the noise because it feeds the measured velocity back "
+                 "(q̇_u = q̇_a + …). Beyond the paper: at σ_q̇ = 0.02 rad/s, twenty times what one step may correct, "
+                 "the fed-back noise random-walks the arm: robust LC³ ends %.0f mm from the target (%.1f mm at "
+                 "σ_q̇ = 0.002 rad/s) and measures %lld steps beyond a position limit. DLS, which ignores the measured "
+                 "velocity, is not affected.\n\n",
+                 1e3 * loud["final_position_error_m"].get<double>(), 1e3 * quiet["final_position_error_m"].get<double>(),
+                 loud["violations"]["actual"]["position"].get<long long>());
+  }
+
+  md += "## Where paper LC³ breaks, and robust LC³ beside it\n\n";
+  {
+    const GroupStatistics& paper = FindGroup(evidence.groups, "ur10_fast_start", "lc3_paper");
+    const GroupStatistics& robust = FindGroup(evidence.groups, "ur10_fast_start", "lc3_robust");
+    md += Format("- **Infeasible LP** (`scenarios/ur10_fast_start.yaml`, %zu fast starts in a confining workcell): "
+                 "paper LC³'s LP is infeasible in %zu runs (%lld steps); it then commands q̇ = 0, %zu runs exceed the "
+                 "acceleration limit (%lld steps). Robust LC³: %lld recovery steps, %zu runs beyond an acceleration "
+                 "limit.\n",
+                 paper.chains, paper.infeasible_chains, paper.infeasible_steps, paper.commanded_acceleration_chains,
+                 paper.commanded_acceleration_steps, robust.recovered_steps, robust.commanded_acceleration_chains);
+    const GroupStatistics& baxter_paper = FindGroup(evidence.groups, "baxter_random", "lc3_paper");
+    const GroupStatistics& baxter_no_viability = FindGroup(evidence.groups, "baxter_random", "robust_no_viability");
+    const GroupStatistics& baxter_robust = FindGroup(evidence.groups, "baxter_random", "lc3_robust");
+    md += Format("- **Position overshoot from speed** (same batch, and `baxter_random`; every start can brake in time): "
+                 "paper LC³ ends up beyond a position limit in %zu of %zu fast starts (%lld steps) and in %zu of %zu "
+                 "Baxter chains, but by at most %s mrad: when Eq. (9)'s one-step bound can no longer be met its LP is "
+                 "infeasible and it commands q̇ = 0, which stops the joint at once with an acceleration far beyond the "
+                 "limit (peak %s× on Baxter). (In the kinematic engine it stays ½ q̈_max Δt² beyond the limit: Eq. (9) "
+                 "as printed allows that.) A controller that does respect the acceleration limits needs the braking "
+                 "distance: robust LC³ without the viability bound overshoots in %zu Baxter chains, by up to %s mrad; "
+                 "with it, in %zu.\n",
+                 paper.actual_position_chains, paper.chains, paper.actual_position_steps, baxter_paper.actual_position_chains,
+                 baxter_paper.chains,
+                 Number(1e3 * std::max(paper.max_actual_position_violation_rad.max, baxter_paper.max_actual_position_violation_rad.max)).c_str(),
+                 Number(baxter_paper.peak_commanded_acceleration_ratio.max).c_str(), baxter_no_viability.actual_position_chains,
+                 Number(1e3 * baxter_no_viability.max_actual_position_violation_rad.max).c_str(), baxter_robust.actual_position_chains);
+    const GroupStatistics& line_box = FindGroup(evidence.groups, "ur10_line", "lc3_paper");
+    const GroupStatistics& line_direction = FindGroup(evidence.groups, "ur10_line", "lc3_robust");
+    md += Format("- **Path distortion** (`scenarios/report/ur10_line.yaml`, %zu straight lines from rest): paper "
+                 "LC³'s box objective strays a median %.1f mm (p90 %.1f mm) from the line; robust LC³'s direction "
+                 "objective %.1f mm (p90 %.1f mm). From fast starts the order reverses (claim "
+                 "`spec.direction_preserving_from_fast_starts`).\n\n",
+                 line_box.chains, 1e3 * line_box.path_max_deviation_m.median, 1e3 * line_box.path_max_deviation_m.p90,
+                 1e3 * line_direction.path_max_deviation_m.median, 1e3 * line_direction.path_max_deviation_m.p90);
+  }
+
+  md += "## Statistics over random start states and targets\n\n"
+        "`scenarios/report/{ur10,baxter}_random{,_kinematic}.yaml`: 200 seeded random start states (positions and "
+        "velocities) and targets per robot (Baxter: both arms, 400 chains), on Bullet dynamics and on the kinematic "
+        "engine (q ← q + q̇_u Δt). A chain counts in a violation column when at least one step was beyond that "
+        "limit; steps are summed over chains. Worst overshoot: the largest measured distance beyond a position "
+        "limit.\n\n";
+  for (const char* scenario : {"ur10_random", "ur10_random_kinematic", "baxter_random", "baxter_random_kinematic"}) {
+    md += std::string("### ") + scenario + "\n\n" + StatisticsTables(evidence.groups, scenario) + "\n";
+  }
+
+  md += "## Reproduce\n\n```\n./scripts/build.sh\n./build/lc3sim report -o " + options.output_dir +
+        "\n./build/lc3sim check " + options.output_dir + " --baseline results/baseline.json\n```\n";
+  result.report_path = (out / "report.md").string();
+  WriteFileAtomically(result.report_path, md);
+  log(Format("report: wrote %s (%zu of %zu claims reproduced)", result.report_path.c_str(), reproduced,
+             result.claims.size()));
+  return result;
+}
+
+}  // namespace lc3sim::report
