@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The test command of the README (and of CI): installs missing packages, builds, runs
 # every unit test, runs the shipped scenario batch and checks its metrics against the
-# committed baseline (exit 3 on a regression), then runs the loaders', controllers' and
+# committed baseline (exit 3 on a regression), generates the report (lc3sim report) and
+# checks its claims against the same baseline, then runs the loaders', controllers' and
 # simulation's tests again under AddressSanitizer + UndefinedBehaviorSanitizer. Tests
 # that need ../shared skip with a message where it is absent.
 set -euo pipefail
@@ -15,6 +16,12 @@ rm -rf build/ci-run
 ./build/lc3sim run scenarios -o build/ci-run -j "$(nproc)" > build/ci-run.log
 grep -E '^[0-9]+ runs' build/ci-run.log
 ./build/lc3sim check build/ci-run --baseline results/baseline.json
+
+echo "== lc3sim report: its claims against results/baseline.json"
+rm -rf build/ci-report
+./build/lc3sim report -o build/ci-report -j "$(nproc)" > build/ci-report.log
+cat build/ci-report.log
+./build/lc3sim check build/ci-report --baseline results/baseline.json
 
 # The sanitizer subset: everything but the figure and CLI tests, whose OpenGL and font
 # libraries would double the build time (they ran above; see README "Sanitizers").

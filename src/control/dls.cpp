@@ -7,7 +7,8 @@ DlsController::DlsController(const DlsParameters& parameters, const JointLimits&
       parameters_(parameters),
       pseudo_inverse_(limits.size(), parameters.task.pseudo_inverse, parameters.task.damping,
                       parameters.task.singular_threshold),
-      dq_rn_(Eigen::VectorXd::Zero(limits.size())) {}
+      dq_rn_(Eigen::VectorXd::Zero(limits.size())),
+      nullspace_step_(Eigen::VectorXd::Zero(limits.size())) {}
 
 StepStatus DlsController::Step(const ControllerInput& input, ControllerOutput& output) noexcept {
   ++counters_.steps;
@@ -23,7 +24,8 @@ StepStatus DlsController::Step(const ControllerInput& input, ControllerOutput& o
   JointCentringVelocity(limits_, input.q, dq_rn_);
   // q̇_u = J⁺ Ẋ_r + g N q̇_rn
   output.dq_command.noalias() = pseudo_inverse_.pinv() * output.V_reference;
-  output.dq_command.noalias() += parameters_.nullspace_gain * pseudo_inverse_.nullspace() * dq_rn_;
+  pseudo_inverse_.ProjectOntoNullspace(dq_rn_, nullspace_step_);
+  output.dq_command.noalias() += parameters_.nullspace_gain * nullspace_step_;
   output.nullspace_gain = parameters_.nullspace_gain;
   return output.status = StepStatus::kOk;
 }

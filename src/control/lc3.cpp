@@ -190,7 +190,7 @@ StepStatus Lc3Controller::Step(const ControllerInput& input, ControllerOutput& o
   // §II-B: Δq̇_rn = q̇_rn − q̇_a, projected: N Δq̇_rn.
   JointCentringVelocity(limits_, input.q, dq_rn_);
   delta_dq_ = dq_rn_ - input.dq;
-  nullspace_step_.noalias() = pseudo_inverse_.nullspace() * delta_dq_;
+  pseudo_inverse_.ProjectOntoNullspace(delta_dq_, nullspace_step_);
 
   ComputeJointBounds(input);
   const bool recovering = parameters_.recovery && recovery_offset_.any();

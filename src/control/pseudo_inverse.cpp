@@ -18,7 +18,7 @@ DampedPseudoInverse::DampedPseudoInverse(int dof, PseudoInverseMethod method, do
       damping_(damping),
       singular_threshold_(singular_threshold),
       pinv_(Eigen::MatrixXd::Zero(dof, 6)),
-      nullspace_(Eigen::MatrixXd::Identity(dof, dof)),
+      jacobian_(Jacobian::Zero(6, dof)),
       scratch_(6, dof) {
   if (dof <= 0) throw std::invalid_argument("pseudo-inverse: dof must be positive");
   if (method == PseudoInverseMethod::kLu && !(damping > 0.0)) {
@@ -51,8 +51,14 @@ void DampedPseudoInverse::Compute(const Jacobian& J) {
     W.noalias() = eigen.eigenvectors() * inverse.asDiagonal() * eigen.eigenvectors().transpose();
     pinv_.noalias() = J.transpose() * W;
   }
-  nullspace_.setIdentity();
-  nullspace_.noalias() -= pinv_ * J;
+  jacobian_ = J;
+}
+
+void DampedPseudoInverse::ProjectOntoNullspace(const Eigen::VectorXd& v, Eigen::VectorXd& out) const {
+  Eigen::Matrix<double, 6, 1> task;
+  task.noalias() = jacobian_ * v;
+  out = v;
+  out.noalias() -= pinv_ * task;
 }
 
 }  // namespace lc3sim::control

@@ -46,7 +46,7 @@ TEST(Lc3Test, WithNoLimitActiveReachesTheDesiredAcceleration) {
           JointCentringVelocity(limits, input.q, dq_rn);
           const Eigen::VectorXd expected =
               input.dq + pinv.pinv() * (output.V_reference - input.J * input.dq) +
-              0.7 * pinv.nullspace() * (dq_rn - input.dq);
+              0.7 * (Eigen::MatrixXd::Identity(n, n) - pinv.pinv() * input.J) * (dq_rn - input.dq);
           const double scale = std::max(1.0, expected.cwiseAbs().maxCoeff());
           EXPECT_LE((output.dq_command - expected).cwiseAbs().maxCoeff(), 1e-9 * scale)
               << "mode " << lc3.mode() << " backend " << ToString(backend);

@@ -34,8 +34,12 @@ TEST(PseudoInverseTest, LuMatchesTheDampedFormula) {
       const Eigen::MatrixXd expected =
           J.transpose() * (J * J.transpose() + 0.05 * 0.05 * Eigen::MatrixXd::Identity(6, 6)).inverse();
       EXPECT_LE((pinv.pinv() - expected).cwiseAbs().maxCoeff(), 1e-10);
+      // N v without forming N equals (I − J⁺J) v.
       const Eigen::MatrixXd N = Eigen::MatrixXd::Identity(n, n) - expected * J;
-      EXPECT_LE((pinv.nullspace() - N).cwiseAbs().maxCoeff(), 1e-10);
+      const Eigen::VectorXd v = Eigen::VectorXd::Random(n);
+      Eigen::VectorXd projected(n);
+      pinv.ProjectOntoNullspace(v, projected);
+      EXPECT_LE((projected - N * v).cwiseAbs().maxCoeff(), 1e-10);
     }
   }
 }
@@ -66,7 +70,10 @@ TEST(PseudoInverseTest, SvdIsTheExactInverseAwayFromSingularities) {
   DampedPseudoInverse pinv(6, PseudoInverseMethod::kSvd, 0.05, 1e-3);
   pinv.Compute(J);
   EXPECT_LE((J * pinv.pinv() - Eigen::MatrixXd::Identity(6, 6)).cwiseAbs().maxCoeff(), 1e-9);
-  EXPECT_LE(pinv.nullspace().cwiseAbs().maxCoeff(), 1e-9);  // square, full rank: N = 0
+  const Eigen::VectorXd v = Eigen::VectorXd::Random(6);
+  Eigen::VectorXd projected(6);
+  pinv.ProjectOntoNullspace(v, projected);
+  EXPECT_LE(projected.cwiseAbs().maxCoeff(), 1e-9);  // square, full rank: N = 0
 }
 
 TEST(PseudoInverseTest, RejectsNonPositiveDamping) {

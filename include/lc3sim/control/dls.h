@@ -31,7 +31,8 @@ class DlsController final : public Controller {
  private:
   DlsParameters parameters_;
   DampedPseudoInverse pseudo_inverse_;
-  Eigen::VectorXd dq_rn_;  // Eq. (17)
+  Eigen::VectorXd dq_rn_;           // Eq. (17)
+  Eigen::VectorXd nullspace_step_;  // N q̇_rn
 };
 
 }  // namespace lc3sim::control

@@ -23,7 +23,8 @@ enum class PseudoInverseMethod {
 /// "lu" or "svd".
 const char* ToString(PseudoInverseMethod method);
 
-/// Computes J⁺ (n × 6) and N (n × n) for 6 × n Jacobians; buffers sized once.
+/// Computes J⁺ (n × 6) for 6 × n Jacobians and projects onto the nullspace of J with
+/// N = I − J⁺J; buffers sized once.
 class DampedPseudoInverse {
  public:
   /// `damping` is λ (kLu), `singular_threshold` is s_ε (kSvd); the one in use must be > 0.
@@ -31,11 +32,14 @@ class DampedPseudoInverse {
   DampedPseudoInverse(int dof, PseudoInverseMethod method, double damping,
                       double singular_threshold);
 
-  /// Recomputes pinv() and nullspace() for J (6 × n). Never allocates.
+  /// Recomputes pinv() (and the J that ProjectOntoNullspace uses) for J (6 × n). Never
+  /// allocates.
   void Compute(const Jacobian& J);
 
-  const Eigen::MatrixXd& pinv() const { return pinv_; }            ///< J⁺ (n × 6)
-  const Eigen::MatrixXd& nullspace() const { return nullspace_; }  ///< N = I − J⁺J (n × n)
+  const Eigen::MatrixXd& pinv() const { return pinv_; }  ///< J⁺ (n × 6)
+  /// out = N v = v − J⁺(J v): O(6n), without forming the n × n matrix N (which would cost
+  /// a 6n² product per step). `out` must not alias `v`. Never allocates.
+  void ProjectOntoNullspace(const Eigen::VectorXd& v, Eigen::VectorXd& out) const;
   PseudoInverseMethod method() const { return method_; }
 
  private:
@@ -43,8 +47,8 @@ class DampedPseudoInverse {
   double damping_;
   double singular_threshold_;
   Eigen::MatrixXd pinv_;
-  Eigen::MatrixXd nullspace_;
-  Jacobian scratch_;  // 6 × n
+  Jacobian jacobian_;  // the J of the last Compute()
+  Jacobian scratch_;   // 6 × n
 };
 
 }  // namespace lc3sim::control
