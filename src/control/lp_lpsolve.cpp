@@ -20,6 +20,9 @@ namespace {
 /// default scaling loop also runs a handful).
 constexpr int kScalingPasses = 4;
 
+/// Entries of A below this fraction of its largest |entry| are written as zero (below).
+constexpr double kNegligible = 1e-12;
+
 /// lp_solve 5.5 solving LPs of one size; see lp.h for the problem.
 ///
 /// Scaling. The LC³ rows mix entries from 1e-6 to 1e3 and lp_solve's tolerances are
@@ -31,6 +34,14 @@ constexpr int kScalingPasses = 4;
 /// scaling is off and Solve() scales each LP itself the way lp_solve's default does:
 /// geometric-mean passes, then equilibration to a largest entry of 1 per row and column,
 /// every factor a power of two (exact). The objective is scaled to a largest entry of 1.
+///
+/// Negligible entries. J⁺ and N carry rounding noise where an entry is zero by geometry
+/// (1e-19 beside 1e-3 in the same column, as at a UR10 wrist singularity). Geometric
+/// scaling would take such an entry at face value and stretch the scaled LP over 18
+/// orders of magnitude, and lp_solve then called LPs with a feasible x = 0 infeasible
+/// (2137 steps of ur10_singularity). Entries below kNegligible × the largest |A| are
+/// therefore zero for lp_solve: that moves a row's activity by at most 1e-12 of the LP's
+/// largest coefficient times |x|.
 ///
 /// Presolve is off: it deletes rows and columns from the model, which would break
 /// updating the same (rows × cols) layout in place; the LPs are tiny anyway.
@@ -74,6 +85,7 @@ class LpSolveLpSolver final : public LpSolver {
       if (x.size() == cols_) x.setZero();
       return check == LpInputCheck::kInfeasibleBounds ? LpStatus::kInfeasible : LpStatus::kFailed;
     }
+    negligible_ = kNegligible * A.cwiseAbs().maxCoeff();
     ComputeScaling(A, c);
 
     // In the scaled LP, row i is multiplied by row_factor_i and x_j = column_factor_j · y_j.
@@ -89,7 +101,7 @@ class LpSolveLpSolver final : public LpSolver {
       column_[0] = c(j) * factor * objective_factor_;
       for (int i = 0; i < rows_; ++i) {
         column_[static_cast<std::size_t>(i) + 1] =
-            A(i, j) * row_factor_[static_cast<std::size_t>(i)] * factor;
+            Entry(A, i, j) * row_factor_[static_cast<std::size_t>(i)] * factor;
       }
       set_column(lp_, j + 1, column_.data());
       set_upbo(lp_, j + 1, std::isinf(x_upper(j)) ? infinity_ : x_upper(j) / factor);
@@ -138,13 +150,18 @@ class LpSolveLpSolver final : public LpSolver {
   LpBackend backend() const override { return LpBackend::kLpSolve; }
 
  private:
+  /// A(i, j), or 0 when it is negligible (see the class comment).
+  double Entry(const Eigen::Ref<const Eigen::MatrixXd>& A, int i, int j) const {
+    return std::fabs(A(i, j)) < negligible_ ? 0.0 : A(i, j);
+  }
+
   /// Row, column and objective factors for this LP (see the class comment).
   void ComputeScaling(const Eigen::Ref<const Eigen::MatrixXd>& A,
                       const Eigen::Ref<const Eigen::VectorXd>& c) {
     for (double& factor : row_factor_) factor = 1.0;
     for (double& factor : column_factor_) factor = 1.0;
     auto scaled = [&](int i, int j) {
-      return std::fabs(A(i, j)) * row_factor_[static_cast<std::size_t>(i)] *
+      return std::fabs(Entry(A, i, j)) * row_factor_[static_cast<std::size_t>(i)] *
              column_factor_[static_cast<std::size_t>(j)];
     };
     for (int pass = 0; pass < kScalingPasses; ++pass) {
@@ -230,6 +247,7 @@ class LpSolveLpSolver final : public LpSolver {
   std::vector<double> row_factor_;     ///< (rows) power-of-two row scaling of this LP
   std::vector<double> column_factor_;  ///< (cols) power-of-two column scaling of this LP
   double objective_factor_ = 1.0;      ///< power-of-two scaling of the objective
+  double negligible_ = 0.0;            ///< |entries| of A below this are zero for lp_solve
 };
 
 }  // namespace
