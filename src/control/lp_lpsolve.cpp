@@ -20,7 +20,7 @@ namespace {
 /// default scaling loop also runs a handful).
 constexpr int kScalingPasses = 4;
 
-/// Entries of A below this fraction of its largest |entry| are written as zero (below).
+/// Entries of A below this fraction of its largest |entry| do not steer the scaling (below).
 constexpr double kNegligible = 1e-12;
 
 /// lp_solve 5.5 solving LPs of one size; see lp.h for the problem.
@@ -40,8 +40,9 @@ constexpr double kNegligible = 1e-12;
 /// scaling would take such an entry at face value and stretch the scaled LP over 18
 /// orders of magnitude, and lp_solve then called LPs with a feasible x = 0 infeasible
 /// (2137 steps of ur10_singularity). Entries below kNegligible × the largest |A| are
-/// therefore zero for lp_solve: that moves a row's activity by at most 1e-12 of the LP's
-/// largest coefficient times |x|.
+/// therefore left out when the scale factors are computed; they are still written, scaled
+/// like their neighbours (zeroing them instead made lp_solve's optimum worse on some
+/// ill-conditioned LPs of the cross-validation).
 ///
 /// Presolve is off: it deletes rows and columns from the model, which would break
 /// updating the same (rows × cols) layout in place; the LPs are tiny anyway.
@@ -101,7 +102,7 @@ class LpSolveLpSolver final : public LpSolver {
       column_[0] = c(j) * factor * objective_factor_;
       for (int i = 0; i < rows_; ++i) {
         column_[static_cast<std::size_t>(i) + 1] =
-            Entry(A, i, j) * row_factor_[static_cast<std::size_t>(i)] * factor;
+            A(i, j) * row_factor_[static_cast<std::size_t>(i)] * factor;
       }
       set_column(lp_, j + 1, column_.data());
       set_upbo(lp_, j + 1, std::isinf(x_upper(j)) ? infinity_ : x_upper(j) / factor);
@@ -150,7 +151,7 @@ class LpSolveLpSolver final : public LpSolver {
   LpBackend backend() const override { return LpBackend::kLpSolve; }
 
  private:
-  /// A(i, j), or 0 when it is negligible (see the class comment).
+  /// A(i, j) for computing scale factors, 0 when it is negligible (see the class comment).
   double Entry(const Eigen::Ref<const Eigen::MatrixXd>& A, int i, int j) const {
     return std::fabs(A(i, j)) < negligible_ ? 0.0 : A(i, j);
   }
@@ -247,7 +248,7 @@ class LpSolveLpSolver final : public LpSolver {
   std::vector<double> row_factor_;     ///< (rows) power-of-two row scaling of this LP
   std::vector<double> column_factor_;  ///< (cols) power-of-two column scaling of this LP
   double objective_factor_ = 1.0;      ///< power-of-two scaling of the objective
-  double negligible_ = 0.0;            ///< |entries| of A below this are zero for lp_solve
+  double negligible_ = 0.0;            ///< |entries| of A below this do not steer the scaling
 };
 
 }  // namespace
