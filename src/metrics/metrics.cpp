@@ -163,6 +163,7 @@ ChainMetrics ComputeMetrics(const runner::RunRecord& record, const runner::Chain
   if (steps > 0) {
     m.joint_centring_start = centring(0);
     m.joint_centring_final = centring(steps - 1);
+    m.final_q.assign(c.q.end() - n, c.q.end());
   }
 
   // controller timing (wall clock; the one non-deterministic group)
@@ -263,6 +264,7 @@ std::string MetricsJson(const scenario::RunSpec& run, const runner::RunRecord& r
     j["path"] = {{"length_m", m.path_length_m}, {"max_deviation_m", m.path_max_deviation_m}};
     j["jerk_rms"] = m.jerk_rms;
     j["joint_centring"] = {{"start", m.joint_centring_start}, {"final", m.joint_centring_final}};
+    j["final_q"] = m.final_q;
     j["controller_time_us"] = {{"mean", m.controller_time_mean_us},
                                {"p50", m.controller_time_p50_us},
                                {"p99", m.controller_time_p99_us},

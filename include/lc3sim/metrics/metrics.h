@@ -43,6 +43,7 @@ struct ChainMetrics {
   /// Mean over joints of |q_a − q_c| / ((q_max − q_min)/2) at the first and the last step:
   /// 0 when every joint is at its range centre, 1 when at a limit (Eq. 17's aim).
   double joint_centring_start = 0.0, joint_centring_final = 0.0;
+  std::vector<double> final_q;  ///< measured q_a at the last step [rad]
 };
 
 /// Computes the metrics of `chain` (one of record.chains) as README.md defines them.
