@@ -239,7 +239,9 @@ ReportResult GenerateReport(const ReportOptions& options) {
     const Json& quiet = ChainOf(evidence.runs, "baxter_noisy-g000-lc3_robust", "right");
     const Json& loud = ChainOf(evidence.runs, "baxter_noisy-g001-lc3_robust", "right");
     md += Format("\nAs the paper notes, LC³'s command carries the noise because it feeds the measured velocity back "
-                 "(q̇_u = q̇_a + …). Beyond the paper: at σ_q̇ = 0.02 rad/s, twenty times what one step may correct, "
+                 "(q̇_u = q̇_a + …). The delay costs it time: it adds its step Δq̇ ≤ q̈_max Δt to a velocity one "
+                 "step old, so the arm accelerates at about half the limit and converges later than DLS (claim "
+                 "`paper.fig8_similar_convergence_time`). Beyond the paper: at σ_q̇ = 0.02 rad/s, twenty times what one step may correct, "
                  "the fed-back noise random-walks the arm: robust LC³ ends %.0f mm from the target (%.1f mm at "
                  "σ_q̇ = 0.002 rad/s) and measures %lld steps beyond a position limit. DLS, which ignores the measured "
                  "velocity, is not affected.\n\n",
