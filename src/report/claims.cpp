@@ -2,9 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 #include <stdexcept>
+
+#include "report/format.h"
 
 namespace lc3sim::report {
 namespace {
@@ -16,15 +17,6 @@ using Json = nlohmann::json;
 const std::vector<std::string> kRandomScenarios = {"ur10_fast_start", "ur10_random", "ur10_random_kinematic",
                                                    "baxter_random", "baxter_random_kinematic"};
 
-std::string Format(const char* format, ...) __attribute__((format(printf, 1, 2)));
-std::string Format(const char* format, ...) {
-  char text[1024];
-  va_list args;
-  va_start(args, format);
-  std::vsnprintf(text, sizeof text, format, args);
-  va_end(args);
-  return text;
-}
 
 class Lookup {
  public:

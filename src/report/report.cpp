@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 #include <filesystem>
 #include <set>
@@ -14,6 +13,7 @@
 #include "lc3sim/render/image.h"
 #include "lc3sim/report/statistics.h"
 #include "lc3sim/runner/run.h"
+#include "report/format.h"
 
 namespace lc3sim::report {
 namespace {
@@ -36,15 +36,6 @@ const FigureFile kFigures[] = {
     {"fig8", "Fig. 8 analogue: Baxter with measurement noise and a one-step delay; q_a, q̇_a, q̇_u; DLS left, LC³ right."},
 };
 
-std::string Format(const char* format, ...) __attribute__((format(printf, 1, 2)));
-std::string Format(const char* format, ...) {
-  char text[2048];
-  va_list args;
-  va_start(args, format);
-  std::vsnprintf(text, sizeof text, format, args);
-  va_end(args);
-  return text;
-}
 
 // 0.731, 12.5, 839, 1403: three significant digits, no exponent.
 std::string Number(double v) { return std::abs(v) >= 1000.0 ? Format("%.0f", v) : Format("%.3g", v); }
