@@ -84,7 +84,8 @@ TEST(CliTest, UnknownCommandAndMissingArgumentsExitTwo) {
 }
 
 TEST(CliTest, HelpOnEveryCommandExitsZero) {
-  for (const char* command : {"--help", "fk --help", "bench --help"}) {
+  for (const char* command : {"--help", "fk --help", "bench --help", "run --help", "check --help", "merge --help",
+                              "validate --help", "render --help", "plot --help", "report --help"}) {
     const auto result = RunLc3sim(command);
     EXPECT_EQ(result.exit_code, 0) << command << "\n" << result.output;
     EXPECT_NE(result.output.find("Usage"), std::string::npos) << command;
