@@ -128,6 +128,13 @@ ReportResult GenerateReport(const ReportOptions& options) {
     }
   }
   batch::RequireWritableFolder(options.output_dir);
+  // A report from an earlier generation must not sit beside this one's runs if this one is
+  // interrupted: its files go first.
+  for (const char* stale : {"report.md", "claims.json", "statistics.csv", "bench.json", "fig3.png", "fig4.png",
+                            "fig5.png", "fig6.png", "fig7.png", "fig8.png"}) {
+    std::error_code ignored;
+    fs::remove(out / stale, ignored);
+  }
 
   // Fig. 3 first, on an otherwise idle process.
   log("report: timing the controllers (Fig. 3)");
