@@ -130,10 +130,11 @@ ReportResult GenerateReport(const ReportOptions& options) {
   batch::RequireWritableFolder(options.output_dir);
   // A report from an earlier generation must not sit beside this one's runs if this one is
   // interrupted: its files go first.
-  for (const char* stale : {"report.md", "claims.json", "statistics.csv", "bench.json", "fig3.png", "fig4.png",
-                            "fig5.png", "fig6.png", "fig7.png", "fig8.png"}) {
+  std::vector<std::string> stale = {"report.md", "claims.json", "statistics.csv", "bench.json", "fig3.png"};
+  for (const FigureFile& f : kFigures) stale.push_back(std::string(f.name) + ".png");
+  for (const std::string& file : stale) {
     std::error_code ignored;
-    fs::remove(out / stale, ignored);
+    fs::remove(out / file, ignored);
   }
 
   // Fig. 3 first, on an otherwise idle process.
