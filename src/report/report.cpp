@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <set>
 
@@ -12,7 +11,6 @@
 #include "lc3sim/figures/figure.h"
 #include "lc3sim/render/image.h"
 #include "lc3sim/report/statistics.h"
-#include "lc3sim/runner/run.h"
 #include "report/format.h"
 
 namespace lc3sim::report {
