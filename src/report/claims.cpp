@@ -71,6 +71,24 @@ struct FigureChain {
 };
 constexpr FigureChain kFigureChains[] = {{"ur10_point", "arm"}, {"baxter_mirror", "right"}, {"baxter_mirror", "left"}};
 
+// The peak commanded acceleration ratio of `variant` on every figure chain: the least, the
+// largest, and "ur10_point/arm <value>, …" with each value written by `write`.
+struct FigurePeaks {
+  double least = INFINITY, largest = 0.0;
+  std::string text;
+};
+template <typename Write>
+FigurePeaks PeaksOnFigureChains(const Lookup& at, const std::string& variant, Write write) {
+  FigurePeaks peaks;
+  for (const FigureChain& f : kFigureChains) {
+    const double peak = at.PeakCommandedAcceleration(std::string(f.scenario) + "-" + variant, f.chain);
+    peaks.least = std::min(peaks.least, peak);
+    peaks.largest = std::max(peaks.largest, peak);
+    peaks.text += Format("%s%s/%s ", peaks.text.empty() ? "" : ", ", f.scenario, f.chain) + write(peak);
+  }
+  return peaks;
+}
+
 }  // namespace
 
 std::vector<Claim> EvaluateClaims(const Evidence& evidence) {
@@ -80,33 +98,21 @@ std::vector<Claim> EvaluateClaims(const Evidence& evidence) {
   {  // Figs. 4, 6 (d): LC³ ramps within the acceleration limits.
     Claim c{"paper.lc3_within_acceleration_limits", "paper Figs. 4, 6 (d), §III-A",
             "LC³ gives a limited velocity ramp, bounded by the acceleration limits", "", "", 0, false, 1e-6, 0};
-    double worst = 0.0;
-    std::string numbers;
-    for (const FigureChain& f : kFigureChains) {
-      const double peak = at.PeakCommandedAcceleration(std::string(f.scenario) + "-lc3_paper", f.chain);
-      worst = std::max(worst, peak);
-      numbers += Format("%s%s/%s %.3f", numbers.empty() ? "" : ", ", f.scenario, f.chain, peak);
-    }
+    const FigurePeaks peaks = PeaksOnFigureChains(at, "lc3_paper", [](double v) { return Format("%.3f", v); });
     c.metric = "largest peak commanded acceleration / limit of paper LC³ in Figs. 4, 6";
-    c.value = worst;
-    c.reproduced = worst <= 1.0 + 1e-6;
-    c.evidence = "peak commanded acceleration / limit of paper LC³: " + numbers + ".";
+    c.value = peaks.largest;
+    c.reproduced = peaks.largest <= 1.0 + 1e-6;
+    c.evidence = "peak commanded acceleration / limit of paper LC³: " + peaks.text + ".";
     claims.push_back(c);
   }
   {  // Figs. 4, 6 (c): DLS starts with a velocity spike.
     Claim c{"paper.dls_velocity_spike", "paper Figs. 4, 6 (c), §III-A",
             "the baseline DLS generates a large initial velocity spike", "", "", 0, false, 0, 1e-3};
-    double least = INFINITY;
-    std::string numbers;
-    for (const FigureChain& f : kFigureChains) {
-      const double peak = at.PeakCommandedAcceleration(std::string(f.scenario) + "-dls", f.chain);
-      least = std::min(least, peak);
-      numbers += Format("%s%s/%s %.0f×", numbers.empty() ? "" : ", ", f.scenario, f.chain, peak);
-    }
+    const FigurePeaks peaks = PeaksOnFigureChains(at, "dls", [](double v) { return Format("%.0f×", v); });
     c.metric = "smallest peak commanded acceleration / limit of DLS in Figs. 4, 6";
-    c.value = least;
-    c.reproduced = least > 10.0;
-    c.evidence = "DLS's first step asks for " + numbers + " the acceleration limit.";
+    c.value = peaks.least;
+    c.reproduced = peaks.least > 10.0;
+    c.evidence = "DLS's first step asks for " + peaks.text + " the acceleration limit.";
     claims.push_back(c);
   }
   {  // Figs. 4–7: both converge in about the same time.
