@@ -6,7 +6,7 @@ DlsController::DlsController(const DlsParameters& parameters, const JointLimits&
     : Controller(parameters.task, limits),
       parameters_(parameters),
       pseudo_inverse_(limits.size(), parameters.task.pseudo_inverse, parameters.task.damping,
-                      parameters.task.singular_threshold),
+                      parameters.task.singular_threshold, parameters.nullspace),
       dq_rn_(Eigen::VectorXd::Zero(limits.size())),
       nullspace_step_(Eigen::VectorXd::Zero(limits.size())) {}
 

@@ -29,6 +29,15 @@ const char* ToString(Lc3Objective objective) {
   return objective == Lc3Objective::kBox ? "box" : "direction";
 }
 
+const char* ToString(VelocitySource source) {
+  switch (source) {
+    case VelocitySource::kMeasured: return "measured";
+    case VelocitySource::kCommanded: return "commanded";
+    case VelocitySource::kFiltered: return "filtered";
+  }
+  return "unknown";
+}
+
 Lc3Parameters Lc3Parameters::Paper() { return Lc3Parameters{}; }
 
 Lc3Parameters Lc3Parameters::Robust() {
@@ -36,6 +45,8 @@ Lc3Parameters Lc3Parameters::Robust() {
   parameters.recovery = true;
   parameters.viability = true;
   parameters.objective = Lc3Objective::kDirection;
+  parameters.nullspace = NullspaceProjector::kExact;
+  parameters.velocity_source = VelocitySource::kCommanded;
   // The project's simplex: as exact as vertex enumeration where lp_solve is off by up to
   // 1e-8 or fails, 5× faster, and allocation-free (test/control/lp_test.cpp).
   parameters.lp_backend = LpBackend::kSimplex;
@@ -44,15 +55,17 @@ Lc3Parameters Lc3Parameters::Robust() {
 
 bool Lc3Parameters::Is(Lc3Mode mode) const {
   const Lc3Parameters reference = mode == Lc3Mode::kPaper ? Paper() : Robust();
+  // The LP backend and the tuning of a velocity source do not change the mode.
   return recovery == reference.recovery && viability == reference.viability &&
-         objective == reference.objective;  // the LP backend does not change the mode
+         objective == reference.objective && nullspace == reference.nullspace &&
+         velocity_source == reference.velocity_source;
 }
 
 Lc3Controller::Lc3Controller(const Lc3Parameters& parameters, const JointLimits& limits)
     : Controller(parameters.task, limits),
       parameters_(parameters),
       pseudo_inverse_(limits.size(), parameters.task.pseudo_inverse, parameters.task.damping,
-                      parameters.task.singular_threshold) {
+                      parameters.task.singular_threshold, parameters.nullspace) {
   const int n = limits.size();
   for (int i = 0; i < n; ++i) {
     const bool ordered = limits.q_min[i] <= limits.q_max[i] && limits.dq_min[i] <= 0.0 &&
@@ -72,11 +85,21 @@ Lc3Controller::Lc3Controller(const Lc3Parameters& parameters, const JointLimits&
   if (!std::isfinite(parameters.nullspace_weight)) {
     throw std::invalid_argument("lc3: nullspace_weight C_u must be finite");
   }
+  if (!(parameters.velocity_tolerance > 0.0)) {
+    throw std::invalid_argument("lc3: velocity_tolerance must be > 0 [rad/s], got " +
+                                std::to_string(parameters.velocity_tolerance));
+  }
+  if (!(parameters.velocity_filter_gain > 0.0 && parameters.velocity_filter_gain <= 1.0)) {
+    throw std::invalid_argument("lc3: velocity_filter_gain α must be in (0, 1], got " +
+                                std::to_string(parameters.velocity_filter_gain));
+  }
   const int columns =
       parameters.objective == Lc3Objective::kBox ? kBoxColumns : kDirectionColumns;
   solver_ = MakeLpSolver(parameters.lp_backend, n, columns);
   acceleration_reference_.setZero();
   sign_.setOnes();
+  velocity_ = Eigen::VectorXd::Zero(n);
+  previous_command_ = Eigen::VectorXd::Zero(n);
   dq_rn_ = Eigen::VectorXd::Zero(n);
   nullspace_step_ = Eigen::VectorXd::Zero(n);
   c_min_ = Eigen::VectorXd::Zero(n);
@@ -93,6 +116,20 @@ Lc3Controller::Lc3Controller(const Lc3Parameters& parameters, const JointLimits&
 
 Lc3Controller::~Lc3Controller() = default;
 
+void Lc3Controller::SetCurrentCommand(const Eigen::VectorXd& dq_command) {
+  if (dq_command.size() != dof() || !dq_command.allFinite()) {
+    throw std::invalid_argument("lc3: the current command needs " + std::to_string(dof()) +
+                                " finite joint velocities");
+  }
+  previous_command_ = dq_command;
+  has_previous_command_ = true;
+}
+
+void Lc3Controller::Reset() {
+  has_previous_command_ = false;
+  ResetCounters();
+}
+
 std::string_view Lc3Controller::mode() const {
   if (parameters_.Is(Lc3Mode::kPaper)) return "paper";
   if (parameters_.Is(Lc3Mode::kRobust)) return "robust";
@@ -104,8 +141,9 @@ void Lc3Controller::ComputeJointBounds(const ControllerInput& input) {
   const JointLimits& L = limits_;
   for (int i = 0; i < dof(); ++i) {
     const double q = input.q[i];
-    const double dq = input.dq[i];
-    // Eq. (6): acceleration; Eq. (7): velocity; Eq. (9): one-step position.
+    const double dq = velocity_[i];
+    // Eq. (6): acceleration; Eq. (7): velocity; Eq. (9): one-step position; all relative
+    // to v, the velocity this step builds on (q̇_a in the paper).
     const double acceleration_lo = L.ddq_min[i] * dt;
     const double acceleration_hi = L.ddq_max[i] * dt;
     const double velocity_lo = L.dq_min[i] - dq;
@@ -113,7 +151,7 @@ void Lc3Controller::ComputeJointBounds(const ControllerInput& input) {
     double position_lo = (L.q_min[i] - q) / dt - 0.5 * L.ddq_max[i] * dt - dq;
     double position_hi = (L.q_max[i] - q) / dt - 0.5 * L.ddq_min[i] * dt - dq;
     if (parameters_.viability) {
-      // §2.5.2: the next velocity q̇_a + Δq̇ must be able to brake before the limit.
+      // Viability: the next velocity v + Δq̇ must be able to brake before the limit.
       position_hi = std::min(position_hi, ViableVelocity(L.q_max[i] - q, -L.ddq_min[i], dt) - dq);
       position_lo = std::max(position_lo, -ViableVelocity(q - L.q_min[i], L.ddq_max[i], dt) - dq);
     }
@@ -124,7 +162,7 @@ void Lc3Controller::ComputeJointBounds(const ControllerInput& input) {
       recovery_offset_[i] = 0.0;
       continue;
     }
-    // §2.5.1: velocity limits outrank position bounds (a motor cannot exceed them), and
+    // Recovery: velocity limits outrank position bounds (a motor cannot exceed them), and
     // acceleration limits outrank both (they are what the command must respect).
     double lo = std::max(velocity_lo, std::min(position_lo, velocity_hi));
     double hi = std::min(velocity_hi, std::max(position_hi, velocity_lo));
@@ -161,7 +199,7 @@ void Lc3Controller::BuildLp() {
     lp_objective_[6] = parameters_.nullspace_weight;
     lp_x_upper_[6] = parameters_.k_max;
   } else {
-    // §2.5.3: Ẍ_u = s Ẍ_r, so the column of s is J⁺ Δt Ẍ_r and its reward ‖Ẍ_r‖².
+    // Direction objective: Ẍ_u = s Ẍ_r, so the column of s is J⁺ Δt Ẍ_r and its reward ‖Ẍ_r‖².
     lp_matrix_.col(0).noalias() = dt * pinv * acceleration_reference_;
     lp_matrix_.col(1) = nullspace_step_;
     lp_objective_[0] = acceleration_reference_.squaredNorm();
@@ -171,7 +209,37 @@ void Lc3Controller::BuildLp() {
   }
 }
 
+void Lc3Controller::ComputeVelocity(const ControllerInput& input) {
+  const VelocitySource source = parameters_.velocity_source;
+  if (source == VelocitySource::kMeasured || !has_previous_command_) {
+    velocity_ = input.dq;  // the first step has no command to build on
+    return;
+  }
+  if (source == VelocitySource::kFiltered) {
+    const double alpha = parameters_.velocity_filter_gain;
+    velocity_ = previous_command_ + alpha * (input.dq - previous_command_);
+    return;
+  }
+  // kCommanded: the previous command, but never further than the tolerance from the
+  // measurement (a joint that does not follow its command is seen as it is).
+  const double tolerance = parameters_.velocity_tolerance;
+  bool guarded = false;
+  for (int i = 0; i < dof(); ++i) {
+    const double departure = previous_command_[i] - input.dq[i];
+    guarded |= std::abs(departure) > tolerance;
+    velocity_[i] = input.dq[i] + std::clamp(departure, -tolerance, tolerance);
+  }
+  if (guarded) ++counters_.velocity_fallbacks;
+}
+
 StepStatus Lc3Controller::Step(const ControllerInput& input, ControllerOutput& output) noexcept {
+  const StepStatus status = ComputeCommand(input, output);
+  previous_command_ = output.dq_command;
+  has_previous_command_ = output.dq_command.allFinite();
+  return status;
+}
+
+StepStatus Lc3Controller::ComputeCommand(const ControllerInput& input, ControllerOutput& output) {
   ++counters_.steps;
   output.task_scale = 0.0;
   output.nullspace_gain = 0.0;
@@ -183,13 +251,14 @@ StepStatus Lc3Controller::Step(const ControllerInput& input, ControllerOutput& o
   const double dt = task_.dt;
   ComputeReferenceVelocity(task_, input, output);
   pseudo_inverse_.Compute(input.J);
+  ComputeVelocity(input);
 
-  // §II-A with the sign erratum fixed: Ẍ_r = (Ẋ_r − J q̇_a)/Δt.
-  acceleration_reference_.noalias() = input.J * input.dq;
+  // §II-A with the sign erratum fixed: Ẍ_r = (Ẋ_r − J v)/Δt.
+  acceleration_reference_.noalias() = input.J * velocity_;
   acceleration_reference_ = (output.V_reference - acceleration_reference_) / dt;
-  // §II-B: Δq̇_rn = q̇_rn − q̇_a, projected: N Δq̇_rn.
+  // §II-B: Δq̇_rn = q̇_rn − v, projected: N Δq̇_rn.
   JointCentringVelocity(limits_, input.q, dq_rn_);
-  delta_dq_ = dq_rn_ - input.dq;
+  delta_dq_ = dq_rn_ - velocity_;
   pseudo_inverse_.ProjectOntoNullspace(delta_dq_, nullspace_step_);
 
   ComputeJointBounds(input);
@@ -211,7 +280,7 @@ StepStatus Lc3Controller::Step(const ControllerInput& input, ControllerOutput& o
     }
     if (parameters_.recovery) {
       // The recovery offset alone satisfies every bound: a safe command.
-      output.dq_command = input.dq + recovery_offset_;
+      output.dq_command = velocity_ + recovery_offset_;
       return output.status = StepStatus::kSolverFailed;
     }
     output.dq_command.setZero();  // what the original implementation commands
@@ -220,12 +289,12 @@ StepStatus Lc3Controller::Step(const ControllerInput& input, ControllerOutput& o
                                                   : StepStatus::kSolverFailed;
   }
 
-  // Eqs. (3)–(4), (14)–(15): Δq̇_u = d₀ + J̃⁺Δt X̃_u + k N Δq̇_rn; q̇_u = q̇_a + Δq̇_u.
+  // Eqs. (3)–(4), (14)–(15): Δq̇_u = d₀ + J̃⁺Δt X̃_u + k N Δq̇_rn; q̇_u = v + Δq̇_u.
   delta_dq_ = recovery_offset_;
   delta_dq_.noalias() += lp_matrix_ * lp_solution_;
   // Remove the solver's feasibility tolerance (≤ 1e-9): the command meets its bounds exactly.
   delta_dq_ = delta_dq_.cwiseMax(c_min_).cwiseMin(c_max_);
-  output.dq_command = input.dq + delta_dq_;
+  output.dq_command = velocity_ + delta_dq_;
   if (parameters_.objective == Lc3Objective::kBox) {
     output.task_scale = 1.0;
     output.nullspace_gain = lp_solution_[6];

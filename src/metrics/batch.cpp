@@ -38,15 +38,17 @@ std::string ReadText(const std::string& path) {
 // The metrics a baseline gates, flattened to dotted names (timing and limits excluded).
 std::vector<std::pair<std::string, Json>> GatedMetrics(const Json& chain) {
   std::vector<std::pair<std::string, Json>> out;
-  for (const char* key : {"converged", "convergence_time_s", "final_position_error_m",
-                          "final_orientation_error_rad", "jerk_rms", "invalid_input_steps"}) {
+  for (const char* key : {"converged", "convergence_time_s", "settling_time_s", "final_position_error_m",
+                          "final_orientation_error_rad", "jerk_rms", "invalid_input_steps",
+                          "velocity_fallback_steps"}) {
     if (chain.contains(key)) out.emplace_back(key, chain[key]);
   }
   if (chain.contains("joint_centring")) {
     for (const auto& [name, value] : chain["joint_centring"].items()) out.emplace_back("joint_centring." + name, value);
   }
   for (const char* group : {"violations", "max_violation", "peak_ratio"}) {
-    for (const char* kind : {"commanded", "actual"}) {
+    for (const char* kind : {"commanded", "actual", "true", "command_change"}) {
+      if (!chain[group].contains(kind)) continue;
       for (const auto& [name, value] : chain[group][kind].items()) {
         out.emplace_back(std::string(group) + "." + kind + "." + name, value);
       }

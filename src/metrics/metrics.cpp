@@ -1,6 +1,7 @@
 #include "lc3sim/metrics/metrics.h"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -49,6 +50,74 @@ void Append(std::string& out, double value) {
   out.append(buffer, result.ptr);
 }
 
+// Accumulates one LimitUsage: Add() every joint's value of a step, then EndStep().
+class UsageCounter {
+ public:
+  enum Quantity { kPosition, kVelocity, kAcceleration };
+
+  explicit UsageCounter(LimitUsage& usage) : usage_(usage) {}
+
+  void Add(Quantity quantity, double value, double lo, double hi) {
+    const double beyond = Beyond(value, lo, hi);
+    beyond_this_step_[quantity] |= beyond > 0.0;
+    double& largest = quantity == kPosition   ? usage_.max_violation.position
+                      : quantity == kVelocity ? usage_.max_violation.velocity
+                                              : usage_.max_violation.acceleration;
+    largest = std::max(largest, beyond);
+    if (quantity == kVelocity) usage_.peak_velocity_ratio = std::max(usage_.peak_velocity_ratio, Ratio(value, lo, hi));
+    if (quantity == kAcceleration) {
+      usage_.peak_acceleration_ratio = std::max(usage_.peak_acceleration_ratio, Ratio(value, lo, hi));
+    }
+  }
+
+  void EndStep() {
+    usage_.violations.position += beyond_this_step_[kPosition];
+    usage_.violations.velocity += beyond_this_step_[kVelocity];
+    usage_.violations.acceleration += beyond_this_step_[kAcceleration];
+    beyond_this_step_[0] = beyond_this_step_[1] = beyond_this_step_[2] = false;
+  }
+
+ private:
+  LimitUsage& usage_;
+  bool beyond_this_step_[3] = {false, false, false};
+};
+
+// The four LimitUsage groups of README's metrics table, from the same samples as the trace.
+void ComputeLimitUsage(const runner::RunRecord& record, const runner::ChainRecord& c, ChainMetrics& m) {
+  using Q = UsageCounter::Quantity;
+  UsageCounter commanded(m.commanded), actual(m.actual), simulated(m.true_state),
+      command_change(m.command_change);
+  const size_t steps = c.position_error.size();
+  const int n = c.dof;
+  const double dt = record.dt;
+  const auto& L = c.limits;
+  for (size_t k = 0; k < steps; ++k) {
+    for (int i = 0; i < n; ++i) {
+      const size_t at = k * n + i;
+      const double q = c.q[at], dq = c.dq[at], dq_cmd = c.dq_cmd[at];
+      // commanded: where the command takes the joint, and Eq. (5)'s acceleration
+      commanded.Add(Q::kPosition, q + dq_cmd * dt, L.q_min[i], L.q_max[i]);
+      commanded.Add(Q::kVelocity, dq_cmd, L.dq_min[i], L.dq_max[i]);
+      commanded.Add(Q::kAcceleration, (dq_cmd - dq) / dt, L.ddq_min[i], L.ddq_max[i]);
+      // actual: the measured state; true: the simulated one; accelerations by finite
+      // difference of their velocities
+      actual.Add(Q::kPosition, q, L.q_min[i], L.q_max[i]);
+      actual.Add(Q::kVelocity, dq, L.dq_min[i], L.dq_max[i]);
+      simulated.Add(Q::kPosition, c.true_q[at], L.q_min[i], L.q_max[i]);
+      simulated.Add(Q::kVelocity, c.true_dq[at], L.dq_min[i], L.dq_max[i]);
+      if (k > 0) {
+        actual.Add(Q::kAcceleration, (dq - c.dq[at - n]) / dt, L.ddq_min[i], L.ddq_max[i]);
+        simulated.Add(Q::kAcceleration, (c.true_dq[at] - c.true_dq[at - n]) / dt, L.ddq_min[i], L.ddq_max[i]);
+      }
+      // command_change: against the previous command; before the first, the joint's
+      // simulated start velocity, where the actuator is
+      const double previous = k > 0 ? c.dq_cmd[at - n] : c.true_dq[i];
+      command_change.Add(Q::kAcceleration, (dq_cmd - previous) / dt, L.ddq_min[i], L.ddq_max[i]);
+    }
+    for (UsageCounter* counter : {&commanded, &actual, &simulated, &command_change}) counter->EndStep();
+  }
+}
+
 }  // namespace
 
 ChainMetrics ComputeMetrics(const runner::RunRecord& record, const runner::ChainRecord& c) {
@@ -61,52 +130,8 @@ ChainMetrics ComputeMetrics(const runner::RunRecord& record, const runner::Chain
   const size_t steps = c.position_error.size();
   const int n = c.dof;
   const double dt = record.dt;
-  const auto& L = c.limits;
   if (steps == 0) return m;
-
-  // violations and peaks
-  for (size_t k = 0; k < steps; ++k) {
-    bool commanded[3] = {false, false, false}, actual[3] = {false, false, false};
-    for (int i = 0; i < n; ++i) {
-      const double q = c.q[k * n + i], dq = c.dq[k * n + i], dq_cmd = c.dq_cmd[k * n + i];
-      // commanded: where the command takes the joint (SPEC §6, Eq. 5)
-      const double cmd_position = Beyond(q + dq_cmd * dt, L.q_min[i], L.q_max[i]);
-      const double cmd_velocity = Beyond(dq_cmd, L.dq_min[i], L.dq_max[i]);
-      const double cmd_acceleration_value = (dq_cmd - dq) / dt;
-      const double cmd_acceleration = Beyond(cmd_acceleration_value, L.ddq_min[i], L.ddq_max[i]);
-      commanded[0] |= cmd_position > 0;
-      commanded[1] |= cmd_velocity > 0;
-      commanded[2] |= cmd_acceleration > 0;
-      m.commanded_max_violation.position = std::max(m.commanded_max_violation.position, cmd_position);
-      m.commanded_max_violation.velocity = std::max(m.commanded_max_violation.velocity, cmd_velocity);
-      m.commanded_max_violation.acceleration = std::max(m.commanded_max_violation.acceleration, cmd_acceleration);
-      m.peak_ratio_commanded_velocity = std::max(m.peak_ratio_commanded_velocity, Ratio(dq_cmd, L.dq_min[i], L.dq_max[i]));
-      m.peak_ratio_commanded_acceleration = std::max(m.peak_ratio_commanded_acceleration,
-                                                     Ratio(cmd_acceleration_value, L.ddq_min[i], L.ddq_max[i]));
-      // actual: the measured state; acceleration by finite difference of measured velocity
-      const double act_position = Beyond(q, L.q_min[i], L.q_max[i]);
-      const double act_velocity = Beyond(dq, L.dq_min[i], L.dq_max[i]);
-      actual[0] |= act_position > 0;
-      actual[1] |= act_velocity > 0;
-      m.actual_max_violation.position = std::max(m.actual_max_violation.position, act_position);
-      m.actual_max_violation.velocity = std::max(m.actual_max_violation.velocity, act_velocity);
-      m.peak_ratio_actual_velocity = std::max(m.peak_ratio_actual_velocity, Ratio(dq, L.dq_min[i], L.dq_max[i]));
-      if (k > 0) {
-        const double act_acceleration_value = (dq - c.dq[(k - 1) * n + i]) / dt;
-        const double act_acceleration = Beyond(act_acceleration_value, L.ddq_min[i], L.ddq_max[i]);
-        actual[2] |= act_acceleration > 0;
-        m.actual_max_violation.acceleration = std::max(m.actual_max_violation.acceleration, act_acceleration);
-        m.peak_ratio_actual_acceleration = std::max(m.peak_ratio_actual_acceleration,
-                                                    Ratio(act_acceleration_value, L.ddq_min[i], L.ddq_max[i]));
-      }
-    }
-    m.commanded_violations.position += commanded[0];
-    m.commanded_violations.velocity += commanded[1];
-    m.commanded_violations.acceleration += commanded[2];
-    m.actual_violations.position += actual[0];
-    m.actual_violations.velocity += actual[1];
-    m.actual_violations.acceleration += actual[2];
-  }
+  ComputeLimitUsage(record, c, m);
 
   // convergence: within both tolerances from some step to the end, on the final target
   m.final_position_error_m = c.position_error.back();
@@ -122,6 +147,15 @@ ChainMetrics ComputeMetrics(const runner::RunRecord& record, const runner::Chain
   }
   m.converged = first_converged >= 0 && c.final_target_is_last_segment;
   if (m.converged) m.convergence_time_s = record.t[first_converged];
+
+  // settling: within the position tolerance of where the tip ends, from some step to the
+  // end of the final target (a controller with a steady-state offset settles too)
+  long first_settled = static_cast<long>(steps) - 1;
+  for (long k = first_settled; k >= 0 && c.segment[k] == final_segment; --k) {
+    if (!((c.ee_position[k] - c.ee_position.back()).norm() <= c.position_tolerance)) break;
+    first_settled = k;
+  }
+  m.settling_time_s = record.t[first_settled];
 
   // path
   // (samples measured during an injected fault are not finite and are skipped)
@@ -156,14 +190,14 @@ ChainMetrics ComputeMetrics(const runner::RunRecord& record, const runner::Chain
     for (int i = 0; i < n; ++i) {
       const double half_range = 0.5 * (c.limits.q_max[i] - c.limits.q_min[i]);
       const double centre = 0.5 * (c.limits.q_max[i] + c.limits.q_min[i]);
-      total += half_range > 0.0 ? std::abs(c.q[k * n + i] - centre) / half_range : 0.0;
+      total += half_range > 0.0 ? std::abs(c.true_q[k * n + i] - centre) / half_range : 0.0;
     }
     return n > 0 ? total / n : 0.0;
   };
   if (steps > 0) {
     m.joint_centring_start = centring(0);
     m.joint_centring_final = centring(steps - 1);
-    m.final_q.assign(c.q.end() - n, c.q.end());
+    m.final_q.assign(c.true_q.end() - n, c.true_q.end());
   }
 
   // controller timing (wall clock; the one non-deterministic group)
@@ -180,8 +214,12 @@ ChainMetrics ComputeMetrics(const runner::RunRecord& record, const runner::Chain
 
 std::string TraceCsv(const runner::RunRecord& record) {
   std::string out = "t";
+  // the simulated state only when it differs from the measured one
+  const std::vector<const char*> fields = record.measurement_is_exact
+      ? std::vector<const char*>{"q", "dq", "dq_cmd"}
+      : std::vector<const char*>{"q", "dq", "dq_cmd", "q_true", "dq_true"};
   for (const auto& c : record.chains) {
-    for (const char* field : {"q", "dq", "dq_cmd"}) {
+    for (const char* field : fields) {
       for (const auto& joint : c.joint_names) out += "," + c.name + "." + field + "." + joint;
     }
     for (const char* field : {"pos_err", "ori_err", "ee_x", "ee_y", "ee_z", "status"}) out += "," + c.name + "." + field;
@@ -194,7 +232,9 @@ std::string TraceCsv(const runner::RunRecord& record) {
     for (const auto& c : record.chains) {
       if (k >= c.position_error.size()) break;  // a failed run's last partial step
       const int n = c.dof;
-      for (const std::vector<double>* field : {&c.q, &c.dq, &c.dq_cmd}) {
+      const std::array<const std::vector<double>*, 5> values{&c.q, &c.dq, &c.dq_cmd, &c.true_q, &c.true_dq};
+      for (size_t f = 0; f < fields.size(); ++f) {
+        const std::vector<double>* field = values[f];
         for (int i = 0; i < n; ++i) {
           out += ',';
           Append(out, (*field)[k * n + i]);
@@ -242,6 +282,7 @@ std::string MetricsJson(const scenario::RunSpec& run, const runner::RunRecord& r
     j["ddq_max"] = Vector(c.limits.ddq_max);
     j["converged"] = m.converged;
     j["convergence_time_s"] = NumberOrNull(m.convergence_time_s);
+    j["settling_time_s"] = m.settling_time_s;
     j["final_position_error_m"] = m.final_position_error_m;
     j["final_orientation_error_rad"] = m.final_orientation_error_rad;
     auto counts = [](const ViolationCounts& v) {
@@ -250,17 +291,28 @@ std::string MetricsJson(const scenario::RunSpec& run, const runner::RunRecord& r
     auto magnitudes = [](const ViolationMagnitudes& v) {
       return Json{{"position", v.position}, {"velocity", v.velocity}, {"acceleration", v.acceleration}};
     };
-    j["violations"] = {{"commanded", counts(m.commanded_violations)}, {"actual", counts(m.actual_violations)}};
-    j["max_violation"] = {{"commanded", magnitudes(m.commanded_max_violation)},
-                          {"actual", magnitudes(m.actual_max_violation)}};
-    j["peak_ratio"] = {
-        {"commanded", {{"velocity", m.peak_ratio_commanded_velocity}, {"acceleration", m.peak_ratio_commanded_acceleration}}},
-        {"actual", {{"velocity", m.peak_ratio_actual_velocity}, {"acceleration", m.peak_ratio_actual_acceleration}}}};
+    auto peaks = [](const LimitUsage& u) {
+      return Json{{"velocity", u.peak_velocity_ratio}, {"acceleration", u.peak_acceleration_ratio}};
+    };
+    // command_change is about acceleration only
+    j["violations"] = {{"commanded", counts(m.commanded.violations)},
+                       {"actual", counts(m.actual.violations)},
+                       {"true", counts(m.true_state.violations)},
+                       {"command_change", {{"acceleration", m.command_change.violations.acceleration}}}};
+    j["max_violation"] = {{"commanded", magnitudes(m.commanded.max_violation)},
+                          {"actual", magnitudes(m.actual.max_violation)},
+                          {"true", magnitudes(m.true_state.max_violation)},
+                          {"command_change", {{"acceleration", m.command_change.max_violation.acceleration}}}};
+    j["peak_ratio"] = {{"commanded", peaks(m.commanded)},
+                       {"actual", peaks(m.actual)},
+                       {"true", peaks(m.true_state)},
+                       {"command_change", {{"acceleration", m.command_change.peak_acceleration_ratio}}}};
     j["lp"] = {{"solves", m.counters.lp_solves},
                {"infeasible", m.counters.infeasible},
                {"recovered", m.counters.recovered},
                {"solver_failed", m.counters.solver_failed}};
     j["invalid_input_steps"] = m.counters.invalid_input;
+    j["velocity_fallback_steps"] = m.counters.velocity_fallbacks;
     j["path"] = {{"length_m", m.path_length_m}, {"max_deviation_m", m.path_max_deviation_m}};
     j["jerk_rms"] = m.jerk_rms;
     j["joint_centring"] = {{"start", m.joint_centring_start}, {"final", m.joint_centring_final}};

@@ -74,7 +74,9 @@ struct ChainRuntime {
   const scenario::ChainSpec* spec = nullptr;
   int robot = -1;
   std::unique_ptr<kinematics::ChainModel> chain;
-  std::unique_ptr<kinematics::ChainData> data;
+  std::unique_ptr<kinematics::ChainData> data;       // at the measured q
+  std::unique_ptr<kinematics::ChainData> true_data;  // at the simulated q
+  Eigen::VectorXd true_q;
   std::unique_ptr<control::Controller> controller;
   std::unique_ptr<control::ControllerInput> input;
   std::unique_ptr<control::ControllerOutput> output;
@@ -166,6 +168,8 @@ RunRecord ExecuteRun(const scenario::RunSpec& run) {
       chain.controller = MakeController(variant, spec.task, limits);
       const int n = chain.chain->dof();
       chain.data = std::make_unique<kinematics::ChainData>(*chain.chain);
+      chain.true_data = std::make_unique<kinematics::ChainData>(*chain.chain);
+      chain.true_q = Eigen::VectorXd::Zero(n);
       chain.input = std::make_unique<control::ControllerInput>(n);
       chain.output = std::make_unique<control::ControllerOutput>(n);
       for (const kinematics::ChainJoint& joint : chain.chain->joints()) chain.urdf_joint.push_back(joint.urdf_joint);
@@ -174,6 +178,8 @@ RunRecord ExecuteRun(const scenario::RunSpec& run) {
         robots[chain.robot].q[chain.urdf_joint[i]] = spec.start_q[i];
         robots[chain.robot].dq[chain.urdf_joint[i]] = spec.start_dq[i];
       }
+      // the motors hold the start velocity when the run begins
+      chain.controller->SetCurrentCommand(Eigen::Map<const Eigen::VectorXd>(spec.start_dq.data(), n));
 
       ChainRecord chain_record;
       chain_record.name = spec.name;
@@ -225,6 +231,8 @@ RunRecord ExecuteRun(const scenario::RunSpec& run) {
 
     // the control loop
     const long steps = std::lround(s.sim.duration / s.sim.dt);
+    record.measurement_is_exact =
+        s.sim.q_noise == 0.0 && s.sim.dq_noise == 0.0 && s.sim.delay_steps == 0 && s.sim.faults.empty();
     record.t.reserve(steps);
     for (size_t c = 0; c < chains.size(); ++c) {
       const size_t n = record.chains[c].dof;
@@ -232,6 +240,8 @@ RunRecord ExecuteRun(const scenario::RunSpec& run) {
       r.q.reserve(steps * n);
       r.dq.reserve(steps * n);
       r.dq_cmd.reserve(steps * n);
+      r.true_q.reserve(steps * n);
+      r.true_dq.reserve(steps * n);
       r.position_error.reserve(steps);
       r.orientation_error.reserve(steps);
       r.ee_position.reserve(steps);
@@ -294,20 +304,31 @@ RunRecord ExecuteRun(const scenario::RunSpec& run) {
         const control::StepStatus status = chain.controller->Step(input, output);
         const auto stop = Clock::now();
 
+        // the tip as it really is: from the simulated state, not the measurement
+        const Eigen::Isometry3d* X_BE_true = &chain.data->X_BT;
+        if (!record.measurement_is_exact) {
+          for (int i = 0; i < n; ++i) chain.true_q[i] = robot.q[chain.urdf_joint[i]];
+          kinematics::ForwardKinematics(*chain.chain, chain.true_q, *chain.true_data);
+          X_BE_true = &chain.true_data->X_BT;
+        }
+        const Eigen::Vector3d p_WE_true = (chain.X_WB * *X_BE_true).translation();
+
         ChainRecord& r = record.chains[c];
         const int segment = chain.reference.circle ? 0 : chain.reference.ActiveTarget(t);
         if (!chain.reference.circle && static_cast<int>(r.segment_start.size()) == segment) {
-          r.segment_start.push_back((chain.X_WB * input.X_WE).translation());
+          r.segment_start.push_back(p_WE_true);
         }
         for (int i = 0; i < n; ++i) {
           r.q.push_back(input.q[i]);
           r.dq.push_back(input.dq[i]);
           r.dq_cmd.push_back(output.dq_command[i]);
+          r.true_q.push_back(robot.q[chain.urdf_joint[i]]);
+          r.true_dq.push_back(robot.dq[chain.urdf_joint[i]]);
           robot.command[chain.urdf_joint[i]] = output.dq_command[i];
         }
-        r.position_error.push_back(control::PositionErrorNorm(input.X_WE, input.X_WR));
-        r.orientation_error.push_back(control::OrientationErrorAngle(input.X_WE, input.X_WR));
-        r.ee_position.push_back((chain.X_WB * input.X_WE).translation());
+        r.position_error.push_back(control::PositionErrorNorm(*X_BE_true, input.X_WR));
+        r.orientation_error.push_back(control::OrientationErrorAngle(*X_BE_true, input.X_WR));
+        r.ee_position.push_back(p_WE_true);
         r.segment.push_back(segment);
         r.status.push_back(status);
         r.controller_time_us.push_back(std::chrono::duration<double, std::micro>(stop - start).count());

@@ -136,7 +136,9 @@ std::vector<ControllerSpec> ParseControllers(const YamlReader& reader, const YAM
     const YAML::Node c = node[i];
     const std::string field = Index("controllers", i);
     reader.AllowKeys(c, field, {"name", "type", "mode", "recovery", "viability", "objective",
-                                "k_max", "nullspace_weight", "lp_backend", "nullspace_gain"});
+                                "k_max", "nullspace_weight", "lp_backend", "nullspace_gain",
+                                "nullspace", "velocity_source", "velocity_tolerance",
+                                "velocity_filter_gain"});
     ControllerSpec spec;
     if (!c["name"]) reader.Fail(c, Join(field, "name"), "missing");
     spec.name = Name(reader, c["name"], Join(field, "name"));
@@ -149,8 +151,17 @@ std::vector<ControllerSpec> ParseControllers(const YamlReader& reader, const YAM
     auto only = [&](const char* key, bool allowed) {
       if (c[key] && !allowed) reader.Fail(c[key], Join(field, key), std::string("not an option of a ") + (lc3 ? "lc3" : "dls") + " controller");
     };
-    for (const char* key : {"mode", "recovery", "viability", "objective", "k_max", "nullspace_weight", "lp_backend"}) only(key, lc3);
+    for (const char* key : {"mode", "recovery", "viability", "objective", "k_max", "nullspace_weight", "lp_backend",
+                            "velocity_source", "velocity_tolerance", "velocity_filter_gain"}) {
+      only(key, lc3);
+    }
     only("nullspace_gain", !lc3);
+    auto nullspace = [&](control::NullspaceProjector fallback) {
+      if (!c["nullspace"]) return fallback;
+      return Choice(reader, c["nullspace"], Join(field, "nullspace"), {"damped", "exact"}) == "exact"
+                 ? control::NullspaceProjector::kExact
+                 : control::NullspaceProjector::kDamped;
+    };
     if (lc3) {
       const bool paper = c["mode"] && Choice(reader, c["mode"], Join(field, "mode"), {"paper", "robust"}) == "paper";
       spec.lc3 = paper ? control::Lc3Parameters::Paper() : control::Lc3Parameters::Robust();
@@ -168,8 +179,25 @@ std::vector<ControllerSpec> ParseControllers(const YamlReader& reader, const YAM
                                   ? control::LpBackend::kLpSolve
                                   : control::LpBackend::kSimplex;
       }
-    } else if (c["nullspace_gain"]) {
-      spec.dls.nullspace_gain = reader.Number(c["nullspace_gain"], Join(field, "nullspace_gain"));
+      spec.lc3.nullspace = nullspace(spec.lc3.nullspace);
+      if (c["velocity_source"]) {
+        const std::string source = Choice(reader, c["velocity_source"], Join(field, "velocity_source"),
+                                          {"measured", "commanded", "filtered"});
+        spec.lc3.velocity_source = source == "measured"    ? control::VelocitySource::kMeasured
+                                   : source == "commanded" ? control::VelocitySource::kCommanded
+                                                           : control::VelocitySource::kFiltered;
+      }
+      if (c["velocity_tolerance"]) {
+        spec.lc3.velocity_tolerance = Positive(reader, c["velocity_tolerance"], Join(field, "velocity_tolerance"));
+      }
+      if (const YAML::Node gain = c["velocity_filter_gain"]) {
+        const std::string f = Join(field, "velocity_filter_gain");
+        spec.lc3.velocity_filter_gain = Positive(reader, gain, f);
+        if (spec.lc3.velocity_filter_gain > 1.0) reader.Fail(gain, f, "must be in (0, 1], got " + gain.Scalar());
+      }
+    } else {
+      if (c["nullspace_gain"]) spec.dls.nullspace_gain = reader.Number(c["nullspace_gain"], Join(field, "nullspace_gain"));
+      spec.dls.nullspace = nullspace(spec.dls.nullspace);
     }
     controllers.push_back(spec);
   }

@@ -10,6 +10,7 @@
 
 #include "lc3sim/common/heap.h"
 #include "lc3sim/control/lc3.h"
+#include "support/reference_controllers.h"
 
 namespace lc3sim::control {
 namespace {
@@ -36,6 +37,9 @@ TEST(Lc3FuzzTest, RobustCommandIsFiniteAndWithinAccelerationLimitsForHostileStat
     return std::pow(10.0, lo_exp + (hi_exp - lo_exp) * fraction(rng));
   };
   long checked = 0, invalid = 0, recovered = 0, solver_failed = 0;
+  int case_index = 0;
+  const VelocitySource kSources[] = {VelocitySource::kCommanded, VelocitySource::kMeasured,
+                                     VelocitySource::kFiltered};
   for (int dof : {6, 7}) {
     for (LpBackend backend : {LpBackend::kLpSolve, LpBackend::kSimplex}) {
       for (Lc3Objective objective : {Lc3Objective::kDirection, Lc3Objective::kBox}) {
@@ -60,9 +64,11 @@ TEST(Lc3FuzzTest, RobustCommandIsFiniteAndWithinAccelerationLimitsForHostileStat
         parameters.objective = objective;
         parameters.lp_backend = backend;
         parameters.task.pseudo_inverse = (checked / 7) % 2 ? PseudoInverseMethod::kSvd : PseudoInverseMethod::kLu;
+        parameters.velocity_source = kSources[case_index++ % 3];
         Lc3Controller lc3(parameters, limits);
         ControllerInput input(dof);
         ControllerOutput output(dof);
+        Eigen::VectorXd previous_command(dof);
         const long per_case = count / 8;
         long failed_here = 0, invalid_here = 0;
         for (long k = 0; k < per_case; ++k) {
@@ -78,6 +84,8 @@ TEST(Lc3FuzzTest, RobustCommandIsFiniteAndWithinAccelerationLimitsForHostileStat
             const double beyond = fraction(rng) < 0.3 ? log_uniform(-3, 2) * (fraction(rng) < 0.5 ? -1 : 1) : 0.0;
             input.q[i] = limits.q_min[i] + (limits.q_max[i] - limits.q_min[i]) * fraction(rng) + beyond;
             input.dq[i] = limits.dq_max[i] * unit(rng) * (fraction(rng) < 0.3 ? log_uniform(0, 3) : 1.0);
+            // half the time near the last command, as a joint that follows it is
+            if (k > 0 && fraction(rng) < 0.5) input.dq[i] = previous_command[i] + 1e-3 * unit(rng);
           }
           // Poses: random orientation, positions up to 100 m apart.
           input.X_WE.setIdentity();
@@ -92,7 +100,10 @@ TEST(Lc3FuzzTest, RobustCommandIsFiniteAndWithinAccelerationLimitsForHostileStat
             input.dq[static_cast<int>(fraction(rng) * dof)] = bad;
             poisoned = true;
           }
+          const Eigen::VectorXd v =
+              test::ExpectedStepVelocity(parameters, input.dq, k > 0 ? &previous_command : nullptr);
           const StepStatus status = lc3.Step(input, output);
+          previous_command = output.dq_command;
           invalid += status == StepStatus::kInvalidInput;
           recovered += status == StepStatus::kRecovered;
           solver_failed += status == StepStatus::kSolverFailed;
@@ -101,8 +112,10 @@ TEST(Lc3FuzzTest, RobustCommandIsFiniteAndWithinAccelerationLimitsForHostileStat
           ASSERT_TRUE(output.dq_command.allFinite()) << "case " << k << " dof " << dof;
           for (int i = 0; i < dof; ++i) {
             if (!std::isfinite(input.dq[i])) continue;  // braking command: zero for that joint
-            const double change = output.dq_command[i] - input.dq[i];
-            const double tolerance = 1e-9 * std::max(1.0, std::abs(input.dq[i]));
+            // relative to v; a braking command for invalid input brakes the measurement
+            const double base = poisoned ? input.dq[i] : v[i];
+            const double change = output.dq_command[i] - base;
+            const double tolerance = 1e-9 * std::max(1.0, std::abs(base));
             ASSERT_GE(change, limits.ddq_min[i] * parameters.task.dt - tolerance) << "case " << k << " joint " << i;
             ASSERT_LE(change, limits.ddq_max[i] * parameters.task.dt + tolerance) << "case " << k << " joint " << i;
           }

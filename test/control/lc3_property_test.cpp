@@ -5,6 +5,7 @@
 #include "lc3sim/control/lc3.h"
 #include "lc3sim/scenario/robot_library.h"
 #include "support/random_states.h"
+#include "support/reference_controllers.h"
 
 namespace lc3sim::control {
 namespace {
@@ -74,30 +75,37 @@ TEST(Lc3PropertyTest, RobustCommandIsFiniteAndWithinLimitsWheneverReachable) {
       test::RandomStateGenerator states(loaded, c.singular_joints, 41);
       ControllerInput input(n);
       ControllerOutput output(n);
+      Eigen::VectorXd previous_command(n);
       int velocity_checked = 0, position_checked = 0, recovered = 0;
       for (int k = 0; k < kStatesPerRobot; ++k) {
         const test::StateKind kind = states.NextKind();
         states.Fill(kind, input);
+        // every other state close to the last command, so the tolerance is not always hit
+        if (k % 2) input.dq = previous_command + 0.05 * (input.dq - previous_command);
+        // the bounds hold relative to v, the velocity the step builds on
+        const Eigen::VectorXd v =
+            test::ExpectedStepVelocity(parameters, input.dq, k > 0 ? &previous_command : nullptr);
         const StepStatus status = lc3.Step(input, output);
         ASSERT_TRUE(status == StepStatus::kOk || status == StepStatus::kRecovered)
             << c.robot << " state " << k << ": " << ToString(status);
         ASSERT_TRUE(output.dq_command.allFinite()) << c.robot << " state " << k;
+        previous_command = output.dq_command;
         recovered += status == StepStatus::kRecovered;
         for (int i = 0; i < n; ++i) {
-          const double change = output.dq_command[i] - input.dq[i];
-          const Bounds b = JointBounds(L, i, input.q[i], input.dq[i], true);
+          const double change = output.dq_command[i] - v[i];
+          const Bounds b = JointBounds(L, i, input.q[i], v[i], true);
           ASSERT_TRUE(Within(change, b.acceleration_lo, b.acceleration_hi, 0))
               << c.robot << " state " << k << " joint " << i << ": commanded acceleration "
               << change / kDt << " outside [" << L.ddq_min[i] << ", " << L.ddq_max[i] << "]";
           if (Overlap(b.velocity_lo, b.velocity_hi, b.acceleration_lo, b.acceleration_hi)) {
             ++velocity_checked;
-            ASSERT_TRUE(Within(change, b.velocity_lo, b.velocity_hi, std::abs(input.dq[i])))
+            ASSERT_TRUE(Within(change, b.velocity_lo, b.velocity_hi, std::abs(v[i])))
                 << c.robot << " state " << k << " joint " << i << ": velocity reachable, not met";
             const double lo = std::max({b.velocity_lo, b.acceleration_lo, b.position_lo});
             const double hi = std::min({b.velocity_hi, b.acceleration_hi, b.position_hi});
             if (lo <= hi) {
               ++position_checked;
-              ASSERT_TRUE(Within(change, b.position_lo, b.position_hi, std::abs(input.dq[i])))
+              ASSERT_TRUE(Within(change, b.position_lo, b.position_hi, std::abs(v[i])))
                   << c.robot << " state " << k << " joint " << i << ": viable position bound reachable, not met";
             }
           }

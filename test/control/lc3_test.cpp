@@ -1,9 +1,12 @@
 #include "lc3sim/control/lc3.h"
 
+#include "lc3sim/control/dls.h"
+
 #include <gtest/gtest.h>
 
 #include "lc3sim/scenario/robot_library.h"
 #include "support/random_states.h"
+#include "support/reference_controllers.h"
 
 namespace lc3sim::control {
 namespace {
@@ -23,7 +26,8 @@ kinematics::JointLimits WideLimits(kinematics::JointLimits limits) {
 }
 
 // With no limit active the LP's optimum is X̃_u = X̃_r, k = k_max, so the command is
-// q̇_a + J⁺(Ẋ_r − J q̇_a) + k_max N Δq̇_rn.
+// v + J⁺(Ẋ_r − J v) + k_max N (q̇_rn − v), with v the velocity source's (q̇_a in paper
+// mode) and N = I − J⁺J (paper) or the exact projector (robust).
 TEST(Lc3Test, WithNoLimitActiveReachesTheDesiredAcceleration) {
   for (const auto& loaded : {Ur10(), BaxterRight()}) {
     const int n = loaded.chain.dof();
@@ -38,15 +42,22 @@ TEST(Lc3Test, WithNoLimitActiveReachesTheDesiredAcceleration) {
                                  parameters.task.singular_threshold);
         ControllerInput input(n);
         ControllerOutput output(n);
-        Eigen::VectorXd dq_rn(n);
+        Eigen::VectorXd dq_rn(n), previous_command(n);
         for (int trial = 0; trial < 300; ++trial) {
           states.Fill(test::StateKind::kOrdinary, input);
+          if (trial % 2) input.dq = previous_command + 0.1 * (input.dq - previous_command);
+          const Eigen::VectorXd v =
+              test::ExpectedStepVelocity(parameters, input.dq, trial > 0 ? &previous_command : nullptr);
           ASSERT_EQ(lc3.Step(input, output), StepStatus::kOk);
+          previous_command = output.dq_command;
           pinv.Compute(input.J);
           JointCentringVelocity(limits, input.q, dq_rn);
+          const Eigen::MatrixXd N =
+              parameters.nullspace == NullspaceProjector::kExact
+                  ? test::ExactNullspaceProjector(input.J, parameters.task.singular_threshold)
+                  : Eigen::MatrixXd(Eigen::MatrixXd::Identity(n, n) - pinv.pinv() * input.J);
           const Eigen::VectorXd expected =
-              input.dq + pinv.pinv() * (output.V_reference - input.J * input.dq) +
-              0.7 * (Eigen::MatrixXd::Identity(n, n) - pinv.pinv() * input.J) * (dq_rn - input.dq);
+              v + pinv.pinv() * (output.V_reference - input.J * v) + 0.7 * N * (dq_rn - v);
           const double scale = std::max(1.0, expected.cwiseAbs().maxCoeff());
           EXPECT_LE((output.dq_command - expected).cwiseAbs().maxCoeff(), 1e-9 * scale)
               << "mode " << lc3.mode() << " backend " << ToString(backend);
@@ -159,6 +170,144 @@ TEST(Lc3Test, ModeNamesFollowTheSwitches) {
   Lc3Parameters custom = Lc3Parameters::Robust();
   custom.viability = false;
   EXPECT_EQ(Lc3Controller(custom, loaded.limits).mode(), "custom");
+}
+
+// The servo state of a Baxter arm after `steps` of kinematic integration q ← q + q̇_u Δt
+// towards a target 0.15/−0.2/0.15 m from the untucked pose (the paper's Fig. 6 task).
+struct ServoResult {
+  double position_error = 0.0;  // [m]
+  double orientation_error = 0.0;  // [rad]
+};
+ServoResult ServoBaxterArm(Controller& controller, int steps) {
+  const auto loaded = BaxterRight();
+  kinematics::ChainData data(loaded.chain);
+  ControllerInput input(7);
+  ControllerOutput output(7);
+  input.q << 0.08, -1.0, 1.19, 1.94, -0.67, 1.03, 0.5;
+  kinematics::ForwardKinematics(loaded.chain, input.q, data);
+  input.X_WR = data.X_BT;
+  input.X_WR.translation() += Eigen::Vector3d(0.15, -0.2, 0.15);
+  for (int k = 0; k < steps; ++k) {
+    kinematics::ForwardKinematics(loaded.chain, input.q, data);
+    kinematics::ComputeJacobian(loaded.chain, data);
+    input.X_WE = data.X_BT;
+    input.J = data.J_BT_B;
+    controller.Step(input, output);
+    input.dq = output.dq_command;
+    input.q += 1e-3 * output.dq_command;
+  }
+  kinematics::ForwardKinematics(loaded.chain, input.q, data);
+  return {PositionErrorNorm(data.X_BT, input.X_WR), OrientationErrorAngle(data.X_BT, input.X_WR)};
+}
+
+// The damped N = I − J⁺J moves the task (J N ≠ 0), so joint centring holds the tool off
+// its target; the exact projector lets it settle on it, for LC³ and DLS alike.
+TEST(Lc3Test, ExactNullspaceSettlesOnTheTargetWhereTheDampedOneStaysOff) {
+  const auto loaded = BaxterRight();
+  for (NullspaceProjector projector : {NullspaceProjector::kDamped, NullspaceProjector::kExact}) {
+    Lc3Parameters lc3_parameters = Lc3Parameters::Robust();
+    lc3_parameters.task.gains.setConstant(2.0);
+    lc3_parameters.nullspace = projector;
+    Lc3Controller lc3(lc3_parameters, loaded.limits);
+    DlsParameters dls_parameters;
+    dls_parameters.task = lc3_parameters.task;
+    dls_parameters.nullspace = projector;
+    DlsController dls(dls_parameters, loaded.limits);
+    for (Controller* controller : std::initializer_list<Controller*>{&lc3, &dls}) {
+      const ServoResult result = ServoBaxterArm(*controller, 12000);
+      if (projector == NullspaceProjector::kExact) {
+        EXPECT_LE(result.position_error, 1e-6) << controller->name();
+        EXPECT_LE(result.orientation_error, 1e-6) << controller->name();
+      } else {
+        EXPECT_GE(result.position_error, 1e-4) << controller->name();
+      }
+    }
+  }
+}
+
+ControllerInput RestingUr10(const scenario::LoadedChain& loaded) {
+  kinematics::ChainData data(loaded.chain);
+  ControllerInput input(6);
+  input.q << 0.2, -1.2, 1.4, -1.5, -1.4, 0.3;
+  kinematics::ForwardKinematics(loaded.chain, input.q, data);
+  kinematics::ComputeJacobian(loaded.chain, data);
+  input.X_WE = data.X_BT;
+  input.J = data.J_BT_B;
+  input.X_WR = input.X_WE;
+  input.X_WR.translation() += Eigen::Vector3d(0.1, 0.05, -0.1);
+  return input;
+}
+
+// The first step builds on the measurement; later ones on the previous command, kept
+// within the tolerance of the measurement, and each step where the tolerance acts counts.
+TEST(Lc3Test, CommandedVelocitySourceBuildsOnThePreviousCommandWithinTheTolerance) {
+  const auto loaded = Ur10();
+  Lc3Parameters parameters = Lc3Parameters::Robust();
+  ASSERT_EQ(parameters.velocity_source, VelocitySource::kCommanded);
+  Lc3Controller lc3(parameters, loaded.limits);
+  ControllerInput input = RestingUr10(loaded);
+  ControllerOutput output(6);
+  input.dq.setConstant(0.01);
+  lc3.Step(input, output);
+  EXPECT_EQ(lc3.last_velocity(), input.dq);  // nothing commanded yet
+  const Eigen::VectorXd first_command = output.dq_command;
+  // measurement noise within the tolerance is ignored
+  input.dq = first_command + Eigen::VectorXd::Constant(6, 0.05);
+  lc3.Step(input, output);
+  EXPECT_LE((lc3.last_velocity() - first_command).norm(), 1e-15);
+  EXPECT_EQ(lc3.counters().velocity_fallbacks, 0);
+  // a joint that does not follow is seen within the tolerance of where it is
+  const Eigen::VectorXd second_command = output.dq_command;
+  input.dq = second_command;
+  input.dq[2] -= 1.0;
+  lc3.Step(input, output);
+  EXPECT_DOUBLE_EQ(lc3.last_velocity()[2], input.dq[2] + parameters.velocity_tolerance);
+  EXPECT_NEAR(lc3.last_velocity()[1], second_command[1], 1e-15);
+  EXPECT_EQ(lc3.counters().velocity_fallbacks, 1);
+  // the commanded acceleration is within the limits relative to that velocity
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_LE(std::abs(output.dq_command[i] - lc3.last_velocity()[i]), loaded.limits.ddq_max[i] * 1e-3 * (1 + 1e-12));
+  }
+  lc3.Reset();
+  lc3.Step(input, output);
+  EXPECT_EQ(lc3.last_velocity(), input.dq);
+}
+
+TEST(Lc3Test, FilteredVelocitySourceBlendsCommandAndMeasurement) {
+  const auto loaded = Ur10();
+  Lc3Parameters parameters = Lc3Parameters::Robust();
+  parameters.velocity_source = VelocitySource::kFiltered;
+  parameters.velocity_filter_gain = 0.25;
+  Lc3Controller lc3(parameters, loaded.limits);
+  EXPECT_EQ(lc3.mode(), "custom");
+  ControllerInput input = RestingUr10(loaded);
+  ControllerOutput output(6);
+  lc3.Step(input, output);
+  const Eigen::VectorXd command = output.dq_command;
+  input.dq = command + Eigen::VectorXd::Constant(6, 0.4);
+  lc3.Step(input, output);
+  EXPECT_LE((lc3.last_velocity() - (command + Eigen::VectorXd::Constant(6, 0.1))).norm(), 1e-15);
+}
+
+TEST(Lc3Test, PaperModeBuildsOnTheMeasurement) {
+  const auto loaded = Ur10();
+  Lc3Controller lc3(Lc3Parameters::Paper(), loaded.limits);
+  ControllerInput input = RestingUr10(loaded);
+  ControllerOutput output(6);
+  lc3.Step(input, output);
+  input.dq = output.dq_command + Eigen::VectorXd::Constant(6, 0.05);
+  lc3.Step(input, output);
+  EXPECT_EQ(lc3.last_velocity(), input.dq);
+}
+
+TEST(Lc3Test, RejectsBadVelocitySourceTuning) {
+  const auto loaded = Ur10();
+  Lc3Parameters parameters = Lc3Parameters::Robust();
+  parameters.velocity_tolerance = 0.0;
+  EXPECT_THROW(Lc3Controller(parameters, loaded.limits), std::invalid_argument);
+  parameters = Lc3Parameters::Robust();
+  parameters.velocity_filter_gain = 1.5;
+  EXPECT_THROW(Lc3Controller(parameters, loaded.limits), std::invalid_argument);
 }
 
 TEST(Lc3Test, RejectsMissingAccelerationLimits) {

@@ -5,6 +5,8 @@
 #include <Eigen/SVD>
 #include <random>
 
+#include "support/reference_controllers.h"
+
 namespace lc3sim::control {
 namespace {
 
@@ -74,6 +76,85 @@ TEST(PseudoInverseTest, SvdIsTheExactInverseAwayFromSingularities) {
   Eigen::VectorXd projected(6);
   pinv.ProjectOntoNullspace(v, projected);
   EXPECT_LE(projected.cwiseAbs().maxCoeff(), 1e-9);  // square, full rank: N = 0
+}
+
+double SmallestSingularValue(const Jacobian& J) {
+  return Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues()[5];
+}
+
+// The damped projector lets nullspace motion move the task by λ²(JJᵀ + λ²I)⁻¹ J v; the
+// exact one does not move it at all while every singular value is ≥ s_ε.
+TEST(PseudoInverseTest, ExactProjectorIsInvisibleToTheTaskAwayFromSingularities) {
+  std::mt19937_64 rng(6);
+  const double lambda = 0.05, threshold = 0.05;
+  int checked = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const int n = 7 + trial % 3;
+    const Jacobian J = RandomJacobian(n, rng, trial % 2 ? 0.2 : -1);
+    if (SmallestSingularValue(J) < threshold) continue;
+    const Eigen::VectorXd v = Eigen::VectorXd::Random(n);
+    Eigen::VectorXd damped(n), exact(n);
+    DampedPseudoInverse lu_damped(n, PseudoInverseMethod::kLu, lambda, threshold);
+    lu_damped.Compute(J);
+    lu_damped.ProjectOntoNullspace(v, damped);
+    const Eigen::VectorXd bias =
+        lambda * lambda * (J * J.transpose() + lambda * lambda * Eigen::MatrixXd::Identity(6, 6)).inverse() * J * v;
+    EXPECT_LE((J * damped - bias).norm(), 1e-10 * v.norm());
+    for (PseudoInverseMethod method : {PseudoInverseMethod::kLu, PseudoInverseMethod::kSvd}) {
+      DampedPseudoInverse pinv(n, method, lambda, threshold, NullspaceProjector::kExact);
+      pinv.Compute(J);
+      pinv.ProjectOntoNullspace(v, exact);
+      EXPECT_LE((J * exact).norm(), 1e-12 * v.norm() * J.norm()) << ToString(method);
+      EXPECT_LE((exact - test::ExactNullspaceProjector(J, threshold) * v).norm(), 1e-10 * v.norm());
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 200);
+}
+
+// Near and at a singularity the exact projector stays a contraction (eigenvalues of N in
+// [0, 1]), moves the task by at most 0.385 s_ε, equals the thresholded-SVD formula on both
+// of its routes (Cholesky where well conditioned, eigen-decomposition otherwise), and is
+// continuous where the smallest singular value crosses s_ε.
+TEST(PseudoInverseTest, ExactProjectorIsBoundedAndContinuousThroughSingularities) {
+  std::mt19937_64 rng(7);
+  const double threshold = 0.05;
+  int fast_route = 0, eigen_route = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int n = 6 + trial % 3;
+    const double s_min[] = {0.0, 1e-9, 0.01, 0.03, 0.049, 0.05, 0.051, 0.08, 0.15, 0.4};
+    const Jacobian J = RandomJacobian(n, rng, s_min[trial % 10]);
+    const Eigen::VectorXd v = Eigen::VectorXd::Random(n);
+    DampedPseudoInverse pinv(n, PseudoInverseMethod::kLu, 0.05, threshold, NullspaceProjector::kExact);
+    pinv.Compute(J);
+    Eigen::VectorXd projected(n);
+    pinv.ProjectOntoNullspace(v, projected);
+    (pinv.last_projection_was_well_conditioned() ? fast_route : eigen_route) += 1;
+    EXPECT_LE(projected.norm(), v.norm() * (1 + 1e-12));
+    EXPECT_LE((J * projected).norm(), 2.0 / (3.0 * std::sqrt(3.0)) * threshold * v.norm() + 1e-12);
+    EXPECT_LE((projected - test::ExactNullspaceProjector(J, threshold) * v).norm(), 1e-9 * v.norm());
+  }
+  EXPECT_GT(fast_route, 50);
+  EXPECT_GT(eigen_route, 50);
+  // continuity across s_min = s_ε (where the routes switch, both equal the formula above)
+  for (int trial = 0; trial < 20; ++trial) {
+    std::mt19937_64 same(100 + trial), again(100 + trial);
+    const Jacobian below = RandomJacobian(7, same, threshold * (1 - 1e-7));
+    const Jacobian above = RandomJacobian(7, again, threshold * (1 + 1e-7));
+    const Eigen::VectorXd v = Eigen::VectorXd::Random(7);
+    Eigen::VectorXd a(7), b(7);
+    DampedPseudoInverse pinv(7, PseudoInverseMethod::kLu, 0.05, threshold, NullspaceProjector::kExact);
+    pinv.Compute(below);
+    pinv.ProjectOntoNullspace(v, a);
+    pinv.Compute(above);
+    pinv.ProjectOntoNullspace(v, b);
+    EXPECT_LE((a - b).norm(), 1e-6 * v.norm());
+  }
+}
+
+TEST(PseudoInverseTest, ExactProjectorNeedsAPositiveThreshold) {
+  EXPECT_THROW(DampedPseudoInverse(6, PseudoInverseMethod::kLu, 0.05, 0.0, NullspaceProjector::kExact),
+               std::invalid_argument);
 }
 
 TEST(PseudoInverseTest, RejectsNonPositiveDamping) {

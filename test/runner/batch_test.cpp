@@ -251,19 +251,27 @@ class PaperFigureTest : public ::testing::Test {
   }
   static void TearDownTestSuite() { delete out_; }
 
-  // Fig. 4/6: DLS's peak commanded acceleration is many times its limit, LC³'s within it;
-  // all converge; LC³ within 1.5× of DLS's convergence time.
+  // Fig. 4/6: DLS's peak commanded acceleration is many times its limit, LC³'s within it.
+  // Robust LC³ (exact nullspace projector) ends on the target; paper LC³ and DLS, whose
+  // damped projector lets joint centring push the tool, settle off it (about 1 mm at the
+  // default λ = 0.05), and all settle within 1.5× of DLS's time.
   void ExpectFigure(const std::string& scenario, const std::string& chain) {
     const Json dls = Metrics(*out_, scenario + "-dls")["chains"][chain];
     EXPECT_GT(dls["peak_ratio"]["commanded"]["acceleration"].get<double>(), 10.0) << scenario << "/" << chain;
-    ASSERT_TRUE(dls["converged"].get<bool>()) << scenario << "/" << chain;
+    const double dls_settling = dls["settling_time_s"].get<double>();
     for (const char* variant : {"lc3_robust", "lc3_paper"}) {
       const Json lc3 = Metrics(*out_, scenario + "-" + variant)["chains"][chain];
       EXPECT_LE(lc3["peak_ratio"]["commanded"]["acceleration"].get<double>(), 1.0 + 1e-9) << variant;
       EXPECT_EQ(lc3["violations"]["commanded"]["acceleration"].get<int>(), 0) << variant;
-      ASSERT_TRUE(lc3["converged"].get<bool>()) << scenario << "/" << chain << " " << variant;
-      EXPECT_LE(lc3["convergence_time_s"].get<double>(), 1.5 * dls["convergence_time_s"].get<double>())
-          << scenario << "/" << chain << " " << variant;
+      EXPECT_LE(lc3["settling_time_s"].get<double>(), 1.5 * dls_settling) << scenario << "/" << chain << " " << variant;
+    }
+    const Json robust = Metrics(*out_, scenario + "-lc3_robust")["chains"][chain];
+    ASSERT_TRUE(robust["converged"].get<bool>()) << scenario << "/" << chain;
+    EXPECT_LE(robust["final_position_error_m"].get<double>(), 1e-5) << scenario << "/" << chain;
+    EXPECT_LE(robust["final_orientation_error_rad"].get<double>(), 1e-5) << scenario << "/" << chain;
+    for (const char* damped : {"dls", "lc3_paper"}) {
+      const double error = Metrics(*out_, scenario + "-" + damped)["chains"][chain]["final_position_error_m"].get<double>();
+      EXPECT_GT(error, 100 * robust["final_position_error_m"].get<double>()) << damped << ": the damped projector's offset";
     }
   }
   static fs::path* out_;

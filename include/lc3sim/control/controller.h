@@ -60,6 +60,9 @@ struct ControllerCounters {
   std::int64_t recovered = 0;      ///< steps where robust recovery moved a violated joint
   std::int64_t solver_failed = 0;  ///< LPs the solver gave up on
   std::int64_t invalid_input = 0;  ///< steps with a non-finite measured state
+  /// LC³ with the commanded velocity source: steps where some joint's measurement was
+  /// more than the tolerance away from its previous command, so v followed the measurement
+  std::int64_t velocity_fallbacks = 0;
 };
 
 /// Parameters shared by every controller: the task and the pseudo-inverse.
@@ -90,6 +93,12 @@ class Controller {
   const TaskParameters& task() const { return task_; }
   const ControllerCounters& counters() const { return counters_; }
   void ResetCounters() { counters_ = ControllerCounters{}; }
+
+  /// The joint velocity the actuators are commanded to hold before the first Step(), e.g.
+  /// a simulation's start velocity or the last command sent before this controller took
+  /// over (n) [rad/s]. A controller that builds on its previous command (LC³ with the
+  /// commanded or filtered velocity source) starts from it; others ignore it.
+  virtual void SetCurrentCommand(const Eigen::VectorXd& dq_command) { (void)dq_command; }
 
  protected:
   /// Throws std::invalid_argument for bad parameters or limits.

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Jacobian damped least-squares baseline (SPEC §2.3):
+/// Jacobian damped least-squares baseline (the paper's comparison; docs/controllers.md):
 ///
 ///     q̇_u = J⁺ Ẋ_r + g N q̇_rn
 ///
@@ -15,6 +15,8 @@ namespace lc3sim::control {
 struct DlsParameters {
   TaskParameters task;
   double nullspace_gain = 1.0;  ///< g, scale of the joint-centring term [-]
+  /// N of the joint-centring term: kDamped (the paper's N = I − J⁺J) or kExact.
+  NullspaceProjector nullspace = NullspaceProjector::kDamped;
 };
 
 /// The DLS baseline controller.

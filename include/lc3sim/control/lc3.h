@@ -1,11 +1,13 @@
 #pragma once
 /// \file
-/// LC³, the linearly-constrained Cartesian controller (paper §II, SPEC §2.4–2.5).
+/// LC³, the linearly-constrained Cartesian controller (the paper's §II; the errata and the
+/// robust extensions are derived in docs/controllers.md).
 ///
-/// Each step, with J⁺ and N = I − J⁺J from the damped pseudo-inverse:
+/// Each step, with J⁺ the damped pseudo-inverse, N the nullspace projector and v the
+/// velocity the step builds on (q̇_a in the paper, see VelocitySource):
 ///
-///     Ẍ_r   = (Ẋ_r − J q̇_a) / Δt                       (§II-A, sign corrected)
-///     Δq̇_rn = q̇_rn − q̇_a                               (§II-B, q̇_rn of Eq. 17)
+///     Ẍ_r   = (Ẋ_r − J v) / Δt                         (§II-A, sign corrected)
+///     Δq̇_rn = q̇_rn − v                                 (§II-B, q̇_rn of Eq. 17)
 ///     M     = diag(sign(Ẍ_r)), sign(0) = +1             (§II-C)
 ///     X̃_r = M Ẍ_r,  J̃⁺ = J⁺ M                          (§II-C)
 ///
@@ -13,23 +15,28 @@
 ///     subject to c_min ≤ J̃⁺Δt X̃_u + (N Δq̇_rn) k ≤ c_max (Eqs. 10–12, 14)
 ///                0 ≤ X̃_u ≤ X̃_r,  0 ≤ k ≤ k_max          (§II-D)
 ///
-///     q̇_u = q̇_a + J⁺ Δt Ẍ_u + k N Δq̇_rn,  Ẍ_u = M X̃_u  (Eqs. 3, 4, 15)
+///     q̇_u = v + J⁺ Δt Ẍ_u + k N Δq̇_rn,  Ẍ_u = M X̃_u    (Eqs. 3, 4, 15)
 ///
 /// c_min/c_max take the tightest of the acceleration (6), velocity (7) and one-step
-/// position (9) bounds on Δq̇_u per joint. Mode kPaper is exactly that; when the LP is
-/// infeasible it commands q̇_u = 0, as the original implementation does.
+/// position (9) bounds on Δq̇_u per joint. Mode kPaper is exactly that, with v = q̇_a and
+/// N = I − J⁺J; when the LP is infeasible it commands q̇_u = 0, as the original does.
 ///
-/// Mode kRobust switches on three extensions (SPEC §2.5), each also settable alone:
+/// Mode kRobust switches on five extensions, each also settable alone:
 ///  - recovery: when a joint's bounds cannot contain Δq̇ = 0 (the state is outside its
 ///    velocity or position envelope), that joint's Δq̇ is fixed to the acceleration
 ///    limit that moves it back fastest, d₀; the LP then optimises over the rest, with
 ///    rows c_min − d₀ ≤ A x ≤ c_max − d₀, so x = 0 is always feasible.
-///  - viability: the next velocity v = q̇_a + Δq̇ must let the joint stop before its
-///    limit under the acceleration limit a (discrete form of Del Prete, RA-L 2018):
+///  - viability: the next velocity v + Δq̇ must let the joint stop before its limit
+///    under the acceleration limit a (discrete form of Del Prete, RA-L 2018):
 ///    q_a + vΔt + v²/(2a) ≤ q_max, i.e. v ≤ −aΔt + √(a²Δt² + 2a(q_max − q_a)),
 ///    and the mirror image at q_min; beyond a limit, v ≤ −√(2a(q_a − q_max)).
 ///  - direction objective: Ẍ_u = s Ẍ_r with 0 ≤ s ≤ 1, maximise s‖Ẍ_r‖² + C_u k, so the
 ///    commanded workspace acceleration keeps the direction of the desired one.
+///  - exact nullspace: N = I − J⁺_ε J (NullspaceProjector::kExact), so that the
+///    joint-centring column cannot move the task and the loop settles on its target.
+///  - commanded velocity source: v is the previous command (VelocitySource::kCommanded),
+///    so measurement noise is not fed back and a one-step delay does not halve the
+///    acceleration.
 
 #include <memory>
 
@@ -38,25 +45,54 @@
 
 namespace lc3sim::control {
 
-/// kPaper: §2.4 as written (errata fixed). kRobust: all §2.5 extensions on.
+/// kPaper: the paper as written (errata fixed). kRobust: every extension on.
 enum class Lc3Mode { kPaper, kRobust };
 /// kBox: per-axis box 0 ≤ X̃_u ≤ X̃_r (paper). kDirection: Ẍ_u = s Ẍ_r.
 enum class Lc3Objective { kBox, kDirection };
 
+/// The joint velocity v a step builds on: Ẍ_r = (Ẋ_r − J v)/Δt, the bounds of Eqs. (6),
+/// (7), (9) and viability are on q̇_u − v, and q̇_u = v + Δq̇_u (docs/controllers.md,
+/// "Velocity source").
+enum class VelocitySource {
+  /// v = q̇_a, the measurement (the paper's Eq. 4): measurement noise is fed back.
+  kMeasured,
+  /// v = the previous command, kept within `velocity_tolerance` of the measurement:
+  /// vᵢ = q̇_aᵢ + clamp(q̇_uᵢ[k−1] − q̇_aᵢ, −tol, tol). The acceleration bound then holds
+  /// for the command sequence the actuator sees (as ros2_control's joint limiters do);
+  /// the clamp is the guard for a joint that does not follow (blocked, saturated), and
+  /// every step where it acts is counted.
+  kCommanded,
+  /// An alpha filter whose prediction is the actuator model (a joint reaches its command
+  /// within a step): v = q̇_u[k−1] + α (q̇_a − q̇_u[k−1]), α = `velocity_filter_gain`.
+  /// α = 1 is kMeasured; smaller α passes α of the noise and corrects a joint that does
+  /// not follow geometrically, by the factor (1 − α) per step.
+  kFiltered,
+};
+
 const char* ToString(Lc3Mode mode);
 const char* ToString(Lc3Objective objective);
+/// "measured", "commanded" or "filtered".
+const char* ToString(VelocitySource source);
 
 /// LC³ parameters. Use Paper() or Robust() and adjust.
 struct Lc3Parameters {
   TaskParameters task;
   double nullspace_weight = 1.0;  ///< C_u, objective weight of k [-]
   double k_max = 1.0;             ///< upper bound of the nullspace gain k [-]
-  bool recovery = false;          ///< §2.5.1 always feasible
-  bool viability = false;         ///< §2.5.2 viable position limits
-  Lc3Objective objective = Lc3Objective::kBox;  ///< §2.5.3 direction preserving
+  bool recovery = false;          ///< always feasible
+  bool viability = false;         ///< viable position limits
+  Lc3Objective objective = Lc3Objective::kBox;  ///< direction preserving objective
+  /// N of the nullspace column: kDamped (paper) or kExact (robust).
+  NullspaceProjector nullspace = NullspaceProjector::kDamped;
+  VelocitySource velocity_source = VelocitySource::kMeasured;
+  /// kCommanded: largest trusted |previous command − measurement| per joint [rad/s]; set
+  /// it above the velocity noise (≥ 5σ). > 0.
+  double velocity_tolerance = 0.15;
+  /// kFiltered: α in (0, 1] [-].
+  double velocity_filter_gain = 0.1;
   LpBackend lp_backend = LpBackend::kLpSolve;
 
-  /// The paper's controller: no extensions, solved with lp_solve (SPEC §2.4).
+  /// The paper's controller: no extensions, solved with lp_solve as the original.
   static Lc3Parameters Paper();
   /// Every extension on, solved with the project's simplex (lp_solve on request).
   static Lc3Parameters Robust();
@@ -90,8 +126,19 @@ class Lc3Controller final : public Controller {
   const Eigen::VectorXd& last_lp_x_upper() const { return lp_x_upper_; }
   const Eigen::VectorXd& last_lp_solution() const { return lp_solution_; }
   double last_lp_optimum() const { return lp_optimum_; }
+  /// The velocity v the last step built on (see VelocitySource). (n) [rad/s]
+  const Eigen::VectorXd& last_velocity() const { return velocity_; }
+
+  /// The first step builds on `dq_command` instead of the measurement (n) [rad/s].
+  void SetCurrentCommand(const Eigen::VectorXd& dq_command) override;
+
+  /// Forgets the previous command (the next step starts from the measurement, as the
+  /// first one does unless SetCurrentCommand() is called) and resets the counters.
+  void Reset();
 
  private:
+  StepStatus ComputeCommand(const ControllerInput& input, ControllerOutput& output);
+  void ComputeVelocity(const ControllerInput& input);
   void ComputeJointBounds(const ControllerInput& input);
   void BuildLp();
 
@@ -101,6 +148,9 @@ class Lc3Controller final : public Controller {
   // Per-step scratch, sized once.
   Vector6d acceleration_reference_;  // Ẍ_r
   Vector6d sign_;                    // diagonal of M
+  Eigen::VectorXd velocity_;         // v
+  Eigen::VectorXd previous_command_; // q̇_u of the last step
+  bool has_previous_command_ = false;
   Eigen::VectorXd dq_rn_;            // Eq. (17)
   Eigen::VectorXd nullspace_step_;   // N Δq̇_rn
   Eigen::VectorXd c_min_, c_max_;    // Eqs. (10)–(11)

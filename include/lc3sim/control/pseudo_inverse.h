@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// Damped Jacobian pseudo-inverse J⁺ and nullspace projector N = I − J⁺J (SPEC §2.2).
+/// Damped Jacobian pseudo-inverse J⁺ and the nullspace projector N (docs/controllers.md,
+/// "Pseudo-inverse" and "Nullspace projector").
 
 #include <Eigen/Core>
 
@@ -23,30 +24,57 @@ enum class PseudoInverseMethod {
 /// "lu" or "svd".
 const char* ToString(PseudoInverseMethod method);
 
-/// Computes J⁺ (n × 6) for 6 × n Jacobians and projects onto the nullspace of J with
-/// N = I − J⁺J; buffers sized once.
+/// How the nullspace projector N is formed.
+enum class NullspaceProjector {
+  /// N = I − J⁺J with the task's J⁺ (the paper, §I-B). With the kLu J⁺ this is not a
+  /// projector onto the nullspace: J N = λ²(JJᵀ + λ²I)⁻¹ J ≠ 0, so nullspace motion
+  /// moves the task and a closed loop settles off its target.
+  kDamped,
+  /// N = I − J⁺_ε J with J⁺_ε the thresholded pseudo-inverse of kSvd at s_ε: J N = 0
+  /// wherever every singular value of J is ≥ s_ε, ‖J N‖ ≤ (2/3√3) s_ε ≈ 0.385 s_ε near a
+  /// singularity; N is symmetric with eigenvalues in [0, 1] and continuous in J. With
+  /// kSvd it is the same matrix as kDamped.
+  kExact,
+};
+
+/// "damped" or "exact".
+const char* ToString(NullspaceProjector projector);
+
+/// Computes J⁺ (n × 6) for 6 × n Jacobians and projects onto the nullspace of J; buffers
+/// sized once.
 class DampedPseudoInverse {
  public:
-  /// `damping` is λ (kLu), `singular_threshold` is s_ε (kSvd); the one in use must be > 0.
-  /// Throws std::invalid_argument otherwise.
+  /// `damping` is λ (kLu), `singular_threshold` is s_ε (kSvd, and kExact projection); the
+  /// ones in use must be > 0. Throws std::invalid_argument otherwise.
   DampedPseudoInverse(int dof, PseudoInverseMethod method, double damping,
-                      double singular_threshold);
+                      double singular_threshold,
+                      NullspaceProjector projector = NullspaceProjector::kDamped);
 
-  /// Recomputes pinv() (and the J that ProjectOntoNullspace uses) for J (6 × n). Never
-  /// allocates.
+  /// Recomputes pinv() and the projector for J (6 × n). Never allocates.
   void Compute(const Jacobian& J);
 
   const Eigen::MatrixXd& pinv() const { return pinv_; }  ///< J⁺ (n × 6)
-  /// out = N v = v − J⁺(J v): O(6n), without forming the n × n matrix N (which would cost
-  /// a 6n² product per step). `out` must not alias `v`. Never allocates.
+  /// out = N v, in O(6n) without forming the n × n matrix N: v − J⁺(J v) for kDamped,
+  /// v − Jᵀ W (J v) with W = U diag(1/max(sᵢ², s_ε²)) Uᵀ for kExact. `out` must not
+  /// alias `v`. Never allocates.
   void ProjectOntoNullspace(const Eigen::VectorXd& v, Eigen::VectorXd& out) const;
   PseudoInverseMethod method() const { return method_; }
+  NullspaceProjector projector() const { return projector_; }
+  /// kExact with kLu: true when the last Compute() proved every singular value ≥ s_ε and
+  /// took the Cholesky route to W = (JJᵀ)⁻¹ instead of the eigen-decomposition.
+  bool last_projection_was_well_conditioned() const { return well_conditioned_; }
 
  private:
+  using Matrix6d = Eigen::Matrix<double, 6, 6>;
+  void ComputeThresholdedWeight(const Matrix6d& JJt);
+
   PseudoInverseMethod method_;
+  NullspaceProjector projector_;
   double damping_;
   double singular_threshold_;
+  bool well_conditioned_ = false;
   Eigen::MatrixXd pinv_;
+  Matrix6d nullspace_weight_ = Matrix6d::Zero();  // W of kExact
   Jacobian jacobian_;  // the J of the last Compute()
   Jacobian scratch_;   // 6 × n
 };

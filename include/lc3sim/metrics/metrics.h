@@ -24,17 +24,28 @@ struct ViolationMagnitudes {
   double position = 0.0, velocity = 0.0, acceleration = 0.0;
 };
 
+/// How one group of signals used the joint limits over a run (README, "Metrics"):
+/// commanded (q_a + q̇_u Δt, q̇_u, (q̇_u − q̇_a)/Δt of Eq. 5), actual (the measured
+/// state), true (the simulated state, free of noise and delay) and command_change
+/// ((q̇_u[k] − q̇_u[k−1])/Δt, what the actuator sees; acceleration only).
+struct LimitUsage {
+  ViolationCounts violations;        ///< steps where some joint was beyond a limit
+  ViolationMagnitudes max_violation;  ///< largest amount beyond a limit
+  double peak_velocity_ratio = 0.0;      ///< max over steps, joints of value / limit [-]
+  double peak_acceleration_ratio = 0.0;  ///< the same for acceleration [-]
+};
+
 /// The metrics of one chain over one run.
 struct ChainMetrics {
   std::string chain, controller, mode, variant;
   bool converged = false;
   double convergence_time_s = std::numeric_limits<double>::quiet_NaN();  ///< NaN: never
+  /// First time from which the tip stays within the position tolerance of its final
+  /// position, on the final target [s]
+  double settling_time_s = 0.0;
   double final_position_error_m = 0.0;
   double final_orientation_error_rad = 0.0;
-  ViolationCounts commanded_violations, actual_violations;
-  ViolationMagnitudes commanded_max_violation, actual_max_violation;
-  double peak_ratio_commanded_velocity = 0.0, peak_ratio_commanded_acceleration = 0.0;
-  double peak_ratio_actual_velocity = 0.0, peak_ratio_actual_acceleration = 0.0;
+  LimitUsage commanded, actual, true_state, command_change;
   control::ControllerCounters counters;
   double controller_time_mean_us = 0.0, controller_time_p50_us = 0.0;
   double controller_time_p99_us = 0.0, controller_time_max_us = 0.0;
@@ -43,15 +54,16 @@ struct ChainMetrics {
   /// Mean over joints of |q_a − q_c| / ((q_max − q_min)/2) at the first and the last step:
   /// 0 when every joint is at its range centre, 1 when at a limit (Eq. 17's aim).
   double joint_centring_start = 0.0, joint_centring_final = 0.0;
-  std::vector<double> final_q;  ///< measured q_a at the last step [rad]
+  std::vector<double> final_q;  ///< simulated (true) q at the last step [rad]
 };
 
 /// Computes the metrics of `chain` (one of record.chains) as README.md defines them.
 ChainMetrics ComputeMetrics(const runner::RunRecord& record, const runner::ChainRecord& chain);
 
 /// trace.csv text: t, then per chain <chain>.q.<joint>, <chain>.dq.<joint>,
-/// <chain>.dq_cmd.<joint>, <chain>.pos_err, <chain>.ori_err, <chain>.ee_x/ee_y/ee_z,
-/// <chain>.status; one row per control step.
+/// <chain>.dq_cmd.<joint>, (when the measurement is not exact) <chain>.q_true.<joint>,
+/// <chain>.dq_true.<joint>, then <chain>.pos_err, <chain>.ori_err,
+/// <chain>.ee_x/ee_y/ee_z, <chain>.status; one row per control step.
 std::string TraceCsv(const runner::RunRecord& record);
 
 /// metrics.json text of a run (per chain as SPEC §6, plus run identity and sweep values).

@@ -30,6 +30,10 @@ struct ChainRecord {
   std::vector<double> q;       ///< measured q_a as given to the controller [rad]
   std::vector<double> dq;      ///< measured q̇_a as given to the controller [rad/s]
   std::vector<double> dq_cmd;  ///< commanded q̇_u [rad/s]
+  /// The simulated state, free of measurement noise and delay [rad], [rad/s]; equal to
+  /// q and dq when RunRecord::measurement_is_exact.
+  std::vector<double> true_q, true_dq;
+  // The tip, from the simulated (true) state:
   std::vector<double> position_error;     ///< |p_R − p_E| [m]
   std::vector<double> orientation_error;  ///< angle of R_Eᵀ R_R [rad]
   std::vector<Eigen::Vector3d> ee_position;  ///< tip position in world [m]
@@ -53,6 +57,8 @@ struct RunRecord {
   double dt = 0.0;
   unsigned seed = 0;
   std::vector<double> t;  ///< [s] per step
+  /// No noise, delay or injected fault: the controllers saw the simulated state itself.
+  bool measurement_is_exact = true;
   std::vector<ChainRecord> chains;
   bool failed = false;
   std::string failure;  ///< why the run failed, when it did
