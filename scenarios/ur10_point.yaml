@@ -29,9 +29,19 @@ controllers:
   - {name: lc3_robust, type: lc3, mode: robust}   # SPEC §2.5: recovery, viability, direction
   - {name: lc3_paper, type: lc3, mode: paper}     # the paper's LP (errata fixed)
   - {name: dls, type: dls}                        # damped least squares baseline
-  # lc3 options: recovery, viability (true/false), objective (box | direction), k_max (1),
-  #   nullspace_weight (C_u, 1), lp_backend (lpsolve | simplex; default: lpsolve in paper
-  #   mode as the paper, simplex in robust mode). dls: nullspace_gain (1).
+  # lc3 options (docs/controllers.md; defaults paper | robust):
+  #   recovery, viability: true/false (false | true)
+  #   objective: box | direction (box | direction)
+  #   nullspace: damped | exact (damped | exact): N = I - J+J with the damped J+, or the
+  #     exact projector that joint centring cannot move the task through
+  #   velocity_source: measured | commanded | filtered (measured | commanded): the joint
+  #     velocity each step builds on
+  #   velocity_tolerance: 0.25 [rad/s], how far (commanded) the previous command may be
+  #     trusted away from the measurement; set it above ~5x the velocity noise
+  #   velocity_filter_gain: 0.1, alpha of the filtered source, in (0, 1]
+  #   k_max: 1, nullspace_weight (C_u): 1
+  #   lp_backend: lpsolve | simplex (lpsolve | simplex)
+  # dls options: nullspace_gain (1), nullspace: damped | exact (damped).
 
 chains:
   - name: arm

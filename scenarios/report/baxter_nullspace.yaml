@@ -14,14 +14,14 @@ chains:
   - name: right
     base_link: base
     tip_link: right_hand
-    task: {gains: 2.0, damping: 0.02}
+    task: {gains: 2.0}
     start: {q: [0.08, -1.0, 1.19, 1.94, -0.67, 1.03, 0.5]}   # untucked
     targets:
       - {position: [0.15, -0.2, 0.15], frame: start}
   - name: left
     base_link: base
     tip_link: left_hand
-    task: {gains: 2.0, damping: 0.02}
+    task: {gains: 2.0}
     start: {q: [-0.08, -1.0, -1.19, 1.94, 0.67, 1.03, -0.5]}  # untucked
     targets:
       - {position: [0.15, 0.2, 0.15], frame: start}

@@ -22,14 +22,14 @@ chains:
   - name: right
     base_link: base
     tip_link: right_hand
-    task: {gains: 2.0, damping: 0.02}
+    task: {gains: 2.0}
     start: {q: [0.08, -1.0, 1.19, 1.94, -0.67, 1.03, 0.5], dq: [0, 0, 0, 0, 0, 0, 0]}  # untucked; swept
     targets:
       - {position: [0, 0, 0], frame: start}                     # replaced by the sweep
   - name: left
     base_link: base
     tip_link: left_hand
-    task: {gains: 2.0, damping: 0.02}
+    task: {gains: 2.0}
     start: {q: [-0.08, -1.0, -1.19, 1.94, 0.67, 1.03, -0.5], dq: [0, 0, 0, 0, 0, 0, 0]}
     targets:
       - {position: [0, 0, 0], frame: start}

@@ -36,6 +36,19 @@ class Lookup {
   double PeakCommandedAcceleration(const std::string& run, const std::string& chain) const {
     return Chain(run, chain)["peak_ratio"]["commanded"]["acceleration"].get<double>();
   }
+  // Peak acceleration / limit of the command sequence itself, (q̇_u[k] − q̇_u[k−1])/Δt.
+  double PeakCommandChange(const std::string& run, const std::string& chain) const {
+    return Chain(run, chain)["peak_ratio"]["command_change"]["acceleration"].get<double>();
+  }
+  double SettlingTime(const std::string& run, const std::string& chain) const {
+    return Chain(run, chain)["settling_time_s"].get<double>();
+  }
+  double Number(const std::string& run, const std::string& chain, const char* name) const {
+    return Chain(run, chain)[name].get<double>();
+  }
+  long long TrueViolations(const std::string& run, const std::string& chain, const char* quantity) const {
+    return Chain(run, chain)["violations"]["true"][quantity].get<long long>();
+  }
   // NaN when the chain did not converge.
   double ConvergenceTime(const std::string& run, const std::string& chain) const {
     const Json& c = Chain(run, chain);
@@ -70,6 +83,9 @@ struct FigureChain {
   const char* chain;
 };
 constexpr FigureChain kFigureChains[] = {{"ur10_point", "arm"}, {"baxter_mirror", "right"}, {"baxter_mirror", "left"}};
+
+// The Fig. 8 analogue: baxter_noisy's σ_q̇ = 0.002 rad/s grid point.
+const std::string kFig8 = "baxter_noisy-g001";
 
 // The peak commanded acceleration ratio of `variant` on every figure chain: the least, the
 // largest, and "ur10_point/arm <value>, …" with each value written by `write`.
@@ -119,19 +135,24 @@ std::vector<Claim> EvaluateClaims(const Evidence& evidence) {
     Claim c{"paper.similar_convergence_time", "paper Figs. 4–7, §III-A",
             "both LC³ and DLS converge to the target at approximately the same time", "", "", 0, false, 0.01, 0};
     double worst = 0.0;
-    bool all = true;
     std::string numbers;
     for (const FigureChain& f : kFigureChains) {
-      const double lc3 = at.ConvergenceTime(std::string(f.scenario) + "-lc3_paper", f.chain);
-      const double dls = at.ConvergenceTime(std::string(f.scenario) + "-dls", f.chain);
-      all = all && std::isfinite(lc3) && std::isfinite(dls);
-      worst = std::max(worst, lc3 / dls);
-      numbers += Format("%s%s/%s %.2f s against %.2f s", numbers.empty() ? "" : "; ", f.scenario, f.chain, lc3, dls);
+      const std::string lc3 = std::string(f.scenario) + "-lc3_paper", dls = std::string(f.scenario) + "-dls";
+      const double ratio = at.SettlingTime(lc3, f.chain) / at.SettlingTime(dls, f.chain);
+      worst = std::max(worst, ratio);
+      numbers += Format("%s%s/%s %.2f s against %.2f s (%.2f and %.2f mm off)", numbers.empty() ? "" : "; ",
+                        f.scenario, f.chain, at.SettlingTime(lc3, f.chain), at.SettlingTime(dls, f.chain),
+                        1e3 * at.Number(lc3, f.chain, "final_position_error_m"),
+                        1e3 * at.Number(dls, f.chain, "final_position_error_m"));
     }
-    c.metric = "largest convergence time of paper LC³ / DLS in Figs. 4, 6";
+    c.metric = "largest settling time of paper LC³ / DLS in Figs. 4, 6";
     c.value = worst;
-    c.reproduced = all && worst <= 1.25;
-    c.evidence = "paper LC³ against DLS: " + numbers + Format(" (at most %.2f×; \"about the same\" taken as ≤ 1.25×).", worst);
+    c.reproduced = worst <= 1.25;
+    c.evidence = "settling time (the tip within 1 mm of where it ends), paper LC³ against DLS: " + numbers +
+                 Format(" (at most %.2f×; \"about the same\" taken as ≤ 1.25×). Both use the paper's damped nullspace "
+                        "projector, which holds the tool off the target at the default λ = 0.05 (claim "
+                        "`robust.exact_nullspace`), so they are compared on settling, not on reaching 1 mm.",
+                        worst);
     claims.push_back(c);
   }
   {  // Figs. 5, 7 (b): both reach about the same configuration.
@@ -237,39 +258,43 @@ std::vector<Claim> EvaluateClaims(const Evidence& evidence) {
     Claim c{"paper.fig8_ramp_under_noise", "paper Fig. 8, §III-B",
             "on the physical robot (noise, delay) DLS still produces a large velocity spike while LC³ ramps", "", "",
             0, false, 1e-6, 0};
-    double lc3 = 0.0, dls = INFINITY;
+    // Each LC³ limits acceleration against the velocity it builds on: paper LC³ against
+    // the measurement (Eq. 5), robust LC³ against its previous command.
+    double paper = 0.0, robust = 0.0, dls = INFINITY;
     for (const char* chain : {"right", "left"}) {
-      lc3 = std::max(lc3, at.PeakCommandedAcceleration("baxter_noisy-g000-lc3_robust", chain));
-      lc3 = std::max(lc3, at.PeakCommandedAcceleration("baxter_noisy-g000-lc3_paper", chain));
-      dls = std::min(dls, at.PeakCommandedAcceleration("baxter_noisy-g000-dls", chain));
+      paper = std::max(paper, at.PeakCommandedAcceleration(kFig8 + "-lc3_paper", chain));
+      robust = std::max(robust, at.PeakCommandChange(kFig8 + "-lc3_robust", chain));
+      dls = std::min(dls, at.PeakCommandChange(kFig8 + "-dls", chain));
     }
-    c.metric = "largest peak commanded acceleration / limit of LC³ with noise and delay (baxter_noisy g000)";
-    c.value = lc3;
-    c.reproduced = lc3 <= 1.0 + 1e-6 && dls > 10.0;
-    c.evidence = Format("Baxter, σ_q = 0.5 mrad, σ_q̇ = 0.002 rad/s, one-step delay: LC³ (paper and robust) at most "
-                        "%.3f of the acceleration limit (relative to the measured velocity), DLS at least %.0f×.",
-                        lc3, dls);
+    c.metric = "largest peak acceleration / limit of LC³ with noise and delay (paper LC³: Eq. 5; robust: command to command)";
+    c.value = std::max(paper, robust);
+    c.reproduced = c.value <= 1.0 + 1e-6 && dls > 10.0;
+    c.evidence = Format("Baxter, σ_q = 0.5 mrad, σ_q̇ = 0.002 rad/s, one-step delay (baxter_noisy g001): paper LC³ at "
+                        "most %.3f of the acceleration limit relative to the measured velocity (Eq. 5), robust LC³ %.3f "
+                        "from one command to the next; DLS's commands change at least %.0f× the limit at the start.",
+                        paper, robust, dls);
     claims.push_back(c);
   }
   {  // Fig. 8: … while converging in similar time.
     Claim c{"paper.fig8_similar_convergence_time", "paper §III-B",
             "on the physical robot LC³ converges in similar time to DLS", "", "", 0, false, 0.01, 0};
-    double worst = 0.0;
-    bool all = true;
+    double worst = 0.0, robust = 0.0;
     std::string numbers;
-    for (const char* variant : {"lc3_paper", "lc3_robust"}) {
-      for (const char* chain : {"right", "left"}) {
-        const double lc3 = at.ConvergenceTime(std::string("baxter_noisy-g000-") + variant, chain);
-        const double dls = at.ConvergenceTime("baxter_noisy-g000-dls", chain);
-        all = all && std::isfinite(lc3) && std::isfinite(dls);
-        worst = std::max(worst, lc3 / dls);
-        numbers += Format("%s%s/%s %.2f s against %.2f s", numbers.empty() ? "" : "; ", variant, chain, lc3, dls);
-      }
+    for (const char* chain : {"right", "left"}) {
+      const double paper_time = at.SettlingTime(kFig8 + "-lc3_paper", chain);
+      const double dls_time = at.SettlingTime(kFig8 + "-dls", chain);
+      worst = std::max(worst, paper_time / dls_time);
+      robust = std::max(robust, at.SettlingTime(kFig8 + "-lc3_robust", chain) / at.SettlingTime(kFig8 + "-dls_exact", chain));
+      numbers += Format("%s%s %.2f s against %.2f s", numbers.empty() ? "" : "; ", chain, paper_time, dls_time);
     }
-    c.metric = "largest convergence time of LC³ / DLS with noise and delay (baxter_noisy g000, 3 mm)";
+    c.metric = "largest settling time of paper LC³ / DLS with noise and delay (baxter_noisy g001)";
     c.value = worst;
-    c.reproduced = all && worst <= 1.25;
-    c.evidence = numbers + Format(" (at most %.2f×).", worst);
+    c.reproduced = worst <= 1.25;
+    c.evidence = "settling times, paper LC³ against DLS: " + numbers +
+                 Format(" (at most %.2f×). Paper LC³ adds its step Δq̇ to a measured velocity one step old, so under the "
+                        "delay it accelerates at about half its limit. Robust LC³, building on its previous command, "
+                        "settles within %.2f× of DLS with the exact projector.",
+                        worst, robust);
     claims.push_back(c);
   }
   {  // §IV: acceleration-limited regardless of the initial state.
@@ -367,6 +392,76 @@ std::vector<Claim> EvaluateClaims(const Evidence& evidence) {
     c.evidence = "median path deviation, direction against box objective: " + numbers +
                  ". From a fast start the deviation is the braking excursion; the box brakes each workspace axis at "
                  "its own limit, the direction objective only as fast as the slowest allows.";
+    claims.push_back(c);
+  }
+  {  // The exact nullspace projector (docs/controllers.md).
+    Claim c{"robust.exact_nullspace", "docs/controllers.md, Nullspace projector",
+            "with the exact nullspace projector the loop settles on its target at the default damping; with the "
+            "paper's damped N = I − J⁺J joint centring holds the tool off it", "", "", 0, false, 1e-6, 0};
+    double worst = 0.0, worst_orientation = 0.0, damped_least = INFINITY;
+    std::string numbers;
+    for (const char* chain : {"ur10", "right", "left"}) {
+      const double exact = at.Number("nullspace_bias-lc3_robust", chain, "final_position_error_m");
+      const double damped = at.Number("nullspace_bias-robust_damped", chain, "final_position_error_m");
+      worst = std::max(worst, exact);
+      worst_orientation = std::max(worst_orientation, at.Number("nullspace_bias-lc3_robust", chain, "final_orientation_error_rad"));
+      damped_least = std::min(damped_least, damped);
+      numbers += Format("%s%s: robust LC³ %.2g m exact, %.2f mm damped; DLS %.2g m exact, %.2f mm damped",
+                        numbers.empty() ? "" : "; ", chain, exact, 1e3 * damped,
+                        at.Number("nullspace_bias-dls_exact", chain, "final_position_error_m"),
+                        1e3 * at.Number("nullspace_bias-dls", chain, "final_position_error_m"));
+    }
+    c.metric = "largest final position error of robust LC³ with the exact projector (nullspace_bias, λ = 0.05) [m]";
+    c.value = worst;
+    c.reproduced = worst <= 1e-5 && worst_orientation <= 1e-5 && damped_least > 100.0 * worst;
+    auto centring = [&](const char* run) {
+      return 0.5 * (at.Chain(run, "right")["joint_centring"]["final"].get<double>() +
+                    at.Chain(run, "left")["joint_centring"]["final"].get<double>());
+    };
+    c.evidence = "final position error after 8 s at λ = 0.05 (nullspace_bias): " + numbers +
+                 Format(". Largest orientation error with the exact projector %.2g rad. The damped projector's "
+                        "offset is the centring motion it lets into the task: Baxter's joints end %.4f from their "
+                        "centres with it, %.4f with the exact one (joint_centring.final, robust LC³).",
+                        worst_orientation, centring("nullspace_bias-robust_damped"), centring("nullspace_bias-lc3_robust"));
+    claims.push_back(c);
+  }
+  {  // The commanded velocity source under noise and delay (docs/controllers.md).
+    Claim c{"robust.noise_and_delay", "docs/controllers.md, Velocity source",
+            "building on its previous command, robust LC³ converges within 1 mm with no true position or "
+            "acceleration violation for velocity noise up to σ_q̇ = 0.02 rad/s with a one-step delay, within 1.25× "
+            "DLS's time", "", "", 0, false, 0.01, 0};
+    double worst = 0.0;
+    long long violations = 0;
+    bool converged = true;
+    for (int g = 0; g < 5; ++g) {  // σ_q̇ ≤ 0.02 rad/s
+      const std::string point = Format("baxter_noisy-g%03d-", g);
+      for (const char* chain : {"right", "left"}) {
+        const Json& robust = at.Chain(point + "lc3_robust", chain);
+        converged = converged && robust["converged"].get<bool>();
+        violations += at.TrueViolations(point + "lc3_robust", chain, "position") +
+                      at.TrueViolations(point + "lc3_robust", chain, "acceleration");
+        if (robust["converged"].get<bool>()) {
+          worst = std::max(worst, robust["convergence_time_s"].get<double>() /
+                                      at.SettlingTime(point + "dls_exact", chain));
+        }
+      }
+    }
+    const std::string loud = "baxter_noisy-g004-";
+    c.metric = "largest convergence time of robust LC³ / DLS (exact projector), σ_q̇ ≤ 0.02 rad/s with delay";
+    c.value = worst;
+    c.reproduced = converged && violations == 0 && worst <= 1.25;
+    c.evidence = Format(
+        "baxter_noisy, σ_q = 0.5 mrad, one-step delay, σ_q̇ from 0 to 0.02 rad/s: robust LC³ converges in every case, "
+        "at most %.2f× DLS's time, with %lld steps beyond a true position or acceleration limit. At σ_q̇ = 0.02 rad/s "
+        "it ends %.3f mm from the target; feeding the measurement back instead (robust_measured) ends %.0f mm off "
+        "with %lld steps beyond a position limit; the alpha filter ends %.3f mm off with %lld steps beyond the true "
+        "acceleration limit; paper LC³ ends %.0f mm off.",
+        worst, violations, 1e3 * at.Number(loud + "lc3_robust", "right", "final_position_error_m"),
+        1e3 * at.Number(loud + "robust_measured", "right", "final_position_error_m"),
+        at.TrueViolations(loud + "robust_measured", "right", "position"),
+        1e3 * at.Number(loud + "robust_filtered", "right", "final_position_error_m"),
+        at.TrueViolations(loud + "robust_filtered", "right", "acceleration"),
+        1e3 * at.Number(loud + "lc3_paper", "right", "final_position_error_m"));
     claims.push_back(c);
   }
   return claims;

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <set>
 
 #include "lc3sim/bench/bench.h"
@@ -10,6 +11,7 @@
 #include "lc3sim/figures/bench_chart.h"
 #include "lc3sim/figures/figure.h"
 #include "lc3sim/render/image.h"
+#include "lc3sim/render/plot.h"
 #include "lc3sim/report/statistics.h"
 #include "report/format.h"
 
@@ -26,12 +28,15 @@ struct FigureFile {
   const char* name;  ///< output name and render/<name>.yaml
   const char* caption;
 };
+// The Fig. 8 analogue's runs: baxter_noisy at σ_q̇ = 0.002 rad/s.
+const std::string kFig8Prefix = "baxter_noisy-g001-";
+
 const FigureFile kFigures[] = {
     {"fig4", "Fig. 4: UR10 to a point from the zero configuration; q_a (top) and q̇_u (bottom), DLS left, LC³ right."},
     {"fig5", "Fig. 5: UR10, LC³ left and DLS right, (a) at DLS's start spike, (b) converged."},
     {"fig6", "Fig. 6: Baxter right arm to a mirrored point from the untucked pose; DLS left, LC³ right."},
     {"fig7", "Fig. 7: Baxter, right arm LC³ and left arm DLS, (a) at the start, (b) converged."},
-    {"fig8", "Fig. 8 analogue: Baxter with measurement noise and a one-step delay; q_a, q̇_a, q̇_u; DLS left, LC³ right."},
+    {"fig8", "Fig. 8 analogue: Baxter with measurement noise and a one-step delay; q_a, q̇_a, q̇_u; DLS, paper LC³, robust LC³."},
 };
 
 
@@ -52,18 +57,20 @@ const Json& ChainOf(const std::map<std::string, Json>& runs, const std::string& 
   return found->second["chains"][chain];
 }
 
-// Key numbers beside Figs. 4–8: one row per run chain.
+// Key numbers beside Figs. 4–8: one row per run chain. The commanded acceleration is Eq. (5)'s,
+// against the measured velocity; the command change is from one command to the next.
 std::string KeyNumbers(const std::map<std::string, Json>& runs, const std::vector<std::pair<std::string, std::string>>& rows) {
   std::string md =
-      "| run | chain | peak commanded acceleration / limit | peak q̇_u / limit | converged at | final position error |\n"
-      "|---|---|---|---|---|---|\n";
+      "| run | chain | peak commanded acceleration / limit | peak command change / limit | peak q̇_u / limit | "
+      "converged at | final position error |\n|---|---|---|---|---|---|---|\n";
   for (const auto& [run, chain] : rows) {
     const Json& c = ChainOf(runs, run, chain);
     const double t = c["converged"].get<bool>() ? c["convergence_time_s"].get<double>() : std::nan("");
-    md += Format("| `%s` | %s | %s | %.2f | %s | %.2f mm |\n", run.c_str(), chain.c_str(),
+    md += Format("| `%s` | %s | %s | %s | %.2f | %s | %s mm |\n", run.c_str(), chain.c_str(),
                  Number(c["peak_ratio"]["commanded"]["acceleration"].get<double>()).c_str(),
+                 Number(c["peak_ratio"]["command_change"]["acceleration"].get<double>()).c_str(),
                  c["peak_ratio"]["commanded"]["velocity"].get<double>(), Seconds(t).c_str(),
-                 1e3 * c["final_position_error_m"].get<double>());
+                 Number(1e3 * c["final_position_error_m"].get<double>()).c_str());
   }
   return md;
 }
@@ -98,6 +105,94 @@ std::string StatisticsTables(const std::vector<GroupStatistics>& groups, const s
   return md + "\n" + task;
 }
 
+// baxter_noisy's noise sweep: its controllers, and per grid point σ_q̇ [rad/s] and run prefix.
+const char* const kNoiseVariants[] = {"dls", "dls_exact", "lc3_paper", "lc3_robust", "robust_measured", "robust_filtered"};
+struct NoisePoint {
+  double sigma;
+  std::string prefix;  // "baxter_noisy-g003-"
+};
+std::vector<NoisePoint> NoisePoints(const std::map<std::string, Json>& runs) {
+  std::vector<NoisePoint> points;
+  for (int g = 0;; ++g) {
+    const std::string prefix = Format("baxter_noisy-g%03d-", g);
+    const auto found = runs.find(prefix + "dls");
+    if (found == runs.end()) break;
+    points.push_back({found->second["sweep"]["sim.noise.dq"].get<double>(), prefix});
+  }
+  return points;
+}
+
+// One quantity of the right arm per σ_q̇ (rows) and controller (columns).
+std::string NoiseTable(const std::map<std::string, Json>& runs, const std::string& title,
+                       const std::function<std::string(const Json&)>& cell) {
+  std::string md = "| " + title + " |";
+  std::string rule = "|---|";
+  for (const char* variant : kNoiseVariants) {
+    md += Format(" %s |", variant);
+    rule += "---|";
+  }
+  md += "\n" + rule + "\n";
+  for (const NoisePoint& point : NoisePoints(runs)) {
+    md += Format("| %g |", point.sigma);
+    for (const char* variant : kNoiseVariants) md += " " + cell(ChainOf(runs, point.prefix + variant, "right")) + " |";
+    md += "\n";
+  }
+  return md + "\n";
+}
+
+std::string NoiseSweepTables(const std::map<std::string, Json>& runs) {
+  auto steps = [](const char* group, const char* quantity) {
+    return [=](const Json& c) { return Format("%lld", c["violations"][group][quantity].get<long long>()); };
+  };
+  return NoiseTable(runs, "σ_q̇ [rad/s] \\ final error [mm]",
+                    [](const Json& c) { return Number(1e3 * c["final_position_error_m"].get<double>()); }) +
+         NoiseTable(runs, "σ_q̇ [rad/s] \\ converged at",
+                    [](const Json& c) {
+                      return Seconds(c["converged"].get<bool>() ? c["convergence_time_s"].get<double>() : std::nan(""));
+                    }) +
+         NoiseTable(runs, "σ_q̇ [rad/s] \\ steps beyond the true acceleration limit", steps("true", "acceleration")) +
+         NoiseTable(runs, "σ_q̇ [rad/s] \\ steps beyond a true position limit", steps("true", "position"));
+}
+
+// The same four quantities against log σ_q̇, one line per controller.
+render::Image RenderNoiseSweep(const std::map<std::string, Json>& runs) {
+  const std::vector<NoisePoint> points = NoisePoints(runs);
+  struct Panel {
+    const char* title;
+    const char* y_label;
+    std::function<double(const Json&)> value;
+  };
+  const Panel panels[] = {
+      {"final position error", "log_{10} error [m]",
+       [](const Json& c) { return std::log10(std::max(1e-9, c["final_position_error_m"].get<double>())); }},
+      {"convergence time (1 mm)", "t [s]",
+       [](const Json& c) { return c["converged"].get<bool>() ? c["convergence_time_s"].get<double>() : std::nan(""); }},
+      {"steps beyond the true acceleration limit", "steps",
+       [](const Json& c) { return c["violations"]["true"]["acceleration"].get<double>(); }},
+      {"steps beyond a true position limit", "steps",
+       [](const Json& c) { return c["violations"]["true"]["position"].get<double>(); }},
+  };
+  std::vector<render::LinePlot> plots;
+  for (const Panel& panel : panels) {
+    render::LinePlot plot;
+    plot.title = panel.title;
+    plot.x_label = "log_{10} σ_{q̇} [rad/s]   (σ_{q̇} = 0 drawn at −3)";
+    plot.y_label = panel.y_label;
+    for (const char* variant : kNoiseVariants) {
+      render::PlotSeries series;
+      series.name = variant;
+      for (const NoisePoint& point : points) {
+        series.xs.push_back(point.sigma > 0.0 ? std::log10(point.sigma) : -3.0);
+        series.ys.push_back(panel.value(ChainOf(runs, point.prefix + variant, "right")));
+      }
+      plot.series.push_back(series);
+    }
+    plots.push_back(plot);
+  }
+  return render::RenderPlotGrid(2, 2, plots, 1600, 1100,
+                                "Baxter right arm with 0.5 mrad position noise and a one-step delay, against the velocity noise");
+}
+
 std::string EscapeCell(std::string text) {
   for (size_t at = text.find('|'); at != std::string::npos; at = text.find('|', at + 2)) text.replace(at, 1, "\\|");
   return text;
@@ -128,7 +223,7 @@ ReportResult GenerateReport(const ReportOptions& options) {
   batch::RequireWritableFolder(options.output_dir);
   // A report from an earlier generation must not sit beside this one's runs if this one is
   // interrupted: its files go first.
-  std::vector<std::string> stale = {"report.md", "claims.json", "statistics.csv", "bench.json", "fig3.png"};
+  std::vector<std::string> stale = {"report.md", "claims.json", "statistics.csv", "bench.json", "fig3.png", "noise.png"};
   for (const FigureFile& f : kFigures) stale.push_back(std::string(f.name) + ".png");
   for (const std::string& file : stale) {
     std::error_code ignored;
@@ -226,25 +321,22 @@ ReportResult GenerateReport(const ReportOptions& options) {
   md += "\n## Fig. 8 analogue: Baxter with measurement noise and delay\n\n"
         "The paper's Fig. 8 is the physical Baxter. `scenarios/report/baxter_noisy.yaml` adds what a real arm adds to "
         "the mirror experiment: Gaussian noise on the measured joint positions (0.5 mrad) and velocities, and a "
-        "one-step delay. g000 has σ_q̇ = 0.002 rad/s (twice the velocity change q̈_max Δt = 0.001 rad/s the "
-        "acceleration limit allows per step), g001 σ_q̇ = 0.02 rad/s. Acceleration is measured against the "
-        "measured velocity, so DLS's noise-free command counts as violating on almost every step.\n\n![Fig. 8](fig8.png)\n\n";
-  md += KeyNumbers(evidence.runs, {{"baxter_noisy-g000-dls", "right"}, {"baxter_noisy-g000-lc3_paper", "right"},
-                                   {"baxter_noisy-g000-lc3_robust", "right"}, {"baxter_noisy-g001-dls", "right"},
-                                   {"baxter_noisy-g001-lc3_paper", "right"}, {"baxter_noisy-g001-lc3_robust", "right"}});
-  {
-    const Json& quiet = ChainOf(evidence.runs, "baxter_noisy-g000-lc3_robust", "right");
-    const Json& loud = ChainOf(evidence.runs, "baxter_noisy-g001-lc3_robust", "right");
-    md += Format("\nAs the paper notes, LC³'s command carries the noise because it feeds the measured velocity back "
-                 "(q̇_u = q̇_a + …). The delay costs it time: it adds its step Δq̇ ≤ q̈_max Δt to a velocity one "
-                 "step old, so the arm accelerates at about half the limit and converges later than DLS (claim "
-                 "`paper.fig8_similar_convergence_time`). Beyond the paper: at σ_q̇ = 0.02 rad/s, twenty times what one step may correct, "
-                 "the fed-back noise random-walks the arm: robust LC³ ends %.0f mm from the target (%.1f mm at "
-                 "σ_q̇ = 0.002 rad/s) and measures %lld steps beyond a position limit. DLS, which ignores the measured "
-                 "velocity, is not affected.\n\n",
-                 1e3 * loud["final_position_error_m"].get<double>(), 1e3 * quiet["final_position_error_m"].get<double>(),
-                 loud["violations"]["actual"]["position"].get<long long>());
-  }
+        "one-step delay. The figure is its g001, σ_q̇ = 0.002 rad/s, twice the velocity change q̈_max Δt = "
+        "0.001 rad/s the acceleration limit allows per step. Paper LC³ feeds the measured velocity back "
+        "(q̇_u = q̇_a + Δq̇), so its command carries the noise, as the paper notes; robust LC³ builds on its previous "
+        "command and its command is smooth. Errors and violations are of the simulated (true) state.\n\n"
+        "![Fig. 8](fig8.png)\n\n";
+  md += KeyNumbers(evidence.runs, {{kFig8Prefix + "dls", "right"}, {kFig8Prefix + "lc3_paper", "right"},
+                                   {kFig8Prefix + "lc3_robust", "right"}});
+  md += "\n### Velocity noise sweep\n\nThe same experiment from σ_q̇ = 0 to 0.05 rad/s, right arm: DLS "
+        "(`dls_exact` with the exact nullspace projector), paper LC³, and robust LC³ with each velocity source "
+        "(`lc3_robust` builds on its previous command, `robust_measured` on the measurement, `robust_filtered` on an "
+        "alpha filter with α = 0.1). Fed back, noise larger than one step's correction random-walks the arm into its "
+        "limits; the filter passes a tenth of it into the command, whose change then exceeds the limit whenever the "
+        "controller accelerates at it; the previous command carries none. DLS is feed-forward: its position-noise "
+        "driven command changes violate the acceleration limit throughout, at every noise level.\n\n"
+        "![noise sweep](noise.png)\n\n" + NoiseSweepTables(evidence.runs);
+  render::WritePng((out / "noise.png").string(), RenderNoiseSweep(evidence.runs));
 
   md += "## Where paper LC³ breaks, and robust LC³ beside it\n\n";
   {

@@ -86,8 +86,8 @@ struct Lc3Parameters {
   NullspaceProjector nullspace = NullspaceProjector::kDamped;
   VelocitySource velocity_source = VelocitySource::kMeasured;
   /// kCommanded: largest trusted |previous command − measurement| per joint [rad/s]; set
-  /// it above the velocity noise (≥ 5σ). > 0.
-  double velocity_tolerance = 0.15;
+  /// it above the velocity noise (≥ 5σ; the default covers σ up to 0.05 rad/s). > 0.
+  double velocity_tolerance = 0.25;
   /// kFiltered: α in (0, 1] [-].
   double velocity_filter_gain = 0.1;
   LpBackend lp_backend = LpBackend::kLpSolve;
