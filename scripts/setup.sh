@@ -18,7 +18,8 @@ packages=(
   libcli11-dev nlohmann-json3-dev      # command line and JSON
 )
 
-# Extra packages for optional jobs (scripts/fuzz.sh adds clang and its fuzzer runtime).
+# Extra packages for optional jobs (scripts/fuzz.sh adds clang and its fuzzer runtime,
+# scripts/scaleout_test.sh GNU parallel, munge and Slurm).
 read -r -a extra <<< "${EXTRA_PACKAGES:-}"
 packages+=("${extra[@]}")
 
@@ -39,7 +40,19 @@ if [ "$(id -u)" -ne 0 ]; then
   command -v sudo >/dev/null || { echo "setup: need root or sudo to install: ${missing[*]}" >&2; exit 2; }
   sudo_cmd=(sudo)
 fi
+# No package may start its service while it is installed (munge and the Slurm daemons
+# would, on a machine with an init system; in a container their postinst can hang or
+# fail): a policy-rc.d that denies every start, for the install only. A machine that has
+# its own keeps it; ours carries a marker, so one left by an interrupted run is ours too.
+policy=/usr/sbin/policy-rc.d marker="# lc3sim setup.sh: no service starts during the install"
+if [ ! -e "$policy" ] || grep -qxF "$marker" "$policy"; then
+  trap '"${sudo_cmd[@]}" rm -f "$policy"' EXIT
+  printf '#!/bin/sh\n%s\nexit 101\n' "$marker" | "${sudo_cmd[@]}" tee "$policy" >/dev/null
+  "${sudo_cmd[@]}" chmod 755 "$policy"
+fi
+
 echo "setup: installing ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-"${sudo_cmd[@]}" apt-get update -q
-"${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+# env, not export: sudo drops the caller's environment.
+apt=("${sudo_cmd[@]}" env DEBIAN_FRONTEND=noninteractive apt-get)
+"${apt[@]}" update -q
+"${apt[@]}" install -y -q --no-install-recommends "${missing[@]}"
