@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # The test command of the README (and of CI): installs missing packages, builds, runs
 # every unit test, runs the shipped scenario batch and checks its metrics against the
-# committed baseline (exit 3 on a regression), generates the report (lc3sim report) and
-# checks its claims against the same baseline, then runs the loaders', controllers' and
-# simulation's tests again under AddressSanitizer + UndefinedBehaviorSanitizer. Tests
-# that need ../shared skip with a message where it is absent.
+# committed baseline (exit 3 on a regression), runs it again in shards through GNU parallel
+# and a one-node Slurm job array and checks the merged shards equal it
+# (scripts/scaleout_test.sh), generates the report (lc3sim report) and checks its claims
+# against the same baseline, then runs the loaders', controllers' and simulation's tests
+# again under AddressSanitizer + UndefinedBehaviorSanitizer. Tests that need ../shared
+# skip with a message where it is absent.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh
@@ -16,6 +18,9 @@ rm -rf build/ci-run
 ./build/lc3sim run scenarios -o build/ci-run -j "$(nproc)" > build/ci-run.log
 grep -E '^[0-9]+ runs' build/ci-run.log
 ./build/lc3sim check build/ci-run --baseline results/baseline.json
+
+# README "Running sweeps on a cluster": the same batch sharded, merged, compared with build/ci-run.
+./scripts/scaleout_test.sh build/ci-run
 
 echo "== lc3sim report: its claims against results/baseline.json"
 rm -rf build/ci-report
