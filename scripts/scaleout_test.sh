@@ -107,14 +107,15 @@ munge_works() { munge -n -S "$socket" | unmunge -S "$socket"; }
 controller_up() { [[ $(scontrol ping) == *"is UP"* ]]; }
 
 write_slurm_conf() {
-  local user
-  user=$(id -un)
+  local user controller_port node_port
+  user=$(id -un) controller_port=$(free_port) node_port=$(free_port)
+  while [ "$node_port" = "$controller_port" ]; do node_port=$(free_port); done
   cat > "$SLURM_CONF" <<EOF
 # A one-node cluster on localhost for scripts/scaleout_test.sh; every daemon runs as $user.
 ClusterName=lc3sim-scaleout
 SlurmctldHost=$node(127.0.0.1)
-SlurmctldPort=$(free_port)
-SlurmdPort=$(free_port)
+SlurmctldPort=$controller_port
+SlurmdPort=$node_port
 SlurmUser=$user
 SlurmdUser=$user
 AuthType=auth/munge
