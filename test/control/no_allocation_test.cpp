@@ -1,4 +1,4 @@
-// A controller step allocates no heap memory (STYLE §3): every malloc is counted while
+// A controller step allocates no heap memory (docs/architecture.md): every malloc is counted while
 // steps run over varied states, including recovery, infeasible and invalid-input steps.
 #include <gtest/gtest.h>
 
@@ -38,11 +38,26 @@ TEST_F(NoAllocationTest, DlsStepAllocatesNothing) {
   for (const auto& loaded : {scenario::LoadChain("ur10", "base_link", "tool0"),
                              scenario::LoadChain("baxter", "base", "right_hand")}) {
     for (PseudoInverseMethod method : {PseudoInverseMethod::kLu, PseudoInverseMethod::kSvd}) {
-      DlsParameters parameters;
-      parameters.task.pseudo_inverse = method;
-      DlsController dls(parameters, loaded.limits);
-      EXPECT_EQ(AllocationsDuringSteps(dls, loaded), 0) << ToString(method);
+      for (NullspaceProjector projector : {NullspaceProjector::kDamped, NullspaceProjector::kExact}) {
+        DlsParameters parameters;
+        parameters.task.pseudo_inverse = method;
+        parameters.nullspace = projector;
+        DlsController dls(parameters, loaded.limits);
+        EXPECT_EQ(AllocationsDuringSteps(dls, loaded), 0) << ToString(method) << " " << ToString(projector);
+      }
     }
+  }
+}
+
+// Every velocity source, and the exact projector on both of its routes (the near-singular
+// states take the eigen-decomposition).
+TEST_F(NoAllocationTest, RobustLc3StepAllocatesNothingWithEveryVelocitySource) {
+  const auto loaded = scenario::LoadChain("baxter", "base", "right_hand");
+  for (VelocitySource source : {VelocitySource::kMeasured, VelocitySource::kCommanded, VelocitySource::kFiltered}) {
+    Lc3Parameters parameters = Lc3Parameters::Robust();
+    parameters.velocity_source = source;
+    Lc3Controller lc3(parameters, loaded.limits);
+    EXPECT_EQ(AllocationsDuringSteps(lc3, loaded), 0) << ToString(source);
   }
 }
 
