@@ -12,9 +12,9 @@ namespace lc3sim::cli {
 void AddFkCommand(CLI::App& app, FkOptions& options) {
   CLI::App* fk = app.add_subcommand(
       "fk", "Print the 4×4 pose of a tip link in a base link's frame (%.17g, 4 lines)");
-  fk->add_option("robot", options.robot, "built-in robot (ur10, baxter) or a URDF path")
+  fk->add_option("robot", options.robot, "built-in robot (" + scenario::BuiltinRobotNames() + ") or a URDF path")
       ->required();
-  fk->add_option("--tip", options.tip, "tip link, e.g. tool0 or right_hand")->required();
+  fk->add_option("--tip", options.tip, "tip link, e.g. tool0, right_hand or panda_link8")->required();
   fk->add_option("--base", options.base, "base link (default: the URDF's root link)");
   fk->add_option("--q", options.q, "joint values [rad], comma-separated, base → tip")
       ->required();

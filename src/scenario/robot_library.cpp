@@ -16,7 +16,13 @@ std::string RobotsDirectory() {
   return LC3SIM_DEFAULT_ROBOTS_DIR;
 }
 
-std::vector<std::string> BuiltinRobots() { return {"baxter", "ur10"}; }
+std::vector<std::string> BuiltinRobots() { return {"baxter", "panda", "ur10"}; }
+
+std::string BuiltinRobotNames() {
+  std::string names;
+  for (const std::string& name : BuiltinRobots()) names += (names.empty() ? "" : ", ") + name;
+  return names;
+}
 
 static bool IsBuiltin(const std::string& robot) {
   for (const std::string& name : BuiltinRobots()) {
@@ -81,9 +87,7 @@ LoadedChain LoadChain(const std::string& robot, const std::string& base_link,
                       const std::string& tip_link) {
   const std::string urdf = ResolveUrdfPath(robot);
   if (!IsBuiltin(robot) && !fs::exists(urdf)) {
-    std::string names;
-    for (const std::string& name : BuiltinRobots()) names += (names.empty() ? "" : ", ") + name;
-    throw InputError(robot, 0, "", "no such URDF file, and not a built-in robot (" + names + ")");
+    throw InputError(robot, 0, "", "no such URDF file, and not a built-in robot (" + BuiltinRobotNames() + ")");
   }
   kinematics::RobotModel model = kinematics::LoadUrdf(urdf);
   const std::string base =

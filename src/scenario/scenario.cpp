@@ -290,7 +290,7 @@ Scenario ParseScenario(const YamlReader& reader, const YAML::Node& root, const s
     reader.AllowKeys(r, field, {"name", "model", "position", "rpy"});
     RobotSpec robot;
     robot.line = YamlReader::Line(r);
-    if (!r["model"]) reader.Fail(r, Join(field, "model"), "missing (ur10, baxter or a URDF path)");
+    if (!r["model"]) reader.Fail(r, Join(field, "model"), "missing (" + BuiltinRobotNames() + " or a URDF path)");
     const std::string model = reader.String(r["model"], Join(field, "model"));
     robot.name = r["name"] ? Name(reader, r["name"], Join(field, "name")) : model;
     for (const RobotSpec& other : scenario.robots) {
@@ -300,7 +300,7 @@ Scenario ParseScenario(const YamlReader& reader, const YAML::Node& root, const s
     const bool builtin = std::find(builtins.begin(), builtins.end(), model) != builtins.end();
     robot.model = builtin || fs::path(model).is_absolute() ? model : (folder / model).string();
     if (!builtin && !fs::exists(robot.model)) {
-      reader.Fail(r["model"], Join(field, "model"), "unknown robot: not a built-in (ur10, baxter) and no such URDF file, got '" + model + "'");
+      reader.Fail(r["model"], Join(field, "model"), "unknown robot: not a built-in (" + BuiltinRobotNames() + ") and no such URDF file, got '" + model + "'");
     }
     if (r["position"]) robot.X_W_root.translation() = Vector3(reader, r["position"], Join(field, "position"));
     if (r["rpy"]) robot.X_W_root.linear() = RollPitchYaw(Vector3(reader, r["rpy"], Join(field, "rpy")));

@@ -15,8 +15,12 @@ namespace lc3sim::scenario {
 /// Folder of the built-in robots: $LC3SIM_ROBOTS_DIR if set, else the source tree's robots/.
 std::string RobotsDirectory();
 
-/// Names of the built-in robots ("baxter", "ur10").
+/// Names of the built-in robots ("baxter", "panda", "ur10"): the UR10 and Baxter of the
+/// paper and a Franka Emika Panda (7 DOF, redundant); see README "Robots".
 std::vector<std::string> BuiltinRobots();
+
+/// The built-in names for messages and help texts: "baxter, panda, ur10".
+std::string BuiltinRobotNames();
 
 /// A built-in name → its URDF path; anything else is taken as a URDF path.
 std::string ResolveUrdfPath(const std::string& robot);
