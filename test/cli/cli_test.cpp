@@ -51,6 +51,23 @@ TEST(CliTest, FkOfBaxterRightHand) {
   EXPECT_EQ(ParseMatrix(result.output).size(), 4u);
 }
 
+TEST(CliTest, FkOfPandaFlangeAtZeroFromTheRootLink) {
+  const auto result = RunLc3sim("fk panda --tip panda_link8 --q 0,0,0,0,0,0,0");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const auto T = ParseMatrix(result.output);
+  ASSERT_EQ(T.size(), 4u) << result.output;
+  // upright: (a7, 0, d1 + d3 + d5 − d_flange), flange pointing down
+  EXPECT_NEAR(T[0][3], 0.088, 1e-12);
+  EXPECT_NEAR(T[1][3], 0.0, 1e-12);
+  EXPECT_NEAR(T[2][3], 0.926, 1e-12);
+  EXPECT_NEAR(T[2][2], -1.0, 1e-12);
+}
+
+TEST(CliTest, FkHelpListsTheBuiltInRobots) {
+  const auto result = RunLc3sim("fk --help");
+  EXPECT_NE(result.output.find("baxter, panda, ur10"), std::string::npos) << result.output;
+}
+
 TEST(CliTest, FkWithWrongJointCountExitsTwoNamingTheField) {
   const auto result = RunLc3sim("fk ur10 --tip tool0 --q 0,0,0");
   EXPECT_EQ(result.exit_code, 2);

@@ -43,6 +43,8 @@ const std::vector<InvalidCase> kCases = {
     {"unknown top-level key", {{1, "colour: red"}}, ":1: colour: unknown key"},
     {"unknown nested key", {{9, "    start: {q: [0, 0, 0, 0, 0, 0], ddq: [1]}"}}, ":9: chains[0].start.ddq: unknown key"},
     {"unknown robot", {{4, "  - {name: ur10, model: ur11}"}}, ":4: robots[0].model: unknown robot"},
+    {"unknown robot names the built-ins", {{4, "  - {name: ur10, model: ur11}"}},
+     ":4: robots[0].model: unknown robot: not a built-in (baxter, panda, ur10)"},
     {"unknown link", {{8, "    tip_link: tool9"}}, ":8: chains[0].tip_link: unknown link 'tool9'"},
     {"negative dt", {{2, "sim: {dt: -0.001, duration: 0.05}"}}, ":2: sim.dt: must be > 0, got -0.001"},
     {"min > max limits", {{12, "    limits: {q_min: [1, 0, 0, 0, 0, 0], q_max: [0, 1, 1, 1, 1, 1]}"}},

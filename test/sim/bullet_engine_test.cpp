@@ -319,19 +319,79 @@ TEST(BulletEngineTest, GravityPullsHorizontalUr10DownWhenMotorsHaveNoEffort) {
   EXPECT_LT(engine->LinkWorldPose(robot, tool).translation().z(), z0 - 0.05);
 }
 
-TEST(BulletEngineTest, FullEffortHoldsHorizontalUr10WithZeroCommand) {
-  const RobotModel ur10 = LoadBuiltin("ur10");
+// Largest |dq| [rad/s] and |q − q0| [rad] over 2 s at rest from q0 with a zero command.
+std::pair<double, double> MotionWithZeroCommand(const RobotModel& model, const std::vector<double>& q0) {
   auto engine = MakeBullet();
-  const int robot = engine->AddRobot(ur10, Eigen::Isometry3d::Identity());
-  const Trajectory trajectory = RunCommands(*engine, robot, ur10, 2000, nullptr);
+  const int robot = engine->AddRobot(model, Eigen::Isometry3d::Identity());
+  const std::vector<double> zero(model.joints().size(), 0.0);
+  engine->SetState(robot, q0, zero);
+  const Trajectory trajectory = RunCommands(*engine, robot, model, 2000, nullptr);
   double max_speed = 0.0, max_drift = 0.0;
   for (size_t step = 0; step < trajectory.q.size(); ++step) {
-    max_speed = std::max(max_speed, MaxDifference(trajectory.dq[step], std::vector<double>(ur10.joints().size(), 0.0)));
-    max_drift = std::max(max_drift, MaxDifference(trajectory.q[step], std::vector<double>(ur10.joints().size(), 0.0)));
+    max_speed = std::max(max_speed, MaxDifference(trajectory.dq[step], zero));
+    max_drift = std::max(max_drift, MaxDifference(trajectory.q[step], q0));
   }
+  return {max_speed, max_drift};
+}
+
+TEST(BulletEngineTest, FullEffortHoldsHorizontalUr10WithZeroCommand) {
+  const RobotModel ur10 = LoadBuiltin("ur10");
+  const auto [max_speed, max_drift] = MotionWithZeroCommand(ur10, std::vector<double>(ur10.joints().size(), 0.0));
   std::cout << "UR10 held: max |dq| " << max_speed << " rad/s, max |q| " << max_drift << " rad\n";
   EXPECT_LT(max_speed, 1e-12);
   EXPECT_LT(max_drift, 1e-12);
+}
+
+// --- Panda: a 7-DOF arm with primitive-geometry inertials ------------------------------------
+
+// Franka's ready pose, per URDF joint (fixed joints 0).
+std::vector<double> PandaReadyPose(const RobotModel& panda) {
+  const double ready[7] = {0, -M_PI / 4, 0, -3 * M_PI / 4, 0, M_PI / 2, M_PI / 4};
+  std::vector<double> q(panda.joints().size(), 0.0);
+  for (int i = 0; i < 7; ++i) q[panda.FindJoint("panda_joint" + std::to_string(i + 1))] = ready[i];
+  return q;
+}
+
+TEST(BulletEngineTest, PandaLinkPosesMatchForwardKinematics) {
+  const RobotModel panda = LoadBuiltin("panda");
+  EXPECT_LT(MaxFkError(panda, Eigen::Isometry3d::Identity(), 5), 1e-9);
+  EXPECT_LT(MaxFkError(panda, SomePlacement(), 6), 1e-9);
+}
+
+TEST(BulletEngineTest, GravityPullsPandaDownWhenMotorsHaveNoEffort) {
+  const RobotModel panda = test::WithEffort(LoadBuiltin("panda"), 1e-9);
+  const auto [max_speed, max_drift] = MotionWithZeroCommand(panda, PandaReadyPose(panda));
+  EXPECT_GT(max_drift, 0.05);
+  EXPECT_GT(max_speed, 0.1);
+}
+
+TEST(BulletEngineTest, FullEffortHoldsPandaAtTheReadyPoseWithZeroCommand) {
+  const RobotModel panda = LoadBuiltin("panda");
+  const auto [max_speed, max_drift] = MotionWithZeroCommand(panda, PandaReadyPose(panda));
+  std::cout << "Panda held: max |dq| " << max_speed << " rad/s, max |q - q_ready| " << max_drift << " rad\n";
+  EXPECT_LT(max_speed, 1e-12);
+  EXPECT_LT(max_drift, 1e-12);
+}
+
+TEST(BulletEngineTest, PandaFollowsFeasibleCommandsWithinOneStep) {
+  const RobotModel panda = LoadBuiltin("panda");
+  auto engine = MakeBullet();
+  const int robot = engine->AddRobot(panda, Eigen::Isometry3d::Identity());
+  const CommandSequence commands(panda, 37);
+  std::vector<double> command(panda.joints().size()), q = PandaReadyPose(panda), dq(command.size());
+  commands.Fill(0, 1e-3, command);
+  engine->SetState(robot, q, command);
+  double worst = 0.0;
+  for (int step = 0; step < 2000; ++step) {
+    commands.Fill(step, 1e-3, command);
+    engine->SetVelocityCommand(robot, command);
+    engine->Step();
+    engine->GetState(robot, q, dq);
+    worst = std::max(worst, MaxDifference(dq, command));
+  }
+  std::cout << "Panda tracking: max |dq - dq_command| " << worst << " rad/s\n";
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_EQ(engine->solver_fallbacks(), 0);
 }
 
 TEST(BulletEngineTest, Ur10FollowsFeasibleCommandsWithinOneStep) {
@@ -375,6 +435,8 @@ void ExpectBitIdenticalRuns(const RobotModel& model) {
 TEST(BulletEngineTest, IdenticalUr10RunsAreBitIdentical) { ExpectBitIdenticalRuns(LoadBuiltin("ur10")); }
 
 TEST(BulletEngineTest, IdenticalBaxterRunsAreBitIdentical) { ExpectBitIdenticalRuns(LoadBuiltin("baxter")); }
+
+TEST(BulletEngineTest, IdenticalPandaRunsAreBitIdentical) { ExpectBitIdenticalRuns(LoadBuiltin("panda")); }
 
 TEST(BulletEngineTest, SetStateFullyDeterminesTheFuture) {
   // no hidden state: a world that already ran, reset to a state, continues exactly like
@@ -562,15 +624,17 @@ double StepsPerSecond(const RobotModel& model, int robots) {
 }
 
 TEST(BulletEngineTest, BuiltInRobotsLoadAndStepAndReportSpeed) {
-  const RobotModel ur10 = LoadBuiltin("ur10"), baxter = LoadBuiltin("baxter");
+  const RobotModel ur10 = LoadBuiltin("ur10"), baxter = LoadBuiltin("baxter"), panda = LoadBuiltin("panda");
   const double ur10_rate = StepsPerSecond(ur10, 1);
   const double two_ur10_rate = StepsPerSecond(ur10, 2);
   const double baxter_rate = StepsPerSecond(baxter, 1);
+  const double panda_rate = StepsPerSecond(panda, 1);
   std::cout << "steps per second (incl. command and read-back): UR10 " << ur10_rate << ", two UR10s "
-            << two_ur10_rate << ", Baxter " << baxter_rate << "\n";
+            << two_ur10_rate << ", Baxter " << baxter_rate << ", Panda " << panda_rate << "\n";
   ::testing::Test::RecordProperty("ur10_steps_per_second", std::to_string(ur10_rate));
   ::testing::Test::RecordProperty("two_ur10_steps_per_second", std::to_string(two_ur10_rate));
   ::testing::Test::RecordProperty("baxter_steps_per_second", std::to_string(baxter_rate));
+  ::testing::Test::RecordProperty("panda_steps_per_second", std::to_string(panda_rate));
 }
 
 TEST(BulletEngineTest, StepDoesNotAllocate) {
