@@ -19,7 +19,7 @@ sim:
 
 robots:
   - name: ur10                   # instance name (default: the model)
-    model: ur10                  # built-in (ur10, baxter) or a URDF path relative to this file
+    model: ur10                  # built-in (ur10, baxter, panda) or a URDF path relative to this file
     position: [0, 0, 0]          # root link in world [m]
     rpy: [0, 0, 0]               # [rad]
 

@@ -154,7 +154,7 @@ TEST_F(InvalidScenarioTest, ShippedScenariosAreValid) {
   const auto result = test::RunLc3sim("validate " + std::string(LC3SIM_SOURCE_DIR) + "/scenarios");
   EXPECT_EQ(result.exit_code, 0) << result.output;
   for (const char* name : {"ur10_point", "baxter_mirror", "ur10_fast_start", "baxter_joint_limits",
-                           "ur10_singularity", "ur10_waypoints"}) {
+                           "ur10_singularity", "ur10_waypoints", "panda_point"}) {
     EXPECT_NE(result.output.find(std::string(name) + ".yaml"), std::string::npos) << name;
   }
 }
