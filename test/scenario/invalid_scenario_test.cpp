@@ -43,6 +43,8 @@ const std::vector<InvalidCase> kCases = {
     {"unknown top-level key", {{1, "colour: red"}}, ":1: colour: unknown key"},
     {"unknown nested key", {{9, "    start: {q: [0, 0, 0, 0, 0, 0], ddq: [1]}"}}, ":9: chains[0].start.ddq: unknown key"},
     {"unknown robot", {{4, "  - {name: ur10, model: ur11}"}}, ":4: robots[0].model: unknown robot"},
+    {"unknown robot names the built-ins", {{4, "  - {name: ur10, model: ur11}"}},
+     ":4: robots[0].model: unknown robot: not a built-in (baxter, panda, ur10)"},
     {"unknown link", {{8, "    tip_link: tool9"}}, ":8: chains[0].tip_link: unknown link 'tool9'"},
     {"negative dt", {{2, "sim: {dt: -0.001, duration: 0.05}"}}, ":2: sim.dt: must be > 0, got -0.001"},
     {"min > max limits", {{12, "    limits: {q_min: [1, 0, 0, 0, 0, 0], q_max: [0, 1, 1, 1, 1, 1]}"}},
@@ -152,7 +154,7 @@ TEST_F(InvalidScenarioTest, ShippedScenariosAreValid) {
   const auto result = test::RunLc3sim("validate " + std::string(LC3SIM_SOURCE_DIR) + "/scenarios");
   EXPECT_EQ(result.exit_code, 0) << result.output;
   for (const char* name : {"ur10_point", "baxter_mirror", "ur10_fast_start", "baxter_joint_limits",
-                           "ur10_singularity", "ur10_waypoints"}) {
+                           "ur10_singularity", "ur10_waypoints", "panda_point"}) {
     EXPECT_NE(result.output.find(std::string(name) + ".yaml"), std::string::npos) << name;
   }
 }
