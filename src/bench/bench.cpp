@@ -90,10 +90,10 @@ std::vector<ControllerInput> RandomStates(const scenario::LoadedChain& loaded, i
       q_reference[i] = std::clamp(input.q[i] + 0.3 * unit(rng), lo, hi);
     }
     kinematics::ForwardKinematics(loaded.chain, q_reference, data);
-    input.X_WR = data.X_BT;
+    input.X_BR = data.X_BT;
     kinematics::ForwardKinematics(loaded.chain, input.q, data);
     kinematics::ComputeJacobian(loaded.chain, data);
-    input.X_WE = data.X_BT;
+    input.X_BE = data.X_BT;
     input.J = data.J_BT_B;
     states.push_back(input);
   }

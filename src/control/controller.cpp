@@ -1,8 +1,10 @@
 #include "lc3sim/control/controller.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace lc3sim::control {
 
@@ -34,12 +36,31 @@ Controller::Controller(const TaskParameters& task, const JointLimits& limits)
     throw std::invalid_argument("controller: gains must be finite and ≥ 0");
   }
   if (limits.q_min.size() == 0) throw std::invalid_argument("controller: chain has no joints");
+  if (const std::string problem = kinematics::CheckLimits(limits, limits.size()); !problem.empty()) {
+    throw std::invalid_argument("controller: " + problem);
+  }
+}
+
+StepStatus Controller::Step(const ControllerInput& input, ControllerOutput& output) noexcept {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  const Eigen::Index n = dof();
+  StepStatus status;
+  if (input.q.size() != n || input.dq.size() != n || input.J.cols() != n || output.dq_command.size() != n) {
+    ++counters_.steps;
+    ++counters_.invalid_input;
+    status = output.status = StepStatus::kInvalidInput;
+  } else {
+    status = ComputeStep(input, output);
+  }
+  output.step_duration_us = std::chrono::duration<double, std::micro>(Clock::now() - start).count();
+  return status;
 }
 
 void ComputeReferenceVelocity(const TaskParameters& task, const ControllerInput& input,
                               ControllerOutput& output) {
-  output.pose_error = PoseError(input.X_WE, input.X_WR, task.pose_error);
-  output.V_reference = input.V_WR_feedforward + task.gains.cwiseProduct(output.pose_error);
+  output.pose_error = PoseError(input.X_BE, input.X_BR, task.pose_error);
+  output.V_reference = input.V_BR_feedforward + task.gains.cwiseProduct(output.pose_error);
 }
 
 void JointCentringVelocity(const JointLimits& limits, const Eigen::VectorXd& q,
@@ -57,8 +78,8 @@ void JointCentringVelocity(const JointLimits& limits, const Eigen::VectorXd& q,
 
 bool IsFinite(const ControllerInput& input) {
   return input.q.allFinite() && input.dq.allFinite() && input.J.allFinite() &&
-         input.X_WE.matrix().allFinite() && input.X_WR.matrix().allFinite() &&
-         input.V_WR_feedforward.allFinite();
+         input.X_BE.matrix().allFinite() && input.X_BR.matrix().allFinite() &&
+         input.V_BR_feedforward.allFinite();
 }
 
 void BrakingCommand(const JointLimits& limits, double dt, const Eigen::VectorXd& dq,

@@ -67,18 +67,6 @@ Lc3Controller::Lc3Controller(const Lc3Parameters& parameters, const JointLimits&
       pseudo_inverse_(limits.size(), parameters.task.pseudo_inverse, parameters.task.damping,
                       parameters.task.singular_threshold, parameters.nullspace) {
   const int n = limits.size();
-  for (int i = 0; i < n; ++i) {
-    const bool ordered = limits.q_min[i] <= limits.q_max[i] && limits.dq_min[i] <= 0.0 &&
-                         limits.dq_max[i] >= 0.0 && limits.ddq_min[i] < 0.0 &&
-                         limits.ddq_max[i] > 0.0;
-    const bool finite = std::isfinite(limits.dq_min[i]) && std::isfinite(limits.dq_max[i]) &&
-                        std::isfinite(limits.ddq_min[i]) && std::isfinite(limits.ddq_max[i]);
-    if (!ordered || !finite) {
-      throw std::invalid_argument("lc3: limits of joint " + std::to_string(i) +
-                                  " need q_min ≤ q_max, dq_min ≤ 0 ≤ dq_max and finite "
-                                  "ddq_min < 0 < ddq_max");
-    }
-  }
   if (!(parameters.k_max >= 0.0) || !std::isfinite(parameters.k_max)) {
     throw std::invalid_argument("lc3: k_max must be finite and ≥ 0");
   }
@@ -232,7 +220,7 @@ void Lc3Controller::ComputeVelocity(const ControllerInput& input) {
   if (guarded) ++counters_.velocity_fallbacks;
 }
 
-StepStatus Lc3Controller::Step(const ControllerInput& input, ControllerOutput& output) noexcept {
+StepStatus Lc3Controller::ComputeStep(const ControllerInput& input, ControllerOutput& output) noexcept {
   const StepStatus status = ComputeCommand(input, output);
   previous_command_ = output.dq_command;
   has_previous_command_ = output.dq_command.allFinite();

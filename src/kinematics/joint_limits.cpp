@@ -29,7 +29,13 @@ JointLimits LimitsFromChain(const ChainModel& chain) {
 }
 
 std::string CheckLimits(const JointLimits& limits, const ChainModel& chain) {
-  const int n = chain.dof();
+  std::vector<std::string> names;
+  for (const ChainJoint& joint : chain.joints()) names.push_back(joint.name);
+  return CheckLimits(limits, chain.dof(), names);
+}
+
+std::string CheckLimits(const JointLimits& limits, int dof, const std::vector<std::string>& joint_names) {
+  const int n = dof;
   const Eigen::VectorXd* all[] = {&limits.q_min,   &limits.q_max,   &limits.dq_min,
                                   &limits.dq_max,  &limits.ddq_min, &limits.ddq_max};
   for (const Eigen::VectorXd* v : all) {
@@ -40,7 +46,9 @@ std::string CheckLimits(const JointLimits& limits, const ChainModel& chain) {
   }
   for (int i = 0; i < n; ++i) {
     std::ostringstream where;
-    where << "joint " << i << " (" << chain.joints()[i].name << "): ";
+    where << "joint " << i;
+    if (i < static_cast<int>(joint_names.size())) where << " (" << joint_names[i] << ")";
+    where << ": ";
     auto problem = [&](const char* what, double lo, double hi) {
       std::ostringstream out;
       out.precision(17);

@@ -1,3 +1,3 @@
 lc3sim_module(runner
-  SOURCES run.cpp
+  SOURCES run.cpp world.cpp reference.cpp measurement.cpp
   DEPENDS lc3sim::scenario lc3sim::sim lc3sim::control)

@@ -204,8 +204,8 @@ std::vector<ControllerSpec> ParseControllers(const YamlReader& reader, const YAM
   return controllers;
 }
 
-control::TaskParameters ParseTask(const YamlReader& reader, const YAML::Node& node,
-                                  const std::string& field, double dt) {
+control::TaskParameters ParseTaskParameters(const YamlReader& reader, const YAML::Node& node,
+                                            const std::string& field, double dt) {
   control::TaskParameters task;
   task.dt = dt;
   if (!node) return task;
@@ -237,12 +237,16 @@ control::TaskParameters ParseTask(const YamlReader& reader, const YAML::Node& no
   return task;
 }
 
-// Robot models by URDF path, loaded once per process: a sweep re-parses its scenario for
+// Robot models by URDF path, loaded once per process: a sweep parses its scenario for
 // every point, and a batch names the same robots in many files. Files do not change
 // while lc3sim runs. Failures are not cached, so each bad file reports its own error.
+struct CachedRobot {
+  std::shared_ptr<const kinematics::RobotModel> model;
+  bool checked_for_dynamics = false;
+};
 struct ModelCache {
   std::mutex mutex;
-  std::map<std::string, std::shared_ptr<const kinematics::RobotModel>> models;
+  std::map<std::string, CachedRobot> robots;
 };
 
 ModelCache& SharedModelCache() {
@@ -252,20 +256,223 @@ ModelCache& SharedModelCache() {
 
 std::shared_ptr<const kinematics::RobotModel> CachedModel(const std::string& urdf_path, bool dynamics) {
   ModelCache& cache = SharedModelCache();
-  std::shared_ptr<const kinematics::RobotModel> model;
+  CachedRobot robot;
   {
     std::lock_guard<std::mutex> lock(cache.mutex);
-    const auto found = cache.models.find(urdf_path);
-    if (found != cache.models.end()) model = found->second;
+    if (const auto found = cache.robots.find(urdf_path); found != cache.robots.end()) robot = found->second;
   }
-  if (!model) {
-    model = std::make_shared<const kinematics::RobotModel>(kinematics::LoadUrdf(urdf_path));
-    std::lock_guard<std::mutex> lock(cache.mutex);
-    cache.models.emplace(urdf_path, model);
-  }
+  if (!robot.model) robot.model = std::make_shared<const kinematics::RobotModel>(kinematics::LoadUrdf(urdf_path));
   // Dynamics needs positive mass on every moving body: say so now, not mid-batch.
-  if (dynamics) sim::ValidateForDynamics(*model, sim::BuildBodyTree(*model));
-  return model;
+  if (dynamics && !robot.checked_for_dynamics) {
+    sim::ValidateForDynamics(*robot.model, sim::BuildBodyTree(*robot.model));
+    robot.checked_for_dynamics = true;
+  }
+  std::lock_guard<std::mutex> lock(cache.mutex);
+  CachedRobot& stored = cache.robots[urdf_path];
+  if (!stored.model) stored.model = robot.model;
+  stored.checked_for_dynamics |= robot.checked_for_dynamics;
+  return stored.model;
+}
+
+using ModelsByRobot = std::map<std::string, std::shared_ptr<const kinematics::RobotModel>>;
+
+// `robots[i]`: the instance, its model resolved (built-in, or a URDF beside the scenario)
+// and loaded through the cache.
+RobotSpec ParseRobot(const YamlReader& reader, const YAML::Node& r, const std::string& field,
+                     const Scenario& scenario) {
+  reader.AllowKeys(r, field, {"name", "model", "position", "rpy"});
+  RobotSpec robot;
+  robot.line = YamlReader::Line(r);
+  if (!r["model"]) reader.Fail(r, Join(field, "model"), "missing (" + BuiltinRobotNames() + " or a URDF path)");
+  const std::string model = reader.String(r["model"], Join(field, "model"));
+  robot.name = r["name"] ? Name(reader, r["name"], Join(field, "name")) : model;
+  for (const RobotSpec& other : scenario.robots) {
+    if (other.name == robot.name) reader.Fail(r, Join(field, "name"), "duplicate robot name '" + robot.name + "'");
+  }
+  const std::vector<std::string> builtins = BuiltinRobots();
+  const bool builtin = std::find(builtins.begin(), builtins.end(), model) != builtins.end();
+  const fs::path folder = fs::path(reader.file()).parent_path();
+  robot.model = builtin || fs::path(model).is_absolute() ? model : (folder / model).string();
+  if (!builtin && !fs::exists(robot.model)) {
+    reader.Fail(r["model"], Join(field, "model"),
+                "unknown robot: not a built-in (" + BuiltinRobotNames() + ") and no such URDF file, got '" + model + "'");
+  }
+  if (r["position"]) robot.X_W_root.translation() = Vector3(reader, r["position"], Join(field, "position"));
+  if (r["rpy"]) robot.X_W_root.linear() = RollPitchYaw(Vector3(reader, r["rpy"], Join(field, "rpy")));
+  try {
+    robot.robot_model = CachedModel(ResolveUrdfPath(robot.model), scenario.sim.engine == Engine::kBullet);
+  } catch (const InputError& error) {
+    reader.Fail(r["model"], Join(field, "model"), std::string("cannot load the robot: ") + error.what());
+  } catch (const std::invalid_argument& error) {
+    reader.Fail(r["model"], Join(field, "model"), std::string("cannot simulate the robot: ") + error.what());
+  }
+  return robot;
+}
+
+void ParseRobots(const YamlReader& reader, const YAML::Node& root, Scenario& scenario) {
+  const YAML::Node robots = root["robots"];
+  if (!robots) reader.Fail(root, "robots", "missing: a scenario needs at least one robot");
+  reader.RequireSequence(robots, "robots");
+  if (robots.size() == 0) reader.Fail(robots, "robots", "expected at least one robot");
+  for (size_t i = 0; i < robots.size(); ++i) {
+    scenario.robots.push_back(ParseRobot(reader, robots[i], Index("robots", i), scenario));
+  }
+  // measurement faults name a joint of some robot
+  for (size_t i = 0; i < scenario.sim.faults.size(); ++i) {
+    const bool known = std::any_of(scenario.robots.begin(), scenario.robots.end(), [&](const RobotSpec& robot) {
+      return robot.robot_model->FindJoint(scenario.sim.faults[i].joint) >= 0;
+    });
+    if (!known) {
+      const YAML::Node node = root["sim"]["faults"][i]["joint"];
+      reader.Fail(node, Join(Index("sim.faults", i), "joint"), "no robot has a joint '" + scenario.sim.faults[i].joint + "'");
+    }
+  }
+}
+
+// The chain's name, robot, base and tip, cut from the robot's model.
+kinematics::ChainModel ParseChainIdentity(const YamlReader& reader, const YAML::Node& c, const std::string& field,
+                                          const Scenario& scenario, ChainSpec& chain) {
+  if (!c["name"]) reader.Fail(c, Join(field, "name"), "missing");
+  chain.name = Name(reader, c["name"], Join(field, "name"));
+  for (const ChainSpec& other : scenario.chains) {
+    if (other.name == chain.name) reader.Fail(c["name"], Join(field, "name"), "duplicate chain name '" + chain.name + "'");
+  }
+  if (c["robot"]) {
+    chain.robot = reader.String(c["robot"], Join(field, "robot"));
+  } else if (scenario.robots.size() == 1) {
+    chain.robot = scenario.robots[0].name;
+  } else {
+    reader.Fail(c, Join(field, "robot"), "missing (the scenario has several robots)");
+  }
+  const auto robot = std::find_if(scenario.robots.begin(), scenario.robots.end(),
+                                  [&](const RobotSpec& r) { return r.name == chain.robot; });
+  if (robot == scenario.robots.end()) reader.Fail(c["robot"], Join(field, "robot"), "no robot named '" + chain.robot + "' in robots");
+  for (const char* key : {"base_link", "tip_link"}) {
+    if (!c[key]) reader.Fail(c, Join(field, key), "missing");
+  }
+  chain.base_link = reader.String(c["base_link"], Join(field, "base_link"));
+  chain.tip_link = reader.String(c["tip_link"], Join(field, "tip_link"));
+  std::optional<kinematics::ChainModel> model;
+  try {
+    model = kinematics::MakeChain(*robot->robot_model, chain.base_link, chain.tip_link);
+  } catch (const InputError& error) {
+    const bool on_joint = error.field().rfind("joint[", 0) == 0;
+    const char* key = on_joint || error.field() != "base_link" ? "tip_link" : "base_link";
+    reader.Fail(on_joint ? c : c[key], Join(field, key), error.problem());
+  }
+  if (model->dof() == 0) {
+    reader.Fail(c["tip_link"], Join(field, "tip_link"), "the chain " + chain.base_link + " → " + chain.tip_link + " has no moving joint");
+  }
+  // The same link frame for one robot's chains keeps their world frames consistent.
+  for (const ChainSpec& other : scenario.chains) {
+    if (other.robot == chain.robot && other.base_link != chain.base_link) {
+      reader.Fail(c["base_link"], Join(field, "base_link"), "chains of one robot must share a base link ('" + other.base_link + "')");
+    }
+  }
+  return std::move(*model);
+}
+
+void ParseStartAndLimits(const YamlReader& reader, const YAML::Node& c, const std::string& field, int n,
+                         ChainSpec& chain) {
+  chain.start_q.assign(n, 0.0);
+  chain.start_dq.assign(n, 0.0);
+  if (const YAML::Node start = c["start"]) {
+    reader.AllowKeys(start, Join(field, "start"), {"q", "dq"});
+    if (start["q"]) chain.start_q = reader.Numbers(start["q"], Join(field, "start.q"), n);
+    if (start["dq"]) chain.start_dq = reader.Numbers(start["dq"], Join(field, "start.dq"), n);
+  }
+  const YAML::Node limits = c["limits"];
+  if (!limits) return;
+  const std::string f = Join(field, "limits");
+  reader.AllowKeys(limits, f, {"q_min", "q_max", "dq_max", "ddq_max"});
+  if (limits["q_min"]) chain.limits.q_min = JointValues(reader, limits["q_min"], Join(f, "q_min"), n);
+  if (limits["q_max"]) chain.limits.q_max = JointValues(reader, limits["q_max"], Join(f, "q_max"), n);
+  for (const char* key : {"dq_max", "ddq_max"}) {
+    if (!limits[key]) continue;
+    std::vector<double> values = JointValues(reader, limits[key], Join(f, key), n);
+    for (size_t j = 0; j < values.size(); ++j) {
+      if (!(values[j] > 0.0)) reader.Fail(limits[key], Join(f, key), "must be > 0, got " + std::to_string(values[j]));
+    }
+    (std::string(key) == "dq_max" ? chain.limits.dq_max : chain.limits.ddq_max) = values;
+  }
+  // min > max is checked once the robot's own limits are merged in (ParseChain).
+}
+
+Target ParseTarget(const YamlReader& reader, const YAML::Node& node, const std::string& f) {
+  reader.AllowKeys(node, f, {"position", "rpy", "frame", "hold"});
+  Target target;
+  if (!node["position"]) reader.Fail(node, Join(f, "position"), "missing");
+  target.position = Vector3(reader, node["position"], Join(f, "position"));
+  if (node["rpy"]) target.rpy = Vector3(reader, node["rpy"], Join(f, "rpy"));
+  if (node["frame"]) {
+    target.frame = Choice(reader, node["frame"], Join(f, "frame"), {"start", "world"}) == "start" ? Target::Frame::kStart
+                                                                                                  : Target::Frame::kWorld;
+  }
+  if (node["hold"]) target.hold = NonNegative(reader, node["hold"], Join(f, "hold"));
+  return target;
+}
+
+CircleReference ParseCircle(const YamlReader& reader, const YAML::Node& circle, const std::string& f) {
+  reader.AllowKeys(circle, f, {"center", "normal", "period", "ramp"});
+  CircleReference reference;
+  if (!circle["center"]) reader.Fail(circle, Join(f, "center"), "missing");
+  reference.center_offset = Vector3(reader, circle["center"], Join(f, "center"));
+  if (reference.center_offset.norm() < 1e-6) {
+    reader.Fail(circle["center"], Join(f, "center"), "the circle needs a radius: center must differ from the start position");
+  }
+  if (circle["normal"]) {
+    reference.normal = Vector3(reader, circle["normal"], Join(f, "normal"));
+    if (reference.normal.norm() < 1e-9) reader.Fail(circle["normal"], Join(f, "normal"), "must not be zero");
+    reference.normal.normalize();
+  }
+  if (circle["period"]) reference.period = Positive(reader, circle["period"], Join(f, "period"));
+  if (circle["ramp"]) reference.ramp = NonNegative(reader, circle["ramp"], Join(f, "ramp"));
+  return reference;
+}
+
+// Targets or a circle, and the convergence tolerances.
+void ParseTask(const YamlReader& reader, const YAML::Node& c, const std::string& field, ChainSpec& chain) {
+  if (c["targets"] && c["circle"]) reader.Fail(c["circle"], Join(field, "circle"), "give targets or circle, not both");
+  if (const YAML::Node targets = c["targets"]) {
+    reader.RequireSequence(targets, Join(field, "targets"));
+    if (targets.size() == 0) reader.Fail(targets, Join(field, "targets"), "expected at least one target");
+    for (size_t t = 0; t < targets.size(); ++t) {
+      chain.targets.push_back(ParseTarget(reader, targets[t], Index(Join(field, "targets"), t)));
+    }
+  }
+  if (const YAML::Node circle = c["circle"]) chain.circle = ParseCircle(reader, circle, Join(field, "circle"));
+  if (const YAML::Node convergence = c["convergence"]) {
+    const std::string f = Join(field, "convergence");
+    reader.AllowKeys(convergence, f, {"position", "orientation"});
+    if (convergence["position"]) chain.position_tolerance = Positive(reader, convergence["position"], Join(f, "position"));
+    if (convergence["orientation"]) chain.orientation_tolerance = Positive(reader, convergence["orientation"], Join(f, "orientation"));
+  }
+}
+
+ChainSpec ParseChain(const YamlReader& reader, const YAML::Node& c, const std::string& field, const Scenario& scenario) {
+  reader.AllowKeys(c, field, {"name", "robot", "base_link", "tip_link", "controller", "task",
+                              "start", "limits", "targets", "circle", "convergence"});
+  ChainSpec chain;
+  chain.line = YamlReader::Line(c);
+  kinematics::ChainModel model = ParseChainIdentity(reader, c, field, scenario, chain);
+  if (c["controller"]) {
+    chain.controller = reader.String(c["controller"], Join(field, "controller"));
+    const bool known = std::any_of(scenario.controllers.begin(), scenario.controllers.end(),
+                                   [&](const ControllerSpec& s) { return s.name == chain.controller; });
+    if (!known) reader.Fail(c["controller"], Join(field, "controller"), "no controller named '" + chain.controller + "' in controllers");
+  }
+  chain.task = ParseTaskParameters(reader, c["task"], Join(field, "task"), scenario.sim.dt);
+  ParseStartAndLimits(reader, c, field, model.dof(), chain);
+  ParseTask(reader, c, field, chain);
+  // Limits as the controller will see them: the robot's own, the limits file, overrides.
+  const RobotSpec& robot = *std::find_if(scenario.robots.begin(), scenario.robots.end(),
+                                         [&](const RobotSpec& r) { return r.name == chain.robot; });
+  chain.joint_limits = ResolveLimits(robot, chain, model);
+  if (const std::string problem = kinematics::CheckLimits(chain.joint_limits, model); !problem.empty()) {
+    reader.Fail(c["limits"] ? c["limits"] : c, Join(field, "limits"), problem);
+  }
+  chain.chain_model = std::make_shared<const kinematics::ChainModel>(std::move(model));
+  return chain;
 }
 
 Scenario ParseScenario(const YamlReader& reader, const YAML::Node& root, const std::string& default_name) {
@@ -276,183 +483,13 @@ Scenario ParseScenario(const YamlReader& reader, const YAML::Node& root, const s
   if (root["description"]) scenario.description = reader.String(root["description"], "description");
   scenario.sim = ParseSim(reader, root["sim"]);
   scenario.controllers = ParseControllers(reader, root["controllers"]);
-  const fs::path folder = fs::path(reader.file()).parent_path();
-
-  // robots
-  const YAML::Node robots = root["robots"];
-  if (!robots) reader.Fail(root, "robots", "missing: a scenario needs at least one robot");
-  reader.RequireSequence(robots, "robots");
-  if (robots.size() == 0) reader.Fail(robots, "robots", "expected at least one robot");
-  std::map<std::string, std::shared_ptr<const kinematics::RobotModel>> models;
-  for (size_t i = 0; i < robots.size(); ++i) {
-    const YAML::Node r = robots[i];
-    const std::string field = Index("robots", i);
-    reader.AllowKeys(r, field, {"name", "model", "position", "rpy"});
-    RobotSpec robot;
-    robot.line = YamlReader::Line(r);
-    if (!r["model"]) reader.Fail(r, Join(field, "model"), "missing (" + BuiltinRobotNames() + " or a URDF path)");
-    const std::string model = reader.String(r["model"], Join(field, "model"));
-    robot.name = r["name"] ? Name(reader, r["name"], Join(field, "name")) : model;
-    for (const RobotSpec& other : scenario.robots) {
-      if (other.name == robot.name) reader.Fail(r, Join(field, "name"), "duplicate robot name '" + robot.name + "'");
-    }
-    const std::vector<std::string> builtins = BuiltinRobots();
-    const bool builtin = std::find(builtins.begin(), builtins.end(), model) != builtins.end();
-    robot.model = builtin || fs::path(model).is_absolute() ? model : (folder / model).string();
-    if (!builtin && !fs::exists(robot.model)) {
-      reader.Fail(r["model"], Join(field, "model"), "unknown robot: not a built-in (" + BuiltinRobotNames() + ") and no such URDF file, got '" + model + "'");
-    }
-    if (r["position"]) robot.X_W_root.translation() = Vector3(reader, r["position"], Join(field, "position"));
-    if (r["rpy"]) robot.X_W_root.linear() = RollPitchYaw(Vector3(reader, r["rpy"], Join(field, "rpy")));
-    try {
-      models[robot.name] = CachedModel(ResolveUrdfPath(robot.model), scenario.sim.engine == Engine::kBullet);
-    } catch (const InputError& error) {
-      reader.Fail(r["model"], Join(field, "model"), std::string("cannot load the robot: ") + error.what());
-    } catch (const std::invalid_argument& error) {
-      reader.Fail(r["model"], Join(field, "model"), std::string("cannot simulate the robot: ") + error.what());
-    }
-    scenario.robots.push_back(robot);
-  }
-
-  // measurement faults name a joint of some robot
-  for (size_t i = 0; i < scenario.sim.faults.size(); ++i) {
-    const bool known = std::any_of(models.begin(), models.end(), [&](const auto& entry) {
-      return entry.second->FindJoint(scenario.sim.faults[i].joint) >= 0;
-    });
-    if (!known) {
-      const YAML::Node node = root["sim"]["faults"][i]["joint"];
-      reader.Fail(node, Join(Index("sim.faults", i), "joint"), "no robot has a joint '" + scenario.sim.faults[i].joint + "'");
-    }
-  }
-
-  // chains
+  ParseRobots(reader, root, scenario);
   const YAML::Node chains = root["chains"];
   if (!chains) reader.Fail(root, "chains", "missing: a scenario needs at least one controlled chain");
   reader.RequireSequence(chains, "chains");
   if (chains.size() == 0) reader.Fail(chains, "chains", "expected at least one chain");
   for (size_t i = 0; i < chains.size(); ++i) {
-    const YAML::Node c = chains[i];
-    const std::string field = Index("chains", i);
-    reader.AllowKeys(c, field, {"name", "robot", "base_link", "tip_link", "controller", "task",
-                                "start", "limits", "targets", "circle", "convergence"});
-    ChainSpec chain;
-    chain.line = YamlReader::Line(c);
-    if (!c["name"]) reader.Fail(c, Join(field, "name"), "missing");
-    chain.name = Name(reader, c["name"], Join(field, "name"));
-    for (const ChainSpec& other : scenario.chains) {
-      if (other.name == chain.name) reader.Fail(c["name"], Join(field, "name"), "duplicate chain name '" + chain.name + "'");
-    }
-    if (c["robot"]) {
-      chain.robot = reader.String(c["robot"], Join(field, "robot"));
-    } else if (scenario.robots.size() == 1) {
-      chain.robot = scenario.robots[0].name;
-    } else {
-      reader.Fail(c, Join(field, "robot"), "missing (the scenario has several robots)");
-    }
-    const auto model = models.find(chain.robot);
-    if (model == models.end()) {
-      reader.Fail(c["robot"], Join(field, "robot"), "no robot named '" + chain.robot + "' in robots");
-    }
-    for (const char* key : {"base_link", "tip_link"}) {
-      if (!c[key]) reader.Fail(c, Join(field, key), "missing");
-    }
-    chain.base_link = reader.String(c["base_link"], Join(field, "base_link"));
-    chain.tip_link = reader.String(c["tip_link"], Join(field, "tip_link"));
-    std::optional<kinematics::ChainModel> chain_model;
-    try {
-      chain_model = kinematics::MakeChain(*model->second, chain.base_link, chain.tip_link);
-    } catch (const InputError& error) {
-      const char* key = error.field() == "base_link" ? "base_link" : "tip_link";
-      reader.Fail(error.field().rfind("joint[", 0) == 0 ? c : c[key], Join(field, error.field().rfind("joint[", 0) == 0 ? "tip_link" : key), error.problem());
-    }
-    const int n = chain_model->dof();
-    if (n == 0) reader.Fail(c["tip_link"], Join(field, "tip_link"), "the chain " + chain.base_link + " → " + chain.tip_link + " has no moving joint");
-    // The same link frame for one robot's chains keeps their world frames consistent.
-    for (const ChainSpec& other : scenario.chains) {
-      if (other.robot == chain.robot && other.base_link != chain.base_link) {
-        reader.Fail(c["base_link"], Join(field, "base_link"), "chains of one robot must share a base link ('" + other.base_link + "')");
-      }
-    }
-    if (c["controller"]) {
-      chain.controller = reader.String(c["controller"], Join(field, "controller"));
-      const bool known = std::any_of(scenario.controllers.begin(), scenario.controllers.end(),
-                                     [&](const ControllerSpec& s) { return s.name == chain.controller; });
-      if (!known) reader.Fail(c["controller"], Join(field, "controller"), "no controller named '" + chain.controller + "' in controllers");
-    }
-    chain.task = ParseTask(reader, c["task"], Join(field, "task"), scenario.sim.dt);
-    chain.start_q.assign(n, 0.0);
-    chain.start_dq.assign(n, 0.0);
-    if (const YAML::Node start = c["start"]) {
-      reader.AllowKeys(start, Join(field, "start"), {"q", "dq"});
-      if (start["q"]) chain.start_q = reader.Numbers(start["q"], Join(field, "start.q"), n);
-      if (start["dq"]) chain.start_dq = reader.Numbers(start["dq"], Join(field, "start.dq"), n);
-    }
-    if (const YAML::Node limits = c["limits"]) {
-      const std::string f = Join(field, "limits");
-      reader.AllowKeys(limits, f, {"q_min", "q_max", "dq_max", "ddq_max"});
-      if (limits["q_min"]) chain.limits.q_min = JointValues(reader, limits["q_min"], Join(f, "q_min"), n);
-      if (limits["q_max"]) chain.limits.q_max = JointValues(reader, limits["q_max"], Join(f, "q_max"), n);
-      for (const char* key : {"dq_max", "ddq_max"}) {
-        if (!limits[key]) continue;
-        std::vector<double> values = JointValues(reader, limits[key], Join(f, key), n);
-        for (size_t j = 0; j < values.size(); ++j) {
-          if (!(values[j] > 0.0)) reader.Fail(limits[key], Join(f, key), "must be > 0, got " + std::to_string(values[j]));
-        }
-        (std::string(key) == "dq_max" ? chain.limits.dq_max : chain.limits.ddq_max) = values;
-      }
-      // min > max is checked once the robot's own limits are merged in (below).
-    }
-    if (c["targets"] && c["circle"]) reader.Fail(c["circle"], Join(field, "circle"), "give targets or circle, not both");
-    if (const YAML::Node targets = c["targets"]) {
-      reader.RequireSequence(targets, Join(field, "targets"));
-      if (targets.size() == 0) reader.Fail(targets, Join(field, "targets"), "expected at least one target");
-      for (size_t t = 0; t < targets.size(); ++t) {
-        const YAML::Node node = targets[t];
-        const std::string f = Index(Join(field, "targets"), t);
-        reader.AllowKeys(node, f, {"position", "rpy", "frame", "hold"});
-        Target target;
-        if (!node["position"]) reader.Fail(node, Join(f, "position"), "missing");
-        target.position = Vector3(reader, node["position"], Join(f, "position"));
-        if (node["rpy"]) target.rpy = Vector3(reader, node["rpy"], Join(f, "rpy"));
-        if (node["frame"]) {
-          target.frame = Choice(reader, node["frame"], Join(f, "frame"), {"start", "world"}) == "start"
-                             ? Target::Frame::kStart
-                             : Target::Frame::kWorld;
-        }
-        if (node["hold"]) target.hold = NonNegative(reader, node["hold"], Join(f, "hold"));
-        chain.targets.push_back(target);
-      }
-    }
-    if (const YAML::Node circle = c["circle"]) {
-      const std::string f = Join(field, "circle");
-      reader.AllowKeys(circle, f, {"center", "normal", "period", "ramp"});
-      CircleReference reference;
-      if (!circle["center"]) reader.Fail(circle, Join(f, "center"), "missing");
-      reference.center_offset = Vector3(reader, circle["center"], Join(f, "center"));
-      if (reference.center_offset.norm() < 1e-6) reader.Fail(circle["center"], Join(f, "center"), "the circle needs a radius: center must differ from the start position");
-      if (circle["normal"]) {
-        reference.normal = Vector3(reader, circle["normal"], Join(f, "normal"));
-        if (reference.normal.norm() < 1e-9) reader.Fail(circle["normal"], Join(f, "normal"), "must not be zero");
-        reference.normal.normalize();
-      }
-      if (circle["period"]) reference.period = Positive(reader, circle["period"], Join(f, "period"));
-      if (circle["ramp"]) reference.ramp = NonNegative(reader, circle["ramp"], Join(f, "ramp"));
-      chain.circle = reference;
-    }
-    if (const YAML::Node convergence = c["convergence"]) {
-      const std::string f = Join(field, "convergence");
-      reader.AllowKeys(convergence, f, {"position", "orientation"});
-      if (convergence["position"]) chain.position_tolerance = Positive(reader, convergence["position"], Join(f, "position"));
-      if (convergence["orientation"]) chain.orientation_tolerance = Positive(reader, convergence["orientation"], Join(f, "orientation"));
-    }
-    // Limits as the controller will see them: the robot's own, the limits file, overrides.
-    const RobotSpec& robot_spec = *std::find_if(scenario.robots.begin(), scenario.robots.end(),
-                                                [&](const RobotSpec& r) { return r.name == chain.robot; });
-    const kinematics::JointLimits limits = ResolveLimits(robot_spec, chain, *chain_model);
-    if (const std::string problem = kinematics::CheckLimits(limits, *chain_model); !problem.empty()) {
-      reader.Fail(c["limits"] ? c["limits"] : c, Join(field, "limits"), problem);
-    }
-    scenario.chains.push_back(chain);
+    scenario.chains.push_back(ParseChain(reader, chains[i], Index("chains", i), scenario));
   }
   return scenario;
 }
@@ -527,64 +564,50 @@ struct SweepPoint {
   std::vector<std::pair<std::string, double>> values;  // path (with [k] for list entries) → value
 };
 
-// Expands `sweep:` into the points of its grid × its random samples.
-std::vector<SweepPoint> ExpandSweep(const YamlReader& reader, const YAML::Node& root) {
-  const YAML::Node sweep = root["sweep"];
-  if (!sweep) return {SweepPoint{}};
-  reader.AllowKeys(sweep, "sweep", {"grid", "random"});
-  if (!sweep["grid"] && !sweep["random"]) reader.Fail(sweep, "sweep", "expected grid and/or random");
-
+// `sweep.grid`: the cartesian product of every field's values, points -g000, -g001, …
+std::vector<SweepPoint> ExpandGrid(const YamlReader& reader, const YAML::Node& root, const YAML::Node& g) {
+  reader.RequireMap(g, "sweep.grid");
+  if (g.size() == 0) reader.Fail(g, "sweep.grid", "expected at least one field");
   std::vector<SweepPoint> grid{SweepPoint{}};
-  if (const YAML::Node g = sweep["grid"]) {
-    reader.RequireMap(g, "sweep.grid");
-    if (g.size() == 0) reader.Fail(g, "sweep.grid", "expected at least one field");
-    size_t axes = 0;
-    for (const auto& entry : g) {
-      const std::string path = entry.first.Scalar();
-      const std::string field = Join("sweep.grid", path);
-      const auto steps = ParsePath(reader, entry.first, field, path);
-      YAML::Node target = Resolve(reader, YAML::Clone(root), steps, entry.first, field, path);
-      if (!target.IsScalar()) reader.Fail(entry.first, field, "a grid sweeps one number; name a list entry like dq[1], got '" + path + "'");
-      const std::vector<double> values = reader.Numbers(entry.second, field, -1);
-      if (values.empty()) reader.Fail(entry.second, field, "expected at least one value");
-      std::vector<SweepPoint> next;
-      for (const SweepPoint& point : grid) {
-        for (double value : values) {
-          SweepPoint extended = point;
-          extended.values.emplace_back(path, value);
-          next.push_back(extended);
-        }
+  for (const auto& entry : g) {
+    const std::string path = entry.first.Scalar();
+    const std::string field = Join("sweep.grid", path);
+    const auto steps = ParsePath(reader, entry.first, field, path);
+    YAML::Node target = Resolve(reader, YAML::Clone(root), steps, entry.first, field, path);
+    if (!target.IsScalar()) reader.Fail(entry.first, field, "a grid sweeps one number; name a list entry like dq[1], got '" + path + "'");
+    const std::vector<double> values = reader.Numbers(entry.second, field, -1);
+    if (values.empty()) reader.Fail(entry.second, field, "expected at least one value");
+    std::vector<SweepPoint> next;
+    for (const SweepPoint& point : grid) {
+      for (double value : values) {
+        SweepPoint extended = point;
+        extended.values.emplace_back(path, value);
+        next.push_back(extended);
       }
-      grid = std::move(next);
-      if (grid.size() > static_cast<size_t>(kMaxRunsPerFile)) reader.Fail(g, "sweep.grid", "more than " + std::to_string(kMaxRunsPerFile) + " runs");
-      ++axes;
     }
-    for (size_t i = 0; i < grid.size(); ++i) {
-      char suffix[32];
-      std::snprintf(suffix, sizeof suffix, "-g%03zu", i);
-      grid[i].suffix = suffix;
-    }
+    grid = std::move(next);
+    if (grid.size() > static_cast<size_t>(kMaxRunsPerFile)) reader.Fail(g, "sweep.grid", "more than " + std::to_string(kMaxRunsPerFile) + " runs");
   }
-  if (!sweep["random"]) return grid;
+  for (size_t i = 0; i < grid.size(); ++i) {
+    char suffix[32];
+    std::snprintf(suffix, sizeof suffix, "-g%03zu", i);
+    grid[i].suffix = suffix;
+  }
+  return grid;
+}
 
-  const YAML::Node r = sweep["random"];
-  reader.AllowKeys(r, "sweep.random", {"count", "seed", "ranges"});
-  if (!r["count"]) reader.Fail(r, "sweep.random.count", "missing");
-  const long long count = reader.Integer(r["count"], "sweep.random.count");
-  if (count < 1 || count * static_cast<long long>(grid.size()) > kMaxRunsPerFile) {
-    reader.Fail(r["count"], "sweep.random.count", "must be in [1, " + std::to_string(kMaxRunsPerFile) + "] runs, got " + r["count"].Scalar());
-  }
-  long long seed = 1;
-  if (r["seed"]) seed = reader.Integer(r["seed"], "sweep.random.seed");
+// One `sweep.random.ranges` entry: a number, or a list of this length, drawn in [lo, hi].
+struct RandomRange {
+  std::string path;
+  size_t length;  // 0: a number; else a list of this length
+  double lo, hi;
+};
+
+std::vector<RandomRange> ParseRandomRanges(const YamlReader& reader, const YAML::Node& root, const YAML::Node& r) {
   if (!r["ranges"]) reader.Fail(r, "sweep.random.ranges", "missing");
   reader.RequireMap(r["ranges"], "sweep.random.ranges");
   if (r["ranges"].size() == 0) reader.Fail(r["ranges"], "sweep.random.ranges", "expected at least one field");
-  struct Range {
-    std::string path;
-    size_t length;  // 0: a number; else a list of this length
-    double lo, hi;
-  };
-  std::vector<Range> ranges;
+  std::vector<RandomRange> ranges;
   for (const auto& entry : r["ranges"]) {
     const std::string path = entry.first.Scalar();
     const std::string field = Join("sweep.random.ranges", path);
@@ -594,6 +617,20 @@ std::vector<SweepPoint> ExpandSweep(const YamlReader& reader, const YAML::Node& 
     if (bounds[0] > bounds[1]) reader.Fail(entry.second, field, "range [lo, hi] needs lo ≤ hi, got [" + FormatNumber(bounds[0]) + ", " + FormatNumber(bounds[1]) + "]");
     ranges.push_back({path, target.IsSequence() ? target.size() : 0, bounds[0], bounds[1]});
   }
+  return ranges;
+}
+
+// `sweep.random`: `count` seeded samples of the ranges for each grid point, -r000, -r001, …
+std::vector<SweepPoint> ExpandRandom(const YamlReader& reader, const YAML::Node& root, const YAML::Node& r,
+                                     const std::vector<SweepPoint>& grid) {
+  reader.AllowKeys(r, "sweep.random", {"count", "seed", "ranges"});
+  if (!r["count"]) reader.Fail(r, "sweep.random.count", "missing");
+  const long long count = reader.Integer(r["count"], "sweep.random.count");
+  if (count < 1 || count * static_cast<long long>(grid.size()) > kMaxRunsPerFile) {
+    reader.Fail(r["count"], "sweep.random.count", "must be in [1, " + std::to_string(kMaxRunsPerFile) + "] runs, got " + r["count"].Scalar());
+  }
+  const long long seed = r["seed"] ? reader.Integer(r["seed"], "sweep.random.seed") : 1;
+  const std::vector<RandomRange> ranges = ParseRandomRanges(reader, root, r);
   std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
   std::vector<SweepPoint> points;
   for (const SweepPoint& base : grid) {
@@ -602,7 +639,7 @@ std::vector<SweepPoint> ExpandSweep(const YamlReader& reader, const YAML::Node& 
       char suffix[32];
       std::snprintf(suffix, sizeof suffix, "-r%03lld", k);
       point.suffix += suffix;
-      for (const Range& range : ranges) {
+      for (const RandomRange& range : ranges) {
         // Drawn from the raw 64-bit stream so every platform gets the same numbers.
         auto draw = [&] { return range.lo + (range.hi - range.lo) * (static_cast<double>(rng() >> 11) * 0x1.0p-53); };
         if (range.length == 0) {
@@ -615,6 +652,16 @@ std::vector<SweepPoint> ExpandSweep(const YamlReader& reader, const YAML::Node& 
     }
   }
   return points;
+}
+
+// Expands `sweep:` into the points of its grid × its random samples.
+std::vector<SweepPoint> ExpandSweep(const YamlReader& reader, const YAML::Node& root) {
+  const YAML::Node sweep = root["sweep"];
+  if (!sweep) return {SweepPoint{}};
+  reader.AllowKeys(sweep, "sweep", {"grid", "random"});
+  if (!sweep["grid"] && !sweep["random"]) reader.Fail(sweep, "sweep", "expected grid and/or random");
+  const std::vector<SweepPoint> grid = sweep["grid"] ? ExpandGrid(reader, root, sweep["grid"]) : std::vector<SweepPoint>{SweepPoint{}};
+  return sweep["random"] ? ExpandRandom(reader, root, sweep["random"], grid) : grid;
 }
 
 }  // namespace
@@ -664,36 +711,50 @@ kinematics::JointLimits ResolveLimits(const RobotSpec& robot, const ChainSpec& c
   return limits;
 }
 
+namespace {
+
+// The runs of one sweep point: one per controller variant, or one when every chain is
+// pinned to its own.
+void AppendRuns(const Scenario& scenario, const SweepPoint& point, std::vector<RunSpec>& runs) {
+  const std::map<std::string, double> values(point.values.begin(), point.values.end());
+  const bool all_pinned = std::all_of(scenario.chains.begin(), scenario.chains.end(),
+                                      [](const ChainSpec& c) { return !c.controller.empty(); });
+  if (all_pinned) {
+    runs.push_back({scenario.name + point.suffix, "", scenario, values});
+    return;
+  }
+  for (const ControllerSpec& variant : scenario.controllers) {
+    runs.push_back({scenario.name + point.suffix + "-" + variant.name, variant.name, scenario, values});
+  }
+}
+
+}  // namespace
+
 std::vector<RunSpec> LoadRuns(const std::string& path) {
   return ParseRuns(YamlReader(path).ReadText(), path);
 }
 
 std::vector<RunSpec> ParseRuns(const std::string& text, const std::string& path) {
   const YamlReader reader(path);
-  const YAML::Node root = reader.Parse(text);
-  reader.RequireMap(root, "");
+  YAML::Node document = reader.Parse(text);
+  reader.RequireMap(document, "");
   const std::string stem = fs::path(path).stem().string();
+  const std::vector<SweepPoint> points = ExpandSweep(reader, document);
+  document.remove("sweep");
   std::vector<RunSpec> runs;
-  for (const SweepPoint& point : ExpandSweep(reader, root)) {
-    // A fresh parse per point (YAML::Clone drops line marks, which errors need).
-    YAML::Node document = reader.Parse(text);
+  for (const SweepPoint& point : points) {
+    // The point's values go into the one parsed document (its nodes keep their line
+    // marks, which errors need) and are taken out again after parsing it.
+    std::vector<std::pair<YAML::Node, std::string>> originals;
     for (const auto& [field_path, value] : point.values) {
-      const auto steps = ParsePath(reader, root, "sweep", field_path);
-      YAML::Node target = Resolve(reader, document, steps, root, "sweep", field_path);
+      const auto steps = ParsePath(reader, document, "sweep", field_path);
+      YAML::Node target = Resolve(reader, document, steps, document, "sweep", field_path);
+      originals.emplace_back(target, target.Scalar());
       target = FormatNumber(value);
     }
-    document.remove("sweep");
     const Scenario scenario = ParseScenario(reader, document, stem);
-    std::map<std::string, double> values(point.values.begin(), point.values.end());
-    const bool all_pinned = std::all_of(scenario.chains.begin(), scenario.chains.end(),
-                                        [](const ChainSpec& c) { return !c.controller.empty(); });
-    if (all_pinned) {
-      runs.push_back({scenario.name + point.suffix, "", scenario, values});
-      continue;
-    }
-    for (const ControllerSpec& variant : scenario.controllers) {
-      runs.push_back({scenario.name + point.suffix + "-" + variant.name, variant.name, scenario, values});
-    }
+    for (auto original = originals.rbegin(); original != originals.rend(); ++original) original->first = original->second;
+    AppendRuns(scenario, point, runs);
   }
   return runs;
 }

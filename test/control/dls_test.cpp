@@ -22,7 +22,7 @@ TEST(DlsTest, CommandIsPseudoInverseTimesReferencePlusNullspaceCentring) {
     pinv.Compute(input.J);
     Eigen::VectorXd dq_rn(7);
     JointCentringVelocity(baxter.limits, input.q, dq_rn);
-    const Vector6d V_r = PoseError(input.X_WE, input.X_WR, PoseErrorKind::kDualQuaternionLog);
+    const Vector6d V_r = PoseError(input.X_BE, input.X_BR, PoseErrorKind::kDualQuaternionLog);
     const Eigen::MatrixXd N = Eigen::MatrixXd::Identity(7, 7) - pinv.pinv() * input.J;
     const Eigen::VectorXd expected = pinv.pinv() * V_r + N * dq_rn;
     EXPECT_LE((output.dq_command - expected).cwiseAbs().maxCoeff(), 1e-12);

@@ -88,12 +88,12 @@ TEST(Lc3FuzzTest, RobustCommandIsFiniteAndWithinAccelerationLimitsForHostileStat
             if (k > 0 && fraction(rng) < 0.5) input.dq[i] = previous_command[i] + 1e-3 * unit(rng);
           }
           // Poses: random orientation, positions up to 100 m apart.
-          input.X_WE.setIdentity();
-          input.X_WR.setIdentity();
-          input.X_WE.linear() = Eigen::Quaterniond::UnitRandom().toRotationMatrix();
-          input.X_WR.linear() = Eigen::Quaterniond(normal(rng), normal(rng), normal(rng), normal(rng)).normalized().toRotationMatrix();
-          input.X_WR.translation() = log_uniform(-6, 2) * Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
-          input.V_WR_feedforward.setZero();
+          input.X_BE.setIdentity();
+          input.X_BR.setIdentity();
+          input.X_BE.linear() = Eigen::Quaterniond::UnitRandom().toRotationMatrix();
+          input.X_BR.linear() = Eigen::Quaterniond(normal(rng), normal(rng), normal(rng), normal(rng)).normalized().toRotationMatrix();
+          input.X_BR.translation() = log_uniform(-6, 2) * Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
+          input.V_BR_feedforward.setZero();
           bool poisoned = false;
           if (fraction(rng) < 0.02) {
             const double bad = fraction(rng) < 0.5 ? std::nan("") : std::numeric_limits<double>::infinity();

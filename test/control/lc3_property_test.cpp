@@ -226,12 +226,12 @@ TEST(Lc3PropertyTest, RobustModeStopsBeforeThePositionLimitFromFastStarts) {
       Lc3Controller lc3(parameters, L);
       ControllerInput input = initial;
       ControllerOutput output(n);
-      input.X_WR = X_WR;
+      input.X_BR = X_WR;
       int violations = 0;
       for (int step = 0; step < 1500; ++step) {
         kinematics::ForwardKinematics(loaded.chain, input.q, data);
         kinematics::ComputeJacobian(loaded.chain, data);
-        input.X_WE = data.X_BT;
+        input.X_BE = data.X_BT;
         input.J = data.J_BT_B;
         lc3.Step(input, output);
         for (int i = 0; i < n; ++i) {

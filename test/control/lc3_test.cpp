@@ -79,10 +79,10 @@ TEST(Lc3Test, AcceleratesTowardsTheTarget) {
   input.q << 0.2, -1.2, 1.4, -1.5, -1.4, 0.3;
   kinematics::ForwardKinematics(loaded.chain, input.q, data);
   kinematics::ComputeJacobian(loaded.chain, data);
-  input.X_WE = data.X_BT;
+  input.X_BE = data.X_BT;
   input.J = data.J_BT_B;
-  input.X_WR = input.X_WE;
-  input.X_WR.translation() += Eigen::Vector3d(0.1, 0.05, -0.1);
+  input.X_BR = input.X_BE;
+  input.X_BR.translation() += Eigen::Vector3d(0.1, 0.05, -0.1);
   ASSERT_EQ(lc3.Step(input, output), StepStatus::kOk);
   const Eigen::Vector3d v = (input.J * output.dq_command).head<3>();
   EXPECT_GT(v.dot(Eigen::Vector3d(0.1, 0.05, -0.1)), 0.0);
@@ -102,7 +102,7 @@ TEST(Lc3Test, SignOfZeroDesiredAccelerationIsPositive) {
   input.q << 0.2, -1.2, 1.4, -1.5, -1.4, 0.3;
   kinematics::ForwardKinematics(loaded.chain, input.q, data);
   kinematics::ComputeJacobian(loaded.chain, data);
-  input.X_WE = input.X_WR = data.X_BT;
+  input.X_BE = input.X_BR = data.X_BT;
   input.J = data.J_BT_B;
   ASSERT_EQ(lc3.Step(input, output), StepStatus::kOk);
   DampedPseudoInverse pinv(6, PseudoInverseMethod::kLu, 0.05, 0.05);
@@ -120,7 +120,7 @@ TEST(Lc3Test, NullspaceTermCentresTheJointsOfARedundantArm) {
   input.q << 0.08, -1.0, 1.19, 1.94, -0.67, 1.03, 0.5;
   kinematics::ForwardKinematics(loaded.chain, input.q, data);
   kinematics::ComputeJacobian(loaded.chain, data);
-  input.X_WE = input.X_WR = data.X_BT;
+  input.X_BE = input.X_BR = data.X_BT;
   input.J = data.J_BT_B;
   ASSERT_EQ(lc3.Step(input, output), StepStatus::kOk);
   Eigen::VectorXd dq_rn(7);
@@ -137,7 +137,7 @@ ControllerInput FastBeyondVelocityLimit(const scenario::LoadedChain& loaded) {
   input.dq[1] = 1.5 * loaded.limits.dq_max[1];  // tracking error: well above the limit
   kinematics::ForwardKinematics(loaded.chain, input.q, data);
   kinematics::ComputeJacobian(loaded.chain, data);
-  input.X_WE = input.X_WR = data.X_BT;
+  input.X_BE = input.X_BR = data.X_BT;
   input.J = data.J_BT_B;
   return input;
 }
@@ -185,19 +185,19 @@ ServoResult ServoBaxterArm(Controller& controller, int steps) {
   ControllerOutput output(7);
   input.q << 0.08, -1.0, 1.19, 1.94, -0.67, 1.03, 0.5;
   kinematics::ForwardKinematics(loaded.chain, input.q, data);
-  input.X_WR = data.X_BT;
-  input.X_WR.translation() += Eigen::Vector3d(0.15, -0.2, 0.15);
+  input.X_BR = data.X_BT;
+  input.X_BR.translation() += Eigen::Vector3d(0.15, -0.2, 0.15);
   for (int k = 0; k < steps; ++k) {
     kinematics::ForwardKinematics(loaded.chain, input.q, data);
     kinematics::ComputeJacobian(loaded.chain, data);
-    input.X_WE = data.X_BT;
+    input.X_BE = data.X_BT;
     input.J = data.J_BT_B;
     controller.Step(input, output);
     input.dq = output.dq_command;
     input.q += 1e-3 * output.dq_command;
   }
   kinematics::ForwardKinematics(loaded.chain, input.q, data);
-  return {PositionErrorNorm(data.X_BT, input.X_WR), OrientationErrorAngle(data.X_BT, input.X_WR)};
+  return {PositionErrorNorm(data.X_BT, input.X_BR), OrientationErrorAngle(data.X_BT, input.X_BR)};
 }
 
 // The damped N = I − J⁺J moves the task (J N ≠ 0), so joint centring holds the tool off
@@ -231,10 +231,10 @@ ControllerInput RestingUr10(const scenario::LoadedChain& loaded) {
   input.q << 0.2, -1.2, 1.4, -1.5, -1.4, 0.3;
   kinematics::ForwardKinematics(loaded.chain, input.q, data);
   kinematics::ComputeJacobian(loaded.chain, data);
-  input.X_WE = data.X_BT;
+  input.X_BE = data.X_BT;
   input.J = data.J_BT_B;
-  input.X_WR = input.X_WE;
-  input.X_WR.translation() += Eigen::Vector3d(0.1, 0.05, -0.1);
+  input.X_BR = input.X_BE;
+  input.X_BR.translation() += Eigen::Vector3d(0.1, 0.05, -0.1);
   return input;
 }
 

@@ -60,10 +60,10 @@ struct RandomStateGenerator {
     const double spread = fraction(rng) < 0.5 ? 0.2 : 2.0;
     for (int i = 0; i < n; ++i) q_reference[i] += spread * unit(rng);
     kinematics::ForwardKinematics(loaded.chain, q_reference, data);
-    input.X_WR = data.X_BT;
+    input.X_BR = data.X_BT;
     kinematics::ForwardKinematics(loaded.chain, input.q, data);
     kinematics::ComputeJacobian(loaded.chain, data);
-    input.X_WE = data.X_BT;
+    input.X_BE = data.X_BT;
     input.J = data.J_BT_B;
   }
 

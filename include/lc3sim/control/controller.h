@@ -1,8 +1,12 @@
 #pragma once
 /// \file
-/// The one controller interface (STYLE §3): DLS and LC³ both implement
+/// The one controller interface (docs/controllers.md): DLS and LC³ both implement
 /// `StepStatus Step(const ControllerInput&, ControllerOutput&)`, which never throws,
 /// allocates, logs or does I/O. Inputs and outputs are caller-owned and sized once.
+///
+/// Frames: B is the chain's base frame, the frame the paper's Eq. (16) writes the poses
+/// in; E the end effector (tip), R the reference. The Jacobian, poses and twists are all
+/// expressed in B.
 
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -22,22 +26,23 @@ enum class StepStatus {
   kRecovered,     ///< robust LC³: the state was outside its envelope; recovery was used
   kInfeasible,    ///< paper LC³: the LP was infeasible; the command is zero (as the original)
   kSolverFailed,  ///< the LP solver failed; a safe fallback command was used
-  kInvalidInput,  ///< NaN/Inf in the measured state; a safe braking command was used
+  kInvalidInput,  ///< NaN/Inf in the measured state (a safe braking command was used), or
+                  ///< an input or output of the wrong size (the output is left as it was)
 };
 
 /// "ok", "recovered", "infeasible", "solver_failed", "invalid_input".
 const char* ToString(StepStatus status);
 
-/// Measured state and task, given to Step(). All in the chain's world frame W.
+/// Measured state and task, given to Step(). Poses and twists in the chain's base frame B.
 struct ControllerInput {
   explicit ControllerInput(int dof);
 
   Eigen::VectorXd q;   ///< measured joint positions q_a (n) [rad]
   Eigen::VectorXd dq;  ///< measured joint velocities q̇_a (n) [rad/s]
-  Jacobian J;          ///< geometric Jacobian (6 × n), rows [v; ω], at q
-  Eigen::Isometry3d X_WE = Eigen::Isometry3d::Identity();  ///< end-effector pose at q
-  Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();  ///< reference pose
-  Vector6d V_WR_feedforward = Vector6d::Zero();  ///< reference twist Ẋ_ff [m/s; rad/s]
+  Jacobian J;          ///< geometric Jacobian J_BE_B (6 × n), rows [v; ω], at q
+  Eigen::Isometry3d X_BE = Eigen::Isometry3d::Identity();  ///< end-effector pose at q
+  Eigen::Isometry3d X_BR = Eigen::Isometry3d::Identity();  ///< reference pose
+  Vector6d V_BR_feedforward = Vector6d::Zero();  ///< reference twist Ẋ_ff in B [m/s; rad/s]
 };
 
 /// Result of Step().
@@ -50,6 +55,7 @@ struct ControllerOutput {
   double nullspace_gain = 0.0;        ///< k (LC³), or the fixed gain (DLS) [-]
   double task_scale = 1.0;            ///< LC³ direction objective: s of Ẍ_u = s Ẍ_r [-]
   StepStatus status = StepStatus::kOk;
+  double step_duration_us = 0.0;      ///< wall time of this Step() [µs] (not deterministic)
 };
 
 /// Per-controller counts since construction or Reset().
@@ -80,8 +86,10 @@ class Controller {
  public:
   virtual ~Controller() = default;
 
-  /// One control step. Never throws, allocates, logs or does I/O.
-  virtual StepStatus Step(const ControllerInput& input, ControllerOutput& output) noexcept = 0;
+  /// One control step: checks the sizes (kInvalidInput on a mismatch), times itself into
+  /// output.step_duration_us and runs ComputeStep(). Never throws, allocates, logs or
+  /// does I/O.
+  StepStatus Step(const ControllerInput& input, ControllerOutput& output) noexcept;
 
   /// "dls" or "lc3".
   virtual std::string_view name() const = 0;
@@ -101,8 +109,12 @@ class Controller {
   virtual void SetCurrentCommand(const Eigen::VectorXd& dq_command) { (void)dq_command; }
 
  protected:
-  /// Throws std::invalid_argument for bad parameters or limits.
+  /// Throws std::invalid_argument for bad parameters or limits (kinematics::CheckLimits,
+  /// naming the joint and the field).
   Controller(const TaskParameters& task, const JointLimits& limits);
+
+  /// The controller's step, on inputs of the right size; sets output.status.
+  virtual StepStatus ComputeStep(const ControllerInput& input, ControllerOutput& output) noexcept = 0;
 
   TaskParameters task_;
   JointLimits limits_;

@@ -25,12 +25,13 @@ class DlsController final : public Controller {
   /// Limits are used only for joint centring (Eq. 17) and for braking on bad input.
   DlsController(const DlsParameters& parameters, const JointLimits& limits);
 
-  StepStatus Step(const ControllerInput& input, ControllerOutput& output) noexcept override;
   std::string_view name() const override { return "dls"; }
   std::string_view mode() const override { return "baseline"; }
   const DlsParameters& parameters() const { return parameters_; }
 
  private:
+  StepStatus ComputeStep(const ControllerInput& input, ControllerOutput& output) noexcept override;
+
   DlsParameters parameters_;
   DampedPseudoInverse pseudo_inverse_;
   Eigen::VectorXd dq_rn_;           // Eq. (17)

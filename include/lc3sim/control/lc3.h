@@ -107,7 +107,6 @@ class Lc3Controller final : public Controller {
   Lc3Controller(const Lc3Parameters& parameters, const JointLimits& limits);
   ~Lc3Controller() override;
 
-  StepStatus Step(const ControllerInput& input, ControllerOutput& output) noexcept override;
   std::string_view name() const override { return "lc3"; }
   std::string_view mode() const override;
   const Lc3Parameters& parameters() const { return parameters_; }
@@ -137,6 +136,7 @@ class Lc3Controller final : public Controller {
   void Reset();
 
  private:
+  StepStatus ComputeStep(const ControllerInput& input, ControllerOutput& output) noexcept override;
   StepStatus ComputeCommand(const ControllerInput& input, ControllerOutput& output);
   void ComputeVelocity(const ControllerInput& input);
   void ComputeJointBounds(const ControllerInput& input);

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "lc3sim/kinematics/chain.h"
 
@@ -24,9 +25,15 @@ struct JointLimits {
 /// Limits as the URDF gives them; accelerations are ±inf until set.
 JointLimits LimitsFromChain(const ChainModel& chain);
 
-/// Empty when `limits` is usable by a controller; otherwise the first problem, e.g.
-/// "joint 3 (elbow_joint): q_min 1 > q_max 0". Requires finite velocity and acceleration
-/// limits, min ≤ max, min ≤ 0 ≤ max for velocity and acceleration, and no NaN.
+/// Empty when `limits` is usable by a controller of `dof` joints; otherwise the first
+/// problem, e.g. "joint 3 (elbow_joint): q_min 1 > q_max 0" (the name when `joint_names`
+/// has one). Requires `dof` entries in every vector, finite velocity and acceleration
+/// limits, min ≤ max, min ≤ 0 ≤ max for velocity, min < 0 < max for acceleration, no NaN.
+/// The one limits check: scenario validation and every controller's constructor use it.
+std::string CheckLimits(const JointLimits& limits, int dof,
+                        const std::vector<std::string>& joint_names = {});
+
+/// The same for the joints of `chain`, named.
 std::string CheckLimits(const JointLimits& limits, const ChainModel& chain);
 
 }  // namespace lc3sim::kinematics

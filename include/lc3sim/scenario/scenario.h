@@ -6,13 +6,16 @@
 
 #include <Eigen/Geometry>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "lc3sim/control/dls.h"
 #include "lc3sim/control/lc3.h"
+#include "lc3sim/kinematics/chain.h"
 #include "lc3sim/kinematics/joint_limits.h"
+#include "lc3sim/kinematics/robot_model.h"
 
 namespace lc3sim::scenario {
 
@@ -49,6 +52,9 @@ struct RobotSpec {
   std::string model;  ///< built-in name or URDF path (resolved against the scenario's folder)
   Eigen::Isometry3d X_W_root = Eigen::Isometry3d::Identity();  ///< root link pose in world
   int line = 0;
+  /// The loaded description, shared by every run that names the same URDF (loaded once
+  /// per process).
+  std::shared_ptr<const kinematics::RobotModel> robot_model;
 };
 
 /// A pose target of a chain, held for `hold` seconds (the last one until the end).
@@ -97,6 +103,10 @@ struct ChainSpec {
   double position_tolerance = 1e-3;     ///< convergence [m]
   double orientation_tolerance = 1e-2;  ///< convergence [rad]
   int line = 0;
+  /// Resolved while validating: the chain cut from the robot, and the limits its
+  /// controller uses (URDF, limits file, then `limits` overrides; see ResolveLimits()).
+  std::shared_ptr<const kinematics::ChainModel> chain_model;
+  kinematics::JointLimits joint_limits;
 };
 
 /// A whole scenario after validation.
