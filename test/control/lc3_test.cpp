@@ -318,3 +318,48 @@ TEST(Lc3Test, RejectsMissingAccelerationLimits) {
 
 }  // namespace
 }  // namespace lc3sim::control
+
+namespace lc3sim::control {
+namespace {
+
+// Inputs of the wrong size are reported, not read out of bounds; nothing is written.
+TEST(ControllerTest, StepReportsInputsOfTheWrongSizeAsInvalid) {
+  const auto loaded = Ur10();
+  Lc3Controller lc3(Lc3Parameters::Robust(), loaded.limits);
+  DlsController dls(DlsParameters{}, loaded.limits);
+  for (Controller* controller : std::initializer_list<Controller*>{&lc3, &dls}) {
+    ControllerInput short_input(5);
+    ControllerOutput output(6);
+    output.dq_command.setConstant(7.0);
+    EXPECT_EQ(controller->Step(short_input, output), StepStatus::kInvalidInput) << controller->name();
+    EXPECT_EQ(output.dq_command, Eigen::VectorXd::Constant(6, 7.0));
+    ControllerInput input = RestingUr10(loaded);
+    ControllerOutput short_output(7);
+    EXPECT_EQ(controller->Step(input, short_output), StepStatus::kInvalidInput) << controller->name();
+    EXPECT_EQ(controller->counters().invalid_input, 2);
+    EXPECT_EQ(controller->Step(input, output), StepStatus::kOk);
+    EXPECT_GE(output.step_duration_us, 0.0);
+  }
+}
+
+// One limits check, in every controller's constructor, naming the joint and the field.
+TEST(ControllerTest, ConstructorsNameTheJointWithBadLimits) {
+  auto loaded = Ur10();
+  loaded.limits.q_min[2] = 2.0;
+  loaded.limits.q_max[2] = 1.0;
+  for (int which = 0; which < 2; ++which) {
+    try {
+      if (which == 0) Lc3Controller(Lc3Parameters::Robust(), loaded.limits);
+      else DlsController(DlsParameters{}, loaded.limits);
+      ADD_FAILURE() << "bad limits accepted";
+    } catch (const std::invalid_argument& error) {
+      EXPECT_NE(std::string(error.what()).find("joint 2: q_min 2 > q_max 1"), std::string::npos) << error.what();
+    }
+  }
+  loaded = Ur10();
+  loaded.limits.ddq_max.conservativeResize(5);
+  EXPECT_THROW(Lc3Controller(Lc3Parameters::Robust(), loaded.limits), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace lc3sim::control
