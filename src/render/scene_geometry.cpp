@@ -58,87 +58,118 @@ void AddFrame(const FrameAxes& frame, const PrimitiveParts& parts, std::vector<D
                  Colour{0.55, 0.55, 0.55, frame.alpha}});
 }
 
-}  // namespace
+// The boxes the unit primitives fill in their own frame, before scaling.
+const Eigen::AlignedBox3d kUnitBoxBounds(Eigen::Vector3d::Constant(-0.5),
+                                         Eigen::Vector3d::Constant(0.5));
+const Eigen::AlignedBox3d kUnitCylinderBounds(Eigen::Vector3d(-1, -1, -0.5),
+                                              Eigen::Vector3d(1, 1, 0.5));
+const Eigen::AlignedBox3d kUnitSphereBounds(Eigen::Vector3d::Constant(-1),
+                                            Eigen::Vector3d::Constant(1));
 
-SceneItems BuildSceneItems(const Scene& scene, MeshLibrary& meshes, const PrimitiveParts& parts) {
-  SceneItems result;
-  for (size_t r = 0; r < scene.robots.size(); ++r) {
-    const RobotDrawing& drawing = scene.robots[r];
-    const std::string where = "scene.robots[" + std::to_string(r) + "]";
-    if (drawing.robot == nullptr) throw std::invalid_argument(where + ".robot: is null");
-    if (drawing.X_WL.size() != drawing.robot->links().size()) {
-      throw std::invalid_argument(where + ".X_WL: expected " +
-                                  std::to_string(drawing.robot->links().size()) +
-                                  " link poses (robot '" + drawing.robot->name() + "'), got " +
-                                  std::to_string(drawing.X_WL.size()));
-    }
-    if (!(drawing.alpha > 0.0)) continue;  // fully transparent: nothing to draw
-    const double alpha = std::min(drawing.alpha, 1.0);
-    const RobotGeometry geometry = ResolveRobotGeometry(*drawing.robot, meshes, drawing.geometry);
-
-    std::vector<DrawItem> items;
-    Eigen::AlignedBox3d bounds;
-    for (size_t l = 0; l < geometry.links.size(); ++l) {
-      for (const LinkDrawable& drawable : geometry.links[l]) {
-        const Eigen::Isometry3d X_WG = drawing.X_WL[l] * drawable.shape.X_LG;
-        const Geometry& g = drawable.shape.geometry;
-        Colour colour = drawable.shape.rgba ? FromRgba(*drawable.shape.rgba) : kDefaultMaterial;
-        if (drawing.tint) colour = *drawing.tint;
-        colour.a *= alpha;
-        auto add = [&](const Eigen::Matrix4d& M, const MeshPart* part, const Colour& c,
-                       const Eigen::AlignedBox3d& local) {
-          items.push_back({M, part, c});
-          ExtendBounds(bounds, result.outline_W, M, local);
-        };
-        const Eigen::AlignedBox3d unit_box(Eigen::Vector3d::Constant(-0.5),
-                                           Eigen::Vector3d::Constant(0.5));
-        const Eigen::AlignedBox3d unit_cylinder(Eigen::Vector3d(-1, -1, -0.5),
-                                                Eigen::Vector3d(1, 1, 0.5));
-        const Eigen::AlignedBox3d unit_sphere(Eigen::Vector3d::Constant(-1),
-                                              Eigen::Vector3d::Constant(1));
-        switch (g.type) {
-          case Geometry::Type::kBox:
-            add(Scaled(X_WG, g.box_size), parts.box, colour, unit_box);
-            break;
-          case Geometry::Type::kCylinder:
-            add(Scaled(X_WG, Eigen::Vector3d(g.radius, g.radius, g.length)), parts.cylinder,
-                colour, unit_cylinder);
-            break;
-          case Geometry::Type::kSphere:
-            add(Scaled(X_WG, Eigen::Vector3d::Constant(g.radius)), parts.sphere, colour, unit_sphere);
-            break;
-          case Geometry::Type::kMesh:
-            if (!drawable.mesh) break;
-            for (const MeshPart& part : drawable.mesh->parts) {
-              // the file's own colour wins over the URDF's, as in RViz; a tint over both
-              Colour part_colour = colour;
-              if (!drawing.tint && part.colour) {
-                part_colour = *part.colour;
-                part_colour.a *= alpha;
-              }
-              add(Scaled(X_WG, g.mesh_scale), &part, part_colour, drawable.mesh->bounds);
-            }
-            break;
-        }
-      }
-    }
-    result.bounds.extend(bounds);
-    result.robot_bounds.extend(bounds);
-    // A ghost robot is drawn whole as a ghost; a solid robot may still have translucent
-    // parts (URDF colours with alpha < 1), drawn after everything solid.
-    const Eigen::Vector3d centre_W =
-        bounds.isEmpty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(bounds.center());
-    if (alpha < 1.0) {
-      result.ghosts.push_back({std::move(items), centre_W});
-      continue;
-    }
-    std::vector<DrawItem> solid, translucent;
-    for (DrawItem& item : items) (item.colour.a < 1.0 ? translucent : solid).push_back(item);
-    result.opaque_robots.push_back(std::move(solid));
-    if (!translucent.empty()) result.ghosts.push_back({std::move(translucent), centre_W});
+// Rejects a drawing that cannot be posed: no robot, or not one pose per link.
+void CheckRobotDrawing(const RobotDrawing& drawing, size_t index) {
+  const std::string where = "scene.robots[" + std::to_string(index) + "]";
+  if (drawing.robot == nullptr) throw std::invalid_argument(where + ".robot: is null");
+  if (drawing.X_WL.size() != drawing.robot->links().size()) {
+    throw std::invalid_argument(where + ".X_WL: expected " +
+                                std::to_string(drawing.robot->links().size()) +
+                                " link poses (robot '" + drawing.robot->name() + "'), got " +
+                                std::to_string(drawing.X_WL.size()));
   }
+}
 
-  for (const FrameAxes& frame : scene.frames) {
+// The colour of one URDF shape: its material (or a neutral grey without one), replaced
+// by the drawing's tint, faded by the drawing's opacity.
+Colour ShapeColour(const LinkDrawable& drawable, const RobotDrawing& drawing, double alpha) {
+  Colour colour = drawable.shape.rgba ? FromRgba(*drawable.shape.rgba) : kDefaultMaterial;
+  if (drawing.tint) colour = *drawing.tint;
+  colour.a *= alpha;
+  return colour;
+}
+
+// The colour of one part of a mesh: the file's own colour wins over the URDF's, as in
+// RViz; a tint wins over both.
+Colour MeshPartColour(const MeshPart& part, const Colour& shape_colour, const RobotDrawing& drawing,
+                      double alpha) {
+  if (drawing.tint || !part.colour) return shape_colour;
+  Colour colour = *part.colour;
+  colour.a *= alpha;
+  return colour;
+}
+
+// One posed robot's parts, before they are sorted into solid and translucent.
+struct PlacedRobot {
+  std::vector<DrawItem> items;
+  Eigen::AlignedBox3d bounds;  // world [m]
+};
+
+// Adds the part(s) of one link shape at X_WG; their box corners go into `outline_W`.
+void PlaceShape(const LinkDrawable& drawable, const Eigen::Isometry3d& X_WG,
+                const RobotDrawing& drawing, double alpha, const PrimitiveParts& parts,
+                PlacedRobot& robot, std::vector<Eigen::Vector3d>& outline_W) {
+  const Geometry& g = drawable.shape.geometry;
+  const Colour colour = ShapeColour(drawable, drawing, alpha);
+  auto add = [&](const Eigen::Matrix4d& M, const MeshPart* part, const Colour& c,
+                 const Eigen::AlignedBox3d& local) {
+    robot.items.push_back({M, part, c});
+    ExtendBounds(robot.bounds, outline_W, M, local);
+  };
+  switch (g.type) {
+    case Geometry::Type::kBox:
+      add(Scaled(X_WG, g.box_size), parts.box, colour, kUnitBoxBounds);
+      break;
+    case Geometry::Type::kCylinder:
+      add(Scaled(X_WG, Eigen::Vector3d(g.radius, g.radius, g.length)), parts.cylinder, colour,
+          kUnitCylinderBounds);
+      break;
+    case Geometry::Type::kSphere:
+      add(Scaled(X_WG, Eigen::Vector3d::Constant(g.radius)), parts.sphere, colour,
+          kUnitSphereBounds);
+      break;
+    case Geometry::Type::kMesh:
+      if (!drawable.mesh) break;
+      for (const MeshPart& part : drawable.mesh->parts) {
+        add(Scaled(X_WG, g.mesh_scale), &part, MeshPartColour(part, colour, drawing, alpha),
+            drawable.mesh->bounds);
+      }
+      break;
+  }
+}
+
+// Every shape of every link of `drawing` at its link's pose.
+PlacedRobot PlaceRobot(const RobotDrawing& drawing, double alpha, const RobotGeometry& geometry,
+                       const PrimitiveParts& parts, std::vector<Eigen::Vector3d>& outline_W) {
+  PlacedRobot robot;
+  for (size_t l = 0; l < geometry.links.size(); ++l) {
+    for (const LinkDrawable& drawable : geometry.links[l]) {
+      PlaceShape(drawable, drawing.X_WL[l] * drawable.shape.X_LG, drawing, alpha, parts, robot,
+                 outline_W);
+    }
+  }
+  return robot;
+}
+
+// A ghost robot is drawn whole as a ghost; a solid robot may still have translucent
+// parts (URDF colours with alpha < 1), drawn after everything solid.
+void AddPlacedRobot(PlacedRobot robot, double alpha, SceneItems& result) {
+  result.bounds.extend(robot.bounds);
+  result.robot_bounds.extend(robot.bounds);
+  const Eigen::Vector3d centre_W =
+      robot.bounds.isEmpty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(robot.bounds.center());
+  if (alpha < 1.0) {
+    result.ghosts.push_back({std::move(robot.items), centre_W});
+    return;
+  }
+  std::vector<DrawItem> solid, translucent;
+  for (DrawItem& item : robot.items) (item.colour.a < 1.0 ? translucent : solid).push_back(item);
+  result.opaque_robots.push_back(std::move(solid));
+  if (!translucent.empty()) result.ghosts.push_back({std::move(translucent), centre_W});
+}
+
+// Target frames: the rod tips and the origin outline them.
+void AddFrames(const std::vector<FrameAxes>& frames, const PrimitiveParts& parts,
+               SceneItems& result) {
+  for (const FrameAxes& frame : frames) {
     std::vector<DrawItem> items;
     AddFrame(frame, parts, items);
     for (int axis = 0; axis < 3; ++axis) {
@@ -151,7 +182,11 @@ SceneItems BuildSceneItems(const Scene& scene, MeshLibrary& meshes, const Primit
       result.opaque_extras.insert(result.opaque_extras.end(), items.begin(), items.end());
     }
   }
-  for (const Marker& marker : scene.markers) {
+}
+
+void AddMarkers(const std::vector<Marker>& markers, const PrimitiveParts& parts,
+                SceneItems& result) {
+  for (const Marker& marker : markers) {
     Eigen::Isometry3d X_WM = Eigen::Isometry3d::Identity();
     X_WM.translation() = marker.p_W;
     DrawItem item{Scaled(X_WM, Eigen::Vector3d::Constant(marker.radius_m)), parts.sphere,
@@ -161,6 +196,23 @@ SceneItems BuildSceneItems(const Scene& scene, MeshLibrary& meshes, const Primit
     if (marker.colour.a < 1.0) result.ghosts.push_back({{item}, marker.p_W});
     else result.opaque_extras.push_back(item);
   }
+}
+
+}  // namespace
+
+SceneItems BuildSceneItems(const Scene& scene, MeshLibrary& meshes, const PrimitiveParts& parts) {
+  SceneItems result;
+  for (size_t r = 0; r < scene.robots.size(); ++r) {
+    const RobotDrawing& drawing = scene.robots[r];
+    CheckRobotDrawing(drawing, r);
+    if (!(drawing.alpha > 0.0)) continue;  // fully transparent: nothing to draw
+    const double alpha = std::min(drawing.alpha, 1.0);
+    const RobotGeometry geometry = ResolveRobotGeometry(*drawing.robot, meshes, drawing.geometry);
+    AddPlacedRobot(PlaceRobot(drawing, alpha, geometry, parts, result.outline_W), alpha, result);
+  }
+  AddFrames(scene.frames, parts, result);
+  AddMarkers(scene.markers, parts, result);
+  // polylines are not drawn as parts, but the camera must see them
   for (const Polyline& line : scene.polylines) {
     for (const Eigen::Vector3d& p : line.points_W) result.outline_W.push_back(p);
   }
