@@ -75,6 +75,52 @@ void ValidateCamera(const Camera& camera) {
   }
 }
 
+// What the clip planes must enclose: the scene's parts and, when drawn, the ground disc.
+Eigen::AlignedBox3d BoundsWithGround(const Eigen::AlignedBox3d& items_bounds_W, bool ground_visible,
+                                     const PlacedGround& ground) {
+  Eigen::AlignedBox3d bounds = items_bounds_W;
+  if (ground_visible) {
+    const Eigen::Vector2d c = ground.centre_xy;
+    const double r = ground.radius_m;
+    bounds.extend(Eigen::Vector3d(c.x() - r, c.y() - r, ground.height_m));
+    bounds.extend(Eigen::Vector3d(c.x() + r, c.y() + r, ground.height_m));
+  }
+  return bounds;
+}
+
+struct ClipPlanes {
+  double near_m = 0.0;  // [m] in front of the eye
+  double far_m = 0.0;   // [m]
+};
+
+// Clip planes that hug `bounds_W` as seen through the view matrix V, so the 24 bits of
+// depth go where the geometry is.
+ClipPlanes FitClipPlanes(const Eigen::AlignedBox3d& bounds_W, const Eigen::Matrix4d& V) {
+  double nearest = 1e9, farthest = 0.0;
+  if (!bounds_W.isEmpty()) {
+    for (int corner = 0; corner < 8; ++corner) {
+      const Eigen::Vector3d p_W =
+          bounds_W.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner));
+      const double depth = -(V.topLeftCorner<3, 3>() * p_W + V.topRightCorner<3, 1>()).z();
+      nearest = std::min(nearest, depth);
+      farthest = std::max(farthest, depth);
+    }
+  }
+  ClipPlanes planes;
+  planes.far_m = std::max(farthest * 1.05, 1.0);
+  planes.near_m = std::max({0.9 * nearest, planes.far_m * 1e-4, 0.005});
+  return planes;
+}
+
+// The light that casts the ground shadows, towards the light in world: mostly overhead,
+// on the key light's side, so shadows stay short.
+Eigen::Vector3d ShadowLightDirection(const Eigen::Matrix4d& V) {
+  const Eigen::Matrix3d R_WE = V.topLeftCorner<3, 3>().transpose();
+  Eigen::Vector3d towards_light_W = R_WE * kKeyLightDirection_E;
+  towards_light_W.z() = 0.0;
+  return 0.35 * towards_light_W + Eigen::Vector3d::UnitZ();
+}
+
 }  // namespace
 
 struct Renderer::Impl {
@@ -304,6 +350,51 @@ struct Renderer::Impl {
     glDisable(GL_BLEND);
   }
 
+  // Clears the buffers and sets the camera's projection and view and the state every
+  // pass relies on (vertex arrays, depth test, blending).
+  void BeginFrame(const Colour& background, const Eigen::Matrix4d& V, const ClipPlanes& clip,
+                  double vertical_fov_deg) {
+    const double aspect = static_cast<double>(width) / height;
+    const double top = clip.near_m * std::tan(0.5 * vertical_fov_deg * M_PI / 180.0);
+    glViewport(0, 0, buffer_width, buffer_height);
+    glClearColor(static_cast<float>(background.r), static_cast<float>(background.g),
+                 static_cast<float>(background.b), static_cast<float>(background.a));
+    glClearStencil(0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glFrustum(-top * aspect, top * aspect, -top, top, clip.near_m, clip.far_m);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadMatrixd(V.data());
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  }
+
+  // Translucent things blend correctly only when the farther ones are drawn first.
+  void DrawGhostsFarToNear(const std::vector<SceneItems::Ghost>& ghosts_in_scene,
+                           const Eigen::Vector3d& eye_W) {
+    std::vector<std::pair<double, const std::vector<DrawItem>*>> ghosts;
+    for (const SceneItems::Ghost& ghost : ghosts_in_scene) {
+      ghosts.emplace_back((ghost.centre_W - eye_W).norm(), &ghost.items);
+    }
+    std::sort(ghosts.begin(), ghosts.end(),
+              [](const auto& a, const auto& b) { return a.first > b.first; });
+    for (const auto& [distance, ghost] : ghosts) DrawGhost(*ghost);
+  }
+
+  // Leaves no client state or buffer bound and waits until the frame is in the buffer.
+  void EndFrame() {
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDisableClientState(GL_NORMAL_ARRAY);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+    glFinish();
+  }
+
   Image Downsample() const {
     Image image;
     image.width = width;
@@ -398,76 +489,23 @@ Image Renderer::Render(const Scene& scene, const Camera& camera) {
   d.triangles = 0;
   const PrimitiveParts parts{&d.cylinder, &d.sphere, &d.box};
   const SceneItems items = BuildSceneItems(scene, *d.meshes, parts);
-
-  // clip planes hug the scene so 24 bits of depth go where the geometry is
   const Eigen::Matrix4d V = LookAt(camera);
   const PlacedGround ground = PlaceGround(scene, items.robot_bounds);
-  Eigen::AlignedBox3d bounds = items.bounds;
-  if (scene.ground.visible) {
-    const Eigen::Vector2d c = ground.centre_xy;
-    const double r = ground.radius_m;
-    bounds.extend(Eigen::Vector3d(c.x() - r, c.y() - r, ground.height_m));
-    bounds.extend(Eigen::Vector3d(c.x() + r, c.y() + r, ground.height_m));
-  }
-  double nearest = 1e9, farthest = 0.0;
-  if (!bounds.isEmpty()) {
-    for (int corner = 0; corner < 8; ++corner) {
-      const Eigen::Vector3d p_W = bounds.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner));
-      const double depth = -(V.topLeftCorner<3, 3>() * p_W + V.topRightCorner<3, 1>()).z();
-      nearest = std::min(nearest, depth);
-      farthest = std::max(farthest, depth);
-    }
-  }
-  farthest = std::max(farthest * 1.05, 1.0);
-  const double near_plane = std::max({0.9 * nearest, farthest * 1e-4, 0.005});
-  const double aspect = static_cast<double>(d.width) / d.height;
-  const double top = near_plane * std::tan(0.5 * camera.vertical_fov_deg * M_PI / 180.0);
-
-  glViewport(0, 0, d.buffer_width, d.buffer_height);
-  glClearColor(static_cast<float>(scene.background.r), static_cast<float>(scene.background.g),
-               static_cast<float>(scene.background.b), static_cast<float>(scene.background.a));
-  glClearStencil(0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glFrustum(-top * aspect, top * aspect, -top, top, near_plane, farthest);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadMatrixd(V.data());
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glEnableClientState(GL_NORMAL_ARRAY);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  glDisable(GL_CULL_FACE);
-  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  const ClipPlanes clip =
+      FitClipPlanes(BoundsWithGround(items.bounds, scene.ground.visible, ground), V);
+  d.BeginFrame(scene.background, V, clip, camera.vertical_fov_deg);
 
   // ground, then shadows on it, then solid things, lines and ghosts far to near
   if (scene.ground.visible && camera.eye.z() > ground.height_m) {
     d.DrawGround(ground, scene.ground, scene.background);
-    if (scene.ground.shadows) {
-      // a mostly overhead light on the key light's side, so shadows stay short
-      const Eigen::Matrix3d R_WE = V.topLeftCorner<3, 3>().transpose();
-      Eigen::Vector3d towards_light_W = R_WE * kKeyLightDirection_E;
-      towards_light_W.z() = 0.0;
-      towards_light_W = 0.35 * towards_light_W + Eigen::Vector3d::UnitZ();
-      d.DrawShadows(items.opaque_robots, ground, towards_light_W);
-    }
+    if (scene.ground.shadows) d.DrawShadows(items.opaque_robots, ground, ShadowLightDirection(V));
   }
   glEnable(GL_LIGHTING);
   for (const auto& robot : items.opaque_robots) d.DrawItems(robot, true);
   d.DrawItems(items.opaque_extras, true);
   d.DrawPolylines(scene.polylines);
-  std::vector<std::pair<double, const std::vector<DrawItem>*>> ghosts;
-  for (const SceneItems::Ghost& ghost : items.ghosts) {
-    ghosts.emplace_back((ghost.centre_W - camera.eye).norm(), &ghost.items);
-  }
-  std::sort(ghosts.begin(), ghosts.end(),
-            [](const auto& a, const auto& b) { return a.first > b.first; });
-  for (const auto& [distance, ghost] : ghosts) d.DrawGhost(*ghost);
-  glDisableClientState(GL_VERTEX_ARRAY);
-  glDisableClientState(GL_NORMAL_ARRAY);
-  glBindBuffer(GL_ARRAY_BUFFER, 0);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
-  glFinish();
+  d.DrawGhostsFarToNear(items.ghosts, camera.eye);
+  d.EndFrame();
 
   Image image = d.Downsample();
   d.stats.frames_rendered += 1;
