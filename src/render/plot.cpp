@@ -248,6 +248,20 @@ struct PlotTicks {
   std::vector<std::string> y_tick_labels;
 };
 
+// The labels DrawGridAndTicks writes at `ticks`, for laying out the room they need.
+std::vector<std::string> TickLabels(const std::vector<double>& ticks) {
+  const double spacing = ticks.size() > 1 ? ticks[1] - ticks[0] : 1.0;
+  std::vector<std::string> labels;
+  for (double t : ticks) labels.push_back(FormatNumber(t, spacing));
+  return labels;
+}
+
+// The legend must not hide a label drawn inside the plot: it counts as many data points
+// at (x, y) [px].
+void KeepLegendOffLabel(std::vector<std::array<double, 2>>& data_px, double x, double y) {
+  data_px.insert(data_px.end(), 1000, {x, y});
+}
+
 PlotTicks ComputeTicks(const LinePlot& plot) {
   for (size_t i = 0; i < plot.series.size(); ++i) {
     if (plot.series[i].xs.size() != plot.series[i].ys.size()) {
@@ -275,8 +289,7 @@ PlotTicks ComputeTicks(const LinePlot& plot) {
   if (!(axes.y.high > axes.y.low)) axes.y = Widened(axes.y, 0.0);
   ticks.x_ticks = NiceTicks(axes.x.low, axes.x.high, 7);
   ticks.y_ticks = NiceTicks(axes.y.low, axes.y.high, 6);
-  const double y_spacing = ticks.y_ticks.size() > 1 ? ticks.y_ticks[1] - ticks.y_ticks[0] : 1.0;
-  for (double t : ticks.y_ticks) ticks.y_tick_labels.push_back(FormatNumber(t, y_spacing));
+  ticks.y_tick_labels = TickLabels(ticks.y_ticks);
   return ticks;
 }
 
@@ -345,12 +358,105 @@ void DrawLinePlotIn(cairo_t* cr, const LinePlot& plot, const Rect& cell, const P
     s.colour = limit.colour;
     const double baseline = below ? y + 1.1 * style.tick_font_px : y - 0.35 * style.tick_font_px;
     DrawLabelOnPlate(cr, limit.label, a.x + a.w - 6.0, baseline, s);
-    // the legend should not hide a limit's name: count it as many data points
-    data_px.insert(data_px.end(), 1000, {a.x + a.w - 10.0, baseline - 0.3 * style.tick_font_px});
+    KeepLegendOffLabel(data_px, a.x + a.w - 10.0, baseline - 0.3 * style.tick_font_px);
   }
   cairo_restore(cr);
   DrawFrame(cr, a);
   DrawLegend(cr, a, legend, plot.legend, data_px, style);
+}
+
+// Every series needs one value, and one value label or none, per category.
+void CheckBarChart(const BarChart& chart) {
+  const size_t categories = chart.categories.size();
+  for (size_t i = 0; i < chart.series.size(); ++i) {
+    if (chart.series[i].values.size() != categories) {
+      throw std::invalid_argument("bar chart '" + chart.title + "': series[" + std::to_string(i) +
+                                  "] ('" + chart.series[i].name + "') has " +
+                                  std::to_string(chart.series[i].values.size()) +
+                                  " values for " + std::to_string(categories) + " categories");
+    }
+    if (!chart.series[i].value_labels.empty() && chart.series[i].value_labels.size() != categories) {
+      throw std::invalid_argument("bar chart '" + chart.title + "': series[" + std::to_string(i) +
+                                  "].value_labels has " +
+                                  std::to_string(chart.series[i].value_labels.size()) +
+                                  " labels for " + std::to_string(categories) + " categories");
+    }
+  }
+}
+
+// x: one unit per category; y: from 0 (or the lowest bar) to the tallest bar and the
+// reference line, with head room for the value labels above the tallest bar.
+PlotTicks ComputeTicks(const BarChart& chart) {
+  Range values{0.0, 0.0};
+  for (const BarSeries& s : chart.series) {
+    for (double v : s.values) values.Extend(v);
+  }
+  if (chart.reference_line) values.Extend(*chart.reference_line);
+  PlotTicks ticks;
+  Axes& axes = ticks.axes;
+  axes.x = Range{0.0, static_cast<double>(std::max<size_t>(1, chart.categories.size()))};
+  axes.y = Range{std::min(0.0, values.low), values.high > 0 ? 1.12 * values.high : 1.0};
+  ticks.y_ticks = NiceTicks(axes.y.low, axes.y.high, 6);
+  ticks.y_tick_labels = TickLabels(ticks.y_ticks);
+  return ticks;
+}
+
+Colour BarColour(const BarChart& chart, size_t series) {
+  return chart.series[series].colour ? *chart.series[series].colour
+                                     : PaletteColour(static_cast<int>(series));
+}
+
+// The category names under the axis and each group's bars with their value labels.
+// Every bar and its label add points to `data_px`, so the legend avoids them.
+void DrawBars(cairo_t* cr, const BarChart& chart, const Axes& axes, const PlotStyle& style,
+              std::vector<std::array<double, 2>>& data_px) {
+  const Rect& a = axes.area;
+  const size_t categories = chart.categories.size();
+  const size_t n_series = std::max<size_t>(1, chart.series.size());
+  const double group_width = a.w / std::max<size_t>(1, categories);
+  const double bar_width = 0.8 * group_width / n_series;
+  const TextStyle value_style{style.tick_font_px, false, kTextColour};
+  const TextStyle category_style{style.label_font_px, false, kTextColour};
+  for (size_t c = 0; c < categories; ++c) {
+    const double group_x = a.x + c * group_width + 0.1 * group_width;
+    DrawText(cr, chart.categories[c], a.x + (c + 0.5) * group_width,
+             a.y + a.h + 6.0 + style.label_font_px, category_style, TextAlign::kCentre);
+    for (size_t s = 0; s < chart.series.size(); ++s) {
+      const BarSeries& series = chart.series[s];
+      const double v = series.values[c];
+      if (!std::isfinite(v)) continue;
+      const double x = group_x + s * bar_width;
+      const double y_top = axes.Y(std::max(v, 0.0)), y_bottom = axes.Y(std::min(v, 0.0));
+      SetColour(cr, BarColour(chart, s));
+      cairo_rectangle(cr, x + 1.0, y_top, bar_width - 2.0, y_bottom - y_top);
+      cairo_fill(cr);
+      const std::string label =
+          series.value_labels.empty() ? Format(chart.value_format, v) : series.value_labels[c];
+      DrawText(cr, label, x + 0.5 * bar_width, y_top - 5.0, value_style, TextAlign::kCentre);
+      for (double f = 0.0; f <= 1.0; f += 0.1) {
+        data_px.push_back({x + 0.5 * bar_width, y_top - 5.0 + f * (y_bottom - y_top + 5.0)});
+      }
+    }
+  }
+}
+
+// The dashed reference line (e.g. ratio 1) and its label at the right end.
+void DrawReferenceLine(cairo_t* cr, const BarChart& chart, const Axes& axes,
+                       const PlotStyle& style, std::vector<std::array<double, 2>>& data_px) {
+  if (!chart.reference_line) return;
+  const Rect& a = axes.area;
+  const Colour grey{0.3, 0.3, 0.3, 1.0};
+  const double y = axes.Y(*chart.reference_line);
+  SetColour(cr, grey);
+  cairo_set_line_width(cr, 1.5);
+  const double dash[2] = {7.0, 5.0};
+  cairo_set_dash(cr, dash, 2, 0.0);
+  StrokeLine(cr, a.x, y, a.x + a.w, y);
+  cairo_set_dash(cr, nullptr, 0, 0.0);
+  if (chart.reference_label.empty()) return;
+  DrawLabelOnPlate(cr, chart.reference_label, a.x + a.w - 6.0, y - 5.0,
+                   TextStyle{style.tick_font_px, false, grey});
+  KeepLegendOffLabel(data_px, a.x + a.w - 10.0, y - 8.0);
 }
 
 void CheckSize(const char* what, int width, int height) {
@@ -493,97 +599,30 @@ Image RenderPlotGrid(int rows, int cols, const std::vector<LinePlot>& panels, in
 
 Image RenderBarChart(const BarChart& chart, int width, int height, const PlotStyle& style) {
   CheckSize("RenderBarChart", width, height);
-  const size_t categories = chart.categories.size();
-  for (size_t i = 0; i < chart.series.size(); ++i) {
-    if (chart.series[i].values.size() != categories) {
-      throw std::invalid_argument("bar chart '" + chart.title + "': series[" + std::to_string(i) +
-                                  "] ('" + chart.series[i].name + "') has " +
-                                  std::to_string(chart.series[i].values.size()) +
-                                  " values for " + std::to_string(categories) + " categories");
-    }
-    if (!chart.series[i].value_labels.empty() && chart.series[i].value_labels.size() != categories) {
-      throw std::invalid_argument("bar chart '" + chart.title + "': series[" + std::to_string(i) +
-                                  "].value_labels has " +
-                                  std::to_string(chart.series[i].value_labels.size()) +
-                                  " labels for " + std::to_string(categories) + " categories");
-    }
-  }
+  CheckBarChart(chart);
   CairoCanvas canvas(width, height, style.background);
   cairo_t* cr = canvas.context();
   const Rect cell{0, 0, double(width), double(height)};
-
-  Range values{0.0, 0.0};
-  for (const BarSeries& s : chart.series) {
-    for (double v : s.values) values.Extend(v);
-  }
-  if (chart.reference_line) values.Extend(*chart.reference_line);
-  Axes axes;
-  axes.x = Range{0.0, static_cast<double>(std::max<size_t>(1, categories))};
-  // head room for the value labels above the tallest bar
-  axes.y = Range{std::min(0.0, values.low), values.high > 0 ? 1.12 * values.high : 1.0};
-  const std::vector<double> y_ticks = NiceTicks(axes.y.low, axes.y.high, 6);
-  std::vector<std::string> y_tick_labels;
-  const double y_spacing = y_ticks.size() > 1 ? y_ticks[1] - y_ticks[0] : 1.0;
-  for (double t : y_ticks) y_tick_labels.push_back(FormatNumber(t, y_spacing));
-  axes.area = LayOutFrame(cr, cell, chart.title, false, chart.y_label, y_tick_labels, style);
+  const PlotTicks ticks = ComputeTicks(chart);
+  Axes axes = ticks.axes;
+  axes.area =
+      LayOutFrame(cr, cell, chart.title, false, chart.y_label, ticks.y_tick_labels, style);
   // category names sit where LayOutFrame put x tick labels
   DrawAxisLabels(cr, cell, axes.area, "", chart.y_label, style);
-  DrawGridAndTicks(cr, axes, {}, y_ticks, style, false);
+  DrawGridAndTicks(cr, axes, {}, ticks.y_ticks, style, false);
 
-  const Rect& a = axes.area;
-  const size_t n_series = std::max<size_t>(1, chart.series.size());
-  const double group_width = a.w / std::max<size_t>(1, categories);
-  const double bar_width = 0.8 * group_width / n_series;
-  const TextStyle value_style{style.tick_font_px, false, kTextColour};
-  const TextStyle category_style{style.label_font_px, false, kTextColour};
   std::vector<std::array<double, 2>> data_px;
-  for (size_t c = 0; c < categories; ++c) {
-    const double group_x = a.x + c * group_width + 0.1 * group_width;
-    DrawText(cr, chart.categories[c], a.x + (c + 0.5) * group_width,
-             a.y + a.h + 6.0 + style.label_font_px, category_style, TextAlign::kCentre);
-    for (size_t s = 0; s < chart.series.size(); ++s) {
-      const BarSeries& series = chart.series[s];
-      const double v = series.values[c];
-      if (!std::isfinite(v)) continue;
-      const double x = group_x + s * bar_width;
-      const double y_top = axes.Y(std::max(v, 0.0)), y_bottom = axes.Y(std::min(v, 0.0));
-      SetColour(cr, series.colour ? *series.colour : PaletteColour(static_cast<int>(s)));
-      cairo_rectangle(cr, x + 1.0, y_top, bar_width - 2.0, y_bottom - y_top);
-      cairo_fill(cr);
-      const std::string label =
-          series.value_labels.empty() ? Format(chart.value_format, v) : series.value_labels[c];
-      DrawText(cr, label, x + 0.5 * bar_width, y_top - 5.0, value_style, TextAlign::kCentre);
-      for (double f = 0.0; f <= 1.0; f += 0.1) {
-        data_px.push_back({x + 0.5 * bar_width, y_top - 5.0 + f * (y_bottom - y_top + 5.0)});
-      }
-    }
-  }
-  if (chart.reference_line) {
-    const double y = axes.Y(*chart.reference_line);
-    SetColour(cr, Colour{0.3, 0.3, 0.3, 1.0});
-    cairo_set_line_width(cr, 1.5);
-    const double dash[2] = {7.0, 5.0};
-    cairo_set_dash(cr, dash, 2, 0.0);
-    StrokeLine(cr, a.x, y, a.x + a.w, y);
-    cairo_set_dash(cr, nullptr, 0, 0.0);
-    if (!chart.reference_label.empty()) {
-      TextStyle s = value_style;
-      s.colour = Colour{0.3, 0.3, 0.3, 1.0};
-      DrawLabelOnPlate(cr, chart.reference_label, a.x + a.w - 6.0, y - 5.0, s);
-      data_px.insert(data_px.end(), 1000, {a.x + a.w - 10.0, y - 8.0});
-    }
-  }
+  DrawBars(cr, chart, axes, style, data_px);
+  DrawReferenceLine(cr, chart, axes, style, data_px);
   // the x axis line at 0 over the bars' feet
+  const Rect& a = axes.area;
   SetColour(cr, kAxisColour);
   cairo_set_line_width(cr, 1.0);
   StrokeLine(cr, a.x, Snap(axes.Y(0.0)), a.x + a.w, Snap(axes.Y(0.0)));
   DrawFrame(cr, a);
   std::vector<LegendEntry> legend;
   for (size_t s = 0; s < chart.series.size(); ++s) {
-    const BarSeries& series = chart.series[s];
-    legend.push_back({series.name,
-                      series.colour ? *series.colour : PaletteColour(static_cast<int>(s)), 0.0,
-                      false, true});
+    legend.push_back({chart.series[s].name, BarColour(chart, s), 0.0, false, true});
   }
   DrawLegend(cr, a, legend, LegendPlacement::kBest, data_px, style);
   return canvas.ToImage();
