@@ -126,13 +126,12 @@ RunRecord ExecuteRun(const scenario::RunSpec& run) {
   record.id = run.id;
   record.scenario = s.name;
   record.variant = run.variant;
-  record.engine = scenario::ToString(s.sim.engine);
+  record.engine = sim::ToString(s.sim.engine);
   record.dt = s.sim.dt;
   record.seed = s.sim.seed;
   try {
     sim::EngineOptions options;
-    options.kind = s.sim.engine == scenario::Engine::kBullet ? sim::EngineKind::kBullet
-                                                             : sim::EngineKind::kKinematic;
+    options.kind = s.sim.engine;
     options.dt = s.sim.dt;
     if (!s.sim.gravity) options.gravity.setZero();
     std::unique_ptr<sim::PhysicsEngine> engine = sim::MakePhysicsEngine(options);

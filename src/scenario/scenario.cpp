@@ -75,8 +75,8 @@ SimSpec ParseSim(const YamlReader& reader, const YAML::Node& node) {
                                  "abort_joint_speed", "gravity", "faults"});
   if (node["engine"]) {
     sim.engine = Choice(reader, node["engine"], "sim.engine", {"bullet", "kinematic"}) == "bullet"
-                     ? Engine::kBullet
-                     : Engine::kKinematic;
+                     ? sim::EngineKind::kBullet
+                     : sim::EngineKind::kKinematic;
   }
   if (node["dt"]) {
     sim.dt = Positive(reader, node["dt"], "sim.dt");
@@ -305,7 +305,7 @@ Scenario ParseScenario(const YamlReader& reader, const YAML::Node& root, const s
     if (r["position"]) robot.X_W_root.translation() = Vector3(reader, r["position"], Join(field, "position"));
     if (r["rpy"]) robot.X_W_root.linear() = RollPitchYaw(Vector3(reader, r["rpy"], Join(field, "rpy")));
     try {
-      models[robot.name] = CachedModel(ResolveUrdfPath(robot.model), scenario.sim.engine == Engine::kBullet);
+      models[robot.name] = CachedModel(ResolveUrdfPath(robot.model), scenario.sim.engine == sim::EngineKind::kBullet);
     } catch (const InputError& error) {
       reader.Fail(r["model"], Join(field, "model"), std::string("cannot load the robot: ") + error.what());
     } catch (const std::invalid_argument& error) {
@@ -637,8 +637,6 @@ Eigen::Isometry3d TargetPose(const Target& target, const Eigen::Isometry3d& X_WE
   }
   return X_WR;
 }
-
-const char* ToString(Engine engine) { return engine == Engine::kBullet ? "bullet" : "kinematic"; }
 
 const char* ToString(ControllerSpec::Type type) {
   return type == ControllerSpec::Type::kLc3 ? "lc3" : "dls";

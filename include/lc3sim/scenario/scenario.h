@@ -13,12 +13,9 @@
 #include "lc3sim/control/dls.h"
 #include "lc3sim/control/lc3.h"
 #include "lc3sim/kinematics/joint_limits.h"
+#include "lc3sim/sim/physics_engine.h"
 
 namespace lc3sim::scenario {
-
-/// Which engine integrates the world (SPEC §10).
-enum class Engine { kBullet, kKinematic };
-const char* ToString(Engine engine);
 
 /// `sim.faults[i]`: a measurement fault injected for robustness studies: from `at` for
 /// `duration` seconds the measured position and velocity of `joint` read NaN (or Inf).
@@ -31,7 +28,7 @@ struct MeasurementFault {
 
 /// `sim:` block.
 struct SimSpec {
-  Engine engine = Engine::kBullet;
+  sim::EngineKind engine = sim::EngineKind::kBullet;  ///< `sim.engine`: bullet or kinematic
   double dt = 1e-3;        ///< control = physics period [s]
   double duration = 5.0;   ///< [s]
   unsigned seed = 1;       ///< seeds measurement noise
