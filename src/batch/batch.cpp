@@ -4,17 +4,17 @@
 #include <atomic>
 #include <cstdio>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <thread>
 
 #include "lc3sim/common/atomic_file.h"
 #include "lc3sim/common/input_error.h"
-#include "lc3sim/metrics/metrics.h"
 #include "lc3sim/runner/run.h"
 
 namespace lc3sim::batch {
 
-std::vector<scenario::RunSpec> LoadRuns(const std::vector<std::string>& files) {
+std::vector<scenario::RunSpec> ExpandScenarioFiles(const std::vector<std::string>& files) {
   std::vector<scenario::RunSpec> runs;
   std::set<std::string> ids;
   for (const std::string& file : files) {
@@ -39,31 +39,42 @@ void RequireWritableFolder(const std::string& dir) {
   std::remove(probe.c_str());
 }
 
+namespace {
+
+// Runs one run and writes its outputs; a run whose outputs cannot be written is failed
+// with the reason.
+metrics::RunMetrics ExecuteAndWrite(const scenario::RunSpec& run, const BatchOptions& options, bool& stopped) {
+  const runner::RunRecord record = runner::ExecuteRun(run);
+  stopped = runner::StopRequested();
+  if (stopped) return {};  // an interrupted run leaves no outputs
+  metrics::RunMetrics result = metrics::ComputeRunMetrics(run, record);
+  try {
+    WriteRunOutputs(options.output_dir, result, record, !options.write_trace || options.write_trace(run));
+  } catch (const std::exception& error) {
+    result.failed = true;
+    result.failure = error.what();
+  }
+  return result;
+}
+
+}  // namespace
+
 BatchResult ExecuteBatch(const std::vector<scenario::RunSpec>& runs, const BatchOptions& options,
-                         const metrics::BatchInfo& info) {
+                         const BatchInfo& info) {
   const int jobs = options.jobs > 0 ? options.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<std::string> metrics_texts(runs.size());
-  std::vector<std::string> failures(runs.size());
+  std::vector<std::optional<metrics::RunMetrics>> finished(runs.size());
   std::atomic<size_t> next{0};
   size_t done = 0, failed = 0;
   std::mutex progress_mutex;
   auto worker = [&] {
     for (size_t i = next++; i < runs.size() && !runner::StopRequested(); i = next++) {
-      runner::RunRecord record = runner::ExecuteRun(runs[i]);
-      if (runner::StopRequested()) break;  // an interrupted run leaves no outputs
-      try {
-        metrics_texts[i] = metrics::WriteRunOutputs(options.output_dir, runs[i], record, !options.write_trace || options.write_trace(runs[i]));
-      } catch (const std::exception& error) {
-        record.failed = true;
-        record.failure = error.what();
-        metrics_texts[i] = metrics::MetricsJson(runs[i], record);
-      }
+      bool stopped = false;
+      metrics::RunMetrics run = ExecuteAndWrite(runs[i], options, stopped);
+      if (stopped) break;
       std::lock_guard<std::mutex> lock(progress_mutex);
-      if (record.failed) {
-        failures[i] = record.failure.empty() ? "failed" : record.failure;
-        ++failed;
-      }
+      failed += run.failed;
       ++done;
+      finished[i] = std::move(run);
       if (options.progress) options.progress(done, failed);
     }
   };
@@ -76,10 +87,13 @@ BatchResult ExecuteBatch(const std::vector<scenario::RunSpec>& runs, const Batch
   result.interrupted = runner::StopRequested();
   // Only finished runs go into the batch files (all of them, unless interrupted).
   for (size_t i = 0; i < runs.size(); ++i) {
-    if (!metrics_texts[i].empty()) result.metrics_texts.push_back(std::move(metrics_texts[i]));
-    if (!failures[i].empty()) result.failures.push_back({runs[i].id, std::move(failures[i])});
+    if (!finished[i]) continue;
+    if (finished[i]->failed) {
+      result.failures.push_back({runs[i].id, finished[i]->failure.empty() ? "failed" : finished[i]->failure});
+    }
+    result.runs.push_back(std::move(*finished[i]));
   }
-  result.summary_md = metrics::WriteBatchOutputs(options.output_dir, result.metrics_texts, info);
+  result.summary_md = WriteBatchOutputs(options.output_dir, result.runs, info);
   return result;
 }
 

@@ -1,7 +1,7 @@
 lc3sim_module(cli
   SOURCES fk_command.cpp bench_command.cpp run_command.cpp figure_commands.cpp report_command.cpp commands.cpp
-  DEPENDS lc3sim::report lc3sim::batch lc3sim::metrics lc3sim::scenario lc3sim::control lc3sim::figures
-  PRIVATE_DEPENDS CLI11::CLI11 nlohmann_json::nlohmann_json)
+  DEPENDS lc3sim::report lc3sim::gate lc3sim::batch lc3sim::metrics lc3sim::scenario lc3sim::control lc3sim::figures
+  PRIVATE_DEPENDS CLI11::CLI11)
 
 # The only executable (STYLE §1); it lands in build/lc3sim.
 add_executable(lc3sim main.cpp)

@@ -1,4 +1,4 @@
-// lc3sim run / validate / check / merge (SPEC §7, §9).
+// lc3sim run / validate / check / merge.
 #include <unistd.h>
 
 #include <csignal>
@@ -11,7 +11,7 @@
 #include "cli/commands.h"
 #include "lc3sim/batch/batch.h"
 #include "lc3sim/common/input_error.h"
-#include "lc3sim/metrics/batch.h"
+#include "lc3sim/gate/gate.h"
 #include "lc3sim/runner/run.h"
 #include "lc3sim/scenario/scenario.h"
 
@@ -109,7 +109,7 @@ void AddRunCommands(CLI::App& app, RunOptions& run, CheckOptions& check, MergeOp
 
 int RunBatch(const RunOptions& options) {
   const std::vector<std::string> files = scenario::CollectScenarioFiles(options.paths);
-  std::vector<scenario::RunSpec> runs = batch::LoadRuns(files);
+  std::vector<scenario::RunSpec> runs = batch::ExpandScenarioFiles(files);
   const std::vector<std::string> wanted = SplitList(options.controllers);
   for (const std::string& w : wanted) {
     const bool known = std::any_of(runs.begin(), runs.end(), [&](const scenario::RunSpec& run) {
@@ -121,7 +121,7 @@ int RunBatch(const RunOptions& options) {
   }
   runs.erase(std::remove_if(runs.begin(), runs.end(), [&](const auto& run) { return !MatchesController(run, wanted); }),
              runs.end());
-  metrics::BatchInfo info;
+  batch::BatchInfo info;
   info.inputs = files;
   info.controllers = options.controllers;
   if (!options.shard.empty()) {
@@ -146,7 +146,7 @@ int RunBatch(const RunOptions& options) {
   progress.Finish();
   if (result.interrupted) {
     std::fprintf(stderr, "lc3sim: interrupted: %zu of %zu runs finished; their outputs and a summary of them are in %s/\n",
-                 result.metrics_texts.size(), result.requested, options.output_dir.c_str());
+                 result.runs.size(), result.requested, options.output_dir.c_str());
     return kExitRunFailed;
   }
   std::printf("%s\nOutputs in %s/\n", result.summary_md.c_str(), options.output_dir.c_str());
@@ -158,11 +158,11 @@ int RunBatch(const RunOptions& options) {
 
 int RunCheck(const CheckOptions& options) {
   if (options.update) {
-    metrics::UpdateBaseline(options.dir, options.baseline);
+    gate::UpdateBaseline(options.dir, options.baseline);
     std::printf("check: baseline %s updated from %s\n", options.baseline.c_str(), options.dir.c_str());
     return kExitOk;
   }
-  const metrics::CheckResult result = metrics::CheckAgainstBaseline(options.dir, options.baseline);
+  const gate::CheckResult result = gate::CheckAgainstBaseline(options.dir, options.baseline);
   for (const std::string& line : result.moved) std::printf("moved: %s\n", line.c_str());
   for (const std::string& line : result.missing) std::printf("missing: %s\n", line.c_str());
   for (const std::string& line : result.added) std::printf("note: %s is not in the baseline\n", line.c_str());
@@ -172,7 +172,7 @@ int RunCheck(const CheckOptions& options) {
 }
 
 int RunMerge(const MergeOptions& options) {
-  const std::string summary = metrics::MergeBatches(options.dirs, options.output_dir);
+  const std::string summary = batch::MergeBatches(options.dirs, options.output_dir);
   std::printf("%s\nMerged %zu folders into %s/\n", summary.c_str(), options.dirs.size(), options.output_dir.c_str());
   return kExitOk;
 }

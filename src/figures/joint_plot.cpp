@@ -43,7 +43,7 @@ struct Limit {
 };
 
 // The limits of a chain for a quantity, equal values merged.
-std::vector<Limit> LimitsOf(const ChainMetrics& chain, JointQuantity quantity) {
+std::vector<Limit> LimitsOf(const metrics::ChainMetrics& chain, JointQuantity quantity) {
   std::vector<Limit> limits;
   auto add = [&](double value, int joint) {
     if (!std::isfinite(value)) return;
@@ -89,7 +89,7 @@ std::optional<JointQuantity> ParseJointQuantity(const std::string& field) {
   return std::nullopt;
 }
 
-std::string ControllerLabel(const ChainMetrics& chain) {
+std::string ControllerLabel(const metrics::ChainMetrics& chain) {
   if (chain.controller == "dls") return "DLS";
   if (chain.controller == "lc3") {
     return chain.mode.empty() || chain.mode == "custom" ? "LC³" : "LC³ (" + chain.mode + ")";

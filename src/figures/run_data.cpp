@@ -1,52 +1,15 @@
 #include "lc3sim/figures/run_data.h"
 
 #include <filesystem>
-#include <fstream>
-#include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "lc3sim/common/input_error.h"
+#include "lc3sim/metrics/metrics_json.h"
 #include "lc3sim/scenario/robot_library.h"
 
 namespace lc3sim::figures {
 namespace {
 
 namespace fs = std::filesystem;
-using nlohmann::json;
-
-json ReadJson(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "", "cannot open (is this a run folder of `lc3sim run`?)");
-  try {
-    return json::parse(in);
-  } catch (const json::exception& error) {
-    throw InputError(path, 0, "", std::string("not valid JSON: ") + error.what());
-  }
-}
-
-// The member `key` of `object`, or an InputError naming `field`.
-const json& Member(const std::string& file, const json& object, const std::string& field,
-                   const std::string& key) {
-  const std::string path = field.empty() ? key : field + "." + key;
-  if (!object.is_object() || !object.contains(key)) throw InputError(file, 0, path, "missing");
-  return object.at(key);
-}
-
-std::string StringMember(const std::string& file, const json& object, const std::string& field,
-                         const std::string& key) {
-  const json& value = Member(file, object, field, key);
-  if (!value.is_string()) throw InputError(file, 0, field + "." + key, "expected a string");
-  return value.get<std::string>();
-}
-
-std::vector<double> NumbersMember(const std::string& file, const json& object,
-                                  const std::string& field, const std::string& key) {
-  const json& value = Member(file, object, field, key);
-  std::vector<double> numbers;
-  if (!value.is_array()) throw InputError(file, 0, field + "." + key, "expected an array");
-  for (const json& item : value) numbers.push_back(item.is_number() ? item.get<double>() : NAN);
-  return numbers;
-}
 
 // metrics.json `scenario_file` is written as given to `lc3sim run`: relative to the
 // folder it ran in. Try that folder (the current one, usually), then each folder above
@@ -94,6 +57,43 @@ const RunChain& RunData::chain(const std::string& name) const {
                    "run " + id + " has no chain '" + name + "' (it has " + names + ")");
 }
 
+namespace {
+
+// The chain `spec` of `run`: its model cut from the robot's, its metrics checked against
+// the model's joints and the trace's columns (fail now, naming the column, rather than in
+// the middle of a figure).
+RunChain LoadChain(const RunData& run, const metrics::RunMetrics& metrics, const scenario::ChainSpec& spec) {
+  const std::string& file = run.metrics_file;
+  const std::string field = "chains." + spec.name;
+  const metrics::ChainMetrics* found = metrics.FindChain(spec.name);
+  if (found == nullptr) throw InputError(file, 0, field, "missing");
+  const scenario::Scenario& s = run.spec.scenario;
+  int robot = -1;
+  for (size_t r = 0; r < s.robots.size(); ++r) {
+    if (s.robots[r].name == spec.robot) robot = static_cast<int>(r);
+  }
+  kinematics::ChainModel model = kinematics::MakeChain(run.robots[robot], spec.base_link, spec.tip_link);
+  const metrics::ChainMetrics& m = *found;
+  const size_t n = model.joints().size();
+  if (m.joints.size() != n || m.q_min.size() != n || m.q_max.size() != n || m.dq_max.size() != n) {
+    throw InputError(file, 0, field + ".joints",
+                     "expected " + std::to_string(n) + " joints with limits as in " + run.scenario_file + ", got " +
+                         std::to_string(m.joints.size()));
+  }
+  for (size_t i = 0; i < n; ++i) {
+    if (m.joints[i] != model.joints()[i].name) {
+      throw InputError(file, 0, field + ".joints[" + std::to_string(i) + "]",
+                       "expected '" + model.joints()[i].name + "' as in " + run.scenario_file + ", got '" +
+                           m.joints[i] + "'");
+    }
+    for (const char* kind : {"q", "dq", "dq_cmd"}) run.trace.Column(spec.name + "." + kind + "." + m.joints[i]);
+  }
+  for (const char* column : {"ee_x", "ee_y", "ee_z"}) run.trace.Column(spec.name + "." + column);
+  return RunChain{&spec, robot, std::move(model), m};
+}
+
+}  // namespace
+
 std::unique_ptr<RunData> LoadRun(const std::string& run_dir) {
   std::error_code error;
   if (!fs::is_directory(run_dir, error)) {
@@ -102,10 +102,11 @@ std::unique_ptr<RunData> LoadRun(const std::string& run_dir) {
   auto run = std::make_unique<RunData>();
   run->dir = run_dir;
   run->metrics_file = (fs::path(run_dir) / "metrics.json").string();
-  const json metrics = ReadJson(run->metrics_file);
   const std::string& file = run->metrics_file;
-  run->id = StringMember(file, metrics, "", "run");
-  run->scenario_file = FindScenarioFile(file, run_dir, StringMember(file, metrics, "", "scenario_file"));
+  if (!fs::exists(file, error)) throw InputError(file, 0, "", "cannot open (is this a run folder of `lc3sim run`?)");
+  const metrics::RunMetrics metrics = metrics::ReadMetricsJson(file);
+  run->id = metrics.run;
+  run->scenario_file = FindScenarioFile(file, run_dir, metrics.scenario_file);
 
   // the run as its scenario file expands it
   bool found = false;
@@ -118,61 +119,13 @@ std::unique_ptr<RunData> LoadRun(const std::string& run_dir) {
   }
   if (!found) {
     throw InputError(file, 0, "run",
-                     "scenario file " + run->scenario_file + " no longer expands to this run, got '" +
-                         run->id + "'");
+                     "scenario file " + run->scenario_file + " no longer expands to this run, got '" + run->id + "'");
   }
-  const scenario::Scenario& s = run->spec.scenario;
-  for (const scenario::RobotSpec& robot : s.robots) {
+  for (const scenario::RobotSpec& robot : run->spec.scenario.robots) {
     run->robots.push_back(kinematics::LoadUrdf(scenario::ResolveUrdfPath(robot.model)));
   }
-
-  const json& chains = Member(file, metrics, "", "chains");
   run->trace = Trace::Load((fs::path(run_dir) / "trace.csv").string());
-  for (const scenario::ChainSpec& spec : s.chains) {
-    const std::string field = "chains." + spec.name;
-    const json& c = Member(file, chains, "chains", spec.name);
-    ChainMetrics m;
-    m.name = spec.name;
-    m.controller = StringMember(file, c, field, "controller");
-    m.mode = StringMember(file, c, field, "mode");
-    if (c.contains("variant") && c["variant"].is_string()) m.variant = c["variant"].get<std::string>();
-    for (const json& joint : Member(file, c, field, "joints")) {
-      m.joints.push_back(joint.is_string() ? joint.get<std::string>() : std::string());
-    }
-    m.q_min = NumbersMember(file, c, field, "q_min");
-    m.q_max = NumbersMember(file, c, field, "q_max");
-    m.dq_max = NumbersMember(file, c, field, "dq_max");
-    m.ddq_max = NumbersMember(file, c, field, "ddq_max");
-    if (c.contains("converged") && c["converged"].is_boolean()) m.converged = c["converged"].get<bool>();
-    if (c.contains("convergence_time_s") && c["convergence_time_s"].is_number()) {
-      m.convergence_time_s = c["convergence_time_s"].get<double>();
-    }
-
-    int robot = -1;
-    for (size_t r = 0; r < s.robots.size(); ++r) {
-      if (s.robots[r].name == spec.robot) robot = static_cast<int>(r);
-    }
-    kinematics::ChainModel model = kinematics::MakeChain(run->robots[robot], spec.base_link, spec.tip_link);
-    const size_t n = model.joints().size();
-    if (m.joints.size() != n || m.q_min.size() != n || m.q_max.size() != n || m.dq_max.size() != n) {
-      throw InputError(file, 0, field + ".joints",
-                       "expected " + std::to_string(n) + " joints with limits as in " +
-                           run->scenario_file + ", got " + std::to_string(m.joints.size()));
-    }
-    for (size_t i = 0; i < n; ++i) {
-      if (m.joints[i] != model.joints()[i].name) {
-        throw InputError(file, 0, field + ".joints[" + std::to_string(i) + "]",
-                         "expected '" + model.joints()[i].name + "' as in " + run->scenario_file +
-                             ", got '" + m.joints[i] + "'");
-      }
-      // fail now, naming the column, rather than in the middle of a figure
-      for (const char* kind : {"q", "dq", "dq_cmd"}) {
-        run->trace.Column(spec.name + "." + kind + "." + m.joints[i]);
-      }
-    }
-    for (const char* column : {"ee_x", "ee_y", "ee_z"}) run->trace.Column(spec.name + "." + column);
-    run->chains.push_back(RunChain{&spec, robot, std::move(model), std::move(m)});
-  }
+  for (const scenario::ChainSpec& spec : run->spec.scenario.chains) run->chains.push_back(LoadChain(*run, metrics, spec));
   return run;
 }
 

@@ -1,3 +1,3 @@
 lc3sim_module(report
   SOURCES statistics.cpp claims.cpp report.cpp
-  DEPENDS lc3sim::batch lc3sim::bench lc3sim::figures nlohmann_json::nlohmann_json)
+  DEPENDS lc3sim::batch lc3sim::gate lc3sim::bench lc3sim::figures)

@@ -10,7 +10,7 @@
 namespace lc3sim::report {
 namespace {
 
-using Json = nlohmann::json;
+using metrics::ChainMetrics;
 
 // The randomised batches of the report (scenarios/report/*_random*.yaml) and the fast
 // start batch shipped with the default scenarios.
@@ -22,37 +22,31 @@ class Lookup {
  public:
   explicit Lookup(const Evidence& evidence) : evidence_(evidence) {}
 
-  const Json& Chain(const std::string& run, const std::string& chain) const {
-    const auto found = evidence_.runs.find(run);
-    if (found == evidence_.runs.end()) throw std::out_of_range("report: run '" + run + "' is missing");
-    if (!found->second["chains"].contains(chain)) throw std::out_of_range("report: run '" + run + "' has no chain " + chain);
-    return found->second["chains"][chain];
+  const ChainMetrics& Chain(const std::string& run, const std::string& chain) const {
+    const ChainMetrics* found = Run(run).FindChain(chain);
+    if (found == nullptr) throw std::out_of_range("report: run '" + run + "' has no chain " + chain);
+    return *found;
   }
-  bool Failed(const std::string& run) const {
-    const auto found = evidence_.runs.find(run);
-    if (found == evidence_.runs.end()) throw std::out_of_range("report: run '" + run + "' is missing");
-    return found->second["failed"].get<bool>();
-  }
+  bool Failed(const std::string& run) const { return Run(run).failed; }
   double PeakCommandedAcceleration(const std::string& run, const std::string& chain) const {
-    return Chain(run, chain)["peak_ratio"]["commanded"]["acceleration"].get<double>();
+    return Chain(run, chain).commanded.peak_ratio.acceleration;
   }
   // Peak acceleration / limit of the command sequence itself, (q̇_u[k] − q̇_u[k−1])/Δt.
   double PeakCommandChange(const std::string& run, const std::string& chain) const {
-    return Chain(run, chain)["peak_ratio"]["command_change"]["acceleration"].get<double>();
+    return Chain(run, chain).command_change.peak_ratio.acceleration;
   }
   double SettlingTime(const std::string& run, const std::string& chain) const {
-    return Chain(run, chain)["settling_time_s"].get<double>();
+    return Chain(run, chain).settling_time_s;
   }
-  double Number(const std::string& run, const std::string& chain, const char* name) const {
-    return Chain(run, chain)[name].get<double>();
+  double FinalPositionError(const std::string& run, const std::string& chain) const {
+    return Chain(run, chain).final_position_error_m;
   }
-  long long TrueViolations(const std::string& run, const std::string& chain, const char* quantity) const {
-    return Chain(run, chain)["violations"]["true"][quantity].get<long long>();
+  // Steps beyond a true (simulated) position or acceleration limit.
+  long long TruePositionViolations(const std::string& run, const std::string& chain) const {
+    return Chain(run, chain).true_state.violations.position;
   }
-  // NaN when the chain did not converge.
-  double ConvergenceTime(const std::string& run, const std::string& chain) const {
-    const Json& c = Chain(run, chain);
-    return c["converged"].get<bool>() ? c["convergence_time_s"].get<double>() : std::nan("");
+  long long TrueAccelerationViolations(const std::string& run, const std::string& chain) const {
+    return Chain(run, chain).true_state.violations.acceleration;
   }
   const GroupStatistics& Group(const std::string& scenario, const std::string& variant) const {
     return FindGroup(evidence_.groups, scenario, variant);
@@ -74,6 +68,11 @@ class Lookup {
   }
 
  private:
+  const metrics::RunMetrics& Run(const std::string& run) const {
+    const auto found = evidence_.runs.find(run);
+    if (found == evidence_.runs.end()) throw std::out_of_range("report: run '" + run + "' is missing");
+    return found->second;
+  }
   const Evidence& evidence_;
 };
 
@@ -142,8 +141,8 @@ std::vector<Claim> EvaluateClaims(const Evidence& evidence) {
       worst = std::max(worst, ratio);
       numbers += Format("%s%s/%s %.2f s against %.2f s (%.2f and %.2f mm off)", numbers.empty() ? "" : "; ",
                         f.scenario, f.chain, at.SettlingTime(lc3, f.chain), at.SettlingTime(dls, f.chain),
-                        1e3 * at.Number(lc3, f.chain, "final_position_error_m"),
-                        1e3 * at.Number(dls, f.chain, "final_position_error_m"));
+                        1e3 * at.FinalPositionError(lc3, f.chain),
+                        1e3 * at.FinalPositionError(dls, f.chain));
     }
     c.metric = "largest settling time of paper LC³ / DLS in Figs. 4, 6";
     c.value = worst;
@@ -161,11 +160,11 @@ std::vector<Claim> EvaluateClaims(const Evidence& evidence) {
     double worst = 0.0;
     std::string numbers;
     for (const FigureChain& f : kFigureChains) {
-      const Json& lc3 = at.Chain(std::string(f.scenario) + "-lc3_paper", f.chain)["final_q"];
-      const Json& dls = at.Chain(std::string(f.scenario) + "-dls", f.chain)["final_q"];
+      const std::vector<double>& lc3 = at.Chain(std::string(f.scenario) + "-lc3_paper", f.chain).final_q;
+      const std::vector<double>& dls = at.Chain(std::string(f.scenario) + "-dls", f.chain).final_q;
       double difference = 0.0;
       for (size_t i = 0; i < lc3.size() && i < dls.size(); ++i) {
-        difference = std::max(difference, std::abs(lc3[i].get<double>() - dls[i].get<double>()));
+        difference = std::max(difference, std::abs(lc3[i] - dls[i]));
       }
       worst = std::max(worst, difference);
       numbers += Format("%s%s/%s %.2g rad", numbers.empty() ? "" : ", ", f.scenario, f.chain, difference);
@@ -223,12 +222,12 @@ std::vector<Claim> EvaluateClaims(const Evidence& evidence) {
     for (const char* variant : {"lc3_paper", "lc3_robust"}) {
       const std::string run = std::string("ur10_singularity-") + variant;
       failed = failed || at.Failed(run);
-      const Json& chain = at.Chain(run, "arm");
-      const double peak = chain["peak_ratio"]["commanded"]["velocity"].get<double>();
+      const ChainMetrics& chain = at.Chain(run, "arm");
+      const double peak = chain.commanded.peak_ratio.velocity;
       worst = std::max(worst, peak);
       numbers += Format("%s%s: peak q̇_u %.2f of the limit, %lld infeasible LPs, %lld commanded acceleration violations",
-                        numbers.empty() ? "" : "; ", variant, peak, chain["lp"]["infeasible"].get<long long>(),
-                        chain["violations"]["commanded"]["acceleration"].get<long long>());
+                        numbers.empty() ? "" : "; ", variant, peak, static_cast<long long>(chain.lp.infeasible),
+                        static_cast<long long>(chain.commanded.violations.acceleration));
     }
     c.metric = "largest peak commanded velocity / limit of LC³ through the UR10 wrist singularity";
     c.value = worst;
@@ -242,9 +241,9 @@ std::vector<Claim> EvaluateClaims(const Evidence& evidence) {
             false, 1e-4, 0};
     double with = 0.0, without = 0.0, start = 0.0;
     for (const char* chain : {"right", "left"}) {
-      with += 0.5 * at.Chain("baxter_nullspace-lc3_paper", chain)["joint_centring"]["final"].get<double>();
-      without += 0.5 * at.Chain("baxter_nullspace-lc3_paper_no_nullspace", chain)["joint_centring"]["final"].get<double>();
-      start += 0.5 * at.Chain("baxter_nullspace-lc3_paper", chain)["joint_centring"]["start"].get<double>();
+      with += 0.5 * at.Chain("baxter_nullspace-lc3_paper", chain).joint_centring.at_end;
+      without += 0.5 * at.Chain("baxter_nullspace-lc3_paper_no_nullspace", chain).joint_centring.at_end;
+      start += 0.5 * at.Chain("baxter_nullspace-lc3_paper", chain).joint_centring.at_start;
     }
     c.metric = "joint_centring.final with the nullspace term − without it (Baxter mirror, mean of both arms)";
     c.value = with - without;
@@ -401,22 +400,22 @@ std::vector<Claim> EvaluateClaims(const Evidence& evidence) {
     double worst = 0.0, worst_orientation = 0.0, damped_least = INFINITY;
     std::string numbers;
     for (const char* chain : {"ur10", "right", "left"}) {
-      const double exact = at.Number("nullspace_bias-lc3_robust", chain, "final_position_error_m");
-      const double damped = at.Number("nullspace_bias-robust_damped", chain, "final_position_error_m");
+      const double exact = at.FinalPositionError("nullspace_bias-lc3_robust", chain);
+      const double damped = at.FinalPositionError("nullspace_bias-robust_damped", chain);
       worst = std::max(worst, exact);
-      worst_orientation = std::max(worst_orientation, at.Number("nullspace_bias-lc3_robust", chain, "final_orientation_error_rad"));
+      worst_orientation = std::max(worst_orientation, at.Chain("nullspace_bias-lc3_robust", chain).final_orientation_error_rad);
       damped_least = std::min(damped_least, damped);
       numbers += Format("%s%s: robust LC³ %.2g m exact, %.2f mm damped; DLS %.2g m exact, %.2f mm damped",
                         numbers.empty() ? "" : "; ", chain, exact, 1e3 * damped,
-                        at.Number("nullspace_bias-dls_exact", chain, "final_position_error_m"),
-                        1e3 * at.Number("nullspace_bias-dls", chain, "final_position_error_m"));
+                        at.FinalPositionError("nullspace_bias-dls_exact", chain),
+                        1e3 * at.FinalPositionError("nullspace_bias-dls", chain));
     }
     c.metric = "largest final position error of robust LC³ with the exact projector (nullspace_bias, λ = 0.05) [m]";
     c.value = worst;
     c.reproduced = worst <= 1e-5 && worst_orientation <= 1e-5 && damped_least > 100.0 * worst;
     auto centring = [&](const char* run) {
-      return 0.5 * (at.Chain(run, "right")["joint_centring"]["final"].get<double>() +
-                    at.Chain(run, "left")["joint_centring"]["final"].get<double>());
+      return 0.5 * (at.Chain(run, "right").joint_centring.at_end +
+                    at.Chain(run, "left").joint_centring.at_end);
     };
     c.evidence = "final position error after 8 s at λ = 0.05 (nullspace_bias): " + numbers +
                  Format(". Largest orientation error with the exact projector %.2g rad. The damped projector's "
@@ -436,12 +435,12 @@ std::vector<Claim> EvaluateClaims(const Evidence& evidence) {
     for (int g = 0; g < 5; ++g) {  // σ_q̇ ≤ 0.02 rad/s
       const std::string point = Format("baxter_noisy-g%03d-", g);
       for (const char* chain : {"right", "left"}) {
-        const Json& robust = at.Chain(point + "lc3_robust", chain);
-        converged = converged && robust["converged"].get<bool>();
-        violations += at.TrueViolations(point + "lc3_robust", chain, "position") +
-                      at.TrueViolations(point + "lc3_robust", chain, "acceleration");
-        if (robust["converged"].get<bool>()) {
-          worst = std::max(worst, robust["convergence_time_s"].get<double>() /
+        const ChainMetrics& robust = at.Chain(point + "lc3_robust", chain);
+        converged = converged && robust.converged;
+        violations += at.TruePositionViolations(point + "lc3_robust", chain) +
+                      at.TrueAccelerationViolations(point + "lc3_robust", chain);
+        if (robust.converged) {
+          worst = std::max(worst, robust.convergence_time_s /
                                       at.SettlingTime(point + "dls_exact", chain));
         }
       }
@@ -456,26 +455,15 @@ std::vector<Claim> EvaluateClaims(const Evidence& evidence) {
         "it ends %.3f mm from the target; feeding the measurement back instead (robust_measured) ends %.0f mm off "
         "with %lld steps beyond a position limit; the alpha filter ends %.3f mm off with %lld steps beyond the true "
         "acceleration limit; paper LC³ ends %.0f mm off.",
-        worst, violations, 1e3 * at.Number(loud + "lc3_robust", "right", "final_position_error_m"),
-        1e3 * at.Number(loud + "robust_measured", "right", "final_position_error_m"),
-        at.TrueViolations(loud + "robust_measured", "right", "position"),
-        1e3 * at.Number(loud + "robust_filtered", "right", "final_position_error_m"),
-        at.TrueViolations(loud + "robust_filtered", "right", "acceleration"),
-        1e3 * at.Number(loud + "lc3_paper", "right", "final_position_error_m"));
+        worst, violations, 1e3 * at.FinalPositionError(loud + "lc3_robust", "right"),
+        1e3 * at.FinalPositionError(loud + "robust_measured", "right"),
+        at.TruePositionViolations(loud + "robust_measured", "right"),
+        1e3 * at.FinalPositionError(loud + "robust_filtered", "right"),
+        at.TrueAccelerationViolations(loud + "robust_filtered", "right"),
+        1e3 * at.FinalPositionError(loud + "lc3_paper", "right"));
     claims.push_back(c);
   }
   return claims;
-}
-
-std::string ClaimsJson(const std::vector<Claim>& claims) {
-  nlohmann::ordered_json json;
-  json["comment"] = "lc3sim report claims: each claim's value is gated by `lc3sim check` against results/baseline.json";
-  for (const Claim& c : claims) {
-    json["claims"][c.id] = {{"source", c.source},       {"statement", c.statement}, {"evidence", c.evidence},
-                            {"metric", c.metric},       {"value", c.value},         {"reproduced", c.reproduced},
-                            {"abs", c.abs_tolerance},   {"rel", c.rel_tolerance}};
-  }
-  return json.dump(2) + "\n";
 }
 
 }  // namespace lc3sim::report

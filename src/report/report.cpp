@@ -1,5 +1,6 @@
 #include "lc3sim/report/report.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -19,7 +20,8 @@ namespace lc3sim::report {
 namespace {
 
 namespace fs = std::filesystem;
-using Json = nlohmann::json;
+using metrics::ChainMetrics;
+using metrics::RunMetrics;
 
 // The reproduction batch: the shipped scenarios and the report's own.
 const std::vector<std::string> kScenarioFolders = {"scenarios", "scenarios/report"};
@@ -49,28 +51,29 @@ std::string Percent(size_t part, size_t whole) {
   return whole == 0 ? "—" : Format("%.0f%%", 100.0 * static_cast<double>(part) / static_cast<double>(whole));
 }
 
-const Json& ChainOf(const std::map<std::string, Json>& runs, const std::string& run, const std::string& chain) {
+const ChainMetrics& ChainOf(const std::map<std::string, RunMetrics>& runs, const std::string& run,
+                           const std::string& chain) {
   const auto found = runs.find(run);
-  if (found == runs.end() || !found->second["chains"].contains(chain)) {
-    throw std::out_of_range("report: run '" + run + "' chain '" + chain + "' is missing");
-  }
-  return found->second["chains"][chain];
+  const ChainMetrics* metrics = found == runs.end() ? nullptr : found->second.FindChain(chain);
+  if (metrics == nullptr) throw std::out_of_range("report: run '" + run + "' chain '" + chain + "' is missing");
+  return *metrics;
 }
+
+// NaN when the chain did not converge.
+double ConvergenceTime(const ChainMetrics& c) { return c.converged ? c.convergence_time_s : std::nan(""); }
 
 // Key numbers beside Figs. 4–8: one row per run chain. The commanded acceleration is Eq. (5)'s,
 // against the measured velocity; the command change is from one command to the next.
-std::string KeyNumbers(const std::map<std::string, Json>& runs, const std::vector<std::pair<std::string, std::string>>& rows) {
+std::string KeyNumbers(const std::map<std::string, RunMetrics>& runs, const std::vector<std::pair<std::string, std::string>>& rows) {
   std::string md =
       "| run | chain | peak commanded acceleration / limit | peak command change / limit | peak q̇_u / limit | "
       "converged at | final position error |\n|---|---|---|---|---|---|---|\n";
   for (const auto& [run, chain] : rows) {
-    const Json& c = ChainOf(runs, run, chain);
-    const double t = c["converged"].get<bool>() ? c["convergence_time_s"].get<double>() : std::nan("");
+    const ChainMetrics& c = ChainOf(runs, run, chain);
     md += Format("| `%s` | %s | %s | %s | %.2f | %s | %s mm |\n", run.c_str(), chain.c_str(),
-                 Number(c["peak_ratio"]["commanded"]["acceleration"].get<double>()).c_str(),
-                 Number(c["peak_ratio"]["command_change"]["acceleration"].get<double>()).c_str(),
-                 c["peak_ratio"]["commanded"]["velocity"].get<double>(), Seconds(t).c_str(),
-                 Number(1e3 * c["final_position_error_m"].get<double>()).c_str());
+                 Number(c.commanded.peak_ratio.acceleration).c_str(), Number(c.command_change.peak_ratio.acceleration).c_str(),
+                 c.commanded.peak_ratio.velocity, Seconds(ConvergenceTime(c)).c_str(),
+                 Number(1e3 * c.final_position_error_m).c_str());
   }
   return md;
 }
@@ -111,20 +114,23 @@ struct NoisePoint {
   double sigma;
   std::string prefix;  // "baxter_noisy-g003-"
 };
-std::vector<NoisePoint> NoisePoints(const std::map<std::string, Json>& runs) {
+std::vector<NoisePoint> NoisePoints(const std::map<std::string, RunMetrics>& runs) {
   std::vector<NoisePoint> points;
   for (int g = 0;; ++g) {
     const std::string prefix = Format("baxter_noisy-g%03d-", g);
     const auto found = runs.find(prefix + "dls");
     if (found == runs.end()) break;
-    points.push_back({found->second["sweep"]["sim.noise.dq"].get<double>(), prefix});
+    const auto& sweep = found->second.sweep;
+    const auto sigma = std::find_if(sweep.begin(), sweep.end(), [](const auto& value) { return value.first == "sim.noise.dq"; });
+    if (sigma == sweep.end()) throw std::out_of_range("report: run '" + found->first + "' sweeps no sim.noise.dq");
+    points.push_back({sigma->second, prefix});
   }
   return points;
 }
 
 // One quantity of the right arm per σ_q̇ (rows) and controller (columns).
-std::string NoiseTable(const std::map<std::string, Json>& runs, const std::string& title,
-                       const std::function<std::string(const Json&)>& cell) {
+std::string NoiseTable(const std::map<std::string, RunMetrics>& runs, const std::string& title,
+                       const std::function<std::string(const ChainMetrics&)>& cell) {
   std::string md = "| " + title + " |";
   std::string rule = "|---|";
   for (const char* variant : kNoiseVariants) {
@@ -140,37 +146,33 @@ std::string NoiseTable(const std::map<std::string, Json>& runs, const std::strin
   return md + "\n";
 }
 
-std::string NoiseSweepTables(const std::map<std::string, Json>& runs) {
-  auto steps = [](const char* group, const char* quantity) {
-    return [=](const Json& c) { return Format("%lld", c["violations"][group][quantity].get<long long>()); };
-  };
+std::string NoiseSweepTables(const std::map<std::string, RunMetrics>& runs) {
+  auto steps = [](std::int64_t count) { return Format("%lld", static_cast<long long>(count)); };
   return NoiseTable(runs, "σ_q̇ [rad/s] \\ final error [mm]",
-                    [](const Json& c) { return Number(1e3 * c["final_position_error_m"].get<double>()); }) +
-         NoiseTable(runs, "σ_q̇ [rad/s] \\ converged at",
-                    [](const Json& c) {
-                      return Seconds(c["converged"].get<bool>() ? c["convergence_time_s"].get<double>() : std::nan(""));
-                    }) +
-         NoiseTable(runs, "σ_q̇ [rad/s] \\ steps beyond the true acceleration limit", steps("true", "acceleration")) +
-         NoiseTable(runs, "σ_q̇ [rad/s] \\ steps beyond a true position limit", steps("true", "position"));
+                    [](const ChainMetrics& c) { return Number(1e3 * c.final_position_error_m); }) +
+         NoiseTable(runs, "σ_q̇ [rad/s] \\ converged at", [](const ChainMetrics& c) { return Seconds(ConvergenceTime(c)); }) +
+         NoiseTable(runs, "σ_q̇ [rad/s] \\ steps beyond the true acceleration limit",
+                    [&](const ChainMetrics& c) { return steps(c.true_state.violations.acceleration); }) +
+         NoiseTable(runs, "σ_q̇ [rad/s] \\ steps beyond a true position limit",
+                    [&](const ChainMetrics& c) { return steps(c.true_state.violations.position); });
 }
 
 // The same four quantities against log σ_q̇, one line per controller.
-render::Image RenderNoiseSweep(const std::map<std::string, Json>& runs) {
+render::Image RenderNoiseSweep(const std::map<std::string, RunMetrics>& runs) {
   const std::vector<NoisePoint> points = NoisePoints(runs);
   struct Panel {
     const char* title;
     const char* y_label;
-    std::function<double(const Json&)> value;
+    std::function<double(const ChainMetrics&)> value;
   };
   const Panel panels[] = {
       {"final position error", "log_{10} error [m]",
-       [](const Json& c) { return std::log10(std::max(1e-9, c["final_position_error_m"].get<double>())); }},
-      {"convergence time (1 mm)", "t [s]",
-       [](const Json& c) { return c["converged"].get<bool>() ? c["convergence_time_s"].get<double>() : std::nan(""); }},
+       [](const ChainMetrics& c) { return std::log10(std::max(1e-9, c.final_position_error_m)); }},
+      {"convergence time (1 mm)", "t [s]", [](const ChainMetrics& c) { return ConvergenceTime(c); }},
       {"steps beyond the true acceleration limit", "steps",
-       [](const Json& c) { return c["violations"]["true"]["acceleration"].get<double>(); }},
+       [](const ChainMetrics& c) { return static_cast<double>(c.true_state.violations.acceleration); }},
       {"steps beyond a true position limit", "steps",
-       [](const Json& c) { return c["violations"]["true"]["position"].get<double>(); }},
+       [](const ChainMetrics& c) { return static_cast<double>(c.true_state.violations.position); }},
   };
   std::vector<render::LinePlot> plots;
   for (const Panel& panel : panels) {
@@ -209,7 +211,7 @@ ReportResult GenerateReport(const ReportOptions& options) {
 
   // Everything is loaded and validated before anything runs.
   const std::vector<std::string> files = scenario::CollectScenarioFiles(kScenarioFolders);
-  const std::vector<scenario::RunSpec> runs = batch::LoadRuns(files);
+  const std::vector<scenario::RunSpec> runs = batch::ExpandScenarioFiles(files);
   std::vector<figures::FigureSpec> figure_specs;
   std::set<std::string> traced;  // runs a figure draws: only they need a trace.csv
   for (const FigureFile& f : kFigures) {
@@ -247,7 +249,7 @@ ReportResult GenerateReport(const ReportOptions& options) {
   if (options.progress) {
     batch_options.progress = [&](size_t done, size_t failed) { options.progress(done, failed, runs.size()); };
   }
-  metrics::BatchInfo info;
+  batch::BatchInfo info;
   info.inputs = files;
   const batch::BatchResult batch = batch::ExecuteBatch(runs, batch_options, info);
   ReportResult result;
@@ -263,15 +265,11 @@ ReportResult GenerateReport(const ReportOptions& options) {
   }
 
   Evidence evidence;
-  std::vector<Json> parsed;
-  for (const std::string& text : batch.metrics_texts) {
-    parsed.push_back(Json::parse(text));
-    evidence.runs[parsed.back()["run"].get<std::string>()] = parsed.back();
-  }
-  evidence.groups = ComputeStatistics(parsed);
+  for (const RunMetrics& run : batch.runs) evidence.runs.emplace(run.run, run);
+  evidence.groups = ComputeStatistics(batch.runs);
   evidence.bench = bench;
   result.claims = EvaluateClaims(evidence);
-  WriteFileAtomically((out / "claims.json").string(), ClaimsJson(result.claims));
+  WriteFileAtomically((out / "claims.json").string(), gate::ClaimsJson(result.claims));
   WriteFileAtomically((out / "statistics.csv").string(), StatisticsCsv(evidence.groups));
 
   // report.md

@@ -9,8 +9,6 @@
 namespace lc3sim::report {
 namespace {
 
-using Json = nlohmann::json;
-
 Distribution Summarise(std::vector<double> values) {
   Distribution d;
   d.count = values.size();
@@ -31,72 +29,64 @@ Distribution Summarise(std::vector<double> values) {
   return d;
 }
 
-long long Count(const Json& chain, const char* kind, const char* limit) {
-  return chain["violations"][kind][limit].get<long long>();
+struct Samples {
+  std::vector<double> convergence, deviation, peak, overshoot;
+};
+
+// Adds one chain to its group.
+void AddChain(const metrics::ChainMetrics& chain, GroupStatistics& g, Samples& s) {
+  g.controller = chain.controller;
+  g.mode = chain.mode;
+  ++g.chains;
+  struct Tally {
+    std::int64_t steps;
+    size_t* chains;
+    long long* total;
+  };
+  const Tally tallies[] = {
+      {chain.commanded.violations.position, &g.commanded_position_chains, &g.commanded_position_steps},
+      {chain.commanded.violations.velocity, &g.commanded_velocity_chains, &g.commanded_velocity_steps},
+      {chain.commanded.violations.acceleration, &g.commanded_acceleration_chains, &g.commanded_acceleration_steps},
+      {chain.actual.violations.position, &g.actual_position_chains, &g.actual_position_steps},
+      {chain.actual.violations.velocity, &g.actual_velocity_chains, &g.actual_velocity_steps},
+      {chain.actual.violations.acceleration, &g.actual_acceleration_chains, &g.actual_acceleration_steps},
+  };
+  for (const Tally& t : tallies) {
+    *t.total += t.steps;
+    if (t.steps > 0) ++*t.chains;
+  }
+  g.infeasible_steps += chain.lp.infeasible;
+  if (chain.lp.infeasible > 0) ++g.infeasible_chains;
+  g.recovered_steps += chain.lp.recovered;
+  g.solves += chain.lp.solves;
+  if (chain.converged) {
+    ++g.converged_chains;
+    s.convergence.push_back(chain.convergence_time_s);
+  }
+  s.deviation.push_back(chain.path.max_deviation_m);
+  s.peak.push_back(chain.commanded.peak_ratio.acceleration);
+  if (chain.actual.violations.position > 0) s.overshoot.push_back(chain.actual.max_violation.position);
 }
 
 }  // namespace
 
-std::vector<GroupStatistics> ComputeStatistics(const std::vector<Json>& runs) {
+std::vector<GroupStatistics> ComputeStatistics(const std::vector<metrics::RunMetrics>& runs) {
   std::vector<GroupStatistics> groups;
   std::map<std::pair<std::string, std::string>, size_t> index;
-  struct Samples {
-    std::vector<double> convergence, deviation, peak, overshoot;
-  };
   std::vector<Samples> samples;
-  for (const Json& run : runs) {
-    const std::string scenario = run["scenario"].get<std::string>();
-    const std::string variant = run["variant"].get<std::string>();
-    const auto key = std::make_pair(scenario, variant);
+  for (const metrics::RunMetrics& run : runs) {
+    const auto key = std::make_pair(run.scenario, run.variant);
     if (!index.count(key)) {
       index[key] = groups.size();
       groups.emplace_back();
-      groups.back().scenario = scenario;
-      groups.back().variant = variant;
-      groups.back().engine = run.value("engine", "");
+      groups.back().scenario = run.scenario;
+      groups.back().variant = run.variant;
+      groups.back().engine = run.engine;
       samples.emplace_back();
     }
     GroupStatistics& g = groups[index[key]];
-    Samples& s = samples[index[key]];
-    if (run["failed"].get<bool>()) ++g.failed_runs;
-    for (const auto& [name, chain] : run["chains"].items()) {
-      (void)name;
-      g.controller = chain["controller"].get<std::string>();
-      g.mode = chain["mode"].get<std::string>();
-      ++g.chains;
-      struct Tally {
-        const char* kind;
-        const char* limit;
-        size_t* chains;
-        long long* steps;
-      };
-      const Tally tallies[] = {
-          {"commanded", "position", &g.commanded_position_chains, &g.commanded_position_steps},
-          {"commanded", "velocity", &g.commanded_velocity_chains, &g.commanded_velocity_steps},
-          {"commanded", "acceleration", &g.commanded_acceleration_chains, &g.commanded_acceleration_steps},
-          {"actual", "position", &g.actual_position_chains, &g.actual_position_steps},
-          {"actual", "velocity", &g.actual_velocity_chains, &g.actual_velocity_steps},
-          {"actual", "acceleration", &g.actual_acceleration_chains, &g.actual_acceleration_steps},
-      };
-      for (const Tally& t : tallies) {
-        const long long steps = Count(chain, t.kind, t.limit);
-        *t.steps += steps;
-        if (steps > 0) ++*t.chains;
-      }
-      const Json& lp = chain["lp"];
-      const long long infeasible = lp.value("infeasible", 0LL);
-      g.infeasible_steps += infeasible;
-      if (infeasible > 0) ++g.infeasible_chains;
-      g.recovered_steps += lp.value("recovered", 0LL);
-      g.solves += lp.value("solves", 0LL);
-      if (chain["converged"].get<bool>()) {
-        ++g.converged_chains;
-        s.convergence.push_back(chain["convergence_time_s"].get<double>());
-      }
-      s.deviation.push_back(chain["path"]["max_deviation_m"].get<double>());
-      s.peak.push_back(chain["peak_ratio"]["commanded"]["acceleration"].get<double>());
-      if (Count(chain, "actual", "position") > 0) s.overshoot.push_back(chain["max_violation"]["actual"]["position"].get<double>());
-    }
+    if (run.failed) ++g.failed_runs;
+    for (const metrics::ChainMetrics& chain : run.chains) AddChain(chain, g, samples[index[key]]);
   }
   for (size_t i = 0; i < groups.size(); ++i) {
     groups[i].convergence_time_s = Summarise(samples[i].convergence);

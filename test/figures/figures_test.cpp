@@ -17,6 +17,7 @@
 #include "lc3sim/figures/run_data.h"
 #include "lc3sim/figures/snapshot.h"
 #include "lc3sim/figures/trace.h"
+#include "lc3sim/metrics/metrics_json.h"
 #include "lc3sim/render/image.h"
 #include "support/run_command.h"
 #include "support/test_paths.h"
@@ -252,11 +253,26 @@ chains:
      targets: [{position: [0.69, 0.22, -1.12], frame: start}]}
 )");
   const fs::path run = batch / "fixed_ur10-dls";
-  WriteText(run / "metrics.json", R"({"run": "fixed_ur10-dls", "scenario_file": ")" + scenario.string() + R"(",
-  "chains": {"arm": {"controller": "dls", "mode": "baseline",
-    "joints": ["shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"],
-    "q_min": [-6.28, -6.28, -3.14, -6.28, -6.28, -6.28], "q_max": [6.28, 6.28, 3.14, 6.28, 6.28, 6.28],
-    "dq_max": [2.09, 2.09, 3.14, 3.14, 3.14, 3.14], "ddq_max": [5, 5, 5, 5, 5, 5]}}})");
+  metrics::RunMetrics run_metrics;
+  run_metrics.run = "fixed_ur10-dls";
+  run_metrics.scenario = "fixed_ur10";
+  run_metrics.scenario_file = scenario.string();
+  run_metrics.variant = "dls";
+  run_metrics.engine = "bullet";
+  run_metrics.steps = 3;
+  metrics::ChainMetrics arm;
+  arm.chain = "arm";
+  arm.controller = "dls";
+  arm.mode = "baseline";
+  arm.variant = "dls";
+  arm.dt = 0.1;
+  arm.joints = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"};
+  arm.q_min = {-6.28, -6.28, -3.14, -6.28, -6.28, -6.28};
+  arm.q_max = {6.28, 6.28, 3.14, 6.28, 6.28, 6.28};
+  arm.dq_max = {2.09, 2.09, 3.14, 3.14, 3.14, 3.14};
+  arm.ddq_max = {5, 5, 5, 5, 5, 5};
+  run_metrics.chains.push_back(arm);
+  WriteText(run / "metrics.json", metrics::MetricsJson(run_metrics));
   std::string trace = "t";
   const char* joints[] = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"};
   for (const char* field : {"q", "dq", "dq_cmd"}) {

@@ -1,23 +1,24 @@
 #pragma once
 /// \file
-/// Executes a list of runs in parallel and writes their outputs (SPEC §6, §9): the one
-/// batch executor behind `lc3sim run` and `lc3sim report`. A failing run never stops the
-/// others; after RequestStop() (SIGINT/SIGTERM) runs in progress stop and only finished
-/// runs are written and listed.
+/// Executes a list of runs in parallel and writes their outputs (outputs.h): the one batch
+/// executor behind `lc3sim run` and `lc3sim report`. A failing run never stops the
+/// others; after runner::RequestStop() (SIGINT/SIGTERM) runs in progress stop and only
+/// finished runs are written and listed.
 
 #include <cstddef>
 #include <functional>
 #include <string>
 #include <vector>
 
-#include "lc3sim/metrics/batch.h"
+#include "lc3sim/batch/outputs.h"
+#include "lc3sim/metrics/metrics.h"
 #include "lc3sim/scenario/scenario.h"
 
 namespace lc3sim::batch {
 
-/// Every run of every file, sorted by run id. Throws InputError for any bad file, or a
-/// run id two files produce, before any run starts.
-std::vector<scenario::RunSpec> LoadRuns(const std::vector<std::string>& files);
+/// Every run of every scenario file (scenario::LoadRuns of each), sorted by run id. Throws
+/// InputError for any bad file, or a run id two files produce, before any run starts.
+std::vector<scenario::RunSpec> ExpandScenarioFiles(const std::vector<std::string>& files);
 
 struct BatchOptions {
   std::string output_dir;
@@ -30,14 +31,14 @@ struct BatchOptions {
 };
 
 struct BatchResult {
-  std::vector<std::string> metrics_texts;  ///< of the finished runs, in run order
+  std::vector<metrics::RunMetrics> runs;  ///< the finished runs, in run order
   struct Failure {
     std::string run_id, reason;
   };
-  std::vector<Failure> failures;           ///< failed runs, in run order
-  size_t requested = 0;                    ///< runs asked for
-  bool interrupted = false;                ///< RequestStop() ended the batch early
-  std::string summary_md;                  ///< summary.md of the finished runs
+  std::vector<Failure> failures;          ///< failed runs, in run order
+  size_t requested = 0;                   ///< runs asked for
+  bool interrupted = false;               ///< RequestStop() ended the batch early
+  std::string summary_md;                 ///< summary.md of the finished runs
 };
 
 /// Checks that `dir` can be written (InputError naming -o and the system's reason).
@@ -47,6 +48,6 @@ void RequireWritableFolder(const std::string& dir);
 /// per run and summary.csv, summary.md and batch.json over the finished ones. A run whose
 /// outputs cannot be written counts as failed with the reason.
 BatchResult ExecuteBatch(const std::vector<scenario::RunSpec>& runs, const BatchOptions& options,
-                         const metrics::BatchInfo& info);
+                         const BatchInfo& info);
 
 }  // namespace lc3sim::batch

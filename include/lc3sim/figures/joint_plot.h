@@ -43,7 +43,7 @@ struct JointPlotOptions {
 };
 
 /// "DLS", "LC³ (robust)", "LC³ (paper)": how a chain's controller is named in figures.
-std::string ControllerLabel(const ChainMetrics& chain);
+std::string ControllerLabel(const metrics::ChainMetrics& chain);
 
 /// The plot: rows × columns panels lettered (a), (b), … row by row, axes "t [s]" and
 /// "q_{a} [rad]" / "q̇_{a} [rad/s]" / "q̇_{u} [rad/s]", each row on one y scale so columns

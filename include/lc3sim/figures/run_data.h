@@ -1,7 +1,7 @@
 #pragma once
 /// \file
-/// One finished run read back from its folder (SPEC §6): metrics.json, trace.csv, and the
-/// RunSpec it came from (LoadRuns(scenario_file) matched by run id), so the robots, their
+/// One finished run read back from its folder (README, "Outputs"): metrics.json (through
+/// metrics::ReadMetricsJson), trace.csv, and the RunSpec it came from (LoadRuns(scenario_file) matched by run id), so the robots, their
 /// base poses, chains and targets are known to the figures.
 
 #include <Eigen/Geometry>
@@ -12,30 +12,17 @@
 #include "lc3sim/figures/trace.h"
 #include "lc3sim/kinematics/chain.h"
 #include "lc3sim/kinematics/robot_model.h"
+#include "lc3sim/metrics/metrics.h"
 #include "lc3sim/scenario/scenario.h"
 
 namespace lc3sim::figures {
-
-/// What metrics.json says about one chain.
-struct ChainMetrics {
-  std::string name;
-  std::string controller;  ///< "lc3" or "dls"
-  std::string mode;        ///< "paper", "robust", "custom" or "baseline"
-  std::string variant;     ///< controller variant, e.g. "lc3_robust"
-  std::vector<std::string> joints;  ///< chain order, base → tip
-  std::vector<double> q_min, q_max;  ///< (n) [rad]
-  std::vector<double> dq_max;        ///< (n) [rad/s]
-  std::vector<double> ddq_max;       ///< (n) [rad/s²]
-  bool converged = false;
-  double convergence_time_s = -1.0;  ///< [s]; negative when not converged
-};
 
 /// A controlled chain of the run, cut from its robot's model.
 struct RunChain {
   const scenario::ChainSpec* spec = nullptr;  ///< into RunData::spec
   int robot = -1;                             ///< index into RunData::robots
   kinematics::ChainModel model;               ///< joints with their URDF joint indices
-  ChainMetrics metrics;
+  metrics::ChainMetrics metrics;              ///< the chain of metrics.json
 };
 
 /// Everything known about one finished run. Not copyable (chains point into `spec`).

@@ -1,11 +1,15 @@
 #pragma once
 /// \file
-/// Metrics of SPEC §6, computed from a run's record (the same samples the trace holds),
-/// and the per-run outputs metrics.json and trace.csv. README.md's metrics table gives
-/// each metric's exact definition; keep the two in step.
+/// The metrics of a run, computed from its record (the same samples the trace holds):
+/// one typed struct per run (RunMetrics) with one ChainMetrics per chain. README.md's
+/// metrics table gives each metric's exact definition; metric_table.h names every metric
+/// once (its dotted name in metrics.json, unit, whether the baseline gates it, whether it
+/// is a summary column) and metrics_json.h writes and reads metrics.json through it.
 
+#include <cstdint>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "lc3sim/runner/run.h"
@@ -15,13 +19,17 @@ namespace lc3sim::metrics {
 /// Relative tolerance for calling a value beyond a limit a violation: rounding must not count.
 inline constexpr double kViolationTolerance = 1e-9;
 
-/// Counts of steps in which at least one joint was beyond a limit.
+/// Steps in which at least one joint was beyond a limit [steps].
 struct ViolationCounts {
-  long long position = 0, velocity = 0, acceleration = 0;
+  std::int64_t position = 0, velocity = 0, acceleration = 0;
 };
 /// Largest amount beyond a limit [rad], [rad/s], [rad/s²].
 struct ViolationMagnitudes {
   double position = 0.0, velocity = 0.0, acceleration = 0.0;
+};
+/// Max over steps and joints of value / limit on the value's side [-].
+struct PeakRatios {
+  double velocity = 0.0, acceleration = 0.0;
 };
 
 /// How one group of signals used the joint limits over a run (README, "Metrics"):
@@ -29,50 +37,90 @@ struct ViolationMagnitudes {
 /// state), true (the simulated state, free of noise and delay) and command_change
 /// ((q̇_u[k] − q̇_u[k−1])/Δt, what the actuator sees; acceleration only).
 struct LimitUsage {
-  ViolationCounts violations;        ///< steps where some joint was beyond a limit
-  ViolationMagnitudes max_violation;  ///< largest amount beyond a limit
-  double peak_velocity_ratio = 0.0;      ///< max over steps, joints of value / limit [-]
-  double peak_acceleration_ratio = 0.0;  ///< the same for acceleration [-]
+  ViolationCounts violations;
+  ViolationMagnitudes max_violation;
+  PeakRatios peak_ratio;
 };
 
-/// The metrics of one chain over one run.
+/// The controller's LP counters [steps].
+struct LpCounts {
+  std::int64_t solves = 0;         ///< LPs solved
+  std::int64_t infeasible = 0;     ///< LPs found infeasible
+  std::int64_t recovered = 0;      ///< steps where robust recovery braked a joint
+  std::int64_t solver_failed = 0;  ///< LP solver failures
+};
+
+/// The tip's path [m].
+struct PathMetrics {
+  double length_m = 0.0;         ///< Σ ‖p_E[k] − p_E[k−1]‖
+  double max_deviation_m = 0.0;  ///< largest distance from the straight segment
+};
+
+/// Mean over joints of |q − q_c| / ((q_max − q_min)/2): 0 when every joint is at its range
+/// centre, 1 when at a limit (Eq. 17's aim) [-].
+struct JointCentring {
+  double at_start = 0.0;  ///< at the first step
+  double at_end = 0.0;    ///< at the last step
+};
+
+/// Wall time of the controller's Step() [µs]; the one non-deterministic group.
+struct ControllerTiming {
+  double mean = 0.0, p50 = 0.0, p99 = 0.0, max = 0.0;
+};
+
+/// One chain of a run: what ran it, its limits, and every metric.
 struct ChainMetrics {
-  std::string chain, controller, mode, variant;
+  std::string chain;       ///< chain name
+  std::string controller;  ///< "lc3" or "dls"
+  std::string mode;        ///< "paper", "robust", "custom" or "baseline"
+  std::string variant;     ///< controller variant, e.g. "lc3_robust"
+  double dt = 0.0;         ///< control period [s]
+  std::vector<std::string> joints;   ///< chain order, base → tip
+  std::vector<double> q_min, q_max;  ///< (n) [rad]; NaN where not finite
+  std::vector<double> dq_max;        ///< (n) [rad/s]
+  std::vector<double> ddq_max;       ///< (n) [rad/s²]
+
   bool converged = false;
-  double convergence_time_s = std::numeric_limits<double>::quiet_NaN();  ///< NaN: never
+  double convergence_time_s = std::numeric_limits<double>::quiet_NaN();  ///< [s]; NaN: never
   /// First time from which the tip stays within the position tolerance of its final
   /// position, on the final target [s]
   double settling_time_s = 0.0;
-  double final_position_error_m = 0.0;
-  double final_orientation_error_rad = 0.0;
+  double final_position_error_m = 0.0;       ///< [m]
+  double final_orientation_error_rad = 0.0;  ///< [rad]
   LimitUsage commanded, actual, true_state, command_change;
-  control::ControllerCounters counters;
-  double controller_time_mean_us = 0.0, controller_time_p50_us = 0.0;
-  double controller_time_p99_us = 0.0, controller_time_max_us = 0.0;
-  double path_length_m = 0.0, path_max_deviation_m = 0.0;
+  LpCounts lp;
+  std::int64_t invalid_input_steps = 0;      ///< steps with a non-finite measured state
+  std::int64_t velocity_fallback_steps = 0;  ///< steps the controller followed the measurement
+  PathMetrics path;
   double jerk_rms = 0.0;  ///< RMS commanded joint jerk [rad/s³]
-  /// Mean over joints of |q_a − q_c| / ((q_max − q_min)/2) at the first and the last step:
-  /// 0 when every joint is at its range centre, 1 when at a limit (Eq. 17's aim).
-  double joint_centring_start = 0.0, joint_centring_final = 0.0;
-  std::vector<double> final_q;  ///< simulated (true) q at the last step [rad]
+  JointCentring joint_centring;
+  std::vector<double> final_q;  ///< simulated (true) q at the last step, (n) [rad]
+  ControllerTiming controller_time_us;
+};
+
+/// One run: its identity, sweep values and chains.
+struct RunMetrics {
+  std::string run;            ///< run id
+  std::string scenario;       ///< scenario name
+  std::string scenario_file;  ///< as given to `lc3sim run`
+  std::string variant;        ///< controller variant of unpinned chains ("" when all are pinned)
+  std::string engine;         ///< "bullet" or "kinematic"
+  std::uint32_t seed = 0;
+  std::int64_t steps = 0;     ///< control steps recorded
+  bool failed = false;
+  std::string failure;        ///< why the run failed, when it did
+  std::vector<std::pair<std::string, double>> sweep;  ///< field path → value, sorted by path
+  std::vector<ChainMetrics> chains;                   ///< in the scenario's chain order
+  double wall_time_s = 0.0;   ///< [s] (not deterministic)
+
+  /// The chain `name`, or nullptr.
+  const ChainMetrics* FindChain(const std::string& name) const;
 };
 
 /// Computes the metrics of `chain` (one of record.chains) as README.md defines them.
 ChainMetrics ComputeMetrics(const runner::RunRecord& record, const runner::ChainRecord& chain);
 
-/// trace.csv text: t, then per chain <chain>.q.<joint>, <chain>.dq.<joint>,
-/// <chain>.dq_cmd.<joint>, (when the measurement is not exact) <chain>.q_true.<joint>,
-/// <chain>.dq_true.<joint>, then <chain>.pos_err, <chain>.ori_err,
-/// <chain>.ee_x/ee_y/ee_z, <chain>.status; one row per control step.
-std::string TraceCsv(const runner::RunRecord& record);
-
-/// metrics.json text of a run (per chain as SPEC §6, plus run identity and sweep values).
-std::string MetricsJson(const scenario::RunSpec& run, const runner::RunRecord& record);
-
-/// Writes <out>/<run-id>/metrics.json and (unless `write_trace` is false) trace.csv,
-/// atomically; returns the metrics text. Throws std::runtime_error when the folder cannot
-/// be written.
-std::string WriteRunOutputs(const std::string& out_dir, const scenario::RunSpec& run,
-                            const runner::RunRecord& record, bool write_trace = true);
+/// The metrics of a whole run: identity from `run` and `record`, every chain.
+RunMetrics ComputeRunMetrics(const scenario::RunSpec& run, const runner::RunRecord& record);
 
 }  // namespace lc3sim::metrics

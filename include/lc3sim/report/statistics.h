@@ -1,12 +1,13 @@
 #pragma once
 /// \file
-/// Statistics of a batch's chains per scenario and controller variant (`lc3sim report`,
-/// item 4): how often and how much each limit was violated, LP infeasible and recovered
-/// steps, convergence rate and time, path deviation. Works from metrics.json texts.
+/// Statistics of a batch's chains per scenario and controller variant (`lc3sim report`):
+/// how often and how much each limit was violated, LP infeasible and recovered
+/// steps, convergence rate and time, path deviation. Works from the runs' typed metrics.
 
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
+
+#include "lc3sim/metrics/metrics.h"
 
 namespace lc3sim::report {
 
@@ -35,9 +36,8 @@ struct GroupStatistics {
   Distribution max_actual_position_violation_rad;  ///< over chains that violated
 };
 
-/// Groups the chains of `runs` (parsed metrics.json) by scenario and variant, in order of
-/// first appearance.
-std::vector<GroupStatistics> ComputeStatistics(const std::vector<nlohmann::json>& runs);
+/// Groups the chains of `runs` by scenario and variant, in order of first appearance.
+std::vector<GroupStatistics> ComputeStatistics(const std::vector<metrics::RunMetrics>& runs);
 
 /// The group of `scenario` and `variant`; throws std::out_of_range when there is none.
 const GroupStatistics& FindGroup(const std::vector<GroupStatistics>& groups, const std::string& scenario,

@@ -1,0 +1,76 @@
+#pragma once
+/// \file
+/// The outputs of a batch (README, "Outputs"): per run metrics.json and trace.csv, per
+/// batch summary.csv, summary.md and batch.json; batch.json read back, and the merge of
+/// shard folders (`lc3sim merge`). All work from typed RunMetrics, so a merge of shards
+/// writes exactly what one unsharded batch writes.
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "lc3sim/metrics/metrics.h"
+#include "lc3sim/runner/run.h"
+
+namespace lc3sim::batch {
+
+/// Identity of a batch, for batch.json.
+struct BatchInfo {
+  std::vector<std::string> inputs;  ///< scenario files
+  std::string shard;                ///< "I/N", or "" for a whole batch
+  std::string controllers;          ///< the --controllers filter, or ""
+  std::vector<std::string> shards;  ///< for a merge: the merged folders (batch.json `merged_from`)
+};
+
+/// trace.csv text: t, then per chain <chain>.q.<joint>, <chain>.dq.<joint>,
+/// <chain>.dq_cmd.<joint>, (when the measurement is not exact) <chain>.q_true.<joint>,
+/// <chain>.dq_true.<joint>, then <chain>.pos_err, <chain>.ori_err,
+/// <chain>.ee_x/ee_y/ee_z, <chain>.status; one row per control step.
+std::string TraceCsv(const runner::RunRecord& record);
+
+/// Writes <out_dir>/<run id>/metrics.json and (unless `write_trace` is false) trace.csv,
+/// atomically. Throws std::runtime_error when the folder cannot be written.
+void WriteRunOutputs(const std::string& out_dir, const metrics::RunMetrics& run,
+                     const runner::RunRecord& record, bool write_trace = true);
+
+/// Writes summary.csv, summary.md and batch.json into out_dir for `runs` (any order: they
+/// are sorted by id). Returns summary.md.
+std::string WriteBatchOutputs(const std::string& out_dir, const std::vector<metrics::RunMetrics>& runs,
+                              const BatchInfo& info);
+
+/// One run as batch.json lists it.
+struct BatchRun {
+  std::string id;  ///< a run folder name inside the batch folder
+  std::string scenario_file, variant;
+  std::uint32_t seed = 0;
+  std::vector<std::pair<std::string, double>> sweep;  ///< field path → value
+  bool failed = false;
+  std::string failure;
+};
+
+/// batch.json.
+struct BatchFile {
+  std::string lc3sim_version, git_revision;
+  std::vector<std::pair<std::string, std::string>> versions;  ///< library → version
+  BatchInfo info;
+  std::vector<BatchRun> runs;
+  std::int64_t failed = 0;  ///< failed runs
+};
+
+/// True when `dir` holds a batch.json.
+bool IsBatchFolder(const std::string& dir);
+
+/// Reads <dir>/batch.json, validated: every key with its type, run ids that name a folder
+/// inside `dir`. Throws InputError naming the file and the field.
+BatchFile ReadBatchFile(const std::string& dir);
+
+/// Reads batch.json of `dir` and the metrics.json of each run it lists. Throws InputError.
+std::vector<metrics::RunMetrics> ReadBatchMetrics(const std::string& dir);
+
+/// Merges shard folders: copies their run folders into out_dir and writes the batch files.
+/// Returns summary.md. Throws InputError for a folder that is not a batch, or a run id in
+/// two shards.
+std::string MergeBatches(const std::vector<std::string>& dirs, const std::string& out_dir);
+
+}  // namespace lc3sim::batch

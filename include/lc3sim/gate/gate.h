@@ -1,0 +1,69 @@
+#pragma once
+/// \file
+/// The regression gate (`lc3sim check`): compares a batch folder's gated run metrics
+/// (metric_table.h) with the baseline's "runs", and a report folder's claims
+/// (claims_file.h) with its "claims"; `--update` rewrites those sections from a folder.
+/// The baseline file (results/baseline.json) is read through a validating reader.
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "lc3sim/metrics/metric_table.h"
+
+namespace lc3sim::gate {
+
+/// Allowed |actual − baseline| ≤ abs + rel · |baseline|.
+struct Tolerance {
+  double abs = 0.0, rel = 0.0;
+};
+
+/// A run as the baseline holds it: per chain the gated metrics by flattened name.
+struct BaselineRun {
+  bool failed = false;
+  std::vector<std::pair<std::string, std::vector<std::pair<std::string, metrics::MetricValue>>>> chains;
+};
+
+/// A claim as the baseline holds it.
+struct BaselineClaim {
+  double value = 0.0;  ///< NaN: none
+  bool reproduced = false;
+  Tolerance tolerance;
+};
+
+/// baseline.json, in file order.
+struct Baseline {
+  /// Per metric name prefix (the longest matching key wins; "default" otherwise).
+  std::vector<std::pair<std::string, Tolerance>> tolerances;
+  std::optional<std::vector<std::pair<std::string, BaselineRun>>> runs;      ///< absent: no "runs"
+  std::optional<std::vector<std::pair<std::string, BaselineClaim>>> claims;  ///< absent: no "claims"
+
+  /// The tolerance of `metric`: the longest key that is a prefix of it, else "default".
+  Tolerance ToleranceFor(const std::string& metric) const;
+};
+
+/// Reads and validates the baseline at `path`. Throws InputError naming the file and field.
+Baseline ReadBaseline(const std::string& path);
+
+/// Result of comparing a batch against a baseline.
+struct CheckResult {
+  std::vector<std::string> moved;    ///< "run/chain/metric: 1.2 → 1.5 (tolerance ±0.1)"
+  std::vector<std::string> missing;  ///< runs or metrics in the baseline but not the batch
+  std::vector<std::string> added;    ///< "run ID" / "claim ID" not in the baseline (a note)
+  int compared = 0;                  ///< metrics compared
+  bool regression() const { return !moved.empty() || !missing.empty(); }
+};
+
+/// Compares `dir` with `baseline_path`: a batch folder (batch.json) by every gated run
+/// metric against the baseline's "runs", a report folder (claims.json, `lc3sim report`)
+/// by each claim's value and verdict against its "claims". Throws InputError for a folder
+/// that is neither, or a file that does not match its schema.
+CheckResult CheckAgainstBaseline(const std::string& dir, const std::string& baseline_path);
+
+/// Rewrites the section(s) of the baseline that `dir` provides ("runs" from a batch
+/// folder, "claims" from a report folder), keeping the other section and the tolerances
+/// as they are (defaults for a new file; a new claim takes the report's tolerance).
+void UpdateBaseline(const std::string& dir, const std::string& baseline_path);
+
+}  // namespace lc3sim::gate

@@ -1,0 +1,183 @@
+// Per batch outputs: summary.csv, summary.md and batch.json.
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+
+#include "lc3sim/batch/outputs.h"
+#include "lc3sim/common/atomic_file.h"
+#include "lc3sim/json/reader.h"
+#include "lc3sim/metrics/metric_table.h"
+
+namespace lc3sim::batch {
+namespace {
+
+namespace fs = std::filesystem;
+using json::Document;
+using metrics::ChainMetrics;
+using metrics::MetricDefinition;
+using metrics::RunMetrics;
+
+// A summary cell: a flag yes/no, a count as is, a real to 6 digits, nothing for none.
+std::string Cell(const metrics::MetricValue& value) {
+  switch (value.kind) {
+    case metrics::MetricValue::Kind::kFlag: return value.flag ? "yes" : "no";
+    case metrics::MetricValue::Kind::kCount: return std::to_string(value.count);
+    case metrics::MetricValue::Kind::kReal: break;
+  }
+  if (!std::isfinite(value.real)) return "";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", value.real);
+  return buffer;
+}
+
+std::vector<const RunMetrics*> SortedById(const std::vector<RunMetrics>& runs) {
+  std::vector<const RunMetrics*> sorted;
+  for (const RunMetrics& run : runs) sorted.push_back(&run);
+  std::sort(sorted.begin(), sorted.end(), [](const RunMetrics* a, const RunMetrics* b) { return a->run < b->run; });
+  return sorted;
+}
+
+// A run's failure in one cell: no commas or line breaks.
+std::string FailureCell(const RunMetrics& run) {
+  std::string failure = run.failed ? run.failure : "";
+  std::replace(failure.begin(), failure.end(), ',', ';');
+  std::replace(failure.begin(), failure.end(), '\n', ' ');
+  return failure;
+}
+
+// summary.csv: every run × chain with every summary column; summary.md: the narrower set.
+void SummaryRows(const std::vector<const RunMetrics*>& runs, std::string& csv, std::string& md) {
+  csv = "run,scenario,variant,engine,chain,status,failure,controller,mode";
+  md = "| run | chain | status | controller | mode";
+  std::string rule = "|---|---|---|---|---";
+  for (const MetricDefinition& metric : metrics::MetricTable()) {
+    if (metric.summary_column == nullptr) continue;
+    csv += std::string(",") + metric.summary_column;
+    if (metric.in_summary_md) {
+      md += std::string(" | ") + metric.summary_column;
+      rule += "|---";
+    }
+  }
+  csv += "\n";
+  md += " |\n" + rule + "|\n";
+  for (const RunMetrics* run : runs) {
+    const std::string failure = FailureCell(*run);
+    auto row = [&](const std::string& chain_name, const ChainMetrics* chain) {
+      csv += run->run + "," + run->scenario + "," + run->variant + "," + run->engine + "," + chain_name + "," +
+             (run->failed ? "failed" : "ok") + "," + failure;
+      md += "| " + run->run + " | " + chain_name + " | " + (run->failed ? "FAILED: " + failure : "ok");
+      const std::string controller = chain ? chain->controller : "", mode = chain ? chain->mode : "";
+      csv += "," + controller + "," + mode;
+      md += " | " + controller + " | " + mode;
+      for (const MetricDefinition& metric : metrics::MetricTable()) {
+        if (metric.summary_column == nullptr) continue;
+        const std::string value = chain != nullptr ? Cell(metrics::ValueOf(metric, *chain)) : "";
+        csv += "," + value;
+        if (metric.in_summary_md) md += " | " + value;
+      }
+      csv += "\n";
+      md += " |\n";
+    };
+    if (run->chains.empty()) row("", nullptr);
+    for (const ChainMetrics& chain : run->chains) row(chain.chain, &chain);
+  }
+}
+
+// Totals per scenario × controller variant: how a sweep's runs add up.
+std::string TotalsMd(const std::vector<const RunMetrics*>& runs) {
+  struct Totals {
+    long runs = 0, failed = 0, converged = 0;
+    std::vector<long long> counts;
+  };
+  std::vector<const MetricDefinition*> totalled;
+  std::string header = "| scenario | variant/chain | runs | failed | converged", rule = "|---|---|---|---|---";
+  for (const MetricDefinition& metric : metrics::MetricTable()) {
+    if (metric.total_column == nullptr) continue;
+    totalled.push_back(&metric);
+    header += std::string(" | ") + metric.total_column;
+    rule += "|---";
+  }
+  std::map<std::pair<std::string, std::string>, Totals> totals;
+  for (const RunMetrics* run : runs) {
+    for (const ChainMetrics& chain : run->chains) {
+      Totals& t = totals[{run->scenario, run->variant + "/" + chain.chain}];
+      t.counts.resize(totalled.size());
+      ++t.runs;
+      t.failed += run->failed;
+      t.converged += chain.converged;
+      for (size_t i = 0; i < totalled.size(); ++i) t.counts[i] += metrics::ValueOf(*totalled[i], chain).count;
+    }
+  }
+  std::string md = "\n## Totals by scenario and controller\n\nStep counts summed over the runs.\n\n" + header +
+                   " |\n" + rule + "|\n";
+  for (const auto& [key, t] : totals) {
+    md += "| " + key.first + " | " + key.second + " | " + std::to_string(t.runs) + " | " + std::to_string(t.failed) +
+          " | " + std::to_string(t.converged);
+    for (long long count : t.counts) md += " | " + std::to_string(count);
+    md += " |\n";
+  }
+  return md;
+}
+
+std::string GitRevision() {
+  const std::string command = "git -C '" LC3SIM_SOURCE_DIR "' rev-parse HEAD 2>/dev/null";
+  std::string revision;
+  if (FILE* pipe = popen(command.c_str(), "r")) {
+    char buffer[128];
+    while (fgets(buffer, sizeof buffer, pipe)) revision += buffer;
+    pclose(pipe);
+  }
+  while (!revision.empty() && std::isspace(static_cast<unsigned char>(revision.back()))) revision.pop_back();
+  return revision.empty() ? "unknown" : revision;
+}
+
+Document Sweep(const std::vector<std::pair<std::string, double>>& sweep) {
+  Document object = Document::object();
+  for (const auto& [field, value] : sweep) object[field] = value;
+  return object;
+}
+
+std::string BatchJson(const std::vector<const RunMetrics*>& runs, const BatchInfo& info) {
+  Document batch;
+  batch["lc3sim_version"] = LC3SIM_VERSION;
+  batch["git_revision"] = GitRevision();
+  batch["versions"] = {{"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
+                                     std::to_string(EIGEN_MINOR_VERSION)},
+                       {"compiler", __VERSION__}};
+  batch["inputs"] = info.inputs;
+  batch["shard"] = info.shard.empty() ? Document(nullptr) : Document(info.shard);
+  batch["controllers"] = info.controllers.empty() ? Document(nullptr) : Document(info.controllers);
+  if (!info.shards.empty()) batch["merged_from"] = info.shards;
+  Document list = Document::array();
+  int failed = 0;
+  for (const RunMetrics* run : runs) {
+    list.push_back({{"id", run->run}, {"scenario_file", run->scenario_file}, {"variant", run->variant},
+                    {"seed", run->seed}, {"sweep", Sweep(run->sweep)}, {"failed", run->failed},
+                    {"failure", run->failed ? Document(run->failure) : Document(nullptr)}});
+    failed += run->failed;
+  }
+  batch["runs"] = list;
+  batch["failed"] = failed;
+  return json::ToText(batch);
+}
+
+}  // namespace
+
+std::string WriteBatchOutputs(const std::string& out_dir, const std::vector<RunMetrics>& unsorted,
+                              const BatchInfo& info) {
+  const std::vector<const RunMetrics*> runs = SortedById(unsorted);
+  std::string csv, rows;
+  SummaryRows(runs, csv, rows);
+  const size_t failed = std::count_if(runs.begin(), runs.end(), [](const RunMetrics* run) { return run->failed; });
+  const std::string md = "# lc3sim batch summary\n\n" + std::to_string(runs.size()) + " runs, " +
+                         std::to_string(failed) + " failed.\n\n" + rows + TotalsMd(runs);
+  WriteFileAtomically((fs::path(out_dir) / "summary.csv").string(), csv);
+  WriteFileAtomically((fs::path(out_dir) / "summary.md").string(), md);
+  WriteFileAtomically((fs::path(out_dir) / "batch.json").string(), BatchJson(runs, info));
+  return md;
+}
+
+}  // namespace lc3sim::batch

@@ -1,0 +1,297 @@
+#include "lc3sim/gate/gate.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+
+#include "lc3sim/batch/outputs.h"
+#include "lc3sim/common/atomic_file.h"
+#include "lc3sim/common/input_error.h"
+#include "lc3sim/gate/claims_file.h"
+#include "lc3sim/json/reader.h"
+
+namespace lc3sim::gate {
+namespace {
+
+namespace fs = std::filesystem;
+using json::Document;
+using metrics::MetricValue;
+
+// The tolerance of a metric no key matches, when the baseline has no "default".
+constexpr Tolerance kDefaultTolerance{1e-6, 1e-3};
+
+// The tolerances of a new baseline.
+Document DefaultTolerances() {
+  return {{"default", {{"abs", kDefaultTolerance.abs}, {"rel", kDefaultTolerance.rel}}},
+          {"converged", {{"abs", 0}, {"rel", 0}}},
+          {"convergence_time_s", {{"abs", 0.01}, {"rel", 0.0}}},
+          {"violations", {{"abs", 0}, {"rel", 0}}},
+          {"lp", {{"abs", 0}, {"rel", 0}}},
+          {"invalid_input_steps", {{"abs", 0}, {"rel", 0}}}};
+}
+
+Tolerance ReadTolerance(const json::Value& value) { return Tolerance{value["abs"].Number(), value["rel"].Number()}; }
+
+// A gated value as the baseline holds it: true/false, an integer count, a number, or null
+// for none.
+MetricValue ReadValue(const json::Value& value) {
+  MetricValue v;
+  if (value.IsBool()) {
+    v.kind = MetricValue::Kind::kFlag;
+    v.flag = value.Bool();
+  } else if (value.IsInteger()) {
+    v.kind = MetricValue::Kind::kCount;
+    v.count = value.Integer();
+  } else if (value.IsNumber() || value.IsNull()) {
+    v.real = value.NumberOrNull();
+  } else {
+    value.Expected("true, false, a number or null");
+  }
+  return v;
+}
+
+// The value as metrics.json and the baseline write it.
+Document ValueJson(const MetricValue& value) {
+  switch (value.kind) {
+    case MetricValue::Kind::kFlag: return Document(value.flag);
+    case MetricValue::Kind::kCount: return Document(value.count);
+    case MetricValue::Kind::kReal: break;
+  }
+  return std::isfinite(value.real) ? Document(value.real) : Document(nullptr);
+}
+
+BaselineRun ReadRun(const json::Value& value) {
+  BaselineRun run;
+  run.failed = value["failed"].Bool();
+  for (const auto& [chain, metrics] : value["chains"].Members()) {
+    std::vector<std::pair<std::string, MetricValue>> values;
+    for (const auto& [name, metric] : metrics.Members()) values.emplace_back(name, ReadValue(metric));
+    run.chains.emplace_back(chain, std::move(values));
+  }
+  return run;
+}
+
+Baseline ReadBaselineDocument(const Document& document, const std::string& path) {
+  const json::Value root(document, path);
+  Baseline baseline;
+  const Document defaults = DefaultTolerances();
+  const json::Value tolerances = root.Has("tolerances") ? root["tolerances"] : json::Value(defaults, path);
+  for (const auto& [key, tolerance] : tolerances.Members()) baseline.tolerances.emplace_back(key, ReadTolerance(tolerance));
+  if (root.Has("runs")) {
+    baseline.runs.emplace();
+    for (const auto& [id, run] : root["runs"].Members()) baseline.runs->emplace_back(id, ReadRun(run));
+  }
+  if (root.Has("claims")) {
+    baseline.claims.emplace();
+    for (const auto& [id, claim] : root["claims"].Members()) {
+      baseline.claims->emplace_back(
+          id, BaselineClaim{claim["value"].NumberOrNull(), claim["reproduced"].Bool(), ReadTolerance(claim)});
+    }
+  }
+  return baseline;
+}
+
+bool Within(double actual, double expected, double allowed) {
+  const bool both_none = std::isnan(actual) && std::isnan(expected);
+  return both_none || std::abs(actual - expected) <= allowed;
+}
+
+}  // namespace
+
+Tolerance Baseline::ToleranceFor(const std::string& metric) const {
+  Tolerance best = kDefaultTolerance;
+  size_t best_length = 0;
+  for (const auto& [key, tolerance] : tolerances) {
+    if (key == "default") {
+      if (best_length == 0) best = tolerance;
+    } else if (metric.rfind(key, 0) == 0 && key.size() > best_length) {
+      best = tolerance;
+      best_length = key.size();
+    }
+  }
+  return best;
+}
+
+Baseline ReadBaseline(const std::string& path) { return ReadBaselineDocument(json::ReadFile(path), path); }
+
+namespace {
+
+using CurrentRuns = std::map<std::string, metrics::RunMetrics>;
+
+CurrentRuns ReadCurrentRuns(const std::string& dir) {
+  CurrentRuns runs;
+  for (metrics::RunMetrics& run : batch::ReadBatchMetrics(dir)) {
+    const std::string id = run.run;
+    runs.emplace(id, std::move(run));
+  }
+  return runs;
+}
+
+// One chain of a run: every metric of the baseline against the batch's value.
+void CheckChain(const std::string& where_chain, const std::vector<std::pair<std::string, MetricValue>>& expected_metrics,
+                const metrics::ChainMetrics& actual_chain, const Baseline& baseline, CheckResult& result) {
+  for (const auto& [metric, expected] : expected_metrics) {
+    const std::string where = where_chain + "/" + metric;
+    const metrics::MetricDefinition* definition = metrics::FindMetric(metric);
+    if (definition == nullptr || !definition->gated) {
+      result.missing.push_back(where + ": metric missing");
+      continue;
+    }
+    ++result.compared;
+    const MetricValue actual = metrics::ValueOf(*definition, actual_chain);
+    const Tolerance tolerance = baseline.ToleranceFor(metric);
+    const double allowed = tolerance.abs + tolerance.rel * std::abs(expected.AsNumber());
+    if (!Within(actual.AsNumber(), expected.AsNumber(), allowed)) {
+      char line[512];
+      std::snprintf(line, sizeof line, "%s: %s → %s (tolerance ±%.3g)", where.c_str(), ValueJson(expected).dump().c_str(),
+                    ValueJson(actual).dump().c_str(), allowed);
+      result.moved.push_back(line);
+    }
+  }
+}
+
+void CheckRuns(const std::string& dir, const Baseline& baseline, const std::string& baseline_path, CheckResult& result) {
+  if (!baseline.runs) throw InputError(baseline_path, 0, "runs", "a baseline needs a 'runs' object");
+  const CurrentRuns current = ReadCurrentRuns(dir);
+  std::map<std::string, bool> in_baseline;
+  for (const auto& [run_id, expected_run] : *baseline.runs) {
+    in_baseline[run_id] = true;
+    const auto found = current.find(run_id);
+    if (found == current.end()) {
+      result.missing.push_back(run_id + ": run missing from the batch");
+      continue;
+    }
+    const metrics::RunMetrics& actual_run = found->second;
+    if (actual_run.failed != expected_run.failed) {
+      result.moved.push_back(run_id + ": failed " + (actual_run.failed ? "true" : "false") + ", baseline " +
+                             (expected_run.failed ? "true" : "false"));
+    }
+    for (const auto& [chain, expected_metrics] : expected_run.chains) {
+      const metrics::ChainMetrics* actual_chain = actual_run.FindChain(chain);
+      if (actual_chain == nullptr) {
+        result.missing.push_back(run_id + "/" + chain + ": chain missing");
+        continue;
+      }
+      CheckChain(run_id + "/" + chain, expected_metrics, *actual_chain, baseline, result);
+    }
+  }
+  for (const auto& entry : current) {
+    if (!in_baseline.count(entry.first)) result.added.push_back("run " + entry.first);
+  }
+}
+
+// Each claim: its verdict must not flip, its value must stay within the claim's tolerance.
+void CheckClaims(const std::string& dir, const Baseline& baseline, const std::string& baseline_path, CheckResult& result) {
+  if (!baseline.claims) {
+    throw InputError(baseline_path, 0, "claims", "the baseline has no 'claims' object; add one with --update");
+  }
+  const std::vector<Claim> claims = ReadClaimsFile((fs::path(dir) / "claims.json").string());
+  std::map<std::string, const Claim*> current;
+  for (const Claim& claim : claims) current.emplace(claim.id, &claim);
+  std::map<std::string, bool> in_baseline;
+  for (const auto& [id, expected] : *baseline.claims) {
+    in_baseline[id] = true;
+    const std::string where = "claim " + id;
+    const auto found = current.find(id);
+    if (found == current.end()) {
+      result.missing.push_back(where + ": missing from the report");
+      continue;
+    }
+    const Claim& actual = *found->second;
+    ++result.compared;
+    if (actual.reproduced != expected.reproduced) {
+      result.moved.push_back(where + ": " + (expected.reproduced ? "reproduced" : "not reproduced") + " → " +
+                             (actual.reproduced ? "reproduced" : "not reproduced"));
+    }
+    const double allowed = expected.tolerance.abs + expected.tolerance.rel * std::abs(expected.value);
+    if (!Within(actual.value, expected.value, allowed)) {
+      char line[512];
+      std::snprintf(line, sizeof line, "%s: value %.6g → %.6g (tolerance ±%.3g)", where.c_str(), expected.value,
+                    actual.value, allowed);
+      result.moved.push_back(line);
+    }
+  }
+  for (const Claim& claim : claims) {
+    if (!in_baseline.count(claim.id)) result.added.push_back("claim " + claim.id);
+  }
+}
+
+void RequireBatchOrReport(const std::string& dir) {
+  if (!batch::IsBatchFolder(dir) && !IsReportFolder(dir)) {
+    throw InputError(dir, 0, "", "neither a batch folder (batch.json) nor a report folder (claims.json)");
+  }
+}
+
+}  // namespace
+
+CheckResult CheckAgainstBaseline(const std::string& dir, const std::string& baseline_path) {
+  RequireBatchOrReport(dir);
+  const Baseline baseline = ReadBaseline(baseline_path);
+  CheckResult result;
+  if (batch::IsBatchFolder(dir)) CheckRuns(dir, baseline, baseline_path, result);
+  if (IsReportFolder(dir)) CheckClaims(dir, baseline, baseline_path, result);
+  return result;
+}
+
+namespace {
+
+// The "runs" section from a batch folder, sorted by run id.
+Document RunsJson(const std::string& dir) {
+  Document runs = Document::object();
+  for (const auto& [id, run] : ReadCurrentRuns(dir)) {
+    Document chains = Document::object();
+    for (const metrics::ChainMetrics& chain : run.chains) {
+      Document values = Document::object();
+      for (const auto& [metric, value] : metrics::GatedValues(chain)) values[metric->name] = ValueJson(value);
+      chains[chain.chain] = values;
+    }
+    runs[id] = {{"failed", run.failed}, {"chains", chains}};
+  }
+  return runs;
+}
+
+// The "claims" section from a report folder: a claim keeps the tolerance it had, a new one
+// takes the report's.
+Document ClaimsSectionJson(const std::string& dir, const Baseline& previous) {
+  Document claims = Document::object();
+  for (const Claim& claim : ReadClaimsFile((fs::path(dir) / "claims.json").string())) {
+    Tolerance tolerance{claim.abs_tolerance, claim.rel_tolerance};
+    if (previous.claims) {
+      for (const auto& [id, old] : *previous.claims) {
+        if (id == claim.id) tolerance = old.tolerance;
+      }
+    }
+    claims[claim.id] = {{"value", std::isfinite(claim.value) ? Document(claim.value) : Document(nullptr)},
+                        {"reproduced", claim.reproduced}, {"abs", tolerance.abs}, {"rel", tolerance.rel}};
+  }
+  return claims;
+}
+
+}  // namespace
+
+void UpdateBaseline(const std::string& dir, const std::string& baseline_path) {
+  RequireBatchOrReport(dir);
+  // The sections this folder does not provide, and the tolerances, are kept as written.
+  Document old = Document::object();
+  if (fs::exists(baseline_path)) old = json::ReadFile(baseline_path);
+  const Baseline previous = ReadBaselineDocument(old, baseline_path);
+  Document baseline;
+  baseline["comment"] =
+      "lc3sim regression baseline: `lc3sim check DIR --baseline FILE` compares a batch folder's gated run metrics "
+      "with 'runs' and a report folder's claims with 'claims'. A tolerance applies to every run metric whose name "
+      "starts with its key (longest key wins): allowed |actual - baseline| <= abs + rel * |baseline|; each claim "
+      "carries its own abs and rel, and its verdict must not change. Regenerate with --update.";
+  baseline["tolerances"] = old.contains("tolerances") ? old.at("tolerances") : DefaultTolerances();
+  baseline["runs"] = batch::IsBatchFolder(dir) ? RunsJson(dir)
+                     : old.contains("runs")     ? old.at("runs")
+                                                : Document::object();
+  if (IsReportFolder(dir)) {
+    baseline["claims"] = ClaimsSectionJson(dir, previous);
+  } else if (old.contains("claims")) {
+    baseline["claims"] = old.at("claims");
+  }
+  WriteFileAtomically(baseline_path, json::ToText(baseline));
+}
+
+}  // namespace lc3sim::gate

@@ -1,0 +1,159 @@
+#include "lc3sim/metrics/metrics_json.h"
+
+#include <cmath>
+#include <limits>
+
+#include "lc3sim/json/reader.h"
+#include "lc3sim/metrics/metric_table.h"
+
+namespace lc3sim::metrics {
+namespace {
+
+using json::Document;
+
+// "violations.true.position" → {"violations", "true", "position"}.
+std::vector<std::string> SplitName(const std::string& name) {
+  std::vector<std::string> parts;
+  size_t begin = 0;
+  for (size_t dot = name.find('.'); dot != std::string::npos; dot = name.find('.', begin)) {
+    parts.push_back(name.substr(begin, dot - begin));
+    begin = dot + 1;
+  }
+  parts.push_back(name.substr(begin));
+  return parts;
+}
+
+Document NumberOrNull(double value) { return std::isfinite(value) ? Document(value) : Document(nullptr); }
+
+Document Numbers(const std::vector<double>& values) {
+  Document array = Document::array();
+  for (double value : values) array.push_back(NumberOrNull(value));
+  return array;
+}
+
+Document SlotJson(const MetricSlot& slot) {
+  if (const auto* flag = std::get_if<bool*>(&slot)) return Document(**flag);
+  if (const auto* count = std::get_if<std::int64_t*>(&slot)) return Document(**count);
+  if (const auto* real = std::get_if<double*>(&slot)) return NumberOrNull(**real);
+  return Numbers(*std::get<std::vector<double>*>(slot));
+}
+
+Document ChainJson(const ChainMetrics& m) {
+  Document j;
+  j["controller"] = m.controller;
+  j["mode"] = m.mode;
+  j["variant"] = m.variant;
+  j["dt"] = m.dt;
+  j["joints"] = m.joints;
+  j["q_min"] = Numbers(m.q_min);
+  j["q_max"] = Numbers(m.q_max);
+  j["dq_max"] = Numbers(m.dq_max);
+  j["ddq_max"] = Numbers(m.ddq_max);
+  // every metric at its dotted name, nested; a group's object is made by its first metric
+  ChainMetrics& readable = const_cast<ChainMetrics&>(m);  // the slots are only read here
+  for (const MetricDefinition& metric : MetricTable()) {
+    const std::vector<std::string> parts = SplitName(metric.name);
+    Document* node = &j;
+    for (size_t i = 0; i + 1 < parts.size(); ++i) node = &(*node)[parts[i]];
+    (*node)[parts.back()] = SlotJson(metric.slot(readable));
+  }
+  return j;
+}
+
+// The chain value at `metric`'s dotted name, read into its slot.
+void ReadMetric(const json::Value& chain, const MetricDefinition& metric, ChainMetrics& m) {
+  json::Value node = chain;
+  for (const std::string& part : SplitName(metric.name)) node = node[part];
+  const MetricSlot slot = metric.slot(m);
+  if (auto* flag = std::get_if<bool*>(&slot)) {
+    **flag = node.Bool();
+  } else if (auto* count = std::get_if<std::int64_t*>(&slot)) {
+    **count = node.Integer();
+  } else if (auto* real = std::get_if<double*>(&slot)) {
+    **real = node.NumberOrNull();
+  } else {
+    *std::get<std::vector<double>*>(slot) = node.NumbersOrNull();
+  }
+}
+
+// Limits and final_q hold one value per joint (final_q none when the run has no step).
+void RequireJointCount(const json::Value& chain, const char* key, size_t values, size_t joints) {
+  if (values != joints && !(values == 0 && std::string(key) == "final_q")) {
+    chain[key].Fail("expected " + std::to_string(joints) + " values, one per joint, got " + std::to_string(values));
+  }
+}
+
+ChainMetrics ReadChain(const std::string& name, const json::Value& chain) {
+  ChainMetrics m;
+  m.chain = name;
+  m.controller = chain["controller"].String();
+  m.mode = chain["mode"].String();
+  m.variant = chain["variant"].String();
+  m.dt = chain["dt"].Number();
+  m.joints = chain["joints"].Strings();
+  m.q_min = chain["q_min"].NumbersOrNull();
+  m.q_max = chain["q_max"].NumbersOrNull();
+  m.dq_max = chain["dq_max"].NumbersOrNull();
+  m.ddq_max = chain["ddq_max"].NumbersOrNull();
+  for (const MetricDefinition& metric : MetricTable()) ReadMetric(chain, metric, m);
+  const size_t n = m.joints.size();
+  RequireJointCount(chain, "q_min", m.q_min.size(), n);
+  RequireJointCount(chain, "q_max", m.q_max.size(), n);
+  RequireJointCount(chain, "dq_max", m.dq_max.size(), n);
+  RequireJointCount(chain, "ddq_max", m.ddq_max.size(), n);
+  RequireJointCount(chain, "final_q", m.final_q.size(), n);
+  return m;
+}
+
+}  // namespace
+
+std::string MetricsJson(const RunMetrics& run) {
+  Document j;
+  j["run"] = run.run;
+  j["scenario"] = run.scenario;
+  j["scenario_file"] = run.scenario_file;
+  j["variant"] = run.variant;
+  j["engine"] = run.engine;
+  j["seed"] = run.seed;
+  j["steps"] = run.steps;
+  j["failed"] = run.failed;
+  j["failure"] = run.failed ? Document(run.failure) : Document(nullptr);
+  Document sweep = Document::object();
+  for (const auto& [field, value] : run.sweep) sweep[field] = value;
+  j["sweep"] = sweep;
+  Document chains = Document::object();
+  for (const ChainMetrics& chain : run.chains) chains[chain.chain] = ChainJson(chain);
+  j["chains"] = chains;
+  j["wall_time_s"] = run.wall_time_s;
+  return json::ToText(j);
+}
+
+namespace {
+
+RunMetrics ReadRun(const Document& document, const std::string& file) {
+  const json::Value root(document, file);
+  RunMetrics run;
+  run.run = root["run"].String();
+  run.scenario = root["scenario"].String();
+  run.scenario_file = root["scenario_file"].String();
+  run.variant = root["variant"].String();
+  run.engine = root["engine"].String();
+  run.seed = static_cast<std::uint32_t>(root["seed"].Integer(0, std::numeric_limits<std::uint32_t>::max()));
+  run.steps = root["steps"].Integer(0);
+  run.failed = root["failed"].Bool();
+  run.failure = root["failure"].StringOrNull();
+  for (const auto& [field, value] : root["sweep"].Members()) run.sweep.emplace_back(field, value.Number());
+  for (const auto& [name, chain] : root["chains"].Members()) run.chains.push_back(ReadChain(name, chain));
+  run.wall_time_s = root["wall_time_s"].Number();
+  return run;
+}
+
+}  // namespace
+
+RunMetrics ParseMetricsJson(const std::string& text, const std::string& file) {
+  return ReadRun(json::Parse(text, file), file);
+}
+
+RunMetrics ReadMetricsJson(const std::string& path) { return ReadRun(json::ReadFile(path), path); }
+
+}  // namespace lc3sim::metrics

@@ -1,0 +1,186 @@
+// metrics.json: the metric table, the writer and the validating reader.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+
+#include "lc3sim/common/input_error.h"
+#include "lc3sim/metrics/metric_table.h"
+#include "lc3sim/metrics/metrics_json.h"
+
+namespace lc3sim::metrics {
+namespace {
+
+using Json = nlohmann::ordered_json;
+constexpr const char* kFile = "out/run1/metrics.json";
+
+template <typename F>
+std::string ErrorOf(F&& f) {
+  try {
+    f();
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "(no InputError)";
+}
+
+// A run with one two-joint chain and a distinct value in every metric.
+RunMetrics SampleRun() {
+  RunMetrics run;
+  run.run = "run1";
+  run.scenario = "s";
+  run.scenario_file = "scenarios/s.yaml";
+  run.variant = "lc3_robust";
+  run.engine = "kinematic";
+  run.seed = 7;
+  run.steps = 100;
+  run.sweep = {{"chains[0].task.gains", 2.0}, {"sim.noise.dq", 0.001}};
+  run.wall_time_s = 0.25;
+  ChainMetrics c;
+  c.chain = "arm";
+  c.controller = "lc3";
+  c.mode = "robust";
+  c.variant = "lc3_robust";
+  c.dt = 0.001;
+  c.joints = {"j1", "j2"};
+  c.q_min = {-1.0, -NAN};
+  c.q_max = {1.0, NAN};
+  c.dq_max = {2.0, 2.5};
+  c.ddq_max = {5.0, 5.0};
+  c.final_q = {0.5, -0.25};
+  int i = 0;
+  for (const MetricDefinition& metric : MetricTable()) {
+    const MetricSlot slot = metric.slot(c);
+    ++i;
+    if (auto* count = std::get_if<std::int64_t*>(&slot)) **count = i;
+    if (auto* real = std::get_if<double*>(&slot)) **real = 0.5 * i;
+    if (auto* flag = std::get_if<bool*>(&slot)) **flag = true;
+  }
+  run.chains.push_back(c);
+  return run;
+}
+
+TEST(MetricTableTest, NamesAndSummaryColumnsAreUniqueAndTimingAndFinalQAreNotGated) {
+  std::set<std::string> names, columns;
+  for (const MetricDefinition& metric : MetricTable()) {
+    EXPECT_TRUE(names.insert(metric.name).second) << metric.name;
+    EXPECT_EQ(FindMetric(metric.name), &metric);
+    if (metric.summary_column != nullptr) {
+      EXPECT_TRUE(columns.insert(metric.summary_column).second) << metric.name;
+    }
+    if (metric.in_summary_md || metric.total_column != nullptr) {
+      EXPECT_NE(metric.summary_column, nullptr) << metric.name;
+    }
+    const bool timing = std::string(metric.name).rfind("controller_time_us.", 0) == 0;
+    EXPECT_EQ(metric.gated, !timing && std::string(metric.name) != "final_q") << metric.name;
+    EXPECT_EQ(IsScalar(metric), std::string(metric.name) != "final_q") << metric.name;
+  }
+  EXPECT_EQ(names.size(), 48u);
+  EXPECT_EQ(columns.size(), 18u);
+  EXPECT_EQ(FindMetric("violations.true"), nullptr);
+  EXPECT_EQ(GatedValues(SampleRun().chains[0]).size(), 43u);
+}
+
+TEST(MetricsJsonTest, WritesNestedObjectsAndReadsBackWhatItWrote) {
+  const RunMetrics run = SampleRun();
+  const std::string text = MetricsJson(run);
+  const Json json = Json::parse(text);
+  const Json& arm = json["chains"]["arm"];
+  EXPECT_TRUE(arm["violations"]["command_change"]["acceleration"].is_number_integer());
+  EXPECT_TRUE(arm["convergence_time_s"].is_number_float());
+  EXPECT_TRUE(arm["q_min"][1].is_null()) << "a limit that is not finite is written as null";
+  // metrics.json's order: the chain's identity and limits, then the table's order
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : arm.items()) keys.push_back(key);
+  const std::vector<std::string> expected = {
+      "controller", "mode", "variant", "dt", "joints", "q_min", "q_max", "dq_max", "ddq_max", "converged",
+      "convergence_time_s", "settling_time_s", "final_position_error_m", "final_orientation_error_rad", "violations",
+      "max_violation", "peak_ratio", "lp", "invalid_input_steps", "velocity_fallback_steps", "path", "jerk_rms",
+      "joint_centring", "final_q", "controller_time_us"};
+  EXPECT_EQ(keys, expected);
+
+  const RunMetrics back = ParseMetricsJson(text, kFile);
+  EXPECT_EQ(MetricsJson(back), text);
+  EXPECT_EQ(back.sweep, run.sweep);
+  const ChainMetrics& c = back.chains.at(0);
+  EXPECT_EQ(c.commanded.violations.velocity, run.chains[0].commanded.violations.velocity);
+  EXPECT_DOUBLE_EQ(c.joint_centring.at_end, run.chains[0].joint_centring.at_end);
+  EXPECT_EQ(c.final_q, run.chains[0].final_q);
+}
+
+TEST(MetricsJsonTest, AWrongTypeNamesTheFileAndTheFieldPath) {
+  Json json = Json::parse(MetricsJson(SampleRun()));
+  json["chains"]["arm"]["violations"]["commanded"]["position"] = "x";
+  EXPECT_NE(ErrorOf([&] { ParseMetricsJson(json.dump(), kFile); })
+                .find("out/run1/metrics.json: chains.arm.violations.commanded.position: expected an integer, got \"x\""),
+            std::string::npos);
+  json = Json::parse(MetricsJson(SampleRun()));
+  json["chains"]["arm"]["joints"][1] = 3;
+  EXPECT_NE(ErrorOf([&] { ParseMetricsJson(json.dump(), kFile); })
+                .find("out/run1/metrics.json: chains.arm.joints[1]: expected a string, got 3"),
+            std::string::npos);
+  json = Json::parse(MetricsJson(SampleRun()));
+  json["chains"]["arm"]["lp"]["solves"] = 2.5;
+  EXPECT_NE(ErrorOf([&] { ParseMetricsJson(json.dump(), kFile); }).find("chains.arm.lp.solves: expected an integer, got 2.5"),
+            std::string::npos);
+  json = Json::parse(MetricsJson(SampleRun()));
+  json["seed"] = -1;
+  EXPECT_NE(ErrorOf([&] { ParseMetricsJson(json.dump(), kFile); }).find(": seed: expected an integer in [0, 4294967295], got -1"),
+            std::string::npos);
+  json = Json::parse(MetricsJson(SampleRun()));
+  json["chains"]["arm"]["q_max"].erase(0);
+  EXPECT_NE(ErrorOf([&] { ParseMetricsJson(json.dump(), kFile); })
+                .find("out/run1/metrics.json: chains.arm.q_max: expected 2 values, one per joint, got 1"),
+            std::string::npos);
+}
+
+TEST(MetricsJsonTest, AMissingKeyNamesTheFileAndTheFieldPath) {
+  Json json = Json::parse(MetricsJson(SampleRun()));
+  json["chains"]["arm"]["path"].erase("max_deviation_m");
+  EXPECT_NE(ErrorOf([&] { ParseMetricsJson(json.dump(), kFile); })
+                .find("out/run1/metrics.json: chains.arm.path.max_deviation_m: missing"),
+            std::string::npos);
+  json = Json::parse(MetricsJson(SampleRun()));
+  json.erase("run");
+  EXPECT_NE(ErrorOf([&] { ParseMetricsJson(json.dump(), kFile); }).find("out/run1/metrics.json: run: missing"),
+            std::string::npos);
+  json = Json::parse(MetricsJson(SampleRun()));
+  json["chains"]["arm"]["violations"] = 0;
+  EXPECT_NE(ErrorOf([&] { ParseMetricsJson(json.dump(), kFile); })
+                .find("out/run1/metrics.json: chains.arm.violations: expected an object, got 0"),
+            std::string::npos);
+}
+
+TEST(MetricsJsonTest, NestingDeeperThan64LevelsIsRejectedBeforeParsing) {
+  const std::string deep = R"({"chains": {"arm": {"final_q": )" + std::string(200000, '[') + std::string(200000, ']') + "}}}";
+  const std::string message = ErrorOf([&] { ParseMetricsJson(deep, kFile); });
+  EXPECT_NE(message.find("out/run1/metrics.json:1: chains.arm.final_q[0][0]"), std::string::npos) << message.substr(0, 300);
+  EXPECT_NE(message.find("JSON nested deeper than 64 levels"), std::string::npos) << message.substr(0, 300);
+  // 64 levels are fine as far as depth goes (the schema then rejects the content)
+  const std::string ok = std::string(64, '[') + std::string(64, ']');
+  EXPECT_NE(ErrorOf([&] { ParseMetricsJson(ok, kFile); }).find("out/run1/metrics.json: expected an object, got an array"),
+            std::string::npos);
+  // brackets inside strings do not count
+  Json json = Json::parse(MetricsJson(SampleRun()));
+  json["scenario"] = std::string(100, '[');
+  EXPECT_EQ(ParseMetricsJson(json.dump(), kFile).scenario, std::string(100, '['));
+}
+
+TEST(MetricsJsonTest, MalformedJsonNamesTheFileAndTheLine) {
+  std::string text = MetricsJson(SampleRun());
+  text.replace(text.find("\"converged\": true"), 17, "\"converged\": tru");
+  const std::string message = ErrorOf([&] { ParseMetricsJson(text, kFile); });
+  EXPECT_NE(message.find("out/run1/metrics.json:"), std::string::npos) << message;
+  EXPECT_NE(message.find(": malformed JSON"), std::string::npos) << message;
+  const size_t line = std::stoul(message.substr(std::string(kFile).size() + 1));
+  size_t expected_line = 1;
+  for (size_t i = 0; i < text.find("\"converged\": tru"); ++i) expected_line += text[i] == '\n';
+  EXPECT_EQ(line, expected_line) << message;
+  EXPECT_NE(ErrorOf([&] { ReadMetricsJson("/no/such/run/metrics.json"); }).find("/no/such/run/metrics.json: cannot open"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace lc3sim::metrics
