@@ -60,8 +60,18 @@ Document ChainJson(const ChainMetrics& m) {
   return j;
 }
 
-// The chain value at `metric`'s dotted name, read into its slot.
-void ReadMetric(const json::Value& chain, const MetricDefinition& metric, ChainMetrics& m) {
+// An array of one number (or null) per joint.
+std::vector<double> JointValues(const json::Value& value, size_t joints) {
+  std::vector<double> values = value.NumbersOrNull();
+  if (values.size() != joints) {
+    value.Fail("expected " + std::to_string(joints) + " values, one per joint, got " + std::to_string(values.size()));
+  }
+  return values;
+}
+
+// The chain value at `metric`'s dotted name, read into its slot; a per-joint metric has
+// one value per joint (none when the run recorded no step).
+void ReadMetric(const json::Value& chain, const MetricDefinition& metric, size_t joints, ChainMetrics& m) {
   json::Value node = chain;
   for (const std::string& part : SplitName(metric.name)) node = node[part];
   const MetricSlot slot = metric.slot(m);
@@ -72,14 +82,8 @@ void ReadMetric(const json::Value& chain, const MetricDefinition& metric, ChainM
   } else if (auto* real = std::get_if<double*>(&slot)) {
     **real = node.NumberOrNull();
   } else {
-    *std::get<std::vector<double>*>(slot) = node.NumbersOrNull();
-  }
-}
-
-// Limits and final_q hold one value per joint (final_q none when the run has no step).
-void RequireJointCount(const json::Value& chain, const char* key, size_t values, size_t joints) {
-  if (values != joints && !(values == 0 && std::string(key) == "final_q")) {
-    chain[key].Fail("expected " + std::to_string(joints) + " values, one per joint, got " + std::to_string(values));
+    std::vector<double>& values = *std::get<std::vector<double>*>(slot);
+    values = node.NumbersOrNull().empty() ? std::vector<double>() : JointValues(node, joints);
   }
 }
 
@@ -91,17 +95,12 @@ ChainMetrics ReadChain(const std::string& name, const json::Value& chain) {
   m.variant = chain["variant"].String();
   m.dt = chain["dt"].Number();
   m.joints = chain["joints"].Strings();
-  m.q_min = chain["q_min"].NumbersOrNull();
-  m.q_max = chain["q_max"].NumbersOrNull();
-  m.dq_max = chain["dq_max"].NumbersOrNull();
-  m.ddq_max = chain["ddq_max"].NumbersOrNull();
-  for (const MetricDefinition& metric : MetricTable()) ReadMetric(chain, metric, m);
   const size_t n = m.joints.size();
-  RequireJointCount(chain, "q_min", m.q_min.size(), n);
-  RequireJointCount(chain, "q_max", m.q_max.size(), n);
-  RequireJointCount(chain, "dq_max", m.dq_max.size(), n);
-  RequireJointCount(chain, "ddq_max", m.ddq_max.size(), n);
-  RequireJointCount(chain, "final_q", m.final_q.size(), n);
+  m.q_min = JointValues(chain["q_min"], n);
+  m.q_max = JointValues(chain["q_max"], n);
+  m.dq_max = JointValues(chain["dq_max"], n);
+  m.ddq_max = JointValues(chain["ddq_max"], n);
+  for (const MetricDefinition& metric : MetricTable()) ReadMetric(chain, metric, n, m);
   return m;
 }
 

@@ -2,7 +2,8 @@
 /// \file
 /// metrics.json: a run's RunMetrics as JSON (README, "Outputs"). The one writer and the one
 /// reader; the chain metrics are laid out by metric_table.h. The reader validates the file
-/// against that schema: every key present with its type, nesting at most json::kMaxDepth.
+/// against that schema: every key present with its type, one limit per joint, nesting at
+/// most json::kMaxDepth (keys it does not know are ignored).
 
 #include <string>
 
