@@ -62,9 +62,8 @@ std::string TraceCsv(const runner::RunRecord& record) {
 void WriteRunOutputs(const std::string& out_dir, const metrics::RunMetrics& run, const runner::RunRecord& record,
                      bool write_trace) {
   const std::filesystem::path folder = std::filesystem::path(out_dir) / run.run;
-  const std::string metrics = metrics::MetricsJson(run);
   if (write_trace) WriteFileAtomically((folder / "trace.csv").string(), TraceCsv(record));
-  WriteFileAtomically((folder / "metrics.json").string(), metrics);
+  metrics::WriteMetricsJson((folder / "metrics.json").string(), run);
 }
 
 }  // namespace lc3sim::batch

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "lc3sim/common/atomic_file.h"
 #include "lc3sim/json/reader.h"
 
 namespace lc3sim::gate {
@@ -16,6 +17,10 @@ std::string ClaimsJson(const std::vector<Claim>& claims) {
                                 {"abs", c.abs_tolerance}, {"rel", c.rel_tolerance}};
   }
   return json::ToText(document);
+}
+
+void WriteClaimsFile(const std::string& path, const std::vector<Claim>& claims) {
+  WriteFileAtomically(path, ClaimsJson(claims));
 }
 
 bool IsReportFolder(const std::string& dir) { return std::filesystem::exists(std::filesystem::path(dir) / "claims.json"); }

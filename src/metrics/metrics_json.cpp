@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "lc3sim/common/atomic_file.h"
 #include "lc3sim/json/reader.h"
 #include "lc3sim/metrics/metric_table.h"
 
@@ -148,6 +149,8 @@ RunMetrics ReadRun(const Document& document, const std::string& file) {
 }
 
 }  // namespace
+
+void WriteMetricsJson(const std::string& path, const RunMetrics& run) { WriteFileAtomically(path, MetricsJson(run)); }
 
 RunMetrics ParseMetricsJson(const std::string& text, const std::string& file) {
   return ReadRun(json::Parse(text, file), file);

@@ -425,7 +425,7 @@ ReportResult GenerateReport(const ReportOptions& options) {
   evidence.groups = ComputeStatistics(batch.runs);
   evidence.bench = bench;
   result.claims = EvaluateClaims(evidence);
-  WriteFileAtomically((out / "claims.json").string(), gate::ClaimsJson(result.claims));
+  gate::WriteClaimsFile((out / "claims.json").string(), result.claims);
   WriteFileAtomically((out / "statistics.csv").string(), StatisticsCsv(evidence.groups));
 
   // report.md

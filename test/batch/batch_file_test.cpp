@@ -9,7 +9,6 @@
 #include <string>
 
 #include "lc3sim/batch/outputs.h"
-#include "lc3sim/common/atomic_file.h"
 #include "lc3sim/common/input_error.h"
 #include "lc3sim/metrics/metrics_json.h"
 #include "support/run_command.h"
@@ -47,7 +46,7 @@ fs::path WriteBatch(const std::string& name) {
   chain.controller = "dls";
   chain.mode = "baseline";
   run.chains.push_back(chain);
-  WriteFileAtomically((dir / "run1" / "metrics.json").string(), metrics::MetricsJson(run));
+  metrics::WriteMetricsJson((dir / "run1" / "metrics.json").string(), run);
   BatchInfo info;
   info.inputs = {"scenarios/s.yaml"};
   info.shard = "0/2";

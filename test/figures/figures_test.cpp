@@ -272,7 +272,7 @@ chains:
   arm.dq_max = {2.09, 2.09, 3.14, 3.14, 3.14, 3.14};
   arm.ddq_max = {5, 5, 5, 5, 5, 5};
   run_metrics.chains.push_back(arm);
-  WriteText(run / "metrics.json", metrics::MetricsJson(run_metrics));
+  metrics::WriteMetricsJson((run / "metrics.json").string(), run_metrics);
   std::string trace = "t";
   const char* joints[] = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"};
   for (const char* field : {"q", "dq", "dq_cmd"}) {

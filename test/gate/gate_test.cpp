@@ -38,7 +38,7 @@ std::string ErrorOf(F&& f) {
 }
 
 void WriteClaims(const fs::path& dir, const std::vector<Claim>& claims) {
-  std::ofstream(dir / "claims.json") << ClaimsJson(claims);
+  WriteClaimsFile((dir / "claims.json").string(), claims);
 }
 
 // The gate: a claim's verdict must not flip and its value must stay within its tolerance.

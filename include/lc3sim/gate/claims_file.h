@@ -22,9 +22,12 @@ struct Claim {
   double abs_tolerance = 0.0, rel_tolerance = 0.0;  ///< default gate for `value`
 };
 
-/// claims.json: {"comment", "claims": {id: {source, statement, evidence, metric, value,
-/// reproduced, abs, rel}}}.
+/// claims.json text: {"comment", "claims": {id: {source, statement, evidence, metric,
+/// value, reproduced, abs, rel}}}.
 std::string ClaimsJson(const std::vector<Claim>& claims);
+
+/// Writes claims.json to `path`, atomically. Throws std::runtime_error naming the path.
+void WriteClaimsFile(const std::string& path, const std::vector<Claim>& claims);
 
 /// True when `dir` holds a claims.json.
 bool IsReportFolder(const std::string& dir);

@@ -11,10 +11,14 @@
 
 namespace lc3sim::metrics {
 
-/// metrics.json text of a run.
+/// metrics.json text of a run (what WriteMetricsJson writes).
 std::string MetricsJson(const RunMetrics& run);
 
-/// Parses metrics.json text; `file` names it in errors. Throws InputError
+/// Writes metrics.json of `run` to `path`, atomically. Throws std::runtime_error naming the
+/// path when it cannot.
+void WriteMetricsJson(const std::string& path, const RunMetrics& run);
+
+/// Parses metrics.json text (what ReadMetricsJson reads); `file` names it in errors. Throws InputError
 /// `file: chains.arm.violations.commanded.position: expected an integer, got "x"` for a
 /// missing key or a wrong type, and for malformed or too deeply nested JSON.
 RunMetrics ParseMetricsJson(const std::string& text, const std::string& file);
