@@ -136,7 +136,7 @@ RunRecord ExecuteRun(const scenario::RunSpec& run) {
   record.id = run.id;
   record.scenario = s.name;
   record.variant = run.variant;
-  record.engine = scenario::ToString(s.sim.engine);
+  record.engine = sim::ToString(s.sim.engine);
   record.dt = s.sim.dt;
   record.seed = s.sim.seed;
   try {

@@ -112,7 +112,7 @@ void SetUpReference(ChainRuntime& chain, ChainRecord& record) {
 World BuildWorld(const scenario::RunSpec& run, RunRecord& record) {
   const scenario::Scenario& s = run.scenario;
   sim::EngineOptions options;
-  options.kind = s.sim.engine == scenario::Engine::kBullet ? sim::EngineKind::kBullet : sim::EngineKind::kKinematic;
+  options.kind = s.sim.engine;
   options.dt = s.sim.dt;
   if (!s.sim.gravity) options.gravity.setZero();
   World world;

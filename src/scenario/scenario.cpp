@@ -75,8 +75,8 @@ SimSpec ParseSim(const YamlReader& reader, const YAML::Node& node) {
                                  "abort_joint_speed", "gravity", "faults"});
   if (node["engine"]) {
     sim.engine = Choice(reader, node["engine"], "sim.engine", {"bullet", "kinematic"}) == "bullet"
-                     ? Engine::kBullet
-                     : Engine::kKinematic;
+                     ? sim::EngineKind::kBullet
+                     : sim::EngineKind::kKinematic;
   }
   if (node["dt"]) {
     sim.dt = Positive(reader, node["dt"], "sim.dt");
@@ -300,7 +300,7 @@ RobotSpec ParseRobot(const YamlReader& reader, const YAML::Node& r, const std::s
   if (r["position"]) robot.X_W_root.translation() = Vector3(reader, r["position"], Join(field, "position"));
   if (r["rpy"]) robot.X_W_root.linear() = RollPitchYaw(Vector3(reader, r["rpy"], Join(field, "rpy")));
   try {
-    robot.robot_model = CachedModel(ResolveUrdfPath(robot.model), scenario.sim.engine == Engine::kBullet);
+    robot.robot_model = CachedModel(ResolveUrdfPath(robot.model), scenario.sim.engine == sim::EngineKind::kBullet);
   } catch (const InputError& error) {
     reader.Fail(r["model"], Join(field, "model"), std::string("cannot load the robot: ") + error.what());
   } catch (const std::invalid_argument& error) {
@@ -684,8 +684,6 @@ Eigen::Isometry3d TargetPose(const Target& target, const Eigen::Isometry3d& X_WE
   }
   return X_WR;
 }
-
-const char* ToString(Engine engine) { return engine == Engine::kBullet ? "bullet" : "kinematic"; }
 
 const char* ToString(ControllerSpec::Type type) {
   return type == ControllerSpec::Type::kLc3 ? "lc3" : "dls";
