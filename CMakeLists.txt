@@ -1,8 +1,9 @@
 cmake_minimum_required(VERSION 3.25)
 project(lc3sim VERSION 0.1.0 LANGUAGES C CXX)
 
-# Plain CMake: one target per module, one-way dependencies (STYLE §1, §8):
-#   common → kinematics → control → scenario → cli
+# Plain CMake: one target per module, one-way dependencies (README "Layout"):
+#   common → kinematics → urdf, control (→ lpsolve) → sim → scenario → runner → metrics →
+#   batch → bench → render → figures → report → cli
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Debug, Release, RelWithDebInfo or Sanitize" FORCE)
 endif()
@@ -11,6 +12,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(LC3SIM_WERROR "Treat warnings as errors (CI)" ON)
 option(LC3SIM_BUILD_TESTS "Build the unit tests" ON)
 option(LC3SIM_BUILD_FUZZERS "Build the libFuzzer targets (clang; see scripts/fuzz.sh)" OFF)
+option(LC3SIM_WITH_FIGURES
+       "Build render, figures and report (OSMesa, cairo, assimp, libpng): lc3sim render, plot, report" ON)
+option(LC3SIM_WITH_LPSOLVE "Build lc3sim::lpsolve, the lp_solve LP backend (lp_backend: lpsolve)" ON)
 
 # Sanitize: AddressSanitizer + UndefinedBehaviorSanitizer.
 set(CMAKE_CXX_FLAGS_SANITIZE "-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined")
@@ -19,6 +23,7 @@ set(CMAKE_EXE_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined")
 set(CMAKE_SHARED_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined")
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 include(Lc3simDependencies)
 include(Lc3simHelpers)
 
@@ -27,3 +32,6 @@ if(LC3SIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test)
 endif()
+include(Lc3simInstall)
+message(STATUS "lc3sim: figures ${LC3SIM_WITH_FIGURES}, lp_solve backend ${LC3SIM_WITH_LPSOLVE}, "
+               "tests ${LC3SIM_BUILD_TESTS}")

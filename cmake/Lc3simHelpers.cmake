@@ -1,13 +1,24 @@
-# lc3sim_module(NAME SOURCES ... DEPENDS ...): a static library lc3sim_NAME, alias lc3sim::NAME.
+# lc3sim_module(NAME SOURCES ... DEPENDS ... PRIVATE_DEPENDS ... [EXPORT SET]):
+# a static library lc3sim_NAME with the alias lc3sim::NAME; its public headers are
+# include/lc3sim/NAME/. With EXPORT, `cmake --install` also installs the library and those
+# headers, exported as lc3sim::NAME in the package's export set SET (cmake/Lc3simInstall.cmake).
 function(lc3sim_module name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS;PRIVATE_DEPENDS" ${ARGN})
+  cmake_parse_arguments(ARG "" "EXPORT" "SOURCES;DEPENDS;PRIVATE_DEPENDS" ${ARGN})
   add_library(lc3sim_${name} STATIC ${ARG_SOURCES})
   add_library(lc3sim::${name} ALIAS lc3sim_${name})
-  target_include_directories(lc3sim_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include
-                                             PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  # Position-independent, so that an installed library can go into a user's shared library.
+  set_target_properties(lc3sim_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(lc3sim_${name}
+    PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+    PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_compile_features(lc3sim_${name} PUBLIC cxx_std_17)
   target_link_libraries(lc3sim_${name} PUBLIC ${ARG_DEPENDS} PRIVATE ${ARG_PRIVATE_DEPENDS})
   lc3sim_warnings(lc3sim_${name})
+  if(ARG_EXPORT)
+    install(TARGETS lc3sim_${name} EXPORT ${ARG_EXPORT} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+    install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/lc3sim/${name}
+            DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lc3sim)
+  endif()
 endfunction()
 
 function(lc3sim_warnings target)

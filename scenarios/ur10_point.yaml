@@ -40,7 +40,8 @@ controllers:
   #     trusted away from the measurement; set it above ~5x the velocity noise
   #   velocity_filter_gain: 0.1, alpha of the filtered source, in (0, 1]
   #   k_max: 1, nullspace_weight (C_u): 1
-  #   lp_backend: lpsolve | simplex (lpsolve | simplex)
+  #   lp_backend: simplex | lpsolve (simplex | simplex): the project's allocation-free
+  #     simplex, or lp_solve as in the paper (needs a build with lp_solve, the default one)
   # dls options: nullspace_gain (1), nullspace: damped | exact (damped).
 
 chains:

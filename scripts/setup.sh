@@ -7,14 +7,15 @@ packages=(
   build-essential cmake pkg-config
   libbullet-dev libbullet-extras-dev   # physics: btMultiBody (double precision build)
   libeigen3-dev                        # linear algebra
-  liblpsolve55-dev                     # reference LP solver (SPEC 2.4)
-  liburdfdom-dev liburdfdom-headers-dev  # URDF parsing
+  liblpsolve55-dev                     # lp_solve, the paper's LP solver (lc3sim::lpsolve)
+  liburdfdom-dev liburdfdom-headers-dev  # URDF parsing (lc3sim::urdf)
+  libtinyxml-dev                       # URDF line numbers for errors (lc3sim::urdf)
   libyaml-cpp-dev                      # scenario files
-  libassimp-dev                        # mesh loading for figures
-  libosmesa6-dev                       # offscreen OpenGL
-  libcairo2-dev fonts-dejavu-core      # plots with real text
-  libpng-dev                           # PNG writing
-  libgtest-dev libbenchmark-dev        # tests and benchmarks
+  libassimp-dev                        # figures: mesh loading
+  libosmesa6-dev                       # figures: offscreen OpenGL
+  libcairo2-dev fonts-dejavu-core      # figures: plots with real text
+  libpng-dev                           # figures: PNG writing
+  libgtest-dev                         # tests
   libcli11-dev nlohmann-json3-dev      # command line and JSON
 )
 

@@ -13,6 +13,7 @@
 #include "lc3sim/control/lc3.h"
 #include "lc3sim/kinematics/robot_model.h"
 #include "lc3sim/scenario/robot_library.h"
+#include "lc3sim/urdf/urdf.h"
 
 namespace lc3sim::bench {
 namespace {
@@ -52,9 +53,9 @@ std::vector<BenchMethod> Methods() {
       return std::make_unique<control::Lc3Controller>(p, limits);
     };
   };
-  const control::Lc3Parameters paper = control::Lc3Parameters::Paper();  // lp_solve
-  control::Lc3Parameters paper_simplex = paper;
-  paper_simplex.lp_backend = control::LpBackend::kSimplex;
+  const control::Lc3Parameters paper_simplex = control::Lc3Parameters::Paper();  // simplex
+  control::Lc3Parameters paper = paper_simplex;
+  paper.lp_backend = control::LpBackend::kLpSolve;  // as the paper; needs lc3sim::lpsolve
   const control::Lc3Parameters robust = control::Lc3Parameters::Robust();  // simplex
   // The first four are the paper's Fig. 3 (LC³ on lp_solve, as the paper); then the same
   // LP on the project's simplex, then robust LC³.
@@ -113,7 +114,7 @@ scenario::LoadedChain SyntheticChain(int n) {
             "\"/><limit lower=\"-2.5\" upper=\"2.5\" velocity=\"2\" effort=\"100\"/></joint>";
   }
   urdf += "</robot>";
-  kinematics::RobotModel robot = kinematics::ParseUrdf(urdf, "synthetic chain");
+  kinematics::RobotModel robot = urdf::ParseUrdf(urdf, "synthetic chain");
   kinematics::ChainModel chain = kinematics::MakeChain(robot, "link0", "link" + std::to_string(n));
   kinematics::JointLimits limits = kinematics::LimitsFromChain(chain);
   limits.ddq_max.setConstant(5.0);

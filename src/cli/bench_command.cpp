@@ -6,8 +6,7 @@
 #include "cli/commands.h"
 #include "lc3sim/bench/bench.h"
 #include "lc3sim/common/atomic_file.h"
-#include "lc3sim/figures/bench_chart.h"
-#include "lc3sim/render/image.h"
+#include "lc3sim/control/lp.h"
 
 namespace lc3sim::cli {
 
@@ -25,6 +24,11 @@ void AddBenchCommand(CLI::App& app, BenchOptions& options) {
 }
 
 int RunBench(const BenchOptions& options) {
+  if (!control::HasLpBackend(control::LpBackend::kLpSolve)) {
+    std::fprintf(stderr, "lc3sim bench: this lc3sim was built without lp_solve, on which Fig. 3 times the paper's "
+                         "LC³ (configure with -DLC3SIM_WITH_LPSOLVE=ON)\n");
+    return kExitBadInput;
+  }
   bench::BenchOptions bench_options;
   bench_options.iterations = options.iterations;
   bench_options.states = options.states;
@@ -37,9 +41,7 @@ int RunBench(const BenchOptions& options) {
     const std::string json_file = (std::filesystem::path(options.output_dir) / "bench.json").string();
     WriteFileAtomically(json_file, text);
     std::printf("wrote %s\n", json_file.c_str());
-    const std::string png = (std::filesystem::path(options.output_dir) / "bench.png").string();
-    render::WritePng(png, figures::RenderBenchChart(result.methods));
-    std::printf("wrote %s\n", png.c_str());
+    WriteBenchChart((std::filesystem::path(options.output_dir) / "bench.png").string(), result);
   }
   return kExitOk;
 }

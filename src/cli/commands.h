@@ -8,6 +8,9 @@
 namespace CLI {
 class App;
 }
+namespace lc3sim::bench {
+struct BenchResult;
+}
 
 namespace lc3sim::cli {
 
@@ -61,8 +64,12 @@ struct BenchOptions {
 };
 void AddBenchCommand(CLI::App& app, BenchOptions& options);
 int RunBench(const BenchOptions& options);
+// Writes the Fig. 3 bar chart of `result` to `png` and says so; in a build without
+// figures only says that it was not written.
+void WriteBenchChart(const std::string& png, const bench::BenchResult& result);
 
-// lc3sim render / plot
+// lc3sim render / plot (and report, below): with -DLC3SIM_WITH_FIGURES=OFF they stay in
+// --help, marked as not built, and exit 2 saying so (without_figures.cpp).
 struct RenderOptions {
   std::string input;  // FIGURE.yaml or RUN-DIR
   std::string at;     // comma-separated times [s]

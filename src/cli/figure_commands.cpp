@@ -6,7 +6,9 @@
 #include <sstream>
 
 #include "cli/commands.h"
+#include "lc3sim/bench/bench.h"
 #include "lc3sim/common/input_error.h"
+#include "lc3sim/figures/bench_chart.h"
 #include "lc3sim/figures/figure.h"
 #include "lc3sim/render/image.h"
 
@@ -85,6 +87,11 @@ int RunRender(const RenderOptions& options) {
               rendered.panels == 1 ? "" : "s", rendered.panel_width, rendered.panel_height,
               rendered.mean_panel_render_ms);
   return kExitOk;
+}
+
+void WriteBenchChart(const std::string& png, const bench::BenchResult& result) {
+  render::WritePng(png, figures::RenderBenchChart(result.methods));
+  std::printf("wrote %s\n", png.c_str());
 }
 
 int RunPlot(const PlotOptions& options) {

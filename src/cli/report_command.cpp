@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "lc3sim/control/lp.h"
 #include "lc3sim/report/report.h"
 
 namespace lc3sim::cli {
@@ -19,6 +20,11 @@ void AddReportCommand(CLI::App& app, ReportOptions& options) {
 }
 
 int RunReport(const ReportOptions& options) {
+  if (!control::HasLpBackend(control::LpBackend::kLpSolve)) {
+    std::fprintf(stderr, "lc3sim report: this lc3sim was built without lp_solve, on which the report's Fig. 3 times "
+                         "the paper's LC³ (configure with -DLC3SIM_WITH_LPSOLVE=ON)\n");
+    return kExitBadInput;
+  }
   report::ReportOptions report_options;
   report_options.output_dir = options.output_dir;
   report_options.jobs = options.jobs;

@@ -38,6 +38,9 @@ const char* ToString(VelocitySource source) {
   return "unknown";
 }
 
+// Both modes default to the project's simplex: as exact as vertex enumeration where
+// lp_solve is off by up to 1e-8 or fails, 5× faster, and allocation-free
+// (test/control/lp_test.cpp); and it needs no library beyond Eigen.
 Lc3Parameters Lc3Parameters::Paper() { return Lc3Parameters{}; }
 
 Lc3Parameters Lc3Parameters::Robust() {
@@ -47,9 +50,6 @@ Lc3Parameters Lc3Parameters::Robust() {
   parameters.objective = Lc3Objective::kDirection;
   parameters.nullspace = NullspaceProjector::kExact;
   parameters.velocity_source = VelocitySource::kCommanded;
-  // The project's simplex: as exact as vertex enumeration where lp_solve is off by up to
-  // 1e-8 or fails, 5× faster, and allocation-free (test/control/lp_test.cpp).
-  parameters.lp_backend = LpBackend::kSimplex;
   return parameters;
 }
 

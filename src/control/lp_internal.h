@@ -1,7 +1,7 @@
 #pragma once
 /// \file
-/// Pieces shared by the LP backends (lp_lpsolve.cpp, lp_simplex.cpp) and the factory
-/// (lp.cpp). Not installed; no lp_solve types here either.
+/// Pieces shared by the LP backends (lp_simplex.cpp here, src/lpsolve/lpsolve.cpp in
+/// lc3sim::lpsolve) and the factory (lp.cpp). Not installed; no lp_solve types here either.
 
 #include <cmath>
 #include <cstdint>
@@ -52,9 +52,6 @@ LpInputCheck CheckLpInput(int rows, int cols, const Eigen::Ref<const Eigen::Matr
                           const Eigen::Ref<const Eigen::VectorXd>& row_upper,
                           const Eigen::Ref<const Eigen::VectorXd>& x_upper,
                           const Eigen::Ref<const Eigen::VectorXd>& x);
-
-/// Makes the lp_solve backend (lp_lpsolve.cpp). Sizes must be positive.
-std::unique_ptr<LpSolver> MakeLpSolveBackend(int rows, int cols);
 
 /// Makes the dense bounded-variable simplex backend (lp_simplex.cpp). Sizes must be positive.
 std::unique_ptr<LpSolver> MakeSimplexBackend(int rows, int cols);

@@ -7,6 +7,7 @@
 
 #include "lc3sim/common/input_error.h"
 #include "lc3sim/scenario/robot_library.h"
+#include "lc3sim/urdf/urdf.h"
 
 namespace lc3sim::figures {
 namespace {
@@ -123,7 +124,7 @@ std::unique_ptr<RunData> LoadRun(const std::string& run_dir) {
   }
   const scenario::Scenario& s = run->spec.scenario;
   for (const scenario::RobotSpec& robot : s.robots) {
-    run->robots.push_back(kinematics::LoadUrdf(scenario::ResolveUrdfPath(robot.model)));
+    run->robots.push_back(urdf::LoadUrdf(scenario::ResolveUrdfPath(robot.model)));
   }
 
   const json& chains = Member(file, metrics, "", "chains");

@@ -1,9 +1,6 @@
-# Figures: OSMesa (offscreen GL), assimp (mesh files), cairo (text, plots), libpng.
-# None of them appears in a public header.
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-find_package(assimp REQUIRED)
-find_package(PNG REQUIRED)
+# Figures: OSMesa (offscreen GL), assimp (mesh files), cairo (text, plots), libpng, found in
+# cmake/Lc3simDependencies.cmake when LC3SIM_WITH_FIGURES is on. None of them appears in a
+# public header.
 lc3sim_module(render
   SOURCES image.cpp mesh_library.cpp tessellation.cpp scene_geometry.cpp renderer.cpp
           cairo_canvas.cpp compose.cpp plot.cpp

@@ -1,3 +1,4 @@
 lc3sim_module(runner
   SOURCES run.cpp
-  DEPENDS lc3sim::scenario lc3sim::sim lc3sim::control)
+  DEPENDS lc3sim::scenario lc3sim::sim lc3sim::control
+  PRIVATE_DEPENDS lc3sim::urdf)

@@ -14,6 +14,7 @@
 #include "lc3sim/kinematics/chain.h"
 #include "lc3sim/scenario/robot_library.h"
 #include "lc3sim/sim/physics_engine.h"
+#include "lc3sim/urdf/urdf.h"
 
 namespace lc3sim::runner {
 namespace {
@@ -142,7 +143,7 @@ RunRecord ExecuteRun(const scenario::RunSpec& run) {
     for (size_t r = 0; r < s.robots.size(); ++r) {
       RobotState& robot = robots[r];
       robot.model = std::make_unique<kinematics::RobotModel>(
-          kinematics::LoadUrdf(scenario::ResolveUrdfPath(s.robots[r].model)));
+          urdf::LoadUrdf(scenario::ResolveUrdfPath(s.robots[r].model)));
       robot.engine_index = engine->AddRobot(*robot.model, s.robots[r].X_W_root);
       const size_t joints = robot.model->joints().size();
       robot.q.assign(joints, 0.0);

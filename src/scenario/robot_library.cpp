@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "lc3sim/common/input_error.h"
+#include "lc3sim/urdf/urdf.h"
 #include "scenario/yaml_reader.h"
 
 namespace lc3sim::scenario {
@@ -13,7 +14,15 @@ std::string RobotsDirectory() {
   if (const char* dir = std::getenv("LC3SIM_ROBOTS_DIR"); dir != nullptr && *dir != '\0') {
     return dir;
   }
-  return LC3SIM_DEFAULT_ROBOTS_DIR;
+  // An installed lc3sim: PREFIX/bin/lc3sim finds PREFIX/share/lc3sim/robots, wherever
+  // PREFIX was put (cmake --install --prefix is chosen after the build).
+  std::error_code error;
+  const fs::path executable = fs::read_symlink("/proc/self/exe", error);
+  if (!error) {
+    const fs::path installed = executable.parent_path() / LC3SIM_ROBOTS_DIR_FROM_EXECUTABLE;
+    if (fs::is_directory(installed, error)) return installed.lexically_normal().string();
+  }
+  return LC3SIM_SOURCE_ROBOTS_DIR;
 }
 
 std::vector<std::string> BuiltinRobots() { return {"baxter", "ur10"}; }
@@ -85,7 +94,7 @@ LoadedChain LoadChain(const std::string& robot, const std::string& base_link,
     for (const std::string& name : BuiltinRobots()) names += (names.empty() ? "" : ", ") + name;
     throw InputError(robot, 0, "", "no such URDF file, and not a built-in robot (" + names + ")");
   }
-  kinematics::RobotModel model = kinematics::LoadUrdf(urdf);
+  kinematics::RobotModel model = urdf::LoadUrdf(urdf);
   const std::string base =
       base_link.empty() && model.root_link() >= 0 ? model.links()[model.root_link()].name
                                                   : base_link;

@@ -15,6 +15,7 @@
 #include "lc3sim/kinematics/chain.h"
 #include "lc3sim/scenario/robot_library.h"
 #include "lc3sim/sim/body_tree.h"
+#include "lc3sim/urdf/urdf.h"
 #include "scenario/yaml_reader.h"
 
 namespace lc3sim::scenario {
@@ -178,6 +179,9 @@ std::vector<ControllerSpec> ParseControllers(const YamlReader& reader, const YAM
         spec.lc3.lp_backend = Choice(reader, c["lp_backend"], Join(field, "lp_backend"), {"lpsolve", "simplex"}) == "lpsolve"
                                   ? control::LpBackend::kLpSolve
                                   : control::LpBackend::kSimplex;
+        if (!control::HasLpBackend(spec.lc3.lp_backend)) {  // lc3sim::lpsolve not registered
+          reader.Fail(c["lp_backend"], Join(field, "lp_backend"), "this build has no lp_solve backend (lc3sim::lpsolve), got 'lpsolve'");
+        }
       }
       spec.lc3.nullspace = nullspace(spec.lc3.nullspace);
       if (c["velocity_source"]) {
@@ -259,7 +263,7 @@ std::shared_ptr<const kinematics::RobotModel> CachedModel(const std::string& urd
     if (found != cache.models.end()) model = found->second;
   }
   if (!model) {
-    model = std::make_shared<const kinematics::RobotModel>(kinematics::LoadUrdf(urdf_path));
+    model = std::make_shared<const kinematics::RobotModel>(urdf::LoadUrdf(urdf_path));
     std::lock_guard<std::mutex> lock(cache.mutex);
     cache.models.emplace(urdf_path, model);
   }

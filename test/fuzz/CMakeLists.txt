@@ -1,5 +1,5 @@
 add_library(lc3sim_fuzz_targets STATIC fuzz_targets.cpp)
-target_link_libraries(lc3sim_fuzz_targets PUBLIC lc3sim::scenario lc3sim::sim)
+target_link_libraries(lc3sim_fuzz_targets PUBLIC lc3sim::scenario lc3sim::sim lc3sim::urdf)
 target_include_directories(lc3sim_fuzz_targets PUBLIC ${PROJECT_SOURCE_DIR}/test)
 target_compile_definitions(lc3sim_fuzz_targets PRIVATE LC3SIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 lc3sim_warnings(lc3sim_fuzz_targets)

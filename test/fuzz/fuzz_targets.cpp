@@ -7,6 +7,7 @@
 #include "lc3sim/kinematics/robot_model.h"
 #include "lc3sim/scenario/scenario.h"
 #include "lc3sim/sim/body_tree.h"
+#include "lc3sim/urdf/urdf.h"
 
 namespace lc3sim::fuzz {
 
@@ -22,7 +23,7 @@ int FuzzScenario(const std::uint8_t* data, std::size_t size) {
 int FuzzUrdf(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    const kinematics::RobotModel robot = kinematics::ParseUrdf(text, "fuzz.urdf");
+    const kinematics::RobotModel robot = urdf::ParseUrdf(text, "fuzz.urdf");
     std::vector<double> q(robot.joints().size(), 0.3);
     kinematics::ComputeLinkPoses(robot, q);
     if (robot.root_link() >= 0) {

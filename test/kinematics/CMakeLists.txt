@@ -1,3 +1,3 @@
 lc3sim_test(kinematics_test
-  SOURCES robot_model_test.cpp chain_test.cpp vendor_fk_test.cpp
-  DEPENDS lc3sim::kinematics lc3sim::scenario)
+  SOURCES chain_test.cpp vendor_fk_test.cpp
+  DEPENDS lc3sim::kinematics lc3sim::urdf lc3sim::scenario)

@@ -5,6 +5,7 @@
 
 #include "lc3sim/kinematics/chain.h"
 #include "lc3sim/scenario/robot_library.h"
+#include "lc3sim/urdf/urdf.h"
 #include "support/test_paths.h"
 
 namespace lc3sim::kinematics {
@@ -65,7 +66,7 @@ TEST(VendorFkTest, Ur10EqualsDhModel) {
 void ExpectSameFk(const std::string& vendor_urdf, const std::string& robot,
                   const std::string& base, const std::string& tip) {
   const scenario::LoadedChain ours = scenario::LoadChain(robot, base, tip);
-  const RobotModel vendor_model = LoadUrdf(vendor_urdf);
+  const RobotModel vendor_model = urdf::LoadUrdf(vendor_urdf);
   const ChainModel vendor = MakeChain(vendor_model, base, tip);
   ASSERT_EQ(ours.chain.dof(), vendor.dof());
   for (int i = 0; i < vendor.dof(); ++i) {

@@ -19,6 +19,7 @@
 #include "lc3sim/render/mesh_library.h"
 #include "lc3sim/render/plot.h"
 #include "lc3sim/render/renderer.h"
+#include "lc3sim/urdf/urdf.h"
 #include "support/test_paths.h"
 
 // Under the Sanitize build: fontconfig (behind cairo's text) and Mesa keep process-wide
@@ -32,7 +33,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using kinematics::JointType;
-using kinematics::LoadUrdf;
+using urdf::LoadUrdf;
 using kinematics::RobotModel;
 
 const Colour kWhite{1.0, 1.0, 1.0, 1.0};

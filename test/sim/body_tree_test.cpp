@@ -10,7 +10,7 @@
 namespace lc3sim::sim {
 namespace {
 
-using kinematics::ParseUrdf;
+using urdf::ParseUrdf;
 using kinematics::RobotModel;
 
 // arm (1 kg at z = −0.5, diag(0.01, 0.02, 0.03)) with a tool welded at z = −1, turned

@@ -16,7 +16,7 @@
 namespace lc3sim::sim {
 namespace {
 
-using kinematics::ParseUrdf;
+using urdf::ParseUrdf;
 using kinematics::RobotModel;
 using test::CommandSequence;
 using test::LoadBuiltin;

@@ -9,6 +9,7 @@
 
 #include "lc3sim/kinematics/robot_model.h"
 #include "lc3sim/sim/physics_engine.h"
+#include "lc3sim/urdf/urdf.h"
 
 namespace lc3sim::sim::test {
 
@@ -53,11 +54,11 @@ struct Pendulum {
 </robot>
 )";
   }
-  kinematics::RobotModel Model() const { return kinematics::ParseUrdf(Urdf(), "pendulum.urdf"); }
+  kinematics::RobotModel Model() const { return urdf::ParseUrdf(Urdf(), "pendulum.urdf"); }
 };
 
 inline kinematics::RobotModel LoadBuiltin(const std::string& name) {
-  return kinematics::LoadUrdf(std::string(LC3SIM_SOURCE_DIR) + "/robots/" + name + "/" + name + ".urdf");
+  return urdf::LoadUrdf(std::string(LC3SIM_SOURCE_DIR) + "/robots/" + name + "/" + name + ".urdf");
 }
 
 // The same robot with every joint effort replaced (e.g. 1e-9: motors effectively off).

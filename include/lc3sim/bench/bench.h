@@ -45,6 +45,8 @@ struct BenchResult {
 };
 
 /// Times every method (robots first, then growth). Deterministic inputs; times are not.
+/// The LC³-LU/SVD rows run on lp_solve: call lpsolve::RegisterLpSolveBackend() first
+/// (std::invalid_argument otherwise).
 BenchResult RunBench(const BenchOptions& options);
 
 /// The method of `robot` named `method`; throws std::out_of_range when it was not timed.

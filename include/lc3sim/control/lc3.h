@@ -90,9 +90,11 @@ struct Lc3Parameters {
   double velocity_tolerance = 0.25;
   /// kFiltered: α in (0, 1] [-].
   double velocity_filter_gain = 0.1;
-  LpBackend lp_backend = LpBackend::kLpSolve;
+  /// The LP solver; kLpSolve needs lc3sim::lpsolve registered (lc3sim/lpsolve/lpsolve.h).
+  LpBackend lp_backend = LpBackend::kSimplex;
 
-  /// The paper's controller: no extensions, solved with lp_solve as the original.
+  /// The paper's controller: no extensions; solved with the project's simplex like every
+  /// mode (the original used lp_solve: set lp_backend = LpBackend::kLpSolve for it).
   static Lc3Parameters Paper();
   /// Every extension on, solved with the project's simplex (lp_solve on request).
   static Lc3Parameters Robust();

@@ -6,10 +6,12 @@
 ///     subject to  row_lower ≤ A x ≤ row_upper      (rows × cols, two-sided rows)
 ///                 0 ≤ x ≤ x_upper
 ///
-/// Two backends implement it: lp_solve (the reference, SPEC §2.4) and a dense
-/// bounded-variable simplex written for this size (a handful of columns, 2n rows).
-/// A solver is sized once at construction; Solve() only updates coefficients.
-/// No public header exposes lp_solve types.
+/// Two backends implement it: a dense bounded-variable simplex written for this size (a
+/// handful of columns, 2n rows), built into lc3sim::control and the default everywhere,
+/// and lp_solve (the paper's solver, the reference of the cross-validation), which lives in
+/// the optional library lc3sim::lpsolve and is available once a program has called
+/// lpsolve::RegisterLpSolveBackend() (lc3sim/lpsolve/lpsolve.h). A solver is sized once at
+/// construction; Solve() only updates coefficients. No public header exposes lp_solve types.
 ///
 /// Bounds: row_lower may be −∞ and row_upper +∞ (one-sided or free rows);
 /// row_lower == row_upper is an equality row; x_upper == 0 fixes a variable at 0;
@@ -40,8 +42,9 @@ std::string_view ToString(LpStatus status);
 
 /// Which implementation solves the LP.
 enum class LpBackend {
-  kLpSolve,  ///< lp_solve 5.5, problem built once and updated per solve.
+  kLpSolve,  ///< lp_solve 5.5, problem built once and updated per solve (lc3sim::lpsolve).
   kSimplex,  ///< the project's dense bounded-variable simplex; never allocates in Solve().
+             ///< Built in.
 };
 
 /// Human-readable name of a backend ("lp_solve", "simplex").
@@ -78,8 +81,21 @@ class LpSolver {
 };
 
 /// Makes a solver of the given backend for LPs with `rows` rows and `cols` columns.
-/// Throws std::invalid_argument for non-positive sizes, std::runtime_error if lp_solve
-/// cannot create its model.
+/// Throws std::invalid_argument for non-positive sizes or a backend this program has not
+/// registered ("lp_backend lpsolve: this build has no lp_solve backend (…)"),
+/// std::runtime_error if lp_solve cannot create its model.
 std::unique_ptr<LpSolver> MakeLpSolver(LpBackend backend, int rows, int cols);
+
+/// Makes a solver for LPs of (rows × cols); sizes are positive (MakeLpSolver checks them).
+using LpSolverFactory = std::unique_ptr<LpSolver> (*)(int rows, int cols);
+
+/// Makes MakeLpSolver(backend, …) use `factory`. For a backend that lives in its own library
+/// and registers itself explicitly (kLpSolve: lpsolve::RegisterLpSolveBackend()), so that a
+/// program without it links without it. Registering again replaces; kSimplex is built in
+/// and cannot be replaced (std::invalid_argument), nor can a factory be null. Thread-safe.
+void RegisterLpBackend(LpBackend backend, LpSolverFactory factory);
+
+/// True when MakeLpSolver() can make `backend` in this program (kSimplex always).
+bool HasLpBackend(LpBackend backend);
 
 }  // namespace lc3sim::control

@@ -1,7 +1,8 @@
 #pragma once
 /// \file
-/// A robot description loaded from URDF: links (inertia, visual and collision shapes) and
-/// joints, as plain data. Immutable after loading; no urdfdom type leaks out of here.
+/// A robot description: links (inertia, visual and collision shapes) and joints, as plain
+/// data. Immutable once built. lc3sim::urdf loads one from a URDF (lc3sim/urdf/urdf.h);
+/// a program may also build one in code. Needs Eigen only.
 
 #include <Eigen/Geometry>
 #include <optional>
@@ -65,7 +66,7 @@ struct Joint {
   int line = 0;           ///< line of the <joint> element in the URDF, for error messages
 };
 
-/// A robot description. Build with LoadUrdf() or ParseUrdf().
+/// A robot description. Build with urdf::LoadUrdf() or urdf::ParseUrdf(), or from code.
 class RobotModel {
  public:
   RobotModel(std::string name, std::string source, std::vector<Link> links,
@@ -90,17 +91,6 @@ class RobotModel {
   std::vector<Joint> joints_;
   int root_link_;
 };
-
-/// Loads a URDF file. Throws InputError naming the file (and line where known) for a
-/// missing or unreadable file, malformed XML, or a model urdfdom rejects.
-RobotModel LoadUrdf(const std::string& path);
-
-/// Parses URDF text; `source` names it in error messages.
-RobotModel ParseUrdf(const std::string& xml, const std::string& source);
-
-}  // namespace lc3sim::kinematics
-
-namespace lc3sim::kinematics {
 
 /// Pose of every link in the root link's frame (indexed like RobotModel::links()), with
 /// moving joints at `joint_positions[j]` (indexed like RobotModel::joints(); fixed joints

@@ -12,7 +12,9 @@
 
 namespace lc3sim::scenario {
 
-/// Folder of the built-in robots: $LC3SIM_ROBOTS_DIR if set, else the source tree's robots/.
+/// Folder of the built-in robots: $LC3SIM_ROBOTS_DIR if set; else, for an installed
+/// lc3sim, share/lc3sim/robots of the prefix the running executable is in (PREFIX/bin);
+/// else the robots/ folder of the source tree lc3sim was built from.
 std::string RobotsDirectory();
 
 /// Names of the built-in robots ("baxter", "ur10").

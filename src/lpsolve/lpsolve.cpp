@@ -1,20 +1,29 @@
 /// \file
-/// lp_solve backend of LpSolver (SPEC §2.4): the lprec is built once in the constructor;
-/// Solve() only overwrites coefficients, bounds and right-hand sides, then calls solve().
+/// lp_solve backend of LpSolver (the paper's solver): the lprec is built once in the
+/// constructor; Solve() only overwrites coefficients, bounds and right-hand sides, then
+/// calls solve(). RegisterLpSolveBackend() hands it to control::MakeLpSolver().
+#include "lc3sim/lpsolve/lpsolve.h"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "lp_internal.h"
+#include "control/lp_internal.h"
 
 // lp_lib.h defines short macros (LE, GE, EQ, TRUE, ...), so it comes after every other
 // header and stays inside this file.
 #include <lpsolve/lp_lib.h>
 
-namespace lc3sim::control::internal {
+namespace lc3sim::lpsolve {
 namespace {
+
+using control::LpBackend;
+using control::LpSolver;
+using control::LpStatus;
+using control::internal::CheckLpInput;
+using control::internal::LpInputCheck;
+using control::internal::NearestPowerOfTwo;
 
 /// Passes of geometric-mean scaling before the final equilibration (lp_solve's own
 /// default scaling loop also runs a handful).
@@ -251,10 +260,12 @@ class LpSolveLpSolver final : public LpSolver {
   double negligible_ = 0.0;            ///< |entries| of A below this do not steer the scaling
 };
 
-}  // namespace
-
-std::unique_ptr<LpSolver> MakeLpSolveBackend(int rows, int cols) {
+std::unique_ptr<LpSolver> MakeLpSolveSolver(int rows, int cols) {
   return std::make_unique<LpSolveLpSolver>(rows, cols);
 }
 
-}  // namespace lc3sim::control::internal
+}  // namespace
+
+void RegisterLpSolveBackend() { control::RegisterLpBackend(LpBackend::kLpSolve, &MakeLpSolveSolver); }
+
+}  // namespace lc3sim::lpsolve

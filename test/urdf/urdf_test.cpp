@@ -1,4 +1,4 @@
-#include "lc3sim/kinematics/robot_model.h"
+#include "lc3sim/urdf/urdf.h"
 
 #include <gtest/gtest.h>
 
@@ -7,6 +7,9 @@
 
 namespace lc3sim::kinematics {
 namespace {
+
+using urdf::LoadUrdf;
+using urdf::ParseUrdf;
 
 constexpr const char* kTwoLinkUrdf = R"(<?xml version="1.0"?>
 <robot name="two_link">
@@ -34,7 +37,7 @@ constexpr const char* kTwoLinkUrdf = R"(<?xml version="1.0"?>
 </robot>
 )";
 
-TEST(RobotModelTest, ParsesLinksJointsInertiaAndVisuals) {
+TEST(UrdfTest, ParsesLinksJointsInertiaAndVisuals) {
   const RobotModel robot = ParseUrdf(kTwoLinkUrdf, "two_link.urdf");
   EXPECT_EQ(robot.name(), "two_link");
   ASSERT_EQ(robot.links().size(), 4u);
@@ -56,7 +59,7 @@ TEST(RobotModelTest, ParsesLinksJointsInertiaAndVisuals) {
   EXPECT_TRUE(std::isinf(elbow.upper));
 }
 
-TEST(RobotModelTest, ChainFoldsFixedJointsIntoTipOffset) {
+TEST(UrdfTest, ChainFoldsFixedJointsIntoTipOffset) {
   const RobotModel robot = ParseUrdf(kTwoLinkUrdf, "two_link.urdf");
   const ChainModel chain = MakeChain(robot, "base", "tip");
   ASSERT_EQ(chain.dof(), 2);
@@ -85,22 +88,22 @@ void ExpectInputError(const std::function<void()>& load, const std::string& file
   }
 }
 
-TEST(RobotModelTest, MissingFileNamesThePath) {
+TEST(UrdfTest, MissingFileNamesThePath) {
   ExpectInputError([] { LoadUrdf("/no/such/robot.urdf"); }, "/no/such/robot.urdf", 0,
                    "cannot open URDF file");
 }
 
-TEST(RobotModelTest, MalformedXmlNamesTheLine) {
+TEST(UrdfTest, MalformedXmlNamesTheLine) {
   const std::string broken = "<robot name=\"r\">\n  <link name=\"a\">\n</robot>\n";
   ExpectInputError([&] { ParseUrdf(broken, "broken.urdf"); }, "broken.urdf", -1,
                    "malformed XML");
 }
 
-TEST(RobotModelTest, EmptyFileIsAnError) {
+TEST(UrdfTest, EmptyFileIsAnError) {
   ExpectInputError([] { ParseUrdf("  \n", "empty.urdf"); }, "empty.urdf", 0, "empty");
 }
 
-TEST(RobotModelTest, ModelUrdfdomRejectsSaysWhy) {
+TEST(UrdfTest, ModelUrdfdomRejectsSaysWhy) {
   const std::string dangling =
       "<robot name=\"r\"><link name=\"a\"/>"
       "<joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"missing\"/>"
@@ -109,19 +112,19 @@ TEST(RobotModelTest, ModelUrdfdomRejectsSaysWhy) {
                    "urdfdom rejected the model");
 }
 
-TEST(RobotModelTest, UnknownLinkListsTheLinks) {
+TEST(UrdfTest, UnknownLinkListsTheLinks) {
   const RobotModel robot = ParseUrdf(kTwoLinkUrdf, "two_link.urdf");
   ExpectInputError([&] { MakeChain(robot, "base", "hand"); }, "two_link.urdf", 0,
                    "tip_link: unknown link 'hand' in robot 'two_link' (links: base, upper");
 }
 
-TEST(RobotModelTest, TipThatDoesNotDescendFromBaseIsAnError) {
+TEST(UrdfTest, TipThatDoesNotDescendFromBaseIsAnError) {
   const RobotModel robot = ParseUrdf(kTwoLinkUrdf, "two_link.urdf");
   ExpectInputError([&] { MakeChain(robot, "tip", "base"); }, "two_link.urdf", 0,
                    "does not descend from base link 'tip'");
 }
 
-TEST(RobotModelTest, PrismaticJointInChainIsUnsupportedWithItsLine) {
+TEST(UrdfTest, PrismaticJointInChainIsUnsupportedWithItsLine) {
   std::string urdf = kTwoLinkUrdf;
   urdf.replace(urdf.find("type=\"continuous\""), 17, "type=\"prismatic\"");
   urdf.replace(urdf.find("<axis xyz=\"0 1 0\"/>\n  </joint>\n  <joint name=\"tool\""), 19,

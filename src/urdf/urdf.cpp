@@ -1,0 +1,317 @@
+// URDF loading. urdfdom builds the model; tinyxml (which urdfdom itself uses) gives line
+// numbers for XML errors and for the <joint> elements; console_bridge messages from
+// urdfdom are captured so the error says why urdfdom refused the file.
+#include "lc3sim/urdf/urdf.h"
+
+#define TIXML_USE_STL
+#include <console_bridge/console.h>
+#include <tinyxml.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <utility>
+
+#include "lc3sim/common/input_error.h"
+
+namespace lc3sim::urdf {
+namespace {
+
+using kinematics::Geometry;
+using kinematics::Inertial;
+using kinematics::Joint;
+using kinematics::JointType;
+using kinematics::Link;
+using kinematics::RobotModel;
+using kinematics::Shape;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Collects urdfdom's error messages instead of printing them.
+class CapturingOutputHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*,
+           int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error_.empty()) {
+      first_error_ = text;
+    }
+  }
+  const std::string& first_error() const { return first_error_; }
+
+ private:
+  std::string first_error_;
+};
+
+Eigen::Isometry3d ToIsometry(const ::urdf::Pose& pose) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() =
+      Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
+          .normalized()
+          .toRotationMatrix();
+  X.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
+  return X;
+}
+
+Geometry ToGeometry(const ::urdf::Geometry& geometry) {
+  Geometry out;
+  switch (geometry.type) {
+    case ::urdf::Geometry::BOX: {
+      const auto& box = static_cast<const ::urdf::Box&>(geometry);
+      out.type = Geometry::Type::kBox;
+      out.box_size = Eigen::Vector3d(box.dim.x, box.dim.y, box.dim.z);
+      break;
+    }
+    case ::urdf::Geometry::CYLINDER: {
+      const auto& cylinder = static_cast<const ::urdf::Cylinder&>(geometry);
+      out.type = Geometry::Type::kCylinder;
+      out.radius = cylinder.radius;
+      out.length = cylinder.length;
+      break;
+    }
+    case ::urdf::Geometry::SPHERE: {
+      out.type = Geometry::Type::kSphere;
+      out.radius = static_cast<const ::urdf::Sphere&>(geometry).radius;
+      break;
+    }
+    case ::urdf::Geometry::MESH: {
+      const auto& mesh = static_cast<const ::urdf::Mesh&>(geometry);
+      out.type = Geometry::Type::kMesh;
+      out.mesh_uri = mesh.filename;
+      out.mesh_scale = Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z);
+      break;
+    }
+  }
+  return out;
+}
+
+JointType ToJointType(int type) {
+  switch (type) {
+    case ::urdf::Joint::REVOLUTE: return JointType::kRevolute;
+    case ::urdf::Joint::CONTINUOUS: return JointType::kContinuous;
+    case ::urdf::Joint::PRISMATIC: return JointType::kPrismatic;
+    case ::urdf::Joint::FLOATING: return JointType::kFloating;
+    case ::urdf::Joint::PLANAR: return JointType::kPlanar;
+    default: return JointType::kFixed;
+  }
+}
+
+// Line of each named <link> and <joint> element, and the links in document order.
+struct ElementLines {
+  std::vector<std::pair<std::string, int>> links;
+  std::map<std::string, int> joint_lines;
+};
+
+ElementLines ReadElementLines(const std::string& xml, const std::string& source) {
+  TiXmlDocument document;
+  document.Parse(xml.c_str());
+  if (document.Error()) {
+    throw InputError(source, document.ErrorRow(), "",
+                     std::string("malformed XML: ") + document.ErrorDesc());
+  }
+  const TiXmlElement* robot = document.FirstChildElement("robot");
+  if (robot == nullptr) throw InputError(source, 1, "robot", "no <robot> element");
+  ElementLines lines;
+  std::map<std::string, std::pair<std::string, int>> parent_of;  // child link → (parent, line)
+  for (const TiXmlElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    const char* name = e->Attribute("name");
+    if (name == nullptr) continue;
+    if (e->ValueStr() == "link") lines.links.emplace_back(name, e->Row());
+    if (e->ValueStr() == "joint") {
+      lines.joint_lines[name] = e->Row();
+      const TiXmlElement* parent = e->FirstChildElement("parent");
+      const TiXmlElement* child = e->FirstChildElement("child");
+      const char* parent_link = parent ? parent->Attribute("link") : nullptr;
+      const char* child_link = child ? child->Attribute("link") : nullptr;
+      if (parent_link && child_link) parent_of[child_link] = {parent_link, e->Row()};
+    }
+  }
+  // Joints that form a loop: say so here, before urdfdom builds (and leaks) a cyclic tree.
+  for (const auto& [child, parent] : parent_of) {
+    std::string link = child;
+    for (size_t steps = 0; parent_of.count(link); ++steps) {
+      link = parent_of.at(link).first;
+      if (link == child || steps > parent_of.size()) {
+        throw InputError(source, parent.second, "link[" + child + "]", "the joints form a loop through this link");
+      }
+    }
+  }
+  return lines;
+}
+
+// urdfdom's model of the text, or InputError with urdfdom's reason.
+::urdf::ModelInterfaceSharedPtr RunUrdfdom(const std::string& xml, const std::string& source) {
+  // urdfdom reports through a process-wide console_bridge handler: serialise.
+  static std::mutex console_mutex;
+  ::urdf::ModelInterfaceSharedPtr urdf_model;
+  std::string urdf_error;
+  {
+    std::lock_guard<std::mutex> lock(console_mutex);
+    CapturingOutputHandler handler;
+    console_bridge::useOutputHandler(&handler);
+    urdf_model = ::urdf::parseURDF(xml);
+    console_bridge::restorePreviousOutputHandler();
+    urdf_error = handler.first_error();
+  }
+  if (!urdf_model) {
+    throw InputError(source, 0, "robot",
+                     "urdfdom rejected the model: " +
+                         (urdf_error.empty() ? std::string("no reason given") : urdf_error));
+  }
+  return urdf_model;
+}
+
+Link ToLink(const std::string& name, const ::urdf::Link& urdf_link) {
+  Link link;
+  link.name = name;
+  if (urdf_link.inertial) {
+    const ::urdf::Inertial& in = *urdf_link.inertial;
+    Inertial inertial;
+    inertial.mass = in.mass;
+    inertial.X_LC = ToIsometry(in.origin);
+    inertial.I_C << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    link.inertial = inertial;
+  }
+  for (const auto& visual : urdf_link.visual_array) {
+    if (!visual || !visual->geometry) continue;
+    Shape shape{ToIsometry(visual->origin), ToGeometry(*visual->geometry), std::nullopt};
+    if (visual->material) {
+      const ::urdf::Color& c = visual->material->color;
+      shape.rgba = Eigen::Vector4d(c.r, c.g, c.b, c.a);
+    }
+    link.visuals.push_back(shape);
+  }
+  for (const auto& collision : urdf_link.collision_array) {
+    if (!collision || !collision->geometry) continue;
+    link.collisions.push_back(
+        Shape{ToIsometry(collision->origin), ToGeometry(*collision->geometry), std::nullopt});
+  }
+  return link;
+}
+
+// The links urdfdom built, in document order (the order users read them in).
+std::vector<Link> ToLinks(const ::urdf::ModelInterface& urdf_model, const ElementLines& lines) {
+  std::vector<Link> links;
+  for (const auto& [name, line] : lines.links) {
+    (void)line;
+    const auto found = urdf_model.links_.find(name);
+    if (found == urdf_model.links_.end()) continue;
+    links.push_back(ToLink(name, *found->second));
+  }
+  return links;
+}
+
+int LinkIndex(const std::vector<Link>& links, const std::string& name) {
+  for (size_t i = 0; i < links.size(); ++i) {
+    if (links[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+// Joint type, frame, axis and limits; parent_link and child_link index `links`.
+Joint ToJoint(const std::string& name, int line, const ::urdf::Joint& urdf_joint,
+              const std::vector<Link>& links, const std::string& source) {
+  Joint joint;
+  joint.name = name;
+  joint.line = line;
+  joint.type = ToJointType(urdf_joint.type);
+  joint.parent_link = LinkIndex(links, urdf_joint.parent_link_name);
+  joint.child_link = LinkIndex(links, urdf_joint.child_link_name);
+  joint.X_PJ = ToIsometry(urdf_joint.parent_to_joint_origin_transform);
+  Eigen::Vector3d axis(urdf_joint.axis.x, urdf_joint.axis.y, urdf_joint.axis.z);
+  const bool has_axis = joint.type == JointType::kRevolute || joint.type == JointType::kContinuous ||
+                        joint.type == JointType::kPrismatic;
+  if (has_axis && !(axis.norm() > 0.0)) {
+    throw InputError(source, line, "joint[" + name + "].axis", "axis has zero length");
+  }
+  joint.axis = has_axis ? axis.normalized() : Eigen::Vector3d::UnitX();
+  joint.lower = -kInf;
+  joint.upper = kInf;
+  joint.velocity = kInf;
+  joint.effort = kInf;
+  if (urdf_joint.limits) {
+    if (joint.type != JointType::kContinuous) {
+      joint.lower = urdf_joint.limits->lower;
+      joint.upper = urdf_joint.limits->upper;
+    }
+    // URDF writes 0 for "not given"; treat 0 as unlimited rather than as locked.
+    if (urdf_joint.limits->velocity > 0.0) joint.velocity = urdf_joint.limits->velocity;
+    if (urdf_joint.limits->effort > 0.0) joint.effort = urdf_joint.limits->effort;
+  }
+  return joint;
+}
+
+// The joints in document order; sets each child link's parent_joint.
+std::vector<Joint> ToJoints(const ::urdf::ModelInterface& urdf_model, const ElementLines& lines,
+                            std::vector<Link>& links, const std::string& source) {
+  std::vector<std::pair<int, std::string>> joint_order;
+  for (const auto& [name, joint] : urdf_model.joints_) {
+    (void)joint;
+    const auto line = lines.joint_lines.find(name);
+    joint_order.emplace_back(line == lines.joint_lines.end() ? 0 : line->second, name);
+  }
+  std::sort(joint_order.begin(), joint_order.end());
+  std::vector<Joint> joints;
+  for (const auto& [line, name] : joint_order) {
+    const Joint joint = ToJoint(name, line, *urdf_model.joints_.at(name), links, source);
+    if (joint.parent_link >= 0 && joint.child_link >= 0) {
+      links[joint.child_link].parent_joint = static_cast<int>(joints.size());
+    }
+    joints.push_back(joint);
+  }
+  return joints;
+}
+
+// Every link urdfdom knows must be one we read with its name (a nameless <link> slips
+// through urdfdom), the tree needs a root, and every link must reach it (parent joints
+// that form a loop would not). Returns the root's index.
+int CheckTree(const ::urdf::ModelInterface& urdf_model, const std::vector<Link>& links,
+              const std::vector<Joint>& joints, const std::string& source) {
+  if (links.size() != urdf_model.links_.size()) {
+    throw InputError(source, 0, "link", "every <link> needs a unique, non-empty name attribute");
+  }
+  const int root = urdf_model.getRoot() ? LinkIndex(links, urdf_model.getRoot()->name) : -1;
+  if (root < 0) throw InputError(source, 0, "robot", "the model has no root link");
+  for (size_t start = 0; start < links.size(); ++start) {
+    int link = static_cast<int>(start);
+    for (size_t steps = 0; link != root; ++steps) {
+      const int j = links[link].parent_joint;
+      if (j < 0 || steps > links.size()) {
+        throw InputError(source, 0, "link[" + links[start].name + "]",
+                         "does not hang from the root link '" + links[root].name + "' (joints form a loop or a second tree)");
+      }
+      link = joints[j].parent_link;
+      if (link < 0) break;
+    }
+  }
+  return root;
+}
+
+}  // namespace
+
+RobotModel LoadUrdf(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw InputError(path, 0, "", "cannot open URDF file");
+  std::stringstream text;
+  text << file.rdbuf();
+  if (file.bad()) throw InputError(path, 0, "", "cannot read URDF file");
+  return ParseUrdf(text.str(), path);
+}
+
+RobotModel ParseUrdf(const std::string& xml, const std::string& source) {
+  if (xml.find_first_not_of(" \t\r\n") == std::string::npos) {
+    throw InputError(source, 0, "", "URDF file is empty");
+  }
+  const ElementLines lines = ReadElementLines(xml, source);
+  const ::urdf::ModelInterfaceSharedPtr urdf_model = RunUrdfdom(xml, source);
+  std::vector<Link> links = ToLinks(*urdf_model, lines);
+  std::vector<Joint> joints = ToJoints(*urdf_model, lines, links, source);
+  const int root = CheckTree(*urdf_model, links, joints, source);
+  return RobotModel(urdf_model->getName(), source, std::move(links), std::move(joints), root);
+}
+
+}  // namespace lc3sim::urdf
