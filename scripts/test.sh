@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The test command of the README (and of CI): installs missing packages, builds, runs
-# every unit test, runs the shipped scenario batch and checks its metrics against the
+# every unit test, installs the build into a temporary prefix and builds and runs the
+# examples against it (scripts/install_test.sh), builds the CLI without figures
+# (scripts/figures_off_test.sh), runs the shipped scenario batch and checks its metrics against the
 # committed baseline (exit 3 on a regression), runs it again in shards through GNU parallel
 # and a one-node Slurm job array and checks the merged shards equal it
 # (scripts/scaleout_test.sh), generates the report (lc3sim report) and checks its claims
@@ -12,6 +14,11 @@ cd "$(dirname "$0")/.."
 ./scripts/setup.sh
 ./scripts/build.sh
 ctest --test-dir build --output-on-failure -j "$(nproc)"
+
+# README "Using lc3sim as a library" and "Building without figures".
+./scripts/install_test.sh
+echo "== without figures (-DLC3SIM_WITH_FIGURES=OFF)"
+./scripts/figures_off_test.sh
 
 echo "== shipped batch against results/baseline.json"
 rm -rf build/ci-run
@@ -31,7 +38,8 @@ cat build/ci-report.log
 # The sanitizer subset: everything but the figure and CLI tests, whose OpenGL and font
 # libraries would double the build time (they ran above; see README "Sanitizers").
 echo "== sanitizers (ASan + UBSan)"
-sanitized=(kinematics/kinematics_test control/control_test control/lp_test sim/sim_test fuzz/fuzz_corpus_test)
+sanitized=(kinematics/kinematics_test urdf/urdf_test control/control_test control/lp_test control/lp_backend_test
+           sim/sim_test fuzz/fuzz_corpus_test)
 targets=()
 for test in "${sanitized[@]}"; do targets+=(--target "$(basename "$test")"); done
 BUILD_TYPE=Sanitize ./scripts/build.sh "${targets[@]}"

@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# README "Using lc3sim as a library", checked: installs build/ into a temporary prefix,
+# moves the prefix (the package must be relocatable), builds examples/minimal_control
+# against it with find_package(lc3sim) and runs both programs, compiles
+# examples/pkg_config/dls_step.cpp with `pkg-config --cflags --libs lc3sim` and runs it,
+# and runs the installed CLI from another folder on a scenario with `model: ur10` (its
+# robots must come from PREFIX/share/lc3sim/robots). Needs a built build/ (scripts/build.sh).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+source_dir=$PWD
+build_dir=${BUILD_DIR:-build}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+echo "== install: cmake --install $build_dir into a temporary prefix"
+cmake --install "$build_dir" --prefix "$work/installed" > "$work/install.log"
+mv "$work/installed" "$work/prefix"
+prefix=$work/prefix
+for file in bin/lc3sim lib/cmake/lc3sim/lc3simConfig.cmake lib/cmake/lc3sim/lc3simConfigVersion.cmake \
+            lib/pkgconfig/lc3sim.pc lib/liblc3sim_control.a include/lc3sim/control/lc3.h \
+            share/lc3sim/robots/ur10/ur10.urdf; do
+  [ -e "$prefix/$file" ] || { echo "install: $file missing" >&2; exit 1; }
+done
+
+echo "== examples/minimal_control against the installed package (find_package(lc3sim))"
+cmake -S examples/minimal_control -B "$work/example" -DCMAKE_PREFIX_PATH="$prefix" \
+  -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS="-Wall -Wextra -Werror" > "$work/example.log"
+cmake --build "$work/example" -j "${JOBS:-$(nproc)}" > "$work/example-build.log" || { cat "$work/example-build.log"; exit 1; }
+"$work/example/minimal_control"
+"$work/example/urdf_control" "$prefix/share/lc3sim/robots/ur10/ur10.urdf" base_link tool0 0,-1.57,1.57,-1.57,-1.57,0
+
+echo "== examples/pkg_config/dls_step.cpp with pkg-config lc3sim"
+flags=$(PKG_CONFIG_PATH="$prefix/lib/pkgconfig" pkg-config --cflags --libs lc3sim)
+echo "pkg-config --cflags --libs lc3sim: $flags"
+g++ -std=c++17 -Wall -Wextra -Werror examples/pkg_config/dls_step.cpp $flags -o "$work/dls_step"
+"$work/dls_step"
+
+echo "== the installed CLI, from another folder"
+mkdir "$work/elsewhere"
+cp scenarios/ur10_point.yaml "$work/elsewhere/"
+cd "$work/elsewhere"
+unset LC3SIM_ROBOTS_DIR
+"$prefix/bin/lc3sim" run ur10_point.yaml --controllers dls --no-trace -o out | grep -E '^[0-9]+ runs'
+# The built-in robot's file named in an error must be the installed one.
+if output=$("$prefix/bin/lc3sim" fk ur10 --tip no_such_link --q 0,0,0,0,0,0 2>&1); then
+  echo "install: fk with an unknown link succeeded" >&2; exit 1
+fi
+case $output in
+  "lc3sim: $prefix/share/lc3sim/robots/ur10/ur10.urdf"*) echo "installed robots: $prefix/share/lc3sim/robots" ;;
+  *) echo "install: the CLI did not use the installed robots: $output" >&2; exit 1 ;;
+esac
+cd "$source_dir"
+echo "install test: passed"
