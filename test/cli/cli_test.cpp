@@ -93,6 +93,7 @@ TEST(CliTest, HelpOnEveryCommandExitsZero) {
 }
 
 TEST(CliTest, BenchPrintsTheFourMethodTableAndWritesJson) {
+  if (!LC3SIM_WITH_LPSOLVE) GTEST_SKIP() << "this build has no lp_solve, on which bench times the paper's LC³";
   const std::string json = testing::TempDir() + "/bench.json";
   std::filesystem::remove(json);
   const auto result = RunLc3sim("bench --iterations 300 --json " + json);
@@ -108,6 +109,27 @@ TEST(CliTest, BenchPrintsTheFourMethodTableAndWritesJson) {
                           "\"lc3_lu\"", "\"lc3_svd\"", "\"median_us\"", "\"p99_us\"", "\"mean_us\""}) {
     EXPECT_NE(text.str().find(key), std::string::npos) << key;
   }
+}
+
+// The configuration-specific behaviour: each test runs in the build it describes
+// (scripts/figures_off_test.sh and README "Building without figures").
+TEST(CliTest, WithoutFiguresRenderPlotAndReportExitTwoSayingSo) {
+  if (LC3SIM_WITH_FIGURES) GTEST_SKIP() << "this build has figures";
+  const auto help = RunLc3sim("--help");
+  EXPECT_NE(help.output.find("[not in this build: lc3sim was built without figures]"), std::string::npos)
+      << help.output;
+  for (const char* command : {"render render/fig5.yaml -o x.png", "plot render/fig4.yaml -o x.png", "report -o x"}) {
+    const auto result = RunLc3sim(command);
+    EXPECT_EQ(result.exit_code, 2) << command;
+    EXPECT_NE(result.output.find("this lc3sim was built without figures"), std::string::npos) << result.output;
+  }
+}
+
+TEST(CliTest, WithoutLpSolveBenchExitsTwoSayingSo) {
+  if (LC3SIM_WITH_LPSOLVE) GTEST_SKIP() << "this build has lp_solve";
+  const auto result = RunLc3sim("bench --iterations 300");
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.output.find("this lc3sim was built without lp_solve"), std::string::npos) << result.output;
 }
 
 }  // namespace
