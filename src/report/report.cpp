@@ -287,9 +287,10 @@ ReportResult GenerateReport(const ReportOptions& options) {
                "are not.\n\n",
                options.output_dir.c_str(), runs.size(), batch.failures.size(), minutes);
   md += "Controllers: **DLS**, the damped least-squares baseline; **LC³ paper**, the paper's LP (SPEC §2.4, errata "
-        "fixed, on lp_solve); **LC³ robust**, with SPEC §2.5's recovery, viability bound and direction objective "
-        "(on lc3sim's simplex). Ablations in the random batches: `robust_no_recovery`, `robust_no_viability`, "
-        "`robust_box` (robust with the paper's box objective) and `paper_direction` (paper LC³ with the direction "
+        "fixed); **LC³ robust**, with SPEC §2.5's recovery, viability bound and direction objective. Both solve "
+        "their LP on lc3sim's simplex (Fig. 3 also times the paper's on lp_solve). Ablations in the random batches: "
+        "`robust_no_recovery`, `robust_no_viability`, `robust_box` (robust with the paper's box objective) and "
+        "`paper_direction` (paper LC³ with the direction "
         "objective).\n\n";
 
   md += Format("## Claims\n\n%zu of %zu claims reproduced.\n\n| # | claim | source | numbers | verdict |\n|---|---|---|---|---|\n",
