@@ -5,6 +5,7 @@
 #include "lc3sim/common/input_error.h"
 #include "lc3sim/metrics/metrics_json.h"
 #include "lc3sim/scenario/robot_library.h"
+#include "lc3sim/urdf/urdf.h"
 
 namespace lc3sim::figures {
 namespace {
@@ -122,7 +123,7 @@ std::unique_ptr<RunData> LoadRun(const std::string& run_dir) {
                      "scenario file " + run->scenario_file + " no longer expands to this run, got '" + run->id + "'");
   }
   for (const scenario::RobotSpec& robot : run->spec.scenario.robots) {
-    run->robots.push_back(kinematics::LoadUrdf(scenario::ResolveUrdfPath(robot.model)));
+    run->robots.push_back(urdf::LoadUrdf(scenario::ResolveUrdfPath(robot.model)));
   }
   run->trace = Trace::Load((fs::path(run_dir) / "trace.csv").string());
   for (const scenario::ChainSpec& spec : run->spec.scenario.chains) run->chains.push_back(LoadChain(*run, metrics, spec));

@@ -15,6 +15,7 @@
 #include "lc3sim/kinematics/chain.h"
 #include "lc3sim/scenario/robot_library.h"
 #include "lc3sim/sim/body_tree.h"
+#include "lc3sim/urdf/urdf.h"
 #include "scenario/yaml_reader.h"
 
 namespace lc3sim::scenario {
@@ -178,6 +179,9 @@ std::vector<ControllerSpec> ParseControllers(const YamlReader& reader, const YAM
         spec.lc3.lp_backend = Choice(reader, c["lp_backend"], Join(field, "lp_backend"), {"lpsolve", "simplex"}) == "lpsolve"
                                   ? control::LpBackend::kLpSolve
                                   : control::LpBackend::kSimplex;
+        if (!control::HasLpBackend(spec.lc3.lp_backend)) {  // lc3sim::lpsolve not registered
+          reader.Fail(c["lp_backend"], Join(field, "lp_backend"), "this build has no lp_solve backend (lc3sim::lpsolve), got 'lpsolve'");
+        }
       }
       spec.lc3.nullspace = nullspace(spec.lc3.nullspace);
       if (c["velocity_source"]) {
@@ -261,7 +265,7 @@ std::shared_ptr<const kinematics::RobotModel> CachedModel(const std::string& urd
     std::lock_guard<std::mutex> lock(cache.mutex);
     if (const auto found = cache.robots.find(urdf_path); found != cache.robots.end()) robot = found->second;
   }
-  if (!robot.model) robot.model = std::make_shared<const kinematics::RobotModel>(kinematics::LoadUrdf(urdf_path));
+  if (!robot.model) robot.model = std::make_shared<const kinematics::RobotModel>(urdf::LoadUrdf(urdf_path));
   // Dynamics needs positive mass on every moving body: say so now, not mid-batch.
   if (dynamics && !robot.checked_for_dynamics) {
     sim::ValidateForDynamics(*robot.model, sim::BuildBodyTree(*robot.model));

@@ -9,6 +9,7 @@
 #include "lc3sim/kinematics/chain.h"
 #include "lc3sim/kinematics/joint_limits.h"
 #include "lc3sim/scenario/robot_library.h"
+#include "lc3sim/urdf/urdf.h"
 
 namespace lc3sim::kinematics {
 namespace {
@@ -131,7 +132,7 @@ struct MassProperties {
 };
 
 TEST(PandaModelTest, InertialsAreTheCollisionPrimitivesAtOneDensityWithTheMovingLinksWeighingTheArm) {
-  const RobotModel panda = LoadUrdf(scenario::ResolveUrdfPath("panda"));
+  const RobotModel panda = urdf::LoadUrdf(scenario::ResolveUrdfPath("panda"));
   std::vector<MassProperties> links(panda.links().size());
   double moving_volume = 0.0, moving_mass = 0.0;
   for (size_t k = 0; k < panda.links().size(); ++k) {
@@ -196,7 +197,7 @@ JointLoads ComputeJointLoads(const RobotModel& robot, const std::vector<double>&
 // against gravity and still has the torque to accelerate what it carries at its published
 // acceleration limit (one joint at a time; coupling and velocity terms left out).
 TEST(PandaModelTest, MotorsHoldTheArmAndReachTheAccelerationLimitsAgainstGravityEverywhere) {
-  const RobotModel panda = LoadUrdf(scenario::ResolveUrdfPath("panda"));
+  const RobotModel panda = urdf::LoadUrdf(scenario::ResolveUrdfPath("panda"));
   std::mt19937_64 rng(29);
   std::vector<int> joint(kDof);
   for (int i = 0; i < kDof; ++i) joint[i] = panda.FindJoint("panda_joint" + std::to_string(i + 1));
