@@ -30,13 +30,13 @@ inline LoopResult RunControlLoop(const lc3sim::kinematics::ChainModel& chain,
   lc3sim::control::ControllerOutput output(n);
   input.q = q0;
   input.dq.setZero();
-  input.X_WR = X_BR;
+  input.X_BR = X_BR;
   LoopResult result;
   for (int k = 0; k < steps; ++k) {
     // measure: forward kinematics and the Jacobian at q
     lc3sim::kinematics::ForwardKinematics(chain, input.q, data);
     lc3sim::kinematics::ComputeJacobian(chain, data);
-    input.X_WE = data.X_BT;
+    input.X_BE = data.X_BT;
     input.J = data.J_BT_B;
     // control: one step; Step() never throws and reports faults as a status
     if (controller.Step(input, output) != lc3sim::control::StepStatus::kOk) {

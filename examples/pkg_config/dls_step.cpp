@@ -32,9 +32,9 @@ int main() {
   lc3sim::kinematics::ForwardKinematics(chain, input.q, data);
   lc3sim::kinematics::ComputeJacobian(chain, data);
   input.J = data.J_BT_B;
-  input.X_WE = data.X_BT;
-  input.X_WR = data.X_BT;
-  input.X_WR.translation() += Eigen::Vector3d(0.0, 0.05, 0.0);
+  input.X_BE = data.X_BT;
+  input.X_BR = data.X_BT;
+  input.X_BR.translation() += Eigen::Vector3d(0.0, 0.05, 0.0);
 
   lc3sim::control::DlsController dls(lc3sim::control::DlsParameters{}, limits);
   lc3sim::control::ControllerOutput output(2);
