@@ -13,6 +13,7 @@
 #include "lc3sim/control/lc3.h"
 #include "lc3sim/kinematics/robot_model.h"
 #include "lc3sim/scenario/robot_library.h"
+#include "bench/timing.h"
 
 namespace lc3sim::bench {
 namespace {
@@ -135,16 +136,25 @@ Timing TimeController(Controller& controller, const std::vector<ControllerInput>
     const auto stop = Clock::now();
     samples[i] = std::chrono::duration<double, std::micro>(stop - start).count();
   }
-  Timing timing{};
-  for (double s : samples) timing.mean_us += s / iterations;
-  std::sort(samples.begin(), samples.end());
-  timing.median_us = samples[samples.size() / 2];
-  timing.p99_us = samples[std::min(samples.size() - 1, samples.size() * 99 / 100)];
-  timing.max_us = samples.back();
-  return timing;
+  return internal::Summarise(samples);
 }
 
 }  // namespace
+
+namespace internal {
+
+Timing Summarise(std::vector<double>& samples_us) {
+  Timing timing{};
+  if (samples_us.empty()) return timing;
+  for (double s : samples_us) timing.mean_us += s / static_cast<double>(samples_us.size());
+  std::sort(samples_us.begin(), samples_us.end());
+  timing.median_us = samples_us[samples_us.size() / 2];
+  timing.p99_us = samples_us[std::min(samples_us.size() - 1, samples_us.size() * 99 / 100)];
+  timing.max_us = samples_us.back();
+  return timing;
+}
+
+}  // namespace internal
 
 BenchResult RunBench(const BenchOptions& options) {
   BenchResult result;

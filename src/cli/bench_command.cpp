@@ -1,10 +1,12 @@
-// lc3sim bench: per-step controller timing like the paper's Fig. 3 (SPEC §7).
+// lc3sim bench: per-step controller timing like the paper's Fig. 3 (SPEC §7); with --sim,
+// the simulation speed per engine and robot.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
 
 #include "cli/commands.h"
 #include "lc3sim/bench/bench.h"
+#include "lc3sim/bench/sim_bench.h"
 #include "lc3sim/common/atomic_file.h"
 #include "lc3sim/figures/bench_chart.h"
 #include "lc3sim/render/image.h"
@@ -14,29 +16,58 @@ namespace lc3sim::cli {
 void AddBenchCommand(CLI::App& app, BenchOptions& options) {
   CLI::App* bench = app.add_subcommand(
       "bench", "Time one controller step: DLS-LU, DLS-SVD, LC3-LU, LC3-SVD on UR10 and a "
-               "Baxter arm, normalised to DLS-LU (paper Fig. 3)");
-  bench->add_option("-o,--output", options.output_dir, "folder for bench.json and bench.png (Fig. 3 bar chart)");
+               "Baxter arm, normalised to DLS-LU (paper Fig. 3); or, with --sim, one physics "
+               "step and one loop step of each engine");
+  bench->add_option("-o,--output", options.output_dir,
+                    "folder for bench.json and bench.png (Fig. 3 bar chart); with --sim, sim_bench.json");
   bench->add_option("--json", options.json_path, "write the timings as JSON to this file");
   bench->add_option("--iterations", options.iterations, "timed steps per method")
       ->check(CLI::Range(100, 100000000));
   bench->add_option("--states", options.states, "seeded random states cycled through")
       ->check(CLI::Range(1, 1000000));
   bench->add_option("--seed", options.seed, "random seed");
+  bench->add_flag("--sim", options.sim,
+                  "time the simulation instead: us per physics step and per loop step (robust LC3 at "
+                  "1 kHz) for the bullet and kinematic engines on UR10 and Baxter with both arms");
+  bench->add_option("--sim-duration", options.sim_duration, "with --sim: simulated seconds per timed run")
+      ->check(CLI::Range(0.01, 1000.0));
+  bench->add_option("--sim-repetitions", options.sim_repetitions, "with --sim: timed runs per engine and robot")
+      ->check(CLI::Range(1, 1000));
 }
 
+namespace {
+
+// Writes `text` to --json and to DIR/`file_name` when asked.
+void WriteJson(const BenchOptions& options, const std::string& text, const char* file_name) {
+  if (!options.json_path.empty()) WriteFileAtomically(options.json_path, text);
+  if (options.output_dir.empty()) return;
+  const std::string json_file = (std::filesystem::path(options.output_dir) / file_name).string();
+  WriteFileAtomically(json_file, text);
+  std::printf("wrote %s\n", json_file.c_str());
+}
+
+int RunSimBench(const BenchOptions& options) {
+  bench::SimBenchOptions sim_options;
+  sim_options.duration = options.sim_duration;
+  sim_options.repetitions = options.sim_repetitions;
+  const bench::SimBenchResult result = bench::RunSimBench(sim_options);
+  std::printf("%s", bench::SimBenchTable(result).c_str());
+  WriteJson(options, bench::SimBenchJson(result), "sim_bench.json");
+  return kExitOk;
+}
+
+}  // namespace
+
 int RunBench(const BenchOptions& options) {
+  if (options.sim) return RunSimBench(options);
   bench::BenchOptions bench_options;
   bench_options.iterations = options.iterations;
   bench_options.states = options.states;
   bench_options.seed = options.seed;
   const bench::BenchResult result = bench::RunBench(bench_options);
   std::printf("%s", bench::BenchTables(result).c_str());
-  const std::string text = bench::BenchJson(result);
-  if (!options.json_path.empty()) WriteFileAtomically(options.json_path, text);
+  WriteJson(options, bench::BenchJson(result), "bench.json");
   if (!options.output_dir.empty()) {
-    const std::string json_file = (std::filesystem::path(options.output_dir) / "bench.json").string();
-    WriteFileAtomically(json_file, text);
-    std::printf("wrote %s\n", json_file.c_str());
     const std::string png = (std::filesystem::path(options.output_dir) / "bench.png").string();
     render::WritePng(png, figures::RenderBenchChart(result.methods));
     std::printf("wrote %s\n", png.c_str());

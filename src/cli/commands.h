@@ -58,6 +58,9 @@ struct BenchOptions {
   int iterations = 20000;
   int states = 256;
   unsigned seed = 1;
+  bool sim = false;            // time the simulation engines instead of the controllers
+  double sim_duration = 2.0;   // simulated time per timed run [s]
+  int sim_repetitions = 5;
 };
 void AddBenchCommand(CLI::App& app, BenchOptions& options);
 int RunBench(const BenchOptions& options);

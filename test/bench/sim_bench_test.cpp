@@ -1,0 +1,49 @@
+// lc3sim bench --sim: every engine and robot timed, in the table and the JSON.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "lc3sim/bench/sim_bench.h"
+
+namespace lc3sim::bench {
+namespace {
+
+TEST(SimBenchTest, TimesEveryEngineOnUr10AndBaxterWithBothArms) {
+  SimBenchOptions options;
+  options.duration = 0.05;
+  options.repetitions = 1;
+  const SimBenchResult result = RunSimBench(options);
+  ASSERT_EQ(result.timings.size(), 4u);
+  for (const SimTiming& t : result.timings) {
+    EXPECT_GT(t.physics_step.median_us, 0.0) << t.engine << " " << t.robot;
+    EXPECT_GE(t.physics_step.p99_us, t.physics_step.median_us);
+    EXPECT_GT(t.real_time_factor, 0.0);
+    EXPECT_DOUBLE_EQ(t.dt, 1e-3);
+    EXPECT_EQ(t.joints, t.robot == "ur10" ? 6 : 14) << t.robot;
+    EXPECT_EQ(t.chains, t.robot == "ur10" ? 1 : 2) << t.robot;
+  }
+  const nlohmann::json json = nlohmann::json::parse(SimBenchJson(result));
+  for (const char* engine : {"bullet", "kinematic"}) {
+    for (const char* robot : {"ur10", "baxter"}) {
+      const auto& entry = json["sim"]["engines"][engine][robot];
+      EXPECT_GT(entry["physics_step_us"]["median_us"].get<double>(), 0.0) << engine << " " << robot;
+      EXPECT_TRUE(entry.contains("loop_step_us")) << engine << " " << robot;
+    }
+  }
+  const std::string table = SimBenchTable(result);
+  EXPECT_NE(table.find("bullet     baxter"), std::string::npos) << table;
+  EXPECT_NE(table.find("kinematic  ur10"), std::string::npos) << table;
+}
+
+TEST(SimBenchTest, RejectsTooShortRunsAndNoRepetitions) {
+  SimBenchOptions options;
+  options.duration = 0.001;
+  EXPECT_THROW(RunSimBench(options), std::invalid_argument);
+  options.duration = 1.0;
+  options.repetitions = 0;
+  EXPECT_THROW(RunSimBench(options), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace lc3sim::bench
