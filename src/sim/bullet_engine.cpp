@@ -1,23 +1,24 @@
-// The Bullet engine (SPEC §3): one fixed-base btMultiBody per robot in a shared
-// btMultiBodyDynamicsWorld, one Bullet link per moving joint (fixed links merged, see
-// body_tree.h), one velocity motor per moving joint with impulse ≤ effort × Δt.
+// The Bullet engine (SPEC §3): fixed-base btMultiBodys stepped directly, without a
+// btMultiBodyDynamicsWorld: the robots never touch anything, so the world's broadphase,
+// collision detection and simulation islands would only cost time. Each robot's root body
+// is fixed, so every subtree hanging off it through a moving joint is its own fixed-base
+// btMultiBody (Baxter: one per arm); one Bullet link per moving joint (fixed links merged,
+// see body_tree.h), one velocity motor per moving joint with impulse ≤ effort × Δt.
 //
-// Solver: the motors of a robot form one box-bounded LCP per step (Bullet builds
+// Solver: the motors of a multibody form one box-bounded LCP per step (Bullet builds
 // A = J M⁻¹ Jᵀ over the motor rows). Bullet's default projected Gauss–Seidel solves it
 // only approximately: on a UR10 holding itself against gravity, 50 iterations leave
 // ~1e-4 rad/s of joint drift, because the heavy shoulder and the light wrist are strongly
 // coupled. btMultiBodyMLCPConstraintSolver with Dantzig's pivoting method solves it
 // exactly, and is faster too; Gauss–Seidel (solver_iterations) remains Bullet's fallback
-// should the pivoting ever fail.
-#include <BulletCollision/CollisionShapes/btEmptyShape.h>
+// should the pivoting ever fail. Each robot's motors (all its subtrees') form one LCP,
+// solved on its own, so a robot's motion does not depend, not even in the last bit, on the
+// other robots in the world.
 #include <BulletDynamics/Featherstone/btMultiBody.h>
-#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
-#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <BulletDynamics/Featherstone/btMultiBodyMLCPConstraintSolver.h>
 #include <BulletDynamics/MLCPSolvers/btDantzigLCP.h>
 #include <BulletDynamics/MLCPSolvers/btMLCPSolverInterface.h>
-#include <btBulletDynamicsCommon.h>
 
 #include <cmath>
 #include <vector>
@@ -102,39 +103,25 @@ class DantzigMlcpSolver final : public btMLCPSolverInterface {
   btDantzigScratchMemory scratch_;
 };
 
-// Robots never touch, so the collision pools (4096 manifolds and algorithms, megabytes
-// per world by default) can be tiny.
-btDefaultCollisionConstructionInfo SmallCollisionPools() {
-  btDefaultCollisionConstructionInfo info;
-  info.m_defaultMaxPersistentManifoldPoolSize = 16;
-  info.m_defaultMaxCollisionAlgorithmPoolSize = 16;
-  return info;
-}
+// Where a moving body of a robot lives in Bullet: link `link` of multibody `subtree`.
+struct BulletLink {
+  int subtree = -1;  // -1: the root body (or a fixed joint)
+  int link = -1;
+};
+
+// One fixed-base btMultiBody: the bodies of a robot that hang, through moving joints, off
+// one moving child of the robot's root body, with that child's motors.
+struct Subtree {
+  std::unique_ptr<btMultiBody> body;
+  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;  // per Bullet link
+};
 
 class BulletEngine final : public PhysicsEngine {
  public:
   explicit BulletEngine(const EngineOptions& options)
-      : options_(options),
-        collision_configuration_(SmallCollisionPools()),
-        dispatcher_(&collision_configuration_),
-        solver_(&dantzig_),
-        world_(&dispatcher_, &broadphase_, &solver_, &collision_configuration_) {
-    world_.setGravity(ToBullet(options.gravity));
-    btContactSolverInfo& info = world_.getSolverInfo();
-    info.m_numIterations = options.solver_iterations;  // Gauss–Seidel fallback only
-    info.m_timeStep = options.dt;
-    // solve each robot's island on its own, so that a robot's motion does not depend,
-    // not even in the last bit, on the other robots in the world
-    info.m_minimumSolverBatchSize = 0;
-  }
-
-  ~BulletEngine() override {
-    // the world refers to everything below; detach it all before members are destroyed
-    for (auto& robot : robots_) {
-      for (auto& motor : robot.motors) world_.removeMultiBodyConstraint(motor.get());
-      for (auto& collider : robot.colliders) world_.removeCollisionObject(collider.get());
-      world_.removeMultiBody(robot.body.get());
-    }
+      : options_(options), gravity_(ToBullet(options.gravity)), solver_(&dantzig_) {
+    solver_info_.m_numIterations = options.solver_iterations;  // Gauss–Seidel fallback only
+    solver_info_.m_timeStep = options.dt;
   }
 
   BulletEngine(const BulletEngine&) = delete;
@@ -144,50 +131,56 @@ class BulletEngine final : public PhysicsEngine {
 
   void SetState(int index, const std::vector<double>& q, const std::vector<double>& dq) override {
     Robot& robot = At(index);
-    RequireJointVectorSize("q", q.size(), robot.bullet_link_of_joint.size());
-    RequireJointVectorSize("dq", dq.size(), robot.bullet_link_of_joint.size());
+    RequireJointVectorSize("q", q.size(), robot.link_of_joint.size());
+    RequireJointVectorSize("dq", dq.size(), robot.link_of_joint.size());
     for (size_t j = 0; j < q.size(); ++j) {
-      const int link = robot.bullet_link_of_joint[j];
-      if (link < 0) continue;
-      robot.body->setJointPos(link, q[j]);
-      robot.body->setJointVel(link, dq[j]);
+      const BulletLink& link = robot.link_of_joint[j];
+      if (link.subtree < 0) continue;
+      btMultiBody& body = *robot.subtrees[link.subtree].body;
+      body.setJointPos(link.link, q[j]);  // also updates the link's cached transform
+      body.setJointVel(link.link, dq[j]);
     }
-    UpdateTransforms(robot);
   }
 
   void SetVelocityCommand(int index, const std::vector<double>& dq_command) override {
     Robot& robot = At(index);
-    RequireJointVectorSize("dq_command", dq_command.size(), robot.bullet_link_of_joint.size());
+    RequireJointVectorSize("dq_command", dq_command.size(), robot.link_of_joint.size());
     for (size_t j = 0; j < dq_command.size(); ++j) {
-      const int link = robot.bullet_link_of_joint[j];
-      if (link >= 0) robot.motors[link]->setVelocityTarget(dq_command[j]);
+      const BulletLink& link = robot.link_of_joint[j];
+      if (link.subtree >= 0) robot.subtrees[link.subtree].motors[link.link]->setVelocityTarget(dq_command[j]);
     }
   }
 
   void Step() override {
-    // exactly one internal step of dt (maxSubSteps = 0: no accumulator, no interpolation)
-    world_.stepSimulation(options_.dt, 0, options_.dt);
+    for (Robot& robot : robots_) StepRobot(robot);
   }
 
   void GetState(int index, std::vector<double>& q, std::vector<double>& dq) const override {
     const Robot& robot = At(index);
-    RequireJointVectorSize("q", q.size(), robot.bullet_link_of_joint.size());
-    RequireJointVectorSize("dq", dq.size(), robot.bullet_link_of_joint.size());
+    RequireJointVectorSize("q", q.size(), robot.link_of_joint.size());
+    RequireJointVectorSize("dq", dq.size(), robot.link_of_joint.size());
     for (size_t j = 0; j < q.size(); ++j) {
-      const int link = robot.bullet_link_of_joint[j];
-      q[j] = link < 0 ? 0.0 : robot.body->getJointPos(link);
-      dq[j] = link < 0 ? 0.0 : robot.body->getJointVel(link);
+      const BulletLink& link = robot.link_of_joint[j];
+      if (link.subtree < 0) {
+        q[j] = dq[j] = 0.0;
+        continue;
+      }
+      const btMultiBody& body = *robot.subtrees[link.subtree].body;
+      q[j] = body.getJointPos(link.link);
+      dq[j] = body.getJointVel(link.link);
     }
   }
 
   Eigen::Isometry3d LinkWorldPose(int index, int link) const override {
     const Robot& robot = At(index);
     RequireLinkIndex(link, robot.tree.body_of_link.size());
+    const BulletLink& where = robot.link_of_body[robot.tree.body_of_link[link]];
+    if (where.subtree < 0) return robot.X_W_base * robot.tree.X_BL[link];  // on the fixed root body
     // X_WB of the body from Bullet (its COM principal frame), then the link in it
-    const int bullet_link = robot.tree.body_of_link[link] - 1;  // -1: the base
+    const btMultiBody& body = *robot.subtrees[where.subtree].body;
     Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
-    X_WB.linear() = FromBullet(robot.body->localFrameToWorld(bullet_link, btMatrix3x3::getIdentity()));
-    X_WB.translation() = FromBullet(robot.body->localPosToWorld(bullet_link, btVector3(0, 0, 0)));
+    X_WB.linear() = FromBullet(body.localFrameToWorld(where.link, btMatrix3x3::getIdentity()));
+    X_WB.translation() = FromBullet(body.localPosToWorld(where.link, btVector3(0, 0, 0)));
     return X_WB * robot.tree.X_BL[link];
   }
 
@@ -199,29 +192,46 @@ class BulletEngine final : public PhysicsEngine {
  private:
   struct Robot {
     BodyTree tree;
-    std::unique_ptr<btMultiBody> body;
-    std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;        // per Bullet link
-    std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;   // per Bullet link
-    std::vector<int> bullet_link_of_joint;  // per URDF joint; -1 for fixed joints
-    btAlignedObjectArray<btQuaternion> scratch_world_to_local;  // sized once
-    btAlignedObjectArray<btVector3> scratch_local_origin;
+    Eigen::Isometry3d X_W_base = Eigen::Isometry3d::Identity();  // root body frame B in W
+    std::vector<Subtree> subtrees;
+    std::vector<BulletLink> link_of_body;   // per body of `tree` (the root: subtree −1)
+    std::vector<BulletLink> link_of_joint;  // per URDF joint (fixed joints: subtree −1)
+    std::vector<btMultiBodyConstraint*> motors;  // every subtree's, in the solver's order
   };
 
-  // Bullet's cached link and collider transforms, after a state change.
-  static void UpdateTransforms(Robot& robot) {
-    robot.body->forwardKinematics(robot.scratch_world_to_local, robot.scratch_local_origin);
-    robot.body->updateCollisionObjectWorldTransforms(robot.scratch_world_to_local,
-                                                     robot.scratch_local_origin);
+  // What btMultiBodyDynamicsWorld::stepSimulation does to multibodies without contacts,
+  // in its order, and nothing else: gravity, the articulated-body pass (q̇ += q̈ Δt), the
+  // motors' LCP (Dantzig), their impulses, then q += q̇ Δt (semi-implicit Euler).
+  void StepRobot(Robot& robot) {
+    for (Subtree& subtree : robot.subtrees) {
+      btMultiBody& body = *subtree.body;
+      body.clearConstraintForces();
+      body.addBaseForce(gravity_ * body.getBaseMass());
+      for (int i = 0; i < body.getNumLinks(); ++i) body.addLinkForce(i, gravity_ * body.getLinkMass(i));
+      body.computeAccelerationsArticulatedBodyAlgorithmMultiDof(options_.dt, scratch_r_, scratch_v_, scratch_m_,
+                                                                /*isConstraintPass=*/false,
+                                                                /*jointFeedbackInWorldSpace=*/false,
+                                                                /*jointFeedbackInJointFrame=*/false);
+      body.clearForcesAndTorques();
+    }
+    if (!robot.motors.empty()) {
+      solver_.solveMultiBodyGroup(nullptr, 0, nullptr, 0, nullptr, 0, robot.motors.data(),
+                                  static_cast<int>(robot.motors.size()), solver_info_, nullptr, nullptr);
+    }
+    for (Subtree& subtree : robot.subtrees) {
+      subtree.body->processDeltaVeeMultiDof2();
+      subtree.body->stepPositionsMultiDof(options_.dt);
+    }
   }
 
-  // One throw-away step, then every robot's state put back exactly: Bullet sizes its
-  // internal pools on the first step of a new problem size, so this keeps Step()
-  // allocation-free. (The joint positions and velocities are Bullet's whole state: no
-  // solver warm start is carried between steps.)
+  // One throw-away step, then every robot's state put back exactly: Bullet sizes the
+  // solver's and the scratch buffers on the first step of a new problem size, so this
+  // keeps Step() allocation-free. (The joint positions and velocities are Bullet's whole
+  // state: no solver warm start is carried between steps.)
   void PrimeSolverBuffers() {
     std::vector<std::vector<double>> q(robots_.size()), dq(robots_.size());
     for (size_t r = 0; r < robots_.size(); ++r) {
-      q[r].resize(robots_[r].bullet_link_of_joint.size());
+      q[r].resize(robots_[r].link_of_joint.size());
       dq[r].resize(q[r].size());
       GetState(static_cast<int>(r), q[r], dq[r]);
     }
@@ -230,6 +240,8 @@ class BulletEngine final : public PhysicsEngine {
     priming_fallbacks_ += solver_.getNumFallbacks() - fallbacks_before;
     for (size_t r = 0; r < robots_.size(); ++r) SetState(static_cast<int>(r), q[r], dq[r]);
   }
+
+  void AddSubtrees(const kinematics::RobotModel& model, Robot& robot);
 
   Robot& At(int index) {
     RequireRobotIndex(index, robot_count());
@@ -241,41 +253,58 @@ class BulletEngine final : public PhysicsEngine {
   }
 
   EngineOptions options_;
-  // declaration order = construction order; the world goes first on destruction
-  btDefaultCollisionConfiguration collision_configuration_;
-  btCollisionDispatcher dispatcher_;
-  btDbvtBroadphase broadphase_;
+  btVector3 gravity_;
+  btContactSolverInfo solver_info_;
   DantzigMlcpSolver dantzig_;
+  // shared by every robot: Step() solves one robot's motors at a time
   btMultiBodyMLCPConstraintSolver solver_;
-  btEmptyShape collider_shape_;
+  btAlignedObjectArray<btScalar> scratch_r_;  // articulated-body pass scratch, sized once
+  btAlignedObjectArray<btVector3> scratch_v_;
+  btAlignedObjectArray<btMatrix3x3> scratch_m_;
   std::vector<Robot> robots_;
   int priming_fallbacks_ = 0;  // not the user's steps
-  btMultiBodyDynamicsWorld world_;
 };
 
-int BulletEngine::AddRobot(const kinematics::RobotModel& model, const Eigen::Isometry3d& X_W_root) {
-  Robot robot;
-  robot.tree = BuildBodyTree(model);
-  ValidateForDynamics(model, robot.tree);
+// The root body is fixed, so the subtrees hanging off it through moving joints move
+// independently of each other: each becomes its own fixed-base btMultiBody (Baxter: one
+// per arm), which makes the articulated-body passes and the motor LCP per subtree smaller.
+void BulletEngine::AddSubtrees(const kinematics::RobotModel& model, Robot& robot) {
   const BodyTree& tree = robot.tree;
   const auto& joints = model.joints();
-  const int link_count = static_cast<int>(tree.bodies.size()) - 1;
-
-  // base: the root body, fixed, placed at its COM principal frame
+  const int body_count = static_cast<int>(tree.bodies.size());
   const MergedBody& base = tree.bodies[0];
-  robot.body = std::make_unique<btMultiBody>(link_count, base.mass, ToBullet(base.principal_inertia),
-                                             /*fixedBase=*/true, /*canSleep=*/false);
-  robot.body->setBaseWorldTransform(ToBullet(X_W_root * base.X_AB));
 
-  // Bullet link i = b − 1 for moving body b, in the body's COM principal frame C, with
-  // P the parent body's frame and J the joint frame:
+  // subtree and link index of every body (bodies come after their parents)
+  robot.link_of_body.assign(body_count, BulletLink{});
+  std::vector<int> links_per_subtree;
+  for (int b = 1; b < body_count; ++b) {
+    const int parent = tree.bodies[b].parent_body;
+    int subtree = robot.link_of_body[parent].subtree;
+    if (parent == 0) {
+      subtree = static_cast<int>(links_per_subtree.size());
+      links_per_subtree.push_back(0);
+    }
+    robot.link_of_body[b] = BulletLink{subtree, links_per_subtree[subtree]++};
+  }
+  robot.subtrees.resize(links_per_subtree.size());
+  for (size_t s = 0; s < links_per_subtree.size(); ++s) {
+    robot.subtrees[s].body = std::make_unique<btMultiBody>(links_per_subtree[s], base.mass,
+                                                           ToBullet(base.principal_inertia),
+                                                           /*fixedBase=*/true, /*canSleep=*/false);
+    robot.subtrees[s].body->setBaseWorldTransform(ToBullet(robot.X_W_base));
+  }
+
+  // A Bullet link in the body's COM principal frame C, with P the parent body's frame
+  // and J the joint frame:
   //   X_PJ = X_PL · X_LJ (L the joint's URDF parent link), X_JC = X_AB of the child
   //   (its anchor link frame is J at q = 0), and then, as setupRevolute() wants them:
   //   rotParentToThis = R_CP = (R_PJ R_JC)ᵀ, jointAxis = R_JCᵀ a_J (in C),
   //   parentComToThisPivotOffset = p_PJ (in P), thisPivotToThisComOffset = R_JCᵀ p_JC (in C).
-  for (int b = 1; b <= link_count; ++b) {
+  for (int b = 1; b < body_count; ++b) {
     const MergedBody& child = tree.bodies[b];
     const auto& joint = joints[child.joint];
+    const BulletLink& where = robot.link_of_body[b];
+    btMultiBody& body = *robot.subtrees[where.subtree].body;
     const Eigen::Isometry3d X_PJ = tree.X_BL[joint.parent_link] * joint.X_PJ;
     const Eigen::Isometry3d& X_JC = child.X_AB;
     const Eigen::Matrix3d R_CJ = X_JC.linear().transpose();
@@ -283,55 +312,59 @@ int BulletEngine::AddRobot(const kinematics::RobotModel& model, const Eigen::Iso
     const btVector3 axis_in_child = ToBullet(R_CJ * joint.axis);
     const btVector3 parent_com_to_pivot = ToBullet(X_PJ.translation());
     const btVector3 pivot_to_child_com = ToBullet(R_CJ * X_JC.translation());
-    const int parent = child.parent_body - 1;
+    const int parent = robot.link_of_body[child.parent_body].link;  // −1: the fixed base
     if (joint.type == JointType::kPrismatic) {
-      robot.body->setupPrismatic(b - 1, child.mass, ToBullet(child.principal_inertia), parent,
-                                 rotation_parent_to_child, axis_in_child, parent_com_to_pivot,
-                                 pivot_to_child_com, /*disableParentCollision=*/true);
+      body.setupPrismatic(where.link, child.mass, ToBullet(child.principal_inertia), parent,
+                          rotation_parent_to_child, axis_in_child, parent_com_to_pivot,
+                          pivot_to_child_com, /*disableParentCollision=*/true);
     } else {
-      robot.body->setupRevolute(b - 1, child.mass, ToBullet(child.principal_inertia), parent,
-                                rotation_parent_to_child, axis_in_child, parent_com_to_pivot,
-                                pivot_to_child_com, /*disableParentCollision=*/true);
+      body.setupRevolute(where.link, child.mass, ToBullet(child.principal_inertia), parent,
+                         rotation_parent_to_child, axis_in_child, parent_com_to_pivot,
+                         pivot_to_child_com, /*disableParentCollision=*/true);
     }
   }
-  robot.body->finalizeMultiDof();
-  robot.body->setHasSelfCollision(false);
-  robot.body->setLinearDamping(0.0);  // Bullet's default is 0.04
-  robot.body->setAngularDamping(0.0);
-  robot.body->setUseGyroTerm(true);
-  world_.addMultiBody(robot.body.get());
-
-  // Bullet hands multibody constraints to the solver by simulation island, found through
-  // the colliders of the constraint's links; a link without a collider has no island and
-  // its motor is silently never solved. So every link gets a shapeless, non-colliding
-  // (group = mask = 0) collider; together they make one island per robot.
-  robot.colliders.resize(link_count);
-  for (int i = 0; i < link_count; ++i) {
-    auto collider = std::make_unique<btMultiBodyLinkCollider>(robot.body.get(), i);
-    collider->setCollisionShape(&collider_shape_);
-    collider->setActivationState(DISABLE_DEACTIVATION);
-    world_.addCollisionObject(collider.get(), /*group=*/0, /*mask=*/0);
-    robot.body->getLink(i).m_collider = collider.get();
-    robot.colliders[i] = std::move(collider);
+  for (Subtree& subtree : robot.subtrees) {
+    btMultiBody& body = *subtree.body;
+    body.finalizeMultiDof();
+    body.setHasSelfCollision(false);
+    body.setLinearDamping(0.0);  // Bullet's default is 0.04
+    body.setAngularDamping(0.0);
+    body.setUseGyroTerm(true);
+    subtree.motors.resize(body.getNumLinks());
   }
+}
+
+int BulletEngine::AddRobot(const kinematics::RobotModel& model, const Eigen::Isometry3d& X_W_root) {
+  Robot robot;
+  robot.tree = BuildBodyTree(model);
+  ValidateForDynamics(model, robot.tree);
+  robot.X_W_base = X_W_root * robot.tree.bodies[0].X_AB;
+  AddSubtrees(model, robot);
 
   // one velocity motor per moving joint: impulse per step ≤ effort × dt
-  robot.bullet_link_of_joint.assign(joints.size(), -1);
-  robot.motors.resize(link_count);
+  const auto& joints = model.joints();
+  robot.link_of_joint.assign(joints.size(), BulletLink{});
   for (size_t j = 0; j < joints.size(); ++j) {
-    const int b = tree.body_of_joint[j];
+    const int b = robot.tree.body_of_joint[j];
     if (b < 0) continue;
-    robot.bullet_link_of_joint[j] = b - 1;
+    const BulletLink where = robot.link_of_body[b];
+    robot.link_of_joint[j] = where;
+    Subtree& subtree = robot.subtrees[where.subtree];
     const double effort = std::isfinite(joints[j].effort) ? joints[j].effort : kUnlimitedEffort;
-    auto motor = std::make_unique<btMultiBodyJointMotor>(robot.body.get(), b - 1,
-                                                         /*desiredVelocity=*/0.0, effort * options_.dt);
-    world_.addMultiBodyConstraint(motor.get());
-    robot.motors[b - 1] = std::move(motor);
+    subtree.motors[where.link] = std::make_unique<btMultiBodyJointMotor>(
+        subtree.body.get(), where.link, /*desiredVelocity=*/0.0, effort * options_.dt);
   }
-
-  robot.scratch_world_to_local.resize(link_count + 1);
-  robot.scratch_local_origin.resize(link_count + 1);
-  UpdateTransforms(robot);
+  // The solver's row order is the order btMultiBodyDynamicsWorld handed a one-robot
+  // island's motors over in: joint order after its (unstable) sort by island. Pivoting
+  // rounds differently in another order; this one keeps the results bit-identical to the
+  // world-based engine this one replaced (test/sim/shipped_batch_trace_test.cpp).
+  btAlignedObjectArray<btMultiBodyConstraint*> order;
+  for (size_t j = 0; j < joints.size(); ++j) {
+    const BulletLink& where = robot.link_of_joint[j];
+    if (where.subtree >= 0) order.push_back(robot.subtrees[where.subtree].motors[where.link].get());
+  }
+  order.quickSort([](const btMultiBodyConstraint*, const btMultiBodyConstraint*) { return false; });
+  for (int i = 0; i < order.size(); ++i) robot.motors.push_back(order[i]);
   robots_.push_back(std::move(robot));
   PrimeSolverBuffers();
   return static_cast<int>(robots_.size()) - 1;

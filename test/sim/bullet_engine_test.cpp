@@ -458,6 +458,65 @@ TEST(BulletEngineTest, TwoRobotsInOneWorldDoNotInteract) {
   EXPECT_NE(shared_left.q.back(), shared_right.q.back());
 }
 
+TEST(BulletEngineTest, BaxterArmMovesIndependentlyOfTheOtherArm) {
+  // the torso is fixed, so what the left arm does cannot move the right arm (beyond the
+  // rounding of the one motor LCP a robot's motors share)
+  const RobotModel baxter = LoadBuiltin("baxter");
+  const CommandSequence commands_a(baxter, 41), commands_b(baxter, 43);
+  const size_t n = baxter.joints().size();
+  std::vector<int> right;
+  for (size_t j = 0; j < n; ++j) {
+    if (baxter.joints()[j].name.rfind("right_", 0) == 0 && baxter.joints()[j].type != kinematics::JointType::kFixed) {
+      right.push_back(static_cast<int>(j));
+    }
+  }
+  ASSERT_EQ(right.size(), 7u);
+  auto first = MakeBullet(), second = MakeBullet();
+  const int a = first->AddRobot(baxter, Eigen::Isometry3d::Identity());
+  const int b = second->AddRobot(baxter, Eigen::Isometry3d::Identity());
+  std::vector<double> command_a(n), command_b(n), q_a(n), dq_a(n), q_b(n), dq_b(n);
+  double left_difference = 0.0, right_difference = 0.0;
+  for (int step = 0; step < 1000; ++step) {
+    commands_a.Fill(step, 1e-3, command_a);
+    commands_b.Fill(step, 1e-3, command_b);
+    for (int j : right) command_b[j] = command_a[j];  // same right arm, another left arm
+    first->SetVelocityCommand(a, command_a);
+    second->SetVelocityCommand(b, command_b);
+    first->Step();
+    second->Step();
+    first->GetState(a, q_a, dq_a);
+    second->GetState(b, q_b, dq_b);
+    for (int j : right) {
+      right_difference = std::max({right_difference, std::abs(q_a[j] - q_b[j]), std::abs(dq_a[j] - dq_b[j])});
+    }
+    left_difference = std::max(left_difference, MaxDifference(q_a, q_b));
+  }
+  std::cout << "right arm: largest difference " << right_difference << "\n";
+  EXPECT_LT(right_difference, 1e-14);
+  EXPECT_GT(left_difference, 0.01);  // the left arms did move differently
+}
+
+TEST(BulletEngineTest, RobotWithoutMovingJointsStepsAndReportsItsLinks) {
+  const RobotModel statue = ParseUrdf(R"(<?xml version="1.0"?>
+<robot name="statue">
+  <link name="base"><inertial><mass value="2"/>
+    <inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <joint name="weld" type="fixed">
+    <parent link="base"/><child link="head"/><origin xyz="0 0 0.5" rpy="0 0.3 0"/>
+  </joint>
+  <link name="head"/>
+</robot>
+)", "statue.urdf");
+  auto engine = MakeBullet();
+  const int robot = engine->AddRobot(statue, SomePlacement());
+  std::vector<double> q(1), dq(1);
+  for (int step = 0; step < 10; ++step) engine->Step();
+  engine->GetState(robot, q, dq);
+  EXPECT_EQ(q[0], 0.0);
+  EXPECT_EQ(dq[0], 0.0);
+  EXPECT_LT(MaxFkError(statue, SomePlacement(), 8), 1e-12);
+}
+
 // --- prismatic joints ------------------------------------------------------------------------
 
 TEST(BulletEngineTest, PrismaticJointSlidesAtTheCommandedSpeed) {

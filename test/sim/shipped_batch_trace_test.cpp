@@ -6,7 +6,8 @@
 //
 // By default a fixed sample of the runs is re-run (every run of the unswept scenarios and
 // every 10th run of each sweep: UR10 and Baxter with both arms, every controller);
-// LC3SIM_TRACE_TEST_ALL_RUNS=1 re-runs all of them. To record the reference anew (after an
+// LC3SIM_TRACE_TEST_ALL_RUNS=1 re-runs all of them (LC3SIM_TRACE_TEST_VERBOSE=1 prints
+// each run's largest difference). To record the reference anew (after an
 // intended change of the results, e.g. of a controller), run this test with
 // LC3SIM_RECORD_TRACE_REFERENCE=<file>; it writes every run there instead of comparing.
 #include <gtest/gtest.h>
@@ -152,6 +153,7 @@ TEST(ShippedBatchTraceTest, BulletRunsReproduceTheRecordedTracesWithin1e12) {
       }
     }
     EXPECT_LE(run_worst, kTolerance) << id << ": q or dq moved by " << run_worst;
+    if (std::getenv("LC3SIM_TRACE_TEST_VERBOSE")) std::printf("%s %.3g\n", id.c_str(), run_worst);
     worst = std::max(worst, run_worst);
     ++compared;
     const std::string& model = run->scenario.robots.front().model;

@@ -3,15 +3,21 @@
 /// The simulation engines (SPEC §3, §10): a world of fixed-base robots driven by joint
 /// velocity commands, one step of Δt per control period.
 ///
-///   - kBullet: a Bullet btMultiBody per robot (double precision), gravity on, one
-///     velocity motor per moving joint whose impulse per step is capped at effort × Δt,
-///     so a joint reaches its commanded velocity within one step when its effort
-///     suffices and lags (gravity wins) when it does not. The motors' box-bounded LCP is
-///     solved exactly (Dantzig pivoting) rather than by Gauss–Seidel. Joint limits are
-///     not enforced (the metrics measure violations); no collisions, no damping, no
-///     joint friction. Semi-implicit Euler: q̇ is updated first, then q ← q + q̇ Δt.
-///     Bit-for-bit deterministic, and a robot's motion does not depend on the other
-///     robots in its world.
+///   - kBullet: Bullet multibodies (double precision), gravity on, one velocity motor per
+///     moving joint whose impulse per step is capped at effort × Δt, so a joint reaches
+///     its commanded velocity within one step when its effort suffices and lags (gravity
+///     wins) when it does not. A robot's root body is fixed, so each subtree hanging off
+///     it through a moving joint is its own fixed-base btMultiBody (Baxter: one per arm),
+///     and the multibodies are stepped directly (articulated-body pass, motor solve,
+///     integration), without a btMultiBodyDynamicsWorld's collision detection and
+///     islands. A robot's motors form one box-bounded LCP per step, solved exactly
+///     (Dantzig pivoting) rather than by Gauss–Seidel. Joint limits are not enforced (the
+///     metrics measure violations); no collisions, no damping, no joint friction.
+///     Semi-implicit Euler: q̇ is updated first, then q ← q + q̇ Δt. Bit-for-bit
+///     deterministic, and a robot's motion does not depend on the other robots in its
+///     world. (The results equal, bit for bit on the shipped batch, those of the earlier
+///     engine built on btMultiBodyDynamicsWorld with one multibody per robot:
+///     test/sim/shipped_batch_trace_test.cpp.)
 ///   - kKinematic: exact integration of the command, q ← q + q̇_u Δt, q̇ ← q̇_u; gravity
 ///     and masses are ignored (the paper's own kinematic simulations).
 ///
@@ -84,9 +90,9 @@ class PhysicsEngine {
   virtual void GetState(int robot, std::vector<double>& q, std::vector<double>& dq) const = 0;
 
   /// World pose X_WL of URDF link `link` (index into RobotModel::links()) in the current
-  /// state. For kBullet it is read back from Bullet's own link transforms, so it checks
-  /// the multibody against kinematics::ComputeLinkPoses(). Not for the hot loop (it may
-  /// allocate for kKinematic).
+  /// state. For kBullet it is read back from Bullet's own link transforms (links on the
+  /// fixed root body: from the root's placement), so it checks the multibodies against
+  /// kinematics::ComputeLinkPoses(). Not for the hot loop (it may allocate for kKinematic).
   virtual Eigen::Isometry3d LinkWorldPose(int robot, int link) const = 0;
 
   /// kBullet: how many times (robot × step) the exact motor solve failed and Bullet's
