@@ -101,6 +101,33 @@ std::vector<ControllerInput> RandomStates(const scenario::LoadedChain& loaded, i
   return states;
 }
 
+// Consecutive states of a servo loop: from each of the first `segments` random states,
+// `steps` control steps of robust LC³ integrated kinematically (q ← q + q̇_u Δt, q̇ ← q̇_u),
+// so that each step's LP differs little from the one before, as in `lc3sim run`.
+std::vector<ControllerInput> ServoStates(const scenario::LoadedChain& loaded,
+                                         const std::vector<ControllerInput>& starts, int segments,
+                                         int steps) {
+  const control::Lc3Parameters parameters = control::Lc3Parameters::Robust();
+  control::Lc3Controller driver(parameters, loaded.limits);
+  ControllerOutput output(driver.dof());
+  kinematics::ChainData data(loaded.chain);
+  std::vector<ControllerInput> states;
+  for (int segment = 0; segment < segments && segment < static_cast<int>(starts.size()); ++segment) {
+    ControllerInput input = starts[segment];
+    for (int k = 0; k < steps; ++k) {
+      kinematics::ForwardKinematics(loaded.chain, input.q, data);
+      kinematics::ComputeJacobian(loaded.chain, data);
+      input.X_WE = data.X_BT;
+      input.J = data.J_BT_B;
+      states.push_back(input);
+      driver.Step(input, output);
+      input.q += parameters.task.dt * output.dq_command;
+      input.dq = output.dq_command;
+    }
+  }
+  return states;
+}
+
 // A synthetic serial arm of n revolute joints (axes cycling z, y, x; 0.1 m links), for
 // the growth of the step cost with n.
 scenario::LoadedChain SyntheticChain(int n) {
@@ -163,12 +190,23 @@ BenchResult RunBench(const BenchOptions& options) {
   for (const BenchRobot& robot : kRobots) {
     const scenario::LoadedChain loaded = scenario::LoadChain(robot.robot, robot.base, robot.tip);
     const std::vector<ControllerInput> states = RandomStates(loaded, options.states, options.seed);
-    double reference_median = 0.0;
+    const std::vector<ControllerInput> servo_states =
+        options.servo ? ServoStates(loaded, states, options.servo_segments, options.servo_steps)
+                      : std::vector<ControllerInput>{};
+    double reference_median = 0.0, servo_reference_median = 0.0;
     for (const BenchMethod& method : methods) {
       std::unique_ptr<Controller> controller = method.make(loaded.limits);
-      const Timing t = TimeController(*controller, states, options.iterations);
-      if (reference_median == 0.0) reference_median = t.median_us;  // DLS-LU comes first
-      result.methods.push_back({robot.key, loaded.chain.dof(), method.key, method.label, t, t.median_us / reference_median});
+      MethodTiming timing{robot.key, loaded.chain.dof(), method.key, method.label, {}, 0.0, {}, 0.0};
+      timing.timing = TimeController(*controller, states, options.iterations);
+      if (reference_median == 0.0) reference_median = timing.timing.median_us;  // DLS-LU comes first
+      timing.ratio_to_dls_lu = timing.timing.median_us / reference_median;
+      if (!servo_states.empty()) {
+        controller = method.make(loaded.limits);  // a fresh one: no warm start across sets
+        timing.servo = TimeController(*controller, servo_states, options.iterations);
+        if (servo_reference_median == 0.0) servo_reference_median = timing.servo.median_us;
+        timing.servo_ratio_to_dls_lu = timing.servo.median_us / servo_reference_median;
+      }
+      result.methods.push_back(timing);
     }
   }
   if (!options.growth) return result;
@@ -205,6 +243,13 @@ std::string BenchJson(const BenchResult& result) {
                                          {"mean_us", m.timing.mean_us},
                                          {"max_us", m.timing.max_us},
                                          {"ratio_to_dls_lu", m.ratio_to_dls_lu}};
+    if (m.servo.median_us > 0.0) {
+      json["robots"][m.robot][m.method]["servo"] = {{"median_us", m.servo.median_us},
+                                                    {"p99_us", m.servo.p99_us},
+                                                    {"mean_us", m.servo.mean_us},
+                                                    {"max_us", m.servo.max_us},
+                                                    {"ratio_to_dls_lu", m.servo_ratio_to_dls_lu}};
+    }
   }
   for (const GrowthTiming& g : result.growth) {
     json["growth"][std::to_string(g.joints)][g.method] = {{"median_us", g.timing.median_us}, {"p99_us", g.timing.p99_us}};
@@ -215,14 +260,16 @@ std::string BenchJson(const BenchResult& result) {
 std::string BenchTables(const BenchResult& result) {
   std::string text;
   char line[256];
-  std::snprintf(line, sizeof line, "%-8s %-16s %10s %10s %10s %10s %8s\n", "robot", "method", "median_us", "p99_us",
-                "mean_us", "max_us", "ratio");
+  std::snprintf(line, sizeof line, "%-8s %-16s %10s %10s %10s %10s %8s %10s %10s %8s\n", "robot", "method",
+                "median_us", "p99_us", "mean_us", "max_us", "ratio", "servo_us", "servo_p99", "ratio");
   text += line;
   for (const MethodTiming& m : result.methods) {
-    std::snprintf(line, sizeof line, "%-8s %-16s %10.3f %10.3f %10.3f %10.3f %8.2f\n", m.robot.c_str(), m.label.c_str(),
-                  m.timing.median_us, m.timing.p99_us, m.timing.mean_us, m.timing.max_us, m.ratio_to_dls_lu);
+    std::snprintf(line, sizeof line, "%-8s %-16s %10.3f %10.3f %10.3f %10.3f %8.2f %10.3f %10.3f %8.2f\n",
+                  m.robot.c_str(), m.label.c_str(), m.timing.median_us, m.timing.p99_us, m.timing.mean_us,
+                  m.timing.max_us, m.ratio_to_dls_lu, m.servo.median_us, m.servo.p99_us, m.servo_ratio_to_dls_lu);
     text += line;
   }
+  text += "median..ratio: random states (paper Fig. 3); servo: consecutive control steps (warm start applies)\n";
   if (result.growth.empty()) return text;
   // Growth with n on synthetic chains (README "Performance").
   std::snprintf(line, sizeof line, "\n%-8s %10s %10s %16s %16s %10s\n", "joints", "DLS-LU", "LC3-LU", "LC3-LU-simplex",

@@ -1,4 +1,4 @@
-// lc3sim bench: per-step controller timing like the paper's Fig. 3 (SPEC §7); with --sim,
+// lc3sim bench: per-step controller timing like the paper's Fig. 3; with --sim,
 // the simulation speed per engine and robot.
 #include <CLI/CLI.hpp>
 #include <cstdio>

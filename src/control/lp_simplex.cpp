@@ -18,14 +18,19 @@
 ///   from the phase-1 basis without any big-M weight.
 /// - Robustness: the problem is scaled by powers of two (exact) so that every column
 ///   lies in [0, ~1] and every row's largest entry is ~1, which makes the tolerances
-///   below meaningful for entries from 1e-6 to 1e3. Pricing is exact steepest edge
-///   (cheap here, the whole tableau is at hand); the ratio test is Harris' two-pass test,
-///   which prefers large pivots. T is rebuilt from A every kRefactorInterval pivots and
-///   before accepting a verdict, and the verdict is re-checked on the rebuilt T. Basic
-///   values and reduced costs are recomputed from T every iteration, so they never drift
-///   on their own. A variable that leaves the basis while slightly beyond its bound
-///   (Harris allows that) stays where it is, as if its bound were shifted, so no pivot
-///   makes the other basic values jump. An optimum with shifted bounds, or with basic
+///   below meaningful for entries from 1e-6 to 1e3. Pricing is Devex (approximate
+///   steepest edge: 5.6 pivots per UR10 box LP of `lc3sim bench` against 5.4 with exact
+///   steepest edge, without a pass over T per iteration); the ratio test is Harris'
+///   two-pass test, which prefers large pivots. T is rebuilt from A every
+///   kRefactorInterval pivots and before accepting a verdict, and the verdict is
+///   re-checked on the rebuilt T, unless T is still well-conditioned after few pivots
+///   (TableauTrusted(): then its rounding is far below the tolerances, and the reduced
+///   costs are recomputed from T instead). Basic values are recomputed from T every
+///   iteration, so they never drift on their own; phase-2 reduced costs are updated with
+///   each pivot (d' = d + d_s · the new pivot row, O(cols)) and recomputed from T after
+///   phase 1. A variable that leaves the basis while slightly beyond its bound (Harris
+///   allows that) stays where it is, as if its bound were shifted, so no pivot makes the
+///   other basic values jump. An optimum with shifted bounds, or with basic
 ///   values beyond a bound by more than kPolishTolerance, is polished: nonbasic values
 ///   go back onto their bounds and iterations continue from that basis with the tight
 ///   tolerance. Violations below the rounding error of their own computation
@@ -35,8 +40,12 @@
 ///   and leaving variables are chosen by Bland's smallest-index rule (which cannot
 ///   cycle) until a step makes progress, and for good after kIterationsBeforeBland
 ///   iterations; an iteration cap turns anything else into kFailed.
-/// - Determinism: no state survives between calls and every loop runs in a fixed
-///   order, so the same input gives the same bits.
+/// - Warm start: the basis of the last optimum is kept and tried first (T rebuilt for
+///   the new A); it is taken when primal feasible, which in a control loop, where
+///   consecutive LPs differ little, it nearly always is, and is then usually optimal
+///   after 0–1 pivots. From the slack basis an LC³ box LP needs about 6 pivots.
+/// - Determinism: the basis kept is the only state carried between calls and every
+///   loop runs in a fixed order, so the same sequence of inputs gives the same bits.
 
 #include <algorithm>
 #include <cmath>
@@ -87,8 +96,17 @@ constexpr int kDegenerateStepsBeforeBland = 10;
 /// Iterations of one Iterate() call after which Bland's rule is used throughout (a
 /// 7 × 7 LP usually needs about 6).
 constexpr int kIterationsBeforeBland = 100;
+/// After n warm starts in a row whose basis did not fit, the next 2^n − 1 solves start
+/// cold; n stops growing here (at most 63 skipped).
+constexpr int kWarmStartBackoffLimit = 6;
 /// Pivots between two rebuilds of T from A.
 constexpr int kRefactorInterval = 24;
+/// An optimum found on an updated T is accepted without rebuilding T (see
+/// TableauTrusted()) after at most this many pivots …
+constexpr int kTrustedPivots = 12;
+/// … when every entry of T is below this magnitude: then T's accumulated rounding,
+/// ~kTrustedPivots · 1e2 · ε ≈ 3e-13, stays below kDualTolerance.
+constexpr double kTrustedMagnitude = 1e2;
 /// Final acceptance check, in original units relative to each row's magnitude: a
 /// returned x must violate no row by more than this, otherwise the solve has failed.
 constexpr double kAcceptTolerance = 1e-7;
@@ -122,6 +140,8 @@ class SimplexLpSolver final : public LpSolver {
         basic_value_(rows),
         nonbasic_value_(cols),
         basic_weight_(rows),
+        reduced_cost_(cols),
+        edge_norm_(cols),
         basic_slack_(rows),
         exact_ratio_(rows),
         relaxed_ratio_(rows),
@@ -133,7 +153,10 @@ class SimplexLpSolver final : public LpSolver {
         block_nonbasic_position_(static_cast<std::size_t>(cols)),
         structural_value_(cols),
         saved_structural_value_(cols),
-        residual_(cols) {}
+        residual_(cols),
+        last_basic_variable_(static_cast<std::size_t>(rows)),
+        last_nonbasic_variable_(static_cast<std::size_t>(cols)),
+        last_nonbasic_at_upper_(static_cast<std::size_t>(cols)) {}
 
   LpStatus Solve(const Eigen::Ref<const Eigen::MatrixXd>& A,
                  const Eigen::Ref<const Eigen::VectorXd>& c,
@@ -269,6 +292,7 @@ class SimplexLpSolver final : public LpSolver {
     }
     tableau_ = scaled_A_;  // same size: a copy, no allocation
     block_size_ = 0;       // no basic structural variable: T needs no rebuild
+    MarkTableauFresh();
   }
 
   /// Basic values from T and the nonbasic values; returns whether any basic variable is
@@ -307,22 +331,32 @@ class SimplexLpSolver final : public LpSolver {
     return infeasible;
   }
 
+  /// Reduced costs of the nonbasic variables for the weights basic_weight_: the phase-1
+  /// gradient, or (phase 2) c_N + Tᵀ c_B.
+  void ComputeReducedCosts(bool phase_one) {
+    for (int j = 0; j < cols_; ++j) {
+      const double* column = tableau_.data() + static_cast<std::ptrdiff_t>(j) * rows_;
+      double reduced_cost = phase_one ? 0.0 : cost_(nonbasic_variable_[Index(j)]);
+      for (int i = 0; i < rows_; ++i) reduced_cost += basic_weight_(i) * column[i];
+      reduced_cost_(j) = reduced_cost;
+    }
+  }
+
+  /// Pricing weights: Devex reference weights, reset to 1 (the reference framework is
+  /// the nonbasic set of a freshly built T); Pivot() updates them.
+  void ComputeEdgeNorms() { edge_norm_.setOnes(); }
+
   /// Chooses the entering nonbasic position, or −1 if none improves. Sets *direction to
   /// +1 (increase from lower bound) or −1 (decrease from upper bound).
-  int ChooseEntering(bool phase_one, bool bland, int* direction) const {
+  int ChooseEntering(bool bland, int* direction) const {
     int best_position = -1;
     double best_score = 0.0;
     int best_variable = variables_;
     for (int j = 0; j < cols_; ++j) {
       const int variable = nonbasic_variable_[Index(j)];
       if (!(upper_(variable) > lower_(variable))) continue;  // fixed variables never move
-      const double* column = tableau_.data() + static_cast<std::ptrdiff_t>(j) * rows_;
-      double reduced_cost = phase_one ? 0.0 : cost_(variable);
-      double squared_norm = 1.0;
-      for (int i = 0; i < rows_; ++i) {
-        reduced_cost += basic_weight_(i) * column[i];
-        squared_norm += column[i] * column[i];
-      }
+      const double reduced_cost = reduced_cost_(j);
+      const double squared_norm = edge_norm_(j);
       const bool at_upper = nonbasic_at_upper_[Index(j)] != 0;
       int move = 0;
       if (!at_upper && reduced_cost > kDualTolerance) move = 1;
@@ -375,26 +409,28 @@ class SimplexLpSolver final : public LpSolver {
       const double value = basic_value_(i);
       bool blocks = false;
       if (slope > kZeroSlope) {
+        const double inverse_slope = 1.0 / slope;
         if (phase_one && value < lower_limit_(variable) - basic_slack_(i)) {
-          exact_ratio_(i) = relaxed_ratio_(i) = (lower_(variable) - value) / slope;
+          exact_ratio_(i) = relaxed_ratio_(i) = (lower_(variable) - value) * inverse_slope;
           blocks_at_upper_[Index(i)] = 0;
           blocks = true;
         } else if (std::isfinite(upper_(variable)) &&
                    value <= upper_limit_(variable) + basic_slack_(i)) {
-          exact_ratio_(i) = (upper_(variable) - value) / slope;
-          relaxed_ratio_(i) = (relaxed_upper_(variable) - value) / slope;
+          exact_ratio_(i) = (upper_(variable) - value) * inverse_slope;
+          relaxed_ratio_(i) = (relaxed_upper_(variable) - value) * inverse_slope;
           blocks_at_upper_[Index(i)] = 1;
           blocks = true;
         }
       } else if (slope < -kZeroSlope) {
+        const double inverse_slope = 1.0 / slope;
         if (phase_one && value > upper_limit_(variable) + basic_slack_(i)) {
-          exact_ratio_(i) = relaxed_ratio_(i) = (upper_(variable) - value) / slope;
+          exact_ratio_(i) = relaxed_ratio_(i) = (upper_(variable) - value) * inverse_slope;
           blocks_at_upper_[Index(i)] = 1;
           blocks = true;
         } else if (std::isfinite(lower_(variable)) &&
                    value >= lower_limit_(variable) - basic_slack_(i)) {
-          exact_ratio_(i) = (lower_(variable) - value) / slope;
-          relaxed_ratio_(i) = (relaxed_lower_(variable) - value) / slope;
+          exact_ratio_(i) = (lower_(variable) - value) * inverse_slope;
+          relaxed_ratio_(i) = (relaxed_lower_(variable) - value) * inverse_slope;
           blocks_at_upper_[Index(i)] = 0;
           blocks = true;
         }
@@ -459,6 +495,7 @@ class SimplexLpSolver final : public LpSolver {
     double* data = tableau_.data();
     double* pivot_column = data + static_cast<std::ptrdiff_t>(s) * rows;
     const double inverse_pivot = 1.0 / pivot_column[r];
+    const double entering_weight = edge_norm_(s);
     for (int j = 0; j < cols_; ++j) {
       if (j == s) continue;
       double* column = data + static_cast<std::ptrdiff_t>(j) * rows;
@@ -467,9 +504,17 @@ class SimplexLpSolver final : public LpSolver {
         for (int i = 0; i < rows; ++i) column[i] += pivot_column[i] * row_entry;
       }
       column[r] = row_entry;  // overwrites the pivot row's own (meaningless) update
+      // Devex: the reference weight of j grows with its share of the entering edge
+      edge_norm_(j) = std::max(edge_norm_(j), row_entry * row_entry * entering_weight);
+      // phase 2: d'_j = d_j + d_s T'_rj, exactly what recomputing c_N + Tᵀ c_B gives
+      if (reduced_costs_current_) reduced_cost_(j) += reduced_cost_(s) * row_entry;
     }
     for (int i = 0; i < rows; ++i) pivot_column[i] *= inverse_pivot;
     pivot_column[r] = inverse_pivot;
+    edge_norm_(s) = std::max(1.0, entering_weight * inverse_pivot * inverse_pivot);
+    if (reduced_costs_current_) reduced_cost_(s) *= inverse_pivot;
+    fresh_tableau_ = false;
+    ++pivots_since_build_;
 
     const int leaving = basic_variable_[Index(r)];
     basic_variable_[Index(r)] = nonbasic_variable_[Index(s)];
@@ -483,20 +528,8 @@ class SimplexLpSolver final : public LpSolver {
   /// x_{S_B} = M⁻¹ (r_{R_N} − A[R_N, S_N] x_{S_N}) and r_{R_B} = A[R_B, :] x.
   /// Returns false if M is singular. Keeps M⁻¹ for the final refinement.
   bool Refactor() {
-    // the block: basic positions of structural variables (q), nonbasic positions of rows (t)
-    int k = 0;
-    int nonbasic_rows = 0;
-    for (int i = 0; i < rows_; ++i) {
-      if (IsStructural(basic_variable_[Index(i)])) block_basic_position_[Index(k++)] = i;
-    }
-    for (int j = 0; j < cols_; ++j) {
-      if (!IsStructural(nonbasic_variable_[Index(j)])) {
-        block_nonbasic_position_[Index(nonbasic_rows++)] = j;
-      }
-    }
-    block_size_ = k;
-    if (nonbasic_rows != k) return false;  // cannot happen for a valid basis
-
+    if (!FindBlock()) return false;
+    const int k = block_size_;
     double largest_entry = 0.0;
     for (int t = 0; t < k; ++t) {
       const int row = NonbasicRow(t);
@@ -567,21 +600,42 @@ class SimplexLpSolver final : public LpSolver {
         tableau_(i, j) = entry;
       }
     }
+    MarkTableauFresh();
     return true;
   }
 
-  /// Row index of the t-th nonbasic row activity of the last Refactor().
+  /// The block M of the current basis: basic positions of the structural variables (q)
+  /// and nonbasic positions of the row activities (t). False if their numbers differ
+  /// (cannot happen for a valid basis).
+  bool FindBlock() {
+    int k = 0;
+    int nonbasic_rows = 0;
+    for (int i = 0; i < rows_; ++i) {
+      if (IsStructural(basic_variable_[Index(i)])) block_basic_position_[Index(k++)] = i;
+    }
+    for (int j = 0; j < cols_; ++j) {
+      if (!IsStructural(nonbasic_variable_[Index(j)])) {
+        block_nonbasic_position_[Index(nonbasic_rows++)] = j;
+      }
+    }
+    block_size_ = k;
+    return nonbasic_rows == k;
+  }
+
+  /// Row index of the t-th nonbasic row activity of the last FindBlock().
   int NonbasicRow(int t) const {
     return nonbasic_variable_[Index(block_nonbasic_position_[Index(t)])] - cols_;
   }
-  /// Variable index of the q-th basic structural variable of the last Refactor().
+  /// Variable index of the q-th basic structural variable of the last FindBlock().
   int BasicStructural(int q) const {
     return basic_variable_[Index(block_basic_position_[Index(q)])];
   }
 
   /// Structural values of the current basis, refined once against the equations of the
-  /// nonbasic rows, A[R_N, :] y = r_{R_N}, using M⁻¹ from the last Refactor().
+  /// nonbasic rows, A[R_N, :] y = r_{R_N}, using M⁻¹ as T holds it (T[q-th basic
+  /// structural, t-th nonbasic row] = M⁻¹(q, t)).
   void ExtractStructuralValues() {
+    FindBlock();
     for (int j = 0; j < cols_; ++j) {
       const int variable = nonbasic_variable_[Index(j)];
       if (IsStructural(variable)) structural_value_(variable) = nonbasic_value_(j);
@@ -599,7 +653,10 @@ class SimplexLpSolver final : public LpSolver {
     }
     for (int q = 0; q < k; ++q) {
       double correction = 0.0;
-      for (int t = 0; t < k; ++t) correction += basis_block_inverse_(q, t) * residual_(t);
+      const int position = block_basic_position_[Index(q)];
+      for (int t = 0; t < k; ++t) {
+        correction += tableau_(position, block_nonbasic_position_[Index(t)]) * residual_(t);
+      }
       structural_value_(BasicStructural(q)) += correction;
     }
   }
@@ -607,11 +664,13 @@ class SimplexLpSolver final : public LpSolver {
   /// The whole solve from the slack basis; on kOptimal structural_value_ holds the
   /// scaled optimum.
   LpStatus RunSimplex() {
-    SetStartBasis();
     SetTolerances(kPrimalTolerance, kHarrisRelaxation);
+    if (!RestoreLastBasis()) SetStartBasis();
     bounds_shifted_ = false;
     const LpStatus status = Iterate();
+    has_last_basis_ = status == LpStatus::kOptimal;
     if (status != LpStatus::kOptimal) return status;
+    SaveBasis();
     if (!bounds_shifted_ && BasicValuesWithin(kPolishTolerance)) return status;
 
     // polish: same basis, nonbasic variables back on their exact bounds, tight tolerance;
@@ -622,8 +681,77 @@ class SimplexLpSolver final : public LpSolver {
       nonbasic_value_(j) = nonbasic_at_upper_[Index(j)] ? upper_(variable) : lower_(variable);
     }
     SetTolerances(kPolishTolerance, 0.0);
-    if (Iterate() != LpStatus::kOptimal) structural_value_ = saved_structural_value_;
+    if (Iterate() == LpStatus::kOptimal) {
+      SaveBasis();
+    } else {
+      structural_value_ = saved_structural_value_;
+    }
     return LpStatus::kOptimal;
+  }
+
+  /// Keeps the current (optimal) basis for the next Solve().
+  void SaveBasis() {
+    last_basic_variable_ = basic_variable_;  // same sizes: copies, no allocation
+    last_nonbasic_variable_ = nonbasic_variable_;
+    last_nonbasic_at_upper_ = nonbasic_at_upper_;
+    has_last_basis_ = true;
+  }
+
+  /// Warm start: the last optimal basis, nonbasic variables on the same side where that
+  /// bound is still finite, T rebuilt for the new A. Taken only if it is primal feasible
+  /// for the new bounds (then phase 1 is not needed); otherwise the slack basis is used.
+  /// Rebuilding T costs about as much as two pivots, so after a basis that did not fit,
+  /// the next 1, 3, 7, … 63 solves start cold without trying (consecutive LPs of a servo
+  /// loop fit nearly always; unrelated ones nearly never).
+  bool RestoreLastBasis() {
+    if (!has_last_basis_) return false;
+    if (warm_start_skips_ > 0) {
+      --warm_start_skips_;
+      return false;
+    }
+    if (TryLastBasis()) {
+      warm_start_misses_ = 0;
+      return true;
+    }
+    warm_start_misses_ = std::min(warm_start_misses_ + 1, kWarmStartBackoffLimit);
+    warm_start_skips_ = (1 << warm_start_misses_) - 1;
+    return false;
+  }
+
+  /// The last optimal basis for the current bounds and T; whether it is primal feasible.
+  bool TryLastBasis() {
+    basic_variable_ = last_basic_variable_;
+    nonbasic_variable_ = last_nonbasic_variable_;
+    for (int j = 0; j < cols_; ++j) {
+      const int variable = nonbasic_variable_[Index(j)];
+      const double lower = lower_(variable);
+      const double upper = upper_(variable);
+      bool at_upper = last_nonbasic_at_upper_[Index(j)] != 0;
+      if (at_upper && !std::isfinite(upper)) at_upper = false;
+      if (!at_upper && !std::isfinite(lower)) at_upper = true;
+      if (at_upper && !std::isfinite(upper)) return false;  // free: no bound to sit on
+      nonbasic_at_upper_[Index(j)] = at_upper ? 1 : 0;
+      nonbasic_value_(j) = at_upper ? upper : lower;
+    }
+    if (!Refactor()) return false;
+    return !ComputeBasicValuesAndWeights();
+  }
+
+  /// T was just built from A: no pivots, no growth.
+  void MarkTableauFresh() {
+    fresh_tableau_ = true;
+    pivots_since_build_ = 0;
+  }
+
+  /// Whether a phase-2 verdict on the updated T can be accepted without rebuilding T:
+  /// after few pivots, with entries that stayed moderate, T's rounding error (about
+  /// ε · pivots · largest entry) is far below the dual tolerance.
+  bool TableauTrusted() const {
+    if (pivots_since_build_ > kTrustedPivots) return false;
+    const double* data = tableau_.data();
+    double largest = 0.0;
+    for (int e = 0; e < rows_ * cols_; ++e) largest = std::max(largest, std::fabs(data[e]));
+    return largest <= kTrustedMagnitude;
   }
 
   /// Whether every basic value last computed lies within `tolerance` · max(1, |bound|)
@@ -642,27 +770,40 @@ class SimplexLpSolver final : public LpSolver {
   }
 
   /// Simplex iterations from the current basis with the current tolerances, until a
-  /// verdict confirmed on a freshly built T or the iteration cap.
+  /// verdict (confirmed on a freshly built T unless TableauTrusted()) or the iteration cap.
   LpStatus Iterate() {
-    bool fresh_tableau = true;  // T was built from A since the last pivot
-    bool restarted = false;     // a singular basis already forced one restart
-    bool bland_only = false;    // after a restart, Bland's rule throughout
+    bool restarted = false;   // a singular basis already forced one restart
+    bool bland_only = false;  // after a restart, Bland's rule throughout
     int degenerate_steps = 0;
-    int pivots_since_refactor = 0;
     const int max_iterations = MaxIterations(rows_, cols_);
+    ComputeEdgeNorms();
+    reduced_costs_current_ = false;
 
     for (int iteration = 0; iteration < max_iterations; ++iteration) {
       const bool phase_one = ComputeBasicValuesAndWeights();
+      if (phase_one || !reduced_costs_current_) {
+        ComputeReducedCosts(phase_one);
+        reduced_costs_current_ = !phase_one;
+      }
       // Bland's rule after a run of degenerate steps, and for good once the iterations
       // run long (a cycle through phase 1 and phase 2 need not look degenerate)
       const bool bland = bland_only || degenerate_steps >= kDegenerateStepsBeforeBland ||
                          iteration >= kIterationsBeforeBland;
       int direction = 0;
-      const int entering = ChooseEntering(phase_one, bland, &direction);
+      int entering = ChooseEntering(bland, &direction);
+      if (entering < 0 && !fresh_tableau_ && !phase_one && TableauTrusted()) {
+        // an optimum by updated reduced costs on a well-conditioned T: recompute them
+        ComputeReducedCosts(false);
+        entering = ChooseEntering(bland, &direction);
+        if (entering < 0) {
+          ExtractStructuralValues();
+          return LpStatus::kOptimal;
+        }
+      }
 
-      bool rebuild = pivots_since_refactor >= kRefactorInterval;
+      bool rebuild = pivots_since_build_ >= kRefactorInterval;
       if (entering < 0) {
-        if (fresh_tableau) {
+        if (fresh_tableau_) {
           if (phase_one) return LpStatus::kInfeasible;
           ExtractStructuralValues();
           return LpStatus::kOptimal;
@@ -671,26 +812,7 @@ class SimplexLpSolver final : public LpSolver {
       } else {
         const Step step = RatioTest(entering, direction, phase_one, bland);
         if (step.leaving_position == Step::kUnbounded) return LpStatus::kFailed;
-        if (step.leaving_position == Step::kBoundFlip) {
-          // the entering variable moves to its other bound, the basis is unchanged
-          const int variable = nonbasic_variable_[Index(entering)];
-          const bool to_upper = direction > 0;
-          nonbasic_at_upper_[Index(entering)] = to_upper ? 1 : 0;
-          nonbasic_value_(entering) = to_upper ? upper_(variable) : lower_(variable);
-        } else {
-          // A leaving variable already beyond its bound (within tolerance: Harris lets
-          // that happen) leaves where it is, as if its bound were shifted there. Snapping
-          // it onto the bound would move every basic variable by violation / pivot,
-          // which with a small pivot can undo phase 1 and cycle between the phases.
-          const int r = step.leaving_position;
-          const int leaving = basic_variable_[Index(r)];
-          const double bound = step.leaves_at_upper ? upper_(leaving) : lower_(leaving);
-          const bool beyond = exact_ratio_(r) < 0.0;
-          bounds_shifted_ = bounds_shifted_ || beyond;
-          Pivot(r, entering, step.leaves_at_upper, beyond ? basic_value_(r) : bound);
-          ++pivots_since_refactor;
-          fresh_tableau = false;
-        }
+        TakeStep(step, entering, direction);
         degenerate_steps = step.length <= kDegenerateStep ? degenerate_steps + 1 : 0;
       }
 
@@ -702,11 +824,33 @@ class SimplexLpSolver final : public LpSolver {
           bland_only = true;
           SetStartBasis();
         }
-        pivots_since_refactor = 0;
-        fresh_tableau = true;
+        ComputeEdgeNorms();
+        reduced_costs_current_ = false;
       }
     }
     return LpStatus::kFailed;  // iteration limit
+  }
+
+  /// Moves the entering variable along its edge: to its other bound (a bound flip, the
+  /// basis stays) or until the leaving variable of the ratio test reaches its bound.
+  void TakeStep(const Step& step, int entering, int direction) {
+    if (step.leaving_position == Step::kBoundFlip) {
+      const int variable = nonbasic_variable_[Index(entering)];
+      const bool to_upper = direction > 0;
+      nonbasic_at_upper_[Index(entering)] = to_upper ? 1 : 0;
+      nonbasic_value_(entering) = to_upper ? upper_(variable) : lower_(variable);
+      return;
+    }
+    // A leaving variable already beyond its bound (within tolerance: Harris lets that
+    // happen) leaves where it is, as if its bound were shifted there. Snapping it onto
+    // the bound would move every basic variable by violation / pivot, which with a small
+    // pivot can undo phase 1 and cycle between the phases.
+    const int r = step.leaving_position;
+    const int leaving = basic_variable_[Index(r)];
+    const double bound = step.leaves_at_upper ? upper_(leaving) : lower_(leaving);
+    const bool beyond = exact_ratio_(r) < 0.0;
+    bounds_shifted_ = bounds_shifted_ || beyond;
+    Pivot(r, entering, step.leaves_at_upper, beyond ? basic_value_(r) : bound);
   }
 
   /// Whether x (original units) meets every row within kAcceptTolerance of the row's
@@ -754,6 +898,11 @@ class SimplexLpSolver final : public LpSolver {
   Eigen::VectorXd basic_value_;            ///< (rows) scaled values of the basic variables
   Eigen::VectorXd nonbasic_value_;         ///< (cols) scaled values of the nonbasic variables
   Eigen::VectorXd basic_weight_;           ///< (rows) pricing weight of each basic variable
+  Eigen::VectorXd reduced_cost_;           ///< (cols) reduced cost of each nonbasic variable
+  Eigen::VectorXd edge_norm_;              ///< (cols) 1 + Σ_i T_ij², steepest-edge pricing
+  bool reduced_costs_current_ = false;     ///< reduced_cost_ holds phase-2 costs of this T
+  bool fresh_tableau_ = false;              ///< T was built from A since the last pivot
+  int pivots_since_build_ = 0;             ///< pivots since T was built from A
   Eigen::VectorXd basic_slack_;            ///< (rows) rounding slack of each basic value
   Eigen::VectorXd exact_ratio_;            ///< (rows) ratio test: step to each breakpoint
   Eigen::VectorXd relaxed_ratio_;          ///< (rows) ratio test: step to the relaxed bound
@@ -768,6 +917,12 @@ class SimplexLpSolver final : public LpSolver {
   Eigen::VectorXd saved_structural_value_;    ///< (cols) optimum before polishing
   bool bounds_shifted_ = false;  ///< a variable left the basis slightly beyond its bound
   Eigen::VectorXd residual_;     ///< (cols) refinement residual
+  bool has_last_basis_ = false;  ///< the last Solve() was optimal; its basis is kept
+  int warm_start_misses_ = 0;    ///< warm starts in a row whose basis did not fit
+  int warm_start_skips_ = 0;     ///< solves left to start cold without trying
+  std::vector<int> last_basic_variable_;      ///< (rows) basis of the last optimum
+  std::vector<int> last_nonbasic_variable_;   ///< (cols)
+  std::vector<char> last_nonbasic_at_upper_;  ///< (cols)
 };
 
 }  // namespace

@@ -1,4 +1,4 @@
-// The Bullet engine (SPEC §3): fixed-base btMultiBodys stepped directly, without a
+// The Bullet engine: fixed-base btMultiBodys stepped directly, without a
 // btMultiBodyDynamicsWorld: the robots never touch anything, so the world's broadphase,
 // collision detection and simulation islands would only cost time. Each robot's root body
 // is fixed, so every subtree hanging off it through a moving joint is its own fixed-base

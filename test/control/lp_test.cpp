@@ -859,21 +859,82 @@ TEST(LpTest, SimplexStaysFeasibleOnIllPosedLpsWithWildMagnitudes) {
       count, optimal, failures, worst_violation, objectives_differ);
 }
 
-TEST(LpTest, SimplexGivesTheSameBitsForTheSameInput) {
+// The simplex starts from the basis of its last optimum when that basis fits the new LP
+// (lp.h), so its bits depend on the sequence of LPs it was given, and only on that.
+TEST(LpTest, SimplexGivesTheSameBitsForTheSameSequenceOfInputs) {
   std::mt19937_64 rng(7);
-  auto used = MakeLpSolver(LpBackend::kSimplex, 7, 7);
+  auto first_solver = MakeLpSolver(LpBackend::kSimplex, 7, 7);
+  auto second_solver = MakeLpSolver(LpBackend::kSimplex, 7, 7);
   for (int n = 0; n < 200; ++n) {
     const Lp lp = RandomLc3Lp(rng);
     if (lp.A.rows() != 7) continue;
-    auto fresh = MakeLpSolver(LpBackend::kSimplex, 7, 7);
-    const Answer first = SolveWith(*used, lp);
-    const Answer second = SolveWith(*fresh, lp);
+    const Answer first = SolveWith(*first_solver, lp);
+    const Answer second = SolveWith(*second_solver, lp);
     ASSERT_EQ(first.status, second.status);
     for (int j = 0; j < 7; ++j) {
       ASSERT_EQ(std::memcmp(&first.x(j), &second.x(j), sizeof(double)), 0) << "LP " << n;
     }
     ASSERT_EQ(std::memcmp(&first.objective, &second.objective, sizeof(double)), 0);
   }
+}
+
+/// `lp` with every entry of A, c and the finite bounds moved by a relative `step`
+/// (servo-like: the next control step's LP), and now and then a row bound made infinite
+/// or finite again, so a warm basis can lose the bound it sat on.
+Lp Perturbed(std::mt19937_64& rng, const Lp& lp, double step) {
+  Lp next = lp;
+  auto nudge = [&](double value) { return value * (1.0 + step * Uniform(rng, -1.0, 1.0)); };
+  for (int i = 0; i < next.A.rows(); ++i) {
+    for (int j = 0; j < next.A.cols(); ++j) next.A(i, j) = nudge(next.A(i, j));
+    if (std::isfinite(next.row_lower(i))) next.row_lower(i) = nudge(next.row_lower(i));
+    if (std::isfinite(next.row_upper(i))) next.row_upper(i) = nudge(next.row_upper(i));
+    if (Chance(rng, 0.01)) {
+      next.row_upper(i) = kInfinity;  // the bound disappears
+    } else if (Chance(rng, 0.02) && !std::isfinite(next.row_upper(i))) {
+      next.row_upper(i) = std::max(next.row_lower(i), 0.0) + next.A.row(i).cwiseAbs().dot(next.x_upper);
+    }
+    if (next.row_lower(i) > next.row_upper(i)) std::swap(next.row_lower(i), next.row_upper(i));
+  }
+  for (int j = 0; j < next.A.cols(); ++j) {
+    next.c(j) = nudge(next.c(j));
+    next.x_upper(j) = std::abs(nudge(next.x_upper(j)));
+  }
+  return next;
+}
+
+TEST(LpTest, WarmStartedSimplexFindsTheOptimumOfAColdStartedOne) {
+  // sequences of slowly changing LC³ LPs, as in a servo loop (the warm start's case), and
+  // unrelated LPs in a row: the solver that carries its basis from LP to LP must reach
+  // the same verdict and objective as a fresh one
+  std::mt19937_64 rng(0x3a4);
+  auto warm6 = MakeLpSolver(LpBackend::kSimplex, 6, 7);
+  auto warm7 = MakeLpSolver(LpBackend::kSimplex, 7, 7);
+  int compared = 0, optimal = 0, infeasible = 0;
+  double worst = 0.0;
+  for (int sequence = 0; sequence < 60; ++sequence) {
+    Lp lp = RandomLc3Lp(rng);
+    const double step = sequence % 3 == 0 ? 1.0 : std::pow(10.0, Uniform(rng, -5.0, -2.0));
+    for (int k = 0; k < 100; ++k) {
+      if (k > 0) lp = step < 1.0 ? Perturbed(rng, lp, step) : RandomLc3Lp(rng);
+      LpSolver& warm = lp.A.rows() == 6 ? *warm6 : *warm7;
+      auto cold = MakeLpSolver(LpBackend::kSimplex, static_cast<int>(lp.A.rows()), 7);
+      const Answer answer = SolveWith(warm, lp);
+      const Answer reference = SolveWith(*cold, lp);
+      ASSERT_EQ(answer.status, reference.status) << "sequence " << sequence << ", LP " << k << "\n" << Describe(lp);
+      ++compared;
+      if (answer.status == LpStatus::kInfeasible) ++infeasible;
+      if (answer.status != LpStatus::kOptimal) continue;
+      ++optimal;
+      const double difference = RelativeDifference(answer.objective, reference.objective);
+      worst = std::max(worst, difference);
+      ASSERT_LE(difference, kObjectiveTolerance) << "sequence " << sequence << ", LP " << k << "\n" << Describe(lp);
+      ASSERT_LE(ScaledViolation(lp, answer.x), kFeasibilityTolerance) << "sequence " << sequence << ", LP " << k;
+    }
+  }
+  EXPECT_GT(optimal, compared / 2);
+  EXPECT_GT(infeasible, 0);
+  std::printf("warm start: %d LPs in sequences, %d optimal, %d infeasible, worst relative objective "
+              "difference to a cold start %.3g\n", compared, optimal, infeasible, worst);
 }
 
 // ---------------------------------------------------------------------------------------

@@ -1,10 +1,12 @@
 #pragma once
 /// \file
-/// Per-step controller timing like the paper's Fig. 3 (SPEC §7): DLS-LU, DLS-SVD, LC³-LU
-/// and LC³-SVD (paper LC³ on lp_solve, as the paper), the same LP on the project's
-/// simplex, and robust LC³, for UR10 and a Baxter arm on seeded random servo states; and
-/// the growth of the step cost over synthetic chains of 6 to 48 joints. Used by
-/// `lc3sim bench` and `lc3sim report`.
+/// Per-step controller timing like the paper's Fig. 3 (README "Performance"): DLS-LU,
+/// DLS-SVD, LC³-LU and LC³-SVD (paper LC³ on lp_solve, as the paper), the same LP on the
+/// project's simplex, and robust LC³, for UR10 and a Baxter arm on seeded random servo
+/// states, each unrelated to the one before (Fig. 3); the same on a servo sequence,
+/// consecutive control steps as `lc3sim run` gives them, where the simplex's warm start
+/// applies; and the growth of the step cost over synthetic chains of 6 to 48 joints.
+/// Used by `lc3sim bench` and `lc3sim report`.
 
 #include <string>
 #include <vector>
@@ -16,6 +18,9 @@ struct BenchOptions {
   int states = 256;        ///< seeded random states cycled through
   unsigned seed = 1;
   bool growth = true;      ///< also time the synthetic chains
+  bool servo = true;       ///< also time the servo sequence
+  int servo_segments = 8;  ///< servo sequence: runs from the first random states …
+  int servo_steps = 256;   ///< … of this many consecutive control steps each
 };
 
 /// Wall time of one controller step [µs].
@@ -28,8 +33,10 @@ struct MethodTiming {
   int dof = 0;
   std::string method;  ///< "dls_lu", "dls_svd", "lc3_lu", "lc3_svd", "lc3_lu_simplex", …
   std::string label;   ///< "DLS-LU", …
-  Timing timing;
+  Timing timing;                 ///< on the random states
   double ratio_to_dls_lu = 0.0;  ///< median / the robot's DLS-LU median
+  Timing servo;                  ///< on the servo sequence (zero when not timed)
+  double servo_ratio_to_dls_lu = 0.0;  ///< servo median / the robot's DLS-LU servo median
 };
 
 struct GrowthTiming {
@@ -50,7 +57,7 @@ BenchResult RunBench(const BenchOptions& options);
 /// The method of `robot` named `method`; throws std::out_of_range when it was not timed.
 const MethodTiming& Find(const BenchResult& result, const std::string& robot, const std::string& method);
 
-/// SPEC §7's JSON: {"robots": {"ur10": {"dls_lu": {"median_us": …}, …}, …}, "growth": …}.
+/// The JSON of `lc3sim bench`: {"robots": {"ur10": {"dls_lu": {"median_us": …}, …}, …}, "growth": …}.
 std::string BenchJson(const BenchResult& result);
 
 /// The printed tables: one row per robot and method, then the growth table.

@@ -6,9 +6,10 @@
 ///     subject to  row_lower ≤ A x ≤ row_upper      (rows × cols, two-sided rows)
 ///                 0 ≤ x ≤ x_upper
 ///
-/// Two backends implement it: lp_solve (the reference, SPEC §2.4) and a dense
+/// Two backends implement it: lp_solve (the reference, as the paper solves it) and a dense
 /// bounded-variable simplex written for this size (a handful of columns, 2n rows).
-/// A solver is sized once at construction; Solve() only updates coefficients.
+/// A solver is sized once at construction; Solve() only updates coefficients. The
+/// simplex warm-starts from its last optimal basis (see Solve()).
 /// No public header exposes lp_solve types.
 ///
 /// Bounds: row_lower may be −∞ and row_upper +∞ (one-sided or free rows);
@@ -60,8 +61,17 @@ class LpSolver {
   /// A (rows × cols), c (cols), row_lower/row_upper (rows), x_upper (cols, ≥ 0).
   /// Writes the optimum to x (cols) and its objective cᵀx to *objective (if non-null;
   /// 0 unless kOptimal). When the optimum is not unique, any optimal vertex is returned.
-  /// Each call is independent of earlier calls (no warm start), so the same input
-  /// always gives the same output.
+  ///
+  /// Warm start (kSimplex): a solve starts from the basis of the last optimal solve when
+  /// that basis is primal feasible for the new LP (consecutive LPs of a control loop
+  /// nearly always), otherwise from the slack basis (after a basis that did not fit, the
+  /// next 1, 3, 7, … 63 solves start cold without trying). The verdict and the optimal
+  /// objective do not depend on the start (up to rounding), but x may: where the
+  /// optimum is not unique the optimal vertex reached can differ, and otherwise x can
+  /// differ in the last bits. So the output depends on the inputs of every earlier call;
+  /// the same sequence of inputs, to a solver made afresh, always gives the same outputs,
+  /// bit for bit. kLpSolve starts every solve from the slack basis: its output depends
+  /// on the current input only.
   /// Never throws; must not allocate on the heap for the kSimplex backend.
   virtual LpStatus Solve(const Eigen::Ref<const Eigen::MatrixXd>& A,
                          const Eigen::Ref<const Eigen::VectorXd>& c,

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The simulation engines (SPEC §3, §10): a world of fixed-base robots driven by joint
+/// The simulation engines (README "Scenarios", sim.engine): a world of fixed-base robots driven by joint
 /// velocity commands, one step of Δt per control period.
 ///
 ///   - kBullet: Bullet multibodies (double precision), gravity on, one velocity motor per
@@ -21,7 +21,7 @@
 ///   - kKinematic: exact integration of the command, q ← q + q̇_u Δt, q̇ ← q̇_u; gravity
 ///     and masses are ignored (the paper's own kinematic simulations).
 ///
-/// Model/data split (STYLE §2): AddRobot() builds and sizes everything; Step() only
+/// Model and data: AddRobot() builds and sizes everything; Step() only
 /// writes motor targets and advances the world, and never allocates.
 ///
 /// Vectors of joint values are indexed like RobotModel::joints(); entries of fixed joints
@@ -35,7 +35,7 @@
 
 namespace lc3sim::sim {
 
-/// Which engine integrates the world (SPEC §10).
+/// Which engine integrates the world.
 enum class EngineKind { kBullet, kKinematic };
 
 /// "bullet" / "kinematic".
