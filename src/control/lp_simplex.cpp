@@ -46,6 +46,9 @@
 ///   after 0–1 pivots. From the slack basis an LC³ box LP needs about 6 pivots.
 /// - Determinism: the basis kept is the only state carried between calls and every
 ///   loop runs in a fixed order, so the same sequence of inputs gives the same bits.
+/// - Speed: the LC³ shapes (6 or 7 rows; 7 or 2 columns) are compiled with their sizes
+///   fixed, so the loops over rows and columns unroll (a third faster); any other size
+///   runs the same code with run-time sizes.
 
 #include <algorithm>
 #include <cmath>
@@ -115,8 +118,26 @@ constexpr double kAcceptTolerance = 1e-7;
 /// needs (a 7 × 7 LP takes about 6).
 int MaxIterations(int rows, int cols) { return 1000 + 50 * (rows + cols); }
 
-/// Dense bounded-variable primal simplex; see the file comment.
+/// A size known at compile time (N > 0) or at run time (N = Eigen::Dynamic), used as an
+/// int: with N fixed, every loop over it has a constant bound the compiler unrolls.
+template <int N>
+struct Size {
+  constexpr explicit Size(int /*n*/) {}
+  constexpr operator int() const { return N; }
+};
+template <>
+struct Size<Eigen::Dynamic> {
+  explicit Size(int n) : n_(n) {}
+  operator int() const { return n_; }
+  int n_;
+};
+
+/// Dense bounded-variable primal simplex; see the file comment. kRows and kCols are the
+/// LP's size when fixed at compile time, Eigen::Dynamic otherwise.
+template <int kRows, int kCols>
 class SimplexLpSolver final : public LpSolver {
+  static constexpr int kVariables = kRows > 0 && kCols > 0 ? kRows + kCols : Eigen::Dynamic;
+
  public:
   SimplexLpSolver(int rows, int cols)
       : rows_(rows),
@@ -126,13 +147,13 @@ class SimplexLpSolver final : public LpSolver {
         row_scale_(rows),
         row_scale_inverse_(rows),
         column_scale_(cols),
-        lower_(variables_),
-        upper_(variables_),
-        cost_(variables_),
-        lower_limit_(variables_),
-        upper_limit_(variables_),
-        relaxed_lower_(variables_),
-        relaxed_upper_(variables_),
+        lower_(rows + cols),
+        upper_(rows + cols),
+        cost_(rows + cols),
+        lower_limit_(rows + cols),
+        upper_limit_(rows + cols),
+        relaxed_lower_(rows + cols),
+        relaxed_upper_(rows + cols),
         tableau_(rows, cols),
         basic_variable_(static_cast<std::size_t>(rows)),
         nonbasic_variable_(static_cast<std::size_t>(cols)),
@@ -877,9 +898,9 @@ class SimplexLpSolver final : public LpSolver {
     return true;
   }
 
-  int rows_;
-  int cols_;
-  int variables_;                          ///< rows + cols
+  Size<kRows> rows_;
+  Size<kCols> cols_;
+  Size<kVariables> variables_;             ///< rows + cols
   Eigen::MatrixXd scaled_A_;               ///< (rows × cols) A_ij · column_scale_j / row_scale_i
   Eigen::VectorXd row_scale_;              ///< (rows) power-of-two row factors
   Eigen::VectorXd row_scale_inverse_;      ///< (rows) their reciprocals (also powers of two)
@@ -928,7 +949,12 @@ class SimplexLpSolver final : public LpSolver {
 }  // namespace
 
 std::unique_ptr<LpSolver> MakeSimplexBackend(int rows, int cols) {
-  return std::make_unique<SimplexLpSolver>(rows, cols);
+  // the LC³ shapes: 6 or 7 joints, the box (7) or direction (2) objective
+  if (rows == 6 && cols == 7) return std::make_unique<SimplexLpSolver<6, 7>>(rows, cols);
+  if (rows == 7 && cols == 7) return std::make_unique<SimplexLpSolver<7, 7>>(rows, cols);
+  if (rows == 6 && cols == 2) return std::make_unique<SimplexLpSolver<6, 2>>(rows, cols);
+  if (rows == 7 && cols == 2) return std::make_unique<SimplexLpSolver<7, 2>>(rows, cols);
+  return std::make_unique<SimplexLpSolver<Eigen::Dynamic, Eigen::Dynamic>>(rows, cols);
 }
 
 }  // namespace lc3sim::control::internal
