@@ -15,7 +15,8 @@
 // solved on its own, so a robot's motion does not depend, not even in the last bit, on the
 // other robots in the world.
 #include <BulletDynamics/Featherstone/btMultiBody.h>
-#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <BulletCollision/CollisionDispatch/btCollisionObject.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyMLCPConstraintSolver.h>
 #include <BulletDynamics/MLCPSolvers/btDantzigLCP.h>
 #include <BulletDynamics/MLCPSolvers/btMLCPSolverInterface.h>
@@ -103,6 +104,60 @@ class DantzigMlcpSolver final : public btMLCPSolverInterface {
   btDantzigScratchMemory scratch_;
 };
 
+// Bullet's btMultiBodyJointMotor in velocity mode (kp = 0, kd = 1), but one-sided.
+// Bullet's motor names its multibody twice, as body A (Jacobian: 1 at the joint) and as
+// body B (Jacobian: all zeros), and spends an articulated-body pass per motor row on each,
+// although B's response is exactly zero; rows build about half of a step. This motor
+// leaves B to the solver's fixed body, whose terms are exactly zero too, so the LCP, its
+// solution and the step are the same to the last bit (test/sim/bullet_engine_test.cpp,
+// test/sim/shipped_batch_trace_test.cpp), at half the cost of building the rows.
+class JointVelocityMotor final : public btMultiBodyConstraint {
+ public:
+  JointVelocityMotor(btMultiBody* body, int link, btScalar max_impulse)
+      : btMultiBodyConstraint(body, nullptr, link, -1, /*numRows=*/1, /*isUnilateral=*/true,
+                              MULTIBODY_CONSTRAINT_1DOF_JOINT_MOTOR) {
+    m_maxAppliedImpulse = max_impulse;
+    finalizeMultiDof();
+  }
+
+  void setVelocityTarget(btScalar velocity) { desired_velocity_ = velocity; }
+
+  void finalizeMultiDof() override {
+    allocateJacobiansMultiDof();  // zero-filled
+    jacobianA(0)[6 + m_bodyA->getLink(m_linkA).m_dofOffset] = 1;
+    m_numDofsFinalized = m_jacSizeBoth;
+  }
+
+  int getIslandIdA() const override { return -1; }  // no islands: the engine has no world
+  int getIslandIdB() const override { return -1; }
+  void debugDraw(btIDebugDraw*) override {}
+
+  void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
+                            const btContactSolverInfo& info) override {
+    if (m_maxAppliedImpulse == 0) return;
+    btMultiBodySolverConstraint& row = rows.expandNonInitializing();
+    row.m_solverBodyIdA = data.m_fixedBodyId;  // unused: A is the multibody
+    row.m_solverBodyIdB = data.m_fixedBodyId;
+    // the target velocity as btMultiBodyJointMotor computes it: q̇ + kd (q̇_target − q̇)
+    const btScalar velocity = m_bodyA->getJointVelMultiDof(m_linkA)[0];
+    const btScalar target = velocity + (desired_velocity_ - velocity);
+    const btVector3 zero(0, 0, 0);
+    fillMultiBodyConstraint(row, data, jacobianA(0), nullptr, zero, zero, zero, zero,
+                            /*posError=*/0, info, -m_maxAppliedImpulse, m_maxAppliedImpulse,
+                            /*angConstraint=*/false, /*relaxation=*/1, /*isFriction=*/false, target);
+    row.m_orgConstraint = this;
+    row.m_orgDofIndex = 0;
+    // no joint force feedback is read, so the reaction's world axis is left out
+    row.m_contactNormal1.setZero();
+    row.m_contactNormal2.setZero();
+    row.m_relpos1CrossNormal.setZero();
+    row.m_relpos2CrossNormal.setZero();
+  }
+
+ private:
+  btScalar desired_velocity_ = 0;  // [rad/s] or [m/s]
+};
+
 // Where a moving body of a robot lives in Bullet: link `link` of multibody `subtree`.
 struct BulletLink {
   int subtree = -1;  // -1: the root body (or a fixed joint)
@@ -113,7 +168,7 @@ struct BulletLink {
 // one moving child of the robot's root body, with that child's motors.
 struct Subtree {
   std::unique_ptr<btMultiBody> body;
-  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;  // per Bullet link
+  std::vector<std::unique_ptr<JointVelocityMotor>> motors;  // per Bullet link
 };
 
 class BulletEngine final : public PhysicsEngine {
@@ -215,7 +270,9 @@ class BulletEngine final : public PhysicsEngine {
       body.clearForcesAndTorques();
     }
     if (!robot.motors.empty()) {
-      solver_.solveMultiBodyGroup(nullptr, 0, nullptr, 0, nullptr, 0, robot.motors.data(),
+      // the fixed collision object gives the solver its fixed body, the motors' side B
+      btCollisionObject* fixed = &fixed_body_;
+      solver_.solveMultiBodyGroup(&fixed, 1, nullptr, 0, nullptr, 0, robot.motors.data(),
                                   static_cast<int>(robot.motors.size()), solver_info_, nullptr, nullptr);
     }
     for (Subtree& subtree : robot.subtrees) {
@@ -258,6 +315,7 @@ class BulletEngine final : public PhysicsEngine {
   DantzigMlcpSolver dantzig_;
   // shared by every robot: Step() solves one robot's motors at a time
   btMultiBodyMLCPConstraintSolver solver_;
+  btCollisionObject fixed_body_;  // static: becomes the solver's fixed body
   btAlignedObjectArray<btScalar> scratch_r_;  // articulated-body pass scratch, sized once
   btAlignedObjectArray<btVector3> scratch_v_;
   btAlignedObjectArray<btMatrix3x3> scratch_m_;
@@ -351,8 +409,8 @@ int BulletEngine::AddRobot(const kinematics::RobotModel& model, const Eigen::Iso
     robot.link_of_joint[j] = where;
     Subtree& subtree = robot.subtrees[where.subtree];
     const double effort = std::isfinite(joints[j].effort) ? joints[j].effort : kUnlimitedEffort;
-    subtree.motors[where.link] = std::make_unique<btMultiBodyJointMotor>(
-        subtree.body.get(), where.link, /*desiredVelocity=*/0.0, effort * options_.dt);
+    subtree.motors[where.link] =
+        std::make_unique<JointVelocityMotor>(subtree.body.get(), where.link, effort * options_.dt);
   }
   // The solver's row order is the order btMultiBodyDynamicsWorld handed a one-robot
   // island's motors over in: joint order after its (unstable) sort by island. Pivoting
