@@ -1,5 +1,5 @@
 lc3sim_test(sim_test
-  SOURCES body_tree_test.cpp bullet_engine_test.cpp kinematic_engine_test.cpp
+  SOURCES body_tree_test.cpp bullet_engine_test.cpp kinematic_engine_test.cpp engine_reference_test.cpp
           ../support/allocation_counter.cpp
   DEPENDS lc3sim::sim)
 
