@@ -7,18 +7,20 @@ packages=(
   build-essential cmake pkg-config
   libbullet-dev libbullet-extras-dev   # physics: btMultiBody (double precision build)
   libeigen3-dev                        # linear algebra
-  liblpsolve55-dev                     # reference LP solver (SPEC 2.4)
-  liburdfdom-dev liburdfdom-headers-dev  # URDF parsing
+  liblpsolve55-dev                     # lp_solve, the paper's LP solver (lc3sim::lpsolve)
+  liburdfdom-dev liburdfdom-headers-dev  # URDF parsing (lc3sim::urdf)
+  libtinyxml-dev                       # URDF line numbers for errors (lc3sim::urdf)
   libyaml-cpp-dev                      # scenario files
-  libassimp-dev                        # mesh loading for figures
-  libosmesa6-dev                       # offscreen OpenGL
-  libcairo2-dev fonts-dejavu-core      # plots with real text
-  libpng-dev                           # PNG writing
-  libgtest-dev libbenchmark-dev        # tests and benchmarks
+  libassimp-dev                        # figures: mesh loading
+  libosmesa6-dev                       # figures: offscreen OpenGL
+  libcairo2-dev fonts-dejavu-core      # figures: plots with real text
+  libpng-dev                           # figures: PNG writing
+  libgtest-dev                         # tests
   libcli11-dev nlohmann-json3-dev      # command line and JSON
 )
 
-# Extra packages for optional jobs (scripts/fuzz.sh adds clang and its fuzzer runtime).
+# Extra packages for optional jobs (scripts/fuzz.sh adds clang and its fuzzer runtime,
+# scripts/scaleout_test.sh GNU parallel, munge and Slurm).
 read -r -a extra <<< "${EXTRA_PACKAGES:-}"
 packages+=("${extra[@]}")
 
@@ -39,7 +41,19 @@ if [ "$(id -u)" -ne 0 ]; then
   command -v sudo >/dev/null || { echo "setup: need root or sudo to install: ${missing[*]}" >&2; exit 2; }
   sudo_cmd=(sudo)
 fi
+# No package may start its service while it is installed (munge and the Slurm daemons
+# would, on a machine with an init system; in a container their postinst can hang or
+# fail): a policy-rc.d that denies every start, for the install only. A machine that has
+# its own keeps it; ours carries a marker, so one left by an interrupted run is ours too.
+policy=/usr/sbin/policy-rc.d marker="# lc3sim setup.sh: no service starts during the install"
+if [ ! -e "$policy" ] || grep -qxF "$marker" "$policy"; then
+  trap '"${sudo_cmd[@]}" rm -f "$policy"' EXIT
+  printf '#!/bin/sh\n%s\nexit 101\n' "$marker" | "${sudo_cmd[@]}" tee "$policy" >/dev/null
+  "${sudo_cmd[@]}" chmod 755 "$policy"
+fi
+
 echo "setup: installing ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-"${sudo_cmd[@]}" apt-get update -q
-"${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+# env, not export: sudo drops the caller's environment.
+apt=("${sudo_cmd[@]}" env DEBIAN_FRONTEND=noninteractive apt-get)
+"${apt[@]}" update -q
+"${apt[@]}" install -y -q --no-install-recommends "${missing[@]}"

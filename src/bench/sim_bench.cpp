@@ -87,10 +87,10 @@ void TimePhysicsSteps(const scenario::RunSpec& run, const runner::RunRecord& rec
                       std::vector<double>& samples) {
   const scenario::Scenario& s = run.scenario;
   sim::EngineOptions options;
-  options.kind = s.sim.engine == scenario::Engine::kBullet ? sim::EngineKind::kBullet : sim::EngineKind::kKinematic;
+  options.kind = s.sim.engine;
   options.dt = s.sim.dt;
   std::unique_ptr<sim::PhysicsEngine> engine = sim::MakePhysicsEngine(options);
-  const kinematics::RobotModel model = kinematics::LoadUrdf(scenario::ResolveUrdfPath(s.robots.front().model));
+  const kinematics::RobotModel& model = *s.robots.front().robot_model;  // loaded once by the scenario
   const int robot = engine->AddRobot(model, s.robots.front().X_W_root);
   const size_t joints = model.joints().size();
   std::vector<double> q(joints, 0.0), dq(joints, 0.0), command(joints, 0.0);

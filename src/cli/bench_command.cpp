@@ -8,8 +8,7 @@
 #include "lc3sim/bench/bench.h"
 #include "lc3sim/bench/sim_bench.h"
 #include "lc3sim/common/atomic_file.h"
-#include "lc3sim/figures/bench_chart.h"
-#include "lc3sim/render/image.h"
+#include "lc3sim/control/lp.h"
 
 namespace lc3sim::cli {
 
@@ -60,6 +59,11 @@ int RunSimBench(const BenchOptions& options) {
 
 int RunBench(const BenchOptions& options) {
   if (options.sim) return RunSimBench(options);
+  if (!control::HasLpBackend(control::LpBackend::kLpSolve)) {
+    std::fprintf(stderr, "lc3sim bench: this lc3sim was built without lp_solve, on which Fig. 3 times the paper's "
+                         "LC³ (configure with -DLC3SIM_WITH_LPSOLVE=ON)\n");
+    return kExitBadInput;
+  }
   bench::BenchOptions bench_options;
   bench_options.iterations = options.iterations;
   bench_options.states = options.states;
@@ -68,9 +72,7 @@ int RunBench(const BenchOptions& options) {
   std::printf("%s", bench::BenchTables(result).c_str());
   WriteJson(options, bench::BenchJson(result), "bench.json");
   if (!options.output_dir.empty()) {
-    const std::string png = (std::filesystem::path(options.output_dir) / "bench.png").string();
-    render::WritePng(png, figures::RenderBenchChart(result.methods));
-    std::printf("wrote %s\n", png.c_str());
+    WriteBenchChart((std::filesystem::path(options.output_dir) / "bench.png").string(), result);
   }
   return kExitOk;
 }

@@ -6,11 +6,11 @@ DlsController::DlsController(const DlsParameters& parameters, const JointLimits&
     : Controller(parameters.task, limits),
       parameters_(parameters),
       pseudo_inverse_(limits.size(), parameters.task.pseudo_inverse, parameters.task.damping,
-                      parameters.task.singular_threshold),
+                      parameters.task.singular_threshold, parameters.nullspace),
       dq_rn_(Eigen::VectorXd::Zero(limits.size())),
       nullspace_step_(Eigen::VectorXd::Zero(limits.size())) {}
 
-StepStatus DlsController::Step(const ControllerInput& input, ControllerOutput& output) noexcept {
+StepStatus DlsController::ComputeStep(const ControllerInput& input, ControllerOutput& output) noexcept {
   ++counters_.steps;
   output.task_scale = 1.0;
   if (!IsFinite(input)) {

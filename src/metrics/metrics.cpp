@@ -1,17 +1,10 @@
 #include "lc3sim/metrics/metrics.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
-#include <filesystem>
-#include <nlohmann/json.hpp>
-
-#include "lc3sim/common/atomic_file.h"
 
 namespace lc3sim::metrics {
 namespace {
-
-using Json = nlohmann::ordered_json;
 
 // Amount by which `value` lies beyond [lo, hi] (0 inside, with the rounding tolerance).
 double Beyond(double value, double lo, double hi) {
@@ -35,99 +28,109 @@ double DistanceToSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, con
   return (p - (a + s * ab)).norm();
 }
 
-Json NumberOrNull(double value) { return std::isfinite(value) ? Json(value) : Json(nullptr); }
+std::vector<double> ToVector(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 
-Json Vector(const Eigen::VectorXd& v) {
-  Json array = Json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) array.push_back(NumberOrNull(v[i]));
-  return array;
-}
+// Accumulates one LimitUsage: Add() every joint's value of a step, then EndStep().
+class UsageCounter {
+ public:
+  enum Quantity { kPosition, kVelocity, kAcceleration };
 
-void Append(std::string& out, double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, 10);
-  out.append(buffer, result.ptr);
-}
+  explicit UsageCounter(LimitUsage& usage) : usage_(usage) {}
 
-}  // namespace
+  void Add(Quantity quantity, double value, double lo, double hi) {
+    const double beyond = Beyond(value, lo, hi);
+    beyond_this_step_[quantity] |= beyond > 0.0;
+    double& largest = quantity == kPosition   ? usage_.max_violation.position
+                      : quantity == kVelocity ? usage_.max_violation.velocity
+                                              : usage_.max_violation.acceleration;
+    largest = std::max(largest, beyond);
+    if (quantity == kVelocity) usage_.peak_ratio.velocity = std::max(usage_.peak_ratio.velocity, Ratio(value, lo, hi));
+    if (quantity == kAcceleration) {
+      usage_.peak_ratio.acceleration = std::max(usage_.peak_ratio.acceleration, Ratio(value, lo, hi));
+    }
+  }
 
-ChainMetrics ComputeMetrics(const runner::RunRecord& record, const runner::ChainRecord& c) {
-  ChainMetrics m;
-  m.chain = c.name;
-  m.controller = c.controller;
-  m.mode = c.mode;
-  m.variant = c.variant;
-  m.counters = c.counters;
+  void EndStep() {
+    usage_.violations.position += beyond_this_step_[kPosition];
+    usage_.violations.velocity += beyond_this_step_[kVelocity];
+    usage_.violations.acceleration += beyond_this_step_[kAcceleration];
+    beyond_this_step_[0] = beyond_this_step_[1] = beyond_this_step_[2] = false;
+  }
+
+ private:
+  LimitUsage& usage_;
+  bool beyond_this_step_[3] = {false, false, false};
+};
+
+// The four LimitUsage groups of README's metrics table, from the same samples as the trace.
+void ComputeLimitUsage(const runner::RunRecord& record, const runner::ChainRecord& c, ChainMetrics& m) {
+  using Q = UsageCounter::Quantity;
+  UsageCounter commanded(m.commanded), actual(m.actual), simulated(m.true_state),
+      command_change(m.command_change);
   const size_t steps = c.position_error.size();
   const int n = c.dof;
   const double dt = record.dt;
   const auto& L = c.limits;
-  if (steps == 0) return m;
-
-  // violations and peaks
   for (size_t k = 0; k < steps; ++k) {
-    bool commanded[3] = {false, false, false}, actual[3] = {false, false, false};
     for (int i = 0; i < n; ++i) {
-      const double q = c.q[k * n + i], dq = c.dq[k * n + i], dq_cmd = c.dq_cmd[k * n + i];
-      // commanded: where the command takes the joint (SPEC §6, Eq. 5)
-      const double cmd_position = Beyond(q + dq_cmd * dt, L.q_min[i], L.q_max[i]);
-      const double cmd_velocity = Beyond(dq_cmd, L.dq_min[i], L.dq_max[i]);
-      const double cmd_acceleration_value = (dq_cmd - dq) / dt;
-      const double cmd_acceleration = Beyond(cmd_acceleration_value, L.ddq_min[i], L.ddq_max[i]);
-      commanded[0] |= cmd_position > 0;
-      commanded[1] |= cmd_velocity > 0;
-      commanded[2] |= cmd_acceleration > 0;
-      m.commanded_max_violation.position = std::max(m.commanded_max_violation.position, cmd_position);
-      m.commanded_max_violation.velocity = std::max(m.commanded_max_violation.velocity, cmd_velocity);
-      m.commanded_max_violation.acceleration = std::max(m.commanded_max_violation.acceleration, cmd_acceleration);
-      m.peak_ratio_commanded_velocity = std::max(m.peak_ratio_commanded_velocity, Ratio(dq_cmd, L.dq_min[i], L.dq_max[i]));
-      m.peak_ratio_commanded_acceleration = std::max(m.peak_ratio_commanded_acceleration,
-                                                     Ratio(cmd_acceleration_value, L.ddq_min[i], L.ddq_max[i]));
-      // actual: the measured state; acceleration by finite difference of measured velocity
-      const double act_position = Beyond(q, L.q_min[i], L.q_max[i]);
-      const double act_velocity = Beyond(dq, L.dq_min[i], L.dq_max[i]);
-      actual[0] |= act_position > 0;
-      actual[1] |= act_velocity > 0;
-      m.actual_max_violation.position = std::max(m.actual_max_violation.position, act_position);
-      m.actual_max_violation.velocity = std::max(m.actual_max_violation.velocity, act_velocity);
-      m.peak_ratio_actual_velocity = std::max(m.peak_ratio_actual_velocity, Ratio(dq, L.dq_min[i], L.dq_max[i]));
+      const size_t at = k * n + i;
+      const double q = c.q[at], dq = c.dq[at], dq_cmd = c.dq_cmd[at];
+      // commanded: where the command takes the joint, and Eq. (5)'s acceleration
+      commanded.Add(Q::kPosition, q + dq_cmd * dt, L.q_min[i], L.q_max[i]);
+      commanded.Add(Q::kVelocity, dq_cmd, L.dq_min[i], L.dq_max[i]);
+      commanded.Add(Q::kAcceleration, (dq_cmd - dq) / dt, L.ddq_min[i], L.ddq_max[i]);
+      // actual: the measured state; true: the simulated one; accelerations by finite
+      // difference of their velocities
+      actual.Add(Q::kPosition, q, L.q_min[i], L.q_max[i]);
+      actual.Add(Q::kVelocity, dq, L.dq_min[i], L.dq_max[i]);
+      simulated.Add(Q::kPosition, c.true_q[at], L.q_min[i], L.q_max[i]);
+      simulated.Add(Q::kVelocity, c.true_dq[at], L.dq_min[i], L.dq_max[i]);
       if (k > 0) {
-        const double act_acceleration_value = (dq - c.dq[(k - 1) * n + i]) / dt;
-        const double act_acceleration = Beyond(act_acceleration_value, L.ddq_min[i], L.ddq_max[i]);
-        actual[2] |= act_acceleration > 0;
-        m.actual_max_violation.acceleration = std::max(m.actual_max_violation.acceleration, act_acceleration);
-        m.peak_ratio_actual_acceleration = std::max(m.peak_ratio_actual_acceleration,
-                                                    Ratio(act_acceleration_value, L.ddq_min[i], L.ddq_max[i]));
+        actual.Add(Q::kAcceleration, (dq - c.dq[at - n]) / dt, L.ddq_min[i], L.ddq_max[i]);
+        simulated.Add(Q::kAcceleration, (c.true_dq[at] - c.true_dq[at - n]) / dt, L.ddq_min[i], L.ddq_max[i]);
       }
+      // command_change: against the previous command; before the first, the joint's
+      // simulated start velocity, where the actuator is
+      const double previous = k > 0 ? c.dq_cmd[at - n] : c.true_dq[i];
+      command_change.Add(Q::kAcceleration, (dq_cmd - previous) / dt, L.ddq_min[i], L.ddq_max[i]);
     }
-    m.commanded_violations.position += commanded[0];
-    m.commanded_violations.velocity += commanded[1];
-    m.commanded_violations.acceleration += commanded[2];
-    m.actual_violations.position += actual[0];
-    m.actual_violations.velocity += actual[1];
-    m.actual_violations.acceleration += actual[2];
+    for (UsageCounter* counter : {&commanded, &actual, &simulated, &command_change}) counter->EndStep();
   }
+}
 
-  // convergence: within both tolerances from some step to the end, on the final target
+// Convergence: within both tolerances from some step to the end, on the final target.
+// Settling: within the position tolerance of where the tip ends, from some step to the end
+// of the final target (a controller with a steady-state offset settles too).
+void ComputeConvergence(const runner::RunRecord& record, const runner::ChainRecord& c, ChainMetrics& m) {
+  const long steps = static_cast<long>(c.position_error.size());
   m.final_position_error_m = c.position_error.back();
   m.final_orientation_error_rad = c.orientation_error.back();
   const int final_segment = c.segment.back();
   long first_converged = -1;
-  for (long k = static_cast<long>(steps) - 1; k >= 0; --k) {
+  for (long k = steps - 1; k >= 0; --k) {
     const bool within = c.position_error[k] <= c.position_tolerance &&
-                        c.orientation_error[k] <= c.orientation_tolerance &&
-                        c.segment[k] == final_segment;
+                        c.orientation_error[k] <= c.orientation_tolerance && c.segment[k] == final_segment;
     if (!within) break;
     first_converged = k;
   }
   m.converged = first_converged >= 0 && c.final_target_is_last_segment;
   if (m.converged) m.convergence_time_s = record.t[first_converged];
 
-  // path
-  // (samples measured during an injected fault are not finite and are skipped)
+  long first_settled = steps - 1;
+  for (long k = first_settled; k >= 0 && c.segment[k] == final_segment; --k) {
+    if (!((c.ee_position[k] - c.ee_position.back()).norm() <= c.position_tolerance)) break;
+    first_settled = k;
+  }
+  m.settling_time_s = record.t[first_settled];
+}
+
+// Path length and the largest deviation from the straight segment (samples measured
+// during an injected fault are not finite and are skipped).
+void ComputePath(const runner::ChainRecord& c, ChainMetrics& m) {
+  const size_t steps = c.position_error.size();
   for (size_t k = 1; k < steps; ++k) {
     const double step = (c.ee_position[k] - c.ee_position[k - 1]).norm();
-    if (std::isfinite(step)) m.path_length_m += step;
+    if (std::isfinite(step)) m.path.length_m += step;
   }
   for (size_t k = 0; k < steps; ++k) {
     if (!c.ee_position[k].allFinite()) continue;
@@ -135,10 +138,14 @@ ChainMetrics ComputeMetrics(const runner::RunRecord& record, const runner::Chain
         c.segment_start.empty()
             ? c.position_error[k]  // a circle: distance to the moving reference
             : DistanceToSegment(c.ee_position[k], c.segment_start[c.segment[k]], c.segment_end[c.segment[k]]);
-    m.path_max_deviation_m = std::max(m.path_max_deviation_m, deviation);
+    m.path.max_deviation_m = std::max(m.path.max_deviation_m, deviation);
   }
+}
 
-  // commanded jerk: second difference of q̇_u
+// RMS of the commanded jerk, the second difference of q̇_u.
+double JerkRms(const runner::ChainRecord& c, double dt) {
+  const size_t steps = c.position_error.size();
+  const int n = c.dof;
   double sum = 0.0;
   long count = 0;
   for (size_t k = 2; k < steps; ++k) {
@@ -148,141 +155,85 @@ ChainMetrics ComputeMetrics(const runner::RunRecord& record, const runner::Chain
       ++count;
     }
   }
-  m.jerk_rms = count > 0 ? std::sqrt(sum / count) : 0.0;
+  return count > 0 ? std::sqrt(sum / count) : 0.0;
+}
 
-  // joint centring (Eq. 17's aim) at the first and the last step
-  auto centring = [&](size_t k) {
-    double total = 0.0;
-    for (int i = 0; i < n; ++i) {
-      const double half_range = 0.5 * (c.limits.q_max[i] - c.limits.q_min[i]);
-      const double centre = 0.5 * (c.limits.q_max[i] + c.limits.q_min[i]);
-      total += half_range > 0.0 ? std::abs(c.q[k * n + i] - centre) / half_range : 0.0;
-    }
-    return n > 0 ? total / n : 0.0;
-  };
-  if (steps > 0) {
-    m.joint_centring_start = centring(0);
-    m.joint_centring_final = centring(steps - 1);
-    m.final_q.assign(c.q.end() - n, c.q.end());
+// Joint centring (Eq. 17's aim) at step k.
+double JointCentringAt(const runner::ChainRecord& c, size_t k) {
+  const int n = c.dof;
+  double total = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double half_range = 0.5 * (c.limits.q_max[i] - c.limits.q_min[i]);
+    const double centre = 0.5 * (c.limits.q_max[i] + c.limits.q_min[i]);
+    total += half_range > 0.0 ? std::abs(c.true_q[k * n + i] - centre) / half_range : 0.0;
   }
+  return n > 0 ? total / n : 0.0;
+}
 
-  // controller timing (wall clock; the one non-deterministic group)
-  std::vector<double> times = c.controller_time_us;
+// Controller timing (wall clock; the one non-deterministic group).
+ControllerTiming Timing(std::vector<double> times) {
+  ControllerTiming timing;
   double total = 0.0;
   for (double t : times) total += t;
   std::sort(times.begin(), times.end());
-  m.controller_time_mean_us = total / times.size();
-  m.controller_time_p50_us = times[times.size() / 2];
-  m.controller_time_p99_us = times[std::min(times.size() - 1, times.size() * 99 / 100)];
-  m.controller_time_max_us = times.back();
+  timing.mean = total / times.size();
+  timing.p50 = times[times.size() / 2];
+  timing.p99 = times[std::min(times.size() - 1, times.size() * 99 / 100)];
+  timing.max = times.back();
+  return timing;
+}
+
+}  // namespace
+
+const ChainMetrics* RunMetrics::FindChain(const std::string& name) const {
+  for (const ChainMetrics& c : chains) {
+    if (c.chain == name) return &c;
+  }
+  return nullptr;
+}
+
+ChainMetrics ComputeMetrics(const runner::RunRecord& record, const runner::ChainRecord& c) {
+  ChainMetrics m;
+  m.chain = c.name;
+  m.controller = c.controller;
+  m.mode = c.mode;
+  m.variant = c.variant;
+  m.dt = record.dt;
+  m.joints = c.joint_names;
+  m.q_min = ToVector(c.limits.q_min);
+  m.q_max = ToVector(c.limits.q_max);
+  m.dq_max = ToVector(c.limits.dq_max);
+  m.ddq_max = ToVector(c.limits.ddq_max);
+  m.lp = {c.counters.lp_solves, c.counters.infeasible, c.counters.recovered, c.counters.solver_failed};
+  m.invalid_input_steps = c.counters.invalid_input;
+  m.velocity_fallback_steps = c.counters.velocity_fallbacks;
+  const size_t steps = c.position_error.size();
+  if (steps == 0) return m;
+  ComputeLimitUsage(record, c, m);
+  ComputeConvergence(record, c, m);
+  ComputePath(c, m);
+  m.jerk_rms = JerkRms(c, record.dt);
+  m.joint_centring = {JointCentringAt(c, 0), JointCentringAt(c, steps - 1)};
+  m.final_q.assign(c.true_q.end() - c.dof, c.true_q.end());
+  m.controller_time_us = Timing(c.controller_time_us);
   return m;
 }
 
-std::string TraceCsv(const runner::RunRecord& record) {
-  std::string out = "t";
-  for (const auto& c : record.chains) {
-    for (const char* field : {"q", "dq", "dq_cmd"}) {
-      for (const auto& joint : c.joint_names) out += "," + c.name + "." + field + "." + joint;
-    }
-    for (const char* field : {"pos_err", "ori_err", "ee_x", "ee_y", "ee_z", "status"}) out += "," + c.name + "." + field;
-  }
-  out += "\n";
-  const size_t steps = record.t.size();
-  out.reserve(out.size() + steps * 16 * (1 + record.chains.size() * 30));
-  for (size_t k = 0; k < steps; ++k) {
-    Append(out, record.t[k]);
-    for (const auto& c : record.chains) {
-      if (k >= c.position_error.size()) break;  // a failed run's last partial step
-      const int n = c.dof;
-      for (const std::vector<double>* field : {&c.q, &c.dq, &c.dq_cmd}) {
-        for (int i = 0; i < n; ++i) {
-          out += ',';
-          Append(out, (*field)[k * n + i]);
-        }
-      }
-      for (double value : {c.position_error[k], c.orientation_error[k], c.ee_position[k].x(),
-                           c.ee_position[k].y(), c.ee_position[k].z()}) {
-        out += ',';
-        Append(out, value);
-      }
-      out += ',';
-      out += control::ToString(c.status[k]);
-    }
-    out += '\n';
-  }
-  return out;
-}
-
-std::string MetricsJson(const scenario::RunSpec& run, const runner::RunRecord& record) {
-  Json json;
-  json["run"] = record.id;
-  json["scenario"] = record.scenario;
-  json["scenario_file"] = run.scenario.file;
-  json["variant"] = record.variant;
-  json["engine"] = record.engine;
-  json["seed"] = record.seed;
-  json["steps"] = record.t.size();
-  json["failed"] = record.failed;
-  json["failure"] = record.failed ? Json(record.failure) : Json(nullptr);
-  Json sweep = Json::object();
-  for (const auto& [field, value] : run.sweep_values) sweep[field] = value;
-  json["sweep"] = sweep;
-  Json chains = Json::object();
-  for (const auto& c : record.chains) {
-    const ChainMetrics m = ComputeMetrics(record, c);
-    Json j;
-    j["controller"] = m.controller;
-    j["mode"] = m.mode;
-    j["variant"] = m.variant;
-    j["dt"] = record.dt;
-    j["joints"] = c.joint_names;
-    j["q_min"] = Vector(c.limits.q_min);
-    j["q_max"] = Vector(c.limits.q_max);
-    j["dq_max"] = Vector(c.limits.dq_max);
-    j["ddq_max"] = Vector(c.limits.ddq_max);
-    j["converged"] = m.converged;
-    j["convergence_time_s"] = NumberOrNull(m.convergence_time_s);
-    j["final_position_error_m"] = m.final_position_error_m;
-    j["final_orientation_error_rad"] = m.final_orientation_error_rad;
-    auto counts = [](const ViolationCounts& v) {
-      return Json{{"position", v.position}, {"velocity", v.velocity}, {"acceleration", v.acceleration}};
-    };
-    auto magnitudes = [](const ViolationMagnitudes& v) {
-      return Json{{"position", v.position}, {"velocity", v.velocity}, {"acceleration", v.acceleration}};
-    };
-    j["violations"] = {{"commanded", counts(m.commanded_violations)}, {"actual", counts(m.actual_violations)}};
-    j["max_violation"] = {{"commanded", magnitudes(m.commanded_max_violation)},
-                          {"actual", magnitudes(m.actual_max_violation)}};
-    j["peak_ratio"] = {
-        {"commanded", {{"velocity", m.peak_ratio_commanded_velocity}, {"acceleration", m.peak_ratio_commanded_acceleration}}},
-        {"actual", {{"velocity", m.peak_ratio_actual_velocity}, {"acceleration", m.peak_ratio_actual_acceleration}}}};
-    j["lp"] = {{"solves", m.counters.lp_solves},
-               {"infeasible", m.counters.infeasible},
-               {"recovered", m.counters.recovered},
-               {"solver_failed", m.counters.solver_failed}};
-    j["invalid_input_steps"] = m.counters.invalid_input;
-    j["path"] = {{"length_m", m.path_length_m}, {"max_deviation_m", m.path_max_deviation_m}};
-    j["jerk_rms"] = m.jerk_rms;
-    j["joint_centring"] = {{"start", m.joint_centring_start}, {"final", m.joint_centring_final}};
-    j["final_q"] = m.final_q;
-    j["controller_time_us"] = {{"mean", m.controller_time_mean_us},
-                               {"p50", m.controller_time_p50_us},
-                               {"p99", m.controller_time_p99_us},
-                               {"max", m.controller_time_max_us}};
-    chains[c.name] = j;
-  }
-  json["chains"] = chains;
-  json["wall_time_s"] = record.wall_time_s;
-  return json.dump(2) + "\n";
-}
-
-std::string WriteRunOutputs(const std::string& out_dir, const scenario::RunSpec& run,
-                            const runner::RunRecord& record, bool write_trace) {
-  const std::filesystem::path folder = std::filesystem::path(out_dir) / record.id;
-  const std::string metrics = MetricsJson(run, record);
-  if (write_trace) WriteFileAtomically((folder / "trace.csv").string(), TraceCsv(record));
-  WriteFileAtomically((folder / "metrics.json").string(), metrics);
-  return metrics;
+RunMetrics ComputeRunMetrics(const scenario::RunSpec& run, const runner::RunRecord& record) {
+  RunMetrics m;
+  m.run = record.id;
+  m.scenario = record.scenario;
+  m.scenario_file = run.scenario.file;
+  m.variant = record.variant;
+  m.engine = record.engine;
+  m.seed = record.seed;
+  m.steps = static_cast<std::int64_t>(record.t.size());
+  m.failed = record.failed;
+  m.failure = record.failed ? record.failure : "";
+  m.sweep.assign(run.sweep_values.begin(), run.sweep_values.end());
+  for (const runner::ChainRecord& c : record.chains) m.chains.push_back(ComputeMetrics(record, c));
+  m.wall_time_s = record.wall_time_s;
+  return m;
 }
 
 }  // namespace lc3sim::metrics

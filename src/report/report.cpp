@@ -1,8 +1,10 @@
 #include "lc3sim/report/report.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <set>
 
 #include "lc3sim/bench/bench.h"
@@ -10,6 +12,7 @@
 #include "lc3sim/figures/bench_chart.h"
 #include "lc3sim/figures/figure.h"
 #include "lc3sim/render/image.h"
+#include "lc3sim/render/plot.h"
 #include "lc3sim/report/statistics.h"
 #include "report/format.h"
 
@@ -17,7 +20,8 @@ namespace lc3sim::report {
 namespace {
 
 namespace fs = std::filesystem;
-using Json = nlohmann::json;
+using metrics::ChainMetrics;
+using metrics::RunMetrics;
 
 // The reproduction batch: the shipped scenarios and the report's own.
 const std::vector<std::string> kScenarioFolders = {"scenarios", "scenarios/report"};
@@ -26,12 +30,15 @@ struct FigureFile {
   const char* name;  ///< output name and render/<name>.yaml
   const char* caption;
 };
+// The Fig. 8 analogue's runs: baxter_noisy at σ_q̇ = 0.002 rad/s.
+const std::string kFig8Prefix = "baxter_noisy-g001-";
+
 const FigureFile kFigures[] = {
     {"fig4", "Fig. 4: UR10 to a point from the zero configuration; q_a (top) and q̇_u (bottom), DLS left, LC³ right."},
     {"fig5", "Fig. 5: UR10, LC³ left and DLS right, (a) at DLS's start spike, (b) converged."},
     {"fig6", "Fig. 6: Baxter right arm to a mirrored point from the untucked pose; DLS left, LC³ right."},
     {"fig7", "Fig. 7: Baxter, right arm LC³ and left arm DLS, (a) at the start, (b) converged."},
-    {"fig8", "Fig. 8 analogue: Baxter with measurement noise and a one-step delay; q_a, q̇_a, q̇_u; DLS left, LC³ right."},
+    {"fig8", "Fig. 8 analogue: Baxter with measurement noise and a one-step delay; q_a, q̇_a, q̇_u; DLS, paper LC³, robust LC³."},
 };
 
 
@@ -44,26 +51,29 @@ std::string Percent(size_t part, size_t whole) {
   return whole == 0 ? "—" : Format("%.0f%%", 100.0 * static_cast<double>(part) / static_cast<double>(whole));
 }
 
-const Json& ChainOf(const std::map<std::string, Json>& runs, const std::string& run, const std::string& chain) {
+const ChainMetrics& ChainOf(const std::map<std::string, RunMetrics>& runs, const std::string& run,
+                           const std::string& chain) {
   const auto found = runs.find(run);
-  if (found == runs.end() || !found->second["chains"].contains(chain)) {
-    throw std::out_of_range("report: run '" + run + "' chain '" + chain + "' is missing");
-  }
-  return found->second["chains"][chain];
+  const ChainMetrics* metrics = found == runs.end() ? nullptr : found->second.FindChain(chain);
+  if (metrics == nullptr) throw std::out_of_range("report: run '" + run + "' chain '" + chain + "' is missing");
+  return *metrics;
 }
 
-// Key numbers beside Figs. 4–8: one row per run chain.
-std::string KeyNumbers(const std::map<std::string, Json>& runs, const std::vector<std::pair<std::string, std::string>>& rows) {
+// NaN when the chain did not converge.
+double ConvergenceTime(const ChainMetrics& c) { return c.converged ? c.convergence_time_s : std::nan(""); }
+
+// Key numbers beside Figs. 4–8: one row per run chain. The commanded acceleration is Eq. (5)'s,
+// against the measured velocity; the command change is from one command to the next.
+std::string KeyNumbers(const std::map<std::string, RunMetrics>& runs, const std::vector<std::pair<std::string, std::string>>& rows) {
   std::string md =
-      "| run | chain | peak commanded acceleration / limit | peak q̇_u / limit | converged at | final position error |\n"
-      "|---|---|---|---|---|---|\n";
+      "| run | chain | peak commanded acceleration / limit | peak command change / limit | peak q̇_u / limit | "
+      "converged at | final position error |\n|---|---|---|---|---|---|---|\n";
   for (const auto& [run, chain] : rows) {
-    const Json& c = ChainOf(runs, run, chain);
-    const double t = c["converged"].get<bool>() ? c["convergence_time_s"].get<double>() : std::nan("");
-    md += Format("| `%s` | %s | %s | %.2f | %s | %.2f mm |\n", run.c_str(), chain.c_str(),
-                 Number(c["peak_ratio"]["commanded"]["acceleration"].get<double>()).c_str(),
-                 c["peak_ratio"]["commanded"]["velocity"].get<double>(), Seconds(t).c_str(),
-                 1e3 * c["final_position_error_m"].get<double>());
+    const ChainMetrics& c = ChainOf(runs, run, chain);
+    md += Format("| `%s` | %s | %s | %s | %.2f | %s | %s mm |\n", run.c_str(), chain.c_str(),
+                 Number(c.commanded.peak_ratio.acceleration).c_str(), Number(c.command_change.peak_ratio.acceleration).c_str(),
+                 c.commanded.peak_ratio.velocity, Seconds(ConvergenceTime(c)).c_str(),
+                 Number(1e3 * c.final_position_error_m).c_str());
   }
   return md;
 }
@@ -98,91 +108,162 @@ std::string StatisticsTables(const std::vector<GroupStatistics>& groups, const s
   return md + "\n" + task;
 }
 
+// baxter_noisy's noise sweep: its controllers, and per grid point σ_q̇ [rad/s] and run prefix.
+const char* const kNoiseVariants[] = {"dls", "dls_exact", "lc3_paper", "lc3_robust", "robust_measured", "robust_filtered"};
+struct NoisePoint {
+  double sigma;
+  std::string prefix;  // "baxter_noisy-g003-"
+};
+std::vector<NoisePoint> NoisePoints(const std::map<std::string, RunMetrics>& runs) {
+  std::vector<NoisePoint> points;
+  for (int g = 0;; ++g) {
+    const std::string prefix = Format("baxter_noisy-g%03d-", g);
+    const auto found = runs.find(prefix + "dls");
+    if (found == runs.end()) break;
+    const auto& sweep = found->second.sweep;
+    const auto sigma = std::find_if(sweep.begin(), sweep.end(), [](const auto& value) { return value.first == "sim.noise.dq"; });
+    if (sigma == sweep.end()) throw std::out_of_range("report: run '" + found->first + "' sweeps no sim.noise.dq");
+    points.push_back({sigma->second, prefix});
+  }
+  return points;
+}
+
+// One quantity of the right arm per σ_q̇ (rows) and controller (columns).
+std::string NoiseTable(const std::map<std::string, RunMetrics>& runs, const std::string& title,
+                       const std::function<std::string(const ChainMetrics&)>& cell) {
+  std::string md = "| " + title + " |";
+  std::string rule = "|---|";
+  for (const char* variant : kNoiseVariants) {
+    md += Format(" %s |", variant);
+    rule += "---|";
+  }
+  md += "\n" + rule + "\n";
+  for (const NoisePoint& point : NoisePoints(runs)) {
+    md += Format("| %g |", point.sigma);
+    for (const char* variant : kNoiseVariants) md += " " + cell(ChainOf(runs, point.prefix + variant, "right")) + " |";
+    md += "\n";
+  }
+  return md + "\n";
+}
+
+std::string NoiseSweepTables(const std::map<std::string, RunMetrics>& runs) {
+  auto steps = [](std::int64_t count) { return Format("%lld", static_cast<long long>(count)); };
+  return NoiseTable(runs, "σ_q̇ [rad/s] \\ final error [mm]",
+                    [](const ChainMetrics& c) { return Number(1e3 * c.final_position_error_m); }) +
+         NoiseTable(runs, "σ_q̇ [rad/s] \\ converged at", [](const ChainMetrics& c) { return Seconds(ConvergenceTime(c)); }) +
+         NoiseTable(runs, "σ_q̇ [rad/s] \\ steps beyond the true acceleration limit",
+                    [&](const ChainMetrics& c) { return steps(c.true_state.violations.acceleration); }) +
+         NoiseTable(runs, "σ_q̇ [rad/s] \\ steps beyond a true position limit",
+                    [&](const ChainMetrics& c) { return steps(c.true_state.violations.position); });
+}
+
+// The same four quantities against log σ_q̇, one line per controller.
+render::Image RenderNoiseSweep(const std::map<std::string, RunMetrics>& runs) {
+  const std::vector<NoisePoint> points = NoisePoints(runs);
+  struct Panel {
+    const char* title;
+    const char* y_label;
+    std::function<double(const ChainMetrics&)> value;
+  };
+  const Panel panels[] = {
+      {"final position error", "log_{10} error [m]",
+       [](const ChainMetrics& c) { return std::log10(std::max(1e-9, c.final_position_error_m)); }},
+      {"convergence time (1 mm)", "t [s]", [](const ChainMetrics& c) { return ConvergenceTime(c); }},
+      {"steps beyond the true acceleration limit", "steps",
+       [](const ChainMetrics& c) { return static_cast<double>(c.true_state.violations.acceleration); }},
+      {"steps beyond a true position limit", "steps",
+       [](const ChainMetrics& c) { return static_cast<double>(c.true_state.violations.position); }},
+  };
+  std::vector<render::LinePlot> plots;
+  for (const Panel& panel : panels) {
+    render::LinePlot plot;
+    plot.title = panel.title;
+    plot.x_label = "log_{10} σ_{q̇} [rad/s]   (σ_{q̇} = 0 drawn at −3)";
+    plot.y_label = panel.y_label;
+    for (const char* variant : kNoiseVariants) {
+      render::PlotSeries series;
+      series.name = variant;
+      for (const NoisePoint& point : points) {
+        series.xs.push_back(point.sigma > 0.0 ? std::log10(point.sigma) : -3.0);
+        series.ys.push_back(panel.value(ChainOf(runs, point.prefix + variant, "right")));
+      }
+      plot.series.push_back(series);
+    }
+    plots.push_back(plot);
+  }
+  return render::RenderPlotGrid(2, 2, plots, 1600, 1100,
+                                "Baxter right arm with 0.5 mrad position noise and a one-step delay, against the velocity noise");
+}
+
 std::string EscapeCell(std::string text) {
   for (size_t at = text.find('|'); at != std::string::npos; at = text.find('|', at + 2)) text.replace(at, 1, "\\|");
   return text;
 }
 
-}  // namespace
-
-ReportResult GenerateReport(const ReportOptions& options) {
-  const auto started = std::chrono::steady_clock::now();
-  auto log = [&](const std::string& line) {
-    if (options.log) options.log(line);
-  };
-  const fs::path out(options.output_dir);
-
-  // Everything is loaded and validated before anything runs.
-  const std::vector<std::string> files = scenario::CollectScenarioFiles(kScenarioFolders);
-  const std::vector<scenario::RunSpec> runs = batch::LoadRuns(files);
+// The reproduction batch and the figure definitions, loaded and validated before anything
+// runs.
+struct ReportInputs {
+  std::vector<std::string> files;
+  std::vector<scenario::RunSpec> runs;
   std::vector<figures::FigureSpec> figure_specs;
   std::set<std::string> traced;  // runs a figure draws: only they need a trace.csv
+};
+
+ReportInputs LoadInputs() {
+  ReportInputs inputs;
+  inputs.files = scenario::CollectScenarioFiles(kScenarioFolders);
+  inputs.runs = batch::ExpandScenarioFiles(inputs.files);
   for (const FigureFile& f : kFigures) {
-    figure_specs.push_back(figures::LoadFigure(std::string("render/") + f.name + ".yaml"));
-    for (const auto& column : figure_specs.back().plot.columns) traced.insert(column.run);
-    for (const auto& robot : figure_specs.back().snapshots.robots) {
-      traced.insert(robot.run);
-      for (const auto& chain : robot.chains) traced.insert(chain.run);
+    inputs.figure_specs.push_back(figures::LoadFigure(std::string("render/") + f.name + ".yaml"));
+    for (const auto& column : inputs.figure_specs.back().plot.columns) inputs.traced.insert(column.run);
+    for (const auto& robot : inputs.figure_specs.back().snapshots.robots) {
+      inputs.traced.insert(robot.run);
+      for (const auto& chain : robot.chains) inputs.traced.insert(chain.run);
     }
   }
-  batch::RequireWritableFolder(options.output_dir);
-  // A report from an earlier generation must not sit beside this one's runs if this one is
-  // interrupted: its files go first.
-  std::vector<std::string> stale = {"report.md", "claims.json", "statistics.csv", "bench.json", "fig3.png"};
+  return inputs;
+}
+
+// A report from an earlier generation must not sit beside this one's runs if this one is
+// interrupted: its files go first.
+void RemoveEarlierReport(const fs::path& out) {
+  std::vector<std::string> stale = {"report.md", "claims.json", "statistics.csv", "bench.json", "fig3.png", "noise.png"};
   for (const FigureFile& f : kFigures) stale.push_back(std::string(f.name) + ".png");
   for (const std::string& file : stale) {
     std::error_code ignored;
     fs::remove(out / file, ignored);
   }
+}
 
-  // Fig. 3 first, on an otherwise idle process.
-  log("report: timing the controllers (Fig. 3)");
+// Fig. 3: bench.json and fig3.png.
+bench::BenchResult TimeControllers(const ReportOptions& options, const fs::path& out) {
   bench::BenchOptions bench_options;
   bench_options.iterations = options.bench_iterations;
   bench_options.growth = false;
-  const bench::BenchResult bench = bench::RunBench(bench_options);
-  WriteFileAtomically((out / "bench.json").string(), bench::BenchJson(bench));
-  render::WritePng((out / "fig3.png").string(), figures::RenderBenchChart(bench.methods));
+  const bench::BenchResult result = bench::RunBench(bench_options);
+  WriteFileAtomically((out / "bench.json").string(), bench::BenchJson(result));
+  render::WritePng((out / "fig3.png").string(), figures::RenderBenchChart(result.methods));
+  return result;
+}
 
-  log(Format("report: running %zu runs of %zu scenario files", runs.size(), files.size()));
+batch::BatchResult RunReportBatch(const ReportInputs& inputs, const ReportOptions& options, const fs::path& out) {
   batch::BatchOptions batch_options;
   batch_options.output_dir = (out / "runs").string();
   batch_options.jobs = options.jobs;
-  batch_options.write_trace = [&](const scenario::RunSpec& run) { return traced.count(run.id) > 0; };
+  batch_options.write_trace = [&inputs](const scenario::RunSpec& run) { return inputs.traced.count(run.id) > 0; };
   if (options.progress) {
-    batch_options.progress = [&](size_t done, size_t failed) { options.progress(done, failed, runs.size()); };
+    batch_options.progress = [&options, &inputs](size_t done, size_t failed) {
+      options.progress(done, failed, inputs.runs.size());
+    };
   }
-  metrics::BatchInfo info;
-  info.inputs = files;
-  const batch::BatchResult batch = batch::ExecuteBatch(runs, batch_options, info);
-  ReportResult result;
-  result.runs = runs.size();
-  result.failures = batch.failures;
-  result.interrupted = batch.interrupted;
-  if (batch.interrupted) return result;
+  batch::BatchInfo info;
+  info.inputs = inputs.files;
+  return batch::ExecuteBatch(inputs.runs, batch_options, info);
+}
 
-  log("report: rendering Figs. 4-8");
-  for (size_t i = 0; i < figure_specs.size(); ++i) {
-    const figures::RenderedFigure figure = figures::RenderFigure(figure_specs[i], batch_options.output_dir);
-    render::WritePng((out / (std::string(kFigures[i].name) + ".png")).string(), figure.image);
-  }
-
-  Evidence evidence;
-  std::vector<Json> parsed;
-  for (const std::string& text : batch.metrics_texts) {
-    parsed.push_back(Json::parse(text));
-    evidence.runs[parsed.back()["run"].get<std::string>()] = parsed.back();
-  }
-  evidence.groups = ComputeStatistics(parsed);
-  evidence.bench = bench;
-  result.claims = EvaluateClaims(evidence);
-  WriteFileAtomically((out / "claims.json").string(), ClaimsJson(result.claims));
-  WriteFileAtomically((out / "statistics.csv").string(), StatisticsCsv(evidence.groups));
-
-  // report.md
-  const double minutes = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() / 60.0;
-  size_t reproduced = 0;
-  for (const Claim& c : result.claims) reproduced += c.reproduced ? 1 : 0;
+// The title, the introduction and the claims table.
+std::string ClaimsSection(const ReportOptions& options, size_t runs, size_t failed, double minutes,
+                          const std::vector<Claim>& claims, size_t reproduced) {
   std::string md;
   md += "# LC³ reproduced: paper LC³, robust LC³ and DLS\n\n";
   md += Format("Generated by `lc3sim report -o %s` from %zu runs of the scenario files in `scenarios/` and "
@@ -190,24 +271,29 @@ ReportResult GenerateReport(const ReportOptions& options) {
                "folders, their `metrics.json` and `summary.md` are in `runs/`, the statistics in `statistics.csv`, "
                "the claims in `claims.json` (gated by `lc3sim check`). Runs are deterministic; the timings of Fig. 3 "
                "are not.\n\n",
-               options.output_dir.c_str(), runs.size(), batch.failures.size(), minutes);
+               options.output_dir.c_str(), runs, failed, minutes);
   md += "Controllers: **DLS**, the damped least-squares baseline; **LC³ paper**, the paper's LP (SPEC §2.4, errata "
-        "fixed, on lp_solve); **LC³ robust**, with SPEC §2.5's recovery, viability bound and direction objective "
-        "(on lc3sim's simplex). Ablations in the random batches: `robust_no_recovery`, `robust_no_viability`, "
-        "`robust_box` (robust with the paper's box objective) and `paper_direction` (paper LC³ with the direction "
+        "fixed); **LC³ robust**, with SPEC §2.5's recovery, viability bound and direction objective. Both solve "
+        "their LP on lc3sim's simplex (Fig. 3 also times the paper's on lp_solve). Ablations in the random batches: "
+        "`robust_no_recovery`, `robust_no_viability`, `robust_box` (robust with the paper's box objective) and "
+        "`paper_direction` (paper LC³ with the direction "
         "objective).\n\n";
 
   md += Format("## Claims\n\n%zu of %zu claims reproduced.\n\n| # | claim | source | numbers | verdict |\n|---|---|---|---|---|\n",
-               reproduced, result.claims.size());
-  for (size_t i = 0; i < result.claims.size(); ++i) {
-    const Claim& c = result.claims[i];
+               reproduced, claims.size());
+  for (size_t i = 0; i < claims.size(); ++i) {
+    const Claim& c = claims[i];
     md += Format("| %zu | %s | %s | %s | **%s** |\n", i + 1, EscapeCell(c.statement).c_str(), c.source.c_str(),
                  EscapeCell(c.evidence).c_str(), c.reproduced ? "reproduced" : "not reproduced");
   }
   md += "\nEach claim's number (`claims.json`: `value`, with `metric` saying what it is) is gated in "
         "`results/baseline.json` under `claims`; `lc3sim check " + options.output_dir +
         " --baseline results/baseline.json` fails when a value leaves its tolerance or a verdict flips.\n\n";
+  return md;
+}
 
+std::string Fig3Section(const bench::BenchResult& bench) {
+  std::string md;
   md += "## Fig. 3: controller step time\n\nMedian wall time of one controller step over seeded random servo states, "
         "normalised to DLS-LU (the paper's Fig. 3; paper: DLS-SVD 3.2×, LC³-LU 18.9×, LC³-SVD 21.5× on an i7-4790).\n\n"
         "![Fig. 3](fig3.png)\n\n| robot | method | median | p99 | / DLS-LU |\n|---|---|---|---|---|\n";
@@ -217,48 +303,53 @@ ReportResult GenerateReport(const ReportOptions& options) {
   }
   md += "\nLC3-LU and LC3-SVD solve the paper's LP on lp_solve, as the paper did; the `-simplex` rows solve the same LP "
         "on lc3sim's bounded simplex; the robust rows are robust LC³ (direction objective, two LP columns).\n\n";
+  return md;
+}
 
+// Figs. 4–8 with their key numbers, and the velocity noise sweep.
+std::string FigureSections(const std::map<std::string, RunMetrics>& runs) {
+  std::string md;
   md += "## Figs. 4 and 5: UR10 to a point\n\n![Fig. 4](fig4.png)\n\n![Fig. 5](fig5.png)\n\n";
-  md += KeyNumbers(evidence.runs, {{"ur10_point-dls", "arm"}, {"ur10_point-lc3_paper", "arm"}, {"ur10_point-lc3_robust", "arm"}});
+  md += KeyNumbers(runs, {{"ur10_point-dls", "arm"}, {"ur10_point-lc3_paper", "arm"}, {"ur10_point-lc3_robust", "arm"}});
   md += "\n## Figs. 6 and 7: Baxter, both arms to mirrored points\n\n![Fig. 6](fig6.png)\n\n![Fig. 7](fig7.png)\n\n";
-  md += KeyNumbers(evidence.runs, {{"baxter_mirror-dls", "right"}, {"baxter_mirror-dls", "left"},
+  md += KeyNumbers(runs, {{"baxter_mirror-dls", "right"}, {"baxter_mirror-dls", "left"},
                                    {"baxter_mirror-lc3_paper", "right"}, {"baxter_mirror-lc3_robust", "right"}});
   md += "\n## Fig. 8 analogue: Baxter with measurement noise and delay\n\n"
         "The paper's Fig. 8 is the physical Baxter. `scenarios/report/baxter_noisy.yaml` adds what a real arm adds to "
         "the mirror experiment: Gaussian noise on the measured joint positions (0.5 mrad) and velocities, and a "
-        "one-step delay. g000 has σ_q̇ = 0.002 rad/s (twice the velocity change q̈_max Δt = 0.001 rad/s the "
-        "acceleration limit allows per step), g001 σ_q̇ = 0.02 rad/s. Acceleration is measured against the "
-        "measured velocity, so DLS's noise-free command counts as violating on almost every step.\n\n![Fig. 8](fig8.png)\n\n";
-  md += KeyNumbers(evidence.runs, {{"baxter_noisy-g000-dls", "right"}, {"baxter_noisy-g000-lc3_paper", "right"},
-                                   {"baxter_noisy-g000-lc3_robust", "right"}, {"baxter_noisy-g001-dls", "right"},
-                                   {"baxter_noisy-g001-lc3_paper", "right"}, {"baxter_noisy-g001-lc3_robust", "right"}});
-  {
-    const Json& quiet = ChainOf(evidence.runs, "baxter_noisy-g000-lc3_robust", "right");
-    const Json& loud = ChainOf(evidence.runs, "baxter_noisy-g001-lc3_robust", "right");
-    md += Format("\nAs the paper notes, LC³'s command carries the noise because it feeds the measured velocity back "
-                 "(q̇_u = q̇_a + …). The delay costs it time: it adds its step Δq̇ ≤ q̈_max Δt to a velocity one "
-                 "step old, so the arm accelerates at about half the limit and converges later than DLS (claim "
-                 "`paper.fig8_similar_convergence_time`). Beyond the paper: at σ_q̇ = 0.02 rad/s, twenty times what one step may correct, "
-                 "the fed-back noise random-walks the arm: robust LC³ ends %.0f mm from the target (%.1f mm at "
-                 "σ_q̇ = 0.002 rad/s) and measures %lld steps beyond a position limit. DLS, which ignores the measured "
-                 "velocity, is not affected.\n\n",
-                 1e3 * loud["final_position_error_m"].get<double>(), 1e3 * quiet["final_position_error_m"].get<double>(),
-                 loud["violations"]["actual"]["position"].get<long long>());
-  }
+        "one-step delay. The figure is its g001, σ_q̇ = 0.002 rad/s, twice the velocity change q̈_max Δt = "
+        "0.001 rad/s the acceleration limit allows per step. Paper LC³ feeds the measured velocity back "
+        "(q̇_u = q̇_a + Δq̇), so its command carries the noise, as the paper notes; robust LC³ builds on its previous "
+        "command and its command is smooth. Errors and violations are of the simulated (true) state.\n\n"
+        "![Fig. 8](fig8.png)\n\n";
+  md += KeyNumbers(runs, {{kFig8Prefix + "dls", "right"}, {kFig8Prefix + "lc3_paper", "right"},
+                                   {kFig8Prefix + "lc3_robust", "right"}});
+  md += "\n### Velocity noise sweep\n\nThe same experiment from σ_q̇ = 0 to 0.05 rad/s, right arm: DLS "
+        "(`dls_exact` with the exact nullspace projector), paper LC³, and robust LC³ with each velocity source "
+        "(`lc3_robust` builds on its previous command, `robust_measured` on the measurement, `robust_filtered` on an "
+        "alpha filter with α = 0.1). Fed back, noise larger than one step's correction random-walks the arm into its "
+        "limits; the filter passes a tenth of it into the command, whose change then exceeds the limit whenever the "
+        "controller accelerates at it; the previous command carries none. DLS is feed-forward: its position-noise "
+        "driven command changes violate the acceleration limit throughout, at every noise level.\n\n"
+        "![noise sweep](noise.png)\n\n" + NoiseSweepTables(runs);
+  return md;
+}
 
+std::string BreaksSection(const std::vector<GroupStatistics>& groups) {
+  std::string md;
   md += "## Where paper LC³ breaks, and robust LC³ beside it\n\n";
   {
-    const GroupStatistics& paper = FindGroup(evidence.groups, "ur10_fast_start", "lc3_paper");
-    const GroupStatistics& robust = FindGroup(evidence.groups, "ur10_fast_start", "lc3_robust");
+    const GroupStatistics& paper = FindGroup(groups, "ur10_fast_start", "lc3_paper");
+    const GroupStatistics& robust = FindGroup(groups, "ur10_fast_start", "lc3_robust");
     md += Format("- **Infeasible LP** (`scenarios/ur10_fast_start.yaml`, %zu fast starts in a confining workcell): "
                  "paper LC³'s LP is infeasible in %zu runs (%lld steps); it then commands q̇ = 0, %zu runs exceed the "
                  "acceleration limit (%lld steps). Robust LC³: %lld recovery steps, %zu runs beyond an acceleration "
                  "limit.\n",
                  paper.chains, paper.infeasible_chains, paper.infeasible_steps, paper.commanded_acceleration_chains,
                  paper.commanded_acceleration_steps, robust.recovered_steps, robust.commanded_acceleration_chains);
-    const GroupStatistics& baxter_paper = FindGroup(evidence.groups, "baxter_random", "lc3_paper");
-    const GroupStatistics& baxter_no_viability = FindGroup(evidence.groups, "baxter_random", "robust_no_viability");
-    const GroupStatistics& baxter_robust = FindGroup(evidence.groups, "baxter_random", "lc3_robust");
+    const GroupStatistics& baxter_paper = FindGroup(groups, "baxter_random", "lc3_paper");
+    const GroupStatistics& baxter_no_viability = FindGroup(groups, "baxter_random", "robust_no_viability");
+    const GroupStatistics& baxter_robust = FindGroup(groups, "baxter_random", "lc3_robust");
     md += Format("- **Position overshoot from speed** (same batch, and `baxter_random`; every start can brake in time): "
                  "paper LC³ ends up beyond a position limit in %zu of %zu fast starts (%lld steps) and in %zu of %zu "
                  "Baxter chains, but by at most %s mrad: when Eq. (9)'s one-step bound can no longer be met its LP is "
@@ -272,8 +363,8 @@ ReportResult GenerateReport(const ReportOptions& options) {
                  Number(1e3 * std::max(paper.max_actual_position_violation_rad.max, baxter_paper.max_actual_position_violation_rad.max)).c_str(),
                  Number(baxter_paper.peak_commanded_acceleration_ratio.max).c_str(), baxter_no_viability.actual_position_chains,
                  Number(1e3 * baxter_no_viability.max_actual_position_violation_rad.max).c_str(), baxter_robust.actual_position_chains);
-    const GroupStatistics& line_box = FindGroup(evidence.groups, "ur10_line", "lc3_paper");
-    const GroupStatistics& line_direction = FindGroup(evidence.groups, "ur10_line", "lc3_robust");
+    const GroupStatistics& line_box = FindGroup(groups, "ur10_line", "lc3_paper");
+    const GroupStatistics& line_direction = FindGroup(groups, "ur10_line", "lc3_robust");
     md += Format("- **Path distortion** (`scenarios/report/ur10_line.yaml`, %zu straight lines from rest): paper "
                  "LC³'s box objective strays a median %.1f mm (p90 %.1f mm) from the line; robust LC³'s direction "
                  "objective %.1f mm (p90 %.1f mm). From fast starts the order reverses (claim "
@@ -281,7 +372,11 @@ ReportResult GenerateReport(const ReportOptions& options) {
                  line_box.chains, 1e3 * line_box.path_max_deviation_m.median, 1e3 * line_box.path_max_deviation_m.p90,
                  1e3 * line_direction.path_max_deviation_m.median, 1e3 * line_direction.path_max_deviation_m.p90);
   }
+  return md;
+}
 
+std::string StatisticsSection(const std::vector<GroupStatistics>& groups) {
+  std::string md;
   md += "## Statistics over random start states and targets\n\n"
         "`scenarios/report/{ur10,baxter}_random{,_kinematic}.yaml`: 200 seeded random start states (positions and "
         "velocities) and targets per robot (Baxter: both arms, 400 chains), on Bullet dynamics and on the kinematic "
@@ -289,9 +384,59 @@ ReportResult GenerateReport(const ReportOptions& options) {
         "limit; steps are summed over chains. Worst overshoot: the largest measured distance beyond a position "
         "limit.\n\n";
   for (const char* scenario : {"ur10_random", "ur10_random_kinematic", "baxter_random", "baxter_random_kinematic"}) {
-    md += std::string("### ") + scenario + "\n\n" + StatisticsTables(evidence.groups, scenario) + "\n";
+    md += std::string("### ") + scenario + "\n\n" + StatisticsTables(groups, scenario) + "\n";
+  }
+  return md;
+}
+
+}  // namespace
+
+ReportResult GenerateReport(const ReportOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  auto log = [&](const std::string& line) {
+    if (options.log) options.log(line);
+  };
+  const fs::path out(options.output_dir);
+
+  // Everything is loaded and validated before anything runs.
+  const ReportInputs inputs = LoadInputs();
+  batch::RequireWritableFolder(options.output_dir);
+  RemoveEarlierReport(out);
+
+  // Fig. 3 first, on an otherwise idle process.
+  log("report: timing the controllers (Fig. 3)");
+  const bench::BenchResult bench = TimeControllers(options, out);
+
+  log(Format("report: running %zu runs of %zu scenario files", inputs.runs.size(), inputs.files.size()));
+  const batch::BatchResult batch = RunReportBatch(inputs, options, out);
+  ReportResult result;
+  result.runs = inputs.runs.size();
+  result.failures = batch.failures;
+  result.interrupted = batch.interrupted;
+  if (batch.interrupted) return result;
+
+  log("report: rendering Figs. 4-8");
+  for (size_t i = 0; i < inputs.figure_specs.size(); ++i) {
+    const figures::RenderedFigure figure = figures::RenderFigure(inputs.figure_specs[i], (out / "runs").string());
+    render::WritePng((out / (std::string(kFigures[i].name) + ".png")).string(), figure.image);
   }
 
+  Evidence evidence;
+  for (const RunMetrics& run : batch.runs) evidence.runs.emplace(run.run, run);
+  evidence.groups = ComputeStatistics(batch.runs);
+  evidence.bench = bench;
+  result.claims = EvaluateClaims(evidence);
+  gate::WriteClaimsFile((out / "claims.json").string(), result.claims);
+  WriteFileAtomically((out / "statistics.csv").string(), StatisticsCsv(evidence.groups));
+
+  // report.md
+  const double minutes = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() / 60.0;
+  size_t reproduced = 0;
+  for (const Claim& c : result.claims) reproduced += c.reproduced ? 1 : 0;
+  std::string md = ClaimsSection(options, inputs.runs.size(), batch.failures.size(), minutes, result.claims, reproduced) +
+                   Fig3Section(bench) + FigureSections(evidence.runs);
+  render::WritePng((out / "noise.png").string(), RenderNoiseSweep(evidence.runs));
+  md += BreaksSection(evidence.groups) + StatisticsSection(evidence.groups);
   md += "## Reproduce\n\n```\n./scripts/build.sh\n./build/lc3sim report -o " + options.output_dir +
         "\n./build/lc3sim check " + options.output_dir + " --baseline results/baseline.json\n```\n";
   result.report_path = (out / "report.md").string();

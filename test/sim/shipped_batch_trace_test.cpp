@@ -93,7 +93,7 @@ void WriteReference(const std::string& path, const std::vector<scenario::RunSpec
                "# <run> <chain> <step> <q...> <dq...>\n",
                kStride);
   for (const scenario::RunSpec& run : runs) {
-    if (run.scenario.sim.engine != scenario::Engine::kBullet) continue;
+    if (run.scenario.sim.engine != sim::EngineKind::kBullet) continue;
     const runner::RunRecord record = runner::ExecuteRun(run);
     ASSERT_FALSE(record.failed) << run.id << ": " << record.failure;
     for (const Sample& sample : SamplesOf(record)) {
@@ -122,7 +122,7 @@ TEST(ShippedBatchTraceTest, BulletRunsReproduceTheRecordedTracesWithin1e12) {
   // every Bullet run of the batch has a reference and every reference a run
   std::map<std::string, const scenario::RunSpec*> bullet_runs;
   for (const scenario::RunSpec& run : runs) {
-    if (run.scenario.sim.engine == scenario::Engine::kBullet) bullet_runs[run.id] = &run;
+    if (run.scenario.sim.engine == sim::EngineKind::kBullet) bullet_runs[run.id] = &run;
   }
   for (const auto& [id, run] : bullet_runs) {
     EXPECT_EQ(reference.count(id), 1u) << id << " has no reference: record it anew (see the file comment)";

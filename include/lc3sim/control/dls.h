@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Jacobian damped least-squares baseline (SPEC §2.3):
+/// Jacobian damped least-squares baseline (the paper's comparison; docs/controllers.md):
 ///
 ///     q̇_u = J⁺ Ẋ_r + g N q̇_rn
 ///
@@ -15,6 +15,8 @@ namespace lc3sim::control {
 struct DlsParameters {
   TaskParameters task;
   double nullspace_gain = 1.0;  ///< g, scale of the joint-centring term [-]
+  /// N of the joint-centring term: kDamped (the paper's N = I − J⁺J) or kExact.
+  NullspaceProjector nullspace = NullspaceProjector::kDamped;
 };
 
 /// The DLS baseline controller.
@@ -23,12 +25,13 @@ class DlsController final : public Controller {
   /// Limits are used only for joint centring (Eq. 17) and for braking on bad input.
   DlsController(const DlsParameters& parameters, const JointLimits& limits);
 
-  StepStatus Step(const ControllerInput& input, ControllerOutput& output) noexcept override;
   std::string_view name() const override { return "dls"; }
   std::string_view mode() const override { return "baseline"; }
   const DlsParameters& parameters() const { return parameters_; }
 
  private:
+  StepStatus ComputeStep(const ControllerInput& input, ControllerOutput& output) noexcept override;
+
   DlsParameters parameters_;
   DampedPseudoInverse pseudo_inverse_;
   Eigen::VectorXd dq_rn_;           // Eq. (17)

@@ -6,19 +6,19 @@
 
 #include <Eigen/Geometry>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "lc3sim/control/dls.h"
 #include "lc3sim/control/lc3.h"
+#include "lc3sim/kinematics/chain.h"
 #include "lc3sim/kinematics/joint_limits.h"
+#include "lc3sim/kinematics/robot_model.h"
+#include "lc3sim/sim/physics_engine.h"
 
 namespace lc3sim::scenario {
-
-/// Which engine integrates the world (SPEC §10).
-enum class Engine { kBullet, kKinematic };
-const char* ToString(Engine engine);
 
 /// `sim.faults[i]`: a measurement fault injected for robustness studies: from `at` for
 /// `duration` seconds the measured position and velocity of `joint` read NaN (or Inf).
@@ -31,7 +31,7 @@ struct MeasurementFault {
 
 /// `sim:` block.
 struct SimSpec {
-  Engine engine = Engine::kBullet;
+  sim::EngineKind engine = sim::EngineKind::kBullet;  ///< `sim.engine`: bullet or kinematic
   double dt = 1e-3;        ///< control = physics period [s]
   double duration = 5.0;   ///< [s]
   unsigned seed = 1;       ///< seeds measurement noise
@@ -49,6 +49,9 @@ struct RobotSpec {
   std::string model;  ///< built-in name or URDF path (resolved against the scenario's folder)
   Eigen::Isometry3d X_W_root = Eigen::Isometry3d::Identity();  ///< root link pose in world
   int line = 0;
+  /// The loaded description, shared by every run that names the same URDF (loaded once
+  /// per process).
+  std::shared_ptr<const kinematics::RobotModel> robot_model;
 };
 
 /// A pose target of a chain, held for `hold` seconds (the last one until the end).
@@ -97,6 +100,10 @@ struct ChainSpec {
   double position_tolerance = 1e-3;     ///< convergence [m]
   double orientation_tolerance = 1e-2;  ///< convergence [rad]
   int line = 0;
+  /// Resolved while validating: the chain cut from the robot, and the limits its
+  /// controller uses (URDF, limits file, then `limits` overrides; see ResolveLimits()).
+  std::shared_ptr<const kinematics::ChainModel> chain_model;
+  kinematics::JointLimits joint_limits;
 };
 
 /// A whole scenario after validation.
