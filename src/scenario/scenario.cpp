@@ -15,6 +15,7 @@
 #include "lc3sim/kinematics/chain.h"
 #include "lc3sim/scenario/robot_library.h"
 #include "lc3sim/sim/body_tree.h"
+#include "lc3sim/urdf/urdf.h"
 #include "scenario/yaml_reader.h"
 
 namespace lc3sim::scenario {
@@ -75,8 +76,8 @@ SimSpec ParseSim(const YamlReader& reader, const YAML::Node& node) {
                                  "abort_joint_speed", "gravity", "faults"});
   if (node["engine"]) {
     sim.engine = Choice(reader, node["engine"], "sim.engine", {"bullet", "kinematic"}) == "bullet"
-                     ? Engine::kBullet
-                     : Engine::kKinematic;
+                     ? sim::EngineKind::kBullet
+                     : sim::EngineKind::kKinematic;
   }
   if (node["dt"]) {
     sim.dt = Positive(reader, node["dt"], "sim.dt");
@@ -178,6 +179,9 @@ std::vector<ControllerSpec> ParseControllers(const YamlReader& reader, const YAM
         spec.lc3.lp_backend = Choice(reader, c["lp_backend"], Join(field, "lp_backend"), {"lpsolve", "simplex"}) == "lpsolve"
                                   ? control::LpBackend::kLpSolve
                                   : control::LpBackend::kSimplex;
+        if (!control::HasLpBackend(spec.lc3.lp_backend)) {  // lc3sim::lpsolve not registered
+          reader.Fail(c["lp_backend"], Join(field, "lp_backend"), "this build has no lp_solve backend (lc3sim::lpsolve), got 'lpsolve'");
+        }
       }
       spec.lc3.nullspace = nullspace(spec.lc3.nullspace);
       if (c["velocity_source"]) {
@@ -261,7 +265,7 @@ std::shared_ptr<const kinematics::RobotModel> CachedModel(const std::string& urd
     std::lock_guard<std::mutex> lock(cache.mutex);
     if (const auto found = cache.robots.find(urdf_path); found != cache.robots.end()) robot = found->second;
   }
-  if (!robot.model) robot.model = std::make_shared<const kinematics::RobotModel>(kinematics::LoadUrdf(urdf_path));
+  if (!robot.model) robot.model = std::make_shared<const kinematics::RobotModel>(urdf::LoadUrdf(urdf_path));
   // Dynamics needs positive mass on every moving body: say so now, not mid-batch.
   if (dynamics && !robot.checked_for_dynamics) {
     sim::ValidateForDynamics(*robot.model, sim::BuildBodyTree(*robot.model));
@@ -300,7 +304,7 @@ RobotSpec ParseRobot(const YamlReader& reader, const YAML::Node& r, const std::s
   if (r["position"]) robot.X_W_root.translation() = Vector3(reader, r["position"], Join(field, "position"));
   if (r["rpy"]) robot.X_W_root.linear() = RollPitchYaw(Vector3(reader, r["rpy"], Join(field, "rpy")));
   try {
-    robot.robot_model = CachedModel(ResolveUrdfPath(robot.model), scenario.sim.engine == Engine::kBullet);
+    robot.robot_model = CachedModel(ResolveUrdfPath(robot.model), scenario.sim.engine == sim::EngineKind::kBullet);
   } catch (const InputError& error) {
     reader.Fail(r["model"], Join(field, "model"), std::string("cannot load the robot: ") + error.what());
   } catch (const std::invalid_argument& error) {
@@ -684,8 +688,6 @@ Eigen::Isometry3d TargetPose(const Target& target, const Eigen::Isometry3d& X_WE
   }
   return X_WR;
 }
-
-const char* ToString(Engine engine) { return engine == Engine::kBullet ? "bullet" : "kinematic"; }
 
 const char* ToString(ControllerSpec::Type type) {
   return type == ControllerSpec::Type::kLc3 ? "lc3" : "dls";
