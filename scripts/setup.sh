@@ -17,6 +17,7 @@ packages=(
   libpng-dev                           # figures: PNG writing
   libgtest-dev                         # tests
   libcli11-dev nlohmann-json3-dev      # command line and JSON
+  python3                              # scripts/long_functions.py (test command)
 )
 
 # Extra packages for optional jobs (scripts/fuzz.sh adds clang and its fuzzer runtime,

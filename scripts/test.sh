@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The test command of the README (and of CI): installs missing packages, builds, runs
+# The test command of the README (and of CI): installs missing packages, checks the
+# formatting and the length of functions, builds, runs
 # every unit test, installs the build into a temporary prefix and builds and runs the
 # examples against it (scripts/install_test.sh), builds the CLI without figures
 # (scripts/figures_off_test.sh), runs the shipped scenario batch and checks its metrics against the
@@ -12,6 +13,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh
+# Code conventions (docs/architecture.md): clang-format, and no function over 80 lines.
+./scripts/check_format.sh
+/usr/bin/python3 scripts/long_functions.py src
 ./scripts/build.sh
 ctest --test-dir build --output-on-failure -j "$(nproc)"
 

@@ -13,7 +13,7 @@
 namespace example {
 
 struct LoopResult {
-  double position_error_m = 0.0;      // ‖p_target − p_tip‖ at the end [m]
+  double position_error_m = 0.0;         // ‖p_target − p_tip‖ at the end [m]
   double peak_acceleration_ratio = 0.0;  // max over steps, joints of |Δq̇_u/Δt| / limit [-]
 };
 
@@ -46,7 +46,8 @@ inline LoopResult RunControlLoop(const lc3sim::kinematics::ChainModel& chain,
     for (int i = 0; i < n; ++i) {
       const double ddq = (output.dq_command[i] - input.dq[i]) / dt;
       const double limit = ddq >= 0.0 ? limits.ddq_max[i] : -limits.ddq_min[i];
-      result.peak_acceleration_ratio = std::max(result.peak_acceleration_ratio, std::abs(ddq) / limit);
+      result.peak_acceleration_ratio =
+          std::max(result.peak_acceleration_ratio, std::abs(ddq) / limit);
     }
     // integrate: the joints follow the command
     input.dq = output.dq_command;

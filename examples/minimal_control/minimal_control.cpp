@@ -20,7 +20,7 @@ using lc3sim::kinematics::ChainModel;
 struct DhRow {
   double d, a, alpha;
 };
-constexpr DhRow kUr10[] = {{0.1273, 0.0, M_PI / 2}, {0.0, -0.612, 0.0},      {0.0, -0.5723, 0.0},
+constexpr DhRow kUr10[] = {{0.1273, 0.0, M_PI / 2},   {0.0, -0.612, 0.0},       {0.0, -0.5723, 0.0},
                            {0.163941, 0.0, M_PI / 2}, {0.1157, 0.0, -M_PI / 2}, {0.0922, 0.0, 0.0}};
 
 Eigen::Isometry3d DhOffset(const DhRow& row) {
@@ -66,7 +66,7 @@ int main() {
   X_BR.translation() += Eigen::Vector3d(0.1, 0.1, -0.1414);
 
   lc3sim::control::TaskParameters task;
-  task.dt = 1e-3;            // [s]
+  task.dt = 1e-3;               // [s]
   task.gains.setConstant(2.0);  // [1/s]
   lc3sim::control::DlsParameters dls_parameters;
   dls_parameters.task = task;

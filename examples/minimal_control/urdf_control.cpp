@@ -18,13 +18,15 @@
 
 int main(int argc, char** argv) {
   if (argc != 5) {
-    std::fprintf(stderr, "usage: urdf_control ROBOT.urdf BASE_LINK TIP_LINK Q0 (comma-separated [rad])\n");
+    std::fprintf(stderr,
+                 "usage: urdf_control ROBOT.urdf BASE_LINK TIP_LINK Q0 (comma-separated [rad])\n");
     return 2;
   }
   lc3sim::lpsolve::RegisterLpSolveBackend();
   try {
     const lc3sim::kinematics::RobotModel robot = lc3sim::urdf::LoadUrdf(argv[1]);
-    const lc3sim::kinematics::ChainModel chain = lc3sim::kinematics::MakeChain(robot, argv[2], argv[3]);
+    const lc3sim::kinematics::ChainModel chain =
+        lc3sim::kinematics::MakeChain(robot, argv[2], argv[3]);
     lc3sim::kinematics::JointLimits limits = lc3sim::kinematics::LimitsFromChain(chain);
     limits.ddq_max.setConstant(5.0);  // [rad/s²]: URDF has no acceleration limits
     limits.ddq_min.setConstant(-5.0);
@@ -47,7 +49,8 @@ int main(int argc, char** argv) {
     Eigen::Isometry3d X_BR = data.X_BT;
     X_BR.translation() += Eigen::Vector3d(0.1, 0.1, -0.1414);
 
-    std::printf("%s, %s → %s (%d joints), 0.2 m in 6 s, paper LC³:\n", robot.name().c_str(), argv[2], argv[3], n);
+    std::printf("%s, %s → %s (%d joints), 0.2 m in 6 s, paper LC³:\n", robot.name().c_str(),
+                argv[2], argv[3], n);
     bool ok = true;
     for (const lc3sim::control::LpBackend backend :
          {lc3sim::control::LpBackend::kSimplex, lc3sim::control::LpBackend::kLpSolve}) {

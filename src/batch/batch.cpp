@@ -20,7 +20,10 @@ std::vector<scenario::RunSpec> ExpandScenarioFiles(const std::vector<std::string
   for (const std::string& file : files) {
     for (scenario::RunSpec& run : scenario::LoadRuns(file)) {
       if (!ids.insert(run.id).second) {
-        throw InputError(file, 0, "name", "run id '" + run.id + "' is also produced by another scenario file; give the scenarios distinct names");
+        throw InputError(
+            file, 0, "name",
+            "run id '" + run.id +
+                "' is also produced by another scenario file; give the scenarios distinct names");
       }
       runs.push_back(std::move(run));
     }
@@ -43,13 +46,15 @@ namespace {
 
 // Runs one run and writes its outputs; a run whose outputs cannot be written is failed
 // with the reason.
-metrics::RunMetrics ExecuteAndWrite(const scenario::RunSpec& run, const BatchOptions& options, bool& stopped) {
+metrics::RunMetrics ExecuteAndWrite(const scenario::RunSpec& run, const BatchOptions& options,
+                                    bool& stopped) {
   const runner::RunRecord record = runner::ExecuteRun(run);
   stopped = runner::StopRequested();
   if (stopped) return {};  // an interrupted run leaves no outputs
   metrics::RunMetrics result = metrics::ComputeRunMetrics(run, record);
   try {
-    WriteRunOutputs(options.output_dir, result, record, !options.write_trace || options.write_trace(run));
+    WriteRunOutputs(options.output_dir, result, record,
+                    !options.write_trace || options.write_trace(run));
   } catch (const std::exception& error) {
     result.failed = true;
     result.failure = error.what();
@@ -61,7 +66,9 @@ metrics::RunMetrics ExecuteAndWrite(const scenario::RunSpec& run, const BatchOpt
 
 BatchResult ExecuteBatch(const std::vector<scenario::RunSpec>& runs, const BatchOptions& options,
                          const BatchInfo& info) {
-  const int jobs = options.jobs > 0 ? options.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int jobs = options.jobs > 0
+                       ? options.jobs
+                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::vector<std::optional<metrics::RunMetrics>> finished(runs.size());
   std::atomic<size_t> next{0};
   size_t done = 0, failed = 0;
@@ -79,7 +86,8 @@ BatchResult ExecuteBatch(const std::vector<scenario::RunSpec>& runs, const Batch
     }
   };
   std::vector<std::thread> threads;
-  for (int j = 0; j < std::min<int>(jobs, static_cast<int>(std::max<size_t>(1, runs.size()))); ++j) threads.emplace_back(worker);
+  for (int j = 0; j < std::min<int>(jobs, static_cast<int>(std::max<size_t>(1, runs.size()))); ++j)
+    threads.emplace_back(worker);
   for (std::thread& thread : threads) thread.join();
 
   BatchResult result;
@@ -89,7 +97,8 @@ BatchResult ExecuteBatch(const std::vector<scenario::RunSpec>& runs, const Batch
   for (size_t i = 0; i < runs.size(); ++i) {
     if (!finished[i]) continue;
     if (finished[i]->failed) {
-      result.failures.push_back({runs[i].id, finished[i]->failure.empty() ? "failed" : finished[i]->failure});
+      result.failures.push_back(
+          {runs[i].id, finished[i]->failure.empty() ? "failed" : finished[i]->failure});
     }
     result.runs.push_back(std::move(*finished[i]));
   }

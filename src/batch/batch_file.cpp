@@ -40,8 +40,10 @@ BatchRun ReadBatchRun(const json::Value& entry) {
   run.id = RunId(entry["id"]);
   run.scenario_file = entry["scenario_file"].String();
   run.variant = entry["variant"].String();
-  run.seed = static_cast<std::uint32_t>(entry["seed"].Integer(0, std::numeric_limits<std::uint32_t>::max()));
-  for (const auto& [field, value] : entry["sweep"].Members()) run.sweep.emplace_back(field, value.Number());
+  run.seed = static_cast<std::uint32_t>(
+      entry["seed"].Integer(0, std::numeric_limits<std::uint32_t>::max()));
+  for (const auto& [field, value] : entry["sweep"].Members())
+    run.sweep.emplace_back(field, value.Number());
   run.failed = entry["failed"].Bool();
   run.failure = entry["failure"].StringOrNull();
   return run;
@@ -51,7 +53,9 @@ BatchRun ReadBatchRun(const json::Value& entry) {
 metrics::RunMetrics ReadListedRun(const std::string& dir, const std::string& id) {
   const std::string path = (fs::path(dir) / id / "metrics.json").string();
   metrics::RunMetrics run = metrics::ReadMetricsJson(path);
-  if (run.run != id) throw InputError(path, 0, "run", "expected '" + id + "' as batch.json lists it, got '" + run.run + "'");
+  if (run.run != id)
+    throw InputError(path, 0, "run",
+                     "expected '" + id + "' as batch.json lists it, got '" + run.run + "'");
   return run;
 }
 
@@ -67,7 +71,8 @@ BatchFile ReadBatchFile(const std::string& dir) {
   BatchFile batch;
   batch.lc3sim_version = root["lc3sim_version"].String();
   batch.git_revision = root["git_revision"].String();
-  for (const auto& [library, version] : root["versions"].Members()) batch.versions.emplace_back(library, version.String());
+  for (const auto& [library, version] : root["versions"].Members())
+    batch.versions.emplace_back(library, version.String());
   batch.info.inputs = root["inputs"].Strings();
   batch.info.shard = root["shard"].StringOrNull();
   batch.info.controllers = root["controllers"].StringOrNull();
@@ -79,7 +84,8 @@ BatchFile ReadBatchFile(const std::string& dir) {
 
 std::vector<metrics::RunMetrics> ReadBatchMetrics(const std::string& dir) {
   std::vector<metrics::RunMetrics> runs;
-  for (const BatchRun& listed : ReadBatchFile(dir).runs) runs.push_back(ReadListedRun(dir, listed.id));
+  for (const BatchRun& listed : ReadBatchFile(dir).runs)
+    runs.push_back(ReadListedRun(dir, listed.id));
   return runs;
 }
 
@@ -91,7 +97,8 @@ std::string MergeBatches(const std::vector<std::string>& dirs, const std::string
   for (const std::string& dir : dirs) {
     const BatchFile batch = ReadBatchFile(dir);
     for (const std::string& file : batch.info.inputs) {
-      if (std::find(info.inputs.begin(), info.inputs.end(), file) == info.inputs.end()) info.inputs.push_back(file);
+      if (std::find(info.inputs.begin(), info.inputs.end(), file) == info.inputs.end())
+        info.inputs.push_back(file);
     }
     if (!batch.info.controllers.empty()) info.controllers = batch.info.controllers;
     info.shards.push_back(dir);
@@ -104,7 +111,8 @@ std::string MergeBatches(const std::vector<std::string>& dirs, const std::string
       runs.push_back(ReadListedRun(dir, id));
       if (fs::weakly_canonical(source, error) != fs::weakly_canonical(target, error)) {
         for (const char* file : {"trace.csv", "metrics.json"}) {
-          if (fs::exists(source / file)) WriteFileAtomically((target / file).string(), ReadText((source / file).string()));
+          if (fs::exists(source / file))
+            WriteFileAtomically((target / file).string(), ReadText((source / file).string()));
         }
       }
     }

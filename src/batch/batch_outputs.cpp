@@ -23,9 +23,12 @@ using metrics::RunMetrics;
 // A summary cell: a flag yes/no, a count as is, a real to 6 digits, nothing for none.
 std::string Cell(const metrics::MetricValue& value) {
   switch (value.kind) {
-    case metrics::MetricValue::Kind::kFlag: return value.flag ? "yes" : "no";
-    case metrics::MetricValue::Kind::kCount: return std::to_string(value.count);
-    case metrics::MetricValue::Kind::kReal: break;
+    case metrics::MetricValue::Kind::kFlag:
+      return value.flag ? "yes" : "no";
+    case metrics::MetricValue::Kind::kCount:
+      return std::to_string(value.count);
+    case metrics::MetricValue::Kind::kReal:
+      break;
   }
   if (!std::isfinite(value.real)) return "";
   char buffer[32];
@@ -36,7 +39,8 @@ std::string Cell(const metrics::MetricValue& value) {
 std::vector<const RunMetrics*> SortedById(const std::vector<RunMetrics>& runs) {
   std::vector<const RunMetrics*> sorted;
   for (const RunMetrics& run : runs) sorted.push_back(&run);
-  std::sort(sorted.begin(), sorted.end(), [](const RunMetrics* a, const RunMetrics* b) { return a->run < b->run; });
+  std::sort(sorted.begin(), sorted.end(),
+            [](const RunMetrics* a, const RunMetrics* b) { return a->run < b->run; });
   return sorted;
 }
 
@@ -66,10 +70,12 @@ void SummaryRows(const std::vector<const RunMetrics*>& runs, std::string& csv, s
   for (const RunMetrics* run : runs) {
     const std::string failure = FailureCell(*run);
     auto row = [&](const std::string& chain_name, const ChainMetrics* chain) {
-      csv += run->run + "," + run->scenario + "," + run->variant + "," + run->engine + "," + chain_name + "," +
-             (run->failed ? "failed" : "ok") + "," + failure;
-      md += "| " + run->run + " | " + chain_name + " | " + (run->failed ? "FAILED: " + failure : "ok");
-      const std::string controller = chain ? chain->controller : "", mode = chain ? chain->mode : "";
+      csv += run->run + "," + run->scenario + "," + run->variant + "," + run->engine + "," +
+             chain_name + "," + (run->failed ? "failed" : "ok") + "," + failure;
+      md += "| " + run->run + " | " + chain_name + " | " +
+            (run->failed ? "FAILED: " + failure : "ok");
+      const std::string controller = chain ? chain->controller : "",
+                        mode = chain ? chain->mode : "";
       csv += "," + controller + "," + mode;
       md += " | " + controller + " | " + mode;
       for (const MetricDefinition& metric : metrics::MetricTable()) {
@@ -93,7 +99,8 @@ std::string TotalsMd(const std::vector<const RunMetrics*>& runs) {
     std::vector<long long> counts;
   };
   std::vector<const MetricDefinition*> totalled;
-  std::string header = "| scenario | variant/chain | runs | failed | converged", rule = "|---|---|---|---|---";
+  std::string header = "| scenario | variant/chain | runs | failed | converged",
+              rule = "|---|---|---|---|---";
   for (const MetricDefinition& metric : metrics::MetricTable()) {
     if (metric.total_column == nullptr) continue;
     totalled.push_back(&metric);
@@ -108,14 +115,16 @@ std::string TotalsMd(const std::vector<const RunMetrics*>& runs) {
       ++t.runs;
       t.failed += run->failed;
       t.converged += chain.converged;
-      for (size_t i = 0; i < totalled.size(); ++i) t.counts[i] += metrics::ValueOf(*totalled[i], chain).count;
+      for (size_t i = 0; i < totalled.size(); ++i)
+        t.counts[i] += metrics::ValueOf(*totalled[i], chain).count;
     }
   }
-  std::string md = "\n## Totals by scenario and controller\n\nStep counts summed over the runs.\n\n" + header +
-                   " |\n" + rule + "|\n";
+  std::string md =
+      "\n## Totals by scenario and controller\n\nStep counts summed over the runs.\n\n" + header +
+      " |\n" + rule + "|\n";
   for (const auto& [key, t] : totals) {
-    md += "| " + key.first + " | " + key.second + " | " + std::to_string(t.runs) + " | " + std::to_string(t.failed) +
-          " | " + std::to_string(t.converged);
+    md += "| " + key.first + " | " + key.second + " | " + std::to_string(t.runs) + " | " +
+          std::to_string(t.failed) + " | " + std::to_string(t.converged);
     for (long long count : t.counts) md += " | " + std::to_string(count);
     md += " |\n";
   }
@@ -130,7 +139,8 @@ std::string GitRevision() {
     while (fgets(buffer, sizeof buffer, pipe)) revision += buffer;
     pclose(pipe);
   }
-  while (!revision.empty() && std::isspace(static_cast<unsigned char>(revision.back()))) revision.pop_back();
+  while (!revision.empty() && std::isspace(static_cast<unsigned char>(revision.back())))
+    revision.pop_back();
   return revision.empty() ? "unknown" : revision;
 }
 
@@ -144,9 +154,10 @@ std::string BatchJson(const std::vector<const RunMetrics*>& runs, const BatchInf
   Document batch;
   batch["lc3sim_version"] = LC3SIM_VERSION;
   batch["git_revision"] = GitRevision();
-  batch["versions"] = {{"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
-                                     std::to_string(EIGEN_MINOR_VERSION)},
-                       {"compiler", __VERSION__}};
+  batch["versions"] = {
+      {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) +
+                    "." + std::to_string(EIGEN_MINOR_VERSION)},
+      {"compiler", __VERSION__}};
   batch["inputs"] = info.inputs;
   batch["shard"] = info.shard.empty() ? Document(nullptr) : Document(info.shard);
   batch["controllers"] = info.controllers.empty() ? Document(nullptr) : Document(info.controllers);
@@ -154,8 +165,12 @@ std::string BatchJson(const std::vector<const RunMetrics*>& runs, const BatchInf
   Document list = Document::array();
   int failed = 0;
   for (const RunMetrics* run : runs) {
-    list.push_back({{"id", run->run}, {"scenario_file", run->scenario_file}, {"variant", run->variant},
-                    {"seed", run->seed}, {"sweep", Sweep(run->sweep)}, {"failed", run->failed},
+    list.push_back({{"id", run->run},
+                    {"scenario_file", run->scenario_file},
+                    {"variant", run->variant},
+                    {"seed", run->seed},
+                    {"sweep", Sweep(run->sweep)},
+                    {"failed", run->failed},
                     {"failure", run->failed ? Document(run->failure) : Document(nullptr)}});
     failed += run->failed;
   }
@@ -171,7 +186,8 @@ std::string WriteBatchOutputs(const std::string& out_dir, const std::vector<RunM
   const std::vector<const RunMetrics*> runs = SortedById(unsorted);
   std::string csv, rows;
   SummaryRows(runs, csv, rows);
-  const size_t failed = std::count_if(runs.begin(), runs.end(), [](const RunMetrics* run) { return run->failed; });
+  const size_t failed =
+      std::count_if(runs.begin(), runs.end(), [](const RunMetrics* run) { return run->failed; });
   const std::string md = "# lc3sim batch summary\n\n" + std::to_string(runs.size()) + " runs, " +
                          std::to_string(failed) + " failed.\n\n" + rows + TotalsMd(runs);
   WriteFileAtomically((fs::path(out_dir) / "summary.csv").string(), csv);

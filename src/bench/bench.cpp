@@ -48,11 +48,12 @@ std::vector<BenchMethod> Methods() {
     };
   };
   auto lc3 = [](PseudoInverseMethod method, control::Lc3Parameters parameters) {
-    return [method, parameters](const kinematics::JointLimits& limits) -> std::unique_ptr<Controller> {
-      control::Lc3Parameters p = parameters;
-      p.task.pseudo_inverse = method;
-      return std::make_unique<control::Lc3Controller>(p, limits);
-    };
+    return
+        [method, parameters](const kinematics::JointLimits& limits) -> std::unique_ptr<Controller> {
+          control::Lc3Parameters p = parameters;
+          p.task.pseudo_inverse = method;
+          return std::make_unique<control::Lc3Controller>(p, limits);
+        };
   };
   const control::Lc3Parameters paper_simplex = control::Lc3Parameters::Paper();  // simplex
   control::Lc3Parameters paper = paper_simplex;
@@ -113,7 +114,8 @@ std::vector<ControllerInput> ServoStates(const scenario::LoadedChain& loaded,
   ControllerOutput output(driver.dof());
   kinematics::ChainData data(loaded.chain);
   std::vector<ControllerInput> states;
-  for (int segment = 0; segment < segments && segment < static_cast<int>(starts.size()); ++segment) {
+  for (int segment = 0; segment < segments && segment < static_cast<int>(starts.size());
+       ++segment) {
     ControllerInput input = starts[segment];
     for (int k = 0; k < steps; ++k) {
       kinematics::ForwardKinematics(loaded.chain, input.q, data);
@@ -136,9 +138,12 @@ scenario::LoadedChain SyntheticChain(int n) {
   const char* axes[] = {"0 0 1", "0 1 0", "1 0 0"};
   for (int i = 1; i <= n; ++i) {
     urdf += "<link name=\"link" + std::to_string(i) +
-            "\"><inertial><mass value=\"1\"/><inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"/></inertial></link>"
-            "<joint name=\"j" + std::to_string(i) + "\" type=\"revolute\"><parent link=\"link" + std::to_string(i - 1) +
-            "\"/><child link=\"link" + std::to_string(i) + "\"/><origin xyz=\"0 0 0.1\"/><axis xyz=\"" + axes[i % 3] +
+            "\"><inertial><mass value=\"1\"/><inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" "
+            "iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"/></inertial></link>"
+            "<joint name=\"j" +
+            std::to_string(i) + "\" type=\"revolute\"><parent link=\"link" + std::to_string(i - 1) +
+            "\"/><child link=\"link" + std::to_string(i) +
+            "\"/><origin xyz=\"0 0 0.1\"/><axis xyz=\"" + axes[i % 3] +
             "\"/><limit lower=\"-2.5\" upper=\"2.5\" velocity=\"2\" effort=\"100\"/></joint>";
   }
   urdf += "</robot>";
@@ -197,9 +202,11 @@ BenchResult RunBench(const BenchOptions& options) {
     double reference_median = 0.0, servo_reference_median = 0.0;
     for (const BenchMethod& method : methods) {
       std::unique_ptr<Controller> controller = method.make(loaded.limits);
-      MethodTiming timing{robot.key, loaded.chain.dof(), method.key, method.label, {}, 0.0, {}, 0.0};
+      MethodTiming timing{robot.key, loaded.chain.dof(), method.key, method.label, {}, 0.0, {},
+                          0.0};
       timing.timing = TimeController(*controller, states, options.iterations);
-      if (reference_median == 0.0) reference_median = timing.timing.median_us;  // DLS-LU comes first
+      if (reference_median == 0.0)
+        reference_median = timing.timing.median_us;  // DLS-LU comes first
       timing.ratio_to_dls_lu = timing.timing.median_us / reference_median;
       if (!servo_states.empty()) {
         controller = method.make(loaded.limits);  // a fresh one: no warm start across sets
@@ -217,7 +224,8 @@ BenchResult RunBench(const BenchOptions& options) {
     const std::vector<ControllerInput> states = RandomStates(loaded, options.states, options.seed);
     for (const BenchMethod& method : methods) {
       const std::string key = method.key;
-      if (key != "dls_lu" && key != "lc3_lu" && key != "lc3_lu_simplex" && key != "lc3_robust_lu") continue;
+      if (key != "dls_lu" && key != "lc3_lu" && key != "lc3_lu_simplex" && key != "lc3_robust_lu")
+        continue;
       std::unique_ptr<Controller> controller = method.make(loaded.limits);
       result.growth.push_back({n, key, TimeController(*controller, states, growth_iterations)});
     }
@@ -225,7 +233,8 @@ BenchResult RunBench(const BenchOptions& options) {
   return result;
 }
 
-const MethodTiming& Find(const BenchResult& result, const std::string& robot, const std::string& method) {
+const MethodTiming& Find(const BenchResult& result, const std::string& robot,
+                         const std::string& method) {
   for (const MethodTiming& m : result.methods) {
     if (m.robot == robot && m.method == method) return m;
   }
@@ -253,7 +262,8 @@ std::string BenchJson(const BenchResult& result) {
     }
   }
   for (const GrowthTiming& g : result.growth) {
-    json["growth"][std::to_string(g.joints)][g.method] = {{"median_us", g.timing.median_us}, {"p99_us", g.timing.p99_us}};
+    json["growth"][std::to_string(g.joints)][g.method] = {{"median_us", g.timing.median_us},
+                                                          {"p99_us", g.timing.p99_us}};
   }
   return json.dump(2) + "\n";
 }
@@ -261,26 +271,31 @@ std::string BenchJson(const BenchResult& result) {
 std::string BenchTables(const BenchResult& result) {
   std::string text;
   char line[256];
-  std::snprintf(line, sizeof line, "%-8s %-16s %10s %10s %10s %10s %8s %10s %10s %8s\n", "robot", "method",
-                "median_us", "p99_us", "mean_us", "max_us", "ratio", "servo_us", "servo_p99", "ratio");
+  std::snprintf(line, sizeof line, "%-8s %-16s %10s %10s %10s %10s %8s %10s %10s %8s\n", "robot",
+                "method", "median_us", "p99_us", "mean_us", "max_us", "ratio", "servo_us",
+                "servo_p99", "ratio");
   text += line;
   for (const MethodTiming& m : result.methods) {
-    std::snprintf(line, sizeof line, "%-8s %-16s %10.3f %10.3f %10.3f %10.3f %8.2f %10.3f %10.3f %8.2f\n",
-                  m.robot.c_str(), m.label.c_str(), m.timing.median_us, m.timing.p99_us, m.timing.mean_us,
-                  m.timing.max_us, m.ratio_to_dls_lu, m.servo.median_us, m.servo.p99_us, m.servo_ratio_to_dls_lu);
+    std::snprintf(line, sizeof line,
+                  "%-8s %-16s %10.3f %10.3f %10.3f %10.3f %8.2f %10.3f %10.3f %8.2f\n",
+                  m.robot.c_str(), m.label.c_str(), m.timing.median_us, m.timing.p99_us,
+                  m.timing.mean_us, m.timing.max_us, m.ratio_to_dls_lu, m.servo.median_us,
+                  m.servo.p99_us, m.servo_ratio_to_dls_lu);
     text += line;
   }
-  text += "median..ratio: random states (paper Fig. 3); servo: consecutive control steps (warm start applies)\n";
+  text +=
+      "median..ratio: random states (paper Fig. 3); servo: consecutive control steps (warm start "
+      "applies)\n";
   if (result.growth.empty()) return text;
   // Growth with n on synthetic chains (README "Performance").
-  std::snprintf(line, sizeof line, "\n%-8s %10s %10s %16s %16s %10s\n", "joints", "DLS-LU", "LC3-LU", "LC3-LU-simplex",
-                "LC3-robust-LU", "ratio*");
+  std::snprintf(line, sizeof line, "\n%-8s %10s %10s %16s %16s %10s\n", "joints", "DLS-LU",
+                "LC3-LU", "LC3-LU-simplex", "LC3-robust-LU", "ratio*");
   text += line;
   for (size_t i = 0; i + 3 < result.growth.size(); i += 4) {
     const GrowthTiming* g = &result.growth[i];  // dls_lu, lc3_lu, lc3_lu_simplex, lc3_robust_lu
-    std::snprintf(line, sizeof line, "%-8d %10.3f %10.3f %16.3f %16.3f %10.2f\n", g[0].joints, g[0].timing.median_us,
-                  g[1].timing.median_us, g[2].timing.median_us, g[3].timing.median_us,
-                  g[2].timing.median_us / g[0].timing.median_us);
+    std::snprintf(line, sizeof line, "%-8d %10.3f %10.3f %16.3f %16.3f %10.2f\n", g[0].joints,
+                  g[0].timing.median_us, g[1].timing.median_us, g[2].timing.median_us,
+                  g[3].timing.median_us, g[2].timing.median_us / g[0].timing.median_us);
     text += line;
   }
   text += "* LC3-LU-simplex / DLS-LU\n";

@@ -57,7 +57,8 @@ chains:
 )";
 
 std::string Replace(std::string text, const std::string& key, const std::string& value) {
-  for (size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + value.size())) {
+  for (size_t at = text.find(key); at != std::string::npos;
+       at = text.find(key, at + value.size())) {
     text.replace(at, key.size(), value);
   }
   return text;
@@ -76,7 +77,8 @@ double TimeRun(const scenario::RunSpec& run, runner::RunRecord* record) {
   const auto start = Clock::now();
   runner::RunRecord result = runner::ExecuteRun(run);
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  if (result.failed) throw std::runtime_error("bench --sim: run " + run.id + " failed: " + result.failure);
+  if (result.failed)
+    throw std::runtime_error("bench --sim: run " + run.id + " failed: " + result.failure);
   if (record != nullptr) *record = std::move(result);
   return seconds;
 }
@@ -90,7 +92,8 @@ void TimePhysicsSteps(const scenario::RunSpec& run, const runner::RunRecord& rec
   options.kind = s.sim.engine;
   options.dt = s.sim.dt;
   std::unique_ptr<sim::PhysicsEngine> engine = sim::MakePhysicsEngine(options);
-  const kinematics::RobotModel& model = *s.robots.front().robot_model;  // loaded once by the scenario
+  const kinematics::RobotModel& model =
+      *s.robots.front().robot_model;  // loaded once by the scenario
   const int robot = engine->AddRobot(model, s.robots.front().X_W_root);
   const size_t joints = model.joints().size();
   std::vector<double> q(joints, 0.0), dq(joints, 0.0), command(joints, 0.0);
@@ -176,7 +179,8 @@ std::string SimBenchJson(const SimBenchResult& result) {
           {"mean_us", t.physics_step.mean_us},
           {"max_us", t.physics_step.max_us}}},
         {"loop_step_us", t.loop_step_us},
-        {"loop_over_physics", t.physics_step.median_us > 0.0 ? t.loop_step_us / t.physics_step.median_us : 0.0},
+        {"loop_over_physics",
+         t.physics_step.median_us > 0.0 ? t.loop_step_us / t.physics_step.median_us : 0.0},
         {"real_time_factor", t.real_time_factor}};
   }
   return json.dump(2) + "\n";
@@ -185,18 +189,22 @@ std::string SimBenchJson(const SimBenchResult& result) {
 std::string SimBenchTable(const SimBenchResult& result) {
   std::string text;
   char line[256];
-  std::snprintf(line, sizeof line, "%-10s %-8s %6s %12s %10s %12s %10s %10s\n", "engine", "robot", "joints",
-                "physics_us", "p99_us", "loop_us", "loop/phys", "realtime");
+  std::snprintf(line, sizeof line, "%-10s %-8s %6s %12s %10s %12s %10s %10s\n", "engine", "robot",
+                "joints", "physics_us", "p99_us", "loop_us", "loop/phys", "realtime");
   text += line;
   for (const SimTiming& t : result.timings) {
-    std::snprintf(line, sizeof line, "%-10s %-8s %6d %12.3f %10.3f %12.3f %10.2f %9.0fx\n", t.engine.c_str(),
-                  t.robot.c_str(), t.joints, t.physics_step.median_us, t.physics_step.p99_us, t.loop_step_us,
+    std::snprintf(line, sizeof line, "%-10s %-8s %6d %12.3f %10.3f %12.3f %10.2f %9.0fx\n",
+                  t.engine.c_str(), t.robot.c_str(), t.joints, t.physics_step.median_us,
+                  t.physics_step.p99_us, t.loop_step_us,
                   t.physics_step.median_us > 0.0 ? t.loop_step_us / t.physics_step.median_us : 0.0,
                   t.real_time_factor);
     text += line;
   }
-  text += "physics: median of PhysicsEngine::Step(); loop: one step of runner::ExecuteRun (measure, kinematics,\n"
-          "robust LC3, recording, physics), set-up excluded; realtime: simulated / wall time of the loop\n";
+  text +=
+      "physics: median of PhysicsEngine::Step(); loop: one step of runner::ExecuteRun (measure, "
+      "kinematics,\n"
+      "robust LC3, recording, physics), set-up excluded; realtime: simulated / wall time of the "
+      "loop\n";
   return text;
 }
 

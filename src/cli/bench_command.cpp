@@ -14,23 +14,30 @@ namespace lc3sim::cli {
 
 void AddBenchCommand(CLI::App& app, BenchOptions& options) {
   CLI::App* bench = app.add_subcommand(
-      "bench", "Time one controller step: DLS-LU, DLS-SVD, LC3-LU, LC3-SVD on UR10 and a "
-               "Baxter arm, normalised to DLS-LU (paper Fig. 3); or, with --sim, one physics "
-               "step and one loop step of each engine");
-  bench->add_option("-o,--output", options.output_dir,
-                    "folder for bench.json and bench.png (Fig. 3 bar chart); with --sim, sim_bench.json");
+      "bench",
+      "Time one controller step: DLS-LU, DLS-SVD, LC3-LU, LC3-SVD on UR10 and a "
+      "Baxter arm, normalised to DLS-LU (paper Fig. 3); or, with --sim, one physics "
+      "step and one loop step of each engine");
+  bench->add_option(
+      "-o,--output", options.output_dir,
+      "folder for bench.json and bench.png (Fig. 3 bar chart); with --sim, sim_bench.json");
   bench->add_option("--json", options.json_path, "write the timings as JSON to this file");
   bench->add_option("--iterations", options.iterations, "timed steps per method")
       ->check(CLI::Range(100, 100000000));
   bench->add_option("--states", options.states, "seeded random states cycled through")
       ->check(CLI::Range(1, 1000000));
   bench->add_option("--seed", options.seed, "random seed");
-  bench->add_flag("--sim", options.sim,
-                  "time the simulation instead: us per physics step and per loop step (robust LC3 at "
-                  "1 kHz) for the bullet and kinematic engines on UR10 and Baxter with both arms");
-  bench->add_option("--sim-duration", options.sim_duration, "with --sim: simulated seconds per timed run")
+  bench->add_flag(
+      "--sim", options.sim,
+      "time the simulation instead: us per physics step and per loop step (robust LC3 at "
+      "1 kHz) for the bullet and kinematic engines on UR10 and Baxter with both arms");
+  bench
+      ->add_option("--sim-duration", options.sim_duration,
+                   "with --sim: simulated seconds per timed run")
       ->check(CLI::Range(0.01, 1000.0));
-  bench->add_option("--sim-repetitions", options.sim_repetitions, "with --sim: timed runs per engine and robot")
+  bench
+      ->add_option("--sim-repetitions", options.sim_repetitions,
+                   "with --sim: timed runs per engine and robot")
       ->check(CLI::Range(1, 1000));
 }
 
@@ -60,8 +67,10 @@ int RunSimBench(const BenchOptions& options) {
 int RunBench(const BenchOptions& options) {
   if (options.sim) return RunSimBench(options);
   if (!control::HasLpBackend(control::LpBackend::kLpSolve)) {
-    std::fprintf(stderr, "lc3sim bench: this lc3sim was built without lp_solve, on which Fig. 3 times the paper's "
-                         "LC³ (configure with -DLC3SIM_WITH_LPSOLVE=ON)\n");
+    std::fprintf(
+        stderr,
+        "lc3sim bench: this lc3sim was built without lp_solve, on which Fig. 3 times the paper's "
+        "LC³ (configure with -DLC3SIM_WITH_LPSOLVE=ON)\n");
     return kExitBadInput;
   }
   bench::BenchOptions bench_options;

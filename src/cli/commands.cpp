@@ -25,8 +25,9 @@ std::vector<double> ParseNumberList(const std::string& text, const std::string& 
       used = 0;
     }
     if (used == 0 || used != item.size() || !std::isfinite(value)) {
-      throw InputError("command line", 0, option,
-                       "entry " + std::to_string(values.size()) + " is not " + noun + ", got '" + item + "'");
+      throw InputError(
+          "command line", 0, option,
+          "entry " + std::to_string(values.size()) + " is not " + noun + ", got '" + item + "'");
     }
     values.push_back(value);
   }

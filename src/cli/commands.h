@@ -14,7 +14,7 @@ struct BenchResult;
 
 namespace lc3sim::cli {
 
-// Exit codes (SPEC §7).
+// Exit codes (README, "Using it").
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitRunFailed = 1;
 inline constexpr int kExitBadInput = 2;
@@ -61,8 +61,8 @@ struct BenchOptions {
   int iterations = 20000;
   int states = 256;
   unsigned seed = 1;
-  bool sim = false;            // time the simulation engines instead of the controllers
-  double sim_duration = 2.0;   // simulated time per timed run [s]
+  bool sim = false;           // time the simulation engines instead of the controllers
+  double sim_duration = 2.0;  // simulated time per timed run [s]
   int sim_repetitions = 5;
 };
 void AddBenchCommand(CLI::App& app, BenchOptions& options);

@@ -1,4 +1,4 @@
-// lc3sim render / plot: offscreen figures of finished runs (SPEC §7, §8).
+// lc3sim render / plot: offscreen figures of finished runs (docs/figures.md).
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
@@ -20,7 +20,8 @@ namespace fs = std::filesystem;
 // "0.15,5" → {0.15, 5}; InputError naming --at otherwise.
 std::vector<double> ParseTimes(const std::string& text) {
   const std::vector<double> times = ParseNumberList(text, "--at", "a time [s]");
-  if (times.empty()) throw InputError("command line", 0, "--at", "expected times [s] such as 0.15,5, got ''");
+  if (times.empty())
+    throw InputError("command line", 0, "--at", "expected times [s] such as 0.15,5, got ''");
   return times;
 }
 
@@ -45,19 +46,23 @@ void RequireKind(const figures::FigureSpec& figure, figures::FigureSpec::Kind ki
 
 void AddFigureCommands(CLI::App& app, RenderOptions& render, PlotOptions& plot) {
   CLI::App* r = app.add_subcommand(
-      "render", "Render robot snapshots of finished runs to a PNG (paper Figs. 5 and 7), offscreen");
+      "render",
+      "Render robot snapshots of finished runs to a PNG (paper Figs. 5 and 7), offscreen");
   r->add_option("input", render.input,
                 "a figure file (render/fig5.yaml) or a run folder (results/run/ur10_point-dls)")
       ->required();
-  r->add_option("--at", render.at,
-                "times [s], comma-separated, one panel each (default: the figure's times, or a run's "
-                "start, middle and end)");
-  r->add_option("--runs", render.runs_dir, "folder of `lc3sim run -o` whose runs a figure file names")
+  r->add_option(
+      "--at", render.at,
+      "times [s], comma-separated, one panel each (default: the figure's times, or a run's "
+      "start, middle and end)");
+  r->add_option("--runs", render.runs_dir,
+                "folder of `lc3sim run -o` whose runs a figure file names")
       ->capture_default_str();
   r->add_option("-o,--output", render.output, "the PNG to write")->required();
 
-  CLI::App* p = app.add_subcommand(
-      "plot", "Plot joint positions and commanded velocities of finished runs to a PNG (paper Figs. 4 and 6)");
+  CLI::App* p = app.add_subcommand("plot",
+                                   "Plot joint positions and commanded velocities of finished runs "
+                                   "to a PNG (paper Figs. 4 and 6)");
   p->add_option("input", plot.input,
                 "a run folder (one column per chain) or a figure file (render/fig4.yaml)")
       ->required();
@@ -68,7 +73,8 @@ void AddFigureCommands(CLI::App& app, RenderOptions& render, PlotOptions& plot) 
 
 int RunRender(const RenderOptions& options) {
   const figures::Origin at_origin{"command line", 0, "--at"};
-  const std::vector<double> times = options.at.empty() ? std::vector<double>{} : ParseTimes(options.at);
+  const std::vector<double> times =
+      options.at.empty() ? std::vector<double>{} : ParseTimes(options.at);
   figures::FigureSpec figure;
   if (IsRunDir(options.input)) {
     figure = figures::SnapshotFigureForRun(options.input, times, at_origin);
@@ -77,13 +83,14 @@ int RunRender(const RenderOptions& options) {
     RequireKind(figure, figures::FigureSpec::Kind::kSnapshots);
     if (!times.empty()) {
       figure.snapshots.times.clear();
-      for (double t : times) figure.snapshots.times.push_back(figures::FigureTime{t, "", at_origin});
+      for (double t : times)
+        figure.snapshots.times.push_back(figures::FigureTime{t, "", at_origin});
     }
   }
   const figures::RenderedFigure rendered = figures::RenderFigure(figure, options.runs_dir);
   render::WritePng(options.output, rendered.image);
-  std::printf("wrote %s (%d × %d px: %d panel%s of %d × %d, %.0f ms each)\n", options.output.c_str(),
-              rendered.image.width, rendered.image.height, rendered.panels,
+  std::printf("wrote %s (%d × %d px: %d panel%s of %d × %d, %.0f ms each)\n",
+              options.output.c_str(), rendered.image.width, rendered.image.height, rendered.panels,
               rendered.panels == 1 ? "" : "s", rendered.panel_width, rendered.panel_height,
               rendered.mean_panel_render_ms);
   return kExitOk;

@@ -33,8 +33,10 @@ std::pair<int, int> ParseShard(const std::string& text) {
   int index = -1, count = 0;
   char slash = 0, extra = 0;
   std::istringstream in(text);
-  if (!(in >> index >> slash >> count) || slash != '/' || (in >> extra) || count < 1 || index < 0 || index >= count) {
-    throw InputError("command line", 0, "--shard", "expected I/N with 0 ≤ I < N, got '" + text + "'");
+  if (!(in >> index >> slash >> count) || slash != '/' || (in >> extra) || count < 1 || index < 0 ||
+      index >= count) {
+    throw InputError("command line", 0, "--shard",
+                     "expected I/N with 0 ≤ I < N, got '" + text + "'");
   }
   return {index, count};
 }
@@ -66,15 +68,15 @@ void InstallStopHandlers() {
   sigaction(SIGTERM, &action, nullptr);
 }
 
-
 ProgressBar::ProgressBar(size_t total) : total_(total), enabled_(isatty(STDERR_FILENO) == 1) {}
 
 void ProgressBar::Update(size_t done, size_t failed) {
   if (!enabled_) return;
   const int width = 30;
   const int filled = total_ == 0 ? width : static_cast<int>(width * done / total_);
-  std::fprintf(stderr, "\r[%.*s%*s] %zu/%zu runs%s", filled, "==============================", width - filled, "",
-               done, total_, failed ? (", " + std::to_string(failed) + " failed").c_str() : "");
+  std::fprintf(stderr, "\r[%.*s%*s] %zu/%zu runs%s", filled,
+               "==============================", width - filled, "", done, total_,
+               failed ? (", " + std::to_string(failed) + " failed").c_str() : "");
   std::fflush(stderr);
 }
 
@@ -84,19 +86,27 @@ void ProgressBar::Finish() {
 
 void AddRunCommands(CLI::App& app, RunOptions& run, CheckOptions& check, MergeOptions& merge,
                     ValidateOptions& validate) {
-  CLI::App* r = app.add_subcommand("run", "Run scenario files or folders (default scenarios/): per run "
-                                          "metrics.json and trace.csv, per batch summary.csv, summary.md, batch.json");
-  r->add_option("paths", run.paths, "scenario files or folders")->default_val(std::vector<std::string>{"scenarios"});
+  CLI::App* r = app.add_subcommand(
+      "run",
+      "Run scenario files or folders (default scenarios/): per run "
+      "metrics.json and trace.csv, per batch summary.csv, summary.md, batch.json");
+  r->add_option("paths", run.paths, "scenario files or folders")
+      ->default_val(std::vector<std::string>{"scenarios"});
   r->add_option("-o,--output", run.output_dir, "output folder")->default_val("results/run");
-  r->add_option("-j,--jobs", run.jobs, "parallel runs (default: all cores)")->check(CLI::Range(1, 1024));
-  r->add_option("--shard", run.shard, "run only shard I of N (I/N, 0-based) of the expanded, sorted run list");
+  r->add_option("-j,--jobs", run.jobs, "parallel runs (default: all cores)")
+      ->check(CLI::Range(1, 1024));
+  r->add_option("--shard", run.shard,
+                "run only shard I of N (I/N, 0-based) of the expanded, sorted run list");
   r->add_option("--controllers", run.controllers,
                 "comma-separated controller variants or types to run (e.g. lc3,dls or lc3_robust)");
-  r->add_flag("--no-trace", run.no_trace, "write metrics.json only, no trace.csv (large statistical sweeps)");
+  r->add_flag("--no-trace", run.no_trace,
+              "write metrics.json only, no trace.csv (large statistical sweeps)");
 
-  CLI::App* c = app.add_subcommand("check", "Compare a batch's metrics with a baseline; exit 3 on regression");
+  CLI::App* c = app.add_subcommand(
+      "check", "Compare a batch's metrics with a baseline; exit 3 on regression");
   c->add_option("dir", check.dir, "batch output folder")->required();
-  c->add_option("--baseline", check.baseline, "baseline JSON (e.g. results/baseline.json)")->required();
+  c->add_option("--baseline", check.baseline, "baseline JSON (e.g. results/baseline.json)")
+      ->required();
   c->add_flag("--update", check.update, "rewrite the baseline's values from this batch");
 
   CLI::App* m = app.add_subcommand("merge", "Merge shard output folders into one batch");
@@ -113,13 +123,16 @@ int RunBatch(const RunOptions& options) {
   const std::vector<std::string> wanted = SplitList(options.controllers);
   for (const std::string& w : wanted) {
     const bool known = std::any_of(runs.begin(), runs.end(), [&](const scenario::RunSpec& run) {
-      return std::any_of(run.scenario.controllers.begin(), run.scenario.controllers.end(), [&](const auto& spec) {
-        return spec.name == w || scenario::ToString(spec.type) == w;
-      });
+      return std::any_of(
+          run.scenario.controllers.begin(), run.scenario.controllers.end(),
+          [&](const auto& spec) { return spec.name == w || scenario::ToString(spec.type) == w; });
     });
-    if (!known) throw InputError("command line", 0, "--controllers", "no scenario has a controller '" + w + "'");
+    if (!known)
+      throw InputError("command line", 0, "--controllers",
+                       "no scenario has a controller '" + w + "'");
   }
-  runs.erase(std::remove_if(runs.begin(), runs.end(), [&](const auto& run) { return !MatchesController(run, wanted); }),
+  runs.erase(std::remove_if(runs.begin(), runs.end(),
+                            [&](const auto& run) { return !MatchesController(run, wanted); }),
              runs.end());
   batch::BatchInfo info;
   info.inputs = files;
@@ -145,13 +158,16 @@ int RunBatch(const RunOptions& options) {
   const batch::BatchResult result = batch::ExecuteBatch(runs, batch_options, info);
   progress.Finish();
   if (result.interrupted) {
-    std::fprintf(stderr, "lc3sim: interrupted: %zu of %zu runs finished; their outputs and a summary of them are in %s/\n",
+    std::fprintf(stderr,
+                 "lc3sim: interrupted: %zu of %zu runs finished; their outputs and a summary of "
+                 "them are in %s/\n",
                  result.runs.size(), result.requested, options.output_dir.c_str());
     return kExitRunFailed;
   }
   std::printf("%s\nOutputs in %s/\n", result.summary_md.c_str(), options.output_dir.c_str());
   for (const auto& failure : result.failures) {
-    std::fprintf(stderr, "lc3sim: run %s failed: %s\n", failure.run_id.c_str(), failure.reason.c_str());
+    std::fprintf(stderr, "lc3sim: run %s failed: %s\n", failure.run_id.c_str(),
+                 failure.reason.c_str());
   }
   return result.failures.empty() ? kExitOk : kExitRunFailed;
 }
@@ -159,21 +175,25 @@ int RunBatch(const RunOptions& options) {
 int RunCheck(const CheckOptions& options) {
   if (options.update) {
     gate::UpdateBaseline(options.dir, options.baseline);
-    std::printf("check: baseline %s updated from %s\n", options.baseline.c_str(), options.dir.c_str());
+    std::printf("check: baseline %s updated from %s\n", options.baseline.c_str(),
+                options.dir.c_str());
     return kExitOk;
   }
   const gate::CheckResult result = gate::CheckAgainstBaseline(options.dir, options.baseline);
   for (const std::string& line : result.moved) std::printf("moved: %s\n", line.c_str());
   for (const std::string& line : result.missing) std::printf("missing: %s\n", line.c_str());
-  for (const std::string& line : result.added) std::printf("note: %s is not in the baseline\n", line.c_str());
-  std::printf("check: %d metrics compared, %zu moved, %zu missing: %s\n", result.compared, result.moved.size(),
-              result.missing.size(), result.regression() ? "REGRESSION" : "ok");
+  for (const std::string& line : result.added)
+    std::printf("note: %s is not in the baseline\n", line.c_str());
+  std::printf("check: %d metrics compared, %zu moved, %zu missing: %s\n", result.compared,
+              result.moved.size(), result.missing.size(),
+              result.regression() ? "REGRESSION" : "ok");
   return result.regression() ? kExitRegression : kExitOk;
 }
 
 int RunMerge(const MergeOptions& options) {
   const std::string summary = batch::MergeBatches(options.dirs, options.output_dir);
-  std::printf("%s\nMerged %zu folders into %s/\n", summary.c_str(), options.dirs.size(), options.output_dir.c_str());
+  std::printf("%s\nMerged %zu folders into %s/\n", summary.c_str(), options.dirs.size(),
+              options.output_dir.c_str());
   return kExitOk;
 }
 

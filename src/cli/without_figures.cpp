@@ -20,10 +20,11 @@ void AddUnavailableCommand(CLI::App& app, const std::string& name, const std::st
 }
 
 int Unavailable(const char* command) {
-  std::fprintf(stderr,
-               "lc3sim %s: this lc3sim was built without figures (configure with -DLC3SIM_WITH_FIGURES=ON; "
-               "needs OSMesa, cairo, assimp and libpng)\n",
-               command);
+  std::fprintf(
+      stderr,
+      "lc3sim %s: this lc3sim was built without figures (configure with -DLC3SIM_WITH_FIGURES=ON; "
+      "needs OSMesa, cairo, assimp and libpng)\n",
+      command);
   return kExitBadInput;
 }
 
@@ -32,8 +33,10 @@ int Unavailable(const char* command) {
 void AddFigureCommands(CLI::App& app, RenderOptions& render, PlotOptions& plot) {
   (void)render;
   (void)plot;
-  AddUnavailableCommand(app, "render", "Render robot snapshots of finished runs to a PNG (paper Figs. 5 and 7)");
-  AddUnavailableCommand(app, "plot", "Plot joint positions and commanded velocities of finished runs to a PNG");
+  AddUnavailableCommand(app, "render",
+                        "Render robot snapshots of finished runs to a PNG (paper Figs. 5 and 7)");
+  AddUnavailableCommand(app, "plot",
+                        "Plot joint positions and commanded velocities of finished runs to a PNG");
 }
 
 int RunRender(const RenderOptions&) { return Unavailable("render"); }
@@ -41,7 +44,8 @@ int RunPlot(const PlotOptions&) { return Unavailable("plot"); }
 
 void AddReportCommand(CLI::App& app, ReportOptions& options) {
   (void)options;
-  AddUnavailableCommand(app, "report", "Reproduce the paper: runs, Figs. 3-8, report.md and claims.json");
+  AddUnavailableCommand(app, "report",
+                        "Reproduce the paper: runs, Figs. 3-8, report.md and claims.json");
 }
 
 int RunReport(const ReportOptions&) { return Unavailable("report"); }

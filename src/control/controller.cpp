@@ -10,11 +10,16 @@ namespace lc3sim::control {
 
 const char* ToString(StepStatus status) {
   switch (status) {
-    case StepStatus::kOk: return "ok";
-    case StepStatus::kRecovered: return "recovered";
-    case StepStatus::kInfeasible: return "infeasible";
-    case StepStatus::kSolverFailed: return "solver_failed";
-    case StepStatus::kInvalidInput: return "invalid_input";
+    case StepStatus::kOk:
+      return "ok";
+    case StepStatus::kRecovered:
+      return "recovered";
+    case StepStatus::kInfeasible:
+      return "infeasible";
+    case StepStatus::kSolverFailed:
+      return "solver_failed";
+    case StepStatus::kInvalidInput:
+      return "invalid_input";
   }
   return "unknown";
 }
@@ -36,7 +41,8 @@ Controller::Controller(const TaskParameters& task, const JointLimits& limits)
     throw std::invalid_argument("controller: gains must be finite and ≥ 0");
   }
   if (limits.q_min.size() == 0) throw std::invalid_argument("controller: chain has no joints");
-  if (const std::string problem = kinematics::CheckLimits(limits, limits.size()); !problem.empty()) {
+  if (const std::string problem = kinematics::CheckLimits(limits, limits.size());
+      !problem.empty()) {
     throw std::invalid_argument("controller: " + problem);
   }
 }
@@ -46,7 +52,8 @@ StepStatus Controller::Step(const ControllerInput& input, ControllerOutput& outp
   const auto start = Clock::now();
   const Eigen::Index n = dof();
   StepStatus status;
-  if (input.q.size() != n || input.dq.size() != n || input.J.cols() != n || output.dq_command.size() != n) {
+  if (input.q.size() != n || input.dq.size() != n || input.J.cols() != n ||
+      output.dq_command.size() != n) {
     ++counters_.steps;
     ++counters_.invalid_input;
     status = output.status = StepStatus::kInvalidInput;

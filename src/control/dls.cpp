@@ -10,7 +10,8 @@ DlsController::DlsController(const DlsParameters& parameters, const JointLimits&
       dq_rn_(Eigen::VectorXd::Zero(limits.size())),
       nullspace_step_(Eigen::VectorXd::Zero(limits.size())) {}
 
-StepStatus DlsController::ComputeStep(const ControllerInput& input, ControllerOutput& output) noexcept {
+StepStatus DlsController::ComputeStep(const ControllerInput& input,
+                                      ControllerOutput& output) noexcept {
   ++counters_.steps;
   output.task_scale = 1.0;
   if (!IsFinite(input)) {

@@ -31,9 +31,12 @@ const char* ToString(Lc3Objective objective) {
 
 const char* ToString(VelocitySource source) {
   switch (source) {
-    case VelocitySource::kMeasured: return "measured";
-    case VelocitySource::kCommanded: return "commanded";
-    case VelocitySource::kFiltered: return "filtered";
+    case VelocitySource::kMeasured:
+      return "measured";
+    case VelocitySource::kCommanded:
+      return "commanded";
+    case VelocitySource::kFiltered:
+      return "filtered";
   }
   return "unknown";
 }
@@ -81,8 +84,7 @@ Lc3Controller::Lc3Controller(const Lc3Parameters& parameters, const JointLimits&
     throw std::invalid_argument("lc3: velocity_filter_gain α must be in (0, 1], got " +
                                 std::to_string(parameters.velocity_filter_gain));
   }
-  const int columns =
-      parameters.objective == Lc3Objective::kBox ? kBoxColumns : kDirectionColumns;
+  const int columns = parameters.objective == Lc3Objective::kBox ? kBoxColumns : kDirectionColumns;
   solver_ = MakeLpSolver(parameters.lp_backend, n, columns);
   acceleration_reference_.setZero();
   sign_.setOnes();
@@ -220,7 +222,8 @@ void Lc3Controller::ComputeVelocity(const ControllerInput& input) {
   if (guarded) ++counters_.velocity_fallbacks;
 }
 
-StepStatus Lc3Controller::ComputeStep(const ControllerInput& input, ControllerOutput& output) noexcept {
+StepStatus Lc3Controller::ComputeStep(const ControllerInput& input,
+                                      ControllerOutput& output) noexcept {
   const StepStatus status = ComputeCommand(input, output);
   previous_command_ = output.dq_command;
   has_previous_command_ = output.dq_command.allFinite();
@@ -255,9 +258,8 @@ StepStatus Lc3Controller::ComputeCommand(const ControllerInput& input, Controlle
   BuildLp();
 
   ++counters_.lp_solves;
-  const LpStatus lp_status = solver_->Solve(lp_matrix_, lp_objective_, lp_row_lower_,
-                                            lp_row_upper_, lp_x_upper_, lp_solution_,
-                                            &lp_optimum_);
+  const LpStatus lp_status = solver_->Solve(lp_matrix_, lp_objective_, lp_row_lower_, lp_row_upper_,
+                                            lp_x_upper_, lp_solution_, &lp_optimum_);
   if (lp_status != LpStatus::kOptimal) {
     // With recovery x = 0 is feasible by construction, so an "infeasible" verdict there is
     // the solver failing numerically: it is counted, and reported, as a solver failure.
@@ -272,9 +274,8 @@ StepStatus Lc3Controller::ComputeCommand(const ControllerInput& input, Controlle
       return output.status = StepStatus::kSolverFailed;
     }
     output.dq_command.setZero();  // what the original implementation commands
-    return output.status =
-               lp_status == LpStatus::kInfeasible ? StepStatus::kInfeasible
-                                                  : StepStatus::kSolverFailed;
+    return output.status = lp_status == LpStatus::kInfeasible ? StepStatus::kInfeasible
+                                                              : StepStatus::kSolverFailed;
   }
 
   // Eqs. (3)–(4), (14)–(15): Δq̇_u = d₀ + J̃⁺Δt X̃_u + k N Δq̇_rn; q̇_u = v + Δq̇_u.

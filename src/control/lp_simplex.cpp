@@ -418,12 +418,27 @@ class SimplexLpSolver final : public LpSolver {
     const int entering_variable = nonbasic_variable_[Index(entering)];
     const double range = upper_(entering_variable) - lower_(entering_variable);
     const double* column = tableau_.data() + static_cast<std::ptrdiff_t>(entering) * rows_;
+    const double longest = Breakpoints(column, direction, phase_one, bland, range);
+    if (!std::isfinite(longest)) return Step{};  // unbounded
+    if (bland) return BlandStep(entering_variable, range, longest);
+    if (range <= longest) {
+      Step step;
+      step.leaving_position = Step::kBoundFlip;
+      step.length = range;
+      return step;
+    }
+    return HarrisStep(column, longest);
+  }
 
-    // Breakpoints: where each basic variable reaches the bound it moves towards. A
-    // feasible one stops there; in phase 1 an infeasible one moving towards its violated
-    // bound stops on reaching it, one moving away never stops (the phase-1 objective
-    // already counts it).
-    double longest = range;  // Harris pass 1: longest step within the relaxed bounds
+  /// Breakpoints of the ratio test: where each basic variable reaches the bound it moves
+  /// towards along `column` (into exact_ratio_, relaxed_ratio_, blocks_, blocks_at_upper_).
+  /// A feasible one stops there; in phase 1 an infeasible one moving towards its violated
+  /// bound stops on reaching it, one moving away never stops (the phase-1 objective
+  /// already counts it). Returns Harris pass 1: the longest step within the relaxed
+  /// bounds (the exact minimum ratio for Bland's rule), at most `range`.
+  double Breakpoints(const double* column, int direction, bool phase_one, bool bland,
+                     double range) {
+    double longest = range;
     for (int i = 0; i < rows_; ++i) {
       const double slope = direction * column[i];
       const int variable = basic_variable_[Index(i)];
@@ -461,39 +476,36 @@ class SimplexLpSolver final : public LpSolver {
         longest = std::min(longest, bland ? std::max(exact_ratio_(i), 0.0) : relaxed_ratio_(i));
       }
     }
+    return longest;
+  }
 
+  /// Bland's rule: the textbook minimum ratio; ties go to the smallest variable index (the
+  /// entering variable itself when its bound flip ties).
+  Step BlandStep(int entering_variable, double range, double longest) const {
     Step step;
-    if (!std::isfinite(longest)) return step;  // unbounded
-
-    if (bland) {
-      // textbook minimum ratio; ties go to the smallest variable index (the entering
-      // variable itself when its bound flip ties)
-      int best_variable = variables_;
-      if (range <= longest + kDegenerateStep) {
-        best_variable = entering_variable;
-        step.leaving_position = Step::kBoundFlip;
-        step.length = range;
-      }
-      for (int i = 0; i < rows_; ++i) {
-        if (!blocks_[Index(i)]) continue;
-        const double ratio = std::max(exact_ratio_(i), 0.0);
-        const int variable = basic_variable_[Index(i)];
-        if (ratio <= longest + kDegenerateStep && variable < best_variable) {
-          best_variable = variable;
-          step.leaving_position = i;
-          step.leaves_at_upper = blocks_at_upper_[Index(i)] != 0;
-          step.length = ratio;
-        }
-      }
-      return step;
-    }
-
-    if (range <= longest) {
+    int best_variable = variables_;
+    if (range <= longest + kDegenerateStep) {
+      best_variable = entering_variable;
       step.leaving_position = Step::kBoundFlip;
       step.length = range;
-      return step;
     }
-    // Harris pass 2: among the breakpoints within that step, the largest pivot.
+    for (int i = 0; i < rows_; ++i) {
+      if (!blocks_[Index(i)]) continue;
+      const double ratio = std::max(exact_ratio_(i), 0.0);
+      const int variable = basic_variable_[Index(i)];
+      if (ratio <= longest + kDegenerateStep && variable < best_variable) {
+        best_variable = variable;
+        step.leaving_position = i;
+        step.leaves_at_upper = blocks_at_upper_[Index(i)] != 0;
+        step.length = ratio;
+      }
+    }
+    return step;
+  }
+
+  /// Harris pass 2: among the breakpoints within the pass-1 step, the largest pivot.
+  Step HarrisStep(const double* column, double longest) const {
+    Step step;
     double largest_pivot = 0.0;
     for (int i = 0; i < rows_; ++i) {
       if (!blocks_[Index(i)] || exact_ratio_(i) > longest) continue;
@@ -922,7 +934,7 @@ class SimplexLpSolver final : public LpSolver {
   Eigen::VectorXd reduced_cost_;           ///< (cols) reduced cost of each nonbasic variable
   Eigen::VectorXd edge_norm_;              ///< (cols) 1 + Σ_i T_ij², steepest-edge pricing
   bool reduced_costs_current_ = false;     ///< reduced_cost_ holds phase-2 costs of this T
-  bool fresh_tableau_ = false;              ///< T was built from A since the last pivot
+  bool fresh_tableau_ = false;             ///< T was built from A since the last pivot
   int pivots_since_build_ = 0;             ///< pivots since T was built from A
   Eigen::VectorXd basic_slack_;            ///< (rows) rounding slack of each basic value
   Eigen::VectorXd exact_ratio_;            ///< (rows) ratio test: step to each breakpoint
@@ -936,12 +948,12 @@ class SimplexLpSolver final : public LpSolver {
   int block_size_ = 0;                        ///< k, the size of M
   Eigen::VectorXd structural_value_;          ///< (cols) scaled optimum y
   Eigen::VectorXd saved_structural_value_;    ///< (cols) optimum before polishing
-  bool bounds_shifted_ = false;  ///< a variable left the basis slightly beyond its bound
-  Eigen::VectorXd residual_;     ///< (cols) refinement residual
-  bool has_last_basis_ = false;  ///< the last Solve() was optimal; its basis is kept
-  int warm_start_misses_ = 0;    ///< warm starts in a row whose basis did not fit
-  int warm_start_skips_ = 0;     ///< solves left to start cold without trying
-  std::vector<int> last_basic_variable_;      ///< (rows) basis of the last optimum
+  bool bounds_shifted_ = false;           ///< a variable left the basis slightly beyond its bound
+  Eigen::VectorXd residual_;              ///< (cols) refinement residual
+  bool has_last_basis_ = false;           ///< the last Solve() was optimal; its basis is kept
+  int warm_start_misses_ = 0;             ///< warm starts in a row whose basis did not fit
+  int warm_start_skips_ = 0;              ///< solves left to start cold without trying
+  std::vector<int> last_basic_variable_;  ///< (rows) basis of the last optimum
   std::vector<int> last_nonbasic_variable_;   ///< (cols)
   std::vector<char> last_nonbasic_at_upper_;  ///< (cols)
 };

@@ -28,10 +28,10 @@ void DualQuaternionLog(const Eigen::Quaterniond& r, const Eigen::Vector3d& t,
     v_E = t - 0.5 * omega_E.cross(t);
     return;
   }
-  const double half_angle = std::atan2(norm_u, w);            // real part of Θ/2
-  const double norm_dual = u.dot(d_u) / norm_u;               // dual part of |vector|
-  const double half_angle_dual = w * norm_dual - norm_u * d_w;  // dual part of Θ/2
-  const Eigen::Vector3d axis = u / norm_u;                    // real part of L
+  const double half_angle = std::atan2(norm_u, w);                      // real part of Θ/2
+  const double norm_dual = u.dot(d_u) / norm_u;                         // dual part of |vector|
+  const double half_angle_dual = w * norm_dual - norm_u * d_w;          // dual part of Θ/2
+  const Eigen::Vector3d axis = u / norm_u;                              // real part of L
   const Eigen::Vector3d axis_dual = (d_u - axis * norm_dual) / norm_u;  // dual part of L
   omega_E = 2.0 * half_angle * axis;
   v_E = 2.0 * (half_angle_dual * axis + half_angle * axis_dual);

@@ -83,7 +83,8 @@ void DampedPseudoInverse::Compute(const Jacobian& J) {
   ComputeThresholdedWeight(JJt);
 }
 
-void DampedPseudoInverse::ProjectOntoNullspace(const Eigen::VectorXd& v, Eigen::VectorXd& out) const {
+void DampedPseudoInverse::ProjectOntoNullspace(const Eigen::VectorXd& v,
+                                               Eigen::VectorXd& out) const {
   Eigen::Matrix<double, 6, 1> task;
   task.noalias() = jacobian_ * v;
   out = v;

@@ -23,7 +23,8 @@ std::string RobotLabel(const std::string& key, int dof) {
 
 }  // namespace
 
-render::Image RenderBenchChart(const std::vector<bench::MethodTiming>& timings, int width, int height) {
+render::Image RenderBenchChart(const std::vector<bench::MethodTiming>& timings, int width,
+                               int height) {
   std::vector<std::string> robots;
   std::vector<int> dofs;
   for (const bench::MethodTiming& t : timings) {
@@ -44,7 +45,8 @@ render::Image RenderBenchChart(const std::vector<bench::MethodTiming>& timings, 
   render::BarChart chart;
   chart.title = "Controller step time, normalised to DLS-LU (paper Fig. 3)";
   chart.y_label = "median time / DLS-LU median";
-  for (size_t r = 0; r < robots.size(); ++r) chart.categories.push_back(RobotLabel(robots[r], dofs[r]));
+  for (size_t r = 0; r < robots.size(); ++r)
+    chart.categories.push_back(RobotLabel(robots[r], dofs[r]));
   for (size_t m = 0; m < std::size(kMethods); ++m) {
     render::BarSeries series;
     series.name = kMethods[m].label;
@@ -57,7 +59,8 @@ render::Image RenderBenchChart(const std::vector<bench::MethodTiming>& timings, 
       const double value = median(robot, kMethods[m].key);
       series.values.push_back(value / reference);
       char label[64] = "";
-      if (std::isfinite(value)) std::snprintf(label, sizeof label, "%.1f× · %.2f µs", value / reference, value);
+      if (std::isfinite(value))
+        std::snprintf(label, sizeof label, "%.1f× · %.2f µs", value / reference, value);
       series.value_labels.push_back(label);
     }
     chart.series.push_back(std::move(series));

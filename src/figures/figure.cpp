@@ -21,7 +21,8 @@ using scenario::YamlReader;
 
 constexpr int kMinWidth = 1280, kMinHeight = 720, kMaxSize = 8192;
 
-Eigen::Vector3d Vector3(const YamlReader& reader, const YAML::Node& node, const std::string& field) {
+Eigen::Vector3d Vector3(const YamlReader& reader, const YAML::Node& node,
+                        const std::string& field) {
   const std::vector<double> v = reader.Numbers(node, field, 3);
   return Eigen::Vector3d(v[0], v[1], v[2]);
 }
@@ -33,7 +34,8 @@ Origin OriginOf(const YamlReader& reader, const YAML::Node& node, const std::str
 void ReadSize(const YamlReader& reader, const YAML::Node& node, int& width, int& height) {
   const std::vector<double> size = reader.Numbers(node, "size", 2);
   for (double v : size) {
-    if (v != std::floor(v)) reader.Fail(node, "size", "expected whole pixels, got " + YamlReader::Describe(node));
+    if (v != std::floor(v))
+      reader.Fail(node, "size", "expected whole pixels, got " + YamlReader::Describe(node));
   }
   if (size[0] < kMinWidth || size[1] < kMinHeight || size[0] > kMaxSize || size[1] > kMaxSize) {
     reader.Fail(node, "size",
@@ -48,7 +50,9 @@ void ReadSize(const YamlReader& reader, const YAML::Node& node, int& width, int&
 std::string RunId(const YamlReader& reader, const YAML::Node& node, const std::string& field) {
   const std::string id = reader.String(node, field);
   if (id.find('/') != std::string::npos || id == "." || id == "..") {
-    reader.Fail(node, field, "expected a run id (a folder name in the batch folder), got " + YamlReader::Describe(node));
+    reader.Fail(
+        node, field,
+        "expected a run id (a folder name in the batch folder), got " + YamlReader::Describe(node));
   }
   return id;
 }
@@ -57,26 +61,31 @@ void ReadCamera(const YamlReader& reader, const YAML::Node& node, CameraSpec& ca
   reader.AllowKeys(node, "camera", {"azimuth", "elevation", "fov", "zoom", "eye", "target", "up"});
   const bool fixed = node["eye"] || node["target"] || node["up"];
   if (fixed && (node["azimuth"] || node["elevation"] || node["zoom"])) {
-    reader.Fail(node, "camera", "give either eye/target/up/fov (a fixed camera) or azimuth/elevation/fov/zoom "
-                                "(fitted to the robots), not both");
+    reader.Fail(node, "camera",
+                "give either eye/target/up/fov (a fixed camera) or azimuth/elevation/fov/zoom "
+                "(fitted to the robots), not both");
   }
   if (node["fov"]) {
     camera.vertical_fov_deg = reader.Number(node["fov"], "camera.fov");
     if (!(camera.vertical_fov_deg > 1.0 && camera.vertical_fov_deg < 170.0)) {
-      reader.Fail(node["fov"], "camera.fov", "expected a vertical field of view in (1, 170) degrees, got " +
-                                                 YamlReader::Describe(node["fov"]));
+      reader.Fail(node["fov"], "camera.fov",
+                  "expected a vertical field of view in (1, 170) degrees, got " +
+                      YamlReader::Describe(node["fov"]));
     }
   }
   if (fixed) {
-    if (!node["eye"]) reader.Fail(node, "camera.eye", "missing (a fixed camera needs eye and target)");
-    if (!node["target"]) reader.Fail(node, "camera.target", "missing (a fixed camera needs eye and target)");
+    if (!node["eye"])
+      reader.Fail(node, "camera.eye", "missing (a fixed camera needs eye and target)");
+    if (!node["target"])
+      reader.Fail(node, "camera.target", "missing (a fixed camera needs eye and target)");
     render::Camera c;
     c.eye = Vector3(reader, node["eye"], "camera.eye");
     c.target = Vector3(reader, node["target"], "camera.target");
     if (node["up"]) c.up = Vector3(reader, node["up"], "camera.up");
     c.vertical_fov_deg = camera.vertical_fov_deg;
     const Eigen::Vector3d forward = c.target - c.eye;
-    if (!(forward.norm() > 1e-6)) reader.Fail(node["target"], "camera.target", "must differ from camera.eye");
+    if (!(forward.norm() > 1e-6))
+      reader.Fail(node["target"], "camera.target", "must differ from camera.eye");
     if (!(c.up.norm() > 1e-9) || !(forward.normalized().cross(c.up.normalized()).norm() > 1e-6)) {
       reader.Fail(node["up"] ? node["up"] : node, "camera.up",
                   "must be a direction not parallel to the view (target − eye)");
@@ -95,7 +104,8 @@ void ReadCamera(const YamlReader& reader, const YAML::Node& node, CameraSpec& ca
   if (node["zoom"]) {
     camera.zoom = reader.Number(node["zoom"], "camera.zoom");
     if (!(camera.zoom >= 0.2 && camera.zoom <= 5.0)) {
-      reader.Fail(node["zoom"], "camera.zoom", "expected a factor in [0.2, 5], got " + YamlReader::Describe(node["zoom"]));
+      reader.Fail(node["zoom"], "camera.zoom",
+                  "expected a factor in [0.2, 5], got " + YamlReader::Describe(node["zoom"]));
     }
   }
 }
@@ -107,15 +117,17 @@ void ReadShow(const YamlReader& reader, const YAML::Node& node, SnapshotOptions&
   if (node["ghosts"]) {
     const long long ghosts = reader.Integer(node["ghosts"], "show.ghosts");
     if (ghosts < 0 || ghosts > 20) {
-      reader.Fail(node["ghosts"], "show.ghosts", "expected 0–20, got " + YamlReader::Describe(node["ghosts"]));
+      reader.Fail(node["ghosts"], "show.ghosts",
+                  "expected 0–20, got " + YamlReader::Describe(node["ghosts"]));
     }
     show.ghosts = static_cast<int>(ghosts);
   }
   if (node["ghost_spacing"]) {
     show.ghost_spacing_s = reader.Number(node["ghost_spacing"], "show.ghost_spacing");
     if (!(show.ghost_spacing_s > 0.0)) {
-      reader.Fail(node["ghost_spacing"], "show.ghost_spacing",
-                  "expected a positive time [s], got " + YamlReader::Describe(node["ghost_spacing"]));
+      reader.Fail(
+          node["ghost_spacing"], "show.ghost_spacing",
+          "expected a positive time [s], got " + YamlReader::Describe(node["ghost_spacing"]));
     }
   }
 }
@@ -141,7 +153,8 @@ void ReadTimes(const YamlReader& reader, const YAML::Node& node, std::vector<Fig
   }
 }
 
-void ReadRobots(const YamlReader& reader, const YAML::Node& node, std::vector<FigureRobotSpec>& robots) {
+void ReadRobots(const YamlReader& reader, const YAML::Node& node,
+                std::vector<FigureRobotSpec>& robots) {
   reader.RequireSequence(node, "robots");
   if (node.size() == 0) reader.Fail(node, "robots", "expected at least one robot");
   for (size_t i = 0; i < node.size(); ++i) {
@@ -149,12 +162,16 @@ void ReadRobots(const YamlReader& reader, const YAML::Node& node, std::vector<Fi
     const std::string field = Index("robots", i);
     reader.AllowKeys(item, field, {"run", "robot", "position", "rpy", "label", "chains"});
     FigureRobotSpec robot;
-    if (!item["run"]) reader.Fail(item, Join(field, "run"), "missing (a run id of the batch folder)");
+    if (!item["run"])
+      reader.Fail(item, Join(field, "run"), "missing (a run id of the batch folder)");
     robot.run = RunId(reader, item["run"], Join(field, "run"));
     robot.origin = OriginOf(reader, item["run"], Join(field, "run"));
     if (item["robot"]) robot.robot = reader.String(item["robot"], Join(field, "robot"));
-    if (item["position"]) robot.X_WS.translation() = Vector3(reader, item["position"], Join(field, "position"));
-    if (item["rpy"]) robot.X_WS.linear() = scenario::RollPitchYaw(Vector3(reader, item["rpy"], Join(field, "rpy")));
+    if (item["position"])
+      robot.X_WS.translation() = Vector3(reader, item["position"], Join(field, "position"));
+    if (item["rpy"])
+      robot.X_WS.linear() =
+          scenario::RollPitchYaw(Vector3(reader, item["rpy"], Join(field, "rpy")));
     if (item["label"]) robot.label = reader.String(item["label"], Join(field, "label"));
     if (item["chains"]) {
       const YAML::Node chains = item["chains"];
@@ -165,7 +182,8 @@ void ReadRobots(const YamlReader& reader, const YAML::Node& node, std::vector<Fi
         const std::string chain_field = Index(chains_field, j);
         reader.AllowKeys(c, chain_field, {"chain", "run", "label"});
         FigureChainSpec chain;
-        if (!c["chain"]) reader.Fail(c, Join(chain_field, "chain"), "missing (a chain name of the run)");
+        if (!c["chain"])
+          reader.Fail(c, Join(chain_field, "chain"), "missing (a chain name of the run)");
         chain.chain = reader.String(c["chain"], Join(chain_field, "chain"));
         chain.origin = OriginOf(reader, c["chain"], Join(chain_field, "chain"));
         if (c["run"]) {
@@ -174,7 +192,9 @@ void ReadRobots(const YamlReader& reader, const YAML::Node& node, std::vector<Fi
         }
         if (c["label"]) chain.label = reader.String(c["label"], Join(chain_field, "label"));
         for (const FigureChainSpec& other : robot.chains) {
-          if (other.chain == chain.chain) reader.Fail(c["chain"], Join(chain_field, "chain"), "chain listed twice, got '" + chain.chain + "'");
+          if (other.chain == chain.chain)
+            reader.Fail(c["chain"], Join(chain_field, "chain"),
+                        "chain listed twice, got '" + chain.chain + "'");
         }
         robot.chains.push_back(chain);
       }
@@ -183,7 +203,8 @@ void ReadRobots(const YamlReader& reader, const YAML::Node& node, std::vector<Fi
   }
 }
 
-void ReadPlotColumns(const YamlReader& reader, const YAML::Node& node, std::vector<PlotColumnSpec>& columns) {
+void ReadPlotColumns(const YamlReader& reader, const YAML::Node& node,
+                     std::vector<PlotColumnSpec>& columns) {
   reader.RequireSequence(node, "columns");
   if (node.size() == 0 || node.size() > 6) {
     reader.Fail(node, "columns", "expected 1–6 columns, got " + std::to_string(node.size()));
@@ -193,8 +214,10 @@ void ReadPlotColumns(const YamlReader& reader, const YAML::Node& node, std::vect
     const std::string field = Index("columns", i);
     reader.AllowKeys(item, field, {"run", "chain", "label"});
     PlotColumnSpec column;
-    if (!item["run"]) reader.Fail(item, Join(field, "run"), "missing (a run id of the batch folder)");
-    if (!item["chain"]) reader.Fail(item, Join(field, "chain"), "missing (a chain name of the run)");
+    if (!item["run"])
+      reader.Fail(item, Join(field, "run"), "missing (a run id of the batch folder)");
+    if (!item["chain"])
+      reader.Fail(item, Join(field, "chain"), "missing (a chain name of the run)");
     column.run = RunId(reader, item["run"], Join(field, "run"));
     column.chain = reader.String(item["chain"], Join(field, "chain"));
     column.origin = OriginOf(reader, item["run"], Join(field, "run"));
@@ -234,10 +257,11 @@ class RunCache {
   std::map<std::string, std::unique_ptr<RunData>> runs_;
 };
 
-RenderedFigure RenderSnapshots(const FigureSpec& figure, RunCache& runs) {
-  const SnapshotFigureSpec& spec = figure.snapshots;
+// The figure's robots and their chains, from the runs they name; `used` gets every run
+// whose trace a time must lie in.
+std::vector<SnapshotRobot> ResolveRobots(const SnapshotFigureSpec& spec, RunCache& runs,
+                                         std::vector<const RunData*>& used) {
   std::vector<SnapshotRobot> robots;
-  std::vector<const RunData*> used;  // every run a time must lie in
   for (const FigureRobotSpec& r : spec.robots) {
     SnapshotRobot robot;
     robot.run = &runs.Get(r.run, r.origin);
@@ -258,7 +282,8 @@ RenderedFigure RenderSnapshots(const FigureSpec& figure, RunCache& runs) {
         const RunChain& chain = robot.run->chain(c.chain);
         if (chain.robot != robot.robot) {
           Fail(c.origin, "chain '" + c.chain + "' is not on robot '" +
-                             robot.run->spec.scenario.robots[robot.robot].name + "' of run " + robot.run->id);
+                             robot.run->spec.scenario.robots[robot.robot].name + "' of run " +
+                             robot.run->id);
         }
         source.run->chain(c.chain);
       } catch (const InputError& error) {
@@ -270,35 +295,52 @@ RenderedFigure RenderSnapshots(const FigureSpec& figure, RunCache& runs) {
     }
     robots.push_back(robot);
   }
+  return robots;
+}
 
+// The figure's times (default: the first robot's run's start, middle and end), each
+// checked to lie in the trace of every run used.
+std::vector<FigureTime> ResolveTimes(const SnapshotFigureSpec& spec,
+                                     const std::vector<SnapshotRobot>& robots,
+                                     const std::vector<const RunData*>& used) {
   std::vector<FigureTime> times = spec.times;
   if (times.empty()) {
     const Trace& trace = robots.front().run->trace;
-    for (double t : {trace.start_time(), 0.5 * (trace.start_time() + trace.end_time()), trace.end_time()}) {
+    for (double t :
+         {trace.start_time(), 0.5 * (trace.start_time() + trace.end_time()), trace.end_time()}) {
       times.push_back(FigureTime{t, "", {}});
     }
   }
   for (const FigureTime& time : times) {
     for (const RunData* run : used) {
       if (!run->trace.FindRow(time.t)) {
-        Fail(time.origin, FormatSeconds(time.t) + " s is outside the trace of run " + run->id + " (" +
-                              FormatSeconds(run->trace.start_time()) + "–" +
+        Fail(time.origin, FormatSeconds(time.t) + " s is outside the trace of run " + run->id +
+                              " (" + FormatSeconds(run->trace.start_time()) + "–" +
                               FormatSeconds(run->trace.end_time()) + " s)");
       }
     }
   }
+  return times;
+}
+
+RenderedFigure RenderSnapshots(const FigureSpec& figure, RunCache& runs) {
+  const SnapshotFigureSpec& spec = figure.snapshots;
+  std::vector<const RunData*> used;  // every run a time must lie in
+  const std::vector<SnapshotRobot> robots = ResolveRobots(spec, runs, used);
+  const std::vector<FigureTime> times = ResolveTimes(spec, robots, used);
 
   // try the scenes (they check the chains) before the renderer starts
   std::vector<Snapshot> snapshots;
-  for (const FigureTime& time : times) snapshots.push_back(BuildSnapshot(robots, time.t, spec.show));
+  for (const FigureTime& time : times)
+    snapshots.push_back(BuildSnapshot(robots, time.t, spec.show));
 
   render::Renderer renderer(spec.width, spec.height, spec.supersampling);
   render::Camera camera;
   if (spec.camera.fixed) {
     camera = *spec.camera.fixed;
   } else {
-    camera = FitCameraToSnapshots(renderer, snapshots, spec.camera.azimuth_deg, spec.camera.elevation_deg,
-                                  spec.camera.vertical_fov_deg);
+    camera = FitCameraToSnapshots(renderer, snapshots, spec.camera.azimuth_deg,
+                                  spec.camera.elevation_deg, spec.camera.vertical_fov_deg);
     camera.eye = camera.target + (camera.eye - camera.target) / spec.camera.zoom;
   }
   RenderedFigure result;
@@ -307,7 +349,8 @@ RenderedFigure RenderSnapshots(const FigureSpec& figure, RunCache& runs) {
   for (size_t i = 0; i < snapshots.size(); ++i) {
     const render::Image image = renderer.Render(snapshots[i].scene, camera);
     total_ms += renderer.stats().last_render_ms;
-    const std::string label = times[i].label.empty() ? "t = " + FormatSeconds(times[i].t) + " s" : times[i].label;
+    const std::string label =
+        times[i].label.empty() ? "t = " + FormatSeconds(times[i].t) + " s" : times[i].label;
     panels.push_back({AddLabels(image, camera, snapshots[i].labels), label});
   }
   render::CompositionLayout layout;
@@ -374,13 +417,15 @@ FigureSpec LoadFigure(const std::string& path) {
   const std::string kind = reader.String(root["figure"], "figure");
   if (kind == "snapshots") {
     figure.kind = FigureSpec::Kind::kSnapshots;
-    reader.AllowKeys(root, "", {"figure", "title", "batch", "size", "supersampling", "times",
-                                "panels_per_row", "camera", "show", "robots"});
+    reader.AllowKeys(root, "",
+                     {"figure", "title", "batch", "size", "supersampling", "times",
+                      "panels_per_row", "camera", "show", "robots"});
   } else if (kind == "plot") {
     figure.kind = FigureSpec::Kind::kPlot;
     reader.AllowKeys(root, "", {"figure", "title", "batch", "size", "columns", "rows", "time"});
   } else {
-    reader.Fail(root["figure"], "figure", "expected snapshots or plot, got " + YamlReader::Describe(root["figure"]));
+    reader.Fail(root["figure"], "figure",
+                "expected snapshots or plot, got " + YamlReader::Describe(root["figure"]));
   }
   if (root["title"]) figure.title = reader.String(root["title"], "title");
   if (root["batch"]) figure.batch = reader.String(root["batch"], "batch");
@@ -391,7 +436,8 @@ FigureSpec LoadFigure(const std::string& path) {
     if (root["supersampling"]) {
       const long long factor = reader.Integer(root["supersampling"], "supersampling");
       if (factor < 1 || factor > 4) {
-        reader.Fail(root["supersampling"], "supersampling", "expected 1–4, got " + YamlReader::Describe(root["supersampling"]));
+        reader.Fail(root["supersampling"], "supersampling",
+                    "expected 1–4, got " + YamlReader::Describe(root["supersampling"]));
       }
       s.supersampling = static_cast<int>(factor);
     }
@@ -400,7 +446,8 @@ FigureSpec LoadFigure(const std::string& path) {
     if (root["panels_per_row"]) {
       const long long columns = reader.Integer(root["panels_per_row"], "panels_per_row");
       if (columns < 0 || columns > 16) {
-        reader.Fail(root["panels_per_row"], "panels_per_row", "expected 0–16, got " + YamlReader::Describe(root["panels_per_row"]));
+        reader.Fail(root["panels_per_row"], "panels_per_row",
+                    "expected 0–16, got " + YamlReader::Describe(root["panels_per_row"]));
       }
       s.panels_per_row = static_cast<int>(columns);
     }
@@ -416,18 +463,21 @@ FigureSpec LoadFigure(const std::string& path) {
     if (root["rows"]) {
       const YAML::Node rows = root["rows"];
       reader.RequireSequence(rows, "rows");
-      if (rows.size() == 0 || rows.size() > 4) reader.Fail(rows, "rows", "expected 1–4 rows, got " + std::to_string(rows.size()));
+      if (rows.size() == 0 || rows.size() > 4)
+        reader.Fail(rows, "rows", "expected 1–4 rows, got " + std::to_string(rows.size()));
       p.options.rows.clear();
       for (size_t i = 0; i < rows.size(); ++i) {
         const std::string name = reader.String(rows[i], Index("rows", i));
         const std::optional<JointQuantity> quantity = ParseJointQuantity(name);
-        if (!quantity) reader.Fail(rows[i], Index("rows", i), "expected q, dq or dq_cmd, got '" + name + "'");
+        if (!quantity)
+          reader.Fail(rows[i], Index("rows", i), "expected q, dq or dq_cmd, got '" + name + "'");
         p.options.rows.push_back(*quantity);
       }
     }
     if (root["time"]) {
       const std::vector<double> range = reader.Numbers(root["time"], "time", 2);
-      if (!(range[1] > range[0])) reader.Fail(root["time"], "time", "expected [start, end] with end > start [s]");
+      if (!(range[1] > range[0]))
+        reader.Fail(root["time"], "time", "expected [start, end] with end > start [s]");
       p.options.time_range = std::array<double, 2>{range[0], range[1]};
     }
   }
@@ -444,7 +494,8 @@ FigureSpec SnapshotFigureForRun(const std::string& run_dir, const std::vector<do
   figure.batch = batch;
   std::string controllers;
   for (const RunChain& chain : run->chains) {
-    controllers += (controllers.empty() ? "" : ", ") + chain.spec->name + ": " + ControllerLabel(chain.metrics);
+    controllers += (controllers.empty() ? "" : ", ") + chain.spec->name + ": " +
+                   ControllerLabel(chain.metrics);
   }
   figure.title = run->id + " (" + controllers + ")";
   for (double t : times) figure.snapshots.times.push_back(FigureTime{t, "", times_origin});
@@ -482,7 +533,8 @@ FigureSpec PlotFigureForRun(const std::string& run_dir) {
 
 RenderedFigure RenderFigure(const FigureSpec& figure, const std::string& runs_dir) {
   RunCache runs(figure, runs_dir);
-  return figure.kind == FigureSpec::Kind::kSnapshots ? RenderSnapshots(figure, runs) : RenderPlot(figure, runs);
+  return figure.kind == FigureSpec::Kind::kSnapshots ? RenderSnapshots(figure, runs)
+                                                     : RenderPlot(figure, runs);
 }
 
 }  // namespace lc3sim::figures

@@ -23,14 +23,17 @@ std::string FindScenarioFile(const std::string& metrics_file, const std::string&
     if (fs::is_regular_file(path, error)) return recorded;
   } else {
     if (fs::is_regular_file(path, error)) return recorded;
-    for (fs::path folder = fs::absolute(run_dir, error); !folder.empty(); folder = folder.parent_path()) {
-      if (fs::is_regular_file(folder / path, error)) return (folder / path).lexically_normal().string();
+    for (fs::path folder = fs::absolute(run_dir, error); !folder.empty();
+         folder = folder.parent_path()) {
+      if (fs::is_regular_file(folder / path, error))
+        return (folder / path).lexically_normal().string();
       if (folder == folder.parent_path()) break;
     }
   }
   throw InputError(metrics_file, 0, "scenario_file",
                    "the scenario file of the run is not found (looked in the current folder and "
-                   "above the run folder), got '" + recorded + "'");
+                   "above the run folder), got '" +
+                       recorded + "'");
 }
 
 }  // namespace
@@ -44,8 +47,9 @@ int RunData::FindRobot(const std::string& name) const {
     names += (names.empty() ? "" : ", ") + robots_spec[r].name;
   }
   throw InputError(scenario_file, 0, "robots",
-                   name.empty() ? "run " + id + " has several robots (" + names + "); name one"
-                                : "run " + id + " has no robot '" + name + "' (it has " + names + ")");
+                   name.empty()
+                       ? "run " + id + " has several robots (" + names + "); name one"
+                       : "run " + id + " has no robot '" + name + "' (it has " + names + ")");
 }
 
 const RunChain& RunData::chain(const std::string& name) const {
@@ -63,7 +67,8 @@ namespace {
 // The chain `spec` of `run`: its model cut from the robot's, its metrics checked against
 // the model's joints and the trace's columns (fail now, naming the column, rather than in
 // the middle of a figure).
-RunChain LoadChain(const RunData& run, const metrics::RunMetrics& metrics, const scenario::ChainSpec& spec) {
+RunChain LoadChain(const RunData& run, const metrics::RunMetrics& metrics,
+                   const scenario::ChainSpec& spec) {
   const std::string& file = run.metrics_file;
   const std::string field = "chains." + spec.name;
   const metrics::ChainMetrics* found = metrics.FindChain(spec.name);
@@ -73,21 +78,23 @@ RunChain LoadChain(const RunData& run, const metrics::RunMetrics& metrics, const
   for (size_t r = 0; r < s.robots.size(); ++r) {
     if (s.robots[r].name == spec.robot) robot = static_cast<int>(r);
   }
-  kinematics::ChainModel model = kinematics::MakeChain(run.robots[robot], spec.base_link, spec.tip_link);
+  kinematics::ChainModel model =
+      kinematics::MakeChain(run.robots[robot], spec.base_link, spec.tip_link);
   const metrics::ChainMetrics& m = *found;
   const size_t n = model.joints().size();
   if (m.joints.size() != n || m.q_min.size() != n || m.q_max.size() != n || m.dq_max.size() != n) {
     throw InputError(file, 0, field + ".joints",
-                     "expected " + std::to_string(n) + " joints with limits as in " + run.scenario_file + ", got " +
-                         std::to_string(m.joints.size()));
+                     "expected " + std::to_string(n) + " joints with limits as in " +
+                         run.scenario_file + ", got " + std::to_string(m.joints.size()));
   }
   for (size_t i = 0; i < n; ++i) {
     if (m.joints[i] != model.joints()[i].name) {
       throw InputError(file, 0, field + ".joints[" + std::to_string(i) + "]",
-                       "expected '" + model.joints()[i].name + "' as in " + run.scenario_file + ", got '" +
-                           m.joints[i] + "'");
+                       "expected '" + model.joints()[i].name + "' as in " + run.scenario_file +
+                           ", got '" + m.joints[i] + "'");
     }
-    for (const char* kind : {"q", "dq", "dq_cmd"}) run.trace.Column(spec.name + "." + kind + "." + m.joints[i]);
+    for (const char* kind : {"q", "dq", "dq_cmd"})
+      run.trace.Column(spec.name + "." + kind + "." + m.joints[i]);
   }
   for (const char* column : {"ee_x", "ee_y", "ee_z"}) run.trace.Column(spec.name + "." + column);
   return RunChain{&spec, robot, std::move(model), m};
@@ -104,7 +111,8 @@ std::unique_ptr<RunData> LoadRun(const std::string& run_dir) {
   run->dir = run_dir;
   run->metrics_file = (fs::path(run_dir) / "metrics.json").string();
   const std::string& file = run->metrics_file;
-  if (!fs::exists(file, error)) throw InputError(file, 0, "", "cannot open (is this a run folder of `lc3sim run`?)");
+  if (!fs::exists(file, error))
+    throw InputError(file, 0, "", "cannot open (is this a run folder of `lc3sim run`?)");
   const metrics::RunMetrics metrics = metrics::ReadMetricsJson(file);
   run->id = metrics.run;
   run->scenario_file = FindScenarioFile(file, run_dir, metrics.scenario_file);
@@ -120,13 +128,15 @@ std::unique_ptr<RunData> LoadRun(const std::string& run_dir) {
   }
   if (!found) {
     throw InputError(file, 0, "run",
-                     "scenario file " + run->scenario_file + " no longer expands to this run, got '" + run->id + "'");
+                     "scenario file " + run->scenario_file +
+                         " no longer expands to this run, got '" + run->id + "'");
   }
   for (const scenario::RobotSpec& robot : run->spec.scenario.robots) {
     run->robots.push_back(urdf::LoadUrdf(scenario::ResolveUrdfPath(robot.model)));
   }
   run->trace = Trace::Load((fs::path(run_dir) / "trace.csv").string());
-  for (const scenario::ChainSpec& spec : run->spec.scenario.chains) run->chains.push_back(LoadChain(*run, metrics, spec));
+  for (const scenario::ChainSpec& spec : run->spec.scenario.chains)
+    run->chains.push_back(LoadChain(*run, metrics, spec));
   return run;
 }
 
@@ -156,12 +166,13 @@ std::vector<Eigen::Isometry3d> TargetPoses(const RunData& run, const RunChain& c
     q[chain.model.joints()[i].urdf_joint] = spec.start_q[i];
   }
   const int tip = robot.FindLink(spec.tip_link);
-  const Eigen::Isometry3d X_WE0 =
-      run.spec.scenario.robots.at(chain.robot).X_W_root * kinematics::ComputeLinkPoses(robot, q).at(tip);
+  const Eigen::Isometry3d X_WE0 = run.spec.scenario.robots.at(chain.robot).X_W_root *
+                                  kinematics::ComputeLinkPoses(robot, q).at(tip);
   std::vector<scenario::Target> targets = spec.targets;
   if (targets.empty()) targets.push_back(scenario::Target{});  // the start pose is held
   std::vector<Eigen::Isometry3d> poses;
-  for (const scenario::Target& target : targets) poses.push_back(scenario::TargetPose(target, X_WE0));
+  for (const scenario::Target& target : targets)
+    poses.push_back(scenario::TargetPose(target, X_WE0));
   return poses;
 }
 

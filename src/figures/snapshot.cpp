@@ -20,7 +20,8 @@ size_t RowAt(const RunData& run, double t) {
   if (!row) {
     throw InputError(run.trace.file(), 0, "t",
                      "time " + Seconds(t) + " s is outside run " + run.id + " (" +
-                         Seconds(run.trace.start_time()) + "–" + Seconds(run.trace.end_time()) + " s)");
+                         Seconds(run.trace.start_time()) + "–" + Seconds(run.trace.end_time()) +
+                         " s)");
   }
   return *row;
 }
@@ -40,7 +41,8 @@ std::vector<PosedChain> ChainsOf(const SnapshotRobot& robot) {
   const Eigen::Isometry3d X_W_root = robot.X_WS * run.spec.scenario.robots.at(robot.robot).X_W_root;
   for (const ChainSource& source : robot.chains) {
     bool on_robot = false;
-    for (const RunChain& c : run.chains) on_robot = on_robot || (c.spec->name == source.chain && c.robot == robot.robot);
+    for (const RunChain& c : run.chains)
+      on_robot = on_robot || (c.spec->name == source.chain && c.robot == robot.robot);
     if (!on_robot) {
       run.chain(source.chain);  // throws for an unknown chain, listing the known ones
       throw InputError(run.metrics_file, 0, "chains." + source.chain,
@@ -65,8 +67,10 @@ std::vector<PosedChain> ChainsOf(const SnapshotRobot& robot) {
       }
       if (!same) {
         throw InputError(other.metrics_file, 0, "chains." + source.chain,
-                         "chain of run " + other.id + " is not the same chain of the same robot "
-                         "model as in run " + run.id + ", so it cannot pose it");
+                         "chain of run " + other.id +
+                             " is not the same chain of the same robot "
+                             "model as in run " +
+                             run.id + ", so it cannot pose it");
       }
       // the other run's tip positions are in its world: take them through its root pose
       p.run = &other;
@@ -78,8 +82,8 @@ std::vector<PosedChain> ChainsOf(const SnapshotRobot& robot) {
   return posed;
 }
 
-std::vector<double> PoseAt(const kinematics::RobotModel& model, const std::vector<PosedChain>& chains,
-                           double t) {
+std::vector<double> PoseAt(const kinematics::RobotModel& model,
+                           const std::vector<PosedChain>& chains, double t) {
   std::vector<double> q(model.joints().size(), 0.0);
   for (const PosedChain& p : chains) SetChainJointPositions(*p.run, *p.chain, RowAt(*p.run, t), q);
   return q;
@@ -100,7 +104,8 @@ Snapshot BuildSnapshot(const std::vector<SnapshotRobot>& robots, double t,
   for (const SnapshotRobot& robot : robots) {
     const RunData& run = *robot.run;
     const kinematics::RobotModel& model = run.robots.at(robot.robot);
-    const Eigen::Isometry3d X_W_root = robot.X_WS * run.spec.scenario.robots.at(robot.robot).X_W_root;
+    const Eigen::Isometry3d X_W_root =
+        robot.X_WS * run.spec.scenario.robots.at(robot.robot).X_W_root;
     const std::vector<PosedChain> chains = ChainsOf(robot);
     const std::vector<double> q = PoseAt(model, chains, t);
 
@@ -140,17 +145,21 @@ Snapshot BuildSnapshot(const std::vector<SnapshotRobot>& robots, double t,
         const std::vector<double>& y = trace.Column(name + ".ee_y");
         const std::vector<double>& z = trace.Column(name + ".ee_z");
         const size_t every = std::max<size_t>(
-            1, static_cast<size_t>(std::lround(options.path_sample_s / std::max(trace.step(), 1e-9))));
+            1,
+            static_cast<size_t>(std::lround(options.path_sample_s / std::max(trace.step(), 1e-9))));
         render::Polyline path;
         path.dotted = true;
-        for (size_t k = 0; k <= row; k += every) path.points_W.push_back(p.X_WS_root * Eigen::Vector3d(x[k], y[k], z[k]));
-        if (row % every != 0) path.points_W.push_back(p.X_WS_root * Eigen::Vector3d(x[row], y[row], z[row]));
+        for (size_t k = 0; k <= row; k += every)
+          path.points_W.push_back(p.X_WS_root * Eigen::Vector3d(x[k], y[k], z[k]));
+        if (row % every != 0)
+          path.points_W.push_back(p.X_WS_root * Eigen::Vector3d(x[row], y[row], z[row]));
         if (path.points_W.size() >= 2) snapshot.scene.polylines.push_back(path);
       }
       if (!p.label.empty()) {
         std::vector<Eigen::Vector3d> chain_points;
         for (const kinematics::ChainJoint& joint : p.chain->model.joints()) {
-          chain_points.push_back(X_W_root * X_RL.at(model.joints().at(joint.urdf_joint).child_link).translation());
+          chain_points.push_back(
+              X_W_root * X_RL.at(model.joints().at(joint.urdf_joint).child_link).translation());
         }
         snapshot.labels.push_back({p.label, MeanOf(chain_points)});
       }
@@ -195,7 +204,8 @@ render::Image AddLabels(const render::Image& image, const render::Camera& camera
   std::vector<std::pair<double, std::string>> placed;
   for (const SnapshotLabel& label : labels) {
     const auto p = ProjectToImage(camera, image.width, image.height, label.p_W);
-    const double x = p ? std::clamp(p->x(), 0.0, static_cast<double>(image.width)) : 0.5 * image.width;
+    const double x =
+        p ? std::clamp(p->x(), 0.0, static_cast<double>(image.width)) : 0.5 * image.width;
     placed.emplace_back(x, label.text);
   }
   std::stable_sort(placed.begin(), placed.end(),
@@ -231,7 +241,8 @@ render::Image AddLabels(const render::Image& image, const render::Camera& camera
     if (i > 0) half = std::min(half, 0.5 * (x - placed[i - 1].first));
     if (i + 1 < placed.size()) half = std::min(half, 0.5 * (placed[i + 1].first - x));
     const int begin = std::max(left, static_cast<int>(std::lround(x - half)));
-    const int end = std::min(image.width, std::max(begin + 1, static_cast<int>(std::lround(x + half))));
+    const int end =
+        std::min(image.width, std::max(begin + 1, static_cast<int>(std::lround(x + half))));
     if (begin > left) cuts.emplace_back(begin, "");
     cuts.emplace_back(end, placed[i].second);
     left = end;

@@ -22,7 +22,8 @@ std::vector<std::string> SplitCells(const std::string& line) {
   size_t start = 0;
   while (true) {
     const size_t comma = line.find(',', start);
-    cells.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    cells.push_back(
+        line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
@@ -57,7 +58,8 @@ Trace Trace::Load(const std::string& path) {
   if (!next_line(line) || line.empty()) throw InputError(path, 1, "", "no header line");
   trace.names_ = SplitCells(line);
   if (trace.names_.front() != "t") {
-    throw InputError(path, 1, "t", "the first column must be 't', got '" + trace.names_.front() + "'");
+    throw InputError(path, 1, "t",
+                     "the first column must be 't', got '" + trace.names_.front() + "'");
   }
   // numeric columns in file order; text columns map to nullptr
   std::vector<std::vector<double>*> targets;
@@ -82,9 +84,9 @@ Trace Trace::Load(const std::string& path) {
       const size_t comma = line.find(',', start);
       const size_t stop = comma == std::string::npos ? line.size() : comma;
       if (cell >= targets.size()) {
-        throw InputError(path, line_number, "", "more than " + std::to_string(targets.size()) +
-                                                    " cells (the header has " +
-                                                    std::to_string(targets.size()) + " columns)");
+        throw InputError(path, line_number, "",
+                         "more than " + std::to_string(targets.size()) + " cells (the header has " +
+                             std::to_string(targets.size()) + " columns)");
       }
       if (targets[cell] != nullptr) {
         const std::string value(line, start, stop - start);
@@ -101,8 +103,9 @@ Trace Trace::Load(const std::string& path) {
       start = comma + 1;
     }
     if (cell != targets.size()) {
-      throw InputError(path, line_number, "", "expected " + std::to_string(targets.size()) +
-                                                  " cells, got " + std::to_string(cell));
+      throw InputError(
+          path, line_number, "",
+          "expected " + std::to_string(targets.size()) + " cells, got " + std::to_string(cell));
     }
     ++trace.rows_;
   }
@@ -121,14 +124,16 @@ const std::vector<double>& Trace::Column(const std::string& name) const {
     if (column.find('.') != std::string::npos && prefix == chain) {
       same_chain += (same_chain.empty() ? "" : ", ") + column;
     }
-    if (column.find('.') != std::string::npos && chains.find("'" + prefix + "'") == std::string::npos) {
+    if (column.find('.') != std::string::npos &&
+        chains.find("'" + prefix + "'") == std::string::npos) {
       chains += (chains.empty() ? "'" : ", '") + prefix + "'";
     }
   }
-  throw InputError(file_, 1, name,
-                   "no such column in the trace; " +
-                       (same_chain.empty() ? "its chains are " + (chains.empty() ? std::string("none") : chains)
-                                           : "chain '" + chain + "' has " + same_chain));
+  throw InputError(
+      file_, 1, name,
+      "no such column in the trace; " +
+          (same_chain.empty() ? "its chains are " + (chains.empty() ? std::string("none") : chains)
+                              : "chain '" + chain + "' has " + same_chain));
 }
 
 double Trace::start_time() const { return times().front(); }

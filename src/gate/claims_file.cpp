@@ -10,10 +10,13 @@ namespace lc3sim::gate {
 
 std::string ClaimsJson(const std::vector<Claim>& claims) {
   json::Document document;
-  document["comment"] = "lc3sim report claims: each claim's value is gated by `lc3sim check` against results/baseline.json";
+  document["comment"] =
+      "lc3sim report claims: each claim's value is gated by `lc3sim check` against "
+      "results/baseline.json";
   for (const Claim& c : claims) {
-    document["claims"][c.id] = {{"source", c.source},     {"statement", c.statement}, {"evidence", c.evidence},
-                                {"metric", c.metric},     {"value", c.value},         {"reproduced", c.reproduced},
+    document["claims"][c.id] = {{"source", c.source},     {"statement", c.statement},
+                                {"evidence", c.evidence}, {"metric", c.metric},
+                                {"value", c.value},       {"reproduced", c.reproduced},
                                 {"abs", c.abs_tolerance}, {"rel", c.rel_tolerance}};
   }
   return json::ToText(document);
@@ -23,7 +26,9 @@ void WriteClaimsFile(const std::string& path, const std::vector<Claim>& claims) 
   WriteFileAtomically(path, ClaimsJson(claims));
 }
 
-bool IsReportFolder(const std::string& dir) { return std::filesystem::exists(std::filesystem::path(dir) / "claims.json"); }
+bool IsReportFolder(const std::string& dir) {
+  return std::filesystem::exists(std::filesystem::path(dir) / "claims.json");
+}
 
 std::vector<Claim> ReadClaimsFile(const std::string& path) {
   const json::Document document = json::ReadFile(path);

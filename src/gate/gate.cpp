@@ -31,7 +31,9 @@ Document DefaultTolerances() {
           {"invalid_input_steps", {{"abs", 0}, {"rel", 0}}}};
 }
 
-Tolerance ReadTolerance(const json::Value& value) { return Tolerance{value["abs"].Number(), value["rel"].Number()}; }
+Tolerance ReadTolerance(const json::Value& value) {
+  return Tolerance{value["abs"].Number(), value["rel"].Number()};
+}
 
 // A gated value as the baseline holds it: true/false, an integer count, a number, or null
 // for none.
@@ -54,9 +56,12 @@ MetricValue ReadValue(const json::Value& value) {
 // The value as metrics.json and the baseline write it.
 Document ValueJson(const MetricValue& value) {
   switch (value.kind) {
-    case MetricValue::Kind::kFlag: return Document(value.flag);
-    case MetricValue::Kind::kCount: return Document(value.count);
-    case MetricValue::Kind::kReal: break;
+    case MetricValue::Kind::kFlag:
+      return Document(value.flag);
+    case MetricValue::Kind::kCount:
+      return Document(value.count);
+    case MetricValue::Kind::kReal:
+      break;
   }
   return std::isfinite(value.real) ? Document(value.real) : Document(nullptr);
 }
@@ -66,7 +71,8 @@ BaselineRun ReadRun(const json::Value& value) {
   run.failed = value["failed"].Bool();
   for (const auto& [chain, metrics] : value["chains"].Members()) {
     std::vector<std::pair<std::string, MetricValue>> values;
-    for (const auto& [name, metric] : metrics.Members()) values.emplace_back(name, ReadValue(metric));
+    for (const auto& [name, metric] : metrics.Members())
+      values.emplace_back(name, ReadValue(metric));
     run.chains.emplace_back(chain, std::move(values));
   }
   return run;
@@ -76,17 +82,21 @@ Baseline ReadBaselineDocument(const Document& document, const std::string& path)
   const json::Value root(document, path);
   Baseline baseline;
   const Document defaults = DefaultTolerances();
-  const json::Value tolerances = root.Has("tolerances") ? root["tolerances"] : json::Value(defaults, path);
-  for (const auto& [key, tolerance] : tolerances.Members()) baseline.tolerances.emplace_back(key, ReadTolerance(tolerance));
+  const json::Value tolerances =
+      root.Has("tolerances") ? root["tolerances"] : json::Value(defaults, path);
+  for (const auto& [key, tolerance] : tolerances.Members())
+    baseline.tolerances.emplace_back(key, ReadTolerance(tolerance));
   if (root.Has("runs")) {
     baseline.runs.emplace();
-    for (const auto& [id, run] : root["runs"].Members()) baseline.runs->emplace_back(id, ReadRun(run));
+    for (const auto& [id, run] : root["runs"].Members())
+      baseline.runs->emplace_back(id, ReadRun(run));
   }
   if (root.Has("claims")) {
     baseline.claims.emplace();
     for (const auto& [id, claim] : root["claims"].Members()) {
       baseline.claims->emplace_back(
-          id, BaselineClaim{claim["value"].NumberOrNull(), claim["reproduced"].Bool(), ReadTolerance(claim)});
+          id, BaselineClaim{claim["value"].NumberOrNull(), claim["reproduced"].Bool(),
+                            ReadTolerance(claim)});
     }
   }
   return baseline;
@@ -113,7 +123,9 @@ Tolerance Baseline::ToleranceFor(const std::string& metric) const {
   return best;
 }
 
-Baseline ReadBaseline(const std::string& path) { return ReadBaselineDocument(json::ReadFile(path), path); }
+Baseline ReadBaseline(const std::string& path) {
+  return ReadBaselineDocument(json::ReadFile(path), path);
+}
 
 namespace {
 
@@ -129,8 +141,10 @@ CurrentRuns ReadCurrentRuns(const std::string& dir) {
 }
 
 // One chain of a run: every metric of the baseline against the batch's value.
-void CheckChain(const std::string& where_chain, const std::vector<std::pair<std::string, MetricValue>>& expected_metrics,
-                const metrics::ChainMetrics& actual_chain, const Baseline& baseline, CheckResult& result) {
+void CheckChain(const std::string& where_chain,
+                const std::vector<std::pair<std::string, MetricValue>>& expected_metrics,
+                const metrics::ChainMetrics& actual_chain, const Baseline& baseline,
+                CheckResult& result) {
   for (const auto& [metric, expected] : expected_metrics) {
     const std::string where = where_chain + "/" + metric;
     const metrics::MetricDefinition* definition = metrics::FindMetric(metric);
@@ -144,15 +158,17 @@ void CheckChain(const std::string& where_chain, const std::vector<std::pair<std:
     const double allowed = tolerance.abs + tolerance.rel * std::abs(expected.AsNumber());
     if (!Within(actual.AsNumber(), expected.AsNumber(), allowed)) {
       char line[512];
-      std::snprintf(line, sizeof line, "%s: %s → %s (tolerance ±%.3g)", where.c_str(), ValueJson(expected).dump().c_str(),
-                    ValueJson(actual).dump().c_str(), allowed);
+      std::snprintf(line, sizeof line, "%s: %s → %s (tolerance ±%.3g)", where.c_str(),
+                    ValueJson(expected).dump().c_str(), ValueJson(actual).dump().c_str(), allowed);
       result.moved.push_back(line);
     }
   }
 }
 
-void CheckRuns(const std::string& dir, const Baseline& baseline, const std::string& baseline_path, CheckResult& result) {
-  if (!baseline.runs) throw InputError(baseline_path, 0, "runs", "a baseline needs a 'runs' object");
+void CheckRuns(const std::string& dir, const Baseline& baseline, const std::string& baseline_path,
+               CheckResult& result) {
+  if (!baseline.runs)
+    throw InputError(baseline_path, 0, "runs", "a baseline needs a 'runs' object");
   const CurrentRuns current = ReadCurrentRuns(dir);
   std::map<std::string, bool> in_baseline;
   for (const auto& [run_id, expected_run] : *baseline.runs) {
@@ -164,8 +180,8 @@ void CheckRuns(const std::string& dir, const Baseline& baseline, const std::stri
     }
     const metrics::RunMetrics& actual_run = found->second;
     if (actual_run.failed != expected_run.failed) {
-      result.moved.push_back(run_id + ": failed " + (actual_run.failed ? "true" : "false") + ", baseline " +
-                             (expected_run.failed ? "true" : "false"));
+      result.moved.push_back(run_id + ": failed " + (actual_run.failed ? "true" : "false") +
+                             ", baseline " + (expected_run.failed ? "true" : "false"));
     }
     for (const auto& [chain, expected_metrics] : expected_run.chains) {
       const metrics::ChainMetrics* actual_chain = actual_run.FindChain(chain);
@@ -182,9 +198,11 @@ void CheckRuns(const std::string& dir, const Baseline& baseline, const std::stri
 }
 
 // Each claim: its verdict must not flip, its value must stay within the claim's tolerance.
-void CheckClaims(const std::string& dir, const Baseline& baseline, const std::string& baseline_path, CheckResult& result) {
+void CheckClaims(const std::string& dir, const Baseline& baseline, const std::string& baseline_path,
+                 CheckResult& result) {
   if (!baseline.claims) {
-    throw InputError(baseline_path, 0, "claims", "the baseline has no 'claims' object; add one with --update");
+    throw InputError(baseline_path, 0, "claims",
+                     "the baseline has no 'claims' object; add one with --update");
   }
   const std::vector<Claim> claims = ReadClaimsFile((fs::path(dir) / "claims.json").string());
   std::map<std::string, const Claim*> current;
@@ -201,14 +219,16 @@ void CheckClaims(const std::string& dir, const Baseline& baseline, const std::st
     const Claim& actual = *found->second;
     ++result.compared;
     if (actual.reproduced != expected.reproduced) {
-      result.moved.push_back(where + ": " + (expected.reproduced ? "reproduced" : "not reproduced") + " → " +
+      result.moved.push_back(where + ": " +
+                             (expected.reproduced ? "reproduced" : "not reproduced") + " → " +
                              (actual.reproduced ? "reproduced" : "not reproduced"));
     }
-    const double allowed = expected.tolerance.abs + expected.tolerance.rel * std::abs(expected.value);
+    const double allowed =
+        expected.tolerance.abs + expected.tolerance.rel * std::abs(expected.value);
     if (!Within(actual.value, expected.value, allowed)) {
       char line[512];
-      std::snprintf(line, sizeof line, "%s: value %.6g → %.6g (tolerance ±%.3g)", where.c_str(), expected.value,
-                    actual.value, allowed);
+      std::snprintf(line, sizeof line, "%s: value %.6g → %.6g (tolerance ±%.3g)", where.c_str(),
+                    expected.value, actual.value, allowed);
       result.moved.push_back(line);
     }
   }
@@ -219,7 +239,8 @@ void CheckClaims(const std::string& dir, const Baseline& baseline, const std::st
 
 void RequireBatchOrReport(const std::string& dir) {
   if (!batch::IsBatchFolder(dir) && !IsReportFolder(dir)) {
-    throw InputError(dir, 0, "", "neither a batch folder (batch.json) nor a report folder (claims.json)");
+    throw InputError(dir, 0, "",
+                     "neither a batch folder (batch.json) nor a report folder (claims.json)");
   }
 }
 
@@ -243,7 +264,8 @@ Document RunsJson(const std::string& dir) {
     Document chains = Document::object();
     for (const metrics::ChainMetrics& chain : run.chains) {
       Document values = Document::object();
-      for (const auto& [metric, value] : metrics::GatedValues(chain)) values[metric->name] = ValueJson(value);
+      for (const auto& [metric, value] : metrics::GatedValues(chain))
+        values[metric->name] = ValueJson(value);
       chains[chain.chain] = values;
     }
     runs[id] = {{"failed", run.failed}, {"chains", chains}};
@@ -262,8 +284,11 @@ Document ClaimsSectionJson(const std::string& dir, const Baseline& previous) {
         if (id == claim.id) tolerance = old.tolerance;
       }
     }
-    claims[claim.id] = {{"value", std::isfinite(claim.value) ? Document(claim.value) : Document(nullptr)},
-                        {"reproduced", claim.reproduced}, {"abs", tolerance.abs}, {"rel", tolerance.rel}};
+    claims[claim.id] = {
+        {"value", std::isfinite(claim.value) ? Document(claim.value) : Document(nullptr)},
+        {"reproduced", claim.reproduced},
+        {"abs", tolerance.abs},
+        {"rel", tolerance.rel}};
   }
   return claims;
 }
@@ -278,14 +303,17 @@ void UpdateBaseline(const std::string& dir, const std::string& baseline_path) {
   const Baseline previous = ReadBaselineDocument(old, baseline_path);
   Document baseline;
   baseline["comment"] =
-      "lc3sim regression baseline: `lc3sim check DIR --baseline FILE` compares a batch folder's gated run metrics "
-      "with 'runs' and a report folder's claims with 'claims'. A tolerance applies to every run metric whose name "
-      "starts with its key (longest key wins): allowed |actual - baseline| <= abs + rel * |baseline|; each claim "
+      "lc3sim regression baseline: `lc3sim check DIR --baseline FILE` compares a batch folder's "
+      "gated run metrics "
+      "with 'runs' and a report folder's claims with 'claims'. A tolerance applies to every run "
+      "metric whose name "
+      "starts with its key (longest key wins): allowed |actual - baseline| <= abs + rel * "
+      "|baseline|; each claim "
       "carries its own abs and rel, and its verdict must not change. Regenerate with --update.";
   baseline["tolerances"] = old.contains("tolerances") ? old.at("tolerances") : DefaultTolerances();
   baseline["runs"] = batch::IsBatchFolder(dir) ? RunsJson(dir)
-                     : old.contains("runs")     ? old.at("runs")
-                                                : Document::object();
+                     : old.contains("runs")    ? old.at("runs")
+                                               : Document::object();
   if (IsReportFolder(dir)) {
     baseline["claims"] = ClaimsSectionJson(dir, previous);
   } else if (old.contains("claims")) {

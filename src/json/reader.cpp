@@ -106,8 +106,10 @@ Document Parse(const std::string& text, const std::string& file) {
 
 Document ReadFile(const std::string& path) {
   std::error_code error;
-  if (!std::filesystem::exists(path, error)) throw InputError(path, 0, "", "cannot open file: no such file");
-  if (!std::filesystem::is_regular_file(path, error)) throw InputError(path, 0, "", "cannot open file: not a regular file");
+  if (!std::filesystem::exists(path, error))
+    throw InputError(path, 0, "", "cannot open file: no such file");
+  if (!std::filesystem::is_regular_file(path, error))
+    throw InputError(path, 0, "", "cannot open file: not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, "", "cannot open file");
   std::stringstream text;
@@ -119,7 +121,9 @@ std::string ToText(const Document& document) { return document.dump(2) + "\n"; }
 
 void Value::Fail(const std::string& problem) const { throw InputError(file_, 0, path_, problem); }
 
-void Value::Expected(const std::string& what) const { Fail("expected " + what + ", got " + Describe(*value_)); }
+void Value::Expected(const std::string& what) const {
+  Fail("expected " + what + ", got " + Describe(*value_));
+}
 
 bool Value::Has(const std::string& key) const {
   if (!value_->is_object()) Expected("an object");

@@ -26,8 +26,8 @@ int RequireLink(const RobotModel& robot, const std::string& name, const char* fi
 
 }  // namespace
 
-ChainModel::ChainModel(std::string base_link, std::string tip_link,
-                       std::vector<ChainJoint> joints, const Eigen::Isometry3d& X_LT)
+ChainModel::ChainModel(std::string base_link, std::string tip_link, std::vector<ChainJoint> joints,
+                       const Eigen::Isometry3d& X_LT)
     : base_link_(std::move(base_link)),
       tip_link_(std::move(tip_link)),
       joints_(std::move(joints)),
@@ -43,9 +43,9 @@ ChainModel MakeChain(const RobotModel& robot, const std::string& base_link,
   for (int link = tip; link != base;) {
     const int joint = robot.links()[link].parent_joint;
     if (joint < 0) {
-      throw InputError(robot.source(), 0, "tip_link",
-                       "link '" + tip_link + "' does not descend from base link '" +
-                           base_link + "'");
+      throw InputError(
+          robot.source(), 0, "tip_link",
+          "link '" + tip_link + "' does not descend from base link '" + base_link + "'");
     }
     path.push_back(joint);
     link = robot.joints()[joint].parent_link;
@@ -100,7 +100,8 @@ void ForwardKinematics(const ChainModel& model, const Eigen::Ref<const Eigen::Ve
     const ChainJoint& joint = joints[i];
     // X_BJ = X_BP · X_PJ · Rot(axis, q_i)
     Eigen::Isometry3d X_PJ_moved = joint.X_PJ;
-    X_PJ_moved.linear() = joint.X_PJ.linear() * Eigen::AngleAxisd(q[i], joint.axis).toRotationMatrix();
+    X_PJ_moved.linear() =
+        joint.X_PJ.linear() * Eigen::AngleAxisd(q[i], joint.axis).toRotationMatrix();
     X_BP = X_BP * X_PJ_moved;
     data.X_BJ[i] = X_BP;
   }

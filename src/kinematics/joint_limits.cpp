@@ -34,10 +34,11 @@ std::string CheckLimits(const JointLimits& limits, const ChainModel& chain) {
   return CheckLimits(limits, chain.dof(), names);
 }
 
-std::string CheckLimits(const JointLimits& limits, int dof, const std::vector<std::string>& joint_names) {
+std::string CheckLimits(const JointLimits& limits, int dof,
+                        const std::vector<std::string>& joint_names) {
   const int n = dof;
-  const Eigen::VectorXd* all[] = {&limits.q_min,   &limits.q_max,   &limits.dq_min,
-                                  &limits.dq_max,  &limits.ddq_min, &limits.ddq_max};
+  const Eigen::VectorXd* all[] = {&limits.q_min,  &limits.q_max,   &limits.dq_min,
+                                  &limits.dq_max, &limits.ddq_min, &limits.ddq_max};
   for (const Eigen::VectorXd* v : all) {
     if (v->size() != n) {
       return "limits have " + std::to_string(v->size()) + " entries for a chain of " +
@@ -55,8 +56,8 @@ std::string CheckLimits(const JointLimits& limits, int dof, const std::vector<st
       out << where.str() << what << "_min " << lo << " > " << what << "_max " << hi;
       return out.str();
     };
-    const double values[] = {limits.q_min[i],   limits.q_max[i],   limits.dq_min[i],
-                             limits.dq_max[i],  limits.ddq_min[i], limits.ddq_max[i]};
+    const double values[] = {limits.q_min[i],  limits.q_max[i],   limits.dq_min[i],
+                             limits.dq_max[i], limits.ddq_min[i], limits.ddq_max[i]};
     for (double value : values) {
       if (std::isnan(value)) return where.str() + "limit is NaN";
     }

@@ -8,12 +8,18 @@ namespace lc3sim::kinematics {
 
 const char* ToString(JointType type) {
   switch (type) {
-    case JointType::kRevolute: return "revolute";
-    case JointType::kContinuous: return "continuous";
-    case JointType::kPrismatic: return "prismatic";
-    case JointType::kFixed: return "fixed";
-    case JointType::kFloating: return "floating";
-    case JointType::kPlanar: return "planar";
+    case JointType::kRevolute:
+      return "revolute";
+    case JointType::kContinuous:
+      return "continuous";
+    case JointType::kPrismatic:
+      return "prismatic";
+    case JointType::kFixed:
+      return "fixed";
+    case JointType::kFloating:
+      return "floating";
+    case JointType::kPlanar:
+      return "planar";
   }
   return "unknown";
 }
@@ -62,7 +68,8 @@ std::vector<Eigen::Isometry3d> ComputeLinkPoses(const RobotModel& robot,
         const Joint& joint = joints[j];
         Eigen::Isometry3d X_PC = joint.X_PJ;
         if (joint.type == JointType::kRevolute || joint.type == JointType::kContinuous) {
-          X_PC.linear() = X_PC.linear() * Eigen::AngleAxisd(joint_positions[j], joint.axis).toRotationMatrix();
+          X_PC.linear() =
+              X_PC.linear() * Eigen::AngleAxisd(joint_positions[j], joint.axis).toRotationMatrix();
         } else if (joint.type == JointType::kPrismatic) {
           X_PC.translation() += X_PC.linear() * (joint_positions[j] * joint.axis);
         }

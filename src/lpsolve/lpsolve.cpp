@@ -266,6 +266,8 @@ std::unique_ptr<LpSolver> MakeLpSolveSolver(int rows, int cols) {
 
 }  // namespace
 
-void RegisterLpSolveBackend() { control::RegisterLpBackend(LpBackend::kLpSolve, &MakeLpSolveSolver); }
+void RegisterLpSolveBackend() {
+  control::RegisterLpBackend(LpBackend::kLpSolve, &MakeLpSolveSolver);
+}
 
 }  // namespace lc3sim::lpsolve

@@ -21,21 +21,23 @@ const MetricDefinition kTable[] = {
      [](M& m) -> MetricSlot { return &m.settling_time_s; }},
     {"final_position_error_m", "m", kGated, "final_position_error_m", kInSummaryMd, nullptr,
      [](M& m) -> MetricSlot { return &m.final_position_error_m; }},
-    {"final_orientation_error_rad", "rad", kGated, "final_orientation_error_rad", kNotInSummaryMd, nullptr,
-     [](M& m) -> MetricSlot { return &m.final_orientation_error_rad; }},
+    {"final_orientation_error_rad", "rad", kGated, "final_orientation_error_rad", kNotInSummaryMd,
+     nullptr, [](M& m) -> MetricSlot { return &m.final_orientation_error_rad; }},
 
-    {"violations.commanded.position", "steps", kGated, "cmd_position_violations", kNotInSummaryMd, "cmd pos",
-     [](M& m) -> MetricSlot { return &m.commanded.violations.position; }},
-    {"violations.commanded.velocity", "steps", kGated, "cmd_velocity_violations", kNotInSummaryMd, "cmd vel",
-     [](M& m) -> MetricSlot { return &m.commanded.violations.velocity; }},
-    {"violations.commanded.acceleration", "steps", kGated, "cmd_acceleration_violations", kInSummaryMd, "cmd acc",
+    {"violations.commanded.position", "steps", kGated, "cmd_position_violations", kNotInSummaryMd,
+     "cmd pos", [](M& m) -> MetricSlot { return &m.commanded.violations.position; }},
+    {"violations.commanded.velocity", "steps", kGated, "cmd_velocity_violations", kNotInSummaryMd,
+     "cmd vel", [](M& m) -> MetricSlot { return &m.commanded.violations.velocity; }},
+    {"violations.commanded.acceleration", "steps", kGated, "cmd_acceleration_violations",
+     kInSummaryMd, "cmd acc",
      [](M& m) -> MetricSlot { return &m.commanded.violations.acceleration; }},
-    {"violations.actual.position", "steps", kGated, "actual_position_violations", kInSummaryMd, "actual pos",
-     [](M& m) -> MetricSlot { return &m.actual.violations.position; }},
-    {"violations.actual.velocity", "steps", kGated, "actual_velocity_violations", kNotInSummaryMd, "actual vel",
-     [](M& m) -> MetricSlot { return &m.actual.violations.velocity; }},
-    {"violations.actual.acceleration", "steps", kGated, "actual_acceleration_violations", kNotInSummaryMd,
-     "actual acc", [](M& m) -> MetricSlot { return &m.actual.violations.acceleration; }},
+    {"violations.actual.position", "steps", kGated, "actual_position_violations", kInSummaryMd,
+     "actual pos", [](M& m) -> MetricSlot { return &m.actual.violations.position; }},
+    {"violations.actual.velocity", "steps", kGated, "actual_velocity_violations", kNotInSummaryMd,
+     "actual vel", [](M& m) -> MetricSlot { return &m.actual.violations.velocity; }},
+    {"violations.actual.acceleration", "steps", kGated, "actual_acceleration_violations",
+     kNotInSummaryMd, "actual acc",
+     [](M& m) -> MetricSlot { return &m.actual.violations.acceleration; }},
     {"violations.true.position", "steps", kGated, nullptr, kNotInSummaryMd, nullptr,
      [](M& m) -> MetricSlot { return &m.true_state.violations.position; }},
     {"violations.true.velocity", "steps", kGated, nullptr, kNotInSummaryMd, nullptr,
@@ -63,16 +65,17 @@ const MetricDefinition kTable[] = {
      [](M& m) -> MetricSlot { return &m.true_state.max_violation.velocity; }},
     {"max_violation.true.acceleration", "rad/s²", kGated, nullptr, kNotInSummaryMd, nullptr,
      [](M& m) -> MetricSlot { return &m.true_state.max_violation.acceleration; }},
-    {"max_violation.command_change.acceleration", "rad/s²", kGated, nullptr, kNotInSummaryMd, nullptr,
-     [](M& m) -> MetricSlot { return &m.command_change.max_violation.acceleration; }},
+    {"max_violation.command_change.acceleration", "rad/s²", kGated, nullptr, kNotInSummaryMd,
+     nullptr, [](M& m) -> MetricSlot { return &m.command_change.max_violation.acceleration; }},
 
-    {"peak_ratio.commanded.velocity", "-", kGated, "peak_cmd_velocity_ratio", kNotInSummaryMd, nullptr,
-     [](M& m) -> MetricSlot { return &m.commanded.peak_ratio.velocity; }},
-    {"peak_ratio.commanded.acceleration", "-", kGated, "peak_cmd_acceleration_ratio", kInSummaryMd, nullptr,
-     [](M& m) -> MetricSlot { return &m.commanded.peak_ratio.acceleration; }},
+    {"peak_ratio.commanded.velocity", "-", kGated, "peak_cmd_velocity_ratio", kNotInSummaryMd,
+     nullptr, [](M& m) -> MetricSlot { return &m.commanded.peak_ratio.velocity; }},
+    {"peak_ratio.commanded.acceleration", "-", kGated, "peak_cmd_acceleration_ratio", kInSummaryMd,
+     nullptr, [](M& m) -> MetricSlot { return &m.commanded.peak_ratio.acceleration; }},
     {"peak_ratio.actual.velocity", "-", kGated, nullptr, kNotInSummaryMd, nullptr,
      [](M& m) -> MetricSlot { return &m.actual.peak_ratio.velocity; }},
-    {"peak_ratio.actual.acceleration", "-", kGated, "peak_actual_acceleration_ratio", kNotInSummaryMd, nullptr,
+    {"peak_ratio.actual.acceleration", "-", kGated, "peak_actual_acceleration_ratio",
+     kNotInSummaryMd, nullptr,
      [](M& m) -> MetricSlot { return &m.actual.peak_ratio.acceleration; }},
     {"peak_ratio.true.velocity", "-", kGated, nullptr, kNotInSummaryMd, nullptr,
      [](M& m) -> MetricSlot { return &m.true_state.peak_ratio.velocity; }},
@@ -131,9 +134,12 @@ const MetricDefinition* FindMetric(std::string_view name) {
 
 double MetricValue::AsNumber() const {
   switch (kind) {
-    case Kind::kFlag: return flag ? 1.0 : 0.0;
-    case Kind::kCount: return static_cast<double>(count);
-    case Kind::kReal: return real;
+    case Kind::kFlag:
+      return flag ? 1.0 : 0.0;
+    case Kind::kCount:
+      return static_cast<double>(count);
+    case Kind::kReal:
+      return real;
   }
   return real;
 }
@@ -162,7 +168,8 @@ MetricValue ValueOf(const MetricDefinition& metric, const ChainMetrics& chain) {
   return value;
 }
 
-std::vector<std::pair<const MetricDefinition*, MetricValue>> GatedValues(const ChainMetrics& chain) {
+std::vector<std::pair<const MetricDefinition*, MetricValue>> GatedValues(
+    const ChainMetrics& chain) {
   std::vector<std::pair<const MetricDefinition*, MetricValue>> values;
   for (const MetricDefinition& metric : MetricTable()) {
     if (metric.gated) values.emplace_back(&metric, ValueOf(metric, chain));

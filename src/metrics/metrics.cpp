@@ -21,14 +21,17 @@ double Ratio(double value, double lo, double hi) {
   return lo < 0.0 ? value / lo : 0.0;
 }
 
-double DistanceToSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+double DistanceToSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                         const Eigen::Vector3d& b) {
   const Eigen::Vector3d ab = b - a;
   const double length2 = ab.squaredNorm();
   const double s = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
   return (p - (a + s * ab)).norm();
 }
 
-std::vector<double> ToVector(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+std::vector<double> ToVector(const Eigen::VectorXd& v) {
+  return std::vector<double>(v.data(), v.data() + v.size());
+}
 
 // Accumulates one LimitUsage: Add() every joint's value of a step, then EndStep().
 class UsageCounter {
@@ -44,9 +47,11 @@ class UsageCounter {
                       : quantity == kVelocity ? usage_.max_violation.velocity
                                               : usage_.max_violation.acceleration;
     largest = std::max(largest, beyond);
-    if (quantity == kVelocity) usage_.peak_ratio.velocity = std::max(usage_.peak_ratio.velocity, Ratio(value, lo, hi));
+    if (quantity == kVelocity)
+      usage_.peak_ratio.velocity = std::max(usage_.peak_ratio.velocity, Ratio(value, lo, hi));
     if (quantity == kAcceleration) {
-      usage_.peak_ratio.acceleration = std::max(usage_.peak_ratio.acceleration, Ratio(value, lo, hi));
+      usage_.peak_ratio.acceleration =
+          std::max(usage_.peak_ratio.acceleration, Ratio(value, lo, hi));
     }
   }
 
@@ -63,7 +68,8 @@ class UsageCounter {
 };
 
 // The four LimitUsage groups of README's metrics table, from the same samples as the trace.
-void ComputeLimitUsage(const runner::RunRecord& record, const runner::ChainRecord& c, ChainMetrics& m) {
+void ComputeLimitUsage(const runner::RunRecord& record, const runner::ChainRecord& c,
+                       ChainMetrics& m) {
   using Q = UsageCounter::Quantity;
   UsageCounter commanded(m.commanded), actual(m.actual), simulated(m.true_state),
       command_change(m.command_change);
@@ -87,21 +93,24 @@ void ComputeLimitUsage(const runner::RunRecord& record, const runner::ChainRecor
       simulated.Add(Q::kVelocity, c.true_dq[at], L.dq_min[i], L.dq_max[i]);
       if (k > 0) {
         actual.Add(Q::kAcceleration, (dq - c.dq[at - n]) / dt, L.ddq_min[i], L.ddq_max[i]);
-        simulated.Add(Q::kAcceleration, (c.true_dq[at] - c.true_dq[at - n]) / dt, L.ddq_min[i], L.ddq_max[i]);
+        simulated.Add(Q::kAcceleration, (c.true_dq[at] - c.true_dq[at - n]) / dt, L.ddq_min[i],
+                      L.ddq_max[i]);
       }
       // command_change: against the previous command; before the first, the joint's
       // simulated start velocity, where the actuator is
       const double previous = k > 0 ? c.dq_cmd[at - n] : c.true_dq[i];
       command_change.Add(Q::kAcceleration, (dq_cmd - previous) / dt, L.ddq_min[i], L.ddq_max[i]);
     }
-    for (UsageCounter* counter : {&commanded, &actual, &simulated, &command_change}) counter->EndStep();
+    for (UsageCounter* counter : {&commanded, &actual, &simulated, &command_change})
+      counter->EndStep();
   }
 }
 
 // Convergence: within both tolerances from some step to the end, on the final target.
 // Settling: within the position tolerance of where the tip ends, from some step to the end
 // of the final target (a controller with a steady-state offset settles too).
-void ComputeConvergence(const runner::RunRecord& record, const runner::ChainRecord& c, ChainMetrics& m) {
+void ComputeConvergence(const runner::RunRecord& record, const runner::ChainRecord& c,
+                        ChainMetrics& m) {
   const long steps = static_cast<long>(c.position_error.size());
   m.final_position_error_m = c.position_error.back();
   m.final_orientation_error_rad = c.orientation_error.back();
@@ -109,7 +118,8 @@ void ComputeConvergence(const runner::RunRecord& record, const runner::ChainReco
   long first_converged = -1;
   for (long k = steps - 1; k >= 0; --k) {
     const bool within = c.position_error[k] <= c.position_tolerance &&
-                        c.orientation_error[k] <= c.orientation_tolerance && c.segment[k] == final_segment;
+                        c.orientation_error[k] <= c.orientation_tolerance &&
+                        c.segment[k] == final_segment;
     if (!within) break;
     first_converged = k;
   }
@@ -135,9 +145,9 @@ void ComputePath(const runner::ChainRecord& c, ChainMetrics& m) {
   for (size_t k = 0; k < steps; ++k) {
     if (!c.ee_position[k].allFinite()) continue;
     const double deviation =
-        c.segment_start.empty()
-            ? c.position_error[k]  // a circle: distance to the moving reference
-            : DistanceToSegment(c.ee_position[k], c.segment_start[c.segment[k]], c.segment_end[c.segment[k]]);
+        c.segment_start.empty() ? c.position_error[k]  // a circle: distance to the moving reference
+                                : DistanceToSegment(c.ee_position[k], c.segment_start[c.segment[k]],
+                                                    c.segment_end[c.segment[k]]);
     m.path.max_deviation_m = std::max(m.path.max_deviation_m, deviation);
   }
 }
@@ -150,7 +160,9 @@ double JerkRms(const runner::ChainRecord& c, double dt) {
   long count = 0;
   for (size_t k = 2; k < steps; ++k) {
     for (int i = 0; i < n; ++i) {
-      const double jerk = (c.dq_cmd[k * n + i] - 2 * c.dq_cmd[(k - 1) * n + i] + c.dq_cmd[(k - 2) * n + i]) / (dt * dt);
+      const double jerk =
+          (c.dq_cmd[k * n + i] - 2 * c.dq_cmd[(k - 1) * n + i] + c.dq_cmd[(k - 2) * n + i]) /
+          (dt * dt);
       sum += jerk * jerk;
       ++count;
     }
@@ -204,7 +216,8 @@ ChainMetrics ComputeMetrics(const runner::RunRecord& record, const runner::Chain
   m.q_max = ToVector(c.limits.q_max);
   m.dq_max = ToVector(c.limits.dq_max);
   m.ddq_max = ToVector(c.limits.ddq_max);
-  m.lp = {c.counters.lp_solves, c.counters.infeasible, c.counters.recovered, c.counters.solver_failed};
+  m.lp = {c.counters.lp_solves, c.counters.infeasible, c.counters.recovered,
+          c.counters.solver_failed};
   m.invalid_input_steps = c.counters.invalid_input;
   m.velocity_fallback_steps = c.counters.velocity_fallbacks;
   const size_t steps = c.position_error.size();

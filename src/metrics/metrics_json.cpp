@@ -24,7 +24,9 @@ std::vector<std::string> SplitName(const std::string& name) {
   return parts;
 }
 
-Document NumberOrNull(double value) { return std::isfinite(value) ? Document(value) : Document(nullptr); }
+Document NumberOrNull(double value) {
+  return std::isfinite(value) ? Document(value) : Document(nullptr);
+}
 
 Document Numbers(const std::vector<double>& values) {
   Document array = Document::array();
@@ -65,14 +67,16 @@ Document ChainJson(const ChainMetrics& m) {
 std::vector<double> JointValues(const json::Value& value, size_t joints) {
   std::vector<double> values = value.NumbersOrNull();
   if (values.size() != joints) {
-    value.Fail("expected " + std::to_string(joints) + " values, one per joint, got " + std::to_string(values.size()));
+    value.Fail("expected " + std::to_string(joints) + " values, one per joint, got " +
+               std::to_string(values.size()));
   }
   return values;
 }
 
 // The chain value at `metric`'s dotted name, read into its slot; a per-joint metric has
 // one value per joint (none when the run recorded no step).
-void ReadMetric(const json::Value& chain, const MetricDefinition& metric, size_t joints, ChainMetrics& m) {
+void ReadMetric(const json::Value& chain, const MetricDefinition& metric, size_t joints,
+                ChainMetrics& m) {
   json::Value node = chain;
   for (const std::string& part : SplitName(metric.name)) node = node[part];
   const MetricSlot slot = metric.slot(m);
@@ -138,19 +142,24 @@ RunMetrics ReadRun(const Document& document, const std::string& file) {
   run.scenario_file = root["scenario_file"].String();
   run.variant = root["variant"].String();
   run.engine = root["engine"].String();
-  run.seed = static_cast<std::uint32_t>(root["seed"].Integer(0, std::numeric_limits<std::uint32_t>::max()));
+  run.seed = static_cast<std::uint32_t>(
+      root["seed"].Integer(0, std::numeric_limits<std::uint32_t>::max()));
   run.steps = root["steps"].Integer(0);
   run.failed = root["failed"].Bool();
   run.failure = root["failure"].StringOrNull();
-  for (const auto& [field, value] : root["sweep"].Members()) run.sweep.emplace_back(field, value.Number());
-  for (const auto& [name, chain] : root["chains"].Members()) run.chains.push_back(ReadChain(name, chain));
+  for (const auto& [field, value] : root["sweep"].Members())
+    run.sweep.emplace_back(field, value.Number());
+  for (const auto& [name, chain] : root["chains"].Members())
+    run.chains.push_back(ReadChain(name, chain));
   run.wall_time_s = root["wall_time_s"].Number();
   return run;
 }
 
 }  // namespace
 
-void WriteMetricsJson(const std::string& path, const RunMetrics& run) { WriteFileAtomically(path, MetricsJson(run)); }
+void WriteMetricsJson(const std::string& path, const RunMetrics& run) {
+  WriteFileAtomically(path, MetricsJson(run));
+}
 
 RunMetrics ParseMetricsJson(const std::string& text, const std::string& file) {
   return ReadRun(json::Parse(text, file), file);

@@ -31,7 +31,7 @@ std::vector<TextRun> ParseMarkup(const std::string& markup) {
 }
 
 constexpr double kScriptScale = 0.72;
-constexpr double kSubscriptDrop = 0.22;   // of the font size
+constexpr double kSubscriptDrop = 0.22;  // of the font size
 constexpr double kSuperscriptRise = 0.38;
 
 void SelectFont(cairo_t* cr, const TextStyle& style, int level) {
@@ -59,7 +59,8 @@ CairoCanvas::CairoCanvas(int width, int height, const Colour& background)
   surface_ = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height);
   context_ = cairo_create(surface_);
   if (cairo_status(context_) != CAIRO_STATUS_SUCCESS) {
-    throw std::runtime_error(std::string("cairo: ") + cairo_status_to_string(cairo_status(context_)));
+    throw std::runtime_error(std::string("cairo: ") +
+                             cairo_status_to_string(cairo_status(context_)));
   }
   SetColour(context_, background);
   cairo_set_operator(context_, CAIRO_OPERATOR_SOURCE);
@@ -74,7 +75,8 @@ CairoCanvas::~CairoCanvas() {
 
 void CairoCanvas::DrawImage(const Image& image, double x, double y) {
   if (image.width <= 0 || image.height <= 0) return;
-  cairo_surface_t* source = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, image.width, image.height);
+  cairo_surface_t* source =
+      cairo_image_surface_create(CAIRO_FORMAT_ARGB32, image.width, image.height);
   cairo_surface_flush(source);
   unsigned char* data = cairo_image_surface_get_data(source);
   const int stride = cairo_image_surface_get_stride(source);
@@ -111,7 +113,10 @@ Image CairoCanvas::ToImage() {
       p[3] = static_cast<uint8_t>(a);
       for (int c = 0; c < 3; ++c) {
         const uint32_t premultiplied = (argb >> (16 - 8 * c)) & 0xFF;
-        p[c] = a == 0 ? 0 : static_cast<uint8_t>(std::min<uint32_t>(255, (premultiplied * 255 + a / 2) / a));
+        p[c] =
+            a == 0
+                ? 0
+                : static_cast<uint8_t>(std::min<uint32_t>(255, (premultiplied * 255 + a / 2) / a));
       }
     }
   }
@@ -136,13 +141,16 @@ void DrawText(cairo_t* cr, const std::string& markup, double x, double y, const 
   cairo_save(cr);
   cairo_translate(cr, x, y);
   cairo_rotate(cr, rotation_rad);
-  double pen = align == TextAlign::kLeft ? 0.0 : align == TextAlign::kCentre ? -0.5 * width : -width;
+  double pen = align == TextAlign::kLeft     ? 0.0
+               : align == TextAlign::kCentre ? -0.5 * width
+                                             : -width;
   SetColour(cr, style.colour);
   for (const TextRun& run : runs) {
     if (run.text.empty()) continue;
     SelectFont(cr, style, run.level);
-    const double shift = run.level < 0 ? kSubscriptDrop * style.size_px
-                         : run.level > 0 ? -kSuperscriptRise * style.size_px : 0.0;
+    const double shift = run.level < 0   ? kSubscriptDrop * style.size_px
+                         : run.level > 0 ? -kSuperscriptRise * style.size_px
+                                         : 0.0;
     cairo_move_to(cr, pen, shift);
     cairo_show_text(cr, run.text.c_str());
     pen += RunAdvance(cr, run, style);

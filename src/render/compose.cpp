@@ -12,7 +12,8 @@ Image ComposePanels(const std::vector<Panel>& panels, const CompositionLayout& l
   if (panels.empty()) throw std::invalid_argument("ComposePanels: no panels");
   for (size_t i = 0; i < panels.size(); ++i) {
     if (panels[i].image.width <= 0 || panels[i].image.height <= 0) {
-      throw std::invalid_argument("ComposePanels: panels[" + std::to_string(i) + "].image is empty");
+      throw std::invalid_argument("ComposePanels: panels[" + std::to_string(i) +
+                                  "].image is empty");
     }
   }
   const int count = static_cast<int>(panels.size());
@@ -23,8 +24,8 @@ Image ComposePanels(const std::vector<Panel>& panels, const CompositionLayout& l
     column_width[i % columns] = std::max(column_width[i % columns], panels[i].image.width);
     row_height[i / columns] = std::max(row_height[i / columns], panels[i].image.height);
   }
-  const bool any_label = std::any_of(panels.begin(), panels.end(),
-                                     [](const Panel& p) { return !p.label.empty(); });
+  const bool any_label =
+      std::any_of(panels.begin(), panels.end(), [](const Panel& p) { return !p.label.empty(); });
   const int label_strip = any_label && layout.label_placement == LabelPlacement::kAbove
                               ? static_cast<int>(std::ceil(1.5 * layout.label_size_px))
                               : 0;
@@ -56,8 +57,8 @@ Image ComposePanels(const std::vector<Panel>& panels, const CompositionLayout& l
       canvas.DrawImage(panel.image, std::round(image_x), std::round(image_y));
       if (!panel.label.empty()) {
         if (layout.label_placement == LabelPlacement::kAbove) {
-          DrawText(cr, panel.label, x + 0.5 * column_width[column],
-                   y + 1.1 * layout.label_size_px, label_style, TextAlign::kCentre);
+          DrawText(cr, panel.label, x + 0.5 * column_width[column], y + 1.1 * layout.label_size_px,
+                   label_style, TextAlign::kCentre);
         } else {
           const double pad = 0.4 * layout.label_size_px;
           const double text_width = TextWidth(cr, panel.label, label_style);

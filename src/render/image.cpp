@@ -26,18 +26,19 @@ void CheckShape(const Image& image) {
                                 std::to_string(image.height) + " px)");
   }
   if (image.rgba.size() != static_cast<size_t>(image.width) * image.height * 4) {
-    throw std::invalid_argument("image buffer holds " + std::to_string(image.rgba.size()) +
-                                " bytes, expected width × height × 4 = " +
-                                std::to_string(static_cast<size_t>(image.width) *
-                                               image.height * 4));
+    throw std::invalid_argument(
+        "image buffer holds " + std::to_string(image.rgba.size()) +
+        " bytes, expected width × height × 4 = " +
+        std::to_string(static_cast<size_t>(image.width) * image.height * 4));
   }
 }
 
 }  // namespace
 
 Image::Image(int width_px, int height_px, Colour fill)
-    : width(width_px), height(height_px), rgba(static_cast<size_t>(std::max(0, width_px)) *
-                                                   std::max(0, height_px) * 4) {
+    : width(width_px),
+      height(height_px),
+      rgba(static_cast<size_t>(std::max(0, width_px)) * std::max(0, height_px) * 4) {
   const uint8_t value[4] = {ToByte(fill.r), ToByte(fill.g), ToByte(fill.b), ToByte(fill.a)};
   for (size_t i = 0; i < rgba.size(); i += 4) std::memcpy(&rgba[i], value, 4);
 }
@@ -88,10 +89,10 @@ Image DecodePng(const std::string& path) {
 
 double ImageDifference(const Image& a, const Image& b) {
   if (a.width != b.width || a.height != b.height || a.rgba.size() != b.rgba.size()) {
-    throw std::invalid_argument(
-        "ImageDifference: sizes differ (" + std::to_string(a.width) + " × " +
-        std::to_string(a.height) + " against " + std::to_string(b.width) + " × " +
-        std::to_string(b.height) + " px)");
+    throw std::invalid_argument("ImageDifference: sizes differ (" + std::to_string(a.width) +
+                                " × " + std::to_string(a.height) + " against " +
+                                std::to_string(b.width) + " × " + std::to_string(b.height) +
+                                " px)");
   }
   if (a.rgba.empty()) return 0.0;
   uint64_t sum = 0;

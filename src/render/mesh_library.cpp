@@ -98,14 +98,17 @@ std::shared_ptr<Mesh> ReadMesh(const std::string& path, std::string* error) {
       mesh->bounds.extend(Eigen::Vector3d(p.x, p.y, p.z));
       aiVector3D n = in.mNormals != nullptr ? in.mNormals[v] : aiVector3D(0, 0, 1);
       const float length = n.Length();
-      if (!(length > 0.0f) || !std::isfinite(length)) n = aiVector3D(0, 0, 1);
-      else n /= length;
+      if (!(length > 0.0f) || !std::isfinite(length))
+        n = aiVector3D(0, 0, 1);
+      else
+        n /= length;
       part.normals.insert(part.normals.end(), {n.x, n.y, n.z});
     }
     for (unsigned f = 0; f < in.mNumFaces; ++f) {
       const aiFace& face = in.mFaces[f];
       if (face.mNumIndices != 3) continue;
-      part.indices.insert(part.indices.end(), {face.mIndices[0], face.mIndices[1], face.mIndices[2]});
+      part.indices.insert(part.indices.end(),
+                          {face.mIndices[0], face.mIndices[1], face.mIndices[2]});
     }
     if (part.indices.empty()) continue;
     if (in.mMaterialIndex < scene->mNumMaterials) {
@@ -173,8 +176,8 @@ struct MissingMesh {
 void NoticeOnce(const RobotModel& robot, GeometrySet set, const std::vector<MissingMesh>& missing,
                 int fallback_links, int links_drawn_as_sticks) {
   NoticeLog& log = Notices();
-  const std::string key = std::to_string(static_cast<int>(set)) + "|" + robot.name() + "|" +
-                          robot.source();
+  const std::string key =
+      std::to_string(static_cast<int>(set)) + "|" + robot.name() + "|" + robot.source();
   std::lock_guard<std::mutex> lock(log.mutex);
   if (!log.robots_noticed.insert(key).second) return;
 
@@ -190,9 +193,12 @@ void NoticeOnce(const RobotModel& robot, GeometrySet set, const std::vector<Miss
   std::ostringstream line;
   line << "lc3sim: note: " << missing.size() << " " << kind << " mesh"
        << (missing.size() == 1 ? "" : "es") << " of robot '" << robot.name() << "' could not be ";
-  if (not_loaded == 0) line << "resolved";
-  else if (not_found == 0) line << "loaded";
-  else line << "resolved (" << not_found << ") or loaded (" << not_loaded << ")";
+  if (not_loaded == 0)
+    line << "resolved";
+  else if (not_found == 0)
+    line << "loaded";
+  else
+    line << "resolved (" << not_found << ") or loaded (" << not_loaded << ")";
   line << " (" << missing.front().uri;
   if (!missing.front().reason.empty()) line << ": " << missing.front().reason;
   if (missing.size() > 1) line << ", ...";
@@ -261,8 +267,10 @@ std::optional<std::string> ResolveMeshUri(const std::string& uri, const std::str
   }
   std::string path = uri;
   const std::string file_prefix = "file://";
-  if (StartsWith(path, file_prefix)) path = path.substr(file_prefix.size());
-  else if (path.find("://") != std::string::npos) return std::nullopt;  // http:// etc.
+  if (StartsWith(path, file_prefix))
+    path = path.substr(file_prefix.size());
+  else if (path.find("://") != std::string::npos)
+    return std::nullopt;  // http:// etc.
   fs::path candidate(path);
   if (candidate.is_relative()) candidate = fs::path(urdf_path).parent_path() / candidate;
   // Normalised first: "../meshes/x.stl" works even when the URDF's own folder is gone.
@@ -303,8 +311,7 @@ MeshLibraryStats MeshLibrary::stats() const {
   return stats_;
 }
 
-RobotGeometry ResolveRobotGeometry(const RobotModel& robot, MeshLibrary& meshes,
-                                   GeometrySet set) {
+RobotGeometry ResolveRobotGeometry(const RobotModel& robot, MeshLibrary& meshes, GeometrySet set) {
   const auto& links = robot.links();
   RobotGeometry geometry;
   geometry.links.resize(links.size());
@@ -337,7 +344,8 @@ RobotGeometry ResolveRobotGeometry(const RobotModel& robot, MeshLibrary& meshes,
   for (size_t l = 0; l < links.size(); ++l) {
     const kinematics::Link& link = links[l];
     std::vector<LinkDrawable>& out = geometry.links[l];
-    const std::vector<Shape>& primary = set == GeometrySet::kVisual ? link.visuals : link.collisions;
+    const std::vector<Shape>& primary =
+        set == GeometrySet::kVisual ? link.visuals : link.collisions;
     if (primary.empty()) continue;
     if (resolve(primary, out, true)) continue;
 

@@ -49,9 +49,9 @@ Range Widened(Range r, double margin_fraction) {
 // Decimals that show every tick at `spacing` exactly.
 std::string FormatNumber(double value, double spacing) {
   int decimals = 0;
-  while (decimals < 6 &&
-         std::abs(spacing * std::pow(10.0, decimals) - std::round(spacing * std::pow(10.0, decimals))) >
-             1e-6 * spacing * std::pow(10.0, decimals)) {
+  while (decimals < 6 && std::abs(spacing * std::pow(10.0, decimals) -
+                                  std::round(spacing * std::pow(10.0, decimals))) >
+                             1e-6 * spacing * std::pow(10.0, decimals)) {
     ++decimals;
   }
   if (std::abs(value) < 1e-9 * spacing) value = 0.0;  // no "−0"
@@ -112,7 +112,8 @@ Rect LayOutFrame(cairo_t* cr, const Rect& cell, const std::string& title, bool h
   if (!y_label.empty()) left += 1.5 * style.label_font_px;
   double widest = 0.0;
   const TextStyle tick_style{style.tick_font_px, false, kTextColour};
-  for (const std::string& label : y_tick_labels) widest = std::max(widest, TextWidth(cr, label, tick_style));
+  for (const std::string& label : y_tick_labels)
+    widest = std::max(widest, TextWidth(cr, label, tick_style));
   left += widest + 9.0;
   return Rect{left, top, std::max(10.0, right - left), std::max(10.0, bottom - top)};
 }
@@ -122,8 +123,8 @@ void DrawAxisLabels(cairo_t* cr, const Rect& cell, const Rect& area, const std::
                     const std::string& y_label, const PlotStyle& style) {
   const TextStyle label_style{style.label_font_px, false, kTextColour};
   if (!x_label.empty()) {
-    DrawText(cr, x_label, area.x + 0.5 * area.w, cell.y + cell.h - 10.0 - 0.25 * style.label_font_px,
-             label_style, TextAlign::kCentre);
+    DrawText(cr, x_label, area.x + 0.5 * area.w,
+             cell.y + cell.h - 10.0 - 0.25 * style.label_font_px, label_style, TextAlign::kCentre);
   }
   if (!y_label.empty()) {
     DrawText(cr, y_label, cell.x + 10.0 + 1.05 * style.label_font_px, area.y + 0.5 * area.h,
@@ -132,7 +133,8 @@ void DrawAxisLabels(cairo_t* cr, const Rect& cell, const Rect& area, const std::
 }
 
 void DrawGridAndTicks(cairo_t* cr, const Axes& axes, const std::vector<double>& x_ticks,
-                      const std::vector<double>& y_ticks, const PlotStyle& style, bool vertical_grid) {
+                      const std::vector<double>& y_ticks, const PlotStyle& style,
+                      bool vertical_grid) {
   const Rect& a = axes.area;
   const TextStyle tick_style{style.tick_font_px, false, kTextColour};
   cairo_set_line_width(cr, 1.0);
@@ -179,8 +181,10 @@ void DrawLabelOnPlate(cairo_t* cr, const std::string& text, double right_x, doub
 // The legend box in a corner of `area`, width × height.
 Rect LegendBox(const Rect& area, LegendPlacement corner, double width, double height) {
   const double inset = 8.0;
-  const bool right = corner == LegendPlacement::kUpperRight || corner == LegendPlacement::kLowerRight;
-  const bool upper = corner == LegendPlacement::kUpperRight || corner == LegendPlacement::kUpperLeft;
+  const bool right =
+      corner == LegendPlacement::kUpperRight || corner == LegendPlacement::kLowerRight;
+  const bool upper =
+      corner == LegendPlacement::kUpperRight || corner == LegendPlacement::kUpperLeft;
   return Rect{right ? area.x + area.w - inset - width : area.x + inset,
               upper ? area.y + inset : area.y + area.h - inset - height, width, height};
 }
@@ -193,7 +197,8 @@ void DrawLegend(cairo_t* cr, const Rect& area, const std::vector<LegendEntry>& e
   const double sample = 2.0 * style.legend_font_px, gap = 0.5 * style.legend_font_px;
   const double row = 1.45 * style.legend_font_px, pad = 0.55 * style.legend_font_px;
   double text_width = 0.0;
-  for (const LegendEntry& e : entries) text_width = std::max(text_width, TextWidth(cr, e.name, text_style));
+  for (const LegendEntry& e : entries)
+    text_width = std::max(text_width, TextWidth(cr, e.name, text_style));
   const double width = 2 * pad + sample + gap + text_width;
   const double height = 2 * pad + row * entries.size() - 0.3 * style.legend_font_px;
 
@@ -204,9 +209,8 @@ void DrawLegend(cairo_t* cr, const Rect& area, const std::vector<LegendEntry>& e
     for (LegendPlacement candidate : {LegendPlacement::kUpperRight, LegendPlacement::kUpperLeft,
                                       LegendPlacement::kLowerRight, LegendPlacement::kLowerLeft}) {
       const Rect box = LegendBox(area, candidate, width, height);
-      const size_t covered = std::count_if(data_px.begin(), data_px.end(), [&](const auto& p) {
-        return box.Contains(p[0], p[1]);
-      });
+      const size_t covered = std::count_if(data_px.begin(), data_px.end(),
+                                           [&](const auto& p) { return box.Contains(p[0], p[1]); });
       if (covered < fewest) {
         fewest = covered;
         corner = candidate;
@@ -265,8 +269,8 @@ void KeepLegendOffLabel(std::vector<std::array<double, 2>>& data_px, double x, d
 PlotTicks ComputeTicks(const LinePlot& plot) {
   for (size_t i = 0; i < plot.series.size(); ++i) {
     if (plot.series[i].xs.size() != plot.series[i].ys.size()) {
-      throw std::invalid_argument("plot '" + plot.title + "': series[" + std::to_string(i) + "] ('" +
-                                  plot.series[i].name + "') has " +
+      throw std::invalid_argument("plot '" + plot.title + "': series[" + std::to_string(i) +
+                                  "] ('" + plot.series[i].name + "') has " +
                                   std::to_string(plot.series[i].xs.size()) + " xs but " +
                                   std::to_string(plot.series[i].ys.size()) + " ys");
     }
@@ -334,8 +338,10 @@ void DrawLinePlotIn(cairo_t* cr, const LinePlot& plot, const Rect& cell, const P
         continue;
       }
       const double px = axes.X(s.xs[k]), py = axes.Y(s.ys[k]);
-      if (pen_down) cairo_line_to(cr, px, py);
-      else cairo_move_to(cr, px, py);
+      if (pen_down)
+        cairo_line_to(cr, px, py);
+      else
+        cairo_move_to(cr, px, py);
       pen_down = true;
       data_px.push_back({px, py});
     }
@@ -372,10 +378,11 @@ void CheckBarChart(const BarChart& chart) {
     if (chart.series[i].values.size() != categories) {
       throw std::invalid_argument("bar chart '" + chart.title + "': series[" + std::to_string(i) +
                                   "] ('" + chart.series[i].name + "') has " +
-                                  std::to_string(chart.series[i].values.size()) +
-                                  " values for " + std::to_string(categories) + " categories");
+                                  std::to_string(chart.series[i].values.size()) + " values for " +
+                                  std::to_string(categories) + " categories");
     }
-    if (!chart.series[i].value_labels.empty() && chart.series[i].value_labels.size() != categories) {
+    if (!chart.series[i].value_labels.empty() &&
+        chart.series[i].value_labels.size() != categories) {
       throw std::invalid_argument("bar chart '" + chart.title + "': series[" + std::to_string(i) +
                                   "].value_labels has " +
                                   std::to_string(chart.series[i].value_labels.size()) +
@@ -441,8 +448,8 @@ void DrawBars(cairo_t* cr, const BarChart& chart, const Axes& axes, const PlotSt
 }
 
 // The dashed reference line (e.g. ratio 1) and its label at the right end.
-void DrawReferenceLine(cairo_t* cr, const BarChart& chart, const Axes& axes,
-                       const PlotStyle& style, std::vector<std::array<double, 2>>& data_px) {
+void DrawReferenceLine(cairo_t* cr, const BarChart& chart, const Axes& axes, const PlotStyle& style,
+                       std::vector<std::array<double, 2>>& data_px) {
   if (!chart.reference_line) return;
   const Rect& a = axes.area;
   const Colour grey{0.3, 0.3, 0.3, 1.0};
@@ -470,11 +477,11 @@ void CheckSize(const char* what, int width, int height) {
 
 Colour PaletteColour(int index) {
   // matplotlib's "tab10": distinct, and readable on white
-  static const Colour kPalette[10] = {
-      {0.122, 0.467, 0.706, 1}, {1.000, 0.498, 0.055, 1}, {0.173, 0.627, 0.173, 1},
-      {0.839, 0.153, 0.157, 1}, {0.580, 0.404, 0.741, 1}, {0.549, 0.337, 0.294, 1},
-      {0.890, 0.467, 0.761, 1}, {0.498, 0.498, 0.498, 1}, {0.737, 0.741, 0.133, 1},
-      {0.090, 0.745, 0.812, 1}};
+  static const Colour kPalette[10] = {{0.122, 0.467, 0.706, 1}, {1.000, 0.498, 0.055, 1},
+                                      {0.173, 0.627, 0.173, 1}, {0.839, 0.153, 0.157, 1},
+                                      {0.580, 0.404, 0.741, 1}, {0.549, 0.337, 0.294, 1},
+                                      {0.890, 0.467, 0.761, 1}, {0.498, 0.498, 0.498, 1},
+                                      {0.737, 0.741, 0.133, 1}, {0.090, 0.745, 0.812, 1}};
   const int n = 10;
   return kPalette[((index % n) + n) % n];
 }
@@ -493,7 +500,8 @@ std::vector<double> NiceTicks(double low, double high, int target_count) {
       const double step = mantissa * std::pow(10.0, exponent);
       const double epsilon = 1e-9 * step;
       const int count = static_cast<int>(std::floor((high + epsilon) / step) -
-                                         std::ceil((low - epsilon) / step)) + 1;
+                                         std::ceil((low - epsilon) / step)) +
+                        1;
       const int miss = std::abs(count - target_count);
       if (miss < best_miss || (miss == best_miss && step > best_step)) {
         best_miss = miss;
@@ -503,7 +511,8 @@ std::vector<double> NiceTicks(double low, double high, int target_count) {
   }
   std::vector<double> ticks;
   const double epsilon = 1e-9 * best_step;
-  for (double k = std::ceil((low - epsilon) / best_step); k * best_step <= high + epsilon; k += 1.0) {
+  for (double k = std::ceil((low - epsilon) / best_step); k * best_step <= high + epsilon;
+       k += 1.0) {
     ticks.push_back(k * best_step + 0.0);  // + 0.0 turns −0 into 0
   }
   return ticks;
@@ -605,8 +614,7 @@ Image RenderBarChart(const BarChart& chart, int width, int height, const PlotSty
   const Rect cell{0, 0, double(width), double(height)};
   const PlotTicks ticks = ComputeTicks(chart);
   Axes axes = ticks.axes;
-  axes.area =
-      LayOutFrame(cr, cell, chart.title, false, chart.y_label, ticks.y_tick_labels, style);
+  axes.area = LayOutFrame(cr, cell, chart.title, false, chart.y_label, ticks.y_tick_labels, style);
   // category names sit where LayOutFrame put x tick labels
   DrawAxisLabels(cr, cell, axes.area, "", chart.y_label, style);
   DrawGridAndTicks(cr, axes, {}, ticks.y_ticks, style, false);

@@ -140,8 +140,7 @@ struct Renderer::Impl {
   int64_t triangles = 0;
 
   void MakeCurrent() {
-    if (!OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, buffer_width,
-                           buffer_height)) {
+    if (!OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, buffer_width, buffer_height)) {
       throw std::runtime_error("OSMesaMakeCurrent failed");
     }
   }
@@ -200,7 +199,8 @@ struct Renderer::Impl {
     const GLfloat key[4] = {kKeyDiffuse, kKeyDiffuse, kKeyDiffuse, 1};
     const GLfloat fill[4] = {kFillDiffuse, kFillDiffuse, kFillDiffuse, 1};
     const GLfloat specular[4] = {kSpecular, kSpecular, kSpecular, 1};
-    const GLfloat key_position[4] = {float(kKeyLightDirection_E.x()), float(kKeyLightDirection_E.y()),
+    const GLfloat key_position[4] = {float(kKeyLightDirection_E.x()),
+                                     float(kKeyLightDirection_E.y()),
                                      float(kKeyLightDirection_E.z()), 0.0f};
     const GLfloat fill_position[4] = {float(kFillLightDirection_E.x()),
                                       float(kFillLightDirection_E.y()),
@@ -277,8 +277,10 @@ struct Renderer::Impl {
               const double r = std::hypot(offset, s);
               const Colour colour = lerp(g.line_colour, background, fade(r));
               glColor4d(colour.r, colour.g, colour.b, 1.0);
-              if (axis == 0) glVertex3d(c.x() + offset, c.y() + s, h);
-              else glVertex3d(c.x() + s, c.y() + offset, h);
+              if (axis == 0)
+                glVertex3d(c.x() + offset, c.y() + s, h);
+              else
+                glVertex3d(c.x() + s, c.y() + offset, h);
             }
           }
         }

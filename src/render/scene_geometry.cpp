@@ -51,8 +51,8 @@ void AddFrame(const FrameAxes& frame, const PrimitiveParts& parts, std::vector<D
     Eigen::Isometry3d X_FG = Eigen::Isometry3d::Identity();
     X_FG.linear() = z_to_axis[axis];
     X_FG.translation() = 0.5 * L * Eigen::Vector3d::Unit(axis);
-    out.push_back({Scaled(frame.X_WF * X_FG, Eigen::Vector3d(r, r, L)), parts.cylinder,
-                   colours[axis]});
+    out.push_back(
+        {Scaled(frame.X_WF * X_FG, Eigen::Vector3d(r, r, L)), parts.cylinder, colours[axis]});
   }
   out.push_back({Scaled(frame.X_WF, Eigen::Vector3d::Constant(1.3 * r)), parts.sphere,
                  Colour{0.55, 0.55, 0.55, frame.alpha}});
@@ -193,8 +193,10 @@ void AddMarkers(const std::vector<Marker>& markers, const PrimitiveParts& parts,
                   marker.colour};
     result.outline_W.push_back(marker.p_W + Eigen::Vector3d::Constant(marker.radius_m));
     result.outline_W.push_back(marker.p_W - Eigen::Vector3d::Constant(marker.radius_m));
-    if (marker.colour.a < 1.0) result.ghosts.push_back({{item}, marker.p_W});
-    else result.opaque_extras.push_back(item);
+    if (marker.colour.a < 1.0)
+      result.ghosts.push_back({{item}, marker.p_W});
+    else
+      result.opaque_extras.push_back(item);
   }
 }
 
@@ -261,7 +263,8 @@ Camera FitCameraToPoints(const std::vector<Eigen::Vector3d>& points_W, double az
     distance = 0.1;
     for (const Eigen::Vector3d& point : points_W) {
       const Eigen::Vector3d p = point - target;
-      distance = std::max(distance, kMargin * std::abs(p.dot(right)) / tan_horizontal + p.dot(back));
+      distance =
+          std::max(distance, kMargin * std::abs(p.dot(right)) / tan_horizontal + p.dot(back));
       distance = std::max(distance, kMargin * std::abs(p.dot(up)) / tan_vertical + p.dot(back));
     }
     if (pass == 1) break;

@@ -7,8 +7,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-uint32_t AddVertex(MeshPart& part, double x, double y, double z, double nx, double ny,
-                   double nz) {
+uint32_t AddVertex(MeshPart& part, double x, double y, double z, double nx, double ny, double nz) {
   const uint32_t index = static_cast<uint32_t>(part.positions.size() / 3);
   part.positions.insert(part.positions.end(),
                         {static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)});
@@ -49,8 +48,10 @@ MeshPart MakeUnitCylinder(int segments) {
     }
     for (int i = 0; i < segments; ++i) {
       const uint32_t a = centre + 1 + i, b = centre + 2 + i;
-      if (nz > 0) AddTriangle(part, centre, a, b);
-      else AddTriangle(part, centre, b, a);
+      if (nz > 0)
+        AddTriangle(part, centre, a, b);
+      else
+        AddTriangle(part, centre, b, a);
     }
   }
   return part;
@@ -82,9 +83,9 @@ MeshPart MakeUnitSphere(int slices, int stacks) {
 MeshPart MakeUnitBox() {
   MeshPart part;
   // each face: normal n and two in-plane axes u, v with u × v = n
-  const double faces[6][9] = {
-      {1, 0, 0, 0, 1, 0, 0, 0, 1},  {-1, 0, 0, 0, 0, 1, 0, 1, 0}, {0, 1, 0, 0, 0, 1, 1, 0, 0},
-      {0, -1, 0, 1, 0, 0, 0, 0, 1}, {0, 0, 1, 1, 0, 0, 0, 1, 0},  {0, 0, -1, 0, 1, 0, 1, 0, 0}};
+  const double faces[6][9] = {{1, 0, 0, 0, 1, 0, 0, 0, 1}, {-1, 0, 0, 0, 0, 1, 0, 1, 0},
+                              {0, 1, 0, 0, 0, 1, 1, 0, 0}, {0, -1, 0, 1, 0, 0, 0, 0, 1},
+                              {0, 0, 1, 1, 0, 0, 0, 1, 0}, {0, 0, -1, 0, 1, 0, 1, 0, 0}};
   for (const auto& f : faces) {
     const uint32_t first = static_cast<uint32_t>(part.positions.size() / 3);
     for (const auto& [su, sv] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {

@@ -18,7 +18,8 @@ Distribution Summarise(std::vector<double> values) {
     const double position = p * static_cast<double>(values.size() - 1);
     const size_t below = static_cast<size_t>(std::floor(position));
     const size_t above = std::min(below + 1, values.size() - 1);
-    return values[below] + (position - static_cast<double>(below)) * (values[above] - values[below]);
+    return values[below] +
+           (position - static_cast<double>(below)) * (values[above] - values[below]);
   };
   d.median = quantile(0.5);
   d.p90 = quantile(0.9);
@@ -44,12 +45,16 @@ void AddChain(const metrics::ChainMetrics& chain, GroupStatistics& g, Samples& s
     long long* total;
   };
   const Tally tallies[] = {
-      {chain.commanded.violations.position, &g.commanded_position_chains, &g.commanded_position_steps},
-      {chain.commanded.violations.velocity, &g.commanded_velocity_chains, &g.commanded_velocity_steps},
-      {chain.commanded.violations.acceleration, &g.commanded_acceleration_chains, &g.commanded_acceleration_steps},
+      {chain.commanded.violations.position, &g.commanded_position_chains,
+       &g.commanded_position_steps},
+      {chain.commanded.violations.velocity, &g.commanded_velocity_chains,
+       &g.commanded_velocity_steps},
+      {chain.commanded.violations.acceleration, &g.commanded_acceleration_chains,
+       &g.commanded_acceleration_steps},
       {chain.actual.violations.position, &g.actual_position_chains, &g.actual_position_steps},
       {chain.actual.violations.velocity, &g.actual_velocity_chains, &g.actual_velocity_steps},
-      {chain.actual.violations.acceleration, &g.actual_acceleration_chains, &g.actual_acceleration_steps},
+      {chain.actual.violations.acceleration, &g.actual_acceleration_chains,
+       &g.actual_acceleration_steps},
   };
   for (const Tally& t : tallies) {
     *t.total += t.steps;
@@ -65,7 +70,8 @@ void AddChain(const metrics::ChainMetrics& chain, GroupStatistics& g, Samples& s
   }
   s.deviation.push_back(chain.path.max_deviation_m);
   s.peak.push_back(chain.commanded.peak_ratio.acceleration);
-  if (chain.actual.violations.position > 0) s.overshoot.push_back(chain.actual.max_violation.position);
+  if (chain.actual.violations.position > 0)
+    s.overshoot.push_back(chain.actual.max_violation.position);
 }
 
 }  // namespace
@@ -97,37 +103,46 @@ std::vector<GroupStatistics> ComputeStatistics(const std::vector<metrics::RunMet
   return groups;
 }
 
-const GroupStatistics& FindGroup(const std::vector<GroupStatistics>& groups, const std::string& scenario,
-                                 const std::string& variant) {
+const GroupStatistics& FindGroup(const std::vector<GroupStatistics>& groups,
+                                 const std::string& scenario, const std::string& variant) {
   for (const GroupStatistics& g : groups) {
     if (g.scenario == scenario && g.variant == variant) return g;
   }
-  throw std::out_of_range("report: no runs of scenario '" + scenario + "' with controller '" + variant + "'");
+  throw std::out_of_range("report: no runs of scenario '" + scenario + "' with controller '" +
+                          variant + "'");
 }
 
 std::string StatisticsCsv(const std::vector<GroupStatistics>& groups) {
   std::ostringstream csv;
   csv.precision(10);
   csv << "scenario,variant,controller,mode,engine,chains,failed_runs,"
-         "commanded_position_chains,commanded_position_steps,commanded_velocity_chains,commanded_velocity_steps,"
-         "commanded_acceleration_chains,commanded_acceleration_steps,actual_position_chains,actual_position_steps,"
-         "actual_velocity_chains,actual_velocity_steps,actual_acceleration_chains,actual_acceleration_steps,"
+         "commanded_position_chains,commanded_position_steps,commanded_velocity_chains,commanded_"
+         "velocity_steps,"
+         "commanded_acceleration_chains,commanded_acceleration_steps,actual_position_chains,actual_"
+         "position_steps,"
+         "actual_velocity_chains,actual_velocity_steps,actual_acceleration_chains,actual_"
+         "acceleration_steps,"
          "lp_solves,lp_infeasible_chains,lp_infeasible_steps,lp_recovered_steps,converged_chains,"
-         "convergence_time_median_s,convergence_time_p90_s,path_deviation_median_m,path_deviation_p90_m,"
+         "convergence_time_median_s,convergence_time_p90_s,path_deviation_median_m,path_deviation_"
+         "p90_m,"
          "path_deviation_max_m,peak_cmd_acceleration_ratio_median,peak_cmd_acceleration_ratio_max,"
          "max_actual_position_violation_median_rad,max_actual_position_violation_max_rad\n";
   for (const GroupStatistics& g : groups) {
-    csv << g.scenario << ',' << g.variant << ',' << g.controller << ',' << g.mode << ',' << g.engine << ',' << g.chains
-        << ',' << g.failed_runs << ',' << g.commanded_position_chains << ',' << g.commanded_position_steps << ','
-        << g.commanded_velocity_chains << ',' << g.commanded_velocity_steps << ',' << g.commanded_acceleration_chains
-        << ',' << g.commanded_acceleration_steps << ',' << g.actual_position_chains << ',' << g.actual_position_steps
-        << ',' << g.actual_velocity_chains << ',' << g.actual_velocity_steps << ',' << g.actual_acceleration_chains
-        << ',' << g.actual_acceleration_steps << ',' << g.solves << ',' << g.infeasible_chains << ','
+    csv << g.scenario << ',' << g.variant << ',' << g.controller << ',' << g.mode << ',' << g.engine
+        << ',' << g.chains << ',' << g.failed_runs << ',' << g.commanded_position_chains << ','
+        << g.commanded_position_steps << ',' << g.commanded_velocity_chains << ','
+        << g.commanded_velocity_steps << ',' << g.commanded_acceleration_chains << ','
+        << g.commanded_acceleration_steps << ',' << g.actual_position_chains << ','
+        << g.actual_position_steps << ',' << g.actual_velocity_chains << ','
+        << g.actual_velocity_steps << ',' << g.actual_acceleration_chains << ','
+        << g.actual_acceleration_steps << ',' << g.solves << ',' << g.infeasible_chains << ','
         << g.infeasible_steps << ',' << g.recovered_steps << ',' << g.converged_chains << ','
-        << g.convergence_time_s.median << ',' << g.convergence_time_s.p90 << ',' << g.path_max_deviation_m.median
-        << ',' << g.path_max_deviation_m.p90 << ',' << g.path_max_deviation_m.max << ','
-        << g.peak_commanded_acceleration_ratio.median << ',' << g.peak_commanded_acceleration_ratio.max << ','
-        << g.max_actual_position_violation_rad.median << ',' << g.max_actual_position_violation_rad.max << '\n';
+        << g.convergence_time_s.median << ',' << g.convergence_time_s.p90 << ','
+        << g.path_max_deviation_m.median << ',' << g.path_max_deviation_m.p90 << ','
+        << g.path_max_deviation_m.max << ',' << g.peak_commanded_acceleration_ratio.median << ','
+        << g.peak_commanded_acceleration_ratio.max << ','
+        << g.max_actual_position_violation_rad.median << ','
+        << g.max_actual_position_violation_rad.max << '\n';
   }
   return csv.str();
 }

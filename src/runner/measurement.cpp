@@ -7,7 +7,8 @@ namespace lc3sim::runner::internal {
 
 MeasurementModel::MeasurementModel(const scenario::SimSpec& sim)
     : sim_(sim),
-      exact_(sim.q_noise == 0.0 && sim.dq_noise == 0.0 && sim.delay_steps == 0 && sim.faults.empty()),
+      exact_(sim.q_noise == 0.0 && sim.dq_noise == 0.0 && sim.delay_steps == 0 &&
+             sim.faults.empty()),
       rng_(sim.seed),
       q_noise_(0.0, sim.q_noise > 0 ? sim.q_noise : 1.0),
       dq_noise_(0.0, sim.dq_noise > 0 ? sim.dq_noise : 1.0) {}

@@ -41,9 +41,10 @@ void ReadState(const World& world, const scenario::SimSpec& sim, double t, Robot
   world.engine->GetState(robot.engine_index, robot.q, robot.dq);
   for (size_t j = 0; j < robot.q.size(); ++j) {
     if (!std::isfinite(robot.dq[j]) || std::abs(robot.dq[j]) > sim.abort_joint_speed) {
-      throw std::runtime_error("simulation unstable at t = " + std::to_string(t) + " s: joint '" +
-                               robot.model->joints()[j].name + "' speed " + std::to_string(robot.dq[j]) +
-                               " rad/s exceeds sim.abort_joint_speed " + std::to_string(sim.abort_joint_speed));
+      throw std::runtime_error(
+          "simulation unstable at t = " + std::to_string(t) + " s: joint '" +
+          robot.model->joints()[j].name + "' speed " + std::to_string(robot.dq[j]) +
+          " rad/s exceeds sim.abort_joint_speed " + std::to_string(sim.abort_joint_speed));
     }
   }
 }
@@ -118,10 +119,12 @@ void RunLoop(const scenario::Scenario& s, World& world, RunRecord& record) {
       const control::StepStatus status = ControlChain(t, chain, robot);
       RecordChain(t, measurement.exact(), chain, robot, status, record.chains[c]);
     }
-    for (RobotState& robot : world.robots) world.engine->SetVelocityCommand(robot.engine_index, robot.command);
+    for (RobotState& robot : world.robots)
+      world.engine->SetVelocityCommand(robot.engine_index, robot.command);
     world.engine->Step();
   }
-  for (size_t c = 0; c < world.chains.size(); ++c) record.chains[c].counters = world.chains[c].controller->counters();
+  for (size_t c = 0; c < world.chains.size(); ++c)
+    record.chains[c].counters = world.chains[c].controller->counters();
 }
 
 }  // namespace

@@ -86,7 +86,8 @@ ChainRuntime SetUpChain(const scenario::RunSpec& run, const scenario::ChainSpec&
   chain.true_q = Eigen::VectorXd::Zero(n);
   chain.input = std::make_unique<control::ControllerInput>(n);
   chain.output = std::make_unique<control::ControllerOutput>(n);
-  for (const kinematics::ChainJoint& joint : chain.chain->joints()) chain.urdf_joint.push_back(joint.urdf_joint);
+  for (const kinematics::ChainJoint& joint : chain.chain->joints())
+    chain.urdf_joint.push_back(joint.urdf_joint);
   chain.X_WB = s.robots[chain.robot].X_W_root * FixedLinkPose(*robot.model, spec.base_link);
   for (int i = 0; i < n; ++i) {
     robot.q[chain.urdf_joint[i]] = spec.start_q[i];
@@ -100,7 +101,8 @@ ChainRuntime SetUpChain(const scenario::RunSpec& run, const scenario::ChainSpec&
 // The reference from the start pose; the straight segments the tip should follow.
 void SetUpReference(ChainRuntime& chain, ChainRecord& record) {
   const scenario::ChainSpec& spec = *chain.spec;
-  const Eigen::VectorXd q_start = Eigen::Map<const Eigen::VectorXd>(spec.start_q.data(), spec.start_q.size());
+  const Eigen::VectorXd q_start =
+      Eigen::Map<const Eigen::VectorXd>(spec.start_q.data(), spec.start_q.size());
   kinematics::ForwardKinematics(*chain.chain, q_start, *chain.data);
   chain.reference = Reference(spec, chain.X_WB, chain.data->X_BT);
   record.final_target_is_last_segment = !chain.reference.is_circle();
@@ -118,13 +120,15 @@ World BuildWorld(const scenario::RunSpec& run, RunRecord& record) {
   World world;
   world.engine = sim::MakePhysicsEngine(options);
   AddRobots(s, world);
-  for (const scenario::ChainSpec& spec : s.chains) world.chains.push_back(SetUpChain(run, spec, world, record));
+  for (const scenario::ChainSpec& spec : s.chains)
+    world.chains.push_back(SetUpChain(run, spec, world, record));
   for (RobotState& robot : world.robots) {
     world.engine->SetState(robot.engine_index, robot.q, robot.dq);
     robot.previous_q = robot.measured_q = robot.q;
     robot.previous_dq = robot.measured_dq = robot.dq;
   }
-  for (size_t c = 0; c < world.chains.size(); ++c) SetUpReference(world.chains[c], record.chains[c]);
+  for (size_t c = 0; c < world.chains.size(); ++c)
+    SetUpReference(world.chains[c], record.chains[c]);
   return world;
 }
 

@@ -27,8 +27,8 @@ struct RobotState {
 // controller with caller-owned input/output, and its reference.
 struct ChainRuntime {
   const scenario::ChainSpec* spec = nullptr;
-  int robot = -1;  // index into World::robots
-  const kinematics::ChainModel* chain = nullptr;  // owned by the scenario
+  int robot = -1;                                    // index into World::robots
+  const kinematics::ChainModel* chain = nullptr;     // owned by the scenario
   std::unique_ptr<kinematics::ChainData> data;       // at the measured q
   std::unique_ptr<kinematics::ChainData> true_data;  // at the simulated q
   Eigen::VectorXd true_q;

@@ -71,16 +71,19 @@ void ApplyLimitsFile(const std::string& path, const kinematics::ChainModel& chai
     const YAML::Node ddq_max = entry.second["ddq_max"];
     if (!ddq_max) reader.Fail(entry.second, Join(field, "ddq_max"), "missing");
     const double upper = reader.Number(ddq_max, Join(field, "ddq_max"));
-    if (!(upper > 0.0)) reader.Fail(ddq_max, Join(field, "ddq_max"), "must be > 0, got " + ddq_max.Scalar());
+    if (!(upper > 0.0))
+      reader.Fail(ddq_max, Join(field, "ddq_max"), "must be > 0, got " + ddq_max.Scalar());
     double lower = -upper;
     if (const YAML::Node ddq_min = entry.second["ddq_min"]) {
       lower = reader.Number(ddq_min, Join(field, "ddq_min"));
-      if (!(lower < 0.0)) reader.Fail(ddq_min, Join(field, "ddq_min"), "must be < 0, got " + ddq_min.Scalar());
+      if (!(lower < 0.0))
+        reader.Fail(ddq_min, Join(field, "ddq_min"), "must be < 0, got " + ddq_min.Scalar());
     }
     double velocity = -1.0;
     if (const YAML::Node dq_max = entry.second["dq_max"]) {
       velocity = reader.Number(dq_max, Join(field, "dq_max"));
-      if (!(velocity > 0.0)) reader.Fail(dq_max, Join(field, "dq_max"), "must be > 0, got " + dq_max.Scalar());
+      if (!(velocity > 0.0))
+        reader.Fail(dq_max, Join(field, "dq_max"), "must be > 0, got " + dq_max.Scalar());
     }
     if (index < 0) continue;  // a joint of another chain of the same robot
     limits.ddq_max[index] = upper;
@@ -96,12 +99,13 @@ LoadedChain LoadChain(const std::string& robot, const std::string& base_link,
                       const std::string& tip_link) {
   const std::string urdf = ResolveUrdfPath(robot);
   if (!IsBuiltin(robot) && !fs::exists(urdf)) {
-    throw InputError(robot, 0, "", "no such URDF file, and not a built-in robot (" + BuiltinRobotNames() + ")");
+    throw InputError(robot, 0, "",
+                     "no such URDF file, and not a built-in robot (" + BuiltinRobotNames() + ")");
   }
   kinematics::RobotModel model = urdf::LoadUrdf(urdf);
-  const std::string base =
-      base_link.empty() && model.root_link() >= 0 ? model.links()[model.root_link()].name
-                                                  : base_link;
+  const std::string base = base_link.empty() && model.root_link() >= 0
+                               ? model.links()[model.root_link()].name
+                               : base_link;
   kinematics::ChainModel chain = kinematics::MakeChain(model, base, tip_link);
   kinematics::JointLimits limits = kinematics::LimitsFromChain(chain);
   if (const std::string limits_path = LimitsPathFor(robot); !limits_path.empty()) {

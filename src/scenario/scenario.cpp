@@ -1,5 +1,5 @@
-// Scenario loading: YAML → validated Scenario → RunSpecs (SPEC §5). Everything that can be
-// wrong with a scenario is found here, before any run starts (STYLE §4).
+// Scenario loading: YAML → validated Scenario → RunSpecs (docs/scenarios.md). Everything that can be
+// wrong with a scenario is found here, before any run starts.
 #include "lc3sim/scenario/scenario.h"
 
 #include <algorithm>
@@ -24,7 +24,8 @@ namespace {
 
 constexpr int kMaxRunsPerFile = 100000;
 
-Eigen::Vector3d Vector3(const YamlReader& reader, const YAML::Node& node, const std::string& field) {
+Eigen::Vector3d Vector3(const YamlReader& reader, const YAML::Node& node,
+                        const std::string& field) {
   const std::vector<double> v = reader.Numbers(node, field, 3);
   return Eigen::Vector3d(v[0], v[1], v[2]);
 }
@@ -72,8 +73,9 @@ std::string Name(const YamlReader& reader, const YAML::Node& node, const std::st
 SimSpec ParseSim(const YamlReader& reader, const YAML::Node& node) {
   SimSpec sim;
   if (!node) return sim;
-  reader.AllowKeys(node, "sim", {"engine", "dt", "duration", "seed", "noise", "delay_steps",
-                                 "abort_joint_speed", "gravity", "faults"});
+  reader.AllowKeys(node, "sim",
+                   {"engine", "dt", "duration", "seed", "noise", "delay_steps", "abort_joint_speed",
+                    "gravity", "faults"});
   if (node["engine"]) {
     sim.engine = Choice(reader, node["engine"], "sim.engine", {"bullet", "kinematic"}) == "bullet"
                      ? sim::EngineKind::kBullet
@@ -81,13 +83,15 @@ SimSpec ParseSim(const YamlReader& reader, const YAML::Node& node) {
   }
   if (node["dt"]) {
     sim.dt = Positive(reader, node["dt"], "sim.dt");
-    if (sim.dt > 0.1) reader.Fail(node["dt"], "sim.dt", "must be ≤ 0.1 s, got " + node["dt"].Scalar());
+    if (sim.dt > 0.1)
+      reader.Fail(node["dt"], "sim.dt", "must be ≤ 0.1 s, got " + node["dt"].Scalar());
   }
   if (node["duration"]) sim.duration = Positive(reader, node["duration"], "sim.duration");
   if (sim.duration / sim.dt > 1e8) reader.Fail(node, "sim.duration", "more than 1e8 steps");
   if (node["seed"]) {
     const long long seed = reader.Integer(node["seed"], "sim.seed");
-    if (seed < 0 || seed > 0xffffffffLL) reader.Fail(node["seed"], "sim.seed", "must be in [0, 2³²), got " + node["seed"].Scalar());
+    if (seed < 0 || seed > 0xffffffffLL)
+      reader.Fail(node["seed"], "sim.seed", "must be in [0, 2³²), got " + node["seed"].Scalar());
     sim.seed = static_cast<unsigned>(seed);
   }
   if (const YAML::Node noise = node["noise"]) {
@@ -97,10 +101,13 @@ SimSpec ParseSim(const YamlReader& reader, const YAML::Node& node) {
   }
   if (node["delay_steps"]) {
     const long long delay = reader.Integer(node["delay_steps"], "sim.delay_steps");
-    if (delay < 0 || delay > 1) reader.Fail(node["delay_steps"], "sim.delay_steps", "must be 0 or 1, got " + node["delay_steps"].Scalar());
+    if (delay < 0 || delay > 1)
+      reader.Fail(node["delay_steps"], "sim.delay_steps",
+                  "must be 0 or 1, got " + node["delay_steps"].Scalar());
     sim.delay_steps = static_cast<int>(delay);
   }
-  if (node["abort_joint_speed"]) sim.abort_joint_speed = Positive(reader, node["abort_joint_speed"], "sim.abort_joint_speed");
+  if (node["abort_joint_speed"])
+    sim.abort_joint_speed = Positive(reader, node["abort_joint_speed"], "sim.abort_joint_speed");
   if (node["gravity"]) sim.gravity = reader.Bool(node["gravity"], "sim.gravity");
   if (const YAML::Node faults = node["faults"]) {
     reader.RequireSequence(faults, "sim.faults");
@@ -114,7 +121,9 @@ SimSpec ParseSim(const YamlReader& reader, const YAML::Node& node) {
       fault.at = NonNegative(reader, faults[i]["at"], Join(field, "at"));
       fault.duration = Positive(reader, faults[i]["duration"], Join(field, "duration"));
       fault.joint = reader.String(faults[i]["joint"], Join(field, "joint"));
-      if (faults[i]["kind"]) fault.infinite = Choice(reader, faults[i]["kind"], Join(field, "kind"), {"nan", "inf"}) == "inf";
+      if (faults[i]["kind"])
+        fault.infinite =
+            Choice(reader, faults[i]["kind"], Join(field, "kind"), {"nan", "inf"}) == "inf";
       sim.faults.push_back(fault);
     }
   }
@@ -122,10 +131,116 @@ SimSpec ParseSim(const YamlReader& reader, const YAML::Node& node) {
 }
 
 std::vector<ControllerSpec> DefaultControllers() {
-  ControllerSpec robust{"lc3_robust", ControllerSpec::Type::kLc3, control::Lc3Parameters::Robust(), {}};
-  ControllerSpec paper{"lc3_paper", ControllerSpec::Type::kLc3, control::Lc3Parameters::Paper(), {}};
+  ControllerSpec robust{
+      "lc3_robust", ControllerSpec::Type::kLc3, control::Lc3Parameters::Robust(), {}};
+  ControllerSpec paper{
+      "lc3_paper", ControllerSpec::Type::kLc3, control::Lc3Parameters::Paper(), {}};
   ControllerSpec dls{"dls", ControllerSpec::Type::kDls, control::Lc3Parameters::Paper(), {}};
   return {robust, paper, dls};
+}
+
+// `controllers[i].nullspace`: damped or exact, `fallback` when absent.
+control::NullspaceProjector ParseNullspace(const YamlReader& reader, const YAML::Node& c,
+                                           const std::string& field,
+                                           control::NullspaceProjector fallback) {
+  if (!c["nullspace"]) return fallback;
+  return Choice(reader, c["nullspace"], Join(field, "nullspace"), {"damped", "exact"}) == "exact"
+             ? control::NullspaceProjector::kExact
+             : control::NullspaceProjector::kDamped;
+}
+
+// `controllers[i].velocity_*` of an LC³ controller (docs/controllers.md, "Velocity source").
+void ParseVelocitySource(const YamlReader& reader, const YAML::Node& c, const std::string& field,
+                         control::Lc3Parameters& lc3) {
+  if (c["velocity_source"]) {
+    const std::string source = Choice(reader, c["velocity_source"], Join(field, "velocity_source"),
+                                      {"measured", "commanded", "filtered"});
+    lc3.velocity_source = source == "measured"    ? control::VelocitySource::kMeasured
+                          : source == "commanded" ? control::VelocitySource::kCommanded
+                                                  : control::VelocitySource::kFiltered;
+  }
+  if (c["velocity_tolerance"]) {
+    lc3.velocity_tolerance =
+        Positive(reader, c["velocity_tolerance"], Join(field, "velocity_tolerance"));
+  }
+  if (const YAML::Node gain = c["velocity_filter_gain"]) {
+    const std::string f = Join(field, "velocity_filter_gain");
+    lc3.velocity_filter_gain = Positive(reader, gain, f);
+    if (lc3.velocity_filter_gain > 1.0)
+      reader.Fail(gain, f, "must be in (0, 1], got " + gain.Scalar());
+  }
+}
+
+// The options of an LC³ controller: its mode's parameters with the keys given overriding.
+control::Lc3Parameters ParseLc3(const YamlReader& reader, const YAML::Node& c,
+                                const std::string& field) {
+  const bool paper =
+      c["mode"] && Choice(reader, c["mode"], Join(field, "mode"), {"paper", "robust"}) == "paper";
+  control::Lc3Parameters lc3 =
+      paper ? control::Lc3Parameters::Paper() : control::Lc3Parameters::Robust();
+  if (c["recovery"]) lc3.recovery = reader.Bool(c["recovery"], Join(field, "recovery"));
+  if (c["viability"]) lc3.viability = reader.Bool(c["viability"], Join(field, "viability"));
+  if (c["objective"]) {
+    lc3.objective =
+        Choice(reader, c["objective"], Join(field, "objective"), {"box", "direction"}) == "box"
+            ? control::Lc3Objective::kBox
+            : control::Lc3Objective::kDirection;
+  }
+  if (c["k_max"]) lc3.k_max = NonNegative(reader, c["k_max"], Join(field, "k_max"));
+  if (c["nullspace_weight"])
+    lc3.nullspace_weight = reader.Number(c["nullspace_weight"], Join(field, "nullspace_weight"));
+  if (c["lp_backend"]) {
+    lc3.lp_backend = Choice(reader, c["lp_backend"], Join(field, "lp_backend"),
+                            {"lpsolve", "simplex"}) == "lpsolve"
+                         ? control::LpBackend::kLpSolve
+                         : control::LpBackend::kSimplex;
+    if (!control::HasLpBackend(lc3.lp_backend)) {  // lc3sim::lpsolve not registered
+      reader.Fail(c["lp_backend"], Join(field, "lp_backend"),
+                  "this build has no lp_solve backend (lc3sim::lpsolve), got 'lpsolve'");
+    }
+  }
+  lc3.nullspace = ParseNullspace(reader, c, field, lc3.nullspace);
+  ParseVelocitySource(reader, c, field, lc3);
+  return lc3;
+}
+
+// `controllers[i]`; `earlier` are the ones before it (names must differ).
+ControllerSpec ParseController(const YamlReader& reader, const YAML::Node& c,
+                               const std::string& field,
+                               const std::vector<ControllerSpec>& earlier) {
+  reader.AllowKeys(c, field,
+                   {"name", "type", "mode", "recovery", "viability", "objective", "k_max",
+                    "nullspace_weight", "lp_backend", "nullspace_gain", "nullspace",
+                    "velocity_source", "velocity_tolerance", "velocity_filter_gain"});
+  ControllerSpec spec;
+  if (!c["name"]) reader.Fail(c, Join(field, "name"), "missing");
+  spec.name = Name(reader, c["name"], Join(field, "name"));
+  for (const ControllerSpec& other : earlier) {
+    if (other.name == spec.name)
+      reader.Fail(c["name"], Join(field, "name"), "duplicate controller name '" + spec.name + "'");
+  }
+  if (!c["type"]) reader.Fail(c, Join(field, "type"), "missing (lc3 or dls)");
+  const bool lc3 = Choice(reader, c["type"], Join(field, "type"), {"lc3", "dls"}) == "lc3";
+  spec.type = lc3 ? ControllerSpec::Type::kLc3 : ControllerSpec::Type::kDls;
+  auto only = [&](const char* key, bool allowed) {
+    if (c[key] && !allowed)
+      reader.Fail(c[key], Join(field, key),
+                  std::string("not an option of a ") + (lc3 ? "lc3" : "dls") + " controller");
+  };
+  for (const char* key :
+       {"mode", "recovery", "viability", "objective", "k_max", "nullspace_weight", "lp_backend",
+        "velocity_source", "velocity_tolerance", "velocity_filter_gain"}) {
+    only(key, lc3);
+  }
+  only("nullspace_gain", !lc3);
+  if (lc3) {
+    spec.lc3 = ParseLc3(reader, c, field);
+  } else {
+    if (c["nullspace_gain"])
+      spec.dls.nullspace_gain = reader.Number(c["nullspace_gain"], Join(field, "nullspace_gain"));
+    spec.dls.nullspace = ParseNullspace(reader, c, field, spec.dls.nullspace);
+  }
+  return spec;
 }
 
 std::vector<ControllerSpec> ParseControllers(const YamlReader& reader, const YAML::Node& node) {
@@ -134,76 +249,7 @@ std::vector<ControllerSpec> ParseControllers(const YamlReader& reader, const YAM
   if (node.size() == 0) reader.Fail(node, "controllers", "expected at least one controller");
   std::vector<ControllerSpec> controllers;
   for (size_t i = 0; i < node.size(); ++i) {
-    const YAML::Node c = node[i];
-    const std::string field = Index("controllers", i);
-    reader.AllowKeys(c, field, {"name", "type", "mode", "recovery", "viability", "objective",
-                                "k_max", "nullspace_weight", "lp_backend", "nullspace_gain",
-                                "nullspace", "velocity_source", "velocity_tolerance",
-                                "velocity_filter_gain"});
-    ControllerSpec spec;
-    if (!c["name"]) reader.Fail(c, Join(field, "name"), "missing");
-    spec.name = Name(reader, c["name"], Join(field, "name"));
-    for (const ControllerSpec& other : controllers) {
-      if (other.name == spec.name) reader.Fail(c["name"], Join(field, "name"), "duplicate controller name '" + spec.name + "'");
-    }
-    if (!c["type"]) reader.Fail(c, Join(field, "type"), "missing (lc3 or dls)");
-    const bool lc3 = Choice(reader, c["type"], Join(field, "type"), {"lc3", "dls"}) == "lc3";
-    spec.type = lc3 ? ControllerSpec::Type::kLc3 : ControllerSpec::Type::kDls;
-    auto only = [&](const char* key, bool allowed) {
-      if (c[key] && !allowed) reader.Fail(c[key], Join(field, key), std::string("not an option of a ") + (lc3 ? "lc3" : "dls") + " controller");
-    };
-    for (const char* key : {"mode", "recovery", "viability", "objective", "k_max", "nullspace_weight", "lp_backend",
-                            "velocity_source", "velocity_tolerance", "velocity_filter_gain"}) {
-      only(key, lc3);
-    }
-    only("nullspace_gain", !lc3);
-    auto nullspace = [&](control::NullspaceProjector fallback) {
-      if (!c["nullspace"]) return fallback;
-      return Choice(reader, c["nullspace"], Join(field, "nullspace"), {"damped", "exact"}) == "exact"
-                 ? control::NullspaceProjector::kExact
-                 : control::NullspaceProjector::kDamped;
-    };
-    if (lc3) {
-      const bool paper = c["mode"] && Choice(reader, c["mode"], Join(field, "mode"), {"paper", "robust"}) == "paper";
-      spec.lc3 = paper ? control::Lc3Parameters::Paper() : control::Lc3Parameters::Robust();
-      if (c["recovery"]) spec.lc3.recovery = reader.Bool(c["recovery"], Join(field, "recovery"));
-      if (c["viability"]) spec.lc3.viability = reader.Bool(c["viability"], Join(field, "viability"));
-      if (c["objective"]) {
-        spec.lc3.objective = Choice(reader, c["objective"], Join(field, "objective"), {"box", "direction"}) == "box"
-                                 ? control::Lc3Objective::kBox
-                                 : control::Lc3Objective::kDirection;
-      }
-      if (c["k_max"]) spec.lc3.k_max = NonNegative(reader, c["k_max"], Join(field, "k_max"));
-      if (c["nullspace_weight"]) spec.lc3.nullspace_weight = reader.Number(c["nullspace_weight"], Join(field, "nullspace_weight"));
-      if (c["lp_backend"]) {
-        spec.lc3.lp_backend = Choice(reader, c["lp_backend"], Join(field, "lp_backend"), {"lpsolve", "simplex"}) == "lpsolve"
-                                  ? control::LpBackend::kLpSolve
-                                  : control::LpBackend::kSimplex;
-        if (!control::HasLpBackend(spec.lc3.lp_backend)) {  // lc3sim::lpsolve not registered
-          reader.Fail(c["lp_backend"], Join(field, "lp_backend"), "this build has no lp_solve backend (lc3sim::lpsolve), got 'lpsolve'");
-        }
-      }
-      spec.lc3.nullspace = nullspace(spec.lc3.nullspace);
-      if (c["velocity_source"]) {
-        const std::string source = Choice(reader, c["velocity_source"], Join(field, "velocity_source"),
-                                          {"measured", "commanded", "filtered"});
-        spec.lc3.velocity_source = source == "measured"    ? control::VelocitySource::kMeasured
-                                   : source == "commanded" ? control::VelocitySource::kCommanded
-                                                           : control::VelocitySource::kFiltered;
-      }
-      if (c["velocity_tolerance"]) {
-        spec.lc3.velocity_tolerance = Positive(reader, c["velocity_tolerance"], Join(field, "velocity_tolerance"));
-      }
-      if (const YAML::Node gain = c["velocity_filter_gain"]) {
-        const std::string f = Join(field, "velocity_filter_gain");
-        spec.lc3.velocity_filter_gain = Positive(reader, gain, f);
-        if (spec.lc3.velocity_filter_gain > 1.0) reader.Fail(gain, f, "must be in (0, 1], got " + gain.Scalar());
-      }
-    } else {
-      if (c["nullspace_gain"]) spec.dls.nullspace_gain = reader.Number(c["nullspace_gain"], Join(field, "nullspace_gain"));
-      spec.dls.nullspace = nullspace(spec.dls.nullspace);
-    }
-    controllers.push_back(spec);
+    controllers.push_back(ParseController(reader, node[i], Index("controllers", i), controllers));
   }
   return controllers;
 }
@@ -213,7 +259,8 @@ control::TaskParameters ParseTaskParameters(const YamlReader& reader, const YAML
   control::TaskParameters task;
   task.dt = dt;
   if (!node) return task;
-  reader.AllowKeys(node, field, {"gains", "pose_error", "pseudo_inverse", "damping", "singular_threshold"});
+  reader.AllowKeys(node, field,
+                   {"gains", "pose_error", "pseudo_inverse", "damping", "singular_threshold"});
   if (const YAML::Node gains = node["gains"]) {
     const std::string f = Join(field, "gains");
     if (gains.IsScalar()) {
@@ -227,17 +274,21 @@ control::TaskParameters ParseTaskParameters(const YamlReader& reader, const YAML
     }
   }
   if (node["pose_error"]) {
-    task.pose_error = Choice(reader, node["pose_error"], Join(field, "pose_error"), {"dual_quaternion_log", "split"}) == "split"
+    task.pose_error = Choice(reader, node["pose_error"], Join(field, "pose_error"),
+                             {"dual_quaternion_log", "split"}) == "split"
                           ? control::PoseErrorKind::kSplit
                           : control::PoseErrorKind::kDualQuaternionLog;
   }
   if (node["pseudo_inverse"]) {
-    task.pseudo_inverse = Choice(reader, node["pseudo_inverse"], Join(field, "pseudo_inverse"), {"lu", "svd"}) == "lu"
-                              ? control::PseudoInverseMethod::kLu
-                              : control::PseudoInverseMethod::kSvd;
+    task.pseudo_inverse =
+        Choice(reader, node["pseudo_inverse"], Join(field, "pseudo_inverse"), {"lu", "svd"}) == "lu"
+            ? control::PseudoInverseMethod::kLu
+            : control::PseudoInverseMethod::kSvd;
   }
   if (node["damping"]) task.damping = Positive(reader, node["damping"], Join(field, "damping"));
-  if (node["singular_threshold"]) task.singular_threshold = Positive(reader, node["singular_threshold"], Join(field, "singular_threshold"));
+  if (node["singular_threshold"])
+    task.singular_threshold =
+        Positive(reader, node["singular_threshold"], Join(field, "singular_threshold"));
   return task;
 }
 
@@ -258,14 +309,17 @@ ModelCache& SharedModelCache() {
   return cache;
 }
 
-std::shared_ptr<const kinematics::RobotModel> CachedModel(const std::string& urdf_path, bool dynamics) {
+std::shared_ptr<const kinematics::RobotModel> CachedModel(const std::string& urdf_path,
+                                                          bool dynamics) {
   ModelCache& cache = SharedModelCache();
   CachedRobot robot;
   {
     std::lock_guard<std::mutex> lock(cache.mutex);
-    if (const auto found = cache.robots.find(urdf_path); found != cache.robots.end()) robot = found->second;
+    if (const auto found = cache.robots.find(urdf_path); found != cache.robots.end())
+      robot = found->second;
   }
-  if (!robot.model) robot.model = std::make_shared<const kinematics::RobotModel>(urdf::LoadUrdf(urdf_path));
+  if (!robot.model)
+    robot.model = std::make_shared<const kinematics::RobotModel>(urdf::LoadUrdf(urdf_path));
   // Dynamics needs positive mass on every moving body: say so now, not mid-batch.
   if (dynamics && !robot.checked_for_dynamics) {
     sim::ValidateForDynamics(*robot.model, sim::BuildBodyTree(*robot.model));
@@ -287,11 +341,13 @@ RobotSpec ParseRobot(const YamlReader& reader, const YAML::Node& r, const std::s
   reader.AllowKeys(r, field, {"name", "model", "position", "rpy"});
   RobotSpec robot;
   robot.line = YamlReader::Line(r);
-  if (!r["model"]) reader.Fail(r, Join(field, "model"), "missing (" + BuiltinRobotNames() + " or a URDF path)");
+  if (!r["model"])
+    reader.Fail(r, Join(field, "model"), "missing (" + BuiltinRobotNames() + " or a URDF path)");
   const std::string model = reader.String(r["model"], Join(field, "model"));
   robot.name = r["name"] ? Name(reader, r["name"], Join(field, "name")) : model;
   for (const RobotSpec& other : scenario.robots) {
-    if (other.name == robot.name) reader.Fail(r, Join(field, "name"), "duplicate robot name '" + robot.name + "'");
+    if (other.name == robot.name)
+      reader.Fail(r, Join(field, "name"), "duplicate robot name '" + robot.name + "'");
   }
   const std::vector<std::string> builtins = BuiltinRobots();
   const bool builtin = std::find(builtins.begin(), builtins.end(), model) != builtins.end();
@@ -299,16 +355,22 @@ RobotSpec ParseRobot(const YamlReader& reader, const YAML::Node& r, const std::s
   robot.model = builtin || fs::path(model).is_absolute() ? model : (folder / model).string();
   if (!builtin && !fs::exists(robot.model)) {
     reader.Fail(r["model"], Join(field, "model"),
-                "unknown robot: not a built-in (" + BuiltinRobotNames() + ") and no such URDF file, got '" + model + "'");
+                "unknown robot: not a built-in (" + BuiltinRobotNames() +
+                    ") and no such URDF file, got '" + model + "'");
   }
-  if (r["position"]) robot.X_W_root.translation() = Vector3(reader, r["position"], Join(field, "position"));
-  if (r["rpy"]) robot.X_W_root.linear() = RollPitchYaw(Vector3(reader, r["rpy"], Join(field, "rpy")));
+  if (r["position"])
+    robot.X_W_root.translation() = Vector3(reader, r["position"], Join(field, "position"));
+  if (r["rpy"])
+    robot.X_W_root.linear() = RollPitchYaw(Vector3(reader, r["rpy"], Join(field, "rpy")));
   try {
-    robot.robot_model = CachedModel(ResolveUrdfPath(robot.model), scenario.sim.engine == sim::EngineKind::kBullet);
+    robot.robot_model =
+        CachedModel(ResolveUrdfPath(robot.model), scenario.sim.engine == sim::EngineKind::kBullet);
   } catch (const InputError& error) {
-    reader.Fail(r["model"], Join(field, "model"), std::string("cannot load the robot: ") + error.what());
+    reader.Fail(r["model"], Join(field, "model"),
+                std::string("cannot load the robot: ") + error.what());
   } catch (const std::invalid_argument& error) {
-    reader.Fail(r["model"], Join(field, "model"), std::string("cannot simulate the robot: ") + error.what());
+    reader.Fail(r["model"], Join(field, "model"),
+                std::string("cannot simulate the robot: ") + error.what());
   }
   return robot;
 }
@@ -323,23 +385,27 @@ void ParseRobots(const YamlReader& reader, const YAML::Node& root, Scenario& sce
   }
   // measurement faults name a joint of some robot
   for (size_t i = 0; i < scenario.sim.faults.size(); ++i) {
-    const bool known = std::any_of(scenario.robots.begin(), scenario.robots.end(), [&](const RobotSpec& robot) {
-      return robot.robot_model->FindJoint(scenario.sim.faults[i].joint) >= 0;
-    });
+    const bool known =
+        std::any_of(scenario.robots.begin(), scenario.robots.end(), [&](const RobotSpec& robot) {
+          return robot.robot_model->FindJoint(scenario.sim.faults[i].joint) >= 0;
+        });
     if (!known) {
       const YAML::Node node = root["sim"]["faults"][i]["joint"];
-      reader.Fail(node, Join(Index("sim.faults", i), "joint"), "no robot has a joint '" + scenario.sim.faults[i].joint + "'");
+      reader.Fail(node, Join(Index("sim.faults", i), "joint"),
+                  "no robot has a joint '" + scenario.sim.faults[i].joint + "'");
     }
   }
 }
 
 // The chain's name, robot, base and tip, cut from the robot's model.
-kinematics::ChainModel ParseChainIdentity(const YamlReader& reader, const YAML::Node& c, const std::string& field,
-                                          const Scenario& scenario, ChainSpec& chain) {
+kinematics::ChainModel ParseChainIdentity(const YamlReader& reader, const YAML::Node& c,
+                                          const std::string& field, const Scenario& scenario,
+                                          ChainSpec& chain) {
   if (!c["name"]) reader.Fail(c, Join(field, "name"), "missing");
   chain.name = Name(reader, c["name"], Join(field, "name"));
   for (const ChainSpec& other : scenario.chains) {
-    if (other.name == chain.name) reader.Fail(c["name"], Join(field, "name"), "duplicate chain name '" + chain.name + "'");
+    if (other.name == chain.name)
+      reader.Fail(c["name"], Join(field, "name"), "duplicate chain name '" + chain.name + "'");
   }
   if (c["robot"]) {
     chain.robot = reader.String(c["robot"], Join(field, "robot"));
@@ -350,7 +416,8 @@ kinematics::ChainModel ParseChainIdentity(const YamlReader& reader, const YAML::
   }
   const auto robot = std::find_if(scenario.robots.begin(), scenario.robots.end(),
                                   [&](const RobotSpec& r) { return r.name == chain.robot; });
-  if (robot == scenario.robots.end()) reader.Fail(c["robot"], Join(field, "robot"), "no robot named '" + chain.robot + "' in robots");
+  if (robot == scenario.robots.end())
+    reader.Fail(c["robot"], Join(field, "robot"), "no robot named '" + chain.robot + "' in robots");
   for (const char* key : {"base_link", "tip_link"}) {
     if (!c[key]) reader.Fail(c, Join(field, key), "missing");
   }
@@ -365,19 +432,21 @@ kinematics::ChainModel ParseChainIdentity(const YamlReader& reader, const YAML::
     reader.Fail(on_joint ? c : c[key], Join(field, key), error.problem());
   }
   if (model->dof() == 0) {
-    reader.Fail(c["tip_link"], Join(field, "tip_link"), "the chain " + chain.base_link + " → " + chain.tip_link + " has no moving joint");
+    reader.Fail(c["tip_link"], Join(field, "tip_link"),
+                "the chain " + chain.base_link + " → " + chain.tip_link + " has no moving joint");
   }
   // The same link frame for one robot's chains keeps their world frames consistent.
   for (const ChainSpec& other : scenario.chains) {
     if (other.robot == chain.robot && other.base_link != chain.base_link) {
-      reader.Fail(c["base_link"], Join(field, "base_link"), "chains of one robot must share a base link ('" + other.base_link + "')");
+      reader.Fail(c["base_link"], Join(field, "base_link"),
+                  "chains of one robot must share a base link ('" + other.base_link + "')");
     }
   }
   return std::move(*model);
 }
 
-void ParseStartAndLimits(const YamlReader& reader, const YAML::Node& c, const std::string& field, int n,
-                         ChainSpec& chain) {
+void ParseStartAndLimits(const YamlReader& reader, const YAML::Node& c, const std::string& field,
+                         int n, ChainSpec& chain) {
   chain.start_q.assign(n, 0.0);
   chain.start_dq.assign(n, 0.0);
   if (const YAML::Node start = c["start"]) {
@@ -389,13 +458,16 @@ void ParseStartAndLimits(const YamlReader& reader, const YAML::Node& c, const st
   if (!limits) return;
   const std::string f = Join(field, "limits");
   reader.AllowKeys(limits, f, {"q_min", "q_max", "dq_max", "ddq_max"});
-  if (limits["q_min"]) chain.limits.q_min = JointValues(reader, limits["q_min"], Join(f, "q_min"), n);
-  if (limits["q_max"]) chain.limits.q_max = JointValues(reader, limits["q_max"], Join(f, "q_max"), n);
+  if (limits["q_min"])
+    chain.limits.q_min = JointValues(reader, limits["q_min"], Join(f, "q_min"), n);
+  if (limits["q_max"])
+    chain.limits.q_max = JointValues(reader, limits["q_max"], Join(f, "q_max"), n);
   for (const char* key : {"dq_max", "ddq_max"}) {
     if (!limits[key]) continue;
     std::vector<double> values = JointValues(reader, limits[key], Join(f, key), n);
     for (size_t j = 0; j < values.size(); ++j) {
-      if (!(values[j] > 0.0)) reader.Fail(limits[key], Join(f, key), "must be > 0, got " + std::to_string(values[j]));
+      if (!(values[j] > 0.0))
+        reader.Fail(limits[key], Join(f, key), "must be > 0, got " + std::to_string(values[j]));
     }
     (std::string(key) == "dq_max" ? chain.limits.dq_max : chain.limits.ddq_max) = values;
   }
@@ -409,24 +481,28 @@ Target ParseTarget(const YamlReader& reader, const YAML::Node& node, const std::
   target.position = Vector3(reader, node["position"], Join(f, "position"));
   if (node["rpy"]) target.rpy = Vector3(reader, node["rpy"], Join(f, "rpy"));
   if (node["frame"]) {
-    target.frame = Choice(reader, node["frame"], Join(f, "frame"), {"start", "world"}) == "start" ? Target::Frame::kStart
-                                                                                                  : Target::Frame::kWorld;
+    target.frame = Choice(reader, node["frame"], Join(f, "frame"), {"start", "world"}) == "start"
+                       ? Target::Frame::kStart
+                       : Target::Frame::kWorld;
   }
   if (node["hold"]) target.hold = NonNegative(reader, node["hold"], Join(f, "hold"));
   return target;
 }
 
-CircleReference ParseCircle(const YamlReader& reader, const YAML::Node& circle, const std::string& f) {
+CircleReference ParseCircle(const YamlReader& reader, const YAML::Node& circle,
+                            const std::string& f) {
   reader.AllowKeys(circle, f, {"center", "normal", "period", "ramp"});
   CircleReference reference;
   if (!circle["center"]) reader.Fail(circle, Join(f, "center"), "missing");
   reference.center_offset = Vector3(reader, circle["center"], Join(f, "center"));
   if (reference.center_offset.norm() < 1e-6) {
-    reader.Fail(circle["center"], Join(f, "center"), "the circle needs a radius: center must differ from the start position");
+    reader.Fail(circle["center"], Join(f, "center"),
+                "the circle needs a radius: center must differ from the start position");
   }
   if (circle["normal"]) {
     reference.normal = Vector3(reader, circle["normal"], Join(f, "normal"));
-    if (reference.normal.norm() < 1e-9) reader.Fail(circle["normal"], Join(f, "normal"), "must not be zero");
+    if (reference.normal.norm() < 1e-9)
+      reader.Fail(circle["normal"], Join(f, "normal"), "must not be zero");
     reference.normal.normalize();
   }
   if (circle["period"]) reference.period = Positive(reader, circle["period"], Join(f, "period"));
@@ -435,35 +511,47 @@ CircleReference ParseCircle(const YamlReader& reader, const YAML::Node& circle, 
 }
 
 // Targets or a circle, and the convergence tolerances.
-void ParseTask(const YamlReader& reader, const YAML::Node& c, const std::string& field, ChainSpec& chain) {
-  if (c["targets"] && c["circle"]) reader.Fail(c["circle"], Join(field, "circle"), "give targets or circle, not both");
+void ParseTask(const YamlReader& reader, const YAML::Node& c, const std::string& field,
+               ChainSpec& chain) {
+  if (c["targets"] && c["circle"])
+    reader.Fail(c["circle"], Join(field, "circle"), "give targets or circle, not both");
   if (const YAML::Node targets = c["targets"]) {
     reader.RequireSequence(targets, Join(field, "targets"));
-    if (targets.size() == 0) reader.Fail(targets, Join(field, "targets"), "expected at least one target");
+    if (targets.size() == 0)
+      reader.Fail(targets, Join(field, "targets"), "expected at least one target");
     for (size_t t = 0; t < targets.size(); ++t) {
       chain.targets.push_back(ParseTarget(reader, targets[t], Index(Join(field, "targets"), t)));
     }
   }
-  if (const YAML::Node circle = c["circle"]) chain.circle = ParseCircle(reader, circle, Join(field, "circle"));
+  if (const YAML::Node circle = c["circle"])
+    chain.circle = ParseCircle(reader, circle, Join(field, "circle"));
   if (const YAML::Node convergence = c["convergence"]) {
     const std::string f = Join(field, "convergence");
     reader.AllowKeys(convergence, f, {"position", "orientation"});
-    if (convergence["position"]) chain.position_tolerance = Positive(reader, convergence["position"], Join(f, "position"));
-    if (convergence["orientation"]) chain.orientation_tolerance = Positive(reader, convergence["orientation"], Join(f, "orientation"));
+    if (convergence["position"])
+      chain.position_tolerance = Positive(reader, convergence["position"], Join(f, "position"));
+    if (convergence["orientation"])
+      chain.orientation_tolerance =
+          Positive(reader, convergence["orientation"], Join(f, "orientation"));
   }
 }
 
-ChainSpec ParseChain(const YamlReader& reader, const YAML::Node& c, const std::string& field, const Scenario& scenario) {
-  reader.AllowKeys(c, field, {"name", "robot", "base_link", "tip_link", "controller", "task",
-                              "start", "limits", "targets", "circle", "convergence"});
+ChainSpec ParseChain(const YamlReader& reader, const YAML::Node& c, const std::string& field,
+                     const Scenario& scenario) {
+  reader.AllowKeys(c, field,
+                   {"name", "robot", "base_link", "tip_link", "controller", "task", "start",
+                    "limits", "targets", "circle", "convergence"});
   ChainSpec chain;
   chain.line = YamlReader::Line(c);
   kinematics::ChainModel model = ParseChainIdentity(reader, c, field, scenario, chain);
   if (c["controller"]) {
     chain.controller = reader.String(c["controller"], Join(field, "controller"));
-    const bool known = std::any_of(scenario.controllers.begin(), scenario.controllers.end(),
-                                   [&](const ControllerSpec& s) { return s.name == chain.controller; });
-    if (!known) reader.Fail(c["controller"], Join(field, "controller"), "no controller named '" + chain.controller + "' in controllers");
+    const bool known =
+        std::any_of(scenario.controllers.begin(), scenario.controllers.end(),
+                    [&](const ControllerSpec& s) { return s.name == chain.controller; });
+    if (!known)
+      reader.Fail(c["controller"], Join(field, "controller"),
+                  "no controller named '" + chain.controller + "' in controllers");
   }
   chain.task = ParseTaskParameters(reader, c["task"], Join(field, "task"), scenario.sim.dt);
   ParseStartAndLimits(reader, c, field, model.dof(), chain);
@@ -472,15 +560,18 @@ ChainSpec ParseChain(const YamlReader& reader, const YAML::Node& c, const std::s
   const RobotSpec& robot = *std::find_if(scenario.robots.begin(), scenario.robots.end(),
                                          [&](const RobotSpec& r) { return r.name == chain.robot; });
   chain.joint_limits = ResolveLimits(robot, chain, model);
-  if (const std::string problem = kinematics::CheckLimits(chain.joint_limits, model); !problem.empty()) {
+  if (const std::string problem = kinematics::CheckLimits(chain.joint_limits, model);
+      !problem.empty()) {
     reader.Fail(c["limits"] ? c["limits"] : c, Join(field, "limits"), problem);
   }
   chain.chain_model = std::make_shared<const kinematics::ChainModel>(std::move(model));
   return chain;
 }
 
-Scenario ParseScenario(const YamlReader& reader, const YAML::Node& root, const std::string& default_name) {
-  reader.AllowKeys(root, "", {"name", "description", "sim", "robots", "chains", "controllers", "sweep"});
+Scenario ParseScenario(const YamlReader& reader, const YAML::Node& root,
+                       const std::string& default_name) {
+  reader.AllowKeys(root, "",
+                   {"name", "description", "sim", "robots", "chains", "controllers", "sweep"});
   Scenario scenario;
   scenario.file = reader.file();
   scenario.name = root["name"] ? Name(reader, root["name"], "name") : default_name;
@@ -489,7 +580,8 @@ Scenario ParseScenario(const YamlReader& reader, const YAML::Node& root, const s
   scenario.controllers = ParseControllers(reader, root["controllers"]);
   ParseRobots(reader, root, scenario);
   const YAML::Node chains = root["chains"];
-  if (!chains) reader.Fail(root, "chains", "missing: a scenario needs at least one controlled chain");
+  if (!chains)
+    reader.Fail(root, "chains", "missing: a scenario needs at least one controlled chain");
   reader.RequireSequence(chains, "chains");
   if (chains.size() == 0) reader.Fail(chains, "chains", "expected at least one chain");
   for (size_t i = 0; i < chains.size(); ++i) {
@@ -508,7 +600,9 @@ std::vector<PathStep> ParsePath(const YamlReader& reader, const YAML::Node& wher
                                 const std::string& field, const std::string& path) {
   std::vector<PathStep> steps;
   size_t i = 0;
-  auto bad = [&] { reader.Fail(where, field, "not a field path like chains[0].start.dq[1], got '" + path + "'"); };
+  auto bad = [&] {
+    reader.Fail(where, field, "not a field path like chains[0].start.dq[1], got '" + path + "'");
+  };
   while (i < path.size()) {
     size_t end = path.find_first_of(".[", i);
     if (end == std::string::npos) end = path.size();
@@ -541,7 +635,8 @@ YAML::Node Resolve(const YamlReader& reader, YAML::Node root, const std::vector<
   for (const PathStep& step : steps) {
     if (!step.key.empty()) {
       if (!node.IsMap() || !static_cast<const YAML::Node&>(node)[step.key]) {
-        reader.Fail(where, field, "the sweep path does not name a field of the scenario, got '" + path + "'");
+        reader.Fail(where, field,
+                    "the sweep path does not name a field of the scenario, got '" + path + "'");
       }
       node.reset(node[step.key]);  // reset rebinds; operator= would overwrite the tree
     } else {
@@ -552,7 +647,8 @@ YAML::Node Resolve(const YamlReader& reader, YAML::Node root, const std::vector<
     }
   }
   if (!node.IsScalar() && !node.IsSequence()) {
-    reader.Fail(where, field, "a sweep must name a number or a list of numbers, got '" + path + "'");
+    reader.Fail(where, field,
+                "a sweep must name a number or a list of numbers, got '" + path + "'");
   }
   return node;
 }
@@ -564,12 +660,13 @@ std::string FormatNumber(double value) {
 }
 
 struct SweepPoint {
-  std::string suffix;  // -g003, -r017, -g003-r017
+  std::string suffix;                                  // -g003, -r017, -g003-r017
   std::vector<std::pair<std::string, double>> values;  // path (with [k] for list entries) → value
 };
 
 // `sweep.grid`: the cartesian product of every field's values, points -g000, -g001, …
-std::vector<SweepPoint> ExpandGrid(const YamlReader& reader, const YAML::Node& root, const YAML::Node& g) {
+std::vector<SweepPoint> ExpandGrid(const YamlReader& reader, const YAML::Node& root,
+                                   const YAML::Node& g) {
   reader.RequireMap(g, "sweep.grid");
   if (g.size() == 0) reader.Fail(g, "sweep.grid", "expected at least one field");
   std::vector<SweepPoint> grid{SweepPoint{}};
@@ -578,7 +675,9 @@ std::vector<SweepPoint> ExpandGrid(const YamlReader& reader, const YAML::Node& r
     const std::string field = Join("sweep.grid", path);
     const auto steps = ParsePath(reader, entry.first, field, path);
     YAML::Node target = Resolve(reader, YAML::Clone(root), steps, entry.first, field, path);
-    if (!target.IsScalar()) reader.Fail(entry.first, field, "a grid sweeps one number; name a list entry like dq[1], got '" + path + "'");
+    if (!target.IsScalar())
+      reader.Fail(entry.first, field,
+                  "a grid sweeps one number; name a list entry like dq[1], got '" + path + "'");
     const std::vector<double> values = reader.Numbers(entry.second, field, -1);
     if (values.empty()) reader.Fail(entry.second, field, "expected at least one value");
     std::vector<SweepPoint> next;
@@ -590,7 +689,8 @@ std::vector<SweepPoint> ExpandGrid(const YamlReader& reader, const YAML::Node& r
       }
     }
     grid = std::move(next);
-    if (grid.size() > static_cast<size_t>(kMaxRunsPerFile)) reader.Fail(g, "sweep.grid", "more than " + std::to_string(kMaxRunsPerFile) + " runs");
+    if (grid.size() > static_cast<size_t>(kMaxRunsPerFile))
+      reader.Fail(g, "sweep.grid", "more than " + std::to_string(kMaxRunsPerFile) + " runs");
   }
   for (size_t i = 0; i < grid.size(); ++i) {
     char suffix[32];
@@ -607,10 +707,12 @@ struct RandomRange {
   double lo, hi;
 };
 
-std::vector<RandomRange> ParseRandomRanges(const YamlReader& reader, const YAML::Node& root, const YAML::Node& r) {
+std::vector<RandomRange> ParseRandomRanges(const YamlReader& reader, const YAML::Node& root,
+                                           const YAML::Node& r) {
   if (!r["ranges"]) reader.Fail(r, "sweep.random.ranges", "missing");
   reader.RequireMap(r["ranges"], "sweep.random.ranges");
-  if (r["ranges"].size() == 0) reader.Fail(r["ranges"], "sweep.random.ranges", "expected at least one field");
+  if (r["ranges"].size() == 0)
+    reader.Fail(r["ranges"], "sweep.random.ranges", "expected at least one field");
   std::vector<RandomRange> ranges;
   for (const auto& entry : r["ranges"]) {
     const std::string path = entry.first.Scalar();
@@ -618,20 +720,25 @@ std::vector<RandomRange> ParseRandomRanges(const YamlReader& reader, const YAML:
     const auto steps = ParsePath(reader, entry.first, field, path);
     YAML::Node target = Resolve(reader, YAML::Clone(root), steps, entry.first, field, path);
     const std::vector<double> bounds = reader.Numbers(entry.second, field, 2);
-    if (bounds[0] > bounds[1]) reader.Fail(entry.second, field, "range [lo, hi] needs lo ≤ hi, got [" + FormatNumber(bounds[0]) + ", " + FormatNumber(bounds[1]) + "]");
+    if (bounds[0] > bounds[1])
+      reader.Fail(entry.second, field,
+                  "range [lo, hi] needs lo ≤ hi, got [" + FormatNumber(bounds[0]) + ", " +
+                      FormatNumber(bounds[1]) + "]");
     ranges.push_back({path, target.IsSequence() ? target.size() : 0, bounds[0], bounds[1]});
   }
   return ranges;
 }
 
 // `sweep.random`: `count` seeded samples of the ranges for each grid point, -r000, -r001, …
-std::vector<SweepPoint> ExpandRandom(const YamlReader& reader, const YAML::Node& root, const YAML::Node& r,
-                                     const std::vector<SweepPoint>& grid) {
+std::vector<SweepPoint> ExpandRandom(const YamlReader& reader, const YAML::Node& root,
+                                     const YAML::Node& r, const std::vector<SweepPoint>& grid) {
   reader.AllowKeys(r, "sweep.random", {"count", "seed", "ranges"});
   if (!r["count"]) reader.Fail(r, "sweep.random.count", "missing");
   const long long count = reader.Integer(r["count"], "sweep.random.count");
   if (count < 1 || count * static_cast<long long>(grid.size()) > kMaxRunsPerFile) {
-    reader.Fail(r["count"], "sweep.random.count", "must be in [1, " + std::to_string(kMaxRunsPerFile) + "] runs, got " + r["count"].Scalar());
+    reader.Fail(
+        r["count"], "sweep.random.count",
+        "must be in [1, " + std::to_string(kMaxRunsPerFile) + "] runs, got " + r["count"].Scalar());
   }
   const long long seed = r["seed"] ? reader.Integer(r["seed"], "sweep.random.seed") : 1;
   const std::vector<RandomRange> ranges = ParseRandomRanges(reader, root, r);
@@ -645,11 +752,14 @@ std::vector<SweepPoint> ExpandRandom(const YamlReader& reader, const YAML::Node&
       point.suffix += suffix;
       for (const RandomRange& range : ranges) {
         // Drawn from the raw 64-bit stream so every platform gets the same numbers.
-        auto draw = [&] { return range.lo + (range.hi - range.lo) * (static_cast<double>(rng() >> 11) * 0x1.0p-53); };
+        auto draw = [&] {
+          return range.lo + (range.hi - range.lo) * (static_cast<double>(rng() >> 11) * 0x1.0p-53);
+        };
         if (range.length == 0) {
           point.values.emplace_back(range.path, draw());
         } else {
-          for (size_t e = 0; e < range.length; ++e) point.values.emplace_back(range.path + "[" + std::to_string(e) + "]", draw());
+          for (size_t e = 0; e < range.length; ++e)
+            point.values.emplace_back(range.path + "[" + std::to_string(e) + "]", draw());
         }
       }
       points.push_back(point);
@@ -663,8 +773,10 @@ std::vector<SweepPoint> ExpandSweep(const YamlReader& reader, const YAML::Node& 
   const YAML::Node sweep = root["sweep"];
   if (!sweep) return {SweepPoint{}};
   reader.AllowKeys(sweep, "sweep", {"grid", "random"});
-  if (!sweep["grid"] && !sweep["random"]) reader.Fail(sweep, "sweep", "expected grid and/or random");
-  const std::vector<SweepPoint> grid = sweep["grid"] ? ExpandGrid(reader, root, sweep["grid"]) : std::vector<SweepPoint>{SweepPoint{}};
+  if (!sweep["grid"] && !sweep["random"])
+    reader.Fail(sweep, "sweep", "expected grid and/or random");
+  const std::vector<SweepPoint> grid = sweep["grid"] ? ExpandGrid(reader, root, sweep["grid"])
+                                                     : std::vector<SweepPoint>{SweepPoint{}};
   return sweep["random"] ? ExpandRandom(reader, root, sweep["random"], grid) : grid;
 }
 
@@ -700,8 +812,10 @@ kinematics::JointLimits ResolveLimits(const RobotSpec& robot, const ChainSpec& c
     ApplyLimitsFile(path, model, limits);
   }
   const LimitOverrides& o = chain.limits;
-  if (!o.q_min.empty()) limits.q_min = Eigen::Map<const Eigen::VectorXd>(o.q_min.data(), o.q_min.size());
-  if (!o.q_max.empty()) limits.q_max = Eigen::Map<const Eigen::VectorXd>(o.q_max.data(), o.q_max.size());
+  if (!o.q_min.empty())
+    limits.q_min = Eigen::Map<const Eigen::VectorXd>(o.q_min.data(), o.q_min.size());
+  if (!o.q_max.empty())
+    limits.q_max = Eigen::Map<const Eigen::VectorXd>(o.q_max.data(), o.q_max.size());
   if (!o.dq_max.empty()) {
     limits.dq_max = Eigen::Map<const Eigen::VectorXd>(o.dq_max.data(), o.dq_max.size());
     limits.dq_min = -limits.dq_max;
@@ -726,7 +840,8 @@ void AppendRuns(const Scenario& scenario, const SweepPoint& point, std::vector<R
     return;
   }
   for (const ControllerSpec& variant : scenario.controllers) {
-    runs.push_back({scenario.name + point.suffix + "-" + variant.name, variant.name, scenario, values});
+    runs.push_back(
+        {scenario.name + point.suffix + "-" + variant.name, variant.name, scenario, values});
   }
 }
 
@@ -755,7 +870,8 @@ std::vector<RunSpec> ParseRuns(const std::string& text, const std::string& path)
       target = FormatNumber(value);
     }
     const Scenario scenario = ParseScenario(reader, document, stem);
-    for (auto original = originals.rbegin(); original != originals.rend(); ++original) original->first = original->second;
+    for (auto original = originals.rbegin(); original != originals.rend(); ++original)
+      original->first = original->second;
     AppendRuns(scenario, point, runs);
   }
   return runs;
@@ -769,7 +885,8 @@ std::vector<std::string> CollectScenarioFiles(const std::vector<std::string>& pa
       std::vector<std::string> found;
       for (const auto& entry : fs::directory_iterator(path, error)) {
         const std::string extension = entry.path().extension().string();
-        if (entry.is_regular_file() && (extension == ".yaml" || extension == ".yml")) found.push_back(entry.path().string());
+        if (entry.is_regular_file() && (extension == ".yaml" || extension == ".yml"))
+          found.push_back(entry.path().string());
       }
       if (found.empty()) throw InputError(path, 0, "", "folder holds no .yaml scenario");
       std::sort(found.begin(), found.end());

@@ -12,11 +12,16 @@ namespace {
 
 const char* KindName(const YAML::Node& node) {
   switch (node.Type()) {
-    case YAML::NodeType::Null: return "nothing";
-    case YAML::NodeType::Scalar: return "a scalar";
-    case YAML::NodeType::Sequence: return "a sequence";
-    case YAML::NodeType::Map: return "a map";
-    default: return "an undefined value";
+    case YAML::NodeType::Null:
+      return "nothing";
+    case YAML::NodeType::Scalar:
+      return "a scalar";
+    case YAML::NodeType::Sequence:
+      return "a sequence";
+    case YAML::NodeType::Map:
+      return "a map";
+    default:
+      return "an undefined value";
   }
 }
 
@@ -117,8 +122,7 @@ double YamlReader::Number(const YAML::Node& node, const std::string& field) cons
     if (text == ".nan" || text == ".NaN" || text == ".NAN") {
       Fail(node, field, "expected a finite number, got " + Describe(node));
     }
-    if (text == ".inf" || text == "-.inf" || text == "+.inf" || text == ".Inf" ||
-        text == "-.Inf") {
+    if (text == ".inf" || text == "-.inf" || text == "+.inf" || text == ".Inf" || text == "-.Inf") {
       Fail(node, field, "expected a finite number, got " + Describe(node));
     }
     Fail(node, field, "expected a number, got " + Describe(node));
@@ -157,7 +161,8 @@ std::vector<double> YamlReader::Numbers(const YAML::Node& node, const std::strin
                                         int count) const {
   if (!node.IsSequence()) {
     Fail(node, field,
-         (count >= 0 ? "expected " + std::to_string(count) + " numbers" : std::string("expected a sequence of numbers")) +
+         (count >= 0 ? "expected " + std::to_string(count) + " numbers"
+                     : std::string("expected a sequence of numbers")) +
              ", got " + Describe(node));
   }
   if (count >= 0 && static_cast<int>(node.size()) != count) {

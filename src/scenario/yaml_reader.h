@@ -1,5 +1,5 @@
 #pragma once
-// The one YAML loader (STYLE §9): reads a file with yaml-cpp and turns every problem into
+// The one YAML loader: reads a file with yaml-cpp and turns every problem into
 // an InputError `file:line: field.path: problem, got value`. Private to src/: no public
 // header exposes yaml-cpp.
 
@@ -47,8 +47,7 @@ class YamlReader {
   bool Bool(const YAML::Node& node, const std::string& field) const;
   std::string String(const YAML::Node& node, const std::string& field) const;
   // A sequence of exactly `count` finite numbers (any length when count < 0).
-  std::vector<double> Numbers(const YAML::Node& node, const std::string& field,
-                              int count) const;
+  std::vector<double> Numbers(const YAML::Node& node, const std::string& field, int count) const;
 
  private:
   std::string file_;

@@ -11,9 +11,9 @@
 namespace lc3sim::sim {
 namespace {
 
+using internal::ThrowModelError;
 using kinematics::JointType;
 using kinematics::RobotModel;
-using internal::ThrowModelError;
 
 std::string Format(const Eigen::Vector3d& v) {
   std::ostringstream out;
@@ -30,8 +30,8 @@ std::string Format(double value) {
 }
 
 bool IsExactlyDiagonal(const Eigen::Matrix3d& m) {
-  return m(0, 1) == 0.0 && m(0, 2) == 0.0 && m(1, 2) == 0.0 && m(1, 0) == 0.0 &&
-         m(2, 0) == 0.0 && m(2, 1) == 0.0;
+  return m(0, 1) == 0.0 && m(0, 2) == 0.0 && m(1, 2) == 0.0 && m(1, 0) == 0.0 && m(2, 0) == 0.0 &&
+         m(2, 1) == 0.0;
 }
 
 // Combines the inertials of `body.links` (frames X_AL in the anchor frame A) and writes
@@ -92,7 +92,8 @@ BodyTree BuildBodyTree(const RobotModel& robot) {
   // child joints of each link, in joint order
   std::vector<std::vector<int>> child_joints(links.size());
   for (size_t j = 0; j < joints.size(); ++j) {
-    if (joints[j].parent_link >= 0) child_joints[joints[j].parent_link].push_back(static_cast<int>(j));
+    if (joints[j].parent_link >= 0)
+      child_joints[joints[j].parent_link].push_back(static_cast<int>(j));
   }
 
   // depth-first from the root (preorder, children in joint order): a fixed joint welds
@@ -149,11 +150,12 @@ void ValidateForDynamics(const RobotModel& robot, const BodyTree& tree) {
     const auto& inertial = *link.inertial;
     const std::string field = "link[" + link.name + "].inertial";
     if (!std::isfinite(inertial.mass) || inertial.mass < 0.0) {
-      ThrowModelError(robot, 0, field + ".mass", "mass must be finite and >= 0, got " +
-                                                     Format(inertial.mass));
+      ThrowModelError(robot, 0, field + ".mass",
+                      "mass must be finite and >= 0, got " + Format(inertial.mass));
     }
     const Eigen::Matrix3d& I = inertial.I_C;
-    if (!I.allFinite() || (I - I.transpose()).cwiseAbs().maxCoeff() > 1e-12 * (1.0 + I.cwiseAbs().maxCoeff())) {
+    if (!I.allFinite() ||
+        (I - I.transpose()).cwiseAbs().maxCoeff() > 1e-12 * (1.0 + I.cwiseAbs().maxCoeff())) {
       ThrowModelError(robot, 0, field + ".inertia", "inertia must be finite and symmetric");
     }
     const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();

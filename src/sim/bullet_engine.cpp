@@ -144,7 +144,8 @@ class JointVelocityMotor final : public btMultiBodyConstraint {
     const btVector3 zero(0, 0, 0);
     fillMultiBodyConstraint(row, data, jacobianA(0), nullptr, zero, zero, zero, zero,
                             /*posError=*/0, info, -m_maxAppliedImpulse, m_maxAppliedImpulse,
-                            /*angConstraint=*/false, /*relaxation=*/1, /*isFriction=*/false, target);
+                            /*angConstraint=*/false, /*relaxation=*/1, /*isFriction=*/false,
+                            target);
     row.m_orgConstraint = this;
     row.m_orgDofIndex = 0;
     // no joint force feedback is read, so the reaction's world axis is left out
@@ -202,7 +203,8 @@ class BulletEngine final : public PhysicsEngine {
     RequireJointVectorSize("dq_command", dq_command.size(), robot.link_of_joint.size());
     for (size_t j = 0; j < dq_command.size(); ++j) {
       const BulletLink& link = robot.link_of_joint[j];
-      if (link.subtree >= 0) robot.subtrees[link.subtree].motors[link.link]->setVelocityTarget(dq_command[j]);
+      if (link.subtree >= 0)
+        robot.subtrees[link.subtree].motors[link.link]->setVelocityTarget(dq_command[j]);
     }
   }
 
@@ -239,7 +241,9 @@ class BulletEngine final : public PhysicsEngine {
     return X_WB * robot.tree.X_BL[link];
   }
 
-  long long solver_fallbacks() const override { return solver_.getNumFallbacks() - priming_fallbacks_; }
+  long long solver_fallbacks() const override {
+    return solver_.getNumFallbacks() - priming_fallbacks_;
+  }
   int robot_count() const override { return static_cast<int>(robots_.size()); }
   const EngineOptions& options() const override { return options_; }
   EngineKind kind() const override { return EngineKind::kBullet; }
@@ -249,8 +253,8 @@ class BulletEngine final : public PhysicsEngine {
     BodyTree tree;
     Eigen::Isometry3d X_W_base = Eigen::Isometry3d::Identity();  // root body frame B in W
     std::vector<Subtree> subtrees;
-    std::vector<BulletLink> link_of_body;   // per body of `tree` (the root: subtree −1)
-    std::vector<BulletLink> link_of_joint;  // per URDF joint (fixed joints: subtree −1)
+    std::vector<BulletLink> link_of_body;        // per body of `tree` (the root: subtree −1)
+    std::vector<BulletLink> link_of_joint;       // per URDF joint (fixed joints: subtree −1)
     std::vector<btMultiBodyConstraint*> motors;  // every subtree's, in the solver's order
   };
 
@@ -262,18 +266,21 @@ class BulletEngine final : public PhysicsEngine {
       btMultiBody& body = *subtree.body;
       body.clearConstraintForces();
       body.addBaseForce(gravity_ * body.getBaseMass());
-      for (int i = 0; i < body.getNumLinks(); ++i) body.addLinkForce(i, gravity_ * body.getLinkMass(i));
-      body.computeAccelerationsArticulatedBodyAlgorithmMultiDof(options_.dt, scratch_r_, scratch_v_, scratch_m_,
-                                                                /*isConstraintPass=*/false,
-                                                                /*jointFeedbackInWorldSpace=*/false,
-                                                                /*jointFeedbackInJointFrame=*/false);
+      for (int i = 0; i < body.getNumLinks(); ++i)
+        body.addLinkForce(i, gravity_ * body.getLinkMass(i));
+      body.computeAccelerationsArticulatedBodyAlgorithmMultiDof(
+          options_.dt, scratch_r_, scratch_v_, scratch_m_,
+          /*isConstraintPass=*/false,
+          /*jointFeedbackInWorldSpace=*/false,
+          /*jointFeedbackInJointFrame=*/false);
       body.clearForcesAndTorques();
     }
     if (!robot.motors.empty()) {
       // the fixed collision object gives the solver its fixed body, the motors' side B
       btCollisionObject* fixed = &fixed_body_;
       solver_.solveMultiBodyGroup(&fixed, 1, nullptr, 0, nullptr, 0, robot.motors.data(),
-                                  static_cast<int>(robot.motors.size()), solver_info_, nullptr, nullptr);
+                                  static_cast<int>(robot.motors.size()), solver_info_, nullptr,
+                                  nullptr);
     }
     for (Subtree& subtree : robot.subtrees) {
       subtree.body->processDeltaVeeMultiDof2();
@@ -315,7 +322,7 @@ class BulletEngine final : public PhysicsEngine {
   DantzigMlcpSolver dantzig_;
   // shared by every robot: Step() solves one robot's motors at a time
   btMultiBodyMLCPConstraintSolver solver_;
-  btCollisionObject fixed_body_;  // static: becomes the solver's fixed body
+  btCollisionObject fixed_body_;              // static: becomes the solver's fixed body
   btAlignedObjectArray<btScalar> scratch_r_;  // articulated-body pass scratch, sized once
   btAlignedObjectArray<btVector3> scratch_v_;
   btAlignedObjectArray<btMatrix3x3> scratch_m_;
@@ -366,7 +373,8 @@ void BulletEngine::AddSubtrees(const kinematics::RobotModel& model, Robot& robot
     const Eigen::Isometry3d X_PJ = tree.X_BL[joint.parent_link] * joint.X_PJ;
     const Eigen::Isometry3d& X_JC = child.X_AB;
     const Eigen::Matrix3d R_CJ = X_JC.linear().transpose();
-    const btQuaternion rotation_parent_to_child = ToBulletQuaternion((X_PJ.linear() * X_JC.linear()).transpose());
+    const btQuaternion rotation_parent_to_child =
+        ToBulletQuaternion((X_PJ.linear() * X_JC.linear()).transpose());
     const btVector3 axis_in_child = ToBullet(R_CJ * joint.axis);
     const btVector3 parent_com_to_pivot = ToBullet(X_PJ.translation());
     const btVector3 pivot_to_child_com = ToBullet(R_CJ * X_JC.translation());

@@ -11,7 +11,7 @@ std::unique_ptr<PhysicsEngine> MakeBulletEngine(const EngineOptions& options);
 std::unique_ptr<PhysicsEngine> MakeKinematicEngine(const EngineOptions& options);
 
 // Throws std::invalid_argument reading `file:line: field: problem` (as InputError
-// formats it, STYLE §4), with the robot's source file (its name if none); line 0: none.
+// formats it), with the robot's source file (its name if none); line 0: none.
 [[noreturn]] void ThrowModelError(const kinematics::RobotModel& robot, int line,
                                   const std::string& field, const std::string& problem);
 

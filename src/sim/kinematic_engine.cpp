@@ -1,4 +1,4 @@
-// The kinematic engine (SPEC §10): q ← q + q̇_u Δt, q̇ ← q̇_u, exactly; no dynamics.
+// The kinematic engine (docs/scenarios.md, `sim.engine`): q ← q + q̇_u Δt, q̇ ← q̇_u, exactly; no dynamics.
 #include <vector>
 
 #include "sim/engines.h"
@@ -76,10 +76,10 @@ class KinematicEngine final : public PhysicsEngine {
   struct Robot {
     kinematics::RobotModel model;
     Eigen::Isometry3d X_W_root;
-    std::vector<bool> moving;       // per joint: not kFixed
-    std::vector<double> q;          // [rad]
-    std::vector<double> dq;         // [rad/s]
-    std::vector<double> dq_command; // [rad/s]
+    std::vector<bool> moving;        // per joint: not kFixed
+    std::vector<double> q;           // [rad]
+    std::vector<double> dq;          // [rad/s]
+    std::vector<double> dq_command;  // [rad/s]
   };
 
   Robot& At(int index) {

@@ -10,15 +10,18 @@ namespace lc3sim::sim {
 
 const char* ToString(EngineKind kind) {
   switch (kind) {
-    case EngineKind::kBullet: return "bullet";
-    case EngineKind::kKinematic: return "kinematic";
+    case EngineKind::kBullet:
+      return "bullet";
+    case EngineKind::kKinematic:
+      return "kinematic";
   }
   return "unknown";
 }
 
 std::unique_ptr<PhysicsEngine> MakePhysicsEngine(const EngineOptions& options) {
   if (!(std::isfinite(options.dt) && options.dt > 0.0)) {
-    throw std::invalid_argument("sim: dt must be finite and > 0 s, got " + std::to_string(options.dt));
+    throw std::invalid_argument("sim: dt must be finite and > 0 s, got " +
+                                std::to_string(options.dt));
   }
   if (!options.gravity.allFinite()) {
     throw std::invalid_argument("sim: gravity must be finite");
@@ -28,8 +31,10 @@ std::unique_ptr<PhysicsEngine> MakePhysicsEngine(const EngineOptions& options) {
                                 std::to_string(options.solver_iterations));
   }
   switch (options.kind) {
-    case EngineKind::kBullet: return internal::MakeBulletEngine(options);
-    case EngineKind::kKinematic: return internal::MakeKinematicEngine(options);
+    case EngineKind::kBullet:
+      return internal::MakeBulletEngine(options);
+    case EngineKind::kKinematic:
+      return internal::MakeKinematicEngine(options);
   }
   throw std::invalid_argument("sim: unknown engine kind");
 }
@@ -48,10 +53,11 @@ void RequireSupportedJointTypes(const kinematics::RobotModel& model) {
   for (const auto& joint : model.joints()) {
     if (joint.type == kinematics::JointType::kFloating ||
         joint.type == kinematics::JointType::kPlanar) {
-      ThrowModelError(model, joint.line, "joint[" + joint.name + "].type",
-                      std::string("the simulator takes fixed-base robots with revolute, continuous, "
-                                  "prismatic and fixed joints only, got ") +
-                          kinematics::ToString(joint.type));
+      ThrowModelError(
+          model, joint.line, "joint[" + joint.name + "].type",
+          std::string("the simulator takes fixed-base robots with revolute, continuous, "
+                      "prismatic and fixed joints only, got ") +
+              kinematics::ToString(joint.type));
     }
   }
 }

@@ -35,8 +35,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Collects urdfdom's error messages instead of printing them.
 class CapturingOutputHandler : public console_bridge::OutputHandler {
  public:
-  void log(const std::string& text, console_bridge::LogLevel level, const char*,
-           int) override {
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
     if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error_.empty()) {
       first_error_ = text;
     }
@@ -91,12 +90,18 @@ Geometry ToGeometry(const ::urdf::Geometry& geometry) {
 
 JointType ToJointType(int type) {
   switch (type) {
-    case ::urdf::Joint::REVOLUTE: return JointType::kRevolute;
-    case ::urdf::Joint::CONTINUOUS: return JointType::kContinuous;
-    case ::urdf::Joint::PRISMATIC: return JointType::kPrismatic;
-    case ::urdf::Joint::FLOATING: return JointType::kFloating;
-    case ::urdf::Joint::PLANAR: return JointType::kPlanar;
-    default: return JointType::kFixed;
+    case ::urdf::Joint::REVOLUTE:
+      return JointType::kRevolute;
+    case ::urdf::Joint::CONTINUOUS:
+      return JointType::kContinuous;
+    case ::urdf::Joint::PRISMATIC:
+      return JointType::kPrismatic;
+    case ::urdf::Joint::FLOATING:
+      return JointType::kFloating;
+    case ::urdf::Joint::PLANAR:
+      return JointType::kPlanar;
+    default:
+      return JointType::kFixed;
   }
 }
 
@@ -136,7 +141,8 @@ ElementLines ReadElementLines(const std::string& xml, const std::string& source)
     for (size_t steps = 0; parent_of.count(link); ++steps) {
       link = parent_of.at(link).first;
       if (link == child || steps > parent_of.size()) {
-        throw InputError(source, parent.second, "link[" + child + "]", "the joints form a loop through this link");
+        throw InputError(source, parent.second, "link[" + child + "]",
+                         "the joints form a loop through this link");
       }
     }
   }
@@ -223,8 +229,8 @@ Joint ToJoint(const std::string& name, int line, const ::urdf::Joint& urdf_joint
   joint.child_link = LinkIndex(links, urdf_joint.child_link_name);
   joint.X_PJ = ToIsometry(urdf_joint.parent_to_joint_origin_transform);
   Eigen::Vector3d axis(urdf_joint.axis.x, urdf_joint.axis.y, urdf_joint.axis.z);
-  const bool has_axis = joint.type == JointType::kRevolute || joint.type == JointType::kContinuous ||
-                        joint.type == JointType::kPrismatic;
+  const bool has_axis = joint.type == JointType::kRevolute ||
+                        joint.type == JointType::kContinuous || joint.type == JointType::kPrismatic;
   if (has_axis && !(axis.norm() > 0.0)) {
     throw InputError(source, line, "joint[" + name + "].axis", "axis has zero length");
   }
@@ -282,7 +288,8 @@ int CheckTree(const ::urdf::ModelInterface& urdf_model, const std::vector<Link>&
       const int j = links[link].parent_joint;
       if (j < 0 || steps > links.size()) {
         throw InputError(source, 0, "link[" + links[start].name + "]",
-                         "does not hang from the root link '" + links[root].name + "' (joints form a loop or a second tree)");
+                         "does not hang from the root link '" + links[root].name +
+                             "' (joints form a loop or a second tree)");
       }
       link = joints[j].parent_link;
       if (link < 0) break;

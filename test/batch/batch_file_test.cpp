@@ -31,7 +31,8 @@ std::string ErrorOf(F&& f) {
 
 // A batch folder of one run, "run1", written as `lc3sim run` writes it.
 fs::path WriteBatch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("lc3sim_batch_file_" + name + "_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("lc3sim_batch_file_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   metrics::RunMetrics run;
   run.run = "run1";
@@ -56,7 +57,9 @@ fs::path WriteBatch(const std::string& name) {
 
 Json BatchJsonOf(const fs::path& dir) { return Json::parse(std::ifstream(dir / "batch.json")); }
 
-void Rewrite(const fs::path& dir, const Json& json) { std::ofstream(dir / "batch.json") << json.dump(2); }
+void Rewrite(const fs::path& dir, const Json& json) {
+  std::ofstream(dir / "batch.json") << json.dump(2);
+}
 
 TEST(BatchFileTest, ReadsBackWhatTheBatchWrote) {
   const fs::path dir = WriteBatch("ok");
@@ -81,13 +84,17 @@ TEST(BatchFileTest, AWrongTypeOrABadRunIdNamesTheFileAndTheField) {
   Json json = original;
   json["runs"][0]["seed"] = "x";
   Rewrite(dir, json);
-  EXPECT_NE(ErrorOf([&] { ReadBatchFile(dir.string()); }).find(file + ": runs[0].seed: expected an integer, got \"x\""),
+  EXPECT_NE(ErrorOf([&] {
+              ReadBatchFile(dir.string());
+            }).find(file + ": runs[0].seed: expected an integer, got \"x\""),
             std::string::npos);
   for (const char* id : {"../x", "a/b", "..", ""}) {
     json = original;
     json["runs"][0]["id"] = id;
     Rewrite(dir, json);
-    EXPECT_NE(ErrorOf([&] { ReadBatchFile(dir.string()); }).find(file + ": runs[0].id: expected a run id"),
+    EXPECT_NE(ErrorOf([&] {
+                ReadBatchFile(dir.string());
+              }).find(file + ": runs[0].id: expected a run id"),
               std::string::npos)
         << id;
   }
@@ -100,25 +107,31 @@ TEST(BatchFileTest, AMissingKeyNamesTheFileAndTheField) {
   Json json = original;
   json.erase("inputs");
   Rewrite(dir, json);
-  EXPECT_NE(ErrorOf([&] { ReadBatchFile(dir.string()); }).find(file + ": inputs: missing"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] { ReadBatchFile(dir.string()); }).find(file + ": inputs: missing"),
+            std::string::npos);
   json = original;
   json["runs"][0].erase("failed");
   Rewrite(dir, json);
-  EXPECT_NE(ErrorOf([&] { ReadBatchFile(dir.string()); }).find(file + ": runs[0].failed: missing"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] { ReadBatchFile(dir.string()); }).find(file + ": runs[0].failed: missing"),
+            std::string::npos);
   fs::remove(dir / "batch.json");
-  EXPECT_NE(ErrorOf([&] { ReadBatchFile(dir.string()); }).find(dir.string() + ": not a batch folder: no batch.json"),
+  EXPECT_NE(ErrorOf([&] {
+              ReadBatchFile(dir.string());
+            }).find(dir.string() + ": not a batch folder: no batch.json"),
             std::string::npos);
 }
 
 TEST(BatchFileTest, NestingTooDeepAndMalformedJsonNameTheFile) {
   const fs::path dir = WriteBatch("deep");
   const std::string file = (dir / "batch.json").string();
-  std::ofstream(file) << R"({"runs": [)" << std::string(200000, '[') << std::string(200000, ']') << "]}";
+  std::ofstream(file) << R"({"runs": [)" << std::string(200000, '[') << std::string(200000, ']')
+                      << "]}";
   const std::string deep = ErrorOf([&] { ReadBatchFile(dir.string()); });
   EXPECT_NE(deep.find(file + ":1: runs[0][0]"), std::string::npos) << deep.substr(0, 300);
   EXPECT_NE(deep.find("nested deeper than 64"), std::string::npos) << deep.substr(0, 300);
   std::ofstream(file) << "{\"runs\": [\n";
-  EXPECT_NE(ErrorOf([&] { ReadBatchFile(dir.string()); }).find(file + ":2: malformed JSON"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] { ReadBatchFile(dir.string()); }).find(file + ":2: malformed JSON"),
+            std::string::npos);
 }
 
 TEST(BatchFileTest, ARunsMetricsMustBeTheRunBatchJsonLists) {
@@ -127,15 +140,19 @@ TEST(BatchFileTest, ARunsMetricsMustBeTheRunBatchJsonLists) {
   Json metrics = Json::parse(std::ifstream(metrics_file));
   metrics["run"] = "other";
   std::ofstream(metrics_file) << metrics.dump();
-  EXPECT_NE(ErrorOf([&] { ReadBatchMetrics(dir.string()); })
-                .find(metrics_file.string() + ": run: expected 'run1' as batch.json lists it, got 'other'"),
-            std::string::npos);
+  EXPECT_NE(
+      ErrorOf([&] {
+        ReadBatchMetrics(dir.string());
+      }).find(metrics_file.string() + ": run: expected 'run1' as batch.json lists it, got 'other'"),
+      std::string::npos);
   metrics["run"] = "run1";
   metrics["chains"]["arm"]["lp"]["infeasible"] = true;
   std::ofstream(metrics_file) << metrics.dump();
-  EXPECT_NE(ErrorOf([&] { ReadBatchMetrics(dir.string()); })
-                .find(metrics_file.string() + ": chains.arm.lp.infeasible: expected an integer, got true"),
-            std::string::npos);
+  EXPECT_NE(
+      ErrorOf([&] {
+        ReadBatchMetrics(dir.string());
+      }).find(metrics_file.string() + ": chains.arm.lp.infeasible: expected an integer, got true"),
+      std::string::npos);
 }
 
 // merge and check of a shard with a 200,000-deep metrics.json: exit 2 naming the file, no
@@ -148,12 +165,15 @@ TEST(BatchFileTest, MergeAndCheckRefuseADeeplyNestedMetricsFileWithExitTwo) {
   fs::remove_all(out);
   const auto merged = test::RunLc3sim("merge " + dir.string() + " -o " + out.string());
   EXPECT_EQ(merged.exit_code, 2) << merged.output.substr(0, 300);
-  EXPECT_NE(merged.output.find(metrics_file.string() + ":1: [0][0]"), std::string::npos) << merged.output.substr(0, 300);
+  EXPECT_NE(merged.output.find(metrics_file.string() + ":1: [0][0]"), std::string::npos)
+      << merged.output.substr(0, 300);
   EXPECT_FALSE(fs::exists(out / "summary.csv"));
   std::ofstream(dir / "baseline.json") << R"({"runs": {}})";
-  const auto checked = test::RunLc3sim("check " + dir.string() + " --baseline " + (dir / "baseline.json").string());
+  const auto checked =
+      test::RunLc3sim("check " + dir.string() + " --baseline " + (dir / "baseline.json").string());
   EXPECT_EQ(checked.exit_code, 2) << checked.output.substr(0, 300);
-  EXPECT_NE(checked.output.find("nested deeper than 64"), std::string::npos) << checked.output.substr(0, 300);
+  EXPECT_NE(checked.output.find("nested deeper than 64"), std::string::npos)
+      << checked.output.substr(0, 300);
 }
 
 }  // namespace

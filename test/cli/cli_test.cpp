@@ -46,7 +46,8 @@ TEST(CliTest, FkPrintsTheUr10ZeroPoseAsFourRowsOfFour) {
 }
 
 TEST(CliTest, FkOfBaxterRightHand) {
-  const auto result = RunLc3sim("fk baxter --tip right_hand --q 0.08,-1.0,1.19,1.94,-0.67,1.03,0.5");
+  const auto result =
+      RunLc3sim("fk baxter --tip right_hand --q 0.08,-1.0,1.19,1.94,-0.67,1.03,0.5");
   ASSERT_EQ(result.exit_code, 0) << result.output;
   EXPECT_EQ(ParseMatrix(result.output).size(), 4u);
 }
@@ -101,8 +102,9 @@ TEST(CliTest, UnknownCommandAndMissingArgumentsExitTwo) {
 }
 
 TEST(CliTest, HelpOnEveryCommandExitsZero) {
-  for (const char* command : {"--help", "fk --help", "bench --help", "run --help", "check --help", "merge --help",
-                              "validate --help", "render --help", "plot --help", "report --help"}) {
+  for (const char* command :
+       {"--help", "fk --help", "bench --help", "run --help", "check --help", "merge --help",
+        "validate --help", "render --help", "plot --help", "report --help"}) {
     const auto result = RunLc3sim(command);
     EXPECT_EQ(result.exit_code, 0) << command << "\n" << result.output;
     EXPECT_NE(result.output.find("Usage"), std::string::npos) << command;
@@ -110,7 +112,8 @@ TEST(CliTest, HelpOnEveryCommandExitsZero) {
 }
 
 TEST(CliTest, BenchPrintsTheFourMethodTableAndWritesJson) {
-  if (!LC3SIM_WITH_LPSOLVE) GTEST_SKIP() << "this build has no lp_solve, on which bench times the paper's LC³";
+  if (!LC3SIM_WITH_LPSOLVE)
+    GTEST_SKIP() << "this build has no lp_solve, on which bench times the paper's LC³";
   const std::string json = testing::TempDir() + "/bench.json";
   std::filesystem::remove(json);
   const auto result = RunLc3sim("bench --iterations 300 --json " + json);
@@ -122,8 +125,9 @@ TEST(CliTest, BenchPrintsTheFourMethodTableAndWritesJson) {
   ASSERT_TRUE(in.good());
   std::stringstream text;
   text << in.rdbuf();
-  for (const char* key : {"\"robots\"", "\"ur10\"", "\"baxter\"", "\"dls_lu\"", "\"dls_svd\"",
-                          "\"lc3_lu\"", "\"lc3_svd\"", "\"median_us\"", "\"p99_us\"", "\"mean_us\""}) {
+  for (const char* key :
+       {"\"robots\"", "\"ur10\"", "\"baxter\"", "\"dls_lu\"", "\"dls_svd\"", "\"lc3_lu\"",
+        "\"lc3_svd\"", "\"median_us\"", "\"p99_us\"", "\"mean_us\""}) {
     EXPECT_NE(text.str().find(key), std::string::npos) << key;
   }
 }
@@ -133,12 +137,15 @@ TEST(CliTest, BenchPrintsTheFourMethodTableAndWritesJson) {
 TEST(CliTest, WithoutFiguresRenderPlotAndReportExitTwoSayingSo) {
   if (LC3SIM_WITH_FIGURES) GTEST_SKIP() << "this build has figures";
   const auto help = RunLc3sim("--help");
-  EXPECT_NE(help.output.find("[not in this build: lc3sim was built without figures]"), std::string::npos)
+  EXPECT_NE(help.output.find("[not in this build: lc3sim was built without figures]"),
+            std::string::npos)
       << help.output;
-  for (const char* command : {"render render/fig5.yaml -o x.png", "plot render/fig4.yaml -o x.png", "report -o x"}) {
+  for (const char* command :
+       {"render render/fig5.yaml -o x.png", "plot render/fig4.yaml -o x.png", "report -o x"}) {
     const auto result = RunLc3sim(command);
     EXPECT_EQ(result.exit_code, 2) << command;
-    EXPECT_NE(result.output.find("this lc3sim was built without figures"), std::string::npos) << result.output;
+    EXPECT_NE(result.output.find("this lc3sim was built without figures"), std::string::npos)
+        << result.output;
   }
 }
 
@@ -146,7 +153,8 @@ TEST(CliTest, WithoutLpSolveBenchExitsTwoSayingSo) {
   if (LC3SIM_WITH_LPSOLVE) GTEST_SKIP() << "this build has lp_solve";
   const auto result = RunLc3sim("bench --iterations 300");
   EXPECT_EQ(result.exit_code, 2);
-  EXPECT_NE(result.output.find("this lc3sim was built without lp_solve"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("this lc3sim was built without lp_solve"), std::string::npos)
+      << result.output;
 }
 
 }  // namespace

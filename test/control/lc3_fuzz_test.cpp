@@ -63,7 +63,8 @@ TEST(Lc3FuzzTest, RobustCommandIsFiniteAndWithinAccelerationLimitsForHostileStat
         Lc3Parameters parameters = Lc3Parameters::Robust();
         parameters.objective = objective;
         parameters.lp_backend = backend;
-        parameters.task.pseudo_inverse = (checked / 7) % 2 ? PseudoInverseMethod::kSvd : PseudoInverseMethod::kLu;
+        parameters.task.pseudo_inverse =
+            (checked / 7) % 2 ? PseudoInverseMethod::kSvd : PseudoInverseMethod::kLu;
         parameters.velocity_source = kSources[case_index++ % 3];
         Lc3Controller lc3(parameters, limits);
         ControllerInput input(dof);
@@ -81,9 +82,12 @@ TEST(Lc3FuzzTest, RobustCommandIsFiniteAndWithinAccelerationLimitsForHostileStat
           if (fraction(rng) < 0.1) input.J.setZero();
           // State: inside, at, or far beyond the limits; velocities up to 1e3× the limit.
           for (int i = 0; i < dof; ++i) {
-            const double beyond = fraction(rng) < 0.3 ? log_uniform(-3, 2) * (fraction(rng) < 0.5 ? -1 : 1) : 0.0;
-            input.q[i] = limits.q_min[i] + (limits.q_max[i] - limits.q_min[i]) * fraction(rng) + beyond;
-            input.dq[i] = limits.dq_max[i] * unit(rng) * (fraction(rng) < 0.3 ? log_uniform(0, 3) : 1.0);
+            const double beyond =
+                fraction(rng) < 0.3 ? log_uniform(-3, 2) * (fraction(rng) < 0.5 ? -1 : 1) : 0.0;
+            input.q[i] =
+                limits.q_min[i] + (limits.q_max[i] - limits.q_min[i]) * fraction(rng) + beyond;
+            input.dq[i] =
+                limits.dq_max[i] * unit(rng) * (fraction(rng) < 0.3 ? log_uniform(0, 3) : 1.0);
             // half the time near the last command, as a joint that follows it is
             if (k > 0 && fraction(rng) < 0.5) input.dq[i] = previous_command[i] + 1e-3 * unit(rng);
           }
@@ -91,12 +95,17 @@ TEST(Lc3FuzzTest, RobustCommandIsFiniteAndWithinAccelerationLimitsForHostileStat
           input.X_BE.setIdentity();
           input.X_BR.setIdentity();
           input.X_BE.linear() = Eigen::Quaterniond::UnitRandom().toRotationMatrix();
-          input.X_BR.linear() = Eigen::Quaterniond(normal(rng), normal(rng), normal(rng), normal(rng)).normalized().toRotationMatrix();
-          input.X_BR.translation() = log_uniform(-6, 2) * Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
+          input.X_BR.linear() =
+              Eigen::Quaterniond(normal(rng), normal(rng), normal(rng), normal(rng))
+                  .normalized()
+                  .toRotationMatrix();
+          input.X_BR.translation() =
+              log_uniform(-6, 2) * Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
           input.V_BR_feedforward.setZero();
           bool poisoned = false;
           if (fraction(rng) < 0.02) {
-            const double bad = fraction(rng) < 0.5 ? std::nan("") : std::numeric_limits<double>::infinity();
+            const double bad =
+                fraction(rng) < 0.5 ? std::nan("") : std::numeric_limits<double>::infinity();
             input.dq[static_cast<int>(fraction(rng) * dof)] = bad;
             poisoned = true;
           }
@@ -116,8 +125,10 @@ TEST(Lc3FuzzTest, RobustCommandIsFiniteAndWithinAccelerationLimitsForHostileStat
             const double base = poisoned ? input.dq[i] : v[i];
             const double change = output.dq_command[i] - base;
             const double tolerance = 1e-9 * std::max(1.0, std::abs(base));
-            ASSERT_GE(change, limits.ddq_min[i] * parameters.task.dt - tolerance) << "case " << k << " joint " << i;
-            ASSERT_LE(change, limits.ddq_max[i] * parameters.task.dt + tolerance) << "case " << k << " joint " << i;
+            ASSERT_GE(change, limits.ddq_min[i] * parameters.task.dt - tolerance)
+                << "case " << k << " joint " << i;
+            ASSERT_LE(change, limits.ddq_max[i] * parameters.task.dt + tolerance)
+                << "case " << k << " joint " << i;
           }
           ASSERT_EQ(status == StepStatus::kInvalidInput, poisoned);
           ++checked;
@@ -131,8 +142,10 @@ TEST(Lc3FuzzTest, RobustCommandIsFiniteAndWithinAccelerationLimitsForHostileStat
   }
   RecordProperty("states", static_cast<int>(checked));
   RecordProperty("solver_failed", static_cast<int>(solver_failed));
-  std::printf("controller fuzz: %ld states, %ld invalid input, %ld recovered, %ld LP failures (safe fallback)\n",
-              checked, invalid, recovered, solver_failed);
+  std::printf(
+      "controller fuzz: %ld states, %ld invalid input, %ld recovered, %ld LP failures (safe "
+      "fallback)\n",
+      checked, invalid, recovered, solver_failed);
   EXPECT_GE(checked, count - 8);
 }
 

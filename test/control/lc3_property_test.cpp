@@ -46,10 +46,14 @@ Bounds JointBounds(const kinematics::JointLimits& L, int i, double q, double dq,
     const double a_up = -L.ddq_min[i], a_down = L.ddq_max[i];
     const double room_up = L.q_max[i] - q, room_down = q - L.q_min[i];
     if (room_up >= 0) {
-      b.position_hi = std::min(b.position_hi, -a_up * kDt + std::sqrt(a_up * a_up * kDt * kDt + 2 * a_up * room_up) - dq);
+      b.position_hi =
+          std::min(b.position_hi,
+                   -a_up * kDt + std::sqrt(a_up * a_up * kDt * kDt + 2 * a_up * room_up) - dq);
     }
     if (room_down >= 0) {
-      b.position_lo = std::max(b.position_lo, a_down * kDt - std::sqrt(a_down * a_down * kDt * kDt + 2 * a_down * room_down) - dq);
+      b.position_lo = std::max(
+          b.position_lo,
+          a_down * kDt - std::sqrt(a_down * a_down * kDt * kDt + 2 * a_down * room_down) - dq);
     }
   }
   return b;
@@ -106,7 +110,8 @@ TEST(Lc3PropertyTest, RobustCommandIsFiniteAndWithinLimitsWheneverReachable) {
             if (lo <= hi) {
               ++position_checked;
               ASSERT_TRUE(Within(change, b.position_lo, b.position_hi, std::abs(v[i])))
-                  << c.robot << " state " << k << " joint " << i << ": viable position bound reachable, not met";
+                  << c.robot << " state " << k << " joint " << i
+                  << ": viable position bound reachable, not met";
             }
           }
         }
@@ -141,19 +146,22 @@ TEST(Lc3PropertyTest, PaperModeMeetsEquations6To9WhenFeasibleAndReportsInfeasibi
           const double change = output.dq_command[i] - input.dq[i];
           const Bounds b = JointBounds(L, i, input.q[i], input.dq[i], false);
           const double scale = std::abs(input.dq[i]) + std::abs(b.position_hi);
-          ASSERT_TRUE(Within(change, b.acceleration_lo, b.acceleration_hi, 0)) << "Eq. (6), state " << k;
-          ASSERT_TRUE(Within(change, b.velocity_lo, b.velocity_hi, scale)) << "Eq. (7), state " << k;
-          ASSERT_TRUE(Within(change, b.position_lo, b.position_hi, scale)) << "Eq. (9), state " << k;
+          ASSERT_TRUE(Within(change, b.acceleration_lo, b.acceleration_hi, 0))
+              << "Eq. (6), state " << k;
+          ASSERT_TRUE(Within(change, b.velocity_lo, b.velocity_hi, scale))
+              << "Eq. (7), state " << k;
+          ASSERT_TRUE(Within(change, b.position_lo, b.position_hi, scale))
+              << "Eq. (9), state " << k;
         }
       } else {
         ASSERT_EQ(status, StepStatus::kInfeasible) << "state " << k;
         ASSERT_EQ(output.dq_command, Eigen::VectorXd::Zero(n));
         ++infeasible;
         // An independent solver agrees that this LP has no solution.
-        EXPECT_EQ(reference->Solve(lc3.last_lp_matrix(), lc3.last_lp_objective(),
-                                   lc3.last_lp_row_lower(), lc3.last_lp_row_upper(),
-                                   lc3.last_lp_x_upper(), x, nullptr),
-                  LpStatus::kInfeasible)
+        EXPECT_EQ(
+            reference->Solve(lc3.last_lp_matrix(), lc3.last_lp_objective(), lc3.last_lp_row_lower(),
+                             lc3.last_lp_row_upper(), lc3.last_lp_x_upper(), x, nullptr),
+            LpStatus::kInfeasible)
             << "state " << k;
       }
     }
@@ -181,9 +189,9 @@ TEST(Lc3PropertyTest, LpSolveOptimumEqualsAnIndependentSolver) {
         states.Fill(states.NextKind(), input);
         const StepStatus status = lc3.Step(input, output);
         double optimum = 0.0;
-        const LpStatus verdict = reference->Solve(lc3.last_lp_matrix(), lc3.last_lp_objective(),
-                                                  lc3.last_lp_row_lower(), lc3.last_lp_row_upper(),
-                                                  lc3.last_lp_x_upper(), x, &optimum);
+        const LpStatus verdict =
+            reference->Solve(lc3.last_lp_matrix(), lc3.last_lp_objective(), lc3.last_lp_row_lower(),
+                             lc3.last_lp_row_upper(), lc3.last_lp_x_upper(), x, &optimum);
         if (status == StepStatus::kInfeasible) {
           EXPECT_EQ(verdict, LpStatus::kInfeasible);
           continue;
@@ -236,7 +244,8 @@ TEST(Lc3PropertyTest, RobustModeStopsBeforeThePositionLimitFromFastStarts) {
         lc3.Step(input, output);
         for (int i = 0; i < n; ++i) {
           const double acceleration = (output.dq_command[i] - input.dq[i]) / kDt;
-          if (acceleration > L.ddq_max[i] * (1 + 1e-9) || acceleration < L.ddq_min[i] * (1 + 1e-9)) ++violations;
+          if (acceleration > L.ddq_max[i] * (1 + 1e-9) || acceleration < L.ddq_min[i] * (1 + 1e-9))
+            ++violations;
         }
         input.q += output.dq_command * kDt;  // the kinematic engine of SPEC §10
         input.dq = output.dq_command;

@@ -46,8 +46,8 @@ TEST(Lc3Test, WithNoLimitActiveReachesTheDesiredAcceleration) {
         for (int trial = 0; trial < 300; ++trial) {
           states.Fill(test::StateKind::kOrdinary, input);
           if (trial % 2) input.dq = previous_command + 0.1 * (input.dq - previous_command);
-          const Eigen::VectorXd v =
-              test::ExpectedStepVelocity(parameters, input.dq, trial > 0 ? &previous_command : nullptr);
+          const Eigen::VectorXd v = test::ExpectedStepVelocity(
+              parameters, input.dq, trial > 0 ? &previous_command : nullptr);
           ASSERT_EQ(lc3.Step(input, output), StepStatus::kOk);
           previous_command = output.dq_command;
           pinv.Compute(input.J);
@@ -175,7 +175,7 @@ TEST(Lc3Test, ModeNamesFollowTheSwitches) {
 // The servo state of a Baxter arm after `steps` of kinematic integration q ← q + q̇_u Δt
 // towards a target 0.15/−0.2/0.15 m from the untucked pose (the paper's Fig. 6 task).
 struct ServoResult {
-  double position_error = 0.0;  // [m]
+  double position_error = 0.0;     // [m]
   double orientation_error = 0.0;  // [rad]
 };
 ServoResult ServoBaxterArm(Controller& controller, int steps) {
@@ -266,7 +266,8 @@ TEST(Lc3Test, CommandedVelocitySourceBuildsOnThePreviousCommandWithinTheToleranc
   EXPECT_EQ(lc3.counters().velocity_fallbacks, 1);
   // the commanded acceleration is within the limits relative to that velocity
   for (int i = 0; i < 6; ++i) {
-    EXPECT_LE(std::abs(output.dq_command[i] - lc3.last_velocity()[i]), loaded.limits.ddq_max[i] * 1e-3 * (1 + 1e-12));
+    EXPECT_LE(std::abs(output.dq_command[i] - lc3.last_velocity()[i]),
+              loaded.limits.ddq_max[i] * 1e-3 * (1 + 1e-12));
   }
   lc3.Reset();
   lc3.Step(input, output);
@@ -331,11 +332,13 @@ TEST(ControllerTest, StepReportsInputsOfTheWrongSizeAsInvalid) {
     ControllerInput short_input(5);
     ControllerOutput output(6);
     output.dq_command.setConstant(7.0);
-    EXPECT_EQ(controller->Step(short_input, output), StepStatus::kInvalidInput) << controller->name();
+    EXPECT_EQ(controller->Step(short_input, output), StepStatus::kInvalidInput)
+        << controller->name();
     EXPECT_EQ(output.dq_command, Eigen::VectorXd::Constant(6, 7.0));
     ControllerInput input = RestingUr10(loaded);
     ControllerOutput short_output(7);
-    EXPECT_EQ(controller->Step(input, short_output), StepStatus::kInvalidInput) << controller->name();
+    EXPECT_EQ(controller->Step(input, short_output), StepStatus::kInvalidInput)
+        << controller->name();
     EXPECT_EQ(controller->counters().invalid_input, 2);
     EXPECT_EQ(controller->Step(input, output), StepStatus::kOk);
     EXPECT_GE(output.step_duration_us, 0.0);
@@ -349,11 +352,14 @@ TEST(ControllerTest, ConstructorsNameTheJointWithBadLimits) {
   loaded.limits.q_max[2] = 1.0;
   for (int which = 0; which < 2; ++which) {
     try {
-      if (which == 0) Lc3Controller(Lc3Parameters::Robust(), loaded.limits);
-      else DlsController(DlsParameters{}, loaded.limits);
+      if (which == 0)
+        Lc3Controller(Lc3Parameters::Robust(), loaded.limits);
+      else
+        DlsController(DlsParameters{}, loaded.limits);
       ADD_FAILURE() << "bad limits accepted";
     } catch (const std::invalid_argument& error) {
-      EXPECT_NE(std::string(error.what()).find("joint 2: q_min 2 > q_max 1"), std::string::npos) << error.what();
+      EXPECT_NE(std::string(error.what()).find("joint 2: q_min 2 > q_max 1"), std::string::npos)
+          << error.what();
     }
   }
   loaded = Ur10();

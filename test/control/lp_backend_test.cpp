@@ -42,7 +42,8 @@ TEST(LpBackendTest, MakingAnUnregisteredLpSolveSolverThrowsNamingTheLibrary) {
   } catch (const std::invalid_argument& error) {
     const std::string message = error.what();
     EXPECT_NE(message.find(kMissingLpSolve), std::string::npos) << message;
-    EXPECT_NE(message.find("lc3sim::lpsolve::RegisterLpSolveBackend()"), std::string::npos) << message;
+    EXPECT_NE(message.find("lc3sim::lpsolve::RegisterLpSolveBackend()"), std::string::npos)
+        << message;
   }
 }
 
@@ -61,9 +62,10 @@ TEST(LpBackendTest, Lc3OnUnregisteredLpSolveFailsAtConstruction) {
 }
 
 TEST(LpBackendTest, TheSimplexCannotBeReplacedNorANullFactoryRegistered) {
-  EXPECT_THROW(RegisterLpBackend(LpBackend::kSimplex, [](int rows, int cols) {
-                 return MakeLpSolver(LpBackend::kSimplex, rows, cols);
-               }),
+  EXPECT_THROW(RegisterLpBackend(LpBackend::kSimplex,
+                                 [](int rows, int cols) {
+                                   return MakeLpSolver(LpBackend::kSimplex, rows, cols);
+                                 }),
                std::invalid_argument);
   EXPECT_THROW(RegisterLpBackend(LpBackend::kLpSolve, nullptr), std::invalid_argument);
   EXPECT_FALSE(HasLpBackend(LpBackend::kLpSolve));
@@ -77,7 +79,9 @@ TEST(LpBackendTest, ARegisteredFactoryMakesTheSolversOfItsBackend) {
           return MakeLpSolver(LpBackend::kSimplex, rows, cols);
         });
         const auto solver = MakeLpSolver(LpBackend::kLpSolve, 4, 3);
-        std::exit(HasLpBackend(LpBackend::kLpSolve) && solver->rows() == 4 && solver->cols() == 3 ? 0 : 1);
+        std::exit(HasLpBackend(LpBackend::kLpSolve) && solver->rows() == 4 && solver->cols() == 3
+                      ? 0
+                      : 1);
       },
       ::testing::ExitedWithCode(0), "");
 }
@@ -89,13 +93,15 @@ TEST(LpBackendTest, ScenarioAskingForLpSolveFailsAtLoadNamingFileLineAndField) {
       "controllers:\n"
       "  - {name: paper, type: lc3, mode: paper}\n"
       "  - {name: paper_lp_solve, type: lc3, mode: paper, lp_backend: lpsolve}\n"
-      "chains: [{name: arm, base_link: base_link, tip_link: tool0, targets: [{position: [0.1, 0, 0]}]}]\n";
+      "chains: [{name: arm, base_link: base_link, tip_link: tool0, targets: [{position: [0.1, 0, "
+      "0]}]}]\n";
   try {
     scenario::ParseRuns(text, "lp.yaml");
     FAIL() << "expected InputError";
   } catch (const InputError& error) {
     EXPECT_STREQ(error.what(),
-                 "lp.yaml:5: controllers[1].lp_backend: this build has no lp_solve backend (lc3sim::lpsolve), "
+                 "lp.yaml:5: controllers[1].lp_backend: this build has no lp_solve backend "
+                 "(lc3sim::lpsolve), "
                  "got 'lpsolve'");
   }
 }

@@ -616,16 +616,27 @@ TEST_P(LpBackendTest, FailsWithoutThrowingOnNanOrWronglySizedInput) {
 // at face value, lp_solve called it infeasible; both backends must find its optimum.
 TEST_P(LpBackendTest, RoundingNoiseInTheMatrixDoesNotMakeAFeasibleLpInfeasible) {
   Eigen::MatrixXd A(6, 7);
-  A << -1.0323612483098544e-08, 0.0012853453794586457, -1.1102230246251566e-19, 2.9155778914222192e-05, -2.3417282773996464e-10, 3.3806443595068014e-06, -4.7902593079251349e-16,
-      0.0016084616552906131, 0.00028036995562344554, -0.00028855347590971646, 3.7420027233910748e-05, 4.897242900401675e-05, -0.00018851772673613478, 6.9388939039072284e-17,
-      -0.0018933179132735211, -0.0013490567784963385, -0.0014355727723886656, 0.00018334323788331066, 0.00015104882761907314, -0.00057358343559933678, 3.3306690738754696e-16,
-      0.00028481614252125323, 0.0060632779474590033, 0.0017241262482983709, -0.0005580402518418939, -0.001200018547720474, 0.0046610345859809735, -1.0130785099704553e-15,
-      -1.1890675120085347e-09, 0.00014804531207453665, -2.7755575615628915e-18, 0.00099670285136430233, -8.0052989344936438e-09, 0.00011556878252156832, 1.3877787807814457e-17,
-      4.1405474963562841e-08, -0.0051552047322936355, 1.1102230246251566e-17, 0.00034811468430779316, -2.7959808837074718e-09, -0.0040243134092664574, 6.106226635438361e-16;
+  A << -1.0323612483098544e-08, 0.0012853453794586457, -1.1102230246251566e-19,
+      2.9155778914222192e-05, -2.3417282773996464e-10, 3.3806443595068014e-06,
+      -4.7902593079251349e-16, 0.0016084616552906131, 0.00028036995562344554,
+      -0.00028855347590971646, 3.7420027233910748e-05, 4.897242900401675e-05,
+      -0.00018851772673613478, 6.9388939039072284e-17, -0.0018933179132735211,
+      -0.0013490567784963385, -0.0014355727723886656, 0.00018334323788331066,
+      0.00015104882761907314, -0.00057358343559933678, 3.3306690738754696e-16,
+      0.00028481614252125323, 0.0060632779474590033, 0.0017241262482983709, -0.0005580402518418939,
+      -0.001200018547720474, 0.0046610345859809735, -1.0130785099704553e-15,
+      -1.1890675120085347e-09, 0.00014804531207453665, -2.7755575615628915e-18,
+      0.00099670285136430233, -8.0052989344936438e-09, 0.00011556878252156832,
+      1.3877787807814457e-17, 4.1405474963562841e-08, -0.0051552047322936355,
+      1.1102230246251566e-17, 0.00034811468430779316, -2.7959808837074718e-09,
+      -0.0040243134092664574, 6.106226635438361e-16;
   Eigen::VectorXd c(7), x_upper(7);
-  c << 0.0023514048890811239, 0.00037027333884136296, 5.8187942322327303e-05, 4.4216166365709899, 0.0015603017493662219, 682.64648433789205, 1;
-  x_upper << 0.0023514048890811239, 0.00037027333884136296, 5.8187942322327303e-05, 4.4216166365709899, 0.0015603017493662219, 682.64648433789205, 1;
-  const Lp lp = MakeLp(A, c, Eigen::VectorXd::Constant(6, -0.005), Eigen::VectorXd::Constant(6, 0.005), x_upper);
+  c << 0.0023514048890811239, 0.00037027333884136296, 5.8187942322327303e-05, 4.4216166365709899,
+      0.0015603017493662219, 682.64648433789205, 1;
+  x_upper << 0.0023514048890811239, 0.00037027333884136296, 5.8187942322327303e-05,
+      4.4216166365709899, 0.0015603017493662219, 682.64648433789205, 1;
+  const Lp lp = MakeLp(A, c, Eigen::VectorXd::Constant(6, -0.005),
+                       Eigen::VectorXd::Constant(6, 0.005), x_upper);
   auto solver = MakeLpSolver(GetParam(), 6, 7);
   const Answer answer = SolveWith(*solver, lp);
   ASSERT_EQ(answer.status, LpStatus::kOptimal);
@@ -633,7 +644,8 @@ TEST_P(LpBackendTest, RoundingNoiseInTheMatrixDoesNotMakeAFeasibleLpInfeasible) 
   EXPECT_LE(activity.maxCoeff(), 0.005 + 1e-12);
   EXPECT_GE(activity.minCoeff(), -0.005 - 1e-12);
   auto reference = MakeLpSolver(LpBackend::kSimplex, 6, 7);
-  EXPECT_NEAR(answer.objective, SolveWith(*reference, lp).objective, 1e-9 * std::max(1.0, std::abs(answer.objective)));
+  EXPECT_NEAR(answer.objective, SolveWith(*reference, lp).objective,
+              1e-9 * std::max(1.0, std::abs(answer.objective)));
 }
 
 TEST_P(LpBackendTest, ReportsItsSizeAndBackend) {
@@ -891,7 +903,8 @@ Lp Perturbed(std::mt19937_64& rng, const Lp& lp, double step) {
     if (Chance(rng, 0.01)) {
       next.row_upper(i) = kInfinity;  // the bound disappears
     } else if (Chance(rng, 0.02) && !std::isfinite(next.row_upper(i))) {
-      next.row_upper(i) = std::max(next.row_lower(i), 0.0) + next.A.row(i).cwiseAbs().dot(next.x_upper);
+      next.row_upper(i) =
+          std::max(next.row_lower(i), 0.0) + next.A.row(i).cwiseAbs().dot(next.x_upper);
     }
     if (next.row_lower(i) > next.row_upper(i)) std::swap(next.row_lower(i), next.row_upper(i));
   }
@@ -920,21 +933,26 @@ TEST(LpTest, WarmStartedSimplexFindsTheOptimumOfAColdStartedOne) {
       auto cold = MakeLpSolver(LpBackend::kSimplex, static_cast<int>(lp.A.rows()), 7);
       const Answer answer = SolveWith(warm, lp);
       const Answer reference = SolveWith(*cold, lp);
-      ASSERT_EQ(answer.status, reference.status) << "sequence " << sequence << ", LP " << k << "\n" << Describe(lp);
+      ASSERT_EQ(answer.status, reference.status) << "sequence " << sequence << ", LP " << k << "\n"
+                                                 << Describe(lp);
       ++compared;
       if (answer.status == LpStatus::kInfeasible) ++infeasible;
       if (answer.status != LpStatus::kOptimal) continue;
       ++optimal;
       const double difference = RelativeDifference(answer.objective, reference.objective);
       worst = std::max(worst, difference);
-      ASSERT_LE(difference, kObjectiveTolerance) << "sequence " << sequence << ", LP " << k << "\n" << Describe(lp);
-      ASSERT_LE(ScaledViolation(lp, answer.x), kFeasibilityTolerance) << "sequence " << sequence << ", LP " << k;
+      ASSERT_LE(difference, kObjectiveTolerance) << "sequence " << sequence << ", LP " << k << "\n"
+                                                 << Describe(lp);
+      ASSERT_LE(ScaledViolation(lp, answer.x), kFeasibilityTolerance)
+          << "sequence " << sequence << ", LP " << k;
     }
   }
   EXPECT_GT(optimal, compared / 2);
   EXPECT_GT(infeasible, 0);
-  std::printf("warm start: %d LPs in sequences, %d optimal, %d infeasible, worst relative objective "
-              "difference to a cold start %.3g\n", compared, optimal, infeasible, worst);
+  std::printf(
+      "warm start: %d LPs in sequences, %d optimal, %d infeasible, worst relative objective "
+      "difference to a cold start %.3g\n",
+      compared, optimal, infeasible, worst);
 }
 
 // ---------------------------------------------------------------------------------------

@@ -38,12 +38,14 @@ TEST_F(NoAllocationTest, DlsStepAllocatesNothing) {
   for (const auto& loaded : {scenario::LoadChain("ur10", "base_link", "tool0"),
                              scenario::LoadChain("baxter", "base", "right_hand")}) {
     for (PseudoInverseMethod method : {PseudoInverseMethod::kLu, PseudoInverseMethod::kSvd}) {
-      for (NullspaceProjector projector : {NullspaceProjector::kDamped, NullspaceProjector::kExact}) {
+      for (NullspaceProjector projector :
+           {NullspaceProjector::kDamped, NullspaceProjector::kExact}) {
         DlsParameters parameters;
         parameters.task.pseudo_inverse = method;
         parameters.nullspace = projector;
         DlsController dls(parameters, loaded.limits);
-        EXPECT_EQ(AllocationsDuringSteps(dls, loaded), 0) << ToString(method) << " " << ToString(projector);
+        EXPECT_EQ(AllocationsDuringSteps(dls, loaded), 0)
+            << ToString(method) << " " << ToString(projector);
       }
     }
   }
@@ -53,7 +55,8 @@ TEST_F(NoAllocationTest, DlsStepAllocatesNothing) {
 // states take the eigen-decomposition).
 TEST_F(NoAllocationTest, RobustLc3StepAllocatesNothingWithEveryVelocitySource) {
   const auto loaded = scenario::LoadChain("baxter", "base", "right_hand");
-  for (VelocitySource source : {VelocitySource::kMeasured, VelocitySource::kCommanded, VelocitySource::kFiltered}) {
+  for (VelocitySource source :
+       {VelocitySource::kMeasured, VelocitySource::kCommanded, VelocitySource::kFiltered}) {
     Lc3Parameters parameters = Lc3Parameters::Robust();
     parameters.velocity_source = source;
     Lc3Controller lc3(parameters, loaded.limits);

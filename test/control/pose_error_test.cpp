@@ -15,7 +15,8 @@ Eigen::Isometry3d Pose(const Eigen::Vector3d& p, const Eigen::Matrix3d& R) {
 const PoseErrorKind kKinds[] = {PoseErrorKind::kDualQuaternionLog, PoseErrorKind::kSplit};
 
 TEST(PoseErrorTest, PureTranslationIsThePositionDifference) {
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   const auto X_WE = Pose({1, 2, 3}, R);
   const auto X_WR = Pose({1.1, 1.8, 3.3}, R);
   for (PoseErrorKind kind : kKinds) {
@@ -42,7 +43,8 @@ TEST(PoseErrorTest, PureRotationIsTheWorldRotationVector) {
 // ω × (0 − c) = (π/4, −π/4, 0). The split error is simply (1, 0, 0, 0, 0, π/2).
 TEST(PoseErrorTest, TranslationAndRotationFollowTheScrew) {
   const auto X_WE = Eigen::Isometry3d::Identity();
-  const auto X_WR = Pose({1, 0, 0}, Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix());
+  const auto X_WR =
+      Pose({1, 0, 0}, Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix());
   Vector6d screw, split;
   screw << M_PI / 4, -M_PI / 4, 0, 0, 0, M_PI / 2;
   split << 1, 0, 0, 0, 0, M_PI / 2;
@@ -53,9 +55,13 @@ TEST(PoseErrorTest, TranslationAndRotationFollowTheScrew) {
 // The screw error is frame-consistent: moving both poses by the same world transform
 // rotates the error twist (its velocity is that of E's origin, so no lever-arm term).
 TEST(PoseErrorTest, DualQuaternionErrorIsEquivariantUnderWorldRotation) {
-  const auto X_WE = Pose({0.3, 0.1, -0.2}, Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitX()).toRotationMatrix());
-  const auto X_WR = Pose({-0.1, 0.5, 0.4}, Eigen::AngleAxisd(2.0, Eigen::Vector3d(1, 1, 0).normalized()).toRotationMatrix());
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.9, Eigen::Vector3d(0, 1, 1).normalized()).toRotationMatrix();
+  const auto X_WE =
+      Pose({0.3, 0.1, -0.2}, Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitX()).toRotationMatrix());
+  const auto X_WR =
+      Pose({-0.1, 0.5, 0.4},
+           Eigen::AngleAxisd(2.0, Eigen::Vector3d(1, 1, 0).normalized()).toRotationMatrix());
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(0.9, Eigen::Vector3d(0, 1, 1).normalized()).toRotationMatrix();
   const auto X_VW = Pose({0, 0, 0}, R);
   const Vector6d e = PoseError(X_WE, X_WR, PoseErrorKind::kDualQuaternionLog);
   const Vector6d e_rotated = PoseError(X_VW * X_WE, X_VW * X_WR, PoseErrorKind::kDualQuaternionLog);
@@ -65,7 +71,8 @@ TEST(PoseErrorTest, DualQuaternionErrorIsEquivariantUnderWorldRotation) {
 
 TEST(PoseErrorTest, TinyRotationUsesTheSeriesWithoutLosingTranslation) {
   const auto X_WE = Eigen::Isometry3d::Identity();
-  const auto X_WR = Pose({0.2, 0, 0}, Eigen::AngleAxisd(1e-12, Eigen::Vector3d::UnitZ()).toRotationMatrix());
+  const auto X_WR =
+      Pose({0.2, 0, 0}, Eigen::AngleAxisd(1e-12, Eigen::Vector3d::UnitZ()).toRotationMatrix());
   const Vector6d e = PoseError(X_WE, X_WR, PoseErrorKind::kDualQuaternionLog);
   EXPECT_NEAR(e[0], 0.2, 1e-12);
   EXPECT_NEAR(e[5], 1e-12, 1e-18);
@@ -74,7 +81,8 @@ TEST(PoseErrorTest, TinyRotationUsesTheSeriesWithoutLosingTranslation) {
 
 TEST(PoseErrorTest, ErrorNormsForMetrics) {
   const auto X_WE = Eigen::Isometry3d::Identity();
-  const auto X_WR = Pose({0, 3, 4}, Eigen::AngleAxisd(0.25, Eigen::Vector3d::UnitX()).toRotationMatrix());
+  const auto X_WR =
+      Pose({0, 3, 4}, Eigen::AngleAxisd(0.25, Eigen::Vector3d::UnitX()).toRotationMatrix());
   EXPECT_DOUBLE_EQ(PositionErrorNorm(X_WE, X_WR), 5.0);
   EXPECT_NEAR(OrientationErrorAngle(X_WE, X_WR), 0.25, 1e-15);
 }

@@ -34,7 +34,8 @@ TEST(PseudoInverseTest, LuMatchesTheDampedFormula) {
       DampedPseudoInverse pinv(n, PseudoInverseMethod::kLu, 0.05, 0.05);
       pinv.Compute(J);
       const Eigen::MatrixXd expected =
-          J.transpose() * (J * J.transpose() + 0.05 * 0.05 * Eigen::MatrixXd::Identity(6, 6)).inverse();
+          J.transpose() *
+          (J * J.transpose() + 0.05 * 0.05 * Eigen::MatrixXd::Identity(6, 6)).inverse();
       EXPECT_LE((pinv.pinv() - expected).cwiseAbs().maxCoeff(), 1e-10);
       // N v without forming N equals (I − J⁺J) v.
       const Eigen::MatrixXd N = Eigen::MatrixXd::Identity(n, n) - expected * J;
@@ -51,7 +52,8 @@ TEST(PseudoInverseTest, SvdMatchesTheThresholdedSingularValueFormula) {
   const double threshold = 0.1;
   for (int n : {6, 7}) {
     for (int trial = 0; trial < 200; ++trial) {
-      const Jacobian J = RandomJacobian(n, rng, trial % 3 == 0 ? 1e-9 : (trial % 3 == 1 ? 0.05 : -1));
+      const Jacobian J =
+          RandomJacobian(n, rng, trial % 3 == 0 ? 1e-9 : (trial % 3 == 1 ? 0.05 : -1));
       DampedPseudoInverse pinv(n, PseudoInverseMethod::kSvd, 0.05, threshold);
       pinv.Compute(J);
       const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinU | Eigen::ComputeThinV);
@@ -98,7 +100,8 @@ TEST(PseudoInverseTest, ExactProjectorIsInvisibleToTheTaskAwayFromSingularities)
     lu_damped.Compute(J);
     lu_damped.ProjectOntoNullspace(v, damped);
     const Eigen::VectorXd bias =
-        lambda * lambda * (J * J.transpose() + lambda * lambda * Eigen::MatrixXd::Identity(6, 6)).inverse() * J * v;
+        lambda * lambda *
+        (J * J.transpose() + lambda * lambda * Eigen::MatrixXd::Identity(6, 6)).inverse() * J * v;
     EXPECT_LE((J * damped - bias).norm(), 1e-10 * v.norm());
     for (PseudoInverseMethod method : {PseudoInverseMethod::kLu, PseudoInverseMethod::kSvd}) {
       DampedPseudoInverse pinv(n, method, lambda, threshold, NullspaceProjector::kExact);
@@ -125,14 +128,16 @@ TEST(PseudoInverseTest, ExactProjectorIsBoundedAndContinuousThroughSingularities
     const double s_min[] = {0.0, 1e-9, 0.01, 0.03, 0.049, 0.05, 0.051, 0.08, 0.15, 0.4};
     const Jacobian J = RandomJacobian(n, rng, s_min[trial % 10]);
     const Eigen::VectorXd v = Eigen::VectorXd::Random(n);
-    DampedPseudoInverse pinv(n, PseudoInverseMethod::kLu, 0.05, threshold, NullspaceProjector::kExact);
+    DampedPseudoInverse pinv(n, PseudoInverseMethod::kLu, 0.05, threshold,
+                             NullspaceProjector::kExact);
     pinv.Compute(J);
     Eigen::VectorXd projected(n);
     pinv.ProjectOntoNullspace(v, projected);
     (pinv.last_projection_was_well_conditioned() ? fast_route : eigen_route) += 1;
     EXPECT_LE(projected.norm(), v.norm() * (1 + 1e-12));
     EXPECT_LE((J * projected).norm(), 2.0 / (3.0 * std::sqrt(3.0)) * threshold * v.norm() + 1e-12);
-    EXPECT_LE((projected - test::ExactNullspaceProjector(J, threshold) * v).norm(), 1e-9 * v.norm());
+    EXPECT_LE((projected - test::ExactNullspaceProjector(J, threshold) * v).norm(),
+              1e-9 * v.norm());
   }
   EXPECT_GT(fast_route, 50);
   EXPECT_GT(eigen_route, 50);
@@ -143,7 +148,8 @@ TEST(PseudoInverseTest, ExactProjectorIsBoundedAndContinuousThroughSingularities
     const Jacobian above = RandomJacobian(7, again, threshold * (1 + 1e-7));
     const Eigen::VectorXd v = Eigen::VectorXd::Random(7);
     Eigen::VectorXd a(7), b(7);
-    DampedPseudoInverse pinv(7, PseudoInverseMethod::kLu, 0.05, threshold, NullspaceProjector::kExact);
+    DampedPseudoInverse pinv(7, PseudoInverseMethod::kLu, 0.05, threshold,
+                             NullspaceProjector::kExact);
     pinv.Compute(below);
     pinv.ProjectOntoNullspace(v, a);
     pinv.Compute(above);
@@ -153,8 +159,9 @@ TEST(PseudoInverseTest, ExactProjectorIsBoundedAndContinuousThroughSingularities
 }
 
 TEST(PseudoInverseTest, ExactProjectorNeedsAPositiveThreshold) {
-  EXPECT_THROW(DampedPseudoInverse(6, PseudoInverseMethod::kLu, 0.05, 0.0, NullspaceProjector::kExact),
-               std::invalid_argument);
+  EXPECT_THROW(
+      DampedPseudoInverse(6, PseudoInverseMethod::kLu, 0.05, 0.0, NullspaceProjector::kExact),
+      std::invalid_argument);
 }
 
 TEST(PseudoInverseTest, RejectsNonPositiveDamping) {

@@ -39,7 +39,8 @@ void WriteText(const fs::path& path, const std::string& text) {
 // A folder of this test process, removed with the process's TempDir.
 fs::path WorkDir() {
   static const fs::path dir = [] {
-    const fs::path d = fs::path(testing::TempDir()) / ("lc3sim_figures_" + std::to_string(getpid()));
+    const fs::path d =
+        fs::path(testing::TempDir()) / ("lc3sim_figures_" + std::to_string(getpid()));
     fs::create_directories(d);
     return d;
   }();
@@ -77,7 +78,9 @@ fs::path Runs() {
   return runs;
 }
 
-std::string RunDir(const std::string& variant) { return (Runs() / ("tiny_ur10-" + variant)).string(); }
+std::string RunDir(const std::string& variant) {
+  return (Runs() / ("tiny_ur10-" + variant)).string();
+}
 
 // Fraction of pixels dark enough to be text or a plotted line.
 double DarkFraction(const Image& image) {
@@ -89,9 +92,10 @@ double DarkFraction(const Image& image) {
 }
 
 // The robots of one run alone at time t (no ground: only the robot differs from white).
-Image RenderRobotsAt(const RunData& run, double t, int width, int height, const render::Camera* camera = nullptr) {
-  Snapshot snapshot = BuildSnapshot({SnapshotRobot{&run, 0, Eigen::Isometry3d::Identity(), {}, ""}}, t,
-                                    SnapshotOptions{false, false, 0});
+Image RenderRobotsAt(const RunData& run, double t, int width, int height,
+                     const render::Camera* camera = nullptr) {
+  Snapshot snapshot = BuildSnapshot({SnapshotRobot{&run, 0, Eigen::Isometry3d::Identity(), {}, ""}},
+                                    t, SnapshotOptions{false, false, 0});
   snapshot.scene.ground.visible = false;
   render::Renderer renderer(width, height);
   const render::Camera view = camera ? *camera : renderer.FitCamera(snapshot.scene, -50.0, 20.0);
@@ -129,7 +133,8 @@ TEST(TraceTest, MissingColumnNamesTheFileTheColumnAndWhatTheChainHas) {
   WriteText(file, "t,arm.q.j1,arm.dq.j1\n0,1,2\n");
   const Trace trace = Trace::Load(file.string());
   const std::string message = ErrorOf([&] { trace.Column("arm.q.j2"); });
-  EXPECT_NE(message.find(file.string() + ":1: arm.q.j2: no such column"), std::string::npos) << message;
+  EXPECT_NE(message.find(file.string() + ":1: arm.q.j2: no such column"), std::string::npos)
+      << message;
   EXPECT_NE(message.find("arm.q.j1, arm.dq.j1"), std::string::npos) << message;
 }
 
@@ -137,11 +142,15 @@ TEST(TraceTest, BadCellsAndRaggedRowsNameFileAndLine) {
   const fs::path bad = WorkDir() / "trace_bad.csv";
   WriteText(bad, "t,x\n0,1\n0.001,abc\n");
   const std::string message = ErrorOf([&] { Trace::Load(bad.string()); });
-  EXPECT_NE(message.find(bad.string() + ":3: x: expected a number, got 'abc'"), std::string::npos) << message;
+  EXPECT_NE(message.find(bad.string() + ":3: x: expected a number, got 'abc'"), std::string::npos)
+      << message;
   const fs::path ragged = WorkDir() / "trace_ragged.csv";
   WriteText(ragged, "t,x\n0,1\n0.001\n");
-  EXPECT_NE(ErrorOf([&] { Trace::Load(ragged.string()); }).find(":3: expected 2 cells, got 1"), std::string::npos);
-  EXPECT_NE(ErrorOf([&] { Trace::Load((WorkDir() / "none.csv").string()); }).find("none.csv: cannot open"),
+  EXPECT_NE(ErrorOf([&] { Trace::Load(ragged.string()); }).find(":3: expected 2 cells, got 1"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([&] {
+              Trace::Load((WorkDir() / "none.csv").string());
+            }).find("none.csv: cannot open"),
             std::string::npos);
 }
 
@@ -163,16 +172,21 @@ TEST(RunDataTest, LoadsMetricsTraceAndTheRunSpec) {
   const std::vector<Eigen::Isometry3d> targets = TargetPoses(*run, arm);
   ASSERT_EQ(targets.size(), 1u);
   const Trace& trace = run->trace;
-  const Eigen::Vector3d start(trace.Column("arm.ee_x")[0], trace.Column("arm.ee_y")[0], trace.Column("arm.ee_z")[0]);
-  EXPECT_NEAR((targets[0].translation() - start - Eigen::Vector3d(-0.3, -0.25, 0.35)).norm(), 0.0, 1e-6);
-  EXPECT_NE(ErrorOf([&] { run->chain("left"); }).find("has no chain 'left' (it has arm)"), std::string::npos);
+  const Eigen::Vector3d start(trace.Column("arm.ee_x")[0], trace.Column("arm.ee_y")[0],
+                              trace.Column("arm.ee_z")[0]);
+  EXPECT_NEAR((targets[0].translation() - start - Eigen::Vector3d(-0.3, -0.25, 0.35)).norm(), 0.0,
+              1e-6);
+  EXPECT_NE(ErrorOf([&] { run->chain("left"); }).find("has no chain 'left' (it has arm)"),
+            std::string::npos);
 }
 
 TEST(RunDataTest, MissingRunFolderOrFilesAreInputErrors) {
-  EXPECT_NE(ErrorOf([] { LoadRun("/no/such/run"); }).find("/no/such/run: no such run folder"), std::string::npos);
+  EXPECT_NE(ErrorOf([] { LoadRun("/no/such/run"); }).find("/no/such/run: no such run folder"),
+            std::string::npos);
   const fs::path empty = WorkDir() / "empty_run";
   fs::create_directories(empty);
-  EXPECT_NE(ErrorOf([&] { LoadRun(empty.string()); }).find("metrics.json: cannot open"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] { LoadRun(empty.string()); }).find("metrics.json: cannot open"),
+            std::string::npos);
 }
 
 // --- snapshots ------------------------------------------------------------------------
@@ -191,8 +205,8 @@ TEST(SnapshotTest, LcAndDlsPanelsAreEqualAtTheStartAndDifferAtTheSpike) {
   const auto lc3 = LoadRun(RunDir("lc3_robust"));
   const auto dls = LoadRun(RunDir("dls"));
   // one camera for all four images
-  Snapshot all = BuildSnapshot({SnapshotRobot{lc3.get(), 0, Eigen::Isometry3d::Identity(), {}, ""}}, 0.0,
-                               SnapshotOptions{false, false, 0});
+  Snapshot all = BuildSnapshot({SnapshotRobot{lc3.get(), 0, Eigen::Isometry3d::Identity(), {}, ""}},
+                               0.0, SnapshotOptions{false, false, 0});
   render::Renderer fitter(320, 180);
   const render::Camera camera = fitter.FitCamera(all.scene, -50.0, 20.0);
   EXPECT_LT(render::ImageDifference(RenderRobotsAt(*lc3, 0.0, 320, 180, &camera),
@@ -208,7 +222,8 @@ TEST(SnapshotTest, SceneHasTargetPathAndGhostsAndChecksTheTime) {
   SnapshotOptions options;
   options.ghosts = 3;
   options.ghost_spacing_s = 0.05;
-  const Snapshot s = BuildSnapshot({SnapshotRobot{run.get(), 0, Eigen::Isometry3d::Identity(), {}, "DLS"}}, 0.2, options);
+  const Snapshot s = BuildSnapshot(
+      {SnapshotRobot{run.get(), 0, Eigen::Isometry3d::Identity(), {}, "DLS"}}, 0.2, options);
   EXPECT_EQ(s.scene.robots.size(), 4u);  // 3 ghosts and the robot
   EXPECT_LT(s.scene.robots[0].alpha, 1.0);
   EXPECT_EQ(s.scene.robots.back().alpha, 1.0);
@@ -220,7 +235,8 @@ TEST(SnapshotTest, SceneHasTargetPathAndGhostsAndChecksTheTime) {
   const std::string message = ErrorOf([&] {
     BuildSnapshot({SnapshotRobot{run.get(), 0, Eigen::Isometry3d::Identity(), {}, ""}}, 3.0);
   });
-  EXPECT_NE(message.find("trace.csv: t: time 3 s is outside run tiny_ur10-dls (0–0.499 s)"), std::string::npos)
+  EXPECT_NE(message.find("trace.csv: t: time 3 s is outside run tiny_ur10-dls (0–0.499 s)"),
+            std::string::npos)
       << message;
 }
 
@@ -266,7 +282,8 @@ chains:
   arm.mode = "baseline";
   arm.variant = "dls";
   arm.dt = 0.1;
-  arm.joints = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"};
+  arm.joints = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
+                "wrist_1_joint",      "wrist_2_joint",       "wrist_3_joint"};
   arm.q_min = {-6.28, -6.28, -3.14, -6.28, -6.28, -6.28};
   arm.q_max = {6.28, 6.28, 3.14, 6.28, 6.28, 6.28};
   arm.dq_max = {2.09, 2.09, 3.14, 3.14, 3.14, 3.14};
@@ -274,13 +291,15 @@ chains:
   run_metrics.chains.push_back(arm);
   metrics::WriteMetricsJson((run / "metrics.json").string(), run_metrics);
   std::string trace = "t";
-  const char* joints[] = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"};
+  const char* joints[] = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
+                          "wrist_1_joint",      "wrist_2_joint",       "wrist_3_joint"};
   for (const char* field : {"q", "dq", "dq_cmd"}) {
     for (const char* joint : joints) trace += std::string(",arm.") + field + "." + joint;
   }
   trace += ",arm.pos_err,arm.ori_err,arm.ee_x,arm.ee_y,arm.ee_z,arm.status\n";
   trace += "0,0,-1.57,0,-1.57,0,0,0,0,0,0,0,0,0,0,0,0,0,0,1.3,0,0.0011,0.2561,1.4273,ok\n";
-  trace += "0.1,0.2,-1.3,0.75,-1.4,-0.75,0.15,0,0,0,0,0,0,0,0,0,0,0,0,0.5,0,0.7208,0.3822,1.0006,ok\n";
+  trace +=
+      "0.1,0.2,-1.3,0.75,-1.4,-0.75,0.15,0,0,0,0,0,0,0,0,0,0,0,0,0.5,0,0.7208,0.3822,1.0006,ok\n";
   trace += "0.2,0.4,-1.1,1.5,-1.2,-1.5,0.3,0,0,0,0,0,0,0,0,0,0,0,0,0.0,0,0.6922,0.4777,0.3033,ok\n";
   WriteText(run / "trace.csv", trace);
   return run;
@@ -295,7 +314,8 @@ TEST(SnapshotTest, MatchesTheReferenceImage) {
   options.ghosts = 2;
   options.ghost_spacing_s = 0.1;
   options.path_sample_s = 0.1;
-  const Snapshot snapshot = BuildSnapshot({SnapshotRobot{run.get(), 0, Eigen::Isometry3d::Identity(), {}, ""}}, 0.2, options);
+  const Snapshot snapshot = BuildSnapshot(
+      {SnapshotRobot{run.get(), 0, Eigen::Isometry3d::Identity(), {}, ""}}, 0.2, options);
   render::Renderer renderer(320, 180);
   const render::Camera camera = FitCameraToSnapshots(renderer, {snapshot}, -55.0, 20.0, 35.0);
   const Image image = renderer.Render(snapshot.scene, camera);
@@ -307,7 +327,8 @@ TEST(SnapshotTest, MatchesTheReferenceImage) {
     render::WritePng(reference, image);
     GTEST_SKIP() << "rewrote " << reference;
   }
-  ASSERT_TRUE(fs::exists(reference)) << reference << " is missing; run with LC3SIM_UPDATE_REFERENCE=1";
+  ASSERT_TRUE(fs::exists(reference))
+      << reference << " is missing; run with LC3SIM_UPDATE_REFERENCE=1";
   const double difference = render::ImageDifference(image, render::DecodePng(reference));
   EXPECT_LE(difference, 3.0) << "render differs from " << reference << "; see " << written
                              << " (LC3SIM_UPDATE_REFERENCE=1 accepts it)";
@@ -318,7 +339,8 @@ TEST(SnapshotTest, MatchesTheReferenceImage) {
 // time so it can be quoted (SPEC §8 sizes).
 TEST(SnapshotTest, Renders1280x720PanelsAndReportsTheTime) {
   const auto run = LoadRun(RunDir("dls"));
-  const Snapshot snapshot = BuildSnapshot({SnapshotRobot{run.get(), 0, Eigen::Isometry3d::Identity(), {}, "DLS"}}, 0.2);
+  const Snapshot snapshot =
+      BuildSnapshot({SnapshotRobot{run.get(), 0, Eigen::Isometry3d::Identity(), {}, "DLS"}}, 0.2);
   render::Renderer renderer(1280, 720);
   const render::Camera camera = FitCameraToSnapshots(renderer, {snapshot}, -50.0, 22.0, 35.0);
   std::vector<double> ms;
@@ -330,8 +352,9 @@ TEST(SnapshotTest, Renders1280x720PanelsAndReportsTheTime) {
   }
   const double first = ms.front();
   std::sort(ms.begin(), ms.end());
-  std::printf("[ figures ] 1280 × 720 snapshot, 2× supersampled: first %.0f ms, median of 5 %.0f ms\n",
-              first, ms[2]);
+  std::printf(
+      "[ figures ] 1280 × 720 snapshot, 2× supersampled: first %.0f ms, median of 5 %.0f ms\n",
+      first, ms[2]);
 }
 
 // --- plots and charts -------------------------------------------------------------------
@@ -361,8 +384,9 @@ TEST(BenchChartTest, NormalisesToDlsLuAndNeedsIt) {
     t.timing.median_us = median_us;
     return t;
   };
-  const Image image = RenderBenchChart({timing("dls_lu", 1.0), timing("dls_svd", 3.0), timing("lc3_lu", 20.0),
-                                        timing("lc3_svd", 22.0), timing("lc3_robust_lu", 9.0)});
+  const Image image =
+      RenderBenchChart({timing("dls_lu", 1.0), timing("dls_svd", 3.0), timing("lc3_lu", 20.0),
+                        timing("lc3_svd", 22.0), timing("lc3_robust_lu", 9.0)});
   EXPECT_EQ(image.width, 1280);
   EXPECT_EQ(image.height, 720);
   EXPECT_GT(DarkFraction(image), 0.002);
@@ -419,7 +443,8 @@ robots:
   ASSERT_TRUE(s.camera.fixed);
   EXPECT_EQ(s.show.ghosts, 2);
   ASSERT_EQ(s.robots.size(), 1u);
-  EXPECT_NEAR((s.robots[0].X_WS * Eigen::Vector3d::UnitX() - Eigen::Vector3d(0, 2, 0)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((s.robots[0].X_WS * Eigen::Vector3d::UnitX() - Eigen::Vector3d(0, 2, 0)).norm(), 0.0,
+              1e-12);
   ASSERT_EQ(s.robots[0].chains.size(), 1u);
   EXPECT_EQ(s.robots[0].chains[0].run, "r2");
 
@@ -440,27 +465,34 @@ TEST(FigureFileTest, BadFilesNameFileLineAndField) {
     const char* expected;
   };
   const Case cases[] = {
-      {"figure: snapshots\ntimes: [0]\nrobots:\n  - {run: x, colour: red}\n", ":4: robots[0].colour: unknown key"},
-      {"figure: snapshots\ntimes: [0]\nsize: [640, 360]\nrobots: [{run: x}]\n", ":3: size: expected at least 1280 × 720"},
-      {"figure: snapshots\ntimes: [0, abc]\nrobots: [{run: x}]\n", ":2: times[1]: expected a number, got 'abc'"},
-      {"figure: snapshots\ntimes: [0]\ncamera: {azimuth: 10, eye: [1, 2, 3]}\nrobots: [{run: x}]\n", ":3: camera: give either"},
+      {"figure: snapshots\ntimes: [0]\nrobots:\n  - {run: x, colour: red}\n",
+       ":4: robots[0].colour: unknown key"},
+      {"figure: snapshots\ntimes: [0]\nsize: [640, 360]\nrobots: [{run: x}]\n",
+       ":3: size: expected at least 1280 × 720"},
+      {"figure: snapshots\ntimes: [0, abc]\nrobots: [{run: x}]\n",
+       ":2: times[1]: expected a number, got 'abc'"},
+      {"figure: snapshots\ntimes: [0]\ncamera: {azimuth: 10, eye: [1, 2, 3]}\nrobots: [{run: x}]\n",
+       ":3: camera: give either"},
       {"figure: snapshots\ntimes: [0]\n", "robots: missing"},
       {"figure: movie\n", ":1: figure: expected snapshots or plot, got 'movie'"},
-      {"figure: plot\ncolumns: [{run: x, chain: arm}]\nrows: [q, ddq]\n", ":3: rows[1]: expected q, dq or dq_cmd, got 'ddq'"},
+      {"figure: plot\ncolumns: [{run: x, chain: arm}]\nrows: [q, ddq]\n",
+       ":3: rows[1]: expected q, dq or dq_cmd, got 'ddq'"},
       {"figure: plot\ncolumns: [{run: x}]\n", ":2: columns[0].chain: missing"},
   };
   for (size_t i = 0; i < std::size(cases); ++i) {
     const std::string file = FigureFile("bad" + std::to_string(i) + ".yaml", cases[i].text);
     const std::string message = ErrorOf([&] { LoadFigure(file); });
     EXPECT_NE(message.find(file), std::string::npos) << message;
-    EXPECT_NE(message.find(cases[i].expected), std::string::npos) << "case " << i << ": " << message;
+    EXPECT_NE(message.find(cases[i].expected), std::string::npos)
+        << "case " << i << ": " << message;
   }
 }
 
 TEST(FigureCommandTest, RendersAFigureFileWithTwoLabelledRobots) {
   const std::string figure = FigureFile("side_by_side.yaml", kSideBySide);
   const fs::path out = WorkDir() / "out" / "side_by_side.png";
-  const auto result = RunLc3sim("render " + figure + " --runs " + Runs().string() + " -o " + out.string());
+  const auto result =
+      RunLc3sim("render " + figure + " --runs " + Runs().string() + " -o " + out.string());
   ASSERT_EQ(result.exit_code, 0) << result.output;
   EXPECT_NE(result.output.find("wrote " + out.string()), std::string::npos) << result.output;
   const Image image = render::DecodePng(out.string());
@@ -522,7 +554,8 @@ robots:
   const std::string runs = " --runs " + Runs().string();
   const Case cases[] = {
       {"render " + unknown_key + runs, unknown_key + ":12: zoom: unknown key"},
-      {"render " + late + runs, late + ":2: times[1]: 9 s is outside the trace of run tiny_ur10-dls (0–0.499 s)"},
+      {"render " + late + runs,
+       late + ":2: times[1]: 9 s is outside the trace of run tiny_ur10-dls (0–0.499 s)"},
       {"render " + missing_run + runs, missing_run + ":5: robots[1].run: no run folder"},
       {"render " + RunDir("dls") + " --at 0.1,x", "--at: entry 1 is not a time"},
       {"render " + RunDir("dls") + " --at 2", "--at: 2 s is outside the trace"},
@@ -533,7 +566,8 @@ robots:
   for (const Case& c : cases) {
     const auto result = RunLc3sim(c.arguments + " -o " + out.string());
     EXPECT_EQ(result.exit_code, 2) << c.arguments << "\n" << result.output;
-    EXPECT_NE(result.output.find(c.expected), std::string::npos) << c.arguments << "\n" << result.output;
+    EXPECT_NE(result.output.find(c.expected), std::string::npos) << c.arguments << "\n"
+                                                                 << result.output;
     EXPECT_FALSE(fs::exists(out)) << c.arguments;
   }
 }
@@ -551,7 +585,8 @@ TEST(FigureCommandTest, BenchWritesTheBarChart) {
   const fs::path dir = WorkDir() / "bench";
   const auto result = RunLc3sim("bench --iterations 200 --states 16 -o " + dir.string());
   ASSERT_EQ(result.exit_code, 0) << result.output;
-  EXPECT_NE(result.output.find("wrote " + (dir / "bench.png").string()), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("wrote " + (dir / "bench.png").string()), std::string::npos)
+      << result.output;
   const Image image = render::DecodePng((dir / "bench.png").string());
   EXPECT_EQ(image.width, 1280);
   EXPECT_EQ(image.height, 720);

@@ -15,7 +15,8 @@ namespace fs = std::filesystem;
 
 int Replay(const std::string& folder, int (*target)(const std::uint8_t*, std::size_t)) {
   int replayed = 0;
-  for (const auto& entry : fs::directory_iterator(fs::path(LC3SIM_SOURCE_DIR) / "test/fuzz/corpus" / folder)) {
+  for (const auto& entry :
+       fs::directory_iterator(fs::path(LC3SIM_SOURCE_DIR) / "test/fuzz/corpus" / folder)) {
     std::ifstream in(entry.path(), std::ios::binary);
     std::stringstream bytes;
     bytes << in.rdbuf();
@@ -27,7 +28,9 @@ int Replay(const std::string& folder, int (*target)(const std::uint8_t*, std::si
   return replayed;
 }
 
-TEST(FuzzCorpusTest, ScenarioLoaderSurvivesTheCorpus) { EXPECT_GE(Replay("scenario", FuzzScenario), 10); }
+TEST(FuzzCorpusTest, ScenarioLoaderSurvivesTheCorpus) {
+  EXPECT_GE(Replay("scenario", FuzzScenario), 10);
+}
 
 TEST(FuzzCorpusTest, UrdfLoaderSurvivesTheCorpus) { EXPECT_GE(Replay("urdf", FuzzUrdf), 5); }
 

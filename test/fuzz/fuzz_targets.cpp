@@ -32,7 +32,8 @@ int FuzzUrdf(const std::uint8_t* data, std::size_t size) {
         try {
           const kinematics::ChainModel chain = kinematics::MakeChain(robot, root, link.name);
           kinematics::ChainData chain_data(chain);
-          kinematics::ForwardKinematics(chain, Eigen::VectorXd::Constant(chain.dof(), 0.2), chain_data);
+          kinematics::ForwardKinematics(chain, Eigen::VectorXd::Constant(chain.dof(), 0.2),
+                                        chain_data);
           kinematics::ComputeJacobian(chain, chain_data);
         } catch (const InputError&) {
         }

@@ -21,7 +21,8 @@ namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
 fs::path Fresh(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("lc3sim_gate_test_" + name + "_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("lc3sim_gate_test_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -45,7 +46,8 @@ void WriteClaims(const fs::path& dir, const std::vector<Claim>& claims) {
 TEST(ClaimsGateTest, AVerdictThatFlipsOrAValueThatMovesIsARegression) {
   const fs::path dir = Fresh("gate");
   const fs::path baseline = dir / "baseline.json";
-  std::ofstream(baseline) << R"({"tolerances": {"default": {"abs": 0, "rel": 0}}, "runs": {"kept": {"failed": false, "chains": {}}}})";
+  std::ofstream(baseline)
+      << R"({"tolerances": {"default": {"abs": 0, "rel": 0}}, "runs": {"kept": {"failed": false, "chains": {}}}})";
   Claim a{"a", "paper", "A holds", "numbers", "a number", 1.0, true, 0.1, 0.0};
   Claim b{"b", "SPEC", "B holds", "numbers", "a count", 5.0, false, 0.0, 0.0};
   WriteClaims(dir, {a, b});
@@ -73,7 +75,8 @@ TEST(ClaimsGateTest, AVerdictThatFlipsOrAValueThatMovesIsARegression) {
   WriteClaims(dir, {a, b});
   CheckResult flipped = CheckAgainstBaseline(dir.string(), baseline.string());
   ASSERT_EQ(flipped.moved.size(), 1u);
-  EXPECT_NE(flipped.moved[0].find("claim b: not reproduced → reproduced"), std::string::npos) << flipped.moved[0];
+  EXPECT_NE(flipped.moved[0].find("claim b: not reproduced → reproduced"), std::string::npos)
+      << flipped.moved[0];
 
   WriteClaims(dir, {a});
   CheckResult missing = CheckAgainstBaseline(dir.string(), baseline.string());
@@ -91,21 +94,28 @@ TEST(ClaimsGateTest, TheCommandExitsThreeOnARegressionAndTwoOnAFolderThatIsNeith
   const fs::path dir = Fresh("command");
   const fs::path baseline = dir / "baseline.json";
   WriteClaims(dir, {Claim{"a", "paper", "A holds", "numbers", "a number", 1.0, true, 0.0, 0.0}});
-  ASSERT_EQ(test::RunLc3sim("check " + dir.string() + " --baseline " + baseline.string() + " --update").exit_code, 0);
-  EXPECT_EQ(test::RunLc3sim("check " + dir.string() + " --baseline " + baseline.string()).exit_code, 0);
+  ASSERT_EQ(
+      test::RunLc3sim("check " + dir.string() + " --baseline " + baseline.string() + " --update")
+          .exit_code,
+      0);
+  EXPECT_EQ(test::RunLc3sim("check " + dir.string() + " --baseline " + baseline.string()).exit_code,
+            0);
   WriteClaims(dir, {Claim{"a", "paper", "A holds", "numbers", "a number", 1.0, false, 0.0, 0.0}});
-  const auto flipped = test::RunLc3sim("check " + dir.string() + " --baseline " + baseline.string());
+  const auto flipped =
+      test::RunLc3sim("check " + dir.string() + " --baseline " + baseline.string());
   EXPECT_EQ(flipped.exit_code, 3) << flipped.output;
   EXPECT_NE(flipped.output.find("REGRESSION"), std::string::npos);
   const fs::path empty = Fresh("neither");
-  const auto neither = test::RunLc3sim("check " + empty.string() + " --baseline " + baseline.string());
+  const auto neither =
+      test::RunLc3sim("check " + empty.string() + " --baseline " + baseline.string());
   EXPECT_EQ(neither.exit_code, 2) << neither.output;
   EXPECT_NE(neither.output.find("neither a batch folder"), std::string::npos) << neither.output;
 }
 
 // --- the readers of baseline.json and claims.json ----------------------------------------
 
-constexpr const char* kBaseline = R"({"tolerances": {"default": {"abs": 0, "rel": 0}, "lp": {"abs": 1, "rel": 0}},
+constexpr const char* kBaseline =
+    R"({"tolerances": {"default": {"abs": 0, "rel": 0}, "lp": {"abs": 1, "rel": 0}},
   "runs": {"r1": {"failed": false, "chains": {"arm": {"converged": true, "convergence_time_s": null,
     "violations.true.position": 3, "path.length_m": 0.25}}}},
   "claims": {"a": {"value": 1.5, "reproduced": true, "abs": 0.1, "rel": 0.0}}})";
@@ -137,19 +147,25 @@ TEST(BaselineReaderTest, AWrongTypeNamesTheFileAndTheField) {
   Json json = Json::parse(kBaseline);
   json["runs"]["r1"]["chains"]["arm"]["converged"] = "x";
   const fs::path path = WriteJson(dir / "baseline.json", json);
-  EXPECT_NE(ErrorOf([&] { ReadBaseline(path.string()); })
-                .find(path.string() + ": runs.r1.chains.arm.converged: expected true, false, a number or null, got \"x\""),
-            std::string::npos);
+  EXPECT_NE(
+      ErrorOf([&] { ReadBaseline(path.string()); })
+          .find(
+              path.string() +
+              ": runs.r1.chains.arm.converged: expected true, false, a number or null, got \"x\""),
+      std::string::npos);
   json = Json::parse(kBaseline);
   json["claims"]["a"]["reproduced"] = 1;
   WriteJson(path, json);
-  EXPECT_NE(ErrorOf([&] { ReadBaseline(path.string()); })
-                .find(path.string() + ": claims.a.reproduced: expected true or false, got 1"),
+  EXPECT_NE(ErrorOf([&] {
+              ReadBaseline(path.string());
+            }).find(path.string() + ": claims.a.reproduced: expected true or false, got 1"),
             std::string::npos);
   json = Json::parse(kBaseline);
   json["runs"] = Json::array();
   WriteJson(path, json);
-  EXPECT_NE(ErrorOf([&] { ReadBaseline(path.string()); }).find(path.string() + ": runs: expected an object, got an array"),
+  EXPECT_NE(ErrorOf([&] {
+              ReadBaseline(path.string());
+            }).find(path.string() + ": runs: expected an object, got an array"),
             std::string::npos);
 }
 
@@ -158,21 +174,28 @@ TEST(BaselineReaderTest, AMissingKeyNamesTheFileAndTheField) {
   Json json = Json::parse(kBaseline);
   json["tolerances"]["default"].erase("abs");
   const fs::path path = WriteJson(dir / "baseline.json", json);
-  EXPECT_NE(ErrorOf([&] { ReadBaseline(path.string()); }).find(path.string() + ": tolerances.default.abs: missing"),
+  EXPECT_NE(ErrorOf([&] {
+              ReadBaseline(path.string());
+            }).find(path.string() + ": tolerances.default.abs: missing"),
             std::string::npos);
   json = Json::parse(kBaseline);
   json["runs"]["r1"].erase("failed");
   WriteJson(path, json);
-  EXPECT_NE(ErrorOf([&] { ReadBaseline(path.string()); }).find(path.string() + ": runs.r1.failed: missing"),
+  EXPECT_NE(ErrorOf([&] {
+              ReadBaseline(path.string());
+            }).find(path.string() + ": runs.r1.failed: missing"),
             std::string::npos);
 }
 
 TEST(BaselineReaderTest, NestingTooDeepIsRejectedBeforeParsingNamingTheField) {
   const fs::path path = Fresh("baseline_deep") / "baseline.json";
-  std::ofstream(path) << R"({"runs": {"r1": )" << std::string(200000, '[') << std::string(200000, ']') << "}}";
+  std::ofstream(path) << R"({"runs": {"r1": )" << std::string(200000, '[')
+                      << std::string(200000, ']') << "}}";
   const std::string message = ErrorOf([&] { ReadBaseline(path.string()); });
-  EXPECT_NE(message.find(path.string() + ":1: runs.r1[0][0]"), std::string::npos) << message.substr(0, 300);
-  EXPECT_NE(message.find("JSON nested deeper than 64 levels"), std::string::npos) << message.substr(0, 300);
+  EXPECT_NE(message.find(path.string() + ":1: runs.r1[0][0]"), std::string::npos)
+      << message.substr(0, 300);
+  EXPECT_NE(message.find("JSON nested deeper than 64 levels"), std::string::npos)
+      << message.substr(0, 300);
 }
 
 TEST(BaselineReaderTest, MalformedJsonNamesTheFileAndTheLine) {
@@ -184,8 +207,9 @@ TEST(BaselineReaderTest, MalformedJsonNamesTheFileAndTheLine) {
 
 // claims.json as the report writes it.
 Json ClaimsDocument() {
-  return Json::parse(ClaimsJson({Claim{"a", "paper", "A holds", "numbers", "a number", 1.0, true, 0.1, 0.0},
-                                 Claim{"b", "docs", "B holds", "numbers", "a count", NAN, false, 0.0, 0.0}}));
+  return Json::parse(
+      ClaimsJson({Claim{"a", "paper", "A holds", "numbers", "a number", 1.0, true, 0.1, 0.0},
+                  Claim{"b", "docs", "B holds", "numbers", "a count", NAN, false, 0.0, 0.0}}));
 }
 
 TEST(ClaimsReaderTest, ReadsWhatTheReportWrites) {
@@ -204,24 +228,30 @@ TEST(ClaimsReaderTest, WrongTypeMissingKeyTooDeepAndMalformedNameTheFileAndTheFi
   Json json = ClaimsDocument();
   json["claims"]["a"]["value"] = "x";
   WriteJson(path, json);
-  EXPECT_NE(ErrorOf([&] { ReadClaimsFile(path.string()); })
-                .find(path.string() + ": claims.a.value: expected a number or null, got \"x\""),
+  EXPECT_NE(ErrorOf([&] {
+              ReadClaimsFile(path.string());
+            }).find(path.string() + ": claims.a.value: expected a number or null, got \"x\""),
             std::string::npos);
   json = ClaimsDocument();
   json["claims"]["b"].erase("reproduced");
   WriteJson(path, json);
-  EXPECT_NE(ErrorOf([&] { ReadClaimsFile(path.string()); }).find(path.string() + ": claims.b.reproduced: missing"),
+  EXPECT_NE(ErrorOf([&] {
+              ReadClaimsFile(path.string());
+            }).find(path.string() + ": claims.b.reproduced: missing"),
             std::string::npos);
   json.erase("claims");
   WriteJson(path, json);
-  EXPECT_NE(ErrorOf([&] { ReadClaimsFile(path.string()); }).find(path.string() + ": claims: missing"), std::string::npos);
+  EXPECT_NE(
+      ErrorOf([&] { ReadClaimsFile(path.string()); }).find(path.string() + ": claims: missing"),
+      std::string::npos);
   std::ofstream(path) << R"({"claims": {"a": )" << std::string(200000, '{') << "}}";
   const std::string deep = ErrorOf([&] { ReadClaimsFile(path.string()); });
   EXPECT_NE(deep.find(path.string() + ":1: claims.a"), std::string::npos) << deep.substr(0, 300);
   EXPECT_NE(deep.find("nested deeper than 64"), std::string::npos) << deep.substr(0, 300);
   std::ofstream(path) << R"({"claims": {"a": )";
-  EXPECT_NE(ErrorOf([&] { ReadClaimsFile(path.string()); }).find(path.string() + ":1: malformed JSON"),
-            std::string::npos);
+  EXPECT_NE(
+      ErrorOf([&] { ReadClaimsFile(path.string()); }).find(path.string() + ":1: malformed JSON"),
+      std::string::npos);
 }
 
 // A bad baseline or claims file is bad input: exit 2 with the file and the field, and a
@@ -234,17 +264,21 @@ TEST(ClaimsGateTest, TheCommandExitsTwoOnABaselineOrClaimsFileThatDoesNotMatchIt
   const fs::path path = WriteJson(dir / "baseline.json", baseline);
   const auto wrong = test::RunLc3sim("check " + dir.string() + " --baseline " + path.string());
   EXPECT_EQ(wrong.exit_code, 2) << wrong.output;
-  EXPECT_NE(wrong.output.find(path.string() + ": claims.a.abs: expected a number, got \"wide\""), std::string::npos)
+  EXPECT_NE(wrong.output.find(path.string() + ": claims.a.abs: expected a number, got \"wide\""),
+            std::string::npos)
       << wrong.output;
   std::ofstream(path) << std::string(200000, '[') << std::string(200000, ']');
   const auto deep = test::RunLc3sim("check " + dir.string() + " --baseline " + path.string());
   EXPECT_EQ(deep.exit_code, 2) << deep.output.substr(0, 300);
-  EXPECT_NE(deep.output.find("nested deeper than 64"), std::string::npos) << deep.output.substr(0, 300);
+  EXPECT_NE(deep.output.find("nested deeper than 64"), std::string::npos)
+      << deep.output.substr(0, 300);
   WriteJson(path, Json::parse(kBaseline));
   std::ofstream(dir / "claims.json") << std::string(200000, '[') << std::string(200000, ']');
-  const auto deep_claims = test::RunLc3sim("check " + dir.string() + " --baseline " + path.string() + " --update");
+  const auto deep_claims =
+      test::RunLc3sim("check " + dir.string() + " --baseline " + path.string() + " --update");
   EXPECT_EQ(deep_claims.exit_code, 2) << deep_claims.output.substr(0, 300);
-  EXPECT_NE(deep_claims.output.find((dir / "claims.json").string() + ":1: [0][0]"), std::string::npos)
+  EXPECT_NE(deep_claims.output.find((dir / "claims.json").string() + ":1: [0][0]"),
+            std::string::npos)
       << deep_claims.output.substr(0, 300);
 }
 

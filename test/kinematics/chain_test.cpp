@@ -42,16 +42,23 @@ struct ChainCase {
 };
 
 const ChainCase kCases[] = {
-    {"ur10", "base_link", "tool0",
-     {{0, 0, 0, 0, 0, 0},                 // stretched: elbow and wrist singular
-      {0.3, -1.2, 1.5, -0.4, 0, 0.7},     // wrist: q5 = 0 aligns joints 4 and 6
+    {"ur10",
+     "base_link",
+     "tool0",
+     {{0, 0, 0, 0, 0, 0},                  // stretched: elbow and wrist singular
+      {0.3, -1.2, 1.5, -0.4, 0, 0.7},      // wrist: q5 = 0 aligns joints 4 and 6
       {0.1, -0.5, 0.0, -1.0, 1.2, 0.3}}},  // elbow: q3 = 0
-    {"baxter", "base", "right_hand",
-     {{0, 0, 0, 0, 0, 0, 0}, {0.08, -1.0, 1.19, 0.0, -0.67, 1.03, 0.5},
+    {"baxter",
+     "base",
+     "right_hand",
+     {{0, 0, 0, 0, 0, 0, 0},
+      {0.08, -1.0, 1.19, 0.0, -0.67, 1.03, 0.5},
       {0.08, -1.0, 1.19, 1.94, -0.67, 0.0, 0.5}}},
     {"baxter", "base", "left_hand", {{0, 0, 0, 0, 0, 0, 0}}},
-    {"panda", "panda_link0", "panda_link8",
-     {{0, 0, 0, 0, 0, 0, 0},                  // upright: J1, J3 and J5 on one vertical line
+    {"panda",
+     "panda_link0",
+     "panda_link8",
+     {{0, 0, 0, 0, 0, 0, 0},                    // upright: J1, J3 and J5 on one vertical line
       {0.3, 0.0, -0.5, 0.0, 0.7, 1.2, -0.4}}},  // q2 = q4 = 0 keeps J1, J3, J5 coaxial
 };
 
@@ -81,7 +88,8 @@ TEST(ChainTest, JacobianEqualsFiniteDifferencesAtSingularConfigurations) {
       ForwardKinematics(loaded.chain, q, data);
       ComputeJacobian(loaded.chain, data);
       const Eigen::JacobiSVD<Eigen::MatrixXd> svd(data.J_BT_B);
-      if (std::string(c.robot) != "baxter") {  // Baxter's joint offsets keep these merely near-singular
+      if (std::string(c.robot) !=
+          "baxter") {  // Baxter's joint offsets keep these merely near-singular
         EXPECT_LT(svd.singularValues().minCoeff(), 1e-9) << c.robot << " q = " << q.transpose();
       }
     }

@@ -38,8 +38,9 @@ std::vector<Eigen::Isometry3d> DhFrames(const Eigen::VectorXd& q) {
   std::vector<Eigen::Isometry3d> frames;
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   for (int i = 0; i < kDof; ++i) {
-    T = T * Eigen::AngleAxisd(kAlpha[i], Eigen::Vector3d::UnitX()) * Eigen::Translation3d(kA[i], 0, 0) *
-        Eigen::AngleAxisd(q[i], Eigen::Vector3d::UnitZ()) * Eigen::Translation3d(0, 0, kD[i]);
+    T = T * Eigen::AngleAxisd(kAlpha[i], Eigen::Vector3d::UnitX()) *
+        Eigen::Translation3d(kA[i], 0, 0) * Eigen::AngleAxisd(q[i], Eigen::Vector3d::UnitZ()) *
+        Eigen::Translation3d(0, 0, kD[i]);
     frames.push_back(T);
   }
   frames.push_back(T * Eigen::Translation3d(0, 0, kFlangeD));
@@ -51,11 +52,14 @@ double PoseError(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
                   Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle());
 }
 
-scenario::LoadedChain LoadPanda() { return scenario::LoadChain("panda", "panda_link0", "panda_link8"); }
+scenario::LoadedChain LoadPanda() {
+  return scenario::LoadChain("panda", "panda_link0", "panda_link8");
+}
 
 Eigen::VectorXd RandomConfigurationWithinLimits(std::mt19937_64& rng) {
   Eigen::VectorXd q(kDof);
-  for (int i = 0; i < kDof; ++i) q[i] = std::uniform_real_distribution<double>(kQMin[i], kQMax[i])(rng);
+  for (int i = 0; i < kDof; ++i)
+    q[i] = std::uniform_real_distribution<double>(kQMin[i], kQMax[i])(rng);
   return q;
 }
 
@@ -69,7 +73,8 @@ TEST(PandaModelTest, EveryLinkFrameEqualsTheModifiedDhProductOfFrankasTable) {
     const Eigen::VectorXd q = RandomConfigurationWithinLimits(rng);
     ForwardKinematics(panda.chain, q, data);
     const std::vector<Eigen::Isometry3d> dh = DhFrames(q);
-    for (int i = 0; i < kDof; ++i) worst_joint = std::max(worst_joint, PoseError(data.X_BJ[i], dh[i]));
+    for (int i = 0; i < kDof; ++i)
+      worst_joint = std::max(worst_joint, PoseError(data.X_BJ[i], dh[i]));
     worst_flange = std::max(worst_flange, PoseError(data.X_BT, dh[kDof]));
   }
   EXPECT_LE(worst_flange, kTolerance);
@@ -82,7 +87,8 @@ TEST(PandaModelTest, AtZeroTheArmStandsUpAndTheFlangePointsDownAtA7AndD1PlusD3Pl
   ForwardKinematics(panda.chain, Eigen::VectorXd::Zero(kDof), data);
   // x = a7 = 0.088; z = 0.333 + 0.316 + 0.384 − 0.107 = 0.926; z_flange = −z_base.
   EXPECT_LE((data.X_BT.translation() - Eigen::Vector3d(0.088, 0.0, 0.926)).norm(), kTolerance);
-  EXPECT_LE((data.X_BT.linear() - Eigen::Vector3d(1, -1, -1).asDiagonal().toDenseMatrix()).norm(), kTolerance);
+  EXPECT_LE((data.X_BT.linear() - Eigen::Vector3d(1, -1, -1).asDiagonal().toDenseMatrix()).norm(),
+            kTolerance);
 }
 
 TEST(PandaModelTest, LimitsAreFrankasPublishedValues) {
@@ -105,7 +111,7 @@ TEST(PandaModelTest, LimitsAreFrankasPublishedValues) {
 
 // Mass properties of one solid primitive of unit density, in the link frame.
 struct MassProperties {
-  double mass = 0.0;                             // [kg]
+  double mass = 0.0;                                 // [kg]
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();  // Σ m c [kg·m]
   Eigen::Matrix3d I_L = Eigen::Matrix3d::Zero();     // about the link origin [kg·m²]
   void Add(const Shape& shape) {
@@ -131,7 +137,8 @@ struct MassProperties {
   }
 };
 
-TEST(PandaModelTest, InertialsAreTheCollisionPrimitivesAtOneDensityWithTheMovingLinksWeighingTheArm) {
+TEST(PandaModelTest,
+     InertialsAreTheCollisionPrimitivesAtOneDensityWithTheMovingLinksWeighingTheArm) {
   const RobotModel panda = urdf::LoadUrdf(scenario::ResolveUrdfPath("panda"));
   std::vector<MassProperties> links(panda.links().size());
   double moving_volume = 0.0, moving_mass = 0.0;
@@ -154,8 +161,9 @@ TEST(PandaModelTest, InertialsAreTheCollisionPrimitivesAtOneDensityWithTheMoving
     // the URDF tensor, moved from its centre of mass to the link origin
     const Eigen::Matrix3d R = link.inertial->X_LC.linear();
     const Eigen::Vector3d p = link.inertial->X_LC.translation();
-    const Eigen::Matrix3d I_L = R * link.inertial->I_C * R.transpose() +
-                                link.inertial->mass * (p.squaredNorm() * Eigen::Matrix3d::Identity() - p * p.transpose());
+    const Eigen::Matrix3d I_L =
+        R * link.inertial->I_C * R.transpose() +
+        link.inertial->mass * (p.squaredNorm() * Eigen::Matrix3d::Identity() - p * p.transpose());
     EXPECT_NEAR(link.inertial->mass, mass, 1e-8 * mass) << link.name;
     EXPECT_LE((p - c).norm(), 1e-9) << link.name;
     EXPECT_LE((I_L - density * links[k].I_L).norm(), 1e-8 * I_L.norm()) << link.name;
@@ -175,19 +183,23 @@ struct JointLoads {
 JointLoads ComputeJointLoads(const RobotModel& robot, const std::vector<double>& q) {
   const std::vector<Eigen::Isometry3d> X_RL = ComputeLinkPoses(robot, q);
   const Eigen::Vector3d g(0, 0, -9.81);
-  JointLoads loads{std::vector<double>(robot.joints().size(), 0.0), std::vector<double>(robot.joints().size(), 0.0)};
+  JointLoads loads{std::vector<double>(robot.joints().size(), 0.0),
+                   std::vector<double>(robot.joints().size(), 0.0)};
   for (size_t k = 0; k < robot.links().size(); ++k) {
     const Link& link = robot.links()[k];
     if (!link.inertial) continue;
     const Eigen::Isometry3d X_RC = X_RL[k] * link.inertial->X_LC;
     const Eigen::Matrix3d I_R = X_RC.linear() * link.inertial->I_C * X_RC.linear().transpose();
-    for (int j = link.parent_joint; j >= 0; j = robot.links()[robot.joints()[j].parent_link].parent_joint) {
+    for (int j = link.parent_joint; j >= 0;
+         j = robot.links()[robot.joints()[j].parent_link].parent_joint) {
       const Joint& joint = robot.joints()[j];
       if (joint.type == JointType::kFixed) continue;
       const Eigen::Isometry3d& X_RJ = X_RL[joint.child_link];  // a link's frame is its joint's
-      const Eigen::Vector3d axis = X_RJ.linear() * joint.axis, arm = X_RC.translation() - X_RJ.translation();
+      const Eigen::Vector3d axis = X_RJ.linear() * joint.axis,
+                            arm = X_RC.translation() - X_RJ.translation();
       loads.gravity[j] += axis.dot(arm.cross(link.inertial->mass * g));
-      loads.inertia[j] += axis.dot(I_R * axis) + link.inertial->mass * axis.cross(arm).squaredNorm();
+      loads.inertia[j] +=
+          axis.dot(I_R * axis) + link.inertial->mass * axis.cross(arm).squaredNorm();
     }
   }
   return loads;
@@ -214,7 +226,8 @@ TEST(PandaModelTest, MotorsHoldTheArmAndReachTheAccelerationLimitsAgainstGravity
   }
   for (int i = 0; i < kDof; ++i) {
     std::cout << "panda_joint" << i + 1 << ": largest gravity torque " << gravity[i]
-              << " N m, with the acceleration limit " << needed[i] << " N m, effort " << kTorque[i] << " N m\n";
+              << " N m, with the acceleration limit " << needed[i] << " N m, effort " << kTorque[i]
+              << " N m\n";
     EXPECT_LT(needed[i], panda.joints()[joint[i]].effort) << "panda_joint" << i + 1;
   }
   EXPECT_GT(gravity[1], 30.0);  // the shoulder does carry the arm

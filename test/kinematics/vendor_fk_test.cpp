@@ -63,8 +63,8 @@ TEST(VendorFkTest, Ur10EqualsDhModel) {
   RecordProperty("max_position_error_m", std::to_string(difference.position));
 }
 
-void ExpectSameFk(const std::string& vendor_urdf, const std::string& robot,
-                  const std::string& base, const std::string& tip) {
+void ExpectSameFk(const std::string& vendor_urdf, const std::string& robot, const std::string& base,
+                  const std::string& tip) {
   const scenario::LoadedChain ours = scenario::LoadChain(robot, base, tip);
   const RobotModel vendor_model = urdf::LoadUrdf(vendor_urdf);
   const ChainModel vendor = MakeChain(vendor_model, base, tip);

@@ -94,11 +94,31 @@ TEST(MetricsJsonTest, WritesNestedObjectsAndReadsBackWhatItWrote) {
   // metrics.json's order: the chain's identity and limits, then the table's order
   std::vector<std::string> keys;
   for (const auto& [key, value] : arm.items()) keys.push_back(key);
-  const std::vector<std::string> expected = {
-      "controller", "mode", "variant", "dt", "joints", "q_min", "q_max", "dq_max", "ddq_max", "converged",
-      "convergence_time_s", "settling_time_s", "final_position_error_m", "final_orientation_error_rad", "violations",
-      "max_violation", "peak_ratio", "lp", "invalid_input_steps", "velocity_fallback_steps", "path", "jerk_rms",
-      "joint_centring", "final_q", "controller_time_us"};
+  const std::vector<std::string> expected = {"controller",
+                                             "mode",
+                                             "variant",
+                                             "dt",
+                                             "joints",
+                                             "q_min",
+                                             "q_max",
+                                             "dq_max",
+                                             "ddq_max",
+                                             "converged",
+                                             "convergence_time_s",
+                                             "settling_time_s",
+                                             "final_position_error_m",
+                                             "final_orientation_error_rad",
+                                             "violations",
+                                             "max_violation",
+                                             "peak_ratio",
+                                             "lp",
+                                             "invalid_input_steps",
+                                             "velocity_fallback_steps",
+                                             "path",
+                                             "jerk_rms",
+                                             "joint_centring",
+                                             "final_q",
+                                             "controller_time_us"};
   EXPECT_EQ(keys, expected);
 
   const RunMetrics back = ParseMetricsJson(text, kFile);
@@ -114,53 +134,70 @@ TEST(MetricsJsonTest, AWrongTypeNamesTheFileAndTheFieldPath) {
   Json json = Json::parse(MetricsJson(SampleRun()));
   json["chains"]["arm"]["violations"]["commanded"]["position"] = "x";
   EXPECT_NE(ErrorOf([&] { ParseMetricsJson(json.dump(), kFile); })
-                .find("out/run1/metrics.json: chains.arm.violations.commanded.position: expected an integer, got \"x\""),
+                .find("out/run1/metrics.json: chains.arm.violations.commanded.position: expected "
+                      "an integer, got \"x\""),
             std::string::npos);
   json = Json::parse(MetricsJson(SampleRun()));
   json["chains"]["arm"]["joints"][1] = 3;
-  EXPECT_NE(ErrorOf([&] { ParseMetricsJson(json.dump(), kFile); })
-                .find("out/run1/metrics.json: chains.arm.joints[1]: expected a string, got 3"),
+  EXPECT_NE(ErrorOf([&] {
+              ParseMetricsJson(json.dump(), kFile);
+            }).find("out/run1/metrics.json: chains.arm.joints[1]: expected a string, got 3"),
             std::string::npos);
   json = Json::parse(MetricsJson(SampleRun()));
   json["chains"]["arm"]["lp"]["solves"] = 2.5;
-  EXPECT_NE(ErrorOf([&] { ParseMetricsJson(json.dump(), kFile); }).find("chains.arm.lp.solves: expected an integer, got 2.5"),
+  EXPECT_NE(ErrorOf([&] {
+              ParseMetricsJson(json.dump(), kFile);
+            }).find("chains.arm.lp.solves: expected an integer, got 2.5"),
             std::string::npos);
   json = Json::parse(MetricsJson(SampleRun()));
   json["seed"] = -1;
-  EXPECT_NE(ErrorOf([&] { ParseMetricsJson(json.dump(), kFile); }).find(": seed: expected an integer in [0, 4294967295], got -1"),
+  EXPECT_NE(ErrorOf([&] {
+              ParseMetricsJson(json.dump(), kFile);
+            }).find(": seed: expected an integer in [0, 4294967295], got -1"),
             std::string::npos);
   json = Json::parse(MetricsJson(SampleRun()));
   json["chains"]["arm"]["q_max"].erase(0);
-  EXPECT_NE(ErrorOf([&] { ParseMetricsJson(json.dump(), kFile); })
-                .find("out/run1/metrics.json: chains.arm.q_max: expected 2 values, one per joint, got 1"),
-            std::string::npos);
+  EXPECT_NE(
+      ErrorOf([&] {
+        ParseMetricsJson(json.dump(), kFile);
+      }).find("out/run1/metrics.json: chains.arm.q_max: expected 2 values, one per joint, got 1"),
+      std::string::npos);
 }
 
 TEST(MetricsJsonTest, AMissingKeyNamesTheFileAndTheFieldPath) {
   Json json = Json::parse(MetricsJson(SampleRun()));
   json["chains"]["arm"]["path"].erase("max_deviation_m");
-  EXPECT_NE(ErrorOf([&] { ParseMetricsJson(json.dump(), kFile); })
-                .find("out/run1/metrics.json: chains.arm.path.max_deviation_m: missing"),
+  EXPECT_NE(ErrorOf([&] {
+              ParseMetricsJson(json.dump(), kFile);
+            }).find("out/run1/metrics.json: chains.arm.path.max_deviation_m: missing"),
             std::string::npos);
   json = Json::parse(MetricsJson(SampleRun()));
   json.erase("run");
-  EXPECT_NE(ErrorOf([&] { ParseMetricsJson(json.dump(), kFile); }).find("out/run1/metrics.json: run: missing"),
+  EXPECT_NE(ErrorOf([&] {
+              ParseMetricsJson(json.dump(), kFile);
+            }).find("out/run1/metrics.json: run: missing"),
             std::string::npos);
   json = Json::parse(MetricsJson(SampleRun()));
   json["chains"]["arm"]["violations"] = 0;
-  EXPECT_NE(ErrorOf([&] { ParseMetricsJson(json.dump(), kFile); })
-                .find("out/run1/metrics.json: chains.arm.violations: expected an object, got 0"),
+  EXPECT_NE(ErrorOf([&] {
+              ParseMetricsJson(json.dump(), kFile);
+            }).find("out/run1/metrics.json: chains.arm.violations: expected an object, got 0"),
             std::string::npos);
 }
 
 TEST(MetricsJsonTest, NestingDeeperThan64LevelsIsRejectedBeforeParsing) {
-  const std::string deep = R"({"chains": {"arm": {"final_q": )" + std::string(200000, '[') + std::string(200000, ']') + "}}}";
+  const std::string deep = R"({"chains": {"arm": {"final_q": )" + std::string(200000, '[') +
+                           std::string(200000, ']') + "}}}";
   const std::string message = ErrorOf([&] { ParseMetricsJson(deep, kFile); });
-  EXPECT_NE(message.find("out/run1/metrics.json:1: chains.arm.final_q[0][0]"), std::string::npos) << message.substr(0, 300);
-  EXPECT_NE(message.find("JSON nested deeper than 64 levels"), std::string::npos) << message.substr(0, 300);
+  EXPECT_NE(message.find("out/run1/metrics.json:1: chains.arm.final_q[0][0]"), std::string::npos)
+      << message.substr(0, 300);
+  EXPECT_NE(message.find("JSON nested deeper than 64 levels"), std::string::npos)
+      << message.substr(0, 300);
   // 64 levels are fine as far as depth goes (the schema then rejects the content)
   const std::string ok = std::string(64, '[') + std::string(64, ']');
-  EXPECT_NE(ErrorOf([&] { ParseMetricsJson(ok, kFile); }).find("out/run1/metrics.json: expected an object, got an array"),
+  EXPECT_NE(ErrorOf([&] {
+              ParseMetricsJson(ok, kFile);
+            }).find("out/run1/metrics.json: expected an object, got an array"),
             std::string::npos);
   // brackets inside strings do not count
   Json json = Json::parse(MetricsJson(SampleRun()));
@@ -178,7 +215,9 @@ TEST(MetricsJsonTest, MalformedJsonNamesTheFileAndTheLine) {
   size_t expected_line = 1;
   for (size_t i = 0; i < text.find("\"converged\": tru"); ++i) expected_line += text[i] == '\n';
   EXPECT_EQ(line, expected_line) << message;
-  EXPECT_NE(ErrorOf([&] { ReadMetricsJson("/no/such/run/metrics.json"); }).find("/no/such/run/metrics.json: cannot open"),
+  EXPECT_NE(ErrorOf([&] {
+              ReadMetricsJson("/no/such/run/metrics.json");
+            }).find("/no/such/run/metrics.json: cannot open"),
             std::string::npos);
 }
 

@@ -33,26 +33,32 @@ namespace {
 
 namespace fs = std::filesystem;
 using kinematics::JointType;
-using urdf::LoadUrdf;
 using kinematics::RobotModel;
+using urdf::LoadUrdf;
 
 const Colour kWhite{1.0, 1.0, 1.0, 1.0};
 
 std::string BuiltInUr10() { return test::SourceDir() + "/robots/ur10/ur10.urdf"; }
 std::string ReferencePath() { return test::SourceDir() + "/test/render/reference/ur10_bent.png"; }
-std::string TempPath(const std::string& name) { return testing::TempDir() + "/lc3sim_render_" + name; }
+std::string TempPath(const std::string& name) {
+  return testing::TempDir() + "/lc3sim_render_" + name;
+}
 
 // Sets (or unsets, for nullopt) an environment variable for the lifetime of the guard.
 class ScopedEnv {
  public:
   ScopedEnv(const char* name, std::optional<std::string> value) : name_(name) {
     if (const char* old = std::getenv(name)) old_ = old;
-    if (value) setenv(name, value->c_str(), 1);
-    else unsetenv(name);
+    if (value)
+      setenv(name, value->c_str(), 1);
+    else
+      unsetenv(name);
   }
   ~ScopedEnv() {
-    if (old_) setenv(name_.c_str(), old_->c_str(), 1);
-    else unsetenv(name_.c_str());
+    if (old_)
+      setenv(name_.c_str(), old_->c_str(), 1);
+    else
+      unsetenv(name_.c_str());
   }
 
  private:
@@ -227,10 +233,12 @@ TEST(MeshLibraryTest, ResolvesPackageUrisInSearchOrder) {
   WriteTextFile(root / "second/pkg/meshes/only_second.stl", kTetrahedronStl);
   const std::string uri = "package://pkg/meshes/part.stl";
   {
-    ScopedEnv lc3sim("LC3SIM_PACKAGE_PATH", (root / "missing").string() + ":" + (root / "first").string());
+    ScopedEnv lc3sim("LC3SIM_PACKAGE_PATH",
+                     (root / "missing").string() + ":" + (root / "first").string());
     ScopedEnv ros("ROS_PACKAGE_PATH", (root / "second").string());
     ScopedEnv ament("AMENT_PREFIX_PATH", (root / "ament").string());
-    EXPECT_EQ(ResolveMeshUri(uri, "/any/robot.urdf"), (root / "first/pkg/meshes/part.stl").string());
+    EXPECT_EQ(ResolveMeshUri(uri, "/any/robot.urdf"),
+              (root / "first/pkg/meshes/part.stl").string());
     EXPECT_EQ(ResolveMeshUri("package://pkg/meshes/only_second.stl", "/any/robot.urdf"),
               (root / "second/pkg/meshes/only_second.stl").string());
     EXPECT_EQ(ResolveMeshUri("package://pkg/meshes/nowhere.stl", "/any/robot.urdf"), std::nullopt);
@@ -244,7 +252,8 @@ TEST(MeshLibraryTest, ResolvesPackageUrisInSearchOrder) {
               (root / "ament/share/pkg/meshes/part.stl").string());
   }
   const std::string urdf = (root / "first/pkg/urdf/robot.urdf").string();
-  EXPECT_EQ(ResolveMeshUri("../meshes/part.stl", urdf), (root / "first/pkg/meshes/part.stl").string());
+  EXPECT_EQ(ResolveMeshUri("../meshes/part.stl", urdf),
+            (root / "first/pkg/meshes/part.stl").string());
   EXPECT_EQ(ResolveMeshUri("file://" + (root / "second/pkg/meshes/part.stl").string(), urdf),
             (root / "second/pkg/meshes/part.stl").string());
   EXPECT_EQ(ResolveMeshUri("http://example.com/part.stl", urdf), std::nullopt);
@@ -258,8 +267,8 @@ TEST(MeshLibraryTest, ColladaKeepsItsZUpAxesAndAppliesItsUnit) {
   const auto mesh = library.Load(path.string(), &error);
   ASSERT_NE(mesh, nullptr) << error;
   EXPECT_EQ(mesh->triangle_count, 1);
-  EXPECT_NEAR(mesh->bounds.max().x(), 0.1, 1e-6);   // 100 mm
-  EXPECT_NEAR(mesh->bounds.max().z(), 0.2, 1e-6);   // 200 mm, still along z
+  EXPECT_NEAR(mesh->bounds.max().x(), 0.1, 1e-6);  // 100 mm
+  EXPECT_NEAR(mesh->bounds.max().z(), 0.2, 1e-6);  // 200 mm, still along z
   EXPECT_NEAR(mesh->bounds.max().y(), 0.0, 1e-6);
   EXPECT_NEAR(mesh->bounds.min().y(), 0.0, 1e-6);
 }
@@ -357,8 +366,9 @@ TEST(RendererTest, MatchesTheReferenceImage) {
   const RobotModel robot = LoadUrdf(BuiltInUr10());
   const Eigen::Isometry3d X_WR = Eigen::Isometry3d::Identity();
   Scene scene;
-  AddGhostTrail(scene, robot, X_WR, {PoseOf(robot, {0, -1.57, 0, -1.57, 0, 0}),
-                                     PoseOf(robot, {0.2, -1.3, 0.75, -1.4, -0.75, 0.15})});
+  AddGhostTrail(scene, robot, X_WR,
+                {PoseOf(robot, {0, -1.57, 0, -1.57, 0, 0}),
+                 PoseOf(robot, {0.2, -1.3, 0.75, -1.4, -0.75, 0.15})});
   scene.robots.push_back(DrawRobot(robot, X_WR, PoseOf(robot, kBent)));
   FrameAxes target;
   target.X_WF.translation() = Eigen::Vector3d(0.75, 0.35, 0.55);
@@ -451,7 +461,8 @@ TEST(VendorMeshTest, WithoutPackagePathUr10DrawsCollisionGeometryAndSaysSoOnce) 
   ASSERT_EQ(notices.size(), 1u);
   const std::string& notice = notices[0];
   EXPECT_EQ(printed, notice + "\n");
-  EXPECT_EQ(notice.rfind("lc3sim: note: 7 visual meshes of robot 'ur10' could not be resolved", 0), 0u)
+  EXPECT_EQ(notice.rfind("lc3sim: note: 7 visual meshes of robot 'ur10' could not be resolved", 0),
+            0u)
       << notice;
   EXPECT_NE(notice.find("package://ur_description/meshes/ur10/visual/"), std::string::npos);
   // The collision meshes are package:// URIs too, so the notice says sticks instead.
@@ -468,8 +479,8 @@ TEST(ComposeTest, SideBySidePanelsAreBothNonEmpty) {
   const RobotModel robot = LoadUrdf(BuiltInUr10());
   Renderer renderer(320, 240);
   std::vector<Panel> panels;
-  panels.push_back({renderer.Render(RobotOnly(robot, PoseOf(robot, kBent)), TestCamera()),
-                    "LC³   t = 0.10 s"});
+  panels.push_back(
+      {renderer.Render(RobotOnly(robot, PoseOf(robot, kBent)), TestCamera()), "LC³   t = 0.10 s"});
   panels.push_back({renderer.Render(RobotOnly(robot, PoseOf(robot, kReaching)), TestCamera()),
                     "DLS   t = 0.10 s"});
   CompositionLayout layout;
@@ -511,10 +522,10 @@ LinePlot JointPlot(const std::string& title, const std::string& y_label, double 
 }
 
 TEST(PlotTest, PlotGridHasAxesTextAndLines) {
-  const std::vector<LinePlot> panels = {
-      JointPlot("(a) DLS: q_{a}", "q_{a} [rad]", 1.0), JointPlot("(b) LC³: q_{a}", "q_{a} [rad]", 1.0),
-      JointPlot("(c) DLS: q̇_{u}", "q̇_{u} [rad/s]", 3.0),
-      JointPlot("(d) LC³: q̇_{u}", "q̇_{u} [rad/s]", 1.5)};
+  const std::vector<LinePlot> panels = {JointPlot("(a) DLS: q_{a}", "q_{a} [rad]", 1.0),
+                                        JointPlot("(b) LC³: q_{a}", "q_{a} [rad]", 1.0),
+                                        JointPlot("(c) DLS: q̇_{u}", "q̇_{u} [rad/s]", 3.0),
+                                        JointPlot("(d) LC³: q̇_{u}", "q̇_{u} [rad/s]", 1.5)};
   const Image image = RenderPlotGrid(2, 2, panels, 1600, 1000, "UR10: servo to a point");
   WritePng(TempPath("plot_grid.png"), image);
   EXPECT_EQ(image.width, 1600);
@@ -551,7 +562,8 @@ TEST(PlotTest, BarChartHasBarsAndValueLabels) {
   EXPECT_GT(DarkFraction(image), 0.002);
   EXPECT_GT(FractionOfPixelsDifferentFrom(image, kWhite), 0.10);  // the bars
 
-  const Image shorthand = RenderBarChart("t", {"UR10"}, {{"DLS-LU", {1.0}, std::nullopt, {}}}, "ratio");
+  const Image shorthand =
+      RenderBarChart("t", {"UR10"}, {{"DLS-LU", {1.0}, std::nullopt, {}}}, "ratio");
   EXPECT_EQ(shorthand.width, 1200);
   chart.series[1].values.pop_back();
   EXPECT_THROW(RenderBarChart(chart), std::invalid_argument);

@@ -20,7 +20,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path Fresh(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("lc3sim_report_test_" + name + "_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("lc3sim_report_test_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -28,8 +29,9 @@ fs::path Fresh(const std::string& name) {
 
 // A run's metrics as lc3sim computes them, one chain, with the fields the statistics read.
 metrics::RunMetrics MakeRun(const std::string& scenario, const std::string& variant, bool converged,
-                               double convergence_time, double deviation, long long actual_position_steps,
-                               double overshoot, long long infeasible) {
+                            double convergence_time, double deviation,
+                            long long actual_position_steps, double overshoot,
+                            long long infeasible) {
   metrics::ChainMetrics chain;
   chain.chain = "arm";
   chain.controller = variant == "dls" ? "dls" : "lc3";
@@ -54,7 +56,8 @@ metrics::RunMetrics MakeRun(const std::string& scenario, const std::string& vari
 TEST(StatisticsTest, GroupsByScenarioAndVariantAndSummarisesDistributions) {
   std::vector<metrics::RunMetrics> runs;
   for (int i = 0; i < 5; ++i) {
-    runs.push_back(MakeRun("s", "lc3_paper", i < 4, 1.0 + i, 0.01 * (i + 1), i == 0 ? 7 : 0, i == 0 ? 0.002 : 0.0, i == 0 ? 3 : 0));
+    runs.push_back(MakeRun("s", "lc3_paper", i < 4, 1.0 + i, 0.01 * (i + 1), i == 0 ? 7 : 0,
+                           i == 0 ? 0.002 : 0.0, i == 0 ? 3 : 0));
     runs.push_back(MakeRun("s", "dls", true, 0.5, 0.001, 0, 0.0, 0));
   }
   runs.push_back(MakeRun("other", "dls", false, 0.0, 0.5, 0, 0.0, 0));
@@ -63,9 +66,9 @@ TEST(StatisticsTest, GroupsByScenarioAndVariantAndSummarisesDistributions) {
   const GroupStatistics& paper = FindGroup(groups, "s", "lc3_paper");
   EXPECT_EQ(paper.chains, 5u);
   EXPECT_EQ(paper.converged_chains, 4u);
-  EXPECT_EQ(paper.convergence_time_s.count, 4u);            // 1, 2, 3, 4 s
+  EXPECT_EQ(paper.convergence_time_s.count, 4u);  // 1, 2, 3, 4 s
   EXPECT_DOUBLE_EQ(paper.convergence_time_s.median, 2.5);
-  EXPECT_DOUBLE_EQ(paper.convergence_time_s.p90, 3.7);      // linear between order statistics
+  EXPECT_DOUBLE_EQ(paper.convergence_time_s.p90, 3.7);        // linear between order statistics
   EXPECT_DOUBLE_EQ(paper.path_max_deviation_m.median, 0.03);  // over all five chains
   EXPECT_DOUBLE_EQ(paper.path_max_deviation_m.max, 0.05);
   EXPECT_EQ(paper.actual_position_chains, 1u);
@@ -85,7 +88,9 @@ TEST(StatisticsTest, GroupsByScenarioAndVariantAndSummarisesDistributions) {
   int rows = 0;
   while (std::getline(csv, row)) {
     ++rows;
-    EXPECT_EQ(std::count(row.begin(), row.end(), ','), std::count(header.begin(), header.end(), ',')) << row;
+    EXPECT_EQ(std::count(row.begin(), row.end(), ','),
+              std::count(header.begin(), header.end(), ','))
+        << row;
   }
   EXPECT_EQ(rows, 3);
 }
@@ -94,9 +99,11 @@ TEST(ReportCommandTest, AnUnwritableOutputFolderFailsBeforeAnythingRuns) {
   // Run from the repository root, where the report finds scenarios/ and render/.
   const fs::path dir = Fresh("unwritable");
   std::ofstream(dir / "a_file") << "not a folder";
-  const auto result = test::RunLc3sim("report -o " + (dir / "a_file" / "report").string(), LC3SIM_SOURCE_DIR);
+  const auto result =
+      test::RunLc3sim("report -o " + (dir / "a_file" / "report").string(), LC3SIM_SOURCE_DIR);
   EXPECT_EQ(result.exit_code, 2) << result.output;
-  EXPECT_NE(result.output.find("output folder is not writable"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("output folder is not writable"), std::string::npos)
+      << result.output;
 }
 
 }  // namespace

@@ -27,7 +27,9 @@ std::string Read(const fs::path& path) {
   return text.str();
 }
 
-Json Metrics(const fs::path& out, const std::string& run) { return Json::parse(Read(out / run / "metrics.json")); }
+Json Metrics(const fs::path& out, const std::string& run) {
+  return Json::parse(Read(out / run / "metrics.json"));
+}
 
 // metrics.json without its wall-clock fields.
 std::string WithoutTiming(const std::string& text) {
@@ -41,7 +43,8 @@ fs::path Scenarios() { return fs::path(LC3SIM_SOURCE_DIR) / "scenarios"; }
 
 fs::path Fresh(const std::string& name) {
   // per process: ctest runs each test in its own process, in parallel
-  const fs::path dir = fs::path(testing::TempDir()) / ("lc3sim_batch_" + name + "_" + std::to_string(getpid()));
+  const fs::path dir =
+      fs::path(testing::TempDir()) / ("lc3sim_batch_" + name + "_" + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -72,7 +75,8 @@ TEST(BatchTest, TwoRunsGiveByteIdenticalTracesAndMetrics) {
   const fs::path dir = Fresh("determinism");
   const fs::path scenario = WriteScenario(dir, "short.yaml", kShort);
   for (const char* out : {"a", "b"}) {
-    const auto result = test::RunLc3sim("run " + scenario.string() + " -j 2 -o " + (dir / out).string());
+    const auto result =
+        test::RunLc3sim("run " + scenario.string() + " -j 2 -o " + (dir / out).string());
     ASSERT_EQ(result.exit_code, 0) << result.output;
   }
   int compared = 0;
@@ -81,14 +85,16 @@ TEST(BatchTest, TwoRunsGiveByteIdenticalTracesAndMetrics) {
     const std::string run = entry.path().filename().string();
     EXPECT_EQ(Read(dir / "a" / run / "trace.csv"), Read(dir / "b" / run / "trace.csv")) << run;
     EXPECT_EQ(WithoutTiming(Read(dir / "a" / run / "metrics.json")),
-              WithoutTiming(Read(dir / "b" / run / "metrics.json"))) << run;
+              WithoutTiming(Read(dir / "b" / run / "metrics.json")))
+        << run;
     ++compared;
   }
   EXPECT_EQ(compared, 6);
   EXPECT_EQ(Read(dir / "a" / "summary.csv"), Read(dir / "b" / "summary.csv"));
   // The trace has the SPEC §6 columns.
   const std::string header = Read(dir / "a" / "short-r000-dls" / "trace.csv").substr(0, 400);
-  for (const char* column : {"t,arm.q.shoulder_pan_joint", "arm.dq.wrist_3_joint", "arm.dq_cmd.elbow_joint"}) {
+  for (const char* column :
+       {"t,arm.q.shoulder_pan_joint", "arm.dq.wrist_3_joint", "arm.dq_cmd.elbow_joint"}) {
     EXPECT_NE(header.find(column), std::string::npos) << column;
   }
 }
@@ -96,11 +102,13 @@ TEST(BatchTest, TwoRunsGiveByteIdenticalTracesAndMetrics) {
 TEST(BatchTest, ThreeShardsMergedEqualOneUnshardedRun) {
   const fs::path dir = Fresh("shards");
   const fs::path scenario = WriteScenario(dir, "short.yaml", kShort);
-  ASSERT_EQ(test::RunLc3sim("run " + scenario.string() + " -o " + (dir / "whole").string()).exit_code, 0);
+  ASSERT_EQ(
+      test::RunLc3sim("run " + scenario.string() + " -o " + (dir / "whole").string()).exit_code, 0);
   std::string shards;
   for (int i = 0; i < 3; ++i) {
     const fs::path out = dir / ("shard" + std::to_string(i));
-    const auto result = test::RunLc3sim("run " + scenario.string() + " --shard " + std::to_string(i) + "/3 -o " + out.string());
+    const auto result = test::RunLc3sim("run " + scenario.string() + " --shard " +
+                                        std::to_string(i) + "/3 -o " + out.string());
     ASSERT_EQ(result.exit_code, 0) << result.output;
     shards += " " + out.string();
   }
@@ -108,26 +116,39 @@ TEST(BatchTest, ThreeShardsMergedEqualOneUnshardedRun) {
   ASSERT_EQ(merged.exit_code, 0) << merged.output;
   EXPECT_EQ(Read(dir / "merged" / "summary.csv"), Read(dir / "whole" / "summary.csv"));
   EXPECT_EQ(Read(dir / "merged" / "summary.md"), Read(dir / "whole" / "summary.md"));
-  EXPECT_EQ(Read(dir / "merged" / "short-r002-dls" / "trace.csv"), Read(dir / "whole" / "short-r002-dls" / "trace.csv"));
-  EXPECT_EQ(test::RunLc3sim("run " + scenario.string() + " --shard 3/3 -o " + (dir / "x").string()).exit_code, 2);
+  EXPECT_EQ(Read(dir / "merged" / "short-r002-dls" / "trace.csv"),
+            Read(dir / "whole" / "short-r002-dls" / "trace.csv"));
+  EXPECT_EQ(test::RunLc3sim("run " + scenario.string() + " --shard 3/3 -o " + (dir / "x").string())
+                .exit_code,
+            2);
 }
 
 TEST(BatchTest, CheckPassesOnItsBaselineAndFailsWithExitThreeWhenAMetricMoves) {
   const fs::path dir = Fresh("check");
   const fs::path scenario = WriteScenario(dir, "short.yaml", kShort);
   const fs::path baseline = dir / "baseline.json";
-  ASSERT_EQ(test::RunLc3sim("run " + scenario.string() + " -o " + (dir / "base").string()).exit_code, 0);
-  ASSERT_EQ(test::RunLc3sim("check " + (dir / "base").string() + " --baseline " + baseline.string() + " --update").exit_code, 0);
-  const auto same = test::RunLc3sim("check " + (dir / "base").string() + " --baseline " + baseline.string());
+  ASSERT_EQ(
+      test::RunLc3sim("run " + scenario.string() + " -o " + (dir / "base").string()).exit_code, 0);
+  ASSERT_EQ(test::RunLc3sim("check " + (dir / "base").string() + " --baseline " +
+                            baseline.string() + " --update")
+                .exit_code,
+            0);
+  const auto same =
+      test::RunLc3sim("check " + (dir / "base").string() + " --baseline " + baseline.string());
   EXPECT_EQ(same.exit_code, 0) << same.output;
   // Perturb the scenario: a different target moves convergence and path metrics.
   std::string perturbed = kShort;
   perturbed.replace(perturbed.find("[0.1, 0.05, 0.0]"), 16, "[0.2, 0.05, 0.0]");
   const fs::path moved_scenario = WriteScenario(dir / "moved", "short.yaml", perturbed);
-  ASSERT_EQ(test::RunLc3sim("run " + moved_scenario.string() + " -o " + (dir / "moved_out").string()).exit_code, 0);
-  const auto moved = test::RunLc3sim("check " + (dir / "moved_out").string() + " --baseline " + baseline.string());
+  ASSERT_EQ(
+      test::RunLc3sim("run " + moved_scenario.string() + " -o " + (dir / "moved_out").string())
+          .exit_code,
+      0);
+  const auto moved =
+      test::RunLc3sim("check " + (dir / "moved_out").string() + " --baseline " + baseline.string());
   EXPECT_EQ(moved.exit_code, 3) << moved.output;
-  EXPECT_NE(moved.output.find("moved: short-r000-dls/arm/path.length_m"), std::string::npos) << moved.output;
+  EXPECT_NE(moved.output.find("moved: short-r000-dls/arm/path.length_m"), std::string::npos)
+      << moved.output;
   EXPECT_NE(moved.output.find("REGRESSION"), std::string::npos);
 }
 
@@ -136,12 +157,16 @@ TEST(BatchTest, ARunThatFailsAtRunTimeDoesNotStopTheOthers) {
   const fs::path good = WriteScenario(dir, "good.yaml", kShort);
   std::string failing = kShort;
   failing.replace(failing.find("name: short"), 11, "name: unstable");
-  failing.replace(failing.find("sim: {duration: 0.3}"), 20, "sim: {duration: 0.3, abort_joint_speed: 0.01}");
+  failing.replace(failing.find("sim: {duration: 0.3}"), 20,
+                  "sim: {duration: 0.3, abort_joint_speed: 0.01}");
   const fs::path bad = WriteScenario(dir, "bad.yaml", failing);
   const fs::path out = dir / "out";
-  const auto result = test::RunLc3sim("run " + good.string() + " " + bad.string() + " -o " + out.string());
+  const auto result =
+      test::RunLc3sim("run " + good.string() + " " + bad.string() + " -o " + out.string());
   EXPECT_EQ(result.exit_code, 1) << result.output;
-  EXPECT_NE(result.output.find("run unstable-r000-dls failed: simulation unstable"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("run unstable-r000-dls failed: simulation unstable"),
+            std::string::npos)
+      << result.output;
   EXPECT_FALSE(Metrics(out, "short-r001-lc3_robust")["failed"].get<bool>());
   EXPECT_TRUE(Metrics(out, "unstable-r001-lc3_robust")["failed"].get<bool>());
   EXPECT_NE(Read(out / "summary.csv").find("failed"), std::string::npos);
@@ -151,9 +176,11 @@ TEST(BatchTest, UnwritableOutputFolderIsAClearErrorBeforeAnyRun) {
   const fs::path dir = Fresh("unwritable");
   const fs::path scenario = WriteScenario(dir, "short.yaml", kShort);
   std::ofstream(dir / "a_file") << "not a folder";
-  const auto result = test::RunLc3sim("run " + scenario.string() + " -o " + (dir / "a_file" / "out").string());
+  const auto result =
+      test::RunLc3sim("run " + scenario.string() + " -o " + (dir / "a_file" / "out").string());
   EXPECT_EQ(result.exit_code, 2) << result.output;
-  EXPECT_NE(result.output.find("output folder is not writable"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("output folder is not writable"), std::string::npos)
+      << result.output;
 }
 
 // A full disk, imitated by a file-size limit (write() then fails with EFBIG, as it fails
@@ -167,8 +194,9 @@ TEST(BatchTest, FullDiskFailsTheRunsWithTheReasonAndLeavesNoPartialFile) {
   const fs::path out = dir / "out";
   const fs::path log = dir / "log.txt";
   // 64 blocks (32 KiB in dash) holds a summary but not a 2 s trace.
-  const std::string command = "trap '' XFSZ; ulimit -f 64; " + std::string(LC3SIM_EXECUTABLE) + " run " +
-                              scenario.string() + " -o " + out.string() + " > " + log.string() + " 2>&1";
+  const std::string command = "trap '' XFSZ; ulimit -f 64; " + std::string(LC3SIM_EXECUTABLE) +
+                              " run " + scenario.string() + " -o " + out.string() + " > " +
+                              log.string() + " 2>&1";
   const int status = std::system(command.c_str());
   const std::string output = Read(log);
   ASSERT_TRUE(WIFEXITED(status)) << output;
@@ -192,8 +220,9 @@ TEST(BatchTest, InterruptKeepsFinishedRunsAndWritesTheirSummary) {
   longer.replace(longer.find("duration: 0.3"), 13, "duration: 5.0");
   const fs::path scenario = WriteScenario(dir, "long.yaml", longer);
   const fs::path out = dir / "out";
-  const std::string command = "timeout --preserve-status -s INT 3 " + std::string(LC3SIM_EXECUTABLE) + " run " +
-                              scenario.string() + " -j 1 -o " + out.string() + " > /dev/null 2>&1";
+  const std::string command = "timeout --preserve-status -s INT 3 " +
+                              std::string(LC3SIM_EXECUTABLE) + " run " + scenario.string() +
+                              " -j 1 -o " + out.string() + " > /dev/null 2>&1";
   const int status = std::system(command.c_str());
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 1);
@@ -232,11 +261,15 @@ TEST(BatchTest, NanMeasurementsAreCountedAndTheRunContinues) {
   const Json robust = Metrics(dir / "out", "short-r000-lc3_robust")["chains"]["arm"];
   EXPECT_EQ(robust["violations"]["commanded"]["acceleration"].get<int>(), 0);
   EXPECT_TRUE(robust["path"]["length_m"].is_number());
-  const fs::path unknown = WriteScenario(dir, "bad.yaml", std::string(kShort).replace(
-      std::string(kShort).find("sim: {duration: 0.3}"), 20, "sim: {faults: [{at: 0, duration: 1, joint: knee}]}"));
+  const fs::path unknown = WriteScenario(
+      dir, "bad.yaml",
+      std::string(kShort).replace(std::string(kShort).find("sim: {duration: 0.3}"), 20,
+                                  "sim: {faults: [{at: 0, duration: 1, joint: knee}]}"));
   const auto rejected = test::RunLc3sim("validate " + unknown.string());
   EXPECT_EQ(rejected.exit_code, 2);
-  EXPECT_NE(rejected.output.find(":2: sim.faults[0].joint: no robot has a joint 'knee'"), std::string::npos) << rejected.output;
+  EXPECT_NE(rejected.output.find(":2: sim.faults[0].joint: no robot has a joint 'knee'"),
+            std::string::npos)
+      << rejected.output;
 }
 
 // Golden runs of the paper's figures (SPEC §5) with their claims held by tolerance.
@@ -246,7 +279,8 @@ class PaperFigureTest : public ::testing::Test {
     out_ = new fs::path(Fresh("figures"));
     const auto result = test::RunLc3sim("run " + (Scenarios() / "ur10_point.yaml").string() + " " +
                                         (Scenarios() / "baxter_mirror.yaml").string() + " " +
-                                        (Scenarios() / "ur10_fast_start.yaml").string() + " -j 2 -o " + out_->string());
+                                        (Scenarios() / "ur10_fast_start.yaml").string() +
+                                        " -j 2 -o " + out_->string());
     ASSERT_EQ(result.exit_code, 0) << result.output;
   }
   static void TearDownTestSuite() { delete out_; }
@@ -257,21 +291,28 @@ class PaperFigureTest : public ::testing::Test {
   // default λ = 0.05), and all settle within 1.5× of DLS's time.
   void ExpectFigure(const std::string& scenario, const std::string& chain) {
     const Json dls = Metrics(*out_, scenario + "-dls")["chains"][chain];
-    EXPECT_GT(dls["peak_ratio"]["commanded"]["acceleration"].get<double>(), 10.0) << scenario << "/" << chain;
+    EXPECT_GT(dls["peak_ratio"]["commanded"]["acceleration"].get<double>(), 10.0)
+        << scenario << "/" << chain;
     const double dls_settling = dls["settling_time_s"].get<double>();
     for (const char* variant : {"lc3_robust", "lc3_paper"}) {
       const Json lc3 = Metrics(*out_, scenario + "-" + variant)["chains"][chain];
-      EXPECT_LE(lc3["peak_ratio"]["commanded"]["acceleration"].get<double>(), 1.0 + 1e-9) << variant;
+      EXPECT_LE(lc3["peak_ratio"]["commanded"]["acceleration"].get<double>(), 1.0 + 1e-9)
+          << variant;
       EXPECT_EQ(lc3["violations"]["commanded"]["acceleration"].get<int>(), 0) << variant;
-      EXPECT_LE(lc3["settling_time_s"].get<double>(), 1.5 * dls_settling) << scenario << "/" << chain << " " << variant;
+      EXPECT_LE(lc3["settling_time_s"].get<double>(), 1.5 * dls_settling)
+          << scenario << "/" << chain << " " << variant;
     }
     const Json robust = Metrics(*out_, scenario + "-lc3_robust")["chains"][chain];
     ASSERT_TRUE(robust["converged"].get<bool>()) << scenario << "/" << chain;
     EXPECT_LE(robust["final_position_error_m"].get<double>(), 1e-5) << scenario << "/" << chain;
-    EXPECT_LE(robust["final_orientation_error_rad"].get<double>(), 1e-5) << scenario << "/" << chain;
+    EXPECT_LE(robust["final_orientation_error_rad"].get<double>(), 1e-5)
+        << scenario << "/" << chain;
     for (const char* damped : {"dls", "lc3_paper"}) {
-      const double error = Metrics(*out_, scenario + "-" + damped)["chains"][chain]["final_position_error_m"].get<double>();
-      EXPECT_GT(error, 100 * robust["final_position_error_m"].get<double>()) << damped << ": the damped projector's offset";
+      const double error =
+          Metrics(*out_, scenario + "-" + damped)["chains"][chain]["final_position_error_m"]
+              .get<double>();
+      EXPECT_GT(error, 100 * robust["final_position_error_m"].get<double>())
+          << damped << ": the damped projector's offset";
     }
   }
   static fs::path* out_;
@@ -286,7 +327,8 @@ TEST_F(PaperFigureTest, BaxterMirrorReproducesFigure6ForBothArms) {
 }
 
 TEST_F(PaperFigureTest, RobustLc3NeverViolatesPositionOrAccelerationFromFastStarts) {
-  long robust_position = 0, robust_acceleration = 0, paper_position = 0, paper_acceleration = 0, runs = 0;
+  long robust_position = 0, robust_acceleration = 0, paper_position = 0, paper_acceleration = 0,
+       runs = 0;
   for (const auto& entry : fs::directory_iterator(*out_)) {
     const std::string run = entry.path().filename().string();
     if (run.rfind("ur10_fast_start-", 0) != 0) continue;
@@ -305,7 +347,8 @@ TEST_F(PaperFigureTest, RobustLc3NeverViolatesPositionOrAccelerationFromFastStar
   EXPECT_GE(runs, 50);
   EXPECT_EQ(robust_position, 0);
   EXPECT_EQ(robust_acceleration, 0);
-  EXPECT_GT(paper_position + paper_acceleration, 0) << "the paper's LP should show its weakness here";
+  EXPECT_GT(paper_position + paper_acceleration, 0)
+      << "the paper's LP should show its weakness here";
   RecordProperty("paper_actual_position_violations", static_cast<int>(paper_position));
   RecordProperty("paper_commanded_acceleration_violations", static_cast<int>(paper_acceleration));
 }

@@ -10,8 +10,8 @@
 namespace lc3sim::sim {
 namespace {
 
-using urdf::ParseUrdf;
 using kinematics::RobotModel;
+using urdf::ParseUrdf;
 
 // arm (1 kg at z = −0.5, diag(0.01, 0.02, 0.03)) with a tool welded at z = −1, turned
 // 90° about z (1 kg at its origin, diag(0.004, 0.005, 0.006) in the tool frame), and a
@@ -67,7 +67,8 @@ TEST(BodyTreeTest, MergesFixedChildIntoParentByParallelAxisTheorem) {
   // m = 2, c midway, tool tensor turned into the arm frame, + m d² with d = 0.25
   EXPECT_DOUBLE_EQ(arm.mass, 2.0);
   EXPECT_TRUE(arm.X_AB.translation().isApprox(Eigen::Vector3d(0, 0, -0.75), 1e-15));
-  const Eigen::Vector3d expected(0.01 + 0.005 + 2 * 0.0625, 0.02 + 0.004 + 2 * 0.0625, 0.03 + 0.006);
+  const Eigen::Vector3d expected(0.01 + 0.005 + 2 * 0.0625, 0.02 + 0.004 + 2 * 0.0625,
+                                 0.03 + 0.006);
   EXPECT_LT((InertiaInAnchorFrame(arm) - Eigen::Matrix3d(expected.asDiagonal())).norm(), 1e-14);
   EXPECT_NEAR(arm.principal_inertia.sum(), expected.sum(), 1e-14);
 }
@@ -83,7 +84,8 @@ TEST(BodyTreeTest, DiagonalisesOffDiagonalInertiaIntoRightHandedPrincipalFrame) 
   EXPECT_NEAR(hand.X_AB.linear().determinant(), 1.0, 1e-14);
   EXPECT_TRUE((hand.X_AB.linear().transpose() * hand.X_AB.linear()).isIdentity(1e-14));
   EXPECT_TRUE(hand.X_AB.translation().isApprox(Eigen::Vector3d(0.1, 0, -0.2), 1e-15));
-  const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inertial.I_C).eigenvalues();
+  const Eigen::Vector3d moments =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inertial.I_C).eigenvalues();
   EXPECT_LT((hand.principal_inertia - moments).norm(), 1e-15);
 }
 
@@ -101,7 +103,8 @@ TEST(BodyTreeTest, BaxterHasOneBodyPerArmJointAndWeldsHeadAndMountsToTheBase) {
   const RobotModel robot = test::LoadBuiltin("baxter");
   const BodyTree tree = BuildBodyTree(robot);
   ASSERT_EQ(tree.bodies.size(), 15u);
-  for (const char* name : {"torso", "pedestal", "head", "screen", "right_arm_mount", "left_arm_mount"}) {
+  for (const char* name :
+       {"torso", "pedestal", "head", "screen", "right_arm_mount", "left_arm_mount"}) {
     EXPECT_EQ(tree.body_of_link[robot.FindLink(name)], 0) << name;
   }
   EXPECT_EQ(tree.body_of_link[robot.FindLink("right_hand")],
@@ -128,11 +131,13 @@ std::string OneJointRobot(const std::string& joint_type, const std::string& chil
   return R"(<?xml version="1.0"?>
 <robot name="bad">
   <link name="world"/>
-  <joint name="j" type=")" + joint_type + R"(">
+  <joint name="j" type=")" +
+         joint_type + R"(">
     <parent link="world"/><child link="body"/>
     <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/>
   </joint>
-  <link name="body">)" + child_inertial + R"(</link>
+  <link name="body">)" +
+         child_inertial + R"(</link>
 </robot>
 )";
 }
@@ -146,7 +151,8 @@ std::string ErrorForJointType(kinematics::JointType type) {
   const RobotModel revolute = ParseUrdf(OneJointRobot("revolute", kGoodInertial), "bad.urdf");
   std::vector<kinematics::Joint> joints = revolute.joints();
   joints[0].type = type;
-  const RobotModel robot(revolute.name(), revolute.source(), revolute.links(), joints, revolute.root_link());
+  const RobotModel robot(revolute.name(), revolute.source(), revolute.links(), joints,
+                         revolute.root_link());
   try {
     ValidateForDynamics(robot, BuildBodyTree(robot));
   } catch (const std::invalid_argument& error) {
@@ -157,32 +163,37 @@ std::string ErrorForJointType(kinematics::JointType type) {
 
 TEST(BodyTreeTest, RejectsFloatingAndPlanarJointsNamingTheJoint) {
   const std::string floating = ErrorForJointType(kinematics::JointType::kFloating);
-  EXPECT_NE(floating.find("bad.urdf:4: joint[j].type: the simulator takes fixed-base robots"), std::string::npos)
+  EXPECT_NE(floating.find("bad.urdf:4: joint[j].type: the simulator takes fixed-base robots"),
+            std::string::npos)
       << floating;
   EXPECT_NE(floating.find("got floating"), std::string::npos) << floating;
-  EXPECT_NE(ErrorForJointType(kinematics::JointType::kPlanar).find("got planar"), std::string::npos);
+  EXPECT_NE(ErrorForJointType(kinematics::JointType::kPlanar).find("got planar"),
+            std::string::npos);
 }
 
 TEST(BodyTreeTest, RejectsMovingBodyWithoutMass) {
   const std::string message = ValidationError(OneJointRobot("revolute", ""));
   EXPECT_NE(message.find("bad.urdf:4: link[body].inertial.mass"), std::string::npos) << message;
-  EXPECT_NE(message.find("joint 'j' needs a total mass > 0, got 0 kg"), std::string::npos) << message;
+  EXPECT_NE(message.find("joint 'j' needs a total mass > 0, got 0 kg"), std::string::npos)
+      << message;
 }
 
 TEST(BodyTreeTest, RejectsInertiaThatIsNotPositiveDefinite) {
   const std::string indefinite = ValidationError(OneJointRobot(
       "revolute",
       R"(<inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="-1"/></inertial>)"));
-  EXPECT_NE(indefinite.find("bad.urdf: link[body].inertial.inertia: inertia must be positive semi-definite"),
+  EXPECT_NE(indefinite.find(
+                "bad.urdf: link[body].inertial.inertia: inertia must be positive semi-definite"),
             std::string::npos)
       << indefinite;
   // a point mass on the joint axis has no moment about it
   const std::string point_mass = ValidationError(OneJointRobot(
       "continuous",
       R"(<inertial><mass value="1"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial>)"));
-  EXPECT_NE(point_mass.find("link[body].inertial.inertia: the body moved by joint 'j' needs a positive "
-                            "definite inertia, got principal moments [0, 0, 0]"),
-            std::string::npos)
+  EXPECT_NE(
+      point_mass.find("link[body].inertial.inertia: the body moved by joint 'j' needs a positive "
+                      "definite inertia, got principal moments [0, 0, 0]"),
+      std::string::npos)
       << point_mass;
 }
 
@@ -190,7 +201,8 @@ TEST(BodyTreeTest, RejectsNegativeMass) {
   const std::string message = ValidationError(OneJointRobot(
       "revolute",
       R"(<inertial><mass value="-1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>)"));
-  EXPECT_NE(message.find("link[body].inertial.mass: mass must be finite and >= 0, got -1"), std::string::npos)
+  EXPECT_NE(message.find("link[body].inertial.mass: mass must be finite and >= 0, got -1"),
+            std::string::npos)
       << message;
 }
 

@@ -16,11 +16,11 @@
 namespace lc3sim::sim {
 namespace {
 
-using urdf::ParseUrdf;
 using kinematics::RobotModel;
 using test::CommandSequence;
 using test::LoadBuiltin;
 using test::Pendulum;
+using urdf::ParseUrdf;
 
 constexpr double kGravity = 9.81;
 
@@ -38,7 +38,7 @@ struct Trajectory {
 
 // Runs `steps` steps from (q0, dq0) with the seeded command sequence (or no command).
 Trajectory RunCommands(PhysicsEngine& engine, int robot, const RobotModel& model, int steps,
-               const CommandSequence* commands) {
+                       const CommandSequence* commands) {
   const size_t n = model.joints().size();
   std::vector<double> q(n), dq(n), command(n, 0.0);
   Trajectory trajectory;
@@ -81,14 +81,17 @@ TEST(BulletEngineTest, PendulumSwingsWithTheAnalyticSmallAmplitudePeriod) {
   for (int step = 1; step <= 10000; ++step) {
     engine->Step();
     engine->GetState(robot, q, dq);
-    if (previous < 0.0 && q[0] >= 0.0) crossings.push_back(dt * (step - 1 + previous / (previous - q[0])));
+    if (previous < 0.0 && q[0] >= 0.0)
+      crossings.push_back(dt * (step - 1 + previous / (previous - q[0])));
     amplitude = std::max(amplitude, std::abs(q[0]));
     if (step > 8000) late_amplitude = std::max(late_amplitude, std::abs(q[0]));
     previous = q[0];
   }
   ASSERT_GE(crossings.size(), 5u);
   const double period = (crossings.back() - crossings.front()) / (crossings.size() - 1);
-  const double analytic = 2.0 * M_PI * std::sqrt(pendulum.PivotInertia() / (pendulum.mass * kGravity * pendulum.length));
+  const double analytic =
+      2.0 * M_PI *
+      std::sqrt(pendulum.PivotInertia() / (pendulum.mass * kGravity * pendulum.length));
   EXPECT_NEAR(period, analytic, 0.005 * analytic);
   std::cout << "pendulum period " << period << " s, analytic " << analytic << " s\n";
   // no damping: the swing keeps its amplitude
@@ -140,7 +143,8 @@ TEST(BulletEngineTest, SaturatedMotorLosesAgainstGravity) {
   EXPECT_LT(dq[0], 0.0);
   EXPECT_LT(q[0], M_PI / 2);
   // it accelerates at (effort − m g l) / I_pivot (to first order in the angle)
-  const double acceleration = (pendulum.effort - pendulum.mass * kGravity * pendulum.length) / pendulum.PivotInertia();
+  const double acceleration =
+      (pendulum.effort - pendulum.mass * kGravity * pendulum.length) / pendulum.PivotInertia();
   EXPECT_NEAR(dq[0], acceleration * 0.1, 0.01 * std::abs(acceleration * 0.1));
 }
 
@@ -198,13 +202,15 @@ std::string TwoJointUrdf(const std::string& upper_inertial, const std::string& l
     <origin xyz="0 0 1" rpy="0.1 0 0"/><axis xyz="0 0 1"/>
     <limit effort="1e-9" velocity="10"/>
   </joint>
-  <link name="upper">)" + upper_inertial + R"(</link>
+  <link name="upper">)" +
+         upper_inertial + R"(</link>
   <joint name="pitch" type="continuous">
     <parent link="upper"/><child link="lower"/>
     <origin xyz="0.2 0 0" rpy="0 0.2 0"/><axis xyz="1 0 0"/>
     <limit effort="1e-9" velocity="10"/>
   </joint>
-  <link name="lower">)" + lower_inertial + R"(</link>
+  <link name="lower">)" +
+         lower_inertial + R"(</link>
 </robot>
 )";
 }
@@ -212,9 +218,10 @@ std::string TwoJointUrdf(const std::string& upper_inertial, const std::string& l
 std::string Inertial(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy, double mass,
                      const Eigen::Matrix3d& I) {
   using test::Number;
-  return "<inertial><origin xyz=\"" + Number(xyz.x()) + " " + Number(xyz.y()) + " " + Number(xyz.z()) +
-         "\" rpy=\"" + Number(rpy.x()) + " " + Number(rpy.y()) + " " + Number(rpy.z()) + "\"/><mass value=\"" +
-         Number(mass) + "\"/>" + test::InertiaElement(I) + "</inertial>";
+  return "<inertial><origin xyz=\"" + Number(xyz.x()) + " " + Number(xyz.y()) + " " +
+         Number(xyz.z()) + "\" rpy=\"" + Number(rpy.x()) + " " + Number(rpy.y()) + " " +
+         Number(rpy.z()) + "\"/><mass value=\"" + Number(mass) + "\"/>" + test::InertiaElement(I) +
+         "</inertial>";
 }
 
 Eigen::Matrix3d FromRollPitchYaw(const Eigen::Vector3d& rpy) {
@@ -243,17 +250,18 @@ TEST(BulletEngineTest, RotatedInertialFrameMovesLikeTheEquivalentFullTensor) {
   const Eigen::Vector3d upper_rpy(0.4, -0.3, 0.7), lower_rpy(-1.1, 0.5, 0.2);
   const Eigen::Vector3d upper_moments(0.01, 0.02, 0.025), lower_moments(0.004, 0.03, 0.031);
   const Eigen::Vector3d upper_com(0.1, 0.02, 0), lower_com(0.05, 0.1, -0.3);
-  const Eigen::Matrix3d R_upper = FromRollPitchYaw(upper_rpy), R_lower = FromRollPitchYaw(lower_rpy);
+  const Eigen::Matrix3d R_upper = FromRollPitchYaw(upper_rpy),
+                        R_lower = FromRollPitchYaw(lower_rpy);
   const RobotModel rotated = ParseUrdf(
       TwoJointUrdf(Inertial(upper_com, upper_rpy, 1.5, upper_moments.asDiagonal().toDenseMatrix()),
                    Inertial(lower_com, lower_rpy, 0.8, lower_moments.asDiagonal().toDenseMatrix())),
       "rotated.urdf");
-  const RobotModel full = ParseUrdf(
-      TwoJointUrdf(Inertial(upper_com, Eigen::Vector3d::Zero(), 1.5,
-                            R_upper * upper_moments.asDiagonal() * R_upper.transpose()),
-                   Inertial(lower_com, Eigen::Vector3d::Zero(), 0.8,
-                            R_lower * lower_moments.asDiagonal() * R_lower.transpose())),
-      "full.urdf");
+  const RobotModel full =
+      ParseUrdf(TwoJointUrdf(Inertial(upper_com, Eigen::Vector3d::Zero(), 1.5,
+                                      R_upper * upper_moments.asDiagonal() * R_upper.transpose()),
+                             Inertial(lower_com, Eigen::Vector3d::Zero(), 0.8,
+                                      R_lower * lower_moments.asDiagonal() * R_lower.transpose())),
+                "full.urdf");
   const Trajectory a = FreeMotion(rotated, 2000), b = FreeMotion(full, 2000);
   EXPECT_GT(std::abs(a.q.back()[1] - 0.8), 0.1);  // it did move
   EXPECT_LT(MaxDifference(a.q.back(), b.q.back()), 1e-9);
@@ -266,34 +274,42 @@ TEST(BulletEngineTest, LinkWithFixedChildMovesLikeOneMergedBody) {
   // inertial worked out by hand: 2 kg at x 0.2, + m d² (d = 0.1) about y and z
   const std::string arm = Inertial(Eigen::Vector3d(0.1, 0, 0), Eigen::Vector3d::Zero(), 1.0,
                                    Eigen::Vector3d(0.01, 0.02, 0.03).asDiagonal().toDenseMatrix());
-  const std::string lower = Inertial(Eigen::Vector3d(0.05, 0.1, -0.3), Eigen::Vector3d(0.3, 0.2, 0.1), 0.8,
-                                     Eigen::Vector3d(0.004, 0.03, 0.031).asDiagonal().toDenseMatrix());
+  const std::string lower =
+      Inertial(Eigen::Vector3d(0.05, 0.1, -0.3), Eigen::Vector3d(0.3, 0.2, 0.1), 0.8,
+               Eigen::Vector3d(0.004, 0.03, 0.031).asDiagonal().toDenseMatrix());
   std::string welded = TwoJointUrdf(arm, lower);
   const std::string pitch_parent = "<parent link=\"upper\"/><child link=\"lower\"/>";
-  welded.replace(welded.find(pitch_parent), pitch_parent.size(), "<parent link=\"tool\"/><child link=\"lower\"/>");
+  welded.replace(welded.find(pitch_parent), pitch_parent.size(),
+                 "<parent link=\"tool\"/><child link=\"lower\"/>");
   const std::string pitch_origin = "<origin xyz=\"0.2 0 0\" rpy=\"0 0.2 0\"/>";
   // pitch origin in the tool frame so that it sits where it did in the upper frame
-  const Eigen::Matrix3d R_upper_tool = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const Eigen::Matrix3d R_tool_pitch = R_upper_tool.transpose() * FromRollPitchYaw(Eigen::Vector3d(0, 0.2, 0));
-  const Eigen::Vector3d p_tool_pitch = R_upper_tool.transpose() * (Eigen::Vector3d(0.2, 0, 0) - Eigen::Vector3d(0.3, 0, 0));
+  const Eigen::Matrix3d R_upper_tool =
+      Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d R_tool_pitch =
+      R_upper_tool.transpose() * FromRollPitchYaw(Eigen::Vector3d(0, 0.2, 0));
+  const Eigen::Vector3d p_tool_pitch =
+      R_upper_tool.transpose() * (Eigen::Vector3d(0.2, 0, 0) - Eigen::Vector3d(0.3, 0, 0));
   const Eigen::Vector3d rpy_tool_pitch = R_tool_pitch.eulerAngles(2, 1, 0).reverse();
-  welded.replace(welded.find(pitch_origin), pitch_origin.size(),
-                 "<origin xyz=\"" + test::Number(p_tool_pitch.x()) + " " + test::Number(p_tool_pitch.y()) + " " +
-                     test::Number(p_tool_pitch.z()) + "\" rpy=\"" + test::Number(rpy_tool_pitch.x()) + " " +
-                     test::Number(rpy_tool_pitch.y()) + " " + test::Number(rpy_tool_pitch.z()) + "\"/>");
-  const std::string weld = R"(<joint name="weld" type="fixed">
+  welded.replace(
+      welded.find(pitch_origin), pitch_origin.size(),
+      "<origin xyz=\"" + test::Number(p_tool_pitch.x()) + " " + test::Number(p_tool_pitch.y()) +
+          " " + test::Number(p_tool_pitch.z()) + "\" rpy=\"" + test::Number(rpy_tool_pitch.x()) +
+          " " + test::Number(rpy_tool_pitch.y()) + " " + test::Number(rpy_tool_pitch.z()) + "\"/>");
+  const std::string weld =
+      R"(<joint name="weld" type="fixed">
     <parent link="upper"/><child link="tool"/><origin xyz="0.3 0 0" rpy="0 0 1.5707963267948966"/>
   </joint>
-  <link name="tool">)" + Inertial(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 1.0,
-                                  Eigen::Vector3d(0.004, 0.005, 0.006).asDiagonal().toDenseMatrix()) +
-                           "</link>\n</robot>";
+  <link name="tool">)" +
+      Inertial(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), 1.0,
+               Eigen::Vector3d(0.004, 0.005, 0.006).asDiagonal().toDenseMatrix()) +
+      "</link>\n</robot>";
   welded.replace(welded.find("</robot>"), 8, weld);
   const Eigen::Vector3d combined(0.01 + 0.005, 0.02 + 0.004 + 2 * 0.01, 0.03 + 0.006 + 2 * 0.01);
-  const RobotModel merged_by_hand = ParseUrdf(
-      TwoJointUrdf(Inertial(Eigen::Vector3d(0.2, 0, 0), Eigen::Vector3d::Zero(), 2.0,
-                            combined.asDiagonal().toDenseMatrix()),
-                   lower),
-      "merged.urdf");
+  const RobotModel merged_by_hand =
+      ParseUrdf(TwoJointUrdf(Inertial(Eigen::Vector3d(0.2, 0, 0), Eigen::Vector3d::Zero(), 2.0,
+                                      combined.asDiagonal().toDenseMatrix()),
+                             lower),
+                "merged.urdf");
   const RobotModel welded_model = ParseUrdf(welded, "welded.urdf");
   // same kinematics, then same motion
   EXPECT_LT(MaxFkError(welded_model, Eigen::Isometry3d::Identity(), 5), 1e-9);
@@ -320,7 +336,8 @@ TEST(BulletEngineTest, GravityPullsHorizontalUr10DownWhenMotorsHaveNoEffort) {
 }
 
 // Largest |dq| [rad/s] and |q − q0| [rad] over 2 s at rest from q0 with a zero command.
-std::pair<double, double> MotionWithZeroCommand(const RobotModel& model, const std::vector<double>& q0) {
+std::pair<double, double> MotionWithZeroCommand(const RobotModel& model,
+                                                const std::vector<double>& q0) {
   auto engine = MakeBullet();
   const int robot = engine->AddRobot(model, Eigen::Isometry3d::Identity());
   const std::vector<double> zero(model.joints().size(), 0.0);
@@ -336,7 +353,8 @@ std::pair<double, double> MotionWithZeroCommand(const RobotModel& model, const s
 
 TEST(BulletEngineTest, FullEffortHoldsHorizontalUr10WithZeroCommand) {
   const RobotModel ur10 = LoadBuiltin("ur10");
-  const auto [max_speed, max_drift] = MotionWithZeroCommand(ur10, std::vector<double>(ur10.joints().size(), 0.0));
+  const auto [max_speed, max_drift] =
+      MotionWithZeroCommand(ur10, std::vector<double>(ur10.joints().size(), 0.0));
   std::cout << "UR10 held: max |dq| " << max_speed << " rad/s, max |q| " << max_drift << " rad\n";
   EXPECT_LT(max_speed, 1e-12);
   EXPECT_LT(max_drift, 1e-12);
@@ -368,7 +386,8 @@ TEST(BulletEngineTest, GravityPullsPandaDownWhenMotorsHaveNoEffort) {
 TEST(BulletEngineTest, FullEffortHoldsPandaAtTheReadyPoseWithZeroCommand) {
   const RobotModel panda = LoadBuiltin("panda");
   const auto [max_speed, max_drift] = MotionWithZeroCommand(panda, PandaReadyPose(panda));
-  std::cout << "Panda held: max |dq| " << max_speed << " rad/s, max |q - q_ready| " << max_drift << " rad\n";
+  std::cout << "Panda held: max |dq| " << max_speed << " rad/s, max |q - q_ready| " << max_drift
+            << " rad\n";
   EXPECT_LT(max_speed, 1e-12);
   EXPECT_LT(max_drift, 1e-12);
 }
@@ -432,11 +451,17 @@ void ExpectBitIdenticalRuns(const RobotModel& model) {
   }
 }
 
-TEST(BulletEngineTest, IdenticalUr10RunsAreBitIdentical) { ExpectBitIdenticalRuns(LoadBuiltin("ur10")); }
+TEST(BulletEngineTest, IdenticalUr10RunsAreBitIdentical) {
+  ExpectBitIdenticalRuns(LoadBuiltin("ur10"));
+}
 
-TEST(BulletEngineTest, IdenticalBaxterRunsAreBitIdentical) { ExpectBitIdenticalRuns(LoadBuiltin("baxter")); }
+TEST(BulletEngineTest, IdenticalBaxterRunsAreBitIdentical) {
+  ExpectBitIdenticalRuns(LoadBuiltin("baxter"));
+}
 
-TEST(BulletEngineTest, IdenticalPandaRunsAreBitIdentical) { ExpectBitIdenticalRuns(LoadBuiltin("panda")); }
+TEST(BulletEngineTest, IdenticalPandaRunsAreBitIdentical) {
+  ExpectBitIdenticalRuns(LoadBuiltin("panda"));
+}
 
 TEST(BulletEngineTest, SetStateFullyDeterminesTheFuture) {
   // no hidden state: a world that already ran, reset to a state, continues exactly like
@@ -465,14 +490,16 @@ TEST(BulletEngineTest, RunsInParallelThreadsEqualSequentialRuns) {
   const RobotModel ur10 = LoadBuiltin("ur10");
   const CommandSequence commands(ur10, 13);
   auto reference_engine = MakeBullet();
-  const Trajectory reference = RunCommands(*reference_engine, reference_engine->AddRobot(ur10, Eigen::Isometry3d::Identity()),
-                                   ur10, 1000, &commands);
+  const Trajectory reference = RunCommands(
+      *reference_engine, reference_engine->AddRobot(ur10, Eigen::Isometry3d::Identity()), ur10,
+      1000, &commands);
   std::vector<Trajectory> results(2);
   std::vector<std::thread> threads;
   for (auto& result : results) {
     threads.emplace_back([&] {
       auto engine = MakeBullet();
-      result = RunCommands(*engine, engine->AddRobot(ur10, Eigen::Isometry3d::Identity()), ur10, 1000, &commands);
+      result = RunCommands(*engine, engine->AddRobot(ur10, Eigen::Isometry3d::Identity()), ur10,
+                           1000, &commands);
     });
   }
   for (auto& thread : threads) thread.join();
@@ -487,7 +514,8 @@ TEST(BulletEngineTest, TwoRobotsInOneWorldDoNotInteract) {
   // alone in its own world
   const RobotModel ur10 = LoadBuiltin("ur10");
   const CommandSequence commands_left(ur10, 17), commands_right(ur10, 19);
-  Eigen::Isometry3d X_W_left = Eigen::Isometry3d::Identity(), X_W_right = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_W_left = Eigen::Isometry3d::Identity(),
+                    X_W_right = Eigen::Isometry3d::Identity();
   X_W_left.translation() = Eigen::Vector3d(0, 0.8, 0);
   X_W_right.translation() = Eigen::Vector3d(0, -0.8, 0);
 
@@ -511,8 +539,10 @@ TEST(BulletEngineTest, TwoRobotsInOneWorldDoNotInteract) {
     shared_right.dq.push_back(dq);
   }
   auto alone_left = MakeBullet(), alone_right = MakeBullet();
-  const Trajectory only_left = RunCommands(*alone_left, alone_left->AddRobot(ur10, X_W_left), ur10, 1000, &commands_left);
-  const Trajectory only_right = RunCommands(*alone_right, alone_right->AddRobot(ur10, X_W_right), ur10, 1000, &commands_right);
+  const Trajectory only_left =
+      RunCommands(*alone_left, alone_left->AddRobot(ur10, X_W_left), ur10, 1000, &commands_left);
+  const Trajectory only_right = RunCommands(*alone_right, alone_right->AddRobot(ur10, X_W_right),
+                                            ur10, 1000, &commands_right);
   EXPECT_EQ(shared_left.q, only_left.q);
   EXPECT_EQ(shared_left.dq, only_left.dq);
   EXPECT_EQ(shared_right.q, only_right.q);
@@ -528,7 +558,8 @@ TEST(BulletEngineTest, BaxterArmMovesIndependentlyOfTheOtherArm) {
   const size_t n = baxter.joints().size();
   std::vector<int> right;
   for (size_t j = 0; j < n; ++j) {
-    if (baxter.joints()[j].name.rfind("right_", 0) == 0 && baxter.joints()[j].type != kinematics::JointType::kFixed) {
+    if (baxter.joints()[j].name.rfind("right_", 0) == 0 &&
+        baxter.joints()[j].type != kinematics::JointType::kFixed) {
       right.push_back(static_cast<int>(j));
     }
   }
@@ -549,7 +580,8 @@ TEST(BulletEngineTest, BaxterArmMovesIndependentlyOfTheOtherArm) {
     first->GetState(a, q_a, dq_a);
     second->GetState(b, q_b, dq_b);
     for (int j : right) {
-      right_difference = std::max({right_difference, std::abs(q_a[j] - q_b[j]), std::abs(dq_a[j] - dq_b[j])});
+      right_difference =
+          std::max({right_difference, std::abs(q_a[j] - q_b[j]), std::abs(dq_a[j] - dq_b[j])});
     }
     left_difference = std::max(left_difference, MaxDifference(q_a, q_b));
   }
@@ -568,7 +600,8 @@ TEST(BulletEngineTest, RobotWithoutMovingJointsStepsAndReportsItsLinks) {
   </joint>
   <link name="head"/>
 </robot>
-)", "statue.urdf");
+)",
+                                      "statue.urdf");
   auto engine = MakeBullet();
   const int robot = engine->AddRobot(statue, SomePlacement());
   std::vector<double> q(1), dq(1);
@@ -604,7 +637,8 @@ TEST(BulletEngineTest, PrismaticJointSlidesAtTheCommandedSpeed) {
       <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.001"/></inertial>
   </link>
 </robot>
-)", "slider.urdf");
+)",
+                                      "slider.urdf");
   EXPECT_LT(MaxFkError(slider, SomePlacement(), 6), 1e-9);
   auto engine = MakeBullet();
   const int robot = engine->AddRobot(slider, Eigen::Isometry3d::Identity());
@@ -630,15 +664,17 @@ TEST(BulletEngineTest, RejectsModelItCannotSimulateWithClearMessage) {
   </joint>
   <link name="frame"/>
 </robot>
-)", "massless.urdf");
+)",
+                                        "massless.urdf");
   auto engine = MakeBullet();
   try {
     engine->AddRobot(massless, Eigen::Isometry3d::Identity());
     FAIL() << "no exception";
   } catch (const std::invalid_argument& error) {
-    EXPECT_STREQ(error.what(),
-                 "massless.urdf:4: link[frame].inertial.mass: the body moved by joint 'hinge' needs a "
-                 "total mass > 0, got 0 kg");
+    EXPECT_STREQ(
+        error.what(),
+        "massless.urdf:4: link[frame].inertial.mass: the body moved by joint 'hinge' needs a "
+        "total mass > 0, got 0 kg");
   }
   EXPECT_EQ(engine->robot_count(), 0);
 }
@@ -677,19 +713,22 @@ double StepsPerSecond(const RobotModel& model, int robots) {
     engine->Step();
     for (int r = 0; r < robots; ++r) engine->GetState(r, q, dq);
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (double value : q) EXPECT_TRUE(std::isfinite(value));
   return kSteps / seconds;
 }
 
 TEST(BulletEngineTest, BuiltInRobotsLoadAndStepAndReportSpeed) {
-  const RobotModel ur10 = LoadBuiltin("ur10"), baxter = LoadBuiltin("baxter"), panda = LoadBuiltin("panda");
+  const RobotModel ur10 = LoadBuiltin("ur10"), baxter = LoadBuiltin("baxter"),
+                   panda = LoadBuiltin("panda");
   const double ur10_rate = StepsPerSecond(ur10, 1);
   const double two_ur10_rate = StepsPerSecond(ur10, 2);
   const double baxter_rate = StepsPerSecond(baxter, 1);
   const double panda_rate = StepsPerSecond(panda, 1);
-  std::cout << "steps per second (incl. command and read-back): UR10 " << ur10_rate << ", two UR10s "
-            << two_ur10_rate << ", Baxter " << baxter_rate << ", Panda " << panda_rate << "\n";
+  std::cout << "steps per second (incl. command and read-back): UR10 " << ur10_rate
+            << ", two UR10s " << two_ur10_rate << ", Baxter " << baxter_rate << ", Panda "
+            << panda_rate << "\n";
   ::testing::Test::RecordProperty("ur10_steps_per_second", std::to_string(ur10_rate));
   ::testing::Test::RecordProperty("two_ur10_steps_per_second", std::to_string(two_ur10_rate));
   ::testing::Test::RecordProperty("baxter_steps_per_second", std::to_string(baxter_rate));
@@ -705,8 +744,10 @@ TEST(BulletEngineTest, StepDoesNotAllocate) {
   X_W_root.translation().x() = 2.0;
   const int b = engine->AddRobot(ur10, X_W_root);
   const CommandSequence commands_a(baxter, 29), commands_b(ur10, 31);
-  std::vector<double> command_a(baxter.joints().size()), q_a(command_a.size()), dq_a(command_a.size());
-  std::vector<double> command_b(ur10.joints().size()), q_b(command_b.size()), dq_b(command_b.size());
+  std::vector<double> command_a(baxter.joints().size()), q_a(command_a.size()),
+      dq_a(command_a.size());
+  std::vector<double> command_b(ur10.joints().size()), q_b(command_b.size()),
+      dq_b(command_b.size());
   lc3sim::test::ArmAllocationCounter();
   for (int step = 0; step < 300; ++step) {
     commands_a.Fill(step, 1e-3, command_a);

@@ -70,7 +70,8 @@ std::vector<double> Numbers(const std::string& line, std::string* head) {
 TEST(EngineReferenceTest, BulletStepsThroughTheRecordedOpenLoopStatesWithin1e12) {
   std::vector<std::string> lines = OpenLoopStates("ur10", 51);
   for (std::string& line : OpenLoopStates("baxter", 53)) lines.push_back(std::move(line));
-  if (const char* record = std::getenv("LC3SIM_RECORD_ENGINE_REFERENCE"); record != nullptr && *record) {
+  if (const char* record = std::getenv("LC3SIM_RECORD_ENGINE_REFERENCE");
+      record != nullptr && *record) {
     std::ofstream out(record);
     out << "# q [rad] then dq [rad/s] of every joint; read by engine_reference_test.cpp\n";
     for (const std::string& line : lines) out << line << "\n";
@@ -89,7 +90,8 @@ TEST(EngineReferenceTest, BulletStepsThroughTheRecordedOpenLoopStatesWithin1e12)
     const std::vector<double> reference = Numbers(expected[s], &expected_head);
     ASSERT_EQ(head, expected_head);
     ASSERT_EQ(values.size(), reference.size()) << head;
-    for (size_t i = 0; i < values.size(); ++i) worst = std::max(worst, std::abs(values[i] - reference[i]));
+    for (size_t i = 0; i < values.size(); ++i)
+      worst = std::max(worst, std::abs(values[i] - reference[i]));
   }
   std::printf("open loop: %zu samples, largest difference %.3g\n", lines.size(), worst);
   EXPECT_LE(worst, kTolerance);

@@ -105,7 +105,8 @@ TEST(KinematicEngineTest, RejectsFloatingJointsLikeTheBulletEngine) {
   const RobotModel pendulum = test::Pendulum().Model();
   std::vector<kinematics::Joint> joints = pendulum.joints();
   joints[0].type = kinematics::JointType::kFloating;
-  const RobotModel floating(pendulum.name(), pendulum.source(), pendulum.links(), joints, pendulum.root_link());
+  const RobotModel floating(pendulum.name(), pendulum.source(), pendulum.links(), joints,
+                            pendulum.root_link());
   for (EngineKind kind : {EngineKind::kKinematic, EngineKind::kBullet}) {
     EngineOptions options;
     options.kind = kind;
@@ -114,7 +115,8 @@ TEST(KinematicEngineTest, RejectsFloatingJointsLikeTheBulletEngine) {
       engine->AddRobot(floating, Eigen::Isometry3d::Identity());
       ADD_FAILURE() << ToString(kind) << ": no exception";
     } catch (const std::invalid_argument& error) {
-      EXPECT_NE(std::string(error.what()).find("pendulum.urdf:4: joint[hinge].type:"), std::string::npos)
+      EXPECT_NE(std::string(error.what()).find("pendulum.urdf:4: joint[hinge].type:"),
+                std::string::npos)
           << error.what();
     }
   }

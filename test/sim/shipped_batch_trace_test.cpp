@@ -33,7 +33,9 @@ constexpr long kStride = 1000;        // steps between two recorded samples
 constexpr double kTolerance = 1e-12;  // on q [rad] and q̇ [rad/s]
 constexpr int kSweepSampling = 10;    // every 10th run of a sweep, unless all runs
 
-std::string ReferencePath() { return test::SourceDir() + "/test/sim/data/shipped_batch_traces.txt"; }
+std::string ReferencePath() {
+  return test::SourceDir() + "/test/sim/data/shipped_batch_traces.txt";
+}
 
 // One recorded sample: q then q̇ of one chain at one step.
 struct Sample {
@@ -45,7 +47,8 @@ struct Sample {
 // The runs of every shipped scenario, in file order, each file's runs in id order.
 std::vector<scenario::RunSpec> ShippedRuns() {
   std::vector<scenario::RunSpec> runs;
-  for (const std::string& file : scenario::CollectScenarioFiles({test::SourceDir() + "/scenarios"})) {
+  for (const std::string& file :
+       scenario::CollectScenarioFiles({test::SourceDir() + "/scenarios"})) {
     for (scenario::RunSpec& run : scenario::LoadRuns(file)) runs.push_back(std::move(run));
   }
   return runs;
@@ -87,11 +90,12 @@ std::map<std::string, std::vector<Sample>> ReadReference(const std::string& path
 void WriteReference(const std::string& path, const std::vector<scenario::RunSpec>& runs) {
   std::FILE* file = std::fopen(path.c_str(), "w");
   ASSERT_NE(file, nullptr) << "cannot write " << path;
-  std::fprintf(file,
-               "# Measured q [rad] then dq [rad/s] of every chain, every %ld steps and at the last\n"
-               "# step, of every Bullet run of scenarios/*.yaml; read by shipped_batch_trace_test.cpp.\n"
-               "# <run> <chain> <step> <q...> <dq...>\n",
-               kStride);
+  std::fprintf(
+      file,
+      "# Measured q [rad] then dq [rad/s] of every chain, every %ld steps and at the last\n"
+      "# step, of every Bullet run of scenarios/*.yaml; read by shipped_batch_trace_test.cpp.\n"
+      "# <run> <chain> <step> <q...> <dq...>\n",
+      kStride);
   for (const scenario::RunSpec& run : runs) {
     if (run.scenario.sim.engine != sim::EngineKind::kBullet) continue;
     const runner::RunRecord record = runner::ExecuteRun(run);
@@ -112,7 +116,8 @@ bool AllRuns() {
 
 TEST(ShippedBatchTraceTest, BulletRunsReproduceTheRecordedTracesWithin1e12) {
   const std::vector<scenario::RunSpec> runs = ShippedRuns();
-  if (const char* record = std::getenv("LC3SIM_RECORD_TRACE_REFERENCE"); record != nullptr && *record) {
+  if (const char* record = std::getenv("LC3SIM_RECORD_TRACE_REFERENCE");
+      record != nullptr && *record) {
     WriteReference(record, runs);
     GTEST_SKIP() << "recorded the reference to " << record << "; nothing compared";
   }
@@ -125,7 +130,8 @@ TEST(ShippedBatchTraceTest, BulletRunsReproduceTheRecordedTracesWithin1e12) {
     if (run.scenario.sim.engine == sim::EngineKind::kBullet) bullet_runs[run.id] = &run;
   }
   for (const auto& [id, run] : bullet_runs) {
-    EXPECT_EQ(reference.count(id), 1u) << id << " has no reference: record it anew (see the file comment)";
+    EXPECT_EQ(reference.count(id), 1u)
+        << id << " has no reference: record it anew (see the file comment)";
   }
   for (const auto& [id, samples] : reference) {
     EXPECT_EQ(bullet_runs.count(id), 1u) << id << " is in the reference but not in the batch";
@@ -160,7 +166,8 @@ TEST(ShippedBatchTraceTest, BulletRunsReproduceTheRecordedTracesWithin1e12) {
     if (model == "ur10") ++robots_seen[0];
     if (model == "baxter" && record.chains.size() == 2) ++robots_seen[1];
   }
-  std::printf("compared %d runs (of %zu), largest difference %.3g\n", compared, bullet_runs.size(), worst);
+  std::printf("compared %d runs (of %zu), largest difference %.3g\n", compared, bullet_runs.size(),
+              worst);
   EXPECT_GT(robots_seen[0], 0) << "no UR10 run compared";
   EXPECT_GT(robots_seen[1], 0) << "no Baxter run with both arms compared";
 }

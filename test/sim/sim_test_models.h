@@ -29,10 +29,10 @@ inline std::string InertiaElement(const Eigen::Matrix3d& I) {
 // A physical pendulum: massless root "world", hinge about y at height 1 m, bob of mass m
 // with its centre of mass l below the hinge and inertia I_C about it. effort [N·m].
 struct Pendulum {
-  double mass = 2.0;                   // [kg]
-  double length = 0.5;                 // hinge to COM [m]
+  double mass = 2.0;                         // [kg]
+  double length = 0.5;                       // hinge to COM [m]
   Eigen::Vector3d moments{0.1, 0.08, 0.02};  // principal moments about the COM [kg·m²]
-  double effort = 1e-9;                // ~ no motor
+  double effort = 1e-9;                      // ~ no motor
   // I about the hinge axis (y) [kg·m²]
   double PivotInertia() const { return moments.y() + mass * length * length; }
   std::string Urdf() const {
@@ -79,7 +79,8 @@ class CommandSequence {
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     for (const auto& joint : robot.joints()) {
-      const double limit = joint.type == kinematics::JointType::kFixed ? 0.0 : std::min(1.0, 0.6 * joint.velocity);
+      const double limit =
+          joint.type == kinematics::JointType::kFixed ? 0.0 : std::min(1.0, 0.6 * joint.velocity);
       amplitude_.push_back(0.5 * limit * unit(rng));
       amplitude2_.push_back(0.5 * limit * unit(rng));
       frequency_.push_back(0.1 + 0.9 * unit(rng));

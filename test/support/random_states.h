@@ -29,7 +29,8 @@ struct RandomStateGenerator {
       input.dq[i] = L.dq_max[i] * unit(rng);
     }
     switch (kind) {
-      case StateKind::kOrdinary: break;
+      case StateKind::kOrdinary:
+        break;
       case StateKind::kNearSingular:
         for (int j : singular) input.q[j] = 1e-4 * unit(rng);
         break;
@@ -46,7 +47,8 @@ struct RandomStateGenerator {
         for (int i = 0; i < n; ++i) {
           if (fraction(rng) < 0.4) {
             const bool upper = fraction(rng) < 0.5;
-            input.q[i] = upper ? L.q_max[i] + 0.3 * fraction(rng) : L.q_min[i] - 0.3 * fraction(rng);
+            input.q[i] =
+                upper ? L.q_max[i] + 0.3 * fraction(rng) : L.q_min[i] - 0.3 * fraction(rng);
             input.dq[i] = (upper ? 1.0 : -1.0) * 2.0 * L.dq_max[i] * fraction(rng);
           }
         }

@@ -27,7 +27,8 @@ inline Eigen::VectorXd ExpectedStepVelocity(const control::Lc3Parameters& parame
                                             const Eigen::VectorXd& dq,
                                             const Eigen::VectorXd* previous_command) {
   using control::VelocitySource;
-  if (parameters.velocity_source == VelocitySource::kMeasured || previous_command == nullptr) return dq;
+  if (parameters.velocity_source == VelocitySource::kMeasured || previous_command == nullptr)
+    return dq;
   const Eigen::VectorXd& u = *previous_command;
   if (parameters.velocity_source == VelocitySource::kFiltered) {
     return u + parameters.velocity_filter_gain * (dq - u);

@@ -27,10 +27,10 @@ inline std::string VendorBaxterUrdf() {
 }  // namespace lc3sim::test
 
 // Skips the current test when ../shared is not there.
-#define LC3SIM_REQUIRE_SHARED()                                                        \
-  do {                                                                                 \
-    if (::lc3sim::test::SharedDir().empty()) {                                         \
-      GTEST_SKIP() << "../shared (vendor robot descriptions) not found; set "          \
-                      "LC3SIM_SHARED_DIR to run this test";                            \
-    }                                                                                  \
+#define LC3SIM_REQUIRE_SHARED()                                               \
+  do {                                                                        \
+    if (::lc3sim::test::SharedDir().empty()) {                                \
+      GTEST_SKIP() << "../shared (vendor robot descriptions) not found; set " \
+                      "LC3SIM_SHARED_DIR to run this test";                   \
+    }                                                                         \
   } while (0)

@@ -95,8 +95,7 @@ TEST(UrdfTest, MissingFileNamesThePath) {
 
 TEST(UrdfTest, MalformedXmlNamesTheLine) {
   const std::string broken = "<robot name=\"r\">\n  <link name=\"a\">\n</robot>\n";
-  ExpectInputError([&] { ParseUrdf(broken, "broken.urdf"); }, "broken.urdf", -1,
-                   "malformed XML");
+  ExpectInputError([&] { ParseUrdf(broken, "broken.urdf"); }, "broken.urdf", -1, "malformed XML");
 }
 
 TEST(UrdfTest, EmptyFileIsAnError) {

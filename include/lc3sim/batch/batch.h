@@ -22,7 +22,7 @@ std::vector<scenario::RunSpec> ExpandScenarioFiles(const std::vector<std::string
 
 struct BatchOptions {
   std::string output_dir;
-  int jobs = 0;               ///< parallel runs; 0: all cores
+  int jobs = 0;  ///< parallel runs; 0: all cores
   /// Which runs also get a trace.csv (default: all); the others write metrics.json only
   /// (large statistical sweeps).
   std::function<bool(const scenario::RunSpec&)> write_trace;
@@ -35,10 +35,10 @@ struct BatchResult {
   struct Failure {
     std::string run_id, reason;
   };
-  std::vector<Failure> failures;          ///< failed runs, in run order
-  size_t requested = 0;                   ///< runs asked for
-  bool interrupted = false;               ///< RequestStop() ended the batch early
-  std::string summary_md;                 ///< summary.md of the finished runs
+  std::vector<Failure> failures;  ///< failed runs, in run order
+  size_t requested = 0;           ///< runs asked for
+  bool interrupted = false;       ///< RequestStop() ended the batch early
+  std::string summary_md;         ///< summary.md of the finished runs
 };
 
 /// Checks that `dir` can be written (InputError naming -o and the system's reason).

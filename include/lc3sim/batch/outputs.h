@@ -36,8 +36,8 @@ void WriteRunOutputs(const std::string& out_dir, const metrics::RunMetrics& run,
 
 /// Writes summary.csv, summary.md and batch.json into out_dir for `runs` (any order: they
 /// are sorted by id). Returns summary.md.
-std::string WriteBatchOutputs(const std::string& out_dir, const std::vector<metrics::RunMetrics>& runs,
-                              const BatchInfo& info);
+std::string WriteBatchOutputs(const std::string& out_dir,
+                              const std::vector<metrics::RunMetrics>& runs, const BatchInfo& info);
 
 /// One run as batch.json lists it.
 struct BatchRun {

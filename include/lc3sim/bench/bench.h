@@ -29,13 +29,13 @@ struct Timing {
 };
 
 struct MethodTiming {
-  std::string robot;   ///< "ur10", "baxter"
+  std::string robot;  ///< "ur10", "baxter"
   int dof = 0;
   std::string method;  ///< "dls_lu", "dls_svd", "lc3_lu", "lc3_svd", "lc3_lu_simplex", …
   std::string label;   ///< "DLS-LU", …
-  Timing timing;                 ///< on the random states
-  double ratio_to_dls_lu = 0.0;  ///< median / the robot's DLS-LU median
-  Timing servo;                  ///< on the servo sequence (zero when not timed)
+  Timing timing;       ///< on the random states
+  double ratio_to_dls_lu = 0.0;        ///< median / the robot's DLS-LU median
+  Timing servo;                        ///< on the servo sequence (zero when not timed)
   double servo_ratio_to_dls_lu = 0.0;  ///< servo median / the robot's DLS-LU servo median
 };
 
@@ -57,9 +57,11 @@ struct BenchResult {
 BenchResult RunBench(const BenchOptions& options);
 
 /// The method of `robot` named `method`; throws std::out_of_range when it was not timed.
-const MethodTiming& Find(const BenchResult& result, const std::string& robot, const std::string& method);
+const MethodTiming& Find(const BenchResult& result, const std::string& robot,
+                         const std::string& method);
 
-/// The JSON of `lc3sim bench`: {"robots": {"ur10": {"dls_lu": {"median_us": …}, …}, …}, "growth": …}.
+/// The JSON of `lc3sim bench`: {"robots": {"ur10": {"dls_lu": {"median_us": …}, …}, …}, "growth":
+/// …}.
 std::string BenchJson(const BenchResult& result);
 
 /// The printed tables: one row per robot and method, then the growth table.

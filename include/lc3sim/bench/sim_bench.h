@@ -26,13 +26,13 @@ struct SimBenchOptions {
 
 /// Speed of one engine on one robot.
 struct SimTiming {
-  std::string engine;  ///< "bullet", "kinematic"
-  std::string robot;   ///< "ur10", "baxter"
-  int chains = 0;      ///< controlled chains (Baxter: both arms)
-  int joints = 0;      ///< controlled joints, all chains
-  double dt = 0.0;     ///< control and physics period [s]
-  Timing physics_step;         ///< PhysicsEngine::Step() [µs], over every step of every repetition
-  double loop_step_us = 0.0;   ///< one step of the whole loop, set-up excluded (median) [µs]
+  std::string engine;         ///< "bullet", "kinematic"
+  std::string robot;          ///< "ur10", "baxter"
+  int chains = 0;             ///< controlled chains (Baxter: both arms)
+  int joints = 0;             ///< controlled joints, all chains
+  double dt = 0.0;            ///< control and physics period [s]
+  Timing physics_step;        ///< PhysicsEngine::Step() [µs], over every step of every repetition
+  double loop_step_us = 0.0;  ///< one step of the whole loop, set-up excluded (median) [µs]
   double real_time_factor = 0.0;  ///< simulated time / wall time of the loop [-]
 };
 

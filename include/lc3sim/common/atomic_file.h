@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// Every output file is written through here: to a temporary beside the target, then
-/// renamed over it, so a crash or a signal never leaves a half-written file (SPEC §6).
+/// renamed over it, so a crash or a signal never leaves a half-written file.
 
 #include <string>
 

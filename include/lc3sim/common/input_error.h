@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// The one error type for bad input (scenario files, URDFs, limits files, command lines).
-/// Its message reads `file:line: field.path: problem, got value` (STYLE §4); the command
+/// Its message reads `file:line: field.path: problem, got value`; the command
 /// line turns it into exit code 2.
 
 #include <stdexcept>

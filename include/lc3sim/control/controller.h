@@ -49,13 +49,13 @@ struct ControllerInput {
 struct ControllerOutput {
   explicit ControllerOutput(int dof);
 
-  Eigen::VectorXd dq_command;         ///< commanded joint velocity q̇_u (n) [rad/s]
-  Vector6d pose_error = Vector6d::Zero();          ///< e of Eq. (16) [m; rad]
-  Vector6d V_reference = Vector6d::Zero();         ///< Ẋ_r = Ẋ_ff + K ∘ e [m/s; rad/s]
-  double nullspace_gain = 0.0;        ///< k (LC³), or the fixed gain (DLS) [-]
-  double task_scale = 1.0;            ///< LC³ direction objective: s of Ẍ_u = s Ẍ_r [-]
+  Eigen::VectorXd dq_command;               ///< commanded joint velocity q̇_u (n) [rad/s]
+  Vector6d pose_error = Vector6d::Zero();   ///< e of Eq. (16) [m; rad]
+  Vector6d V_reference = Vector6d::Zero();  ///< Ẋ_r = Ẋ_ff + K ∘ e [m/s; rad/s]
+  double nullspace_gain = 0.0;              ///< k (LC³), or the fixed gain (DLS) [-]
+  double task_scale = 1.0;                  ///< LC³ direction objective: s of Ẍ_u = s Ẍ_r [-]
   StepStatus status = StepStatus::kOk;
-  double step_duration_us = 0.0;      ///< wall time of this Step() [µs] (not deterministic)
+  double step_duration_us = 0.0;  ///< wall time of this Step() [µs] (not deterministic)
 };
 
 /// Per-controller counts since construction or Reset().
@@ -73,7 +73,7 @@ struct ControllerCounters {
 
 /// Parameters shared by every controller: the task and the pseudo-inverse.
 struct TaskParameters {
-  double dt = 1e-3;  ///< control period Δt [s]
+  double dt = 1e-3;                          ///< control period Δt [s]
   Vector6d gains = Vector6d::Constant(1.0);  ///< K per axis of [v; ω] [1/s]
   PoseErrorKind pose_error = PoseErrorKind::kDualQuaternionLog;
   PseudoInverseMethod pseudo_inverse = PseudoInverseMethod::kLu;
@@ -114,18 +114,19 @@ class Controller {
   Controller(const TaskParameters& task, const JointLimits& limits);
 
   /// The controller's step, on inputs of the right size; sets output.status.
-  virtual StepStatus ComputeStep(const ControllerInput& input, ControllerOutput& output) noexcept = 0;
+  virtual StepStatus ComputeStep(const ControllerInput& input,
+                                 ControllerOutput& output) noexcept = 0;
 
   TaskParameters task_;
   JointLimits limits_;
   ControllerCounters counters_;
 };
 
-/// Ẋ_r = Ẋ_ff + K ∘ e (SPEC §2.1); writes e and Ẋ_r into `output`.
+/// Ẋ_r = Ẋ_ff + K ∘ e (docs/controllers.md, "Reference velocity"); writes e and Ẋ_r into `output`.
 void ComputeReferenceVelocity(const TaskParameters& task, const ControllerInput& input,
                               ControllerOutput& output);
 
-/// Eq. (17), with q_a for the paper's "actual velocity" (SPEC §2.4):
+/// Eq. (17), with q_a for the paper's "actual velocity" (docs/controllers.md, "Joint centring"):
 /// (q̇_rn)ᵢ = ((q_c)ᵢ − (q_a)ᵢ) / ((q_max)ᵢ − (q_min)ᵢ), 0 for joints without a finite range.
 void JointCentringVelocity(const JointLimits& limits, const Eigen::VectorXd& q,
                            Eigen::VectorXd& dq_rn);

@@ -77,10 +77,10 @@ const char* ToString(VelocitySource source);
 /// LC³ parameters. Use Paper() or Robust() and adjust.
 struct Lc3Parameters {
   TaskParameters task;
-  double nullspace_weight = 1.0;  ///< C_u, objective weight of k [-]
-  double k_max = 1.0;             ///< upper bound of the nullspace gain k [-]
-  bool recovery = false;          ///< always feasible
-  bool viability = false;         ///< viable position limits
+  double nullspace_weight = 1.0;                ///< C_u, objective weight of k [-]
+  double k_max = 1.0;                           ///< upper bound of the nullspace gain k [-]
+  bool recovery = false;                        ///< always feasible
+  bool viability = false;                       ///< viable position limits
   Lc3Objective objective = Lc3Objective::kBox;  ///< direction preserving objective
   /// N of the nullspace column: kDamped (paper) or kExact (robust).
   NullspaceProjector nullspace = NullspaceProjector::kDamped;
@@ -148,10 +148,10 @@ class Lc3Controller final : public Controller {
   DampedPseudoInverse pseudo_inverse_;
   std::unique_ptr<LpSolver> solver_;
   // Per-step scratch, sized once.
-  Vector6d acceleration_reference_;  // Ẍ_r
-  Vector6d sign_;                    // diagonal of M
-  Eigen::VectorXd velocity_;         // v
-  Eigen::VectorXd previous_command_; // q̇_u of the last step
+  Vector6d acceleration_reference_;   // Ẍ_r
+  Vector6d sign_;                     // diagonal of M
+  Eigen::VectorXd velocity_;          // v
+  Eigen::VectorXd previous_command_;  // q̇_u of the last step
   bool has_previous_command_ = false;
   Eigen::VectorXd dq_rn_;            // Eq. (17)
   Eigen::VectorXd nullspace_step_;   // N Δq̇_rn

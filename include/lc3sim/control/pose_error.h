@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The pose error twist that drives the workspace reference velocity (SPEC §2.1).
+/// The pose error twist that drives the workspace reference velocity (docs/controllers.md, "Reference velocity").
 
 #include <Eigen/Geometry>
 

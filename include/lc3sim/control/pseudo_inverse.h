@@ -75,8 +75,8 @@ class DampedPseudoInverse {
   bool well_conditioned_ = false;
   Eigen::MatrixXd pinv_;
   Matrix6d nullspace_weight_ = Matrix6d::Zero();  // W of kExact
-  Jacobian jacobian_;  // the J of the last Compute()
-  Jacobian scratch_;   // 6 × n
+  Jacobian jacobian_;                             // the J of the last Compute()
+  Jacobian scratch_;                              // 6 × n
 };
 
 }  // namespace lc3sim::control

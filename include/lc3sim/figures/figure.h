@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Figure definitions (SPEC §8, files in render/): which runs of a batch folder, which
+/// Figure definitions (docs/figures.md, files in render/): which runs of a batch folder, which
 /// chains and times, camera, size and labels, loaded from YAML and validated before
 /// anything is rendered; and the same figures made from a single run folder. See
 /// render/fig5.yaml (snapshots) and render/fig4.yaml (plot) for the annotated format.
@@ -45,7 +45,7 @@ struct FigureChainSpec {
   std::string chain;
   std::string run;  ///< run id; empty: the robot's run
   std::string label;
-  Origin origin;    ///< of the `run` entry (or of the chain entry)
+  Origin origin;  ///< of the `run` entry (or of the chain entry)
 };
 
 /// `robots[i]`: one robot of the snapshots.
@@ -55,7 +55,7 @@ struct FigureRobotSpec {
   Eigen::Isometry3d X_WS = Eigen::Isometry3d::Identity();  ///< placement in the figure [m]
   std::string label;
   std::vector<FigureChainSpec> chains;
-  Origin origin;      ///< of the `run` entry
+  Origin origin;  ///< of the `run` entry
 };
 
 /// A snapshot figure (Figs. 5, 7): one panel per time.
@@ -89,8 +89,8 @@ struct FigureSpec {
   /// `figure: snapshots` (lc3sim render) or `figure: plot` (lc3sim plot).
   enum class Kind { kSnapshots, kPlot };
   Kind kind = Kind::kSnapshots;
-  std::string file;        ///< the figure file, or the run folder it was made from
-  std::string title;       ///< empty: none (figures from a run folder get the run id)
+  std::string file;         ///< the figure file, or the run folder it was made from
+  std::string title;        ///< empty: none (figures from a run folder get the run id)
   std::string batch = ".";  ///< folder of the run folders, relative to the --runs folder
                             ///< (an absolute path stands alone)
   SnapshotFigureSpec snapshots;
@@ -113,9 +113,9 @@ FigureSpec PlotFigureForRun(const std::string& run_dir);
 /// A rendered figure and what it took.
 struct RenderedFigure {
   render::Image image;
-  int panels = 0;                 ///< snapshot panels rendered (0 for a plot)
-  int panel_width = 0;            ///< [px]
-  int panel_height = 0;           ///< [px]
+  int panels = 0;                     ///< snapshot panels rendered (0 for a plot)
+  int panel_width = 0;                ///< [px]
+  int panel_height = 0;               ///< [px]
   double mean_panel_render_ms = 0.0;  ///< OSMesa time of one panel [ms]
 };
 

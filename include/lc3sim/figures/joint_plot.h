@@ -16,9 +16,9 @@ namespace lc3sim::figures {
 
 /// What a row of the plot shows, per joint.
 enum class JointQuantity {
-  kPosition,            ///< measured q_a [rad], trace `q`; limits q_min, q_max
-  kVelocity,            ///< measured q̇_a [rad/s], trace `dq`; limits ±dq_max
-  kCommandedVelocity,   ///< commanded q̇_u [rad/s], trace `dq_cmd`; limits ±dq_max
+  kPosition,           ///< measured q_a [rad], trace `q`; limits q_min, q_max
+  kVelocity,           ///< measured q̇_a [rad/s], trace `dq`; limits ±dq_max
+  kCommandedVelocity,  ///< commanded q̇_u [rad/s], trace `dq_cmd`; limits ±dq_max
 };
 
 /// The trace field of a quantity: "q", "dq" or "dq_cmd".

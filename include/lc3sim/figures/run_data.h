@@ -1,8 +1,9 @@
 #pragma once
 /// \file
 /// One finished run read back from its folder (README, "Outputs"): metrics.json (through
-/// metrics::ReadMetricsJson), trace.csv, and the RunSpec it came from (LoadRuns(scenario_file) matched by run id), so the robots, their
-/// base poses, chains and targets are known to the figures.
+/// metrics::ReadMetricsJson), trace.csv, and the RunSpec it came from (LoadRuns(scenario_file)
+/// matched by run id), so the robots, their base poses, chains and targets are known to the
+/// figures.
 
 #include <Eigen/Geometry>
 #include <memory>
@@ -27,11 +28,11 @@ struct RunChain {
 
 /// Everything known about one finished run. Not copyable (chains point into `spec`).
 struct RunData {
-  std::string dir;            ///< the run folder as given
-  std::string id;             ///< run id (metrics.json `run`)
-  std::string metrics_file;   ///< dir/metrics.json
-  std::string scenario_file;  ///< the scenario file found for it
-  scenario::RunSpec spec;     ///< the run as LoadRuns(scenario_file) expands it
+  std::string dir;                             ///< the run folder as given
+  std::string id;                              ///< run id (metrics.json `run`)
+  std::string metrics_file;                    ///< dir/metrics.json
+  std::string scenario_file;                   ///< the scenario file found for it
+  scenario::RunSpec spec;                      ///< the run as LoadRuns(scenario_file) expands it
   std::vector<kinematics::RobotModel> robots;  ///< like spec.scenario.robots
   std::vector<RunChain> chains;                ///< like spec.scenario.chains
   Trace trace;

@@ -19,9 +19,9 @@ namespace lc3sim::figures {
 /// A chain of a SnapshotRobot posed from another run than the robot's (Fig. 7: one Baxter,
 /// right arm from the LC³ run, left arm from the DLS run).
 struct ChainSource {
-  std::string chain;           ///< chain name, in both runs
+  std::string chain;             ///< chain name, in both runs
   const RunData* run = nullptr;  ///< the run its joints, path and target come from; not owned
-  std::string label;           ///< set above this chain; empty for none
+  std::string label;             ///< set above this chain; empty for none
 };
 
 /// One robot of a snapshot and where its joint positions come from.
@@ -37,11 +37,11 @@ struct SnapshotRobot {
 
 /// What a snapshot shows besides the robots.
 struct SnapshotOptions {
-  bool targets = true;            ///< each chain's target poses as axes
-  bool paths = true;              ///< each chain's end-effector path up to the time, dotted
-  int ghosts = 0;                 ///< translucent earlier poses per robot
-  double ghost_spacing_s = 0.1;   ///< time between ghosts [s]
-  double path_sample_s = 0.004;   ///< path vertex spacing [s]
+  bool targets = true;                 ///< each chain's target poses as axes
+  bool paths = true;                   ///< each chain's end-effector path up to the time, dotted
+  int ghosts = 0;                      ///< translucent earlier poses per robot
+  double ghost_spacing_s = 0.1;        ///< time between ghosts [s]
+  double path_sample_s = 0.004;        ///< path vertex spacing [s]
   double target_axis_length_m = 0.15;  ///< [m]
 };
 

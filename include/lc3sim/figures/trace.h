@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// A run's trace.csv (SPEC §6) read back as columns: `t`, then per chain
+/// A run's trace.csv (README, "Outputs") read back as columns: `t`, then per chain
 /// `<chain>.q.<joint>`, `<chain>.dq.<joint>`, `<chain>.dq_cmd.<joint>`, `<chain>.pos_err`,
 /// `<chain>.ori_err`, `<chain>.ee_x/ee_y/ee_z` and the text column `<chain>.status`.
 

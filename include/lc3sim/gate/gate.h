@@ -22,7 +22,8 @@ struct Tolerance {
 /// A run as the baseline holds it: per chain the gated metrics by flattened name.
 struct BaselineRun {
   bool failed = false;
-  std::vector<std::pair<std::string, std::vector<std::pair<std::string, metrics::MetricValue>>>> chains;
+  std::vector<std::pair<std::string, std::vector<std::pair<std::string, metrics::MetricValue>>>>
+      chains;
 };
 
 /// A claim as the baseline holds it.
@@ -36,8 +37,9 @@ struct BaselineClaim {
 struct Baseline {
   /// Per metric name prefix (the longest matching key wins; "default" otherwise).
   std::vector<std::pair<std::string, Tolerance>> tolerances;
-  std::optional<std::vector<std::pair<std::string, BaselineRun>>> runs;      ///< absent: no "runs"
-  std::optional<std::vector<std::pair<std::string, BaselineClaim>>> claims;  ///< absent: no "claims"
+  std::optional<std::vector<std::pair<std::string, BaselineRun>>> runs;  ///< absent: no "runs"
+  std::optional<std::vector<std::pair<std::string, BaselineClaim>>>
+      claims;  ///< absent: no "claims"
 
   /// The tolerance of `metric`: the longest key that is a prefix of it, else "default".
   Tolerance ToleranceFor(const std::string& metric) const;

@@ -28,11 +28,11 @@ struct ChainJoint {
   /// motion), or in B for the first joint; folds in every fixed joint between them.
   Eigen::Isometry3d X_PJ = Eigen::Isometry3d::Identity();
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit axis in J_i
-  double lower = 0.0;     ///< [rad]
-  double upper = 0.0;     ///< [rad]
-  double velocity = 0.0;  ///< [rad/s]
-  double effort = 0.0;    ///< [N·m]
-  int urdf_joint = -1;    ///< index into RobotModel::joints()
+  double lower = 0.0;                               ///< [rad]
+  double upper = 0.0;                               ///< [rad]
+  double velocity = 0.0;                            ///< [rad/s]
+  double effort = 0.0;                              ///< [N·m]
+  int urdf_joint = -1;                              ///< index into RobotModel::joints()
 };
 
 /// The immutable kinematic model of a chain.

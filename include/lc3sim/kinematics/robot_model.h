@@ -19,9 +19,9 @@ const char* ToString(JointType type);
 
 /// Mass properties of a link.
 struct Inertial {
-  double mass = 0.0;                                    ///< [kg]
+  double mass = 0.0;                                       ///< [kg]
   Eigen::Isometry3d X_LC = Eigen::Isometry3d::Identity();  ///< inertial frame C in link frame L
-  Eigen::Matrix3d I_C = Eigen::Matrix3d::Zero();        ///< inertia about C, in C [kg·m²]
+  Eigen::Matrix3d I_C = Eigen::Matrix3d::Zero();           ///< inertia about C, in C [kg·m²]
 };
 
 /// Geometry of a visual or collision element.
@@ -39,7 +39,7 @@ struct Geometry {
 struct Shape {
   Eigen::Isometry3d X_LG = Eigen::Isometry3d::Identity();  ///< geometry frame in link frame
   Geometry geometry;
-  std::optional<Eigen::Vector4d> rgba;                     ///< material colour, if given
+  std::optional<Eigen::Vector4d> rgba;  ///< material colour, if given
 };
 
 /// A URDF link.

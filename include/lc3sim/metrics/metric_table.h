@@ -24,9 +24,9 @@ struct MetricDefinition {
   const char* name;  ///< dotted path inside a chain of metrics.json
   const char* unit;  ///< "bool", "steps", "s", "m", "rad", "rad/s", "rad/s²", "rad/s³", "µs", "-"
   bool gated;        ///< compared with the baseline by `lc3sim check` (timing and final_q are not)
-  const char* summary_column;  ///< summary.csv header, or nullptr when not a column
-  bool in_summary_md;          ///< also a column of summary.md
-  const char* total_column;    ///< column of summary.md's totals (steps summed), or nullptr
+  const char* summary_column;         ///< summary.csv header, or nullptr when not a column
+  bool in_summary_md;                 ///< also a column of summary.md
+  const char* total_column;           ///< column of summary.md's totals (steps summed), or nullptr
   MetricSlot (*slot)(ChainMetrics&);  ///< where the metric lives
 };
 
@@ -41,7 +41,8 @@ struct MetricValue {
   enum class Kind { kFlag, kCount, kReal } kind = Kind::kReal;
   bool flag = false;
   std::int64_t count = 0;
-  double real = 0.0;  ///< NaN when the metric has no value (convergence time of a chain that did not converge)
+  double real = 0.0;  ///< NaN when the metric has no value (convergence time of a chain that did
+                      ///< not converge)
 
   /// The value as a number: a flag 1 or 0, a count as is.
   double AsNumber() const;

@@ -70,11 +70,11 @@ struct ControllerTiming {
 
 /// One chain of a run: what ran it, its limits, and every metric.
 struct ChainMetrics {
-  std::string chain;       ///< chain name
-  std::string controller;  ///< "lc3" or "dls"
-  std::string mode;        ///< "paper", "robust", "custom" or "baseline"
-  std::string variant;     ///< controller variant, e.g. "lc3_robust"
-  double dt = 0.0;         ///< control period [s]
+  std::string chain;                 ///< chain name
+  std::string controller;            ///< "lc3" or "dls"
+  std::string mode;                  ///< "paper", "robust", "custom" or "baseline"
+  std::string variant;               ///< controller variant, e.g. "lc3_robust"
+  double dt = 0.0;                   ///< control period [s]
   std::vector<std::string> joints;   ///< chain order, base → tip
   std::vector<double> q_min, q_max;  ///< (n) [rad]; NaN where not finite
   std::vector<double> dq_max;        ///< (n) [rad/s]
@@ -106,12 +106,12 @@ struct RunMetrics {
   std::string variant;        ///< controller variant of unpinned chains ("" when all are pinned)
   std::string engine;         ///< "bullet" or "kinematic"
   std::uint32_t seed = 0;
-  std::int64_t steps = 0;     ///< control steps recorded
+  std::int64_t steps = 0;  ///< control steps recorded
   bool failed = false;
-  std::string failure;        ///< why the run failed, when it did
+  std::string failure;                                ///< why the run failed, when it did
   std::vector<std::pair<std::string, double>> sweep;  ///< field path → value, sorted by path
   std::vector<ChainMetrics> chains;                   ///< in the scenario's chain order
-  double wall_time_s = 0.0;   ///< [s] (not deterministic)
+  double wall_time_s = 0.0;                           ///< [s] (not deterministic)
 
   /// The chain `name`, or nullptr.
   const ChainMetrics* FindChain(const std::string& name) const;

@@ -18,8 +18,8 @@ std::string MetricsJson(const RunMetrics& run);
 /// path when it cannot.
 void WriteMetricsJson(const std::string& path, const RunMetrics& run);
 
-/// Parses metrics.json text (what ReadMetricsJson reads); `file` names it in errors. Throws InputError
-/// `file: chains.arm.violations.commanded.position: expected an integer, got "x"` for a
+/// Parses metrics.json text (what ReadMetricsJson reads); `file` names it in errors. Throws
+/// InputError `file: chains.arm.violations.commanded.position: expected an integer, got "x"` for a
 /// missing key or a wrong type, and for malformed or too deeply nested JSON.
 RunMetrics ParseMetricsJson(const std::string& text, const std::string& file);
 

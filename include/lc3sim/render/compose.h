@@ -26,13 +26,13 @@ enum class LabelPlacement {
 
 /// How panels are laid out.
 struct CompositionLayout {
-  int columns = 0;               ///< panels per row; 0 puts them all in one row
-  std::string title;             ///< figure title above everything; empty for none
+  int columns = 0;    ///< panels per row; 0 puts them all in one row
+  std::string title;  ///< figure title above everything; empty for none
   LabelPlacement label_placement = LabelPlacement::kAbove;
-  double label_size_px = 26.0;   ///< [px]
-  double title_size_px = 30.0;   ///< [px]
-  int gap_px = 12;               ///< between panels [px]
-  int margin_px = 12;            ///< around the figure [px]
+  double label_size_px = 26.0;  ///< [px]
+  double title_size_px = 30.0;  ///< [px]
+  int gap_px = 12;              ///< between panels [px]
+  int margin_px = 12;           ///< around the figure [px]
   Colour background{1.0, 1.0, 1.0, 1.0};
   Colour text_colour{0.08, 0.08, 0.08, 1.0};
 };

@@ -2,7 +2,7 @@
 /// \file
 /// Mesh files behind URDF `<mesh filename=...>`: where a URI points (package://, file://,
 /// relative, absolute), loading STL/DAE/OBJ… once per process path, and what to draw for
-/// each link when a visual mesh is missing (its collision geometry, said once, SPEC §4).
+/// each link when a visual mesh is missing (its collision geometry, said once).
 
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -42,7 +42,7 @@ struct Mesh {
   std::string path;             ///< resolved file path
   std::vector<MeshPart> parts;  ///< one per material
   int64_t triangle_count = 0;
-  Eigen::AlignedBox3d bounds;   ///< axis-aligned bounds in the mesh frame [m]
+  Eigen::AlignedBox3d bounds;  ///< axis-aligned bounds in the mesh frame [m]
 };
 
 /// What a MeshLibrary has loaded so far.
@@ -80,8 +80,8 @@ enum class GeometrySet {
 
 /// One thing to draw for a link: a URDF shape, with its mesh loaded when it is one.
 struct LinkDrawable {
-  kinematics::Shape shape;            ///< pose in the link frame, geometry, URDF colour
-  std::shared_ptr<const Mesh> mesh;   ///< loaded mesh for kMesh shapes; null for primitives
+  kinematics::Shape shape;           ///< pose in the link frame, geometry, URDF colour
+  std::shared_ptr<const Mesh> mesh;  ///< loaded mesh for kMesh shapes; null for primitives
 };
 
 /// What to draw for every link of a robot.

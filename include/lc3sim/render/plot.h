@@ -18,8 +18,8 @@ Colour PaletteColour(int index);
 
 /// One line of a plot.
 struct PlotSeries {
-  std::string name;         ///< legend entry; empty keeps it out of the legend
-  std::vector<double> xs;   ///< same length as ys; non-finite points break the line
+  std::string name;        ///< legend entry; empty keeps it out of the legend
+  std::vector<double> xs;  ///< same length as ys; non-finite points break the line
   std::vector<double> ys;
   std::optional<Colour> colour;  ///< default: PaletteColour(index in the plot)
   double width_px = 2.0;         ///< [px]
@@ -58,10 +58,10 @@ struct LinePlot {
 /// Sizes shared by the plot functions. Fonts are ≥ 12 px so a 1600 × 1000 figure is
 /// readable at 100 % zoom.
 struct PlotStyle {
-  double tick_font_px = 14.0;   ///< [px]
-  double label_font_px = 16.0;  ///< [px]
-  double title_font_px = 18.0;  ///< [px]
-  double legend_font_px = 14.0; ///< [px]
+  double tick_font_px = 14.0;          ///< [px]
+  double label_font_px = 16.0;         ///< [px]
+  double title_font_px = 18.0;         ///< [px]
+  double legend_font_px = 14.0;        ///< [px]
   double figure_title_font_px = 22.0;  ///< RenderPlotGrid's title [px]
   Colour background{1.0, 1.0, 1.0, 1.0};
 };
@@ -78,16 +78,16 @@ Image RenderLinePlot(const LinePlot& plot, int width, int height, const PlotStyl
 /// right), with an optional figure title. With `shared_legend`, one legend row under the
 /// title lists the series of the first panel (one entry per joint) and the panels draw
 /// none. Needs panels.size() ≤ rows × cols.
-Image RenderPlotGrid(int rows, int cols, const std::vector<LinePlot>& panels, int width,
-                     int height, const std::string& title = "", bool shared_legend = true,
+Image RenderPlotGrid(int rows, int cols, const std::vector<LinePlot>& panels, int width, int height,
+                     const std::string& title = "", bool shared_legend = true,
                      const PlotStyle& style = {});
 
 /// One group of bars per category: a bar per series, e.g. one bar per method
 /// (DLS-LU, DLS-SVD, LC³-LU, LC³-SVD) in each robot's group.
 struct BarSeries {
-  std::string name;                 ///< legend entry
-  std::vector<double> values;       ///< one per category; NaN leaves the bar out
-  std::optional<Colour> colour;     ///< default: PaletteColour(index)
+  std::string name;                       ///< legend entry
+  std::vector<double> values;             ///< one per category; NaN leaves the bar out
+  std::optional<Colour> colour;           ///< default: PaletteColour(index)
   std::vector<std::string> value_labels;  ///< per category, above each bar; default: the
                                           ///< value with BarChart::value_format
 };

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Offscreen robot snapshots (SPEC §8): a Scene of posed robots, target frames, ghost
+/// Offscreen robot snapshots (docs/figures.md): a Scene of posed robots, target frames, ghost
 /// trails and a ground grid, drawn by software OpenGL (OSMesa, no display, no GPU) into an
 /// Image. Lit by two directional lights fixed to the camera plus ambient, depth-tested,
 /// anti-aliased by supersampling. No OSMesa/GL type appears here.
@@ -48,9 +48,9 @@ RobotDrawing DrawRobot(const kinematics::RobotModel& robot, const Eigen::Isometr
 /// A coordinate frame drawn as three rods: x red, y green, z blue.
 struct FrameAxes {
   Eigen::Isometry3d X_WF = Eigen::Isometry3d::Identity();  ///< the frame in world
-  double length_m = 0.15;     ///< rod length [m]
-  double thickness_m = 0.01;  ///< rod diameter [m]
-  double alpha = 1.0;         ///< opacity in (0, 1]
+  double length_m = 0.15;                                  ///< rod length [m]
+  double thickness_m = 0.01;                               ///< rod diameter [m]
+  double alpha = 1.0;                                      ///< opacity in (0, 1]
 };
 
 /// A line through world points: an end-effector trail, a reference path. Hidden by
@@ -78,8 +78,8 @@ struct Ground {
   std::optional<double> height_m;  ///< z of the plane [m]; default: the lowest robot point
   std::optional<Eigen::Vector2d> centre_xy;  ///< disc centre [m]; default: the mean of the
                                              ///< robots' root-link positions
-  double radius_m = 3.0;  ///< the disc fades out towards this radius [m]
-  double grid_spacing_m = 0.25;  ///< [m]; 0 draws no grid
+  double radius_m = 3.0;                     ///< the disc fades out towards this radius [m]
+  double grid_spacing_m = 0.25;              ///< [m]; 0 draws no grid
   Colour colour{0.90, 0.90, 0.89, 1.0};
   Colour line_colour{0.76, 0.76, 0.75, 1.0};
   bool shadows = true;
@@ -97,8 +97,7 @@ struct Scene {
 
 /// Appends ghosts of `robot` (root at X_WR) at each of `earlier_joint_positions`, oldest
 /// first, with opacity rising linearly from `alpha_oldest` to `alpha_newest`.
-void AddGhostTrail(Scene& scene, const kinematics::RobotModel& robot,
-                   const Eigen::Isometry3d& X_WR,
+void AddGhostTrail(Scene& scene, const kinematics::RobotModel& robot, const Eigen::Isometry3d& X_WR,
                    const std::vector<std::vector<double>>& earlier_joint_positions,
                    double alpha_oldest = 0.10, double alpha_newest = 0.30,
                    std::optional<Colour> tint = std::nullopt);

@@ -1,9 +1,9 @@
 #pragma once
 /// \file
 /// The claims table of `lc3sim report`: each qualitative claim of the paper (Figs. 3–8,
-/// §III–IV) and of the robust extensions (docs/controllers.md), evaluated on the reproduction batch, with its numbers and a
-/// verdict. Each claim is also one number (`value`) with a tolerance, gated in
-/// results/baseline.json ("claims") so that CI catches a regression.
+/// §III–IV) and of the robust extensions (docs/controllers.md), evaluated on the reproduction
+/// batch, with its numbers and a verdict. Each claim is also one number (`value`) with a tolerance,
+/// gated in results/baseline.json ("claims") so that CI catches a regression.
 
 #include <map>
 #include <string>
@@ -19,8 +19,8 @@ namespace lc3sim::report {
 /// What the claims are evaluated on.
 struct Evidence {
   std::map<std::string, metrics::RunMetrics> runs;  ///< run id → its metrics
-  std::vector<GroupStatistics> groups;         ///< per scenario × variant
-  bench::BenchResult bench;                    ///< without growth
+  std::vector<GroupStatistics> groups;              ///< per scenario × variant
+  bench::BenchResult bench;                         ///< without growth
 };
 
 /// A claim with its numbers and verdict, as claims.json (gate/claims_file.h) holds it.

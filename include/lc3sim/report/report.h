@@ -18,9 +18,9 @@ namespace lc3sim::report {
 
 struct ReportOptions {
   std::string output_dir = "results/report";
-  int jobs = 0;                  ///< parallel runs; 0: all cores
-  int bench_iterations = 20000;  ///< timed steps per method for Fig. 3
-  std::function<void(const std::string&)> log;    ///< progress lines
+  int jobs = 0;                                          ///< parallel runs; 0: all cores
+  int bench_iterations = 20000;                          ///< timed steps per method for Fig. 3
+  std::function<void(const std::string&)> log;           ///< progress lines
   std::function<void(size_t, size_t, size_t)> progress;  ///< (finished, failed, total) runs
 };
 

@@ -23,15 +23,17 @@ struct GroupStatistics {
   size_t chains = 0;
   size_t failed_runs = 0;
   // Chains with at least one step beyond a limit, and the steps summed over chains.
-  size_t commanded_position_chains = 0, commanded_velocity_chains = 0, commanded_acceleration_chains = 0;
+  size_t commanded_position_chains = 0, commanded_velocity_chains = 0,
+         commanded_acceleration_chains = 0;
   size_t actual_position_chains = 0, actual_velocity_chains = 0, actual_acceleration_chains = 0;
-  long long commanded_position_steps = 0, commanded_velocity_steps = 0, commanded_acceleration_steps = 0;
+  long long commanded_position_steps = 0, commanded_velocity_steps = 0,
+            commanded_acceleration_steps = 0;
   long long actual_position_steps = 0, actual_velocity_steps = 0, actual_acceleration_steps = 0;
   size_t infeasible_chains = 0;
   long long infeasible_steps = 0, recovered_steps = 0, solves = 0;
   size_t converged_chains = 0;
-  Distribution convergence_time_s;        ///< over converged chains
-  Distribution path_max_deviation_m;      ///< over all chains
+  Distribution convergence_time_s;    ///< over converged chains
+  Distribution path_max_deviation_m;  ///< over all chains
   Distribution peak_commanded_acceleration_ratio;
   Distribution max_actual_position_violation_rad;  ///< over chains that violated
 };
@@ -40,8 +42,8 @@ struct GroupStatistics {
 std::vector<GroupStatistics> ComputeStatistics(const std::vector<metrics::RunMetrics>& runs);
 
 /// The group of `scenario` and `variant`; throws std::out_of_range when there is none.
-const GroupStatistics& FindGroup(const std::vector<GroupStatistics>& groups, const std::string& scenario,
-                                 const std::string& variant);
+const GroupStatistics& FindGroup(const std::vector<GroupStatistics>& groups,
+                                 const std::string& scenario, const std::string& variant);
 
 /// statistics.csv: one row per group, every field above.
 std::string StatisticsCsv(const std::vector<GroupStatistics>& groups);

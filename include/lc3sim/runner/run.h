@@ -2,7 +2,7 @@
 /// \file
 /// Executes one run of a scenario: builds the world, the chains and their controllers,
 /// steps them at the control rate, and records every sample once. The trace and the
-/// metrics are both computed from this record (SPEC §6: "from the same samples").
+/// metrics are both computed from this record (README, "Outputs": "from the same samples").
 
 #include <Eigen/Core>
 #include <string>
@@ -34,10 +34,10 @@ struct ChainRecord {
   /// q and dq when RunRecord::measurement_is_exact.
   std::vector<double> true_q, true_dq;
   // The tip, from the simulated (true) state:
-  std::vector<double> position_error;     ///< |p_R − p_E| [m]
-  std::vector<double> orientation_error;  ///< angle of R_Eᵀ R_R [rad]
+  std::vector<double> position_error;        ///< |p_R − p_E| [m]
+  std::vector<double> orientation_error;     ///< angle of R_Eᵀ R_R [rad]
   std::vector<Eigen::Vector3d> ee_position;  ///< tip position in world [m]
-  std::vector<int> segment;    ///< index of the active target (or 0 for a circle)
+  std::vector<int> segment;                  ///< index of the active target (or 0 for a circle)
   std::vector<control::StepStatus> status;
   std::vector<double> controller_time_us;  ///< wall time of Step() [µs] (not deterministic)
 

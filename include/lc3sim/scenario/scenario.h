@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Scenarios (SPEC §5): what to simulate, loaded from YAML, validated before any run, and
+/// Scenarios (docs/scenarios.md): what to simulate, loaded from YAML, validated before any run, and
 /// expanded (sweeps × controller variants) into runs with stable ids. Plain data: no
 /// yaml-cpp type appears here. See scenarios/ur10_point.yaml for the annotated format.
 
@@ -32,12 +32,12 @@ struct MeasurementFault {
 /// `sim:` block.
 struct SimSpec {
   sim::EngineKind engine = sim::EngineKind::kBullet;  ///< `sim.engine`: bullet or kinematic
-  double dt = 1e-3;        ///< control = physics period [s]
-  double duration = 5.0;   ///< [s]
-  unsigned seed = 1;       ///< seeds measurement noise
-  double q_noise = 0.0;    ///< std. dev. of Gaussian noise on measured q [rad]
-  double dq_noise = 0.0;   ///< std. dev. on measured q̇ [rad/s]
-  int delay_steps = 0;     ///< the controller sees the state of this many steps ago (0 or 1)
+  double dt = 1e-3;                                   ///< control = physics period [s]
+  double duration = 5.0;                              ///< [s]
+  unsigned seed = 1;                                  ///< seeds measurement noise
+  double q_noise = 0.0;   ///< std. dev. of Gaussian noise on measured q [rad]
+  double dq_noise = 0.0;  ///< std. dev. on measured q̇ [rad/s]
+  int delay_steps = 0;    ///< the controller sees the state of this many steps ago (0 or 1)
   double abort_joint_speed = 100.0;  ///< a measured |q̇| above this ends the run as failed [rad/s]
   bool gravity = true;
   std::vector<MeasurementFault> faults;
@@ -91,8 +91,8 @@ struct ChainSpec {
   std::string name;
   std::string robot;  ///< instance name
   std::string base_link, tip_link;
-  std::string controller;  ///< pinned variant name; empty: the run's variant
-  control::TaskParameters task;  ///< dt is the scenario's
+  std::string controller;                 ///< pinned variant name; empty: the run's variant
+  control::TaskParameters task;           ///< dt is the scenario's
   std::vector<double> start_q, start_dq;  ///< (n) [rad], [rad/s]
   LimitOverrides limits;
   std::vector<Target> targets;
@@ -145,7 +145,7 @@ kinematics::JointLimits ResolveLimits(const RobotSpec& robot, const ChainSpec& c
 /// Roll-pitch-yaw as scenario files write it: R = Rz(yaw) Ry(pitch) Rx(roll). [rad]
 Eigen::Matrix3d RollPitchYaw(const Eigen::Vector3d& rpy);
 
-/// World pose of a target, given the tip's world pose at the start X_WE0 (SPEC §5:
+/// World pose of a target, given the tip's world pose at the start X_WE0 (docs/scenarios.md, `chains[i].targets`:
 /// kStart offsets the start position in world axes and turns the start orientation).
 Eigen::Isometry3d TargetPose(const Target& target, const Eigen::Isometry3d& X_WE0);
 

@@ -3,7 +3,7 @@
 /// The rigid bodies a multibody engine simulates, derived from a RobotModel: every URDF
 /// link welded to another by fixed joints is merged into the moving body it hangs off
 /// (into the base body for links fixed to the root), and each body's mass properties are
-/// expressed in its principal frame (SPEC §3: "URDF inertias diagonalised into principal
+/// expressed in its principal frame ("URDF inertias diagonalised into principal
 /// axes").
 ///
 /// Frames: A is a body's anchor link (the child link of its moving joint, or the root
@@ -25,12 +25,13 @@ namespace lc3sim::sim {
 /// One rigid body: a link with a moving parent joint (or the root) plus every link
 /// welded to it by fixed joints.
 struct MergedBody {
-  int anchor_link = -1;   ///< index into RobotModel::links() of A
-  int joint = -1;         ///< moving joint that carries A (index into joints()); -1 for the base
-  int parent_body = -1;   ///< index into BodyTree::bodies; -1 for the base
-  double mass = 0.0;      ///< total mass [kg]
-  Eigen::Vector3d principal_inertia = Eigen::Vector3d::Zero();  ///< λ, about c, along B's axes [kg·m²]
-  Eigen::Isometry3d X_AB = Eigen::Isometry3d::Identity();       ///< body frame B in anchor frame A
+  int anchor_link = -1;  ///< index into RobotModel::links() of A
+  int joint = -1;        ///< moving joint that carries A (index into joints()); -1 for the base
+  int parent_body = -1;  ///< index into BodyTree::bodies; -1 for the base
+  double mass = 0.0;     ///< total mass [kg]
+  Eigen::Vector3d principal_inertia =
+      Eigen::Vector3d::Zero();  ///< λ, about c, along B's axes [kg·m²]
+  Eigen::Isometry3d X_AB = Eigen::Isometry3d::Identity();  ///< body frame B in anchor frame A
   std::vector<int> links;  ///< URDF links merged into this body (A first)
 };
 

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
-/// The simulation engines (README "Scenarios", sim.engine): a world of fixed-base robots driven by joint
-/// velocity commands, one step of Δt per control period.
+/// The simulation engines (README "Scenarios", sim.engine): a world of fixed-base robots driven by
+/// joint velocity commands, one step of Δt per control period.
 ///
 ///   - kBullet: Bullet multibodies (double precision), gravity on, one velocity motor per
 ///     moving joint whose impulse per step is capped at effort × Δt, so a joint reaches
