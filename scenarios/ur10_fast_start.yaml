@@ -2,7 +2,7 @@
 # workcell that confines each joint to ±0.45 rad around its start. Every start can still
 # brake in time (0.45 rad > (2 rad/s)²/(2 · 5 rad/s²) = 0.4 rad), so a controller that respects
 # acceleration limits need never cross a position limit. The paper's one-step bound
-# (Eq. 9) brakes too late; robust LC³'s viability bound does not (SPEC §2.5).
+# (Eq. 9) brakes too late; robust LC³'s viability bound does not (docs/controllers.md).
 name: ur10_fast_start
 description: UR10 from random fast start states near confining joint limits
 sim: {engine: bullet, dt: 0.001, duration: 5.0}

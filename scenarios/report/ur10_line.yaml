@@ -1,4 +1,4 @@
-# ur10_line: path distortion (SPEC §2.5.3). From rest at a non-singular pose, the tool is
+# ur10_line: path distortion (docs/controllers.md, "Direction objective"). From rest at a non-singular pose, the tool is
 # sent 50 seeded random pure translations of up to 0.3 m per axis (orientation kept), so
 # the reference of Eq. (16) is the straight line and path.max_deviation_m measures how
 # far each controller strays from it. The paper's box objective 0 ≤ X̃_u ≤ X̃_r lets each

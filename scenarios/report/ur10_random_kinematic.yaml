@@ -4,7 +4,7 @@
 # tool is sent up to 0.15 m along each axis. Every start can brake in time
 # ((1.5 rad/s)² / (2 · 5 rad/s²) = 0.225 rad < 0.3 rad), so a controller that respects
 # the acceleration limits need never cross a position limit. Seven controllers: DLS,
-# paper LC³, robust LC³, robust LC³ with each extension of SPEC §2.5 turned off, and
+# paper LC³, robust LC³, robust LC³ with each extension of docs/controllers.md turned off, and
 # paper LC³ with the direction objective. Keep the two files in step.
 name: ur10_random_kinematic
 description: UR10, 200 random fast start states and targets near confining joint limits (kinematic engine)

@@ -247,7 +247,7 @@ TEST(Lc3PropertyTest, RobustModeStopsBeforeThePositionLimitFromFastStarts) {
           if (acceleration > L.ddq_max[i] * (1 + 1e-9) || acceleration < L.ddq_min[i] * (1 + 1e-9))
             ++violations;
         }
-        input.q += output.dq_command * kDt;  // the kinematic engine of SPEC §10
+        input.q += output.dq_command * kDt;  // the kinematic engine
         input.dq = output.dq_command;
         for (int i = 0; i < n; ++i) {
           if (input.q[i] > L.q_max[i] + 1e-12 || input.q[i] < L.q_min[i] - 1e-12) ++violations;

@@ -68,7 +68,7 @@ TEST(Lc3Test, WithNoLimitActiveReachesTheDesiredAcceleration) {
   }
 }
 
-// Erratum 1 (SPEC §2.4): with Ẍ_r = (Ẋ_r − J q̇_a)/Δt the end effector moves towards the
+// Erratum 1 (docs/controllers.md): with Ẍ_r = (Ẋ_r − J q̇_a)/Δt the end effector moves towards the
 // target; the paper's printed sign would move it away.
 TEST(Lc3Test, AcceleratesTowardsTheTarget) {
   const auto loaded = Ur10();

@@ -336,7 +336,7 @@ TEST(SnapshotTest, MatchesTheReferenceImage) {
 }
 
 // One 1280 × 720 snapshot (2× supersampled) of a run, as the figures draw it; prints the
-// time so it can be quoted (SPEC §8 sizes).
+// time so it can be quoted (docs/figures.md sizes).
 TEST(SnapshotTest, Renders1280x720PanelsAndReportsTheTime) {
   const auto run = LoadRun(RunDir("dls"));
   const Snapshot snapshot =

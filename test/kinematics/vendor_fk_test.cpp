@@ -14,7 +14,7 @@ namespace {
 constexpr int kConfigurations = 1000;
 constexpr double kTolerance = 1e-9;  // [m] and [rad]
 
-// Standard DH of the UR10 (SPEC §4): T = Π Rz(θᵢ) Tz(dᵢ) Tx(aᵢ) Rx(αᵢ), with base_link
+// Standard DH of the UR10 (robots/ur10): T = Π Rz(θᵢ) Tz(dᵢ) Tx(aᵢ) Rx(αᵢ), with base_link
 // rotated π about z from the DH base frame; tool0 is DH frame 6.
 Eigen::Isometry3d Ur10DhForwardKinematics(const Eigen::VectorXd& q) {
   const double d[6] = {0.1273, 0, 0, 0.163941, 0.1157, 0.0922};

@@ -91,7 +91,7 @@ TEST(BatchTest, TwoRunsGiveByteIdenticalTracesAndMetrics) {
   }
   EXPECT_EQ(compared, 6);
   EXPECT_EQ(Read(dir / "a" / "summary.csv"), Read(dir / "b" / "summary.csv"));
-  // The trace has the SPEC §6 columns.
+  // The trace has the columns README "Outputs" lists.
   const std::string header = Read(dir / "a" / "short-r000-dls" / "trace.csv").substr(0, 400);
   for (const char* column :
        {"t,arm.q.shoulder_pan_joint", "arm.dq.wrist_3_joint", "arm.dq_cmd.elbow_joint"}) {
@@ -272,7 +272,7 @@ TEST(BatchTest, NanMeasurementsAreCountedAndTheRunContinues) {
       << rejected.output;
 }
 
-// Golden runs of the paper's figures (SPEC §5) with their claims held by tolerance.
+// Golden runs of the paper's figures (scenarios/) with their claims held by tolerance.
 class PaperFigureTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {

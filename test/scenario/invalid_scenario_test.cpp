@@ -1,5 +1,5 @@
 // A corpus of invalid scenarios: each one exits 2 from `lc3sim run` naming file, line and
-// field, and writes no run output (SPEC §5, STYLE §4).
+// field, and writes no run output (docs/scenarios.md).
 #include <gtest/gtest.h>
 #include <unistd.h>
 

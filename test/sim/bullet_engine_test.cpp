@@ -1,4 +1,4 @@
-// The Bullet engine (SPEC §3) against analytic results, equivalent models, the
+// The Bullet engine against analytic results, equivalent models, the
 // kinematics module's FK, and itself (determinism).
 #include <gtest/gtest.h>
 
@@ -510,7 +510,7 @@ TEST(BulletEngineTest, RunsInParallelThreadsEqualSequentialRuns) {
 }
 
 TEST(BulletEngineTest, TwoRobotsInOneWorldDoNotInteract) {
-  // two UR10s side by side (SPEC §3, Fig. 5), each with its own commands, against each
+  // two UR10s side by side (Fig. 5), each with its own commands, against each
   // alone in its own world
   const RobotModel ur10 = LoadBuiltin("ur10");
   const CommandSequence commands_left(ur10, 17), commands_right(ur10, 19);

@@ -26,7 +26,7 @@ robots:
 # Controller variants. Every chain without its own `controller:` runs once per variant;
 # `lc3sim run --controllers lc3` keeps the lc3 ones. Default: these three.
 controllers:
-  - {name: lc3_robust, type: lc3, mode: robust}   # SPEC §2.5: recovery, viability, direction
+  - {name: lc3_robust, type: lc3, mode: robust}   # docs/controllers.md: recovery, viability, direction, exact nullspace, commanded velocity
   - {name: lc3_paper, type: lc3, mode: paper}     # the paper's LP (errata fixed)
   - {name: dls, type: dls}                        # damped least squares baseline
   # lc3 options: recovery, viability (true/false), objective (box | direction), k_max (1),
