@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Fuzzes the scenario and URDF loaders with libFuzzer (clang + ASan + UBSan).
+# Fuzzes the scenario and URDF loaders and the JSON readers of merge and check
+# (metrics.json, batch.json, the baseline) with libFuzzer (clang + ASan + UBSan).
 #   ./scripts/fuzz.sh [RUNS]        # default 1000000 executions per target
 #   FUZZ_MAX_SECONDS=600 ./scripts/fuzz.sh   # also stop each target after this long
 # Findings land in build-fuzz/findings/<target>/; copy each into test/fuzz/corpus/<target>/
@@ -13,21 +14,28 @@ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=cl
   -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_C_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DLC3SIM_BUILD_FUZZERS=ON \
   -DLC3SIM_WERROR=OFF >/dev/null
-flock /tmp/lc3sim-build.lock cmake --build build-fuzz -j "$(nproc)" --target scenario_fuzzer urdf_fuzzer
-# Both targets at once, one core each; full logs in build-fuzz/<target>.log.
-for target in scenario urdf; do
-  work=build-fuzz/corpus/$target findings=build-fuzz/findings/$target
+flock /tmp/lc3sim-build.lock cmake --build build-fuzz -j "$(nproc)" --target scenario_fuzzer urdf_fuzzer metricsjson_fuzzer batchjson_fuzzer baselinejson_fuzzer
+# Two targets at a time, one core each; full logs in build-fuzz/<target>.log.
+targets=(scenario urdf metricsjson batchjson baselinejson)
+fuzz_one() {
+  local target=$1 work=build-fuzz/corpus/$1 findings=build-fuzz/findings/$1 dict=()
   mkdir -p "$work" "$findings"
   cp -n test/fuzz/corpus/$target/* "$work/" 2>/dev/null || true
+  [ -f test/fuzz/$target.dict ] && dict=(-dict=test/fuzz/$target.dict)
   echo "fuzz: $target, $runs executions"
-  ASAN_OPTIONS=detect_leaks=1 ./build-fuzz/test/fuzz/${target}_fuzzer "$work" -dict=test/fuzz/$target.dict \
+  ASAN_OPTIONS=detect_leaks=1 ./build-fuzz/test/fuzz/${target}_fuzzer "$work" "${dict[@]}" \
     -runs="$runs" -max_total_time="${FUZZ_MAX_SECONDS:-0}" -max_len=4096 -timeout=10 -rss_limit_mb=4096 -artifact_prefix="$findings/" \
-    -print_final_stats=1 > build-fuzz/$target.log 2>&1 &
-done
+    -print_final_stats=1 > build-fuzz/$target.log 2>&1
+}
 status=0
-wait -n || status=$?
-wait -n || status=$?
-for target in scenario urdf; do
+for ((i = 0; i < ${#targets[@]}; i += 2)); do
+  fuzz_one "${targets[i]}" & first=$!
+  second=
+  if ((i + 1 < ${#targets[@]})); then fuzz_one "${targets[i+1]}" & second=$!; fi
+  wait "$first" || status=$?
+  if [ -n "$second" ]; then wait "$second" || status=$?; fi
+done
+for target in "${targets[@]}"; do
   echo "== $target"; grep -E "^stat::|ERROR|SUMMARY|Test unit written" build-fuzz/$target.log || true
 done
 exit "$status"

@@ -4,7 +4,8 @@
 # every unit test, installs the build into a temporary prefix and builds and runs the
 # examples against it (scripts/install_test.sh), builds the CLI without figures
 # (scripts/figures_off_test.sh), runs the shipped scenario batch and checks its metrics against the
-# committed baseline (exit 3 on a regression), runs it again in shards through GNU parallel
+# committed baseline (exit 3 on a regression), interrupts small batches with SIGINT,
+# SIGTERM and SIGKILL and re-runs them (scripts/interrupt_test.sh), runs it again in shards through GNU parallel
 # and a one-node Slurm job array and checks the merged shards equal it
 # (scripts/scaleout_test.sh), generates the report (lc3sim report) and checks its claims
 # against the same baseline, then runs the loaders', controllers' and simulation's tests
@@ -29,6 +30,9 @@ rm -rf build/ci-run
 ./build/lc3sim run scenarios -o build/ci-run -j "$(nproc)" > build/ci-run.log
 grep -E '^[0-9]+ runs' build/ci-run.log
 ./build/lc3sim check build/ci-run --baseline results/baseline.json
+
+# README "What lc3sim guarantees": batches killed at any point and re-run end consistent.
+./scripts/interrupt_test.sh
 
 # README "Running sweeps on a cluster": the same batch sharded, merged, compared with build/ci-run.
 ./scripts/scaleout_test.sh build/ci-run

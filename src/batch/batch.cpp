@@ -8,6 +8,7 @@
 #include <set>
 #include <thread>
 
+#include "lc3sim/batch/output_folder.h"
 #include "lc3sim/common/atomic_file.h"
 #include "lc3sim/common/input_error.h"
 #include "lc3sim/runner/run.h"
@@ -19,6 +20,11 @@ std::vector<scenario::RunSpec> ExpandScenarioFiles(const std::vector<std::string
   std::set<std::string> ids;
   for (const std::string& file : files) {
     for (scenario::RunSpec& run : scenario::LoadRuns(file)) {
+      if (IsReservedOutputName(run.id)) {
+        throw InputError(
+            file, 0, "name",
+            "run id '" + run.id + "' is the name of a batch output file; rename the scenario");
+      }
       if (!ids.insert(run.id).second) {
         throw InputError(
             file, 0, "name",
@@ -30,16 +36,6 @@ std::vector<scenario::RunSpec> ExpandScenarioFiles(const std::vector<std::string
   }
   std::sort(runs.begin(), runs.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
   return runs;
-}
-
-void RequireWritableFolder(const std::string& dir) {
-  const std::string probe = dir + "/.lc3sim-write-test";
-  try {
-    WriteFileAtomically(probe, "");
-  } catch (const std::exception& error) {
-    throw InputError(dir, 0, "-o", std::string("output folder is not writable: ") + error.what());
-  }
-  std::remove(probe.c_str());
 }
 
 namespace {

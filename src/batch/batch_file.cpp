@@ -1,11 +1,15 @@
 // batch.json read back, and the merge of shard folders.
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
 #include <sstream>
 
+#include "lc3sim/batch/output_folder.h"
+#include "lc3sim/common/input_file.h"
+#include "lc3sim/common/safe_name.h"
 #include "lc3sim/batch/outputs.h"
 #include "lc3sim/common/atomic_file.h"
 #include "lc3sim/common/input_error.h"
@@ -18,18 +22,13 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string ReadText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "", "cannot open file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return ReadInputFile(path, InputLimits::kTraceBytes, "run output");
 }
 
 // A run id names a folder inside the batch folder: one path component, not "." or "..".
 std::string RunId(const json::Value& value) {
   const std::string id = value.String();
-  if (id.empty() || id == "." || id == ".." || id.find('/') != std::string::npos ||
-      id.find('\0') != std::string::npos) {
+  if (!IsSafeName(id, kMaxRunIdLength) || IsReservedOutputName(id)) {
     value.Expected("a run id (a folder name inside the batch folder)");
   }
   return id;
@@ -59,6 +58,28 @@ metrics::RunMetrics ReadListedRun(const std::string& dir, const std::string& id)
   return run;
 }
 
+// "I/N" with 0 ≤ I < N ≤ 1e6.
+bool IsShard(const std::string& text) {
+  int index = -1, count = 0;
+  char extra = 0;
+  return std::sscanf(text.c_str(), "%d/%d%c", &index, &count, &extra) == 2 && count >= 1 &&
+         count <= 1000000 && index >= 0 && index < count &&
+         text == std::to_string(index) + "/" + std::to_string(count);
+}
+
+// Copies a run's files from a shard into out_dir (unless they are the same folder),
+// into a folder of its own (RunFolder refuses a symbolic link there).
+void CopyRunFolder(const std::string& dir, const std::string& out_dir, const std::string& id) {
+  const fs::path source = fs::path(dir) / id;
+  const fs::path target = RunFolder(out_dir, id);
+  std::error_code error;
+  if (fs::weakly_canonical(source, error) == fs::weakly_canonical(target, error)) return;
+  for (const char* file : {"trace.csv", "metrics.json"}) {
+    if (fs::exists(source / file))
+      WriteFileAtomically((target / file).string(), ReadText((source / file).string()));
+  }
+}
+
 }  // namespace
 
 bool IsBatchFolder(const std::string& dir) { return fs::exists(fs::path(dir) / "batch.json"); }
@@ -75,6 +96,8 @@ BatchFile ReadBatchFile(const std::string& dir) {
     batch.versions.emplace_back(library, version.String());
   batch.info.inputs = root["inputs"].Strings();
   batch.info.shard = root["shard"].StringOrNull();
+  if (!batch.info.shard.empty() && !IsShard(batch.info.shard))
+    root["shard"].Expected("a shard I/N with 0 ≤ I < N");
   batch.info.controllers = root["controllers"].StringOrNull();
   if (root.Has("merged_from")) batch.info.shards = root["merged_from"].Strings();
   for (const json::Value& entry : root["runs"].Items()) batch.runs.push_back(ReadBatchRun(entry));
@@ -89,34 +112,91 @@ std::vector<metrics::RunMetrics> ReadBatchMetrics(const std::string& dir) {
   return runs;
 }
 
-std::string MergeBatches(const std::vector<std::string>& dirs, const std::string& out_dir) {
+namespace {
+
+// The shards must make one batch: every I of one N, from one revision, on the same inputs
+// (unless the policy allows otherwise). Names the first folder that breaks it.
+void CheckShardsFormOneBatch(const std::vector<std::string>& dirs,
+                             const std::vector<BatchFile>& batches, const MergePolicy& policy) {
+  const BatchFile& first = batches.front();
+  for (size_t i = 1; i < batches.size() && !policy.allow_mismatch; ++i) {
+    const BatchFile& b = batches[i];
+    auto differ = [&](const char* field, const std::string& mine, const std::string& theirs) {
+      throw InputError(dirs[i], 0, field,
+                       "is '" + mine + "', in " + dirs[0] + " '" + theirs +
+                           "': these shards are not of one batch (--allow-mismatch merges them "
+                           "anyway)");
+    };
+    if (b.git_revision != first.git_revision)
+      differ("git_revision", b.git_revision, first.git_revision);
+    if (b.lc3sim_version != first.lc3sim_version)
+      differ("lc3sim_version", b.lc3sim_version, first.lc3sim_version);
+    if (b.info.inputs != first.info.inputs) differ("inputs", "…", "…");
+    if (b.info.controllers != first.info.controllers)
+      differ("controllers", b.info.controllers, first.info.controllers);
+  }
+  if (policy.allow_incomplete || first.info.shard.empty()) return;
+  const int count = std::stoi(first.info.shard.substr(first.info.shard.find('/') + 1));
+  std::vector<int> seen(static_cast<size_t>(count), 0);
+  for (size_t i = 0; i < batches.size(); ++i) {
+    const std::string& shard = batches[i].info.shard;
+    const size_t slash = shard.find('/');
+    if (slash == std::string::npos || std::stoi(shard.substr(slash + 1)) != count) {
+      throw InputError(
+          dirs[i], 0, "shard",
+          "is '" + shard + "', not a shard of " + std::to_string(count) + " like " + dirs[0]);
+    }
+    ++seen[static_cast<size_t>(std::stoi(shard.substr(0, slash)))];
+  }
+  std::string missing;
+  for (int k = 0; k < count; ++k) {
+    if (seen[static_cast<size_t>(k)] == 0)
+      missing += (missing.empty() ? "" : ", ") + std::to_string(k) + "/" + std::to_string(count);
+  }
+  if (!missing.empty()) {
+    throw InputError(dirs[0], 0, "shard",
+                     "shard " + missing +
+                         " missing: the merge would be incomplete "
+                         "(--allow-incomplete merges what is there)");
+  }
+}
+
+// The revision the merged batch ran on: the shards' (all the same unless allowed).
+std::string MergedRevision(const std::vector<BatchFile>& batches) {
+  std::string revision = batches.front().git_revision;
+  for (const BatchFile& b : batches) {
+    if (b.git_revision != batches.front().git_revision) return "mixed";
+  }
+  return revision;
+}
+
+}  // namespace
+
+std::string MergeBatches(const std::vector<std::string>& dirs, const std::string& out_dir,
+                         const MergePolicy& policy) {
+  // Everything is read and checked before anything is written.
+  std::vector<BatchFile> batches;
+  for (const std::string& dir : dirs) batches.push_back(ReadBatchFile(dir));
   std::vector<metrics::RunMetrics> runs;
   std::map<std::string, std::string> owner;
   BatchInfo info;
-  std::error_code error;
-  for (const std::string& dir : dirs) {
-    const BatchFile batch = ReadBatchFile(dir);
-    for (const std::string& file : batch.info.inputs) {
+  info.git_revision = MergedRevision(batches);
+  for (size_t d = 0; d < dirs.size(); ++d) {
+    for (const std::string& file : batches[d].info.inputs) {
       if (std::find(info.inputs.begin(), info.inputs.end(), file) == info.inputs.end())
         info.inputs.push_back(file);
     }
-    if (!batch.info.controllers.empty()) info.controllers = batch.info.controllers;
-    info.shards.push_back(dir);
-    for (const BatchRun& listed : batch.runs) {
-      const std::string& id = listed.id;
-      if (owner.count(id)) throw InputError(dir, 0, "", "run '" + id + "' is also in " + owner[id]);
-      owner[id] = dir;
-      const fs::path source = fs::path(dir) / id;
-      const fs::path target = fs::path(out_dir) / id;
-      runs.push_back(ReadListedRun(dir, id));
-      if (fs::weakly_canonical(source, error) != fs::weakly_canonical(target, error)) {
-        for (const char* file : {"trace.csv", "metrics.json"}) {
-          if (fs::exists(source / file))
-            WriteFileAtomically((target / file).string(), ReadText((source / file).string()));
-        }
-      }
+    if (!batches[d].info.controllers.empty()) info.controllers = batches[d].info.controllers;
+    info.shards.push_back(dirs[d]);
+    for (const BatchRun& listed : batches[d].runs) {
+      if (owner.count(listed.id))
+        throw InputError(dirs[d], 0, "", "run '" + listed.id + "' is also in " + owner[listed.id]);
+      owner[listed.id] = dirs[d];
+      runs.push_back(ReadListedRun(dirs[d], listed.id));
     }
   }
+  CheckShardsFormOneBatch(dirs, batches, policy);
+  for (const metrics::RunMetrics& run : runs) CopyRunFolder(owner[run.run], out_dir, run.run);
   std::sort(info.inputs.begin(), info.inputs.end());
   return WriteBatchOutputs(out_dir, runs, info);
 }

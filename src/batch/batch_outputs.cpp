@@ -44,11 +44,14 @@ std::vector<const RunMetrics*> SortedById(const std::vector<RunMetrics>& runs) {
   return sorted;
 }
 
-// A run's failure in one cell: no commas or line breaks.
+// A run's failure in one cell of both tables: no commas (CSV), no '|' (Markdown), no line
+// breaks. Names in the other cells cannot hold these (common/safe_name.h).
 std::string FailureCell(const RunMetrics& run) {
   std::string failure = run.failed ? run.failure : "";
   std::replace(failure.begin(), failure.end(), ',', ';');
+  std::replace(failure.begin(), failure.end(), '|', '/');
   std::replace(failure.begin(), failure.end(), '\n', ' ');
+  std::replace(failure.begin(), failure.end(), '\r', ' ');
   return failure;
 }
 
@@ -153,7 +156,7 @@ Document Sweep(const std::vector<std::pair<std::string, double>>& sweep) {
 std::string BatchJson(const std::vector<const RunMetrics*>& runs, const BatchInfo& info) {
   Document batch;
   batch["lc3sim_version"] = LC3SIM_VERSION;
-  batch["git_revision"] = GitRevision();
+  batch["git_revision"] = info.git_revision.empty() ? GitRevision() : info.git_revision;
   batch["versions"] = {
       {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) +
                     "." + std::to_string(EIGEN_MINOR_VERSION)},

@@ -2,9 +2,12 @@
 #include <array>
 #include <charconv>
 #include <filesystem>
+#include <stdexcept>
 
+#include "lc3sim/batch/output_folder.h"
 #include "lc3sim/batch/outputs.h"
 #include "lc3sim/common/atomic_file.h"
+#include "lc3sim/common/safe_name.h"
 #include "lc3sim/metrics/metrics_json.h"
 
 namespace lc3sim::batch {
@@ -63,10 +66,35 @@ std::string TraceCsv(const runner::RunRecord& record) {
   return out;
 }
 
-void WriteRunOutputs(const std::string& out_dir, const metrics::RunMetrics& run,
+std::filesystem::path RunFolder(const std::string& out_dir, const std::string& id) {
+  namespace fs = std::filesystem;
+  if (!IsSafeName(id, kMaxRunIdLength) || IsReservedOutputName(id)) {
+    throw std::runtime_error("run id '" + id + "' cannot name a folder inside " + out_dir);
+  }
+  const fs::path folder = fs::path(out_dir) / id;
+  std::error_code error;
+  const fs::file_status status = fs::symlink_status(folder, error);
+  if (fs::is_symlink(status)) {
+    throw std::runtime_error(folder.string() +
+                             " is a symbolic link; lc3sim writes only into folders of its own");
+  }
+  if (fs::exists(status) && !fs::is_directory(status))
+    throw std::runtime_error(folder.string() + " exists and is not a folder");
+  return folder;
+}
+
+void WriteRunOutputs(const std::string& out_dir, metrics::RunMetrics& run,
                      const runner::RunRecord& record, bool write_trace) {
-  const std::filesystem::path folder = std::filesystem::path(out_dir) / run.run;
-  if (write_trace) WriteFileAtomically((folder / "trace.csv").string(), TraceCsv(record));
+  const std::filesystem::path folder = RunFolder(out_dir, run.run);
+  if (write_trace) {
+    try {
+      WriteFileAtomically((folder / "trace.csv").string(), TraceCsv(record));
+    } catch (const std::exception& error) {
+      // the metrics are still worth keeping: the run is failed with the reason
+      run.failed = true;
+      run.failure = std::string("trace.csv not written: ") + error.what();
+    }
+  }
   metrics::WriteMetricsJson((folder / "metrics.json").string(), run);
 }
 

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "cli/commands.h"
+#include "lc3sim/batch/output_folder.h"
 #include "lc3sim/bench/bench.h"
 #include "lc3sim/bench/sim_bench.h"
 #include "lc3sim/common/atomic_file.h"
@@ -65,6 +66,11 @@ int RunSimBench(const BenchOptions& options) {
 }  // namespace
 
 int RunBench(const BenchOptions& options) {
+  if (!options.output_dir.empty()) {  // before any work
+    batch::RequireWritableFile((std::filesystem::path(options.output_dir) / "bench.json").string(),
+                               "-o");
+  }
+  if (!options.json_path.empty()) batch::RequireWritableFile(options.json_path, "--json");
   if (options.sim) return RunSimBench(options);
   if (!control::HasLpBackend(control::LpBackend::kLpSolve)) {
     std::fprintf(

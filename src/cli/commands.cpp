@@ -7,6 +7,7 @@
 #include <exception>
 #include <functional>
 
+#include "lc3sim/common/decimal.h"
 #include "lc3sim/common/heap.h"
 #include "lc3sim/common/input_error.h"
 
@@ -17,22 +18,33 @@ std::vector<double> ParseNumberList(const std::string& text, const std::string& 
   std::stringstream list(text);
   std::string item;
   while (std::getline(list, item, ',')) {
-    std::size_t used = 0;
-    double value = 0.0;
-    try {
-      value = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != item.size() || !std::isfinite(value)) {
+    const std::optional<double> value = ParseDecimal(item);
+    if (!value) {
       throw InputError(
           "command line", 0, option,
           "entry " + std::to_string(values.size()) + " is not " + noun + ", got '" + item + "'");
     }
-    values.push_back(value);
+    values.push_back(*value);
   }
   return values;
 }
+
+namespace {
+
+// CLI11 reports an unknown first word only as "A subcommand is required": name it.
+bool IsCommand(CLI::App& app, const std::string& word) {
+  const std::function<bool(CLI::App*)> all = [](CLI::App*) { return true; };
+  std::string names;
+  for (const CLI::App* command : app.get_subcommands(all)) {
+    if (command->get_name() == word) return true;
+    names += (names.empty() ? "" : ", ") + command->get_name();
+  }
+  std::fprintf(stderr, "lc3sim: unknown command '%s' (commands: %s; see --help)\n", word.c_str(),
+               names.c_str());
+  return false;
+}
+
+}  // namespace
 
 int Main(int argc, char** argv) {
   CLI::App app{"lc3sim: LC³ and DLS workspace controllers on UR10 and Baxter, in simulation"};
@@ -56,6 +68,7 @@ int Main(int argc, char** argv) {
   ReportOptions report;
   AddReportCommand(app, report);
 
+  if (argc > 1 && argv[1][0] != '-' && !IsCommand(app, argv[1])) return kExitBadInput;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

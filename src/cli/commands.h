@@ -105,6 +105,7 @@ struct CheckOptions {
 struct MergeOptions {
   std::vector<std::string> dirs;
   std::string output_dir;
+  bool allow_incomplete = false, allow_mismatch = false;
 };
 struct ValidateOptions {
   std::vector<std::string> paths;

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "cli/commands.h"
+#include "lc3sim/batch/output_folder.h"
 #include "lc3sim/bench/bench.h"
 #include "lc3sim/common/input_error.h"
 #include "lc3sim/figures/bench_chart.h"
@@ -22,6 +23,12 @@ std::vector<double> ParseTimes(const std::string& text) {
   const std::vector<double> times = ParseNumberList(text, "--at", "a time [s]");
   if (times.empty())
     throw InputError("command line", 0, "--at", "expected times [s] such as 0.15,5, got ''");
+  constexpr size_t kMaxPanels = 12;  // one panel per time; the composition must stay drawable
+  if (times.size() > kMaxPanels) {
+    throw InputError("command line", 0, "--at",
+                     "at most " + std::to_string(kMaxPanels) + " times (one panel each), got " +
+                         std::to_string(times.size()));
+  }
   return times;
 }
 
@@ -72,6 +79,7 @@ void AddFigureCommands(CLI::App& app, RenderOptions& render, PlotOptions& plot) 
 }
 
 int RunRender(const RenderOptions& options) {
+  batch::RequireWritableFile(options.output, "-o");  // before any work
   const figures::Origin at_origin{"command line", 0, "--at"};
   const std::vector<double> times =
       options.at.empty() ? std::vector<double>{} : ParseTimes(options.at);
@@ -102,6 +110,7 @@ void WriteBenchChart(const std::string& png, const bench::BenchResult& result) {
 }
 
 int RunPlot(const PlotOptions& options) {
+  batch::RequireWritableFile(options.output, "-o");  // before any work
   figures::FigureSpec figure;
   if (IsRunDir(options.input)) {
     figure = figures::PlotFigureForRun(options.input);

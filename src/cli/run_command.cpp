@@ -10,6 +10,7 @@
 
 #include "cli/commands.h"
 #include "lc3sim/batch/batch.h"
+#include "lc3sim/batch/output_folder.h"
 #include "lc3sim/common/input_error.h"
 #include "lc3sim/gate/gate.h"
 #include "lc3sim/runner/run.h"
@@ -112,6 +113,10 @@ void AddRunCommands(CLI::App& app, RunOptions& run, CheckOptions& check, MergeOp
   CLI::App* m = app.add_subcommand("merge", "Merge shard output folders into one batch");
   m->add_option("dirs", merge.dirs, "shard output folders")->required();
   m->add_option("-o,--output", merge.output_dir, "merged output folder")->required();
+  m->add_flag("--allow-incomplete", merge.allow_incomplete,
+              "merge even when shards of the batch are missing");
+  m->add_flag("--allow-mismatch", merge.allow_mismatch,
+              "merge shards of different revisions, versions, inputs or controller filters");
 
   CLI::App* v = app.add_subcommand("validate", "Check scenario files without running them");
   v->add_option("paths", validate.paths, "scenario files or folders")->required();
@@ -147,7 +152,7 @@ int RunBatch(const RunOptions& options) {
     info.shard = options.shard;
   }
 
-  batch::RequireWritableFolder(options.output_dir);
+  const batch::OutputFolder folder(options.output_dir);  // checked, locked, cleaned
   InstallStopHandlers();
   ProgressBar progress(runs.size());
   batch::BatchOptions batch_options;
@@ -191,7 +196,11 @@ int RunCheck(const CheckOptions& options) {
 }
 
 int RunMerge(const MergeOptions& options) {
-  const std::string summary = batch::MergeBatches(options.dirs, options.output_dir);
+  const batch::OutputFolder folder(options.output_dir);
+  batch::MergePolicy policy;
+  policy.allow_incomplete = options.allow_incomplete;
+  policy.allow_mismatch = options.allow_mismatch;
+  const std::string summary = batch::MergeBatches(options.dirs, options.output_dir, policy);
   std::printf("%s\nMerged %zu folders into %s/\n", summary.c_str(), options.dirs.size(),
               options.output_dir.c_str());
   return kExitOk;

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "lc3sim/common/input_file.h"
 #include "lc3sim/common/input_error.h"
 
 namespace lc3sim::figures {
@@ -33,11 +35,9 @@ std::vector<std::string> SplitCells(const std::string& line) {
 }  // namespace
 
 Trace Trace::Load(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "", "cannot open the trace (run `lc3sim run` first?)");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  if (!std::filesystem::exists(path))
+    throw InputError(path, 0, "", "cannot open the trace (run `lc3sim run` first?)");
+  const std::string text = ReadInputFile(path, InputLimits::kTraceBytes, "trace");
 
   Trace trace;
   trace.file_ = path;

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "lc3sim/common/input_file.h"
 #include "lc3sim/common/input_error.h"
 
 namespace lc3sim::json {
@@ -105,16 +106,7 @@ Document Parse(const std::string& text, const std::string& file) {
 }
 
 Document ReadFile(const std::string& path) {
-  std::error_code error;
-  if (!std::filesystem::exists(path, error))
-    throw InputError(path, 0, "", "cannot open file: no such file");
-  if (!std::filesystem::is_regular_file(path, error))
-    throw InputError(path, 0, "", "cannot open file: not a regular file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "", "cannot open file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return Parse(text.str(), path);
+  return Parse(ReadInputFile(path, InputLimits::kJsonBytes, "JSON"), path);
 }
 
 std::string ToText(const Document& document) { return document.dump(2) + "\n"; }

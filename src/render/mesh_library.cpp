@@ -18,6 +18,9 @@
 #include <set>
 #include <sstream>
 
+#include "lc3sim/common/input_error.h"
+#include "lc3sim/common/input_file.h"
+
 namespace lc3sim::render {
 namespace {
 
@@ -77,6 +80,12 @@ std::shared_ptr<Mesh> ReadMesh(const std::string& path, std::string* error) {
     importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, aiComponent_NORMALS);
     importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 40.0f);
     flags |= aiProcess_RemoveComponent;
+  }
+  try {  // a FIFO or a device would hang assimp, a huge file exhaust memory
+    RequireInputFile(path, InputLimits::kMeshBytes, "mesh");
+  } catch (const InputError& problem) {
+    if (error != nullptr) *error = problem.problem();
+    return nullptr;
   }
   const aiScene* scene = importer.ReadFile(path, flags);
   if (scene == nullptr || scene->mRootNode == nullptr) {

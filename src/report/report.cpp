@@ -7,6 +7,7 @@
 #include <functional>
 #include <set>
 
+#include "lc3sim/batch/output_folder.h"
 #include "lc3sim/bench/bench.h"
 #include "lc3sim/common/atomic_file.h"
 #include "lc3sim/figures/bench_chart.h"
@@ -321,7 +322,8 @@ std::string ClaimsSection(const ReportOptions& options, size_t runs, size_t fail
   md +=
       "Controllers: **DLS**, the damped least-squares baseline; **LC³ paper**, the paper's LP "
       "(docs/controllers.md, errata "
-      "fixed); **LC³ robust**, with the recovery, viability bound, direction objective, exact nullspace and commanded velocity of docs/controllers.md. "
+      "fixed); **LC³ robust**, with the recovery, viability bound, direction objective, exact "
+      "nullspace and commanded velocity of docs/controllers.md. "
       "Both solve "
       "their LP on lc3sim's simplex (Fig. 3 also times the paper's on lp_solve). Ablations in the "
       "random batches: "
@@ -514,7 +516,7 @@ ReportResult GenerateReport(const ReportOptions& options) {
 
   // Everything is loaded and validated before anything runs.
   const ReportInputs inputs = LoadInputs();
-  batch::RequireWritableFolder(options.output_dir);
+  const batch::OutputFolder folder(options.output_dir);  // checked, locked, cleaned
   RemoveEarlierReport(out);
 
   // Fig. 3 first, on an otherwise idle process.

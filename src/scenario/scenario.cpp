@@ -1,5 +1,5 @@
-// Scenario loading: YAML → validated Scenario → RunSpecs (docs/scenarios.md). Everything that can be
-// wrong with a scenario is found here, before any run starts.
+// Scenario loading: YAML → validated Scenario → RunSpecs (docs/scenarios.md). Everything that can
+// be wrong with a scenario is found here, before any run starts.
 #include "lc3sim/scenario/scenario.h"
 
 #include <algorithm>
@@ -12,6 +12,7 @@
 #include <set>
 
 #include "lc3sim/common/input_error.h"
+#include "lc3sim/common/safe_name.h"
 #include "lc3sim/kinematics/chain.h"
 #include "lc3sim/scenario/robot_library.h"
 #include "lc3sim/sim/body_tree.h"
@@ -23,6 +24,20 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr int kMaxRunsPerFile = 100000;
+// Limits that keep a small file from exhausting the machine (README, "What lc3sim
+// guarantees"): a run records every step in memory (runner::RunRecord), so steps times
+// the values recorded per step is bounded (5e7 doubles: 400 MB).
+constexpr long long kMaxSteps = 10000000;
+constexpr double kMaxRecordedValues = 5e7;
+constexpr size_t kMaxRobots = 64;
+constexpr size_t kMaxChains = 64;
+
+// A number for a message, to 6 digits.
+std::string Brief(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", value);
+  return text;
+}
 
 Eigen::Vector3d Vector3(const YamlReader& reader, const YAML::Node& node,
                         const std::string& field) {
@@ -62,11 +77,8 @@ std::vector<double> JointValues(const YamlReader& reader, const YAML::Node& node
 
 std::string Name(const YamlReader& reader, const YAML::Node& node, const std::string& field) {
   const std::string name = reader.String(node, field);
-  for (char c : name) {
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) {
-      reader.Fail(node, field, "names may hold letters, digits, '_', '-', '.', got '" + name + "'");
-    }
-  }
+  if (!IsSafeName(name))
+    reader.Fail(node, field, std::string(SafeNameRule()) + ", got '" + name + "'");
   return name;
 }
 
@@ -87,7 +99,15 @@ SimSpec ParseSim(const YamlReader& reader, const YAML::Node& node) {
       reader.Fail(node["dt"], "sim.dt", "must be ≤ 0.1 s, got " + node["dt"].Scalar());
   }
   if (node["duration"]) sim.duration = Positive(reader, node["duration"], "sim.duration");
-  if (sim.duration / sim.dt > 1e8) reader.Fail(node, "sim.duration", "more than 1e8 steps");
+  const YAML::Node duration = node["duration"] ? node["duration"] : node;
+  if (sim.duration < sim.dt * (1.0 - 1e-9)) {
+    reader.Fail(duration, "sim.duration",
+                "shorter than one control step (sim.dt = " + Brief(sim.dt) + " s)");
+  }
+  if (sim.duration / sim.dt > static_cast<double>(kMaxSteps)) {
+    reader.Fail(duration, "sim.duration",
+                "more than " + std::to_string(kMaxSteps) + " control steps (duration / dt)");
+  }
   if (node["seed"]) {
     const long long seed = reader.Integer(node["seed"], "sim.seed");
     if (seed < 0 || seed > 0xffffffffLL)
@@ -380,6 +400,11 @@ void ParseRobots(const YamlReader& reader, const YAML::Node& root, Scenario& sce
   if (!robots) reader.Fail(root, "robots", "missing: a scenario needs at least one robot");
   reader.RequireSequence(robots, "robots");
   if (robots.size() == 0) reader.Fail(robots, "robots", "expected at least one robot");
+  if (robots.size() > kMaxRobots) {
+    reader.Fail(robots, "robots",
+                "more than " + std::to_string(kMaxRobots) + " robots, got " +
+                    std::to_string(robots.size()));
+  }
   for (size_t i = 0; i < robots.size(); ++i) {
     scenario.robots.push_back(ParseRobot(reader, robots[i], Index("robots", i), scenario));
   }
@@ -568,6 +593,21 @@ ChainSpec ParseChain(const YamlReader& reader, const YAML::Node& c, const std::s
   return chain;
 }
 
+// A run keeps every step in memory (runner::RunRecord: per chain and step q, q̇, q̇_u and
+// the true q, q̇ of each joint, and seven scalars), bounded by kMaxRecordedValues.
+void CheckRecordSize(const YamlReader& reader, const YAML::Node& root, const Scenario& scenario) {
+  double per_step = 1.0;
+  for (const ChainSpec& chain : scenario.chains) per_step += 5.0 * chain.chain_model->dof() + 7.0;
+  const double steps = std::ceil(scenario.sim.duration / scenario.sim.dt);
+  if (steps * per_step > kMaxRecordedValues) {
+    const YAML::Node sim = root["sim"];
+    reader.Fail(sim && sim["duration"] ? sim["duration"] : root, "sim.duration",
+                Brief(steps) + " steps of " + Brief(per_step) +
+                    " recorded values exceed the limit of " + Brief(kMaxRecordedValues) +
+                    " per run (400 MB): shorten the run or split it");
+  }
+}
+
 Scenario ParseScenario(const YamlReader& reader, const YAML::Node& root,
                        const std::string& default_name) {
   reader.AllowKeys(root, "",
@@ -575,6 +615,11 @@ Scenario ParseScenario(const YamlReader& reader, const YAML::Node& root,
   Scenario scenario;
   scenario.file = reader.file();
   scenario.name = root["name"] ? Name(reader, root["name"], "name") : default_name;
+  if (!root["name"] && !IsSafeName(default_name)) {
+    reader.Fail(root, "name",
+                "missing, and the file name '" + default_name + "' is not a valid default (" +
+                    SafeNameRule() + "): give the scenario a name");
+  }
   if (root["description"]) scenario.description = reader.String(root["description"], "description");
   scenario.sim = ParseSim(reader, root["sim"]);
   scenario.controllers = ParseControllers(reader, root["controllers"]);
@@ -584,9 +629,13 @@ Scenario ParseScenario(const YamlReader& reader, const YAML::Node& root,
     reader.Fail(root, "chains", "missing: a scenario needs at least one controlled chain");
   reader.RequireSequence(chains, "chains");
   if (chains.size() == 0) reader.Fail(chains, "chains", "expected at least one chain");
+  if (chains.size() > kMaxChains) {
+    reader.Fail(chains, "chains", "more than " + std::to_string(kMaxChains) + " chains");
+  }
   for (size_t i = 0; i < chains.size(); ++i) {
     scenario.chains.push_back(ParseChain(reader, chains[i], Index("chains", i), scenario));
   }
+  CheckRecordSize(reader, root, scenario);
   return scenario;
 }
 
@@ -680,6 +729,9 @@ std::vector<SweepPoint> ExpandGrid(const YamlReader& reader, const YAML::Node& r
                   "a grid sweeps one number; name a list entry like dq[1], got '" + path + "'");
     const std::vector<double> values = reader.Numbers(entry.second, field, -1);
     if (values.empty()) reader.Fail(entry.second, field, "expected at least one value");
+    // checked before expanding (both sizes are bounded by the file's, so no overflow)
+    if (grid.size() * values.size() > static_cast<size_t>(kMaxRunsPerFile))
+      reader.Fail(g, "sweep.grid", "more than " + std::to_string(kMaxRunsPerFile) + " runs");
     std::vector<SweepPoint> next;
     for (const SweepPoint& point : grid) {
       for (double value : values) {
@@ -689,8 +741,6 @@ std::vector<SweepPoint> ExpandGrid(const YamlReader& reader, const YAML::Node& r
       }
     }
     grid = std::move(next);
-    if (grid.size() > static_cast<size_t>(kMaxRunsPerFile))
-      reader.Fail(g, "sweep.grid", "more than " + std::to_string(kMaxRunsPerFile) + " runs");
   }
   for (size_t i = 0; i < grid.size(); ++i) {
     char suffix[32];
@@ -735,7 +785,7 @@ std::vector<SweepPoint> ExpandRandom(const YamlReader& reader, const YAML::Node&
   reader.AllowKeys(r, "sweep.random", {"count", "seed", "ranges"});
   if (!r["count"]) reader.Fail(r, "sweep.random.count", "missing");
   const long long count = reader.Integer(r["count"], "sweep.random.count");
-  if (count < 1 || count * static_cast<long long>(grid.size()) > kMaxRunsPerFile) {
+  if (count < 1 || count > kMaxRunsPerFile / static_cast<long long>(grid.size())) {
     reader.Fail(
         r["count"], "sweep.random.count",
         "must be in [1, " + std::to_string(kMaxRunsPerFile) + "] runs, got " + r["count"].Scalar());

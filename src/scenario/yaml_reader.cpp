@@ -5,7 +5,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "lc3sim/common/decimal.h"
 #include "lc3sim/common/input_error.h"
+#include "lc3sim/common/input_file.h"
 
 namespace lc3sim::scenario {
 namespace {
@@ -25,6 +27,51 @@ const char* KindName(const YAML::Node& node) {
   }
 }
 
+// yaml-cpp recurses once per nesting level and reports a too deep file only as "bad
+// file": scan first. Flow collections ([ {) may nest kMaxFlowDepth deep, block
+// collections may indent kMaxIndent columns. Returns the first offending line, or 0.
+constexpr int kMaxFlowDepth = 64;
+constexpr size_t kMaxIndent = 256;
+int TooDeepLine(const std::string& text, std::string& what) {
+  int depth = 0, line = 1;
+  char quote = 0;
+  bool comment = false, line_start = true;
+  size_t indent = 0;
+  for (char c : text) {
+    if (c == '\n') {
+      ++line, comment = false, line_start = true, indent = 0;
+      if (quote == '\'') quote = 0;  // (a quoted scalar may span lines; good enough here)
+      continue;
+    }
+    if (line_start && (c == ' ' || c == '-')) {
+      if (++indent > kMaxIndent) {
+        what = "indented more than " + std::to_string(kMaxIndent) + " columns";
+        return line;
+      }
+      continue;
+    }
+    line_start = false;
+    if (comment) continue;
+    if (quote) {
+      if (c == quote) quote = 0;
+      continue;
+    }
+    if (c == '"' || c == '\'')
+      quote = c;
+    else if (c == '#')
+      comment = true;
+    else if (c == '[' || c == '{') {
+      if (++depth > kMaxFlowDepth) {
+        what = "nested deeper than " + std::to_string(kMaxFlowDepth) + " levels";
+        return line;
+      }
+    } else if (c == ']' || c == '}') {
+      depth = depth > 0 ? depth - 1 : 0;
+    }
+  }
+  return 0;
+}
+
 }  // namespace
 
 std::string Join(const std::string& path, const std::string& key) {
@@ -36,16 +83,15 @@ std::string Index(const std::string& path, size_t index) {
 }
 
 std::string YamlReader::ReadText() const {
-  std::ifstream in(file_);
-  if (!in) throw InputError(file_, 0, "", "cannot open file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return ReadInputFile(file_, InputLimits::kScenarioBytes, "YAML");
 }
 
 YAML::Node YamlReader::Load() const { return Parse(ReadText()); }
 
 YAML::Node YamlReader::Parse(const std::string& text) const {
+  std::string too_deep;
+  if (const int line = TooDeepLine(text, too_deep); line > 0)
+    throw InputError(file_, line, "", "YAML " + too_deep);
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -117,6 +163,9 @@ double YamlReader::Number(const YAML::Node& node, const std::string& field) cons
   const std::string& text = node.Scalar();
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);
+  if (!ParseDecimal(text) && std::isfinite(value) && end != text.c_str() && *end == '\0') {
+    Fail(node, field, "expected a decimal number, got " + Describe(node));  // e.g. 0x10
+  }
   if (text.empty() || end == text.c_str() || *end != '\0') {
     // YAML's own spellings of infinity and NaN are rejected below with a clearer reason.
     if (text == ".nan" || text == ".NaN" || text == ".NAN") {

@@ -1,4 +1,5 @@
-// The kinematic engine (docs/scenarios.md, `sim.engine`): q ← q + q̇_u Δt, q̇ ← q̇_u, exactly; no dynamics.
+// The kinematic engine (docs/scenarios.md, `sim.engine`): q ← q + q̇_u Δt, q̇ ← q̇_u, exactly; no
+// dynamics.
 #include <vector>
 
 #include "sim/engines.h"

@@ -18,6 +18,7 @@
 #include <utility>
 
 #include "lc3sim/common/input_error.h"
+#include "lc3sim/common/input_file.h"
 
 namespace lc3sim::urdf {
 namespace {
@@ -111,7 +112,23 @@ struct ElementLines {
   std::map<std::string, int> joint_lines;
 };
 
+// The line of the first DOCTYPE or ENTITY declaration, or 0. TinyXML skips a DOCTYPE and
+// then finds no <robot>; entities could expand without bound. URDF needs neither.
+int DeclarationLine(const std::string& xml) {
+  for (const char* declaration : {"<!DOCTYPE", "<!ENTITY"}) {
+    const size_t at = xml.find(declaration);
+    if (at != std::string::npos)
+      return 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + at, '\n'));
+  }
+  return 0;
+}
+
 ElementLines ReadElementLines(const std::string& xml, const std::string& source) {
+  if (const int line = DeclarationLine(xml); line > 0) {
+    throw InputError(source, line, "",
+                     "DOCTYPE and ENTITY declarations are not supported in a URDF (lc3sim expands "
+                     "no XML entities): remove them");
+  }
   TiXmlDocument document;
   document.Parse(xml.c_str());
   if (document.Error()) {
@@ -301,12 +318,7 @@ int CheckTree(const ::urdf::ModelInterface& urdf_model, const std::vector<Link>&
 }  // namespace
 
 RobotModel LoadUrdf(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw InputError(path, 0, "", "cannot open URDF file");
-  std::stringstream text;
-  text << file.rdbuf();
-  if (file.bad()) throw InputError(path, 0, "", "cannot read URDF file");
-  return ParseUrdf(text.str(), path);
+  return ParseUrdf(ReadInputFile(path, InputLimits::kUrdfBytes, "URDF"), path);
 }
 
 RobotModel ParseUrdf(const std::string& xml, const std::string& source) {

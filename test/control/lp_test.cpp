@@ -307,8 +307,8 @@ enum class MatrixStyle {
   kWildRandom,           ///< every entry independently ±10^U(−6, 3): ill-posed, see below
 };
 
-/// LC³-shaped LP (docs/controllers.md, Eq. 16): x = [X̃_u (6); k], rows c_min ≤ J̃⁺Δt X̃_u + (NΔq̇_rn) k ≤ c_max
-/// for n = 6 or 7 joints, objective X̃_r·X̃_u + C_u k, 0 ≤ X̃_u ≤ X̃_r, 0 ≤ k ≤ k_max.
+/// LC³-shaped LP (docs/controllers.md, Eq. 16): x = [X̃_u (6); k], rows c_min ≤ J̃⁺Δt X̃_u + (NΔq̇_rn)
+/// k ≤ c_max for n = 6 or 7 joints, objective X̃_r·X̃_u + C_u k, 0 ≤ X̃_u ≤ X̃_r, 0 ≤ k ≤ k_max.
 Lp RandomLc3Lp(std::mt19937_64& rng, MatrixStyle style) {
   constexpr double kTimeStep = 1e-3;  // Δt [s]
   const int joints = Chance(rng, 0.5) ? 6 : 7;

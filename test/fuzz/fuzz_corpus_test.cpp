@@ -34,5 +34,17 @@ TEST(FuzzCorpusTest, ScenarioLoaderSurvivesTheCorpus) {
 
 TEST(FuzzCorpusTest, UrdfLoaderSurvivesTheCorpus) { EXPECT_GE(Replay("urdf", FuzzUrdf), 5); }
 
+TEST(FuzzCorpusTest, MetricsReaderSurvivesTheCorpus) {
+  EXPECT_GE(Replay("metricsjson", FuzzMetricsJson), 5);
+}
+
+TEST(FuzzCorpusTest, BatchReaderOfMergeSurvivesTheCorpus) {
+  EXPECT_GE(Replay("batchjson", FuzzBatchJson), 5);
+}
+
+TEST(FuzzCorpusTest, BaselineReaderOfCheckSurvivesTheCorpus) {
+  EXPECT_GE(Replay("baselinejson", FuzzBaselineJson), 5);
+}
+
 }  // namespace
 }  // namespace lc3sim::fuzz

@@ -1,4 +1,5 @@
-// The kinematic engine (docs/scenarios.md, `sim.engine`) and what both engines share: options, names, errors.
+// The kinematic engine (docs/scenarios.md, `sim.engine`) and what both engines share: options,
+// names, errors.
 #include <gtest/gtest.h>
 
 #include <stdexcept>

@@ -41,9 +41,6 @@ struct BatchResult {
   std::string summary_md;         ///< summary.md of the finished runs
 };
 
-/// Checks that `dir` can be written (InputError naming -o and the system's reason).
-void RequireWritableFolder(const std::string& dir);
-
 /// Runs `runs` with `options.jobs` threads, writes <out>/<run-id>/{metrics.json,trace.csv}
 /// per run and summary.csv, summary.md and batch.json over the finished ones. A run whose
 /// outputs cannot be written counts as failed with the reason.

@@ -6,6 +6,7 @@
 /// writes exactly what one unsharded batch writes.
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,6 +22,7 @@ struct BatchInfo {
   std::string shard;                ///< "I/N", or "" for a whole batch
   std::string controllers;          ///< the --controllers filter, or ""
   std::vector<std::string> shards;  ///< for a merge: the merged folders (batch.json `merged_from`)
+  std::string git_revision;         ///< for a merge: the shards' revision ("" → this build's)
 };
 
 /// trace.csv text: t, then per chain <chain>.q.<joint>, <chain>.dq.<joint>,
@@ -29,9 +31,15 @@ struct BatchInfo {
 /// <chain>.ee_x/ee_y/ee_z, <chain>.status; one row per control step.
 std::string TraceCsv(const runner::RunRecord& record);
 
+/// The folder of run `id` inside out_dir. Throws std::runtime_error when the id is not a
+/// safe folder name (batch/output_folder.h) or the folder is a symbolic link or a file.
+std::filesystem::path RunFolder(const std::string& out_dir, const std::string& id);
+
 /// Writes <out_dir>/<run id>/metrics.json and (unless `write_trace` is false) trace.csv,
-/// atomically. Throws std::runtime_error when the folder cannot be written.
-void WriteRunOutputs(const std::string& out_dir, const metrics::RunMetrics& run,
+/// atomically. When the trace cannot be written, `run` becomes failed with the reason and
+/// metrics.json is still written. Throws std::runtime_error when the folder is not safe
+/// (RunFolder) or metrics.json cannot be written.
+void WriteRunOutputs(const std::string& out_dir, metrics::RunMetrics& run,
                      const runner::RunRecord& record, bool write_trace = true);
 
 /// Writes summary.csv, summary.md and batch.json into out_dir for `runs` (any order: they
@@ -68,9 +76,18 @@ BatchFile ReadBatchFile(const std::string& dir);
 /// Reads batch.json of `dir` and the metrics.json of each run it lists. Throws InputError.
 std::vector<metrics::RunMetrics> ReadBatchMetrics(const std::string& dir);
 
-/// Merges shard folders: copies their run folders into out_dir and writes the batch files.
-/// Returns summary.md. Throws InputError for a folder that is not a batch, or a run id in
-/// two shards.
-std::string MergeBatches(const std::vector<std::string>& dirs, const std::string& out_dir);
+/// What a merge accepts beyond shards that form one whole batch.
+struct MergePolicy {
+  bool allow_incomplete = false;  ///< merge even when shards of the batch are missing
+  bool allow_mismatch = false;    ///< merge shards of other revisions, inputs or filters
+};
+
+/// Merges shard folders: reads and checks every batch.json and metrics.json first, then
+/// copies the run folders into out_dir and writes the batch files (batch.json records the
+/// shards' revision). Returns summary.md. Throws InputError, with nothing written, for a
+/// folder that is not a batch, a run id in two shards, missing shards or shards of
+/// different revisions, versions, inputs or controller filters (unless `policy` allows).
+std::string MergeBatches(const std::vector<std::string>& dirs, const std::string& out_dir,
+                         const MergePolicy& policy = {});
 
 }  // namespace lc3sim::batch

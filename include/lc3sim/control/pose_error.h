@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// The pose error twist that drives the workspace reference velocity (docs/controllers.md, "Reference velocity").
+/// The pose error twist that drives the workspace reference velocity (docs/controllers.md,
+/// "Reference velocity").
 
 #include <Eigen/Geometry>
 

@@ -145,8 +145,9 @@ kinematics::JointLimits ResolveLimits(const RobotSpec& robot, const ChainSpec& c
 /// Roll-pitch-yaw as scenario files write it: R = Rz(yaw) Ry(pitch) Rx(roll). [rad]
 Eigen::Matrix3d RollPitchYaw(const Eigen::Vector3d& rpy);
 
-/// World pose of a target, given the tip's world pose at the start X_WE0 (docs/scenarios.md, `chains[i].targets`:
-/// kStart offsets the start position in world axes and turns the start orientation).
+/// World pose of a target, given the tip's world pose at the start X_WE0 (docs/scenarios.md,
+/// `chains[i].targets`: kStart offsets the start position in world axes and turns the start
+/// orientation).
 Eigen::Isometry3d TargetPose(const Target& target, const Eigen::Isometry3d& X_WE0);
 
 /// The controller variant a chain uses in a run.

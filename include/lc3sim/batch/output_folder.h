@@ -1,0 +1,37 @@
+#pragma once
+/// \file
+/// The folder a command writes into (`-o`): checked, created and locked before any work,
+/// and cleaned of what an earlier, killed process left (README, "What lc3sim guarantees").
+
+#include <string>
+
+namespace lc3sim::batch {
+
+/// The names a batch folder keeps for itself (summary.csv, summary.md, batch.json).
+bool IsReservedOutputName(const std::string& name);
+
+/// Holds `-o` for a command's lifetime. The constructor checks the path (not empty, not a
+/// file), creates the folder, takes its lock (`.lc3sim.lock`, so a second lc3sim writing
+/// into the same folder stops at once instead of orphaning the first one's runs) and
+/// removes the temporary files (`*.tmp.<pid>`) a process killed mid-write left. Throws
+/// InputError(dir, 0, "-o", problem). The destructor releases the lock.
+class OutputFolder {
+ public:
+  explicit OutputFolder(const std::string& dir);
+  ~OutputFolder();
+  OutputFolder(const OutputFolder&) = delete;
+  OutputFolder& operator=(const OutputFolder&) = delete;
+
+  /// Temporary files removed when the folder was taken.
+  int stale_files_removed() const { return stale_files_removed_; }
+
+ private:
+  int lock_fd_ = -1;
+  int stale_files_removed_ = 0;
+};
+
+/// Checks, before any work, that `path` can be written: its parent is (or can be created
+/// as) a writable folder and `path` is not a folder. Throws InputError(path, 0, `option`).
+void RequireWritableFile(const std::string& path, const std::string& option);
+
+}  // namespace lc3sim::batch

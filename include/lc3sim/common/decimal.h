@@ -1,0 +1,15 @@
+#pragma once
+/// \file
+/// Numbers as users write them in scenario files and on the command line: decimal, with an
+/// optional sign, fraction and exponent. Hexadecimal ("0x10"), "inf" and "nan", which
+/// strtod would take, are refused: they are almost always a mistake.
+
+#include <optional>
+#include <string>
+
+namespace lc3sim {
+
+/// The value of `text` when it is a finite decimal number, else nothing.
+std::optional<double> ParseDecimal(const std::string& text);
+
+}  // namespace lc3sim

@@ -1,0 +1,101 @@
+#include "lc3sim/batch/output_folder.h"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+
+#include "lc3sim/common/input_error.h"
+
+namespace lc3sim::batch {
+namespace {
+
+namespace fs = std::filesystem;
+
+// `name.tmp.<pid>`: what WriteFileAtomically writes before renaming it.
+bool IsTemporaryFile(const std::string& name) {
+  const size_t marker = name.rfind(".tmp.");
+  if (marker == std::string::npos || marker + 5 == name.size()) return false;
+  for (size_t i = marker + 5; i < name.size(); ++i) {
+    if (!std::isdigit(static_cast<unsigned char>(name[i]))) return false;
+  }
+  return true;
+}
+
+// Under the lock no other lc3sim writes here, so every temporary file is stale. Symbolic
+// links are not followed.
+int RemoveTemporaryFiles(const fs::path& dir) {
+  int removed = 0;
+  std::error_code error;
+  fs::recursive_directory_iterator it(dir, fs::directory_options::skip_permission_denied, error);
+  for (; !error && it != fs::recursive_directory_iterator(); it.increment(error)) {
+    if (it->is_symlink(error)) {
+      it.disable_recursion_pending();
+      continue;
+    }
+    if (it->is_regular_file(error) && IsTemporaryFile(it->path().filename().string())) {
+      std::error_code ignored;
+      removed += fs::remove(it->path(), ignored) ? 1 : 0;
+    }
+  }
+  return removed;
+}
+
+}  // namespace
+
+bool IsReservedOutputName(const std::string& name) {
+  return name == "summary.csv" || name == "summary.md" || name == "batch.json";
+}
+
+OutputFolder::OutputFolder(const std::string& dir) {
+  if (dir.empty()) throw InputError("command line", 0, "-o", "the output folder is empty");
+  std::error_code error;
+  if (fs::exists(dir, error) && !fs::is_directory(dir, error))
+    throw InputError(dir, 0, "-o", "the output folder is a file");
+  fs::create_directories(dir, error);
+  if (error)
+    throw InputError(dir, 0, "-o",
+                     "output folder is not writable: cannot create it: " + error.message());
+  const std::string lock = (fs::path(dir) / ".lc3sim.lock").string();
+  lock_fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
+  if (lock_fd_ < 0) {
+    throw InputError(dir, 0, "-o",
+                     std::string("output folder is not writable: ") + std::strerror(errno));
+  }
+  if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+    ::close(lock_fd_);
+    lock_fd_ = -1;
+    throw InputError(dir, 0, "-o",
+                     "another lc3sim is writing into this folder; wait for it or choose another "
+                     "-o");
+  }
+  if (::access(dir.c_str(), W_OK) != 0) {
+    throw InputError(dir, 0, "-o",
+                     std::string("output folder is not writable: ") + std::strerror(errno));
+  }
+  stale_files_removed_ = RemoveTemporaryFiles(dir);
+}
+
+OutputFolder::~OutputFolder() {
+  if (lock_fd_ >= 0) ::close(lock_fd_);  // closing releases the flock
+}
+
+void RequireWritableFile(const std::string& path, const std::string& option) {
+  if (path.empty()) throw InputError("command line", 0, option, "the output file is empty");
+  std::error_code error;
+  if (fs::is_directory(path, error)) throw InputError(path, 0, option, "is a folder, not a file");
+  const fs::path parent = fs::path(path).has_parent_path() ? fs::path(path).parent_path() : ".";
+  if (fs::exists(parent, error) && !fs::is_directory(parent, error))
+    throw InputError(path, 0, option, "its folder " + parent.string() + " is a file");
+  fs::create_directories(parent, error);
+  if (error) throw InputError(path, 0, option, "cannot create its folder: " + error.message());
+  if (::access(parent.c_str(), W_OK) != 0)
+    throw InputError(path, 0, option,
+                     "its folder is not writable: " + std::string(std::strerror(errno)));
+}
+
+}  // namespace lc3sim::batch

@@ -1,0 +1,299 @@
+// Hostile inputs and faults, one test per class of misbehaviour (README, "What lc3sim
+// guarantees"): nothing escapes -o, small files cannot exhaust the machine, JSON inputs
+// are checked against their schema, errors name the file and the field, no data is lost,
+// nothing is silently wrong. Each drives the lc3sim executable as a user would.
+#include <gtest/gtest.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include "support/run_command.h"
+#include "support/test_paths.h"
+
+namespace lc3sim {
+namespace {
+
+namespace fs = std::filesystem;
+using test::RunLc3sim;
+
+constexpr int kExitBadInput = 2;
+
+std::string Read(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void Write(const fs::path& path, const std::string& text) {
+  fs::create_directories(path.parent_path());
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+// A folder of its own per test, removed afterwards.
+class ReliabilityTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("lc3sim_reliability_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // A short UR10 scenario (one controller, 0.05 s) named `name`, with `replace` applied
+  // as (regex, replacement) pairs to its text.
+  fs::path Scenario(const std::string& file, const std::string& name,
+                    std::vector<std::pair<std::string, std::string>> replace = {}) {
+    std::string text = "name: " + name +
+                       "\nsim: {dt: 0.001, duration: 0.05}\n"
+                       "robots:\n  - {name: ur10, model: ur10}\n"
+                       "controllers:\n  - {name: dls, type: dls}\n"
+                       "chains:\n  - name: arm\n    robot: ur10\n    base_link: base_link\n"
+                       "    tip_link: tool0\n    start: {q: [0, -1.2, 1.2, -1.5, -1.5, 0]}\n"
+                       "    targets:\n      - {position: [0.05, 0, 0]}\n";
+    if (name.empty()) text = text.substr(text.find('\n') + 1);
+    for (const auto& [pattern, replacement] : replace)
+      text = std::regex_replace(text, std::regex(pattern), replacement);
+    Write(dir_ / file, text);
+    return dir_ / file;
+  }
+  std::string Run(const std::string& arguments) {
+    return RunLc3sim(arguments, dir_.string()).output;
+  }
+  int Exit(const std::string& arguments) { return RunLc3sim(arguments, dir_.string()).exit_code; }
+
+  fs::path dir_;
+};
+
+// --- writes outside -o ------------------------------------------------------------------
+
+TEST_F(ReliabilityTest, NamesThatWouldLeaveTheOutputFolderAreRefusedBeforeAnyRun) {
+  Scenario("dots.yaml", "\"..\"");
+  const auto dots = RunLc3sim("run dots.yaml -o out/x --no-trace", dir_.string());
+  EXPECT_EQ(dots.exit_code, kExitBadInput) << dots.output;
+  EXPECT_NE(dots.output.find("dots.yaml:1: name:"), std::string::npos) << dots.output;
+  // a file "...yaml" without name: its default name ".." is checked like a given one
+  Scenario("...yaml", "");
+  const auto unnamed = RunLc3sim("run ...yaml -o out/x --no-trace", dir_.string());
+  EXPECT_EQ(unnamed.exit_code, kExitBadInput) << unnamed.output;
+  EXPECT_NE(unnamed.output.find("give the scenario a name"), std::string::npos) << unnamed.output;
+  EXPECT_FALSE(fs::exists(dir_ / "out")) << "nothing is written for bad input";
+  // an empty -o is not the working folder
+  const auto empty = RunLc3sim("run dots.yaml -o '' --no-trace", dir_.string());
+  EXPECT_EQ(empty.exit_code, kExitBadInput) << empty.output;
+  EXPECT_FALSE(fs::exists("/.lc3sim-write-test"));
+}
+
+TEST_F(ReliabilityTest, ARunFolderThatIsASymbolicLinkIsNotFollowed) {
+  Scenario("s.yaml", "s");
+  fs::create_directories(dir_ / "out");
+  fs::create_directories(dir_ / "elsewhere");
+  fs::create_directory_symlink(dir_ / "elsewhere", dir_ / "out" / "s-dls");
+  const auto result = RunLc3sim("run s.yaml -o out --no-trace", dir_.string());
+  EXPECT_EQ(result.exit_code, 1) << result.output;  // the run fails, the batch reports it
+  EXPECT_NE(result.output.find("symbolic link"), std::string::npos) << result.output;
+  EXPECT_TRUE(fs::is_empty(dir_ / "elsewhere"));
+}
+
+TEST_F(ReliabilityTest, MergeRefusesARunIdThatLeavesItsFolder) {
+  Scenario("s.yaml", "s");
+  ASSERT_EQ(Exit("run s.yaml -o shard --no-trace"), 0);
+  std::string batch = Read(dir_ / "shard" / "batch.json");
+  batch = std::regex_replace(batch, std::regex("\"id\": \"s-dls\""), "\"id\": \"../x\"");
+  Write(dir_ / "shard" / "batch.json", batch);
+  const auto result = RunLc3sim("merge shard -o merged", dir_.string());
+  EXPECT_EQ(result.exit_code, kExitBadInput) << result.output;
+  EXPECT_NE(result.output.find("shard/batch.json: runs[0].id"), std::string::npos) << result.output;
+  EXPECT_FALSE(fs::exists(dir_ / "x"));
+}
+
+TEST_F(ReliabilityTest, ARunIdEqualToABatchOutputFileIsRefused) {
+  // with every chain pinned to its controller the run id is the scenario name
+  Scenario("s.yaml", "summary.csv", {{"tip_link: tool0", "tip_link: tool0\n    controller: dls"}});
+  const auto result = RunLc3sim("run s.yaml -o out --no-trace", dir_.string());
+  EXPECT_EQ(result.exit_code, kExitBadInput) << result.output;
+  EXPECT_NE(result.output.find("name of a batch output file"), std::string::npos) << result.output;
+}
+
+// --- resource limits, checked before anything runs --------------------------------------
+
+TEST_F(ReliabilityTest, RunsTooLongToRecordAreRefusedNamingTheDuration) {
+  Scenario("long.yaml", "long", {{"duration: 0.05", "duration: 8000"}});
+  const auto result = RunLc3sim("validate long.yaml", dir_.string());
+  EXPECT_EQ(result.exit_code, kExitBadInput) << result.output;
+  EXPECT_NE(result.output.find("long.yaml:2: sim.duration:"), std::string::npos) << result.output;
+  Scenario("huge.yaml", "huge", {{"duration: 0.05", "duration: 1e5"}});
+  EXPECT_EQ(Exit("validate huge.yaml"), kExitBadInput);
+  Scenario("short.yaml", "short", {{"duration: 0.05", "duration: 0.0004"}});
+  const auto too_short = RunLc3sim("validate short.yaml", dir_.string());
+  EXPECT_EQ(too_short.exit_code, kExitBadInput) << too_short.output;
+  EXPECT_NE(too_short.output.find("shorter than one control step"), std::string::npos);
+}
+
+TEST_F(ReliabilityTest, SweepsAreCountedBeforeTheyAreExpanded) {
+  std::string values = "[";
+  for (int i = 0; i < 400; ++i) values += (i ? ", " : "") + std::to_string(i * 1e-4);
+  values += "]";
+  fs::path grid = Scenario("grid.yaml", "grid");
+  std::ofstream(grid, std::ios::app) << "sweep:\n  grid:\n    chains[0].start.q[0]: " << values
+                                     << "\n    chains[0].start.q[1]: " << values
+                                     << "\n    chains[0].start.q[5]: " << values << "\n";
+  const auto result = RunLc3sim("validate grid.yaml", dir_.string());
+  EXPECT_EQ(result.exit_code, kExitBadInput) << result.output;
+  EXPECT_NE(result.output.find("sweep.grid: more than 100000 runs"), std::string::npos);
+  fs::path random = Scenario("random.yaml", "random");
+  std::ofstream(random, std::ios::app)
+      << "sweep:\n  random:\n    count: 9223372036854775807\n    ranges:\n"
+         "      chains[0].start.q[0]: [0, 1]\n";
+  const auto overflow = RunLc3sim("validate random.yaml", dir_.string());
+  EXPECT_EQ(overflow.exit_code, kExitBadInput) << overflow.output;
+  EXPECT_NE(overflow.output.find("sweep.random.count"), std::string::npos) << overflow.output;
+}
+
+TEST_F(ReliabilityTest, HugeDeepOrSpecialInputFilesAreRefusedWithoutReadingThemWhole) {
+  Write(dir_ / "big.yaml", "name: big\ndescription: \"" + std::string(5 << 20, 'x') + "\"\n");
+  const auto big = RunLc3sim("validate big.yaml", dir_.string());
+  EXPECT_EQ(big.exit_code, kExitBadInput) << big.output;
+  EXPECT_NE(big.output.find("more than the limit of 4 MB"), std::string::npos) << big.output;
+  Write(dir_ / "deep.yaml",
+        "name: deep\ndescription: " + std::string(10000, '[') + std::string(10000, ']') + "\n");
+  const auto deep = RunLc3sim("validate deep.yaml", dir_.string());
+  EXPECT_EQ(deep.exit_code, kExitBadInput) << deep.output;
+  EXPECT_NE(deep.output.find("deep.yaml:2: YAML nested deeper than 64"), std::string::npos)
+      << deep.output;
+  // a FIFO or a device as the robot model would hang or never end
+  ASSERT_EQ(::mkfifo((dir_ / "fifo.urdf").c_str(), 0600), 0);
+  Scenario("fifo.yaml", "fifo", {{"model: ur10", "model: fifo.urdf"}});
+  const auto fifo = RunLc3sim("validate fifo.yaml", dir_.string());
+  EXPECT_EQ(fifo.exit_code, kExitBadInput) << fifo.output;
+  EXPECT_NE(fifo.output.find("must be a regular file, got a FIFO"), std::string::npos);
+  Scenario("zero.yaml", "zero", {{"model: ur10", "model: /dev/zero"}});
+  EXPECT_EQ(Exit("validate zero.yaml"), kExitBadInput);
+}
+
+// --- crashes and unclear errors ---------------------------------------------------------
+
+TEST_F(ReliabilityTest, DeeplyNestedJsonInMergeAndCheckIsAnErrorNamingTheFile) {
+  Scenario("s.yaml", "s");
+  ASSERT_EQ(Exit("run s.yaml -o batch --no-trace"), 0);
+  Write(dir_ / "batch" / "s-dls" / "metrics.json",
+        std::string(200000, '[') + std::string(200000, ']'));
+  const std::string baseline = test::SourceDir() + "/results/baseline.json";
+  for (const std::string& command :
+       {std::string("merge batch -o merged"), "check batch --baseline " + baseline}) {
+    const auto result = RunLc3sim(command, dir_.string());
+    EXPECT_EQ(result.exit_code, kExitBadInput) << command << ": " << result.output;
+    EXPECT_NE(result.output.find("metrics.json:1:"), std::string::npos) << result.output;
+    EXPECT_NE(result.output.find("nested deeper than 64"), std::string::npos) << result.output;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "merged" / "summary.csv")) << "nothing half-merged";
+}
+
+TEST_F(ReliabilityTest, CommandLineMistakesAreNamedBeforeAnyWork) {
+  const auto unknown = RunLc3sim("frobnicate", dir_.string());
+  EXPECT_EQ(unknown.exit_code, kExitBadInput);
+  EXPECT_NE(unknown.output.find("unknown command 'frobnicate'"), std::string::npos);
+  const auto hex = RunLc3sim("fk ur10 --tip tool0 --q 0x10,0,0,0,0,0", dir_.string());
+  EXPECT_EQ(hex.exit_code, kExitBadInput) << hex.output;
+  EXPECT_NE(hex.output.find("--q: entry 0"), std::string::npos) << hex.output;
+  Write(dir_ / "a_file", "");
+  const auto bench = RunLc3sim("bench -o a_file/x --iterations 100 --states 2", dir_.string());
+  EXPECT_EQ(bench.exit_code, kExitBadInput) << bench.output;
+  EXPECT_EQ(bench.output.find("LC3"), std::string::npos) << "no timing was done: " << bench.output;
+  Write(dir_ / "doctype.urdf",
+        "<?xml version=\"1.0\"?>\n<!DOCTYPE robot [<!ENTITY a \"b\">]>\n<robot name=\"r\">"
+        "<link name=\"a\"/></robot>\n");
+  const auto doctype = RunLc3sim("fk doctype.urdf --tip a --q 0", dir_.string());
+  EXPECT_EQ(doctype.exit_code, kExitBadInput) << doctype.output;
+  EXPECT_NE(doctype.output.find("doctype.urdf:2: DOCTYPE"), std::string::npos) << doctype.output;
+#if LC3SIM_WITH_FIGURES
+  const auto render = RunLc3sim("render x -o a_file/x.png", dir_.string());
+  EXPECT_EQ(render.exit_code, kExitBadInput) << render.output;
+  EXPECT_NE(render.output.find("a_file/x.png: -o"), std::string::npos) << render.output;
+  std::string times = "0";
+  for (int i = 1; i < 26; ++i) times += "," + std::to_string(i * 0.001);
+  const auto at = RunLc3sim("render x --at " + times + " -o x.png", dir_.string());
+  EXPECT_EQ(at.exit_code, kExitBadInput) << at.output;
+  EXPECT_NE(at.output.find("--at: at most 12 times"), std::string::npos) << at.output;
+#endif
+}
+
+// --- data kept --------------------------------------------------------------------------
+
+TEST_F(ReliabilityTest, MetricsAreWrittenEvenWhenTheTraceCannotBe) {
+  Scenario("s.yaml", "s");
+  fs::create_directories(dir_ / "out" / "s-dls" / "trace.csv");  // a folder: cannot be written
+  const auto result = RunLc3sim("run s.yaml -o out", dir_.string());
+  EXPECT_EQ(result.exit_code, 1) << result.output;
+  EXPECT_NE(result.output.find("trace.csv not written"), std::string::npos) << result.output;
+  EXPECT_NE(Read(dir_ / "out" / "s-dls" / "metrics.json").find("\"final_position_error_m\""),
+            std::string::npos);
+  EXPECT_NE(Read(dir_ / "out" / "summary.csv").find("s-dls"), std::string::npos);
+}
+
+TEST_F(ReliabilityTest, ASecondRunIntoTheSameFolderStopsAtOnce) {
+  Scenario("s.yaml", "s");
+  fs::create_directories(dir_ / "out");
+  const int lock = ::open((dir_ / "out" / ".lc3sim.lock").c_str(), O_RDWR | O_CREAT, 0644);
+  ASSERT_GE(lock, 0);
+  ASSERT_EQ(::flock(lock, LOCK_EX | LOCK_NB), 0);  // as a running lc3sim holds it
+  const auto result = RunLc3sim("run s.yaml -o out --no-trace", dir_.string());
+  ::close(lock);
+  EXPECT_EQ(result.exit_code, kExitBadInput) << result.output;
+  EXPECT_NE(result.output.find("another lc3sim is writing into this folder"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "s-dls"));
+  EXPECT_EQ(Exit("run s.yaml -o out --no-trace"), 0) << "the lock is released with its holder";
+}
+
+TEST_F(ReliabilityTest, TemporaryFilesOfAKilledRunAreRemovedByTheNextOne) {
+  Scenario("s.yaml", "s");
+  Write(dir_ / "out" / "s-dls" / "metrics.json.tmp.4242", "{half");
+  Write(dir_ / "out" / "summary.csv.tmp.17", "half");
+  ASSERT_EQ(Exit("run s.yaml -o out --no-trace"), 0);
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "s-dls" / "metrics.json.tmp.4242"));
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "summary.csv.tmp.17"));
+}
+
+// --- nothing silently wrong -------------------------------------------------------------
+
+TEST_F(ReliabilityTest, MergeRefusesIncompleteOrMismatchedShardsUnlessTold) {
+  Scenario(
+      "s.yaml", "s",
+      {{"  - \\{name: dls, type: dls\\}",
+        "  - {name: dls, type: dls}\n  - {name: dls2, type: dls}\n  - {name: dls3, type: dls}"}});
+  for (int i = 0; i < 3; ++i) {
+    ASSERT_EQ(Exit("run s.yaml --no-trace --shard " + std::to_string(i) + "/3 -o shard" +
+                   std::to_string(i)),
+              0);
+  }
+  const auto incomplete = RunLc3sim("merge shard0 -o merged", dir_.string());
+  EXPECT_EQ(incomplete.exit_code, kExitBadInput) << incomplete.output;
+  EXPECT_NE(incomplete.output.find("shard 1/3, 2/3 missing"), std::string::npos)
+      << incomplete.output;
+  EXPECT_FALSE(fs::exists(dir_ / "merged" / "batch.json"));
+  EXPECT_EQ(Exit("merge shard0 --allow-incomplete -o merged"), 0);
+
+  std::string batch = Read(dir_ / "shard1" / "batch.json");
+  batch = std::regex_replace(batch, std::regex("\"git_revision\": \"[^\"]*\""),
+                             "\"git_revision\": \"0123abcd\"");
+  Write(dir_ / "shard1" / "batch.json", batch);
+  const auto mismatch = RunLc3sim("merge shard0 shard1 shard2 -o merged2", dir_.string());
+  EXPECT_EQ(mismatch.exit_code, kExitBadInput) << mismatch.output;
+  EXPECT_NE(mismatch.output.find("shard1: git_revision: is '0123abcd'"), std::string::npos)
+      << mismatch.output;
+  ASSERT_EQ(Exit("merge shard0 shard1 shard2 --allow-mismatch -o merged2"), 0);
+  EXPECT_NE(Read(dir_ / "merged2" / "batch.json").find("\"git_revision\": \"mixed\""),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace lc3sim
