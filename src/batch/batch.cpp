@@ -98,7 +98,12 @@ BatchResult ExecuteBatch(const std::vector<scenario::RunSpec>& runs, const Batch
     }
     result.runs.push_back(std::move(*finished[i]));
   }
-  result.summary_md = WriteBatchOutputs(options.output_dir, result.runs, info);
+  try {
+    result.summary_md = WriteBatchOutputs(options.output_dir, result.runs, info);
+  } catch (const std::exception& error) {
+    // the runs' own outputs are written; the caller still reports every failure
+    result.summary_error = error.what();
+  }
   return result;
 }
 

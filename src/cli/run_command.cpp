@@ -169,10 +169,17 @@ int RunBatch(const RunOptions& options) {
                  result.runs.size(), result.requested, options.output_dir.c_str());
     return kExitRunFailed;
   }
-  std::printf("%s\nOutputs in %s/\n", result.summary_md.c_str(), options.output_dir.c_str());
+  if (result.summary_error.empty()) {
+    std::printf("%s\nOutputs in %s/\n", result.summary_md.c_str(), options.output_dir.c_str());
+  }
   for (const auto& failure : result.failures) {
     std::fprintf(stderr, "lc3sim: run %s failed: %s\n", failure.run_id.c_str(),
                  failure.reason.c_str());
+  }
+  if (!result.summary_error.empty()) {
+    std::fprintf(stderr, "lc3sim: error: the batch files were not written: %s\n",
+                 result.summary_error.c_str());
+    return kExitRunFailed;
   }
   return result.failures.empty() ? kExitOk : kExitRunFailed;
 }

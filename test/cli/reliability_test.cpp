@@ -240,6 +240,18 @@ TEST_F(ReliabilityTest, MetricsAreWrittenEvenWhenTheTraceCannotBe) {
   EXPECT_NE(Read(dir_ / "out" / "summary.csv").find("s-dls"), std::string::npos);
 }
 
+TEST_F(ReliabilityTest, EveryRunFailureIsReportedEvenWhenTheSummaryCannotBeWritten) {
+  Scenario("s.yaml", "s");
+  fs::create_directories(dir_ / "out" / "s-dls" / "trace.csv");  // the run fails
+  fs::create_directories(dir_ / "out" / "summary.csv");          // so does the summary
+  const auto result = RunLc3sim("run s.yaml -o out", dir_.string());
+  EXPECT_EQ(result.exit_code, 1) << result.output;
+  EXPECT_NE(result.output.find("run s-dls failed: trace.csv not written"), std::string::npos)
+      << result.output;
+  EXPECT_NE(result.output.find("the batch files were not written"), std::string::npos)
+      << result.output;
+}
+
 TEST_F(ReliabilityTest, ASecondRunIntoTheSameFolderStopsAtOnce) {
   Scenario("s.yaml", "s");
   fs::create_directories(dir_ / "out");

@@ -39,6 +39,7 @@ struct BatchResult {
   size_t requested = 0;           ///< runs asked for
   bool interrupted = false;       ///< RequestStop() ended the batch early
   std::string summary_md;         ///< summary.md of the finished runs
+  std::string summary_error;      ///< why the batch files could not be written, or ""
 };
 
 /// Runs `runs` with `options.jobs` threads, writes <out>/<run-id>/{metrics.json,trace.csv}
