@@ -13,31 +13,38 @@
 # skip with a message where it is absent.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# Each phase says when it starts, so a slow one shows in the CI log.
+phase() { echo "== $* (at ${SECONDS} s)"; }
 ./scripts/setup.sh
 # Code conventions (docs/architecture.md): clang-format, and no function over 80 lines.
 ./scripts/check_format.sh
 /usr/bin/python3 scripts/long_functions.py src
+phase "build"
 ./scripts/build.sh
+phase "unit tests"
 ctest --test-dir build --output-on-failure -j "$(nproc)"
 
 # README "Using lc3sim as a library" and "Building without figures".
+phase "installed package and examples"
 ./scripts/install_test.sh
-echo "== without figures (-DLC3SIM_WITH_FIGURES=OFF)"
+phase "without figures (-DLC3SIM_WITH_FIGURES=OFF)"
 ./scripts/figures_off_test.sh
 
-echo "== shipped batch against results/baseline.json"
+phase "shipped batch against results/baseline.json"
 rm -rf build/ci-run
 ./build/lc3sim run scenarios -o build/ci-run -j "$(nproc)" > build/ci-run.log
 grep -E '^[0-9]+ runs' build/ci-run.log
 ./build/lc3sim check build/ci-run --baseline results/baseline.json
 
 # README "What lc3sim guarantees": batches killed at any point and re-run end consistent.
+phase "interrupted batches"
 ./scripts/interrupt_test.sh
 
 # README "Running sweeps on a cluster": the same batch sharded, merged, compared with build/ci-run.
+phase "scale-out"
 ./scripts/scaleout_test.sh build/ci-run
 
-echo "== lc3sim report: its claims against results/baseline.json"
+phase "lc3sim report: its claims against results/baseline.json"
 rm -rf build/ci-report
 ./build/lc3sim report -o build/ci-report -j "$(nproc)" > build/ci-report.log
 cat build/ci-report.log
@@ -45,7 +52,7 @@ cat build/ci-report.log
 
 # The sanitizer subset: everything but the figure and CLI tests, whose OpenGL and font
 # libraries would double the build time (they ran above; see README "Sanitizers").
-echo "== sanitizers (ASan + UBSan)"
+phase "sanitizers (ASan + UBSan)"
 sanitized=(kinematics/kinematics_test urdf/urdf_test control/control_test control/lp_test control/lp_backend_test
            sim/sim_test fuzz/fuzz_corpus_test)
 targets=()
@@ -56,3 +63,4 @@ for test in "${sanitized[@]}"; do
   ./build-sanitize/test/$test --gtest_brief=1
 done
 echo "sanitizers: ${#sanitized[@]} test programs clean"
+echo "test command: passed in ${SECONDS} s"
