@@ -8,5 +8,6 @@ build_type=${BUILD_TYPE:-Release}
 build_dir=${BUILD_DIR:-build}
 [ "$build_type" = Sanitize ] && build_dir=${BUILD_DIR:-build-sanitize}
 jobs=${JOBS:-$(nproc)}
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE="$build_type" >/dev/null
+source scripts/ccache.sh
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE="$build_type" "${ccache_flags[@]}" >/dev/null
 cmake --build "$build_dir" -j "$jobs" "$@"

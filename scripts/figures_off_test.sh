@@ -6,7 +6,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=${BUILD_DIR:-build-nofigures}
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DLC3SIM_WITH_FIGURES=OFF -DLC3SIM_BUILD_TESTS=OFF >/dev/null
+source scripts/ccache.sh  # the modules it shares with build/ come from the cache
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DLC3SIM_WITH_FIGURES=OFF -DLC3SIM_BUILD_TESTS=OFF "${ccache_flags[@]}" >/dev/null
 if grep -qiE '^(OSMESA|CAIRO|PNG)_[A-Z_]*:|^assimp_DIR' "$build_dir/CMakeCache.txt"; then
   echo "figures off: the configure looked for a figure library" >&2; exit 1
 fi

@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config
+  build-essential cmake pkg-config ccache
   libbullet-dev libbullet-extras-dev   # physics: btMultiBody (double precision build)
   libeigen3-dev                        # linear algebra
   liblpsolve55-dev                     # lp_solve, the paper's LP solver (lc3sim::lpsolve)

@@ -1,0 +1,8 @@
+# Sourced by the build scripts: compile through ccache when it is installed (setup.sh
+# installs it), with paths taken relative to the source tree, so that a second build folder
+# (build-nofigures/, a fresh clone's second run) reuses the objects of the first.
+ccache_flags=()
+if command -v ccache > /dev/null; then
+  export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=true
+  ccache_flags=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+fi
