@@ -112,37 +112,86 @@ const GroupStatistics& FindGroup(const std::vector<GroupStatistics>& groups,
                           variant + "'");
 }
 
+const std::vector<GroupField>& GroupFields() {
+  using G = GroupStatistics;
+  constexpr bool kCount = true, kReal = false;
+  static const std::vector<GroupField> fields = {
+      {"chains", kCount, [](const G& g) { return static_cast<double>(g.chains); }},
+      {"failed_runs", kCount, [](const G& g) { return static_cast<double>(g.failed_runs); }},
+      {"commanded_position_chains", kCount,
+       [](const G& g) { return static_cast<double>(g.commanded_position_chains); }},
+      {"commanded_position_steps", kCount,
+       [](const G& g) { return static_cast<double>(g.commanded_position_steps); }},
+      {"commanded_velocity_chains", kCount,
+       [](const G& g) { return static_cast<double>(g.commanded_velocity_chains); }},
+      {"commanded_velocity_steps", kCount,
+       [](const G& g) { return static_cast<double>(g.commanded_velocity_steps); }},
+      {"commanded_acceleration_chains", kCount,
+       [](const G& g) { return static_cast<double>(g.commanded_acceleration_chains); }},
+      {"commanded_acceleration_steps", kCount,
+       [](const G& g) { return static_cast<double>(g.commanded_acceleration_steps); }},
+      {"actual_position_chains", kCount,
+       [](const G& g) { return static_cast<double>(g.actual_position_chains); }},
+      {"actual_position_steps", kCount,
+       [](const G& g) { return static_cast<double>(g.actual_position_steps); }},
+      {"actual_velocity_chains", kCount,
+       [](const G& g) { return static_cast<double>(g.actual_velocity_chains); }},
+      {"actual_velocity_steps", kCount,
+       [](const G& g) { return static_cast<double>(g.actual_velocity_steps); }},
+      {"actual_acceleration_chains", kCount,
+       [](const G& g) { return static_cast<double>(g.actual_acceleration_chains); }},
+      {"actual_acceleration_steps", kCount,
+       [](const G& g) { return static_cast<double>(g.actual_acceleration_steps); }},
+      {"lp_solves", kCount, [](const G& g) { return static_cast<double>(g.solves); }},
+      {"lp_infeasible_chains", kCount,
+       [](const G& g) { return static_cast<double>(g.infeasible_chains); }},
+      {"lp_infeasible_steps", kCount,
+       [](const G& g) { return static_cast<double>(g.infeasible_steps); }},
+      {"lp_recovered_steps", kCount,
+       [](const G& g) { return static_cast<double>(g.recovered_steps); }},
+      {"converged_chains", kCount,
+       [](const G& g) { return static_cast<double>(g.converged_chains); }},
+      {"convergence_time_median_s", kReal, [](const G& g) { return g.convergence_time_s.median; }},
+      {"convergence_time_p90_s", kReal, [](const G& g) { return g.convergence_time_s.p90; }},
+      {"path_deviation_median_m", kReal, [](const G& g) { return g.path_max_deviation_m.median; }},
+      {"path_deviation_p90_m", kReal, [](const G& g) { return g.path_max_deviation_m.p90; }},
+      {"path_deviation_max_m", kReal, [](const G& g) { return g.path_max_deviation_m.max; }},
+      {"peak_cmd_acceleration_ratio_median", kReal,
+       [](const G& g) { return g.peak_commanded_acceleration_ratio.median; }},
+      {"peak_cmd_acceleration_ratio_max", kReal,
+       [](const G& g) { return g.peak_commanded_acceleration_ratio.max; }},
+      {"max_actual_position_violation_median_rad", kReal,
+       [](const G& g) { return g.max_actual_position_violation_rad.median; }},
+      {"max_actual_position_violation_max_rad", kReal,
+       [](const G& g) { return g.max_actual_position_violation_rad.max; }},
+  };
+  return fields;
+}
+
+const GroupField* FindGroupField(std::string_view name) {
+  for (const GroupField& field : GroupFields()) {
+    if (name == field.name) return &field;
+  }
+  return nullptr;
+}
+
 std::string StatisticsCsv(const std::vector<GroupStatistics>& groups) {
   std::ostringstream csv;
   csv.precision(10);
-  csv << "scenario,variant,controller,mode,engine,chains,failed_runs,"
-         "commanded_position_chains,commanded_position_steps,commanded_velocity_chains,commanded_"
-         "velocity_steps,"
-         "commanded_acceleration_chains,commanded_acceleration_steps,actual_position_chains,actual_"
-         "position_steps,"
-         "actual_velocity_chains,actual_velocity_steps,actual_acceleration_chains,actual_"
-         "acceleration_steps,"
-         "lp_solves,lp_infeasible_chains,lp_infeasible_steps,lp_recovered_steps,converged_chains,"
-         "convergence_time_median_s,convergence_time_p90_s,path_deviation_median_m,path_deviation_"
-         "p90_m,"
-         "path_deviation_max_m,peak_cmd_acceleration_ratio_median,peak_cmd_acceleration_ratio_max,"
-         "max_actual_position_violation_median_rad,max_actual_position_violation_max_rad\n";
+  csv << "scenario,variant,controller,mode,engine";
+  for (const GroupField& field : GroupFields()) csv << ',' << field.name;
+  csv << '\n';
   for (const GroupStatistics& g : groups) {
-    csv << g.scenario << ',' << g.variant << ',' << g.controller << ',' << g.mode << ',' << g.engine
-        << ',' << g.chains << ',' << g.failed_runs << ',' << g.commanded_position_chains << ','
-        << g.commanded_position_steps << ',' << g.commanded_velocity_chains << ','
-        << g.commanded_velocity_steps << ',' << g.commanded_acceleration_chains << ','
-        << g.commanded_acceleration_steps << ',' << g.actual_position_chains << ','
-        << g.actual_position_steps << ',' << g.actual_velocity_chains << ','
-        << g.actual_velocity_steps << ',' << g.actual_acceleration_chains << ','
-        << g.actual_acceleration_steps << ',' << g.solves << ',' << g.infeasible_chains << ','
-        << g.infeasible_steps << ',' << g.recovered_steps << ',' << g.converged_chains << ','
-        << g.convergence_time_s.median << ',' << g.convergence_time_s.p90 << ','
-        << g.path_max_deviation_m.median << ',' << g.path_max_deviation_m.p90 << ','
-        << g.path_max_deviation_m.max << ',' << g.peak_commanded_acceleration_ratio.median << ','
-        << g.peak_commanded_acceleration_ratio.max << ','
-        << g.max_actual_position_violation_rad.median << ','
-        << g.max_actual_position_violation_rad.max << '\n';
+    csv << g.scenario << ',' << g.variant << ',' << g.controller << ',' << g.mode << ','
+        << g.engine;
+    for (const GroupField& field : GroupFields()) {
+      // Counts are exact in a double (below 2^53); they are written as integers.
+      if (field.integer)
+        csv << ',' << static_cast<long long>(field.value(g));
+      else
+        csv << ',' << field.value(g);
+    }
+    csv << '\n';
   }
   return csv.str();
 }

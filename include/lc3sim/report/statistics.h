@@ -5,6 +5,7 @@
 /// steps, convergence rate and time, path deviation. Works from the runs' typed metrics.
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "lc3sim/metrics/metrics.h"
@@ -45,7 +46,22 @@ std::vector<GroupStatistics> ComputeStatistics(const std::vector<metrics::RunMet
 const GroupStatistics& FindGroup(const std::vector<GroupStatistics>& groups,
                                  const std::string& scenario, const std::string& variant);
 
-/// statistics.csv: one row per group, every field above.
+/// One numeric column of statistics.csv: its name (claims.yaml names group statistics by
+/// these, docs/claims.md) and how to read it from a group.
+struct GroupField {
+  const char* name;  ///< e.g. "lp_infeasible_steps", "path_deviation_median_m"
+  bool integer;      ///< a count, written without a fraction
+  double (*value)(const GroupStatistics&);
+};
+
+/// Every numeric column of statistics.csv, in its order.
+const std::vector<GroupField>& GroupFields();
+
+/// The column named `name`, or nullptr.
+const GroupField* FindGroupField(std::string_view name);
+
+/// statistics.csv: one row per group: scenario, variant, controller, mode, engine and every
+/// GroupFields() column.
 std::string StatisticsCsv(const std::vector<GroupStatistics>& groups);
 
 }  // namespace lc3sim::report
