@@ -15,6 +15,7 @@
 #include "lc3sim/render/plot.h"
 #include "lc3sim/report/statistics.h"
 #include "report/format.h"
+#include "report/lookup.h"
 
 namespace lc3sim::report {
 namespace {
@@ -23,8 +24,10 @@ namespace fs = std::filesystem;
 using metrics::ChainMetrics;
 using metrics::RunMetrics;
 
-// The reproduction batch: the shipped scenarios and the report's own.
+// The reproduction batch: the shipped scenarios and the report's own; the claims evaluated on
+// it (docs/claims.md).
 const std::vector<std::string> kScenarioFolders = {"scenarios", "scenarios/report"};
+const char* const kClaimsFile = "report/claims.yaml";
 
 struct FigureFile {
   const char* name;  ///< output name and render/<name>.yaml
@@ -59,15 +62,6 @@ std::string Percent(size_t part, size_t whole) {
              : Format("%.0f%%", 100.0 * static_cast<double>(part) / static_cast<double>(whole));
 }
 
-const ChainMetrics& ChainOf(const std::map<std::string, RunMetrics>& runs, const std::string& run,
-                            const std::string& chain) {
-  const auto found = runs.find(run);
-  const ChainMetrics* metrics = found == runs.end() ? nullptr : found->second.FindChain(chain);
-  if (metrics == nullptr)
-    throw std::out_of_range("report: run '" + run + "' chain '" + chain + "' is missing");
-  return *metrics;
-}
-
 // NaN when the chain did not converge.
 double ConvergenceTime(const ChainMetrics& c) {
   return c.converged ? c.convergence_time_s : std::nan("");
@@ -82,7 +76,7 @@ std::string KeyNumbers(const std::map<std::string, RunMetrics>& runs,
       "q̇_u / limit | "
       "converged at | final position error |\n|---|---|---|---|---|---|---|\n";
   for (const auto& [run, chain] : rows) {
-    const ChainMetrics& c = ChainOf(runs, run, chain);
+    const ChainMetrics& c = FindChain(runs, run, chain);
     md += Format("| `%s` | %s | %s | %s | %.2f | %s | %s mm |\n", run.c_str(), chain.c_str(),
                  Number(c.commanded.peak_ratio.acceleration).c_str(),
                  Number(c.command_change.peak_ratio.acceleration).c_str(),
@@ -170,7 +164,7 @@ std::string NoiseTable(const std::map<std::string, RunMetrics>& runs, const std:
   for (const NoisePoint& point : NoisePoints(runs)) {
     md += Format("| %g |", point.sigma);
     for (const char* variant : kNoiseVariants)
-      md += " " + cell(ChainOf(runs, point.prefix + variant, "right")) + " |";
+      md += " " + cell(FindChain(runs, point.prefix + variant, "right")) + " |";
     md += "\n";
   }
   return md + "\n";
@@ -220,7 +214,7 @@ render::Image RenderNoiseSweep(const std::map<std::string, RunMetrics>& runs) {
       series.name = variant;
       for (const NoisePoint& point : points) {
         series.xs.push_back(point.sigma > 0.0 ? std::log10(point.sigma) : -3.0);
-        series.ys.push_back(panel.value(ChainOf(runs, point.prefix + variant, "right")));
+        series.ys.push_back(panel.value(FindChain(runs, point.prefix + variant, "right")));
       }
       plot.series.push_back(series);
     }
@@ -244,12 +238,14 @@ struct ReportInputs {
   std::vector<scenario::RunSpec> runs;
   std::vector<figures::FigureSpec> figure_specs;
   std::set<std::string> traced;  // runs a figure draws: only they need a trace.csv
+  std::vector<ClaimDefinition> claims;
 };
 
 ReportInputs LoadInputs() {
   ReportInputs inputs;
   inputs.files = scenario::CollectScenarioFiles(kScenarioFolders);
   inputs.runs = batch::ExpandScenarioFiles(inputs.files);
+  inputs.claims = LoadClaimDefinitions(kClaimsFile);
   for (const FigureFile& f : kFigures) {
     inputs.figure_specs.push_back(figures::LoadFigure(std::string("render/") + f.name + ".yaml"));
     for (const auto& column : inputs.figure_specs.back().plot.columns)
@@ -314,14 +310,16 @@ std::string ClaimsSection(const ReportOptions& options, size_t runs, size_t fail
       "batch: the run "
       "folders, their `metrics.json` and `summary.md` are in `runs/`, the statistics in "
       "`statistics.csv`, "
-      "the claims in `claims.json` (gated by `lc3sim check`). Runs are deterministic; the timings "
+      "the claims (defined in `report/claims.yaml`) in `claims.json` (gated by `lc3sim check`). "
+      "Runs are deterministic; the timings "
       "of Fig. 3 "
       "are not.\n\n",
       options.output_dir.c_str(), runs, failed, minutes);
   md +=
       "Controllers: **DLS**, the damped least-squares baseline; **LC³ paper**, the paper's LP "
       "(docs/controllers.md, errata "
-      "fixed); **LC³ robust**, with the recovery, viability bound, direction objective, exact nullspace and commanded velocity of docs/controllers.md. "
+      "fixed); **LC³ robust**, with the recovery, viability bound, direction objective, exact "
+      "nullspace and commanded velocity of docs/controllers.md. "
       "Both solve "
       "their LP on lc3sim's simplex (Fig. 3 also times the paper's on lp_solve). Ablations in the "
       "random batches: "
@@ -541,7 +539,9 @@ ReportResult GenerateReport(const ReportOptions& options) {
   for (const RunMetrics& run : batch.runs) evidence.runs.emplace(run.run, run);
   evidence.groups = ComputeStatistics(batch.runs);
   evidence.bench = bench;
-  result.claims = EvaluateClaims(evidence);
+  for (const scenario::RunSpec& run : inputs.runs)
+    evidence.settings.emplace(run.id, ScenarioSettings(run));
+  result.claims = EvaluateClaims(inputs.claims, evidence);
   gate::WriteClaimsFile((out / "claims.json").string(), result.claims);
   WriteFileAtomically((out / "statistics.csv").string(), StatisticsCsv(evidence.groups));
 

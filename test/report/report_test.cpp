@@ -3,6 +3,7 @@
 // README's test command: it takes minutes, too long for a unit test.)
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -104,6 +105,31 @@ TEST(ReportCommandTest, AnUnwritableOutputFolderFailsBeforeAnythingRuns) {
   EXPECT_EQ(result.exit_code, 2) << result.output;
   EXPECT_NE(result.output.find("output folder is not writable"), std::string::npos)
       << result.output;
+}
+
+TEST(ReportCommandTest, AMistakeInTheClaimsFileFailsWithItsLineBeforeAnythingRuns) {
+  // A copy of the repository's inputs with a claims file whose first claim has a typo.
+  const fs::path dir = Fresh("claims_file");
+  for (const char* input : {"scenarios", "render"})
+    fs::create_directory_symlink(fs::path(LC3SIM_SOURCE_DIR) / input, dir / input);
+  fs::create_directories(dir / "report");
+  std::ifstream shipped(fs::path(LC3SIM_SOURCE_DIR) / "report" / "claims.yaml");
+  std::stringstream text;
+  text << shipped.rdbuf();
+  std::string claims = text.str();
+  const size_t at = claims.find("    statement:");
+  ASSERT_NE(at, std::string::npos);
+  claims.replace(at, 14, "    statment:");
+  std::ofstream(dir / "report" / "claims.yaml") << claims;
+  const int line = 1 + static_cast<int>(std::count(claims.begin(), claims.begin() + at, '\n'));
+
+  const auto result = test::RunLc3sim("report -o out", dir.string());
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("report/claims.yaml:" + std::to_string(line) +
+                               ": claims[0].statment: unknown key"),
+            std::string::npos)
+      << result.output;
+  EXPECT_FALSE(fs::exists(dir / "out" / "bench.json"));
 }
 
 }  // namespace
