@@ -1,0 +1,214 @@
+// ComputeMetrics on small synthetic run records (a few steps, one or two joints), against
+// values computed by hand from README's metrics table.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "lc3sim/metrics/metrics.h"
+
+namespace lc3sim::metrics {
+namespace {
+
+Eigen::VectorXd V(std::initializer_list<double> values) {
+  Eigen::VectorXd v(values.size());
+  int i = 0;
+  for (double x : values) v[i++] = x;
+  return v;
+}
+
+// Two joints, Δt = 0.1 s, four steps: q ∈ [−1, 1] × [−2, 2], |q̇| ≤ 1, |q̈| ≤ 10.
+// Joint 0 speeds up and ends beyond its position limit (measured) and its velocity limit;
+// the command brakes it at once (−15 rad/s², Eq. 5). Joint 1 rests at 0.5.
+runner::RunRecord TwoJointRecord() {
+  runner::RunRecord record;
+  record.dt = 0.1;
+  record.t = {0.0, 0.1, 0.2, 0.3};
+  runner::ChainRecord c;
+  c.name = "arm";
+  c.controller = "lc3";
+  c.mode = "robust";
+  c.variant = "lc3_robust";
+  c.joint_names = {"j0", "j1"};
+  c.dof = 2;
+  c.limits.q_min = V({-1, -2});
+  c.limits.q_max = V({1, 2});
+  c.limits.dq_min = V({-1, -1});
+  c.limits.dq_max = V({1, 1});
+  c.limits.ddq_min = V({-10, -10});
+  c.limits.ddq_max = V({10, 10});
+  c.position_tolerance = 0.01;
+  c.orientation_tolerance = 0.1;
+  c.q = {0.0, 0.5, 0.05, 0.5, 0.15, 0.5, 1.2, 0.5};
+  c.dq = {0.0, 0.0, 0.5, 0.0, 1.0, 0.0, 1.5, 0.0};
+  c.dq_cmd = {0.5, 0.0, 1.0, 0.0, 1.2, 0.0, 0.0, 0.0};
+  c.true_q = {0.0, 0.5, 0.05, 0.5, 0.15, 0.5, 0.9, 0.5};  // the measurement overshoots
+  c.true_dq = c.dq;
+  c.position_error = {0.3, 0.2, 0.005, 0.004};
+  c.orientation_error = {0.5, 0.2, 0.05, 0.01};
+  c.ee_position = {{0, 0, 0}, {0.1, 0.02, 0}, {0.19, 0, 0}, {0.205, 0, 0}};
+  c.segment = {0, 0, 0, 0};
+  c.segment_start = {{0, 0, 0}};
+  c.segment_end = {{0.3, 0, 0}};
+  c.controller_time_us = {3.0, 1.0, 10.0, 2.0};
+  c.counters.lp_solves = 4;
+  c.counters.infeasible = 1;
+  c.counters.recovered = 2;
+  c.counters.velocity_fallbacks = 1;
+  record.chains.push_back(c);
+  return record;
+}
+
+TEST(ComputeMetricsTest, CountsStepsBeyondEachLimitPerSignalGroup) {
+  const runner::RunRecord record = TwoJointRecord();
+  const ChainMetrics m = ComputeMetrics(record, record.chains[0]);
+  // commanded: q + q̇_u Δt is 1.2 at the last step; q̇_u 1.2 at step 2; (q̇_u − q̇_a)/Δt is
+  // 5, 5, 2, −15.
+  EXPECT_EQ(m.commanded.violations.position, 1);
+  EXPECT_NEAR(m.commanded.max_violation.position, 0.2, 1e-12);
+  EXPECT_EQ(m.commanded.violations.velocity, 1);
+  EXPECT_NEAR(m.commanded.max_violation.velocity, 0.2, 1e-12);
+  EXPECT_NEAR(m.commanded.peak_ratio.velocity, 1.2, 1e-12);
+  EXPECT_EQ(m.commanded.violations.acceleration, 1);
+  EXPECT_NEAR(m.commanded.max_violation.acceleration, 5.0, 1e-9);
+  EXPECT_NEAR(m.commanded.peak_ratio.acceleration, 1.5, 1e-12);
+  // actual (measured): q 1.2 and q̇ 1.5 at the last step; q̈ 5 from step to step.
+  EXPECT_EQ(m.actual.violations.position, 1);
+  EXPECT_NEAR(m.actual.max_violation.position, 0.2, 1e-12);
+  EXPECT_EQ(m.actual.violations.velocity, 1);
+  EXPECT_NEAR(m.actual.peak_ratio.velocity, 1.5, 1e-12);
+  EXPECT_EQ(m.actual.violations.acceleration, 0);
+  EXPECT_NEAR(m.actual.peak_ratio.acceleration, 0.5, 1e-12);
+  // true (simulated): q ends at 0.9, inside; the same velocities.
+  EXPECT_EQ(m.true_state.violations.position, 0);
+  EXPECT_EQ(m.true_state.violations.velocity, 1);
+  // command_change: from the simulated start velocity 0: 5, 5, 2, then (0 − 1.2)/0.1 = −12.
+  EXPECT_EQ(m.command_change.violations.acceleration, 1);
+  EXPECT_NEAR(m.command_change.max_violation.acceleration, 2.0, 1e-9);
+  EXPECT_NEAR(m.command_change.peak_ratio.acceleration, 1.2, 1e-12);
+}
+
+TEST(ComputeMetricsTest, ConvergenceSettlingAndFinalErrors) {
+  const runner::RunRecord record = TwoJointRecord();
+  const ChainMetrics m = ComputeMetrics(record, record.chains[0]);
+  // Within 1 cm and 0.1 rad from step 2 to the end.
+  EXPECT_TRUE(m.converged);
+  EXPECT_DOUBLE_EQ(m.convergence_time_s, 0.2);
+  // Within 1 cm of where the tip ends (0.205, 0, 0) only at the last step (step 2 is 15 mm off).
+  EXPECT_DOUBLE_EQ(m.settling_time_s, 0.3);
+  EXPECT_DOUBLE_EQ(m.final_position_error_m, 0.004);
+  EXPECT_DOUBLE_EQ(m.final_orientation_error_rad, 0.01);
+}
+
+TEST(ComputeMetricsTest, PathJerkCentringCountersAndTiming) {
+  const runner::RunRecord record = TwoJointRecord();
+  const ChainMetrics m = ComputeMetrics(record, record.chains[0]);
+  EXPECT_NEAR(m.path.length_m, std::sqrt(0.0104) + std::sqrt(0.0085) + 0.015, 1e-12);
+  EXPECT_NEAR(m.path.max_deviation_m, 0.02, 1e-12);  // step 1, off the x axis
+  // Second differences of q̇_u, joint 0: (1.2 − 2 + 0.5)/0.01 = −30, (0 − 2.4 + 1)/0.01 = −140;
+  // joint 1: 0, 0. RMS over the four.
+  EXPECT_NEAR(m.jerk_rms, std::sqrt((30.0 * 30.0 + 140.0 * 140.0) / 4.0), 1e-9);
+  // Mean of |q − q_c| / half range (simulated q): (0/1 + 0.5/2)/2 and (0.9/1 + 0.5/2)/2.
+  EXPECT_DOUBLE_EQ(m.joint_centring.at_start, 0.125);
+  EXPECT_DOUBLE_EQ(m.joint_centring.at_end, 0.575);
+  ASSERT_EQ(m.final_q.size(), 2u);
+  EXPECT_DOUBLE_EQ(m.final_q[0], 0.9);
+  EXPECT_EQ(m.lp.solves, 4);
+  EXPECT_EQ(m.lp.infeasible, 1);
+  EXPECT_EQ(m.lp.recovered, 2);
+  EXPECT_EQ(m.velocity_fallback_steps, 1);
+  EXPECT_DOUBLE_EQ(m.controller_time_us.mean, 4.0);
+  EXPECT_DOUBLE_EQ(m.controller_time_us.p50, 3.0);  // sorted 1, 2, 3, 10
+  EXPECT_DOUBLE_EQ(m.controller_time_us.max, 10.0);
+  EXPECT_EQ(m.joints, (std::vector<std::string>{"j0", "j1"}));
+  EXPECT_DOUBLE_EQ(m.dt, 0.1);
+}
+
+// One joint, two targets: segment 0 to (1, 0, 0), then segment 1 to (1, 1, 0).
+runner::RunRecord TwoTargetRecord() {
+  runner::RunRecord record = TwoJointRecord();
+  runner::ChainRecord& c = record.chains[0];
+  c.dof = 1;
+  c.joint_names = {"j0"};
+  for (Eigen::VectorXd* limit : {&c.limits.q_min, &c.limits.q_max, &c.limits.dq_min,
+                                 &c.limits.dq_max, &c.limits.ddq_min, &c.limits.ddq_max})
+    limit->conservativeResize(1);
+  c.q = {0.0, 0.0, 0.0, 0.0};
+  c.dq = c.dq_cmd = c.true_dq = {0.0, 0.0, 0.0, 0.0};
+  c.true_q = c.q;
+  c.position_error = {0.001, 0.001, 0.001, 0.001};
+  c.orientation_error = {0.0, 0.0, 0.0, 0.0};
+  c.segment = {0, 0, 1, 1};
+  c.segment_start = {{0, 0, 0}, {1, 0, 0}};
+  c.segment_end = {{1, 0, 0}, {1, 1, 0}};
+  const double nan = std::nan("");
+  c.ee_position = {{0, 0.1, 0}, {nan, nan, nan}, {1.2, 0.5, 0}, {1, 1, 0}};
+  return record;
+}
+
+TEST(ComputeMetricsTest, ConvergenceCountsOnlyTheFinalTarget) {
+  const runner::RunRecord record = TwoTargetRecord();
+  const ChainMetrics m = ComputeMetrics(record, record.chains[0]);
+  // Within tolerance throughout, but the final target is active from step 2.
+  EXPECT_TRUE(m.converged);
+  EXPECT_DOUBLE_EQ(m.convergence_time_s, 0.2);
+  EXPECT_EQ(m.actual.violations.position + m.commanded.violations.velocity, 0);
+  EXPECT_DOUBLE_EQ(m.jerk_rms, 0.0);
+}
+
+TEST(ComputeMetricsTest, PathDeviationIsFromTheActiveSegmentAndSkipsNonFiniteSamples) {
+  const runner::RunRecord record = TwoTargetRecord();
+  const ChainMetrics m = ComputeMetrics(record, record.chains[0]);
+  // Step 0 is 0.1 off segment 0; step 2 is 0.2 off segment 1 (x = 1); step 1 is NaN.
+  EXPECT_NEAR(m.path.max_deviation_m, 0.2, 1e-12);
+  // Only the step from 2 to 3 is finite: ‖(−0.2, 0.5, 0)‖.
+  EXPECT_NEAR(m.path.length_m, std::sqrt(0.29), 1e-12);
+}
+
+TEST(ComputeMetricsTest, AChainThatDoesNotEndOnItsLastTargetNeverConverges) {
+  runner::RunRecord record = TwoJointRecord();
+  record.chains[0].final_target_is_last_segment = false;
+  ChainMetrics m = ComputeMetrics(record, record.chains[0]);
+  EXPECT_FALSE(m.converged);
+  EXPECT_TRUE(std::isnan(m.convergence_time_s));
+  record = TwoJointRecord();
+  record.chains[0].position_error.back() = 0.02;  // off at the end
+  m = ComputeMetrics(record, record.chains[0]);
+  EXPECT_FALSE(m.converged);
+  EXPECT_TRUE(std::isnan(m.convergence_time_s));
+}
+
+TEST(ComputeMetricsTest, ACircleReferenceDeviatesByItsPositionError) {
+  runner::RunRecord record = TwoJointRecord();
+  record.chains[0].segment_start.clear();
+  record.chains[0].segment_end.clear();
+  const ChainMetrics m = ComputeMetrics(record, record.chains[0]);
+  EXPECT_DOUBLE_EQ(m.path.max_deviation_m, 0.3);  // the largest position error
+}
+
+TEST(ComputeMetricsTest, RoundingBeyondALimitIsNotAViolation) {
+  runner::RunRecord record = TwoTargetRecord();
+  record.chains[0].dq_cmd = {1.0 + 1e-12, 0.0, 0.0, 0.0};
+  record.chains[0].dq = record.chains[0].true_dq = {1.0 + 1e-12, 0.0, 0.0, 0.0};
+  const ChainMetrics m = ComputeMetrics(record, record.chains[0]);
+  EXPECT_EQ(m.commanded.violations.velocity, 0);
+  EXPECT_EQ(m.actual.violations.velocity, 0);
+  EXPECT_DOUBLE_EQ(m.commanded.max_violation.velocity, 0.0);
+  EXPECT_GT(m.commanded.peak_ratio.velocity, 1.0);  // the ratio is as measured
+}
+
+TEST(ComputeMetricsTest, AnEmptyRecordGivesOnlyTheChainsIdentityAndCounters) {
+  runner::RunRecord record = TwoJointRecord();
+  runner::ChainRecord& c = record.chains[0];
+  c.position_error.clear();
+  const ChainMetrics m = ComputeMetrics(record, c);
+  EXPECT_EQ(m.chain, "arm");
+  EXPECT_EQ(m.variant, "lc3_robust");
+  EXPECT_EQ(m.lp.solves, 4);
+  EXPECT_EQ(m.commanded.violations.position, 0);
+  EXPECT_TRUE(m.final_q.empty());
+  ASSERT_EQ(m.q_max.size(), 2u);
+  EXPECT_DOUBLE_EQ(m.q_max[1], 2.0);
+}
+
+}  // namespace
+}  // namespace lc3sim::metrics
