@@ -6,7 +6,6 @@
 /// are filled from computed numbers and the scenario files. Loaded and validated before
 /// anything runs.
 
-#include <limits>
 #include <string>
 #include <utility>
 #include <variant>
