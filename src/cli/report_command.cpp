@@ -44,8 +44,10 @@ int RunReport(const ReportOptions& options) {
   const report::ReportResult result = report::GenerateReport(report_options);
   if (bar) bar->Finish();
   if (result.interrupted) {
-    std::fprintf(stderr, "lc3sim: interrupted: no report written (finished runs are in %s/runs/)\n",
-                 options.output_dir.c_str());
+    std::fprintf(stderr,
+                 "lc3sim: interrupted: no report written, an earlier one in %s/ is kept (finished "
+                 "runs are in %s/.staging/runs/)\n",
+                 options.output_dir.c_str(), options.output_dir.c_str());
     return kExitRunFailed;
   }
   for (const auto& failure : result.failures) {

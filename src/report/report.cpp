@@ -259,16 +259,29 @@ ReportInputs LoadInputs() {
   return inputs;
 }
 
-// A report from an earlier generation must not sit beside this one's runs if this one is
-// interrupted: its files go first.
-void RemoveEarlierReport(const fs::path& out) {
-  std::vector<std::string> stale = {"report.md",  "claims.json", "statistics.csv",
-                                    "bench.json", "fig3.png",    "noise.png"};
-  for (const FigureFile& f : kFigures) stale.push_back(std::string(f.name) + ".png");
-  for (const std::string& file : stale) {
-    std::error_code ignored;
-    fs::remove(out / file, ignored);
+// The report's own entries in its output folder.
+std::vector<std::string> ReportEntries() {
+  std::vector<std::string> entries = {"runs",       "report.md", "claims.json", "statistics.csv",
+                                      "bench.json", "fig3.png",  "noise.png"};
+  for (const FigureFile& f : kFigures) entries.push_back(std::string(f.name) + ".png");
+  return entries;
+}
+
+// A report is built in <out>/.staging and replaces the earlier one only once complete, so
+// an interrupted or failed generation leaves the earlier report as it was. The earlier
+// entries move aside first and are removed after the new ones are in place.
+void ReplaceReport(const fs::path& out, const fs::path& stage) {
+  const fs::path aside = out / ".replaced";
+  fs::remove_all(aside);
+  fs::create_directory(aside);
+  for (const std::string& entry : ReportEntries()) {
+    if (fs::exists(fs::symlink_status(out / entry))) fs::rename(out / entry, aside / entry);
   }
+  for (const std::string& entry : ReportEntries()) {
+    if (fs::exists(stage / entry)) fs::rename(stage / entry, out / entry);
+  }
+  fs::remove_all(aside);
+  fs::remove_all(stage);
 }
 
 // Fig. 3: bench.json and fig3.png.
@@ -509,12 +522,12 @@ ReportResult GenerateReport(const ReportOptions& options) {
   auto log = [&](const std::string& line) {
     if (options.log) options.log(line);
   };
-  const fs::path out(options.output_dir);
-
   // Everything is loaded and validated before anything runs.
   const ReportInputs inputs = LoadInputs();
-  const batch::OutputFolder folder(options.output_dir);  // checked, locked, cleaned
-  RemoveEarlierReport(out);
+  const batch::OutputFolder folder(options.output_dir);            // checked, locked, cleaned
+  const fs::path out = fs::path(options.output_dir) / ".staging";  // see ReplaceReport
+  fs::remove_all(out);  // what an earlier, interrupted generation left
+  fs::create_directories(out);
 
   // Fig. 3 first, on an otherwise idle process.
   log("report: timing the controllers (Fig. 3)");
@@ -558,8 +571,9 @@ ReportResult GenerateReport(const ReportOptions& options) {
   md += BreaksSection(evidence.groups) + StatisticsSection(evidence.groups);
   md += "## Reproduce\n\n```\n./scripts/build.sh\n./build/lc3sim report -o " + options.output_dir +
         "\n./build/lc3sim check " + options.output_dir + " --baseline results/baseline.json\n```\n";
-  result.report_path = (out / "report.md").string();
-  WriteFileAtomically(result.report_path, md);
+  WriteFileAtomically((out / "report.md").string(), md);
+  ReplaceReport(options.output_dir, out);
+  result.report_path = (fs::path(options.output_dir) / "report.md").string();
   log(Format("report: wrote %s (%zu of %zu claims reproduced)", result.report_path.c_str(),
              reproduced, result.claims.size()));
   return result;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -130,6 +131,29 @@ TEST(ReportCommandTest, AMistakeInTheClaimsFileFailsWithItsLineBeforeAnythingRun
             std::string::npos)
       << result.output;
   EXPECT_FALSE(fs::exists(dir / "out" / "bench.json"));
+}
+
+TEST(ReportCommandTest, AnInterruptedReportKeepsTheEarlierOne) {
+  const fs::path dir = Fresh("interrupted");
+  std::ofstream(dir / "report.md") << "the earlier report\n";
+  std::ofstream(dir / "claims.json") << "{}\n";
+  // SIGTERM 1.5 s in: while the controllers are timed or the first runs run
+  const std::string command = "cd '" + std::string(LC3SIM_SOURCE_DIR) +
+                              "' && timeout -s TERM 1.5 " + LC3SIM_EXECUTABLE + " report -o '" +
+                              dir.string() + "' > '" + (dir.string() + ".log") + "' 2>&1";
+  const int status = std::system(command.c_str());
+  EXPECT_NE(status, 0);
+  std::ifstream log(dir.string() + ".log");
+  std::stringstream output;
+  output << log.rdbuf();
+  EXPECT_NE(output.str().find("an earlier one in"), std::string::npos) << output.str();
+  std::ifstream kept(dir / "report.md");
+  std::stringstream text;
+  text << kept.rdbuf();
+  EXPECT_EQ(text.str(), "the earlier report\n");
+  EXPECT_TRUE(fs::exists(dir / "claims.json"));
+  fs::remove_all(dir);
+  fs::remove(dir.string() + ".log");
 }
 
 }  // namespace

@@ -28,7 +28,7 @@ struct ReportResult {
   std::vector<Claim> claims;
   size_t runs = 0;
   std::vector<batch::BatchResult::Failure> failures;
-  bool interrupted = false;  ///< stopped by a signal: no report written
+  bool interrupted = false;  ///< stopped by a signal: no report written, an earlier one kept
   std::string report_path;   ///< <output_dir>/report.md
 };
 
