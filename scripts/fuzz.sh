@@ -3,6 +3,7 @@
 # (metrics.json, batch.json, the baseline) with libFuzzer (clang + ASan + UBSan).
 #   ./scripts/fuzz.sh [RUNS]        # default 1000000 executions per target
 #   FUZZ_MAX_SECONDS=600 ./scripts/fuzz.sh   # also stop each target after this long
+#   FUZZ_TARGETS="batchjson baselinejson" ./scripts/fuzz.sh   # only these targets
 # Findings land in build-fuzz/findings/<target>/; copy each into test/fuzz/corpus/<target>/
 # once fixed, so fuzz_corpus_test keeps it as a regression test.
 set -euo pipefail
@@ -16,7 +17,7 @@ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=cl
   -DLC3SIM_WERROR=OFF >/dev/null
 flock /tmp/lc3sim-build.lock cmake --build build-fuzz -j "$(nproc)" --target scenario_fuzzer urdf_fuzzer metricsjson_fuzzer batchjson_fuzzer baselinejson_fuzzer
 # Two targets at a time, one core each; full logs in build-fuzz/<target>.log.
-targets=(scenario urdf metricsjson batchjson baselinejson)
+read -r -a targets <<< "${FUZZ_TARGETS:-scenario urdf metricsjson batchjson baselinejson}"
 fuzz_one() {
   local target=$1 work=build-fuzz/corpus/$1 findings=build-fuzz/findings/$1 dict=()
   mkdir -p "$work" "$findings"

@@ -102,6 +102,12 @@ Document Parse(const std::string& text, const std::string& file) {
     if (prefix != std::string::npos) what = what.substr(prefix + 2);
     const int line = error.byte > 0 ? LineOf(text, error.byte - 1) : 0;
     throw InputError(file, line, "", "malformed JSON: " + what);
+  } catch (const Document::exception& error) {
+    // e.g. out_of_range: a number too large for a double (found by fuzzing)
+    std::string what = error.what();
+    const size_t prefix = what.find("] ");
+    if (prefix != std::string::npos) what = what.substr(prefix + 2);
+    throw InputError(file, 0, "", "malformed JSON: " + what);
   }
 }
 
