@@ -315,6 +315,22 @@ int CheckTree(const ::urdf::ModelInterface& urdf_model, const std::vector<Link>&
   return root;
 }
 
+// At most kMaxElements links and joints (README, "What lc3sim guarantees"): robot arms
+// have tens; chain and body-tree checks grow with the square of the count.
+constexpr size_t kMaxElements = 1000;
+void CheckElementCounts(const std::string& xml, const std::string& source) {
+  for (const char* element : {"<link", "<joint"}) {
+    size_t count = 0;
+    for (size_t at = xml.find(element); at != std::string::npos; at = xml.find(element, at + 1))
+      ++count;
+    if (count > kMaxElements) {
+      throw InputError(source, 0, element + 1,
+                       "more than " + std::to_string(kMaxElements) + " elements (" +
+                           std::to_string(count) + ")");
+    }
+  }
+}
+
 }  // namespace
 
 RobotModel LoadUrdf(const std::string& path) {
@@ -325,6 +341,7 @@ RobotModel ParseUrdf(const std::string& xml, const std::string& source) {
   if (xml.find_first_not_of(" \t\r\n") == std::string::npos) {
     throw InputError(source, 0, "", "URDF file is empty");
   }
+  CheckElementCounts(xml, source);
   const ElementLines lines = ReadElementLines(xml, source);
   const ::urdf::ModelInterfaceSharedPtr urdf_model = RunUrdfdom(xml, source);
   std::vector<Link> links = ToLinks(*urdf_model, lines);

@@ -178,6 +178,14 @@ TEST_F(ReliabilityTest, HugeDeepOrSpecialInputFilesAreRefusedWithoutReadingThemW
   EXPECT_NE(fifo.output.find("must be a regular file, got a FIFO"), std::string::npos);
   Scenario("zero.yaml", "zero", {{"model: ur10", "model: /dev/zero"}});
   EXPECT_EQ(Exit("validate zero.yaml"), kExitBadInput);
+  // thousands of links: the chain and body-tree checks would grow with their square
+  std::string urdf = "<?xml version=\"1.0\"?>\n<robot name=\"long\">\n";
+  for (int i = 0; i <= 1000; ++i) urdf += "<link name=\"l" + std::to_string(i) + "\"/>\n";
+  Write(dir_ / "long.urdf", urdf + "</robot>\n");
+  const auto links = RunLc3sim("fk long.urdf --tip l1 --q 0", dir_.string());
+  EXPECT_EQ(links.exit_code, kExitBadInput) << links.output;
+  EXPECT_NE(links.output.find("long.urdf: link: more than 1000 elements"), std::string::npos)
+      << links.output;
 }
 
 // --- crashes and unclear errors ---------------------------------------------------------
