@@ -55,7 +55,6 @@
 #include <cstddef>
 #include <limits>
 #include <utility>
-#include <vector>
 
 #include "lp_internal.h"
 
@@ -137,6 +136,17 @@ struct Size<Eigen::Dynamic> {
 template <int kRows, int kCols>
 class SimplexLpSolver final : public LpSolver {
   static constexpr int kVariables = kRows > 0 && kCols > 0 ? kRows + kCols : Eigen::Dynamic;
+  // Storage sized at compile time for the fixed shapes: strides become constants and
+  // nothing is reached through a heap pointer.
+  using Table = Eigen::Matrix<double, kRows, kCols>;
+  using Square = Eigen::Matrix<double, kCols, kCols>;
+  using RowValues = Eigen::Matrix<double, kRows, 1>;
+  using ColValues = Eigen::Matrix<double, kCols, 1>;
+  using VariableValues = Eigen::Matrix<double, kVariables, 1>;
+  using RowIndices = Eigen::Matrix<int, kRows, 1>;
+  using ColIndices = Eigen::Matrix<int, kCols, 1>;
+  using RowFlags = Eigen::Matrix<char, kRows, 1>;
+  using ColFlags = Eigen::Matrix<char, kCols, 1>;
 
  public:
   SimplexLpSolver(int rows, int cols)
@@ -155,9 +165,9 @@ class SimplexLpSolver final : public LpSolver {
         relaxed_lower_(rows + cols),
         relaxed_upper_(rows + cols),
         tableau_(rows, cols),
-        basic_variable_(static_cast<std::size_t>(rows)),
-        nonbasic_variable_(static_cast<std::size_t>(cols)),
-        nonbasic_at_upper_(static_cast<std::size_t>(cols)),
+        basic_variable_(rows),
+        nonbasic_variable_(cols),
+        nonbasic_at_upper_(cols),
         basic_value_(rows),
         nonbasic_value_(cols),
         basic_weight_(rows),
@@ -166,18 +176,18 @@ class SimplexLpSolver final : public LpSolver {
         basic_slack_(rows),
         exact_ratio_(rows),
         relaxed_ratio_(rows),
-        blocks_(static_cast<std::size_t>(rows)),
-        blocks_at_upper_(static_cast<std::size_t>(rows)),
+        blocks_(rows),
+        blocks_at_upper_(rows),
         basis_block_(cols, cols),
         basis_block_inverse_(cols, cols),
-        block_basic_position_(static_cast<std::size_t>(cols)),
-        block_nonbasic_position_(static_cast<std::size_t>(cols)),
+        block_basic_position_(cols),
+        block_nonbasic_position_(cols),
         structural_value_(cols),
         saved_structural_value_(cols),
         residual_(cols),
-        last_basic_variable_(static_cast<std::size_t>(rows)),
-        last_nonbasic_variable_(static_cast<std::size_t>(cols)),
-        last_nonbasic_at_upper_(static_cast<std::size_t>(cols)) {}
+        last_basic_variable_(rows),
+        last_nonbasic_variable_(cols),
+        last_nonbasic_at_upper_(cols) {}
 
   LpStatus Solve(const Eigen::Ref<const Eigen::MatrixXd>& A,
                  const Eigen::Ref<const Eigen::VectorXd>& c,
@@ -912,50 +922,50 @@ class SimplexLpSolver final : public LpSolver {
 
   Size<kRows> rows_;
   Size<kCols> cols_;
-  Size<kVariables> variables_;             ///< rows + cols
-  Eigen::MatrixXd scaled_A_;               ///< (rows × cols) A_ij · column_scale_j / row_scale_i
-  Eigen::VectorXd row_scale_;              ///< (rows) power-of-two row factors
-  Eigen::VectorXd row_scale_inverse_;      ///< (rows) their reciprocals (also powers of two)
-  Eigen::VectorXd column_scale_;           ///< (cols) power-of-two column factors
-  Eigen::VectorXd lower_;                  ///< (rows + cols) scaled lower bounds, by variable
-  Eigen::VectorXd upper_;                  ///< (rows + cols) scaled upper bounds, by variable
-  Eigen::VectorXd cost_;                   ///< (rows + cols) scaled objective, by variable
-  Eigen::VectorXd lower_limit_;            ///< (rows + cols) below this a variable is infeasible
-  Eigen::VectorXd upper_limit_;            ///< (rows + cols) above this a variable is infeasible
-  Eigen::VectorXd relaxed_lower_;          ///< (rows + cols) Harris-relaxed lower bounds
-  Eigen::VectorXd relaxed_upper_;          ///< (rows + cols) Harris-relaxed upper bounds
-  Eigen::MatrixXd tableau_;                ///< (rows × cols) T: x_B = T x_N
-  std::vector<int> basic_variable_;        ///< (rows) variable at each basic position
-  std::vector<int> nonbasic_variable_;     ///< (cols) variable at each nonbasic position
-  std::vector<char> nonbasic_at_upper_;    ///< (cols) nonbasic variable sits at its upper bound
-  Eigen::VectorXd basic_value_;            ///< (rows) scaled values of the basic variables
-  Eigen::VectorXd nonbasic_value_;         ///< (cols) scaled values of the nonbasic variables
-  Eigen::VectorXd basic_weight_;           ///< (rows) pricing weight of each basic variable
-  Eigen::VectorXd reduced_cost_;           ///< (cols) reduced cost of each nonbasic variable
-  Eigen::VectorXd edge_norm_;              ///< (cols) 1 + Σ_i T_ij², steepest-edge pricing
-  bool reduced_costs_current_ = false;     ///< reduced_cost_ holds phase-2 costs of this T
-  bool fresh_tableau_ = false;             ///< T was built from A since the last pivot
-  int pivots_since_build_ = 0;             ///< pivots since T was built from A
-  Eigen::VectorXd basic_slack_;            ///< (rows) rounding slack of each basic value
-  Eigen::VectorXd exact_ratio_;            ///< (rows) ratio test: step to each breakpoint
-  Eigen::VectorXd relaxed_ratio_;          ///< (rows) ratio test: step to the relaxed bound
-  std::vector<char> blocks_;               ///< (rows) ratio test: basic position has a breakpoint
-  std::vector<char> blocks_at_upper_;      ///< (rows) ratio test: the breakpoint is an upper bound
-  Eigen::MatrixXd basis_block_;            ///< (cols × cols) scratch for M in Refactor()
-  Eigen::MatrixXd basis_block_inverse_;    ///< (cols × cols) M⁻¹ of the last Refactor()
-  std::vector<int> block_basic_position_;  ///< (cols) basic positions of structurals, by q
-  std::vector<int> block_nonbasic_position_;  ///< (cols) nonbasic positions of rows, by t
-  int block_size_ = 0;                        ///< k, the size of M
-  Eigen::VectorXd structural_value_;          ///< (cols) scaled optimum y
-  Eigen::VectorXd saved_structural_value_;    ///< (cols) optimum before polishing
-  bool bounds_shifted_ = false;           ///< a variable left the basis slightly beyond its bound
-  Eigen::VectorXd residual_;              ///< (cols) refinement residual
-  bool has_last_basis_ = false;           ///< the last Solve() was optimal; its basis is kept
-  int warm_start_misses_ = 0;             ///< warm starts in a row whose basis did not fit
-  int warm_start_skips_ = 0;              ///< solves left to start cold without trying
-  std::vector<int> last_basic_variable_;  ///< (rows) basis of the last optimum
-  std::vector<int> last_nonbasic_variable_;   ///< (cols)
-  std::vector<char> last_nonbasic_at_upper_;  ///< (cols)
+  Size<kVariables> variables_;          ///< rows + cols
+  Table scaled_A_;                      ///< (rows × cols) A_ij · column_scale_j / row_scale_i
+  RowValues row_scale_;                 ///< (rows) power-of-two row factors
+  RowValues row_scale_inverse_;         ///< (rows) their reciprocals (also powers of two)
+  ColValues column_scale_;              ///< (cols) power-of-two column factors
+  VariableValues lower_;                ///< (rows + cols) scaled lower bounds, by variable
+  VariableValues upper_;                ///< (rows + cols) scaled upper bounds, by variable
+  VariableValues cost_;                 ///< (rows + cols) scaled objective, by variable
+  VariableValues lower_limit_;          ///< (rows + cols) below this a variable is infeasible
+  VariableValues upper_limit_;          ///< (rows + cols) above this a variable is infeasible
+  VariableValues relaxed_lower_;        ///< (rows + cols) Harris-relaxed lower bounds
+  VariableValues relaxed_upper_;        ///< (rows + cols) Harris-relaxed upper bounds
+  Table tableau_;                       ///< (rows × cols) T: x_B = T x_N
+  RowIndices basic_variable_;           ///< (rows) variable at each basic position
+  ColIndices nonbasic_variable_;        ///< (cols) variable at each nonbasic position
+  ColFlags nonbasic_at_upper_;          ///< (cols) nonbasic variable sits at its upper bound
+  RowValues basic_value_;               ///< (rows) scaled values of the basic variables
+  ColValues nonbasic_value_;            ///< (cols) scaled values of the nonbasic variables
+  RowValues basic_weight_;              ///< (rows) pricing weight of each basic variable
+  ColValues reduced_cost_;              ///< (cols) reduced cost of each nonbasic variable
+  ColValues edge_norm_;                 ///< (cols) 1 + Σ_i T_ij², steepest-edge pricing
+  bool reduced_costs_current_ = false;  ///< reduced_cost_ holds phase-2 costs of this T
+  bool fresh_tableau_ = false;          ///< T was built from A since the last pivot
+  int pivots_since_build_ = 0;          ///< pivots since T was built from A
+  RowValues basic_slack_;               ///< (rows) rounding slack of each basic value
+  RowValues exact_ratio_;               ///< (rows) ratio test: step to each breakpoint
+  RowValues relaxed_ratio_;             ///< (rows) ratio test: step to the relaxed bound
+  RowFlags blocks_;                     ///< (rows) ratio test: basic position has a breakpoint
+  RowFlags blocks_at_upper_;            ///< (rows) ratio test: the breakpoint is an upper bound
+  Square basis_block_;                  ///< (cols × cols) scratch for M in Refactor()
+  Square basis_block_inverse_;          ///< (cols × cols) M⁻¹ of the last Refactor()
+  ColIndices block_basic_position_;     ///< (cols) basic positions of structurals, by q
+  ColIndices block_nonbasic_position_;  ///< (cols) nonbasic positions of rows, by t
+  int block_size_ = 0;                  ///< k, the size of M
+  ColValues structural_value_;          ///< (cols) scaled optimum y
+  ColValues saved_structural_value_;    ///< (cols) optimum before polishing
+  bool bounds_shifted_ = false;         ///< a variable left the basis slightly beyond its bound
+  ColValues residual_;                  ///< (cols) refinement residual
+  bool has_last_basis_ = false;         ///< the last Solve() was optimal; its basis is kept
+  int warm_start_misses_ = 0;           ///< warm starts in a row whose basis did not fit
+  int warm_start_skips_ = 0;            ///< solves left to start cold without trying
+  RowIndices last_basic_variable_;      ///< (rows) basis of the last optimum
+  ColIndices last_nonbasic_variable_;   ///< (cols)
+  ColFlags last_nonbasic_at_upper_;     ///< (cols)
 };
 
 }  // namespace
