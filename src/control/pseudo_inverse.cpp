@@ -37,6 +37,61 @@ DampedPseudoInverse::DampedPseudoInverse(int dof, PseudoInverseMethod method, do
   }
 }
 
+namespace {
+
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+
+// The Cholesky solves of the LU pseudo-inverse, B ← L⁻¹ B and B ← L⁻ᵀ B for the 6 × 6
+// lower factor L and B (6 × cols), written out for six rows. Eigen solves a matrix
+// right-hand side with its blocked kernel (panels of four rows, the rest by a GEMM
+// update), whose set-up costs more than the whole 6 × 7 solve; these do the same
+// operations in the same order (multiplying by the reciprocal of each pivot, each panel's
+// update of the rows below summed as one product), so the results are bit for bit those
+// of Eigen::LLT::solveInPlace and of the triangular solve of the identity.
+template <typename Rhs>
+void ForwardSubstitute(const Matrix6d& L, Rhs& B) {
+  double a[6];
+  for (int i = 0; i < 6; ++i) a[i] = 1.0 / L(i, i);
+  for (Eigen::Index j = 0; j < B.cols(); ++j) {
+    double* b = &B(0, j);
+    for (int i = 0; i < 4; ++i) {  // first panel, rows 0–3: column-oriented
+      b[i] *= a[i];
+      for (int r = i + 1; r < 4; ++r) b[r] -= b[i] * L(r, i);
+    }
+    for (int r = 4; r < 6; ++r) {  // rows 4–5 updated by the panel as one product
+      double sum = 0.0;
+      for (int k = 0; k < 4; ++k) sum += L(r, k) * b[k];
+      b[r] -= sum;
+    }
+    b[4] *= a[4];  // second panel, rows 4–5
+    b[5] -= b[4] * L(5, 4);
+    b[5] *= a[5];
+  }
+}
+
+template <typename Rhs>
+void BackwardSubstitute(const Matrix6d& L, Rhs& B) {
+  double a[6];
+  for (int i = 0; i < 6; ++i) a[i] = 1.0 / L(i, i);
+  for (Eigen::Index j = 0; j < B.cols(); ++j) {
+    double* b = &B(0, j);
+    for (int i = 5; i >= 2; --i) {  // first panel, rows 5–2: row-oriented
+      double sum = 0.0;
+      for (int k = i + 1; k < 6; ++k) sum += L(k, i) * b[k];
+      b[i] = (b[i] - sum) * a[i];
+    }
+    for (int r = 0; r < 2; ++r) {  // rows 0–1 updated by the panel as one product
+      double sum = 0.0;
+      for (int k = 2; k < 6; ++k) sum += L(k, r) * b[k];
+      b[r] -= sum;
+    }
+    b[1] *= a[1];  // second panel, rows 1–0
+    b[0] = (b[0] - L(1, 0) * b[1]) * a[0];
+  }
+}
+
+}  // namespace
+
 // W = U diag(1/max(sᵢ², s_ε²)) Uᵀ from JJᵀ = U S² Uᵀ, so that Jᵀ W = J⁺_ε, the
 // thresholded pseudo-inverse of the kSvd method.
 void DampedPseudoInverse::ComputeThresholdedWeight(const Matrix6d& JJt) {
@@ -62,8 +117,10 @@ void DampedPseudoInverse::Compute(const Jacobian& J) {
   Matrix6d damped = JJt;
   damped.diagonal().array() += damping_ * damping_;
   const Eigen::LLT<Matrix6d> llt(damped);
+  const Matrix6d L = llt.matrixL();
   scratch_ = J;
-  llt.solveInPlace(scratch_);
+  ForwardSubstitute(L, scratch_);
+  BackwardSubstitute(L, scratch_);
   pinv_ = scratch_.transpose();
   if (projector_ == NullspaceProjector::kDamped) return;
 
@@ -73,7 +130,8 @@ void DampedPseudoInverse::Compute(const Jacobian& J) {
   // ‖L⁻¹‖_F² ≤ 1/s_ε² implies min sᵢ ≥ s_ε. Otherwise the eigen-decomposition thresholds.
   const Eigen::LLT<Matrix6d> undamped(JJt);
   if (undamped.info() == Eigen::Success) {
-    const Matrix6d L_inverse = undamped.matrixL().solve(Matrix6d::Identity());
+    Matrix6d L_inverse = Matrix6d::Identity();
+    ForwardSubstitute(undamped.matrixL(), L_inverse);
     if (L_inverse.squaredNorm() * singular_threshold_ * singular_threshold_ <= 1.0) {
       nullspace_weight_.noalias() = L_inverse.transpose() * L_inverse;
       well_conditioned_ = true;

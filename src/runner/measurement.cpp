@@ -21,8 +21,10 @@ void MeasurementModel::Measure(double t, RobotState& robot) {
     robot.measured_q[j] = source_q[j] + (sim_.q_noise > 0 ? q_noise_(rng_) : 0.0);
     robot.measured_dq[j] = source_dq[j] + (sim_.dq_noise > 0 ? dq_noise_(rng_) : 0.0);
   }
-  robot.previous_q = robot.q;
-  robot.previous_dq = robot.dq;
+  if (sim_.delay_steps == 1) {  // only a delay reads them back
+    robot.previous_q = robot.q;
+    robot.previous_dq = robot.dq;
+  }
   // injected measurement faults (sim.faults)
   for (const scenario::MeasurementFault& fault : sim_.faults) {
     if (t < fault.at - 1e-12 || t >= fault.at + fault.duration - 1e-12) continue;

@@ -85,10 +85,12 @@ void RecordChain(double t, bool measurement_exact, ChainRuntime& chain, const Ro
   if (!chain.reference.is_circle() && static_cast<int>(r.segment_start.size()) == segment) {
     r.segment_start.push_back(p_WE_true);
   }
+  // whole rows at once: one capacity check and a copy each instead of one per joint
+  r.q.insert(r.q.end(), input.q.data(), input.q.data() + n);
+  r.dq.insert(r.dq.end(), input.dq.data(), input.dq.data() + n);
+  const Eigen::VectorXd& dq_command = chain.output->dq_command;
+  r.dq_cmd.insert(r.dq_cmd.end(), dq_command.data(), dq_command.data() + n);
   for (int i = 0; i < n; ++i) {
-    r.q.push_back(input.q[i]);
-    r.dq.push_back(input.dq[i]);
-    r.dq_cmd.push_back(chain.output->dq_command[i]);
     r.true_q.push_back(robot.q[chain.urdf_joint[i]]);
     r.true_dq.push_back(robot.dq[chain.urdf_joint[i]]);
   }
