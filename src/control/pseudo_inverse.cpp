@@ -47,7 +47,8 @@ using Matrix6d = Eigen::Matrix<double, 6, 6>;
 // update), whose set-up costs more than the whole 6 × 7 solve; these do the same
 // operations in the same order (multiplying by the reciprocal of each pivot, each panel's
 // update of the rows below summed as one product), so the results are bit for bit those
-// of Eigen::LLT::solveInPlace and of the triangular solve of the identity.
+// of Eigen::LLT::solveInPlace and of the triangular solve of the identity (with SSE2,
+// this build's target; shipped batch traces unchanged).
 template <typename Rhs>
 void ForwardSubstitute(const Matrix6d& L, Rhs& B) {
   double a[6];
