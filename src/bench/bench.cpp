@@ -12,6 +12,7 @@
 #include "lc3sim/control/dls.h"
 #include "lc3sim/control/lc3.h"
 #include "lc3sim/kinematics/robot_model.h"
+#include "lc3sim/runner/run.h"
 #include "lc3sim/scenario/robot_library.h"
 #include "lc3sim/urdf/urdf.h"
 #include "bench/timing.h"
@@ -155,6 +156,9 @@ scenario::LoadedChain SyntheticChain(int n) {
   return scenario::LoadedChain{std::move(robot), std::move(chain), std::move(limits)};
 }
 
+// Thrown out of the timing loops when a stop is requested; RunBench catches it.
+struct StopTiming {};
+
 Timing TimeController(Controller& controller, const std::vector<ControllerInput>& states,
                       int iterations) {
   using Clock = std::chrono::steady_clock;
@@ -163,6 +167,7 @@ Timing TimeController(Controller& controller, const std::vector<ControllerInput>
   for (int i = 0; i < warmup; ++i) controller.Step(states[i % states.size()], output);
   std::vector<double> samples(iterations);
   for (int i = 0; i < iterations; ++i) {
+    if (i % 1024 == 0 && runner::StopRequested()) throw StopTiming{};  // outside the timed span
     const ControllerInput& input = states[i % states.size()];
     const auto start = Clock::now();
     controller.Step(input, output);
@@ -189,9 +194,27 @@ Timing Summarise(std::vector<double>& samples_us) {
 
 }  // namespace internal
 
+namespace {
+void TimeRobots(const BenchOptions& options, BenchResult& result);
+void TimeGrowth(const BenchOptions& options, BenchResult& result);
+}  // namespace
+
 BenchResult RunBench(const BenchOptions& options) {
   BenchResult result;
   result.options = options;
+  try {
+    TimeRobots(options, result);
+    if (options.growth) TimeGrowth(options, result);
+  } catch (const StopTiming&) {
+    result.interrupted = true;
+  }
+  return result;
+}
+
+namespace {
+
+// The robots' rows: every method on the random states (and the servo sequence).
+void TimeRobots(const BenchOptions& options, BenchResult& result) {
   const std::vector<BenchMethod> methods = Methods();
   for (const BenchRobot& robot : kRobots) {
     const scenario::LoadedChain loaded = scenario::LoadChain(robot.robot, robot.base, robot.tip);
@@ -217,7 +240,11 @@ BenchResult RunBench(const BenchOptions& options) {
       result.methods.push_back(timing);
     }
   }
-  if (!options.growth) return result;
+}
+
+// The growth rows: cost against the number of joints, on synthetic chains.
+void TimeGrowth(const BenchOptions& options, BenchResult& result) {
+  const std::vector<BenchMethod> methods = Methods();
   const int growth_iterations = std::max(100, options.iterations / 4);
   for (int n : {6, 7, 12, 24, 48}) {
     const scenario::LoadedChain loaded = SyntheticChain(n);
@@ -230,8 +257,9 @@ BenchResult RunBench(const BenchOptions& options) {
       result.growth.push_back({n, key, TimeController(*controller, states, growth_iterations)});
     }
   }
-  return result;
 }
+
+}  // namespace
 
 const MethodTiming& Find(const BenchResult& result, const std::string& robot,
                          const std::string& method) {

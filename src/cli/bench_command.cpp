@@ -83,7 +83,12 @@ int RunBench(const BenchOptions& options) {
   bench_options.iterations = options.iterations;
   bench_options.states = options.states;
   bench_options.seed = options.seed;
+  InstallStopHandlers();
   const bench::BenchResult result = bench::RunBench(bench_options);
+  if (result.interrupted) {
+    std::fprintf(stderr, "lc3sim bench: interrupted; nothing written\n");
+    return kExitRunFailed;
+  }
   std::printf("%s", bench::BenchTables(result).c_str());
   WriteJson(options, bench::BenchJson(result), "bench.json");
   if (!options.output_dir.empty()) {

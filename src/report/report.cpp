@@ -290,6 +290,7 @@ bench::BenchResult TimeControllers(const ReportOptions& options, const fs::path&
   bench_options.iterations = options.bench_iterations;
   bench_options.growth = false;
   const bench::BenchResult result = bench::RunBench(bench_options);
+  if (result.interrupted) return result;
   WriteFileAtomically((out / "bench.json").string(), bench::BenchJson(result));
   render::WritePng((out / "fig3.png").string(), figures::RenderBenchChart(result.methods));
   return result;
@@ -532,6 +533,11 @@ ReportResult GenerateReport(const ReportOptions& options) {
   // Fig. 3 first, on an otherwise idle process.
   log("report: timing the controllers (Fig. 3)");
   const bench::BenchResult bench = TimeControllers(options, out);
+  if (bench.interrupted) {
+    ReportResult result;
+    result.interrupted = true;
+    return result;
+  }
 
   log(Format("report: running %zu runs of %zu scenario files", inputs.runs.size(),
              inputs.files.size()));

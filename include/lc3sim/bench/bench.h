@@ -49,9 +49,11 @@ struct BenchResult {
   BenchOptions options;
   std::vector<MethodTiming> methods;  ///< per robot, per method, in table order
   std::vector<GrowthTiming> growth;   ///< per chain length, per method
+  bool interrupted = false;           ///< runner::RequestStop() (SIGINT/SIGTERM) ended it early
 };
 
 /// Times every method (robots first, then growth). Deterministic inputs; times are not.
+/// A stop request (runner::RequestStop) ends it within a few milliseconds, `interrupted`.
 /// The LC³-LU/SVD rows run on lp_solve: call lpsolve::RegisterLpSolveBackend() first
 /// (std::invalid_argument otherwise).
 BenchResult RunBench(const BenchOptions& options);
