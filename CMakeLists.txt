@@ -16,8 +16,9 @@ option(LC3SIM_WITH_FIGURES
        "Build render, figures and report (OSMesa, cairo, assimp, libpng): lc3sim render, plot, report" ON)
 option(LC3SIM_WITH_LPSOLVE "Build lc3sim::lpsolve, the lp_solve LP backend (lp_backend: lpsolve)" ON)
 
-# Sanitize: AddressSanitizer + UndefinedBehaviorSanitizer.
-set(CMAKE_CXX_FLAGS_SANITIZE "-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined")
+# Sanitize: AddressSanitizer + UndefinedBehaviorSanitizer; -g1 keeps the line tables that
+# stack traces need and compiles much faster than full debug information.
+set(CMAKE_CXX_FLAGS_SANITIZE "-O1 -g1 -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined")
 set(CMAKE_C_FLAGS_SANITIZE "${CMAKE_CXX_FLAGS_SANITIZE}")
 set(CMAKE_EXE_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined")
 set(CMAKE_SHARED_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined")

@@ -172,33 +172,36 @@ std::string MergedRevision(const std::vector<BatchFile>& batches) {
 
 }  // namespace
 
-std::string MergeBatches(const std::vector<std::string>& dirs, const std::string& out_dir,
-                         const MergePolicy& policy) {
-  // Everything is read and checked before anything is written.
+MergePlan PlanMerge(const std::vector<std::string>& dirs, const MergePolicy& policy) {
   std::vector<BatchFile> batches;
   for (const std::string& dir : dirs) batches.push_back(ReadBatchFile(dir));
-  std::vector<metrics::RunMetrics> runs;
-  std::map<std::string, std::string> owner;
-  BatchInfo info;
-  info.git_revision = MergedRevision(batches);
+  MergePlan plan;
+  plan.info.git_revision = MergedRevision(batches);
   for (size_t d = 0; d < dirs.size(); ++d) {
     for (const std::string& file : batches[d].info.inputs) {
-      if (std::find(info.inputs.begin(), info.inputs.end(), file) == info.inputs.end())
-        info.inputs.push_back(file);
+      if (std::find(plan.info.inputs.begin(), plan.info.inputs.end(), file) ==
+          plan.info.inputs.end())
+        plan.info.inputs.push_back(file);
     }
-    if (!batches[d].info.controllers.empty()) info.controllers = batches[d].info.controllers;
-    info.shards.push_back(dirs[d]);
+    if (!batches[d].info.controllers.empty()) plan.info.controllers = batches[d].info.controllers;
+    plan.info.shards.push_back(dirs[d]);
     for (const BatchRun& listed : batches[d].runs) {
-      if (owner.count(listed.id))
-        throw InputError(dirs[d], 0, "", "run '" + listed.id + "' is also in " + owner[listed.id]);
-      owner[listed.id] = dirs[d];
-      runs.push_back(ReadListedRun(dirs[d], listed.id));
+      if (plan.source.count(listed.id))
+        throw InputError(dirs[d], 0, "",
+                         "run '" + listed.id + "' is also in " + plan.source[listed.id]);
+      plan.source[listed.id] = dirs[d];
+      plan.runs.push_back(ReadListedRun(dirs[d], listed.id));
     }
   }
   CheckShardsFormOneBatch(dirs, batches, policy);
-  for (const metrics::RunMetrics& run : runs) CopyRunFolder(owner[run.run], out_dir, run.run);
-  std::sort(info.inputs.begin(), info.inputs.end());
-  return WriteBatchOutputs(out_dir, runs, info);
+  std::sort(plan.info.inputs.begin(), plan.info.inputs.end());
+  return plan;
+}
+
+std::string WriteMerge(const MergePlan& plan, const std::string& out_dir) {
+  for (const metrics::RunMetrics& run : plan.runs)
+    CopyRunFolder(plan.source.at(run.run), out_dir, run.run);
+  return WriteBatchOutputs(out_dir, plan.runs, plan.info);
 }
 
 }  // namespace lc3sim::batch

@@ -203,11 +203,12 @@ int RunCheck(const CheckOptions& options) {
 }
 
 int RunMerge(const MergeOptions& options) {
-  const batch::OutputFolder folder(options.output_dir);
   batch::MergePolicy policy;
   policy.allow_incomplete = options.allow_incomplete;
   policy.allow_mismatch = options.allow_mismatch;
-  const std::string summary = batch::MergeBatches(options.dirs, options.output_dir, policy);
+  const batch::MergePlan plan = batch::PlanMerge(options.dirs, policy);  // nothing written yet
+  const batch::OutputFolder folder(options.output_dir);
+  const std::string summary = batch::WriteMerge(plan, options.output_dir);
   std::printf("%s\nMerged %zu folders into %s/\n", summary.c_str(), options.dirs.size(),
               options.output_dir.c_str());
   return kExitOk;

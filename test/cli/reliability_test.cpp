@@ -114,6 +114,7 @@ TEST_F(ReliabilityTest, MergeRefusesARunIdThatLeavesItsFolder) {
   EXPECT_EQ(result.exit_code, kExitBadInput) << result.output;
   EXPECT_NE(result.output.find("shard/batch.json: runs[0].id"), std::string::npos) << result.output;
   EXPECT_FALSE(fs::exists(dir_ / "x"));
+  EXPECT_FALSE(fs::exists(dir_ / "merged")) << "nothing is written for bad input";
 }
 
 TEST_F(ReliabilityTest, ARunIdEqualToABatchOutputFileIsRefused) {
@@ -299,7 +300,7 @@ TEST_F(ReliabilityTest, MergeRefusesIncompleteOrMismatchedShardsUnlessTold) {
   EXPECT_EQ(incomplete.exit_code, kExitBadInput) << incomplete.output;
   EXPECT_NE(incomplete.output.find("shard 1/3, 2/3 missing"), std::string::npos)
       << incomplete.output;
-  EXPECT_FALSE(fs::exists(dir_ / "merged" / "batch.json"));
+  EXPECT_FALSE(fs::exists(dir_ / "merged"));
   EXPECT_EQ(Exit("merge shard0 --allow-incomplete -o merged"), 0);
 
   std::string batch = Read(dir_ / "shard1" / "batch.json");

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -82,12 +83,22 @@ struct MergePolicy {
   bool allow_mismatch = false;    ///< merge shards of other revisions, inputs or filters
 };
 
-/// Merges shard folders: reads and checks every batch.json and metrics.json first, then
-/// copies the run folders into out_dir and writes the batch files (batch.json records the
-/// shards' revision). Returns summary.md. Throws InputError, with nothing written, for a
-/// folder that is not a batch, a run id in two shards, missing shards or shards of
-/// different revisions, versions, inputs or controller filters (unless `policy` allows).
-std::string MergeBatches(const std::vector<std::string>& dirs, const std::string& out_dir,
-                         const MergePolicy& policy = {});
+/// A merge, read and checked: the runs' metrics, the folder each comes from, and the
+/// merged batch's identity (batch.json records the shards' revision).
+struct MergePlan {
+  std::vector<metrics::RunMetrics> runs;
+  std::map<std::string, std::string> source;  ///< run id → shard folder
+  BatchInfo info;
+};
+
+/// Reads and checks every batch.json and metrics.json of the shard folders; writes
+/// nothing. Throws InputError for a folder that is not a batch, a run id in two shards,
+/// missing shards or shards of different revisions, versions, inputs or controller filters
+/// (unless `policy` allows).
+MergePlan PlanMerge(const std::vector<std::string>& dirs, const MergePolicy& policy = {});
+
+/// Copies the planned runs' folders into out_dir and writes the batch files, so a merge
+/// equals an unsharded run. Returns summary.md.
+std::string WriteMerge(const MergePlan& plan, const std::string& out_dir);
 
 }  // namespace lc3sim::batch
