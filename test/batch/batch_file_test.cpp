@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "support/input_error_text.h"
 #include "lc3sim/batch/outputs.h"
 #include "lc3sim/common/input_error.h"
 #include "lc3sim/metrics/metrics_json.h"
@@ -19,15 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
-template <typename F>
-std::string ErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& error) {
-    return error.what();
-  }
-  return "(no InputError)";
-}
+using test::ErrorOf;
 
 // A batch folder of one run, "run1", written as `lc3sim run` writes it.
 fs::path WriteBatch(const std::string& name) {

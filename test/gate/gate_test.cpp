@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "support/input_error_text.h"
 #include "lc3sim/common/input_error.h"
 #include "lc3sim/gate/claims_file.h"
 #include "lc3sim/gate/gate.h"
@@ -28,15 +29,7 @@ fs::path Fresh(const std::string& name) {
   return dir;
 }
 
-template <typename F>
-std::string ErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& error) {
-    return error.what();
-  }
-  return "(no InputError)";
-}
+using test::ErrorOf;
 
 void WriteClaims(const fs::path& dir, const std::vector<Claim>& claims) {
   WriteClaimsFile((dir / "claims.json").string(), claims);

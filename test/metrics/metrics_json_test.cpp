@@ -6,6 +6,7 @@
 #include <set>
 #include <string>
 
+#include "support/input_error_text.h"
 #include "lc3sim/common/input_error.h"
 #include "lc3sim/metrics/metric_table.h"
 #include "lc3sim/metrics/metrics_json.h"
@@ -16,15 +17,7 @@ namespace {
 using Json = nlohmann::ordered_json;
 constexpr const char* kFile = "out/run1/metrics.json";
 
-template <typename F>
-std::string ErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& error) {
-    return error.what();
-  }
-  return "(no InputError)";
-}
+using test::ErrorOf;
 
 // A run with one two-joint chain and a distinct value in every metric.
 RunMetrics SampleRun() {
