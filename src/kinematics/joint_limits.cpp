@@ -17,6 +17,7 @@ JointLimits LimitsFromChain(const ChainModel& chain) {
   limits.ddq_min = Eigen::VectorXd::Constant(n, -inf);
   limits.ddq_max = Eigen::VectorXd::Constant(n, inf);
   limits.effort.resize(n);
+  limits.jerk_max = Eigen::VectorXd::Constant(n, inf);
   for (int i = 0; i < n; ++i) {
     const ChainJoint& joint = chain.joints()[i];
     limits.q_min[i] = joint.lower;
@@ -44,6 +45,10 @@ std::string CheckLimits(const JointLimits& limits, int dof,
       return "limits have " + std::to_string(v->size()) + " entries for a chain of " +
              std::to_string(n) + " joints";
     }
+  }
+  if (limits.jerk_max.size() != 0 && limits.jerk_max.size() != n) {
+    return "jerk limits have " + std::to_string(limits.jerk_max.size()) +
+           " entries for a chain of " + std::to_string(n) + " joints";
   }
   for (int i = 0; i < n; ++i) {
     std::ostringstream where;
@@ -73,6 +78,9 @@ std::string CheckLimits(const JointLimits& limits, int dof,
     }
     if (limits.ddq_min[i] >= 0.0 || limits.ddq_max[i] <= 0.0) {
       return where.str() + "acceleration limits must satisfy ddq_min < 0 < ddq_max";
+    }
+    if (limits.jerk_max.size() != 0 && !(limits.jerk_max[i] > 0.0)) {
+      return where.str() + "jerk limit must be > 0 (+inf for none)";
     }
   }
   return {};

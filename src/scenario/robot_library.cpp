@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 
 #include "lc3sim/common/input_error.h"
 #include "lc3sim/urdf/urdf.h"
@@ -63,7 +64,7 @@ void ApplyLimitsFile(const std::string& path, const kinematics::ChainModel& chai
   for (const auto& entry : joints) {
     const std::string name = entry.first.Scalar();
     const std::string field = Join("joints", name);
-    reader.AllowKeys(entry.second, field, {"ddq_max", "ddq_min", "dq_max"});
+    reader.AllowKeys(entry.second, field, {"ddq_max", "ddq_min", "dq_max", "jerk_max"});
     int index = -1;
     for (int i = 0; i < chain.dof(); ++i) {
       if (chain.joints()[i].name == name) index = i;
@@ -85,7 +86,14 @@ void ApplyLimitsFile(const std::string& path, const kinematics::ChainModel& chai
       if (!(velocity > 0.0))
         reader.Fail(dq_max, Join(field, "dq_max"), "must be > 0, got " + dq_max.Scalar());
     }
+    double jerk = std::numeric_limits<double>::infinity();
+    if (const YAML::Node jerk_max = entry.second["jerk_max"]) {
+      jerk = reader.Number(jerk_max, Join(field, "jerk_max"));
+      if (!(jerk > 0.0))
+        reader.Fail(jerk_max, Join(field, "jerk_max"), "must be > 0, got " + jerk_max.Scalar());
+    }
     if (index < 0) continue;  // a joint of another chain of the same robot
+    limits.jerk_max[index] = jerk;
     limits.ddq_max[index] = upper;
     limits.ddq_min[index] = lower;
     if (velocity > 0.0) {

@@ -482,19 +482,21 @@ void ParseStartAndLimits(const YamlReader& reader, const YAML::Node& c, const st
   const YAML::Node limits = c["limits"];
   if (!limits) return;
   const std::string f = Join(field, "limits");
-  reader.AllowKeys(limits, f, {"q_min", "q_max", "dq_max", "ddq_max"});
+  reader.AllowKeys(limits, f, {"q_min", "q_max", "dq_max", "ddq_max", "jerk_max"});
   if (limits["q_min"])
     chain.limits.q_min = JointValues(reader, limits["q_min"], Join(f, "q_min"), n);
   if (limits["q_max"])
     chain.limits.q_max = JointValues(reader, limits["q_max"], Join(f, "q_max"), n);
-  for (const char* key : {"dq_max", "ddq_max"}) {
+  for (const std::string key : {"dq_max", "ddq_max", "jerk_max"}) {
     if (!limits[key]) continue;
     std::vector<double> values = JointValues(reader, limits[key], Join(f, key), n);
     for (size_t j = 0; j < values.size(); ++j) {
       if (!(values[j] > 0.0))
         reader.Fail(limits[key], Join(f, key), "must be > 0, got " + std::to_string(values[j]));
     }
-    (std::string(key) == "dq_max" ? chain.limits.dq_max : chain.limits.ddq_max) = values;
+    (key == "dq_max"    ? chain.limits.dq_max
+     : key == "ddq_max" ? chain.limits.ddq_max
+                        : chain.limits.jerk_max) = values;
   }
   // min > max is checked once the robot's own limits are merged in (ParseChain).
 }
@@ -874,6 +876,8 @@ kinematics::JointLimits ResolveLimits(const RobotSpec& robot, const ChainSpec& c
     limits.ddq_max = Eigen::Map<const Eigen::VectorXd>(o.ddq_max.data(), o.ddq_max.size());
     limits.ddq_min = -limits.ddq_max;
   }
+  if (!o.jerk_max.empty())
+    limits.jerk_max = Eigen::Map<const Eigen::VectorXd>(o.jerk_max.data(), o.jerk_max.size());
   return limits;
 }
 

@@ -5,9 +5,11 @@
 
 #include <filesystem>
 #include <fstream>
+#include <cmath>
 #include <map>
 
 #include "lc3sim/common/input_error.h"
+#include "lc3sim/scenario/robot_library.h"
 #include "lc3sim/scenario/scenario.h"
 #include "support/run_command.h"
 
@@ -63,6 +65,9 @@ const std::vector<InvalidCase> kCases = {
     {"NaN",
      {{12, "    limits: {ddq_max: .nan}"}},
      ":12: chains[0].limits.ddq_max: expected a finite number, got '.nan'"},
+    {"zero jerk limit",
+     {{12, "    limits: {jerk_max: 0}"}},
+     ":12: chains[0].limits.jerk_max: must be > 0"},
     {"infinity",
      {{2, "sim: {dt: 0.001, duration: .inf}"}},
      ":2: sim.duration: expected a finite number, got '.inf'"},
@@ -200,6 +205,36 @@ TEST_F(InvalidScenarioTest, SweepsExpandWithStableIds) {
     EXPECT_EQ(runs[i].scenario.chains[0].start_dq, again[i].scenario.chains[0].start_dq);
   }
   EXPECT_NE(runs[0].scenario.chains[0].start_dq, runs[3].scenario.chains[0].start_dq);
+}
+
+TEST_F(InvalidScenarioTest, JerkLimitsComeFromTheLimitsFileThenTheChainOverride) {
+  // A URDF given by path reads the limits.yaml beside it (docs/scenarios.md, "Limits files").
+  fs::copy_file(fs::path(LC3SIM_SOURCE_DIR) / "robots/ur10/ur10.urdf", dir_ / "arm.urdf");
+  Write("limits.yaml",
+        "joints:\n"
+        "  shoulder_pan_joint: {ddq_max: 5.0, jerk_max: 300.0}\n"
+        "  shoulder_lift_joint: {ddq_max: 5.0}\n"
+        "  elbow_joint: {ddq_max: 5.0}\n"
+        "  wrist_1_joint: {ddq_max: 5.0}\n"
+        "  wrist_2_joint: {ddq_max: 5.0}\n"
+        "  wrist_3_joint: {ddq_max: 5.0}\n");
+  std::string text = Text(InvalidCase{"", {{4, "  - {name: ur10, model: arm.urdf}"}}, ""});
+  const auto from_file = LoadRuns(Write("jerk.yaml", text).string());
+  ASSERT_FALSE(from_file.empty());
+  const RunSpec& run = from_file[0];
+  const auto loaded = LoadChain((dir_ / "arm.urdf").string(), "base_link", "tool0");
+  kinematics::JointLimits limits =
+      ResolveLimits(run.scenario.robots[0], run.scenario.chains[0], loaded.chain);
+  ASSERT_EQ(limits.jerk_max.size(), 6);
+  EXPECT_EQ(limits.jerk_max[0], 300.0);
+  EXPECT_TRUE(std::isinf(limits.jerk_max[2]));  // no jerk_max: no limit
+
+  text += "    limits: {jerk_max: 250}\n";
+  const auto overridden = LoadRuns(Write("jerk.yaml", text).string());
+  limits = ResolveLimits(overridden[0].scenario.robots[0], overridden[0].scenario.chains[0],
+                         loaded.chain);
+  EXPECT_EQ(limits.jerk_max, Eigen::VectorXd::Constant(6, 250.0));
+  EXPECT_EQ(kinematics::CheckLimits(limits, loaded.chain), "");
 }
 
 TEST_F(InvalidScenarioTest, ShippedScenariosAreValid) {

@@ -74,7 +74,7 @@ struct CircleReference {
 
 /// Joint-limit overrides of a chain; empty vectors keep the robot's values.
 struct LimitOverrides {
-  std::vector<double> q_min, q_max, dq_max, ddq_max;  ///< (n) each, or one value for all
+  std::vector<double> q_min, q_max, dq_max, ddq_max, jerk_max;  ///< (n) each, or one for all
 };
 
 /// A controller variant: `controllers[i]`.
