@@ -4,7 +4,8 @@
 # against it with find_package(lc3sim) and runs both programs, compiles
 # examples/pkg_config/dls_step.cpp with `pkg-config --cflags --libs lc3sim` and runs it,
 # and runs the installed CLI from another folder on a scenario with `model: ur10` (its
-# robots must come from PREFIX/share/lc3sim/robots). Needs a built build/ (scripts/build.sh).
+# robots must come from PREFIX/share/lc3sim/robots), and imports the installed Python module
+# from another folder. Needs a built build/ (scripts/build.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source_dir=$PWD
@@ -34,6 +35,17 @@ flags=$(PKG_CONFIG_PATH="$prefix/lib/pkgconfig" pkg-config --cflags --libs lc3si
 echo "pkg-config --cflags --libs lc3sim: $flags"
 g++ -std=c++17 -Wall -Wextra -Werror examples/pkg_config/dls_step.cpp $flags -o "$work/dls_step"
 "$work/dls_step"
+
+echo "== the installed Python module, from another folder (PYTHONPATH=PREFIX/lib/python3/dist-packages)"
+if [ -d "$build_dir/python/lc3sim" ]; then
+  [ -e "$prefix/lib/python3/dist-packages/lc3sim/__init__.py" ] || { echo "install: the Python package is missing" >&2; exit 1; }
+  (cd "$work" && env -u LC3SIM_ROBOTS_DIR PYTHONPATH="$prefix/lib/python3/dist-packages" /usr/bin/python3 -c "
+import lc3sim
+assert lc3sim.__file__.startswith('$prefix'), lc3sim.__file__
+assert lc3sim.robots_directory().startswith('$prefix'), lc3sim.robots_directory()
+chain = lc3sim.load_chain('ur10', 'base_link', 'tool0')
+print('import lc3sim: ok,', chain.dof, 'joints of ur10 from', lc3sim.robots_directory())")
+fi
 
 echo "== the installed CLI, from another folder"
 mkdir "$work/elsewhere"

@@ -18,6 +18,9 @@ packages=(
   libgtest-dev                         # tests
   libcli11-dev nlohmann-json3-dev      # command line and JSON
   python3                              # scripts/long_functions.py (test command)
+  python3-dev pybind11-dev python3-pybind11  # the Python module lc3sim (python/)
+  python3-numpy python3-pytest         # the Python module's tests (test/python)
+  python3-matplotlib                   # examples/python/compare_controllers.py
 )
 
 # Extra packages for optional jobs (scripts/fuzz.sh adds clang and its fuzzer runtime,

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The test command of the README (and of CI): installs missing packages, checks the
 # formatting and the length of functions, builds, runs
-# every unit test, installs the build into a temporary prefix and builds and runs the
+# every unit test, the Python module's tests and its example (test/python,
+# examples/python), installs the build into a temporary prefix and builds and runs the
 # examples against it (scripts/install_test.sh), builds the CLI without figures
 # (scripts/figures_off_test.sh), runs the shipped scenario batch and checks its metrics against the
 # committed baseline (exit 3 on a regression), interrupts small batches with SIGINT,
@@ -23,6 +24,12 @@ phase "build"
 ./scripts/build.sh
 phase "unit tests"
 ctest --test-dir build --output-on-failure -j "$(nproc)"
+
+# README "lc3sim from Python": the module's tests and the example, with the Debian Python.
+phase "Python module (pytest)"
+PYTHONPATH="$PWD/build/python" /usr/bin/python3 -m pytest -q -p no:cacheprovider test/python
+phase "examples/python/compare_controllers.py"
+PYTHONPATH="$PWD/build/python" /usr/bin/python3 examples/python/compare_controllers.py -o build/ci-python
 
 # README "Using lc3sim as a library" and "Building without figures".
 phase "installed package and examples"

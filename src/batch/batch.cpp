@@ -44,7 +44,7 @@ namespace {
 // with the reason.
 metrics::RunMetrics ExecuteAndWrite(const scenario::RunSpec& run, const BatchOptions& options,
                                     bool& stopped) {
-  const runner::RunRecord record = runner::ExecuteRun(run);
+  const runner::RunRecord record = options.execute ? options.execute(run) : runner::ExecuteRun(run);
   stopped = runner::StopRequested();
   if (stopped) return {};  // an interrupted run leaves no outputs
   metrics::RunMetrics result = metrics::ComputeRunMetrics(run, record);

@@ -13,10 +13,11 @@
 namespace lc3sim::batch {
 namespace {
 
+// The shortest text that reads back as the same double, so that a trace replayed
+// (`lc3sim replay`) or loaded from Python holds exactly the values the run used.
 void Append(std::string& out, double value) {
   char buffer[32];
-  const auto result =
-      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, 10);
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
   out.append(buffer, result.ptr);
 }
 

@@ -1,6 +1,6 @@
 # Without figures, without_figures.cpp stands in for render, plot and report.
-set(cli_sources fk_command.cpp bench_command.cpp run_command.cpp commands.cpp)
-set(cli_depends lc3sim::gate lc3sim::batch lc3sim::metrics lc3sim::scenario lc3sim::control lc3sim::bench)
+set(cli_sources fk_command.cpp bench_command.cpp run_command.cpp replay_command.cpp commands.cpp)
+set(cli_depends lc3sim::gate lc3sim::replay lc3sim::batch lc3sim::metrics lc3sim::scenario lc3sim::control lc3sim::bench)
 if(LC3SIM_WITH_FIGURES)
   list(APPEND cli_sources figure_commands.cpp report_command.cpp)
   list(APPEND cli_depends lc3sim::report lc3sim::figures)

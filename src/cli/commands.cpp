@@ -67,6 +67,8 @@ int Main(int argc, char** argv) {
   AddFigureCommands(app, render, plot);
   ReportOptions report;
   AddReportCommand(app, report);
+  ReplayOptions replay;
+  AddReplayCommand(app, replay);
 
   if (argc > 1 && argv[1][0] != '-' && !IsCommand(app, argv[1])) return kExitBadInput;
   try {
@@ -87,6 +89,7 @@ int Main(int argc, char** argv) {
     if (app.got_subcommand("render")) return RunRender(render);
     if (app.got_subcommand("plot")) return RunPlot(plot);
     if (app.got_subcommand("report")) return RunReport(report);
+    if (app.got_subcommand("replay")) return RunReplay(replay);
   } catch (const InputError& error) {
     std::fprintf(stderr, "lc3sim: %s\n", error.what());
     return kExitBadInput;

@@ -11,6 +11,9 @@ class App;
 namespace lc3sim::bench {
 struct BenchResult;
 }
+namespace lc3sim::batch {
+struct BatchResult;
+}
 
 namespace lc3sim::cli {
 
@@ -116,6 +119,20 @@ int RunBatch(const RunOptions& options);
 int RunCheck(const CheckOptions& options);
 int RunMerge(const MergeOptions& options);
 int RunValidate(const ValidateOptions& options);
+// Prints a finished batch's summary and failures as `run` does; returns the exit code.
+int ReportBatchResult(const batch::BatchResult& result, const std::string& output_dir);
+
+// lc3sim replay
+struct ReplayOptions {
+  std::string log;
+  std::string scenario;
+  std::string output_dir;
+  int jobs = 0;                        // 0: all cores
+  std::string reference = "scenario";  // "scenario" or "log" (the log's ref_* columns)
+  bool no_trace = false;
+};
+void AddReplayCommand(CLI::App& app, ReplayOptions& options);
+int RunReplay(const ReplayOptions& options);
 
 // lc3sim report
 struct ReportOptions {

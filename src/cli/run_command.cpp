@@ -162,15 +162,19 @@ int RunBatch(const RunOptions& options) {
   batch_options.progress = [&](size_t done, size_t failed) { progress.Update(done, failed); };
   const batch::BatchResult result = batch::ExecuteBatch(runs, batch_options, info);
   progress.Finish();
+  return ReportBatchResult(result, options.output_dir);
+}
+
+int ReportBatchResult(const batch::BatchResult& result, const std::string& output_dir) {
   if (result.interrupted) {
     std::fprintf(stderr,
                  "lc3sim: interrupted: %zu of %zu runs finished; their outputs and a summary of "
                  "them are in %s/\n",
-                 result.runs.size(), result.requested, options.output_dir.c_str());
+                 result.runs.size(), result.requested, output_dir.c_str());
     return kExitRunFailed;
   }
   if (result.summary_error.empty()) {
-    std::printf("%s\nOutputs in %s/\n", result.summary_md.c_str(), options.output_dir.c_str());
+    std::printf("%s\nOutputs in %s/\n", result.summary_md.c_str(), output_dir.c_str());
   }
   for (const auto& failure : result.failures) {
     std::fprintf(stderr, "lc3sim: run %s failed: %s\n", failure.run_id.c_str(),

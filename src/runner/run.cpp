@@ -14,6 +14,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 using internal::ChainRuntime;
+using internal::ControlChain;
+using internal::RecordChain;
 using internal::RobotState;
 using internal::World;
 
@@ -49,9 +51,12 @@ void ReadState(const World& world, const scenario::SimSpec& sim, double t, Robot
   }
 }
 
-// One control step of one chain: kinematics at the measured state, the reference at t,
-// the controller's command into the robot's command vector.
-control::StepStatus ControlChain(double t, ChainRuntime& chain, RobotState& robot) {
+}  // namespace
+
+namespace internal {
+
+control::StepStatus ControlChain(double t, ChainRuntime& chain, RobotState& robot,
+                                 const Eigen::Isometry3d* X_BR) {
   control::ControllerInput& input = *chain.input;
   const int n = chain.chain->dof();
   for (int i = 0; i < n; ++i) {
@@ -63,13 +68,15 @@ control::StepStatus ControlChain(double t, ChainRuntime& chain, RobotState& robo
   input.X_BE = chain.data->X_BT;
   input.J = chain.data->J_BT_B;
   chain.reference.At(t, input.X_BR, input.V_BR_feedforward);
+  if (X_BR) {  // a replayed log's own reference pose, held (no feed-forward)
+    input.X_BR = *X_BR;
+    input.V_BR_feedforward.setZero();
+  }
   const control::StepStatus status = chain.controller->Step(input, *chain.output);
   for (int i = 0; i < n; ++i) robot.command[chain.urdf_joint[i]] = chain.output->dq_command[i];
   return status;
 }
 
-// Appends the step's samples of one chain; the tip as it really is, from the simulated
-// state (the measured one when they agree).
 void RecordChain(double t, bool measurement_exact, ChainRuntime& chain, const RobotState& robot,
                  control::StepStatus status, ChainRecord& r) {
   const control::ControllerInput& input = *chain.input;
@@ -101,6 +108,10 @@ void RecordChain(double t, bool measurement_exact, ChainRuntime& chain, const Ro
   r.status.push_back(status);
   r.controller_time_us.push_back(chain.output->step_duration_us);
 }
+
+}  // namespace internal
+
+namespace {
 
 void RunLoop(const scenario::Scenario& s, World& world, RunRecord& record) {
   internal::MeasurementModel measurement(s.sim);

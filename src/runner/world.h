@@ -51,4 +51,14 @@ struct World {
 // Throws std::exception for what validation cannot know (an engine that rejects a model).
 World BuildWorld(const scenario::RunSpec& run, RunRecord& record);
 
+// One control step of one chain (run.cpp): kinematics at the measured state, the reference
+// at t (or `X_BR`, held, when given), the controller's command into robot.command.
+control::StepStatus ControlChain(double t, ChainRuntime& chain, RobotState& robot,
+                                 const Eigen::Isometry3d* X_BR = nullptr);
+
+// Appends the step's samples of one chain (run.cpp); the tip as it really is, from the
+// simulated state (the measured one when they agree).
+void RecordChain(double t, bool measurement_exact, ChainRuntime& chain, const RobotState& robot,
+                 control::StepStatus status, ChainRecord& r);
+
 }  // namespace lc3sim::runner::internal

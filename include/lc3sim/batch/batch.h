@@ -26,6 +26,9 @@ struct BatchOptions {
   /// Which runs also get a trace.csv (default: all); the others write metrics.json only
   /// (large statistical sweeps).
   std::function<bool(const scenario::RunSpec&)> write_trace;
+  /// Executes one run (default: runner::ExecuteRun, the simulation; `lc3sim replay` gives
+  /// its open-loop replay). Must not throw: a failing run says so in its record.
+  std::function<runner::RunRecord(const scenario::RunSpec&)> execute;
   /// Called (serialised) after each finished run with (finished, failed) so far.
   std::function<void(size_t, size_t)> progress;
 };

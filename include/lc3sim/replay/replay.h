@@ -1,0 +1,42 @@
+#pragma once
+/// \file
+/// `lc3sim replay LOG.csv --scenario S.yaml -o DIR` (README, "Replaying a robot log"): the
+/// log's joint states fed open loop through each controller variant of the scenario, one
+/// run per variant (and per sweep point), written by the batch's writer like `lc3sim run`;
+/// when the log has recorded commands, one more run, `<scenario>-recorded`, holds them,
+/// so that their limit usage stands beside each controller's in summary.csv.
+
+#include <string>
+#include <vector>
+
+#include "lc3sim/batch/batch.h"
+#include "lc3sim/replay/joint_log.h"
+#include "lc3sim/scenario/scenario.h"
+
+namespace lc3sim::replay {
+
+/// The variant, controller and mode of the recorded commands' run.
+inline constexpr const char* kRecordedVariant = "recorded";
+
+/// A replay read and checked; nothing written yet.
+struct ReplayPlan {
+  JointLog log;
+  std::vector<scenario::RunSpec> runs;  ///< the scenario's runs, then the recorded one
+  std::string recorded_run;             ///< id of the recorded commands' run, or ""
+};
+
+/// Loads the scenario file and the log, checked against each other. Throws InputError
+/// (naming file, line and field or column) before anything runs.
+ReplayPlan PlanReplay(const std::string& log_path, const std::string& scenario_path,
+                      bool log_reference);
+
+/// The record of the recorded commands' run: the log's states and commands, with the
+/// tip and the reference as a replay of `base` (any run of the scenario) computes them.
+runner::RunRecord RecordedRun(const ReplayPlan& plan, const scenario::RunSpec& base);
+
+/// Replays every run of `plan` with batch::ExecuteBatch (its threads, outputs and batch
+/// files, `options.execute` set here).
+batch::BatchResult ExecuteReplay(const ReplayPlan& plan, batch::BatchOptions options,
+                                 const batch::BatchInfo& info);
+
+}  // namespace lc3sim::replay

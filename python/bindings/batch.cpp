@@ -1,0 +1,95 @@
+// Scenario batches (as `lc3sim run`) and log replays (as `lc3sim replay`) from Python; the
+// GIL is released while they run, so other Python threads go on.
+#include <pybind11/stl.h>
+
+#include <string>
+#include <vector>
+
+#include "bindings/bindings.h"
+#include "lc3sim/batch/batch.h"
+#include "lc3sim/batch/output_folder.h"
+#include "lc3sim/replay/replay.h"
+#include "lc3sim/scenario/scenario.h"
+
+namespace py = pybind11;
+
+namespace lc3sim::python {
+namespace {
+
+// What a batch returns to Python: the summary and the failed runs.
+py::dict Result(const batch::BatchResult& result, const std::string& output_dir) {
+  py::dict d;
+  d["output_dir"] = output_dir;
+  d["runs"] = result.runs.size();
+  std::vector<std::string> ids;
+  for (const metrics::RunMetrics& run : result.runs) ids.push_back(run.run);
+  d["run_ids"] = ids;
+  py::dict failures;
+  for (const auto& failure : result.failures) failures[py::str(failure.run_id)] = failure.reason;
+  d["failures"] = failures;
+  d["summary_md"] = result.summary_md;
+  d["summary_error"] = result.summary_error;
+  return d;
+}
+
+batch::BatchOptions Options(const std::string& output_dir, int jobs, bool trace) {
+  batch::BatchOptions options;
+  options.output_dir = output_dir;
+  options.jobs = jobs;
+  if (!trace) options.write_trace = [](const scenario::RunSpec&) { return false; };
+  return options;
+}
+
+batch::BatchResult RunBatch(const std::vector<std::string>& paths, const std::string& output_dir,
+                            int jobs, bool trace) {
+  const std::vector<std::string> files = scenario::CollectScenarioFiles(paths);
+  const std::vector<scenario::RunSpec> runs = batch::ExpandScenarioFiles(files);
+  const batch::OutputFolder folder(output_dir);
+  batch::BatchInfo info;
+  info.inputs = files;
+  return batch::ExecuteBatch(runs, Options(output_dir, jobs, trace), info);
+}
+
+batch::BatchResult ReplayBatch(const std::string& log, const std::string& scenario_file,
+                               const std::string& output_dir, int jobs, bool trace,
+                               const std::string& reference) {
+  if (reference != "scenario" && reference != "log")
+    throw py::value_error("reference: expected 'scenario' or 'log', got '" + reference + "'");
+  const replay::ReplayPlan plan = replay::PlanReplay(log, scenario_file, reference == "log");
+  const batch::OutputFolder folder(output_dir);
+  batch::BatchInfo info;
+  info.inputs = {scenario_file, log};
+  return replay::ExecuteReplay(plan, Options(output_dir, jobs, trace), info);
+}
+
+}  // namespace
+
+void BindBatch(py::module_& m) {
+  m.def(
+      "_run",
+      [](const std::vector<std::string>& paths, const std::string& output_dir, int jobs,
+         bool trace) {
+        batch::BatchResult result;
+        {
+          py::gil_scoped_release release;
+          result = RunBatch(paths, output_dir, jobs, trace);
+        }
+        return Result(result, output_dir);
+      },
+      py::arg("paths"), py::arg("output_dir"), py::arg("jobs") = 0, py::arg("trace") = true);
+  m.def(
+      "_replay",
+      [](const std::string& log, const std::string& scenario_file, const std::string& output_dir,
+         int jobs, bool trace, const std::string& reference) {
+        batch::BatchResult result;
+        {
+          py::gil_scoped_release release;
+          result = ReplayBatch(log, scenario_file, output_dir, jobs, trace, reference);
+        }
+        return Result(result, output_dir);
+      },
+      py::arg("log"), py::arg("scenario"), py::arg("output_dir"), py::arg("jobs") = 0,
+      py::arg("trace") = true, py::arg("reference") = "scenario");
+}
+
+}  // namespace lc3sim::python

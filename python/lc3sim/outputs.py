@@ -1,0 +1,127 @@
+"""Batches and replays, and their outputs as numpy arrays (README, "Outputs").
+
+Traces are read by column name, never by position: lc3sim adds columns over time.
+"""
+import csv as _csv
+import json as _json
+import os as _os
+
+import numpy as _np
+
+from . import _lc3sim
+
+_TEXT_COLUMNS = (".status",)
+
+
+def run(paths, output_dir, jobs=0, trace=True):
+    """Runs scenario files or folders (`paths`, one or a list) into `output_dir`, as
+    ``lc3sim run``; the GIL is released meanwhile. Returns a dict with ``run_ids``,
+    ``failures`` (run id → reason), ``summary_md``; raises InputError for a bad scenario
+    (nothing is run)."""
+    if isinstance(paths, (str, _os.PathLike)):
+        paths = [paths]
+    return _lc3sim._run([_os.fspath(p) for p in paths], _os.fspath(output_dir), jobs, trace)
+
+
+def replay(log, scenario, output_dir, jobs=0, trace=True, reference="scenario"):
+    """Feeds the joint-state log `log` (CSV) open loop through each controller of
+    `scenario`, as ``lc3sim replay``; `reference` "scenario" or "log" (its ref_* columns).
+    Returns what :func:`run` returns; raises InputError (file, line, column) for a bad log."""
+    return _lc3sim._replay(_os.fspath(log), _os.fspath(scenario), _os.fspath(output_dir), jobs,
+                           trace, reference)
+
+
+class Trace:
+    """A run's trace.csv: ``trace["arm.q.elbow_joint"]`` is that column (steps), ``trace.t``
+    the time [s], ``trace.joints("arm", "dq_cmd")`` a (steps × n) array in chain order."""
+
+    def __init__(self, columns):
+        self.columns = columns  # name → numpy array, in the file's order
+
+    def __getitem__(self, name):
+        return self.columns[name]
+
+    def __contains__(self, name):
+        return name in self.columns
+
+    @property
+    def t(self):
+        return self.columns["t"]
+
+    def joint_names(self, chain, field="q"):
+        prefix = f"{chain}.{field}."
+        return [name[len(prefix):] for name in self.columns if name.startswith(prefix)]
+
+    def joints(self, chain, field):
+        names = self.joint_names(chain, field)
+        if not names:
+            raise KeyError(f"no column {chain}.{field}.<joint> in the trace")
+        return _np.column_stack([self.columns[f"{chain}.{field}.{j}"] for j in names])
+
+    def to_pandas(self):
+        import pandas  # optional
+
+        return pandas.DataFrame(self.columns)
+
+
+def _trace_path(path):
+    path = _os.fspath(path)
+    return _os.path.join(path, "trace.csv") if _os.path.isdir(path) else path
+
+
+def load_trace(path, pandas=False):
+    """The trace of a run folder (or a trace.csv path): a :class:`Trace` of numpy arrays
+    (``status`` columns as strings), or a pandas DataFrame with ``pandas=True``."""
+    with open(_trace_path(path), newline="") as f:
+        reader = _csv.reader(f)
+        header = next(reader)
+        rows = list(reader)
+    columns = {}
+    values = list(zip(*rows)) if rows else [()] * len(header)
+    for name, column in zip(header, values):
+        if name.endswith(_TEXT_COLUMNS):
+            columns[name] = _np.array(column, dtype=str)
+        else:
+            columns[name] = _np.array([float(v) for v in column], dtype=float)
+    trace = Trace(columns)
+    return trace.to_pandas() if pandas else trace
+
+
+def _arrays(value):
+    if isinstance(value, dict):
+        return {k: _arrays(v) for k, v in value.items()}
+    if isinstance(value, list) and all(isinstance(v, (int, float)) for v in value):
+        return _np.array(value, dtype=float)
+    if isinstance(value, list):
+        return [_arrays(v) for v in value]
+    return value
+
+
+def load_metrics(path):
+    """A run's metrics.json (a run folder or the file) as a dict; number lists as arrays."""
+    path = _os.fspath(path)
+    if _os.path.isdir(path):
+        path = _os.path.join(path, "metrics.json")
+    with open(path) as f:
+        return _arrays(_json.load(f))
+
+
+def load_summary(batch_dir, pandas=False):
+    """A batch's summary.csv: column name → numpy array (numbers as float, the rest as
+    strings), or a pandas DataFrame with ``pandas=True``."""
+    with open(_os.path.join(_os.fspath(batch_dir), "summary.csv"), newline="") as f:
+        reader = _csv.reader(f)
+        header = next(reader)
+        rows = list(reader)
+    columns = {}
+    for i, name in enumerate(header):
+        column = [row[i] for row in rows]
+        try:
+            columns[name] = _np.array([float(v) if v != "" else _np.nan for v in column])
+        except ValueError:
+            columns[name] = _np.array(column, dtype=str)
+    if pandas:
+        import pandas as _pandas  # optional
+
+        return _pandas.DataFrame(columns)
+    return columns

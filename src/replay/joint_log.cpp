@@ -1,0 +1,282 @@
+#include "lc3sim/replay/joint_log.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <optional>
+
+#include <Eigen/Geometry>
+
+#include "lc3sim/common/decimal.h"
+#include "lc3sim/common/input_error.h"
+#include "lc3sim/common/input_file.h"
+
+namespace lc3sim::replay {
+namespace {
+
+// A run records at most 10⁷ steps (README, "What lc3sim guarantees"); so does a replay.
+constexpr size_t kMaxRows = 10'000'000;
+constexpr std::array<const char*, 7> kReferenceFields{"ref_x",  "ref_y",  "ref_z", "ref_qw",
+                                                      "ref_qx", "ref_qy", "ref_qz"};
+
+// Where each value a chain needs is in a row; -1 when absent.
+struct ChainColumns {
+  std::vector<int> q, dq, dq_cmd;
+  std::array<int, 7> reference{-1, -1, -1, -1, -1, -1, -1};
+};
+
+struct Layout {
+  size_t columns = 0;
+  int t = -1;
+  std::vector<std::string> names;
+  std::vector<ChainColumns> chains;
+};
+
+std::vector<std::string> SplitFields(const std::string& line) {
+  std::vector<std::string> fields;
+  size_t start = 0;
+  for (size_t comma = line.find(','); comma != std::string::npos; comma = line.find(',', start)) {
+    fields.push_back(line.substr(start, comma - start));
+    start = comma + 1;
+  }
+  fields.push_back(line.substr(start));
+  return fields;
+}
+
+std::string Column(size_t index, const std::string& name) {
+  return "column " + std::to_string(index + 1) + " (" + name + ")";
+}
+
+// Joint columns of one kind ("q.", "dq.", "dq_cmd."): the chain's joint name or nothing.
+bool IsJointColumn(const std::string& name, const std::string& chain, const char* kind,
+                   std::string& joint) {
+  const std::string prefix = chain + "." + kind;
+  if (name.compare(0, prefix.size(), prefix) != 0) return false;
+  joint = name.substr(prefix.size());
+  return true;
+}
+
+// Refuses a q, dq or dq_cmd column whose chain or joint the scenario does not have.
+void CheckJointColumn(const std::string& path, size_t index, const std::string& name,
+                      const scenario::Scenario& s) {
+  for (const scenario::ChainSpec& chain : s.chains) {
+    for (const char* kind : {"q.", "dq.", "dq_cmd."}) {
+      std::string joint;
+      if (!IsJointColumn(name, chain.name, kind, joint)) continue;
+      std::string joints;
+      for (const auto& j : chain.chain_model->joints()) {
+        if (j.name == joint) return;
+        joints += (joints.empty() ? "" : ", ") + j.name;
+      }
+      throw InputError(
+          path, 1, Column(index, name),
+          "chain '" + chain.name + "' has no joint '" + joint + "' (its joints: " + joints + ")");
+    }
+  }
+  for (const char* kind : {".q.", ".dq.", ".dq_cmd."}) {
+    if (name.find(kind) == std::string::npos) continue;
+    std::string chains;
+    for (const auto& chain : s.chains) chains += (chains.empty() ? "" : ", ") + chain.name;
+    throw InputError(
+        path, 1, Column(index, name),
+        "no chain of the scenario is named like this column's (chains: " + chains + ")");
+  }
+}
+
+// The column of each name; -1 for the absent ones.
+std::vector<int> Lookup(const std::map<std::string, int>& index,
+                        const std::vector<std::string>& names) {
+  std::vector<int> found;
+  for (const std::string& name : names) {
+    const auto it = index.find(name);
+    found.push_back(it == index.end() ? -1 : it->second);
+  }
+  return found;
+}
+
+// All of `columns` present, or (when `optional`) none; else the first missing one is named.
+void RequireAll(const std::string& path, const std::vector<int>& columns,
+                const std::vector<std::string>& names, bool optional, const std::string& why) {
+  bool any = false;
+  for (int column : columns) any = any || column >= 0;
+  if (optional && !any) return;
+  for (size_t i = 0; i < columns.size(); ++i) {
+    if (columns[i] < 0)
+      throw InputError(path, 1, "header", "missing column '" + names[i] + "'" + why);
+  }
+}
+
+std::vector<std::string> Prefixed(const std::string& chain, const char* kind,
+                                  const kinematics::ChainModel& model) {
+  std::vector<std::string> names;
+  for (const auto& joint : model.joints()) names.push_back(chain + "." + kind + joint.name);
+  return names;
+}
+
+ChainColumns FindChainColumns(const std::string& path, const std::map<std::string, int>& index,
+                              const scenario::ChainSpec& chain, bool log_reference) {
+  ChainColumns columns;
+  const std::vector<std::string> q = Prefixed(chain.name, "q.", *chain.chain_model);
+  const std::vector<std::string> dq = Prefixed(chain.name, "dq.", *chain.chain_model);
+  const std::vector<std::string> cmd = Prefixed(chain.name, "dq_cmd.", *chain.chain_model);
+  columns.q = Lookup(index, q);
+  columns.dq = Lookup(index, dq);
+  columns.dq_cmd = Lookup(index, cmd);
+  RequireAll(path, columns.q, q, false, "");
+  RequireAll(path, columns.dq, dq, false, "");
+  RequireAll(path, columns.dq_cmd, cmd, true, " (a chain's recorded command needs every joint)");
+  if (log_reference) {
+    std::vector<std::string> names;
+    for (const char* field : kReferenceFields) names.push_back(chain.name + "." + field);
+    const std::vector<int> found = Lookup(index, names);
+    RequireAll(path, found, names, false, " (--reference log)");
+    std::copy(found.begin(), found.end(), columns.reference.begin());
+  }
+  return columns;
+}
+
+Layout ReadHeader(const std::string& header, const std::string& path, const scenario::Scenario& s,
+                  bool log_reference) {
+  Layout layout;
+  layout.names = SplitFields(header);
+  layout.columns = layout.names.size();
+  std::map<std::string, int> index;
+  for (size_t i = 0; i < layout.names.size(); ++i) {
+    const std::string& name = layout.names[i];
+    if (!index.emplace(name, static_cast<int>(i)).second)
+      throw InputError(path, 1, Column(i, name), "the column appears twice");
+    CheckJointColumn(path, i, name, s);
+  }
+  const auto t = index.find("t");
+  if (t == index.end()) throw InputError(path, 1, "header", "missing column 't'");
+  layout.t = t->second;
+  for (const scenario::ChainSpec& chain : s.chains)
+    layout.chains.push_back(FindChainColumns(path, index, chain, log_reference));
+  // recorded commands for every chain or for none, so that they make one run
+  for (size_t c = 1; c < layout.chains.size(); ++c) {
+    const bool has = !layout.chains[c].dq_cmd.empty() && layout.chains[c].dq_cmd[0] >= 0;
+    const bool first = !layout.chains[0].dq_cmd.empty() && layout.chains[0].dq_cmd[0] >= 0;
+    if (has != first) {
+      const scenario::ChainSpec& missing = s.chains[has ? 0 : c];
+      throw InputError(path, 1, "header",
+                       "missing column '" +
+                           Prefixed(missing.name, "dq_cmd.", *missing.chain_model)[0] +
+                           "' (recorded commands are needed for every chain or for none)");
+    }
+  }
+  return layout;
+}
+
+}  // namespace
+
+namespace {
+
+// One row's values, checked: finite decimal numbers in the columns a replay reads.
+class Row {
+ public:
+  Row(const std::string& path, int line, const Layout& layout, const std::string& text)
+      : path_(path), line_(line), layout_(layout), fields_(SplitFields(text)) {
+    if (fields_.size() != layout.columns) {
+      throw InputError(path, line, "row",
+                       "expected " + std::to_string(layout.columns) +
+                           " fields like the header, got " + std::to_string(fields_.size()));
+    }
+  }
+
+  double Value(int column) const {
+    const std::string& text = fields_[column];
+    const std::optional<double> value = ParseDecimal(text);
+    if (!value) {
+      throw InputError(path_, line_, Column(column, layout_.names[column]),
+                       "not a finite number, got '" + text + "'");
+    }
+    return *value;
+  }
+
+  void Append(const std::vector<int>& columns, std::vector<double>& out) const {
+    for (int column : columns) out.push_back(Value(column));
+  }
+
+  // The reference pose of the ref_* columns; the quaternion must be a unit one.
+  Eigen::Isometry3d Pose(const std::array<int, 7>& columns) const {
+    Eigen::Quaterniond rotation(Value(columns[3]), Value(columns[4]), Value(columns[5]),
+                                Value(columns[6]));
+    if (std::abs(rotation.norm() - 1.0) > 1e-6) {
+      throw InputError(path_, line_, Column(columns[3], layout_.names[columns[3]]),
+                       "ref_qw … ref_qz is not a unit quaternion, its norm is " +
+                           std::to_string(rotation.norm()));
+    }
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = rotation.normalized().toRotationMatrix();
+    X.translation() = Eigen::Vector3d(Value(columns[0]), Value(columns[1]), Value(columns[2]));
+    return X;
+  }
+
+ private:
+  const std::string& path_;
+  int line_;
+  const Layout& layout_;
+  std::vector<std::string> fields_;
+};
+
+void ReadRow(const Row& row, int line, const Layout& layout, bool log_reference, JointLog& log) {
+  const double t = row.Value(layout.t);
+  if (!log.states.t.empty() && !(t > log.states.t.back())) {
+    throw InputError(log.file, line, Column(layout.t, "t"),
+                     "time does not increase: " + std::to_string(t) + " s after " +
+                         std::to_string(log.states.t.back()) + " s on line " +
+                         std::to_string(log.line.back()));
+  }
+  log.states.t.push_back(t);
+  log.line.push_back(line);
+  for (size_t c = 0; c < layout.chains.size(); ++c) {
+    const ChainColumns& columns = layout.chains[c];
+    runner::RecordedChain& chain = log.states.chains[c];
+    row.Append(columns.q, chain.q);
+    row.Append(columns.dq, chain.dq);
+    if (log.has_commands()) row.Append(columns.dq_cmd, log.dq_cmd[c]);
+    if (log_reference) chain.X_WR.push_back(row.Pose(columns.reference));
+  }
+}
+
+}  // namespace
+
+JointLog ParseJointLog(const std::string& text, const std::string& path,
+                       const scenario::Scenario& scenario, bool log_reference) {
+  JointLog log;
+  log.file = path;
+  size_t start = 0;
+  int line = 0;
+  Layout layout;
+  while (start < text.size()) {
+    size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    std::string content = text.substr(start, end - start);
+    if (!content.empty() && content.back() == '\r') content.pop_back();
+    start = end + 1;
+    ++line;
+    if (line == 1) {
+      layout = ReadHeader(content, path, scenario, log_reference);
+      log.states.chains.resize(layout.chains.size());
+      const auto& first = layout.chains.empty() ? ChainColumns{} : layout.chains[0];
+      if (!first.dq_cmd.empty() && first.dq_cmd[0] >= 0) log.dq_cmd.resize(layout.chains.size());
+      continue;
+    }
+    if (content.empty()) throw InputError(path, line, "row", "empty line");
+    if (log.states.t.size() == kMaxRows)
+      throw InputError(path, line, "row", "more than 10⁷ rows (a run's step limit)");
+    ReadRow(Row(path, line, layout, content), line, layout, log_reference, log);
+  }
+  if (line == 0) throw InputError(path, 1, "header", "the file is empty");
+  if (log.states.t.empty()) throw InputError(path, 2, "row", "no rows after the header");
+  return log;
+}
+
+JointLog ReadJointLog(const std::string& path, const scenario::Scenario& scenario,
+                      bool log_reference) {
+  return ParseJointLog(ReadInputFile(path, InputLimits::kTraceBytes, "log"), path, scenario,
+                       log_reference);
+}
+
+}  // namespace lc3sim::replay

@@ -1,0 +1,216 @@
+"""The Python module: kinematics, controllers bit for bit against the C++ loop, batches
+with the GIL released, outputs as numpy arrays, replays and their bad-log errors."""
+import os
+import subprocess
+import threading
+
+import numpy as np
+import pytest
+
+import lc3sim
+
+UR10_START = [0.0, -1.57, 1.57, -1.57, -1.57, 0.0]
+# Every controller mode and each option away from its mode's default; the targets in world
+# axes without rpy, so the reference is the start pose moved (docs/scenarios.md).
+SCENARIO = """name: py_exact
+sim: {duration: 0.4}
+robots: [{name: ur10, model: ur10}]
+controllers:
+  - {name: lc3_robust, type: lc3, mode: robust}
+  - {name: lc3_paper, type: lc3, mode: paper}
+  - {name: dls, type: dls, nullspace_gain: 0.5, nullspace: exact}
+  - {name: custom, type: lc3, mode: robust, objective: box, viability: false, k_max: 0.5,
+     nullspace_weight: 2.0, velocity_source: filtered, velocity_filter_gain: 0.3}
+chains:
+  - name: arm
+    base_link: base_link
+    tip_link: tool0
+    task: {gains: [2, 2, 2, 1, 1, 1], pseudo_inverse: svd, singular_threshold: 0.08}
+    start: {q: [0, -1.57, 1.57, -1.57, -1.57, 0], dq: [0.4, 0, -0.3, 0, 0, 0.2]}
+    targets: [{position: [0.6, 0.3, 0.4], frame: world}]
+"""
+TASK = dict(gains=[2, 2, 2, 1, 1, 1], pseudo_inverse="svd", singular_threshold=0.08)
+PYTHON_CONTROLLERS = {
+    "lc3_robust": lambda limits: lc3sim.Lc3Controller(limits, "robust", **TASK),
+    "lc3_paper": lambda limits: lc3sim.Lc3Controller(limits, "paper", **TASK),
+    "dls": lambda limits: lc3sim.DlsController(limits, nullspace_gain=0.5, nullspace="exact", **TASK),
+    "custom": lambda limits: lc3sim.Lc3Controller(
+        limits, "robust", objective="box", viability=False, k_max=0.5, nullspace_weight=2.0,
+        velocity_source="filtered", velocity_filter_gain=0.3, **TASK),
+}
+
+
+@pytest.fixture(scope="module")
+def ur10():
+    return lc3sim.load_chain("ur10", "base_link", "tool0")
+
+
+@pytest.fixture(scope="module")
+def exact_batch(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("exact")
+    scenario = folder / "py_exact.yaml"
+    scenario.write_text(SCENARIO)
+    result = lc3sim.run(scenario, folder / "out", jobs=2)
+    assert result["failures"] == {}
+    return folder
+
+
+def test_chains_from_builtin_robots_and_urdf_files_agree(ur10, source_dir):
+    assert ur10.dof == 6
+    assert ur10.joint_names[0] == "shoulder_pan_joint"
+    assert "ur10" in lc3sim.builtin_robots()
+    robot = lc3sim.Robot(str(source_dir / "robots" / "ur10" / "ur10.urdf"))
+    chain = robot.chain("base_link", "tool0")
+    q = np.array(UR10_START)
+    assert np.array_equal(chain.fk(q), ur10.fk(q))
+    # the URDF's limits carry no acceleration; the limits file's do (5 rad/s²)
+    assert np.all(np.isinf(chain.limits.ddq_max))
+    assert np.all(ur10.limits.ddq_max == 5.0)
+    with pytest.raises(lc3sim.InputError, match="no_such_link"):
+        robot.chain("base_link", "no_such_link")
+
+
+def test_the_jacobian_is_the_derivative_of_forward_kinematics(ur10):
+    q = np.array([0.3, -1.2, 1.1, -0.4, 0.8, 0.2])
+    J = ur10.jacobian(q)
+    assert J.shape == (6, 6)
+    h = 1e-6
+    for i in range(6):
+        dq = np.zeros(6)
+        dq[i] = h
+        plus, minus = ur10.fk(q + dq), ur10.fk(q - dq)
+        velocity = (plus[:3, 3] - minus[:3, 3]) / (2 * h)
+        dR = (plus[:3, :3] - minus[:3, :3]) / (2 * h) @ ur10.fk(q)[:3, :3].T
+        omega = np.array([dR[2, 1], dR[0, 2], dR[1, 0]])
+        assert np.allclose(J[:3, i], velocity, atol=1e-8)
+        assert np.allclose(J[3:, i], omega, atol=1e-8)
+
+
+@pytest.mark.parametrize("variant", sorted(PYTHON_CONTROLLERS))
+def test_a_python_step_equals_the_cpp_step_bit_for_bit(exact_batch, ur10, variant):
+    trace = lc3sim.load_trace(exact_batch / "out" / f"py_exact-{variant}")
+    controller = PYTHON_CONTROLLERS[variant](ur10.limits)
+    q_log, dq_log = trace.joints("arm", "q"), trace.joints("arm", "dq")
+    commanded = trace.joints("arm", "dq_cmd")
+    status = trace["arm.status"]
+    controller.set_current_command(dq_log[0])  # the start velocity, as the run's motors hold it
+    X_BR = ur10.fk(q_log[0])  # X_WB = I; the target keeps the start orientation
+    X_BR[:3, 3] = [0.6, 0.3, 0.4]
+    for k in range(len(trace.t)):
+        command, step_status = controller.step(q_log[k], dq_log[k], ur10.jacobian(q_log[k]),
+                                               ur10.fk(q_log[k]), X_BR)
+        assert command.tobytes() == commanded[k].tobytes(), f"step {k}"
+        assert step_status == status[k]
+    assert controller.counters["steps"] == len(trace.t)
+    metrics = lc3sim.load_metrics(exact_batch / "out" / f"py_exact-{variant}")
+    assert metrics["chains"]["arm"]["mode"] == controller.mode
+
+
+def test_controller_options_are_checked(ur10):
+    with pytest.raises(TypeError, match="unknown option 'gain'"):
+        lc3sim.Lc3Controller(ur10.limits, gain=2.0)
+    with pytest.raises(ValueError, match="velocity_source: expected one of measured, commanded, filtered"):
+        lc3sim.Lc3Controller(ur10.limits, velocity_source="predicted")
+    with pytest.raises(ValueError, match="mode"):
+        lc3sim.Lc3Controller(ur10.limits, mode="fast")
+    with pytest.raises(ValueError, match="acceleration limit must be finite"):
+        lc3sim.Lc3Controller(lc3sim.Robot(ur10_urdf()).chain("base_link", "tool0").limits)
+    assert lc3sim.Lc3Controller(ur10.limits, "paper").mode == "paper"
+    assert lc3sim.Lc3Controller(ur10.limits, "paper", recovery=True).mode == "custom"
+    controller = lc3sim.DlsController(ur10.limits)
+    with pytest.raises(ValueError, match="expected q and dq of 6"):
+        controller.step(np.zeros(5), np.zeros(6), np.zeros((6, 6)), np.eye(4), np.eye(4))
+
+
+def ur10_urdf():
+    return os.path.join(lc3sim.robots_directory(), "ur10", "ur10.urdf")
+
+
+def test_a_non_finite_state_brakes_instead_of_reaching_the_lp(ur10):
+    controller = lc3sim.Lc3Controller(ur10.limits)
+    q = np.array(UR10_START)
+    dq = np.array([np.nan, 0.5, 0, 0, 0, 0])
+    command, status = controller.step(q, dq, ur10.jacobian(q), ur10.fk(q), ur10.fk(q))
+    assert status == "invalid_input"
+    assert command[0] == 0.0 and np.all(np.isfinite(command))
+
+
+def test_traces_and_metrics_load_as_numpy_arrays_by_column_name(exact_batch):
+    trace = lc3sim.load_trace(exact_batch / "out" / "py_exact-dls" / "trace.csv")
+    assert trace.t.dtype == float and trace.t[1] == 0.001
+    assert trace.joint_names("arm") == lc3sim.load_chain("ur10", "base_link", "tool0").joint_names
+    assert trace.joints("arm", "dq_cmd").shape == (len(trace.t), 6)
+    assert trace["arm.status"][0] == "ok"
+    metrics = lc3sim.load_metrics(exact_batch / "out" / "py_exact-dls")
+    assert isinstance(metrics["chains"]["arm"]["final_q"], np.ndarray)
+    summary = lc3sim.load_summary(exact_batch / "out")
+    assert list(summary["run"]) == sorted(f"py_exact-{v}" for v in PYTHON_CONTROLLERS)
+    assert summary["peak_cmd_acceleration_ratio"].dtype == float
+
+
+def test_pandas_is_optional(exact_batch):
+    pandas = pytest.importorskip("pandas")
+    frame = lc3sim.load_trace(exact_batch / "out" / "py_exact-dls", pandas=True)
+    assert isinstance(frame, pandas.DataFrame) and "arm.q.elbow_joint" in frame
+
+
+def test_a_batch_releases_the_gil_while_it_runs(tmp_path):
+    # A batch of 8 runs, one at a time; this thread looks at its folder meanwhile. With the
+    # GIL held it could only look before the first run or after the summary.
+    scenario = tmp_path / "gil.yaml"
+    scenario.write_text(SCENARIO.replace("name: py_exact", "name: gil").replace(
+        "sim: {duration: 0.4}",
+        "sim: {duration: 2.0}\nsweep: {grid: {\"chains[0].task.singular_threshold\": [0.05, 0.08]}}"))
+    out = tmp_path / "out"
+    worker = threading.Thread(target=lc3sim.run, args=(scenario, out), kwargs={"jobs": 1})
+    worker.start()
+    seen_between = False
+    while worker.is_alive():
+        finished = list(out.glob("*/metrics.json")) if out.exists() else []
+        if finished and not (out / "summary.csv").exists() and worker.is_alive():
+            seen_between = True
+    worker.join()
+    assert (out / "summary.csv").exists()
+    assert seen_between
+
+
+def test_replaying_a_trace_from_python_reproduces_its_commands(exact_batch, tmp_path):
+    run = exact_batch / "out" / "py_exact-lc3_robust"
+    result = lc3sim.replay(run / "trace.csv", exact_batch / "py_exact.yaml", tmp_path / "replay")
+    assert result["failures"] == {}
+    assert "py_exact-recorded" in result["run_ids"]
+    replayed = lc3sim.load_trace(tmp_path / "replay" / "py_exact-lc3_robust")
+    original = lc3sim.load_trace(run)
+    assert replayed.joints("arm", "dq_cmd").tobytes() == original.joints("arm", "dq_cmd").tobytes()
+    recorded = lc3sim.load_metrics(tmp_path / "replay" / "py_exact-recorded")["chains"]["arm"]
+    robust = lc3sim.load_metrics(run)["chains"]["arm"]
+    assert recorded["peak_ratio"]["commanded"]["acceleration"] == robust["peak_ratio"]["commanded"]["acceleration"]
+
+
+def test_a_bad_log_is_exit_2_naming_file_line_and_column_with_nothing_written(
+        exact_batch, tmp_path, lc3sim_cli):
+    original = (exact_batch / "out" / "py_exact-dls" / "trace.csv").read_text().splitlines()
+    header = original[0].split(",")
+    column = header.index("arm.q.elbow_joint")
+    cases = {
+        "nan": (lambda rows: rows[5].__setitem__(column, "nan"), ":6: column"),
+        "time": (lambda rows: rows[3].__setitem__(0, "0"), ":4: column 1 (t): time does not increase"),
+        "missing": (lambda rows: [r.pop(column) for r in rows], ":1: header: missing column 'arm.q.elbow_joint'"),
+        "joint": (lambda rows: rows[0].__setitem__(column, "arm.q.elbow"), "has no joint 'elbow'"),
+    }
+    for name, (corrupt, expected) in cases.items():
+        rows = [line.split(",") for line in original]
+        corrupt(rows)
+        log = tmp_path / f"{name}.csv"
+        log.write_text("\n".join(",".join(r) for r in rows) + "\n")
+        out = tmp_path / f"out-{name}"
+        process = subprocess.run([lc3sim_cli, "replay", str(log), "--scenario",
+                                  str(exact_batch / "py_exact.yaml"), "-o", str(out)],
+                                 capture_output=True, text=True)
+        assert process.returncode == 2, process.stderr
+        assert f"{log}{expected}" in process.stderr or expected in process.stderr, process.stderr
+        assert str(log) in process.stderr
+        assert not out.exists()
+        with pytest.raises(lc3sim.InputError, match=str(log)):
+            lc3sim.replay(log, exact_batch / "py_exact.yaml", out)
+        assert not out.exists()

@@ -1,0 +1,153 @@
+// Joint-state logs: what a log must hold, and each kind of bad log named by file, line and
+// column before anything runs.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "lc3sim/replay/joint_log.h"
+#include "lc3sim/scenario/scenario.h"
+#include "support/input_error_text.h"
+
+namespace lc3sim {
+namespace {
+
+using test::ErrorOf;
+
+// A two-joint planar arm, so that a log fits on a line.
+constexpr const char* kScenario = R"(name: planar
+sim: {engine: kinematic, duration: 0.01}
+robots: [{name: arm, model: planar.urdf}]
+controllers: [{name: dls, type: dls}]
+chains:
+  - name: arm
+    base_link: base
+    tip_link: tip
+    start: {q: [0.1, 0.2], dq: [0, 0]}
+    limits: {ddq_max: 2.0}
+)";
+
+constexpr const char* kUrdf = R"(<robot name="planar">
+  <link name="base"/>
+  <link name="l1"><inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <link name="tip"><inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial></link>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/><axis xyz="0 0 1"/>
+    <limit lower="-3" upper="3" velocity="2" effort="10"/></joint>
+  <joint name="j2" type="revolute"><parent link="l1"/><child link="tip"/><origin xyz="0.5 0 0"/>
+    <axis xyz="0 0 1"/><limit lower="-3" upper="3" velocity="2" effort="10"/></joint>
+</robot>
+)";
+
+class JointLogTest : public testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const std::string dir = testing::TempDir() + "/lc3sim_joint_log_" + std::to_string(getpid());
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir + "/planar.urdf") << kUrdf;
+    runs_ = scenario::ParseRuns(kScenario, dir + "/planar.yaml");
+  }
+  static replay::JointLog Parse(const std::string& text, bool reference = false) {
+    return replay::ParseJointLog(text, "log.csv", runs_.front().scenario, reference);
+  }
+  static inline std::vector<scenario::RunSpec> runs_;
+};
+
+constexpr const char* kHeader = "t,arm.q.j1,arm.q.j2,arm.dq.j1,arm.dq.j2\n";
+
+TEST_F(JointLogTest, ReadsTimeStatesAndOptionalCommandsByColumnNameInAnyOrder) {
+  const replay::JointLog log = Parse(
+      "arm.dq.j2,status,t,arm.q.j2,arm.dq_cmd.j1,arm.q.j1,arm.dq.j1,arm.dq_cmd.j2\r\n"
+      "0.5,ok,0,0.2,1.5,0.1,0.25,2.5\n"
+      "0.75,ok,0.001,0.3,3.5,0.4,0.125,4.5\n");
+  EXPECT_EQ(log.states.t, (std::vector<double>{0, 0.001}));
+  EXPECT_EQ(log.states.chains[0].q, (std::vector<double>{0.1, 0.2, 0.4, 0.3}));
+  EXPECT_EQ(log.states.chains[0].dq, (std::vector<double>{0.25, 0.5, 0.125, 0.75}));
+  ASSERT_TRUE(log.has_commands());
+  EXPECT_EQ(log.dq_cmd[0], (std::vector<double>{1.5, 2.5, 3.5, 4.5}));
+  EXPECT_EQ(log.line, (std::vector<int>{2, 3}));
+  EXPECT_FALSE(Parse(std::string(kHeader) + "0,1,2,3,4\n").has_commands());
+}
+
+TEST_F(JointLogTest, TheLogsReferenceIsAWorldPoseFromRefColumnsWhenAskedFor) {
+  const replay::JointLog log = Parse(
+      "t,arm.q.j1,arm.q.j2,arm.dq.j1,arm.dq.j2,arm.ref_x,arm.ref_y,arm.ref_z,arm.ref_qw,"
+      "arm.ref_qx,arm.ref_qy,arm.ref_qz\n0,0,0,0,0,0.5,0.25,0,0,0,0,1\n",
+      true);
+  ASSERT_EQ(log.states.chains[0].X_WR.size(), 1u);
+  const Eigen::Isometry3d& X = log.states.chains[0].X_WR[0];
+  EXPECT_EQ(X.translation(), Eigen::Vector3d(0.5, 0.25, 0));
+  EXPECT_NEAR(
+      (X.linear() - Eigen::Matrix3d(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()))).norm(), 0.0,
+      1e-15);
+  EXPECT_EQ(ErrorOf([] { Parse(std::string(kHeader) + "0,0,0,0,0\n", true); }),
+            "log.csv:1: header: missing column 'arm.ref_x' (--reference log)");
+}
+
+TEST_F(JointLogTest, AMissingColumnIsNamed) {
+  EXPECT_EQ(ErrorOf([] { Parse("t,arm.q.j1,arm.dq.j1,arm.dq.j2\n0,0,0,0\n"); }),
+            "log.csv:1: header: missing column 'arm.q.j2'");
+  EXPECT_EQ(ErrorOf([] { Parse("arm.q.j1,arm.q.j2,arm.dq.j1,arm.dq.j2\n0,0,0,0\n"); }),
+            "log.csv:1: header: missing column 't'");
+  EXPECT_EQ(ErrorOf([] {
+              Parse("t,arm.q.j1,arm.q.j2,arm.dq.j1,arm.dq.j2,arm.dq_cmd.j2\n0,0,0,0,0,0\n");
+            }),
+            "log.csv:1: header: missing column 'arm.dq_cmd.j1' (a chain's recorded command needs "
+            "every joint)");
+}
+
+TEST_F(JointLogTest, AWrongJointOrChainNameIsNamedWithItsColumn) {
+  EXPECT_EQ(ErrorOf([] { Parse("t,arm.q.j1,arm.q.j2,arm.q.elbow,arm.dq.j1,arm.dq.j2\n"); }),
+            "log.csv:1: column 4 (arm.q.elbow): chain 'arm' has no joint 'elbow' (its joints: j1, "
+            "j2)");
+  EXPECT_EQ(ErrorOf([] { Parse("t,left.q.j1,arm.q.j1\n"); }),
+            "log.csv:1: column 2 (left.q.j1): no chain of the scenario is named like this "
+            "column's (chains: arm)");
+  EXPECT_EQ(ErrorOf([] { Parse("t,t,arm.q.j1\n"); }),
+            "log.csv:1: column 2 (t): the column appears twice");
+}
+
+TEST_F(JointLogTest, TimeThatDoesNotIncreaseIsNamedWithBothLines) {
+  EXPECT_EQ(
+      ErrorOf([] { Parse(std::string(kHeader) + "0,0,0,0,0\n0.002,0,0,0,0\n0.001,0,0,0,0\n"); }),
+      "log.csv:4: column 1 (t): time does not increase: 0.001000 s after 0.002000 s on line 3");
+  EXPECT_EQ(
+      ErrorOf([] { Parse(std::string(kHeader) + "0,0,0,0,0\n0,0,0,0,0\n"); }),
+      "log.csv:3: column 1 (t): time does not increase: 0.000000 s after 0.000000 s on line 2");
+}
+
+TEST_F(JointLogTest, ANonFiniteOrMalformedNumberIsNamedWithLineAndColumn) {
+  for (const char* bad : {"nan", "inf", "-inf", "0x10", "", "1.2.3"}) {
+    EXPECT_EQ(
+        ErrorOf([&] { Parse(std::string(kHeader) + "0,0,0," + bad + ",0\n"); }),
+        std::string("log.csv:2: column 4 (arm.dq.j1): not a finite number, got '") + bad + "'");
+  }
+}
+
+TEST_F(JointLogTest, RowsOfTheWrongLengthEmptyLinesAndEmptyLogsAreRefused) {
+  EXPECT_EQ(ErrorOf([] { Parse(std::string(kHeader) + "0,0,0,0\n"); }),
+            "log.csv:2: row: expected 5 fields like the header, got 4");
+  EXPECT_EQ(ErrorOf([] { Parse(std::string(kHeader) + "0,0,0,0,0\n\n0.1,0,0,0,0\n"); }),
+            "log.csv:3: row: empty line");
+  EXPECT_EQ(ErrorOf([] { Parse(kHeader); }), "log.csv:2: row: no rows after the header");
+  EXPECT_EQ(ErrorOf([] { Parse(""); }), "log.csv:1: header: the file is empty");
+  EXPECT_EQ(ErrorOf([] {
+              replay::ReadJointLog("/no/such/log.csv", runs_.front().scenario, false);
+            }).rfind("/no/such/log.csv", 0),
+            0u);
+}
+
+TEST_F(JointLogTest, ANonUnitReferenceQuaternionIsRefused) {
+  EXPECT_EQ(ErrorOf([] {
+              Parse(
+                  "t,arm.q.j1,arm.q.j2,arm.dq.j1,arm.dq.j2,arm.ref_x,arm.ref_y,arm.ref_z,"
+                  "arm.ref_qw,arm.ref_qx,arm.ref_qy,arm.ref_qz\n0,0,0,0,0,0,0,0,1,1,0,0\n",
+                  true);
+            }),
+            "log.csv:2: column 9 (arm.ref_qw): ref_qw … ref_qz is not a unit quaternion, its norm "
+            "is 1.414214");
+}
+
+}  // namespace
+}  // namespace lc3sim

@@ -1,0 +1,152 @@
+// lc3sim replay: a trace lc3sim wrote, replayed, gives that run's commands bit for bit; the
+// recorded commands' run; the command line's outputs and its refusal of bad logs.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "lc3sim/batch/outputs.h"
+#include "lc3sim/metrics/metrics.h"
+#include "lc3sim/replay/replay.h"
+#include "lc3sim/runner/run.h"
+#include "lc3sim/scenario/scenario.h"
+#include "support/run_command.h"
+
+namespace lc3sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Bullet, every controller mode, a target from the start pose and one in world axes.
+constexpr const char* kScenario = R"(name: replayed
+sim: {duration: 0.4}
+robots: [{name: ur10, model: ur10}]
+controllers:
+  - {name: lc3_robust, type: lc3, mode: robust}
+  - {name: lc3_paper, type: lc3, mode: paper}
+  - {name: dls, type: dls}
+chains:
+  - name: arm
+    base_link: base_link
+    tip_link: tool0
+    start: {q: [0, -1.57, 1.57, -1.57, -1.57, 0], dq: [0.3, 0, -0.2, 0, 0, 0.1]}
+    targets:
+      - {position: [0.1, 0.05, 0.0], hold: 0.2}
+      - {position: [0.6, 0.2, 0.5], rpy: [3.14159, 0, 0], frame: world}
+)";
+
+fs::path Fresh(const std::string& name) {
+  const fs::path dir =
+      fs::path(testing::TempDir()) / ("lc3sim_replay_" + name + "_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+fs::path Write(const fs::path& path, const std::string& text) {
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string Read(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(ReplayTest, ReplayingAnLc3simTraceReproducesEveryControllersCommandsBitForBit) {
+  const fs::path dir = Fresh("exact");
+  const fs::path scenario = Write(dir / "replayed.yaml", kScenario);
+  const std::vector<scenario::RunSpec> runs = scenario::LoadRuns(scenario.string());
+  ASSERT_EQ(runs.size(), 3u);
+  for (const scenario::RunSpec& run : runs) {
+    const runner::RunRecord simulated = runner::ExecuteRun(run);
+    ASSERT_FALSE(simulated.failed) << simulated.failure;
+    const replay::JointLog log =
+        replay::ParseJointLog(batch::TraceCsv(simulated), "trace.csv", run.scenario, false);
+    ASSERT_TRUE(log.has_commands());
+    const runner::RunRecord replayed = runner::ReplayRun(run, log.states);
+    ASSERT_FALSE(replayed.failed) << replayed.failure;
+    ASSERT_EQ(replayed.t, simulated.t) << run.id;
+    EXPECT_EQ(replayed.chains[0].dq_cmd, simulated.chains[0].dq_cmd) << run.id;
+    EXPECT_EQ(replayed.chains[0].dq_cmd, log.dq_cmd[0]) << run.id;
+    EXPECT_EQ(replayed.chains[0].status, simulated.chains[0].status) << run.id;
+    EXPECT_EQ(replayed.engine, "replay");
+  }
+}
+
+TEST(ReplayTest, TheRecordedRunHoldsTheLogsCommandsAndTheirLimitUsage) {
+  const fs::path dir = Fresh("recorded");
+  const fs::path scenario = Write(dir / "replayed.yaml", kScenario);
+  const std::vector<scenario::RunSpec> runs = scenario::LoadRuns(scenario.string());
+  const runner::RunRecord dls = runner::ExecuteRun(runs.back());  // ids sorted: dls last
+  ASSERT_EQ(dls.variant, "dls");
+  const fs::path log = Write(dir / "dls.csv", batch::TraceCsv(dls));
+  const replay::ReplayPlan plan = replay::PlanReplay(log.string(), scenario.string(), false);
+  ASSERT_EQ(plan.recorded_run, "replayed-recorded");
+  ASSERT_EQ(plan.runs.size(), 4u);
+  const runner::RunRecord recorded = replay::RecordedRun(plan, plan.runs.front());
+  EXPECT_EQ(recorded.chains[0].dq_cmd, dls.chains[0].dq_cmd);
+  EXPECT_EQ(recorded.chains[0].controller, "recorded");
+  const metrics::RunMetrics from_log = metrics::ComputeRunMetrics(plan.runs.back(), recorded);
+  const metrics::RunMetrics from_run = metrics::ComputeRunMetrics(runs.back(), dls);
+  // DLS's start spike, the same from the log as from the run itself
+  EXPECT_GT(from_log.chains[0].commanded.peak_ratio.acceleration, 10.0);
+  EXPECT_EQ(from_log.chains[0].commanded.peak_ratio.acceleration,
+            from_run.chains[0].commanded.peak_ratio.acceleration);
+  EXPECT_EQ(from_log.chains[0].commanded.violations.acceleration,
+            from_run.chains[0].commanded.violations.acceleration);
+}
+
+TEST(ReplayTest, TheCommandWritesTheOutputsOfRunForEveryVariantAndTheRecordedCommands) {
+  const fs::path dir = Fresh("command");
+  const fs::path scenario = Write(dir / "replayed.yaml", kScenario);
+  const auto run = test::RunLc3sim("run " + scenario.string() + " --controllers lc3_robust -o " +
+                                   (dir / "run").string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const fs::path trace = dir / "run" / "replayed-lc3_robust" / "trace.csv";
+  const auto replay = test::RunLc3sim("replay " + trace.string() + " --scenario " +
+                                      scenario.string() + " -j 2 -o " + (dir / "out").string());
+  ASSERT_EQ(replay.exit_code, 0) << replay.output;
+  for (const char* file : {"summary.csv", "summary.md", "batch.json"})
+    EXPECT_TRUE(fs::exists(dir / "out" / file)) << file;
+  for (const char* id :
+       {"replayed-lc3_robust", "replayed-lc3_paper", "replayed-dls", "replayed-recorded"}) {
+    EXPECT_TRUE(fs::exists(dir / "out" / id / "trace.csv")) << id;
+    EXPECT_TRUE(fs::exists(dir / "out" / id / "metrics.json")) << id;
+  }
+  // the replayed robust LC³ commands what the run commanded, column for column
+  const std::string ran = Read(trace),
+                    replayed = Read(dir / "out" / "replayed-lc3_robust" / "trace.csv");
+  EXPECT_EQ(replayed.substr(0, replayed.find('\n')), ran.substr(0, ran.find('\n')));
+  EXPECT_EQ(replayed, ran);
+  EXPECT_NE(Read(dir / "out" / "summary.csv").find("replayed-recorded"), std::string::npos);
+}
+
+TEST(ReplayTest, ABadLogIsExitTwoNamingFileLineAndColumnWithNothingWritten) {
+  const fs::path dir = Fresh("bad");
+  const fs::path scenario = Write(dir / "replayed.yaml", kScenario);
+  const std::string header =
+      "t,arm.q.shoulder_pan_joint,arm.q.shoulder_lift_joint,arm.q.elbow_joint,arm.q.wrist_1_joint,"
+      "arm.q.wrist_2_joint,arm.q.wrist_3_joint,arm.dq.shoulder_pan_joint,"
+      "arm.dq.shoulder_lift_joint,arm.dq.elbow_joint,arm.dq.wrist_1_joint,arm.dq.wrist_2_joint,"
+      "arm.dq.wrist_3_joint\n";
+  const fs::path log =
+      Write(dir / "bad.csv", header + "0,0,-1.57,1.57,-1.57,-1.57,0,0,0,0,0,0,0\n" +
+                                 "0.001,0,-1.57,1.57,-1.57,-1.57,0,0,0,nan,0,0,0\n");
+  const fs::path out = dir / "out";
+  const auto result = test::RunLc3sim("replay " + log.string() + " --scenario " +
+                                      scenario.string() + " -o " + out.string());
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find(log.string() + ":3: column 10 (arm.dq.elbow_joint): not a finite "
+                                              "number, got 'nan'"),
+            std::string::npos)
+      << result.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
+}  // namespace lc3sim
