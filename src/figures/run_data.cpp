@@ -4,6 +4,7 @@
 
 #include "lc3sim/common/input_error.h"
 #include "lc3sim/metrics/metrics_json.h"
+#include "lc3sim/replay/replay.h"
 #include "lc3sim/scenario/robot_library.h"
 #include "lc3sim/urdf/urdf.h"
 
@@ -117,10 +118,12 @@ std::unique_ptr<RunData> LoadRun(const std::string& run_dir) {
   run->id = metrics.run;
   run->scenario_file = FindScenarioFile(file, run_dir, metrics.scenario_file);
 
-  // the run as its scenario file expands it
+  // the run as its scenario file expands it; a replay's recorded commands (README,
+  // "Replaying a robot log") have the robots and chains of the scenario's first run
+  const bool recorded = metrics.variant == replay::kRecordedVariant;
   bool found = false;
   for (scenario::RunSpec& spec : scenario::LoadRuns(run->scenario_file)) {
-    if (spec.id == run->id) {
+    if (spec.id == run->id || recorded) {
       run->spec = std::move(spec);
       found = true;
       break;
