@@ -125,6 +125,8 @@ void AddRunCommands(CLI::App& app, RunOptions& run, CheckOptions& check, MergeOp
 int RunBatch(const RunOptions& options) {
   const std::vector<std::string> files = scenario::CollectScenarioFiles(options.paths);
   std::vector<scenario::RunSpec> runs = batch::ExpandScenarioFiles(files);
+  for (const std::string& warning : scenario::CollectWarnings(runs))
+    std::fprintf(stderr, "lc3sim: warning: %s\n", warning.c_str());
   const std::vector<std::string> wanted = SplitList(options.controllers);
   for (const std::string& w : wanted) {
     const bool known = std::any_of(runs.begin(), runs.end(), [&](const scenario::RunSpec& run) {
@@ -217,6 +219,8 @@ int RunMerge(const MergeOptions& options) {
 int RunValidate(const ValidateOptions& options) {
   for (const std::string& file : scenario::CollectScenarioFiles(options.paths)) {
     const auto runs = scenario::LoadRuns(file);
+    for (const std::string& warning : scenario::CollectWarnings(runs))
+      std::fprintf(stderr, "lc3sim: warning: %s\n", warning.c_str());
     std::printf("ok: %s (%zu runs)\n", file.c_str(), runs.size());
   }
   return kExitOk;

@@ -1,6 +1,7 @@
 #include "lc3sim/kinematics/chain.h"
 
 #include <algorithm>
+#include <sstream>
 #include <utility>
 
 #include "lc3sim/common/input_error.h"
@@ -14,6 +15,13 @@ std::string LinkList(const RobotModel& robot) {
   return list;
 }
 
+std::string Number(double value) {
+  std::ostringstream out;
+  out.precision(9);
+  out << value;
+  return out.str();
+}
+
 int RequireLink(const RobotModel& robot, const std::string& name, const char* field) {
   const int index = robot.FindLink(name);
   if (index < 0) {
@@ -22,6 +30,43 @@ int RequireLink(const RobotModel& robot, const std::string& name, const char* fi
                          "' (links: " + LinkList(robot) + ")");
   }
   return index;
+}
+
+// "file:line" of a joint, for problems found in a chain that point into the URDF.
+std::string JointLocation(const RobotModel& robot, const Joint& joint) {
+  return robot.source() + (joint.line > 0 ? ":" + std::to_string(joint.line) : "");
+}
+
+// A moving joint of a chain must be independent and have usable URDF limits: a <mimic>
+// follower is refused (docs/kinematics.md, "Mimic joints"), as is a velocity limit ≤ 0
+// (urdfdom reads a negative one without complaint) or a negative effort.
+void RequireUsableInChain(const RobotModel& robot, const Joint& joint) {
+  const std::string field = "joint[" + joint.name + "]";
+  if (!joint.mimic_joint.empty()) {
+    throw InputError(
+        robot.source(), joint.line, field + ".mimic",
+        "joint '" + joint.name + "' (" + JointLocation(robot, joint) + ") mimics joint '" +
+            joint.mimic_joint +
+            "': lc3sim does not simulate coupled joints in a controlled chain; make it a fixed "
+            "joint, or end the chain before it");
+  }
+  if (!(joint.velocity > 0.0)) {
+    throw InputError(robot.source(), joint.line, field + ".limit.velocity",
+                     "joint '" + joint.name + "' (" + JointLocation(robot, joint) +
+                         "): the URDF velocity limit must be > 0, got " + Number(joint.velocity));
+  }
+  if (joint.effort < 0.0) {
+    throw InputError(robot.source(), joint.line, field + ".limit.effort",
+                     "joint '" + joint.name + "' (" + JointLocation(robot, joint) +
+                         "): the URDF effort limit must be ≥ 0 (0: unlimited), got " +
+                         Number(joint.effort));
+  }
+  if (joint.type != JointType::kContinuous && !(joint.lower <= joint.upper)) {
+    throw InputError(robot.source(), joint.line, field + ".limit.lower",
+                     "joint '" + joint.name + "' (" + JointLocation(robot, joint) +
+                         "): the URDF position limits need lower ≤ upper, got lower " +
+                         Number(joint.lower) + " > upper " + Number(joint.upper));
+  }
 }
 
 }  // namespace
@@ -62,7 +107,9 @@ ChainModel MakeChain(const RobotModel& robot, const std::string& base_link,
         X_accumulated = X_accumulated * joint.X_PJ;
         break;
       case JointType::kRevolute:
-      case JointType::kContinuous: {
+      case JointType::kContinuous:
+      case JointType::kPrismatic: {
+        RequireUsableInChain(robot, joint);
         ChainJoint moving;
         moving.name = joint.name;
         moving.type = joint.type;
@@ -81,7 +128,7 @@ ChainModel MakeChain(const RobotModel& robot, const std::string& base_link,
         throw InputError(robot.source(), joint.line, "joint[" + joint.name + "].type",
                          std::string("unsupported joint type in chain ") + base_link + " → " +
                              tip_link + ", got " + ToString(joint.type) +
-                             " (supported: revolute, continuous, fixed)");
+                             " (supported: revolute, continuous, prismatic, fixed)");
     }
   }
   return ChainModel(base_link, tip_link, std::move(joints), X_accumulated);
@@ -98,10 +145,14 @@ void ForwardKinematics(const ChainModel& model, const Eigen::Ref<const Eigen::Ve
   const auto& joints = model.joints();
   for (size_t i = 0; i < joints.size(); ++i) {
     const ChainJoint& joint = joints[i];
-    // X_BJ = X_BP · X_PJ · Rot(axis, q_i)
+    // revolute: X_BJ = X_BP · X_PJ · Rot(axis, q_i); prismatic: X_BP · X_PJ · Trans(q_i axis)
     Eigen::Isometry3d X_PJ_moved = joint.X_PJ;
-    X_PJ_moved.linear() =
-        joint.X_PJ.linear() * Eigen::AngleAxisd(q[i], joint.axis).toRotationMatrix();
+    if (joint.type == JointType::kPrismatic) {
+      X_PJ_moved.translation() += joint.X_PJ.linear() * (q[i] * joint.axis);
+    } else {
+      X_PJ_moved.linear() =
+          joint.X_PJ.linear() * Eigen::AngleAxisd(q[i], joint.axis).toRotationMatrix();
+    }
     X_BP = X_BP * X_PJ_moved;
     data.X_BJ[i] = X_BP;
   }
@@ -112,6 +163,11 @@ void ComputeJacobian(const ChainModel& model, ChainData& data) {
   const Eigen::Vector3d p_BT = data.X_BT.translation();
   for (int i = 0; i < model.dof(); ++i) {
     const Eigen::Vector3d a = data.X_BJ[i].linear() * model.joints()[i].axis;
+    if (model.joints()[i].type == JointType::kPrismatic) {  // docs/kinematics.md
+      data.J_BT_B.col(i).head<3>() = a;
+      data.J_BT_B.col(i).tail<3>().setZero();
+      continue;
+    }
     const Eigen::Vector3d p = data.X_BJ[i].translation();
     data.J_BT_B.col(i).head<3>() = a.cross(p_BT - p);
     data.J_BT_B.col(i).tail<3>() = a;

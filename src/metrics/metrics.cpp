@@ -244,7 +244,12 @@ RunMetrics ComputeRunMetrics(const scenario::RunSpec& run, const runner::RunReco
   m.failed = record.failed;
   m.failure = record.failed ? record.failure : "";
   m.sweep.assign(run.sweep_values.begin(), run.sweep_values.end());
-  for (const runner::ChainRecord& c : record.chains) m.chains.push_back(ComputeMetrics(record, c));
+  for (const runner::ChainRecord& c : record.chains) {
+    m.chains.push_back(ComputeMetrics(record, c));
+    for (const scenario::ChainSpec& spec : run.scenario.chains) {
+      if (spec.name == c.name) m.chains.back().warnings = spec.warnings;
+    }
+  }
   m.wall_time_s = record.wall_time_s;
   return m;
 }

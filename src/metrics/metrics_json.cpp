@@ -52,6 +52,7 @@ Document ChainJson(const ChainMetrics& m) {
   j["q_max"] = Numbers(m.q_max);
   j["dq_max"] = Numbers(m.dq_max);
   j["ddq_max"] = Numbers(m.ddq_max);
+  j["warnings"] = m.warnings;
   // every metric at its dotted name, nested; a group's object is made by its first metric
   ChainMetrics& readable = const_cast<ChainMetrics&>(m);  // the slots are only read here
   for (const MetricDefinition& metric : MetricTable()) {
@@ -105,6 +106,8 @@ ChainMetrics ReadChain(const std::string& name, const json::Value& chain) {
   m.q_max = JointValues(chain["q_max"], n);
   m.dq_max = JointValues(chain["dq_max"], n);
   m.ddq_max = JointValues(chain["ddq_max"], n);
+  // absent in the metrics.json of versions before it was recorded
+  if (chain.Has("warnings")) m.warnings = chain["warnings"].Strings();
   for (const MetricDefinition& metric : MetricTable()) ReadMetric(chain, metric, n, m);
   return m;
 }

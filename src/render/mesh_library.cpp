@@ -227,6 +227,16 @@ void NoticeOnce(const RobotModel& robot, GeometrySet set, const std::vector<Miss
          << (links_drawn_as_sticks == 1 ? "" : "s") << " as sticks";
   }
   line << ".";
+  // where the first unresolved mesh was looked for, so a wrong folder shows at once
+  for (const MissingMesh& m : missing) {
+    if (!m.reason.empty()) continue;
+    const std::vector<std::string> folders = MeshSearchFolders(m.uri, robot.source());
+    line << " Searched for " << m.uri << " in: ";
+    for (size_t i = 0; i < folders.size(); ++i) line << (i == 0 ? "" : ", ") << folders[i];
+    if (folders.empty()) line << "no folder (an unsupported URI, or no package path set)";
+    line << ".";
+    break;
+  }
   if (!packages.empty()) {
     line << " Set LC3SIM_PACKAGE_PATH to the folder that holds ";
     bool first = true;
@@ -253,38 +263,72 @@ std::vector<std::string> PackageSearchPath() {
   return folders;
 }
 
-std::optional<std::string> ResolveMeshUri(const std::string& uri, const std::string& urdf_path) {
-  if (uri.empty()) return std::nullopt;
+namespace {
+
+// A URI split into the folders to search and the part to append to each; `searched` is
+// false for a URI that names one file (absolute) or none (http://, a bad package URI).
+struct MeshSearch {
+  std::vector<std::string> folders;
+  std::string inside;
+  bool searched = false;
+};
+
+MeshSearch PlanMeshSearch(const std::string& uri, const std::string& urdf_path) {
+  MeshSearch search;
+  if (uri.empty()) return search;
   const std::string package_prefix = "package://";
   if (StartsWith(uri, package_prefix)) {
     const std::string rest = uri.substr(package_prefix.size());
     const size_t slash = rest.find('/');
-    if (slash == std::string::npos || slash == 0) return std::nullopt;
+    if (slash == std::string::npos || slash == 0) return search;
     const std::string package = rest.substr(0, slash);
-    const std::string inside = rest.substr(slash + 1);
+    search.inside = rest.substr(slash + 1);
+    search.searched = true;
     for (const std::string& folder : PackageSearchPath()) {
-      fs::path candidate = fs::path(folder) / package / inside;
-      if (IsRegularFile(candidate)) return candidate.lexically_normal().string();
+      search.folders.push_back((fs::path(folder) / package).lexically_normal().string());
       // ROS_PACKAGE_PATH entries may also name the package folder itself.
-      if (fs::path(folder).lexically_normal().filename() == package ||
-          fs::path(folder).lexically_normal().parent_path().filename() == package) {
-        candidate = fs::path(folder) / inside;
-        if (IsRegularFile(candidate)) return candidate.lexically_normal().string();
-      }
+      const fs::path normal = fs::path(folder).lexically_normal();
+      if (normal.filename() == package || normal.parent_path().filename() == package)
+        search.folders.push_back(normal.string());
     }
-    return std::nullopt;
+    return search;
   }
   std::string path = uri;
   const std::string file_prefix = "file://";
   if (StartsWith(path, file_prefix))
     path = path.substr(file_prefix.size());
   else if (path.find("://") != std::string::npos)
-    return std::nullopt;  // http:// etc.
-  fs::path candidate(path);
-  if (candidate.is_relative()) candidate = fs::path(urdf_path).parent_path() / candidate;
-  // Normalised first: "../meshes/x.stl" works even when the URDF's own folder is gone.
-  candidate = candidate.lexically_normal();
-  if (IsRegularFile(candidate)) return candidate.string();
+    return search;  // http:// etc.
+  search.inside = path;
+  if (fs::path(path).is_absolute()) {
+    search.folders.push_back("");
+    return search;
+  }
+  // relative: the URDF's folder first, then the package path (a description whose meshes
+  // sit in a package folder but are written relative to it)
+  search.searched = true;
+  search.folders.push_back(fs::path(urdf_path).parent_path().lexically_normal().string());
+  for (const std::string& folder : PackageSearchPath())
+    search.folders.push_back(fs::path(folder).lexically_normal().string());
+  return search;
+}
+
+}  // namespace
+
+std::vector<std::string> MeshSearchFolders(const std::string& uri, const std::string& urdf_path) {
+  MeshSearch search = PlanMeshSearch(uri, urdf_path);
+  return search.searched ? search.folders : std::vector<std::string>();
+}
+
+std::optional<std::string> ResolveMeshUri(const std::string& uri, const std::string& urdf_path) {
+  const MeshSearch search = PlanMeshSearch(uri, urdf_path);
+  for (const std::string& folder : search.folders) {
+    // Normalised first: "../meshes/x.stl" works even when the URDF's own folder is gone.
+    const fs::path candidate =
+        (folder.empty() ? fs::path(search.inside) : fs::path(folder) / search.inside)
+            .lexically_normal();
+    if (IsRegularFile(candidate)) return candidate.string();
+  }
   return std::nullopt;
 }
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <mutex>
@@ -358,7 +359,7 @@ using ModelsByRobot = std::map<std::string, std::shared_ptr<const kinematics::Ro
 // and loaded through the cache.
 RobotSpec ParseRobot(const YamlReader& reader, const YAML::Node& r, const std::string& field,
                      const Scenario& scenario) {
-  reader.AllowKeys(r, field, {"name", "model", "position", "rpy"});
+  reader.AllowKeys(r, field, {"name", "model", "position", "rpy", "limits_file"});
   RobotSpec robot;
   robot.line = YamlReader::Line(r);
   if (!r["model"])
@@ -378,6 +379,13 @@ RobotSpec ParseRobot(const YamlReader& reader, const YAML::Node& r, const std::s
                 "unknown robot: not a built-in (" + BuiltinRobotNames() +
                     ") and no such URDF file, got '" + model + "'");
   }
+  if (const YAML::Node limits_file = r["limits_file"]) {
+    const std::string name = reader.String(limits_file, Join(field, "limits_file"));
+    robot.limits_file = fs::path(name).is_absolute() ? name : (folder / name).string();
+    std::error_code error;
+    if (!fs::is_regular_file(robot.limits_file, error))
+      reader.Fail(limits_file, Join(field, "limits_file"), "no such file, got '" + name + "'");
+  }
   if (r["position"])
     robot.X_W_root.translation() = Vector3(reader, r["position"], Join(field, "position"));
   if (r["rpy"])
@@ -389,8 +397,15 @@ RobotSpec ParseRobot(const YamlReader& reader, const YAML::Node& r, const std::s
     reader.Fail(r["model"], Join(field, "model"),
                 std::string("cannot load the robot: ") + error.what());
   } catch (const std::invalid_argument& error) {
+    // a body without mass or inertia: the two ways on (README, "Bring your own robot")
+    const bool massless = std::string(error.what()).find(".inertial.") != std::string::npos;
     reader.Fail(r["model"], Join(field, "model"),
-                std::string("cannot simulate the robot: ") + error.what());
+                std::string("cannot simulate the robot: ") + error.what() +
+                    (massless ? "; add an <inertial> (mass > 0, positive definite inertia) to "
+                                "that link, or run the robot as it is with sim.engine: "
+                                "kinematic, which integrates the commanded velocities and "
+                                "needs no masses"
+                              : ""));
   }
   return robot;
 }
@@ -563,6 +578,90 @@ void ParseTask(const YamlReader& reader, const YAML::Node& c, const std::string&
   }
 }
 
+// Velocity and acceleration limits exist for every joint of the chain: when one is
+// missing, say which joint and the three places to give it (README, "Bring your own robot").
+void RequireGivenLimits(const YamlReader& reader, const YAML::Node& c, const std::string& field,
+                        const Scenario& scenario, const RobotSpec& robot,
+                        const kinematics::ChainModel& model,
+                        const kinematics::JointLimits& limits) {
+  const size_t r = static_cast<size_t>(&robot - scenario.robots.data());
+  const std::string file =
+      robot.limits_file.empty() ? LimitsPathFor(robot.model) : robot.limits_file;
+  const std::string beside =
+      file.empty() ? "a limits.yaml beside the URDF (there is none)" : "the limits file " + file;
+  for (int i = 0; i < model.dof(); ++i) {
+    const std::string& name = model.joints()[i].name;
+    const bool velocity = std::isfinite(limits.dq_min[i]) && std::isfinite(limits.dq_max[i]);
+    const bool acceleration = std::isfinite(limits.ddq_min[i]) && std::isfinite(limits.ddq_max[i]);
+    if (velocity && acceleration) continue;
+    const char* key = acceleration ? "dq_max" : "ddq_max";
+    reader.Fail(
+        c["limits"] ? c["limits"] : c, Join(field, std::string("limits.") + key),
+        "joint " + std::to_string(i) + " (" + name + ") has no " +
+            (acceleration ? "velocity" : "acceleration") + " limit; give it as " + key + " in " +
+            beside + ", as " + (acceleration ? "max_velocity" : "max_acceleration") +
+            " in a MoveIt joint_limits.yaml named by " + Join(Index("robots", r), "limits_file") +
+            ", or as " + Join(field, "limits.") + key + " in this scenario");
+  }
+}
+
+// The start state is inside the position and velocity limits (to the metrics' tolerance,
+// README "Metrics"), unless the scenario says allow_outside_limits: true.
+void RequireStartInsideLimits(const YamlReader& reader, const YAML::Node& c,
+                              const std::string& field, const kinematics::ChainModel& model,
+                              const ChainSpec& chain) {
+  const kinematics::JointLimits& L = chain.joint_limits;
+  auto beyond = [](double value, double lo, double hi) {
+    return value < lo - 1e-9 * std::max(1.0, std::abs(lo)) ||
+           value > hi + 1e-9 * std::max(1.0, std::abs(hi));
+  };
+  struct Check {
+    const char* key;
+    const std::vector<double>& value;
+    const Eigen::VectorXd& lo;
+    const Eigen::VectorXd& hi;
+  };
+  const Check checks[] = {{"q", chain.start_q, L.q_min, L.q_max},
+                          {"dq", chain.start_dq, L.dq_min, L.dq_max}};
+  const YAML::Node start = c["start"];
+  for (int i = 0; i < model.dof(); ++i) {
+    for (const Check& check : checks) {
+      if (!beyond(check.value[i], check.lo[i], check.hi[i])) continue;
+      const char* key = check.key;
+      const YAML::Node node = start && start[key] ? YAML::Node(start[key]) : c;
+      reader.Fail(node, Index(Join(field, std::string("start.") + key), i),
+                  "joint " + std::to_string(i) + " (" + model.joints()[i].name + ") starts at " +
+                      Brief(check.value[i]) + ", outside its " +
+                      (key[0] == 'q' ? "position" : "velocity") + " limits [" + Brief(check.lo[i]) +
+                      ", " + Brief(check.hi[i]) +
+                      "]; start it inside, or write allow_outside_limits: true at the top of "
+                      "the scenario to run it as it is");
+    }
+  }
+}
+
+// A joint with no effort limit (URDF effort 0 or missing) is driven by a motor of
+// sim::kUnlimitedEffort: say so, with the URDF's line.
+std::vector<std::string> EffortWarnings(const kinematics::RobotModel& robot,
+                                        const kinematics::ChainModel& model,
+                                        const kinematics::JointLimits& limits) {
+  std::vector<std::string> warnings;
+  for (int i = 0; i < model.dof(); ++i) {
+    if (std::isfinite(limits.effort[i])) continue;
+    const kinematics::ChainJoint& joint = model.joints()[i];
+    const int line = robot.joints()[joint.urdf_joint].line;
+    warnings.push_back(InputError(robot.source(), line, "joint[" + joint.name + "].limit.effort",
+                                  "no effort limit (effort 0 or missing): the Bullet motor of "
+                                  "joint '" +
+                                      joint.name + "' is capped at " +
+                                      Brief(sim::kUnlimitedEffort) +
+                                      " N·m only; give the URDF <limit effort> to simulate the "
+                                      "actuator")
+                           .what());
+  }
+  return warnings;
+}
+
 ChainSpec ParseChain(const YamlReader& reader, const YAML::Node& c, const std::string& field,
                      const Scenario& scenario) {
   reader.AllowKeys(c, field,
@@ -587,10 +686,14 @@ ChainSpec ParseChain(const YamlReader& reader, const YAML::Node& c, const std::s
   const RobotSpec& robot = *std::find_if(scenario.robots.begin(), scenario.robots.end(),
                                          [&](const RobotSpec& r) { return r.name == chain.robot; });
   chain.joint_limits = ResolveLimits(robot, chain, model);
+  RequireGivenLimits(reader, c, field, scenario, robot, model, chain.joint_limits);
   if (const std::string problem = kinematics::CheckLimits(chain.joint_limits, model);
       !problem.empty()) {
     reader.Fail(c["limits"] ? c["limits"] : c, Join(field, "limits"), problem);
   }
+  if (!scenario.allow_outside_limits) RequireStartInsideLimits(reader, c, field, model, chain);
+  if (scenario.sim.engine == sim::EngineKind::kBullet)
+    chain.warnings = EffortWarnings(*robot.robot_model, model, chain.joint_limits);
   chain.chain_model = std::make_shared<const kinematics::ChainModel>(std::move(model));
   return chain;
 }
@@ -613,7 +716,8 @@ void CheckRecordSize(const YamlReader& reader, const YAML::Node& root, const Sce
 Scenario ParseScenario(const YamlReader& reader, const YAML::Node& root,
                        const std::string& default_name) {
   reader.AllowKeys(root, "",
-                   {"name", "description", "sim", "robots", "chains", "controllers", "sweep"});
+                   {"name", "description", "sim", "robots", "chains", "controllers", "sweep",
+                    "allow_outside_limits"});
   Scenario scenario;
   scenario.file = reader.file();
   scenario.name = root["name"] ? Name(reader, root["name"], "name") : default_name;
@@ -624,6 +728,9 @@ Scenario ParseScenario(const YamlReader& reader, const YAML::Node& root,
   }
   if (root["description"]) scenario.description = reader.String(root["description"], "description");
   scenario.sim = ParseSim(reader, root["sim"]);
+  if (root["allow_outside_limits"])
+    scenario.allow_outside_limits =
+        reader.Bool(root["allow_outside_limits"], "allow_outside_limits");
   scenario.controllers = ParseControllers(reader, root["controllers"]);
   ParseRobots(reader, root, scenario);
   const YAML::Node chains = root["chains"];
@@ -678,22 +785,42 @@ std::vector<PathStep> ParsePath(const YamlReader& reader, const YAML::Node& wher
   return steps;
 }
 
+// Why a sweep path stops at `key` under `node` (at `prefix`), and how to fix it: a sweep
+// varies a value the file writes, so a field left at its default must be written first.
+std::string MissingFieldProblem(const YAML::Node& node, const std::string& prefix,
+                                const std::string& key, const std::string& path) {
+  const std::string where = prefix.empty() ? "the scenario's top level" : "'" + prefix + "'";
+  if (!node.IsMap()) {
+    return "the sweep path does not name a field of the scenario: " + where +
+           " is not a map, got '" + path + "'";
+  }
+  std::string keys;
+  for (const auto& entry : node) keys += (keys.empty() ? "" : ", ") + entry.first.Scalar();
+  return "the sweep path does not name a field of the scenario: " + where + " has no '" + key +
+         "' (it has: " + keys + "); write " + Join(prefix, key) +
+         " in the file, with its default value if you want that (docs/scenarios.md), so that "
+         "the sweep can vary it; got '" +
+         path + "'";
+}
+
 // The node a path names inside `root` (which must exist), for reading and assigning.
 YAML::Node Resolve(const YamlReader& reader, YAML::Node root, const std::vector<PathStep>& steps,
                    const YAML::Node& where, const std::string& field, const std::string& path) {
   YAML::Node node;
   node.reset(root);
+  std::string prefix;  // the part of the path resolved so far
   for (const PathStep& step : steps) {
     if (!step.key.empty()) {
       if (!node.IsMap() || !static_cast<const YAML::Node&>(node)[step.key]) {
-        reader.Fail(where, field,
-                    "the sweep path does not name a field of the scenario, got '" + path + "'");
+        reader.Fail(where, field, MissingFieldProblem(node, prefix, step.key, path));
       }
+      prefix = Join(prefix, step.key);
       node.reset(node[step.key]);  // reset rebinds; operator= would overwrite the tree
     } else {
       if (!node.IsSequence() || step.index >= node.size()) {
         reader.Fail(where, field, "the sweep path's index is out of range, got '" + path + "'");
       }
+      prefix = Index(prefix, step.index);
       node.reset(node[step.index]);
     }
   }
@@ -715,6 +842,29 @@ struct SweepPoint {
   std::vector<std::pair<std::string, double>> values;  // path (with [k] for list entries) → value
 };
 
+// The values of one `sweep.grid` entry: numbers for a number, or for a list (a vector
+// sweep) lists of its length, each setting the whole list.
+std::vector<std::vector<double>> GridValues(const YamlReader& reader, const YAML::Node& node,
+                                            const std::string& field, const YAML::Node& target) {
+  reader.RequireSequence(node, field);
+  if (node.size() == 0) reader.Fail(node, field, "expected at least one value");
+  std::vector<std::vector<double>> values;
+  for (size_t i = 0; i < node.size(); ++i) {
+    if (target.IsScalar()) {
+      values.push_back({reader.Number(node[i], Index(field, i))});
+    } else {
+      if (!node[i].IsSequence())
+        reader.Fail(node[i], Index(field, i),
+                    "the path names a list of " + std::to_string(target.size()) +
+                        " numbers: give each value as such a list, or name one entry like "
+                        "dq[1], got " +
+                        YamlReader::Describe(node[i]));
+      values.push_back(reader.Numbers(node[i], Index(field, i), static_cast<int>(target.size())));
+    }
+  }
+  return values;
+}
+
 // `sweep.grid`: the cartesian product of every field's values, points -g000, -g001, …
 std::vector<SweepPoint> ExpandGrid(const YamlReader& reader, const YAML::Node& root,
                                    const YAML::Node& g) {
@@ -726,19 +876,20 @@ std::vector<SweepPoint> ExpandGrid(const YamlReader& reader, const YAML::Node& r
     const std::string field = Join("sweep.grid", path);
     const auto steps = ParsePath(reader, entry.first, field, path);
     YAML::Node target = Resolve(reader, YAML::Clone(root), steps, entry.first, field, path);
-    if (!target.IsScalar())
-      reader.Fail(entry.first, field,
-                  "a grid sweeps one number; name a list entry like dq[1], got '" + path + "'");
-    const std::vector<double> values = reader.Numbers(entry.second, field, -1);
-    if (values.empty()) reader.Fail(entry.second, field, "expected at least one value");
+    const std::vector<std::vector<double>> values = GridValues(reader, entry.second, field, target);
     // checked before expanding (both sizes are bounded by the file's, so no overflow)
     if (grid.size() * values.size() > static_cast<size_t>(kMaxRunsPerFile))
       reader.Fail(g, "sweep.grid", "more than " + std::to_string(kMaxRunsPerFile) + " runs");
     std::vector<SweepPoint> next;
     for (const SweepPoint& point : grid) {
-      for (double value : values) {
+      for (const std::vector<double>& value : values) {
         SweepPoint extended = point;
-        extended.values.emplace_back(path, value);
+        if (target.IsScalar()) {
+          extended.values.emplace_back(path, value[0]);
+        } else {
+          for (size_t e = 0; e < value.size(); ++e)
+            extended.values.emplace_back(path + "[" + std::to_string(e) + "]", value[e]);
+        }
         next.push_back(extended);
       }
     }
@@ -752,12 +903,39 @@ std::vector<SweepPoint> ExpandGrid(const YamlReader& reader, const YAML::Node& r
   return grid;
 }
 
-// One `sweep.random.ranges` entry: a number, or a list of this length, drawn in [lo, hi].
+// One `sweep.random.ranges` entry: a number, or a list of this length, drawn per entry
+// in [lo, hi], plus the file's own value with the offset form.
 struct RandomRange {
   std::string path;
-  size_t length;  // 0: a number; else a list of this length
-  double lo, hi;
+  size_t length;                // 0: a number; else a list of this length
+  std::vector<double> lo, hi;   // per entry (one for a number)
+  std::vector<double> nominal;  // per entry: the file's value (offset form), else empty
 };
+
+// `[lo, hi]` for every entry, or (for a list) `[[lo, hi], ...]` one pair per entry.
+void ReadBounds(const YamlReader& reader, const YAML::Node& node, const std::string& field,
+                size_t entries, RandomRange& range) {
+  reader.RequireSequence(node, field);
+  const bool per_entry = node.size() > 0 && node[0].IsSequence();
+  if (per_entry && range.length == 0)
+    reader.Fail(node, field, "the path names one number: give one range [lo, hi]");
+  if (per_entry && node.size() != entries)
+    reader.Fail(node, field,
+                "expected one [lo, hi] per entry of the list (" + std::to_string(entries) +
+                    "), got " + std::to_string(node.size()));
+  for (size_t e = 0; e < entries; ++e) {
+    const YAML::Node pair = per_entry ? YAML::Node(node[e]) : node;
+    const std::string f = per_entry ? Index(field, e) : field;
+    const std::vector<double> bounds = reader.Numbers(pair, f, 2);
+    if (bounds[0] > bounds[1])
+      reader.Fail(pair, f,
+                  "range [lo, hi] needs lo ≤ hi, got [" + FormatNumber(bounds[0]) + ", " +
+                      FormatNumber(bounds[1]) + "]");
+    range.lo.push_back(bounds[0]);
+    range.hi.push_back(bounds[1]);
+    if (!per_entry) break;
+  }
+}
 
 std::vector<RandomRange> ParseRandomRanges(const YamlReader& reader, const YAML::Node& root,
                                            const YAML::Node& r) {
@@ -771,14 +949,31 @@ std::vector<RandomRange> ParseRandomRanges(const YamlReader& reader, const YAML:
     const std::string field = Join("sweep.random.ranges", path);
     const auto steps = ParsePath(reader, entry.first, field, path);
     YAML::Node target = Resolve(reader, YAML::Clone(root), steps, entry.first, field, path);
-    const std::vector<double> bounds = reader.Numbers(entry.second, field, 2);
-    if (bounds[0] > bounds[1])
-      reader.Fail(entry.second, field,
-                  "range [lo, hi] needs lo ≤ hi, got [" + FormatNumber(bounds[0]) + ", " +
-                      FormatNumber(bounds[1]) + "]");
-    ranges.push_back({path, target.IsSequence() ? target.size() : 0, bounds[0], bounds[1]});
+    RandomRange range{path, target.IsSequence() ? target.size() : 0, {}, {}, {}};
+    const size_t entries = std::max<size_t>(range.length, 1);
+    YAML::Node bounds = entry.second;
+    if (entry.second.IsMap()) {  // {offset: ...}: around the file's value
+      reader.AllowKeys(entry.second, field, {"offset"});
+      if (!entry.second["offset"]) reader.Fail(entry.second, Join(field, "offset"), "missing");
+      bounds = entry.second["offset"];
+      range.nominal = target.IsSequence() ? reader.Numbers(target, path, -1)
+                                          : std::vector<double>{reader.Number(target, path)};
+    }
+    ReadBounds(reader, bounds, entry.second.IsMap() ? Join(field, "offset") : field, entries,
+               range);
+    ranges.push_back(std::move(range));
   }
   return ranges;
+}
+
+// One draw for entry `e` of `range`, from the raw 64-bit stream so that every platform gets
+// the same numbers (the absolute form's arithmetic is unchanged: the same values as before
+// the offset form existed).
+double Draw(const RandomRange& range, size_t e, std::mt19937_64& rng) {
+  const size_t b = range.lo.size() == 1 ? 0 : e;
+  const double value =
+      range.lo[b] + (range.hi[b] - range.lo[b]) * (static_cast<double>(rng() >> 11) * 0x1.0p-53);
+  return range.nominal.empty() ? value : range.nominal[e] + value;
 }
 
 // `sweep.random`: `count` seeded samples of the ranges for each grid point, -r000, -r001, …
@@ -803,15 +998,12 @@ std::vector<SweepPoint> ExpandRandom(const YamlReader& reader, const YAML::Node&
       std::snprintf(suffix, sizeof suffix, "-r%03lld", k);
       point.suffix += suffix;
       for (const RandomRange& range : ranges) {
-        // Drawn from the raw 64-bit stream so every platform gets the same numbers.
-        auto draw = [&] {
-          return range.lo + (range.hi - range.lo) * (static_cast<double>(rng() >> 11) * 0x1.0p-53);
-        };
         if (range.length == 0) {
-          point.values.emplace_back(range.path, draw());
+          point.values.emplace_back(range.path, Draw(range, 0, rng));
         } else {
           for (size_t e = 0; e < range.length; ++e)
-            point.values.emplace_back(range.path + "[" + std::to_string(e) + "]", draw());
+            point.values.emplace_back(range.path + "[" + std::to_string(e) + "]",
+                                      Draw(range, e, rng));
         }
       }
       points.push_back(point);
@@ -860,9 +1052,9 @@ const char* ToString(ControllerSpec::Type type) {
 kinematics::JointLimits ResolveLimits(const RobotSpec& robot, const ChainSpec& chain,
                                       const kinematics::ChainModel& model) {
   kinematics::JointLimits limits = kinematics::LimitsFromChain(model);
-  if (const std::string path = LimitsPathFor(robot.model); !path.empty()) {
-    ApplyLimitsFile(path, model, limits);
-  }
+  const std::string path =
+      robot.limits_file.empty() ? LimitsPathFor(robot.model) : robot.limits_file;
+  if (!path.empty()) ApplyLimitsFile(path, model, limits);
   const LimitOverrides& o = chain.limits;
   if (!o.q_min.empty())
     limits.q_min = Eigen::Map<const Eigen::VectorXd>(o.q_min.data(), o.q_min.size());
@@ -883,9 +1075,20 @@ kinematics::JointLimits ResolveLimits(const RobotSpec& robot, const ChainSpec& c
 
 namespace {
 
+// The index k of a path under controllers[k], or -1.
+long ControllerIndexOf(const std::string& path) {
+  const std::string prefix = "controllers[";
+  if (path.compare(0, prefix.size(), prefix) != 0) return -1;
+  return std::strtol(path.c_str() + prefix.size(), nullptr, 10);
+}
+
 // The runs of one sweep point: one per controller variant, or one when every chain is
-// pinned to its own.
-void AppendRuns(const Scenario& scenario, const SweepPoint& point, std::vector<RunSpec>& runs) {
+// pinned to its own. A variant runs once per distinct setting of what affects it: the
+// fields of other controllers (controllers[k]...) do not, so sweeping one controller's
+// field does not repeat the other variants' runs; the run keeps the suffix of the first
+// point with its setting. `seen` holds, per variant, the settings already run.
+void AppendRuns(const Scenario& scenario, const SweepPoint& point,
+                std::map<std::string, std::set<std::string>>& seen, std::vector<RunSpec>& runs) {
   const std::map<std::string, double> values(point.values.begin(), point.values.end());
   const bool all_pinned = std::all_of(scenario.chains.begin(), scenario.chains.end(),
                                       [](const ChainSpec& c) { return !c.controller.empty(); });
@@ -893,9 +1096,34 @@ void AppendRuns(const Scenario& scenario, const SweepPoint& point, std::vector<R
     runs.push_back({scenario.name + point.suffix, "", scenario, values});
     return;
   }
-  for (const ControllerSpec& variant : scenario.controllers) {
+  for (size_t k = 0; k < scenario.controllers.size(); ++k) {
+    const ControllerSpec& variant = scenario.controllers[k];
+    std::string setting;
+    for (const auto& [path, value] : values) {
+      const long index = ControllerIndexOf(path);
+      if (index >= 0 && static_cast<size_t>(index) != k) continue;
+      setting += path + "=" + FormatNumber(value) + ";";
+    }
+    if (!seen[variant.name].insert(setting).second) continue;
     runs.push_back(
         {scenario.name + point.suffix + "-" + variant.name, variant.name, scenario, values});
+  }
+}
+
+// ParseScenario for one sweep point: an error names the point and its values, since the
+// file's line shows only the value the file itself holds.
+Scenario ParseScenarioAt(const YamlReader& reader, const YAML::Node& document,
+                         const std::string& stem, const SweepPoint& point) {
+  try {
+    return ParseScenario(reader, document, stem);
+  } catch (const InputError& error) {
+    if (point.suffix.empty()) throw;
+    std::string values;
+    for (const auto& [path, value] : point.values)
+      values += (values.empty() ? "" : ", ") + path + " = " + Brief(value);
+    throw InputError(
+        error.file(), error.line(), error.field(),
+        error.problem() + " (sweep point " + point.suffix.substr(1) + ": " + values + ")");
   }
 }
 
@@ -913,6 +1141,7 @@ std::vector<RunSpec> ParseRuns(const std::string& text, const std::string& path)
   const std::vector<SweepPoint> points = ExpandSweep(reader, document);
   document.remove("sweep");
   std::vector<RunSpec> runs;
+  std::map<std::string, std::set<std::string>> seen;  // per variant (AppendRuns)
   for (const SweepPoint& point : points) {
     // The point's values go into the one parsed document (its nodes keep their line
     // marks, which errors need) and are taken out again after parsing it.
@@ -923,10 +1152,10 @@ std::vector<RunSpec> ParseRuns(const std::string& text, const std::string& path)
       originals.emplace_back(target, target.Scalar());
       target = FormatNumber(value);
     }
-    const Scenario scenario = ParseScenario(reader, document, stem);
+    const Scenario scenario = ParseScenarioAt(reader, document, stem, point);
     for (auto original = originals.rbegin(); original != originals.rend(); ++original)
       original->first = original->second;
-    AppendRuns(scenario, point, runs);
+    AppendRuns(scenario, point, seen, runs);
   }
   return runs;
 }
@@ -952,6 +1181,19 @@ std::vector<std::string> CollectScenarioFiles(const std::vector<std::string>& pa
     }
   }
   return files;
+}
+
+std::vector<std::string> CollectWarnings(const std::vector<RunSpec>& runs) {
+  std::vector<std::string> warnings;
+  std::set<std::string> seen;
+  for (const RunSpec& run : runs) {
+    for (const ChainSpec& chain : run.scenario.chains) {
+      for (const std::string& warning : chain.warnings) {
+        if (seen.insert(warning).second) warnings.push_back(warning);
+      }
+    }
+  }
+  return warnings;
 }
 
 const ControllerSpec& ControllerFor(const RunSpec& run, const ChainSpec& chain) {

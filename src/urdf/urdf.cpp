@@ -19,6 +19,7 @@
 
 #include "lc3sim/common/input_error.h"
 #include "lc3sim/common/input_file.h"
+#include "urdf/xacro.h"
 
 namespace lc3sim::urdf {
 namespace {
@@ -261,9 +262,16 @@ Joint ToJoint(const std::string& name, int line, const ::urdf::Joint& urdf_joint
       joint.lower = urdf_joint.limits->lower;
       joint.upper = urdf_joint.limits->upper;
     }
-    // URDF writes 0 for "not given"; treat 0 as unlimited rather than as locked.
-    if (urdf_joint.limits->velocity > 0.0) joint.velocity = urdf_joint.limits->velocity;
-    if (urdf_joint.limits->effort > 0.0) joint.effort = urdf_joint.limits->effort;
+    // Kept as written, so that a chain can refuse a velocity limit ≤ 0 or a negative effort
+    // with this line (kinematics::MakeChain). An effort of 0 is how many URDFs say "not
+    // given": unlimited, with a warning when a dynamic run drives the joint.
+    joint.velocity = urdf_joint.limits->velocity;
+    if (urdf_joint.limits->effort != 0.0) joint.effort = urdf_joint.limits->effort;
+  }
+  if (urdf_joint.mimic) {
+    joint.mimic_joint = urdf_joint.mimic->joint_name;
+    joint.mimic_multiplier = urdf_joint.mimic->multiplier;
+    joint.mimic_offset = urdf_joint.mimic->offset;
   }
   return joint;
 }
@@ -334,6 +342,7 @@ void CheckElementCounts(const std::string& xml, const std::string& source) {
 }  // namespace
 
 RobotModel LoadUrdf(const std::string& path) {
+  if (internal::IsXacroPath(path)) return ParseUrdf(internal::ExpandXacro(path), path);
   return ParseUrdf(ReadInputFile(path, InputLimits::kUrdfBytes, "URDF"), path);
 }
 

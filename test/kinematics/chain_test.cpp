@@ -5,6 +5,7 @@
 
 #include "lc3sim/kinematics/chain.h"
 #include "lc3sim/scenario/robot_library.h"
+#include "lc3sim/urdf/urdf.h"
 
 namespace lc3sim::kinematics {
 namespace {
@@ -94,6 +95,87 @@ TEST(ChainTest, JacobianEqualsFiniteDifferencesAtSingularConfigurations) {
       }
     }
   }
+}
+
+// A chain mixing prismatic and revolute joints at skew axes and tilted origins, with a fixed
+// joint between two moving ones (docs/kinematics.md, "Prismatic joints").
+constexpr const char* kMixedUrdf = R"(<?xml version="1.0"?>
+<robot name="mixed">
+  <link name="base"/><link name="a"/><link name="b"/><link name="c"/><link name="d"/>
+  <link name="e"/><link name="tip"/>
+  <joint name="slide_1" type="prismatic">
+    <parent link="base"/><child link="a"/>
+    <origin xyz="0.1 -0.2 0.3" rpy="0.3 -0.2 0.5"/><axis xyz="1 2 -0.5"/>
+    <limit lower="-1" upper="1" velocity="0.5" effort="100"/>
+  </joint>
+  <joint name="turn_1" type="revolute">
+    <parent link="a"/><child link="b"/>
+    <origin xyz="0 0.2 0.4" rpy="-0.4 0.1 0.2"/><axis xyz="0 1 1"/>
+    <limit lower="-3" upper="3" velocity="2" effort="10"/>
+  </joint>
+  <joint name="weld" type="fixed">
+    <parent link="b"/><child link="c"/><origin xyz="0.3 0 0.1" rpy="0.7 0 -0.3"/>
+  </joint>
+  <joint name="slide_2" type="prismatic">
+    <parent link="c"/><child link="d"/>
+    <origin xyz="0 0 0.2" rpy="0 0.6 0"/><axis xyz="0 0 1"/>
+    <limit lower="-0.5" upper="0.5" velocity="0.5" effort="100"/>
+  </joint>
+  <joint name="turn_2" type="continuous">
+    <parent link="d"/><child link="e"/>
+    <origin xyz="0.25 0.1 0" rpy="0.2 0.3 0.4"/><axis xyz="1 0 0"/>
+  </joint>
+  <joint name="tool" type="fixed">
+    <parent link="e"/><child link="tip"/><origin xyz="0.1 0.2 0.3" rpy="0.1 0.2 0.3"/>
+  </joint>
+</robot>
+)";
+
+TEST(ChainTest, PrismaticColumnsEqualFiniteDifferences) {
+  const RobotModel robot = urdf::ParseUrdf(kMixedUrdf, "mixed.urdf");
+  const ChainModel chain = MakeChain(robot, "base", "tip");
+  ASSERT_EQ(chain.dof(), 4);
+  EXPECT_EQ(chain.joints()[0].type, JointType::kPrismatic);
+  EXPECT_EQ(chain.joints()[2].type, JointType::kPrismatic);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> value(-1.5, 1.5);
+  double worst = 0.0;
+  for (int trial = 0; trial < 500; ++trial) {
+    Eigen::VectorXd q(4);
+    for (int i = 0; i < 4; ++i) q[i] = value(rng);
+    worst = std::max(worst, MaxJacobianError(chain, q));
+    // a prismatic column moves the tip along the joint's axis and turns nothing
+    ChainData data(chain);
+    ForwardKinematics(chain, q, data);
+    ComputeJacobian(chain, data);
+    for (int i : {0, 2}) {
+      EXPECT_NEAR(data.J_BT_B.col(i).head<3>().norm(), 1.0, 1e-12);
+      EXPECT_EQ(data.J_BT_B.col(i).tail<3>(), Eigen::Vector3d::Zero());
+    }
+  }
+  EXPECT_LE(worst, 1e-6);
+}
+
+TEST(ChainTest, PrismaticForwardKinematicsEqualsTheLinkPosesOfTheWholeModel) {
+  // The chain's FK and kinematics::ComputeLinkPoses (rendering, the kinematic engine) agree.
+  const RobotModel robot = urdf::ParseUrdf(kMixedUrdf, "mixed.urdf");
+  const ChainModel chain = MakeChain(robot, "base", "tip");
+  const Eigen::Vector4d q(0.4, -0.7, -0.3, 1.1);
+  std::vector<double> joint_positions(robot.joints().size(), 0.0);
+  for (int i = 0; i < chain.dof(); ++i) joint_positions[chain.joints()[i].urdf_joint] = q[i];
+  const auto X_RL = ComputeLinkPoses(robot, joint_positions);
+  ChainData data(chain);
+  ForwardKinematics(chain, q, data);
+  const Eigen::Isometry3d& expected = X_RL[robot.FindLink("tip")];
+  EXPECT_LT((data.X_BT.matrix() - expected.matrix()).cwiseAbs().maxCoeff(), 1e-14);
+  // moving slide_1 by 0.25 m moves the tip by 0.25 m along its axis in the base frame
+  Eigen::Vector4d moved = q;
+  moved[0] += 0.25;
+  ChainData shifted(chain);
+  ForwardKinematics(chain, moved, shifted);
+  const Eigen::Vector3d axis =
+      robot.joints()[robot.FindJoint("slide_1")].X_PJ.linear() * chain.joints()[0].axis;
+  EXPECT_LT((shifted.X_BT.translation() - data.X_BT.translation() - 0.25 * axis).norm(), 1e-14);
 }
 
 }  // namespace

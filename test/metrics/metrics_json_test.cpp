@@ -42,6 +42,7 @@ RunMetrics SampleRun() {
   c.q_max = {1.0, NAN};
   c.dq_max = {2.0, 2.5};
   c.ddq_max = {5.0, 5.0};
+  c.warnings = {"arm.urdf:12: joint[j2].limit.effort: no effort limit"};
   c.final_q = {0.5, -0.25};
   int i = 0;
   for (const MetricDefinition& metric : MetricTable()) {
@@ -96,6 +97,7 @@ TEST(MetricsJsonTest, WritesNestedObjectsAndReadsBackWhatItWrote) {
                                              "q_max",
                                              "dq_max",
                                              "ddq_max",
+                                             "warnings",
                                              "converged",
                                              "convergence_time_s",
                                              "settling_time_s",
@@ -121,6 +123,7 @@ TEST(MetricsJsonTest, WritesNestedObjectsAndReadsBackWhatItWrote) {
   EXPECT_EQ(c.commanded.violations.velocity, run.chains[0].commanded.violations.velocity);
   EXPECT_DOUBLE_EQ(c.joint_centring.at_end, run.chains[0].joint_centring.at_end);
   EXPECT_EQ(c.final_q, run.chains[0].final_q);
+  EXPECT_EQ(c.warnings, run.chains[0].warnings);
 }
 
 TEST(MetricsJsonTest, AWrongTypeNamesTheFileAndTheFieldPath) {

@@ -259,6 +259,58 @@ TEST(MeshLibraryTest, ResolvesPackageUrisInSearchOrder) {
   EXPECT_EQ(ResolveMeshUri("http://example.com/part.stl", urdf), std::nullopt);
 }
 
+TEST(MeshLibraryTest, RelativeMeshesResolveBesideTheUrdfThenOnThePackagePath) {
+  const fs::path root = fs::path(TempPath("relative_meshes")).lexically_normal();
+  fs::remove_all(root);
+  WriteTextFile(root / "robot/meshes/beside.stl", kTetrahedronStl);
+  WriteTextFile(root / "packages/meshes/shared.stl", kTetrahedronStl);
+  WriteTextFile(root / "packages/meshes/beside.stl", kTetrahedronStl);
+  const std::string urdf = (root / "robot/robot.urdf").string();
+  NoPackagePath none;
+  ScopedEnv lc3sim("LC3SIM_PACKAGE_PATH", (root / "packages").string());
+  // the URDF's own folder wins; then each folder of the package path
+  EXPECT_EQ(ResolveMeshUri("meshes/beside.stl", urdf), (root / "robot/meshes/beside.stl").string());
+  EXPECT_EQ(ResolveMeshUri("meshes/shared.stl", urdf),
+            (root / "packages/meshes/shared.stl").string());
+  EXPECT_EQ(ResolveMeshUri("meshes/nowhere.stl", urdf), std::nullopt);
+  EXPECT_EQ(MeshSearchFolders("meshes/nowhere.stl", urdf),
+            (std::vector<std::string>{(root / "robot").string(), (root / "packages").string()}));
+  EXPECT_EQ(MeshSearchFolders("package://pkg/a.stl", urdf),
+            (std::vector<std::string>{(root / "packages/pkg").string()}));
+  EXPECT_TRUE(MeshSearchFolders("/abs/a.stl", urdf).empty());
+}
+
+TEST(MeshLibraryTest, NoticeOfAnUnresolvedMeshListsEveryFolderSearched) {
+  const fs::path root = fs::path(TempPath("notice_meshes")).lexically_normal();
+  fs::remove_all(root);
+  fs::create_directories(root / "robot");
+  const std::string urdf = (root / "robot/lost.urdf").string();
+  const RobotModel robot = urdf::ParseUrdf(R"(<?xml version="1.0"?>
+<robot name="lost">
+  <link name="base">
+    <visual><geometry><mesh filename="meshes/base.stl"/></geometry></visual>
+    <collision><geometry><box size="0.1 0.1 0.1"/></geometry></collision>
+  </link>
+</robot>
+)",
+                                           urdf);
+  NoPackagePath none;
+  ScopedEnv lc3sim("LC3SIM_PACKAGE_PATH",
+                   (root / "first").string() + ":" + (root / "second").string());
+  ForgetMeshNoticesForTesting();
+  testing::internal::CaptureStderr();
+  MeshLibrary meshes;
+  const RobotGeometry geometry = ResolveRobotGeometry(robot, meshes, GeometrySet::kVisual);
+  testing::internal::GetCapturedStderr();
+  EXPECT_EQ(geometry.unresolved_meshes, 1);
+  const std::vector<std::string> notices = MeshNotices();
+  ASSERT_EQ(notices.size(), 1u);
+  EXPECT_NE(notices[0].find("Searched for meshes/base.stl in: " + (root / "robot").string() + ", " +
+                            (root / "first").string() + ", " + (root / "second").string() + "."),
+            std::string::npos)
+      << notices[0];
+}
+
 TEST(MeshLibraryTest, ColladaKeepsItsZUpAxesAndAppliesItsUnit) {
   const fs::path path = TempPath("meshes/millimetre_triangle.dae");
   WriteTextFile(path, kMillimetreCollada);

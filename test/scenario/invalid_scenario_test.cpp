@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <cmath>
+#include <algorithm>
+#include <iterator>
 #include <map>
 
 #include "lc3sim/common/input_error.h"
@@ -119,6 +121,38 @@ const std::vector<InvalidCase> kCases = {
     {"negative hold",
      {{11, "      - {position: [0.1, 0, 0], hold: -1}"}},
      ":11: chains[0].targets[0].hold: must be ≥ 0, got -1"},
+    {"start outside the position limits",
+     {{9, "    start: {q: [0, -1.57, 1.57, -1.57, -1.57, 7]}"}},
+     ":9: chains[0].start.q[5]: joint 5 (wrist_3_joint) starts at 7, outside its position "
+     "limits [-6.28319, 6.28319]; start it inside, or write allow_outside_limits: true"},
+    {"start outside the velocity limits",
+     {{9, "    start: {q: [0, -1.57, 1.57, -1.57, -1.57, 0], dq: [3, 0, 0, 0, 0, 0]}"}},
+     ":9: chains[0].start.dq[0]: joint 0 (shoulder_pan_joint) starts at 3, outside its velocity "
+     "limits [-2.0944, 2.0944]"},
+    {"random start outside the limits names the sweep point",
+     {{12, "sweep: {random: {count: 2, ranges: {\"chains[0].start.q[5]\": [7, 8]}}}"}},
+     ":9: chains[0].start.q[5]: joint 5 (wrist_3_joint) starts at 7."},
+    {"allow_outside_limits not a bool",
+     {{1, "name: t\nallow_outside_limits: maybe"}},
+     ":2: allow_outside_limits: expected true or false, got 'maybe'"},
+    {"missing limits file",
+     {{4, "  - {name: ur10, model: ur10, limits_file: nope.yaml}"}},
+     ":4: robots[0].limits_file: no such file, got 'nope.yaml'"},
+    {"sweep of a field the file does not write says how to fix it",
+     {{12, "sweep: {grid: {\"chains[0].start.dq[0]\": [0, 1]}}"}},
+     ":12: sweep.grid.chains[0].start.dq[0]: the sweep path does not name a field of the "
+     "scenario: 'chains[0].start' has no 'dq' (it has: q); write chains[0].start.dq in the file"},
+    {"grid value of a list is a list",
+     {{12, "sweep: {grid: {\"chains[0].start.q\": [1, 2]}}"}},
+     ":12: sweep.grid.chains[0].start.q[0]: the path names a list of 6 numbers: give each value "
+     "as such a list, or name one entry like dq[1], got '1'"},
+    {"vector range with the wrong count",
+     {{12, "sweep: {random: {count: 2, ranges: {\"chains[0].start.q\": [[0, 1], [0, 1]]}}}"}},
+     ":12: sweep.random.ranges.chains[0].start.q: expected one [lo, hi] per entry of the list (6), "
+     "got 2"},
+    {"offset range with an unknown key",
+     {{12, "sweep: {random: {count: 2, ranges: {\"chains[0].start.q\": {around: [0, 1]}}}}"}},
+     ":12: sweep.random.ranges.chains[0].start.q.around: unknown key (allowed: offset)"},
 };
 
 std::string Text(const InvalidCase& c) {
@@ -237,11 +271,287 @@ TEST_F(InvalidScenarioTest, JerkLimitsComeFromTheLimitsFileThenTheChainOverride)
   EXPECT_EQ(kinematics::CheckLimits(limits, loaded.chain), "");
 }
 
+// --- bring your own robot (README, "Bring your own robot") -------------------------------
+
+// The UR10 description under another name, with no limits.yaml beside it.
+void CopyUr10Urdf(const fs::path& to) {
+  fs::copy_file(fs::path(LC3SIM_SOURCE_DIR) / "robots/ur10/ur10.urdf", to,
+                fs::copy_options::overwrite_existing);
+}
+
+const char* const kUr10Joints[] = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
+                                   "wrist_1_joint",      "wrist_2_joint",       "wrist_3_joint"};
+
+TEST_F(InvalidScenarioTest, MoveItJointLimitsFileGivesVelocityAccelerationJerkAndPosition) {
+  CopyUr10Urdf(dir_ / "arm.urdf");
+  std::string moveit = "default_velocity_scaling_factor: 0.1\njoint_limits:\n";
+  for (const std::string joint : kUr10Joints) {
+    moveit += "  " + joint + ":\n";
+    if (joint == "elbow_joint") {
+      moveit +=
+          "    has_velocity_limits: false\n    max_velocity: 0\n"
+          "    has_acceleration_limits: true\n    max_acceleration: 2.5\n"
+          "    has_deceleration_limits: true\n    max_deceleration: -2.0\n"
+          "    has_jerk_limits: true\n    max_jerk: 100\n"
+          "    has_position_limits: true\n    min_position: 1.0\n    max_position: 2.5\n";
+    } else {
+      moveit +=
+          "    has_velocity_limits: true\n    max_velocity: 1.5\n"
+          "    has_acceleration_limits: true\n    max_acceleration: 4.0\n"
+          "    has_jerk_limits: false\n    max_jerk: 0\n";
+    }
+  }
+  Write("joint_limits.yaml", moveit);
+  const std::string text =
+      Text(InvalidCase{"",
+                       {{4, "  - {name: ur10, model: arm.urdf, limits_file: joint_limits.yaml}"},
+                        {9, "    start: {q: [0, -1.57, 1.57, -1.57, -1.57, 0]}"}},
+                       ""});
+  const auto runs = LoadRuns(Write("moveit.yaml", text).string());
+  const kinematics::JointLimits& limits = runs[0].scenario.chains[0].joint_limits;
+  EXPECT_EQ(limits.dq_max[0], 1.5);
+  EXPECT_EQ(limits.dq_min[0], -1.5);
+  EXPECT_EQ(limits.ddq_max[0], 4.0);
+  EXPECT_TRUE(std::isinf(limits.jerk_max[0]));              // has_jerk_limits: false
+  EXPECT_NEAR(limits.dq_max[2], 3.141592653589793, 1e-15);  // the URDF's: flag false
+  EXPECT_EQ(limits.ddq_max[2], 2.5);
+  EXPECT_EQ(limits.ddq_min[2], -2.0);  // max_deceleration, either sign
+  EXPECT_EQ(limits.jerk_max[2], 100.0);
+  EXPECT_EQ(limits.q_min[2], 1.0);
+  EXPECT_EQ(limits.q_max[2], 2.5);
+}
+
+TEST_F(InvalidScenarioTest, MoveItLimitsFileErrorsNameItsFileLineAndField) {
+  CopyUr10Urdf(dir_ / "arm.urdf");
+  const std::string scenario = Text(InvalidCase{
+      "", {{4, "  - {name: ur10, model: arm.urdf, limits_file: joint_limits.yaml}"}}, ""});
+  Write("moveit.yaml", scenario);
+  const std::string file = (dir_ / "joint_limits.yaml").string();
+  Write("joint_limits.yaml",
+        "joint_limits:\n  shoulder_pan_joint:\n    has_acceleration_limits: true\n");
+  auto result = test::RunLc3sim("validate " + (dir_ / "moveit.yaml").string());
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(
+      result.output.find(file + ":3: joint_limits.shoulder_pan_joint.max_acceleration: missing "
+                                "(has_acceleration_limits is true)"),
+      std::string::npos)
+      << result.output;
+  Write("joint_limits.yaml",
+        "joint_limits:\n  shoulder_pan_joint:\n    has_velocity_limits: true\n"
+        "    max_velocity: -1\n");
+  result = test::RunLc3sim("validate " + (dir_ / "moveit.yaml").string());
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(
+      result.output.find(file + ":4: joint_limits.shoulder_pan_joint.max_velocity: must be > 0, "
+                                "got -1"),
+      std::string::npos)
+      << result.output;
+}
+
+TEST_F(InvalidScenarioTest, MissingAccelerationLimitNamesTheThreeWaysToGiveOne) {
+  CopyUr10Urdf(dir_ / "arm.urdf");  // no limits.yaml beside it
+  const fs::path file =
+      Write("bare.yaml", Text(InvalidCase{"", {{4, "  - {name: ur10, model: arm.urdf}"}}, ""}));
+  const auto result = test::RunLc3sim("validate " + file.string());
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find(
+                file.string() +
+                ":6: chains[0].limits.ddq_max: joint 0 (shoulder_pan_joint) has no acceleration "
+                "limit; give it as ddq_max in a limits.yaml beside the URDF (there is none), as "
+                "max_acceleration in a MoveIt joint_limits.yaml named by robots[0].limits_file, "
+                "or as chains[0].limits.ddq_max in this scenario"),
+            std::string::npos)
+      << result.output;
+  // the third way works
+  const std::string text = Text(InvalidCase{"", {{4, "  - {name: ur10, model: arm.urdf}"}}, ""}) +
+                           "    limits: {ddq_max: 3.0}\n";
+  EXPECT_EQ(LoadRuns(Write("bare.yaml", text).string()).size(), 3u);
+}
+
+// One link on a hinge, with or without an inertial, and its effort as given.
+std::string HingeUrdf(bool inertial, const std::string& effort) {
+  return std::string("<?xml version=\"1.0\"?>\n<robot name=\"hinge\">\n  <link name=\"base\"/>\n") +
+         "  <link name=\"arm\">\n" +
+         (inertial ? "    <inertial><mass value=\"1\"/><inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" "
+                     "iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"/></inertial>\n"
+                   : "") +
+         "  </link>\n  <link name=\"tip\"/>\n"
+         "  <joint name=\"hinge\" type=\"revolute\">\n"
+         "    <parent link=\"base\"/><child link=\"arm\"/><axis xyz=\"0 0 1\"/>\n"
+         "    <limit lower=\"-1\" upper=\"1\" velocity=\"1\" effort=\"" +
+         effort +
+         "\"/>\n  </joint>\n"
+         "  <joint name=\"tool\" type=\"fixed\">\n"
+         "    <parent link=\"arm\"/><child link=\"tip\"/><origin xyz=\"0.5 0 0\"/>\n"
+         "  </joint>\n</robot>\n";
+}
+
+std::string HingeScenario(const char* engine) {
+  return std::string("name: hinge\nsim: {engine: ") + engine +
+         ", duration: 0.01}\n"
+         "robots:\n  - {name: r, model: hinge.urdf}\n"
+         "chains:\n  - {name: arm, base_link: base, tip_link: tip, limits: {ddq_max: 2.0}}\n";
+}
+
+TEST_F(InvalidScenarioTest, MasslessLinkSuggestsAnInertialOrTheKinematicEngine) {
+  Write("hinge.urdf", HingeUrdf(false, "5"));
+  const fs::path bullet = Write("bullet.yaml", HingeScenario("bullet"));
+  const auto result = test::RunLc3sim("validate " + bullet.string());
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(
+      result.output.find(bullet.string() + ":4: robots[0].model: cannot simulate the robot: "),
+      std::string::npos)
+      << result.output;
+  EXPECT_NE(result.output.find("hinge.urdf:7: link[arm].inertial.mass: the body moved by joint "
+                               "'hinge' (with the links fixed to it) needs a total mass > 0, got "
+                               "0 kg; add an <inertial> (mass > 0, positive definite inertia) to "
+                               "that link, or run the robot as it is with sim.engine: kinematic"),
+            std::string::npos)
+      << result.output;
+  // as it says: the kinematic engine runs it
+  const fs::path kinematic = Write("kinematic.yaml", HingeScenario("kinematic"));
+  EXPECT_EQ(test::RunLc3sim("validate " + kinematic.string()).exit_code, 0);
+}
+
+TEST_F(InvalidScenarioTest, ZeroEffortIsAWarningInValidateAndInMetricsJson) {
+  Write("hinge.urdf", HingeUrdf(true, "0"));
+  const fs::path file = Write("effort.yaml", HingeScenario("bullet"));
+  const std::string warning =
+      "hinge.urdf:8: joint[hinge].limit.effort: no effort limit (effort 0 or missing): the "
+      "Bullet motor of joint 'hinge' is capped at 1e+06 N·m only";
+  const auto validate = test::RunLc3sim("validate " + file.string());
+  EXPECT_EQ(validate.exit_code, 0) << validate.output;
+  EXPECT_NE(validate.output.find("warning: " + (dir_ / warning).string()), std::string::npos)
+      << validate.output;
+  const fs::path out = dir_ / "out";
+  const auto run =
+      test::RunLc3sim("run " + file.string() + " --controllers lc3_robust -o " + out.string());
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  std::ifstream metrics(out / "hinge-lc3_robust/metrics.json");
+  const std::string json((std::istreambuf_iterator<char>(metrics)), {});
+  EXPECT_NE(json.find("\"warnings\": [\n        \"" + (dir_ / warning).string()), std::string::npos)
+      << json;
+  // the kinematic engine has no motors: nothing to warn about
+  const auto kinematic =
+      test::RunLc3sim("validate " + Write("k.yaml", HingeScenario("kinematic")).string());
+  EXPECT_EQ(kinematic.output.find("warning"), std::string::npos) << kinematic.output;
+}
+
+TEST_F(InvalidScenarioTest, AllowOutsideLimitsRunsAStartOutsideTheLimits) {
+  const std::string outside =
+      "    start: {q: [0, -1.57, 1.57, -1.57, -1.57, 7], dq: [3, 0, 0, 0, 0, 0]}";
+  EXPECT_THROW(LoadRuns(Write("out.yaml", Text(InvalidCase{"", {{9, outside}}, ""})).string()),
+               InputError);
+  const auto runs = LoadRuns(
+      Write("out.yaml",
+            Text(InvalidCase{"", {{1, "name: t\nallow_outside_limits: true"}, {9, outside}}, ""}))
+          .string());
+  ASSERT_EQ(runs.size(), 3u);
+  EXPECT_EQ(runs[0].scenario.chains[0].start_q[5], 7.0);
+}
+
+TEST_F(InvalidScenarioTest, RandomStartOutsideTheLimitsNamesTheSweepPoint) {
+  const fs::path file =
+      Write("sweep.yaml",
+            Text(InvalidCase{
+                "",
+                {{12, "sweep: {random: {count: 2, ranges: {\"chains[0].start.q[5]\": [7, 8]}}}"}},
+                ""}));
+  try {
+    LoadRuns(file.string());
+    FAIL() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.line(), 9);
+    EXPECT_EQ(error.field(), "chains[0].start.q[5]");
+    EXPECT_NE(error.problem().find("(sweep point r000: chains[0].start.q[5] = 7."),
+              std::string::npos)
+        << error.what();
+  }
+}
+
+// --- sweeps -------------------------------------------------------------------------------
+
+TEST_F(InvalidScenarioTest, OffsetRangesDrawAroundTheFileValueAndVectorRangesPerEntry) {
+  const std::string start =
+      "    start: {q: [0.1, -1.57, 1.57, -1.57, -1.57, 0.2], dq: [0, 0, 0, 0, 0, 0]}";
+  const auto runs = LoadRuns(
+      Write("offset.yaml",
+            Text(InvalidCase{
+                "",
+                {{9, start},
+                 {12,
+                  "sweep: {random: {count: 20, seed: 3, ranges: {\"chains[0].start.q\": {offset: "
+                  "[-0.05, 0.05]}, \"chains[0].start.dq\": [[0, 0.1], [0, 0], [-1, -0.9], [0, 0], "
+                  "[0, 0], [0.5, 0.6]]}}}"}},
+                ""}))
+          .string());
+  ASSERT_EQ(runs.size(), 20u * 3u);
+  const std::vector<double> nominal = {0.1, -1.57, 1.57, -1.57, -1.57, 0.2};
+  bool moved = false;
+  for (const RunSpec& run : runs) {
+    const ChainSpec& chain = run.scenario.chains[0];
+    for (size_t j = 0; j < 6; ++j) {
+      EXPECT_LE(std::abs(chain.start_q[j] - nominal[j]), 0.05 + 1e-15) << run.id;
+      moved |= chain.start_q[j] != nominal[j];
+    }
+    EXPECT_GE(chain.start_dq[0], 0.0);
+    EXPECT_LE(chain.start_dq[0], 0.1);
+    EXPECT_EQ(chain.start_dq[1], 0.0);
+    EXPECT_GE(chain.start_dq[2], -1.0);
+    EXPECT_LE(chain.start_dq[2], -0.9);
+    EXPECT_GE(chain.start_dq[5], 0.5);
+    EXPECT_LE(chain.start_dq[5], 0.6);
+    EXPECT_EQ(run.sweep_values.count("chains[0].start.q[3]"), 1u);
+  }
+  EXPECT_TRUE(moved);
+}
+
+TEST_F(InvalidScenarioTest, GridOverAWholeVectorSetsEveryEntry) {
+  const auto runs = LoadRuns(
+      Write("vector.yaml",
+            Text(InvalidCase{"",
+                             {{12,
+                               "sweep: {grid: {\"chains[0].start.q\": [[0, -1.57, 1.57, -1.57, "
+                               "-1.57, 0], [0.2, -1.2, 1.2, -1.2, -1.2, 0.2]]}}"}},
+                             ""}))
+          .string());
+  ASSERT_EQ(runs.size(), 2u * 3u);
+  EXPECT_EQ(runs[0].id, "t-g000-lc3_robust");
+  const std::vector<double> second = {0.2, -1.2, 1.2, -1.2, -1.2, 0.2};
+  EXPECT_EQ(runs.back().id, "t-g001-dls");
+  EXPECT_EQ(runs.back().scenario.chains[0].start_q, second);
+}
+
+TEST_F(InvalidScenarioTest, ControllerFieldSweepMultipliesOnlyThatControllersRuns) {
+  const auto runs = LoadRuns(
+      Write(
+          "controller.yaml",
+          Text(InvalidCase{
+              "",
+              {{12,
+                "controllers: [{name: robust, type: lc3, k_max: 1}, {name: dls, type: dls}]\n"
+                "sweep: {grid: {\"controllers[0].k_max\": [0.5, 1, 2], sim.dt: [0.001, 0.002]}}"}},
+              ""}))
+          .string());
+  std::vector<std::string> ids;
+  for (const RunSpec& run : runs) ids.push_back(run.id);
+  std::sort(ids.begin(), ids.end());
+  // robust: 3 × 2 points; dls: one per sim.dt, keeping the first point's suffix
+  EXPECT_EQ(ids, (std::vector<std::string>{"t-g000-dls", "t-g000-robust", "t-g001-dls",
+                                           "t-g001-robust", "t-g002-robust", "t-g003-robust",
+                                           "t-g004-robust", "t-g005-robust"}))
+      << ::testing::PrintToString(ids);
+  for (const RunSpec& run : runs) {
+    if (run.variant == "dls") continue;
+    EXPECT_EQ(run.scenario.controllers[0].lc3.k_max, run.sweep_values.at("controllers[0].k_max"));
+  }
+}
+
 TEST_F(InvalidScenarioTest, ShippedScenariosAreValid) {
   const auto result = test::RunLc3sim("validate " + std::string(LC3SIM_SOURCE_DIR) + "/scenarios");
   EXPECT_EQ(result.exit_code, 0) << result.output;
   for (const char* name : {"ur10_point", "baxter_mirror", "ur10_fast_start", "baxter_joint_limits",
-                           "ur10_singularity", "ur10_waypoints", "panda_point"}) {
+                           "ur10_singularity", "ur10_waypoints", "panda_point", "rail_arm_point"}) {
     EXPECT_NE(result.output.find(std::string(name) + ".yaml"), std::string::npos) << name;
   }
 }

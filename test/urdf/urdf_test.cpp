@@ -2,6 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+
 #include "lc3sim/common/input_error.h"
 #include "lc3sim/kinematics/chain.h"
 
@@ -123,14 +129,183 @@ TEST(UrdfTest, TipThatDoesNotDescendFromBaseIsAnError) {
                    "does not descend from base link 'tip'");
 }
 
-TEST(UrdfTest, PrismaticJointInChainIsUnsupportedWithItsLine) {
+TEST(UrdfTest, PrismaticJointInChainIsSupported) {
   std::string urdf = kTwoLinkUrdf;
   urdf.replace(urdf.find("type=\"continuous\""), 17, "type=\"prismatic\"");
   urdf.replace(urdf.find("<axis xyz=\"0 1 0\"/>\n  </joint>\n  <joint name=\"tool\""), 19,
-               "<axis xyz=\"0 1 0\"/><limit lower=\"0\" upper=\"1\" velocity=\"1\" effort=\"1\"/>");
+               "<axis xyz=\"0 0 1\"/><limit lower=\"0\" upper=\"1\" velocity=\"1\" effort=\"1\"/>");
   const RobotModel robot = ParseUrdf(urdf, "prismatic.urdf");
-  ExpectInputError([&] { MakeChain(robot, "base", "tip"); }, "prismatic.urdf", 17,
-                   "joint[elbow].type: unsupported joint type in chain base → tip, got prismatic");
+  const ChainModel chain = MakeChain(robot, "base", "tip");
+  ASSERT_EQ(chain.dof(), 2);
+  EXPECT_EQ(chain.joints()[1].type, JointType::kPrismatic);
+  ChainData data(chain);
+  ForwardKinematics(chain, Eigen::Vector2d(0.0, 0.3), data);  // the elbow slides 0.3 m up
+  EXPECT_NEAR(data.X_BT.translation().z(), 1.3, 1e-15);
+}
+
+TEST(UrdfTest, UnsupportedJointTypeInChainNamesItsLine) {
+  std::string urdf = kTwoLinkUrdf;
+  urdf.replace(urdf.find("type=\"continuous\""), 17, "type=\"planar\"");
+  const RobotModel robot = ParseUrdf(urdf, "planar.urdf");
+  ExpectInputError([&] { MakeChain(robot, "base", "tip"); }, "planar.urdf", 17,
+                   "joint[elbow].type: unsupported joint type in chain base → tip, got planar "
+                   "(supported: revolute, continuous, prismatic, fixed)");
+}
+
+// kTwoLinkUrdf with the shoulder's <limit> (line 15) replaced.
+std::string WithShoulderLimit(const std::string& limit) {
+  std::string urdf = kTwoLinkUrdf;
+  const std::string old = "<limit lower=\"-2\" upper=\"2\" velocity=\"1.5\" effort=\"10\"/>";
+  urdf.replace(urdf.find(old), old.size(), limit);
+  return urdf;
+}
+
+TEST(UrdfTest, NonPositiveVelocityLimitInAChainIsAnErrorWithTheUrdfLine) {
+  for (const char* velocity : {"0", "-1.5"}) {
+    const RobotModel robot =
+        ParseUrdf(WithShoulderLimit(std::string("<limit lower=\"-2\" upper=\"2\" velocity=\"") +
+                                    velocity + "\" effort=\"10\"/>"),
+                  "slow.urdf");
+    ExpectInputError([&] { MakeChain(robot, "base", "tip"); }, "slow.urdf", 12,
+                     std::string("slow.urdf:12: joint[shoulder].limit.velocity: joint 'shoulder' "
+                                 "(slow.urdf:12): the URDF velocity limit must be > 0, got ") +
+                         velocity);
+  }
+}
+
+TEST(UrdfTest, NegativeEffortAndInvertedPositionLimitsAreErrorsWithTheUrdfLine) {
+  const RobotModel weak =
+      ParseUrdf(WithShoulderLimit("<limit lower=\"-2\" upper=\"2\" velocity=\"1\" effort=\"-3\"/>"),
+                "weak.urdf");
+  ExpectInputError([&] { MakeChain(weak, "base", "tip"); }, "weak.urdf", 12,
+                   "joint[shoulder].limit.effort: joint 'shoulder' (weak.urdf:12): the URDF effort "
+                   "limit must be ≥ 0 (0: unlimited), got -3");
+  const RobotModel inverted =
+      ParseUrdf(WithShoulderLimit("<limit lower=\"2\" upper=\"-2\" velocity=\"1\" effort=\"3\"/>"),
+                "inverted.urdf");
+  ExpectInputError([&] { MakeChain(inverted, "base", "tip"); }, "inverted.urdf", 12,
+                   "joint[shoulder].limit.lower: joint 'shoulder' (inverted.urdf:12): the URDF "
+                   "position limits need lower ≤ upper, got lower 2 > upper -2");
+}
+
+TEST(UrdfTest, ZeroEffortReadsAsUnlimited) {
+  const RobotModel robot =
+      ParseUrdf(WithShoulderLimit("<limit lower=\"-2\" upper=\"2\" velocity=\"1\" effort=\"0\"/>"),
+                "free.urdf");
+  EXPECT_TRUE(std::isinf(robot.joints()[robot.FindJoint("shoulder")].effort));
+  EXPECT_EQ(MakeChain(robot, "base", "tip").dof(), 2);  // allowed: a warning in scenarios
+}
+
+constexpr const char* kMimicUrdf = R"(<?xml version="1.0"?>
+<robot name="gripper">
+  <link name="base"/><link name="left"/><link name="right"/>
+  <joint name="finger_left" type="prismatic">
+    <parent link="base"/><child link="left"/><axis xyz="0 1 0"/>
+    <limit lower="0" upper="0.04" velocity="0.2" effort="20"/>
+  </joint>
+  <joint name="finger_right" type="prismatic">
+    <parent link="base"/><child link="right"/><axis xyz="0 -1 0"/>
+    <limit lower="0" upper="0.04" velocity="0.2" effort="20"/>
+    <mimic joint="finger_left" multiplier="1" offset="0"/>
+  </joint>
+</robot>
+)";
+
+TEST(UrdfTest, MimicFollowerIsReadAndRefusedInAChainWithItsLine) {
+  const RobotModel robot = ParseUrdf(kMimicUrdf, "gripper.urdf");
+  const Joint& follower = robot.joints()[robot.FindJoint("finger_right")];
+  EXPECT_EQ(follower.mimic_joint, "finger_left");
+  EXPECT_EQ(follower.mimic_multiplier, 1.0);
+  EXPECT_TRUE(robot.joints()[robot.FindJoint("finger_left")].mimic_joint.empty());
+  // the leader alone is an ordinary chain; the follower is refused, naming its line
+  EXPECT_EQ(MakeChain(robot, "base", "left").dof(), 1);
+  ExpectInputError([&] { MakeChain(robot, "base", "right"); }, "gripper.urdf", 8,
+                   "joint[finger_right].mimic: joint 'finger_right' (gripper.urdf:8) mimics joint "
+                   "'finger_left': lc3sim does not simulate coupled joints in a controlled chain");
+}
+
+// --- xacro ----------------------------------------------------------------------------------
+
+namespace fs = std::filesystem;
+
+// Sets an environment variable for one scope.
+class ScopedPath {
+ public:
+  explicit ScopedPath(const std::string& value) {
+    const char* old = std::getenv("PATH");
+    had_ = old != nullptr;
+    if (had_) old_ = old;
+    setenv("PATH", value.c_str(), 1);
+  }
+  ~ScopedPath() {
+    if (had_)
+      setenv("PATH", old_.c_str(), 1);
+    else
+      unsetenv("PATH");
+  }
+
+ private:
+  bool had_ = false;
+  std::string old_;
+};
+
+fs::path FreshFolder(const std::string& name) {
+  const fs::path folder = fs::temp_directory_path() / name;
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  return folder;
+}
+
+void WriteExecutable(const fs::path& path, const std::string& text) {
+  std::ofstream(path) << text;
+  fs::permissions(path, fs::perms::owner_all);
+}
+
+// kTwoLinkUrdf with the tool offset written as a xacro property.
+std::string TwoLinkXacro() {
+  std::string text = kTwoLinkUrdf;
+  text.replace(text.find("<origin xyz=\"0 0 0.4\"/>"), 23, "<origin xyz=\"0 0 ${tool_length}\"/>");
+  return text;
+}
+
+TEST(UrdfTest, XacroWithoutXacroOnPathSaysWhichCommandToRun) {
+  const fs::path folder = FreshFolder("xacro_missing");
+  const std::string xacro = (folder / "robot.urdf.xacro").string();
+  std::ofstream(xacro) << TwoLinkXacro();
+  const ScopedPath path((folder / "empty_bin").string());
+  ExpectInputError([&] { LoadUrdf(xacro); }, xacro, 0,
+                   "model: a .xacro description needs the xacro program, and none is on PATH");
+  ExpectInputError([&] { LoadUrdf(xacro); }, xacro, 0, "`xacro " + xacro + " > " + "robot.urdf`");
+}
+
+TEST(UrdfTest, XacroOnPathIsRunWithTheFileAndItsOutputParsed) {
+  // A stand-in for ROS's xacro that keeps its command-line contract: `xacro FILE`, the URDF
+  // on standard output, exit status 0; here it expands the one property by sed.
+  const fs::path folder = FreshFolder("xacro_present");
+  fs::create_directories(folder / "bin");
+  WriteExecutable(folder / "bin/xacro",
+                  "#!/bin/sh\n"
+                  "[ \"$#\" = 1 ] || { echo \"xacro: expected one file, got $#\" >&2; exit 7; }\n"
+                  "exec sed -e 's/${tool_length}/0.25/' \"$1\"\n");
+  const std::string xacro = (folder / "robot.urdf.xacro").string();
+  std::ofstream(xacro) << TwoLinkXacro();
+  const ScopedPath path((folder / "bin").string() + ":" + std::getenv("PATH"));
+  const RobotModel robot = LoadUrdf(xacro);
+  EXPECT_EQ(robot.source(), xacro);  // meshes and limits.yaml resolve beside the .xacro
+  const ChainModel chain = MakeChain(robot, "base", "tip");
+  EXPECT_DOUBLE_EQ(chain.X_LT().translation().z(), 0.25);
+}
+
+TEST(UrdfTest, XacroThatFailsReportsItsExitStatusAndMessage) {
+  const fs::path folder = FreshFolder("xacro_failing");
+  fs::create_directories(folder / "bin");
+  WriteExecutable(folder / "bin/xacro",
+                  "#!/bin/sh\necho \"name 'tool_length' is not defined\" >&2\nexit 2\n");
+  const std::string xacro = (folder / "robot.urdf.xacro").string();
+  std::ofstream(xacro) << TwoLinkXacro();
+  const ScopedPath path((folder / "bin").string() + ":" + std::getenv("PATH"));
+  ExpectInputError([&] { LoadUrdf(xacro); }, xacro, 0,
+                   "failed (exit status 2): name 'tool_length' is not defined");
 }
 
 }  // namespace

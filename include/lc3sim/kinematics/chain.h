@@ -28,10 +28,10 @@ struct ChainJoint {
   /// motion), or in B for the first joint; folds in every fixed joint between them.
   Eigen::Isometry3d X_PJ = Eigen::Isometry3d::Identity();
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit axis in J_i
-  double lower = 0.0;                               ///< [rad]
-  double upper = 0.0;                               ///< [rad]
-  double velocity = 0.0;                            ///< [rad/s]
-  double effort = 0.0;                              ///< [N·m]
+  double lower = 0.0;                               ///< [rad] ([m] for kPrismatic)
+  double upper = 0.0;                               ///< [rad] ([m])
+  double velocity = 0.0;                            ///< [rad/s] ([m/s])
+  double effort = 0.0;                              ///< [N·m] ([N]); +inf: unlimited
   int urdf_joint = -1;                              ///< index into RobotModel::joints()
 };
 
@@ -57,8 +57,10 @@ class ChainModel {
 };
 
 /// Cuts the chain base_link → tip_link out of `robot`. Throws InputError (naming the
-/// robot's source file) for an unknown link, a tip that does not descend from the base,
-/// or a joint type other than revolute, continuous or fixed on the way.
+/// robot's source file, and the joint's line) for an unknown link, a tip that does not
+/// descend from the base, a joint type other than revolute, continuous, prismatic or fixed
+/// on the way, a <mimic> follower on the way, or a moving joint whose URDF velocity limit
+/// is ≤ 0, whose effort is negative or whose lower limit exceeds its upper.
 ChainModel MakeChain(const RobotModel& robot, const std::string& base_link,
                      const std::string& tip_link);
 
@@ -72,12 +74,14 @@ struct ChainData {
   Jacobian J_BT_B;  ///< (6 × n) geometric Jacobian of the tip origin, expressed in B
 };
 
-/// Forward kinematics: fills data.X_BJ and data.X_BT for joint positions q (n) [rad].
+/// Forward kinematics: fills data.X_BJ and data.X_BT for joint positions q (n) [rad]
+/// ([m] for prismatic joints, which translate J_i along their axis).
 void ForwardKinematics(const ChainModel& model, const Eigen::Ref<const Eigen::VectorXd>& q,
                        ChainData& data);
 
 /// Geometric Jacobian of the tip at the configuration of the last ForwardKinematics():
-/// column i = [a_i × (p_T − p_i); a_i] with a_i the world axis of joint i.
+/// column i = [a_i × (p_T − p_i); a_i] for a revolute joint, [a_i; 0] for a prismatic
+/// one, with a_i the axis of joint i in B (docs/kinematics.md).
 void ComputeJacobian(const ChainModel& model, ChainData& data);
 
 }  // namespace lc3sim::kinematics

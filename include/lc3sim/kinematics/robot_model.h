@@ -11,7 +11,7 @@
 
 namespace lc3sim::kinematics {
 
-/// URDF joint types. Chains support kRevolute, kContinuous and kFixed.
+/// URDF joint types. Chains support kRevolute, kContinuous, kPrismatic and kFixed.
 enum class JointType { kRevolute, kContinuous, kPrismatic, kFixed, kFloating, kPlanar };
 
 /// "revolute", "continuous", ...
@@ -59,11 +59,19 @@ struct Joint {
   int child_link = -1;
   Eigen::Isometry3d X_PJ = Eigen::Isometry3d::Identity();  ///< joint frame in parent link frame
   Eigen::Vector3d axis = Eigen::Vector3d::UnitX();         ///< unit axis in joint frame
-  double lower = 0.0;     ///< position limit [rad]; -inf for continuous
-  double upper = 0.0;     ///< [rad]; +inf for continuous
-  double velocity = 0.0;  ///< velocity limit [rad/s]; +inf when the URDF gives none
-  double effort = 0.0;    ///< effort limit [N·m]; +inf when the URDF gives none
-  int line = 0;           ///< line of the <joint> element in the URDF, for error messages
+  double lower = 0.0;  ///< position limit [rad] ([m] for prismatic); -inf for continuous
+  double upper = 0.0;  ///< [rad] ([m]); +inf for continuous
+  /// Velocity limit [rad/s] ([m/s]) as written (a chain refuses one ≤ 0); +inf when the
+  /// URDF gives no <limit>.
+  double velocity = 0.0;
+  /// Effort limit [N·m] ([N] for prismatic); +inf when the URDF gives none or writes 0.
+  double effort = 0.0;
+  int line = 0;  ///< line of the <joint> element in the URDF, for error messages
+  /// The joint this one follows by <mimic> (q = multiplier · q_leader + offset), or empty.
+  /// Chains refuse a follower (docs/kinematics.md, "Mimic joints").
+  std::string mimic_joint;
+  double mimic_multiplier = 1.0;
+  double mimic_offset = 0.0;  ///< [rad] ([m])
 };
 
 /// A robot description. Build with urdf::LoadUrdf() or urdf::ParseUrdf(), or from code.

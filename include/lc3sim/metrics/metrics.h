@@ -79,6 +79,9 @@ struct ChainMetrics {
   std::vector<double> q_min, q_max;  ///< (n) [rad]; NaN where not finite
   std::vector<double> dq_max;        ///< (n) [rad/s]
   std::vector<double> ddq_max;       ///< (n) [rad/s²]
+  /// What validation warned about (scenario::ChainSpec::warnings), e.g. a joint the Bullet
+  /// engine drives with unlimited effort; not gated.
+  std::vector<std::string> warnings;
 
   bool converged = false;
   double convergence_time_s = std::numeric_limits<double>::quiet_NaN();  ///< [s]; NaN: never

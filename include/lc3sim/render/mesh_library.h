@@ -25,8 +25,14 @@ std::vector<std::string> PackageSearchPath();
 
 /// The existing file a URDF mesh URI names, or nullopt when there is none:
 /// `package://PKG/rest` through PackageSearchPath(); `file:///abs` and absolute paths as
-/// they are; relative paths (and `file://rel`) relative to the folder of `urdf_path`.
+/// they are; relative paths (and `file://rel`) relative to the folder of `urdf_path`, then
+/// to each folder of PackageSearchPath().
 std::optional<std::string> ResolveMeshUri(const std::string& uri, const std::string& urdf_path);
+
+/// The folders ResolveMeshUri() searches for `uri`, in order (for a package:// URI the
+/// package folders); empty for an absolute path or an unsupported URI. The notice about
+/// unresolved meshes lists them.
+std::vector<std::string> MeshSearchFolders(const std::string& uri, const std::string& urdf_path);
 
 /// The part of a mesh that has one material.
 struct MeshPart {

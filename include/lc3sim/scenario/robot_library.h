@@ -31,10 +31,15 @@ std::string ResolveUrdfPath(const std::string& robot);
 /// limits.yaml beside a URDF given by path; empty when there is none.
 std::string LimitsPathFor(const std::string& robot);
 
-/// Sets ddq_min/ddq_max (and dq overrides) of `limits` from a limits YAML file:
+/// Sets limits of `limits` from a limits YAML file, in one of two formats (README, "Bring
+/// your own robot"; docs/scenarios.md, "Limits files"). lc3sim's own:
 ///     robot: ur10
 ///     joints:
 ///       shoulder_pan_joint: {ddq_max: 3.0}      # [rad/s²]; ddq_min defaults to −ddq_max
+/// (also dq_max, jerk_max), or MoveIt's joint_limits.yaml, recognised by its top-level
+/// `joint_limits:` key (has_velocity_limits/max_velocity, has_acceleration_limits/
+/// max_acceleration, has_deceleration_limits/max_deceleration, has_jerk_limits/max_jerk,
+/// has_position_limits/min_position/max_position; a limit whose flag is false is not set).
 /// Joints of the file that are not in the chain are ignored (the file covers every chain
 /// of the robot). Throws InputError `file:line: joints.NAME.ddq_max: ...`.
 void ApplyLimitsFile(const std::string& path, const kinematics::ChainModel& chain,

@@ -48,6 +48,9 @@ struct RobotSpec {
   std::string name;   ///< instance name, unique in the scenario
   std::string model;  ///< built-in name or URDF path (resolved against the scenario's folder)
   Eigen::Isometry3d X_W_root = Eigen::Isometry3d::Identity();  ///< root link pose in world
+  /// `robots[i].limits_file`: a limits file (lc3sim's or MoveIt's joint_limits.yaml),
+  /// resolved against the scenario's folder; empty: LimitsPathFor(model).
+  std::string limits_file;
   int line = 0;
   /// The loaded description, shared by every run that names the same URDF (loaded once
   /// per process).
@@ -104,6 +107,10 @@ struct ChainSpec {
   /// controller uses (URDF, limits file, then `limits` overrides; see ResolveLimits()).
   std::shared_ptr<const kinematics::ChainModel> chain_model;
   kinematics::JointLimits joint_limits;
+  /// What validation found worth saying but not refusing, each `file:line: field: text`
+  /// (a joint the Bullet engine drives with unlimited effort); printed by validate and
+  /// run, recorded in metrics.json (`warnings`).
+  std::vector<std::string> warnings;
 };
 
 /// A whole scenario after validation.
@@ -115,6 +122,9 @@ struct Scenario {
   std::vector<RobotSpec> robots;
   std::vector<ChainSpec> chains;
   std::vector<ControllerSpec> controllers;
+  /// `allow_outside_limits`: a start state outside the position or velocity limits is
+  /// run as it is instead of refused (fast-start studies).
+  bool allow_outside_limits = false;
 };
 
 /// One run: a scenario with its sweep values applied and one controller variant.
@@ -132,6 +142,9 @@ std::vector<RunSpec> LoadRuns(const std::string& path);
 /// The same for scenario text that `path` names (relative URDF paths resolve against its
 /// folder). Throws InputError only.
 std::vector<RunSpec> ParseRuns(const std::string& text, const std::string& path);
+
+/// Every distinct warning of `runs`' chains (ChainSpec::warnings), in order.
+std::vector<std::string> CollectWarnings(const std::vector<RunSpec>& runs);
 
 /// The .yaml files named by `paths` (files, or folders searched non-recursively), sorted.
 /// Throws InputError for a path that does not exist or holds no scenario.

@@ -9,8 +9,12 @@
 
 namespace lc3sim::urdf {
 
-/// Loads a URDF file. Throws InputError naming the file (and line where known) for a
-/// missing or unreadable file, malformed XML, or a model urdfdom rejects.
+/// Loads a URDF file. A path ending in `.xacro` is expanded first by the `xacro` program
+/// on PATH (`xacro FILE`, URDF on standard output); the model's source stays the .xacro
+/// path, so relative meshes and a limits.yaml resolve beside it. Throws InputError naming
+/// the file (and line where known) for a missing or unreadable file, malformed XML, a
+/// model urdfdom rejects, or a .xacro with no xacro on PATH (the message gives the command
+/// to expand it by hand) or that xacro fails on (with xacro's standard error).
 kinematics::RobotModel LoadUrdf(const std::string& path);
 
 /// Parses URDF text; `source` names it in error messages. Throws InputError as LoadUrdf().
