@@ -6,8 +6,10 @@
 #include <string>
 
 #include "lc3sim/sim/physics_engine.h"
+#include "lc3sim/urdf/urdf.h"
 #include "sim/sim_test_models.h"
 #include "support/allocation_counter.h"
+#include "support/test_paths.h"
 
 namespace lc3sim::sim {
 namespace {
@@ -85,6 +87,28 @@ TEST(KinematicEngineTest, LinkWorldPoseIsForwardKinematicsAtThePlacement) {
   const int tool = ur10.FindLink("tool0");
   const Eigen::Isometry3d expected = X_W_root * kinematics::ComputeLinkPoses(ur10, q)[tool];
   EXPECT_TRUE(engine->LinkWorldPose(robot, tool).isApprox(expected, 1e-15));
+}
+
+TEST(KinematicEngineTest, PrismaticJointSlidesAlongItsAxisAtTheCommand) {
+  // the project's arm on a linear axis: the rail [m] integrates like any joint, and the
+  // carriage moves along the rail's axis (x of base_link) by exactly that much
+  const RobotModel rail_arm =
+      urdf::LoadUrdf(lc3sim::test::SourceDir() + "/robots/rail_arm/rail_arm.urdf");
+  auto engine = MakeKinematic(1e-3);
+  const int robot = engine->AddRobot(rail_arm, Eigen::Isometry3d::Identity());
+  const size_t n = rail_arm.joints().size();
+  const int rail = rail_arm.FindJoint("rail_joint");
+  const int carriage = rail_arm.FindLink("carriage");
+  const Eigen::Vector3d start = engine->LinkWorldPose(robot, carriage).translation();
+  std::vector<double> command(n, 0.0), q(n), dq(n);
+  command[rail] = 0.25;  // [m/s]
+  engine->SetVelocityCommand(robot, command);
+  for (int step = 0; step < 400; ++step) engine->Step();
+  engine->GetState(robot, q, dq);
+  EXPECT_NEAR(q[rail], 0.1, 1e-14);
+  EXPECT_EQ(dq[rail], 0.25);
+  const Eigen::Vector3d moved = engine->LinkWorldPose(robot, carriage).translation() - start;
+  EXPECT_LT((moved - Eigen::Vector3d(q[rail], 0, 0)).norm(), 1e-15);
 }
 
 TEST(KinematicEngineTest, StepDoesNotAllocate) {
