@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <cmath>
@@ -467,6 +468,27 @@ TEST_F(InvalidScenarioTest, RandomStartOutsideTheLimitsNamesTheSweepPoint) {
               std::string::npos)
         << error.what();
   }
+}
+
+TEST_F(InvalidScenarioTest, XacroModelWithoutXacroOnPathNamesTheFieldAndTheCommand) {
+  Write("arm.urdf.xacro", "<robot name=\"arm\"/>\n");
+  const fs::path file = Write(
+      "xacro.yaml", Text(InvalidCase{"", {{4, "  - {name: ur10, model: arm.urdf.xacro}"}}, ""}));
+  const std::string path = std::getenv("PATH");
+  setenv("PATH", (dir_ / "no_bin").c_str(), 1);  // no xacro anywhere
+  try {
+    LoadRuns(file.string());
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.file(), file.string());
+    EXPECT_EQ(error.line(), 4);
+    EXPECT_EQ(error.field(), "robots[0].model");
+    EXPECT_NE(error.problem().find("none is on PATH"), std::string::npos) << error.what();
+    EXPECT_NE(error.problem().find("`xacro " + (dir_ / "arm.urdf.xacro").string() + " > arm.urdf`"),
+              std::string::npos)
+        << error.what();
+  }
+  setenv("PATH", path.c_str(), 1);
 }
 
 // --- sweeps -------------------------------------------------------------------------------
