@@ -1,5 +1,5 @@
 lc3sim_module(batch
-  SOURCES batch.cpp run_outputs.cpp batch_outputs.cpp batch_file.cpp output_folder.cpp
+  SOURCES batch.cpp run_outputs.cpp batch_outputs.cpp statistics.cpp batch_file.cpp output_folder.cpp
   DEPENDS lc3sim::metrics lc3sim::scenario
   PRIVATE_DEPENDS lc3sim::json)
 target_compile_definitions(lc3sim_batch PRIVATE

@@ -5,8 +5,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <tuple>
 
 #include "lc3sim/batch/outputs.h"
+#include "lc3sim/batch/statistics.h"
 #include "lc3sim/common/atomic_file.h"
 #include "lc3sim/json/reader.h"
 #include "lc3sim/metrics/metric_table.h"
@@ -20,11 +22,12 @@ using metrics::ChainMetrics;
 using metrics::MetricDefinition;
 using metrics::RunMetrics;
 
-// A summary cell: a flag yes/no, a count as is, a real to 6 digits, nothing for none.
+// A summary cell: a flag true/false (as CSV readers parse booleans), a count as is, a real
+// to 6 digits, nothing for none.
 std::string Cell(const metrics::MetricValue& value) {
   switch (value.kind) {
     case metrics::MetricValue::Kind::kFlag:
-      return value.flag ? "yes" : "no";
+      return value.flag ? "true" : "false";
     case metrics::MetricValue::Kind::kCount:
       return std::to_string(value.count);
     case metrics::MetricValue::Kind::kReal:
@@ -55,9 +58,38 @@ std::string FailureCell(const RunMetrics& run) {
   return failure;
 }
 
-// summary.csv: every run × chain with every summary column; summary.md: the narrower set.
+// Every sweep path of the batch, sorted: one summary.csv column each.
+std::vector<std::string> SweepPaths(const std::vector<const RunMetrics*>& runs) {
+  std::vector<std::string> paths;
+  for (const RunMetrics* run : runs) {
+    for (const auto& entry : run->sweep) paths.push_back(entry.first);
+  }
+  std::sort(paths.begin(), paths.end());
+  paths.erase(std::unique(paths.begin(), paths.end()), paths.end());
+  return paths;
+}
+
+// The run's value at each of `paths` (empty where the run's scenario does not sweep it).
+std::string SweepCells(const RunMetrics& run, const std::vector<std::string>& paths) {
+  std::string cells;
+  for (const std::string& path : paths) {
+    cells += ',';
+    for (const auto& [field, value] : run.sweep) {
+      if (field != path) continue;
+      char buffer[32];
+      std::snprintf(buffer, sizeof buffer, "%.10g", value);
+      cells += buffer;
+    }
+  }
+  return cells;
+}
+
+// summary.csv: every run × chain with its sweep values and every summary column;
+// summary.md: the narrower set.
 void SummaryRows(const std::vector<const RunMetrics*>& runs, std::string& csv, std::string& md) {
+  const std::vector<std::string> sweep_paths = SweepPaths(runs);
   csv = "run,scenario,variant,engine,chain,status,failure,controller,mode";
+  for (const std::string& path : sweep_paths) csv += "," + path;
   md = "| run | chain | status | controller | mode";
   std::string rule = "|---|---|---|---|---";
   for (const MetricDefinition& metric : metrics::MetricTable()) {
@@ -79,7 +111,7 @@ void SummaryRows(const std::vector<const RunMetrics*>& runs, std::string& csv, s
             (run->failed ? "FAILED: " + failure : "ok");
       const std::string controller = chain ? chain->controller : "",
                         mode = chain ? chain->mode : "";
-      csv += "," + controller + "," + mode;
+      csv += "," + controller + "," + mode + SweepCells(*run, sweep_paths);
       md += " | " + controller + " | " + mode;
       for (const MetricDefinition& metric : metrics::MetricTable()) {
         if (metric.summary_column == nullptr) continue;
@@ -102,18 +134,18 @@ std::string TotalsMd(const std::vector<const RunMetrics*>& runs) {
     std::vector<long long> counts;
   };
   std::vector<const MetricDefinition*> totalled;
-  std::string header = "| scenario | variant/chain | runs | failed | converged",
-              rule = "|---|---|---|---|---";
+  std::string header = "| scenario | variant | chain | runs | failed | converged",
+              rule = "|---|---|---|---|---|---";
   for (const MetricDefinition& metric : metrics::MetricTable()) {
     if (metric.total_column == nullptr) continue;
     totalled.push_back(&metric);
     header += std::string(" | ") + metric.total_column;
     rule += "|---";
   }
-  std::map<std::pair<std::string, std::string>, Totals> totals;
+  std::map<std::tuple<std::string, std::string, std::string>, Totals> totals;
   for (const RunMetrics* run : runs) {
     for (const ChainMetrics& chain : run->chains) {
-      Totals& t = totals[{run->scenario, run->variant + "/" + chain.chain}];
+      Totals& t = totals[{run->scenario, run->variant, chain.chain}];
       t.counts.resize(totalled.size());
       ++t.runs;
       t.failed += run->failed;
@@ -123,11 +155,16 @@ std::string TotalsMd(const std::vector<const RunMetrics*>& runs) {
     }
   }
   std::string md =
-      "\n## Totals by scenario and controller\n\nStep counts summed over the runs.\n\n" + header +
-      " |\n" + rule + "|\n";
+      "\n## Totals by scenario, controller variant and chain\n\n`runs`: the runs of that "
+      "scenario × variant (every sweep point); `failed`, `converged`: how many of them; every "
+      "other column: the steps beyond that limit, summed over those runs (one step counts once "
+      "however many joints are beyond). Distributions per variant and per sweep value are in "
+      "statistics.md.\n\n" +
+      header + " |\n" + rule + "|\n";
   for (const auto& [key, t] : totals) {
-    md += "| " + key.first + " | " + key.second + " | " + std::to_string(t.runs) + " | " +
-          std::to_string(t.failed) + " | " + std::to_string(t.converged);
+    const auto& [scenario, variant, chain] = key;
+    md += "| " + scenario + " | " + variant + " | " + chain + " | " + std::to_string(t.runs) +
+          " | " + std::to_string(t.failed) + " | " + std::to_string(t.converged);
     for (long long count : t.counts) md += " | " + std::to_string(count);
     md += " |\n";
   }
@@ -195,6 +232,13 @@ std::string WriteBatchOutputs(const std::string& out_dir, const std::vector<RunM
                          std::to_string(failed) + " failed.\n\n" + rows + TotalsMd(runs);
   WriteFileAtomically((fs::path(out_dir) / "summary.csv").string(), csv);
   WriteFileAtomically((fs::path(out_dir) / "summary.md").string(), md);
+  std::vector<RunMetrics> ordered;
+  for (const RunMetrics* run : runs) ordered.push_back(*run);
+  std::vector<GroupStatistics> groups = ComputeStatistics(ordered);
+  const std::vector<GroupStatistics> sweep_groups = ComputeSweepStatistics(ordered);
+  groups.insert(groups.end(), sweep_groups.begin(), sweep_groups.end());
+  WriteFileAtomically((fs::path(out_dir) / "statistics.csv").string(), StatisticsCsv(groups));
+  WriteFileAtomically((fs::path(out_dir) / "statistics.md").string(), StatisticsMd(groups));
   WriteFileAtomically((fs::path(out_dir) / "batch.json").string(), BatchJson(runs, info));
   return md;
 }

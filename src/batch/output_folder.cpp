@@ -48,7 +48,8 @@ int RemoveTemporaryFiles(const fs::path& dir) {
 }  // namespace
 
 bool IsReservedOutputName(const std::string& name) {
-  return name == "summary.csv" || name == "summary.md" || name == "batch.json";
+  return name == "summary.csv" || name == "summary.md" || name == "batch.json" ||
+         name == "statistics.csv" || name == "statistics.md";
 }
 
 OutputFolder::OutputFolder(const std::string& dir) {

@@ -1,6 +1,7 @@
 // Per run outputs: trace.csv and metrics.json.
 #include <array>
 #include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
@@ -23,6 +24,8 @@ void Append(std::string& out, double value) {
 }  // namespace
 
 std::string TraceCsv(const runner::RunRecord& record) {
+  const Eigen::Vector3d kNoPosition = Eigen::Vector3d::Constant(std::nan(""));
+  const Eigen::Vector4d kNoQuaternion = Eigen::Vector4d::Constant(std::nan(""));
   std::string out = "t";
   // the simulated state only when it differs from the measured one
   const std::vector<const char*> fields =
@@ -33,7 +36,8 @@ std::string TraceCsv(const runner::RunRecord& record) {
     for (const char* field : fields) {
       for (const auto& joint : c.joint_names) out += "," + c.name + "." + field + "." + joint;
     }
-    for (const char* field : {"pos_err", "ori_err", "ee_x", "ee_y", "ee_z", "status"})
+    for (const char* field : {"pos_err", "ori_err", "ee_x", "ee_y", "ee_z", "ref_x", "ref_y",
+                              "ref_z", "ref_qw", "ref_qx", "ref_qy", "ref_qz", "target", "status"})
       out += "," + c.name + "." + field;
   }
   out += "\n";
@@ -53,11 +57,18 @@ std::string TraceCsv(const runner::RunRecord& record) {
           Append(out, (*field)[k * n + i]);
         }
       }
-      for (double value : {c.position_error[k], c.orientation_error[k], c.ee_position[k].x(),
-                           c.ee_position[k].y(), c.ee_position[k].z()}) {
+      // a record built without the reference (not by runner::ExecuteRun) writes NaN
+      const bool has_reference = k < c.reference_position.size();
+      const Eigen::Vector3d p_R = has_reference ? c.reference_position[k] : kNoPosition;
+      const Eigen::Vector4d q_R = has_reference ? c.reference_quaternion[k] : kNoQuaternion;
+      for (double value :
+           {c.position_error[k], c.orientation_error[k], c.ee_position[k].x(), c.ee_position[k].y(),
+            c.ee_position[k].z(), p_R.x(), p_R.y(), p_R.z(), q_R[0], q_R[1], q_R[2], q_R[3]}) {
         out += ',';
         Append(out, value);
       }
+      out += ',';
+      out += std::to_string(c.segment[k]);
       out += ',';
       out += control::ToString(c.status[k]);
     }

@@ -12,6 +12,16 @@
 #include "lc3sim/common/input_error.h"
 
 namespace lc3sim::cli {
+std::vector<std::string> SplitList(const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ',')) {
+    if (!item.empty()) items.push_back(item);
+  }
+  return items;
+}
+
 std::vector<double> ParseNumberList(const std::string& text, const std::string& option,
                                     const std::string& noun) {
   std::vector<double> values;

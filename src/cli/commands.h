@@ -2,6 +2,7 @@
 // The subcommands of the lc3sim executable. Each Run* returns the process exit code.
 
 #include <cstddef>
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -20,12 +21,19 @@ inline constexpr int kExitRunFailed = 1;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitRegression = 3;
 
+// "a,b,,c" → {a, b, c}: a comma-separated option's items, empty ones dropped.
+std::vector<std::string> SplitList(const std::string& text);
+
 // "0.1,2,3" → {0.1, 2, 3}; an InputError naming `option` and the entry otherwise, e.g.
 // "--q: entry 2 is not a finite number, got 'abc'". `noun` names what an entry is.
+
 std::vector<double> ParseNumberList(const std::string& text, const std::string& option,
                                     const std::string& noun);
 
-// A one-line progress bar of finished runs on stderr, when stderr is a terminal.
+// Progress of finished runs on stderr, with the elapsed time and an estimate of the time
+// left (README, "Analysing a batch"): on a terminal a bar redrawn in place; otherwise (a log
+// file, Slurm, CI) one line every LC3SIM_PROGRESS_INTERVAL seconds (default 10) and at the
+// end.
 class ProgressBar {
  public:
   explicit ProgressBar(size_t total);
@@ -34,8 +42,15 @@ class ProgressBar {
 
  private:
   size_t total_;
-  bool enabled_;
+  bool terminal_;
+  double interval_s_;
+  std::chrono::steady_clock::time_point started_;
+  double last_line_s_ = 0.0;  // elapsed time of the last line written (non-terminal)
+  size_t done_ = 0, failed_ = 0;
 };
+
+// "45 s", "3 min 05 s", "1 h 02 min": a duration for progress lines [s].
+std::string FormatDuration(double seconds);
 
 // SIGINT/SIGTERM: runs in progress stop, finished ones keep their outputs, and the batch
 // files are written for them (WriteFileAtomically never leaves a partial file).
@@ -80,9 +95,12 @@ struct RenderOptions {
   std::string output;
 };
 struct PlotOptions {
-  std::string input;  // RUN-DIR or FIGURE.yaml
+  std::vector<std::string> inputs;  // RUN-DIR..., FIGURE.yaml, or a batch folder (--compare)
   std::string runs_dir = "results/run";
   std::string output;
+  std::string rows;      // comma-separated row names; empty: the figure's
+  bool overlay = false;  // every run in one panel per row
+  std::string compare;   // a metric: the comparison figure of a batch folder
 };
 void AddFigureCommands(CLI::App& app, RenderOptions& render, PlotOptions& plot);
 int RunRender(const RenderOptions& options);

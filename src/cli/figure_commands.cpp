@@ -7,9 +7,11 @@
 
 #include "cli/commands.h"
 #include "lc3sim/batch/output_folder.h"
+#include "lc3sim/batch/outputs.h"
 #include "lc3sim/bench/bench.h"
 #include "lc3sim/common/input_error.h"
 #include "lc3sim/figures/bench_chart.h"
+#include "lc3sim/figures/comparison.h"
 #include "lc3sim/figures/figure.h"
 #include "lc3sim/render/image.h"
 
@@ -67,15 +69,24 @@ void AddFigureCommands(CLI::App& app, RenderOptions& render, PlotOptions& plot) 
       ->capture_default_str();
   r->add_option("-o,--output", render.output, "the PNG to write")->required();
 
-  CLI::App* p = app.add_subcommand("plot",
-                                   "Plot joint positions and commanded velocities of finished runs "
-                                   "to a PNG (paper Figs. 4 and 6)");
-  p->add_option("input", plot.input,
-                "a run folder (one column per chain) or a figure file (render/fig4.yaml)")
+  CLI::App* p = app.add_subcommand(
+      "plot",
+      "Plot joint positions and commanded velocities (or errors, acceleration / limit) of "
+      "finished runs to a PNG (paper Figs. 4 and 6), or compare a metric across a batch");
+  p->add_option("input", plot.inputs,
+                "run folders of one batch (one column per run chain), a figure file "
+                "(render/fig4.yaml), or with --compare a batch folder")
       ->required();
   p->add_option("--runs", plot.runs_dir, "folder of `lc3sim run -o` whose runs a figure file names")
       ->capture_default_str();
   p->add_option("-o,--output", plot.output, "the PNG to write")->required();
+  p->add_option("--rows", plot.rows,
+                "rows, comma-separated, 1-4 of q, dq, dq_cmd, ddq_cmd_ratio (commanded "
+                "acceleration / limit), pos_err, ori_err (default: q,dq_cmd)");
+  p->add_flag("--overlay", plot.overlay, "every run chain in one panel per row, one colour each");
+  p->add_option("--compare", plot.compare,
+                "a metric (e.g. path.max_deviation_m): box plot of it per controller variant "
+                "across the batch's sweep");
 }
 
 int RunRender(const RenderOptions& options) {
@@ -109,15 +120,71 @@ void WriteBenchChart(const std::string& png, const bench::BenchResult& result) {
   std::printf("wrote %s\n", png.c_str());
 }
 
+// The comparison figure of one batch folder.
+int RunCompare(const PlotOptions& options) {
+  if (options.inputs.size() != 1 || !batch::IsBatchFolder(options.inputs[0])) {
+    throw InputError("command line", 0, "--compare",
+                     "expects one batch folder (of `lc3sim run -o`) as input");
+  }
+  const std::vector<metrics::RunMetrics> runs = batch::ReadBatchMetrics(options.inputs[0]);
+  const render::Image image = figures::RenderComparison(runs, options.compare);
+  render::WritePng(options.output, image);
+  std::printf("wrote %s (%d × %d px)\n", options.output.c_str(), image.width, image.height);
+  return kExitOk;
+}
+
+// The joint plot of run folders: one column per chain of each (or one panel per row).
+figures::FigureSpec PlotFigureForRuns(const std::vector<std::string>& run_dirs) {
+  figures::FigureSpec figure = figures::PlotFigureForRun(run_dirs[0]);
+  for (size_t i = 1; i < run_dirs.size(); ++i) {
+    const figures::FigureSpec more = figures::PlotFigureForRun(run_dirs[i]);
+    if (fs::weakly_canonical(more.batch) != fs::weakly_canonical(figure.batch))
+      throw InputError(run_dirs[i], 0, "",
+                       "the run folders of one plot must be in one batch folder");
+    figure.plot.columns.insert(figure.plot.columns.end(), more.plot.columns.begin(),
+                               more.plot.columns.end());
+  }
+  if (run_dirs.size() > 1) figure.title = "";
+  return figure;
+}
+
+// --rows and --overlay applied to a figure.
+void ApplyPlotOptions(const PlotOptions& options, figures::FigureSpec& figure) {
+  figures::JointPlotOptions& plot = figure.plot.options;
+  plot.overlay = plot.overlay || options.overlay;
+  if (!options.rows.empty()) {
+    plot.rows.clear();
+    for (const std::string& name : SplitList(options.rows)) {
+      const std::optional<figures::JointQuantity> row = figures::ParseJointQuantity(name);
+      if (!row)
+        throw InputError(
+            "command line", 0, "--rows",
+            "expected q, dq, dq_cmd, ddq_cmd_ratio, pos_err or ori_err, got '" + name + "'");
+      plot.rows.push_back(*row);
+    }
+    if (plot.rows.empty() || plot.rows.size() > 4)
+      throw InputError("command line", 0, "--rows",
+                       "expected 1-4 rows, got '" + options.rows + "'");
+  }
+  if (options.rows.empty() && !options.overlay) return;  // the figure's own layout
+  const int columns = plot.overlay ? 1 : static_cast<int>(figure.plot.columns.size());
+  plot.width = std::max(1280, std::min(4000, 800 * columns));
+  plot.height = 320 + 300 * static_cast<int>(plot.rows.size());
+}
+
 int RunPlot(const PlotOptions& options) {
   batch::RequireWritableFile(options.output, "-o");  // before any work
+  if (!options.compare.empty()) return RunCompare(options);
   figures::FigureSpec figure;
-  if (IsRunDir(options.input)) {
-    figure = figures::PlotFigureForRun(options.input);
+  if (IsRunDir(options.inputs[0])) {
+    figure = PlotFigureForRuns(options.inputs);
   } else {
-    figure = figures::LoadFigure(options.input);
+    if (options.inputs.size() > 1)
+      throw InputError(options.inputs[1], 0, "", "a figure file is plotted alone");
+    figure = figures::LoadFigure(options.inputs[0]);
     RequireKind(figure, figures::FigureSpec::Kind::kPlot);
   }
+  ApplyPlotOptions(options, figure);
   const figures::RenderedFigure rendered = figures::RenderFigure(figure, options.runs_dir);
   render::WritePng(options.output, rendered.image);
   std::printf("wrote %s (%d × %d px)\n", options.output.c_str(), rendered.image.width,

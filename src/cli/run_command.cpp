@@ -5,7 +5,9 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
 #include "cli/commands.h"
@@ -18,16 +20,6 @@
 
 namespace lc3sim::cli {
 namespace {
-
-std::vector<std::string> SplitList(const std::string& text) {
-  std::vector<std::string> items;
-  std::stringstream stream(text);
-  std::string item;
-  while (std::getline(stream, item, ',')) {
-    if (!item.empty()) items.push_back(item);
-  }
-  return items;
-}
 
 // Parses "I/N" with 0 ≤ I < N.
 std::pair<int, int> ParseShard(const std::string& text) {
@@ -69,20 +61,58 @@ void InstallStopHandlers() {
   sigaction(SIGTERM, &action, nullptr);
 }
 
-ProgressBar::ProgressBar(size_t total) : total_(total), enabled_(isatty(STDERR_FILENO) == 1) {}
+std::string FormatDuration(double seconds) {
+  const long s = std::lround(std::max(0.0, seconds));
+  char text[32];
+  if (s < 60)
+    std::snprintf(text, sizeof text, "%ld s", s);
+  else if (s < 3600)
+    std::snprintf(text, sizeof text, "%ld min %02ld s", s / 60, s % 60);
+  else
+    std::snprintf(text, sizeof text, "%ld h %02ld min", s / 3600, (s % 3600) / 60);
+  return text;
+}
+
+ProgressBar::ProgressBar(size_t total)
+    : total_(total),
+      terminal_(isatty(STDERR_FILENO) == 1),
+      interval_s_(10.0),
+      started_(std::chrono::steady_clock::now()) {
+  if (const char* interval = std::getenv("LC3SIM_PROGRESS_INTERVAL")) {
+    char* end = nullptr;
+    const double value = std::strtod(interval, &end);
+    if (end != interval && *end == '\0' && value >= 0.0) interval_s_ = value;
+  }
+}
 
 void ProgressBar::Update(size_t done, size_t failed) {
-  if (!enabled_) return;
-  const int width = 30;
-  const int filled = total_ == 0 ? width : static_cast<int>(width * done / total_);
-  std::fprintf(stderr, "\r[%.*s%*s] %zu/%zu runs%s", filled,
-               "==============================", width - filled, "", done, total_,
-               failed ? (", " + std::to_string(failed) + " failed").c_str() : "");
+  done_ = done;
+  failed_ = failed;
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+  // the runs are alike on average: the time left scales with the runs left
+  const std::string eta =
+      done > 0 && done < total_
+          ? ", ETA " + FormatDuration(elapsed / done * static_cast<double>(total_ - done))
+          : "";
+  const std::string failures = failed ? ", " + std::to_string(failed) + " failed" : "";
+  if (terminal_) {
+    const int width = 30;
+    const int filled = total_ == 0 ? width : static_cast<int>(width * done / total_);
+    std::fprintf(stderr, "\r[%.*s%*s] %zu/%zu runs%s, %s elapsed%s   ", filled,
+                 "==============================", width - filled, "", done, total_,
+                 failures.c_str(), FormatDuration(elapsed).c_str(), eta.c_str());
+  } else {
+    if (done < total_ && elapsed - last_line_s_ < interval_s_) return;
+    last_line_s_ = elapsed;
+    std::fprintf(stderr, "lc3sim: %zu/%zu runs done%s, %s elapsed%s\n", done, total_,
+                 failures.c_str(), FormatDuration(elapsed).c_str(), eta.c_str());
+  }
   std::fflush(stderr);
 }
 
 void ProgressBar::Finish() {
-  if (enabled_) std::fprintf(stderr, "\n");
+  if (terminal_) std::fprintf(stderr, "\n");
 }
 
 void AddRunCommands(CLI::App& app, RunOptions& run, CheckOptions& check, MergeOptions& merge,

@@ -20,6 +20,12 @@ const char* AxisLabel(JointQuantity quantity) {
       return "q\u0307_{a} [rad/s]";
     case JointQuantity::kCommandedVelocity:
       return "q\u0307_{u} [rad/s]";
+    case JointQuantity::kCommandedAccelerationRatio:
+      return "q\u0308_{u} / q\u0308_{max} [-]";
+    case JointQuantity::kPositionError:
+      return "\u2016p_{R} \u2212 p_{E}\u2016 [mm]";
+    case JointQuantity::kOrientationError:
+      return "orientation error [rad]";
   }
   return "";
 }
@@ -32,6 +38,12 @@ const char* Symbol(JointQuantity quantity) {
       return "joint velocities q\u0307_{a}";
     case JointQuantity::kCommandedVelocity:
       return "commanded velocities q\u0307_{u}";
+    case JointQuantity::kCommandedAccelerationRatio:
+      return "commanded acceleration / limit";
+    case JointQuantity::kPositionError:
+      return "position error";
+    case JointQuantity::kOrientationError:
+      return "orientation error";
   }
   return "";
 }
@@ -45,7 +57,7 @@ render::Colour Lighter(render::Colour c, double amount) {
 
 struct Limit {
   double value;
-  int joint;  // -1: shared by several joints
+  std::vector<int> joints;  // whose limit it is
 };
 
 // The limits of a chain for a quantity, equal values merged.
@@ -55,15 +67,20 @@ std::vector<Limit> LimitsOf(const metrics::ChainMetrics& chain, JointQuantity qu
     if (!std::isfinite(value)) return;
     for (Limit& limit : limits) {
       if (std::abs(limit.value - value) <= 1e-9 * std::max(1.0, std::abs(value))) {
-        if (limit.joint != joint) limit.joint = -1;
+        limit.joints.push_back(joint);
         return;
       }
     }
-    limits.push_back({value, joint});
+    limits.push_back({value, {joint}});
   };
   for (size_t i = 0; i < chain.joints.size(); ++i) {
     const int joint = static_cast<int>(i);
-    if (quantity == JointQuantity::kPosition) {
+    if (quantity == JointQuantity::kPositionError || quantity == JointQuantity::kOrientationError) {
+      continue;  // no limit
+    } else if (quantity == JointQuantity::kCommandedAccelerationRatio) {
+      add(-1.0, joint);
+      add(1.0, joint);
+    } else if (quantity == JointQuantity::kPosition) {
       add(chain.q_min.at(i), joint);
       add(chain.q_max.at(i), joint);
     } else {
@@ -88,13 +105,21 @@ const char* ToString(JointQuantity quantity) {
       return "dq";
     case JointQuantity::kCommandedVelocity:
       return "dq_cmd";
+    case JointQuantity::kCommandedAccelerationRatio:
+      return "ddq_cmd_ratio";
+    case JointQuantity::kPositionError:
+      return "pos_err";
+    case JointQuantity::kOrientationError:
+      return "ori_err";
   }
   return "";
 }
 
 std::optional<JointQuantity> ParseJointQuantity(const std::string& field) {
   for (JointQuantity q :
-       {JointQuantity::kPosition, JointQuantity::kVelocity, JointQuantity::kCommandedVelocity}) {
+       {JointQuantity::kPosition, JointQuantity::kVelocity, JointQuantity::kCommandedVelocity,
+        JointQuantity::kCommandedAccelerationRatio, JointQuantity::kPositionError,
+        JointQuantity::kOrientationError}) {
     if (field == ToString(q)) return q;
   }
   return std::nullopt;
@@ -128,21 +153,53 @@ std::vector<Window> TimeWindows(const std::vector<JointPlotColumn>& columns,
   return windows;
 }
 
-const std::vector<double>& JointColumn(const RunData& run, const RunChain& chain,
-                                       JointQuantity quantity, const std::string& joint) {
-  return run.trace.Column(chain.spec->name + "." + ToString(quantity) + "." + joint);
+// The lines of one panel before windowing: per joint, or one for the chain's errors.
+struct RowData {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> ys;  // each the trace's length
+};
+
+RowData ValuesOf(const RunData& run, const RunChain& chain, JointQuantity quantity) {
+  const std::string prefix = chain.spec->name + ".";
+  RowData row;
+  if (quantity == JointQuantity::kPositionError || quantity == JointQuantity::kOrientationError) {
+    const bool position = quantity == JointQuantity::kPositionError;
+    row.names.push_back(position ? "position error" : "orientation error");
+    row.ys.push_back(run.trace.Column(prefix + (position ? "pos_err" : "ori_err")));
+    if (position) {
+      for (double& y : row.ys.back()) y *= 1e3;  // [mm]
+    }
+    return row;
+  }
+  const metrics::ChainMetrics& m = chain.metrics;
+  for (size_t j = 0; j < m.joints.size(); ++j) {
+    const std::string& joint = m.joints[j];
+    row.names.push_back(joint);
+    if (quantity != JointQuantity::kCommandedAccelerationRatio) {
+      row.ys.push_back(run.trace.Column(prefix + ToString(quantity) + "." + joint));
+      continue;
+    }
+    // Eq. (5)'s commanded acceleration against the measured velocity, as the metrics
+    // count it (README, "Metrics": commanded)
+    const std::vector<double>& dq_cmd = run.trace.Column(prefix + "dq_cmd." + joint);
+    const std::vector<double>& dq = run.trace.Column(prefix + "dq." + joint);
+    const double scale = 1.0 / (m.dt * m.ddq_max.at(j));
+    std::vector<double> ratio(dq.size());
+    for (size_t k = 0; k < dq.size(); ++k) ratio[k] = (dq_cmd[k] - dq[k]) * scale;
+    row.ys.push_back(std::move(ratio));
+  }
+  return row;
 }
 
 // One y range per row: the data of every column, widened to the limits from the nearest
 // outwards while the axis stays within 2.2× the data's span (so limits far away do not
 // squash the data), plus a 6 % margin.
-std::array<double, 2> RowRange(const std::vector<JointPlotColumn>& columns,
+std::array<double, 2> RowRange(const std::vector<RowData>& data,
                                const std::vector<const RunChain*>& chains,
                                const std::vector<Window>& windows, JointQuantity quantity) {
   double low = kInf, high = -kInf;
-  for (size_t c = 0; c < columns.size(); ++c) {
-    for (const std::string& joint : chains[c]->metrics.joints) {
-      const std::vector<double>& y = JointColumn(*columns[c].run, *chains[c], quantity, joint);
+  for (size_t c = 0; c < data.size(); ++c) {
+    for (const std::vector<double>& y : data[c].ys) {
       for (size_t k = windows[c].first; k < windows[c].second; ++k) {
         if (!std::isfinite(y[k])) continue;
         low = std::min(low, y[k]);
@@ -151,6 +208,8 @@ std::array<double, 2> RowRange(const std::vector<JointPlotColumn>& columns,
     }
   }
   if (!(high >= low)) low = -1.0, high = 1.0;
+  if (quantity == JointQuantity::kPositionError || quantity == JointQuantity::kOrientationError)
+    low = 0.0;  // errors are norms: from zero
   const double data_span = std::max(high - low, 1e-3);
   std::vector<double> outside;
   for (const RunChain* chain : chains) {
@@ -172,8 +231,12 @@ std::array<double, 2> RowRange(const std::vector<JointPlotColumn>& columns,
   return {axis_low - margin, axis_high + margin};
 }
 
-// The dashed limit lines within the panel's range; the title says when some are not.
-void AddLimitLines(const RunChain& chain, JointQuantity quantity, render::LinePlot& plot) {
+const render::Colour kGrey{0.45, 0.45, 0.45, 1.0};
+
+// The dashed limit lines within the panel's range, each in its joint's colour (alternating
+// when joints share it; grey in an overlay); the title says when some are off-scale.
+void AddLimitLines(const RunChain& chain, JointQuantity quantity, bool overlay,
+                   render::LinePlot& plot) {
   int shown = 0, off_scale = 0;
   for (const Limit& limit : LimitsOf(chain.metrics, quantity)) {
     if (limit.value < (*plot.y_range)[0] || limit.value > (*plot.y_range)[1]) {
@@ -183,39 +246,47 @@ void AddLimitLines(const RunChain& chain, JointQuantity quantity, render::LinePl
     ++shown;
     render::HorizontalLine line;
     line.y = limit.value;
-    line.colour = limit.joint < 0 ? render::Colour{0.45, 0.45, 0.45, 1.0}
-                                  : Lighter(render::PaletteColour(limit.joint), 0.25);
+    line.colour = overlay ? kGrey : Lighter(render::PaletteColour(limit.joints.front()), 0.25);
+    if (!overlay && limit.joints.size() > 1) {
+      for (int joint : limit.joints)
+        line.dash_colours.push_back(Lighter(render::PaletteColour(joint), 0.25));
+    }
     plot.limits.push_back(line);
   }
   if (off_scale > 0) plot.title += shown > 0 ? " (some limits off-scale)" : " (limits off-scale)";
+  if (shown + off_scale == 0) return;
   // a legend entry for the dashed limit lines
   render::PlotSeries limits;
-  limits.name = "limits";
-  limits.colour = render::Colour{0.45, 0.45, 0.45, 1.0};
+  limits.name = overlay ? "limits" : "limits (joint colours)";
+  limits.colour = kGrey;
   limits.dashed = true;
   limits.width_px = 1.5;
   plot.series.push_back(limits);
 }
 
-// One panel: every joint of one column's chain over its window, one line each.
-render::LinePlot JointPanel(const RunData& run, const RunChain& chain, Window window,
-                            JointQuantity quantity, const JointPlotOptions& options) {
+// The lines of one column's row over its window: joint j in palette colour j, or (in an
+// overlay) every line in the column's colour, named once by the column's label.
+void AddSeries(const RunData& run, const RowData& row, Window window,
+               std::optional<int> overlay_colour, const std::string& overlay_name,
+               render::LinePlot& plot) {
+  const std::vector<double>& t = run.trace.times();
+  const auto [first, last] = window;
+  for (size_t j = 0; j < row.ys.size(); ++j) {
+    render::PlotSeries series;
+    series.name = overlay_colour ? (j == 0 ? overlay_name : "") : row.names[j];
+    series.colour = render::PaletteColour(overlay_colour ? *overlay_colour : static_cast<int>(j));
+    if (row.ys.size() == 1 && !overlay_colour) series.colour = render::Colour{0.1, 0.1, 0.1, 1.0};
+    series.xs.assign(t.begin() + first, t.begin() + last);
+    series.ys.assign(row.ys[j].begin() + first, row.ys[j].begin() + last);
+    plot.series.push_back(std::move(series));
+  }
+}
+
+render::LinePlot EmptyPanel(JointQuantity quantity, const JointPlotOptions& options) {
   render::LinePlot plot;
   plot.x_label = "t [s]";
   plot.y_label = AxisLabel(quantity);
   if (options.time_range) plot.x_range = *options.time_range;
-  const std::vector<double>& t = run.trace.times();
-  const auto [first, last] = window;
-  for (size_t j = 0; j < chain.metrics.joints.size(); ++j) {
-    const std::string& joint = chain.metrics.joints[j];
-    const std::vector<double>& y = JointColumn(run, chain, quantity, joint);
-    render::PlotSeries series;
-    series.name = joint;
-    series.colour = render::PaletteColour(static_cast<int>(j));
-    series.xs.assign(t.begin() + first, t.begin() + last);
-    series.ys.assign(y.begin() + first, y.begin() + last);
-    plot.series.push_back(std::move(series));
-  }
   return plot;
 }
 
@@ -228,6 +299,22 @@ std::string ColumnLabel(const JointPlotColumn& column, const RunChain& chain,
   return same_chain_names ? label : chain.spec->name + ", " + label;
 }
 
+// The columns' labels; in an overlay, runs of the same controller are told apart by run id.
+std::vector<std::string> ColumnLabels(const std::vector<JointPlotColumn>& columns,
+                                      const std::vector<const RunChain*>& chains) {
+  bool same_chain_names = true;
+  for (const JointPlotColumn& column : columns)
+    same_chain_names = same_chain_names && column.chain == columns[0].chain;
+  std::vector<std::string> labels;
+  for (size_t c = 0; c < columns.size(); ++c)
+    labels.push_back(ColumnLabel(columns[c], *chains[c], same_chain_names));
+  for (size_t c = 0; c < columns.size(); ++c) {
+    if (std::count(labels.begin(), labels.end(), labels[c]) > 1 && columns[c].label.empty())
+      labels[c] = columns[c].run->id + " (" + labels[c] + ")";
+  }
+  return labels;
+}
+
 }  // namespace
 
 render::Image RenderJointPlot(const std::vector<JointPlotColumn>& columns,
@@ -237,32 +324,38 @@ render::Image RenderJointPlot(const std::vector<JointPlotColumn>& columns,
   std::vector<const RunChain*> chains;
   for (const JointPlotColumn& column : columns) chains.push_back(&column.run->chain(column.chain));
   const std::vector<Window> windows = TimeWindows(columns, options);
+  const std::vector<std::string> labels = ColumnLabels(columns, chains);
 
   // one legend for all panels when every column plots the same joints
   bool same_joints = true;
   for (const RunChain* chain : chains)
     same_joints = same_joints && chain->metrics.joints == chains[0]->metrics.joints;
-  bool same_chain_names = true;
-  for (const JointPlotColumn& column : columns)
-    same_chain_names = same_chain_names && column.chain == columns[0].chain;
+  const size_t panel_columns = options.overlay ? 1 : columns.size();
 
   std::vector<render::LinePlot> panels;
   for (size_t r = 0; r < options.rows.size(); ++r) {
     const JointQuantity quantity = options.rows[r];
-    const std::array<double, 2> y_range = RowRange(columns, chains, windows, quantity);
+    std::vector<RowData> data;
+    for (size_t c = 0; c < columns.size(); ++c)
+      data.push_back(ValuesOf(*columns[c].run, *chains[c], quantity));
+    const std::array<double, 2> y_range = RowRange(data, chains, windows, quantity);
     for (size_t c = 0; c < columns.size(); ++c) {
-      render::LinePlot plot =
-          JointPanel(*columns[c].run, *chains[c], windows[c], quantity, options);
-      plot.title = Letter(r * columns.size() + c) + " " +
-                   ColumnLabel(columns[c], *chains[c], same_chain_names) + ": " + Symbol(quantity);
-      plot.y_range = y_range;
-      AddLimitLines(*chains[c], quantity, plot);
-      panels.push_back(std::move(plot));
+      if (!options.overlay || c == 0) {
+        panels.push_back(EmptyPanel(quantity, options));
+        panels.back().title = Letter(r * panel_columns + c) + " " +
+                              (options.overlay ? "" : labels[c] + ": ") + Symbol(quantity);
+        panels.back().y_range = y_range;
+      }
+      const std::optional<int> colour =
+          options.overlay ? std::optional<int>(static_cast<int>(c)) : std::nullopt;
+      AddSeries(*columns[c].run, data[c], windows[c], colour, labels[c], panels.back());
+      if (!options.overlay) AddLimitLines(*chains[c], quantity, false, panels.back());
     }
+    if (options.overlay) AddLimitLines(*chains[0], quantity, true, panels.back());
   }
   return render::RenderPlotGrid(static_cast<int>(options.rows.size()),
-                                static_cast<int>(columns.size()), panels, options.width,
-                                options.height, options.title, same_joints);
+                                static_cast<int>(panel_columns), panels, options.width,
+                                options.height, options.title, same_joints || options.overlay);
 }
 
 }  // namespace lc3sim::figures

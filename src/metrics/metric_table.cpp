@@ -116,6 +116,33 @@ const MetricDefinition kTable[] = {
      [](M& m) -> MetricSlot { return &m.controller_time_us.p99; }},
     {"controller_time_us.max", "µs", kNotGated, nullptr, kNotInSummaryMd, nullptr,
      [](M& m) -> MetricSlot { return &m.controller_time_us.max; }},
+
+    // Analysis (README, "Analysing a batch"): per-joint limit usage (one value per joint, so
+    // not gated, like final_q) and tracking.
+    {"joint_peak_ratio.commanded.velocity", "-", kNotGated, nullptr, kNotInSummaryMd, nullptr,
+     [](M& m) -> MetricSlot { return &m.joint_peak_ratio.commanded_velocity; }},
+    {"joint_peak_ratio.commanded.acceleration", "-", kNotGated, nullptr, kNotInSummaryMd, nullptr,
+     [](M& m) -> MetricSlot { return &m.joint_peak_ratio.commanded_acceleration; }},
+    {"joint_peak_ratio.actual.velocity", "-", kNotGated, nullptr, kNotInSummaryMd, nullptr,
+     [](M& m) -> MetricSlot { return &m.joint_peak_ratio.actual_velocity; }},
+    {"joint_peak_ratio.actual.acceleration", "-", kNotGated, nullptr, kNotInSummaryMd, nullptr,
+     [](M& m) -> MetricSlot { return &m.joint_peak_ratio.actual_acceleration; }},
+    {"joint_peak_ratio.true.velocity", "-", kNotGated, nullptr, kNotInSummaryMd, nullptr,
+     [](M& m) -> MetricSlot { return &m.joint_peak_ratio.true_velocity; }},
+    {"joint_peak_ratio.true.acceleration", "-", kNotGated, nullptr, kNotInSummaryMd, nullptr,
+     [](M& m) -> MetricSlot { return &m.joint_peak_ratio.true_acceleration; }},
+    {"joint_peak_ratio.command_change.acceleration", "-", kNotGated, nullptr, kNotInSummaryMd,
+     nullptr, [](M& m) -> MetricSlot { return &m.joint_peak_ratio.command_change_acceleration; }},
+    {"tracking.position_rms_m", "m", kGated, "tracking_position_rms_m", kNotInSummaryMd, nullptr,
+     [](M& m) -> MetricSlot { return &m.tracking.position_rms_m; }},
+    {"tracking.position_max_m", "m", kGated, "tracking_position_max_m", kNotInSummaryMd, nullptr,
+     [](M& m) -> MetricSlot { return &m.tracking.position_max_m; }},
+    {"tracking.orientation_rms_rad", "rad", kGated, "tracking_orientation_rms_rad", kNotInSummaryMd,
+     nullptr, [](M& m) -> MetricSlot { return &m.tracking.orientation_rms_rad; }},
+    {"tracking.orientation_max_rad", "rad", kGated, "tracking_orientation_max_rad", kNotInSummaryMd,
+     nullptr, [](M& m) -> MetricSlot { return &m.tracking.orientation_max_rad; }},
+    {"tracking.mean_lag_s", "s", kGated, "tracking_mean_lag_s", kNotInSummaryMd, nullptr,
+     [](M& m) -> MetricSlot { return &m.tracking.mean_lag_s; }},
 };
 
 }  // namespace

@@ -33,26 +33,35 @@ std::vector<double> ToVector(const Eigen::VectorXd& v) {
   return std::vector<double>(v.data(), v.data() + v.size());
 }
 
-// Accumulates one LimitUsage: Add() every joint's value of a step, then EndStep().
+// Accumulates one LimitUsage and its per-joint peak ratios (velocity, acceleration; either
+// may be null): Add() every joint's value of a step, then EndStep().
 class UsageCounter {
  public:
   enum Quantity { kPosition, kVelocity, kAcceleration };
 
-  explicit UsageCounter(LimitUsage& usage) : usage_(usage) {}
+  UsageCounter(LimitUsage& usage, int joints, std::vector<double>* joint_velocity,
+               std::vector<double>* joint_acceleration)
+      : usage_(usage), joint_velocity_(joint_velocity), joint_acceleration_(joint_acceleration) {
+    for (std::vector<double>* peaks : {joint_velocity, joint_acceleration}) {
+      if (peaks != nullptr) peaks->assign(joints, 0.0);
+    }
+  }
 
-  void Add(Quantity quantity, double value, double lo, double hi) {
+  void Add(Quantity quantity, int joint, double value, double lo, double hi) {
     const double beyond = Beyond(value, lo, hi);
     beyond_this_step_[quantity] |= beyond > 0.0;
     double& largest = quantity == kPosition   ? usage_.max_violation.position
                       : quantity == kVelocity ? usage_.max_violation.velocity
                                               : usage_.max_violation.acceleration;
     largest = std::max(largest, beyond);
-    if (quantity == kVelocity)
-      usage_.peak_ratio.velocity = std::max(usage_.peak_ratio.velocity, Ratio(value, lo, hi));
-    if (quantity == kAcceleration) {
-      usage_.peak_ratio.acceleration =
-          std::max(usage_.peak_ratio.acceleration, Ratio(value, lo, hi));
-    }
+    if (quantity == kPosition) return;
+    const double ratio = Ratio(value, lo, hi);
+    double& peak =
+        quantity == kVelocity ? usage_.peak_ratio.velocity : usage_.peak_ratio.acceleration;
+    peak = std::max(peak, ratio);
+    std::vector<double>* joint_peaks =
+        quantity == kVelocity ? joint_velocity_ : joint_acceleration_;
+    if (joint_peaks != nullptr) (*joint_peaks)[joint] = std::max((*joint_peaks)[joint], ratio);
   }
 
   void EndStep() {
@@ -64,6 +73,8 @@ class UsageCounter {
 
  private:
   LimitUsage& usage_;
+  std::vector<double>* joint_velocity_;
+  std::vector<double>* joint_acceleration_;
   bool beyond_this_step_[3] = {false, false, false};
 };
 
@@ -71,10 +82,14 @@ class UsageCounter {
 void ComputeLimitUsage(const runner::RunRecord& record, const runner::ChainRecord& c,
                        ChainMetrics& m) {
   using Q = UsageCounter::Quantity;
-  UsageCounter commanded(m.commanded), actual(m.actual), simulated(m.true_state),
-      command_change(m.command_change);
-  const size_t steps = c.position_error.size();
   const int n = c.dof;
+  JointPeakRatios& joints = m.joint_peak_ratio;
+  UsageCounter commanded(m.commanded, n, &joints.commanded_velocity,
+                         &joints.commanded_acceleration),
+      actual(m.actual, n, &joints.actual_velocity, &joints.actual_acceleration),
+      simulated(m.true_state, n, &joints.true_velocity, &joints.true_acceleration),
+      command_change(m.command_change, n, nullptr, &joints.command_change_acceleration);
+  const size_t steps = c.position_error.size();
   const double dt = record.dt;
   const auto& L = c.limits;
   for (size_t k = 0; k < steps; ++k) {
@@ -82,24 +97,24 @@ void ComputeLimitUsage(const runner::RunRecord& record, const runner::ChainRecor
       const size_t at = k * n + i;
       const double q = c.q[at], dq = c.dq[at], dq_cmd = c.dq_cmd[at];
       // commanded: where the command takes the joint, and Eq. (5)'s acceleration
-      commanded.Add(Q::kPosition, q + dq_cmd * dt, L.q_min[i], L.q_max[i]);
-      commanded.Add(Q::kVelocity, dq_cmd, L.dq_min[i], L.dq_max[i]);
-      commanded.Add(Q::kAcceleration, (dq_cmd - dq) / dt, L.ddq_min[i], L.ddq_max[i]);
+      commanded.Add(Q::kPosition, i, q + dq_cmd * dt, L.q_min[i], L.q_max[i]);
+      commanded.Add(Q::kVelocity, i, dq_cmd, L.dq_min[i], L.dq_max[i]);
+      commanded.Add(Q::kAcceleration, i, (dq_cmd - dq) / dt, L.ddq_min[i], L.ddq_max[i]);
       // actual: the measured state; true: the simulated one; accelerations by finite
       // difference of their velocities
-      actual.Add(Q::kPosition, q, L.q_min[i], L.q_max[i]);
-      actual.Add(Q::kVelocity, dq, L.dq_min[i], L.dq_max[i]);
-      simulated.Add(Q::kPosition, c.true_q[at], L.q_min[i], L.q_max[i]);
-      simulated.Add(Q::kVelocity, c.true_dq[at], L.dq_min[i], L.dq_max[i]);
+      actual.Add(Q::kPosition, i, q, L.q_min[i], L.q_max[i]);
+      actual.Add(Q::kVelocity, i, dq, L.dq_min[i], L.dq_max[i]);
+      simulated.Add(Q::kPosition, i, c.true_q[at], L.q_min[i], L.q_max[i]);
+      simulated.Add(Q::kVelocity, i, c.true_dq[at], L.dq_min[i], L.dq_max[i]);
       if (k > 0) {
-        actual.Add(Q::kAcceleration, (dq - c.dq[at - n]) / dt, L.ddq_min[i], L.ddq_max[i]);
-        simulated.Add(Q::kAcceleration, (c.true_dq[at] - c.true_dq[at - n]) / dt, L.ddq_min[i],
+        actual.Add(Q::kAcceleration, i, (dq - c.dq[at - n]) / dt, L.ddq_min[i], L.ddq_max[i]);
+        simulated.Add(Q::kAcceleration, i, (c.true_dq[at] - c.true_dq[at - n]) / dt, L.ddq_min[i],
                       L.ddq_max[i]);
       }
       // command_change: against the previous command; before the first, the joint's
       // simulated start velocity, where the actuator is
       const double previous = k > 0 ? c.dq_cmd[at - n] : c.true_dq[i];
-      command_change.Add(Q::kAcceleration, (dq_cmd - previous) / dt, L.ddq_min[i], L.ddq_max[i]);
+      command_change.Add(Q::kAcceleration, i, (dq_cmd - previous) / dt, L.ddq_min[i], L.ddq_max[i]);
     }
     for (UsageCounter* counter : {&commanded, &actual, &simulated, &command_change})
       counter->EndStep();
@@ -149,6 +164,85 @@ void ComputePath(const runner::ChainRecord& c, ChainMetrics& m) {
                                 : DistanceToSegment(c.ee_position[k], c.segment_start[c.segment[k]],
                                                     c.segment_end[c.segment[k]]);
     m.path.max_deviation_m = std::max(m.path.max_deviation_m, deviation);
+  }
+}
+
+// RMS and max of the errors over the tracked steps (`tracked[k]`), finite samples only.
+void TrackingErrors(const runner::ChainRecord& c, const std::vector<bool>& tracked,
+                    TrackingMetrics& t) {
+  double position2 = 0.0, orientation2 = 0.0, position_max = 0.0, orientation_max = 0.0;
+  long count = 0;
+  for (size_t k = 0; k < tracked.size(); ++k) {
+    const double e = c.position_error[k], o = c.orientation_error[k];
+    if (!tracked[k] || !std::isfinite(e) || !std::isfinite(o)) continue;
+    position2 += e * e;
+    orientation2 += o * o;
+    position_max = std::max(position_max, e);
+    orientation_max = std::max(orientation_max, o);
+    ++count;
+  }
+  if (count == 0) return;
+  t.position_rms_m = std::sqrt(position2 / count);
+  t.orientation_rms_rad = std::sqrt(orientation2 / count);
+  t.position_max_m = position_max;
+  t.orientation_max_rad = orientation_max;
+}
+
+// A circle: tracked from the end of its ramp; the lag is how far the tip trails the
+// reference along its velocity (central differences of the reference positions), in time.
+void TrackCircle(const runner::RunRecord& record, const runner::ChainRecord& c,
+                 TrackingMetrics& t) {
+  const size_t steps = c.position_error.size();
+  std::vector<bool> tracked(steps, false);
+  double lag = 0.0;
+  long count = 0;
+  for (size_t k = 0; k < steps; ++k) {
+    tracked[k] = record.t[k] >= c.tracking_start_s - 1e-12;
+    if (!tracked[k] || k == 0 || k + 1 == steps) continue;  // the lag needs both neighbours
+    const Eigen::Vector3d v =
+        (c.reference_position[k + 1] - c.reference_position[k - 1]) / (2.0 * record.dt);
+    if (!(v.squaredNorm() > 0.0)) continue;
+    const double lag_k = (c.reference_position[k] - c.ee_position[k]).dot(v) / v.squaredNorm();
+    if (std::isfinite(lag_k)) {
+      lag += lag_k;
+      ++count;
+    }
+  }
+  TrackingErrors(c, tracked, t);
+  if (count > 0) t.mean_lag_s = lag / count;
+}
+
+// A target sequence: each target tracked from when the tip first comes within the position
+// tolerance of it; the lag is the mean time that took, over the targets reached.
+void TrackTargets(const runner::RunRecord& record, const runner::ChainRecord& c,
+                  TrackingMetrics& t) {
+  const size_t steps = c.position_error.size();
+  std::vector<bool> tracked(steps, false);
+  double lag = 0.0;
+  long reached = 0;
+  for (size_t k = 0; k < steps;) {
+    const size_t switched = k;
+    bool on_target = false;
+    for (; k < steps && c.segment[k] == c.segment[switched]; ++k) {
+      if (!on_target && c.position_error[k] <= c.position_tolerance) {
+        on_target = true;
+        lag += record.t[k] - record.t[switched];
+        ++reached;
+      }
+      tracked[k] = on_target;
+    }
+  }
+  TrackingErrors(c, tracked, t);
+  if (reached > 0) t.mean_lag_s = lag / reached;
+}
+
+// Tracking metrics for a circle or a sequence of two or more targets; none for one target.
+void ComputeTracking(const runner::RunRecord& record, const runner::ChainRecord& c,
+                     ChainMetrics& m) {
+  if (c.moving_reference) {
+    if (c.reference_position.size() == c.position_error.size()) TrackCircle(record, c, m.tracking);
+  } else if (c.segment_end.size() >= 2) {
+    TrackTargets(record, c, m.tracking);
   }
 }
 
@@ -226,6 +320,7 @@ ChainMetrics ComputeMetrics(const runner::RunRecord& record, const runner::Chain
   ComputeConvergence(record, c, m);
   ComputePath(c, m);
   m.jerk_rms = JerkRms(c, record.dt);
+  ComputeTracking(record, c, m);
   m.joint_centring = {JointCentringAt(c, 0), JointCentringAt(c, steps - 1)};
   m.final_q.assign(c.true_q.end() - c.dof, c.true_q.end());
   m.controller_time_us = Timing(c.controller_time_us);
@@ -244,6 +339,7 @@ RunMetrics ComputeRunMetrics(const scenario::RunSpec& run, const runner::RunReco
   m.failed = record.failed;
   m.failure = record.failed ? record.failure : "";
   m.sweep.assign(run.sweep_values.begin(), run.sweep_values.end());
+  m.grid_paths = run.grid_paths;
   for (const runner::ChainRecord& c : record.chains) m.chains.push_back(ComputeMetrics(record, c));
   m.wall_time_s = record.wall_time_s;
   return m;

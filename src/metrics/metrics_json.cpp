@@ -125,6 +125,7 @@ std::string MetricsJson(const RunMetrics& run) {
   Document sweep = Document::object();
   for (const auto& [field, value] : run.sweep) sweep[field] = value;
   j["sweep"] = sweep;
+  j["sweep_grid"] = run.grid_paths;
   Document chains = Document::object();
   for (const ChainMetrics& chain : run.chains) chains[chain.chain] = ChainJson(chain);
   j["chains"] = chains;
@@ -149,6 +150,7 @@ RunMetrics ReadRun(const Document& document, const std::string& file) {
   run.failure = root["failure"].StringOrNull();
   for (const auto& [field, value] : root["sweep"].Members())
     run.sweep.emplace_back(field, value.Number());
+  run.grid_paths = root["sweep_grid"].Strings();
   for (const auto& [name, chain] : root["chains"].Members())
     run.chains.push_back(ReadChain(name, chain));
   run.wall_time_s = root["wall_time_s"].Number();

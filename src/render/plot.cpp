@@ -134,7 +134,7 @@ void DrawAxisLabels(cairo_t* cr, const Rect& cell, const Rect& area, const std::
 
 void DrawGridAndTicks(cairo_t* cr, const Axes& axes, const std::vector<double>& x_ticks,
                       const std::vector<double>& y_ticks, const PlotStyle& style,
-                      bool vertical_grid) {
+                      bool vertical_grid, const std::vector<std::string>& x_labels = {}) {
   const Rect& a = axes.area;
   const TextStyle tick_style{style.tick_font_px, false, kTextColour};
   cairo_set_line_width(cr, 1.0);
@@ -152,11 +152,11 @@ void DrawGridAndTicks(cairo_t* cr, const Axes& axes, const std::vector<double>& 
              TextAlign::kRight);
   }
   const double x_spacing = x_ticks.size() > 1 ? x_ticks[1] - x_ticks[0] : 1.0;
-  for (double t : x_ticks) {
-    const double x = Snap(axes.X(t));
+  for (size_t i = 0; i < x_ticks.size(); ++i) {
+    const double x = Snap(axes.X(x_ticks[i]));
     StrokeLine(cr, x, a.y + a.h, x, a.y + a.h + 5.0);
-    DrawText(cr, FormatNumber(t, x_spacing), x, a.y + a.h + 6.0 + style.tick_font_px, tick_style,
-             TextAlign::kCentre);
+    DrawText(cr, i < x_labels.size() ? x_labels[i] : FormatNumber(x_ticks[i], x_spacing), x,
+             a.y + a.h + 6.0 + style.tick_font_px, tick_style, TextAlign::kCentre);
   }
 }
 
@@ -292,6 +292,10 @@ PlotTicks ComputeTicks(const LinePlot& plot) {
   if (!(axes.x.high > axes.x.low)) axes.x = Widened(axes.x, 0.0);
   if (!(axes.y.high > axes.y.low)) axes.y = Widened(axes.y, 0.0);
   ticks.x_ticks = NiceTicks(axes.x.low, axes.x.high, 7);
+  if (!plot.x_categories.empty()) {
+    ticks.x_ticks.clear();
+    for (const auto& category : plot.x_categories) ticks.x_ticks.push_back(category.first);
+  }
   ticks.y_ticks = NiceTicks(axes.y.low, axes.y.high, 6);
   ticks.y_tick_labels = TickLabels(ticks.y_ticks);
   return ticks;
@@ -309,7 +313,9 @@ void DrawLinePlotIn(cairo_t* cr, const LinePlot& plot, const Rect& cell, const P
   room.insert(room.end(), aligned_labels.begin(), aligned_labels.end());
   axes.area = LayOutFrame(cr, cell, plot.title, !plot.x_label.empty(), plot.y_label, room, style);
   DrawAxisLabels(cr, cell, axes.area, plot.x_label, plot.y_label, style);
-  DrawGridAndTicks(cr, axes, x_ticks, y_ticks, style, true);
+  std::vector<std::string> x_labels;
+  for (const auto& category : plot.x_categories) x_labels.push_back(category.second);
+  DrawGridAndTicks(cr, axes, x_ticks, y_ticks, style, x_labels.empty(), x_labels);
 
   const Rect& a = axes.area;
   cairo_save(cr);
@@ -318,11 +324,17 @@ void DrawLinePlotIn(cairo_t* cr, const LinePlot& plot, const Rect& cell, const P
   // limits first, so data lines run over them
   for (const HorizontalLine& limit : plot.limits) {
     const double y = axes.Y(limit.y);
-    SetColour(cr, limit.colour);
     cairo_set_line_width(cr, 1.5);
-    const double dash[2] = {7.0, 5.0};
-    cairo_set_dash(cr, dash, 2, 0.0);
-    StrokeLine(cr, a.x, y, a.x + a.w, y);
+    // one dash pattern per colour, shifted so the colours alternate along the line
+    const std::vector<Colour> colours =
+        limit.dash_colours.size() > 1 ? limit.dash_colours : std::vector<Colour>{limit.colour};
+    const double period = 12.0 * static_cast<double>(colours.size());
+    for (size_t i = 0; i < colours.size(); ++i) {
+      SetColour(cr, colours[i]);
+      const double dash[2] = {7.0, period - 7.0};
+      cairo_set_dash(cr, dash, 2, -12.0 * static_cast<double>(i));
+      StrokeLine(cr, a.x, y, a.x + a.w, y);
+    }
     cairo_set_dash(cr, nullptr, 0, 0.0);
   }
   std::vector<std::array<double, 2>> data_px;

@@ -14,7 +14,6 @@
 #include "lc3sim/figures/figure.h"
 #include "lc3sim/render/image.h"
 #include "lc3sim/render/plot.h"
-#include "lc3sim/report/statistics.h"
 #include "report/format.h"
 #include "report/lookup.h"
 
@@ -520,8 +519,11 @@ std::string StatisticsSection(const std::vector<GroupStatistics>& groups) {
 
 ReportResult GenerateReport(const ReportOptions& options) {
   const auto started = std::chrono::steady_clock::now();
+  // each phase announced with the time so far (README, "The report")
   auto log = [&](const std::string& line) {
-    if (options.log) options.log(line);
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    if (options.log) options.log(line + Format(" [%.0f s elapsed]", elapsed));
   };
   // Everything is loaded and validated before anything runs.
   const ReportInputs inputs = LoadInputs();
@@ -531,7 +533,7 @@ ReportResult GenerateReport(const ReportOptions& options) {
   fs::create_directories(out);
 
   // Fig. 3 first, on an otherwise idle process.
-  log("report: timing the controllers (Fig. 3)");
+  log("report: phase 1/4: timing the controllers (Fig. 3)");
   const bench::BenchResult bench = TimeControllers(options, out);
   if (bench.interrupted) {
     ReportResult result;
@@ -539,7 +541,7 @@ ReportResult GenerateReport(const ReportOptions& options) {
     return result;
   }
 
-  log(Format("report: running %zu runs of %zu scenario files", inputs.runs.size(),
+  log(Format("report: phase 2/4: running %zu runs of %zu scenario files", inputs.runs.size(),
              inputs.files.size()));
   const batch::BatchResult batch = RunReportBatch(inputs, options, out);
   ReportResult result;
@@ -548,13 +550,16 @@ ReportResult GenerateReport(const ReportOptions& options) {
   result.interrupted = batch.interrupted;
   if (batch.interrupted) return result;
 
-  log("report: rendering Figs. 4-8");
+  log("report: phase 3/4: rendering Figs. 4-8");
   for (size_t i = 0; i < inputs.figure_specs.size(); ++i) {
+    log(Format("report: figure %zu/%zu: %s.png", i + 1, inputs.figure_specs.size(),
+               kFigures[i].name));
     const figures::RenderedFigure figure =
         figures::RenderFigure(inputs.figure_specs[i], (out / "runs").string());
     render::WritePng((out / (std::string(kFigures[i].name) + ".png")).string(), figure.image);
   }
 
+  log("report: phase 4/4: statistics, claims, the noise sweep figure and report.md");
   Evidence evidence;
   for (const RunMetrics& run : batch.runs) evidence.runs.emplace(run.run, run);
   evidence.groups = ComputeStatistics(batch.runs);

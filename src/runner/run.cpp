@@ -31,6 +31,8 @@ void ReserveRecord(RunRecord& record, long steps) {
     r.orientation_error.reserve(steps);
     r.ee_position.reserve(steps);
     r.segment.reserve(steps);
+    r.reference_position.reserve(steps);
+    r.reference_quaternion.reserve(steps);
     r.status.reserve(steps);
     r.controller_time_us.reserve(steps);
   }
@@ -68,6 +70,20 @@ control::StepStatus ControlChain(double t, ChainRuntime& chain, RobotState& robo
   return status;
 }
 
+// Appends the reference pose in world; a held target's is the previous step's.
+void RecordReference(const ChainRuntime& chain, int segment, ChainRecord& r) {
+  if (!chain.reference.is_circle() && !r.segment.empty() && r.segment.back() == segment) {
+    r.reference_position.push_back(r.reference_position.back());
+    r.reference_quaternion.push_back(r.reference_quaternion.back());
+    return;
+  }
+  const Eigen::Isometry3d X_WR = chain.X_WB * chain.input->X_BR;
+  Eigen::Quaterniond q(X_WR.linear());
+  if (q.w() < 0.0) q.coeffs() = -q.coeffs();  // one of the two signs, so plots do not jump
+  r.reference_position.push_back(X_WR.translation());
+  r.reference_quaternion.emplace_back(q.w(), q.x(), q.y(), q.z());
+}
+
 // Appends the step's samples of one chain; the tip as it really is, from the simulated
 // state (the measured one when they agree).
 void RecordChain(double t, bool measurement_exact, ChainRuntime& chain, const RobotState& robot,
@@ -97,6 +113,7 @@ void RecordChain(double t, bool measurement_exact, ChainRuntime& chain, const Ro
   r.position_error.push_back(control::PositionErrorNorm(*X_BE_true, input.X_BR));
   r.orientation_error.push_back(control::OrientationErrorAngle(*X_BE_true, input.X_BR));
   r.ee_position.push_back(p_WE_true);
+  RecordReference(chain, segment, r);
   r.segment.push_back(segment);
   r.status.push_back(status);
   r.controller_time_us.push_back(chain.output->step_duration_us);

@@ -105,7 +105,11 @@ void SetUpReference(ChainRuntime& chain, ChainRecord& record) {
       Eigen::Map<const Eigen::VectorXd>(spec.start_q.data(), spec.start_q.size());
   kinematics::ForwardKinematics(*chain.chain, q_start, *chain.data);
   chain.reference = Reference(spec, chain.X_WB, chain.data->X_BT);
-  record.final_target_is_last_segment = !chain.reference.is_circle();
+  // a circle has no last target: a chain converges when it tracks the moving reference
+  // within the tolerances from some step to the end (README, "Metrics": converged)
+  record.final_target_is_last_segment = true;
+  record.moving_reference = chain.reference.is_circle();
+  record.tracking_start_s = spec.circle ? spec.circle->ramp : 0.0;
   record.segment_end = chain.reference.target_positions_W();
 }
 

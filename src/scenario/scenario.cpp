@@ -713,6 +713,7 @@ std::string FormatNumber(double value) {
 struct SweepPoint {
   std::string suffix;                                  // -g003, -r017, -g003-r017
   std::vector<std::pair<std::string, double>> values;  // path (with [k] for list entries) → value
+  size_t grid_values = 0;                              // the first this many values are the grid's
 };
 
 // `sweep.grid`: the cartesian product of every field's values, points -g000, -g001, …
@@ -739,6 +740,7 @@ std::vector<SweepPoint> ExpandGrid(const YamlReader& reader, const YAML::Node& r
       for (double value : values) {
         SweepPoint extended = point;
         extended.values.emplace_back(path, value);
+        extended.grid_values = extended.values.size();
         next.push_back(extended);
       }
     }
@@ -887,15 +889,18 @@ namespace {
 // pinned to its own.
 void AppendRuns(const Scenario& scenario, const SweepPoint& point, std::vector<RunSpec>& runs) {
   const std::map<std::string, double> values(point.values.begin(), point.values.end());
+  std::vector<std::string> grid_paths;
+  for (size_t i = 0; i < point.grid_values; ++i) grid_paths.push_back(point.values[i].first);
+  std::sort(grid_paths.begin(), grid_paths.end());
   const bool all_pinned = std::all_of(scenario.chains.begin(), scenario.chains.end(),
                                       [](const ChainSpec& c) { return !c.controller.empty(); });
   if (all_pinned) {
-    runs.push_back({scenario.name + point.suffix, "", scenario, values});
+    runs.push_back({scenario.name + point.suffix, "", scenario, values, grid_paths});
     return;
   }
   for (const ControllerSpec& variant : scenario.controllers) {
-    runs.push_back(
-        {scenario.name + point.suffix + "-" + variant.name, variant.name, scenario, values});
+    runs.push_back({scenario.name + point.suffix + "-" + variant.name, variant.name, scenario,
+                    values, grid_paths});
   }
 }
 

@@ -12,6 +12,7 @@
 
 #include "lc3sim/common/input_error.h"
 #include "lc3sim/figures/bench_chart.h"
+#include "lc3sim/figures/comparison.h"
 #include "lc3sim/figures/figure.h"
 #include "lc3sim/figures/joint_plot.h"
 #include "lc3sim/figures/run_data.h"
@@ -375,6 +376,77 @@ TEST(JointPlotTest, TwoByTwoGridHasTextAndLines) {
   EXPECT_EQ(ControllerLabel(dls->chain("arm").metrics), "DLS");
 }
 
+TEST(JointPlotTest, ErrorAndAccelerationRatioRowsAndAnOverlay) {
+  const auto dls = LoadRun(RunDir("dls"));
+  const auto lc3 = LoadRun(RunDir("lc3_robust"));
+  JointPlotOptions options;
+  options.rows = {JointQuantity::kPositionError, JointQuantity::kOrientationError,
+                  JointQuantity::kCommandedAccelerationRatio};
+  options.width = 1000;
+  options.height = 1200;
+  options.overlay = true;
+  const Image overlay = RenderJointPlot({{dls.get(), "arm", ""}, {lc3.get(), "arm", ""}}, options);
+  EXPECT_EQ(overlay.width, 1000);
+  EXPECT_EQ(overlay.height, 1200);
+  EXPECT_GT(DarkFraction(overlay), 0.003);
+  options.overlay = false;
+  const Image columns = RenderJointPlot({{dls.get(), "arm", ""}, {lc3.get(), "arm", ""}}, options);
+  EXPECT_GT(render::FractionOfPixelsDifferentFrom(columns, kWhite), 0.03);
+  EXPECT_NE(overlay.rgba, columns.rgba);
+}
+
+TEST(JointPlotTest, EveryRowHasANameThatParsesBack) {
+  for (JointQuantity q :
+       {JointQuantity::kPosition, JointQuantity::kVelocity, JointQuantity::kCommandedVelocity,
+        JointQuantity::kCommandedAccelerationRatio, JointQuantity::kPositionError,
+        JointQuantity::kOrientationError}) {
+    EXPECT_EQ(ParseJointQuantity(ToString(q)), q) << ToString(q);
+  }
+  EXPECT_EQ(std::string(ToString(JointQuantity::kCommandedAccelerationRatio)), "ddq_cmd_ratio");
+  EXPECT_FALSE(ParseJointQuantity("ddq"));
+}
+
+// A gains sweep of two variants, five chains each per value, with made-up deviations.
+std::vector<metrics::RunMetrics> ComparisonRuns() {
+  std::vector<metrics::RunMetrics> runs;
+  for (double gain : {1.0, 4.0}) {
+    for (const char* variant : {"lc3_robust", "dls"}) {
+      for (int i = 1; i <= 5; ++i) {
+        metrics::RunMetrics run;
+        run.run = "s-" + std::to_string(i) + "-" + variant;
+        run.variant = variant;
+        run.sweep = {{"chains[0].task.gains", gain}};
+        run.grid_paths = {"chains[0].task.gains"};
+        metrics::ChainMetrics chain;
+        chain.path.max_deviation_m = (std::string(variant) == "dls" ? 10.0 : 1.0) * gain * i;
+        run.chains.push_back(chain);
+        runs.push_back(run);
+      }
+    }
+  }
+  return runs;
+}
+
+TEST(ComparisonTest, OneBoxPerSweepValueAndVariantWithItsQuartiles) {
+  const std::vector<ComparisonBox> boxes =
+      ComparisonBoxes(ComparisonRuns(), "path.max_deviation_m");
+  ASSERT_EQ(boxes.size(), 4u);
+  EXPECT_EQ(boxes[0].category, "1");
+  EXPECT_EQ(boxes[0].variant, "lc3_robust");
+  EXPECT_EQ(boxes[1].variant, "dls");
+  EXPECT_EQ(boxes[2].category, "4");
+  // DLS at gain 4: 40, 80, 120, 160, 200: quartiles 80, 120, 160
+  EXPECT_DOUBLE_EQ(boxes[3].q1, 80.0);
+  EXPECT_DOUBLE_EQ(boxes[3].median, 120.0);
+  EXPECT_DOUBLE_EQ(boxes[3].q3, 160.0);
+  EXPECT_EQ(boxes[3].values.size(), 5u);
+  const Image image = RenderComparison(ComparisonRuns(), "path.max_deviation_m", 900, 600);
+  EXPECT_EQ(image.width, 900);
+  EXPECT_GT(DarkFraction(image), 0.003);
+  EXPECT_NE(ErrorOf([] { ComparisonBoxes(ComparisonRuns(), "final_q"); }).find("--compare"),
+            std::string::npos);
+}
+
 TEST(BenchChartTest, NormalisesToDlsLuAndNeedsIt) {
   auto timing = [](const char* method, double median_us) {
     bench::MethodTiming t;
@@ -532,6 +604,30 @@ columns:
   EXPECT_EQ(image.width, 1400);
   EXPECT_EQ(image.height, 900);
   EXPECT_GT(DarkFraction(image), 0.003);
+}
+
+TEST(FigureCommandTest, PlotsErrorRowsOverlaidAndComparesAMetricAcrossABatch) {
+  const fs::path overlay = WorkDir() / "out" / "plot_overlay.png";
+  auto result = RunLc3sim("plot " + RunDir("dls") + " " + RunDir("lc3_robust") +
+                          " --overlay --rows pos_err,ori_err,ddq_cmd_ratio -o " + overlay.string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  Image image = render::DecodePng(overlay.string());
+  EXPECT_EQ(image.width, 1280);
+  EXPECT_EQ(image.height, 320 + 3 * 300);
+  const fs::path compare = WorkDir() / "out" / "compare.png";
+  result = RunLc3sim("plot " + Runs().string() + " --compare path.max_deviation_m -o " +
+                     compare.string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  image = render::DecodePng(compare.string());
+  EXPECT_GT(DarkFraction(image), 0.003);
+  for (const std::string& bad : {"plot " + RunDir("dls") + " --rows q,bogus -o ",
+                                 "plot " + Runs().string() + " --compare no_such_metric -o ",
+                                 "plot " + RunDir("dls") + " --compare path.max_deviation_m -o "}) {
+    const fs::path never = WorkDir() / "out" / "never_compare.png";
+    result = RunLc3sim(bad + never.string());
+    EXPECT_EQ(result.exit_code, 2) << bad << "\n" << result.output;
+    EXPECT_FALSE(fs::exists(never)) << bad;
+  }
 }
 
 TEST(FigureCommandTest, BadInputExitsTwoAndWritesNothing) {

@@ -55,7 +55,7 @@ RunMetrics SampleRun() {
   return run;
 }
 
-TEST(MetricTableTest, NamesAndSummaryColumnsAreUniqueAndTimingAndFinalQAreNotGated) {
+TEST(MetricTableTest, NamesAndSummaryColumnsAreUniqueAndTimingAndPerJointValuesAreNotGated) {
   std::set<std::string> names, columns;
   for (const MetricDefinition& metric : MetricTable()) {
     EXPECT_TRUE(names.insert(metric.name).second) << metric.name;
@@ -67,13 +67,16 @@ TEST(MetricTableTest, NamesAndSummaryColumnsAreUniqueAndTimingAndFinalQAreNotGat
       EXPECT_NE(metric.summary_column, nullptr) << metric.name;
     }
     const bool timing = std::string(metric.name).rfind("controller_time_us.", 0) == 0;
-    EXPECT_EQ(metric.gated, !timing && std::string(metric.name) != "final_q") << metric.name;
-    EXPECT_EQ(IsScalar(metric), std::string(metric.name) != "final_q") << metric.name;
+    // one value per joint: final_q and the per-joint peak ratios
+    const bool per_joint = std::string(metric.name) == "final_q" ||
+                           std::string(metric.name).rfind("joint_peak_ratio.", 0) == 0;
+    EXPECT_EQ(metric.gated, !timing && !per_joint) << metric.name;
+    EXPECT_EQ(IsScalar(metric), !per_joint) << metric.name;
   }
-  EXPECT_EQ(names.size(), 48u);
-  EXPECT_EQ(columns.size(), 18u);
+  EXPECT_EQ(names.size(), 48u + 7u + 5u);  // + joint_peak_ratio.*, tracking.*
+  EXPECT_EQ(columns.size(), 18u + 5u);     // + the tracking columns
   EXPECT_EQ(FindMetric("violations.true"), nullptr);
-  EXPECT_EQ(GatedValues(SampleRun().chains[0]).size(), 43u);
+  EXPECT_EQ(GatedValues(SampleRun().chains[0]).size(), 43u + 5u);
 }
 
 TEST(MetricsJsonTest, WritesNestedObjectsAndReadsBackWhatItWrote) {
@@ -111,7 +114,9 @@ TEST(MetricsJsonTest, WritesNestedObjectsAndReadsBackWhatItWrote) {
                                              "jerk_rms",
                                              "joint_centring",
                                              "final_q",
-                                             "controller_time_us"};
+                                             "controller_time_us",
+                                             "joint_peak_ratio",
+                                             "tracking"};
   EXPECT_EQ(keys, expected);
 
   const RunMetrics back = ParseMetricsJson(text, kFile);

@@ -210,5 +210,84 @@ TEST(ComputeMetricsTest, AnEmptyRecordGivesOnlyTheChainsIdentityAndCounters) {
   EXPECT_DOUBLE_EQ(m.q_max[1], 2.0);
 }
 
+TEST(ComputeMetricsTest, PeakRatiosPerJointAreTheJointWiseMaxima) {
+  const runner::RunRecord record = TwoJointRecord();
+  const ChainMetrics m = ComputeMetrics(record, record.chains[0]);
+  const JointPeakRatios& p = m.joint_peak_ratio;
+  using Values = std::vector<double>;
+  // joint 0: q̇_u 0.5, 1, 1.2, 0; (q̇_u − q̇_a)/Δt 5, 5, 2, −15 against 10; joint 1 rests.
+  EXPECT_EQ(p.commanded_velocity, (Values{1.2, 0.0}));
+  EXPECT_EQ(p.commanded_acceleration, (Values{1.5, 0.0}));
+  // measured q̇ up to 1.5, its differences 5 per step; the same simulated
+  EXPECT_EQ(p.actual_velocity, (Values{1.5, 0.0}));
+  EXPECT_NEAR(p.actual_acceleration[0], 0.5, 1e-12);
+  EXPECT_EQ(p.true_velocity, p.actual_velocity);
+  EXPECT_EQ(p.true_acceleration, p.actual_acceleration);
+  // command to command: 5, 5, 2, −12
+  EXPECT_NEAR(p.command_change_acceleration[0], 1.2, 1e-12);
+  EXPECT_EQ(p.command_change_acceleration[1], 0.0);
+  // the chain's peak is the largest joint's
+  EXPECT_DOUBLE_EQ(m.commanded.peak_ratio.acceleration, p.commanded_acceleration[0]);
+}
+
+// The tip trails a reference moving along x at 1 m/s by 5 cm (50 ms) after a 0.1 s ramp.
+runner::RunRecord MovingReferenceRecord() {
+  runner::RunRecord record = TwoJointRecord();
+  runner::ChainRecord& c = record.chains[0];
+  c.segment_start.clear();
+  c.segment_end.clear();
+  c.moving_reference = true;
+  c.tracking_start_s = 0.1;
+  c.reference_position = {{0, 0, 0}, {0.1, 0, 0}, {0.2, 0, 0}, {0.3, 0, 0}};
+  c.ee_position = {{0, 0, 0}, {0.05, 0, 0}, {0.15, 0, 0}, {0.25, 0, 0}};
+  c.position_error = {0.0, 0.05, 0.05, 0.05};
+  c.orientation_error = {0.0, 0.01, 0.02, 0.03};
+  return record;
+}
+
+TEST(ComputeMetricsTest, TrackingAMovingReferenceFromTheEndOfItsRamp) {
+  const runner::RunRecord record = MovingReferenceRecord();
+  const ChainMetrics m = ComputeMetrics(record, record.chains[0]);
+  // steps 1–3 are tracked
+  EXPECT_NEAR(m.tracking.position_rms_m, 0.05, 1e-12);
+  EXPECT_NEAR(m.tracking.position_max_m, 0.05, 1e-12);
+  EXPECT_NEAR(m.tracking.orientation_rms_rad, std::sqrt((1.0 + 4.0 + 9.0) * 1e-4 / 3.0), 1e-12);
+  EXPECT_NEAR(m.tracking.orientation_max_rad, 0.03, 1e-12);
+  // steps 1 and 2 have both neighbours: v_R = 1 m/s, (p_R − p_E)·v_R/|v_R|² = 0.05 s
+  EXPECT_NEAR(m.tracking.mean_lag_s, 0.05, 1e-12);
+  EXPECT_FALSE(m.converged);  // 5 cm off, the tolerance is 1 cm
+}
+
+TEST(ComputeMetricsTest, AMovingReferenceConvergesWhenTrackedWithinTheTolerances) {
+  runner::RunRecord record = MovingReferenceRecord();
+  record.chains[0].position_error = {0.05, 0.02, 0.005, 0.004};
+  record.chains[0].orientation_error = {0.0, 0.0, 0.05, 0.05};
+  const ChainMetrics m = ComputeMetrics(record, record.chains[0]);
+  EXPECT_TRUE(m.converged);
+  EXPECT_DOUBLE_EQ(m.convergence_time_s, 0.2);
+}
+
+TEST(ComputeMetricsTest, TrackingATargetSequenceFromWhenEachTargetIsReached) {
+  runner::RunRecord record = TwoTargetRecord();
+  runner::ChainRecord& c = record.chains[0];
+  c.position_error = {0.3, 0.005, 0.2, 0.004};  // target 0 reached at 0.1 s, 1 at 0.3 s
+  c.orientation_error = {0.5, 0.02, 0.3, 0.01};
+  const ChainMetrics m = ComputeMetrics(record, c);
+  // tracked: steps 1 and 3
+  EXPECT_NEAR(m.tracking.position_rms_m, std::sqrt((25.0 + 16.0) * 1e-6 / 2.0), 1e-12);
+  EXPECT_NEAR(m.tracking.position_max_m, 0.005, 1e-12);
+  EXPECT_NEAR(m.tracking.orientation_rms_rad, std::sqrt((4.0 + 1.0) * 1e-4 / 2.0), 1e-12);
+  EXPECT_NEAR(m.tracking.orientation_max_rad, 0.02, 1e-12);
+  // target 0: active from 0 s, reached at 0.1 s; target 1: from 0.2 s, reached at 0.3 s
+  EXPECT_NEAR(m.tracking.mean_lag_s, 0.1, 1e-12);
+}
+
+TEST(ComputeMetricsTest, OneFixedTargetHasNoTrackingMetrics) {
+  const runner::RunRecord record = TwoJointRecord();
+  const ChainMetrics m = ComputeMetrics(record, record.chains[0]);
+  EXPECT_TRUE(std::isnan(m.tracking.position_rms_m));
+  EXPECT_TRUE(std::isnan(m.tracking.mean_lag_s));
+}
+
 }  // namespace
 }  // namespace lc3sim::metrics

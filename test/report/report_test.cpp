@@ -1,4 +1,5 @@
-// lc3sim report: the statistics over chains and the report command's input checks.
+// lc3sim report: the report command's input checks (its statistics are the batch's,
+// test/batch/statistics_test.cpp).
 // (The whole report is generated, and checked against results/baseline.json, by the
 // README's test command: it takes minutes, too long for a unit test.)
 #include <unistd.h>
@@ -13,7 +14,6 @@
 
 #include "lc3sim/common/input_error.h"
 #include "lc3sim/report/claims.h"
-#include "lc3sim/report/statistics.h"
 #include "support/run_command.h"
 
 namespace lc3sim::report {
@@ -27,74 +27,6 @@ fs::path Fresh(const std::string& name) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
-}
-
-// A run's metrics as lc3sim computes them, one chain, with the fields the statistics read.
-metrics::RunMetrics MakeRun(const std::string& scenario, const std::string& variant, bool converged,
-                            double convergence_time, double deviation,
-                            long long actual_position_steps, double overshoot,
-                            long long infeasible) {
-  metrics::ChainMetrics chain;
-  chain.chain = "arm";
-  chain.controller = variant == "dls" ? "dls" : "lc3";
-  chain.mode = variant == "dls" ? "baseline" : "paper";
-  chain.converged = converged;
-  chain.convergence_time_s = converged ? convergence_time : std::nan("");
-  chain.actual.violations.position = actual_position_steps;
-  chain.actual.max_violation.position = overshoot;
-  chain.commanded.peak_ratio.acceleration = 1.0;
-  chain.lp = {100, infeasible, 0, 0};
-  chain.path = {0.3, deviation};
-  metrics::RunMetrics run;
-  run.run = scenario + "-" + variant;
-  run.scenario = scenario;
-  run.variant = variant;
-  run.engine = "kinematic";
-  run.failed = false;
-  run.chains.push_back(chain);
-  return run;
-}
-
-TEST(StatisticsTest, GroupsByScenarioAndVariantAndSummarisesDistributions) {
-  std::vector<metrics::RunMetrics> runs;
-  for (int i = 0; i < 5; ++i) {
-    runs.push_back(MakeRun("s", "lc3_paper", i < 4, 1.0 + i, 0.01 * (i + 1), i == 0 ? 7 : 0,
-                           i == 0 ? 0.002 : 0.0, i == 0 ? 3 : 0));
-    runs.push_back(MakeRun("s", "dls", true, 0.5, 0.001, 0, 0.0, 0));
-  }
-  runs.push_back(MakeRun("other", "dls", false, 0.0, 0.5, 0, 0.0, 0));
-  const std::vector<GroupStatistics> groups = ComputeStatistics(runs);
-  ASSERT_EQ(groups.size(), 3u);
-  const GroupStatistics& paper = FindGroup(groups, "s", "lc3_paper");
-  EXPECT_EQ(paper.chains, 5u);
-  EXPECT_EQ(paper.converged_chains, 4u);
-  EXPECT_EQ(paper.convergence_time_s.count, 4u);  // 1, 2, 3, 4 s
-  EXPECT_DOUBLE_EQ(paper.convergence_time_s.median, 2.5);
-  EXPECT_DOUBLE_EQ(paper.convergence_time_s.p90, 3.7);        // linear between order statistics
-  EXPECT_DOUBLE_EQ(paper.path_max_deviation_m.median, 0.03);  // over all five chains
-  EXPECT_DOUBLE_EQ(paper.path_max_deviation_m.max, 0.05);
-  EXPECT_EQ(paper.actual_position_chains, 1u);
-  EXPECT_EQ(paper.actual_position_steps, 7);
-  EXPECT_DOUBLE_EQ(paper.max_actual_position_violation_rad.max, 0.002);
-  EXPECT_EQ(paper.infeasible_chains, 1u);
-  EXPECT_EQ(paper.infeasible_steps, 3);
-  EXPECT_EQ(paper.solves, 500);
-  EXPECT_EQ(FindGroup(groups, "other", "dls").converged_chains, 0u);
-  EXPECT_EQ(FindGroup(groups, "other", "dls").convergence_time_s.count, 0u);
-  EXPECT_THROW(FindGroup(groups, "s", "lc3_robust"), std::out_of_range);
-
-  // statistics.csv: a header and one row per group, with as many fields.
-  std::istringstream csv(StatisticsCsv(groups));
-  std::string header, row;
-  std::getline(csv, header);
-  int rows = 0;
-  while (std::getline(csv, row)) {
-    ++rows;
-    EXPECT_EQ(std::count(row.begin(), row.end(), ','),
-              std::count(header.begin(), header.end(), ','))
-        << row;
-  }
-  EXPECT_EQ(rows, 3);
 }
 
 TEST(ReportCommandTest, AnUnwritableOutputFolderFailsBeforeAnythingRuns) {

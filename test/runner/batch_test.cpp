@@ -6,11 +6,16 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "support/run_command.h"
 
@@ -69,6 +74,170 @@ fs::path WriteScenario(const fs::path& dir, const std::string& name, const std::
   const fs::path path = dir / name;
   std::ofstream(path) << text;
   return path;
+}
+
+// A grid over the task gain × two random starts × two variants, 0.3 s each: eight runs.
+constexpr const char* kGrid = R"(name: grid
+sim: {engine: kinematic, duration: 0.3}
+robots: [{name: ur10, model: ur10}]
+controllers: [{name: lc3_robust, type: lc3, mode: robust}, {name: dls, type: dls}]
+chains:
+  - name: arm
+    base_link: base_link
+    tip_link: tool0
+    start: {q: [0, -1.57, 1.57, -1.57, -1.57, 0], dq: [0, 0, 0, 0, 0, 0]}
+    targets: [{position: [0.1, 0.05, 0.0]}]
+sweep:
+  grid: {"chains[0].task.gains": [1.0, 4.0]}
+  random: {count: 2, seed: 3, ranges: {"chains[0].start.dq[0]": [-0.5, 0.5]}}
+)";
+
+// The cells of one CSV line.
+std::vector<std::string> Cells(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream stream(line);
+  std::string cell;
+  while (std::getline(stream, cell, ',')) cells.push_back(cell);
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+// statistics.csv or summary.csv as rows of column → cell.
+std::vector<std::map<std::string, std::string>> ReadCsv(const fs::path& path) {
+  std::istringstream text(Read(path));
+  std::string line;
+  std::getline(text, line);
+  const std::vector<std::string> header = Cells(line);
+  std::vector<std::map<std::string, std::string>> rows;
+  while (std::getline(text, line)) {
+    const std::vector<std::string> cells = Cells(line);
+    EXPECT_EQ(cells.size(), header.size()) << line;
+    std::map<std::string, std::string> row;
+    for (size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+TEST(BatchTest, RunWritesStatisticsPerVariantAndGridValueThatMatchTheRunsMetrics) {
+  const fs::path dir = Fresh("statistics");
+  const fs::path scenario = WriteScenario(dir, "grid.yaml", kGrid);
+  const fs::path out = dir / "out";
+  setenv("LC3SIM_PROGRESS_INTERVAL", "0", 1);  // a line per run: stderr is not a terminal
+  const auto result = test::RunLc3sim("run " + scenario.string() + " -j 2 -o " + out.string());
+  unsetenv("LC3SIM_PROGRESS_INTERVAL");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("lc3sim: 8/8 runs done, "), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("elapsed, ETA "), std::string::npos) << result.output;
+
+  // summary.csv: a column per sweep path, booleans true/false
+  const auto summary = ReadCsv(out / "summary.csv");
+  ASSERT_EQ(summary.size(), 8u);
+  for (const auto& row : summary) {
+    EXPECT_TRUE(row.at("chains[0].task.gains") == "1" || row.at("chains[0].task.gains") == "4");
+    EXPECT_FALSE(row.at("chains[0].start.dq[0]").empty());
+    EXPECT_TRUE(row.at("converged") == "true" || row.at("converged") == "false");
+  }
+  EXPECT_EQ(summary[0].at("run"), "grid-g000-r000-dls");
+  const Json first = Metrics(out, "grid-g000-r000-dls");
+  EXPECT_DOUBLE_EQ(std::stod(summary[0].at("chains[0].start.dq[0]")),
+                   first["sweep"]["chains[0].start.dq[0]"].get<double>());
+
+  // statistics.csv: two whole groups, then gains 1 and 4 × the two variants
+  const auto statistics = ReadCsv(out / "statistics.csv");
+  ASSERT_EQ(statistics.size(), 6u);
+  EXPECT_EQ(statistics[0].at("sweep_path"), "");
+  EXPECT_EQ(statistics[0].at("chains"), "4");
+  const auto& dls_gain4 = statistics[5];
+  EXPECT_EQ(dls_gain4.at("variant"), "dls");
+  EXPECT_EQ(dls_gain4.at("sweep_path"), "chains[0].task.gains");
+  EXPECT_EQ(dls_gain4.at("sweep_value"), "4");
+  EXPECT_EQ(dls_gain4.at("chains"), "2");
+  // by hand from the two runs' metrics: median of two = their mean, max, step sums
+  const Json a = Metrics(out, "grid-g001-r000-dls")["chains"]["arm"];
+  const Json b = Metrics(out, "grid-g001-r001-dls")["chains"]["arm"];
+  const double deviation_a = a["path"]["max_deviation_m"],
+               deviation_b = b["path"]["max_deviation_m"];
+  EXPECT_NEAR(std::stod(dls_gain4.at("path_deviation_median_m")), 0.5 * (deviation_a + deviation_b),
+              1e-9 * deviation_a);
+  EXPECT_NEAR(std::stod(dls_gain4.at("path_deviation_max_m")), std::max(deviation_a, deviation_b),
+              1e-9 * deviation_a);
+  const double peak_a = a["peak_ratio"]["commanded"]["acceleration"],
+               peak_b = b["peak_ratio"]["commanded"]["acceleration"];
+  EXPECT_NEAR(std::stod(dls_gain4.at("peak_cmd_acceleration_ratio_max")), std::max(peak_a, peak_b),
+              1e-9 * peak_a);
+  const long long steps = a["violations"]["commanded"]["acceleration"].get<long long>() +
+                          b["violations"]["commanded"]["acceleration"].get<long long>();
+  EXPECT_EQ(std::stoll(dls_gain4.at("commanded_acceleration_steps")), steps);
+  const int converged = a["converged"].get<bool>() + b["converged"].get<bool>();
+  EXPECT_EQ(std::stoi(dls_gain4.at("converged_chains")), converged);
+  EXPECT_DOUBLE_EQ(std::stod(dls_gain4.at("converged_percent")), 50.0 * converged);
+  EXPECT_NE(Read(out / "statistics.md").find("### by `chains[0].task.gains`"), std::string::npos);
+
+  // per-joint peak ratios: the chain's peak is its largest joint's
+  const std::vector<double> joints = a["joint_peak_ratio"]["commanded"]["acceleration"];
+  ASSERT_EQ(joints.size(), 6u);
+  EXPECT_DOUBLE_EQ(*std::max_element(joints.begin(), joints.end()), peak_a);
+  // the metrics.json records which sweep paths are the grid's
+  EXPECT_EQ(first["sweep_grid"], Json::array({"chains[0].task.gains"}));
+}
+
+// A circle of radius 0.1 m about the start position + (0, 0.1, 0), one turn per 2 s.
+constexpr const char* kCircle = R"(name: circle
+sim: {engine: kinematic, duration: 3.0}
+robots: [{name: ur10, model: ur10}]
+controllers: [{name: dls, type: dls}]
+chains:
+  - name: arm
+    base_link: base_link
+    tip_link: tool0
+    task: {gains: 10.0}
+    start: {q: [0, -1.57, 1.57, -1.57, -1.57, 0]}
+    circle: {center: [0, 0.1, 0], period: 2.0, ramp: 0.5}
+    convergence: {position: 0.002, orientation: 0.01}
+)";
+
+TEST(BatchTest, ACircleRunTracesItsReferenceAndConvergesOnTheMovingReference) {
+  const fs::path dir = Fresh("circle");
+  const fs::path out = dir / "out";
+  const auto result = test::RunLc3sim("run " + WriteScenario(dir, "circle.yaml", kCircle).string() +
+                                      " -o " + out.string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  std::istringstream trace(Read(out / "circle-dls" / "trace.csv"));
+  std::string line;
+  std::getline(trace, line);
+  const std::vector<std::string> header = Cells(line);
+  auto column = [&](const std::string& name) {
+    return std::find(header.begin(), header.end(), "arm." + name) - header.begin();
+  };
+  for (const char* name :
+       {"ref_x", "ref_y", "ref_z", "ref_qw", "ref_qx", "ref_qy", "ref_qz", "target", "status"})
+    ASSERT_LT(column(name), static_cast<long>(header.size())) << name;
+  EXPECT_EQ(header.back(), "arm.status");
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(trace, line)) rows.push_back(Cells(line));
+  ASSERT_EQ(rows.size(), 3000u);
+  auto at = [&](size_t k, const std::string& name) { return std::stod(rows[k][column(name)]); };
+  // every reference point 0.1 m from the centre, in the plane z = z0; orientation held
+  const double cx = at(0, "ref_x"), cy = at(0, "ref_y") + 0.1, z = at(0, "ref_z");
+  for (size_t k : {0ul, 700ul, 1500ul, 2999ul}) {
+    EXPECT_NEAR(std::hypot(at(k, "ref_x") - cx, at(k, "ref_y") - cy), 0.1, 1e-9) << k;
+    EXPECT_NEAR(at(k, "ref_z"), z, 1e-9);
+    EXPECT_DOUBLE_EQ(at(k, "ref_qw"), at(0, "ref_qw"));
+    EXPECT_GE(at(k, "ref_qw"), 0.0);
+    EXPECT_EQ(rows[k][column("target")], "0");
+  }
+  const double q2 = at(0, "ref_qw") * at(0, "ref_qw") + at(0, "ref_qx") * at(0, "ref_qx") +
+                    at(0, "ref_qy") * at(0, "ref_qy") + at(0, "ref_qz") * at(0, "ref_qz");
+  EXPECT_NEAR(q2, 1.0, 1e-12);
+  const Json m = Metrics(out, "circle-dls")["chains"]["arm"];
+  EXPECT_TRUE(m["converged"].get<bool>()) << m.dump();
+  EXPECT_LT(m["tracking"]["position_rms_m"].get<double>(), 0.002);
+  EXPECT_GE(m["tracking"]["position_max_m"].get<double>(),
+            m["tracking"]["position_rms_m"].get<double>());
+  // a proportional loop with feed-forward trails by a small fraction of the period
+  EXPECT_GT(m["tracking"]["mean_lag_s"].get<double>(), -0.02);
+  EXPECT_LT(m["tracking"]["mean_lag_s"].get<double>(), 0.02);
 }
 
 TEST(BatchTest, TwoRunsGiveByteIdenticalTracesAndMetrics) {

@@ -29,7 +29,9 @@ struct BatchInfo {
 /// trace.csv text: t, then per chain <chain>.q.<joint>, <chain>.dq.<joint>,
 /// <chain>.dq_cmd.<joint>, (when the measurement is not exact) <chain>.q_true.<joint>,
 /// <chain>.dq_true.<joint>, then <chain>.pos_err, <chain>.ori_err,
-/// <chain>.ee_x/ee_y/ee_z, <chain>.status; one row per control step.
+/// <chain>.ee_x/ee_y/ee_z, the reference pose <chain>.ref_x/ref_y/ref_z and
+/// <chain>.ref_qw/ref_qx/ref_qy/ref_qz (world), the active target index <chain>.target,
+/// <chain>.status; one row per control step.
 std::string TraceCsv(const runner::RunRecord& record);
 
 /// The folder of run `id` inside out_dir. Throws std::runtime_error when the id is not a
@@ -43,8 +45,8 @@ std::filesystem::path RunFolder(const std::string& out_dir, const std::string& i
 void WriteRunOutputs(const std::string& out_dir, metrics::RunMetrics& run,
                      const runner::RunRecord& record, bool write_trace = true);
 
-/// Writes summary.csv, summary.md and batch.json into out_dir for `runs` (any order: they
-/// are sorted by id). Returns summary.md.
+/// Writes summary.csv, summary.md, statistics.csv, statistics.md (batch/statistics.h) and
+/// batch.json into out_dir for `runs` (any order: they are sorted by id). Returns summary.md.
 std::string WriteBatchOutputs(const std::string& out_dir,
                               const std::vector<metrics::RunMetrics>& runs, const BatchInfo& info);
 

@@ -14,16 +14,21 @@
 
 namespace lc3sim::figures {
 
-/// What a row of the plot shows, per joint.
+/// What a row of the plot shows: per joint, or (the errors) one line per chain.
 enum class JointQuantity {
   kPosition,           ///< measured q_a [rad], trace `q`; limits q_min, q_max
   kVelocity,           ///< measured q̇_a [rad/s], trace `dq`; limits ±dq_max
   kCommandedVelocity,  ///< commanded q̇_u [rad/s], trace `dq_cmd`; limits ±dq_max
+  /// commanded acceleration (q̇_u − q̇_a)/Δt (Eq. 5) over the joint's limit q̈_max [-], from
+  /// the trace's `dq_cmd` and `dq`; limits ±1
+  kCommandedAccelerationRatio,
+  kPositionError,     ///< ‖p_R − p_E‖, trace `pos_err`, drawn in [mm]
+  kOrientationError,  ///< angle of R_Eᵀ R_R [rad], trace `ori_err`
 };
 
-/// The trace field of a quantity: "q", "dq" or "dq_cmd".
+/// The row's name: "q", "dq", "dq_cmd", "ddq_cmd_ratio", "pos_err" or "ori_err".
 const char* ToString(JointQuantity quantity);
-/// "q", "dq" or "dq_cmd" → the quantity; nullopt for anything else.
+/// A row's name (ToString) → the quantity; nullopt for anything else.
 std::optional<JointQuantity> ParseJointQuantity(const std::string& field);
 
 /// One column of the plot: a chain of a run.
@@ -40,16 +45,20 @@ struct JointPlotOptions {
   std::string title;
   int width = 1600;   ///< [px]
   int height = 1000;  ///< [px]
+  /// Every column in one panel per row, one colour per column (all of a run's joints in
+  /// its colour; the legend names the columns); limits in grey.
+  bool overlay = false;
 };
 
 /// "DLS", "LC³ (robust)", "LC³ (paper)": how a chain's controller is named in figures.
 std::string ControllerLabel(const metrics::ChainMetrics& chain);
 
-/// The plot: rows × columns panels lettered (a), (b), … row by row, axes "t [s]" and
-/// "q_{a} [rad]" / "q̇_{a} [rad/s]" / "q̇_{u} [rad/s]", each row on one y scale so columns
-/// compare directly. Limits are taken onto the axis from the nearest outwards while it
-/// spans at most 2.2× the data (farther ones would squash the curves); the panel title
-/// says when some are off-scale. Throws
+/// The plot: rows × columns panels (rows × 1 with `overlay`) lettered (a), (b), … row by
+/// row, axes "t [s]" and "q_{a} [rad]" / "q̇_{a} [rad/s]" / "q̇_{u} [rad/s]" / …, each row on
+/// one y scale so columns compare directly. Limits are dashed in their joint's colour (a
+/// limit several joints share alternates their colours), taken onto the axis from the
+/// nearest outwards while it spans at most 2.2× the data (farther ones would squash the
+/// curves); the panel title says when some are off-scale. Throws
 /// InputError for an unknown chain, std::invalid_argument for no columns or rows.
 render::Image RenderJointPlot(const std::vector<JointPlotColumn>& columns,
                               const JointPlotOptions& options = {});

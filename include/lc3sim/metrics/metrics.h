@@ -68,6 +68,29 @@ struct ControllerTiming {
   double mean = 0.0, p50 = 0.0, p99 = 0.0, max = 0.0;
 };
 
+/// Per joint, in chain order: max over steps of value / limit on the value's side [-], (n)
+/// each; the joint-wise view of PeakRatios (README, "Metrics": joint_peak_ratio.*).
+struct JointPeakRatios {
+  std::vector<double> commanded_velocity, commanded_acceleration;
+  std::vector<double> actual_velocity, actual_acceleration;
+  std::vector<double> true_velocity, true_acceleration;
+  std::vector<double> command_change_acceleration;
+};
+
+/// How closely the tip followed a moving reference (a circle, from the end of its ramp) or
+/// a target sequence (each target from when the tip first came within the position
+/// tolerance of it to the next switch): README, "Metrics", tracking.*. NaN when there is
+/// nothing to track (one fixed target, or no target reached).
+struct TrackingMetrics {
+  double position_rms_m = std::numeric_limits<double>::quiet_NaN();       ///< [m]
+  double position_max_m = std::numeric_limits<double>::quiet_NaN();       ///< [m]
+  double orientation_rms_rad = std::numeric_limits<double>::quiet_NaN();  ///< [rad]
+  double orientation_max_rad = std::numeric_limits<double>::quiet_NaN();  ///< [rad]
+  /// circle: mean of (p_R − p_E)·v_R / |v_R|², how far the tip trails along the path;
+  /// targets: mean time from a target's switch until the tip is first within tolerance [s]
+  double mean_lag_s = std::numeric_limits<double>::quiet_NaN();
+};
+
 /// One chain of a run: what ran it, its limits, and every metric.
 struct ChainMetrics {
   std::string chain;                 ///< chain name
@@ -96,6 +119,10 @@ struct ChainMetrics {
   JointCentring joint_centring;
   std::vector<double> final_q;  ///< simulated (true) q at the last step, (n) [rad]
   ControllerTiming controller_time_us;
+
+  // Analysis (README, "Analysing a batch"): limit usage per joint, tracking quality.
+  JointPeakRatios joint_peak_ratio;
+  TrackingMetrics tracking;
 };
 
 /// One run: its identity, sweep values and chains.
@@ -110,6 +137,7 @@ struct RunMetrics {
   bool failed = false;
   std::string failure;                                ///< why the run failed, when it did
   std::vector<std::pair<std::string, double>> sweep;  ///< field path → value, sorted by path
+  std::vector<std::string> grid_paths;                ///< the sweep paths from `sweep.grid`, sorted
   std::vector<ChainMetrics> chains;                   ///< in the scenario's chain order
   double wall_time_s = 0.0;                           ///< [s] (not deterministic)
 

@@ -7,6 +7,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "lc3sim/render/image.h"
@@ -31,6 +32,9 @@ struct HorizontalLine {
   double y = 0.0;
   std::string label;  ///< written at the right end, above the line; empty for none
   Colour colour{0.35, 0.35, 0.35, 1.0};
+  /// Two or more: the dashes take these colours in turn (a limit several joints share,
+  /// each joint's colour); empty or one: `colour`.
+  std::vector<Colour> dash_colours;
 };
 
 /// Where the legend goes.
@@ -53,6 +57,9 @@ struct LinePlot {
   std::optional<std::array<double, 2>> x_range;  ///< default: the data's x extent
   std::optional<std::array<double, 2>> y_range;  ///< default: data and limits, 5 % margin
   LegendPlacement legend = LegendPlacement::kBest;
+  /// Categories along x: a tick with its text at each x (e.g. controller names at 0, 1, …),
+  /// instead of numeric ticks; no vertical grid.
+  std::vector<std::pair<double, std::string>> x_categories;
 };
 
 /// Sizes shared by the plot functions. Fonts are ≥ 12 px so a 1600 × 1000 figure is

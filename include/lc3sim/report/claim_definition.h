@@ -12,9 +12,18 @@
 #include <vector>
 
 #include "lc3sim/metrics/metric_table.h"
-#include "lc3sim/report/statistics.h"
+#include "lc3sim/batch/statistics.h"
 
 namespace lc3sim::report {
+
+// The statistics over chains are the batch's (`lc3sim run` writes the same statistics.csv).
+using batch::ComputeStatistics;
+using batch::FindGroup;
+using batch::FindGroupField;
+using batch::GroupField;
+using batch::GroupFields;
+using batch::GroupStatistics;
+using batch::StatisticsCsv;
 
 /// The runs `<prefix>-<variant>` of one chain: "ur10_point/arm" in the file.
 struct ChainRef {

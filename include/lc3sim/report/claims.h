@@ -15,7 +15,6 @@
 #include "lc3sim/gate/claims_file.h"
 #include "lc3sim/metrics/metrics.h"
 #include "lc3sim/report/claim_definition.h"
-#include "lc3sim/report/statistics.h"
 #include "lc3sim/scenario/scenario.h"
 
 namespace lc3sim::report {

@@ -38,13 +38,23 @@ struct ChainRecord {
   std::vector<double> orientation_error;     ///< angle of R_Eᵀ R_R [rad]
   std::vector<Eigen::Vector3d> ee_position;  ///< tip position in world [m]
   std::vector<int> segment;                  ///< index of the active target (or 0 for a circle)
+  /// The reference pose X_WR given to the controller, in world: position [m] and unit
+  /// quaternion (w, x, y, z) with w ≥ 0 (README, "Outputs": ref_x … ref_qz).
+  std::vector<Eigen::Vector3d> reference_position;
+  std::vector<Eigen::Vector4d> reference_quaternion;
   std::vector<control::StepStatus> status;
   std::vector<double> controller_time_us;  ///< wall time of Step() [µs] (not deterministic)
 
   /// Straight-line segments the tip should follow, in world: start (tip position when the
   /// target became active) and end (target position). Empty for a circle reference.
   std::vector<Eigen::Vector3d> segment_start, segment_end;
+  /// Convergence may be declared: the run ends on the last target, or follows a circle
+  /// (then: within the tolerances of the moving reference from some step to the end).
   bool final_target_is_last_segment = true;
+  /// A moving reference (a circle): tracking is measured from `tracking_start_s` [s], when
+  /// its angular-speed ramp ends. Otherwise the targets are held in turn.
+  bool moving_reference = false;
+  double tracking_start_s = 0.0;
   control::ControllerCounters counters;
 };
 

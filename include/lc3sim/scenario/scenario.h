@@ -123,6 +123,7 @@ struct RunSpec {
   std::string variant;  ///< controller variant of unpinned chains ("" when all are pinned)
   Scenario scenario;
   std::map<std::string, double> sweep_values;  ///< field path → value
+  std::vector<std::string> grid_paths;         ///< the sweep_values paths of `sweep.grid`, sorted
 };
 
 /// Loads, validates and expands one scenario file. Throws InputError

@@ -1,16 +1,20 @@
 #pragma once
 /// \file
-/// Statistics of a batch's chains per scenario and controller variant (`lc3sim report`):
-/// how often and how much each limit was violated, LP infeasible and recovered
-/// steps, convergence rate and time, path deviation. Works from the runs' typed metrics.
+/// Statistics of a batch's chains per scenario and controller variant, and per value of
+/// each grid-sweep path (README, "Analysing a batch"): how often and how much each limit
+/// was violated, LP infeasible and recovered steps, convergence rate and time, path
+/// deviation, peak ratios. Works from the runs' typed metrics. `lc3sim run` writes them as
+/// statistics.csv and statistics.md (WriteBatchOutputs); `lc3sim report` evaluates its
+/// claims on the same groups.
 
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "lc3sim/metrics/metrics.h"
 
-namespace lc3sim::report {
+namespace lc3sim::batch {
 
 /// Distribution summary of one metric over chains.
 struct Distribution {
@@ -18,9 +22,12 @@ struct Distribution {
   double median = 0.0, p90 = 0.0, max = 0.0, mean = 0.0;
 };
 
-/// One scenario × variant group (every chain of every run of it).
+/// One scenario × variant group (every chain of every run of it), or, when `sweep_path`
+/// is set, the chains of the runs whose grid-sweep value at that path is `sweep_value`.
 struct GroupStatistics {
   std::string scenario, variant, controller, mode, engine;
+  std::string sweep_path;  ///< "" for the whole scenario × variant
+  double sweep_value = std::numeric_limits<double>::quiet_NaN();  ///< the path's value
   size_t chains = 0;
   size_t failed_runs = 0;
   // Chains with at least one step beyond a limit, and the steps summed over chains.
@@ -37,12 +44,19 @@ struct GroupStatistics {
   Distribution path_max_deviation_m;  ///< over all chains
   Distribution peak_commanded_acceleration_ratio;
   Distribution max_actual_position_violation_rad;  ///< over chains that violated
+  Distribution peak_commanded_velocity_ratio;      ///< over all chains
 };
 
 /// Groups the chains of `runs` by scenario and variant, in order of first appearance.
 std::vector<GroupStatistics> ComputeStatistics(const std::vector<metrics::RunMetrics>& runs);
 
-/// The group of `scenario` and `variant`; throws std::out_of_range when there is none.
+/// Groups the chains of `runs` by scenario, grid-sweep path (RunMetrics::grid_paths, in path
+/// order), value (ascending) and variant (in order of first appearance): one group per
+/// value of each swept field, so a gains × controller sweep reads as one table.
+std::vector<GroupStatistics> ComputeSweepStatistics(const std::vector<metrics::RunMetrics>& runs);
+
+/// The whole-scenario group of `scenario` and `variant` (not a sweep group); throws
+/// std::out_of_range when there is none.
 const GroupStatistics& FindGroup(const std::vector<GroupStatistics>& groups,
                                  const std::string& scenario, const std::string& variant);
 
@@ -60,8 +74,12 @@ const std::vector<GroupField>& GroupFields();
 /// The column named `name`, or nullptr.
 const GroupField* FindGroupField(std::string_view name);
 
-/// statistics.csv: one row per group: scenario, variant, controller, mode, engine and every
-/// GroupFields() column.
+/// statistics.csv: one row per group: scenario, variant, controller, mode, engine,
+/// sweep_path, sweep_value (both empty for a whole group) and every GroupFields() column.
 std::string StatisticsCsv(const std::vector<GroupStatistics>& groups);
 
-}  // namespace lc3sim::report
+/// statistics.md: per scenario a table of its controller variants, then one table per
+/// grid-sweep path with a row per value × variant.
+std::string StatisticsMd(const std::vector<GroupStatistics>& groups);
+
+}  // namespace lc3sim::batch

@@ -1,0 +1,175 @@
+#include "lc3sim/figures/comparison.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+
+#include "lc3sim/common/input_error.h"
+#include "lc3sim/metrics/metric_table.h"
+#include "lc3sim/render/plot.h"
+
+namespace lc3sim::figures {
+namespace {
+
+const metrics::MetricDefinition& ScalarMetric(const std::string& name) {
+  const metrics::MetricDefinition* metric = metrics::FindMetric(name);
+  if (metric == nullptr || !metrics::IsScalar(*metric)) {
+    throw InputError("command line", 0, "--compare",
+                     "not a scalar metric of metrics.json (README, \"Metrics\"), e.g. "
+                     "path.max_deviation_m or peak_ratio.commanded.acceleration, got '" +
+                         name + "'");
+  }
+  return *metric;
+}
+
+// The one grid-sweep path of the batch, or "" when there are none or several.
+std::string SweepPath(const std::vector<metrics::RunMetrics>& runs) {
+  std::vector<std::string> paths;
+  for (const metrics::RunMetrics& run : runs) {
+    for (const std::string& path : run.grid_paths) {
+      if (std::find(paths.begin(), paths.end(), path) == paths.end()) paths.push_back(path);
+    }
+  }
+  return paths.size() == 1 ? paths.front() : "";
+}
+
+double Quantile(const std::vector<double>& sorted, double p) {
+  const double position = p * static_cast<double>(sorted.size() - 1);
+  const size_t below = static_cast<size_t>(std::floor(position));
+  const size_t above = std::min(below + 1, sorted.size() - 1);
+  return sorted[below] + (position - static_cast<double>(below)) * (sorted[above] - sorted[below]);
+}
+
+std::string FormatValue(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", value);
+  return buffer;
+}
+
+}  // namespace
+
+std::vector<ComparisonBox> ComparisonBoxes(const std::vector<metrics::RunMetrics>& runs,
+                                           const std::string& metric_name) {
+  const metrics::MetricDefinition& metric = ScalarMetric(metric_name);
+  const std::string path = SweepPath(runs);
+  std::vector<std::string> variants;
+  std::map<double, std::map<std::string, std::vector<double>>> values;  // value → variant
+  for (const metrics::RunMetrics& run : runs) {
+    if (std::find(variants.begin(), variants.end(), run.variant) == variants.end())
+      variants.push_back(run.variant);
+    double category = std::numeric_limits<double>::lowest();  // one category without a sweep
+    for (const auto& [field, value] : run.sweep) {
+      if (field == path) category = value;
+    }
+    for (const metrics::ChainMetrics& chain : run.chains) {
+      const double value = metrics::ValueOf(metric, chain).AsNumber();
+      if (std::isfinite(value)) values[category][run.variant].push_back(value);
+    }
+  }
+  std::vector<ComparisonBox> boxes;
+  for (auto& [category, by_variant] : values) {
+    for (const std::string& variant : variants) {
+      auto found = by_variant.find(variant);
+      if (found == by_variant.end()) continue;
+      ComparisonBox box;
+      box.category = path.empty() ? "" : FormatValue(category);
+      box.variant = variant;
+      box.values = std::move(found->second);
+      std::sort(box.values.begin(), box.values.end());
+      box.q1 = Quantile(box.values, 0.25);
+      box.median = Quantile(box.values, 0.5);
+      box.q3 = Quantile(box.values, 0.75);
+      boxes.push_back(std::move(box));
+    }
+  }
+  return boxes;
+}
+
+namespace {
+
+// A segment as a piece of a series (NaN breaks the line before the next piece).
+void Segment(render::PlotSeries& s, double x0, double y0, double x1, double y1) {
+  s.xs.insert(s.xs.end(), {x0, x1, std::nan("")});
+  s.ys.insert(s.ys.end(), {y0, y1, std::nan("")});
+}
+
+// The box of one variant at x: quartile box, median, whiskers to min and max, and every
+// value as a short tick beside the box, spread deterministically so equal values show.
+void DrawBox(const ComparisonBox& box, double x, double half_width, render::PlotSeries& outline,
+             render::PlotSeries& points) {
+  const double left = x - half_width, right = x + half_width;
+  Segment(outline, left, box.q1, right, box.q1);
+  Segment(outline, left, box.q3, right, box.q3);
+  Segment(outline, left, box.q1, left, box.q3);
+  Segment(outline, right, box.q1, right, box.q3);
+  Segment(outline, left, box.median, right, box.median);
+  Segment(outline, x, box.q3, x, box.values.back());
+  Segment(outline, x, box.q1, x, box.values.front());
+  Segment(outline, x - 0.5 * half_width, box.values.back(), x + 0.5 * half_width,
+          box.values.back());
+  Segment(outline, x - 0.5 * half_width, box.values.front(), x + 0.5 * half_width,
+          box.values.front());
+  for (size_t i = 0; i < box.values.size(); ++i) {
+    const double spread = 0.15 * half_width * static_cast<double>((i * 7) % 5);
+    const double px = right + 0.25 * half_width + spread;
+    Segment(points, px, box.values[i], px + 0.12 * half_width, box.values[i]);
+  }
+}
+
+}  // namespace
+
+render::Image RenderComparison(const std::vector<metrics::RunMetrics>& runs,
+                               const std::string& metric_name, int width, int height) {
+  const std::vector<ComparisonBox> boxes = ComparisonBoxes(runs, metric_name);
+  if (boxes.empty())
+    throw InputError("command line", 0, "--compare",
+                     "no chain of the batch has a value of '" + metric_name + "'");
+  const metrics::MetricDefinition& metric = ScalarMetric(metric_name);
+  std::vector<std::string> categories, variants;
+  for (const ComparisonBox& box : boxes) {
+    if (std::find(categories.begin(), categories.end(), box.category) == categories.end())
+      categories.push_back(box.category);
+    if (std::find(variants.begin(), variants.end(), box.variant) == variants.end())
+      variants.push_back(box.variant);
+  }
+  const std::string path = SweepPath(runs);
+  render::LinePlot plot;
+  plot.title = std::string(metric.name) + " per controller" +
+               (path.empty() ? "" : " across " + path) + " (" + std::to_string(runs.size()) +
+               " runs; box: quartiles and median, whiskers: min and max, ticks: each chain)";
+  plot.y_label = std::string(metric.name) + " [" + metric.unit + "]";
+  plot.x_label = path.empty() ? "controller variant" : path;
+  const double slot = 1.0 / static_cast<double>(variants.size() + 1);
+  std::vector<render::PlotSeries> outlines(variants.size()), points(variants.size());
+  for (size_t v = 0; v < variants.size(); ++v) {
+    outlines[v].name = variants[v];
+    outlines[v].colour = render::PaletteColour(static_cast<int>(v));
+    points[v].colour = render::PaletteColour(static_cast<int>(v));
+    points[v].width_px = 1.5;
+  }
+  for (const ComparisonBox& box : boxes) {
+    const size_t c =
+        std::find(categories.begin(), categories.end(), box.category) - categories.begin();
+    const size_t v = std::find(variants.begin(), variants.end(), box.variant) - variants.begin();
+    const double x = static_cast<double>(c) + (static_cast<double>(v) + 1.0) * slot - 0.5;
+    DrawBox(box, x, 0.3 * slot, outlines[v], points[v]);
+  }
+  for (size_t c = 0; c < categories.size(); ++c) {
+    plot.x_categories.emplace_back(static_cast<double>(c),
+                                   path.empty() ? "all runs" : categories[c]);
+  }
+  if (path.empty() && categories.size() == 1 && variants.size() > 1) {
+    // no sweep: each box is its own category, named by its variant
+    plot.x_categories.clear();
+    for (size_t v = 0; v < variants.size(); ++v)
+      plot.x_categories.emplace_back((static_cast<double>(v) + 1.0) * slot - 0.5, variants[v]);
+  }
+  plot.x_range = std::array<double, 2>{-0.5, static_cast<double>(categories.size()) - 0.5};
+  for (auto& s : outlines) plot.series.push_back(std::move(s));
+  for (auto& s : points) plot.series.push_back(std::move(s));
+  return render::RenderLinePlot(plot, width, height);
+}
+
+}  // namespace lc3sim::figures
