@@ -74,7 +74,9 @@ std::vector<ComparisonBox> ComparisonBoxes(const std::vector<metrics::RunMetrics
       auto found = by_variant.find(variant);
       if (found == by_variant.end()) continue;
       ComparisonBox box;
-      box.category = path.empty() ? "" : FormatValue(category);
+      box.category = path.empty()                                       ? ""
+                     : category == std::numeric_limits<double>::lowest() ? "not swept"
+                                                                         : FormatValue(category);
       box.variant = variant;
       box.values = std::move(found->second);
       std::sort(box.values.begin(), box.values.end());
@@ -137,10 +139,11 @@ render::Image RenderComparison(const std::vector<metrics::RunMetrics>& runs,
   const std::string path = SweepPath(runs);
   render::LinePlot plot;
   plot.title = std::string(metric.name) + " per controller" +
-               (path.empty() ? "" : " across " + path) + " (" + std::to_string(runs.size()) +
-               " runs; box: quartiles and median, whiskers: min and max, ticks: each chain)";
+               (path.empty() ? "" : " across " + path) + ", " + std::to_string(runs.size()) +
+               " runs";
   plot.y_label = std::string(metric.name) + " [" + metric.unit + "]";
-  plot.x_label = path.empty() ? "controller variant" : path;
+  plot.x_label = (path.empty() ? std::string("controller variant") : path) +
+                 "   (box: quartiles and median; whiskers: min to max; ticks: each chain)";
   const double slot = 1.0 / static_cast<double>(variants.size() + 1);
   std::vector<render::PlotSeries> outlines(variants.size()), points(variants.size());
   for (size_t v = 0; v < variants.size(); ++v) {

@@ -11,6 +11,7 @@ namespace lc3sim::figures {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kRatioAxis = 3.0;  // the acceleration ratio row's axis ends at ±3 [-]
 
 const char* AxisLabel(JointQuantity quantity) {
   switch (quantity) {
@@ -210,6 +211,11 @@ std::array<double, 2> RowRange(const std::vector<RowData>& data,
   if (!(high >= low)) low = -1.0, high = 1.0;
   if (quantity == JointQuantity::kPositionError || quantity == JointQuantity::kOrientationError)
     low = 0.0;  // errors are norms: from zero
+  if (quantity == JointQuantity::kCommandedAccelerationRatio) {
+    // a spike of hundreds would flatten the ±1 the row is about: clip, the title says so
+    low = std::max(low, -kRatioAxis);
+    high = std::min(high, kRatioAxis);
+  }
   const double data_span = std::max(high - low, 1e-3);
   std::vector<double> outside;
   for (const RunChain* chain : chains) {
@@ -232,6 +238,18 @@ std::array<double, 2> RowRange(const std::vector<RowData>& data,
 }
 
 const render::Colour kGrey{0.45, 0.45, 0.45, 1.0};
+
+// True when some value of the columns' windows lies beyond ±limit.
+bool Exceeds(const std::vector<RowData>& data, const std::vector<Window>& windows, double limit) {
+  for (size_t c = 0; c < data.size(); ++c) {
+    for (const std::vector<double>& y : data[c].ys) {
+      for (size_t k = windows[c].first; k < windows[c].second; ++k) {
+        if (std::abs(y[k]) > limit) return true;
+      }
+    }
+  }
+  return false;
+}
 
 // The dashed limit lines within the panel's range, each in its joint's colour (alternating
 // when joints share it; grey in an overlay); the title says when some are off-scale.
@@ -339,6 +357,7 @@ render::Image RenderJointPlot(const std::vector<JointPlotColumn>& columns,
     for (size_t c = 0; c < columns.size(); ++c)
       data.push_back(ValuesOf(*columns[c].run, *chains[c], quantity));
     const std::array<double, 2> y_range = RowRange(data, chains, windows, quantity);
+    const bool ratio = quantity == JointQuantity::kCommandedAccelerationRatio;
     for (size_t c = 0; c < columns.size(); ++c) {
       if (!options.overlay || c == 0) {
         panels.push_back(EmptyPanel(quantity, options));
@@ -346,6 +365,10 @@ render::Image RenderJointPlot(const std::vector<JointPlotColumn>& columns,
                               (options.overlay ? "" : labels[c] + ": ") + Symbol(quantity);
         panels.back().y_range = y_range;
       }
+      // the ratio row clips at ±3; the panel's title says so when its data go beyond
+      if (ratio && Exceeds({data[c]}, {windows[c]}, kRatioAxis) &&
+          panels.back().title.find("clipped") == std::string::npos)
+        panels.back().title += " (clipped at \u00b13)";
       const std::optional<int> colour =
           options.overlay ? std::optional<int>(static_cast<int>(c)) : std::nullopt;
       AddSeries(*columns[c].run, data[c], windows[c], colour, labels[c], panels.back());

@@ -85,6 +85,7 @@ chains:
   - name: arm
     base_link: base_link
     tip_link: tool0
+    task: {gains: 2.0}
     start: {q: [0, -1.57, 1.57, -1.57, -1.57, 0], dq: [0, 0, 0, 0, 0, 0]}
     targets: [{position: [0.1, 0.05, 0.0]}]
 sweep:
@@ -140,15 +141,19 @@ TEST(BatchTest, RunWritesStatisticsPerVariantAndGridValueThatMatchTheRunsMetrics
   }
   EXPECT_EQ(summary[0].at("run"), "grid-g000-r000-dls");
   const Json first = Metrics(out, "grid-g000-r000-dls");
-  EXPECT_DOUBLE_EQ(std::stod(summary[0].at("chains[0].start.dq[0]")),
-                   first["sweep"]["chains[0].start.dq[0]"].get<double>());
+  EXPECT_NEAR(std::stod(summary[0].at("chains[0].start.dq[0]")),
+              first["sweep"]["chains[0].start.dq[0]"].get<double>(), 1e-10);  // 10 digits
 
-  // statistics.csv: two whole groups, then gains 1 and 4 × the two variants
+  // statistics.csv: two whole groups (variants as they first appear in run id order: dls
+  // first), then gains 1 and 4 × the two variants
   const auto statistics = ReadCsv(out / "statistics.csv");
   ASSERT_EQ(statistics.size(), 6u);
   EXPECT_EQ(statistics[0].at("sweep_path"), "");
+  EXPECT_EQ(statistics[0].at("variant"), "dls");
   EXPECT_EQ(statistics[0].at("chains"), "4");
-  const auto& dls_gain4 = statistics[5];
+  EXPECT_EQ(statistics[2].at("sweep_value"), "1");
+  EXPECT_EQ(statistics[5].at("variant"), "lc3_robust");
+  const auto& dls_gain4 = statistics[4];
   EXPECT_EQ(dls_gain4.at("variant"), "dls");
   EXPECT_EQ(dls_gain4.at("sweep_path"), "chains[0].task.gains");
   EXPECT_EQ(dls_gain4.at("sweep_value"), "4");
@@ -229,7 +234,7 @@ TEST(BatchTest, ACircleRunTracesItsReferenceAndConvergesOnTheMovingReference) {
   }
   const double q2 = at(0, "ref_qw") * at(0, "ref_qw") + at(0, "ref_qx") * at(0, "ref_qx") +
                     at(0, "ref_qy") * at(0, "ref_qy") + at(0, "ref_qz") * at(0, "ref_qz");
-  EXPECT_NEAR(q2, 1.0, 1e-12);
+  EXPECT_NEAR(q2, 1.0, 1e-9);  // a unit quaternion, to the trace's 10 digits
   const Json m = Metrics(out, "circle-dls")["chains"]["arm"];
   EXPECT_TRUE(m["converged"].get<bool>()) << m.dump();
   EXPECT_LT(m["tracking"]["position_rms_m"].get<double>(), 0.002);
