@@ -74,7 +74,7 @@ std::vector<ComparisonBox> ComparisonBoxes(const std::vector<metrics::RunMetrics
       auto found = by_variant.find(variant);
       if (found == by_variant.end()) continue;
       ComparisonBox box;
-      box.category = path.empty()                                       ? ""
+      box.category = path.empty()                                        ? ""
                      : category == std::numeric_limits<double>::lowest() ? "not swept"
                                                                          : FormatValue(category);
       box.variant = variant;
