@@ -34,7 +34,7 @@ struct HorizontalLine {
   Colour colour{0.35, 0.35, 0.35, 1.0};
   /// Two or more: the dashes take these colours in turn (a limit several joints share,
   /// each joint's colour); empty or one: `colour`.
-  std::vector<Colour> dash_colours;
+  std::vector<Colour> dash_colours = {};
 };
 
 /// Where the legend goes.
