@@ -1,5 +1,6 @@
 #include "lc3sim/metrics/metrics_json.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -151,6 +152,11 @@ RunMetrics ReadRun(const Document& document, const std::string& file) {
   for (const auto& [field, value] : root["sweep"].Members())
     run.sweep.emplace_back(field, value.Number());
   run.grid_paths = root["sweep_grid"].Strings();
+  for (const std::string& path : run.grid_paths) {
+    const bool swept = std::any_of(run.sweep.begin(), run.sweep.end(),
+                                   [&](const auto& entry) { return entry.first == path; });
+    if (!swept) root["sweep_grid"].Fail("'" + path + "' is not a path of `sweep`");
+  }
   for (const auto& [name, chain] : root["chains"].Members())
     run.chains.push_back(ReadChain(name, chain));
   run.wall_time_s = root["wall_time_s"].Number();

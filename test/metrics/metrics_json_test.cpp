@@ -128,6 +128,19 @@ TEST(MetricsJsonTest, WritesNestedObjectsAndReadsBackWhatItWrote) {
   EXPECT_EQ(c.final_q, run.chains[0].final_q);
 }
 
+TEST(MetricsJsonTest, AGridPathMustBeASweepPath) {
+  RunMetrics run = SampleRun();
+  run.sweep = {{"chains[0].task.gains", 2.0}};
+  run.grid_paths = {"chains[0].task.gains"};
+  EXPECT_EQ(ParseMetricsJson(MetricsJson(run), kFile).grid_paths, run.grid_paths);
+  Json json = Json::parse(MetricsJson(run));
+  json["sweep_grid"] = Json::array({"chains[0].task.damping"});
+  EXPECT_NE(ErrorOf([&] { ParseMetricsJson(json.dump(), kFile); })
+                .find("out/run1/metrics.json: sweep_grid: 'chains[0].task.damping' is not a path "
+                      "of `sweep`"),
+            std::string::npos);
+}
+
 TEST(MetricsJsonTest, AWrongTypeNamesTheFileAndTheFieldPath) {
   Json json = Json::parse(MetricsJson(SampleRun()));
   json["chains"]["arm"]["violations"]["commanded"]["position"] = "x";
