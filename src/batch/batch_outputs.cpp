@@ -157,9 +157,9 @@ std::string TotalsMd(const std::vector<const RunMetrics*>& runs) {
   std::string md =
       "\n## Totals by scenario, controller variant and chain\n\n`runs`: the runs of that "
       "scenario × variant (every sweep point); `failed`, `converged`: how many of them; every "
-      "other column: the steps beyond that limit, summed over those runs (one step counts once "
-      "however many joints are beyond). Distributions per variant and per sweep value are in "
-      "statistics.md.\n\n" +
+      "other column: steps summed over those runs (`cmd`/`actual`: steps beyond that limit, "
+      "once however many joints are beyond; `lp`: the LP's infeasible and recovered steps). "
+      "Distributions per variant and per sweep value are in statistics.md.\n\n" +
       header + " |\n" + rule + "|\n";
   for (const auto& [key, t] : totals) {
     const auto& [scenario, variant, chain] = key;
