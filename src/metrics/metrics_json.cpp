@@ -1,5 +1,6 @@
 #include "lc3sim/metrics/metrics_json.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -128,6 +129,7 @@ std::string MetricsJson(const RunMetrics& run) {
   Document sweep = Document::object();
   for (const auto& [field, value] : run.sweep) sweep[field] = value;
   j["sweep"] = sweep;
+  j["sweep_grid"] = run.grid_paths;
   Document chains = Document::object();
   for (const ChainMetrics& chain : run.chains) chains[chain.chain] = ChainJson(chain);
   j["chains"] = chains;
@@ -152,6 +154,12 @@ RunMetrics ReadRun(const Document& document, const std::string& file) {
   run.failure = root["failure"].StringOrNull();
   for (const auto& [field, value] : root["sweep"].Members())
     run.sweep.emplace_back(field, value.Number());
+  run.grid_paths = root["sweep_grid"].Strings();
+  for (const std::string& path : run.grid_paths) {
+    const bool swept = std::any_of(run.sweep.begin(), run.sweep.end(),
+                                   [&](const auto& entry) { return entry.first == path; });
+    if (!swept) root["sweep_grid"].Fail("'" + path + "' is not a path of `sweep`");
+  }
   for (const auto& [name, chain] : root["chains"].Members())
     run.chains.push_back(ReadChain(name, chain));
   run.wall_time_s = root["wall_time_s"].Number();

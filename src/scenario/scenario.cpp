@@ -840,6 +840,7 @@ std::string FormatNumber(double value) {
 struct SweepPoint {
   std::string suffix;                                  // -g003, -r017, -g003-r017
   std::vector<std::pair<std::string, double>> values;  // path (with [k] for list entries) → value
+  size_t grid_values = 0;                              // the first this many values are the grid's
 };
 
 // The values of one `sweep.grid` entry: numbers for a number, or for a list (a vector
@@ -890,6 +891,7 @@ std::vector<SweepPoint> ExpandGrid(const YamlReader& reader, const YAML::Node& r
           for (size_t e = 0; e < value.size(); ++e)
             extended.values.emplace_back(path + "[" + std::to_string(e) + "]", value[e]);
         }
+        extended.grid_values = extended.values.size();
         next.push_back(extended);
       }
     }
@@ -1090,10 +1092,13 @@ long ControllerIndexOf(const std::string& path) {
 void AppendRuns(const Scenario& scenario, const SweepPoint& point,
                 std::map<std::string, std::set<std::string>>& seen, std::vector<RunSpec>& runs) {
   const std::map<std::string, double> values(point.values.begin(), point.values.end());
+  std::vector<std::string> grid_paths;
+  for (size_t i = 0; i < point.grid_values; ++i) grid_paths.push_back(point.values[i].first);
+  std::sort(grid_paths.begin(), grid_paths.end());
   const bool all_pinned = std::all_of(scenario.chains.begin(), scenario.chains.end(),
                                       [](const ChainSpec& c) { return !c.controller.empty(); });
   if (all_pinned) {
-    runs.push_back({scenario.name + point.suffix, "", scenario, values});
+    runs.push_back({scenario.name + point.suffix, "", scenario, values, grid_paths});
     return;
   }
   for (size_t k = 0; k < scenario.controllers.size(); ++k) {
@@ -1106,7 +1111,8 @@ void AppendRuns(const Scenario& scenario, const SweepPoint& point,
     }
     if (!seen[variant.name].insert(setting).second) continue;
     runs.push_back(
-        {scenario.name + point.suffix + "-" + variant.name, variant.name, scenario, values});
+        {scenario.name + point.suffix + "-" + variant.name, variant.name, scenario, values,
+         grid_paths});
   }
 }
 

@@ -56,7 +56,7 @@ RunMetrics SampleRun() {
   return run;
 }
 
-TEST(MetricTableTest, NamesAndSummaryColumnsAreUniqueAndTimingAndFinalQAreNotGated) {
+TEST(MetricTableTest, NamesAndSummaryColumnsAreUniqueAndTimingAndPerJointValuesAreNotGated) {
   std::set<std::string> names, columns;
   for (const MetricDefinition& metric : MetricTable()) {
     EXPECT_TRUE(names.insert(metric.name).second) << metric.name;
@@ -68,13 +68,16 @@ TEST(MetricTableTest, NamesAndSummaryColumnsAreUniqueAndTimingAndFinalQAreNotGat
       EXPECT_NE(metric.summary_column, nullptr) << metric.name;
     }
     const bool timing = std::string(metric.name).rfind("controller_time_us.", 0) == 0;
-    EXPECT_EQ(metric.gated, !timing && std::string(metric.name) != "final_q") << metric.name;
-    EXPECT_EQ(IsScalar(metric), std::string(metric.name) != "final_q") << metric.name;
+    // one value per joint: final_q and the per-joint peak ratios
+    const bool per_joint = std::string(metric.name) == "final_q" ||
+                           std::string(metric.name).rfind("joint_peak_ratio.", 0) == 0;
+    EXPECT_EQ(metric.gated, !timing && !per_joint) << metric.name;
+    EXPECT_EQ(IsScalar(metric), !per_joint) << metric.name;
   }
-  EXPECT_EQ(names.size(), 48u);
-  EXPECT_EQ(columns.size(), 18u);
+  EXPECT_EQ(names.size(), 48u + 7u + 5u);  // + joint_peak_ratio.*, tracking.*
+  EXPECT_EQ(columns.size(), 18u + 5u);     // + the tracking columns
   EXPECT_EQ(FindMetric("violations.true"), nullptr);
-  EXPECT_EQ(GatedValues(SampleRun().chains[0]).size(), 43u);
+  EXPECT_EQ(GatedValues(SampleRun().chains[0]).size(), 43u + 5u);
 }
 
 TEST(MetricsJsonTest, WritesNestedObjectsAndReadsBackWhatItWrote) {
@@ -113,7 +116,9 @@ TEST(MetricsJsonTest, WritesNestedObjectsAndReadsBackWhatItWrote) {
                                              "jerk_rms",
                                              "joint_centring",
                                              "final_q",
-                                             "controller_time_us"};
+                                             "controller_time_us",
+                                             "joint_peak_ratio",
+                                             "tracking"};
   EXPECT_EQ(keys, expected);
 
   const RunMetrics back = ParseMetricsJson(text, kFile);
@@ -124,6 +129,19 @@ TEST(MetricsJsonTest, WritesNestedObjectsAndReadsBackWhatItWrote) {
   EXPECT_DOUBLE_EQ(c.joint_centring.at_end, run.chains[0].joint_centring.at_end);
   EXPECT_EQ(c.final_q, run.chains[0].final_q);
   EXPECT_EQ(c.warnings, run.chains[0].warnings);
+}
+
+TEST(MetricsJsonTest, AGridPathMustBeASweepPath) {
+  RunMetrics run = SampleRun();
+  run.sweep = {{"chains[0].task.gains", 2.0}};
+  run.grid_paths = {"chains[0].task.gains"};
+  EXPECT_EQ(ParseMetricsJson(MetricsJson(run), kFile).grid_paths, run.grid_paths);
+  Json json = Json::parse(MetricsJson(run));
+  json["sweep_grid"] = Json::array({"chains[0].task.damping"});
+  EXPECT_NE(ErrorOf([&] { ParseMetricsJson(json.dump(), kFile); })
+                .find("out/run1/metrics.json: sweep_grid: 'chains[0].task.damping' is not a path "
+                      "of `sweep`"),
+            std::string::npos);
 }
 
 TEST(MetricsJsonTest, AWrongTypeNamesTheFileAndTheFieldPath) {
