@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace lc3sim::control {
@@ -11,14 +12,28 @@ constexpr int kBoxColumns = 7;        // [X̃_u (6); k]
 constexpr int kDirectionColumns = 2;  // [s; k]
 
 // Largest next velocity v from which a joint at distance `room` ≥ 0 below its limit can
-// still stop before it braking at `decel` > 0 (discrete viability: room ≥ vΔt + v²/(2a));
-// past the limit (room < 0), the return velocity −√(2a|room|) of the same braking curve.
-double ViableVelocity(double room, double decel, double dt) {
+// still stop before it braking at `decel` > 0 after a delay `delay` (discrete viability:
+// room ≥ v·delay + v²/(2a), delay = Δt; a jerk-limited joint adds half its braking ramp,
+// docs/controllers.md, "Jerk limit"); past the limit (room < 0), the return velocity
+// −√(2a|room|) of the same braking curve.
+double ViableVelocity(double room, double decel, double delay) {
   if (room >= 0.0) {
-    const double a_dt = decel * dt;
-    return -a_dt + std::sqrt(a_dt * a_dt + 2.0 * decel * room);
+    const double a_delay = decel * delay;
+    return -a_delay + std::sqrt(a_delay * a_delay + 2.0 * decel * room);
   }
   return -std::sqrt(2.0 * decel * -room);
+}
+
+// A bound b on the next velocity v' of a jerk-limited joint, applied to v' + τa' with
+// a' = (v' − v_prev)/Δt and τ = a_max/j_max: the joint must be able to ramp its
+// acceleration down before it reaches b. Solved for v': v' ≤ (b + r v_prev)/(1 + r),
+// r = τ/Δt, a weighted mean of b and v_prev, so b is approached with time constant τ.
+// Only ever tightens: a joint already beyond b keeps b (recovery moves it back).
+double LaggedUpperBound(double bound, double previous, double ratio) {
+  return std::min(bound, (bound + ratio * previous) / (1.0 + ratio));
+}
+double LaggedLowerBound(double bound, double previous, double ratio) {
+  return std::max(bound, (bound + ratio * previous) / (1.0 + ratio));
 }
 
 }  // namespace
@@ -84,12 +99,21 @@ Lc3Controller::Lc3Controller(const Lc3Parameters& parameters, const JointLimits&
     throw std::invalid_argument("lc3: velocity_filter_gain α must be in (0, 1], got " +
                                 std::to_string(parameters.velocity_filter_gain));
   }
+  if (parameters.jerk_limit && !parameters.recovery) {
+    throw std::invalid_argument(
+        "lc3: jerk_limit needs recovery (the jerk bound gives way through it)");
+  }
+  const Eigen::VectorXd& jerk_max = limits.jerk_max;
+  jerk_limited_ = parameters.jerk_limit && jerk_max.size() == n &&
+                  (jerk_max.array() < std::numeric_limits<double>::infinity()).any();
   const int columns = parameters.objective == Lc3Objective::kBox ? kBoxColumns : kDirectionColumns;
   solver_ = MakeLpSolver(parameters.lp_backend, n, columns);
   acceleration_reference_.setZero();
   sign_.setOnes();
   velocity_ = Eigen::VectorXd::Zero(n);
   previous_command_ = Eigen::VectorXd::Zero(n);
+  previous_change_ = Eigen::VectorXd::Zero(n);
+  base_velocity_ = Eigen::VectorXd::Zero(n);
   dq_rn_ = Eigen::VectorXd::Zero(n);
   nullspace_step_ = Eigen::VectorXd::Zero(n);
   c_min_ = Eigen::VectorXd::Zero(n);
@@ -112,11 +136,13 @@ void Lc3Controller::SetCurrentCommand(const Eigen::VectorXd& dq_command) {
                                 " finite joint velocities");
   }
   previous_command_ = dq_command;
+  previous_change_.setZero();  // the actuators hold it: no acceleration yet
   has_previous_command_ = true;
 }
 
 void Lc3Controller::Reset() {
   has_previous_command_ = false;
+  previous_change_.setZero();
   ResetCounters();
 }
 
@@ -126,24 +152,45 @@ std::string_view Lc3Controller::mode() const {
   return "custom";
 }
 
+bool Lc3Controller::JerkBinds(int joint) const {
+  return jerk_limited_ && has_previous_command_ && std::isfinite(limits_.jerk_max[joint]);
+}
+
 void Lc3Controller::ComputeJointBounds(const ControllerInput& input) {
   const double dt = task_.dt;
   const JointLimits& L = limits_;
+  state_recovery_ = jerk_relaxed_ = false;
   for (int i = 0; i < dof(); ++i) {
     const double q = input.q[i];
     const double dq = velocity_[i];
+    const bool jerk = JerkBinds(i);
     // Eq. (6): acceleration; Eq. (7): velocity; Eq. (9): one-step position; all relative
     // to v, the velocity this step builds on (q̇_a in the paper).
     const double acceleration_lo = L.ddq_min[i] * dt;
     const double acceleration_hi = L.ddq_max[i] * dt;
-    const double velocity_lo = L.dq_min[i] - dq;
-    const double velocity_hi = L.dq_max[i] - dq;
+    double velocity_lo = L.dq_min[i] - dq;
+    double velocity_hi = L.dq_max[i] - dq;
     double position_lo = (L.q_min[i] - q) / dt - 0.5 * L.ddq_max[i] * dt - dq;
     double position_hi = (L.q_max[i] - q) / dt - 0.5 * L.ddq_min[i] * dt - dq;
     if (parameters_.viability) {
-      // Viability: the next velocity v + Δq̇ must be able to brake before the limit.
-      position_hi = std::min(position_hi, ViableVelocity(L.q_max[i] - q, -L.ddq_min[i], dt) - dq);
-      position_lo = std::max(position_lo, -ViableVelocity(q - L.q_min[i], L.ddq_max[i], dt) - dq);
+      // Viability: the next velocity v + Δq̇ must be able to brake before the limit; a
+      // jerk-limited joint first ramps its braking up, which costs half the ramp time.
+      const double ramp_hi = jerk ? -L.ddq_min[i] / L.jerk_max[i] : 0.0;
+      const double ramp_lo = jerk ? L.ddq_max[i] / L.jerk_max[i] : 0.0;
+      position_hi = std::min(
+          position_hi, ViableVelocity(L.q_max[i] - q, -L.ddq_min[i], dt + 0.5 * ramp_hi) - dq);
+      position_lo = std::max(
+          position_lo, -ViableVelocity(q - L.q_min[i], L.ddq_max[i], dt + 0.5 * ramp_lo) - dq);
+    }
+    if (jerk) {
+      // Velocity and position bounds are approached with the lag of the acceleration ramp.
+      const double previous = previous_command_[i];
+      const double ratio_hi = L.ddq_max[i] / (L.jerk_max[i] * dt);
+      const double ratio_lo = -L.ddq_min[i] / (L.jerk_max[i] * dt);
+      velocity_hi = LaggedUpperBound(velocity_hi + dq, previous, ratio_hi) - dq;
+      position_hi = LaggedUpperBound(position_hi + dq, previous, ratio_hi) - dq;
+      velocity_lo = LaggedLowerBound(velocity_lo + dq, previous, ratio_lo) - dq;
+      position_lo = LaggedLowerBound(position_lo + dq, previous, ratio_lo) - dq;
     }
     if (!parameters_.recovery) {
       // Eqs. (10)–(11): the tightest of the three.
@@ -165,11 +212,48 @@ void Lc3Controller::ComputeJointBounds(const ControllerInput& input) {
       lo = std::max(lo, acceleration_lo);
       hi = std::min(hi, acceleration_hi);
     }
+    state_recovery_ |= lo > 0.0 || hi < 0.0;
+    if (jerk) ApplyJerkLimit(i, lo, hi);
     c_min_[i] = lo;
     c_max_[i] = hi;
-    // d₀: the point of [lo, hi] closest to Δq̇ = 0, so that x = 0 is LP-feasible.
+    // d₀: the point of [lo, hi] closest to Δq̇ = 0, so that x = 0 is LP-feasible. With the
+    // jerk limit that ramps each joint's acceleration down as fast as allowed unless the
+    // task asks for more (keeping it instead lets a joint the task does not need run on).
     recovery_offset_[i] = std::clamp(0.0, lo, hi);
   }
+}
+
+void Lc3Controller::ApplyJerkLimit(int joint, double& lo, double& hi) {
+  // |δ[k] − δ[k−1]| ≤ j_max Δt² with δ[k] = q̇_u[k] − q̇_u[k−1] = v + Δq̇ − q̇_u[k−1]: a
+  // window on Δq̇ around the zero-jerk change.
+  const double dt = task_.dt;
+  const double half_width = limits_.jerk_max[joint] * dt * dt;
+  const double zero_jerk = previous_command_[joint] + previous_change_[joint] - velocity_[joint];
+  const double window_lo = zero_jerk - half_width;
+  const double window_hi = zero_jerk + half_width;
+  if (window_lo > hi) {
+    lo = hi;  // the other bounds demand a smaller change: the jerk bound gives way
+    jerk_relaxed_ = true;
+  } else if (window_hi < lo) {
+    hi = lo;
+    jerk_relaxed_ = true;
+  } else {
+    lo = std::max(lo, window_lo);
+    hi = std::min(hi, window_hi);
+  }
+}
+
+const Eigen::VectorXd& Lc3Controller::BaseVelocity() {
+  // Where each joint's velocity is headed: v + d₀ after this step, then h = a|a|/(2 j_max)
+  // more while a jerk-limited joint ramps its acceleration a = d₀/Δt down to zero. Aiming
+  // the task at the velocity error of that prediction starts the ramp-down in time.
+  const double dt = task_.dt;
+  for (int i = 0; i < dof(); ++i) {
+    const double d0 = recovery_offset_[i];
+    const double h = JerkBinds(i) ? d0 * std::abs(d0) / (2.0 * limits_.jerk_max[i] * dt * dt) : 0.0;
+    base_velocity_[i] = velocity_[i] + d0 + h;
+  }
+  return base_velocity_;
 }
 
 void Lc3Controller::BuildLp() {
@@ -225,8 +309,14 @@ void Lc3Controller::ComputeVelocity(const ControllerInput& input) {
 StepStatus Lc3Controller::ComputeStep(const ControllerInput& input,
                                       ControllerOutput& output) noexcept {
   const StepStatus status = ComputeCommand(input, output);
+  const bool finite = output.dq_command.allFinite();
+  if (has_previous_command_ && finite) {
+    previous_change_ = output.dq_command - previous_command_;
+  } else {
+    previous_change_.setZero();
+  }
   previous_command_ = output.dq_command;
-  has_previous_command_ = output.dq_command.allFinite();
+  has_previous_command_ = finite;
   return status;
 }
 
@@ -243,18 +333,22 @@ StepStatus Lc3Controller::ComputeCommand(const ControllerInput& input, Controlle
   ComputeReferenceVelocity(task_, input, output);
   pseudo_inverse_.Compute(input.J);
   ComputeVelocity(input);
+  ComputeJointBounds(input);
 
+  // The velocity the LP's task and nullspace terms build on: v, or with the jerk limit the
+  // prediction v + d₀ + h (BaseVelocity()).
+  const Eigen::VectorXd& base = jerk_limited_ ? BaseVelocity() : velocity_;
   // §II-A with the sign erratum fixed: Ẍ_r = (Ẋ_r − J v)/Δt.
-  acceleration_reference_.noalias() = input.J * velocity_;
+  acceleration_reference_.noalias() = input.J * base;
   acceleration_reference_ = (output.V_reference - acceleration_reference_) / dt;
   // §II-B: Δq̇_rn = q̇_rn − v, projected: N Δq̇_rn.
   JointCentringVelocity(limits_, input.q, dq_rn_);
-  delta_dq_ = dq_rn_ - velocity_;
+  delta_dq_ = dq_rn_ - base;
   pseudo_inverse_.ProjectOntoNullspace(delta_dq_, nullspace_step_);
 
-  ComputeJointBounds(input);
-  const bool recovering = parameters_.recovery && recovery_offset_.any();
-  if (recovering) ++counters_.recovered;
+  const bool recovering = parameters_.recovery && (state_recovery_ || jerk_relaxed_);
+  if (parameters_.recovery && state_recovery_) ++counters_.recovered;
+  if (jerk_relaxed_) ++counters_.jerk_relaxed;
   BuildLp();
 
   ++counters_.lp_solves;

@@ -106,6 +106,15 @@ const MetricDefinition kTable[] = {
      [](M& m) -> MetricSlot { return &m.joint_centring.at_start; }},
     {"joint_centring.final", "-", kGated, nullptr, kNotInSummaryMd, nullptr,
      [](M& m) -> MetricSlot { return &m.joint_centring.at_end; }},
+
+    // The jerk limit (JerkUsage).
+    {"jerk.violations", "steps", kGated, nullptr, kNotInSummaryMd, nullptr,
+     [](M& m) -> MetricSlot { return &m.jerk.violations; }},
+    {"jerk.peak_ratio", "-", kGated, nullptr, kNotInSummaryMd, nullptr,
+     [](M& m) -> MetricSlot { return &m.jerk.peak_ratio; }},
+    {"jerk.relaxed", "steps", kGated, nullptr, kNotInSummaryMd, nullptr,
+     [](M& m) -> MetricSlot { return &m.jerk.relaxed; }},
+
     {"final_q", "rad", kNotGated, nullptr, kNotInSummaryMd, nullptr,
      [](M& m) -> MetricSlot { return &m.final_q; }},
     {"controller_time_us.mean", "µs", kNotGated, nullptr, kNotInSummaryMd, nullptr,

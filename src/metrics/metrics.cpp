@@ -152,22 +152,48 @@ void ComputePath(const runner::ChainRecord& c, ChainMetrics& m) {
   }
 }
 
-// RMS of the commanded jerk, the second difference of q̇_u.
+// Commanded jerk of joint i at step k ≥ 2: the second difference of q̇_u over Δt².
+double CommandJerk(const runner::ChainRecord& c, size_t k, int i, double dt) {
+  const int n = c.dof;
+  return (c.dq_cmd[k * n + i] - 2 * c.dq_cmd[(k - 1) * n + i] + c.dq_cmd[(k - 2) * n + i]) /
+         (dt * dt);
+}
+
+// RMS of the commanded jerk.
 double JerkRms(const runner::ChainRecord& c, double dt) {
   const size_t steps = c.position_error.size();
-  const int n = c.dof;
   double sum = 0.0;
   long count = 0;
   for (size_t k = 2; k < steps; ++k) {
-    for (int i = 0; i < n; ++i) {
-      const double jerk =
-          (c.dq_cmd[k * n + i] - 2 * c.dq_cmd[(k - 1) * n + i] + c.dq_cmd[(k - 2) * n + i]) /
-          (dt * dt);
+    for (int i = 0; i < c.dof; ++i) {
+      const double jerk = CommandJerk(c, k, i, dt);
       sum += jerk * jerk;
       ++count;
     }
   }
   return count > 0 ? std::sqrt(sum / count) : 0.0;
+}
+
+// The jerk limit's usage on the `ok` steps (JerkUsage); joints without a limit skipped.
+JerkUsage ComputeJerkUsage(const runner::ChainRecord& c, double dt) {
+  JerkUsage usage;
+  usage.relaxed = c.counters.jerk_relaxed;
+  const Eigen::VectorXd& jerk_max = c.limits.jerk_max;
+  const int n = c.dof;
+  if (jerk_max.size() != n) return usage;
+  const size_t steps = c.position_error.size();
+  for (size_t k = 2; k < steps; ++k) {
+    if (c.status[k] != control::StepStatus::kOk) continue;
+    bool beyond = false;
+    for (int i = 0; i < n; ++i) {
+      if (!std::isfinite(jerk_max[i])) continue;
+      const double jerk = CommandJerk(c, k, i, dt);
+      beyond |= Beyond(jerk, -jerk_max[i], jerk_max[i]) > 0.0;
+      usage.peak_ratio = std::max(usage.peak_ratio, std::abs(jerk) / jerk_max[i]);
+    }
+    usage.violations += beyond;
+  }
+  return usage;
 }
 
 // Joint centring (Eq. 17's aim) at step k.
@@ -227,6 +253,7 @@ ChainMetrics ComputeMetrics(const runner::RunRecord& record, const runner::Chain
   ComputePath(c, m);
   m.jerk_rms = JerkRms(c, record.dt);
   m.joint_centring = {JointCentringAt(c, 0), JointCentringAt(c, steps - 1)};
+  m.jerk = ComputeJerkUsage(c, record.dt);
   m.final_q.assign(c.true_q.end() - c.dof, c.true_q.end());
   m.controller_time_us = Timing(c.controller_time_us);
   return m;

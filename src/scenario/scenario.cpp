@@ -200,6 +200,7 @@ control::Lc3Parameters ParseLc3(const YamlReader& reader, const YAML::Node& c,
       paper ? control::Lc3Parameters::Paper() : control::Lc3Parameters::Robust();
   if (c["recovery"]) lc3.recovery = reader.Bool(c["recovery"], Join(field, "recovery"));
   if (c["viability"]) lc3.viability = reader.Bool(c["viability"], Join(field, "viability"));
+  if (c["jerk_limit"]) lc3.jerk_limit = reader.Bool(c["jerk_limit"], Join(field, "jerk_limit"));
   if (c["objective"]) {
     lc3.objective =
         Choice(reader, c["objective"], Join(field, "objective"), {"box", "direction"}) == "box"
@@ -221,6 +222,10 @@ control::Lc3Parameters ParseLc3(const YamlReader& reader, const YAML::Node& c,
   }
   lc3.nullspace = ParseNullspace(reader, c, field, lc3.nullspace);
   ParseVelocitySource(reader, c, field, lc3);
+  if (lc3.jerk_limit && !lc3.recovery) {
+    reader.Fail(c["jerk_limit"], Join(field, "jerk_limit"),
+                "needs recovery: true (the jerk bound gives way through recovery)");
+  }
   return lc3;
 }
 
@@ -231,7 +236,7 @@ ControllerSpec ParseController(const YamlReader& reader, const YAML::Node& c,
   reader.AllowKeys(c, field,
                    {"name", "type", "mode", "recovery", "viability", "objective", "k_max",
                     "nullspace_weight", "lp_backend", "nullspace_gain", "nullspace",
-                    "velocity_source", "velocity_tolerance", "velocity_filter_gain"});
+                    "velocity_source", "velocity_tolerance", "velocity_filter_gain", "jerk_limit"});
   ControllerSpec spec;
   if (!c["name"]) reader.Fail(c, Join(field, "name"), "missing");
   spec.name = Name(reader, c["name"], Join(field, "name"));
@@ -249,7 +254,7 @@ ControllerSpec ParseController(const YamlReader& reader, const YAML::Node& c,
   };
   for (const char* key :
        {"mode", "recovery", "viability", "objective", "k_max", "nullspace_weight", "lp_backend",
-        "velocity_source", "velocity_tolerance", "velocity_filter_gain"}) {
+        "velocity_source", "velocity_tolerance", "velocity_filter_gain", "jerk_limit"}) {
     only(key, lc3);
   }
   only("nullspace_gain", !lc3);

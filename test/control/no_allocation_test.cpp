@@ -78,6 +78,27 @@ TEST_F(NoAllocationTest, Lc3StepWithTheSimplexBackendAllocatesNothing) {
   }
 }
 
+// The jerk limit's path (windows, lagged bounds, the prediction, relaxation) on every
+// objective; the random states make it bind and give way, which the counters confirm.
+TEST_F(NoAllocationTest, RobustLc3StepWithAJerkLimitAllocatesNothing) {
+  for (const auto& name : {"ur10", "baxter"}) {
+    scenario::LoadedChain loaded = std::string(name) == "ur10"
+                                       ? scenario::LoadChain("ur10", "base_link", "tool0")
+                                       : scenario::LoadChain("baxter", "base", "right_hand");
+    loaded.limits.jerk_max = Eigen::VectorXd::Constant(loaded.chain.dof(), 200.0);
+    for (Lc3Objective objective : {Lc3Objective::kDirection, Lc3Objective::kBox}) {
+      Lc3Parameters parameters = Lc3Parameters::Robust();
+      parameters.jerk_limit = true;
+      parameters.objective = objective;
+      Lc3Controller lc3(parameters, loaded.limits);
+      ASSERT_TRUE(lc3.jerk_limited());
+      EXPECT_EQ(AllocationsDuringSteps(lc3, loaded), 0) << name << " " << ToString(objective);
+      EXPECT_GT(lc3.counters().jerk_relaxed, 0) << name;
+      EXPECT_LT(lc3.counters().jerk_relaxed, lc3.counters().steps) << name;
+    }
+  }
+}
+
 // Documents why the simplex backend exists: lp_solve mallocs its work arrays in every
 // solve(), so the lp_solve-backed step is not allocation-free (all inside lp_solve).
 TEST_F(NoAllocationTest, Lc3StepWithLpSolveAllocatesInsideLpSolve) {

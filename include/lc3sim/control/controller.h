@@ -23,7 +23,8 @@ using kinematics::JointLimits;
 /// What happened in one control step.
 enum class StepStatus {
   kOk,            ///< the command solves the controller's problem as specified
-  kRecovered,     ///< robust LC³: the state was outside its envelope; recovery was used
+  kRecovered,     ///< robust LC³: the state was outside its envelope, or the jerk bound
+                  ///< had to give way; recovery was used
   kInfeasible,    ///< paper LC³: the LP was infeasible; the command is zero (as the original)
   kSolverFailed,  ///< the LP solver failed; a safe fallback command was used
   kInvalidInput,  ///< NaN/Inf in the measured state (a safe braking command was used), or
@@ -69,6 +70,10 @@ struct ControllerCounters {
   /// LC³ with the commanded velocity source: steps where some joint's measurement was
   /// more than the tolerance away from its previous command, so v followed the measurement
   std::int64_t velocity_fallbacks = 0;
+  /// LC³ with the jerk limit: steps where some joint's jerk window did not meet its
+  /// acceleration, velocity or position bounds and the jerk bound gave way (the step's
+  /// status is kRecovered)
+  std::int64_t jerk_relaxed = 0;
 };
 
 /// Parameters shared by every controller: the task and the pseudo-inverse.

@@ -37,6 +37,15 @@
 ///  - commanded velocity source: v is the previous command (VelocitySource::kCommanded),
 ///    so measurement noise is not fed back and a one-step delay does not halve the
 ///    acceleration.
+///
+/// An optional jerk limit (`jerk_limit`, needs recovery) bounds the command's second
+/// difference by JointLimits::jerk_max: |δ[k] − δ[k−1]| ≤ j_max Δt² per joint, with
+/// δ[k] = q̇_u[k] − q̇_u[k−1]. The step then builds on the zero-jerk prediction
+/// v + d₀ + h (d₀: the admissible change nearest zero; h: the velocity the joint gains while
+/// its acceleration ramps down), velocity and
+/// position bounds are approached with the lag a jerk-limited joint needs, and where the
+/// jerk window and the other bounds do not meet, the jerk bound yields (counted in
+/// ControllerCounters::jerk_relaxed; docs/controllers.md, "Jerk limit").
 
 #include <memory>
 
@@ -92,6 +101,9 @@ struct Lc3Parameters {
   double velocity_filter_gain = 0.1;
   /// The LP solver; kLpSolve needs lc3sim::lpsolve registered (lc3sim/lpsolve/lpsolve.h).
   LpBackend lp_backend = LpBackend::kSimplex;
+  /// Bound the command's jerk by JointLimits::jerk_max (joints at +inf are not bound);
+  /// needs `recovery`. Off in both modes; like the LP backend it does not change the mode.
+  bool jerk_limit = false;
 
   /// The paper's controller: no extensions; solved with the project's simplex like every
   /// mode (the original used lp_solve: set lp_backend = LpBackend::kLpSolve for it).
@@ -117,8 +129,11 @@ class Lc3Controller final : public Controller {
   /// (with the viability bound when enabled), before recovery. (n) [rad/s]
   const Eigen::VectorXd& last_lower_bound() const { return c_min_; }
   const Eigen::VectorXd& last_upper_bound() const { return c_max_; }
-  /// Recovery offset d₀ of the last step (zero when no joint needed recovery). (n) [rad/s]
+  /// Recovery offset d₀ of the last step (zero when no joint needed recovery; with the
+  /// jerk limit, the zero-jerk change clamped into the bounds). (n) [rad/s]
   const Eigen::VectorXd& last_recovery_offset() const { return recovery_offset_; }
+  /// True when the jerk limit binds at least one joint of this controller.
+  bool jerk_limited() const { return jerk_limited_; }
   /// The LP of the last step, for independent checks: A (n × cols), c, row bounds, x bounds.
   const Eigen::MatrixXd& last_lp_matrix() const { return lp_matrix_; }
   const Eigen::VectorXd& last_lp_objective() const { return lp_objective_; }
@@ -142,6 +157,10 @@ class Lc3Controller final : public Controller {
   StepStatus ComputeCommand(const ControllerInput& input, ControllerOutput& output);
   void ComputeVelocity(const ControllerInput& input);
   void ComputeJointBounds(const ControllerInput& input);
+  /// Narrows [lo, hi] to the jerk window, or gives the window up when they do not meet.
+  void ApplyJerkLimit(int joint, double& lo, double& hi);
+  bool JerkBinds(int joint) const;
+  const Eigen::VectorXd& BaseVelocity();
   void BuildLp();
 
   Lc3Parameters parameters_;
@@ -152,7 +171,12 @@ class Lc3Controller final : public Controller {
   Vector6d sign_;                     // diagonal of M
   Eigen::VectorXd velocity_;          // v
   Eigen::VectorXd previous_command_;  // q̇_u of the last step
+  Eigen::VectorXd previous_change_;   // q̇_u[k−1] − q̇_u[k−2] (0 before a second command)
   bool has_previous_command_ = false;
+  bool jerk_limited_ = false;        // jerk_limit on and some jerk_max finite
+  bool state_recovery_ = false;      // this step: a joint's bounds excluded Δq̇ = 0
+  bool jerk_relaxed_ = false;        // this step: a joint's jerk window was given up
+  Eigen::VectorXd base_velocity_;    // v + d₀ + h (jerk limit)
   Eigen::VectorXd dq_rn_;            // Eq. (17)
   Eigen::VectorXd nullspace_step_;   // N Δq̇_rn
   Eigen::VectorXd c_min_, c_max_;    // Eqs. (10)–(11)

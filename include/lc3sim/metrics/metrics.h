@@ -68,6 +68,16 @@ struct ControllerTiming {
   double mean = 0.0, p50 = 0.0, p99 = 0.0, max = 0.0;
 };
 
+/// The jerk limit (docs/controllers.md, "Jerk limit"): the commanded jerk
+/// (q̇_u[k] − 2q̇_u[k−1] + q̇_u[k−2])/Δt² (steps k ≥ 2, as jerk_rms) against the chain's
+/// jerk_max, on the steps the controller reports `ok`, i.e. not recovering and not giving
+/// the jerk bound up; joints without a jerk limit are not counted.
+struct JerkUsage {
+  std::int64_t violations = 0;  ///< `ok` steps with a joint beyond its jerk limit [steps]
+  double peak_ratio = 0.0;      ///< max over those steps of |jerk| / jerk_max [-]
+  std::int64_t relaxed = 0;     ///< steps the controller gave the jerk bound up [steps]
+};
+
 /// One chain of a run: what ran it, its limits, and every metric.
 struct ChainMetrics {
   std::string chain;                 ///< chain name
@@ -94,6 +104,10 @@ struct ChainMetrics {
   PathMetrics path;
   double jerk_rms = 0.0;  ///< RMS commanded joint jerk [rad/s³]
   JointCentring joint_centring;
+
+  // The jerk limit's block.
+  JerkUsage jerk;
+
   std::vector<double> final_q;  ///< simulated (true) q at the last step, (n) [rad]
   ControllerTiming controller_time_us;
 };

@@ -1,0 +1,156 @@
+// LC³'s optional jerk limit (docs/controllers.md, "Jerk limit"): on every step it reports
+// `ok` the command's second difference stays within j_max Δt², the acceleration and
+// position limits hold on every step, and without a finite jerk_max nothing changes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+#include "lc3sim/control/lc3.h"
+#include "lc3sim/kinematics/chain.h"
+#include "lc3sim/scenario/robot_library.h"
+
+namespace lc3sim::control {
+namespace {
+
+constexpr double kDt = 1e-3;
+
+// Commands and statuses of a kinematic servo q ← q + q̇_u Δt from (q0, dq0) towards the
+// start pose shifted by `offset` [m].
+struct Servo {
+  std::vector<Eigen::VectorXd> commands;  // q̇_u[−1] = dq0, then one per step
+  std::vector<StepStatus> status;
+  std::vector<Eigen::VectorXd> q;  // before each step
+  double final_error = 0.0;        // [m]
+};
+
+Servo RunServo(const scenario::LoadedChain& loaded, Lc3Controller& lc3, const Eigen::VectorXd& q0,
+               const Eigen::VectorXd& dq0, const Eigen::Vector3d& offset, int steps) {
+  const int n = loaded.chain.dof();
+  kinematics::ChainData data(loaded.chain);
+  ControllerInput input(n);
+  ControllerOutput output(n);
+  input.q = q0;
+  input.dq = dq0;
+  kinematics::ForwardKinematics(loaded.chain, input.q, data);
+  input.X_BR = data.X_BT;
+  input.X_BR.translation() += offset;
+  lc3.SetCurrentCommand(dq0);
+  Servo servo;
+  servo.commands.push_back(dq0);
+  for (int k = 0; k < steps; ++k) {
+    kinematics::ForwardKinematics(loaded.chain, input.q, data);
+    kinematics::ComputeJacobian(loaded.chain, data);
+    input.X_BE = data.X_BT;
+    input.J = data.J_BT_B;
+    servo.q.push_back(input.q);
+    servo.status.push_back(lc3.Step(input, output));
+    servo.commands.push_back(output.dq_command);
+    input.dq = output.dq_command;
+    input.q += kDt * output.dq_command;
+  }
+  kinematics::ForwardKinematics(loaded.chain, input.q, data);
+  servo.final_error = PositionErrorNorm(data.X_BT, input.X_BR);
+  return servo;
+}
+
+// Largest |second difference of q̇_u| / (j_max Δt²) over the `ok` steps k ≥ 1 (step 0's
+// previous change is the held start velocity's, zero).
+double PeakJerkRatio(const Servo& servo, double jerk_max) {
+  double peak = 0.0;
+  for (size_t k = 1; k < servo.status.size(); ++k) {
+    if (servo.status[k] != StepStatus::kOk) continue;
+    const Eigen::VectorXd second =
+        servo.commands[k + 1] - 2.0 * servo.commands[k] + servo.commands[k - 1];
+    peak = std::max(peak, second.cwiseAbs().maxCoeff() / (jerk_max * kDt * kDt));
+  }
+  return peak;
+}
+
+// Largest |q̇_u[k] − q̇_u[k−1]| / (q̈_max Δt) over every step.
+double PeakAccelerationRatio(const Servo& servo, const kinematics::JointLimits& limits) {
+  double peak = 0.0;
+  for (size_t k = 1; k < servo.commands.size(); ++k) {
+    const Eigen::VectorXd change = servo.commands[k] - servo.commands[k - 1];
+    peak = std::max(peak, (change.cwiseAbs().array() / (limits.ddq_max.array() * kDt)).maxCoeff());
+  }
+  return peak;
+}
+
+Lc3Parameters JerkLimited() {
+  Lc3Parameters parameters = Lc3Parameters::Robust();
+  parameters.jerk_limit = true;
+  parameters.task.gains.setConstant(3.0);
+  return parameters;
+}
+
+TEST(Lc3JerkTest, OkStepsStayWithinTheJerkLimitAndEveryStepWithinTheAccelerationLimit) {
+  auto loaded = scenario::LoadChain("ur10", "base_link", "tool0");
+  const double jerk_max = 100.0;
+  loaded.limits.jerk_max = Eigen::VectorXd::Constant(6, jerk_max);
+  Eigen::VectorXd q0(6), dq0(6);
+  q0 << 0.1, -1.5, 1.6, -1.4, -1.6, 0.2;
+  dq0 << 0.8, -0.5, 0.6, 0.4, -0.7, 0.3;
+  for (Lc3Objective objective : {Lc3Objective::kDirection, Lc3Objective::kBox}) {
+    Lc3Parameters parameters = JerkLimited();
+    parameters.objective = objective;
+    Lc3Controller limited(parameters, loaded.limits);
+    const Servo servo = RunServo(loaded, limited, q0, dq0, Eigen::Vector3d(0.1, -0.1, 0.05), 6000);
+    EXPECT_LE(PeakJerkRatio(servo, jerk_max), 1.0 + 1e-6) << ToString(objective);
+    EXPECT_LE(PeakAccelerationRatio(servo, loaded.limits), 1.0 + 1e-9) << ToString(objective);
+    EXPECT_LE(servo.final_error, 1e-4) << ToString(objective);
+    EXPECT_LT(limited.counters().jerk_relaxed, 100) << ToString(objective);
+
+    parameters.jerk_limit = false;
+    Lc3Controller free(parameters, loaded.limits);
+    const Servo unlimited = RunServo(loaded, free, q0, dq0, Eigen::Vector3d(0.1, -0.1, 0.05), 6000);
+    EXPECT_GT(PeakJerkRatio(unlimited, jerk_max), 10.0) << ToString(objective);
+  }
+}
+
+TEST(Lc3JerkTest, AJerkLimitedJointStillStopsBeforeItsPositionLimit) {
+  auto loaded = scenario::LoadChain("ur10", "base_link", "tool0");
+  loaded.limits.jerk_max = Eigen::VectorXd::Constant(6, 50.0);
+  Eigen::VectorXd q0(6), dq0(6);
+  q0 << 0.0, -1.57, 1.57, -1.57, -1.57, 0.0;
+  dq0 << 1.5, 0.0, 0.0, 0.0, 0.0, -1.5;
+  loaded.limits.q_max[0] = 0.3;  // 1.5²/(2·5) = 0.225 rad of braking at full deceleration
+  loaded.limits.q_min[5] = -0.3;
+  Lc3Controller lc3(JerkLimited(), loaded.limits);
+  // The target lies beyond both limits: the task pulls the joints into them.
+  const Servo servo = RunServo(loaded, lc3, q0, dq0, Eigen::Vector3d(0.0, 0.4, 0.0), 3000);
+  for (const Eigen::VectorXd& q : servo.q) {
+    EXPECT_LE(q[0], loaded.limits.q_max[0] + 1e-12);
+    EXPECT_GE(q[5], loaded.limits.q_min[5] - 1e-12);
+  }
+  EXPECT_LE(PeakAccelerationRatio(servo, loaded.limits), 1.0 + 1e-9);
+}
+
+TEST(Lc3JerkTest, WithoutAFiniteJerkMaxTheJerkLimitChangesNothing) {
+  const auto loaded = scenario::LoadChain("baxter", "base", "right_hand");
+  ASSERT_FALSE(std::isfinite(loaded.limits.jerk_max[0]));
+  Lc3Parameters with = JerkLimited();
+  Lc3Parameters without = with;
+  without.jerk_limit = false;
+  Lc3Controller a(with, loaded.limits), b(without, loaded.limits);
+  EXPECT_FALSE(a.jerk_limited());
+  EXPECT_EQ(a.mode(), "robust");
+  Eigen::VectorXd q0(7), dq0 = Eigen::VectorXd::Constant(7, 0.3);
+  q0 << 0.08, -1.0, 1.19, 1.94, -0.67, 1.03, 0.5;
+  const Servo sa = RunServo(loaded, a, q0, dq0, Eigen::Vector3d(0.15, -0.2, 0.15), 500);
+  const Servo sb = RunServo(loaded, b, q0, dq0, Eigen::Vector3d(0.15, -0.2, 0.15), 500);
+  for (size_t k = 0; k < sa.commands.size(); ++k) EXPECT_EQ(sa.commands[k], sb.commands[k]) << k;
+}
+
+TEST(Lc3JerkTest, TheJerkLimitNeedsRecovery) {
+  auto loaded = scenario::LoadChain("ur10", "base_link", "tool0");
+  loaded.limits.jerk_max = Eigen::VectorXd::Constant(6, 100.0);
+  Lc3Parameters parameters = JerkLimited();
+  parameters.recovery = false;
+  EXPECT_THROW(Lc3Controller(parameters, loaded.limits), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace lc3sim::control
