@@ -369,6 +369,82 @@ claims:
       {robust_box.path_deviation_median_m|mm:.1f} mm
     separator: "; "
 
+  - id: robust.jerk_limit_holds
+    source: docs/controllers.md, Jerk limit
+    statement: >-
+      with a jerk limit, robust LC³'s command stays within it on every step it does not
+      recover, with no acceleration and no position violation, from fast random starts
+    metric: >-
+      steps of robust LC³ with the jerk limit beyond it (not recovering), ur10_random and
+      baxter_random
+    evaluator: group_sum
+    parameters: {scenarios: [ur10_random, baxter_random], variant: robust_jerk,
+                 column: jerk_violation_steps}
+    also:
+      acceleration:
+        evaluator: group_sum
+        parameters: {scenarios: [ur10_random, baxter_random], variant: robust_jerk,
+                     column: commanded_acceleration_steps}
+      position:
+        evaluator: group_sum
+        parameters: {scenarios: [ur10_random, baxter_random], variant: robust_jerk,
+                     column: actual_position_steps}
+      relaxed:
+        evaluator: group_sum
+        parameters: {scenarios: [ur10_random, baxter_random], variant: robust_jerk,
+                     column: jerk_relaxed_steps}
+      recovered:
+        evaluator: group_sum
+        parameters: {scenarios: [ur10_random, baxter_random], variant: robust_jerk,
+                     column: lp_recovered_steps}
+      chains:
+        evaluator: group_sum
+        parameters: {scenarios: [ur10_random, baxter_random], variant: robust_jerk,
+                     column: chains}
+    reproduced_when: [value == 0, acceleration == 0, position == 0]
+    tolerance: {abs: 0, rel: 0}
+    evidence: >-
+      over {chains} random fast-start chains, robust LC³ with the jerk limit (UR10 50,
+      Baxter 5 rad/s³): {value} steps beyond it; largest |jerk| / limit on those steps
+      {group ur10_random/robust_jerk/jerk_peak_ratio_max:.6f} (UR10),
+      {group baxter_random/robust_jerk/jerk_peak_ratio_max:.6f} (Baxter); {acceleration}
+      acceleration and {position} position violating steps. The jerk bound gave way in
+      {relaxed} steps; {recovered} steps recovered a joint outside its envelope.
+
+  - id: robust.jerk_limit_smoother_than_dls
+    source: docs/controllers.md, Jerk limit
+    statement: >-
+      with a jerk limit, robust LC³'s commands are as smooth as DLS's (RMS jerk), at a
+      reported cost in convergence time
+    metric: >-
+      largest median jerk_rms ratio, robust LC³ with the jerk limit / DLS (ur10_random,
+      baxter_random)
+    evaluator: group_ratio
+    parameters: {scenarios: [ur10_random, baxter_random], numerator: robust_jerk,
+                 denominator: dls, column: jerk_rms_median, reduce: max}
+    also:
+      convergence_cost:
+        evaluator: group_ratio
+        parameters: {scenarios: [ur10_random, baxter_random], numerator: robust_jerk,
+                     denominator: lc3_robust, column: convergence_time_median_s, reduce: max}
+    reproduced_when: [value <= 1]
+    tolerance: {abs: 0, rel: 1.0e-3}
+    evidence: >-
+      median jerk_rms: {items}. Median convergence time with the jerk limit at most
+      {convergence_cost:.2f}× robust LC³'s (ur10_random
+      {group ur10_random/robust_jerk/convergence_time_median_s:.2f} s against
+      {group ur10_random/lc3_robust/convergence_time_median_s:.2f} s, converged
+      {group ur10_random/robust_jerk/converged_chains} against
+      {group ur10_random/lc3_robust/converged_chains}; baxter_random
+      {group baxter_random/robust_jerk/convergence_time_median_s:.2f} s against
+      {group baxter_random/lc3_robust/convergence_time_median_s:.2f} s, converged
+      {group baxter_random/robust_jerk/converged_chains} against
+      {group baxter_random/lc3_robust/converged_chains}).
+    item: >-
+      {scenario} {robust_jerk.jerk_rms_median:.1f} rad/s³ with the jerk limit,
+      {lc3_robust.jerk_rms_median:.1f} without, DLS {dls.jerk_rms_median:.1f}
+    separator: "; "
+
   - id: robust.exact_nullspace
     source: docs/controllers.md, Nullspace projector
     statement: >-

@@ -3,9 +3,10 @@
 # nominal pose at up to ±1.5 rad/s, in a workcell that confines it to ±0.6 rad; the
 # tool is sent up to 0.15 m along each axis. Every start can brake in time
 # ((1.5 rad/s)² / (2 · 5 rad/s²) = 0.225 rad < 0.3 rad), so a controller that respects
-# the acceleration limits need never cross a position limit. Seven controllers: DLS,
+# the acceleration limits need never cross a position limit. Eight controllers: DLS,
 # paper LC³, robust LC³, robust LC³ with each extension of docs/controllers.md turned off, and
-# paper LC³ with the direction objective. ur10_random_kinematic.yaml is the same batch
+# paper LC³ with the direction objective, and robust LC³ with the jerk limit (robust_jerk,
+# docs/controllers.md, "Jerk limit"). ur10_random_kinematic.yaml is the same batch
 # on the kinematic engine.
 name: ur10_random
 description: UR10, 200 random fast start states and targets near confining joint limits (Bullet)
@@ -20,6 +21,7 @@ controllers:
   - {name: robust_no_viability, type: lc3, mode: robust, viability: false}
   - {name: robust_box, type: lc3, mode: robust, objective: box}
   - {name: paper_direction, type: lc3, mode: paper, objective: direction}
+  - {name: robust_jerk, type: lc3, mode: robust, jerk_limit: true}   # jerk_max below
 chains:
   - name: arm
     base_link: base_link
@@ -31,6 +33,7 @@ chains:
     limits:
       q_min: [-0.6, -2.17, 0.97, -2.17, -2.17, -0.6]
       q_max: [0.6, -0.97, 2.17, -0.97, -0.97, 0.6]
+      jerk_max: 50.0   # [rad/s³], read by robust_jerk only: a 0.1 s ramp to 5 rad/s²
     targets:
       - {position: [0, 0, 0], frame: start}      # replaced by the sweep
 sweep:

@@ -12,6 +12,7 @@
 #include "lc3sim/common/atomic_file.h"
 #include "lc3sim/figures/bench_chart.h"
 #include "lc3sim/figures/figure.h"
+#include "lc3sim/figures/trace.h"
 #include "lc3sim/render/image.h"
 #include "lc3sim/render/plot.h"
 #include "lc3sim/report/statistics.h"
@@ -49,6 +50,12 @@ const FigureFile kFigures[] = {
      "Fig. 8 analogue: Baxter with measurement noise and a one-step delay; q_a, q̇_a, q̇_u; DLS, "
      "paper LC³, robust LC³."},
 };
+
+// The jerk figure (docs/controllers.md, "Jerk limit"): scenarios/report/ur10_jerk.yaml's
+// runs, the elbow's commanded velocity, acceleration and jerk.
+const char* const kJerkVariants[] = {"dls", "lc3_paper", "lc3_robust", "robust_jerk"};
+const std::string kJerkPrefix = "ur10_jerk-";
+const char* const kJerkJoint = "elbow_joint";
 
 // 0.731, 12.5, 839, 1403: three significant digits, no exponent.
 std::string Number(double v) {
@@ -226,6 +233,59 @@ render::Image RenderNoiseSweep(const std::map<std::string, RunMetrics>& runs) {
                                 "delay, against the velocity noise");
 }
 
+// jerk.png: q̇_u, its first and second differences over time, one line per controller; the
+// acceleration and jerk panels are cut at a few times the limits (DLS's and paper LC³'s
+// spikes go far beyond), with the limits drawn.
+render::Image RenderJerkFigure(const fs::path& runs_dir, double acceleration_limit,
+                               double jerk_limit) {
+  const std::string column = std::string("arm.dq_cmd.") + kJerkJoint;
+  std::vector<render::LinePlot> plots(3);
+  const char* titles[] = {"commanded velocity q̇_u", "acceleration (q̇_u[k] − q̇_u[k−1])/Δt",
+                          "jerk (second difference of q̇_u)/Δt²"};
+  const char* units[] = {"rad/s", "rad/s²", "rad/s³"};
+  const double cuts[] = {0.0, 3.0 * acceleration_limit, 4.0 * jerk_limit};
+  const double limits[] = {0.0, acceleration_limit, jerk_limit};
+  for (int p = 0; p < 3; ++p) {
+    plots[p].title = titles[p];
+    plots[p].x_label = "t [s]";
+    plots[p].y_label = units[p];
+    if (p > 0) {
+      plots[p].y_range = std::array<double, 2>{-cuts[p], cuts[p]};
+      plots[p].limits = {{limits[p], "limit"}, {-limits[p], ""}};
+    }
+  }
+  for (const char* variant : kJerkVariants) {
+    const figures::Trace trace =
+        figures::Trace::Load((runs_dir / (kJerkPrefix + variant) / "trace.csv").string());
+    const std::vector<double>& t = trace.times();
+    const std::vector<double>& dq = trace.Column(column);
+    const double dt = trace.step();
+    render::PlotSeries series[3];
+    for (size_t k = 0; k < dq.size(); ++k) {
+      series[0].xs.push_back(t[k]);
+      series[0].ys.push_back(dq[k]);
+      if (k >= 1) {
+        series[1].xs.push_back(t[k]);
+        series[1].ys.push_back(std::clamp((dq[k] - dq[k - 1]) / dt, -cuts[1], cuts[1]));
+      }
+      if (k >= 2) {
+        series[2].xs.push_back(t[k]);
+        series[2].ys.push_back(
+            std::clamp((dq[k] - 2.0 * dq[k - 1] + dq[k - 2]) / (dt * dt), -cuts[2], cuts[2]));
+      }
+    }
+    for (int p = 0; p < 3; ++p) {
+      series[p].name = variant;
+      series[p].width_px = 1.5;
+      plots[p].series.push_back(series[p]);
+    }
+  }
+  return render::RenderPlotGrid(3, 1, plots, 1600, 1500,
+                                std::string("UR10 from a fast start, ") + kJerkJoint +
+                                    ": DLS, paper LC³, robust LC³, robust LC³ with a jerk limit",
+                                true);
+}
+
 std::string EscapeCell(std::string text) {
   for (size_t at = text.find('|'); at != std::string::npos; at = text.find('|', at + 2))
     text.replace(at, 1, "\\|");
@@ -256,13 +316,50 @@ ReportInputs LoadInputs() {
       for (const auto& chain : robot.chains) inputs.traced.insert(chain.run);
     }
   }
+  for (const char* variant : kJerkVariants) inputs.traced.insert(kJerkPrefix + variant);
   return inputs;
+}
+
+// The jerk section of report.md: the figure and each run's smoothness and convergence.
+std::string JerkSection(const std::map<std::string, RunMetrics>& runs) {
+  std::string md =
+      "## Jerk limit\n\n`scenarios/report/ur10_jerk.yaml`: the UR10 from a fast start; robust "
+      "LC³ with `jerk_limit: true` bounds the second difference of its command by the chain's "
+      "`jerk_max` on every step it does not recover (docs/controllers.md, \"Jerk limit\"). The "
+      "acceleration and jerk panels are cut at a few times the limits.\n\n![jerk](jerk.png)\n\n"
+      "| run | jerk_rms [rad/s³] | peak \\|jerk\\| / limit (ok steps) | jerk bound gave way "
+      "[steps] | convergence time |\n| --- | --- | --- | --- | --- |\n";
+  for (const char* variant : kJerkVariants) {
+    const ChainMetrics& c = FindChain(runs, kJerkPrefix + variant, "arm");
+    md += "| " + kJerkPrefix + variant + " | " + Number(c.jerk_rms) + " | " +
+          Number(c.jerk.peak_ratio) + " | " + std::to_string(c.jerk.relaxed) + " | " +
+          Seconds(c.convergence_time_s) + " |\n";
+  }
+  return md + "\n";
+}
+
+// jerk.png, with the limits of the jerk-limited run's scenario.
+void WriteJerkFigure(const ReportInputs& inputs, const std::map<std::string, RunMetrics>& runs,
+                     const fs::path& out) {
+  const std::string run = kJerkPrefix + "robust_jerk";
+  const ChainMetrics& chain = FindChain(runs, run, "arm");
+  const size_t joint = static_cast<size_t>(
+      std::find(chain.joints.begin(), chain.joints.end(), kJerkJoint) - chain.joints.begin());
+  const auto spec = std::find_if(inputs.runs.begin(), inputs.runs.end(),
+                                 [&](const scenario::RunSpec& r) { return r.id == run; });
+  if (spec == inputs.runs.end() || joint >= chain.joints.size() ||
+      spec->scenario.chains.front().limits.jerk_max.empty())
+    throw std::runtime_error("report: " + run + " needs the arm's jerk_max and " + kJerkJoint);
+  const std::vector<double>& jerk_max = spec->scenario.chains.front().limits.jerk_max;
+  const double limit = jerk_max.size() == 1 ? jerk_max[0] : jerk_max.at(joint);
+  render::WritePng((out / "jerk.png").string(),
+                   RenderJerkFigure(out / "runs", chain.ddq_max.at(joint), limit));
 }
 
 // The report's own entries in its output folder.
 std::vector<std::string> ReportEntries() {
   std::vector<std::string> entries = {"runs",       "report.md", "claims.json", "statistics.csv",
-                                      "bench.json", "fig3.png",  "noise.png"};
+                                      "bench.json", "fig3.png",  "noise.png",   "jerk.png"};
   for (const FigureFile& f : kFigures) entries.push_back(std::string(f.name) + ".png");
   return entries;
 }
@@ -574,6 +671,8 @@ ReportResult GenerateReport(const ReportOptions& options) {
                                  result.claims, reproduced) +
                    Fig3Section(bench) + FigureSections(evidence.runs);
   render::WritePng((out / "noise.png").string(), RenderNoiseSweep(evidence.runs));
+  WriteJerkFigure(inputs, evidence.runs, out);
+  md += JerkSection(evidence.runs);
   md += BreaksSection(evidence.groups) + StatisticsSection(evidence.groups);
   md += "## Reproduce\n\n```\n./scripts/build.sh\n./build/lc3sim report -o " + options.output_dir +
         "\n./build/lc3sim check " + options.output_dir + " --baseline results/baseline.json\n```\n";

@@ -31,7 +31,7 @@ Distribution Summarise(std::vector<double> values) {
 }
 
 struct Samples {
-  std::vector<double> convergence, deviation, peak, overshoot;
+  std::vector<double> convergence, deviation, peak, overshoot, jerk_rms, jerk_peak;
 };
 
 // Adds one chain to its group.
@@ -72,6 +72,10 @@ void AddChain(const metrics::ChainMetrics& chain, GroupStatistics& g, Samples& s
   s.peak.push_back(chain.commanded.peak_ratio.acceleration);
   if (chain.actual.violations.position > 0)
     s.overshoot.push_back(chain.actual.max_violation.position);
+  s.jerk_rms.push_back(chain.jerk_rms);
+  s.jerk_peak.push_back(chain.jerk.peak_ratio);
+  g.jerk_violation_steps += chain.jerk.violations;
+  g.jerk_relaxed_steps += chain.jerk.relaxed;
 }
 
 }  // namespace
@@ -99,6 +103,8 @@ std::vector<GroupStatistics> ComputeStatistics(const std::vector<metrics::RunMet
     groups[i].path_max_deviation_m = Summarise(samples[i].deviation);
     groups[i].peak_commanded_acceleration_ratio = Summarise(samples[i].peak);
     groups[i].max_actual_position_violation_rad = Summarise(samples[i].overshoot);
+    groups[i].jerk_rms = Summarise(samples[i].jerk_rms);
+    groups[i].jerk_peak_ratio = Summarise(samples[i].jerk_peak);
   }
   return groups;
 }
@@ -164,6 +170,13 @@ const std::vector<GroupField>& GroupFields() {
        [](const G& g) { return g.max_actual_position_violation_rad.median; }},
       {"max_actual_position_violation_max_rad", kReal,
        [](const G& g) { return g.max_actual_position_violation_rad.max; }},
+      // The jerk limit.
+      {"jerk_rms_median", kReal, [](const G& g) { return g.jerk_rms.median; }},
+      {"jerk_peak_ratio_max", kReal, [](const G& g) { return g.jerk_peak_ratio.max; }},
+      {"jerk_violation_steps", kCount,
+       [](const G& g) { return static_cast<double>(g.jerk_violation_steps); }},
+      {"jerk_relaxed_steps", kCount,
+       [](const G& g) { return static_cast<double>(g.jerk_relaxed_steps); }},
   };
   return fields;
 }

@@ -37,6 +37,11 @@ struct GroupStatistics {
   Distribution path_max_deviation_m;  ///< over all chains
   Distribution peak_commanded_acceleration_ratio;
   Distribution max_actual_position_violation_rad;  ///< over chains that violated
+
+  // The jerk limit (metrics::JerkUsage).
+  Distribution jerk_rms;         ///< over all chains [rad/s³]
+  Distribution jerk_peak_ratio;  ///< over all chains, `ok` steps [-]
+  long long jerk_violation_steps = 0, jerk_relaxed_steps = 0;
 };
 
 /// Groups the chains of `runs` by scenario and variant, in order of first appearance.
