@@ -180,8 +180,8 @@ JerkUsage ComputeJerkUsage(const runner::ChainRecord& c, double dt) {
   usage.relaxed = c.counters.jerk_relaxed;
   const Eigen::VectorXd& jerk_max = c.limits.jerk_max;
   const int n = c.dof;
-  if (jerk_max.size() != n) return usage;
   const size_t steps = c.position_error.size();
+  if (jerk_max.size() != n || c.status.size() != steps) return usage;
   for (size_t k = 2; k < steps; ++k) {
     if (c.status[k] != control::StepStatus::kOk) continue;
     bool beyond = false;

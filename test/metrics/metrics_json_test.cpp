@@ -70,10 +70,10 @@ TEST(MetricTableTest, NamesAndSummaryColumnsAreUniqueAndTimingAndFinalQAreNotGat
     EXPECT_EQ(metric.gated, !timing && std::string(metric.name) != "final_q") << metric.name;
     EXPECT_EQ(IsScalar(metric), std::string(metric.name) != "final_q") << metric.name;
   }
-  EXPECT_EQ(names.size(), 48u);
+  EXPECT_EQ(names.size(), 51u);
   EXPECT_EQ(columns.size(), 18u);
   EXPECT_EQ(FindMetric("violations.true"), nullptr);
-  EXPECT_EQ(GatedValues(SampleRun().chains[0]).size(), 43u);
+  EXPECT_EQ(GatedValues(SampleRun().chains[0]).size(), 46u);
 }
 
 TEST(MetricsJsonTest, WritesNestedObjectsAndReadsBackWhatItWrote) {
@@ -110,6 +110,7 @@ TEST(MetricsJsonTest, WritesNestedObjectsAndReadsBackWhatItWrote) {
                                              "path",
                                              "jerk_rms",
                                              "joint_centring",
+                                             "jerk",
                                              "final_q",
                                              "controller_time_us"};
   EXPECT_EQ(keys, expected);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "lc3sim/metrics/metrics.h"
 
@@ -85,6 +86,30 @@ TEST(ComputeMetricsTest, CountsStepsBeyondEachLimitPerSignalGroup) {
   EXPECT_EQ(m.command_change.violations.acceleration, 1);
   EXPECT_NEAR(m.command_change.max_violation.acceleration, 2.0, 1e-9);
   EXPECT_NEAR(m.command_change.peak_ratio.acceleration, 1.2, 1e-12);
+}
+
+// The jerk block: joint 0's second differences −30 (step 2) and −140 (step 3) rad/s³
+// against its limit on the `ok` steps only; joint 1 has none.
+TEST(ComputeMetricsTest, JerkUsageCountsOkStepsAgainstTheJerkLimit) {
+  runner::RunRecord record = TwoJointRecord();
+  runner::ChainRecord& c = record.chains[0];
+  c.status = {control::StepStatus::kOk, control::StepStatus::kOk, control::StepStatus::kOk,
+              control::StepStatus::kRecovered};
+  c.counters.jerk_relaxed = 1;
+  c.limits.jerk_max = V({100.0, std::numeric_limits<double>::infinity()});
+  ChainMetrics m = ComputeMetrics(record, c);
+  EXPECT_EQ(m.jerk.violations, 0);
+  EXPECT_NEAR(m.jerk.peak_ratio, 0.3, 1e-9);  // step 3 (−140) is a recovery step
+  EXPECT_EQ(m.jerk.relaxed, 1);
+  c.limits.jerk_max[0] = 20.0;
+  m = ComputeMetrics(record, c);
+  EXPECT_EQ(m.jerk.violations, 1);
+  EXPECT_NEAR(m.jerk.peak_ratio, 1.5, 1e-9);
+  c.status.back() = control::StepStatus::kOk;
+  EXPECT_EQ(ComputeMetrics(record, c).jerk.violations, 2);
+  c.limits.jerk_max.resize(0);  // no jerk limit
+  EXPECT_EQ(ComputeMetrics(record, c).jerk.violations, 0);
+  EXPECT_EQ(ComputeMetrics(record, c).jerk.peak_ratio, 0.0);
 }
 
 TEST(ComputeMetricsTest, ConvergenceSettlingAndFinalErrors) {
