@@ -63,6 +63,7 @@ py::dict Counters(const ControllerCounters& c) {
   d["solver_failed"] = c.solver_failed;
   d["invalid_input"] = c.invalid_input;
   d["velocity_fallbacks"] = c.velocity_fallbacks;
+  d["jerk_relaxed"] = c.jerk_relaxed;
   return d;
 }
 
@@ -109,7 +110,9 @@ void BindParameters(py::module_& m) {
       .def_readwrite("recovery", &Lc3Parameters::recovery)
       .def_readwrite("viability", &Lc3Parameters::viability)
       .def_readwrite("velocity_tolerance", &Lc3Parameters::velocity_tolerance, "[rad/s]")
-      .def_readwrite("velocity_filter_gain", &Lc3Parameters::velocity_filter_gain, "α [-]");
+      .def_readwrite("velocity_filter_gain", &Lc3Parameters::velocity_filter_gain, "α [-]")
+      .def_readwrite("jerk_limit", &Lc3Parameters::jerk_limit,
+                     "bound the command's jerk by the limits' jerk_max (needs recovery)");
   EnumProperty(lc3, "objective", &Lc3Parameters::objective,
                {Lc3Objective::kBox, Lc3Objective::kDirection});
   EnumProperty(lc3, "nullspace", &Lc3Parameters::nullspace,

@@ -6,8 +6,8 @@ task options ``dt`` [s], ``gains`` (a number or 6 values [1/s]), ``pose_error``
 ``singular_threshold``; DLS ``nullspace_gain``, ``nullspace`` ("damped" | "exact"); LC³
 ``nullspace_weight``, ``k_max``, ``recovery``, ``viability``, ``objective`` ("box" |
 "direction"), ``nullspace``, ``velocity_source`` ("measured" | "commanded" | "filtered"),
-``velocity_tolerance`` [rad/s], ``velocity_filter_gain``, ``lp_backend`` ("simplex" |
-"lpsolve").
+``velocity_tolerance`` [rad/s], ``velocity_filter_gain``, ``jerk_limit`` (bool; the
+limits' ``jerk_max``), ``lp_backend`` ("simplex" | "lpsolve").
 """
 import numpy as _np
 

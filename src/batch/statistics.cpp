@@ -33,7 +33,7 @@ Distribution Summarise(std::vector<double> values) {
 }
 
 struct Samples {
-  std::vector<double> convergence, deviation, peak, overshoot, peak_velocity;
+  std::vector<double> convergence, deviation, peak, overshoot, peak_velocity, jerk_rms, jerk_peak;
 };
 
 // Adds one chain to its group.
@@ -75,6 +75,10 @@ void AddChain(const metrics::ChainMetrics& chain, GroupStatistics& g, Samples& s
   s.peak_velocity.push_back(chain.commanded.peak_ratio.velocity);
   if (chain.actual.violations.position > 0)
     s.overshoot.push_back(chain.actual.max_violation.position);
+  s.jerk_rms.push_back(chain.jerk_rms);
+  s.jerk_peak.push_back(chain.jerk.peak_ratio);
+  g.jerk_violation_steps += chain.jerk.violations;
+  g.jerk_relaxed_steps += chain.jerk.relaxed;
 }
 
 GroupStatistics Identity(const std::string& scenario, const std::string& variant,
@@ -115,6 +119,8 @@ class Grouper {
       groups_[i].peak_commanded_acceleration_ratio = Summarise(samples_[i].peak);
       groups_[i].max_actual_position_violation_rad = Summarise(samples_[i].overshoot);
       groups_[i].peak_commanded_velocity_ratio = Summarise(samples_[i].peak_velocity);
+      groups_[i].jerk_rms = Summarise(samples_[i].jerk_rms);
+      groups_[i].jerk_peak_ratio = Summarise(samples_[i].jerk_peak);
     }
     return std::move(groups_);
   }
@@ -236,6 +242,13 @@ const std::vector<GroupField>& GroupFields() {
        [](const G& g) { return g.max_actual_position_violation_rad.median; }},
       {"max_actual_position_violation_max_rad", kReal,
        [](const G& g) { return g.max_actual_position_violation_rad.max; }},
+      // The jerk limit.
+      {"jerk_rms_median", kReal, [](const G& g) { return g.jerk_rms.median; }},
+      {"jerk_peak_ratio_max", kReal, [](const G& g) { return g.jerk_peak_ratio.max; }},
+      {"jerk_violation_steps", kCount,
+       [](const G& g) { return static_cast<double>(g.jerk_violation_steps); }},
+      {"jerk_relaxed_steps", kCount,
+       [](const G& g) { return static_cast<double>(g.jerk_relaxed_steps); }},
   };
   return fields;
 }

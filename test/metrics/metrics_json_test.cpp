@@ -74,10 +74,10 @@ TEST(MetricTableTest, NamesAndSummaryColumnsAreUniqueAndTimingAndPerJointValuesA
     EXPECT_EQ(metric.gated, !timing && !per_joint) << metric.name;
     EXPECT_EQ(IsScalar(metric), !per_joint) << metric.name;
   }
-  EXPECT_EQ(names.size(), 48u + 7u + 5u);  // + joint_peak_ratio.*, tracking.*
-  EXPECT_EQ(columns.size(), 18u + 5u);     // + the tracking columns
+  EXPECT_EQ(names.size(), 48u + 7u + 5u + 3u);  // + joint_peak_ratio.*, tracking.*, jerk.*
+  EXPECT_EQ(columns.size(), 18u + 5u);          // + the tracking columns
   EXPECT_EQ(FindMetric("violations.true"), nullptr);
-  EXPECT_EQ(GatedValues(SampleRun().chains[0]).size(), 43u + 5u);
+  EXPECT_EQ(GatedValues(SampleRun().chains[0]).size(), 43u + 5u + 3u);
 }
 
 TEST(MetricsJsonTest, WritesNestedObjectsAndReadsBackWhatItWrote) {
@@ -115,6 +115,7 @@ TEST(MetricsJsonTest, WritesNestedObjectsAndReadsBackWhatItWrote) {
                                              "path",
                                              "jerk_rms",
                                              "joint_centring",
+                                             "jerk",
                                              "final_q",
                                              "controller_time_us",
                                              "joint_peak_ratio",
