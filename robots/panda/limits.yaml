@@ -8,8 +8,8 @@
 #     jerk    [7500, 3750, 5000, 6250, 7500, 10000, 10000] rad/s^3
 #     torque  [87, 87, 87, 87, 12, 12, 12] N m
 #   Position, velocity and torque limits are in panda.urdf (lower/upper, velocity, effort).
-#   The jerk limits are not used yet (lc3sim has no jerk limit); they are listed here for
-#   when it does.
+#   The jerk limits are jerk_max below: LC³ bounds its command's jerk by them only with
+#   `jerk_limit: true`; every run reports its jerk against them (metrics jerk.*).
 # Torque check with this model's inertials (uniform density, 18 kg of moving links, no
 #   payload; see panda.urdf), over 20,000 random configurations within the position limits
 #   (test/kinematics/panda_model_test.cpp): largest static gravity torque, and that plus the
@@ -19,11 +19,11 @@
 #   hold the arm anywhere and reach these accelerations (one joint at a time); a payload
 #   (1 kg at full reach already) makes panda_joint2 torque-limited at 7.5 rad/s^2.
 robot: panda
-joints:
-  panda_joint1: {ddq_max: 15.0}   # [rad/s^2] Franka, robot and interface specifications
-  panda_joint2: {ddq_max: 7.5}    # [rad/s^2] Franka, robot and interface specifications
-  panda_joint3: {ddq_max: 10.0}   # [rad/s^2] Franka, robot and interface specifications
-  panda_joint4: {ddq_max: 12.5}   # [rad/s^2] Franka, robot and interface specifications
-  panda_joint5: {ddq_max: 15.0}   # [rad/s^2] Franka, robot and interface specifications
-  panda_joint6: {ddq_max: 20.0}   # [rad/s^2] Franka, robot and interface specifications
-  panda_joint7: {ddq_max: 20.0}   # [rad/s^2] Franka, robot and interface specifications
+joints:  # values from Franka's robot and interface specifications (above)
+  panda_joint1: {ddq_max: 15.0, jerk_max: 7500.0}  # [rad/s^2], [rad/s^3]: Franka
+  panda_joint2: {ddq_max: 7.5, jerk_max: 3750.0}  # [rad/s^2], [rad/s^3]: Franka
+  panda_joint3: {ddq_max: 10.0, jerk_max: 5000.0}  # [rad/s^2], [rad/s^3]: Franka
+  panda_joint4: {ddq_max: 12.5, jerk_max: 6250.0}  # [rad/s^2], [rad/s^3]: Franka
+  panda_joint5: {ddq_max: 15.0, jerk_max: 7500.0}  # [rad/s^2], [rad/s^3]: Franka
+  panda_joint6: {ddq_max: 20.0, jerk_max: 10000.0}  # [rad/s^2], [rad/s^3]: Franka
+  panda_joint7: {ddq_max: 20.0, jerk_max: 10000.0}  # [rad/s^2], [rad/s^3]: Franka
