@@ -36,6 +36,20 @@ double LaggedLowerBound(double bound, double previous, double ratio) {
   return std::max(bound, (bound + ratio * previous) / (1.0 + ratio));
 }
 
+// The horizon T [s] over which a jerk-limited controller aims to remove the task's velocity
+// error: the longest acceleration ramp time a_max/j_max of its jerk-limited joints (at
+// least Δt). Removing it in one step, as Ẍ_r = (Ẋ_r − J v)/Δt asks, would make the jerk
+// window bind in alternating directions on most steps (docs/controllers.md, "Jerk limit").
+double JerkHorizon(const JointLimits& limits, double dt) {
+  double horizon = dt;
+  for (int i = 0; i < limits.jerk_max.size(); ++i) {
+    if (std::isfinite(limits.jerk_max[i])) {
+      horizon = std::max(horizon, limits.ddq_max[i] / limits.jerk_max[i]);
+    }
+  }
+  return horizon;
+}
+
 }  // namespace
 
 const char* ToString(Lc3Mode mode) { return mode == Lc3Mode::kPaper ? "paper" : "robust"; }
@@ -338,9 +352,11 @@ StepStatus Lc3Controller::ComputeCommand(const ControllerInput& input, Controlle
   // The velocity the LP's task and nullspace terms build on: v, or with the jerk limit the
   // prediction v + d₀ + h (BaseVelocity()).
   const Eigen::VectorXd& base = jerk_limited_ ? BaseVelocity() : velocity_;
-  // §II-A with the sign erratum fixed: Ẍ_r = (Ẋ_r − J v)/Δt.
+  // §II-A with the sign erratum fixed: Ẍ_r = (Ẋ_r − J v)/Δt; with the jerk limit the
+  // error is removed over JerkHorizon() instead of one step.
   acceleration_reference_.noalias() = input.J * base;
-  acceleration_reference_ = (output.V_reference - acceleration_reference_) / dt;
+  const double horizon = jerk_limited_ ? JerkHorizon(limits_, dt) : dt;
+  acceleration_reference_ = (output.V_reference - acceleration_reference_) / horizon;
   // §II-B: Δq̇_rn = q̇_rn − v, projected: N Δq̇_rn.
   JointCentringVelocity(limits_, input.q, dq_rn_);
   delta_dq_ = dq_rn_ - base;
