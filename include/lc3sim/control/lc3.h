@@ -42,9 +42,10 @@
 /// difference by JointLimits::jerk_max: |δ[k] − δ[k−1]| ≤ j_max Δt² per joint, with
 /// δ[k] = q̇_u[k] − q̇_u[k−1]. The step then builds on the zero-jerk prediction
 /// v + d₀ + h (d₀: the admissible change nearest zero; h: the velocity the joint gains while
-/// its acceleration ramps down), velocity and
-/// position bounds are approached with the lag a jerk-limited joint needs, and where the
-/// jerk window and the other bounds do not meet, the jerk bound yields (counted in
+/// its acceleration ramps down), the task's velocity error is removed over the ramp time
+/// T = max(Δt, max_i q̈_max,i / j_max,i) instead of one step, velocity and position bounds
+/// are approached with the lag a jerk-limited joint needs, and where the jerk window and
+/// the other bounds do not meet, the jerk bound yields (counted in
 /// ControllerCounters::jerk_relaxed; docs/controllers.md, "Jerk limit").
 
 #include <memory>
