@@ -120,6 +120,7 @@ Lc3Controller::Lc3Controller(const Lc3Parameters& parameters, const JointLimits&
   const Eigen::VectorXd& jerk_max = limits.jerk_max;
   jerk_limited_ = parameters.jerk_limit && jerk_max.size() == n &&
                   (jerk_max.array() < std::numeric_limits<double>::infinity()).any();
+  task_horizon_ = jerk_limited_ ? JerkHorizon(limits, parameters.task.dt) : parameters.task.dt;
   const int columns = parameters.objective == Lc3Objective::kBox ? kBoxColumns : kDirectionColumns;
   solver_ = MakeLpSolver(parameters.lp_backend, n, columns);
   acceleration_reference_.setZero();
@@ -343,7 +344,6 @@ StepStatus Lc3Controller::ComputeCommand(const ControllerInput& input, Controlle
     BrakingCommand(limits_, task_.dt, input.dq, output.dq_command);
     return output.status = StepStatus::kInvalidInput;
   }
-  const double dt = task_.dt;
   ComputeReferenceVelocity(task_, input, output);
   pseudo_inverse_.Compute(input.J);
   ComputeVelocity(input);
@@ -353,10 +353,9 @@ StepStatus Lc3Controller::ComputeCommand(const ControllerInput& input, Controlle
   // prediction v + d₀ + h (BaseVelocity()).
   const Eigen::VectorXd& base = jerk_limited_ ? BaseVelocity() : velocity_;
   // §II-A with the sign erratum fixed: Ẍ_r = (Ẋ_r − J v)/Δt; with the jerk limit the
-  // error is removed over JerkHorizon() instead of one step.
+  // error is removed over JerkHorizon() instead of one step (task_horizon_).
   acceleration_reference_.noalias() = input.J * base;
-  const double horizon = jerk_limited_ ? JerkHorizon(limits_, dt) : dt;
-  acceleration_reference_ = (output.V_reference - acceleration_reference_) / horizon;
+  acceleration_reference_ = (output.V_reference - acceleration_reference_) / task_horizon_;
   // §II-B: Δq̇_rn = q̇_rn − v, projected: N Δq̇_rn.
   JointCentringVelocity(limits_, input.q, dq_rn_);
   delta_dq_ = dq_rn_ - base;
