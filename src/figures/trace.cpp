@@ -9,6 +9,7 @@
 
 #include "lc3sim/common/input_file.h"
 #include "lc3sim/common/input_error.h"
+#include "lc3sim/common/split.h"
 
 namespace lc3sim::figures {
 namespace {
@@ -16,20 +17,6 @@ namespace {
 bool EndsWith(const std::string& text, const std::string& suffix) {
   return text.size() >= suffix.size() &&
          text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-// Cells of one CSV line (the trace writer never quotes: names and values have no commas).
-std::vector<std::string> SplitCells(const std::string& line) {
-  std::vector<std::string> cells;
-  size_t start = 0;
-  while (true) {
-    const size_t comma = line.find(',', start);
-    cells.push_back(
-        line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return cells;
 }
 
 }  // namespace
@@ -56,7 +43,7 @@ Trace Trace::Load(const std::string& path) {
 
   std::string line;
   if (!next_line(line) || line.empty()) throw InputError(path, 1, "", "no header line");
-  trace.names_ = SplitCells(line);
+  trace.names_ = SplitAt(line, ',');
   if (trace.names_.front() != "t") {
     throw InputError(path, 1, "t",
                      "the first column must be 't', got '" + trace.names_.front() + "'");

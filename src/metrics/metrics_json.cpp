@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "lc3sim/common/atomic_file.h"
+#include "lc3sim/common/split.h"
 #include "lc3sim/json/reader.h"
 #include "lc3sim/metrics/metric_table.h"
 
@@ -12,18 +13,6 @@ namespace lc3sim::metrics {
 namespace {
 
 using json::Document;
-
-// "violations.true.position" → {"violations", "true", "position"}.
-std::vector<std::string> SplitName(const std::string& name) {
-  std::vector<std::string> parts;
-  size_t begin = 0;
-  for (size_t dot = name.find('.'); dot != std::string::npos; dot = name.find('.', begin)) {
-    parts.push_back(name.substr(begin, dot - begin));
-    begin = dot + 1;
-  }
-  parts.push_back(name.substr(begin));
-  return parts;
-}
 
 Document NumberOrNull(double value) {
   return std::isfinite(value) ? Document(value) : Document(nullptr);
@@ -57,7 +46,7 @@ Document ChainJson(const ChainMetrics& m) {
   // every metric at its dotted name, nested; a group's object is made by its first metric
   ChainMetrics& readable = const_cast<ChainMetrics&>(m);  // the slots are only read here
   for (const MetricDefinition& metric : MetricTable()) {
-    const std::vector<std::string> parts = SplitName(metric.name);
+    const std::vector<std::string> parts = SplitAt(metric.name, '.');
     Document* node = &j;
     for (size_t i = 0; i + 1 < parts.size(); ++i) node = &(*node)[parts[i]];
     (*node)[parts.back()] = SlotJson(metric.slot(readable));
@@ -80,7 +69,7 @@ std::vector<double> JointValues(const json::Value& value, size_t joints) {
 void ReadMetric(const json::Value& chain, const MetricDefinition& metric, size_t joints,
                 ChainMetrics& m) {
   json::Value node = chain;
-  for (const std::string& part : SplitName(metric.name)) node = node[part];
+  for (const std::string& part : SplitAt(metric.name, '.')) node = node[part];
   const MetricSlot slot = metric.slot(m);
   if (auto* flag = std::get_if<bool*>(&slot)) {
     **flag = node.Bool();

@@ -11,6 +11,7 @@
 #include "lc3sim/common/decimal.h"
 #include "lc3sim/common/input_error.h"
 #include "lc3sim/common/input_file.h"
+#include "lc3sim/common/split.h"
 
 namespace lc3sim::replay {
 namespace {
@@ -32,17 +33,6 @@ struct Layout {
   std::vector<std::string> names;
   std::vector<ChainColumns> chains;
 };
-
-std::vector<std::string> SplitFields(const std::string& line) {
-  std::vector<std::string> fields;
-  size_t start = 0;
-  for (size_t comma = line.find(','); comma != std::string::npos; comma = line.find(',', start)) {
-    fields.push_back(line.substr(start, comma - start));
-    start = comma + 1;
-  }
-  fields.push_back(line.substr(start));
-  return fields;
-}
 
 std::string Column(size_t index, const std::string& name) {
   return "column " + std::to_string(index + 1) + " (" + name + ")";
@@ -139,7 +129,7 @@ ChainColumns FindChainColumns(const std::string& path, const std::map<std::strin
 Layout ReadHeader(const std::string& header, const std::string& path, const scenario::Scenario& s,
                   bool log_reference) {
   Layout layout;
-  layout.names = SplitFields(header);
+  layout.names = SplitAt(header, ',');
   layout.columns = layout.names.size();
   std::map<std::string, int> index;
   for (size_t i = 0; i < layout.names.size(); ++i) {
@@ -176,7 +166,7 @@ namespace {
 class Row {
  public:
   Row(const std::string& path, int line, const Layout& layout, const std::string& text)
-      : path_(path), line_(line), layout_(layout), fields_(SplitFields(text)) {
+      : path_(path), line_(line), layout_(layout), fields_(SplitAt(text, ',')) {
     if (fields_.size() != layout.columns) {
       throw InputError(path, line, "row",
                        "expected " + std::to_string(layout.columns) +

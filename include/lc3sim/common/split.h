@@ -1,0 +1,14 @@
+#pragma once
+/// \file
+/// Splitting a line or a dotted name into its parts.
+
+#include <string>
+#include <vector>
+
+namespace lc3sim {
+
+/// The parts of `text` between each `separator`, empty parts kept: "a,,b" → {"a", "", "b"},
+/// "" → {""}. For lines of a CSV file lc3sim writes (never quoted) and metric paths.
+std::vector<std::string> SplitAt(const std::string& text, char separator);
+
+}  // namespace lc3sim
