@@ -1,6 +1,5 @@
 #include "lc3sim/runner/replay.h"
 
-#include <chrono>
 #include <stdexcept>
 #include <string>
 
@@ -8,8 +7,6 @@
 
 namespace lc3sim::runner {
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 // The run as replayed: started from the first recorded state (the reference's start
 // pose and the controllers' first command), on the kinematic engine, which the world
@@ -60,27 +57,14 @@ void ReplayLoop(const RecordedStates& states, internal::World& world, RunRecord&
 }  // namespace
 
 RunRecord ReplayRun(const scenario::RunSpec& run, const RecordedStates& states) {
-  const auto wall_start = Clock::now();
-  RunRecord record;
-  record.id = run.id;
-  record.scenario = run.scenario.name;
-  record.variant = run.variant;
-  record.engine = "replay";
-  record.dt = run.scenario.sim.dt;
-  record.seed = run.scenario.sim.seed;
-  record.measurement_is_exact = true;
-  try {
+  return internal::RecordRun(run, "replay", [&](RunRecord& record) {
+    record.measurement_is_exact = true;
     if (states.t.empty() || states.chains.size() != run.scenario.chains.size())
       throw std::runtime_error("the recorded states do not fit the scenario's chains");
     const scenario::RunSpec replayed = ReplayedSpec(run, states);
     internal::World world = internal::BuildWorld(replayed, record);
     ReplayLoop(states, world, record);
-  } catch (const std::exception& error) {
-    record.failed = true;
-    record.failure = error.what();
-  }
-  record.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
-  return record;
+  });
 }
 
 }  // namespace lc3sim::runner

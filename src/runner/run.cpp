@@ -128,6 +128,26 @@ void RecordChain(double t, bool measurement_exact, ChainRuntime& chain, const Ro
   r.controller_time_us.push_back(chain.output->step_duration_us);
 }
 
+RunRecord RecordRun(const scenario::RunSpec& run, const std::string& engine,
+                    const std::function<void(RunRecord&)>& body) {
+  const auto wall_start = Clock::now();
+  RunRecord record;
+  record.id = run.id;
+  record.scenario = run.scenario.name;
+  record.variant = run.variant;
+  record.engine = engine;
+  record.dt = run.scenario.sim.dt;
+  record.seed = run.scenario.sim.seed;
+  try {
+    body(record);
+  } catch (const std::exception& error) {
+    record.failed = true;
+    record.failure = error.what();
+  }
+  record.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  return record;
+}
+
 }  // namespace internal
 
 namespace {
@@ -165,24 +185,10 @@ void RequestStop() { g_stop_requested.store(true, std::memory_order_relaxed); }
 bool StopRequested() { return g_stop_requested.load(std::memory_order_relaxed); }
 
 RunRecord ExecuteRun(const scenario::RunSpec& run) {
-  const auto wall_start = Clock::now();
-  const scenario::Scenario& s = run.scenario;
-  RunRecord record;
-  record.id = run.id;
-  record.scenario = s.name;
-  record.variant = run.variant;
-  record.engine = sim::ToString(s.sim.engine);
-  record.dt = s.sim.dt;
-  record.seed = s.sim.seed;
-  try {
+  return internal::RecordRun(run, sim::ToString(run.scenario.sim.engine), [&](RunRecord& record) {
     World world = internal::BuildWorld(run, record);
-    RunLoop(s, world, record);
-  } catch (const std::exception& error) {
-    record.failed = true;
-    record.failure = error.what();
-  }
-  record.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
-  return record;
+    RunLoop(run.scenario, world, record);
+  });
 }
 
 }  // namespace lc3sim::runner

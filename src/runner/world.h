@@ -1,7 +1,9 @@
 #pragma once
 // The simulated world of one run (private to runner/): the engine, each robot's state and
 // each controlled chain with its controller, built from a validated scenario.
+#include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "lc3sim/control/controller.h"
@@ -60,5 +62,11 @@ control::StepStatus ControlChain(double t, ChainRuntime& chain, RobotState& robo
 // simulated state (the measured one when they agree).
 void RecordChain(double t, bool measurement_exact, ChainRuntime& chain, const RobotState& robot,
                  control::StepStatus status, ChainRecord& r);
+
+// The record of one run (run.cpp): `run`'s identity on `engine`, filled by `body`; an
+// exception from it marks the run failed with its message (the batch goes on), and the
+// wall time covers the body. The one frame of ExecuteRun and ReplayRun.
+RunRecord RecordRun(const scenario::RunSpec& run, const std::string& engine,
+                    const std::function<void(RunRecord&)>& body);
 
 }  // namespace lc3sim::runner::internal
