@@ -8,8 +8,13 @@
 namespace lc3sim::control {
 namespace {
 
-constexpr int kBoxColumns = 7;        // [X̃_u (6); k]
-constexpr int kDirectionColumns = 2;  // [s; k]
+constexpr int kBoxColumns = 7;                         // [X̃_u (6); k]
+constexpr int kDirectionColumns = 2;                   // [s; k]
+constexpr double kHalfSqrt2 = 0.70710678118654752440;  // cos 45°
+// A lateral demand below this fraction of the whole is rounding noise (AlignedTaskFrame).
+constexpr double kLateralNoise = 1e-12;
+// N Δq̇_rn below this fraction of Δq̇_rn is rounding noise, not a nullspace motion.
+constexpr double kNullspaceNoise = 1e-12;
 
 // Largest next velocity v from which a joint at distance `room` ≥ 0 below its limit can
 // still stop before it braking at `decel` > 0 after a delay `delay` (discrete viability:
@@ -55,7 +60,15 @@ double JerkHorizon(const JointLimits& limits, double dt) {
 const char* ToString(Lc3Mode mode) { return mode == Lc3Mode::kPaper ? "paper" : "robust"; }
 
 const char* ToString(Lc3Objective objective) {
-  return objective == Lc3Objective::kBox ? "box" : "direction";
+  switch (objective) {
+    case Lc3Objective::kBox:
+      return "box";
+    case Lc3Objective::kDirection:
+      return "direction";
+    case Lc3Objective::kAligned:
+      return "aligned";
+  }
+  return "unknown";
 }
 
 const char* ToString(VelocitySource source) {
@@ -79,7 +92,7 @@ Lc3Parameters Lc3Parameters::Robust() {
   Lc3Parameters parameters;
   parameters.recovery = true;
   parameters.viability = true;
-  parameters.objective = Lc3Objective::kDirection;
+  parameters.objective = Lc3Objective::kAligned;
   parameters.nullspace = NullspaceProjector::kExact;
   parameters.velocity_source = VelocitySource::kCommanded;
   return parameters;
@@ -121,7 +134,8 @@ Lc3Controller::Lc3Controller(const Lc3Parameters& parameters, const JointLimits&
   jerk_limited_ = parameters.jerk_limit && jerk_max.size() == n &&
                   (jerk_max.array() < std::numeric_limits<double>::infinity()).any();
   task_horizon_ = jerk_limited_ ? JerkHorizon(limits, parameters.task.dt) : parameters.task.dt;
-  const int columns = parameters.objective == Lc3Objective::kBox ? kBoxColumns : kDirectionColumns;
+  const int columns =
+      parameters.objective == Lc3Objective::kDirection ? kDirectionColumns : kBoxColumns;
   solver_ = MakeLpSolver(parameters.lp_backend, n, columns);
   acceleration_reference_.setZero();
   sign_.setOnes();
@@ -135,6 +149,8 @@ Lc3Controller::Lc3Controller(const Lc3Parameters& parameters, const JointLimits&
   c_max_ = Eigen::VectorXd::Zero(n);
   recovery_offset_ = Eigen::VectorXd::Zero(n);
   delta_dq_ = Eigen::VectorXd::Zero(n);
+  frame_.setIdentity();
+  pinv_in_frame_ = Eigen::MatrixXd::Zero(n, 6);
   lp_matrix_ = Eigen::MatrixXd::Zero(n, columns);
   lp_objective_ = Eigen::VectorXd::Zero(columns);
   lp_row_lower_ = Eigen::VectorXd::Zero(n);
@@ -271,30 +287,70 @@ const Eigen::VectorXd& Lc3Controller::BaseVelocity() {
   return base_velocity_;
 }
 
-void Lc3Controller::BuildLp() {
+Matrix6d AlignedTaskFrame(const Vector6d& reference_velocity,
+                          const Vector6d& acceleration_reference) {
+  Matrix6d frame = Matrix6d::Identity();
+  const Eigen::Vector3d velocity = reference_velocity.head<3>();
+  const double speed = velocity.norm();
+  if (!(speed > 0.0)) return frame;  // no direction to keep: the paper's world axes
+  const Eigen::Vector3d along = velocity / speed;
+  const Eigen::Vector3d demand = acceleration_reference.head<3>();
+  Eigen::Vector3d lateral = demand - demand.dot(along) * along;
+  const double lateral_norm = lateral.norm();
+  if (lateral_norm > kLateralNoise * demand.norm()) {
+    lateral /= lateral_norm;
+    lateral = (lateral - lateral.dot(along) * along).normalized();  // second Gram–Schmidt pass
+  } else {
+    lateral = along.unitOrthogonal();  // no lateral demand above rounding: any pair will do
+  }
+  const Eigen::Vector3d normal = along.cross(lateral);
+  // The lateral demand in equal shares on two axes: the LP may turn the lateral
+  // acceleration by up to 45° towards either when that brakes more, never further.
+  frame.block<3, 1>(0, 0) = along;
+  frame.block<3, 1>(0, 1) = kHalfSqrt2 * (lateral + normal);
+  frame.block<3, 1>(0, 2) = kHalfSqrt2 * (lateral - normal);
+  return frame;
+}
+
+void Lc3Controller::BuildBoxColumns(const Eigen::MatrixXd& pinv, const Vector6d& reference) {
+  // §II-C: M = diag(sign Ẍ_r) with sign(0) = +1; J̃⁺ = J⁺M, X̃_r = MẌ_r = |Ẍ_r|.
   const double dt = task_.dt;
+  for (int j = 0; j < 6; ++j) {
+    sign_[j] = reference[j] >= 0.0 ? 1.0 : -1.0;
+    lp_matrix_.col(j) = (sign_[j] * dt) * pinv.col(j);  // J̃⁺Δt
+    lp_objective_[j] = std::abs(reference[j]);
+    lp_x_upper_[j] = lp_objective_[j];  // X̃_u ≤ X̃_r
+  }
+  lp_matrix_.col(6) = nullspace_step_;  // N Δq̇_rn
+  lp_objective_[6] = parameters_.nullspace_weight;
+  lp_x_upper_[6] = parameters_.k_max;
+}
+
+void Lc3Controller::BuildLp(const Vector6d& reference_velocity) {
   const Eigen::MatrixXd& pinv = pseudo_inverse_.pinv();
   lp_row_lower_ = c_min_ - recovery_offset_;
   lp_row_upper_ = c_max_ - recovery_offset_;
-  if (parameters_.objective == Lc3Objective::kBox) {
-    // §II-C: M = diag(sign Ẍ_r) with sign(0) = +1; J̃⁺ = J⁺M, X̃_r = MẌ_r = |Ẍ_r|.
-    for (int j = 0; j < 6; ++j) {
-      sign_[j] = acceleration_reference_[j] >= 0.0 ? 1.0 : -1.0;
-      lp_matrix_.col(j) = (sign_[j] * dt) * pinv.col(j);  // J̃⁺Δt
-      lp_objective_[j] = std::abs(acceleration_reference_[j]);
-      lp_x_upper_[j] = lp_objective_[j];  // X̃_u ≤ X̃_r
+  switch (parameters_.objective) {
+    case Lc3Objective::kBox:
+      BuildBoxColumns(pinv, acceleration_reference_);
+      break;
+    case Lc3Objective::kAligned: {
+      // The box in the task frame R: Ẍ_u = R M X̃_u with X̃_r = M Rᵀ Ẍ_r, so J̃⁺ = J⁺ R M.
+      frame_ = AlignedTaskFrame(reference_velocity, acceleration_reference_);
+      pinv_in_frame_.noalias() = pinv * frame_;
+      const Vector6d reference_in_frame = frame_.transpose() * acceleration_reference_;
+      BuildBoxColumns(pinv_in_frame_, reference_in_frame);
+      break;
     }
-    lp_matrix_.col(6) = nullspace_step_;  // N Δq̇_rn
-    lp_objective_[6] = parameters_.nullspace_weight;
-    lp_x_upper_[6] = parameters_.k_max;
-  } else {
-    // Direction objective: Ẍ_u = s Ẍ_r, so the column of s is J⁺ Δt Ẍ_r and its reward ‖Ẍ_r‖².
-    lp_matrix_.col(0).noalias() = dt * pinv * acceleration_reference_;
-    lp_matrix_.col(1) = nullspace_step_;
-    lp_objective_[0] = acceleration_reference_.squaredNorm();
-    lp_objective_[1] = parameters_.nullspace_weight;
-    lp_x_upper_[0] = 1.0;
-    lp_x_upper_[1] = parameters_.k_max;
+    case Lc3Objective::kDirection:
+      // Ẍ_u = s Ẍ_r, so the column of s is J⁺ Δt Ẍ_r and its reward ‖Ẍ_r‖².
+      lp_matrix_.col(0).noalias() = task_.dt * pinv * acceleration_reference_;
+      lp_matrix_.col(1) = nullspace_step_;
+      lp_objective_[0] = acceleration_reference_.squaredNorm();
+      lp_objective_[1] = parameters_.nullspace_weight;
+      lp_x_upper_[0] = 1.0;
+      lp_x_upper_[1] = parameters_.k_max;
+      break;
   }
 }
 
@@ -335,6 +391,21 @@ StepStatus Lc3Controller::ComputeStep(const ControllerInput& input,
   return status;
 }
 
+void Lc3Controller::ComputeNullspaceStep(const ControllerInput& input,
+                                         const Eigen::VectorXd& base) {
+  // §II-B: Δq̇_rn = q̇_rn − v, projected: N Δq̇_rn.
+  JointCentringVelocity(limits_, input.q, dq_rn_);
+  delta_dq_ = dq_rn_ - base;
+  pseudo_inverse_.ProjectOntoNullspace(delta_dq_, nullspace_step_);
+  // Where the arm has no nullspace (the exact projector of a full-rank 6-DOF arm is zero)
+  // the projection leaves only rounding, 1e-15 of Δq̇_rn; a column of such noise beside
+  // J⁺Δt's 1e-3 made the LP solvers fail on degenerate LPs, so it is cleared.
+  if (nullspace_step_.squaredNorm() <=
+      kNullspaceNoise * kNullspaceNoise * delta_dq_.squaredNorm()) {
+    nullspace_step_.setZero();
+  }
+}
+
 StepStatus Lc3Controller::ComputeCommand(const ControllerInput& input, ControllerOutput& output) {
   ++counters_.steps;
   output.task_scale = 0.0;
@@ -356,15 +427,12 @@ StepStatus Lc3Controller::ComputeCommand(const ControllerInput& input, Controlle
   // error is removed over JerkHorizon() instead of one step (task_horizon_).
   acceleration_reference_.noalias() = input.J * base;
   acceleration_reference_ = (output.V_reference - acceleration_reference_) / task_horizon_;
-  // §II-B: Δq̇_rn = q̇_rn − v, projected: N Δq̇_rn.
-  JointCentringVelocity(limits_, input.q, dq_rn_);
-  delta_dq_ = dq_rn_ - base;
-  pseudo_inverse_.ProjectOntoNullspace(delta_dq_, nullspace_step_);
+  ComputeNullspaceStep(input, base);
 
   const bool recovering = parameters_.recovery && (state_recovery_ || jerk_relaxed_);
   if (parameters_.recovery && state_recovery_) ++counters_.recovered;
   if (jerk_relaxed_) ++counters_.jerk_relaxed;
-  BuildLp();
+  BuildLp(output.V_reference);
 
   ++counters_.lp_solves;
   const LpStatus lp_status = solver_->Solve(lp_matrix_, lp_objective_, lp_row_lower_, lp_row_upper_,
@@ -393,12 +461,20 @@ StepStatus Lc3Controller::ComputeCommand(const ControllerInput& input, Controlle
   // Remove the solver's feasibility tolerance (≤ 1e-9): the command meets its bounds exactly.
   delta_dq_ = delta_dq_.cwiseMax(c_min_).cwiseMin(c_max_);
   output.dq_command = velocity_ + delta_dq_;
-  if (parameters_.objective == Lc3Objective::kBox) {
-    output.task_scale = 1.0;
-    output.nullspace_gain = lp_solution_[6];
-  } else {
-    output.task_scale = lp_solution_[0];
-    output.nullspace_gain = lp_solution_[1];
+  switch (parameters_.objective) {
+    case Lc3Objective::kBox:
+      output.task_scale = 1.0;
+      output.nullspace_gain = lp_solution_[6];
+      break;
+    case Lc3Objective::kAligned:
+      // The share of the demand along the reference velocity that is commanded.
+      output.task_scale = lp_x_upper_[0] > 0.0 ? lp_solution_[0] / lp_x_upper_[0] : 1.0;
+      output.nullspace_gain = lp_solution_[6];
+      break;
+    case Lc3Objective::kDirection:
+      output.task_scale = lp_solution_[0];
+      output.nullspace_gain = lp_solution_[1];
+      break;
   }
   return output.status = recovering ? StepStatus::kRecovered : StepStatus::kOk;
 }

@@ -4,6 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
+#include <random>
+#include <vector>
+
 #include "lc3sim/scenario/robot_library.h"
 #include "support/random_states.h"
 #include "support/reference_controllers.h"
@@ -170,6 +175,132 @@ TEST(Lc3Test, ModeNamesFollowTheSwitches) {
   Lc3Parameters custom = Lc3Parameters::Robust();
   custom.viability = false;
   EXPECT_EQ(Lc3Controller(custom, loaded.limits).mode(), "custom");
+}
+
+// The aligned objective's task frame (docs/controllers.md, "Aligned objective"): orthonormal,
+// first axis along the reference velocity, the lateral demand in equal shares on the two
+// lateral axes, the angular axes the world's; the identity without a linear reference.
+TEST(Lc3Test, AlignedTaskFrameIsOrthonormalAlongTheReferenceWithTheLateralDemandShared) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    Vector6d reference, demand;
+    for (int j = 0; j < 6; ++j) reference[j] = normal(rng), demand[j] = 1e3 * normal(rng);
+    if (trial % 4 == 0) demand.head<3>() = 2.0 * reference.head<3>();  // no lateral demand
+    const Matrix6d R = AlignedTaskFrame(reference, demand);
+    EXPECT_LE((R.transpose() * R - Matrix6d::Identity()).cwiseAbs().maxCoeff(), 1e-15);
+    EXPECT_LE((R.col(0).head<3>() - reference.head<3>().normalized()).norm(), 1e-15);
+    EXPECT_EQ(R.bottomRows<3>(), (Eigen::Matrix<double, 3, 6>() << Eigen::Matrix3d::Zero(),
+                                  Eigen::Matrix3d::Identity())
+                                     .finished());
+    const Eigen::Vector3d lateral =
+        demand.head<3>() - demand.head<3>().dot(R.col(0).head<3>()) * R.col(0).head<3>();
+    const double share1 = demand.dot(R.col(1)), share2 = demand.dot(R.col(2));
+    EXPECT_NEAR(share1, share2, 1e-12 * demand.norm());
+    EXPECT_NEAR(std::hypot(share1, share2), lateral.norm(), 1e-12 * demand.norm());
+  }
+  const Vector6d angular_only = (Vector6d() << 0, 0, 0, 0.3, -0.2, 0.1).finished();
+  EXPECT_EQ(AlignedTaskFrame(angular_only, Vector6d::Ones()), Matrix6d::Identity());
+}
+
+// The aligned LP is Eq. (13)'s box on J⁺R: columns J⁺R M Δt, rewards and caps |Rᵀ Ẍ_r|.
+TEST(Lc3Test, AlignedObjectiveIsThePaperBoxInTheTaskFrame) {
+  const auto loaded = Ur10();
+  Lc3Controller lc3(Lc3Parameters::Robust(), loaded.limits);
+  ASSERT_EQ(lc3.parameters().objective, Lc3Objective::kAligned);
+  test::RandomStateGenerator states(loaded, {}, 11);
+  ControllerInput input(6);
+  ControllerOutput output(6);
+  DampedPseudoInverse pinv(6, PseudoInverseMethod::kLu, 0.05, 0.05);
+  for (int trial = 0; trial < 50; ++trial) {
+    lc3.Reset();  // the first step builds on the measurement: v = q̇_a
+    states.Fill(test::StateKind::kOrdinary, input);
+    lc3.Step(input, output);
+    pinv.Compute(input.J);
+    const Vector6d demand = (output.V_reference - input.J * input.dq) / 1e-3;  // Ẍ_r
+    const Matrix6d R = AlignedTaskFrame(output.V_reference, demand);
+    const Vector6d in_frame = R.transpose() * demand;
+    const Eigen::MatrixXd columns =
+        1e-3 * pinv.pinv() * R *
+        in_frame.unaryExpr([](double a) { return a >= 0 ? 1.0 : -1.0; }).asDiagonal();
+    EXPECT_LE((lc3.last_lp_matrix().leftCols(6) - columns).cwiseAbs().maxCoeff(),
+              1e-12 * columns.cwiseAbs().maxCoeff());
+    EXPECT_LE((lc3.last_lp_objective().head(6) - in_frame.cwiseAbs()).cwiseAbs().maxCoeff(),
+              1e-9 * in_frame.cwiseAbs().maxCoeff());
+    EXPECT_EQ(lc3.last_lp_x_upper().head(6), lc3.last_lp_objective().head(6));
+  }
+}
+
+// Largest distance [m] of the tool from the straight line start → target over a kinematic
+// rollout q ← q + q̇_u Δt of 2 s, from `q0`, `dq0` to a target `offset` away.
+double UR10LineDeviation(Lc3Objective objective, const Eigen::VectorXd& q0,
+                         const Eigen::VectorXd& dq0, const Eigen::Vector3d& offset) {
+  const auto loaded = Ur10();
+  Lc3Parameters parameters = Lc3Parameters::Robust();
+  parameters.objective = objective;
+  Lc3Controller lc3(parameters, loaded.limits);
+  kinematics::ChainData data(loaded.chain);
+  ControllerInput input(6);
+  ControllerOutput output(6);
+  input.q = q0;
+  input.dq = dq0;
+  kinematics::ForwardKinematics(loaded.chain, input.q, data);
+  const Eigen::Vector3d start = data.X_BT.translation(), direction = offset.normalized();
+  input.X_BR = data.X_BT;
+  input.X_BR.translation() += offset;
+  double deviation = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    kinematics::ForwardKinematics(loaded.chain, input.q, data);
+    kinematics::ComputeJacobian(loaded.chain, data);
+    const Eigen::Vector3d r = data.X_BT.translation() - start;
+    const double along = std::clamp(r.dot(direction), 0.0, offset.norm());
+    deviation = std::max(deviation, (r - along * direction).norm());
+    input.X_BE = data.X_BT;
+    input.J = data.J_BT_B;
+    lc3.Step(input, output);
+    input.dq = output.dq_command;
+    input.q += 1e-3 * output.dq_command;
+  }
+  return deviation;
+}
+
+// Median of `values` (odd count).
+double Median(std::vector<double> values) {
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  return values[values.size() / 2];
+}
+
+// From rest the aligned objective keeps the tool nearer the line than the direction
+// objective (whose one scale also shrinks the lateral correction) and far nearer than the
+// world-axis box (medians over seeded offsets); from a fast start it brakes the excursion
+// like the box, not like the direction objective, which brakes only as fast as its
+// slowest joint allows.
+TEST(Lc3Test, AlignedObjectiveKeepsTheLineFromRestAndBrakesLikeTheBoxFromSpeed) {
+  Eigen::VectorXd q0(6), rest = Eigen::VectorXd::Zero(6), fast(6);
+  q0 << 0.0, -1.57, 1.57, -1.57, -1.57, 0.0;
+  fast << 0.68, 0.66, -0.65, -0.2, -1.32, 0.12;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> offset_component(-0.3, 0.3);
+  std::vector<double> aligned, direction, box;
+  for (int trial = 0; trial < 9; ++trial) {
+    Eigen::Vector3d offset;
+    for (int j = 0; j < 3; ++j) offset[j] = offset_component(rng);
+    aligned.push_back(UR10LineDeviation(Lc3Objective::kAligned, q0, rest, offset));
+    direction.push_back(UR10LineDeviation(Lc3Objective::kDirection, q0, rest, offset));
+    box.push_back(UR10LineDeviation(Lc3Objective::kBox, q0, rest, offset));
+  }
+  std::printf("from rest, median: aligned %.3g, direction %.3g, box %.3g m\n", Median(aligned),
+              Median(direction), Median(box));
+  EXPECT_LT(Median(aligned), Median(direction));
+  EXPECT_LT(Median(aligned), 0.25 * Median(box));
+  const Eigen::Vector3d offset(0.25, -0.2, 0.15);
+  const double aligned_fast = UR10LineDeviation(Lc3Objective::kAligned, q0, fast, offset);
+  const double direction_fast = UR10LineDeviation(Lc3Objective::kDirection, q0, fast, offset);
+  const double box_fast = UR10LineDeviation(Lc3Objective::kBox, q0, fast, offset);
+  std::printf("fast start: aligned %.3g, direction %.3g, box %.3g m\n", aligned_fast,
+              direction_fast, box_fast);
+  EXPECT_LT(aligned_fast, 0.7 * direction_fast);
+  EXPECT_LT(aligned_fast, box_fast);
 }
 
 // The servo state of a Baxter arm after `steps` of kinematic integration q ← q + q̇_u Δt

@@ -30,8 +30,11 @@
 ///    under the acceleration limit a (discrete form of Del Prete, RA-L 2018):
 ///    q_a + vΔt + v²/(2a) ≤ q_max, i.e. v ≤ −aΔt + √(a²Δt² + 2a(q_max − q_a)),
 ///    and the mirror image at q_min; beyond a limit, v ≤ −√(2a(q_a − q_max)).
-///  - direction objective: Ẍ_u = s Ẍ_r with 0 ≤ s ≤ 1, maximise s‖Ẍ_r‖² + C_u k, so the
-///    commanded workspace acceleration keeps the direction of the desired one.
+///  - aligned objective: the box of Eq. (13) in a task frame R whose first axis is the
+///    reference velocity's direction and whose lateral axes lie at ±45° to the lateral
+///    demand: from rest the motion saturates one axis only, so the tool keeps to the
+///    straight line; from a fast start each axis brakes at its own limit, as the box does.
+///    (`objective: direction`, Ẍ_u = s Ẍ_r, and the paper's `box` remain selectable.)
 ///  - exact nullspace: N = I − J⁺_ε J (NullspaceProjector::kExact), so that the
 ///    joint-centring column cannot move the task and the loop settles on its target.
 ///  - commanded velocity source: v is the previous command (VelocitySource::kCommanded),
@@ -57,8 +60,11 @@ namespace lc3sim::control {
 
 /// kPaper: the paper as written (errata fixed). kRobust: every extension on.
 enum class Lc3Mode { kPaper, kRobust };
-/// kBox: per-axis box 0 ≤ X̃_u ≤ X̃_r (paper). kDirection: Ẍ_u = s Ẍ_r.
-enum class Lc3Objective { kBox, kDirection };
+/// kBox: per-axis box 0 ≤ X̃_u ≤ X̃_r in world axes (paper). kDirection: Ẍ_u = s Ẍ_r.
+/// kAligned: the per-axis box in the task frame of AlignedTaskFrame(): one axis along the
+/// reference velocity, two lateral axes at ±45° to the lateral demand, the three angular
+/// axes (docs/controllers.md, "Aligned objective").
+enum class Lc3Objective { kBox, kDirection, kAligned };
 
 /// The joint velocity v a step builds on: Ẍ_r = (Ẋ_r − J v)/Δt, the bounds of Eqs. (6),
 /// (7), (9) and viability are on q̇_u − v, and q̇_u = v + Δq̇_u (docs/controllers.md,
@@ -115,6 +121,16 @@ struct Lc3Parameters {
   bool Is(Lc3Mode mode) const;
 };
 
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+
+/// The task frame R of the aligned objective, orthonormal (6 × 6, columns = axes): column 0
+/// the direction of the reference velocity's linear part, columns 1–2 the lateral plane at
+/// ±45° to the lateral part of `acceleration_reference` (any orthonormal pair when that is
+/// zero), columns 3–5 the world's angular axes. The identity (the paper's box) when the
+/// reference velocity has no linear part (docs/controllers.md, "Aligned objective").
+Matrix6d AlignedTaskFrame(const Vector6d& reference_velocity,
+                          const Vector6d& acceleration_reference);
+
 /// The LC³ controller. The LP is built once here; Step() only updates it.
 class Lc3Controller final : public Controller {
  public:
@@ -162,7 +178,11 @@ class Lc3Controller final : public Controller {
   void ApplyJerkLimit(int joint, double& lo, double& hi);
   bool JerkBinds(int joint) const;
   const Eigen::VectorXd& BaseVelocity();
-  void BuildLp();
+  /// §II-B: nullspace_step_ = N Δq̇_rn with Δq̇_rn = q̇_rn − `base` (Eq. 17).
+  void ComputeNullspaceStep(const ControllerInput& input, const Eigen::VectorXd& base);
+  void BuildLp(const Vector6d& reference_velocity);
+  /// Eq. (13)'s box on the columns of `pinv` (J⁺ in some frame) for `reference` (Ẍ_r in it).
+  void BuildBoxColumns(const Eigen::MatrixXd& pinv, const Vector6d& reference);
 
   Lc3Parameters parameters_;
   DampedPseudoInverse pseudo_inverse_;
@@ -170,6 +190,8 @@ class Lc3Controller final : public Controller {
   // Per-step scratch, sized once.
   Vector6d acceleration_reference_;   // Ẍ_r
   Vector6d sign_;                     // diagonal of M
+  Matrix6d frame_;                    // R of the aligned objective (identity for the box)
+  Eigen::MatrixXd pinv_in_frame_;     // J⁺R (n × 6)
   Eigen::VectorXd velocity_;          // v
   Eigen::VectorXd previous_command_;  // q̇_u of the last step
   Eigen::VectorXd previous_change_;   // q̇_u[k−1] − q̇_u[k−2] (0 before a second command)
