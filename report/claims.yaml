@@ -326,11 +326,11 @@ claims:
       {value} steps.
 
   - id: spec.direction_preserving_from_rest
-    source: docs/controllers.md, Direction objective
+    source: docs/controllers.md, Aligned objective
     statement: >-
-      the direction objective keeps the end-effector nearer the straight line than the
+      robust LC³'s aligned objective keeps the end-effector nearer the straight line than the
       per-axis box (from rest)
-    metric: median path deviation, direction / box objective (robust LC³, ur10_line)
+    metric: median path deviation, aligned / box objective (robust LC³, ur10_line)
     evaluator: group_ratio
     parameters: {scenarios: [ur10_line], numerator: lc3_robust, denominator: robust_box,
                  column: path_deviation_median_m, reduce: max}
@@ -338,9 +338,11 @@ claims:
     tolerance: {abs: 0, rel: 1.0e-3}
     evidence: >-
       {group ur10_line/lc3_robust/chains} straight lines from rest, median (p90) path
-      deviation: robust LC³ with the direction objective
-      {group ur10_line/lc3_robust/path_deviation_median_m|mm:.1f}
-      ({group ur10_line/lc3_robust/path_deviation_p90_m|mm:.1f}) mm, with the box
+      deviation: robust LC³ with the aligned objective
+      {group ur10_line/lc3_robust/path_deviation_median_m|mm:.2f}
+      ({group ur10_line/lc3_robust/path_deviation_p90_m|mm:.2f}) mm, with the direction
+      objective {group ur10_line/robust_direction/path_deviation_median_m|mm:.2f}
+      ({group ur10_line/robust_direction/path_deviation_p90_m|mm:.2f}) mm, with the box
       {group ur10_line/robust_box/path_deviation_median_m|mm:.1f}
       ({group ur10_line/robust_box/path_deviation_p90_m|mm:.1f}) mm; paper LC³
       {group ur10_line/lc3_paper/path_deviation_median_m|mm:.1f} mm, with the direction
@@ -348,12 +350,12 @@ claims:
       {group ur10_line/dls/path_deviation_median_m|mm:.1f} mm.
 
   - id: spec.direction_preserving_from_fast_starts
-    source: docs/controllers.md, Direction objective
+    source: docs/controllers.md, Aligned objective
     statement: >-
-      the direction objective keeps the end-effector nearer the straight line than the
+      robust LC³'s aligned objective keeps the end-effector nearer the straight line than the
       per-axis box (from fast start states)
     metric: >-
-      largest median path deviation ratio, direction / box (robust LC³, ur10_random and
+      largest median path deviation ratio, aligned / box (robust LC³, ur10_random and
       baxter_random)
     evaluator: group_ratio
     parameters: {scenarios: [ur10_random, baxter_random], numerator: lc3_robust,
@@ -361,12 +363,49 @@ claims:
     reproduced_when: [value < 1]
     tolerance: {abs: 0, rel: 1.0e-3}
     evidence: >-
-      median path deviation, direction against box objective: {items}. From a fast start the
-      deviation is the braking excursion; the box brakes each workspace axis at its own
-      limit, the direction objective only as fast as the slowest allows.
+      median path deviation, aligned objective against the box and the direction objective:
+      {items}. From a fast start the deviation is the braking excursion: the box and the
+      aligned objective brake each axis at its own limit, the direction objective only as
+      fast as the slowest allows.
     item: >-
       {scenario} {lc3_robust.path_deviation_median_m|mm:.1f} mm against
-      {robust_box.path_deviation_median_m|mm:.1f} mm
+      {robust_box.path_deviation_median_m|mm:.1f} mm and
+      {robust_direction.path_deviation_median_m|mm:.1f} mm
+    separator: "; "
+
+  - id: robust.aligned_straighter_than_direction_from_rest
+    source: docs/controllers.md, Aligned objective
+    statement: >-
+      from rest, the aligned objective keeps the end-effector nearer the straight line than
+      the direction objective (whose one scale also shrinks the lateral correction)
+    metric: median path deviation, aligned / direction objective (robust LC³, ur10_line)
+    evaluator: group_ratio
+    parameters: {scenarios: [ur10_line], numerator: lc3_robust, denominator: robust_direction,
+                 column: path_deviation_median_m, reduce: max}
+    reproduced_when: [value < 1]
+    tolerance: {abs: 0, rel: 1.0e-3}
+    evidence: >-
+      median path deviation from rest {group ur10_line/lc3_robust/path_deviation_median_m|mm:.2f}
+      mm (aligned) against {group ur10_line/robust_direction/path_deviation_median_m|mm:.2f}
+      mm (direction).
+
+  - id: robust.aligned_convergence_cost
+    source: docs/controllers.md, Aligned objective
+    statement: >-
+      the aligned objective converges no more than 5 % later than the direction objective
+    metric: >-
+      largest median convergence time ratio, aligned / direction objective (robust LC³,
+      ur10_line, ur10_random, baxter_random)
+    evaluator: group_ratio
+    parameters: {scenarios: [ur10_line, ur10_random, baxter_random], numerator: lc3_robust,
+                 denominator: robust_direction, column: convergence_time_median_s, reduce: max}
+    reproduced_when: [value <= 1.05]
+    tolerance: {abs: 0, rel: 1.0e-3}
+    evidence: >-
+      median convergence time, aligned against direction objective: {items}.
+    item: >-
+      {scenario} {lc3_robust.convergence_time_median_s:.3f} s against
+      {robust_direction.convergence_time_median_s:.3f} s
     separator: "; "
 
   - id: robust.jerk_limit_holds

@@ -359,7 +359,7 @@ TEST(ClaimsFileTest, ConditionsNameNumbersOfTheClaim) {
 TEST(ClaimsFileTest, TheShippedClaimsFileReadsAndNamesEveryGatedClaim) {
   const std::vector<ClaimDefinition> definitions =
       LoadClaimDefinitions(std::string(LC3SIM_SOURCE_DIR) + "/report/claims.yaml");
-  EXPECT_EQ(definitions.size(), 19u);
+  EXPECT_EQ(definitions.size(), 21u);
   for (const ClaimDefinition& d : definitions) {
     EXPECT_EQ(d.source.find("SPEC"), std::string::npos) << d.id;
     EXPECT_GE(d.abs_tolerance, 0.0);
