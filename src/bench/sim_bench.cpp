@@ -122,18 +122,30 @@ void TimePhysicsSteps(const scenario::RunSpec& run, const runner::RunRecord& rec
   engine->GetState(robot, q, dq);
 }
 
+// Mean wall time the controllers took per loop step of `record` [µs]: what
+// Controller::Step() measured of itself, summed over the chains.
+double ControllerStepUs(const runner::RunRecord& record) {
+  if (record.t.empty()) return 0.0;
+  double total = 0.0;
+  for (const runner::ChainRecord& chain : record.chains) {
+    for (double us : chain.controller_time_us) total += us;
+  }
+  return total / static_cast<double>(record.t.size());
+}
+
 SimTiming TimeEngine(const char* engine, const char* robot, const char* scenario_text,
                      const SimBenchOptions& options) {
   const scenario::RunSpec timed = BenchRun(scenario_text, engine, options.duration);
   const scenario::RunSpec one_step = BenchRun(scenario_text, engine, timed.scenario.sim.dt);
   const long steps = std::lround(options.duration / timed.scenario.sim.dt);
   TimeRun(timed, nullptr);  // warm-up: file caches, allocator
-  std::vector<double> loop_us, physics_us;
+  std::vector<double> loop_us, controller_us, physics_us;
   runner::RunRecord record;
   for (int r = 0; r < options.repetitions; ++r) {
     const double whole = TimeRun(timed, &record);
     const double setup = TimeRun(one_step, nullptr);
     loop_us.push_back(1e6 * (whole - setup) / static_cast<double>(steps - 1));
+    controller_us.push_back(ControllerStepUs(record));
     TimePhysicsSteps(timed, record, physics_us);
   }
   SimTiming timing;
@@ -144,11 +156,22 @@ SimTiming TimeEngine(const char* engine, const char* robot, const char* scenario
   timing.dt = timed.scenario.sim.dt;
   timing.physics_step = internal::Summarise(physics_us);
   timing.loop_step_us = internal::Summarise(loop_us).median_us;
+  timing.controller_step_us = internal::Summarise(controller_us).median_us;
+  timing.overhead_us =
+      timing.loop_step_us - timing.physics_step.median_us - timing.controller_step_us;
   timing.real_time_factor = timing.loop_step_us > 0.0 ? 1e6 * timing.dt / timing.loop_step_us : 0.0;
   return timing;
 }
 
 }  // namespace
+
+double SimTiming::LoopOverPhysics() const {
+  return physics_step.median_us > 0.0 ? loop_step_us / physics_step.median_us : 0.0;
+}
+
+double SimTiming::OverheadOverPhysics() const {
+  return physics_step.median_us > 0.0 ? overhead_us / physics_step.median_us : 0.0;
+}
 
 SimBenchResult RunSimBench(const SimBenchOptions& options) {
   if (!(options.duration >= 0.01) || !std::isfinite(options.duration)) {
@@ -169,19 +192,20 @@ std::string SimBenchJson(const SimBenchResult& result) {
   json["sim"]["duration_s"] = result.options.duration;
   json["sim"]["repetitions"] = result.options.repetitions;
   for (const SimTiming& t : result.timings) {
-    json["sim"]["engines"][t.engine][t.robot] = {
-        {"chains", t.chains},
-        {"joints", t.joints},
-        {"dt_s", t.dt},
-        {"physics_step_us",
-         {{"median_us", t.physics_step.median_us},
-          {"p99_us", t.physics_step.p99_us},
-          {"mean_us", t.physics_step.mean_us},
-          {"max_us", t.physics_step.max_us}}},
-        {"loop_step_us", t.loop_step_us},
-        {"loop_over_physics",
-         t.physics_step.median_us > 0.0 ? t.loop_step_us / t.physics_step.median_us : 0.0},
-        {"real_time_factor", t.real_time_factor}};
+    json["sim"]["engines"][t.engine][t.robot] = {{"chains", t.chains},
+                                                 {"joints", t.joints},
+                                                 {"dt_s", t.dt},
+                                                 {"physics_step_us",
+                                                  {{"median_us", t.physics_step.median_us},
+                                                   {"p99_us", t.physics_step.p99_us},
+                                                   {"mean_us", t.physics_step.mean_us},
+                                                   {"max_us", t.physics_step.max_us}}},
+                                                 {"loop_step_us", t.loop_step_us},
+                                                 {"controller_step_us", t.controller_step_us},
+                                                 {"overhead_us", t.overhead_us},
+                                                 {"loop_over_physics", t.LoopOverPhysics()},
+                                                 {"overhead_over_physics", t.OverheadOverPhysics()},
+                                                 {"real_time_factor", t.real_time_factor}};
   }
   return json.dump(2) + "\n";
 }
@@ -189,22 +213,26 @@ std::string SimBenchJson(const SimBenchResult& result) {
 std::string SimBenchTable(const SimBenchResult& result) {
   std::string text;
   char line[256];
-  std::snprintf(line, sizeof line, "%-10s %-8s %6s %12s %10s %12s %10s %10s\n", "engine", "robot",
-                "joints", "physics_us", "p99_us", "loop_us", "loop/phys", "realtime");
+  std::snprintf(line, sizeof line, "%-10s %-8s %6s %10s %8s %9s %9s %9s %9s %9s %9s\n", "engine",
+                "robot", "joints", "physics_us", "p99_us", "loop_us", "ctrl_us", "over_us",
+                "loop/phys", "over/phys", "realtime");
   text += line;
   for (const SimTiming& t : result.timings) {
-    std::snprintf(line, sizeof line, "%-10s %-8s %6d %12.3f %10.3f %12.3f %10.2f %9.0fx\n",
+    std::snprintf(line, sizeof line,
+                  "%-10s %-8s %6d %10.3f %8.3f %9.3f %9.3f %9.3f %9.2f %9.2f %8.0fx\n",
                   t.engine.c_str(), t.robot.c_str(), t.joints, t.physics_step.median_us,
-                  t.physics_step.p99_us, t.loop_step_us,
-                  t.physics_step.median_us > 0.0 ? t.loop_step_us / t.physics_step.median_us : 0.0,
-                  t.real_time_factor);
+                  t.physics_step.p99_us, t.loop_step_us, t.controller_step_us, t.overhead_us,
+                  t.LoopOverPhysics(), t.OverheadOverPhysics(), t.real_time_factor);
     text += line;
   }
   text +=
       "physics: median of PhysicsEngine::Step(); loop: one step of runner::ExecuteRun (measure, "
       "kinematics,\n"
-      "robust LC3, recording, physics), set-up excluded; realtime: simulated / wall time of the "
-      "loop\n";
+      "robust LC3, recording, physics), set-up excluded; ctrl: Controller::Step() of every chain "
+      "in that loop\n"
+      "(its own timing, mean per step); over: loop - physics - ctrl (measurement, kinematics, "
+      "reference,\n"
+      "recording); realtime: simulated / wall time of the loop\n";
   return text;
 }
 

@@ -21,6 +21,12 @@ TEST(SimBenchTest, TimesEveryEngineOnUr10AndBaxterWithBothArms) {
     EXPECT_GT(t.physics_step.median_us, 0.0) << t.engine << " " << t.robot;
     EXPECT_GE(t.physics_step.p99_us, t.physics_step.median_us);
     EXPECT_TRUE(std::isfinite(t.loop_step_us));
+    // the controllers' share is what they timed of themselves in that loop
+    EXPECT_GT(t.controller_step_us, 0.0) << t.engine << " " << t.robot;
+    EXPECT_DOUBLE_EQ(t.overhead_us,
+                     t.loop_step_us - t.physics_step.median_us - t.controller_step_us);
+    EXPECT_DOUBLE_EQ(t.OverheadOverPhysics(), t.overhead_us / t.physics_step.median_us);
+    EXPECT_DOUBLE_EQ(t.LoopOverPhysics(), t.loop_step_us / t.physics_step.median_us);
     EXPECT_DOUBLE_EQ(t.dt, 1e-3);
     EXPECT_EQ(t.joints, t.robot == "ur10" ? 6 : 14) << t.robot;
     EXPECT_EQ(t.chains, t.robot == "ur10" ? 1 : 2) << t.robot;
@@ -31,11 +37,16 @@ TEST(SimBenchTest, TimesEveryEngineOnUr10AndBaxterWithBothArms) {
       const auto& entry = json["sim"]["engines"][engine][robot];
       EXPECT_GT(entry["physics_step_us"]["median_us"].get<double>(), 0.0) << engine << " " << robot;
       EXPECT_TRUE(entry.contains("loop_step_us")) << engine << " " << robot;
+      EXPECT_GT(entry["controller_step_us"].get<double>(), 0.0) << engine << " " << robot;
+      EXPECT_TRUE(entry.contains("overhead_over_physics")) << engine << " " << robot;
+      EXPECT_TRUE(entry.contains("loop_over_physics")) << engine << " " << robot;
     }
   }
   const std::string table = SimBenchTable(result);
   EXPECT_NE(table.find("bullet     baxter"), std::string::npos) << table;
   EXPECT_NE(table.find("kinematic  ur10"), std::string::npos) << table;
+  EXPECT_NE(table.find("over/phys"), std::string::npos) << table;
+  EXPECT_NE(table.find("ctrl_us"), std::string::npos) << table;
 }
 
 TEST(SimBenchTest, RejectsTooShortRunsAndNoRepetitions) {

@@ -11,6 +11,11 @@
 /// and set-up are left out; the median over `repetitions` pairs is reported. Physics step:
 /// the run's recorded commands are replayed open loop on a fresh engine from the same start
 /// state (the same motion, bit for bit), and every PhysicsEngine::Step() is timed alone.
+/// Controller step: the wall time Controller::Step() records of itself in that same timed
+/// run (ControllerOutput::step_duration_us, kept in the record), summed over the chains and
+/// averaged over the steps, like the loop step. Loop overhead = loop step − physics step −
+/// controller step: what the loop adds around the two (measurement model, kinematics,
+/// reference, recording), as a fraction of the physics step (README, "Simulation step").
 
 #include <string>
 #include <vector>
@@ -33,7 +38,17 @@ struct SimTiming {
   double dt = 0.0;            ///< control and physics period [s]
   Timing physics_step;        ///< PhysicsEngine::Step() [µs], over every step of every repetition
   double loop_step_us = 0.0;  ///< one step of the whole loop, set-up excluded (median) [µs]
+  /// Controller::Step() of every chain in one loop step, mean over the timed run's steps
+  /// (median over repetitions) [µs]
+  double controller_step_us = 0.0;
+  /// loop_step_us − physics_step.median_us − controller_step_us [µs]
+  double overhead_us = 0.0;
   double real_time_factor = 0.0;  ///< simulated time / wall time of the loop [-]
+
+  /// loop step / physics step [-] (0 without a physics time)
+  double LoopOverPhysics() const;
+  /// loop overhead / physics step [-] (0 without a physics time)
+  double OverheadOverPhysics() const;
 };
 
 struct SimBenchResult {
