@@ -174,6 +174,7 @@ class SimplexLpSolver final : public LpSolver {
         reduced_cost_(cols),
         edge_norm_(cols),
         basic_slack_(rows),
+        slack_known_(rows),
         exact_ratio_(rows),
         relaxed_ratio_(rows),
         blocks_(rows),
@@ -326,31 +327,55 @@ class SimplexLpSolver final : public LpSolver {
     MarkTableauFresh();
   }
 
+  /// Rounding slack of basic value i as last computed: kRoundingSlack · Σ_j |T_ij x_Nj|.
+  /// Only a value beyond one of its limits needs it, so it is summed on first use after
+  /// ComputeBasicValuesAndWeights() (every use comes before the next pivot or bound flip,
+  /// so T and x_N are those the values were computed from), in the order a sum over all
+  /// rows at once takes: the same bits, for a fraction of the rows.
+  double BasicSlack(int i) {
+    if (!slack_known_[Index(i)]) {
+      double slack = 0.0;
+      for (int j = 0; j < cols_; ++j) {
+        const double value = nonbasic_value_(j);
+        if (value != 0.0) slack += std::fabs(tableau_(i, j) * value);
+      }
+      basic_slack_(i) = slack * kRoundingSlack;
+      slack_known_[Index(i)] = 1;
+    }
+    return basic_slack_(i);
+  }
+  /// Basic value i < limit − its slack; the slack is ≥ 0, so only a value below the limit
+  /// itself needs it.
+  bool BelowLimit(int i, double limit) {
+    const double value = basic_value_(i);
+    return value < limit && value < limit - BasicSlack(i);
+  }
+  /// Basic value i > limit + its slack.
+  bool AboveLimit(int i, double limit) {
+    const double value = basic_value_(i);
+    return value > limit && value > limit + BasicSlack(i);
+  }
+
   /// Basic values from T and the nonbasic values; returns whether any basic variable is
   /// infeasible and sets basic_weight_ to the phase-1 weight (+1 below its lower bound,
   /// −1 above its upper bound, 0 feasible: the gradient of minus the total violation)
   /// or, when all are feasible, to the phase-2 objective weight.
   bool ComputeBasicValuesAndWeights() {
     basic_value_.setZero();
-    basic_slack_.setZero();
     for (int j = 0; j < cols_; ++j) {
       const double value = nonbasic_value_(j);
       if (value == 0.0) continue;
       const double* column = tableau_.data() + static_cast<std::ptrdiff_t>(j) * rows_;
-      for (int i = 0; i < rows_; ++i) {
-        basic_value_(i) += column[i] * value;
-        basic_slack_(i) += std::fabs(column[i] * value);
-      }
+      for (int i = 0; i < rows_; ++i) basic_value_(i) += column[i] * value;
     }
-    basic_slack_ *= kRoundingSlack;
+    slack_known_.setZero();  // BasicSlack() computes each on demand
     bool infeasible = false;
     for (int i = 0; i < rows_; ++i) {
       const int variable = basic_variable_[Index(i)];
-      const double value = basic_value_(i);
       double weight = 0.0;
-      if (value < lower_limit_(variable) - basic_slack_(i)) {
+      if (BelowLimit(i, lower_limit_(variable))) {
         weight = 1.0;
-      } else if (value > upper_limit_(variable) + basic_slack_(i)) {
+      } else if (AboveLimit(i, upper_limit_(variable))) {
         weight = -1.0;
       }
       infeasible = infeasible || weight != 0.0;
@@ -456,12 +481,11 @@ class SimplexLpSolver final : public LpSolver {
       bool blocks = false;
       if (slope > kZeroSlope) {
         const double inverse_slope = 1.0 / slope;
-        if (phase_one && value < lower_limit_(variable) - basic_slack_(i)) {
+        if (phase_one && BelowLimit(i, lower_limit_(variable))) {
           exact_ratio_(i) = relaxed_ratio_(i) = (lower_(variable) - value) * inverse_slope;
           blocks_at_upper_[Index(i)] = 0;
           blocks = true;
-        } else if (std::isfinite(upper_(variable)) &&
-                   value <= upper_limit_(variable) + basic_slack_(i)) {
+        } else if (std::isfinite(upper_(variable)) && !AboveLimit(i, upper_limit_(variable))) {
           exact_ratio_(i) = (upper_(variable) - value) * inverse_slope;
           relaxed_ratio_(i) = (relaxed_upper_(variable) - value) * inverse_slope;
           blocks_at_upper_[Index(i)] = 1;
@@ -469,12 +493,11 @@ class SimplexLpSolver final : public LpSolver {
         }
       } else if (slope < -kZeroSlope) {
         const double inverse_slope = 1.0 / slope;
-        if (phase_one && value > upper_limit_(variable) + basic_slack_(i)) {
+        if (phase_one && AboveLimit(i, upper_limit_(variable))) {
           exact_ratio_(i) = relaxed_ratio_(i) = (upper_(variable) - value) * inverse_slope;
           blocks_at_upper_[Index(i)] = 1;
           blocks = true;
-        } else if (std::isfinite(lower_(variable)) &&
-                   value >= lower_limit_(variable) - basic_slack_(i)) {
+        } else if (std::isfinite(lower_(variable)) && !BelowLimit(i, lower_limit_(variable))) {
           exact_ratio_(i) = (lower_(variable) - value) * inverse_slope;
           relaxed_ratio_(i) = (relaxed_lower_(variable) - value) * inverse_slope;
           blocks_at_upper_[Index(i)] = 0;
@@ -799,15 +822,13 @@ class SimplexLpSolver final : public LpSolver {
 
   /// Whether every basic value last computed lies within `tolerance` · max(1, |bound|)
   /// of its bounds, beyond the rounding slack of its computation.
-  bool BasicValuesWithin(double tolerance) const {
+  bool BasicValuesWithin(double tolerance) {
     for (int i = 0; i < rows_; ++i) {
       const int variable = basic_variable_[Index(i)];
-      const double value = basic_value_(i);
       const double lower = lower_(variable);
       const double upper = upper_(variable);
-      const double slack = basic_slack_(i);
-      if (value < lower - tolerance * std::max(1.0, std::fabs(lower)) - slack) return false;
-      if (value > upper + tolerance * std::max(1.0, std::fabs(upper)) + slack) return false;
+      if (BelowLimit(i, lower - tolerance * std::max(1.0, std::fabs(lower)))) return false;
+      if (AboveLimit(i, upper + tolerance * std::max(1.0, std::fabs(upper)))) return false;
     }
     return true;
   }
@@ -946,7 +967,8 @@ class SimplexLpSolver final : public LpSolver {
   bool reduced_costs_current_ = false;  ///< reduced_cost_ holds phase-2 costs of this T
   bool fresh_tableau_ = false;          ///< T was built from A since the last pivot
   int pivots_since_build_ = 0;          ///< pivots since T was built from A
-  RowValues basic_slack_;               ///< (rows) rounding slack of each basic value
+  RowValues basic_slack_;               ///< (rows) rounding slack of each basic value …
+  RowFlags slack_known_;                ///< (rows) … where already summed (BasicSlack())
   RowValues exact_ratio_;               ///< (rows) ratio test: step to each breakpoint
   RowValues relaxed_ratio_;             ///< (rows) ratio test: step to the relaxed bound
   RowFlags blocks_;                     ///< (rows) ratio test: basic position has a breakpoint
