@@ -158,7 +158,7 @@ SimTiming TimeEngine(const char* engine, const char* robot, const char* scenario
   timing.loop_step_us = internal::Summarise(loop_us).median_us;
   timing.controller_step_us = internal::Summarise(controller_us).median_us;
   timing.overhead_us =
-      timing.loop_step_us - timing.physics_step.median_us - timing.controller_step_us;
+      timing.loop_step_us - timing.physics_step.mean_us - timing.controller_step_us;
   timing.real_time_factor = timing.loop_step_us > 0.0 ? 1e6 * timing.dt / timing.loop_step_us : 0.0;
   return timing;
 }
@@ -170,7 +170,7 @@ double SimTiming::LoopOverPhysics() const {
 }
 
 double SimTiming::OverheadOverPhysics() const {
-  return physics_step.median_us > 0.0 ? overhead_us / physics_step.median_us : 0.0;
+  return physics_step.mean_us > 0.0 ? overhead_us / physics_step.mean_us : 0.0;
 }
 
 SimBenchResult RunSimBench(const SimBenchOptions& options) {
@@ -213,26 +213,29 @@ std::string SimBenchJson(const SimBenchResult& result) {
 std::string SimBenchTable(const SimBenchResult& result) {
   std::string text;
   char line[256];
-  std::snprintf(line, sizeof line, "%-10s %-8s %6s %10s %8s %9s %9s %9s %9s %9s %9s\n", "engine",
-                "robot", "joints", "physics_us", "p99_us", "loop_us", "ctrl_us", "over_us",
-                "loop/phys", "over/phys", "realtime");
+  std::snprintf(line, sizeof line, "%-10s %-8s %6s %10s %8s %8s %9s %9s %9s %9s %9s %9s\n",
+                "engine", "robot", "joints", "physics_us", "p99_us", "mean_us", "loop_us",
+                "ctrl_us", "over_us", "loop/phys", "over/phys", "realtime");
   text += line;
   for (const SimTiming& t : result.timings) {
     std::snprintf(line, sizeof line,
-                  "%-10s %-8s %6d %10.3f %8.3f %9.3f %9.3f %9.3f %9.2f %9.2f %8.0fx\n",
+                  "%-10s %-8s %6d %10.3f %8.3f %8.3f %9.3f %9.3f %9.3f %9.2f %9.2f %8.0fx\n",
                   t.engine.c_str(), t.robot.c_str(), t.joints, t.physics_step.median_us,
-                  t.physics_step.p99_us, t.loop_step_us, t.controller_step_us, t.overhead_us,
-                  t.LoopOverPhysics(), t.OverheadOverPhysics(), t.real_time_factor);
+                  t.physics_step.p99_us, t.physics_step.mean_us, t.loop_step_us,
+                  t.controller_step_us, t.overhead_us, t.LoopOverPhysics(), t.OverheadOverPhysics(),
+                  t.real_time_factor);
     text += line;
   }
   text +=
-      "physics: median of PhysicsEngine::Step(); loop: one step of runner::ExecuteRun (measure, "
-      "kinematics,\n"
-      "robust LC3, recording, physics), set-up excluded; ctrl: Controller::Step() of every chain "
-      "in that loop\n"
-      "(its own timing, mean per step); over: loop - physics - ctrl (measurement, kinematics, "
-      "reference,\n"
-      "recording); realtime: simulated / wall time of the loop\n";
+      "physics: PhysicsEngine::Step() (median, p99, mean); loop: one step of runner::ExecuteRun "
+      "(measure,\n"
+      "kinematics, robust LC3, recording, physics), set-up excluded; ctrl: Controller::Step() of "
+      "every chain\n"
+      "in that loop (its own timing, mean per step); over: loop - mean physics - ctrl "
+      "(measurement,\n"
+      "kinematics, reference, recording); loop/phys: loop / median physics; over/phys: over / "
+      "mean physics;\n"
+      "realtime: simulated / wall time of the loop\n";
   return text;
 }
 

@@ -23,9 +23,8 @@ TEST(SimBenchTest, TimesEveryEngineOnUr10AndBaxterWithBothArms) {
     EXPECT_TRUE(std::isfinite(t.loop_step_us));
     // the controllers' share is what they timed of themselves in that loop
     EXPECT_GT(t.controller_step_us, 0.0) << t.engine << " " << t.robot;
-    EXPECT_DOUBLE_EQ(t.overhead_us,
-                     t.loop_step_us - t.physics_step.median_us - t.controller_step_us);
-    EXPECT_DOUBLE_EQ(t.OverheadOverPhysics(), t.overhead_us / t.physics_step.median_us);
+    EXPECT_DOUBLE_EQ(t.overhead_us, t.loop_step_us - t.physics_step.mean_us - t.controller_step_us);
+    EXPECT_DOUBLE_EQ(t.OverheadOverPhysics(), t.overhead_us / t.physics_step.mean_us);
     EXPECT_DOUBLE_EQ(t.LoopOverPhysics(), t.loop_step_us / t.physics_step.median_us);
     EXPECT_DOUBLE_EQ(t.dt, 1e-3);
     EXPECT_EQ(t.joints, t.robot == "ur10" ? 6 : 14) << t.robot;

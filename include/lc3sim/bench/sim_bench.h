@@ -13,9 +13,12 @@
 /// state (the same motion, bit for bit), and every PhysicsEngine::Step() is timed alone.
 /// Controller step: the wall time Controller::Step() records of itself in that same timed
 /// run (ControllerOutput::step_duration_us, kept in the record), summed over the chains and
-/// averaged over the steps, like the loop step. Loop overhead = loop step − physics step −
-/// controller step: what the loop adds around the two (measurement model, kinematics,
-/// reference, recording), as a fraction of the physics step (README, "Simulation step").
+/// averaged over the steps, like the loop step. Loop overhead = loop step − mean physics
+/// step − controller step: what the loop adds around the two (measurement model,
+/// kinematics, reference, recording), as a fraction of the mean physics step (README,
+/// "Simulation step"). Means, because the loop step is one (a run's wall time over its
+/// steps) and a mean splits into its parts, interruptions included; the physics median
+/// would leave the physics step's own interruptions in the overhead.
 
 #include <string>
 #include <vector>
@@ -41,13 +44,13 @@ struct SimTiming {
   /// Controller::Step() of every chain in one loop step, mean over the timed run's steps
   /// (median over repetitions) [µs]
   double controller_step_us = 0.0;
-  /// loop_step_us − physics_step.median_us − controller_step_us [µs]
+  /// loop_step_us − physics_step.mean_us − controller_step_us [µs]
   double overhead_us = 0.0;
   double real_time_factor = 0.0;  ///< simulated time / wall time of the loop [-]
 
-  /// loop step / physics step [-] (0 without a physics time)
+  /// loop step / median physics step [-] (0 without a physics time)
   double LoopOverPhysics() const;
-  /// loop overhead / physics step [-] (0 without a physics time)
+  /// loop overhead / mean physics step [-] (0 without a physics time)
   double OverheadOverPhysics() const;
 };
 
