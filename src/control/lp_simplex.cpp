@@ -355,6 +355,16 @@ class SimplexLpSolver final : public LpSolver {
     const double value = basic_value_(i);
     return value > limit && value > limit + BasicSlack(i);
   }
+  /// Basic value i ≤ limit + its slack (not merely !AboveLimit(): a NaN value is neither).
+  bool AtMostLimit(int i, double limit) {
+    const double value = basic_value_(i);
+    return value <= limit || value <= limit + BasicSlack(i);
+  }
+  /// Basic value i ≥ limit − its slack.
+  bool AtLeastLimit(int i, double limit) {
+    const double value = basic_value_(i);
+    return value >= limit || value >= limit - BasicSlack(i);
+  }
 
   /// Basic values from T and the nonbasic values; returns whether any basic variable is
   /// infeasible and sets basic_weight_ to the phase-1 weight (+1 below its lower bound,
@@ -485,7 +495,7 @@ class SimplexLpSolver final : public LpSolver {
           exact_ratio_(i) = relaxed_ratio_(i) = (lower_(variable) - value) * inverse_slope;
           blocks_at_upper_[Index(i)] = 0;
           blocks = true;
-        } else if (std::isfinite(upper_(variable)) && !AboveLimit(i, upper_limit_(variable))) {
+        } else if (std::isfinite(upper_(variable)) && AtMostLimit(i, upper_limit_(variable))) {
           exact_ratio_(i) = (upper_(variable) - value) * inverse_slope;
           relaxed_ratio_(i) = (relaxed_upper_(variable) - value) * inverse_slope;
           blocks_at_upper_[Index(i)] = 1;
@@ -497,7 +507,7 @@ class SimplexLpSolver final : public LpSolver {
           exact_ratio_(i) = relaxed_ratio_(i) = (upper_(variable) - value) * inverse_slope;
           blocks_at_upper_[Index(i)] = 1;
           blocks = true;
-        } else if (std::isfinite(lower_(variable)) && !BelowLimit(i, lower_limit_(variable))) {
+        } else if (std::isfinite(lower_(variable)) && AtLeastLimit(i, lower_limit_(variable))) {
           exact_ratio_(i) = (lower_(variable) - value) * inverse_slope;
           relaxed_ratio_(i) = (relaxed_lower_(variable) - value) * inverse_slope;
           blocks_at_upper_[Index(i)] = 0;
