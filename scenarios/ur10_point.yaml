@@ -26,12 +26,12 @@ robots:
 # Controller variants. Every chain without its own `controller:` runs once per variant;
 # `lc3sim run --controllers lc3` keeps the lc3 ones. Default: these three.
 controllers:
-  - {name: lc3_robust, type: lc3, mode: robust}   # docs/controllers.md: recovery, viability, aligned objective, exact nullspace, commanded velocity
+  - {name: lc3_robust, type: lc3, mode: robust}   # docs/controllers.md: recovery, viability, direction, exact nullspace, commanded velocity
   - {name: lc3_paper, type: lc3, mode: paper}     # the paper's LP (errata fixed)
   - {name: dls, type: dls}                        # damped least squares baseline
   # lc3 options (docs/controllers.md; defaults paper | robust):
   #   recovery, viability: true/false (false | true)
-  #   objective: aligned | box | direction (box | aligned)
+  #   objective: box | direction | aligned (box | direction)
   #   nullspace: damped | exact (damped | exact): N = I - J+J with the damped J+, or the
   #     exact projector that joint centring cannot move the task through
   #   velocity_source: measured | commanded | filtered (measured | commanded): the joint

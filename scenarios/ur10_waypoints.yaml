@@ -1,7 +1,7 @@
 # ur10_waypoints: a workspace path through four poses, each held 2 s. path.max_deviation_m
 # measures how far the tool strays from the straight segment to each waypoint: the box
-# objective of the paper lets each axis saturate on its own; robust LC³'s aligned objective
-# saturates only the axis along the motion, so the tool keeps to the line.
+# objective of the paper lets each axis saturate on its own; the direction objective
+# keeps the commanded acceleration on the line.
 name: ur10_waypoints
 description: UR10 through a sequence of workspace waypoints
 sim: {engine: bullet, dt: 0.001, duration: 10.0}

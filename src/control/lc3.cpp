@@ -92,7 +92,7 @@ Lc3Parameters Lc3Parameters::Robust() {
   Lc3Parameters parameters;
   parameters.recovery = true;
   parameters.viability = true;
-  parameters.objective = Lc3Objective::kAligned;
+  parameters.objective = Lc3Objective::kDirection;
   parameters.nullspace = NullspaceProjector::kExact;
   parameters.velocity_source = VelocitySource::kCommanded;
   return parameters;

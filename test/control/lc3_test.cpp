@@ -206,8 +206,9 @@ TEST(Lc3Test, AlignedTaskFrameIsOrthonormalAlongTheReferenceWithTheLateralDemand
 // The aligned LP is Eq. (13)'s box on J⁺R: columns J⁺R M Δt, rewards and caps |Rᵀ Ẍ_r|.
 TEST(Lc3Test, AlignedObjectiveIsThePaperBoxInTheTaskFrame) {
   const auto loaded = Ur10();
-  Lc3Controller lc3(Lc3Parameters::Robust(), loaded.limits);
-  ASSERT_EQ(lc3.parameters().objective, Lc3Objective::kAligned);
+  Lc3Parameters parameters = Lc3Parameters::Robust();
+  parameters.objective = Lc3Objective::kAligned;
+  Lc3Controller lc3(parameters, loaded.limits);
   test::RandomStateGenerator states(loaded, {}, 11);
   ControllerInput input(6);
   ControllerOutput output(6);

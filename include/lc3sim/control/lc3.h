@@ -30,11 +30,10 @@
 ///    under the acceleration limit a (discrete form of Del Prete, RA-L 2018):
 ///    q_a + vΔt + v²/(2a) ≤ q_max, i.e. v ≤ −aΔt + √(a²Δt² + 2a(q_max − q_a)),
 ///    and the mirror image at q_min; beyond a limit, v ≤ −√(2a(q_a − q_max)).
-///  - aligned objective: the box of Eq. (13) in a task frame R whose first axis is the
-///    reference velocity's direction and whose lateral axes lie at ±45° to the lateral
-///    demand: from rest the motion saturates one axis only, so the tool keeps to the
-///    straight line; from a fast start each axis brakes at its own limit, as the box does.
-///    (`objective: direction`, Ẍ_u = s Ẍ_r, and the paper's `box` remain selectable.)
+///  - direction objective: Ẍ_u = s Ẍ_r with 0 ≤ s ≤ 1, maximise s‖Ẍ_r‖² + C_u k, so the
+///    commanded workspace acceleration keeps the direction of the desired one. (Also
+///    selectable: the paper's `box`, and `aligned`, the box in a task frame along the
+///    reference velocity: straighter paths, bang-bang commands; docs/controllers.md.)
 ///  - exact nullspace: N = I − J⁺_ε J (NullspaceProjector::kExact), so that the
 ///    joint-centring column cannot move the task and the loop settles on its target.
 ///  - commanded velocity source: v is the previous command (VelocitySource::kCommanded),
