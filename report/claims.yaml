@@ -326,11 +326,11 @@ claims:
       {value} steps.
 
   - id: spec.direction_preserving_from_rest
-    source: docs/controllers.md, Aligned objective
+    source: docs/controllers.md, Direction objective
     statement: >-
-      robust LC³'s aligned objective keeps the end-effector nearer the straight line than the
+      the direction objective keeps the end-effector nearer the straight line than the
       per-axis box (from rest)
-    metric: median path deviation, aligned / box objective (robust LC³, ur10_line)
+    metric: median path deviation, direction / box objective (robust LC³, ur10_line)
     evaluator: group_ratio
     parameters: {scenarios: [ur10_line], numerator: lc3_robust, denominator: robust_box,
                  column: path_deviation_median_m, reduce: max}
@@ -338,11 +338,11 @@ claims:
     tolerance: {abs: 0, rel: 1.0e-3}
     evidence: >-
       {group ur10_line/lc3_robust/chains} straight lines from rest, median (p90) path
-      deviation: robust LC³ with the aligned objective
+      deviation: robust LC³ with the direction objective
       {group ur10_line/lc3_robust/path_deviation_median_m|mm:.2f}
-      ({group ur10_line/lc3_robust/path_deviation_p90_m|mm:.2f}) mm, with the direction
-      objective {group ur10_line/robust_direction/path_deviation_median_m|mm:.2f}
-      ({group ur10_line/robust_direction/path_deviation_p90_m|mm:.2f}) mm, with the box
+      ({group ur10_line/lc3_robust/path_deviation_p90_m|mm:.2f}) mm, with the aligned
+      objective {group ur10_line/robust_aligned/path_deviation_median_m|mm:.2f}
+      ({group ur10_line/robust_aligned/path_deviation_p90_m|mm:.2f}) mm, with the box
       {group ur10_line/robust_box/path_deviation_median_m|mm:.1f}
       ({group ur10_line/robust_box/path_deviation_p90_m|mm:.1f}) mm; paper LC³
       {group ur10_line/lc3_paper/path_deviation_median_m|mm:.1f} mm, with the direction
@@ -350,12 +350,12 @@ claims:
       {group ur10_line/dls/path_deviation_median_m|mm:.1f} mm.
 
   - id: spec.direction_preserving_from_fast_starts
-    source: docs/controllers.md, Aligned objective
+    source: docs/controllers.md, Direction objective
     statement: >-
-      robust LC³'s aligned objective keeps the end-effector nearer the straight line than the
+      the direction objective keeps the end-effector nearer the straight line than the
       per-axis box (from fast start states)
     metric: >-
-      largest median path deviation ratio, aligned / box (robust LC³, ur10_random and
+      largest median path deviation ratio, direction / box (robust LC³, ur10_random and
       baxter_random)
     evaluator: group_ratio
     parameters: {scenarios: [ur10_random, baxter_random], numerator: lc3_robust,
@@ -363,31 +363,47 @@ claims:
     reproduced_when: [value < 1]
     tolerance: {abs: 0, rel: 1.0e-3}
     evidence: >-
-      median path deviation, aligned objective against the box and the direction objective:
-      {items}. From a fast start the deviation is the braking excursion: the box and the
-      aligned objective brake each axis at its own limit, the direction objective only as
-      fast as the slowest allows.
+      median path deviation, direction objective against the box (and the aligned
+      objective): {items}. From a fast start the deviation is the braking excursion; the box
+      brakes each workspace axis at its own limit, the direction objective only as fast as
+      the slowest allows (claim robust.aligned_beats_box_and_direction).
     item: >-
       {scenario} {lc3_robust.path_deviation_median_m|mm:.1f} mm against
-      {robust_box.path_deviation_median_m|mm:.1f} mm and
-      {robust_direction.path_deviation_median_m|mm:.1f} mm
+      {robust_box.path_deviation_median_m|mm:.1f} mm
+      ({robust_aligned.path_deviation_median_m|mm:.1f} mm)
     separator: "; "
 
-  - id: robust.aligned_straighter_than_direction_from_rest
+  - id: robust.aligned_beats_box_and_direction
     source: docs/controllers.md, Aligned objective
     statement: >-
-      from rest, the aligned objective keeps the end-effector nearer the straight line than
-      the direction objective (whose one scale also shrinks the lateral correction)
-    metric: median path deviation, aligned / direction objective (robust LC³, ur10_line)
+      the aligned objective keeps the end-effector nearer the straight line than the better
+      of the box and the direction objective, from fast starts and from rest
+    metric: >-
+      largest median path deviation ratio, aligned / min(box, direction) (robust LC³;
+      ur10_random, baxter_random against the box, ur10_line against the direction objective)
     evaluator: group_ratio
-    parameters: {scenarios: [ur10_line], numerator: lc3_robust, denominator: robust_direction,
-                 column: path_deviation_median_m, reduce: max}
-    reproduced_when: [value < 1]
+    parameters: {scenarios: [ur10_random, baxter_random], numerator: robust_aligned,
+                 denominator: robust_box, column: path_deviation_median_m, reduce: max}
+    also:
+      from_rest: {evaluator: group_ratio,
+                  parameters: {scenarios: [ur10_line], numerator: robust_aligned,
+                               denominator: lc3_robust, column: path_deviation_median_m,
+                               reduce: max}}
+    reproduced_when: [value < 1, from_rest < 1]
     tolerance: {abs: 0, rel: 1.0e-3}
     evidence: >-
-      median path deviation from rest {group ur10_line/lc3_robust/path_deviation_median_m|mm:.2f}
-      mm (aligned) against {group ur10_line/robust_direction/path_deviation_median_m|mm:.2f}
-      mm (direction).
+      median path deviation of the aligned objective against the box from fast starts:
+      {items}; from rest (ur10_line)
+      {group ur10_line/robust_aligned/path_deviation_median_m|mm:.2f} mm against the direction
+      objective's {group ur10_line/lc3_robust/path_deviation_median_m|mm:.2f} mm (ratio
+      {from_rest:.2f}). Its commands are bang-bang like the paper's box (median jerk_rms on
+      ur10_random {group ur10_random/robust_aligned/jerk_rms_median:.0f} against
+      {group ur10_random/lc3_robust/jerk_rms_median:.0f} rad/s³), which is why robust LC³
+      keeps the direction objective.
+    item: >-
+      {scenario} {robust_aligned.path_deviation_median_m|mm:.1f} mm against
+      {robust_box.path_deviation_median_m|mm:.1f} mm
+    separator: "; "
 
   - id: robust.aligned_convergence_cost
     source: docs/controllers.md, Aligned objective
@@ -397,15 +413,15 @@ claims:
       largest median convergence time ratio, aligned / direction objective (robust LC³,
       ur10_line, ur10_random, baxter_random)
     evaluator: group_ratio
-    parameters: {scenarios: [ur10_line, ur10_random, baxter_random], numerator: lc3_robust,
-                 denominator: robust_direction, column: convergence_time_median_s, reduce: max}
+    parameters: {scenarios: [ur10_line, ur10_random, baxter_random], numerator: robust_aligned,
+                 denominator: lc3_robust, column: convergence_time_median_s, reduce: max}
     reproduced_when: [value <= 1.05]
     tolerance: {abs: 0, rel: 1.0e-3}
     evidence: >-
       median convergence time, aligned against direction objective: {items}.
     item: >-
-      {scenario} {lc3_robust.convergence_time_median_s:.3f} s against
-      {robust_direction.convergence_time_median_s:.3f} s
+      {scenario} {robust_aligned.convergence_time_median_s:.3f} s against
+      {lc3_robust.convergence_time_median_s:.3f} s
     separator: "; "
 
   - id: robust.jerk_limit_holds

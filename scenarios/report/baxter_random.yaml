@@ -3,7 +3,7 @@
 # controller): every joint starts within ±0.5 rad of the untucked pose at up to
 # ±0.5 rad/s, with Baxter's own joint limits (the elbow e1 can start 0.18 rad from its
 # upper limit, more than its braking distance (0.5 rad/s)² / (2 · 1 rad/s²) = 0.125 rad);
-# each hand is sent up to 0.2 m along each axis. The nine controllers of ur10_random.yaml.
+# each hand is sent up to 0.2 m along each axis. The eight controllers of ur10_random.yaml.
 # baxter_random_kinematic.yaml is the same batch on the kinematic engine.
 name: baxter_random
 description: Baxter, 200 random start states and targets for both arms (Bullet)
@@ -17,8 +17,7 @@ controllers:
   - {name: robust_no_recovery, type: lc3, mode: robust, recovery: false}
   - {name: robust_no_viability, type: lc3, mode: robust, viability: false}
   - {name: robust_box, type: lc3, mode: robust, objective: box}
-  - {name: robust_direction, type: lc3, mode: robust, objective: direction}
-  - {name: paper_direction, type: lc3, mode: paper, objective: direction}
+  - {name: robust_aligned, type: lc3, mode: robust, objective: aligned}
   - {name: robust_jerk, type: lc3, mode: robust, jerk_limit: true}   # jerk_max below
 chains:
   - name: right

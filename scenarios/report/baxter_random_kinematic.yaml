@@ -3,7 +3,7 @@
 # controller): every joint starts within ±0.5 rad of the untucked pose at up to
 # ±0.5 rad/s, with Baxter's own joint limits (the elbow e1 can start 0.18 rad from its
 # upper limit, more than its braking distance (0.5 rad/s)² / (2 · 1 rad/s²) = 0.125 rad);
-# each hand is sent up to 0.2 m along each axis. The seven controllers of ur10_random.yaml.
+# each hand is sent up to 0.2 m along each axis. The six controllers of ur10_random_kinematic.yaml.
 # Keep the two files in step.
 name: baxter_random_kinematic
 description: Baxter, 200 random start states and targets for both arms (kinematic engine)
@@ -17,7 +17,6 @@ controllers:
   - {name: robust_no_recovery, type: lc3, mode: robust, recovery: false}
   - {name: robust_no_viability, type: lc3, mode: robust, viability: false}
   - {name: robust_box, type: lc3, mode: robust, objective: box}
-  - {name: paper_direction, type: lc3, mode: paper, objective: direction}
 chains:
   - name: right
     base_link: base

@@ -2,8 +2,8 @@
 # sent 50 seeded random pure translations of up to 0.3 m per axis (orientation kept), so
 # the reference of Eq. (16) is the straight line and path.max_deviation_m measures how
 # far each controller strays from it. The paper's box objective 0 ≤ X̃_u ≤ X̃_r lets each
-# workspace axis saturate on its own; the direction objective scales Ẍ_r as a whole;
-# robust LC³'s aligned objective saturates only the axis along the motion.
+# workspace axis saturate on its own; the direction objective (robust LC³) scales Ẍ_r as a
+# whole; the aligned objective (robust_aligned) saturates only the axis along the motion.
 name: ur10_line
 description: UR10 from rest along 50 random straight lines (path distortion)
 sim: {engine: bullet, dt: 0.001, duration: 5.0}
@@ -14,7 +14,7 @@ controllers:
   - {name: lc3_paper, type: lc3, mode: paper}
   - {name: lc3_robust, type: lc3, mode: robust}
   - {name: robust_box, type: lc3, mode: robust, objective: box}
-  - {name: robust_direction, type: lc3, mode: robust, objective: direction}
+  - {name: robust_aligned, type: lc3, mode: robust, objective: aligned}
   - {name: paper_direction, type: lc3, mode: paper, objective: direction}
 chains:
   - name: arm

@@ -3,9 +3,10 @@
 # nominal pose at up to ±1.5 rad/s, in a workcell that confines it to ±0.6 rad; the
 # tool is sent up to 0.15 m along each axis. Every start can brake in time
 # ((1.5 rad/s)² / (2 · 5 rad/s²) = 0.225 rad < 0.3 rad), so a controller that respects
-# the acceleration limits need never cross a position limit. Nine controllers: DLS,
+# the acceleration limits need never cross a position limit. Eight controllers: DLS,
 # paper LC³, robust LC³, robust LC³ with each extension of docs/controllers.md turned off, robust LC³
-# with the direction objective, paper LC³ with the direction objective, and robust LC³ with the jerk limit (robust_jerk,
+# with the aligned objective (robust_aligned, docs/controllers.md, "Aligned objective"), and
+# robust LC³ with the jerk limit (robust_jerk,
 # docs/controllers.md, "Jerk limit"). ur10_random_kinematic.yaml is the same batch
 # on the kinematic engine.
 name: ur10_random
@@ -20,8 +21,7 @@ controllers:
   - {name: robust_no_recovery, type: lc3, mode: robust, recovery: false}
   - {name: robust_no_viability, type: lc3, mode: robust, viability: false}
   - {name: robust_box, type: lc3, mode: robust, objective: box}
-  - {name: robust_direction, type: lc3, mode: robust, objective: direction}
-  - {name: paper_direction, type: lc3, mode: paper, objective: direction}
+  - {name: robust_aligned, type: lc3, mode: robust, objective: aligned}
   - {name: robust_jerk, type: lc3, mode: robust, jerk_limit: true}   # jerk_max below
 chains:
   - name: arm

@@ -3,9 +3,9 @@
 # nominal pose at up to ±1.5 rad/s, in a workcell that confines it to ±0.6 rad; the
 # tool is sent up to 0.15 m along each axis. Every start can brake in time
 # ((1.5 rad/s)² / (2 · 5 rad/s²) = 0.225 rad < 0.3 rad), so a controller that respects
-# the acceleration limits need never cross a position limit. Seven controllers: DLS,
-# paper LC³, robust LC³, robust LC³ with each extension of docs/controllers.md turned off, and
-# paper LC³ with the direction objective. Keep the two files in step.
+# the acceleration limits need never cross a position limit. Six controllers: DLS,
+# paper LC³, robust LC³, robust LC³ with recovery, viability or the direction objective
+# (box instead) turned off.
 name: ur10_random_kinematic
 description: UR10, 200 random fast start states and targets near confining joint limits (kinematic engine)
 sim: {engine: kinematic, dt: 0.001, duration: 5.0}
@@ -18,7 +18,6 @@ controllers:
   - {name: robust_no_recovery, type: lc3, mode: robust, recovery: false}
   - {name: robust_no_viability, type: lc3, mode: robust, viability: false}
   - {name: robust_box, type: lc3, mode: robust, objective: box}
-  - {name: paper_direction, type: lc3, mode: paper, objective: direction}
 chains:
   - name: arm
     base_link: base_link

@@ -429,14 +429,15 @@ std::string ClaimsSection(const ReportOptions& options, size_t runs, size_t fail
   md +=
       "Controllers: **DLS**, the damped least-squares baseline; **LC³ paper**, the paper's LP "
       "(docs/controllers.md, errata "
-      "fixed); **LC³ robust**, with the recovery, viability bound, aligned objective, exact "
+      "fixed); **LC³ robust**, with the recovery, viability bound, direction objective, exact "
       "nullspace and commanded velocity of docs/controllers.md. "
       "Both solve "
       "their LP on lc3sim's simplex (Fig. 3 also times the paper's on lp_solve). Ablations in the "
       "random batches: "
       "`robust_no_recovery`, `robust_no_viability`, `robust_box` (robust with the paper's box "
-      "objective), `robust_direction` (robust with the direction objective Ẍ_u = s Ẍ_r) and "
-      "`paper_direction` (paper LC³ with the direction "
+      "objective), `robust_aligned` (robust with the aligned objective: the box in a task frame "
+      "along the reference velocity) and "
+      "in `ur10_line` `paper_direction` (paper LC³ with the direction "
       "objective).\n\n";
 
   md += Format(
@@ -474,8 +475,8 @@ std::string Fig3Section(const bench::BenchResult& bench) {
   md +=
       "\nLC3-LU and LC3-SVD solve the paper's LP on lp_solve, as the paper did; the `-simplex` "
       "rows solve the same LP "
-      "on lc3sim's bounded simplex; the robust rows are robust LC³ (aligned objective: the "
-      "paper's LP size, seven columns, in a task frame).\n\n";
+      "on lc3sim's bounded simplex; the robust rows are robust LC³ (direction objective, two LP "
+      "columns).\n\n";
   return md;
 }
 
@@ -577,14 +578,18 @@ std::string BreaksSection(const std::vector<GroupStatistics>& groups) {
         Number(1e3 * baxter_no_viability.max_actual_position_violation_rad.max).c_str(),
         baxter_robust.actual_position_chains);
     const GroupStatistics& line_box = FindGroup(groups, "ur10_line", "lc3_paper");
-    const GroupStatistics& line_aligned = FindGroup(groups, "ur10_line", "lc3_robust");
+    const GroupStatistics& line_direction = FindGroup(groups, "ur10_line", "lc3_robust");
+    const GroupStatistics& line_aligned = FindGroup(groups, "ur10_line", "robust_aligned");
     md += Format(
         "- **Path distortion** (`scenarios/report/ur10_line.yaml`, %zu straight lines from rest): "
         "paper LC³'s box objective strays a median %.1f mm (p90 %.1f mm) from the line; robust "
-        "LC³'s aligned objective %.2f mm (p90 %.1f mm). From fast starts the aligned objective "
-        "also strays less than the box (claim `spec.direction_preserving_from_fast_starts`).\n\n",
+        "LC³'s direction objective %.2f mm (p90 %.1f mm), the aligned objective %.2f mm (p90 "
+        "%.1f mm). From fast starts the direction objective strays more than the box, the "
+        "aligned one less (claim `spec.direction_preserving_from_fast_starts`).\n\n",
         line_box.chains, 1e3 * line_box.path_max_deviation_m.median,
-        1e3 * line_box.path_max_deviation_m.p90, 1e3 * line_aligned.path_max_deviation_m.median,
+        1e3 * line_box.path_max_deviation_m.p90, 1e3 * line_direction.path_max_deviation_m.median,
+        1e3 * line_direction.path_max_deviation_m.p90,
+        1e3 * line_aligned.path_max_deviation_m.median,
         1e3 * line_aligned.path_max_deviation_m.p90);
   }
   return md;
