@@ -13,8 +13,6 @@ constexpr int kDirectionColumns = 2;                   // [s; k]
 constexpr double kHalfSqrt2 = 0.70710678118654752440;  // cos 45°
 // A lateral demand below this fraction of the whole is rounding noise (AlignedTaskFrame).
 constexpr double kLateralNoise = 1e-12;
-// N Δq̇_rn below this fraction of Δq̇_rn is rounding noise, not a nullspace motion.
-constexpr double kNullspaceNoise = 1e-12;
 
 // Largest next velocity v from which a joint at distance `room` ≥ 0 below its limit can
 // still stop before it braking at `decel` > 0 after a delay `delay` (discrete viability:
@@ -149,7 +147,6 @@ Lc3Controller::Lc3Controller(const Lc3Parameters& parameters, const JointLimits&
   c_max_ = Eigen::VectorXd::Zero(n);
   recovery_offset_ = Eigen::VectorXd::Zero(n);
   delta_dq_ = Eigen::VectorXd::Zero(n);
-  frame_.setIdentity();
   pinv_in_frame_ = Eigen::MatrixXd::Zero(n, 6);
   lp_matrix_ = Eigen::MatrixXd::Zero(n, columns);
   lp_objective_ = Eigen::VectorXd::Zero(columns);
@@ -336,9 +333,9 @@ void Lc3Controller::BuildLp(const Vector6d& reference_velocity) {
       break;
     case Lc3Objective::kAligned: {
       // The box in the task frame R: Ẍ_u = R M X̃_u with X̃_r = M Rᵀ Ẍ_r, so J̃⁺ = J⁺ R M.
-      frame_ = AlignedTaskFrame(reference_velocity, acceleration_reference_);
-      pinv_in_frame_.noalias() = pinv * frame_;
-      const Vector6d reference_in_frame = frame_.transpose() * acceleration_reference_;
+      const Matrix6d frame = AlignedTaskFrame(reference_velocity, acceleration_reference_);
+      pinv_in_frame_.noalias() = pinv * frame;
+      const Vector6d reference_in_frame = frame.transpose() * acceleration_reference_;
       BuildBoxColumns(pinv_in_frame_, reference_in_frame);
       break;
     }
@@ -391,21 +388,6 @@ StepStatus Lc3Controller::ComputeStep(const ControllerInput& input,
   return status;
 }
 
-void Lc3Controller::ComputeNullspaceStep(const ControllerInput& input,
-                                         const Eigen::VectorXd& base) {
-  // §II-B: Δq̇_rn = q̇_rn − v, projected: N Δq̇_rn.
-  JointCentringVelocity(limits_, input.q, dq_rn_);
-  delta_dq_ = dq_rn_ - base;
-  pseudo_inverse_.ProjectOntoNullspace(delta_dq_, nullspace_step_);
-  // Where the arm has no nullspace (the exact projector of a full-rank 6-DOF arm is zero)
-  // the projection leaves only rounding, 1e-15 of Δq̇_rn; a column of such noise beside
-  // J⁺Δt's 1e-3 made the LP solvers fail on degenerate LPs, so it is cleared.
-  if (nullspace_step_.squaredNorm() <=
-      kNullspaceNoise * kNullspaceNoise * delta_dq_.squaredNorm()) {
-    nullspace_step_.setZero();
-  }
-}
-
 StepStatus Lc3Controller::ComputeCommand(const ControllerInput& input, ControllerOutput& output) {
   ++counters_.steps;
   output.task_scale = 0.0;
@@ -427,7 +409,10 @@ StepStatus Lc3Controller::ComputeCommand(const ControllerInput& input, Controlle
   // error is removed over JerkHorizon() instead of one step (task_horizon_).
   acceleration_reference_.noalias() = input.J * base;
   acceleration_reference_ = (output.V_reference - acceleration_reference_) / task_horizon_;
-  ComputeNullspaceStep(input, base);
+  // §II-B: Δq̇_rn = q̇_rn − v, projected: N Δq̇_rn.
+  JointCentringVelocity(limits_, input.q, dq_rn_);
+  delta_dq_ = dq_rn_ - base;
+  pseudo_inverse_.ProjectOntoNullspace(delta_dq_, nullspace_step_);
 
   const bool recovering = parameters_.recovery && (state_recovery_ || jerk_relaxed_);
   if (parameters_.recovery && state_recovery_) ++counters_.recovered;

@@ -101,6 +101,7 @@ void DampedPseudoInverse::ComputeThresholdedWeight(const Matrix6d& JJt) {
   const Eigen::Matrix<double, 6, 1> inverse = eigen.eigenvalues().cwiseMax(floor).cwiseInverse();
   nullspace_weight_.noalias() =
       eigen.eigenvectors() * inverse.asDiagonal() * eigen.eigenvectors().transpose();
+  empty_nullspace_ = jacobian_.cols() == 6 && eigen.eigenvalues().minCoeff() >= floor;
 }
 
 void DampedPseudoInverse::Compute(const Jacobian& J) {
@@ -108,6 +109,7 @@ void DampedPseudoInverse::Compute(const Jacobian& J) {
   JJt.noalias() = J * J.transpose();
   jacobian_ = J;
   well_conditioned_ = false;
+  empty_nullspace_ = false;
   if (method_ == PseudoInverseMethod::kSvd) {
     // J⁺ = Σ sᵢ/max(sᵢ², s_ε²) vᵢuᵢᵀ = Jᵀ W; its N = I − J⁺J is already the exact one.
     ComputeThresholdedWeight(JJt);
@@ -136,6 +138,7 @@ void DampedPseudoInverse::Compute(const Jacobian& J) {
     if (L_inverse.squaredNorm() * singular_threshold_ * singular_threshold_ <= 1.0) {
       nullspace_weight_.noalias() = L_inverse.transpose() * L_inverse;
       well_conditioned_ = true;
+      empty_nullspace_ = J.cols() == 6;
       return;
     }
   }
@@ -144,6 +147,10 @@ void DampedPseudoInverse::Compute(const Jacobian& J) {
 
 void DampedPseudoInverse::ProjectOntoNullspace(const Eigen::VectorXd& v,
                                                Eigen::VectorXd& out) const {
+  if (empty_nullspace_) {
+    out.setZero();  // N = 0 exactly: the task takes every direction of a 6-joint arm
+    return;
+  }
   Eigen::Matrix<double, 6, 1> task;
   task.noalias() = jacobian_ * v;
   out = v;

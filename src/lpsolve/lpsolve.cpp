@@ -32,10 +32,6 @@ constexpr int kScalingPasses = 4;
 /// Entries of A below this fraction of its largest |entry| do not steer the scaling (below).
 constexpr double kNegligible = 1e-12;
 
-/// A column whose every |entry| is below this fraction of the largest |A| is rounding noise
-/// as a whole (below).
-constexpr double kNoiseColumn = 1e-9;
-
 /// lp_solve 5.5 solving LPs of one size; see lp.h for the problem.
 ///
 /// Scaling. The LC³ rows mix entries from 1e-6 to 1e3 and lp_solve's tolerances are
@@ -55,11 +51,7 @@ constexpr double kNoiseColumn = 1e-9;
 /// (2137 steps of ur10_singularity). Entries below kNegligible × the largest |A| are
 /// therefore left out when the scale factors are computed; they are still written, scaled
 /// like their neighbours (zeroing them instead made lp_solve's optimum worse on some
-/// ill-conditioned LPs of the cross-validation). A column that holds nothing but such
-/// noise (the exact nullspace column N_ε Δq̇_rn of a non-redundant arm, 1e-15 beside 1e-3)
-/// is written as zeros with factor 1: equilibrated, it got a factor near 1e12 that set the
-/// objective's scale, the other costs fell below lp_solve's reduced-cost tolerance, and
-/// lp_solve stopped short of the optimum.
+/// ill-conditioned LPs of the cross-validation).
 ///
 /// Presolve is off: it deletes rows and columns from the model, which would break
 /// updating the same (rows × cols) layout in place; the LPs are tiny anyway.
@@ -71,8 +63,7 @@ class LpSolveLpSolver final : public LpSolver {
         cols_(cols),
         column_(static_cast<std::size_t>(rows) + 1, 0.0),
         row_factor_(static_cast<std::size_t>(rows), 1.0),
-        column_factor_(static_cast<std::size_t>(cols), 1.0),
-        noise_column_(static_cast<std::size_t>(cols), 0) {
+        column_factor_(static_cast<std::size_t>(cols), 1.0) {
     lp_ = make_lp(rows, cols);
     if (lp_ == nullptr) {
       throw std::runtime_error("lp_solve make_lp(" + std::to_string(rows) + ", " +
@@ -104,12 +95,7 @@ class LpSolveLpSolver final : public LpSolver {
       if (x.size() == cols_) x.setZero();
       return check == LpInputCheck::kInfeasibleBounds ? LpStatus::kInfeasible : LpStatus::kFailed;
     }
-    const double largest_entry = A.cwiseAbs().maxCoeff();
-    negligible_ = kNegligible * largest_entry;
-    for (int j = 0; j < cols_; ++j) {
-      noise_column_[static_cast<std::size_t>(j)] =
-          A.col(j).cwiseAbs().maxCoeff() < kNoiseColumn * largest_entry;
-    }
+    negligible_ = kNegligible * A.cwiseAbs().maxCoeff();
     ComputeScaling(A, c);
 
     // In the scaled LP, row i is multiplied by row_factor_i and x_j = column_factor_j · y_j.
@@ -125,9 +111,7 @@ class LpSolveLpSolver final : public LpSolver {
       column_[0] = c(j) * factor * objective_factor_;
       for (int i = 0; i < rows_; ++i) {
         column_[static_cast<std::size_t>(i) + 1] =
-            noise_column_[static_cast<std::size_t>(j)]
-                ? 0.0
-                : A(i, j) * row_factor_[static_cast<std::size_t>(i)] * factor;
+            A(i, j) * row_factor_[static_cast<std::size_t>(i)] * factor;
       }
       set_column(lp_, j + 1, column_.data());
       set_upbo(lp_, j + 1, std::isinf(x_upper(j)) ? infinity_ : x_upper(j) / factor);
@@ -178,7 +162,6 @@ class LpSolveLpSolver final : public LpSolver {
  private:
   /// A(i, j) for computing scale factors, 0 when it is negligible (see the class comment).
   double Entry(const Eigen::Ref<const Eigen::MatrixXd>& A, int i, int j) const {
-    if (noise_column_[static_cast<std::size_t>(j)]) return 0.0;
     return std::fabs(A(i, j)) < negligible_ ? 0.0 : A(i, j);
   }
 
@@ -275,7 +258,6 @@ class LpSolveLpSolver final : public LpSolver {
   std::vector<double> column_factor_;  ///< (cols) power-of-two column scaling of this LP
   double objective_factor_ = 1.0;      ///< power-of-two scaling of the objective
   double negligible_ = 0.0;            ///< |entries| of A below this do not steer the scaling
-  std::vector<char> noise_column_;     ///< (cols) 1 where the column is rounding noise only
 };
 
 std::unique_ptr<LpSolver> MakeLpSolveSolver(int rows, int cols) {

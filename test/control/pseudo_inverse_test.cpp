@@ -158,6 +158,33 @@ TEST(PseudoInverseTest, ExactProjectorIsBoundedAndContinuousThroughSingularities
   }
 }
 
+// A 6-joint J whose singular values are all ≥ s_ε has no thresholded nullspace: the
+// projection is exactly zero (not rounding), on both methods; one singular value below s_ε,
+// or a seventh joint, gives it a nullspace again.
+TEST(PseudoInverseTest, SixJointProjectionIsExactlyZeroWithoutANullspace) {
+  std::mt19937_64 rng(11);
+  const double threshold = 0.05;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int n = 6 + trial % 2;
+    const double s_min = trial % 3 == 0 ? 0.01 : 0.2;
+    const Jacobian J = RandomJacobian(n, rng, s_min);
+    const Eigen::VectorXd v = Eigen::VectorXd::Random(n);
+    for (PseudoInverseMethod method : {PseudoInverseMethod::kLu, PseudoInverseMethod::kSvd}) {
+      DampedPseudoInverse pinv(n, method, 0.05, threshold, NullspaceProjector::kExact);
+      pinv.Compute(J);
+      Eigen::VectorXd projected(n);
+      pinv.ProjectOntoNullspace(v, projected);
+      const bool empty = n == 6 && s_min >= threshold;
+      EXPECT_EQ(pinv.has_empty_nullspace(), empty) << ToString(method) << " trial " << trial;
+      if (empty) {
+        EXPECT_EQ(projected, Eigen::VectorXd::Zero(n)) << ToString(method);
+      } else {
+        EXPECT_GT(projected.norm(), 1e-6 * v.norm()) << ToString(method) << " trial " << trial;
+      }
+    }
+  }
+}
+
 TEST(PseudoInverseTest, ExactProjectorNeedsAPositiveThreshold) {
   EXPECT_THROW(
       DampedPseudoInverse(6, PseudoInverseMethod::kLu, 0.05, 0.0, NullspaceProjector::kExact),

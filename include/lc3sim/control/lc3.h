@@ -177,8 +177,6 @@ class Lc3Controller final : public Controller {
   void ApplyJerkLimit(int joint, double& lo, double& hi);
   bool JerkBinds(int joint) const;
   const Eigen::VectorXd& BaseVelocity();
-  /// §II-B: nullspace_step_ = N Δq̇_rn with Δq̇_rn = q̇_rn − `base` (Eq. 17).
-  void ComputeNullspaceStep(const ControllerInput& input, const Eigen::VectorXd& base);
   void BuildLp(const Vector6d& reference_velocity);
   /// Eq. (13)'s box on the columns of `pinv` (J⁺ in some frame) for `reference` (Ẍ_r in it).
   void BuildBoxColumns(const Eigen::MatrixXd& pinv, const Vector6d& reference);
@@ -189,7 +187,6 @@ class Lc3Controller final : public Controller {
   // Per-step scratch, sized once.
   Vector6d acceleration_reference_;   // Ẍ_r
   Vector6d sign_;                     // diagonal of M
-  Matrix6d frame_;                    // R of the aligned objective (identity for the box)
   Eigen::MatrixXd pinv_in_frame_;     // J⁺R (n × 6)
   Eigen::VectorXd velocity_;          // v
   Eigen::VectorXd previous_command_;  // q̇_u of the last step

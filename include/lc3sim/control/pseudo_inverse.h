@@ -55,14 +55,19 @@ class DampedPseudoInverse {
 
   const Eigen::MatrixXd& pinv() const { return pinv_; }  ///< J⁺ (n × 6)
   /// out = N v, in O(6n) without forming the n × n matrix N: v − J⁺(J v) for kDamped,
-  /// v − Jᵀ W (J v) with W = U diag(1/max(sᵢ², s_ε²)) Uᵀ for kExact. `out` must not
-  /// alias `v`. Never allocates.
+  /// v − Jᵀ W (J v) with W = U diag(1/max(sᵢ², s_ε²)) Uᵀ for kExact; exactly zero where
+  /// that projector is the zero matrix (see has_empty_nullspace()). `out` must not alias
+  /// `v`. Never allocates.
   void ProjectOntoNullspace(const Eigen::VectorXd& v, Eigen::VectorXd& out) const;
   PseudoInverseMethod method() const { return method_; }
   NullspaceProjector projector() const { return projector_; }
   /// kExact with kLu: true when the last Compute() proved every singular value ≥ s_ε and
   /// took the Cholesky route to W = (JJᵀ)⁻¹ instead of the eigen-decomposition.
   bool last_projection_was_well_conditioned() const { return well_conditioned_; }
+  /// True when the thresholded projector of the last Compute() is the zero matrix: a
+  /// 6-joint J (kSvd, or kLu with kExact) with every singular value ≥ s_ε, where
+  /// I − Jᵀ W J = I − J⁻¹J = 0 and computing it would leave only rounding (1e-15).
+  bool has_empty_nullspace() const { return empty_nullspace_; }
 
  private:
   using Matrix6d = Eigen::Matrix<double, 6, 6>;
@@ -73,6 +78,7 @@ class DampedPseudoInverse {
   double damping_;
   double singular_threshold_;
   bool well_conditioned_ = false;
+  bool empty_nullspace_ = false;
   Eigen::MatrixXd pinv_;
   Matrix6d nullspace_weight_ = Matrix6d::Zero();  // W of kExact
   Jacobian jacobian_;                             // the J of the last Compute()
