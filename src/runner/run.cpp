@@ -69,10 +69,11 @@ control::StepStatus ControlChain(double t, ChainRuntime& chain, RobotState& robo
   kinematics::ComputeJacobian(*chain.chain, *chain.data);
   input.X_BE = chain.data->X_BT;
   input.J = chain.data->J_BT_B;
-  chain.reference.At(t, input.X_BR, input.V_BR_feedforward);
   if (X_BR) {  // a replayed log's own reference pose, held (no feed-forward)
     input.X_BR = *X_BR;
     input.V_BR_feedforward.setZero();
+  } else {
+    chain.reference.At(t, input.X_BR, input.V_BR_feedforward);
   }
   const control::StepStatus status = chain.controller->Step(input, *chain.output);
   for (int i = 0; i < n; ++i) robot.command[chain.urdf_joint[i]] = chain.output->dq_command[i];
