@@ -13,11 +13,12 @@ constexpr int kDirectionColumns = 2;                   // [s; k]
 constexpr double kHalfSqrt2 = 0.70710678118654752440;  // cos 45°
 // A lateral demand below this fraction of the whole is rounding noise (AlignedTaskFrame).
 constexpr double kLateralNoise = 1e-12;
+// Halvings of the jerk window in JerkViableVelocity(): 2⁻²⁴ of a window 2 j_max Δt² wide.
+constexpr int kViabilityBisections = 24;
 
 // Largest next velocity v from which a joint at distance `room` ≥ 0 below its limit can
-// still stop before it braking at `decel` > 0 after a delay `delay` (discrete viability:
-// room ≥ v·delay + v²/(2a), delay = Δt; a jerk-limited joint adds half its braking ramp,
-// docs/controllers.md, "Jerk limit"); past the limit (room < 0), the return velocity
+// still stop before it braking at `decel` > 0 after one step `delay` = Δt (discrete
+// viability: room ≥ v·Δt + v²/(2a)); past the limit (room < 0), the return velocity
 // −√(2a|room|) of the same braking curve.
 double ViableVelocity(double room, double decel, double delay) {
   if (room >= 0.0) {
@@ -27,16 +28,61 @@ double ViableVelocity(double room, double decel, double delay) {
   return -std::sqrt(2.0 * decel * -room);
 }
 
-// A bound b on the next velocity v' of a jerk-limited joint, applied to v' + τa' with
-// a' = (v' − v_prev)/Δt and τ = a_max/j_max: the joint must be able to ramp its
-// acceleration down before it reaches b. Solved for v': v' ≤ (b + r v_prev)/(1 + r),
-// r = τ/Δt, a weighted mean of b and v_prev, so b is approached with time constant τ.
-// Only ever tightens: a joint already beyond b keeps b (recovery moves it back).
-double LaggedUpperBound(double bound, double previous, double ratio) {
-  return std::min(bound, (bound + ratio * previous) / (1.0 + ratio));
+// How far [rad] a joint moving towards its limit at v [rad/s] with acceleration a [rad/s²]
+// still travels when it brakes at once: jerk −j until its acceleration is −A, then −A
+// until it stops (0 when it never moves towards the limit; docs/controllers.md, "Jerk
+// limit"). The motion is x(t) = vt + at²/2 − jt³/6 on the ramp t ≤ t₁ = (a + A)/j.
+double JerkLimitedStoppingDistance(double v, double a, double decel, double jerk) {
+  const double ramp = std::max(0.0, (a + decel) / jerk);
+  const auto position = [&](double t) { return t * (v + t * (0.5 * a - t * jerk / 6.0)); };
+  const double ramp_velocity = v + ramp * (a - 0.5 * jerk * ramp);
+  if (ramp_velocity > 0.0) {
+    return std::max(0.0, position(ramp) + ramp_velocity * ramp_velocity / (2.0 * decel));
+  }
+  // It stops on the ramp: at the later root of v + at − jt²/2 = 0 (the earlier one, if
+  // positive, is where a joint moving away turns towards the limit).
+  const double discriminant = a * a + 2.0 * jerk * v;
+  if (discriminant < 0.0) return 0.0;  // the velocity stays below zero all along
+  const double stop = (a + std::sqrt(discriminant)) / jerk;
+  return stop > 0.0 ? std::max(0.0, position(stop)) : 0.0;
 }
-double LaggedLowerBound(double bound, double previous, double ratio) {
-  return std::max(bound, (bound + ratio * previous) / (1.0 + ratio));
+
+// Viability of a jerk-limited joint, room [rad] ≥ 0 below its limit: the largest next
+// velocity v' in its jerk window [lo, hi] from which it can still stop with its jerk and
+// acceleration limits, with a' = (v' − v_prev)/Δt and two steps of travel before the
+// braking starts (this one, and one for the discretisation). Where even the window's
+// hardest braking lo cannot (a fast start, or rounding on the braking curve), lo: the
+// joint brakes at its jerk limit, unless `fallback` (the acceleration-only viability) is
+// lower still and the jerk bound gives way (ApplyJerkLimit()). Bisection: the excursion
+// grows with v'.
+double JerkViableVelocity(double room, double previous, double lo, double hi, double decel,
+                          double jerk, double dt, double fallback) {
+  const auto excess = [&](double next) {
+    const double travel = next * dt + std::max(next, 0.0) * dt;
+    return JerkLimitedStoppingDistance(next, (next - previous) / dt, decel, jerk) - (room - travel);
+  };
+  if (excess(hi) <= 0.0) return std::max(hi, fallback);
+  if (excess(lo) > 0.0) return std::min(lo, fallback);  // brake as hard as the jerk allows
+  for (int iteration = 0; iteration < kViabilityBisections; ++iteration) {
+    const double middle = 0.5 * (lo + hi);
+    (excess(middle) <= 0.0 ? lo : hi) = middle;
+  }
+  return lo;
+}
+
+// A bound b on the next velocity v' = v_prev + x of a jerk-limited joint: v' must leave
+// room to ramp its acceleration a' = x/Δt down to zero before b, which gains a'²/(2j)
+// (plus a'Δt for the ramp's discrete steps): v_prev + 2x + x²/(2jΔt²) ≤ b, so
+// x ≤ jΔt² (√(4 + 2(b − v_prev)/(jΔt²)) − 2). It binds only a joint accelerating towards b
+// (braking away from it is never held back); a joint already beyond b keeps b (recovery
+// moves it back). `jerk_step` = jΔt² [rad/s].
+double JerkLimitedUpperBound(double bound, double previous, double jerk_step) {
+  if (!(bound > previous)) return bound;
+  const double x = jerk_step * (std::sqrt(4.0 + 2.0 * (bound - previous) / jerk_step) - 2.0);
+  return std::min(bound, previous + x);
+}
+double JerkLimitedLowerBound(double bound, double previous, double jerk_step) {
+  return -JerkLimitedUpperBound(-bound, -previous, jerk_step);
 }
 
 // The horizon T [s] over which a jerk-limited controller aims to remove the task's velocity
@@ -200,26 +246,20 @@ void Lc3Controller::ComputeJointBounds(const ControllerInput& input) {
     double velocity_hi = L.dq_max[i] - dq;
     double position_lo = (L.q_min[i] - q) / dt - 0.5 * L.ddq_max[i] * dt - dq;
     double position_hi = (L.q_max[i] - q) / dt - 0.5 * L.ddq_min[i] * dt - dq;
-    if (parameters_.viability) {
-      // Viability: the next velocity v + Δq̇ must be able to brake before the limit; a
-      // jerk-limited joint first ramps its braking up, which costs half the ramp time.
-      const double ramp_hi = jerk ? -L.ddq_min[i] / L.jerk_max[i] : 0.0;
-      const double ramp_lo = jerk ? L.ddq_max[i] / L.jerk_max[i] : 0.0;
-      position_hi = std::min(
-          position_hi, ViableVelocity(L.q_max[i] - q, -L.ddq_min[i], dt + 0.5 * ramp_hi) - dq);
-      position_lo = std::max(
-          position_lo, -ViableVelocity(q - L.q_min[i], L.ddq_max[i], dt + 0.5 * ramp_lo) - dq);
-    }
     if (jerk) {
-      // Velocity and position bounds are approached with the lag of the acceleration ramp.
+      // A jerk-limited joint must ramp its acceleration down before a velocity bound; so
+      // before the one-step position bound, unless viability replaces it with the braking
+      // curve.
       const double previous = previous_command_[i];
-      const double ratio_hi = L.ddq_max[i] / (L.jerk_max[i] * dt);
-      const double ratio_lo = -L.ddq_min[i] / (L.jerk_max[i] * dt);
-      velocity_hi = LaggedUpperBound(velocity_hi + dq, previous, ratio_hi) - dq;
-      position_hi = LaggedUpperBound(position_hi + dq, previous, ratio_hi) - dq;
-      velocity_lo = LaggedLowerBound(velocity_lo + dq, previous, ratio_lo) - dq;
-      position_lo = LaggedLowerBound(position_lo + dq, previous, ratio_lo) - dq;
+      const double step = L.jerk_max[i] * dt * dt;
+      velocity_hi = JerkLimitedUpperBound(velocity_hi + dq, previous, step) - dq;
+      velocity_lo = JerkLimitedLowerBound(velocity_lo + dq, previous, step) - dq;
+      if (!parameters_.viability) {
+        position_hi = JerkLimitedUpperBound(position_hi + dq, previous, step) - dq;
+        position_lo = JerkLimitedLowerBound(position_lo + dq, previous, step) - dq;
+      }
     }
+    if (parameters_.viability) ApplyViability(i, q, position_lo, position_hi);
     if (!parameters_.recovery) {
       // Eqs. (10)–(11): the tightest of the three.
       c_min_[i] = std::max({position_lo, velocity_lo, acceleration_lo});
@@ -251,20 +291,56 @@ void Lc3Controller::ComputeJointBounds(const ControllerInput& input) {
   }
 }
 
+void Lc3Controller::ApplyViability(int joint, double q, double& lo, double& hi) const {
+  // The next velocity v + Δq̇ must be able to brake before the limit: at once with the
+  // acceleration limit, or for a jerk-limited joint along its jerk-limited braking curve.
+  const double dt = task_.dt;
+  const JointLimits& L = limits_;
+  const double v = velocity_[joint];
+  const double room_hi = L.q_max[joint] - q;
+  const double room_lo = q - L.q_min[joint];
+  double viable_hi = ViableVelocity(room_hi, -L.ddq_min[joint], dt);
+  double viable_lo = -ViableVelocity(room_lo, L.ddq_max[joint], dt);
+  if (JerkBinds(joint)) {
+    const double j = L.jerk_max[joint];
+    const double previous = previous_command_[joint];
+    const double window_lo = JerkWindowCentre(joint) - j * dt * dt;
+    const double window_hi = JerkWindowCentre(joint) + j * dt * dt;
+    if (room_hi >= 0.0) {
+      viable_hi = JerkViableVelocity(room_hi, previous, window_lo, window_hi, -L.ddq_min[joint], j,
+                                     dt, viable_hi);
+    }
+    if (room_lo >= 0.0) {  // the mirror image: velocities towards q_min are positive
+      viable_lo = -JerkViableVelocity(room_lo, -previous, -window_hi, -window_lo, L.ddq_max[joint],
+                                      j, dt, -viable_lo);
+    }
+  }
+  hi = std::min(hi, viable_hi - v);
+  lo = std::max(lo, viable_lo - v);
+}
+
+double Lc3Controller::JerkWindowCentre(int joint) const {
+  // The zero-jerk next command q̇_u[k−1] + δ[k−1] (δ: the last command change).
+  return previous_command_[joint] + previous_change_[joint];
+}
+
 void Lc3Controller::ApplyJerkLimit(int joint, double& lo, double& hi) {
   // |δ[k] − δ[k−1]| ≤ j_max Δt² with δ[k] = q̇_u[k] − q̇_u[k−1] = v + Δq̇ − q̇_u[k−1]: a
   // window on Δq̇ around the zero-jerk change.
   const double dt = task_.dt;
   const double half_width = limits_.jerk_max[joint] * dt * dt;
-  const double zero_jerk = previous_command_[joint] + previous_change_[joint] - velocity_[joint];
+  const double zero_jerk = JerkWindowCentre(joint) - velocity_[joint];
   const double window_lo = zero_jerk - half_width;
   const double window_hi = zero_jerk + half_width;
+  // A bound that meets the window's edge up to rounding (viability braking at the jerk
+  // limit computes that edge on its own) is no relaxation.
+  const double rounding = 1e-9 * half_width;
   if (window_lo > hi) {
     lo = hi;  // the other bounds demand a smaller change: the jerk bound gives way
-    jerk_relaxed_ = true;
+    jerk_relaxed_ |= window_lo > hi + rounding;
   } else if (window_hi < lo) {
     hi = lo;
-    jerk_relaxed_ = true;
+    jerk_relaxed_ |= window_hi < lo - rounding;
   } else {
     lo = std::max(lo, window_lo);
     hi = std::min(hi, window_hi);

@@ -129,6 +129,43 @@ TEST(Lc3JerkTest, AJerkLimitedJointStillStopsBeforeItsPositionLimit) {
   EXPECT_LE(PeakAccelerationRatio(servo, loaded.limits), 1.0 + 1e-9);
 }
 
+// Largest |second difference of q̇_u| / (j_max Δt²) over every step k ≥ 1, whatever its status.
+double PeakJerkRatioOfEveryStep(const Servo& servo, double jerk_max) {
+  double peak = 0.0;
+  for (size_t k = 1; k < servo.status.size(); ++k) {
+    const Eigen::VectorXd second =
+        servo.commands[k + 1] - 2.0 * servo.commands[k] + servo.commands[k - 1];
+    peak = std::max(peak, second.cwiseAbs().maxCoeff() / (jerk_max * kDt * kDt));
+  }
+  return peak;
+}
+
+TEST(Lc3JerkTest, AJointThatCanBrakeWithinItsJerkLimitIsNeverMadeToRelaxIt) {
+  // Pulled into its limits by the task, from start states that can still brake along the
+  // jerk-limited curve (0.6 rad/s, 0.5 rad of room; at 20 rad/s³ and 5 rad/s² that takes
+  // 0.6 · 0.25/2 + ... < 0.2 rad): viability follows the braking curve, so no step needs
+  // more than the jerk limit and no position limit is crossed.
+  auto loaded = scenario::LoadChain("ur10", "base_link", "tool0");
+  const double jerk_max = 20.0;
+  loaded.limits.jerk_max = Eigen::VectorXd::Constant(6, jerk_max);
+  loaded.limits.q_max[0] = 0.5;
+  loaded.limits.q_min[5] = -0.5;
+  Eigen::VectorXd q0(6), dq0(6);
+  q0 << 0.0, -1.57, 1.57, -1.57, -1.57, 0.0;
+  for (double speed : {0.2, 0.4, 0.6}) {
+    dq0 << speed, 0.0, 0.0, 0.0, 0.0, -speed;
+    Lc3Controller lc3(JerkLimited(), loaded.limits);
+    const Servo servo = RunServo(loaded, lc3, q0, dq0, Eigen::Vector3d(0.0, 0.6, 0.0), 4000);
+    EXPECT_EQ(lc3.counters().jerk_relaxed, 0) << speed;
+    EXPECT_LE(PeakJerkRatioOfEveryStep(servo, jerk_max), 1.0 + 1e-6) << speed;
+    EXPECT_LE(PeakAccelerationRatio(servo, loaded.limits), 1.0 + 1e-9) << speed;
+    for (const Eigen::VectorXd& q : servo.q) {
+      EXPECT_LE(q[0], loaded.limits.q_max[0] + 1e-12) << speed;
+      EXPECT_GE(q[5], loaded.limits.q_min[5] - 1e-12) << speed;
+    }
+  }
+}
+
 TEST(Lc3JerkTest, WithoutAFiniteJerkMaxTheJerkLimitChangesNothing) {
   const auto loaded = scenario::LoadChain("baxter", "base", "right_hand");
   ASSERT_FALSE(std::isfinite(loaded.limits.jerk_max[0]));
