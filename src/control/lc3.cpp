@@ -15,6 +15,8 @@ constexpr double kHalfSqrt2 = 0.70710678118654752440;  // cos 45°
 constexpr double kLateralNoise = 1e-12;
 // Halvings of the jerk window in JerkViableVelocity(): 2⁻²⁴ of a window 2 j_max Δt² wide.
 constexpr int kViabilityBisections = 24;
+// K T of a jerk-limited task loop: ζ = 1/(2√(K T)) = 1/√2 (Lc3Controller's constructor).
+constexpr double kJerkGainHorizonProduct = 0.5;
 
 // Largest next velocity v from which a joint at distance `room` ≥ 0 below its limit can
 // still stop before it braking at `decel` > 0 after one step `delay` = Δt (discrete
@@ -28,23 +30,37 @@ double ViableVelocity(double room, double decel, double delay) {
   return -std::sqrt(2.0 * decel * -room);
 }
 
-// How far [rad] a joint moving towards its limit at v [rad/s] with acceleration a [rad/s²]
-// still travels when it brakes at once: jerk −j until its acceleration is −A, then −A
-// until it stops (0 when it never moves towards the limit; docs/controllers.md, "Jerk
-// limit"). The motion is x(t) = vt + at²/2 − jt³/6 on the ramp t ≤ t₁ = (a + A)/j.
-double JerkLimitedStoppingDistance(double v, double a, double decel, double jerk) {
-  const double ramp = std::max(0.0, (a + decel) / jerk);
-  const auto position = [&](double t) { return t * (v + t * (0.5 * a - t * jerk / 6.0)); };
-  const double ramp_velocity = v + ramp * (a - 0.5 * jerk * ramp);
-  if (ramp_velocity > 0.0) {
-    return std::max(0.0, position(ramp) + ramp_velocity * ramp_velocity / (2.0 * decel));
+// A joint's motion under constant jerk: position x [rad], velocity v, acceleration a.
+struct JerkState {
+  double x, v, a;
+  JerkState After(double jerk, double t) const {
+    return {x + t * (v + t * (0.5 * a + t * jerk / 6.0)), v + t * (a + 0.5 * jerk * t),
+            a + jerk * t};
   }
-  // It stops on the ramp: at the later root of v + at − jt²/2 = 0 (the earlier one, if
-  // positive, is where a joint moving away turns towards the limit).
-  const double discriminant = a * a + 2.0 * jerk * v;
-  if (discriminant < 0.0) return 0.0;  // the velocity stays below zero all along
-  const double stop = (a + std::sqrt(discriminant)) / jerk;
-  return stop > 0.0 ? std::max(0.0, position(stop)) : 0.0;
+};
+
+// How far [rad] a joint moving towards its limit at v [rad/s] with acceleration a [rad/s²]
+// still travels when it brakes to rest at once within jerk j and deceleration A: jerk −j
+// until its deceleration peaks at a_p = min(A, √(jv + a²/2)), −a_p for as long as needed,
+// then jerk +j back to zero acceleration as the velocity reaches zero (the time-optimal
+// stop; a joint that stopped with −A still to ramp out would gain A²/(2j) of velocity away
+// from the limit and swing back and forth between its limits). A joint already braking
+// harder than that (a < −a_p) only eases off: jerk +j until it stops. 0 when it never
+// moves towards the limit (docs/controllers.md, "Jerk limit").
+double JerkLimitedStoppingDistance(double v, double a, double decel, double jerk) {
+  const double peak_squared = jerk * v + 0.5 * a * a;
+  if (v + std::max(a, 0.0) * a / (2.0 * jerk) <= 0.0 || peak_squared <= 0.0) return 0.0;
+  const double peak = std::min(decel, std::sqrt(peak_squared));
+  JerkState state{0.0, v, a};
+  if (a < -peak) {  // ease off: v + at + jt²/2 = 0 at its first root
+    const double stop = (-a - std::sqrt(std::max(0.0, a * a - 2.0 * jerk * v))) / jerk;
+    return std::max(0.0, state.After(jerk, stop).x);
+  }
+  state = state.After(-jerk, (a + peak) / jerk);
+  const double ramp_out = peak / jerk;  // −a_p → 0 loses a_p²/(2j) of velocity
+  const double hold = std::max(0.0, (state.v - 0.5 * peak * ramp_out) / peak);
+  state = state.After(0.0, hold);
+  return std::max(0.0, state.After(jerk, ramp_out).x);
 }
 
 // Viability of a jerk-limited joint, room [rad] ≥ 0 below its limit: the largest next
@@ -178,6 +194,13 @@ Lc3Controller::Lc3Controller(const Lc3Parameters& parameters, const JointLimits&
   jerk_limited_ = parameters.jerk_limit && jerk_max.size() == n &&
                   (jerk_max.array() < std::numeric_limits<double>::infinity()).any();
   task_horizon_ = jerk_limited_ ? JerkHorizon(limits, parameters.task.dt) : parameters.task.dt;
+  // The task's reward scales as ‖Ẍ_r‖², and a horizon T > Δt divides Ẍ_r by T/Δt: C_u is
+  // scaled alike, so that the horizon does not hand the joints to the centring term.
+  const double horizon_ratio = parameters.task.dt / task_horizon_;
+  nullspace_reward_ = parameters.nullspace_weight * horizon_ratio * horizon_ratio;
+  // With the velocity loop lagging by T, the position loop Ẋ_r = K e is damped only for
+  // K ≤ 1/(2T) (docs/controllers.md, "Jerk limit"): the gain is capped there.
+  if (jerk_limited_) task_.gains = task_.gains.cwiseMin(kJerkGainHorizonProduct / task_horizon_);
   const int columns =
       parameters.objective == Lc3Objective::kDirection ? kDirectionColumns : kBoxColumns;
   solver_ = MakeLpSolver(parameters.lp_backend, n, columns);
@@ -395,7 +418,7 @@ void Lc3Controller::BuildBoxColumns(const Eigen::MatrixXd& pinv, const Vector6d&
     lp_x_upper_[j] = lp_objective_[j];  // X̃_u ≤ X̃_r
   }
   lp_matrix_.col(6) = nullspace_step_;  // N Δq̇_rn
-  lp_objective_[6] = parameters_.nullspace_weight;
+  lp_objective_[6] = nullspace_reward_;
   lp_x_upper_[6] = parameters_.k_max;
 }
 
@@ -420,7 +443,7 @@ void Lc3Controller::BuildLp(const Vector6d& reference_velocity) {
       lp_matrix_.col(0).noalias() = task_.dt * pinv * acceleration_reference_;
       lp_matrix_.col(1) = nullspace_step_;
       lp_objective_[0] = acceleration_reference_.squaredNorm();
-      lp_objective_[1] = parameters_.nullspace_weight;
+      lp_objective_[1] = nullspace_reward_;
       lp_x_upper_[0] = 1.0;
       lp_x_upper_[1] = parameters_.k_max;
       break;

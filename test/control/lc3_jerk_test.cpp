@@ -166,6 +166,31 @@ TEST(Lc3JerkTest, AJointThatCanBrakeWithinItsJerkLimitIsNeverMadeToRelaxIt) {
   }
 }
 
+TEST(Lc3JerkTest, TheTaskGainIsCappedAtHalfOverTheHorizonForADampedLoop) {
+  auto loaded = scenario::LoadChain("ur10", "base_link", "tool0");
+  loaded.limits.jerk_max = Eigen::VectorXd::Constant(6, 10.0);  // T = 5/10 = 0.5 s
+  Lc3Parameters parameters = JerkLimited();
+  parameters.task.gains << 3.0, 3.0, 0.5, 3.0, 3.0, 0.2;
+  const Lc3Controller lc3(parameters, loaded.limits);
+  Vector6d expected;
+  expected << 1.0, 1.0, 0.5, 1.0, 1.0, 0.2;  // min(K, 1/(2T))
+  EXPECT_EQ(lc3.task().gains, expected);
+  loaded.limits.jerk_max.setConstant(std::numeric_limits<double>::infinity());
+  EXPECT_EQ(Lc3Controller(parameters, loaded.limits).task().gains, parameters.task.gains);
+}
+
+TEST(Lc3JerkTest, TheCentringRewardShrinksWithTheTasksRewardOverTheHorizon) {
+  auto loaded = scenario::LoadChain("baxter", "base", "right_hand");
+  loaded.limits.jerk_max = Eigen::VectorXd::Constant(7, 5.0);  // T = q̈_max/j
+  const double horizon = loaded.limits.ddq_max.maxCoeff() / 5.0;
+  Lc3Controller lc3(JerkLimited(), loaded.limits);
+  Eigen::VectorXd q0(7), dq0 = Eigen::VectorXd::Constant(7, 0.1);
+  q0 << 0.08, -1.0, 1.19, 1.94, -0.67, 1.03, 0.5;
+  RunServo(loaded, lc3, q0, dq0, Eigen::Vector3d(0.1, 0.0, 0.0), 3);
+  const double ratio = kDt / horizon;
+  EXPECT_DOUBLE_EQ(lc3.last_lp_objective()[1], JerkLimited().nullspace_weight * ratio * ratio);
+}
+
 TEST(Lc3JerkTest, WithoutAFiniteJerkMaxTheJerkLimitChangesNothing) {
   const auto loaded = scenario::LoadChain("baxter", "base", "right_hand");
   ASSERT_FALSE(std::isfinite(loaded.limits.jerk_max[0]));

@@ -198,6 +198,7 @@ class Lc3Controller final : public Controller {
   bool has_previous_command_ = false;
   bool jerk_limited_ = false;        // jerk_limit on and some jerk_max finite
   double task_horizon_ = 0.0;        // [s] Ẍ_r's horizon: Δt, or JerkHorizon() when jerk-limited
+  double nullspace_reward_ = 0.0;    // C_u (Δt/T)², the objective weight of k
   bool state_recovery_ = false;      // this step: a joint's bounds excluded Δq̇ = 0
   bool jerk_relaxed_ = false;        // this step: a joint's jerk window was given up
   Eigen::VectorXd base_velocity_;    // v + d₀ + h (jerk limit)
