@@ -459,7 +459,7 @@ claims:
     reproduced_when: [value == 0, acceleration == 0, position == 0]
     tolerance: {abs: 0, rel: 0}
     evidence: >-
-      over {chains} random fast-start chains, robust LC³ with the jerk limit (UR10 50,
+      over {chains} random fast-start chains, robust LC³ with the jerk limit (UR10 20,
       Baxter 5 rad/s³): {value} steps beyond it; largest |jerk| / limit on those steps
       {group ur10_random/robust_jerk/jerk_peak_ratio_max:.6f} (UR10),
       {group baxter_random/robust_jerk/jerk_peak_ratio_max:.6f} (Baxter); {acceleration}

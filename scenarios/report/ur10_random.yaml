@@ -34,7 +34,7 @@ chains:
     limits:
       q_min: [-0.6, -2.17, 0.97, -2.17, -2.17, -0.6]
       q_max: [0.6, -0.97, 2.17, -0.97, -0.97, 0.6]
-      jerk_max: 50.0   # [rad/s³], read by robust_jerk only: a 0.1 s ramp to 5 rad/s²
+      jerk_max: 20.0   # [rad/s³], read by robust_jerk only: a 0.25 s ramp to 5 rad/s²
     targets:
       - {position: [0, 0, 0], frame: start}      # replaced by the sweep
 sweep:
