@@ -127,7 +127,20 @@ void DampedPseudoInverse::Compute(const Jacobian& J) {
   pinv_ = scratch_.transpose();
   if (projector_ == NullspaceProjector::kDamped) return;
 
-  // Exact projector. Where every singular value is ≥ s_ε, J⁺_ε = Jᵀ(JJᵀ)⁻¹, whose W comes
+  // Exact projector of a 6-joint J: N_ε = 0 exactly where every singular value is > s_ε,
+  // i.e. where JJᵀ − s_ε²I is positive definite, which one Cholesky factorisation decides;
+  // no W is needed then (ProjectOntoNullspace() returns zeros).
+  if (J.cols() == 6) {
+    Matrix6d shifted = JJt;
+    shifted.diagonal().array() -= singular_threshold_ * singular_threshold_;
+    if (Eigen::LLT<Matrix6d>(shifted).info() == Eigen::Success) {
+      well_conditioned_ = empty_nullspace_ = true;
+      return;
+    }
+    ComputeThresholdedWeight(JJt);
+    return;
+  }
+  // Where every singular value is ≥ s_ε, J⁺_ε = Jᵀ(JJᵀ)⁻¹, whose W comes
   // from an undamped Cholesky factor JJᵀ = LLᵀ at a fraction of an eigen-decomposition's
   // cost. That case is proved, not guessed: Σ 1/sᵢ² = trace((JJᵀ)⁻¹) = ‖L⁻¹‖_F², so
   // ‖L⁻¹‖_F² ≤ 1/s_ε² implies min sᵢ ≥ s_ε. Otherwise the eigen-decomposition thresholds.
@@ -138,7 +151,6 @@ void DampedPseudoInverse::Compute(const Jacobian& J) {
     if (L_inverse.squaredNorm() * singular_threshold_ * singular_threshold_ <= 1.0) {
       nullspace_weight_.noalias() = L_inverse.transpose() * L_inverse;
       well_conditioned_ = true;
-      empty_nullspace_ = J.cols() == 6;
       return;
     }
   }

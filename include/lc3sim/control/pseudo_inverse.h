@@ -61,8 +61,9 @@ class DampedPseudoInverse {
   void ProjectOntoNullspace(const Eigen::VectorXd& v, Eigen::VectorXd& out) const;
   PseudoInverseMethod method() const { return method_; }
   NullspaceProjector projector() const { return projector_; }
-  /// kExact with kLu: true when the last Compute() proved every singular value ≥ s_ε and
-  /// took the Cholesky route to W = (JJᵀ)⁻¹ instead of the eigen-decomposition.
+  /// kExact with kLu: true when the last Compute() proved every singular value ≥ s_ε by a
+  /// Cholesky factorisation (of JJᵀ − s_ε²I for 6 joints, where N_ε = 0; of JJᵀ, giving
+  /// W = (JJᵀ)⁻¹, otherwise) instead of taking the eigen-decomposition.
   bool last_projection_was_well_conditioned() const { return well_conditioned_; }
   /// True when the thresholded projector of the last Compute() is the zero matrix: a
   /// 6-joint J (kSvd, or kLu with kExact) with every singular value ≥ s_ε, where
