@@ -372,6 +372,8 @@ RunMetrics ComputeRunMetrics(const scenario::RunSpec& run, const runner::RunReco
     for (const scenario::ChainSpec& spec : run.scenario.chains) {
       if (spec.name == c.name) m.chains.back().warnings = spec.warnings;
     }
+    std::vector<std::string>& warnings = m.chains.back().warnings;
+    warnings.insert(warnings.end(), c.warnings.begin(), c.warnings.end());
   }
   m.wall_time_s = record.wall_time_s;
   return m;

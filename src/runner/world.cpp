@@ -1,5 +1,6 @@
 #include "runner/world.h"
 
+#include <sstream>
 #include <stdexcept>
 
 #include "lc3sim/control/dls.h"
@@ -50,6 +51,13 @@ void AddRobots(const scenario::Scenario& s, World& world) {
   }
 }
 
+// "a, b, c" of `values`.
+std::string Listed(const control::Vector6d& values) {
+  std::ostringstream text;
+  for (int i = 0; i < values.size(); ++i) text << (i ? ", " : "") << values[i];
+  return text.str();
+}
+
 // The chain's identity and limits as metrics and traces report them.
 ChainRecord DescribeChain(const ChainRuntime& chain, const scenario::ControllerSpec& variant) {
   const scenario::ChainSpec& spec = *chain.spec;
@@ -63,6 +71,13 @@ ChainRecord DescribeChain(const ChainRuntime& chain, const scenario::ControllerS
   record.position_tolerance = spec.position_tolerance;
   record.orientation_tolerance = spec.orientation_tolerance;
   record.dof = chain.chain->dof();
+  const control::Vector6d& gains = chain.controller->task().gains;
+  if (gains != spec.task.gains) {  // the controller changed a gain the user set: say so
+    record.warnings.push_back("controller '" + variant.name + "': jerk_limit caps the task " +
+                              "gains at 1/(2T) so that the loop stays damped " +
+                              "(docs/controllers.md, \"Jerk limit\"): [" + Listed(spec.task.gains) +
+                              "] -> [" + Listed(gains) + "] 1/s");
+  }
   return record;
 }
 

@@ -245,6 +245,38 @@ TEST(BatchTest, ACircleRunTracesItsReferenceAndConvergesOnTheMovingReference) {
   EXPECT_LT(m["tracking"]["mean_lag_s"].get<double>(), 0.02);
 }
 
+// The jerk limit caps a task gain above 1/(2T) (docs/controllers.md, "Jerk limit"): the
+// run says so in its metrics.json warnings; a variant without the limit keeps the gain.
+constexpr const char* kJerkCap = R"(name: jerkcap
+sim: {engine: kinematic, duration: 0.05}
+robots: [{name: ur10, model: ur10}]
+controllers: [{name: jerk, type: lc3, mode: robust, jerk_limit: true},
+              {name: robust, type: lc3, mode: robust}]
+chains:
+  - name: arm
+    base_link: base_link
+    tip_link: tool0
+    task: {gains: 3.0}
+    limits: {jerk_max: 10.0}
+    start: {q: [0, -1.57, 1.57, -1.57, -1.57, 0], dq: [0, 0, 0, 0, 0, 0]}
+    targets: [{position: [0.1, 0.05, 0.0]}]
+)";
+
+TEST(BatchTest, AJerkLimitThatCapsTheTaskGainSaysSoInTheRunsWarnings) {
+  const fs::path dir = Fresh("jerkcap");
+  const fs::path out = dir / "out";
+  const auto result = test::RunLc3sim(
+      "run " + WriteScenario(dir, "jerkcap.yaml", kJerkCap).string() + " -o " + out.string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const Json capped = Metrics(out, "jerkcap-jerk")["chains"]["arm"]["warnings"];
+  ASSERT_EQ(capped.size(), 1u) << capped.dump();
+  const std::string warning = capped[0].get<std::string>();
+  EXPECT_NE(warning.find("controller 'jerk': jerk_limit caps the task gains"), std::string::npos);
+  EXPECT_NE(warning.find("[3, 3, 3, 3, 3, 3] -> [1, 1, 1, 1, 1, 1] 1/s"), std::string::npos)
+      << warning;  // T = 5 rad/s² / 10 rad/s³ = 0.5 s
+  EXPECT_TRUE(Metrics(out, "jerkcap-robust")["chains"]["arm"]["warnings"].empty());
+}
+
 TEST(BatchTest, TwoRunsGiveByteIdenticalTracesAndMetrics) {
   const fs::path dir = Fresh("determinism");
   const fs::path scenario = WriteScenario(dir, "short.yaml", kShort);

@@ -113,7 +113,8 @@ struct ChainMetrics {
   std::vector<double> dq_max;        ///< (n) [rad/s]
   std::vector<double> ddq_max;       ///< (n) [rad/s²]
   /// What validation warned about (scenario::ChainSpec::warnings), e.g. a joint the Bullet
-  /// engine drives with unlimited effort; not gated.
+  /// engine drives with unlimited effort, then what setting up the controller did
+  /// (runner::ChainRecord::warnings, e.g. the jerk limit capping the gains); not gated.
   std::vector<std::string> warnings;
 
   bool converged = false;

@@ -22,6 +22,9 @@ struct ChainRecord {
   std::string variant;     ///< controller variant name
   std::vector<std::string> joint_names;
   kinematics::JointLimits limits;
+  /// What setting up the controller warned about (e.g. the jerk limit capping the task
+  /// gains), recorded in metrics.json after the chain's validation warnings.
+  std::vector<std::string> warnings;
   double position_tolerance = 0.0;     ///< [m]
   double orientation_tolerance = 0.0;  ///< [rad]
   int dof = 0;
