@@ -1,11 +1,13 @@
 // Controller fuzz (issue "Robustness"): hostile states straight into robust LC³ — random,
 // rank-deficient and badly scaled Jacobians, zero-width joint ranges, huge velocities,
 // states far beyond the limits, far and twisted references, NaN/Inf — and every command
-// must be finite and within the acceleration limits. The count can be raised without
-// recompiling: LC3SIM_CONTROLLER_FUZZ_COUNT=1000000 ./control_test --gtest_filter='*Fuzz*'
+// must be finite and within the acceleration limits, with and without the jerk limit. The count can
+// be raised without recompiling: LC3SIM_CONTROLLER_FUZZ_COUNT=1000000 ./control_test
+// --gtest_filter='*Fuzz*'
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <limits>
 #include <random>
 
 #include "lc3sim/common/heap.h"
@@ -61,7 +63,17 @@ TEST(Lc3FuzzTest, RobustCommandIsFiniteAndWithinAccelerationLimitsForHostileStat
         limits.dq_min = -limits.dq_max;
         limits.ddq_min = -limits.ddq_max;
         limits.effort = Eigen::VectorXd::Constant(dof, 100.0);
+        // Every other case jerk-limited (docs/controllers.md, "Jerk limit"), some joints
+        // unbound: the jerk bound gives way, the acceleration bound never does.
+        const bool jerk_limited = case_index % 2 == 1;
+        limits.jerk_max = Eigen::VectorXd::Constant(dof, std::numeric_limits<double>::infinity());
+        if (jerk_limited) {
+          for (int i = 0; i < dof; ++i) {
+            if (i != 2) limits.jerk_max[i] = log_uniform(-1, 4);
+          }
+        }
         Lc3Parameters parameters = Lc3Parameters::Robust();
+        parameters.jerk_limit = jerk_limited;
         parameters.objective = objective;
         parameters.lp_backend = backend;
         parameters.task.pseudo_inverse =
