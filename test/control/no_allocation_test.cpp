@@ -78,8 +78,9 @@ TEST_F(NoAllocationTest, Lc3StepWithTheSimplexBackendAllocatesNothing) {
   }
 }
 
-// The jerk limit's path (windows, lagged bounds, the prediction, relaxation) on every
-// objective; the random states make it bind and give way, which the counters confirm.
+// The jerk limit's path (windows, ramp-aware bounds, the viability bisection, the prediction,
+// relaxation) on every objective; the random states make it bind and give way, which the
+// counters confirm.
 TEST_F(NoAllocationTest, RobustLc3StepWithAJerkLimitAllocatesNothing) {
   for (const auto& name : {"ur10", "baxter"}) {
     scenario::LoadedChain loaded = std::string(name) == "ur10"
