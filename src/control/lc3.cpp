@@ -19,12 +19,12 @@ constexpr int kViabilityBisections = 24;
 constexpr double kJerkGainHorizonProduct = 0.5;
 
 // Largest next velocity v from which a joint at distance `room` ≥ 0 below its limit can
-// still stop before it braking at `decel` > 0 after one step `delay` = Δt (discrete
-// viability: room ≥ v·Δt + v²/(2a)); past the limit (room < 0), the return velocity
-// −√(2a|room|) of the same braking curve.
-double ViableVelocity(double room, double decel, double delay) {
+// still stop before it braking at `decel` > 0 after one step Δt (discrete viability:
+// room ≥ v·Δt + v²/(2a)); past the limit (room < 0), the return velocity −√(2a|room|) of
+// the same braking curve.
+double ViableVelocity(double room, double decel, double dt) {
   if (room >= 0.0) {
-    const double a_delay = decel * delay;
+    const double a_delay = decel * dt;
     return -a_delay + std::sqrt(a_delay * a_delay + 2.0 * decel * room);
   }
   return -std::sqrt(2.0 * decel * -room);
@@ -327,14 +327,13 @@ void Lc3Controller::ApplyViability(int joint, double q, double& lo, double& hi) 
   if (JerkBinds(joint)) {
     const double j = L.jerk_max[joint];
     const double previous = previous_command_[joint];
-    const double window_lo = JerkWindowCentre(joint) - j * dt * dt;
-    const double window_hi = JerkWindowCentre(joint) + j * dt * dt;
+    const VelocityRange window = JerkWindow(joint);
     if (room_hi >= 0.0) {
-      viable_hi = JerkViableVelocity(room_hi, previous, window_lo, window_hi, -L.ddq_min[joint], j,
+      viable_hi = JerkViableVelocity(room_hi, previous, window.lo, window.hi, -L.ddq_min[joint], j,
                                      dt, viable_hi);
     }
     if (room_lo >= 0.0) {  // the mirror image: velocities towards q_min are positive
-      viable_lo = -JerkViableVelocity(room_lo, -previous, -window_hi, -window_lo, L.ddq_max[joint],
+      viable_lo = -JerkViableVelocity(room_lo, -previous, -window.hi, -window.lo, L.ddq_max[joint],
                                       j, dt, -viable_lo);
     }
   }
@@ -342,28 +341,26 @@ void Lc3Controller::ApplyViability(int joint, double q, double& lo, double& hi) 
   lo = std::max(lo, viable_lo - v);
 }
 
-double Lc3Controller::JerkWindowCentre(int joint) const {
-  // The zero-jerk next command q̇_u[k−1] + δ[k−1] (δ: the last command change).
-  return previous_command_[joint] + previous_change_[joint];
+Lc3Controller::VelocityRange Lc3Controller::JerkWindow(int joint) const {
+  // |δ[k] − δ[k−1]| ≤ j_max Δt² with δ[k] = q̇_u[k] − q̇_u[k−1]: the next command within
+  // j_max Δt² of the zero-jerk one, q̇_u[k−1] + δ[k−1].
+  const double zero_jerk = previous_command_[joint] + previous_change_[joint];
+  const double half_width = limits_.jerk_max[joint] * task_.dt * task_.dt;
+  return {zero_jerk - half_width, zero_jerk + half_width};
 }
 
 void Lc3Controller::ApplyJerkLimit(int joint, double& lo, double& hi) {
-  // |δ[k] − δ[k−1]| ≤ j_max Δt² with δ[k] = q̇_u[k] − q̇_u[k−1] = v + Δq̇ − q̇_u[k−1]: a
-  // window on Δq̇ around the zero-jerk change.
-  const double dt = task_.dt;
-  const double half_width = limits_.jerk_max[joint] * dt * dt;
-  const double zero_jerk = JerkWindowCentre(joint) - velocity_[joint];
-  const double window_lo = zero_jerk - half_width;
-  const double window_hi = zero_jerk + half_width;
-  // A bound that meets the window's edge up to rounding (viability braking at the jerk
-  // limit computes that edge on its own) is no relaxation.
-  const double rounding = 1e-9 * half_width;
+  // The window on Δq̇ = q̇_u − v, computed as ApplyViability() computes its edges (the
+  // same bits: viability braking at the jerk limit meets the window exactly).
+  const VelocityRange window = JerkWindow(joint);
+  const double window_lo = window.lo - velocity_[joint];
+  const double window_hi = window.hi - velocity_[joint];
   if (window_lo > hi) {
     lo = hi;  // the other bounds demand a smaller change: the jerk bound gives way
-    jerk_relaxed_ |= window_lo > hi + rounding;
+    jerk_relaxed_ = true;
   } else if (window_hi < lo) {
     hi = lo;
-    jerk_relaxed_ |= window_hi < lo - rounding;
+    jerk_relaxed_ = true;
   } else {
     lo = std::max(lo, window_lo);
     hi = std::min(hi, window_hi);

@@ -175,8 +175,11 @@ class Lc3Controller final : public Controller {
   void ComputeJointBounds(const ControllerInput& input);
   /// Narrows the position bounds [lo, hi] on Δq̇ of `joint` at q [rad] to viability.
   void ApplyViability(int joint, double q, double& lo, double& hi) const;
-  /// The next command of zero jerk, q̇_u[k−1] + δ[k−1] [rad/s].
-  double JerkWindowCentre(int joint) const;
+  struct VelocityRange {
+    double lo, hi;  ///< [rad/s]
+  };
+  /// The next commands of `joint` within its jerk limit [rad/s].
+  VelocityRange JerkWindow(int joint) const;
   /// Narrows [lo, hi] to the jerk window, or gives the window up when they do not meet.
   void ApplyJerkLimit(int joint, double& lo, double& hi);
   bool JerkBinds(int joint) const;
