@@ -56,4 +56,8 @@ LpInputCheck CheckLpInput(int rows, int cols, const Eigen::Ref<const Eigen::Matr
 /// Makes the dense bounded-variable simplex backend (lp_simplex.cpp). Sizes must be positive.
 std::unique_ptr<LpSolver> MakeSimplexBackend(int rows, int cols);
 
+/// Makes the two-column solver of lp_planar.cpp: the simplex method walked in the plane
+/// from x = 0 where that is feasible, `general` (a simplex of rows × 2) for every other LP.
+std::unique_ptr<LpSolver> MakePlanarBackend(int rows, std::unique_ptr<LpSolver> general);
+
 }  // namespace lc3sim::control::internal

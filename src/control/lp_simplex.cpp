@@ -1006,9 +1006,17 @@ std::unique_ptr<LpSolver> MakeSimplexBackend(int rows, int cols) {
   // the LC³ shapes: 6 or 7 joints, the box (7) or direction (2) objective
   if (rows == 6 && cols == 7) return std::make_unique<SimplexLpSolver<6, 7>>(rows, cols);
   if (rows == 7 && cols == 7) return std::make_unique<SimplexLpSolver<7, 7>>(rows, cols);
-  if (rows == 6 && cols == 2) return std::make_unique<SimplexLpSolver<6, 2>>(rows, cols);
-  if (rows == 7 && cols == 2) return std::make_unique<SimplexLpSolver<7, 2>>(rows, cols);
-  return std::make_unique<SimplexLpSolver<Eigen::Dynamic, Eigen::Dynamic>>(rows, cols);
+  // Two columns: the walk in the plane (lp_planar.cpp), with this simplex for the LPs it
+  // does not take.
+  if (rows == 6 && cols == 2) {
+    return MakePlanarBackend(rows, std::make_unique<SimplexLpSolver<6, 2>>(rows, cols));
+  }
+  if (rows == 7 && cols == 2) {
+    return MakePlanarBackend(rows, std::make_unique<SimplexLpSolver<7, 2>>(rows, cols));
+  }
+  auto general = std::make_unique<SimplexLpSolver<Eigen::Dynamic, Eigen::Dynamic>>(rows, cols);
+  if (cols == 2) return MakePlanarBackend(rows, std::move(general));
+  return general;
 }
 
 }  // namespace lc3sim::control::internal

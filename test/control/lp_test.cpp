@@ -403,6 +403,56 @@ Lp RandomLc3Lp(std::mt19937_64& rng, MatrixStyle style) {
   return lp;
 }
 
+/// The direction objective's LP (docs/controllers.md, "Direction objective"): x = [s; k],
+/// rows c_min − d₀ ≤ J⁺Δt Ẍ_r s + N Δq̇_rn k ≤ c_max − d₀ with x = 0 feasible (recovery),
+/// objective ‖Ẍ_r‖² s + C_u k, 0 ≤ s ≤ 1, 0 ≤ k ≤ k_max. Degenerate on purpose: rows fixed
+/// at 0 (recovery), bounds at 0, a zero nullspace column (a 6-joint arm), repeated rows.
+Lp RandomDirectionLp(std::mt19937_64& rng) {
+  constexpr double kTimeStep = 1e-3;  // Δt [s]
+  const int joints = Chance(rng, 0.5) ? 6 : 7;
+  Eigen::MatrixXd J(6, joints);
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j < joints; ++j) J(i, j) = Uniform(rng, -1.0, 1.0);
+  }
+  if (Chance(rng, 0.4)) {
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinU | Eigen::ComputeThinV);
+    Eigen::VectorXd sigma = svd.singularValues();
+    sigma(5) *= std::pow(10.0, Uniform(rng, -6.0, -1.0));
+    J = svd.matrixU() * sigma.asDiagonal() * svd.matrixV().transpose();
+  }
+  const double damping = std::pow(10.0, Uniform(rng, -3.0, -1.0));  // λ
+  const Eigen::MatrixXd J_pinv =
+      J.transpose() *
+      (J * J.transpose() + damping * damping * Eigen::MatrixXd::Identity(6, 6)).inverse();
+  Eigen::VectorXd reference(6);  // Ẍ_r
+  for (int a = 0; a < 6; ++a) reference(a) = SignedLogUniform(rng, -2.0, 3.0);
+  Eigen::VectorXd centring(joints);  // Δq̇_rn
+  for (int i = 0; i < joints; ++i) centring(i) = Uniform(rng, -1.0, 1.0);
+  Lp lp;
+  lp.A.resize(joints, 2);
+  lp.A.col(0) = kTimeStep * J_pinv * reference;
+  lp.A.col(1) =
+      Chance(rng, 0.2)
+          ? Eigen::VectorXd::Zero(joints)
+          : Eigen::VectorXd((Eigen::MatrixXd::Identity(joints, joints) - J_pinv * J) * centring);
+  if (Chance(rng, 0.1)) lp.A.row(1) = lp.A.row(0);
+  lp.c.resize(2);
+  lp.c << reference.squaredNorm(),
+      Chance(rng, 0.05) ? 0.0 : std::pow(10.0, Uniform(rng, -3.0, 1.0));
+  lp.x_upper.resize(2);
+  lp.x_upper << 1.0, Chance(rng, 0.05) ? 0.0 : std::pow(10.0, Uniform(rng, -1.0, 1.0));
+  lp.row_lower.resize(joints);
+  lp.row_upper.resize(joints);
+  for (int i = 0; i < joints; ++i) {
+    const double limit = std::pow(10.0, Uniform(rng, -4.0, -1.0));
+    lp.row_lower(i) = Chance(rng, 0.03) ? 0.0 : -limit * Uniform(rng, 0.0, 1.0);
+    lp.row_upper(i) = Chance(rng, 0.03) ? 0.0 : limit * Uniform(rng, 0.0, 1.0);
+    if (Chance(rng, 0.03)) lp.row_lower(i) = lp.row_upper(i) = 0.0;  // a joint held by recovery
+    if (Chance(rng, 0.03)) lp.row_upper(i) = kInfinity;
+  }
+  return lp;
+}
+
 /// The LC³-shaped LPs of the cross-validation: three in four from damped pseudo-inverses,
 /// one in four scaled random.
 Lp RandomLc3Lp(std::mt19937_64& rng) {
@@ -817,6 +867,47 @@ TEST(LpTest, BackendsAgreeOnRandomLc3ShapedLps) {
       "and the simplex matches vertex enumeration, worst relative objective difference %.3g, "
       "worst scaled violation %.3g\n",
       count, infeasible, failures, lp_solve_errors, worst, worst_violation);
+}
+
+// The simplex backend walks two-column LPs with x = 0 feasible in the plane
+// (lp_planar.cpp); vertex enumeration with a strict feasibility test is the oracle, and
+// lp_solve a second opinion on the objective.
+TEST(LpTest, PlanarWalkFindsTheOptimumOfDirectionObjectiveLps) {
+  std::mt19937_64 rng(0xd1ec);
+  auto walk6 = MakeLpSolver(LpBackend::kSimplex, 6, 2);
+  auto walk7 = MakeLpSolver(LpBackend::kSimplex, 7, 2);
+  auto lp_solve6 = MakeLpSolver(LpBackend::kLpSolve, 6, 2);
+  auto lp_solve7 = MakeLpSolver(LpBackend::kLpSolve, 7, 2);
+  int failures = 0;
+  int at_zero = 0;
+  double worst = 0.0;
+  const int count = 4 * CrossValidationCount();
+  for (int n = 0; n < count; ++n) {
+    const Lp lp = RandomDirectionLp(rng);
+    const bool six = lp.A.rows() == 6;
+    const Answer answer = SolveWith(six ? *walk6 : *walk7, lp);
+    const Answer oracle = BruteForce(lp, VertexViolation, 1e-12);
+    const Answer second = SolveWith(six ? *lp_solve6 : *lp_solve7, lp);
+    ASSERT_EQ(oracle.status, LpStatus::kOptimal) << "x = 0 is feasible\n" << Describe(lp);
+    if (answer.x.isZero(0.0)) ++at_zero;
+    double difference = 0.0;
+    std::string problem = Disagreement(lp, answer, oracle, &difference);
+    if (problem.empty() && second.status == LpStatus::kOptimal &&
+        RelativeDifference(answer.objective, second.objective) > kObjectiveTolerance &&
+        answer.objective < second.objective) {
+      problem = "lp_solve finds a better objective " + std::to_string(second.objective);
+    }
+    worst = std::max(worst, difference);
+    if (!problem.empty() && ++failures <= kMaxReportedFailures) {
+      ADD_FAILURE() << "direction LP " << n << ": " << problem << "\n" << Describe(lp);
+    }
+  }
+  EXPECT_EQ(failures, 0);
+  EXPECT_LT(at_zero, count / 4);  // the generator must not make trivial LPs only
+  std::printf(
+      "planar walk: %d direction LPs, %d optimal at x = 0, worst relative objective "
+      "difference to vertex enumeration %.3g\n",
+      count, at_zero, worst);
 }
 
 // LPs whose entries are independently ±10^U(−6, 3) are ill-posed: a row like

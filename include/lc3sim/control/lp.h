@@ -12,7 +12,11 @@
 /// the optional library lc3sim::lpsolve and is available once a program has called
 /// lpsolve::RegisterLpSolveBackend() (lc3sim/lpsolve/lpsolve.h). A solver is sized once at
 /// construction; Solve() only updates coefficients. The simplex
-/// warm-starts from its last optimal basis (see Solve()). No public header exposes lp_solve types.
+/// warm-starts from its last optimal basis (see Solve()). With two columns (the direction
+/// objective's [s; k]) and x = 0 feasible, c ≥ 0, x_upper finite, the simplex backend walks
+/// the feasible polygon's edges from x = 0 instead (the simplex method in the plane, about half
+/// of the general simplex's cost there; its output depends on the current input only).
+/// No public header exposes lp_solve types.
 ///
 /// Bounds: row_lower may be −∞ and row_upper +∞ (one-sided or free rows);
 /// row_lower == row_upper is an equality row; x_upper == 0 fixes a variable at 0;

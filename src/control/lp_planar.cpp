@@ -1,0 +1,289 @@
+/// \file
+/// The simplex method in the plane, for the two-column LPs of the direction objective
+/// (docs/controllers.md, "Direction objective": columns [s; k]).
+///
+/// With two columns the feasible set is a convex polygon, and the simplex method is a
+/// walk along its edges. When x = 0 is feasible and c ≥ 0 (every LP robust LC³ solves
+/// with recovery: its rows c_min − d₀ ≤ A x ≤ c_max − d₀ contain 0) the walk starts at
+/// x = 0 and needs no phase 1, no basis, no tableau and no refactorisation: at the current
+/// point the active constraints span a cone of feasible directions, the best of them for c
+/// is c itself or one of the cone's edges (each along an active constraint's line), and a
+/// ratio test over the other constraints gives the step. Each step raises the objective,
+/// so the walk reaches the optimal vertex after at most a few steps (the polygon has at
+/// most 2·rows + 4 sides). It takes about half the general simplex's time on these LPs
+/// (README, "Performance").
+///
+/// Every other LP with two columns (x = 0 infeasible, a negative or infinite bound or
+/// cost), and any walk that does not end at a point meeting every row, is handed to the
+/// general simplex (lp_simplex.cpp), so the verdicts are the general simplex's. The walk
+/// keeps no state between calls: its output depends on the current input only.
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "lp_internal.h"
+
+namespace lc3sim::control::internal {
+namespace {
+
+// The walk works in y = x / x_upper ∈ [0, 1]². Constraints keep their own scale (no
+// normalisation: a square root and a division per row would cost more than the walk);
+// every test below is relative to the magnitudes it compares, so none depends on it.
+
+/// A constraint is active (it shapes the cone of directions) when its slack h − n·y is
+/// below this many times the rounding error of computing it, ε (|h| + |n_x y_x| + |n_y y_y|):
+/// on its line, as far as the arithmetic can tell. Any larger slack, however small, is a
+/// step for the ratio test to take: an absolute tolerance would stop the walk short of a
+/// vertex by that much, a large error where the polygon is small (bounds of 1e-5).
+constexpr double kActiveRounding = 1e2 * std::numeric_limits<double>::epsilon();
+/// A direction d keeps an active constraint n·y ≤ h when n·d ≤ this · |n|₁ |d|₁: the
+/// rounding of n·d for a d built from a parallel constraint's normal.
+constexpr double kKeepsActive = 1e-14;
+/// A direction d must raise the objective by more than this · ‖c‖ ‖d‖ to be taken.
+constexpr double kImproving = 1e-12;
+/// Final check, in original units relative to each row's magnitude, as the general
+/// simplex accepts its optimum.
+constexpr double kAcceptTolerance = 1e-9;
+
+/// A two-sided row lower ≤ n·y ≤ upper, with size = |n_x| + |n_y| > 0. The bounds
+/// 0 ≤ y ≤ 1 are rows too (n a unit axis).
+struct Row {
+  double nx;
+  double ny;
+  double lower;
+  double upper;
+  double size;
+};
+
+/// One side of a row: n·y ≤ upper (kUpper) or −n·y ≤ −lower (kLower).
+enum Side : int { kUpper = 0, kLower = 1 };
+
+class PlanarLpSolver final : public LpSolver {
+ public:
+  PlanarLpSolver(int rows, std::unique_ptr<LpSolver> general)
+      : rows_(rows), general_(std::move(general)) {
+    const std::size_t capacity = static_cast<std::size_t>(rows) + 2;
+    rows_in_use_.resize(capacity);
+    slack_.resize(2 * capacity);
+    active_.resize(2 * capacity);
+    active_list_.resize(2 * capacity);
+  }
+
+  LpStatus Solve(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                 const Eigen::Ref<const Eigen::VectorXd>& c,
+                 const Eigen::Ref<const Eigen::VectorXd>& row_lower,
+                 const Eigen::Ref<const Eigen::VectorXd>& row_upper,
+                 const Eigen::Ref<const Eigen::VectorXd>& x_upper, Eigen::Ref<Eigen::VectorXd> x,
+                 double* objective) override {
+    if (!WalkApplies(A, c, row_lower, row_upper, x_upper, x)) {
+      return general_->Solve(A, c, row_lower, row_upper, x_upper, x, objective);
+    }
+    BuildConstraints(A, row_lower, row_upper, x_upper);
+    if (!Walk(c(0) * x_upper(0), c(1) * x_upper(1))) {
+      return general_->Solve(A, c, row_lower, row_upper, x_upper, x, objective);
+    }
+    for (int j = 0; j < 2; ++j) x(j) = std::clamp(y_[j] * x_upper(j), 0.0, x_upper(j));
+    if (!RowsSatisfied(A, row_lower, row_upper, x_upper, x)) {
+      return general_->Solve(A, c, row_lower, row_upper, x_upper, x, objective);
+    }
+    if (objective != nullptr) *objective = c(0) * x(0) + c(1) * x(1);
+    return LpStatus::kOptimal;
+  }
+
+  int rows() const override { return rows_; }
+  int cols() const override { return 2; }
+  LpBackend backend() const override { return LpBackend::kSimplex; }
+
+ private:
+  /// Valid input with x = 0 feasible, c ≥ 0 and finite x_upper: the walk's preconditions.
+  bool WalkApplies(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                   const Eigen::Ref<const Eigen::VectorXd>& c,
+                   const Eigen::Ref<const Eigen::VectorXd>& row_lower,
+                   const Eigen::Ref<const Eigen::VectorXd>& row_upper,
+                   const Eigen::Ref<const Eigen::VectorXd>& x_upper,
+                   const Eigen::Ref<const Eigen::VectorXd>& x) const {
+    if (CheckLpInput(rows_, 2, A, c, row_lower, row_upper, x_upper, x) != LpInputCheck::kValid) {
+      return false;
+    }
+    for (int j = 0; j < 2; ++j) {
+      if (!(c(j) >= 0.0) || !std::isfinite(x_upper(j))) return false;
+    }
+    for (int i = 0; i < rows_; ++i) {
+      if (!(row_lower(i) <= 0.0 && row_upper(i) >= 0.0)) return false;
+    }
+    return true;
+  }
+
+  /// Adds lower ≤ n·y ≤ upper, unless n = 0 (then lower ≤ 0 ≤ upper holds).
+  void Add(double nx, double ny, double lower, double upper) {
+    const double size = std::fabs(nx) + std::fabs(ny);
+    if (!(size > 0.0)) return;
+    rows_in_use_[static_cast<std::size_t>(count_++)] = {nx, ny, lower, upper, size};
+  }
+
+  /// The rows and the bounds 0 ≤ y ≤ 1 as rows in y.
+  void BuildConstraints(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                        const Eigen::Ref<const Eigen::VectorXd>& row_lower,
+                        const Eigen::Ref<const Eigen::VectorXd>& row_upper,
+                        const Eigen::Ref<const Eigen::VectorXd>& x_upper) {
+    count_ = 0;
+    for (int i = 0; i < rows_; ++i) {
+      Add(A(i, 0) * x_upper(0), A(i, 1) * x_upper(1), row_lower(i), row_upper(i));
+    }
+    Add(1.0, 0.0, 0.0, 1.0);
+    Add(0.0, 1.0, 0.0, 1.0);
+  }
+
+  /// The outward normal of side `side` of a row.
+  static void Normal(const Row& row, int side, double& nx, double& ny) {
+    nx = side == kUpper ? row.nx : -row.nx;
+    ny = side == kUpper ? row.ny : -row.ny;
+  }
+
+  /// From y = 0 along the best feasible direction until no direction improves c·y.
+  /// False when the walk does not end (never seen; the general simplex then solves).
+  bool Walk(double cx, double cy) {
+    y_[0] = y_[1] = 0.0;
+    if (!(cx > 0.0 || cy > 0.0)) return true;  // c = 0: every point is optimal, y = 0
+    const double c_norm = std::sqrt(cx * cx + cy * cy);
+    const int max_steps = 4 * count_;
+    for (int step = 0; step < max_steps; ++step) {
+      FindActive();
+      double dx = 0.0;
+      double dy = 0.0;
+      if (!BestDirection(cx, cy, c_norm, dx, dy)) return true;  // optimal
+      // Ratio test over the inactive sides (slack > 0): the smallest slack / rate,
+      // compared as products so that only the winner is divided. A row's rate along d
+      // says which of its sides it moves towards.
+      double best_slack = 1.0;
+      double best_rate = 0.0;
+      for (int j = 0; j < count_; ++j) {
+        const Row& row = rows_in_use_[static_cast<std::size_t>(j)];
+        const double along = row.nx * dx + row.ny * dy;
+        const int side = along > 0.0 ? kUpper : kLower;
+        const std::size_t k = static_cast<std::size_t>(2 * j + side);
+        const double rate = std::fabs(along);
+        if (!active_[k] && rate > 0.0 && slack_[k] * best_rate < best_slack * rate) {
+          best_slack = slack_[k];
+          best_rate = rate;
+        }
+      }
+      if (!(best_rate > 0.0)) return false;  // cannot happen: 0 ≤ y ≤ 1 bounds it
+      const double length = best_slack / best_rate;
+      y_[0] += length * dx;
+      y_[1] += length * dy;
+    }
+    return false;
+  }
+
+  /// Slacks of both sides of every row at y, and which sides are active there (listed
+  /// in active_list_ as 2 · row + side).
+  void FindActive() {
+    active_count_ = 0;
+    for (int j = 0; j < count_; ++j) {
+      const Row& row = rows_in_use_[static_cast<std::size_t>(j)];
+      const double x_term = row.nx * y_[0];
+      const double y_term = row.ny * y_[1];
+      const double activity = x_term + y_term;
+      const double terms = std::fabs(x_term) + std::fabs(y_term);
+      const double bounds[2] = {row.upper, row.lower};
+      for (const int side : {kUpper, kLower}) {
+        const std::size_t k = static_cast<std::size_t>(2 * j + side);
+        const double bound = bounds[side];
+        slack_[k] = side == kUpper ? bound - activity : activity - bound;  // +∞ when free
+        const bool active =
+            std::isfinite(bound) && slack_[k] <= kActiveRounding * (std::fabs(bound) + terms);
+        active_[k] = active ? 1 : 0;
+        if (active) active_list_[static_cast<std::size_t>(active_count_++)] = 2 * j + side;
+      }
+    }
+  }
+
+  /// True when direction (dx, dy) keeps every active constraint.
+  bool KeepsActive(double dx, double dy) const {
+    const double d_size = std::fabs(dx) + std::fabs(dy);
+    for (int a = 0; a < active_count_; ++a) {
+      const int id = active_list_[static_cast<std::size_t>(a)];
+      const Row& row = rows_in_use_[static_cast<std::size_t>(id / 2)];
+      double nx = 0.0;
+      double ny = 0.0;
+      Normal(row, id % 2, nx, ny);
+      if (nx * dx + ny * dy > kKeepsActive * row.size * d_size) return false;
+    }
+    return true;
+  }
+
+  /// The feasible direction that raises c·y most per unit length: c itself when it keeps
+  /// every active constraint, else the best edge of the cone they span (each edge runs
+  /// along an active constraint's line). False when none raises it: y is optimal.
+  bool BestDirection(double cx, double cy, double c_norm, double& dx, double& dy) const {
+    if (KeepsActive(cx, cy)) {
+      dx = cx;
+      dy = cy;
+      return true;
+    }
+    double best = kImproving * c_norm;  // gain per unit length
+    bool found = false;
+    for (int a = 0; a < active_count_; ++a) {
+      const int id = active_list_[static_cast<std::size_t>(a)];
+      const Row& row = rows_in_use_[static_cast<std::size_t>(id / 2)];
+      // along the row's line, the way that raises c·y
+      double ex = -row.ny;
+      double ey = row.nx;
+      double gain = cx * ex + cy * ey;
+      if (gain < 0.0) {
+        ex = -ex;
+        ey = -ey;
+        gain = -gain;
+      }
+      const double length = std::sqrt(ex * ex + ey * ey);
+      if (gain > best * length && KeepsActive(ex, ey)) {
+        best = gain / length;
+        dx = ex;
+        dy = ey;
+        found = true;
+      }
+    }
+    return found;
+  }
+
+  /// Every row met to kAcceptTolerance of its magnitude (Σ_j |A_ij| x_upper_j, at least 1).
+  bool RowsSatisfied(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                     const Eigen::Ref<const Eigen::VectorXd>& row_lower,
+                     const Eigen::Ref<const Eigen::VectorXd>& row_upper,
+                     const Eigen::Ref<const Eigen::VectorXd>& x_upper,
+                     const Eigen::Ref<Eigen::VectorXd>& x) const {
+    for (int i = 0; i < rows_; ++i) {
+      const double activity = A(i, 0) * x(0) + A(i, 1) * x(1);
+      const double magnitude =
+          std::max(1.0, std::fabs(A(i, 0)) * x_upper(0) + std::fabs(A(i, 1)) * x_upper(1));
+      const double tolerance = kAcceptTolerance * magnitude;
+      if (!(activity >= row_lower(i) - tolerance && activity <= row_upper(i) + tolerance)) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  int rows_;
+  std::unique_ptr<LpSolver> general_;  ///< the general simplex, for what the walk does not take
+  std::vector<Row> rows_in_use_;       ///< (rows + 2) the nonzero rows in y, count_ in use
+  std::vector<double> slack_;          ///< (2 (rows + 2)) slack of side s of row j at 2j + s
+  std::vector<char> active_;      ///< (2 (rows + 2)) that side is on its line (kActiveRounding)
+  std::vector<int> active_list_;  ///< (2 (rows + 2)) the active sides (2j + s) …
+  int active_count_ = 0;          ///< … in use
+  int count_ = 0;                 ///< half-planes in use
+  double y_[2] = {0.0, 0.0};      ///< current point, x / x_upper
+};
+
+}  // namespace
+
+std::unique_ptr<LpSolver> MakePlanarBackend(int rows, std::unique_ptr<LpSolver> general) {
+  return std::make_unique<PlanarLpSolver>(rows, std::move(general));
+}
+
+}  // namespace lc3sim::control::internal
