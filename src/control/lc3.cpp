@@ -30,6 +30,18 @@ double ViableVelocity(double room, double decel, double dt) {
   return -std::sqrt(2.0 * decel * -room);
 }
 
+// True when ViableVelocity(room, decel, dt) is certainly ≥ speed_limit (> 0): the joint is
+// far enough from its limit that viability cannot bind before the velocity limit does.
+// Decided without the square root: √(a²Δt² + 2a·room) ≥ W ⇔ a²Δt² + 2a·room ≥ W², with
+// W = speed_limit + aΔt, and a 1 % margin so that rounding cannot tip the comparison.
+bool ViabilityCannotBind(double room, double decel, double dt, double speed_limit) {
+  constexpr double kMargin = 1.01;
+  const double a_delay = decel * dt;
+  const double reach = speed_limit + a_delay;
+  return room >= 0.0 && reach > 0.0 &&
+         a_delay * a_delay + 2.0 * decel * room >= kMargin * reach * reach;
+}
+
 // A joint's motion under constant jerk: position x [rad], velocity v, acceleration a.
 struct JerkState {
   double x, v, a;
@@ -322,9 +334,16 @@ void Lc3Controller::ApplyViability(int joint, double q, double& lo, double& hi) 
   const double v = velocity_[joint];
   const double room_hi = L.q_max[joint] - q;
   const double room_lo = q - L.q_min[joint];
+  const bool jerk_binds = JerkBinds(joint);
+  // Far from both limits the velocity limits bind first (every bound is then the same
+  // bits as with the viability bound applied): most joints of most steps.
+  if (!jerk_binds && ViabilityCannotBind(room_hi, -L.ddq_min[joint], dt, L.dq_max[joint]) &&
+      ViabilityCannotBind(room_lo, L.ddq_max[joint], dt, -L.dq_min[joint])) {
+    return;
+  }
   double viable_hi = ViableVelocity(room_hi, -L.ddq_min[joint], dt);
   double viable_lo = -ViableVelocity(room_lo, L.ddq_max[joint], dt);
-  if (JerkBinds(joint)) {
+  if (jerk_binds) {
     const double j = L.jerk_max[joint];
     const double previous = previous_command_[joint];
     const VelocityRange window = JerkWindow(joint);

@@ -151,8 +151,9 @@ class PlanarLpSolver final : public LpSolver {
     if (!(cx > 0.0 || cy > 0.0)) return true;  // c = 0: every point is optimal, y = 0
     const double c_norm = std::sqrt(cx * cx + cy * cy);
     const int max_steps = 4 * count_;
+    int blocker = -1;  // the side the last step ended on: active, whatever its slack says
     for (int step = 0; step < max_steps; ++step) {
-      FindActive();
+      FindActive(blocker);
       double dx = 0.0;
       double dy = 0.0;
       if (!BestDirection(cx, cy, c_norm, dx, dy)) return true;  // optimal
@@ -161,6 +162,7 @@ class PlanarLpSolver final : public LpSolver {
       // says which of its sides it moves towards.
       double best_slack = 1.0;
       double best_rate = 0.0;
+      blocker = -1;
       for (int j = 0; j < count_; ++j) {
         const Row& row = rows_in_use_[static_cast<std::size_t>(j)];
         const double along = row.nx * dx + row.ny * dy;
@@ -170,19 +172,33 @@ class PlanarLpSolver final : public LpSolver {
         if (!active_[k] && rate > 0.0 && slack_[k] * best_rate < best_slack * rate) {
           best_slack = slack_[k];
           best_rate = rate;
+          blocker = 2 * j + side;
         }
       }
-      if (!(best_rate > 0.0)) return false;  // cannot happen: 0 ≤ y ≤ 1 bounds it
+      if (blocker < 0) return false;  // cannot happen: 0 ≤ y ≤ 1 bounds it
       const double length = best_slack / best_rate;
       y_[0] += length * dx;
       y_[1] += length * dy;
+      SnapToBox(blocker);
     }
     return false;
   }
 
+  /// A step that ends on a bound of y puts y on it exactly. Otherwise the rounding of
+  /// y + length·d (relative to y) can leave y a little off the bound, where the next step
+  /// would again end a little off: a walk that approaches the bound forever.
+  void SnapToBox(int side_id) {
+    const int row = side_id / 2;
+    const int axis = row - (count_ - 2);  // the last two rows are 0 ≤ y₀ ≤ 1, 0 ≤ y₁ ≤ 1
+    if (axis < 0) return;
+    const Row& bound = rows_in_use_[static_cast<std::size_t>(row)];
+    y_[axis] = side_id % 2 == kUpper ? bound.upper : bound.lower;
+  }
+
   /// Slacks of both sides of every row at y, and which sides are active there (listed
-  /// in active_list_ as 2 · row + side).
-  void FindActive() {
+  /// in active_list_ as 2 · row + side); `blocker` (the side the last step ended on, or
+  /// −1) is active in any case.
+  void FindActive(int blocker) {
     active_count_ = 0;
     for (int j = 0; j < count_; ++j) {
       const Row& row = rows_in_use_[static_cast<std::size_t>(j)];
@@ -196,7 +212,8 @@ class PlanarLpSolver final : public LpSolver {
         const double bound = bounds[side];
         slack_[k] = side == kUpper ? bound - activity : activity - bound;  // +∞ when free
         const bool active =
-            std::isfinite(bound) && slack_[k] <= kActiveRounding * (std::fabs(bound) + terms);
+            2 * j + side == blocker ||
+            (std::isfinite(bound) && slack_[k] <= kActiveRounding * (std::fabs(bound) + terms));
         active_[k] = active ? 1 : 0;
         if (active) active_list_[static_cast<std::size_t>(active_count_++)] = 2 * j + side;
       }
