@@ -57,7 +57,15 @@ struct Row {
   double lower;
   double upper;
   double size;
+  double lower_rounding;  ///< kActiveRounding |lower|, −∞ when lower is −∞ (never active)
+  double upper_rounding;  ///< kActiveRounding |upper|, −∞ when upper is +∞
 };
+
+/// kActiveRounding |bound| for a finite bound, −∞ for an infinite one.
+double BoundRounding(double bound) {
+  return std::isfinite(bound) ? kActiveRounding * std::fabs(bound)
+                              : -std::numeric_limits<double>::infinity();
+}
 
 /// One side of a row: n·y ≤ upper (kUpper) or −n·y ≤ −lower (kLower).
 enum Side : int { kUpper = 0, kLower = 1 };
@@ -79,10 +87,9 @@ class PlanarLpSolver final : public LpSolver {
                  const Eigen::Ref<const Eigen::VectorXd>& row_upper,
                  const Eigen::Ref<const Eigen::VectorXd>& x_upper, Eigen::Ref<Eigen::VectorXd> x,
                  double* objective) override {
-    if (!WalkApplies(A, c, row_lower, row_upper, x_upper, x)) {
+    if (!BuildConstraints(A, c, row_lower, row_upper, x_upper, x)) {
       return general_->Solve(A, c, row_lower, row_upper, x_upper, x, objective);
     }
-    BuildConstraints(A, row_lower, row_upper, x_upper);
     if (!Walk(c(0) * x_upper(0), c(1) * x_upper(1))) {
       return general_->Solve(A, c, row_lower, row_upper, x_upper, x, objective);
     }
@@ -99,43 +106,44 @@ class PlanarLpSolver final : public LpSolver {
   LpBackend backend() const override { return LpBackend::kSimplex; }
 
  private:
-  /// Valid input with x = 0 feasible, c ≥ 0 and finite x_upper: the walk's preconditions.
-  bool WalkApplies(const Eigen::Ref<const Eigen::MatrixXd>& A,
-                   const Eigen::Ref<const Eigen::VectorXd>& c,
-                   const Eigen::Ref<const Eigen::VectorXd>& row_lower,
-                   const Eigen::Ref<const Eigen::VectorXd>& row_upper,
-                   const Eigen::Ref<const Eigen::VectorXd>& x_upper,
-                   const Eigen::Ref<const Eigen::VectorXd>& x) const {
-    if (CheckLpInput(rows_, 2, A, c, row_lower, row_upper, x_upper, x) != LpInputCheck::kValid) {
-      return false;
-    }
-    for (int j = 0; j < 2; ++j) {
-      if (!(c(j) >= 0.0) || !std::isfinite(x_upper(j))) return false;
-    }
-    for (int i = 0; i < rows_; ++i) {
-      if (!(row_lower(i) <= 0.0 && row_upper(i) >= 0.0)) return false;
-    }
-    return true;
-  }
-
   /// Adds lower ≤ n·y ≤ upper, unless n = 0 (then lower ≤ 0 ≤ upper holds).
   void Add(double nx, double ny, double lower, double upper) {
     const double size = std::fabs(nx) + std::fabs(ny);
     if (!(size > 0.0)) return;
-    rows_in_use_[static_cast<std::size_t>(count_++)] = {nx, ny, lower, upper, size};
+    rows_in_use_[static_cast<std::size_t>(count_++)] = {
+        nx, ny, lower, upper, size, BoundRounding(lower), BoundRounding(upper)};
   }
 
-  /// The rows and the bounds 0 ≤ y ≤ 1 as rows in y.
-  void BuildConstraints(const Eigen::Ref<const Eigen::MatrixXd>& A,
+  /// The rows and the bounds 0 ≤ y ≤ 1 as rows in y. False unless the walk applies:
+  /// sizes as constructed, A, c and x_upper finite, c ≥ 0, and x = 0 feasible (then no
+  /// bound is NaN either). The general simplex judges every other input.
+  bool BuildConstraints(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                        const Eigen::Ref<const Eigen::VectorXd>& c,
                         const Eigen::Ref<const Eigen::VectorXd>& row_lower,
                         const Eigen::Ref<const Eigen::VectorXd>& row_upper,
-                        const Eigen::Ref<const Eigen::VectorXd>& x_upper) {
+                        const Eigen::Ref<const Eigen::VectorXd>& x_upper,
+                        const Eigen::Ref<const Eigen::VectorXd>& x) {
+    if (A.rows() != rows_ || A.cols() != 2 || c.size() != 2 || row_lower.size() != rows_ ||
+        row_upper.size() != rows_ || x_upper.size() != 2 || x.size() != 2) {
+      return false;
+    }
+    for (int j = 0; j < 2; ++j) {
+      if (!(c(j) >= 0.0 && std::isfinite(c(j)) && x_upper(j) >= 0.0 && std::isfinite(x_upper(j)))) {
+        return false;
+      }
+    }
     count_ = 0;
     for (int i = 0; i < rows_; ++i) {
-      Add(A(i, 0) * x_upper(0), A(i, 1) * x_upper(1), row_lower(i), row_upper(i));
+      const double a0 = A(i, 0);
+      const double a1 = A(i, 1);
+      const double lower = row_lower(i);
+      const double upper = row_upper(i);
+      if (!(std::isfinite(a0) && std::isfinite(a1) && lower <= 0.0 && upper >= 0.0)) return false;
+      Add(a0 * x_upper(0), a1 * x_upper(1), lower, upper);
     }
     Add(1.0, 0.0, 0.0, 1.0);
     Add(0.0, 1.0, 0.0, 1.0);
+    return true;
   }
 
   /// The outward normal of side `side` of a row.
@@ -205,18 +213,18 @@ class PlanarLpSolver final : public LpSolver {
       const double x_term = row.nx * y_[0];
       const double y_term = row.ny * y_[1];
       const double activity = x_term + y_term;
-      const double terms = std::fabs(x_term) + std::fabs(y_term);
-      const double bounds[2] = {row.upper, row.lower};
-      for (const int side : {kUpper, kLower}) {
-        const std::size_t k = static_cast<std::size_t>(2 * j + side);
-        const double bound = bounds[side];
-        slack_[k] = side == kUpper ? bound - activity : activity - bound;  // +∞ when free
-        const bool active =
-            2 * j + side == blocker ||
-            (std::isfinite(bound) && slack_[k] <= kActiveRounding * (std::fabs(bound) + terms));
-        active_[k] = active ? 1 : 0;
-        if (active) active_list_[static_cast<std::size_t>(active_count_++)] = 2 * j + side;
-      }
+      const double terms = kActiveRounding * (std::fabs(x_term) + std::fabs(y_term));
+      const std::size_t up = static_cast<std::size_t>(2 * j + kUpper);
+      const std::size_t down = static_cast<std::size_t>(2 * j + kLower);
+      slack_[up] = row.upper - activity;  // +∞ when the side is free
+      slack_[down] = activity - row.lower;
+      const bool up_active = 2 * j + kUpper == blocker || slack_[up] <= row.upper_rounding + terms;
+      const bool down_active =
+          2 * j + kLower == blocker || slack_[down] <= row.lower_rounding + terms;
+      active_[up] = up_active ? 1 : 0;
+      active_[down] = down_active ? 1 : 0;
+      if (up_active) active_list_[static_cast<std::size_t>(active_count_++)] = 2 * j + kUpper;
+      if (down_active) active_list_[static_cast<std::size_t>(active_count_++)] = 2 * j + kLower;
     }
   }
 
