@@ -159,22 +159,51 @@ scenario::LoadedChain SyntheticChain(int n) {
 // Thrown out of the timing loops when a stop is requested; RunBench catches it.
 struct StopTiming {};
 
-Timing TimeController(Controller& controller, const std::vector<ControllerInput>& states,
-                      int iterations) {
+// One controller being timed on its own input sequence: the states it cycles through, where
+// it is in them, and the step times taken so far [µs].
+struct TimingLane {
+  std::unique_ptr<Controller> controller;
+  const std::vector<ControllerInput>* states = nullptr;
+  std::size_t next = 0;
+  std::vector<double> samples;
+};
+
+// Steps one lane `count` times, each step timed on its own.
+void TimeSteps(TimingLane& lane, ControllerOutput& output, int count) {
   using Clock = std::chrono::steady_clock;
-  ControllerOutput output(controller.dof());
-  const int warmup = std::min(iterations, 2000);
-  for (int i = 0; i < warmup; ++i) controller.Step(states[i % states.size()], output);
-  std::vector<double> samples(iterations);
-  for (int i = 0; i < iterations; ++i) {
-    if (i % 1024 == 0 && runner::StopRequested()) throw StopTiming{};  // outside the timed span
-    const ControllerInput& input = states[i % states.size()];
+  const std::vector<ControllerInput>& states = *lane.states;
+  for (int i = 0; i < count; ++i) {
+    const ControllerInput& input = states[lane.next++ % states.size()];
     const auto start = Clock::now();
-    controller.Step(input, output);
+    lane.controller->Step(input, output);
     const auto stop = Clock::now();
-    samples[i] = std::chrono::duration<double, std::micro>(stop - start).count();
+    lane.samples.push_back(std::chrono::duration<double, std::micro>(stop - start).count());
   }
-  return internal::Summarise(samples);
+}
+
+// Times every lane for `iterations` steps, interleaved: round after round, each lane takes
+// its next kStepsPerRound steps. A change of the machine's load during the bench (other
+// work, a busy host) then falls on every method alike, so the ratios of one run stay
+// comparable; each lane still steps through its own states in order (warm starts apply
+// across rounds as in one uninterrupted run).
+void TimeInterleaved(std::vector<TimingLane>& lanes, int iterations) {
+  constexpr int kStepsPerRound = 500;
+  const int warmup = std::min(iterations, 2000);
+  for (TimingLane& lane : lanes) {
+    ControllerOutput output(lane.controller->dof());
+    for (int i = 0; i < warmup; ++i) {
+      lane.controller->Step((*lane.states)[lane.next++ % lane.states->size()], output);
+    }
+    lane.samples.reserve(static_cast<std::size_t>(iterations));
+  }
+  for (int done = 0; done < iterations; done += kStepsPerRound) {
+    if (runner::StopRequested()) throw StopTiming{};  // outside the timed spans
+    const int count = std::min(kStepsPerRound, iterations - done);
+    for (TimingLane& lane : lanes) {
+      ControllerOutput output(lane.controller->dof());  // outside the timed spans
+      TimeSteps(lane, output, count);
+    }
+  }
 }
 
 }  // namespace
@@ -222,19 +251,28 @@ void TimeRobots(const BenchOptions& options, BenchResult& result) {
     const std::vector<ControllerInput> servo_states =
         options.servo ? ServoStates(loaded, states, options.servo_segments, options.servo_steps)
                       : std::vector<ControllerInput>{};
-    double reference_median = 0.0, servo_reference_median = 0.0;
-    for (const BenchMethod& method : methods) {
-      std::unique_ptr<Controller> controller = method.make(loaded.limits);
-      MethodTiming timing{robot.key, loaded.chain.dof(), method.key, method.label, {}, 0.0, {},
-                          0.0};
-      timing.timing = TimeController(*controller, states, options.iterations);
-      if (reference_median == 0.0)
-        reference_median = timing.timing.median_us;  // DLS-LU comes first
+    // lanes [0, m): the random states; [m, 2m): the servo sequence, each with its own
+    // controller (no warm start across the two sets)
+    std::vector<TimingLane> lanes;
+    for (const std::vector<ControllerInput>* set : {&states, &servo_states}) {
+      if (set->empty()) continue;
+      for (const BenchMethod& method : methods) {
+        lanes.push_back(TimingLane{method.make(loaded.limits), set, 0, {}});
+      }
+    }
+    TimeInterleaved(lanes, options.iterations);
+    const std::size_t m = methods.size();
+    const bool servo = lanes.size() > m;
+    const double reference_median = internal::Summarise(lanes[0].samples).median_us;  // DLS-LU
+    const double servo_reference_median =
+        servo ? internal::Summarise(lanes[m].samples).median_us : 0.0;
+    for (std::size_t k = 0; k < m; ++k) {
+      MethodTiming timing{
+          robot.key, loaded.chain.dof(), methods[k].key, methods[k].label, {}, 0.0, {}, 0.0};
+      timing.timing = internal::Summarise(lanes[k].samples);
       timing.ratio_to_dls_lu = timing.timing.median_us / reference_median;
-      if (!servo_states.empty()) {
-        controller = method.make(loaded.limits);  // a fresh one: no warm start across sets
-        timing.servo = TimeController(*controller, servo_states, options.iterations);
-        if (servo_reference_median == 0.0) servo_reference_median = timing.servo.median_us;
+      if (servo) {
+        timing.servo = internal::Summarise(lanes[m + k].samples);
         timing.servo_ratio_to_dls_lu = timing.servo.median_us / servo_reference_median;
       }
       result.methods.push_back(timing);
@@ -249,12 +287,18 @@ void TimeGrowth(const BenchOptions& options, BenchResult& result) {
   for (int n : {6, 7, 12, 24, 48}) {
     const scenario::LoadedChain loaded = SyntheticChain(n);
     const std::vector<ControllerInput> states = RandomStates(loaded, options.states, options.seed);
+    std::vector<TimingLane> lanes;
+    std::vector<std::string> keys;
     for (const BenchMethod& method : methods) {
       const std::string key = method.key;
       if (key != "dls_lu" && key != "lc3_lu" && key != "lc3_lu_simplex" && key != "lc3_robust_lu")
         continue;
-      std::unique_ptr<Controller> controller = method.make(loaded.limits);
-      result.growth.push_back({n, key, TimeController(*controller, states, growth_iterations)});
+      lanes.push_back(TimingLane{method.make(loaded.limits), &states, 0, {}});
+      keys.push_back(key);
+    }
+    TimeInterleaved(lanes, growth_iterations);
+    for (std::size_t k = 0; k < lanes.size(); ++k) {
+      result.growth.push_back({n, keys[k], internal::Summarise(lanes[k].samples)});
     }
   }
 }
