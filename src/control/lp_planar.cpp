@@ -8,7 +8,9 @@
 /// x = 0 and needs no phase 1, no basis, no tableau and no refactorisation: at the current
 /// point the active constraints span a cone of feasible directions, the best of them for c
 /// is c itself or one of the cone's edges (each along an active constraint's line), and a
-/// ratio test over the other constraints gives the step. Each step raises the objective,
+/// ratio test over the other constraints gives the step; the active set is carried from
+/// step to step (the side a step ends on joins, those it leaves drop out), so a step costs
+/// one pass over the rows. Each step raises the objective,
 /// so the walk reaches the optimal vertex after at most a few steps (the polygon has at
 /// most 2·rows + 4 sides). It takes about half the general simplex's time on these LPs
 /// (README, "Performance").
@@ -33,13 +35,13 @@ namespace {
 // The walk works in y = x / x_upper ∈ [0, 1]². Constraints keep their own scale (no
 // normalisation: a square root and a division per row would cost more than the walk);
 // every test below is relative to the magnitudes it compares, so none depends on it.
+//
+// Which sides are active (shape the cone of feasible directions) is kept by the walk, not
+// judged from slacks: at y = 0 those whose bound is 0, after each step the side it ended on
+// and those it ran along. A tolerance on the slack would stop the walk short of a vertex
+// by that much — a large error where the polygon is small (bounds of 1e-5) — or let it
+// approach a bound in ever smaller steps.
 
-/// A constraint is active (it shapes the cone of directions) when its slack h − n·y is
-/// below this many times the rounding error of computing it, ε (|h| + |n_x y_x| + |n_y y_y|):
-/// on its line, as far as the arithmetic can tell. Any larger slack, however small, is a
-/// step for the ratio test to take: an absolute tolerance would stop the walk short of a
-/// vertex by that much, a large error where the polygon is small (bounds of 1e-5).
-constexpr double kActiveRounding = 1e2 * std::numeric_limits<double>::epsilon();
 /// A direction d keeps an active constraint n·y ≤ h when n·d ≤ this · |n|₁ |d|₁: the
 /// rounding of n·d for a d built from a parallel constraint's normal.
 constexpr double kKeepsActive = 1e-14;
@@ -57,15 +59,7 @@ struct Row {
   double lower;
   double upper;
   double size;
-  double lower_rounding;  ///< kActiveRounding |lower|, −∞ when lower is −∞ (never active)
-  double upper_rounding;  ///< kActiveRounding |upper|, −∞ when upper is +∞
 };
-
-/// kActiveRounding |bound| for a finite bound, −∞ for an infinite one.
-double BoundRounding(double bound) {
-  return std::isfinite(bound) ? kActiveRounding * std::fabs(bound)
-                              : -std::numeric_limits<double>::infinity();
-}
 
 /// One side of a row: n·y ≤ upper (kUpper) or −n·y ≤ −lower (kLower).
 enum Side : int { kUpper = 0, kLower = 1 };
@@ -76,7 +70,6 @@ class PlanarLpSolver final : public LpSolver {
       : rows_(rows), general_(std::move(general)) {
     const std::size_t capacity = static_cast<std::size_t>(rows) + 2;
     rows_in_use_.resize(capacity);
-    slack_.resize(2 * capacity);
     active_.resize(2 * capacity);
     active_list_.resize(2 * capacity);
   }
@@ -110,8 +103,7 @@ class PlanarLpSolver final : public LpSolver {
   void Add(double nx, double ny, double lower, double upper) {
     const double size = std::fabs(nx) + std::fabs(ny);
     if (!(size > 0.0)) return;
-    rows_in_use_[static_cast<std::size_t>(count_++)] = {
-        nx, ny, lower, upper, size, BoundRounding(lower), BoundRounding(upper)};
+    rows_in_use_[static_cast<std::size_t>(count_++)] = {nx, ny, lower, upper, size};
   }
 
   /// The rows and the bounds 0 ≤ y ≤ 1 as rows in y. False unless the walk applies:
@@ -159,37 +151,71 @@ class PlanarLpSolver final : public LpSolver {
     if (!(cx > 0.0 || cy > 0.0)) return true;  // c = 0: every point is optimal, y = 0
     const double c_norm = std::sqrt(cx * cx + cy * cy);
     const int max_steps = 4 * count_;
-    int blocker = -1;  // the side the last step ended on: active, whatever its slack says
+    FindActive();
     for (int step = 0; step < max_steps; ++step) {
-      FindActive(blocker);
       double dx = 0.0;
       double dy = 0.0;
       if (!BestDirection(cx, cy, c_norm, dx, dy)) return true;  // optimal
-      // Ratio test over the inactive sides (slack > 0): the smallest slack / rate,
-      // compared as products so that only the winner is divided. A row's rate along d
-      // says which of its sides it moves towards.
-      double best_slack = 1.0;
-      double best_rate = 0.0;
-      blocker = -1;
-      for (int j = 0; j < count_; ++j) {
-        const Row& row = rows_in_use_[static_cast<std::size_t>(j)];
-        const double along = row.nx * dx + row.ny * dy;
-        const int side = along > 0.0 ? kUpper : kLower;
-        const std::size_t k = static_cast<std::size_t>(2 * j + side);
-        const double rate = std::fabs(along);
-        if (!active_[k] && rate > 0.0 && slack_[k] * best_rate < best_slack * rate) {
-          best_slack = slack_[k];
-          best_rate = rate;
-          blocker = 2 * j + side;
-        }
-      }
+      double length = 0.0;
+      const int blocker = RatioTest(dx, dy, length);
       if (blocker < 0) return false;  // cannot happen: 0 ≤ y ≤ 1 bounds it
-      const double length = best_slack / best_rate;
       y_[0] += length * dx;
       y_[1] += length * dy;
       SnapToBox(blocker);
+      UpdateActive(dx, dy, length, blocker);
     }
     return false;
+  }
+
+  /// The first inactive side that the walk from y along d meets, and the step `length` to
+  /// it: the smallest slack / rate, compared as products so that only the winner is
+  /// divided. A row's rate along d says which of its sides it moves towards; slacks are
+  /// computed here, at y (a side a little beyond its bound by rounding gives length 0).
+  int RatioTest(double dx, double dy, double& length) const {
+    double best_slack = 1.0;
+    double best_rate = 0.0;
+    int blocker = -1;
+    for (int j = 0; j < count_; ++j) {
+      const Row& row = rows_in_use_[static_cast<std::size_t>(j)];
+      const double along = row.nx * dx + row.ny * dy;
+      if (along == 0.0) continue;
+      const int side = along > 0.0 ? kUpper : kLower;
+      if (active_[static_cast<std::size_t>(2 * j + side)]) continue;
+      const double activity = row.nx * y_[0] + row.ny * y_[1];
+      const double slack = side == kUpper ? row.upper - activity : activity - row.lower;
+      const double rate = std::fabs(along);
+      if (slack * best_rate < best_slack * rate) {  // never true for a free side (slack ∞)
+        best_slack = slack;
+        best_rate = rate;
+        blocker = 2 * j + side;
+      }
+    }
+    length = blocker < 0 ? 0.0 : std::max(0.0, best_slack / best_rate);
+    return blocker;
+  }
+
+  /// The active sides after a step along d: those the step ran along (all of them after a
+  /// step of length 0), and the blocker. A side whose line the step met at the same point
+  /// as the blocker's is not added here; if the next direction leaves it, the next ratio
+  /// test meets it at once (length 0) and it joins then.
+  void UpdateActive(double dx, double dy, double length, int blocker) {
+    const double d_size = std::fabs(dx) + std::fabs(dy);
+    int kept = 0;
+    for (int a = 0; a < active_count_; ++a) {
+      const int id = active_list_[static_cast<std::size_t>(a)];
+      const Row& row = rows_in_use_[static_cast<std::size_t>(id / 2)];
+      double nx = 0.0;
+      double ny = 0.0;
+      Normal(row, id % 2, nx, ny);
+      if (length == 0.0 || std::fabs(nx * dx + ny * dy) <= kKeepsActive * row.size * d_size) {
+        active_list_[static_cast<std::size_t>(kept++)] = id;
+      } else {
+        active_[static_cast<std::size_t>(id)] = 0;
+      }
+    }
+    active_list_[static_cast<std::size_t>(kept++)] = blocker;
+    active_[static_cast<std::size_t>(blocker)] = 1;
+    active_count_ = kept;
   }
 
   /// A step that ends on a bound of y puts y on it exactly. Otherwise the rounding of
@@ -203,24 +229,16 @@ class PlanarLpSolver final : public LpSolver {
     y_[axis] = side_id % 2 == kUpper ? bound.upper : bound.lower;
   }
 
-  /// Slacks of both sides of every row at y, and which sides are active there (listed
-  /// in active_list_ as 2 · row + side); `blocker` (the side the last step ended on, or
-  /// −1) is active in any case.
-  void FindActive(int blocker) {
+  /// The sides active at y = 0, where the walk starts (listed in active_list_ as
+  /// 2 · row + side): those whose bound is 0.
+  void FindActive() {
     active_count_ = 0;
     for (int j = 0; j < count_; ++j) {
       const Row& row = rows_in_use_[static_cast<std::size_t>(j)];
-      const double x_term = row.nx * y_[0];
-      const double y_term = row.ny * y_[1];
-      const double activity = x_term + y_term;
-      const double terms = kActiveRounding * (std::fabs(x_term) + std::fabs(y_term));
       const std::size_t up = static_cast<std::size_t>(2 * j + kUpper);
       const std::size_t down = static_cast<std::size_t>(2 * j + kLower);
-      slack_[up] = row.upper - activity;  // +∞ when the side is free
-      slack_[down] = activity - row.lower;
-      const bool up_active = 2 * j + kUpper == blocker || slack_[up] <= row.upper_rounding + terms;
-      const bool down_active =
-          2 * j + kLower == blocker || slack_[down] <= row.lower_rounding + terms;
+      const bool up_active = row.upper == 0.0;  // the slack at y = 0 is the bound
+      const bool down_active = row.lower == 0.0;
       active_[up] = up_active ? 1 : 0;
       active_[down] = down_active ? 1 : 0;
       if (up_active) active_list_[static_cast<std::size_t>(active_count_++)] = 2 * j + kUpper;
@@ -297,12 +315,11 @@ class PlanarLpSolver final : public LpSolver {
   int rows_;
   std::unique_ptr<LpSolver> general_;  ///< the general simplex, for what the walk does not take
   std::vector<Row> rows_in_use_;       ///< (rows + 2) the nonzero rows in y, count_ in use
-  std::vector<double> slack_;          ///< (2 (rows + 2)) slack of side s of row j at 2j + s
-  std::vector<char> active_;      ///< (2 (rows + 2)) that side is on its line (kActiveRounding)
-  std::vector<int> active_list_;  ///< (2 (rows + 2)) the active sides (2j + s) …
-  int active_count_ = 0;          ///< … in use
-  int count_ = 0;                 ///< half-planes in use
-  double y_[2] = {0.0, 0.0};      ///< current point, x / x_upper
+  std::vector<char> active_;           ///< (2 (rows + 2)) that side is active
+  std::vector<int> active_list_;       ///< (2 (rows + 2)) the active sides (2j + s) …
+  int active_count_ = 0;               ///< … in use
+  int count_ = 0;                      ///< half-planes in use
+  double y_[2] = {0.0, 0.0};           ///< current point, x / x_upper
 };
 
 }  // namespace

@@ -870,14 +870,13 @@ TEST(LpTest, BackendsAgreeOnRandomLc3ShapedLps) {
 }
 
 // The simplex backend walks two-column LPs with x = 0 feasible in the plane
-// (lp_planar.cpp); vertex enumeration with a strict feasibility test is the oracle, and
-// lp_solve a second opinion on the objective.
+// (lp_planar.cpp); vertex enumeration with a strict feasibility test is the oracle. (Not
+// lp_solve: on the thinnest of these polygons, rows parallel to 1e-3, its tolerance of
+// ~1e-9 buys a better objective than the exact optimum — seen twice in 200,000 LPs.)
 TEST(LpTest, PlanarWalkFindsTheOptimumOfDirectionObjectiveLps) {
   std::mt19937_64 rng(0xd1ec);
   auto walk6 = MakeLpSolver(LpBackend::kSimplex, 6, 2);
   auto walk7 = MakeLpSolver(LpBackend::kSimplex, 7, 2);
-  auto lp_solve6 = MakeLpSolver(LpBackend::kLpSolve, 6, 2);
-  auto lp_solve7 = MakeLpSolver(LpBackend::kLpSolve, 7, 2);
   int failures = 0;
   int at_zero = 0;
   double worst = 0.0;
@@ -887,16 +886,10 @@ TEST(LpTest, PlanarWalkFindsTheOptimumOfDirectionObjectiveLps) {
     const bool six = lp.A.rows() == 6;
     const Answer answer = SolveWith(six ? *walk6 : *walk7, lp);
     const Answer oracle = BruteForce(lp, VertexViolation, 1e-12);
-    const Answer second = SolveWith(six ? *lp_solve6 : *lp_solve7, lp);
     ASSERT_EQ(oracle.status, LpStatus::kOptimal) << "x = 0 is feasible\n" << Describe(lp);
     if (answer.x.isZero(0.0)) ++at_zero;
     double difference = 0.0;
-    std::string problem = Disagreement(lp, answer, oracle, &difference);
-    if (problem.empty() && second.status == LpStatus::kOptimal &&
-        RelativeDifference(answer.objective, second.objective) > kObjectiveTolerance &&
-        answer.objective < second.objective) {
-      problem = "lp_solve finds a better objective " + std::to_string(second.objective);
-    }
+    const std::string problem = Disagreement(lp, answer, oracle, &difference);
     worst = std::max(worst, difference);
     if (!problem.empty() && ++failures <= kMaxReportedFailures) {
       ADD_FAILURE() << "direction LP " << n << ": " << problem << "\n" << Describe(lp);
