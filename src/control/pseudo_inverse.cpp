@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <stdexcept>
 #include <string>
 
@@ -104,11 +105,81 @@ void DampedPseudoInverse::ComputeThresholdedWeight(const Matrix6d& JJt) {
   empty_nullspace_ = jacobian_.cols() == 6 && eigen.eigenvalues().minCoeff() >= floor;
 }
 
+namespace {
+
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+
+/// Inverse-iteration steps with JJᵀ + s_ε²I before the Rayleigh-quotient iteration, and
+/// the most Rayleigh-quotient steps (each gains about three times the digits).
+constexpr int kInverseSteps = 10;
+constexpr int kRayleighSteps = 5;
+/// An eigenpair (ρ, u) is taken when ‖JJᵀu − ρu‖ ≤ this · trace(JJᵀ).
+constexpr double kEigenpairResidual = 1e-14;
+
+double Residual(const Matrix6d& A, const Vector6d& u, double rho) {
+  return (A * u - rho * u).norm();
+}
+
+}  // namespace
+
+// The usual state near a singularity has exactly one eigenvalue of JJᵀ below s_ε². With
+// that eigenpair (ρ, u), W = (JJᵀ + (s_ε² − ρ) u uᵀ)⁻¹ is U diag(1/max(sᵢ², s_ε²)) Uᵀ,
+// from a few 6 × 6 factorisations instead of an eigen-decomposition: inverse iteration
+// with JJᵀ + s_ε²I (positive definite) heads for the smallest eigenvalue, a Rayleigh-
+// quotient iteration settles on it to rounding. An error δu of u moves the lifted matrix
+// by (s_ε² − ρ)·2‖δu‖ ≤ 2‖residual‖ (δu ≤ residual / gap and s_ε² − ρ ≤ the gap to the next
+// eigenvalue), so W is as accurate as the residual allows however close the next
+// eigenvalue is. False, W untouched, when the iteration does not settle on an eigenvalue
+// below s_ε², or a second one lies below s_ε² as well (the eigen-decomposition then).
+bool DampedPseudoInverse::ComputeWeightFromSmallestEigenpair(const Matrix6d& JJt) {
+  const double floor = singular_threshold_ * singular_threshold_;
+  const double tolerance = kEigenpairResidual * JJt.trace();
+  Matrix6d shifted = JJt;
+  shifted.diagonal().array() += floor;
+  const Eigen::LLT<Matrix6d> inverse_step(shifted);
+  if (inverse_step.info() != Eigen::Success) return false;
+  Vector6d u = Vector6d::Constant(1.0 / std::sqrt(6.0));
+  for (int k = 0; k < kInverseSteps; ++k) u = inverse_step.solve(u).normalized();
+  double rho = u.dot(JJt * u);
+  for (int k = 0; k < kRayleighSteps && !(Residual(JJt, u, rho) <= tolerance); ++k) {
+    shifted = JJt;
+    shifted.diagonal().array() -= rho;
+    const Vector6d next = Eigen::PartialPivLU<Matrix6d>(shifted).solve(u);
+    const double norm = next.norm();
+    if (!(norm > 0.0) || !std::isfinite(norm)) break;  // ρ is an eigenvalue to rounding
+    u = next / norm;
+    rho = u.dot(JJt * u);
+  }
+  if (!(Residual(JJt, u, rho) <= tolerance) || !(rho < floor)) return false;
+  // no second eigenvalue below s_ε²: with u's lifted to 2 s_ε², JJᵀ − s_ε²I is definite
+  Matrix6d check = JJt;
+  check.noalias() += (2.0 * floor - rho) * u * u.transpose();
+  check.diagonal().array() -= floor;
+  if (Eigen::LLT<Matrix6d>(check).info() != Eigen::Success) return false;
+  Matrix6d lifted = JJt;
+  lifted.noalias() += (floor - rho) * u * u.transpose();
+  const Eigen::LLT<Matrix6d> factor(lifted);
+  if (factor.info() != Eigen::Success) return false;
+  Matrix6d L_inverse = Matrix6d::Identity();
+  ForwardSubstitute(factor.matrixL(), L_inverse);
+  nullspace_weight_.noalias() = L_inverse.transpose() * L_inverse;
+  return true;
+}
+
+void DampedPseudoInverse::ComputeExactWeight(const Matrix6d& JJt) {
+  if (ComputeWeightFromSmallestEigenpair(JJt)) {
+    route_ = ProjectorRoute::kSmallestEigenpair;
+    return;
+  }
+  ComputeThresholdedWeight(JJt);
+  route_ = ProjectorRoute::kEigenDecomposition;
+}
+
 void DampedPseudoInverse::Compute(const Jacobian& J) {
   Matrix6d JJt;
   JJt.noalias() = J * J.transpose();
   jacobian_ = J;
-  well_conditioned_ = false;
+  route_ = ProjectorRoute::kNone;
   empty_nullspace_ = false;
   if (method_ == PseudoInverseMethod::kSvd) {
     // J⁺ = Σ sᵢ/max(sᵢ², s_ε²) vᵢuᵢᵀ = Jᵀ W; its N = I − J⁺J is already the exact one.
@@ -134,27 +205,34 @@ void DampedPseudoInverse::Compute(const Jacobian& J) {
     Matrix6d shifted = JJt;
     shifted.diagonal().array() -= singular_threshold_ * singular_threshold_;
     if (Eigen::LLT<Matrix6d>(shifted).info() == Eigen::Success) {
-      well_conditioned_ = empty_nullspace_ = true;
+      route_ = ProjectorRoute::kCholesky;
+      empty_nullspace_ = true;
       return;
     }
-    ComputeThresholdedWeight(JJt);
+    ComputeExactWeight(JJt);
     return;
   }
   // Where every singular value is ≥ s_ε, J⁺_ε = Jᵀ(JJᵀ)⁻¹, whose W comes
   // from an undamped Cholesky factor JJᵀ = LLᵀ at a fraction of an eigen-decomposition's
   // cost. That case is proved, not guessed: Σ 1/sᵢ² = trace((JJᵀ)⁻¹) = ‖L⁻¹‖_F², so
-  // ‖L⁻¹‖_F² ≤ 1/s_ε² implies min sᵢ ≥ s_ε. Otherwise the eigen-decomposition thresholds.
+  // ‖L⁻¹‖_F² ≤ 1/s_ε² implies min sᵢ ≥ s_ε; where that bound is too coarse, a Cholesky
+  // factorisation of JJᵀ − s_ε²I decides it exactly. Otherwise W is thresholded, from the
+  // smallest eigenpair or the eigen-decomposition.
   const Eigen::LLT<Matrix6d> undamped(JJt);
   if (undamped.info() == Eigen::Success) {
     Matrix6d L_inverse = Matrix6d::Identity();
     ForwardSubstitute(undamped.matrixL(), L_inverse);
-    if (L_inverse.squaredNorm() * singular_threshold_ * singular_threshold_ <= 1.0) {
+    const double floor = singular_threshold_ * singular_threshold_;
+    Matrix6d shifted = JJt;
+    shifted.diagonal().array() -= floor;
+    if (L_inverse.squaredNorm() * floor <= 1.0 ||
+        Eigen::LLT<Matrix6d>(shifted).info() == Eigen::Success) {
       nullspace_weight_.noalias() = L_inverse.transpose() * L_inverse;
-      well_conditioned_ = true;
+      route_ = ProjectorRoute::kCholesky;
       return;
     }
   }
-  ComputeThresholdedWeight(JJt);
+  ComputeExactWeight(JJt);
 }
 
 void DampedPseudoInverse::ProjectOntoNullspace(const Eigen::VectorXd& v,

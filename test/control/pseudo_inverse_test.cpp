@@ -117,12 +117,13 @@ TEST(PseudoInverseTest, ExactProjectorIsInvisibleToTheTaskAwayFromSingularities)
 
 // Near and at a singularity the exact projector stays a contraction (eigenvalues of N in
 // [0, 1]), moves the task by at most 0.385 s_ε, equals the thresholded-SVD formula on both
-// of its routes (Cholesky where well conditioned, eigen-decomposition otherwise), and is
+// of its routes (Cholesky where well conditioned, the smallest eigenpair or the
+// eigen-decomposition otherwise), and is
 // continuous where the smallest singular value crosses s_ε.
 TEST(PseudoInverseTest, ExactProjectorIsBoundedAndContinuousThroughSingularities) {
   std::mt19937_64 rng(7);
   const double threshold = 0.05;
-  int fast_route = 0, eigen_route = 0;
+  int fast_route = 0, eigenpair_route = 0, eigen_route = 0;
   for (int trial = 0; trial < 300; ++trial) {
     const int n = 6 + trial % 3;
     const double s_min[] = {0.0, 1e-9, 0.01, 0.03, 0.049, 0.05, 0.051, 0.08, 0.15, 0.4};
@@ -133,14 +134,17 @@ TEST(PseudoInverseTest, ExactProjectorIsBoundedAndContinuousThroughSingularities
     pinv.Compute(J);
     Eigen::VectorXd projected(n);
     pinv.ProjectOntoNullspace(v, projected);
-    (pinv.last_projection_was_well_conditioned() ? fast_route : eigen_route) += 1;
+    const auto route = pinv.last_projector_route();
+    ++(route == DampedPseudoInverse::ProjectorRoute::kCholesky            ? fast_route
+       : route == DampedPseudoInverse::ProjectorRoute::kSmallestEigenpair ? eigenpair_route
+                                                                          : eigen_route);
     EXPECT_LE(projected.norm(), v.norm() * (1 + 1e-12));
     EXPECT_LE((J * projected).norm(), 2.0 / (3.0 * std::sqrt(3.0)) * threshold * v.norm() + 1e-12);
     EXPECT_LE((projected - test::ExactNullspaceProjector(J, threshold) * v).norm(),
               1e-9 * v.norm());
   }
   EXPECT_GT(fast_route, 50);
-  EXPECT_GT(eigen_route, 50);
+  EXPECT_GT(eigenpair_route, 50);
   // continuity across s_min = s_ε (where the routes switch, both equal the formula above)
   for (int trial = 0; trial < 20; ++trial) {
     std::mt19937_64 same(100 + trial), again(100 + trial);
@@ -156,6 +160,55 @@ TEST(PseudoInverseTest, ExactProjectorIsBoundedAndContinuousThroughSingularities
     pinv.ProjectOntoNullspace(v, b);
     EXPECT_LE((a - b).norm(), 1e-6 * v.norm());
   }
+}
+
+// J with its two smallest singular values set (6 × n, n ≥ 6).
+Jacobian JacobianWithSmallSingularValues(int n, std::mt19937_64& rng, double s5, double s6) {
+  Jacobian J = RandomJacobian(n, rng);
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::VectorXd s = svd.singularValues();
+  s[4] = std::max(s5, s6);
+  s[5] = std::min(s5, s6);
+  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(6, n);
+  S.diagonal().head(6) = s;
+  return svd.matrixU() * S * svd.matrixV().transpose();
+}
+
+// Each route below s_ε gives the thresholded-SVD formula: one singular value below it
+// (the smallest eigenpair; also when the next lies just above s_ε or at it), two below
+// it, equal or not (the eigen-decomposition), and exact singularity.
+TEST(PseudoInverseTest, ExactProjectorMatchesTheFormulaOnEveryRouteBelowTheThreshold) {
+  std::mt19937_64 rng(17);
+  const double threshold = 0.05;
+  const double pairs[][2] = {{0.3, 0.01},        {0.3, 0.0},   {0.0500001, 0.0499999}, {0.05, 0.02},
+                             {0.051, 1e-12},     {0.02, 0.01}, {0.01, 0.01},           {0.049, 0.0},
+                             {0.3, 0.049999999}, {1.0, 1e-6}};
+  int eigenpair = 0, decomposition = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const int n = 6 + trial % 2;
+    const double* pair = pairs[trial % 10];
+    const Jacobian J = JacobianWithSmallSingularValues(n, rng, pair[0], pair[1]);
+    const Eigen::VectorXd v = Eigen::VectorXd::Random(n);
+    DampedPseudoInverse pinv(n, PseudoInverseMethod::kLu, 0.05, threshold,
+                             NullspaceProjector::kExact);
+    pinv.Compute(J);
+    Eigen::VectorXd projected(n);
+    pinv.ProjectOntoNullspace(v, projected);
+    EXPECT_LE((projected - test::ExactNullspaceProjector(J, threshold) * v).norm(),
+              1e-10 * v.norm())
+        << "trial " << trial << ", singular values " << pair[0] << ", " << pair[1];
+    const auto route = pinv.last_projector_route();
+    EXPECT_NE(route, DampedPseudoInverse::ProjectorRoute::kCholesky) << "trial " << trial;
+    const bool two_below = pair[0] < threshold;
+    if (two_below) {
+      EXPECT_EQ(route, DampedPseudoInverse::ProjectorRoute::kEigenDecomposition)
+          << "trial " << trial;
+    }
+    eigenpair += route == DampedPseudoInverse::ProjectorRoute::kSmallestEigenpair;
+    decomposition += route == DampedPseudoInverse::ProjectorRoute::kEigenDecomposition;
+  }
+  EXPECT_GE(eigenpair, 200);  // every state with one singular value below s_ε but a few
+  EXPECT_GE(decomposition, 120);
 }
 
 // A 6-joint J whose singular values are all ≥ s_ε has no thresholded nullspace: the

@@ -61,10 +61,15 @@ class DampedPseudoInverse {
   void ProjectOntoNullspace(const Eigen::VectorXd& v, Eigen::VectorXd& out) const;
   PseudoInverseMethod method() const { return method_; }
   NullspaceProjector projector() const { return projector_; }
-  /// kExact with kLu: true when the last Compute() proved every singular value ≥ s_ε by a
-  /// Cholesky factorisation (of JJᵀ − s_ε²I for 6 joints, where N_ε = 0; of JJᵀ, giving
-  /// W = (JJᵀ)⁻¹, otherwise) instead of taking the eigen-decomposition.
-  bool last_projection_was_well_conditioned() const { return well_conditioned_; }
+  /// How the last Compute() formed the kExact projector of kLu (docs/controllers.md,
+  /// "Nullspace projector").
+  enum class ProjectorRoute {
+    kNone,                ///< no exact projector (kDamped, or kSvd whose N is already exact)
+    kCholesky,            ///< every singular value ≥ s_ε, proved by a Cholesky factorisation
+    kSmallestEigenpair,   ///< one singular value below s_ε: W from its eigenpair
+    kEigenDecomposition,  ///< W thresholded through the eigen-decomposition of JJᵀ
+  };
+  ProjectorRoute last_projector_route() const { return route_; }
   /// True when the thresholded projector of the last Compute() is the zero matrix: a
   /// 6-joint J (kSvd, or kLu with kExact) with every singular value ≥ s_ε, where
   /// I − Jᵀ W J = I − J⁻¹J = 0 and computing it would leave only rounding (1e-15).
@@ -73,12 +78,14 @@ class DampedPseudoInverse {
  private:
   using Matrix6d = Eigen::Matrix<double, 6, 6>;
   void ComputeThresholdedWeight(const Matrix6d& JJt);
+  bool ComputeWeightFromSmallestEigenpair(const Matrix6d& JJt);
+  void ComputeExactWeight(const Matrix6d& JJt);  // W below s_ε: eigenpair, else decomposition
 
   PseudoInverseMethod method_;
   NullspaceProjector projector_;
   double damping_;
   double singular_threshold_;
-  bool well_conditioned_ = false;
+  ProjectorRoute route_ = ProjectorRoute::kNone;
   bool empty_nullspace_ = false;
   Eigen::MatrixXd pinv_;
   Matrix6d nullspace_weight_ = Matrix6d::Zero();  // W of kExact
