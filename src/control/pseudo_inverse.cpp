@@ -122,44 +122,78 @@ double Residual(const Matrix6d& A, const Vector6d& u, double rho) {
 
 }  // namespace
 
-// The usual state near a singularity has exactly one eigenvalue of JJᵀ below s_ε². With
-// that eigenpair (ρ, u), W = (JJᵀ + (s_ε² − ρ) u uᵀ)⁻¹ is U diag(1/max(sᵢ², s_ε²)) Uᵀ,
-// from a few 6 × 6 factorisations instead of an eigen-decomposition: inverse iteration
-// with JJᵀ + s_ε²I (positive definite) heads for the smallest eigenvalue, a Rayleigh-
-// quotient iteration settles on it to rounding. An error δu of u moves the lifted matrix
-// by (s_ε² − ρ)·2‖δu‖ ≤ 2‖residual‖ (δu ≤ residual / gap and s_ε² − ρ ≤ the gap to the next
-// eigenvalue), so W is as accurate as the residual allows however close the next
-// eigenvalue is. False, W untouched, when the iteration does not settle on an eigenvalue
-// below s_ε², or a second one lies below s_ε² as well (the eigen-decomposition then).
-bool DampedPseudoInverse::ComputeWeightFromSmallestEigenpair(const Matrix6d& JJt) {
-  const double floor = singular_threshold_ * singular_threshold_;
-  const double tolerance = kEigenpairResidual * JJt.trace();
-  Matrix6d shifted = JJt;
+namespace {
+
+// The smallest eigenpair (ρ, u) of a symmetric positive semi-definite A, to a residual
+// ‖Au − ρu‖ ≤ tolerance: inverse iteration with A + s_ε²I (positive definite) heads for
+// the smallest eigenvalue, a Rayleigh-quotient iteration settles on it to rounding. False
+// when it does not settle.
+bool SmallestEigenpair(const Matrix6d& A, double floor, double tolerance, const Vector6d& start,
+                       Vector6d& u, double& rho) {
+  Matrix6d shifted = A;
   shifted.diagonal().array() += floor;
   const Eigen::LLT<Matrix6d> inverse_step(shifted);
   if (inverse_step.info() != Eigen::Success) return false;
-  Vector6d u = Vector6d::Constant(1.0 / std::sqrt(6.0));
+  u = start;
   for (int k = 0; k < kInverseSteps; ++k) u = inverse_step.solve(u).normalized();
-  double rho = u.dot(JJt * u);
-  for (int k = 0; k < kRayleighSteps && !(Residual(JJt, u, rho) <= tolerance); ++k) {
-    shifted = JJt;
+  rho = u.dot(A * u);
+  for (int k = 0; k < kRayleighSteps && !(Residual(A, u, rho) <= tolerance); ++k) {
+    shifted = A;
     shifted.diagonal().array() -= rho;
     const Vector6d next = Eigen::PartialPivLU<Matrix6d>(shifted).solve(u);
     const double norm = next.norm();
     if (!(norm > 0.0) || !std::isfinite(norm)) break;  // ρ is an eigenvalue to rounding
     u = next / norm;
-    rho = u.dot(JJt * u);
+    rho = u.dot(A * u);
   }
-  if (!(Residual(JJt, u, rho) <= tolerance) || !(rho < floor)) return false;
-  // no second eigenvalue below s_ε²: with u's lifted to 2 s_ε², JJᵀ − s_ε²I is definite
-  Matrix6d check = JJt;
-  check.noalias() += (2.0 * floor - rho) * u * u.transpose();
-  check.diagonal().array() -= floor;
-  if (Eigen::LLT<Matrix6d>(check).info() != Eigen::Success) return false;
-  Matrix6d lifted = JJt;
-  lifted.noalias() += (floor - rho) * u * u.transpose();
+  return Residual(A, u, rho) <= tolerance;
+}
+
+// Where inverse iteration for the k-th small eigenpair starts. Each needs its own: after
+// one eigenvector u₁ of a repeated eigenvalue is found from a start vector, that vector has
+// no component along the other eigenvectors of the same eigenvalue, so it could not find
+// them. The first is (1, …, 1); the k-th flips the sign of every (k + 1)-th entry.
+Vector6d StartVector(int k) {
+  Vector6d start = Vector6d::Ones();
+  if (k > 0) {
+    for (int i = 0; i < 6; i += k + 1) start[i] = -1.0;
+  }
+  return start.normalized();
+}
+
+}  // namespace
+
+// Near a singularity JJᵀ has a few eigenvalues below s_ε² (one, usually). With those
+// eigenpairs (ρᵢ, uᵢ), W = (JJᵀ + Σ (s_ε² − ρᵢ) uᵢuᵢᵀ)⁻¹ is U diag(1/max(sᵢ², s_ε²)) Uᵀ,
+// from a few 6 × 6 factorisations instead of an eigen-decomposition. They are found one
+// at a time, the smallest first, each then lifted to 2 s_ε² in a deflated matrix, until a
+// Cholesky factorisation of the deflated matrix − s_ε²I proves no eigenvalue below s_ε²
+// is left. An error δu of u moves the lifted matrix by (s_ε² − ρ)·2‖δu‖ ≤ 2‖residual‖
+// (δu ≤ residual / gap, and s_ε² − ρ ≤ the gap to the next eigenvalue above s_ε²), so W
+// is as accurate as the residuals allow however close the eigenvalues are. False, W
+// untouched, when an iteration does not settle on an eigenvalue below s_ε² (the
+// eigen-decomposition then).
+bool DampedPseudoInverse::ComputeWeightFromSmallEigenpairs(const Matrix6d& JJt) {
+  const double floor = singular_threshold_ * singular_threshold_;
+  const double tolerance = kEigenpairResidual * JJt.trace();
+  Matrix6d deflated = JJt;  // the eigenvalues found so far moved to 2 s_ε²
+  Matrix6d lifted = JJt;    // … and to s_ε²
+  bool below = true;        // an eigenvalue of `deflated` is below s_ε² (so on entry)
+  for (int found = 0; found < 6 && below; ++found) {
+    Vector6d u;
+    double rho = 0.0;
+    if (!SmallestEigenpair(deflated, floor, tolerance, StartVector(found), u, rho) ||
+        !(rho < floor)) {
+      return false;
+    }
+    deflated.noalias() += (2.0 * floor - rho) * u * u.transpose();
+    lifted.noalias() += (floor - rho) * u * u.transpose();
+    Matrix6d check = deflated;
+    check.diagonal().array() -= floor;
+    below = Eigen::LLT<Matrix6d>(check).info() != Eigen::Success;
+  }
   const Eigen::LLT<Matrix6d> factor(lifted);
-  if (factor.info() != Eigen::Success) return false;
+  if (below || factor.info() != Eigen::Success) return false;
   Matrix6d L_inverse = Matrix6d::Identity();
   ForwardSubstitute(factor.matrixL(), L_inverse);
   nullspace_weight_.noalias() = L_inverse.transpose() * L_inverse;
@@ -167,8 +201,8 @@ bool DampedPseudoInverse::ComputeWeightFromSmallestEigenpair(const Matrix6d& JJt
 }
 
 void DampedPseudoInverse::ComputeExactWeight(const Matrix6d& JJt) {
-  if (ComputeWeightFromSmallestEigenpair(JJt)) {
-    route_ = ProjectorRoute::kSmallestEigenpair;
+  if (ComputeWeightFromSmallEigenpairs(JJt)) {
+    route_ = ProjectorRoute::kSmallEigenpairs;
     return;
   }
   ComputeThresholdedWeight(JJt);

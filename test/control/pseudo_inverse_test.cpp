@@ -135,9 +135,9 @@ TEST(PseudoInverseTest, ExactProjectorIsBoundedAndContinuousThroughSingularities
     Eigen::VectorXd projected(n);
     pinv.ProjectOntoNullspace(v, projected);
     const auto route = pinv.last_projector_route();
-    ++(route == DampedPseudoInverse::ProjectorRoute::kCholesky            ? fast_route
-       : route == DampedPseudoInverse::ProjectorRoute::kSmallestEigenpair ? eigenpair_route
-                                                                          : eigen_route);
+    ++(route == DampedPseudoInverse::ProjectorRoute::kCholesky          ? fast_route
+       : route == DampedPseudoInverse::ProjectorRoute::kSmallEigenpairs ? eigenpair_route
+                                                                        : eigen_route);
     EXPECT_LE(projected.norm(), v.norm() * (1 + 1e-12));
     EXPECT_LE((J * projected).norm(), 2.0 / (3.0 * std::sqrt(3.0)) * threshold * v.norm() + 1e-12);
     EXPECT_LE((projected - test::ExactNullspaceProjector(J, threshold) * v).norm(),
@@ -174,16 +174,16 @@ Jacobian JacobianWithSmallSingularValues(int n, std::mt19937_64& rng, double s5,
   return svd.matrixU() * S * svd.matrixV().transpose();
 }
 
-// Each route below s_ε gives the thresholded-SVD formula: one singular value below it
-// (the smallest eigenpair; also when the next lies just above s_ε or at it), two below
-// it, equal or not (the eigen-decomposition), and exact singularity.
+// Below s_ε the projector comes from the small eigenpairs (one at a time, deflated) and
+// gives the thresholded-SVD formula: one singular value below s_ε (also when the next lies
+// just above it or at it), two below it, equal or not, and exact singularity.
 TEST(PseudoInverseTest, ExactProjectorMatchesTheFormulaOnEveryRouteBelowTheThreshold) {
   std::mt19937_64 rng(17);
   const double threshold = 0.05;
   const double pairs[][2] = {{0.3, 0.01},        {0.3, 0.0},   {0.0500001, 0.0499999}, {0.05, 0.02},
                              {0.051, 1e-12},     {0.02, 0.01}, {0.01, 0.01},           {0.049, 0.0},
                              {0.3, 0.049999999}, {1.0, 1e-6}};
-  int eigenpair = 0, decomposition = 0;
+  int eigenpairs = 0, two_below = 0;
   for (int trial = 0; trial < 400; ++trial) {
     const int n = 6 + trial % 2;
     const double* pair = pairs[trial % 10];
@@ -199,16 +199,14 @@ TEST(PseudoInverseTest, ExactProjectorMatchesTheFormulaOnEveryRouteBelowTheThres
         << "trial " << trial << ", singular values " << pair[0] << ", " << pair[1];
     const auto route = pinv.last_projector_route();
     EXPECT_NE(route, DampedPseudoInverse::ProjectorRoute::kCholesky) << "trial " << trial;
-    const bool two_below = pair[0] < threshold;
-    if (two_below) {
-      EXPECT_EQ(route, DampedPseudoInverse::ProjectorRoute::kEigenDecomposition)
-          << "trial " << trial;
-    }
-    eigenpair += route == DampedPseudoInverse::ProjectorRoute::kSmallestEigenpair;
-    decomposition += route == DampedPseudoInverse::ProjectorRoute::kEigenDecomposition;
+    const bool small_pairs = route == DampedPseudoInverse::ProjectorRoute::kSmallEigenpairs;
+    eigenpairs += small_pairs;
+    two_below += small_pairs && pair[0] < threshold;
   }
-  EXPECT_GE(eigenpair, 200);  // every state with one singular value below s_ε but a few
-  EXPECT_GE(decomposition, 120);
+  // the eigen-decomposition only where an iteration stalls: mostly where two singular
+  // values lie within 1e-7 of s_ε, or one at it (374 of 400 here)
+  EXPECT_GE(eigenpairs, 360);
+  EXPECT_GE(two_below, 110);  // of the 120 with two singular values below s_ε (118 here)
 }
 
 // A 6-joint J whose singular values are all ≥ s_ε has no thresholded nullspace: the

@@ -66,8 +66,9 @@ class DampedPseudoInverse {
   enum class ProjectorRoute {
     kNone,                ///< no exact projector (kDamped, or kSvd whose N is already exact)
     kCholesky,            ///< every singular value ≥ s_ε, proved by a Cholesky factorisation
-    kSmallestEigenpair,   ///< one singular value below s_ε: W from its eigenpair
-    kEigenDecomposition,  ///< W thresholded through the eigen-decomposition of JJᵀ
+    kSmallEigenpairs,     ///< singular values below s_ε: W from their eigenpairs
+    kEigenDecomposition,  ///< W thresholded through the eigen-decomposition of JJᵀ (where
+                          ///< the eigenpair iteration did not settle)
   };
   ProjectorRoute last_projector_route() const { return route_; }
   /// True when the thresholded projector of the last Compute() is the zero matrix: a
@@ -78,7 +79,7 @@ class DampedPseudoInverse {
  private:
   using Matrix6d = Eigen::Matrix<double, 6, 6>;
   void ComputeThresholdedWeight(const Matrix6d& JJt);
-  bool ComputeWeightFromSmallestEigenpair(const Matrix6d& JJt);
+  bool ComputeWeightFromSmallEigenpairs(const Matrix6d& JJt);
   void ComputeExactWeight(const Matrix6d& JJt);  // W below s_ε: eigenpair, else decomposition
 
   PseudoInverseMethod method_;
