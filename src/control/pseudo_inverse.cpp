@@ -134,8 +134,13 @@ bool SmallestEigenpair(const Matrix6d& A, double floor, double tolerance, const 
   shifted.diagonal().array() += floor;
   const Eigen::LLT<Matrix6d> inverse_step(shifted);
   if (inverse_step.info() != Eigen::Success) return false;
+  const Matrix6d L = inverse_step.matrixL();
   u = start;
-  for (int k = 0; k < kInverseSteps; ++k) u = inverse_step.solve(u).normalized();
+  for (int k = 0; k < kInverseSteps; ++k) {  // u ← (A + s_ε²I)⁻¹ u, normalised
+    ForwardSubstitute(L, u);
+    BackwardSubstitute(L, u);
+    u.normalize();
+  }
   rho = u.dot(A * u);
   for (int k = 0; k < kRayleighSteps && !(Residual(A, u, rho) <= tolerance); ++k) {
     shifted = A;
