@@ -10,10 +10,10 @@
 /// is c itself or one of the cone's edges (each along an active constraint's line), and a
 /// ratio test over the other constraints gives the step; the active set is carried from
 /// step to step (the side a step ends on joins, those it leaves drop out), so a step costs
-/// one pass over the rows. Each step raises the objective,
-/// so the walk reaches the optimal vertex after at most a few steps (the polygon has at
-/// most 2·rows + 4 sides). It takes about half the general simplex's time on these LPs
-/// (README, "Performance").
+/// one pass over the rows. Each step raises the objective, so the walk reaches the
+/// optimal vertex after a few steps (2–3 on the robust LC³ LPs; the polygon has at most
+/// rows + 2 pairs of sides). Robust LC³-LU got 19 % (UR10) and 13 % (Baxter arm) faster
+/// per step with it than with the general simplex (README, "Performance").
 ///
 /// Every other LP with two columns (x = 0 infeasible, a negative or infinite bound or
 /// cost), and any walk that does not end at a point meeting every row, is handed to the

@@ -120,10 +120,6 @@ double Residual(const Matrix6d& A, const Vector6d& u, double rho) {
   return (A * u - rho * u).norm();
 }
 
-}  // namespace
-
-namespace {
-
 // The smallest eigenpair (ρ, u) of a symmetric positive semi-definite A, to a residual
 // ‖Au − ρu‖ ≤ tolerance: inverse iteration with A + s_ε²I (positive definite) heads for
 // the smallest eigenvalue, a Rayleigh-quotient iteration settles on it to rounding. False
