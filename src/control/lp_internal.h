@@ -3,9 +3,11 @@
 /// Pieces shared by the LP backends (lp_simplex.cpp here, src/lpsolve/lpsolve.cpp in
 /// lc3sim::lpsolve) and the factory (lp.cpp). Not installed; no lp_solve types here either.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <memory>
 
 #include "lc3sim/control/lp.h"
@@ -52,6 +54,36 @@ LpInputCheck CheckLpInput(int rows, int cols, const Eigen::Ref<const Eigen::Matr
                           const Eigen::Ref<const Eigen::VectorXd>& row_upper,
                           const Eigen::Ref<const Eigen::VectorXd>& x_upper,
                           const Eigen::Ref<const Eigen::VectorXd>& x);
+
+/// Final acceptance check of the project's LP solvers, in original units relative to each
+/// row's magnitude: a returned x must violate no row by more than this, otherwise the
+/// solve has failed.
+constexpr double kAcceptTolerance = 1e-7;
+
+/// Whether x (original units) meets every row of (rows × cols) A within kAcceptTolerance
+/// of the row's magnitude (largest |A_ij| · x_upper_j, or |A_ij x_j| for an unbounded x_j,
+/// plus |bound|). Sizes are parameters so that fixed-size callers unroll it.
+inline bool RowsSatisfied(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                          const Eigen::Ref<const Eigen::VectorXd>& row_lower,
+                          const Eigen::Ref<const Eigen::VectorXd>& row_upper,
+                          const Eigen::Ref<const Eigen::VectorXd>& x_upper,
+                          const Eigen::Ref<const Eigen::VectorXd>& x, int rows, int cols) {
+  for (int i = 0; i < rows; ++i) {
+    double activity = 0.0;
+    double magnitude = std::numeric_limits<double>::min();
+    for (int j = 0; j < cols; ++j) {
+      activity += A(i, j) * x(j);
+      const double reach = std::isfinite(x_upper(j)) ? x_upper(j) : std::fabs(x(j));
+      magnitude = std::max(magnitude, std::fabs(A(i, j)) * reach);
+    }
+    const double lower_slack = kAcceptTolerance * (magnitude + std::fabs(row_lower(i)));
+    const double upper_slack = kAcceptTolerance * (magnitude + std::fabs(row_upper(i)));
+    if (activity < row_lower(i) - lower_slack || activity > row_upper(i) + upper_slack) {
+      return false;
+    }
+  }
+  return true;
+}
 
 /// Makes the dense bounded-variable simplex backend (lp_simplex.cpp). Sizes must be positive.
 std::unique_ptr<LpSolver> MakeSimplexBackend(int rows, int cols);

@@ -47,9 +47,6 @@ namespace {
 constexpr double kKeepsActive = 1e-14;
 /// A direction d must raise the objective by more than this · ‖c‖ ‖d‖ to be taken.
 constexpr double kImproving = 1e-12;
-/// Final check, in original units relative to each row's magnitude, as the general
-/// simplex accepts its optimum.
-constexpr double kAcceptTolerance = 1e-9;
 
 /// A two-sided row lower ≤ n·y ≤ upper, with size = |n_x| + |n_y| > 0. The bounds
 /// 0 ≤ y ≤ 1 are rows too (n a unit axis).
@@ -87,7 +84,7 @@ class PlanarLpSolver final : public LpSolver {
       return general_->Solve(A, c, row_lower, row_upper, x_upper, x, objective);
     }
     for (int j = 0; j < 2; ++j) x(j) = std::clamp(y_[j] * x_upper(j), 0.0, x_upper(j));
-    if (!RowsSatisfied(A, row_lower, row_upper, x_upper, x)) {
+    if (!RowsSatisfied(A, row_lower, row_upper, x_upper, x, rows_, 2)) {
       return general_->Solve(A, c, row_lower, row_upper, x_upper, x, objective);
     }
     if (objective != nullptr) *objective = c(0) * x(0) + c(1) * x(1);
@@ -138,10 +135,19 @@ class PlanarLpSolver final : public LpSolver {
     return true;
   }
 
-  /// The outward normal of side `side` of a row.
-  static void Normal(const Row& row, int side, double& nx, double& ny) {
-    nx = side == kUpper ? row.nx : -row.nx;
-    ny = side == kUpper ? row.ny : -row.ny;
+  /// n·d for the outward normal n of side `side_id` (2 · row + side): how fast a step
+  /// along d runs into that side (> 0) or away from it (< 0).
+  double SideRate(int side_id, double dx, double dy) const {
+    const Row& row = rows_in_use_[static_cast<std::size_t>(side_id / 2)];
+    const double along = row.nx * dx + row.ny * dy;
+    return side_id % 2 == kUpper ? along : -along;
+  }
+
+  /// Below this |n·d| a step along d runs along side `side_id` rather than into or away from
+  /// it (kKeepsActive relative to |n|₁ |d|₁).
+  double AlongTolerance(int side_id, double dx, double dy) const {
+    const Row& row = rows_in_use_[static_cast<std::size_t>(side_id / 2)];
+    return kKeepsActive * row.size * (std::fabs(dx) + std::fabs(dy));
   }
 
   /// From y = 0 along the best feasible direction until no direction improves c·y.
@@ -151,7 +157,7 @@ class PlanarLpSolver final : public LpSolver {
     if (!(cx > 0.0 || cy > 0.0)) return true;  // c = 0: every point is optimal, y = 0
     const double c_norm = std::sqrt(cx * cx + cy * cy);
     const int max_steps = 4 * count_;
-    FindActive();
+    ActivateZeroBounds();
     for (int step = 0; step < max_steps; ++step) {
       double dx = 0.0;
       double dy = 0.0;
@@ -161,7 +167,6 @@ class PlanarLpSolver final : public LpSolver {
       if (blocker < 0) return false;  // cannot happen: 0 ≤ y ≤ 1 bounds it
       y_[0] += length * dx;
       y_[1] += length * dy;
-      SnapToBox(blocker);
       UpdateActive(dx, dy, length, blocker);
     }
     return false;
@@ -199,15 +204,10 @@ class PlanarLpSolver final : public LpSolver {
   /// as the blocker's is not added here; if the next direction leaves it, the next ratio
   /// test meets it at once (length 0) and it joins then.
   void UpdateActive(double dx, double dy, double length, int blocker) {
-    const double d_size = std::fabs(dx) + std::fabs(dy);
     int kept = 0;
     for (int a = 0; a < active_count_; ++a) {
       const int id = active_list_[static_cast<std::size_t>(a)];
-      const Row& row = rows_in_use_[static_cast<std::size_t>(id / 2)];
-      double nx = 0.0;
-      double ny = 0.0;
-      Normal(row, id % 2, nx, ny);
-      if (length == 0.0 || std::fabs(nx * dx + ny * dy) <= kKeepsActive * row.size * d_size) {
+      if (length == 0.0 || std::fabs(SideRate(id, dx, dy)) <= AlongTolerance(id, dx, dy)) {
         active_list_[static_cast<std::size_t>(kept++)] = id;
       } else {
         active_[static_cast<std::size_t>(id)] = 0;
@@ -218,20 +218,9 @@ class PlanarLpSolver final : public LpSolver {
     active_count_ = kept;
   }
 
-  /// A step that ends on a bound of y puts y on it exactly. Otherwise the rounding of
-  /// y + length·d (relative to y) can leave y a little off the bound, where the next step
-  /// would again end a little off: a walk that approaches the bound forever.
-  void SnapToBox(int side_id) {
-    const int row = side_id / 2;
-    const int axis = row - (count_ - 2);  // the last two rows are 0 ≤ y₀ ≤ 1, 0 ≤ y₁ ≤ 1
-    if (axis < 0) return;
-    const Row& bound = rows_in_use_[static_cast<std::size_t>(row)];
-    y_[axis] = side_id % 2 == kUpper ? bound.upper : bound.lower;
-  }
-
   /// The sides active at y = 0, where the walk starts (listed in active_list_ as
   /// 2 · row + side): those whose bound is 0.
-  void FindActive() {
+  void ActivateZeroBounds() {
     active_count_ = 0;
     for (int j = 0; j < count_; ++j) {
       const Row& row = rows_in_use_[static_cast<std::size_t>(j)];
@@ -248,14 +237,9 @@ class PlanarLpSolver final : public LpSolver {
 
   /// True when direction (dx, dy) keeps every active constraint.
   bool KeepsActive(double dx, double dy) const {
-    const double d_size = std::fabs(dx) + std::fabs(dy);
     for (int a = 0; a < active_count_; ++a) {
       const int id = active_list_[static_cast<std::size_t>(a)];
-      const Row& row = rows_in_use_[static_cast<std::size_t>(id / 2)];
-      double nx = 0.0;
-      double ny = 0.0;
-      Normal(row, id % 2, nx, ny);
-      if (nx * dx + ny * dy > kKeepsActive * row.size * d_size) return false;
+      if (SideRate(id, dx, dy) > AlongTolerance(id, dx, dy)) return false;
     }
     return true;
   }
@@ -292,24 +276,6 @@ class PlanarLpSolver final : public LpSolver {
       }
     }
     return found;
-  }
-
-  /// Every row met to kAcceptTolerance of its magnitude (Σ_j |A_ij| x_upper_j, at least 1).
-  bool RowsSatisfied(const Eigen::Ref<const Eigen::MatrixXd>& A,
-                     const Eigen::Ref<const Eigen::VectorXd>& row_lower,
-                     const Eigen::Ref<const Eigen::VectorXd>& row_upper,
-                     const Eigen::Ref<const Eigen::VectorXd>& x_upper,
-                     const Eigen::Ref<Eigen::VectorXd>& x) const {
-    for (int i = 0; i < rows_; ++i) {
-      const double activity = A(i, 0) * x(0) + A(i, 1) * x(1);
-      const double magnitude =
-          std::max(1.0, std::fabs(A(i, 0)) * x_upper(0) + std::fabs(A(i, 1)) * x_upper(1));
-      const double tolerance = kAcceptTolerance * magnitude;
-      if (!(activity >= row_lower(i) - tolerance && activity <= row_upper(i) + tolerance)) {
-        return false;
-      }
-    }
-    return true;
   }
 
   int rows_;

@@ -109,9 +109,6 @@ constexpr int kTrustedPivots = 12;
 /// … when every entry of T is below this magnitude: then T's accumulated rounding,
 /// ~kTrustedPivots · 1e2 · ε ≈ 3e-13, stays below kDualTolerance.
 constexpr double kTrustedMagnitude = 1e2;
-/// Final acceptance check, in original units relative to each row's magnitude: a
-/// returned x must violate no row by more than this, otherwise the solve has failed.
-constexpr double kAcceptTolerance = 1e-7;
 
 /// Upper bound on iterations of one Iterate() call; far above what a non-cycling run
 /// needs (a 7 × 7 LP takes about 6).
@@ -218,7 +215,8 @@ class SimplexLpSolver final : public LpSolver {
       x(j) = x_j;
       value += c(j) * x_j;
     }
-    if (!std::isfinite(value) || !RowsSatisfied(A, row_lower, row_upper, x_upper, x)) {
+    if (!std::isfinite(value) ||
+        !RowsSatisfied(A, row_lower, row_upper, x_upper, x, rows_, cols_)) {
       x.setZero();
       return LpStatus::kFailed;
     }
@@ -925,30 +923,6 @@ class SimplexLpSolver final : public LpSolver {
     const bool beyond = exact_ratio_(r) < 0.0;
     bounds_shifted_ = bounds_shifted_ || beyond;
     Pivot(r, entering, step.leaves_at_upper, beyond ? basic_value_(r) : bound);
-  }
-
-  /// Whether x (original units) meets every row within kAcceptTolerance of the row's
-  /// magnitude.
-  bool RowsSatisfied(const Eigen::Ref<const Eigen::MatrixXd>& A,
-                     const Eigen::Ref<const Eigen::VectorXd>& row_lower,
-                     const Eigen::Ref<const Eigen::VectorXd>& row_upper,
-                     const Eigen::Ref<const Eigen::VectorXd>& x_upper,
-                     const Eigen::Ref<const Eigen::VectorXd>& x) const {
-    for (int i = 0; i < rows_; ++i) {
-      double activity = 0.0;
-      double magnitude = std::numeric_limits<double>::min();
-      for (int j = 0; j < cols_; ++j) {
-        activity += A(i, j) * x(j);
-        const double reach = std::isfinite(x_upper(j)) ? x_upper(j) : std::fabs(x(j));
-        magnitude = std::max(magnitude, std::fabs(A(i, j)) * reach);
-      }
-      const double lower_slack = kAcceptTolerance * (magnitude + std::fabs(row_lower(i)));
-      const double upper_slack = kAcceptTolerance * (magnitude + std::fabs(row_upper(i)));
-      if (activity < row_lower(i) - lower_slack || activity > row_upper(i) + upper_slack) {
-        return false;
-      }
-    }
-    return true;
   }
 
   Size<kRows> rows_;

@@ -120,6 +120,15 @@ double Residual(const Matrix6d& A, const Vector6d& u, double rho) {
   return (A * u - rho * u).norm();
 }
 
+// Every eigenvalue of the symmetric A is above `floor` exactly when A − floor·I is positive
+// definite, i.e. when its Cholesky factorisation succeeds: one factorisation, no
+// eigenvalues.
+bool EigenvaluesAbove(const Matrix6d& A, double floor) {
+  Matrix6d shifted = A;
+  shifted.diagonal().array() -= floor;
+  return Eigen::LLT<Matrix6d>(shifted).info() == Eigen::Success;
+}
+
 // The smallest eigenpair (ρ, u) of a symmetric positive semi-definite A, to a residual
 // ‖Au − ρu‖ ≤ tolerance: inverse iteration with A + s_ε²I (positive definite) heads for
 // the smallest eigenvalue, a Rayleigh-quotient iteration settles on it to rounding. False
@@ -138,7 +147,8 @@ bool SmallestEigenpair(const Matrix6d& A, double floor, double tolerance, const 
     u.normalize();
   }
   rho = u.dot(A * u);
-  for (int k = 0; k < kRayleighSteps && !(Residual(A, u, rho) <= tolerance); ++k) {
+  double residual = Residual(A, u, rho);
+  for (int k = 0; k < kRayleighSteps && !(residual <= tolerance); ++k) {
     shifted = A;
     shifted.diagonal().array() -= rho;
     const Vector6d next = Eigen::PartialPivLU<Matrix6d>(shifted).solve(u);
@@ -146,8 +156,9 @@ bool SmallestEigenpair(const Matrix6d& A, double floor, double tolerance, const 
     if (!(norm > 0.0) || !std::isfinite(norm)) break;  // ρ is an eigenvalue to rounding
     u = next / norm;
     rho = u.dot(A * u);
+    residual = Residual(A, u, rho);
   }
-  return Residual(A, u, rho) <= tolerance;
+  return residual <= tolerance;
 }
 
 // Where inverse iteration for the k-th small eigenpair starts. Each needs its own: after
@@ -189,9 +200,7 @@ bool DampedPseudoInverse::ComputeWeightFromSmallEigenpairs(const Matrix6d& JJt) 
     }
     deflated.noalias() += (2.0 * floor - rho) * u * u.transpose();
     lifted.noalias() += (floor - rho) * u * u.transpose();
-    Matrix6d check = deflated;
-    check.diagonal().array() -= floor;
-    below = Eigen::LLT<Matrix6d>(check).info() != Eigen::Success;
+    below = !EigenvaluesAbove(deflated, floor);
   }
   const Eigen::LLT<Matrix6d> factor(lifted);
   if (below || factor.info() != Eigen::Success) return false;
@@ -237,9 +246,7 @@ void DampedPseudoInverse::Compute(const Jacobian& J) {
   // i.e. where JJᵀ − s_ε²I is positive definite, which one Cholesky factorisation decides;
   // no W is needed then (ProjectOntoNullspace() returns zeros).
   if (J.cols() == 6) {
-    Matrix6d shifted = JJt;
-    shifted.diagonal().array() -= singular_threshold_ * singular_threshold_;
-    if (Eigen::LLT<Matrix6d>(shifted).info() == Eigen::Success) {
+    if (EigenvaluesAbove(JJt, singular_threshold_ * singular_threshold_)) {
       route_ = ProjectorRoute::kCholesky;
       empty_nullspace_ = true;
       return;
@@ -258,10 +265,7 @@ void DampedPseudoInverse::Compute(const Jacobian& J) {
     Matrix6d L_inverse = Matrix6d::Identity();
     ForwardSubstitute(undamped.matrixL(), L_inverse);
     const double floor = singular_threshold_ * singular_threshold_;
-    Matrix6d shifted = JJt;
-    shifted.diagonal().array() -= floor;
-    if (L_inverse.squaredNorm() * floor <= 1.0 ||
-        Eigen::LLT<Matrix6d>(shifted).info() == Eigen::Success) {
+    if (L_inverse.squaredNorm() * floor <= 1.0 || EigenvaluesAbove(JJt, floor)) {
       nullspace_weight_.noalias() = L_inverse.transpose() * L_inverse;
       route_ = ProjectorRoute::kCholesky;
       return;

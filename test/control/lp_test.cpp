@@ -299,6 +299,33 @@ Lp RandomSmallLp(std::mt19937_64& rng) {
   return lp;
 }
 
+/// A random 6 × joints Jacobian, in 2 of 5 cases near a singularity: its smallest
+/// singular value shrunk by 10^U(−6, −1), and with probability `second_shrink` the next one
+/// by 10^U(−4, −1) too.
+Eigen::MatrixXd RandomArmJacobian(std::mt19937_64& rng, int joints, double second_shrink) {
+  Eigen::MatrixXd J(6, joints);
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j < joints; ++j) J(i, j) = Uniform(rng, -1.0, 1.0);
+  }
+  if (Chance(rng, 0.4)) {
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinU | Eigen::ComputeThinV);
+    Eigen::VectorXd sigma = svd.singularValues();
+    sigma(5) *= std::pow(10.0, Uniform(rng, -6.0, -1.0));
+    if (second_shrink > 0.0 && Chance(rng, second_shrink)) {
+      sigma(4) *= std::pow(10.0, Uniform(rng, -4.0, -1.0));
+    }
+    J = svd.matrixU() * sigma.asDiagonal() * svd.matrixV().transpose();
+  }
+  return J;
+}
+
+/// J⁺ = Jᵀ(JJᵀ + λ²I)⁻¹ with a random damping λ = 10^U(−3, −1).
+Eigen::MatrixXd RandomlyDampedPseudoInverse(std::mt19937_64& rng, const Eigen::MatrixXd& J) {
+  const double damping = std::pow(10.0, Uniform(rng, -3.0, -1.0));  // λ
+  return J.transpose() *
+         (J * J.transpose() + damping * damping * Eigen::MatrixXd::Identity(6, 6)).inverse();
+}
+
 /// How the constraint matrix of a random LC³-shaped LP is made.
 enum class MatrixStyle {
   kDampedPseudoInverse,  ///< [J⁺Δt M, NΔq̇_rn] from a random, sometimes near-singular J
@@ -347,22 +374,8 @@ Lp RandomLc3Lp(std::mt19937_64& rng, MatrixStyle style) {
       lp.c(j) *= column_factor(j);
     }
   } else {
-    Eigen::MatrixXd J(6, joints);
-    for (int i = 0; i < 6; ++i) {
-      for (int j = 0; j < joints; ++j) J(i, j) = Uniform(rng, -1.0, 1.0);
-    }
-    if (Chance(rng, 0.4)) {
-      // near a singularity: shrink the smallest singular values
-      Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinU | Eigen::ComputeThinV);
-      Eigen::VectorXd sigma = svd.singularValues();
-      sigma(5) *= std::pow(10.0, Uniform(rng, -6.0, -1.0));
-      if (Chance(rng, 0.3)) sigma(4) *= std::pow(10.0, Uniform(rng, -4.0, -1.0));
-      J = svd.matrixU() * sigma.asDiagonal() * svd.matrixV().transpose();
-    }
-    const double damping = std::pow(10.0, Uniform(rng, -3.0, -1.0));  // λ
-    const Eigen::MatrixXd J_pinv =
-        J.transpose() *
-        (J * J.transpose() + damping * damping * Eigen::MatrixXd::Identity(6, 6)).inverse();
+    const Eigen::MatrixXd J = RandomArmJacobian(rng, joints, 0.3);
+    const Eigen::MatrixXd J_pinv = RandomlyDampedPseudoInverse(rng, J);
     const Eigen::MatrixXd nullspace = Eigen::MatrixXd::Identity(joints, joints) - J_pinv * J;
     Eigen::VectorXd nullspace_velocity(joints);  // Δq̇_rn [rad/s]
     for (int i = 0; i < joints; ++i) nullspace_velocity(i) = Uniform(rng, -1.0, 1.0);
@@ -410,20 +423,8 @@ Lp RandomLc3Lp(std::mt19937_64& rng, MatrixStyle style) {
 Lp RandomDirectionLp(std::mt19937_64& rng) {
   constexpr double kTimeStep = 1e-3;  // Δt [s]
   const int joints = Chance(rng, 0.5) ? 6 : 7;
-  Eigen::MatrixXd J(6, joints);
-  for (int i = 0; i < 6; ++i) {
-    for (int j = 0; j < joints; ++j) J(i, j) = Uniform(rng, -1.0, 1.0);
-  }
-  if (Chance(rng, 0.4)) {
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinU | Eigen::ComputeThinV);
-    Eigen::VectorXd sigma = svd.singularValues();
-    sigma(5) *= std::pow(10.0, Uniform(rng, -6.0, -1.0));
-    J = svd.matrixU() * sigma.asDiagonal() * svd.matrixV().transpose();
-  }
-  const double damping = std::pow(10.0, Uniform(rng, -3.0, -1.0));  // λ
-  const Eigen::MatrixXd J_pinv =
-      J.transpose() *
-      (J * J.transpose() + damping * damping * Eigen::MatrixXd::Identity(6, 6)).inverse();
+  const Eigen::MatrixXd J = RandomArmJacobian(rng, joints, 0.0);
+  const Eigen::MatrixXd J_pinv = RandomlyDampedPseudoInverse(rng, J);
   Eigen::VectorXd reference(6);  // Ẍ_r
   for (int a = 0; a < 6; ++a) reference(a) = SignedLogUniform(rng, -2.0, 3.0);
   Eigen::VectorXd centring(joints);  // Δq̇_rn

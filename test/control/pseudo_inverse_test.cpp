@@ -10,7 +10,10 @@
 namespace lc3sim::control {
 namespace {
 
-Jacobian RandomJacobian(int n, std::mt19937_64& rng, double smallest_singular_value = -1) {
+// A random 6 × n J (n ≥ 6); with smallest_singular_value ≥ 0 its smallest singular value
+// set to it, and with second_smallest ≥ 0 the next one too.
+Jacobian RandomJacobian(int n, std::mt19937_64& rng, double smallest_singular_value = -1,
+                        double second_smallest = -1) {
   std::normal_distribution<double> normal;
   Jacobian J(6, n);
   for (int r = 0; r < 6; ++r)
@@ -19,11 +22,25 @@ Jacobian RandomJacobian(int n, std::mt19937_64& rng, double smallest_singular_va
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
     Eigen::VectorXd s = svd.singularValues();
     s[5] = smallest_singular_value;
+    if (second_smallest >= 0) s[4] = second_smallest;
     Eigen::MatrixXd S = Eigen::MatrixXd::Zero(6, n);
     S.diagonal().head(6) = s;
     J = svd.matrixU() * S * svd.matrixV().transpose();
   }
   return J;
+}
+
+// N_ε v by the kLu pseudo-inverse's exact projector (λ = 0.05), and the route it took.
+Eigen::VectorXd ExactLuProjection(const Jacobian& J, const Eigen::VectorXd& v, double threshold,
+                                  DampedPseudoInverse::ProjectorRoute* route) {
+  const int n = static_cast<int>(J.cols());
+  DampedPseudoInverse pinv(n, PseudoInverseMethod::kLu, 0.05, threshold,
+                           NullspaceProjector::kExact);
+  pinv.Compute(J);
+  Eigen::VectorXd projected(n);
+  pinv.ProjectOntoNullspace(v, projected);
+  *route = pinv.last_projector_route();
+  return projected;
 }
 
 TEST(PseudoInverseTest, LuMatchesTheDampedFormula) {
@@ -129,12 +146,8 @@ TEST(PseudoInverseTest, ExactProjectorIsBoundedAndContinuousThroughSingularities
     const double s_min[] = {0.0, 1e-9, 0.01, 0.03, 0.049, 0.05, 0.051, 0.08, 0.15, 0.4};
     const Jacobian J = RandomJacobian(n, rng, s_min[trial % 10]);
     const Eigen::VectorXd v = Eigen::VectorXd::Random(n);
-    DampedPseudoInverse pinv(n, PseudoInverseMethod::kLu, 0.05, threshold,
-                             NullspaceProjector::kExact);
-    pinv.Compute(J);
-    Eigen::VectorXd projected(n);
-    pinv.ProjectOntoNullspace(v, projected);
-    const auto route = pinv.last_projector_route();
+    DampedPseudoInverse::ProjectorRoute route;
+    const Eigen::VectorXd projected = ExactLuProjection(J, v, threshold, &route);
     ++(route == DampedPseudoInverse::ProjectorRoute::kCholesky          ? fast_route
        : route == DampedPseudoInverse::ProjectorRoute::kSmallEigenpairs ? eigenpair_route
                                                                         : eigen_route);
@@ -162,18 +175,6 @@ TEST(PseudoInverseTest, ExactProjectorIsBoundedAndContinuousThroughSingularities
   }
 }
 
-// J with its two smallest singular values set (6 × n, n ≥ 6).
-Jacobian JacobianWithSmallSingularValues(int n, std::mt19937_64& rng, double s5, double s6) {
-  Jacobian J = RandomJacobian(n, rng);
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::VectorXd s = svd.singularValues();
-  s[4] = std::max(s5, s6);
-  s[5] = std::min(s5, s6);
-  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(6, n);
-  S.diagonal().head(6) = s;
-  return svd.matrixU() * S * svd.matrixV().transpose();
-}
-
 // Below s_ε the projector comes from the small eigenpairs (one at a time, deflated) and
 // gives the thresholded-SVD formula: one singular value below s_ε (also when the next lies
 // just above it or at it), two below it, equal or not, and exact singularity.
@@ -187,17 +188,13 @@ TEST(PseudoInverseTest, ExactProjectorMatchesTheFormulaOnEveryRouteBelowTheThres
   for (int trial = 0; trial < 400; ++trial) {
     const int n = 6 + trial % 2;
     const double* pair = pairs[trial % 10];
-    const Jacobian J = JacobianWithSmallSingularValues(n, rng, pair[0], pair[1]);
+    const Jacobian J = RandomJacobian(n, rng, pair[1], pair[0]);
     const Eigen::VectorXd v = Eigen::VectorXd::Random(n);
-    DampedPseudoInverse pinv(n, PseudoInverseMethod::kLu, 0.05, threshold,
-                             NullspaceProjector::kExact);
-    pinv.Compute(J);
-    Eigen::VectorXd projected(n);
-    pinv.ProjectOntoNullspace(v, projected);
+    DampedPseudoInverse::ProjectorRoute route;
+    const Eigen::VectorXd projected = ExactLuProjection(J, v, threshold, &route);
     EXPECT_LE((projected - test::ExactNullspaceProjector(J, threshold) * v).norm(),
               1e-10 * v.norm())
         << "trial " << trial << ", singular values " << pair[0] << ", " << pair[1];
-    const auto route = pinv.last_projector_route();
     EXPECT_NE(route, DampedPseudoInverse::ProjectorRoute::kCholesky) << "trial " << trial;
     const bool small_pairs = route == DampedPseudoInverse::ProjectorRoute::kSmallEigenpairs;
     eigenpairs += small_pairs;
