@@ -114,7 +114,8 @@ void BindParameters(py::module_& m) {
       .def_readwrite("jerk_limit", &Lc3Parameters::jerk_limit,
                      "bound the command's jerk by the limits' jerk_max (needs recovery)");
   EnumProperty(lc3, "objective", &Lc3Parameters::objective,
-               {Lc3Objective::kBox, Lc3Objective::kDirection, Lc3Objective::kAligned});
+               {Lc3Objective::kBox, Lc3Objective::kDirection, Lc3Objective::kAligned,
+                Lc3Objective::kLinearFirst});
   EnumProperty(lc3, "nullspace", &Lc3Parameters::nullspace,
                {NullspaceProjector::kDamped, NullspaceProjector::kExact});
   EnumProperty(lc3, "velocity_source", &Lc3Parameters::velocity_source,

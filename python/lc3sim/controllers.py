@@ -5,7 +5,7 @@ task options ``dt`` [s], ``gains`` (a number or 6 values [1/s]), ``pose_error``
 ("dual_quaternion_log" | "split"), ``pseudo_inverse`` ("lu" | "svd"), ``damping``,
 ``singular_threshold``; DLS ``nullspace_gain``, ``nullspace`` ("damped" | "exact"); LC³
 ``nullspace_weight``, ``k_max``, ``recovery``, ``viability``, ``objective`` ("aligned" | "box" |
-"direction"), ``nullspace``, ``velocity_source`` ("measured" | "commanded" | "filtered"),
+"direction" | "linear_first"), ``nullspace``, ``velocity_source`` ("measured" | "commanded" | "filtered"),
 ``velocity_tolerance`` [rad/s], ``velocity_filter_gain``, ``jerk_limit`` (bool; the
 limits' ``jerk_max``), ``lp_backend`` ("simplex" | "lpsolve").
 """

@@ -8,8 +8,15 @@
 namespace lc3sim::control {
 namespace {
 
-constexpr int kBoxColumns = 7;                         // [X̃_u (6); k]
-constexpr int kDirectionColumns = 2;                   // [s; k]
+constexpr int kBoxColumns = 7;          // [X̃_u (6); k]
+constexpr int kDirectionColumns = 2;    // [s; k]
+constexpr int kLinearFirstColumns = 4;  // [s_a; s_l; s_w; k]
+// Linear-first objective (docs/controllers.md, "Linear-first objective"): the linear scales'
+// rewards are ‖Ẍ‖² times this, so the LP never gives up linear progress for angular progress …
+constexpr double kLinearFirstWeight = 1e4;
+// … and no part of the velocity error is removed in less than this [s]: each scale is at
+// most min(1, T/T_s), T the demand's own horizon (Δt, or the jerk horizon).
+constexpr double kLinearFirstHorizon = 0.01;
 constexpr double kHalfSqrt2 = 0.70710678118654752440;  // cos 45°
 // A lateral demand below this fraction of the whole is rounding noise (AlignedTaskFrame).
 constexpr double kLateralNoise = 1e-12;
@@ -139,6 +146,8 @@ const char* ToString(Lc3Objective objective) {
       return "direction";
     case Lc3Objective::kAligned:
       return "aligned";
+    case Lc3Objective::kLinearFirst:
+      return "linear_first";
   }
   return "unknown";
 }
@@ -213,8 +222,10 @@ Lc3Controller::Lc3Controller(const Lc3Parameters& parameters, const JointLimits&
   // With the velocity loop lagging by T, the position loop Ẋ_r = K e is damped only for
   // K ≤ 1/(2T) (docs/controllers.md, "Jerk limit"): the gain is capped there.
   if (jerk_limited_) task_.gains = task_.gains.cwiseMin(kJerkGainHorizonProduct / task_horizon_);
-  const int columns =
-      parameters.objective == Lc3Objective::kDirection ? kDirectionColumns : kBoxColumns;
+  linear_first_scale_max_ = std::min(1.0, task_horizon_ / kLinearFirstHorizon);
+  const int columns = parameters.objective == Lc3Objective::kDirection     ? kDirectionColumns
+                      : parameters.objective == Lc3Objective::kLinearFirst ? kLinearFirstColumns
+                                                                           : kBoxColumns;
   solver_ = MakeLpSolver(parameters.lp_backend, n, columns);
   acceleration_reference_.setZero();
   sign_.setOnes();
@@ -424,6 +435,43 @@ Matrix6d AlignedTaskFrame(const Vector6d& reference_velocity,
   return frame;
 }
 
+LinearFirstDemand SplitForLinearFirst(const Vector6d& reference_velocity,
+                                      const Vector6d& acceleration_reference) {
+  LinearFirstDemand demand;
+  demand.along.setZero();
+  demand.lateral.setZero();
+  demand.angular.setZero();
+  demand.angular.tail<3>() = acceleration_reference.tail<3>();
+  const Eigen::Vector3d linear = acceleration_reference.head<3>();
+  const Eigen::Vector3d velocity = reference_velocity.head<3>();
+  const double speed = velocity.norm();
+  if (!(speed > 0.0)) {
+    demand.along.head<3>() = linear;  // no way to the target to keep: one linear scale
+    return demand;
+  }
+  const Eigen::Vector3d direction = velocity / speed;
+  demand.along.head<3>() = linear.dot(direction) * direction;
+  demand.lateral.head<3>() = linear - demand.along.head<3>();
+  return demand;
+}
+
+void Lc3Controller::BuildLinearFirstColumns(const Eigen::MatrixXd& pinv,
+                                            const Vector6d& reference_velocity) {
+  const LinearFirstDemand demand = SplitForLinearFirst(reference_velocity, acceleration_reference_);
+  const double dt = task_.dt;
+  // J⁺Δt times each part; the parts live in three (linear) or three (angular) components
+  lp_matrix_.col(0).noalias() = dt * (pinv.leftCols<3>() * demand.along.head<3>());
+  lp_matrix_.col(1).noalias() = dt * (pinv.leftCols<3>() * demand.lateral.head<3>());
+  lp_matrix_.col(2).noalias() = dt * (pinv.rightCols<3>() * demand.angular.tail<3>());
+  lp_matrix_.col(3) = nullspace_step_;
+  lp_objective_[0] = kLinearFirstWeight * demand.along.squaredNorm();
+  lp_objective_[1] = kLinearFirstWeight * demand.lateral.squaredNorm();
+  lp_objective_[2] = demand.angular.squaredNorm();
+  lp_objective_[3] = nullspace_reward_;
+  lp_x_upper_.head<3>().setConstant(linear_first_scale_max_);
+  lp_x_upper_[3] = parameters_.k_max;
+}
+
 void Lc3Controller::BuildBoxColumns(const Eigen::MatrixXd& pinv, const Vector6d& reference) {
   // §II-C: M = diag(sign Ẍ_r) with sign(0) = +1; J̃⁺ = J⁺M, X̃_r = MẌ_r = |Ẍ_r|.
   const double dt = task_.dt;
@@ -454,6 +502,9 @@ void Lc3Controller::BuildLp(const Vector6d& reference_velocity) {
       BuildBoxColumns(pinv_in_frame_, reference_in_frame);
       break;
     }
+    case Lc3Objective::kLinearFirst:
+      BuildLinearFirstColumns(pinv, reference_velocity);
+      break;
     case Lc3Objective::kDirection:
       // Ẍ_u = s Ẍ_r, so the column of s is J⁺ Δt Ẍ_r and its reward ‖Ẍ_r‖².
       lp_matrix_.col(0).noalias() = task_.dt * pinv * acceleration_reference_;
@@ -574,6 +625,11 @@ StepStatus Lc3Controller::ComputeCommand(const ControllerInput& input, Controlle
     case Lc3Objective::kDirection:
       output.task_scale = lp_solution_[0];
       output.nullspace_gain = lp_solution_[1];
+      break;
+    case Lc3Objective::kLinearFirst:
+      // The share of the along demand commanded, of what the horizon allows.
+      output.task_scale = lp_solution_[0] / linear_first_scale_max_;
+      output.nullspace_gain = lp_solution_[3];
       break;
   }
   return output.status = recovering ? StepStatus::kRecovered : StepStatus::kOk;

@@ -203,11 +203,12 @@ control::Lc3Parameters ParseLc3(const YamlReader& reader, const YAML::Node& c,
   if (c["viability"]) lc3.viability = reader.Bool(c["viability"], Join(field, "viability"));
   if (c["jerk_limit"]) lc3.jerk_limit = reader.Bool(c["jerk_limit"], Join(field, "jerk_limit"));
   if (c["objective"]) {
-    const std::string objective =
-        Choice(reader, c["objective"], Join(field, "objective"), {"aligned", "box", "direction"});
-    lc3.objective = objective == "aligned" ? control::Lc3Objective::kAligned
-                    : objective == "box"   ? control::Lc3Objective::kBox
-                                           : control::Lc3Objective::kDirection;
+    const std::string objective = Choice(reader, c["objective"], Join(field, "objective"),
+                                         {"aligned", "box", "direction", "linear_first"});
+    lc3.objective = objective == "aligned"     ? control::Lc3Objective::kAligned
+                    : objective == "box"       ? control::Lc3Objective::kBox
+                    : objective == "direction" ? control::Lc3Objective::kDirection
+                                               : control::Lc3Objective::kLinearFirst;
   }
   if (c["k_max"]) lc3.k_max = NonNegative(reader, c["k_max"], Join(field, "k_max"));
   if (c["nullspace_weight"])

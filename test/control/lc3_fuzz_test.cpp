@@ -44,8 +44,8 @@ TEST(Lc3FuzzTest, RobustCommandIsFiniteAndWithinAccelerationLimitsForHostileStat
                                      VelocitySource::kFiltered};
   for (int dof : {6, 7}) {
     for (LpBackend backend : {LpBackend::kLpSolve, LpBackend::kSimplex}) {
-      for (Lc3Objective objective :
-           {Lc3Objective::kAligned, Lc3Objective::kDirection, Lc3Objective::kBox}) {
+      for (Lc3Objective objective : {Lc3Objective::kAligned, Lc3Objective::kDirection,
+                                     Lc3Objective::kBox, Lc3Objective::kLinearFirst}) {
         // Limits: some joints with a zero-width range, others wide or tight.
         JointLimits limits;
         limits.q_min.resize(dof);

@@ -93,8 +93,8 @@ TEST(Lc3JerkTest, OkStepsStayWithinTheJerkLimitAndEveryStepWithinTheAcceleration
   Eigen::VectorXd q0(6), dq0(6);
   q0 << 0.1, -1.5, 1.6, -1.4, -1.6, 0.2;
   dq0 << 0.8, -0.5, 0.6, 0.4, -0.7, 0.3;
-  for (Lc3Objective objective :
-       {Lc3Objective::kAligned, Lc3Objective::kDirection, Lc3Objective::kBox}) {
+  for (Lc3Objective objective : {Lc3Objective::kAligned, Lc3Objective::kDirection,
+                                 Lc3Objective::kBox, Lc3Objective::kLinearFirst}) {
     Lc3Parameters parameters = JerkLimited();
     parameters.objective = objective;
     Lc3Controller limited(parameters, loaded.limits);

@@ -304,6 +304,67 @@ TEST(Lc3Test, AlignedObjectiveKeepsTheLineFromRestAndBrakesLikeTheBoxFromSpeed) 
   EXPECT_LT(aligned_fast, box_fast);
 }
 
+// The linear-first objective's three parts sum to Ẍ_r; the along part is parallel to the
+// reference velocity's linear part, the lateral part normal to it, the angular part is
+// Ẍ_r's own; with no linear reference velocity the whole linear part counts as along.
+TEST(Lc3Test, LinearFirstSplitsTheDemandAlongAndAcrossTheWayToTheTarget) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> value(-2.0, 2.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    Vector6d velocity, demand;
+    for (int i = 0; i < 6; ++i) {
+      velocity[i] = value(rng);
+      demand[i] = value(rng);
+    }
+    const LinearFirstDemand parts = SplitForLinearFirst(velocity, demand);
+    const Vector6d sum = parts.along + parts.lateral + parts.angular;
+    EXPECT_LT((sum - demand).norm(), 1e-14 * demand.norm());
+    const Eigen::Vector3d way = velocity.head<3>().normalized();
+    EXPECT_LT(parts.along.head<3>().cross(way).norm(), 1e-14 * demand.norm());
+    EXPECT_LT(std::abs(parts.lateral.head<3>().dot(way)), 1e-14 * demand.norm());
+    EXPECT_EQ(parts.along.tail<3>().norm() + parts.lateral.tail<3>().norm(), 0.0);
+    EXPECT_EQ(parts.angular.head<3>().norm(), 0.0);
+    EXPECT_EQ(parts.angular.tail<3>(), demand.tail<3>());
+  }
+  Vector6d turning = Vector6d::Zero(), demand;
+  turning[5] = 1.0;  // a rotation only: no way to keep
+  demand << 1.0, -2.0, 3.0, 0.5, 0.5, 0.5;
+  const LinearFirstDemand parts = SplitForLinearFirst(turning, demand);
+  EXPECT_EQ(parts.along.head<3>(), demand.head<3>());
+  EXPECT_EQ(parts.lateral.norm(), 0.0);
+}
+
+// From rest the linear-first objective keeps the tool far nearer the line than the
+// world-axis box (medians over seeded offsets; on this kinematic loop the direction
+// objective keeps it nearer still: its lateral correction has no 10 ms horizon); from a
+// fast start it brakes the excursion like the box, not like the direction objective.
+TEST(Lc3Test, LinearFirstObjectiveKeepsTheLineFromRestAndBrakesLikeTheBoxFromSpeed) {
+  Eigen::VectorXd q0(6), rest = Eigen::VectorXd::Zero(6), fast(6);
+  q0 << 0.0, -1.57, 1.57, -1.57, -1.57, 0.0;
+  fast << 0.68, 0.66, -0.65, -0.2, -1.32, 0.12;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> offset_component(-0.3, 0.3);
+  std::vector<double> linear_first, direction, box;
+  for (int trial = 0; trial < 9; ++trial) {
+    Eigen::Vector3d offset;
+    for (int j = 0; j < 3; ++j) offset[j] = offset_component(rng);
+    linear_first.push_back(UR10LineDeviation(Lc3Objective::kLinearFirst, q0, rest, offset));
+    direction.push_back(UR10LineDeviation(Lc3Objective::kDirection, q0, rest, offset));
+    box.push_back(UR10LineDeviation(Lc3Objective::kBox, q0, rest, offset));
+  }
+  std::printf("from rest, median: linear_first %.3g, direction %.3g, box %.3g m\n",
+              Median(linear_first), Median(direction), Median(box));
+  EXPECT_LT(Median(linear_first), 0.25 * Median(box));
+  const Eigen::Vector3d offset(0.25, -0.2, 0.15);
+  const double linear_first_fast = UR10LineDeviation(Lc3Objective::kLinearFirst, q0, fast, offset);
+  const double direction_fast = UR10LineDeviation(Lc3Objective::kDirection, q0, fast, offset);
+  const double box_fast = UR10LineDeviation(Lc3Objective::kBox, q0, fast, offset);
+  std::printf("fast start: linear_first %.3g, direction %.3g, box %.3g m\n", linear_first_fast,
+              direction_fast, box_fast);
+  EXPECT_LT(linear_first_fast, 0.7 * direction_fast);
+  EXPECT_LT(linear_first_fast, box_fast);
+}
+
 // The servo state of a Baxter arm after `steps` of kinematic integration q ← q + q̇_u Δt
 // towards a target 0.15/−0.2/0.15 m from the untucked pose (the paper's Fig. 6 task).
 struct ServoResult {

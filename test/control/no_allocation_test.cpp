@@ -87,8 +87,8 @@ TEST_F(NoAllocationTest, RobustLc3StepWithAJerkLimitAllocatesNothing) {
                                        ? scenario::LoadChain("ur10", "base_link", "tool0")
                                        : scenario::LoadChain("baxter", "base", "right_hand");
     loaded.limits.jerk_max = Eigen::VectorXd::Constant(loaded.chain.dof(), 200.0);
-    for (Lc3Objective objective :
-         {Lc3Objective::kAligned, Lc3Objective::kDirection, Lc3Objective::kBox}) {
+    for (Lc3Objective objective : {Lc3Objective::kAligned, Lc3Objective::kDirection,
+                                   Lc3Objective::kBox, Lc3Objective::kLinearFirst}) {
       Lc3Parameters parameters = Lc3Parameters::Robust();
       parameters.jerk_limit = true;
       parameters.objective = objective;

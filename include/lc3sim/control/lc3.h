@@ -32,8 +32,11 @@
 ///    and the mirror image at q_min; beyond a limit, v ≤ −√(2a(q_a − q_max)).
 ///  - direction objective: Ẍ_u = s Ẍ_r with 0 ≤ s ≤ 1, maximise s‖Ẍ_r‖² + C_u k, so the
 ///    commanded workspace acceleration keeps the direction of the desired one. (Also
-///    selectable: the paper's `box`, and `aligned`, the box in a task frame along the
-///    reference velocity: straighter paths, bang-bang commands; docs/controllers.md.)
+///    selectable: the paper's `box`; `aligned`, the box in a task frame along the
+///    reference velocity; and `linear_first`, one scale each for Ẍ_r's linear part along
+///    the reference velocity, its linear part across it and its angular part, the linear
+///    ones rewarded first (SplitForLinearFirst()): straighter paths from fast starts,
+///    at a larger LP; docs/controllers.md.)
 ///  - exact nullspace: N = I − J⁺_ε J (NullspaceProjector::kExact), so that the
 ///    joint-centring column cannot move the task and the loop settles on its target.
 ///  - commanded velocity source: v is the previous command (VelocitySource::kCommanded),
@@ -62,8 +65,9 @@ enum class Lc3Mode { kPaper, kRobust };
 /// kBox: per-axis box 0 ≤ X̃_u ≤ X̃_r in world axes (paper). kDirection: Ẍ_u = s Ẍ_r.
 /// kAligned: the per-axis box in the task frame of AlignedTaskFrame(): one axis along the
 /// reference velocity, two lateral axes at ±45° to the lateral demand, the three angular
-/// axes (docs/controllers.md, "Aligned objective").
-enum class Lc3Objective { kBox, kDirection, kAligned };
+/// axes (docs/controllers.md, "Aligned objective"). kLinearFirst: one scale each for the parts
+/// of SplitForLinearFirst(), linear first (docs/controllers.md, "Linear-first objective").
+enum class Lc3Objective { kBox, kDirection, kAligned, kLinearFirst };
 
 /// The joint velocity v a step builds on: Ẍ_r = (Ẋ_r − J v)/Δt, the bounds of Eqs. (6),
 /// (7), (9) and viability are on q̇_u − v, and q̇_u = v + Δq̇_u (docs/controllers.md,
@@ -130,6 +134,18 @@ using Matrix6d = Eigen::Matrix<double, 6, 6>;
 Matrix6d AlignedTaskFrame(const Vector6d& reference_velocity,
                           const Vector6d& acceleration_reference);
 
+/// The three parts of Ẍ_r the linear-first objective scales on their own; they sum to Ẍ_r.
+struct LinearFirstDemand {
+  Vector6d along;    ///< linear part along the reference velocity's linear part [m/s²]
+  Vector6d lateral;  ///< linear part across it [m/s²]
+  Vector6d angular;  ///< angular part [rad/s²]
+};
+
+/// Splits `acceleration_reference` (Ẍ_r) by the direction of `reference_velocity`'s
+/// linear part; with no linear reference velocity the whole linear part counts as along.
+LinearFirstDemand SplitForLinearFirst(const Vector6d& reference_velocity,
+                                      const Vector6d& acceleration_reference);
+
 /// The LC³ controller. The LP is built once here; Step() only updates it.
 class Lc3Controller final : public Controller {
  public:
@@ -187,6 +203,9 @@ class Lc3Controller final : public Controller {
   void BuildLp(const Vector6d& reference_velocity);
   /// Eq. (13)'s box on the columns of `pinv` (J⁺ in some frame) for `reference` (Ẍ_r in it).
   void BuildBoxColumns(const Eigen::MatrixXd& pinv, const Vector6d& reference);
+  /// The linear-first objective's columns [s_a; s_l; s_w; k] (docs/controllers.md, "Linear-first
+  /// objective").
+  void BuildLinearFirstColumns(const Eigen::MatrixXd& pinv, const Vector6d& reference_velocity);
 
   Lc3Parameters parameters_;
   DampedPseudoInverse pseudo_inverse_;
@@ -199,17 +218,18 @@ class Lc3Controller final : public Controller {
   Eigen::VectorXd previous_command_;  // q̇_u of the last step
   Eigen::VectorXd previous_change_;   // q̇_u[k−1] − q̇_u[k−2] (0 before a second command)
   bool has_previous_command_ = false;
-  bool jerk_limited_ = false;        // jerk_limit on and some jerk_max finite
-  double task_horizon_ = 0.0;        // [s] Ẍ_r's horizon: Δt, or JerkHorizon() when jerk-limited
-  double nullspace_reward_ = 0.0;    // C_u (Δt/T)², the objective weight of k
-  bool state_recovery_ = false;      // this step: a joint's bounds excluded Δq̇ = 0
-  bool jerk_relaxed_ = false;        // this step: a joint's jerk window was given up
-  Eigen::VectorXd base_velocity_;    // v + d₀ + h (jerk limit)
-  Eigen::VectorXd dq_rn_;            // Eq. (17)
-  Eigen::VectorXd nullspace_step_;   // N Δq̇_rn
-  Eigen::VectorXd c_min_, c_max_;    // Eqs. (10)–(11)
-  Eigen::VectorXd recovery_offset_;  // d₀
-  Eigen::VectorXd delta_dq_;         // Δq̇_u
+  bool jerk_limited_ = false;      // jerk_limit on and some jerk_max finite
+  double task_horizon_ = 0.0;      // [s] Ẍ_r's horizon: Δt, or JerkHorizon() when jerk-limited
+  double nullspace_reward_ = 0.0;  // C_u (Δt/T)², the objective weight of k
+  double linear_first_scale_max_ = 1.0;  // min(1, T/T_s): the linear-first bound on each scale
+  bool state_recovery_ = false;          // this step: a joint's bounds excluded Δq̇ = 0
+  bool jerk_relaxed_ = false;            // this step: a joint's jerk window was given up
+  Eigen::VectorXd base_velocity_;        // v + d₀ + h (jerk limit)
+  Eigen::VectorXd dq_rn_;                // Eq. (17)
+  Eigen::VectorXd nullspace_step_;       // N Δq̇_rn
+  Eigen::VectorXd c_min_, c_max_;        // Eqs. (10)–(11)
+  Eigen::VectorXd recovery_offset_;      // d₀
+  Eigen::VectorXd delta_dq_;             // Δq̇_u
   Eigen::MatrixXd lp_matrix_;
   Eigen::VectorXd lp_objective_, lp_row_lower_, lp_row_upper_, lp_x_upper_, lp_solution_;
   double lp_optimum_ = 0.0;
