@@ -64,6 +64,7 @@ py::dict Counters(const ControllerCounters& c) {
   d["invalid_input"] = c.invalid_input;
   d["velocity_fallbacks"] = c.velocity_fallbacks;
   d["jerk_relaxed"] = c.jerk_relaxed;
+  d["direction_blocked"] = c.direction_blocked;
   return d;
 }
 

@@ -17,6 +17,9 @@ constexpr double kLinearFirstWeight = 1e4;
 // … and no part of the velocity error is removed in less than this [s]: each scale is at
 // most min(1, T/T_s), T the demand's own horizon (Δt, or the jerk horizon).
 constexpr double kLinearFirstHorizon = 0.01;
+// The direction objective counts as blocked when the rows hold its scale s below this
+// fraction of what the acceleration limits alone allow (Lc3Controller::DirectionBlocked()).
+constexpr double kBlockedFraction = 0.05;
 constexpr double kHalfSqrt2 = 0.70710678118654752440;  // cos 45°
 // A lateral demand below this fraction of the whole is rounding noise (AlignedTaskFrame).
 constexpr double kLateralNoise = 1e-12;
@@ -246,6 +249,13 @@ Lc3Controller::Lc3Controller(const Lc3Parameters& parameters, const JointLimits&
   lp_row_upper_ = Eigen::VectorXd::Zero(n);
   lp_x_upper_ = Eigen::VectorXd::Zero(columns);
   lp_solution_ = Eigen::VectorXd::Zero(columns);
+  if (parameters.objective == Lc3Objective::kDirection && parameters.recovery && !jerk_limited_) {
+    fallback_solver_ = MakeLpSolver(parameters.lp_backend, n, kLinearFirstColumns);
+    fallback_matrix_ = Eigen::MatrixXd::Zero(n, kLinearFirstColumns);
+    fallback_objective_ = Eigen::VectorXd::Zero(kLinearFirstColumns);
+    fallback_x_upper_ = Eigen::VectorXd::Zero(kLinearFirstColumns);
+    fallback_solution_ = Eigen::VectorXd::Zero(kLinearFirstColumns);
+  }
 }
 
 Lc3Controller::~Lc3Controller() = default;
@@ -456,20 +466,49 @@ LinearFirstDemand SplitForLinearFirst(const Vector6d& reference_velocity,
 }
 
 void Lc3Controller::BuildLinearFirstColumns(const Eigen::MatrixXd& pinv,
-                                            const Vector6d& reference_velocity) {
+                                            const Vector6d& reference_velocity,
+                                            Eigen::MatrixXd& matrix, Eigen::VectorXd& objective,
+                                            Eigen::VectorXd& x_upper) const {
   const LinearFirstDemand demand = SplitForLinearFirst(reference_velocity, acceleration_reference_);
   const double dt = task_.dt;
   // J⁺Δt times each part; the parts live in three (linear) or three (angular) components
-  lp_matrix_.col(0).noalias() = dt * (pinv.leftCols<3>() * demand.along.head<3>());
-  lp_matrix_.col(1).noalias() = dt * (pinv.leftCols<3>() * demand.lateral.head<3>());
-  lp_matrix_.col(2).noalias() = dt * (pinv.rightCols<3>() * demand.angular.tail<3>());
-  lp_matrix_.col(3) = nullspace_step_;
-  lp_objective_[0] = kLinearFirstWeight * demand.along.squaredNorm();
-  lp_objective_[1] = kLinearFirstWeight * demand.lateral.squaredNorm();
-  lp_objective_[2] = demand.angular.squaredNorm();
-  lp_objective_[3] = nullspace_reward_;
-  lp_x_upper_.head<3>().setConstant(linear_first_scale_max_);
-  lp_x_upper_[3] = parameters_.k_max;
+  matrix.col(0).noalias() = dt * (pinv.leftCols<3>() * demand.along.head<3>());
+  matrix.col(1).noalias() = dt * (pinv.leftCols<3>() * demand.lateral.head<3>());
+  matrix.col(2).noalias() = dt * (pinv.rightCols<3>() * demand.angular.tail<3>());
+  matrix.col(3) = nullspace_step_;
+  objective[0] = kLinearFirstWeight * demand.along.squaredNorm();
+  objective[1] = kLinearFirstWeight * demand.lateral.squaredNorm();
+  objective[2] = demand.angular.squaredNorm();
+  objective[3] = nullspace_reward_;
+  x_upper.head<3>().setConstant(linear_first_scale_max_);
+  x_upper[3] = parameters_.k_max;
+}
+
+bool Lc3Controller::DirectionBlocked() const {
+  if (!fallback_solver_) return false;
+  // s_rows: the largest s the rows allow with k = 0 (they contain 0: recovery is on);
+  // s_free: the largest the acceleration bounds alone would allow.
+  double s_rows = 1.0;
+  double s_free = 1.0;
+  for (int i = 0; i < dof(); ++i) {
+    const double a = lp_matrix_(i, 0);
+    if (a > 0.0) {
+      s_rows = std::min(s_rows, lp_row_upper_[i] / a);
+      s_free = std::min(s_free, limits_.ddq_max[i] * task_.dt / a);
+    } else if (a < 0.0) {
+      s_rows = std::min(s_rows, lp_row_lower_[i] / a);
+      s_free = std::min(s_free, limits_.ddq_min[i] * task_.dt / a);
+    }
+  }
+  return s_rows < kBlockedFraction * s_free;
+}
+
+bool Lc3Controller::SolveBlockedFallback(const Vector6d& reference_velocity) {
+  BuildLinearFirstColumns(pseudo_inverse_.pinv(), reference_velocity, fallback_matrix_,
+                          fallback_objective_, fallback_x_upper_);
+  return fallback_solver_->Solve(fallback_matrix_, fallback_objective_, lp_row_lower_,
+                                 lp_row_upper_, fallback_x_upper_, fallback_solution_,
+                                 nullptr) == LpStatus::kOptimal;
 }
 
 void Lc3Controller::BuildBoxColumns(const Eigen::MatrixXd& pinv, const Vector6d& reference) {
@@ -503,7 +542,7 @@ void Lc3Controller::BuildLp(const Vector6d& reference_velocity) {
       break;
     }
     case Lc3Objective::kLinearFirst:
-      BuildLinearFirstColumns(pinv, reference_velocity);
+      BuildLinearFirstColumns(pinv, reference_velocity, lp_matrix_, lp_objective_, lp_x_upper_);
       break;
     case Lc3Objective::kDirection:
       // Ẍ_u = s Ẍ_r, so the column of s is J⁺ Δt Ẍ_r and its reward ‖Ẍ_r‖².
@@ -552,6 +591,30 @@ StepStatus Lc3Controller::ComputeStep(const ControllerInput& input,
   previous_command_ = output.dq_command;
   has_previous_command_ = finite;
   return status;
+}
+
+void Lc3Controller::ReportLpSolution(bool fallback, ControllerOutput& output) const {
+  switch (parameters_.objective) {
+    case Lc3Objective::kBox:
+      output.task_scale = 1.0;
+      output.nullspace_gain = lp_solution_[6];
+      break;
+    case Lc3Objective::kAligned:
+      // The share of the demand along the reference velocity that is commanded.
+      output.task_scale = lp_x_upper_[0] > 0.0 ? lp_solution_[0] / lp_x_upper_[0] : 1.0;
+      output.nullspace_gain = lp_solution_[6];
+      break;
+    case Lc3Objective::kDirection:
+      // on a blocked step, the direction's own (held) scale
+      output.task_scale = lp_solution_[0];
+      output.nullspace_gain = fallback ? fallback_solution_[3] : lp_solution_[1];
+      break;
+    case Lc3Objective::kLinearFirst:
+      // The share of the along demand commanded, of what the horizon allows.
+      output.task_scale = lp_solution_[0] / linear_first_scale_max_;
+      output.nullspace_gain = lp_solution_[3];
+      break;
+  }
 }
 
 StepStatus Lc3Controller::ComputeCommand(const ControllerInput& input, ControllerOutput& output) {
@@ -607,31 +670,18 @@ StepStatus Lc3Controller::ComputeCommand(const ControllerInput& input, Controlle
   }
 
   // Eqs. (3)–(4), (14)–(15): Δq̇_u = d₀ + J̃⁺Δt X̃_u + k N Δq̇_rn; q̇_u = v + Δq̇_u.
+  const bool fallback = DirectionBlocked() && SolveBlockedFallback(output.V_reference);
+  if (fallback) ++counters_.direction_blocked;
   delta_dq_ = recovery_offset_;
-  delta_dq_.noalias() += lp_matrix_ * lp_solution_;
+  if (fallback) {
+    delta_dq_.noalias() += fallback_matrix_ * fallback_solution_;
+  } else {
+    delta_dq_.noalias() += lp_matrix_ * lp_solution_;
+  }
   // Remove the solver's feasibility tolerance (≤ 1e-9): the command meets its bounds exactly.
   delta_dq_ = delta_dq_.cwiseMax(c_min_).cwiseMin(c_max_);
   output.dq_command = velocity_ + delta_dq_;
-  switch (parameters_.objective) {
-    case Lc3Objective::kBox:
-      output.task_scale = 1.0;
-      output.nullspace_gain = lp_solution_[6];
-      break;
-    case Lc3Objective::kAligned:
-      // The share of the demand along the reference velocity that is commanded.
-      output.task_scale = lp_x_upper_[0] > 0.0 ? lp_solution_[0] / lp_x_upper_[0] : 1.0;
-      output.nullspace_gain = lp_solution_[6];
-      break;
-    case Lc3Objective::kDirection:
-      output.task_scale = lp_solution_[0];
-      output.nullspace_gain = lp_solution_[1];
-      break;
-    case Lc3Objective::kLinearFirst:
-      // The share of the along demand commanded, of what the horizon allows.
-      output.task_scale = lp_solution_[0] / linear_first_scale_max_;
-      output.nullspace_gain = lp_solution_[3];
-      break;
-  }
+  ReportLpSolution(fallback, output);
   return output.status = recovering ? StepStatus::kRecovered : StepStatus::kOk;
 }
 

@@ -92,6 +92,8 @@ const MetricDefinition kTable[] = {
      [](M& m) -> MetricSlot { return &m.lp.recovered; }},
     {"lp.solver_failed", "steps", kGated, nullptr, kNotInSummaryMd, nullptr,
      [](M& m) -> MetricSlot { return &m.lp.solver_failed; }},
+    {"lp.direction_blocked", "steps", kGated, nullptr, kNotInSummaryMd, nullptr,
+     [](M& m) -> MetricSlot { return &m.lp.direction_blocked; }},
     {"invalid_input_steps", "steps", kGated, nullptr, kNotInSummaryMd, nullptr,
      [](M& m) -> MetricSlot { return &m.invalid_input_steps; }},
     {"velocity_fallback_steps", "steps", kGated, nullptr, kNotInSummaryMd, nullptr,

@@ -337,7 +337,7 @@ ChainMetrics ComputeMetrics(const runner::RunRecord& record, const runner::Chain
   m.dq_max = ToVector(c.limits.dq_max);
   m.ddq_max = ToVector(c.limits.ddq_max);
   m.lp = {c.counters.lp_solves, c.counters.infeasible, c.counters.recovered,
-          c.counters.solver_failed};
+          c.counters.solver_failed, c.counters.direction_blocked};
   m.invalid_input_steps = c.counters.invalid_input;
   m.velocity_fallback_steps = c.counters.velocity_fallbacks;
   const size_t steps = c.position_error.size();

@@ -365,6 +365,51 @@ TEST(Lc3Test, LinearFirstObjectiveKeepsTheLineFromRestAndBrakesLikeTheBoxFromSpe
   EXPECT_LT(linear_first_fast, box_fast);
 }
 
+// A fast UR10 start in the confining workcell of scenarios/report/ur10_random.yaml whose
+// elbow reaches its lower limit while the way to the target needs it further down (run
+// r002 of that batch): the direction objective's one scale is then held at zero, Δq̇ = 0,
+// and the arm would coast on at its velocity (without the fallback this rollout ends
+// 0.22 m from the target, still moving at 0.08 rad/s). The blocked steps fall back on the
+// linear-first LP: counted, and the arm ends 27 mm from the target at 0.03 rad/s, within
+// its limits.
+TEST(Lc3Test, BlockedDirectionFallsBackOnTheLinearFirstLpInsteadOfCoasting) {
+  auto loaded = Ur10();
+  Eigen::VectorXd q_min(6), q_max(6), q(6), dq(6);
+  q_min << -0.6, -2.17, 0.97, -2.17, -2.17, -0.6;
+  q_max << 0.6, -0.97, 2.17, -0.97, -0.97, 0.6;
+  loaded.limits.q_min = q_min;
+  loaded.limits.q_max = q_max;
+  q << 0.2122993918, -1.821250579, 1.303552865, -1.688274822, -1.805088172, -0.1305140069;
+  dq << 0.9311351853, -1.261774935, 0.7755680068, 0.9926117807, -0.6706822446, -0.5653688524;
+  Lc3Controller lc3(Lc3Parameters::Robust(), loaded.limits);
+  kinematics::ChainData data(loaded.chain);
+  ControllerInput input(6);
+  ControllerOutput output(6);
+  input.q = q;
+  input.dq = dq;
+  kinematics::ForwardKinematics(loaded.chain, input.q, data);
+  input.X_BR = data.X_BT;
+  input.X_BR.translation() += Eigen::Vector3d(0.1261550737, 0.03547974269, 0.0861915923);
+  for (int k = 0; k < 5000; ++k) {
+    kinematics::ForwardKinematics(loaded.chain, input.q, data);
+    kinematics::ComputeJacobian(loaded.chain, data);
+    input.X_BE = data.X_BT;
+    input.J = data.J_BT_B;
+    lc3.Step(input, output);
+    input.dq = output.dq_command;
+    input.q += 1e-3 * output.dq_command;
+  }
+  kinematics::ForwardKinematics(loaded.chain, input.q, data);
+  const double error = (data.X_BT.translation() - input.X_BR.translation()).norm();
+  std::printf("blocked steps %lld, final error %.3g m, final speed %.3g rad/s\n",
+              static_cast<long long>(lc3.counters().direction_blocked), error, input.dq.norm());
+  EXPECT_GT(lc3.counters().direction_blocked, 0);
+  EXPECT_LT(error, 0.05);
+  EXPECT_LT(input.dq.norm(), 0.04);
+  EXPECT_TRUE(((input.q - q_min).array() >= -1e-9).all());
+  EXPECT_TRUE(((q_max - input.q).array() >= -1e-9).all());
+}
+
 // The servo state of a Baxter arm after `steps` of kinematic integration q ← q + q̇_u Δt
 // towards a target 0.15/−0.2/0.15 m from the untucked pose (the paper's Fig. 6 task).
 struct ServoResult {

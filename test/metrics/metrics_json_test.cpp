@@ -74,10 +74,11 @@ TEST(MetricTableTest, NamesAndSummaryColumnsAreUniqueAndTimingAndPerJointValuesA
     EXPECT_EQ(metric.gated, !timing && !per_joint) << metric.name;
     EXPECT_EQ(IsScalar(metric), !per_joint) << metric.name;
   }
-  EXPECT_EQ(names.size(), 48u + 7u + 5u + 3u);  // + joint_peak_ratio.*, tracking.*, jerk.*
-  EXPECT_EQ(columns.size(), 18u + 5u);          // + the tracking columns
+  // + joint_peak_ratio.*, tracking.*, jerk.*, lp.direction_blocked
+  EXPECT_EQ(names.size(), 48u + 7u + 5u + 3u + 1u);
+  EXPECT_EQ(columns.size(), 18u + 5u);  // + the tracking columns
   EXPECT_EQ(FindMetric("violations.true"), nullptr);
-  EXPECT_EQ(GatedValues(SampleRun().chains[0]).size(), 43u + 5u + 3u);
+  EXPECT_EQ(GatedValues(SampleRun().chains[0]).size(), 43u + 5u + 3u + 1u);
 }
 
 TEST(MetricsJsonTest, WritesNestedObjectsAndReadsBackWhatItWrote) {

@@ -54,6 +54,7 @@ runner::RunRecord TwoJointRecord() {
   c.counters.lp_solves = 4;
   c.counters.infeasible = 1;
   c.counters.recovered = 2;
+  c.counters.direction_blocked = 4;
   c.counters.velocity_fallbacks = 1;
   record.chains.push_back(c);
   return record;
@@ -140,6 +141,7 @@ TEST(ComputeMetricsTest, PathJerkCentringCountersAndTiming) {
   EXPECT_EQ(m.lp.solves, 4);
   EXPECT_EQ(m.lp.infeasible, 1);
   EXPECT_EQ(m.lp.recovered, 2);
+  EXPECT_EQ(m.lp.direction_blocked, 4);
   EXPECT_EQ(m.velocity_fallback_steps, 1);
   EXPECT_DOUBLE_EQ(m.controller_time_us.mean, 4.0);
   EXPECT_DOUBLE_EQ(m.controller_time_us.p50, 3.0);  // sorted 1, 2, 3, 10

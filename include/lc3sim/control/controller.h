@@ -74,6 +74,9 @@ struct ControllerCounters {
   /// acceleration, velocity or position bounds and the jerk bound gave way (the step's
   /// status is kRecovered)
   std::int64_t jerk_relaxed = 0;
+  /// LC³ with the direction objective: steps where a joint with no room the way the task
+  /// needs it held the scale s near zero and the linear-first LP commanded instead
+  std::int64_t direction_blocked = 0;
 };
 
 /// Parameters shared by every controller: the task and the pseudo-inverse.

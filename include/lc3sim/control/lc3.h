@@ -203,9 +203,19 @@ class Lc3Controller final : public Controller {
   void BuildLp(const Vector6d& reference_velocity);
   /// Eq. (13)'s box on the columns of `pinv` (J⁺ in some frame) for `reference` (Ẍ_r in it).
   void BuildBoxColumns(const Eigen::MatrixXd& pinv, const Vector6d& reference);
-  /// The linear-first objective's columns [s_a; s_l; s_w; k] (docs/controllers.md, "Linear-first
-  /// objective").
-  void BuildLinearFirstColumns(const Eigen::MatrixXd& pinv, const Vector6d& reference_velocity);
+  /// The linear-first objective's columns [s_a; s_l; s_w; k], rewards and bounds
+  /// (docs/controllers.md, "Linear-first objective").
+  void BuildLinearFirstColumns(const Eigen::MatrixXd& pinv, const Vector6d& reference_velocity,
+                               Eigen::MatrixXd& matrix, Eigen::VectorXd& objective,
+                               Eigen::VectorXd& x_upper) const;
+  /// The direction objective's scale is held below kBlockedFraction of what the
+  /// acceleration limits alone would allow: a joint has no room the way the task needs it.
+  bool DirectionBlocked() const;
+  /// On a blocked direction step, the linear-first LP on the same rows; whether it solved.
+  bool SolveBlockedFallback(const Vector6d& reference_velocity);
+  /// ControllerOutput::task_scale and nullspace_gain from the LP solution of this step
+  /// (`fallback`: the blocked direction step's linear-first one).
+  void ReportLpSolution(bool fallback, ControllerOutput& output) const;
 
   Lc3Parameters parameters_;
   DampedPseudoInverse pseudo_inverse_;
@@ -233,6 +243,11 @@ class Lc3Controller final : public Controller {
   Eigen::MatrixXd lp_matrix_;
   Eigen::VectorXd lp_objective_, lp_row_lower_, lp_row_upper_, lp_x_upper_, lp_solution_;
   double lp_optimum_ = 0.0;
+  // The linear-first LP a blocked direction step falls back on (direction objective with
+  // recovery and without the jerk limit only; docs/controllers.md, "Direction objective").
+  std::unique_ptr<LpSolver> fallback_solver_;
+  Eigen::MatrixXd fallback_matrix_;
+  Eigen::VectorXd fallback_objective_, fallback_x_upper_, fallback_solution_;
 };
 
 }  // namespace lc3sim::control

@@ -48,6 +48,8 @@ struct LpCounts {
   std::int64_t infeasible = 0;     ///< LPs found infeasible
   std::int64_t recovered = 0;      ///< steps where robust recovery braked a joint
   std::int64_t solver_failed = 0;  ///< LP solver failures
+  /// direction objective: blocked steps the linear-first LP commanded
+  std::int64_t direction_blocked = 0;
 };
 
 /// The tip's path [m].
