@@ -485,7 +485,10 @@ void Lc3Controller::BuildLinearFirstColumns(const Eigen::MatrixXd& pinv,
 }
 
 bool Lc3Controller::DirectionBlocked() const {
-  if (!fallback_solver_) return false;
+  // Not on recovery steps: a recovering joint's row has one side at 0 by construction, a
+  // block that lasts only until the joint is back in its envelope (3 in 10 random Baxter
+  // states of `lc3sim bench` would pay for a second LP, for no gain on the report batches).
+  if (!fallback_solver_ || state_recovery_) return false;
   // s_rows: the largest s the rows allow with k = 0 (they contain 0: recovery is on);
   // s_free: the largest the acceleration bounds alone would allow.
   double s_rows = 1.0;

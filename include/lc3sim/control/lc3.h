@@ -208,8 +208,9 @@ class Lc3Controller final : public Controller {
   void BuildLinearFirstColumns(const Eigen::MatrixXd& pinv, const Vector6d& reference_velocity,
                                Eigen::MatrixXd& matrix, Eigen::VectorXd& objective,
                                Eigen::VectorXd& x_upper) const;
-  /// The direction objective's scale is held below kBlockedFraction of what the
-  /// acceleration limits alone would allow: a joint has no room the way the task needs it.
+  /// Outside recovery, the direction objective's scale is held below kBlockedFraction of
+  /// what the acceleration limits alone would allow: a joint has no room the way the task
+  /// needs it.
   bool DirectionBlocked() const;
   /// On a blocked direction step, the linear-first LP on the same rows; whether it solved.
   bool SolveBlockedFallback(const Vector6d& reference_velocity);
