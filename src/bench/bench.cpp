@@ -60,8 +60,11 @@ std::vector<BenchMethod> Methods() {
   control::Lc3Parameters paper = paper_simplex;
   paper.lp_backend = control::LpBackend::kLpSolve;  // as the paper; needs lc3sim::lpsolve
   const control::Lc3Parameters robust = control::Lc3Parameters::Robust();  // simplex
+  control::Lc3Parameters linear_first = robust;
+  linear_first.objective = control::Lc3Objective::kLinearFirst;  // four-column LP
   // The first four are the paper's Fig. 3 (LC³ on lp_solve, as the paper); then the same
-  // LP on the project's simplex, then robust LC³.
+  // LP on the project's simplex, then robust LC³, then robust LC³ with the opt-in
+  // linear-first objective (docs/controllers.md).
   return {
       {"dls_lu", "DLS-LU", dls(PseudoInverseMethod::kLu)},
       {"dls_svd", "DLS-SVD", dls(PseudoInverseMethod::kSvd)},
@@ -71,6 +74,7 @@ std::vector<BenchMethod> Methods() {
       {"lc3_svd_simplex", "LC3-SVD-simplex", lc3(PseudoInverseMethod::kSvd, paper_simplex)},
       {"lc3_robust_lu", "LC3-robust-LU", lc3(PseudoInverseMethod::kLu, robust)},
       {"lc3_robust_svd", "LC3-robust-SVD", lc3(PseudoInverseMethod::kSvd, robust)},
+      {"lc3_linear_first_lu", "LC3-linfirst-LU", lc3(PseudoInverseMethod::kLu, linear_first)},
   };
 }
 
