@@ -137,6 +137,16 @@ double JerkHorizon(const JointLimits& limits, double dt) {
   return horizon;
 }
 
+// The unit direction of the reference velocity's linear part, the way to the target (the
+// straight line's direction when the tool is on it); false when it has no linear part.
+bool WayToTarget(const Vector6d& reference_velocity, Eigen::Vector3d* way) {
+  const Eigen::Vector3d velocity = reference_velocity.head<3>();
+  const double speed = velocity.norm();
+  if (!(speed > 0.0)) return false;
+  *way = velocity / speed;
+  return true;
+}
+
 }  // namespace
 
 const char* ToString(Lc3Mode mode) { return mode == Lc3Mode::kPaper ? "paper" : "robust"; }
@@ -423,10 +433,8 @@ const Eigen::VectorXd& Lc3Controller::BaseVelocity() {
 Matrix6d AlignedTaskFrame(const Vector6d& reference_velocity,
                           const Vector6d& acceleration_reference) {
   Matrix6d frame = Matrix6d::Identity();
-  const Eigen::Vector3d velocity = reference_velocity.head<3>();
-  const double speed = velocity.norm();
-  if (!(speed > 0.0)) return frame;  // no direction to keep: the paper's world axes
-  const Eigen::Vector3d along = velocity / speed;
+  Eigen::Vector3d along;
+  if (!WayToTarget(reference_velocity, &along)) return frame;  // the paper's world axes
   const Eigen::Vector3d demand = acceleration_reference.head<3>();
   Eigen::Vector3d lateral = demand - demand.dot(along) * along;
   const double lateral_norm = lateral.norm();
@@ -453,13 +461,11 @@ LinearFirstDemand SplitForLinearFirst(const Vector6d& reference_velocity,
   demand.angular.setZero();
   demand.angular.tail<3>() = acceleration_reference.tail<3>();
   const Eigen::Vector3d linear = acceleration_reference.head<3>();
-  const Eigen::Vector3d velocity = reference_velocity.head<3>();
-  const double speed = velocity.norm();
-  if (!(speed > 0.0)) {
+  Eigen::Vector3d direction;
+  if (!WayToTarget(reference_velocity, &direction)) {
     demand.along.head<3>() = linear;  // no way to the target to keep: one linear scale
     return demand;
   }
-  const Eigen::Vector3d direction = velocity / speed;
   demand.along.head<3>() = linear.dot(direction) * direction;
   demand.lateral.head<3>() = linear - demand.along.head<3>();
   return demand;
@@ -506,12 +512,24 @@ bool Lc3Controller::DirectionBlocked() const {
   return s_rows < kBlockedFraction * s_free;
 }
 
-bool Lc3Controller::SolveBlockedFallback(const Vector6d& reference_velocity) {
-  BuildLinearFirstColumns(pseudo_inverse_.pinv(), reference_velocity, fallback_matrix_,
-                          fallback_objective_, fallback_x_upper_);
-  return fallback_solver_->Solve(fallback_matrix_, fallback_objective_, lp_row_lower_,
-                                 lp_row_upper_, fallback_x_upper_, fallback_solution_,
-                                 nullptr) == LpStatus::kOptimal;
+LpStatus Lc3Controller::SolveStepLp(const Vector6d& reference_velocity, bool* fallback) {
+  *fallback = false;
+  if (DirectionBlocked()) {
+    BuildLinearFirstColumns(pseudo_inverse_.pinv(), reference_velocity, fallback_matrix_,
+                            fallback_objective_, fallback_x_upper_);
+    ++counters_.lp_solves;
+    *fallback = fallback_solver_->Solve(fallback_matrix_, fallback_objective_, lp_row_lower_,
+                                        lp_row_upper_, fallback_x_upper_, fallback_solution_,
+                                        nullptr) == LpStatus::kOptimal;
+    if (*fallback) {
+      ++counters_.direction_blocked;
+      return LpStatus::kOptimal;
+    }
+  }
+  // the objective's own LP (also where the linear-first one failed)
+  ++counters_.lp_solves;
+  return solver_->Solve(lp_matrix_, lp_objective_, lp_row_lower_, lp_row_upper_, lp_x_upper_,
+                        lp_solution_, &lp_optimum_);
 }
 
 void Lc3Controller::BuildBoxColumns(const Eigen::MatrixXd& pinv, const Vector6d& reference) {
@@ -608,8 +626,9 @@ void Lc3Controller::ReportLpSolution(bool fallback, ControllerOutput& output) co
       output.nullspace_gain = lp_solution_[6];
       break;
     case Lc3Objective::kDirection:
-      // on a blocked step, the direction's own (held) scale
-      output.task_scale = lp_solution_[0];
+      // on a blocked step, the linear-first LP's share of the along demand (as below)
+      output.task_scale =
+          fallback ? fallback_solution_[0] / linear_first_scale_max_ : lp_solution_[0];
       output.nullspace_gain = fallback ? fallback_solution_[3] : lp_solution_[1];
       break;
     case Lc3Objective::kLinearFirst:
@@ -651,9 +670,8 @@ StepStatus Lc3Controller::ComputeCommand(const ControllerInput& input, Controlle
   if (jerk_relaxed_) ++counters_.jerk_relaxed;
   BuildLp(output.V_reference);
 
-  ++counters_.lp_solves;
-  const LpStatus lp_status = solver_->Solve(lp_matrix_, lp_objective_, lp_row_lower_, lp_row_upper_,
-                                            lp_x_upper_, lp_solution_, &lp_optimum_);
+  bool fallback = false;
+  const LpStatus lp_status = SolveStepLp(output.V_reference, &fallback);
   if (lp_status != LpStatus::kOptimal) {
     // With recovery x = 0 is feasible by construction, so an "infeasible" verdict there is
     // the solver failing numerically: it is counted, and reported, as a solver failure.
@@ -673,8 +691,6 @@ StepStatus Lc3Controller::ComputeCommand(const ControllerInput& input, Controlle
   }
 
   // Eqs. (3)–(4), (14)–(15): Δq̇_u = d₀ + J̃⁺Δt X̃_u + k N Δq̇_rn; q̇_u = v + Δq̇_u.
-  const bool fallback = DirectionBlocked() && SolveBlockedFallback(output.V_reference);
-  if (fallback) ++counters_.direction_blocked;
   delta_dq_ = recovery_offset_;
   if (fallback) {
     delta_dq_.noalias() += fallback_matrix_ * fallback_solution_;

@@ -977,7 +977,7 @@ class SimplexLpSolver final : public LpSolver {
 }  // namespace
 
 std::unique_ptr<LpSolver> MakeSimplexBackend(int rows, int cols) {
-  // the LC³ shapes: 6 or 7 joints, the box (7) or direction (2) objective
+  // the LC³ shapes: 6 or 7 joints, the box (7), linear-first (4) or direction (2) objective
   if (rows == 6 && cols == 7) return std::make_unique<SimplexLpSolver<6, 7>>(rows, cols);
   if (rows == 7 && cols == 7) return std::make_unique<SimplexLpSolver<7, 7>>(rows, cols);
   if (rows == 6 && cols == 4) return std::make_unique<SimplexLpSolver<6, 4>>(rows, cols);

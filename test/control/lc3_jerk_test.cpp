@@ -11,6 +11,7 @@
 #include "lc3sim/control/lc3.h"
 #include "lc3sim/kinematics/chain.h"
 #include "lc3sim/scenario/robot_library.h"
+#include "support/kinematic_servo.h"
 
 namespace lc3sim::control {
 namespace {
@@ -41,15 +42,9 @@ Servo RunServo(const scenario::LoadedChain& loaded, Lc3Controller& lc3, const Ei
   Servo servo;
   servo.commands.push_back(dq0);
   for (int k = 0; k < steps; ++k) {
-    kinematics::ForwardKinematics(loaded.chain, input.q, data);
-    kinematics::ComputeJacobian(loaded.chain, data);
-    input.X_BE = data.X_BT;
-    input.J = data.J_BT_B;
     servo.q.push_back(input.q);
-    servo.status.push_back(lc3.Step(input, output));
+    servo.status.push_back(test::KinematicServoStep(loaded.chain, data, lc3, input, output, kDt));
     servo.commands.push_back(output.dq_command);
-    input.dq = output.dq_command;
-    input.q += kDt * output.dq_command;
   }
   kinematics::ForwardKinematics(loaded.chain, input.q, data);
   servo.final_error = PositionErrorNorm(data.X_BT, input.X_BR);

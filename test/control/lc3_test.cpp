@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "lc3sim/scenario/robot_library.h"
+#include "support/kinematic_servo.h"
 #include "support/random_states.h"
 #include "support/reference_controllers.h"
 
@@ -251,16 +252,10 @@ double UR10LineDeviation(Lc3Objective objective, const Eigen::VectorXd& q0,
   input.X_BR.translation() += offset;
   double deviation = 0.0;
   for (int k = 0; k < 2000; ++k) {
-    kinematics::ForwardKinematics(loaded.chain, input.q, data);
-    kinematics::ComputeJacobian(loaded.chain, data);
-    const Eigen::Vector3d r = data.X_BT.translation() - start;
+    test::KinematicServoStep(loaded.chain, data, lc3, input, output, 1e-3);
+    const Eigen::Vector3d r = data.X_BT.translation() - start;  // the pose the step saw
     const double along = std::clamp(r.dot(direction), 0.0, offset.norm());
     deviation = std::max(deviation, (r - along * direction).norm());
-    input.X_BE = data.X_BT;
-    input.J = data.J_BT_B;
-    lc3.Step(input, output);
-    input.dq = output.dq_command;
-    input.q += 1e-3 * output.dq_command;
   }
   return deviation;
 }
@@ -271,37 +266,52 @@ double Median(std::vector<double> values) {
   return values[values.size() / 2];
 }
 
+// UR10LineDeviation() of `objective`, of the direction objective and of the box: medians
+// over 9 seeded offsets from rest, and one fast start (printed).
+struct LineDeviations {
+  double rest, rest_direction, rest_box;  // [m] medians from rest
+  double fast, fast_direction, fast_box;  // [m] from the fast start
+};
+LineDeviations UR10LineDeviationsAgainstDirectionAndBox(Lc3Objective objective) {
+  Eigen::VectorXd q0(6), rest = Eigen::VectorXd::Zero(6), fast(6);
+  q0 << 0.0, -1.57, 1.57, -1.57, -1.57, 0.0;
+  fast << 0.68, 0.66, -0.65, -0.2, -1.32, 0.12;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> offset_component(-0.3, 0.3);
+  std::vector<double> chosen, direction, box;
+  for (int trial = 0; trial < 9; ++trial) {
+    Eigen::Vector3d offset;
+    for (int j = 0; j < 3; ++j) offset[j] = offset_component(rng);
+    chosen.push_back(UR10LineDeviation(objective, q0, rest, offset));
+    direction.push_back(UR10LineDeviation(Lc3Objective::kDirection, q0, rest, offset));
+    box.push_back(UR10LineDeviation(Lc3Objective::kBox, q0, rest, offset));
+  }
+  const Eigen::Vector3d offset(0.25, -0.2, 0.15);
+  const LineDeviations d{Median(chosen),
+                         Median(direction),
+                         Median(box),
+                         UR10LineDeviation(objective, q0, fast, offset),
+                         UR10LineDeviation(Lc3Objective::kDirection, q0, fast, offset),
+                         UR10LineDeviation(Lc3Objective::kBox, q0, fast, offset)};
+  std::printf(
+      "%s: from rest (median) %.3g, direction %.3g, box %.3g m; fast start %.3g, "
+      "direction %.3g, box %.3g m\n",
+      ToString(objective), d.rest, d.rest_direction, d.rest_box, d.fast, d.fast_direction,
+      d.fast_box);
+  return d;
+}
+
 // From rest the aligned objective keeps the tool nearer the line than the direction
 // objective (whose one scale also shrinks the lateral correction) and far nearer than the
 // world-axis box (medians over seeded offsets); from a fast start it brakes the excursion
 // like the box, not like the direction objective, which brakes only as fast as its
 // slowest joint allows.
 TEST(Lc3Test, AlignedObjectiveKeepsTheLineFromRestAndBrakesLikeTheBoxFromSpeed) {
-  Eigen::VectorXd q0(6), rest = Eigen::VectorXd::Zero(6), fast(6);
-  q0 << 0.0, -1.57, 1.57, -1.57, -1.57, 0.0;
-  fast << 0.68, 0.66, -0.65, -0.2, -1.32, 0.12;
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> offset_component(-0.3, 0.3);
-  std::vector<double> aligned, direction, box;
-  for (int trial = 0; trial < 9; ++trial) {
-    Eigen::Vector3d offset;
-    for (int j = 0; j < 3; ++j) offset[j] = offset_component(rng);
-    aligned.push_back(UR10LineDeviation(Lc3Objective::kAligned, q0, rest, offset));
-    direction.push_back(UR10LineDeviation(Lc3Objective::kDirection, q0, rest, offset));
-    box.push_back(UR10LineDeviation(Lc3Objective::kBox, q0, rest, offset));
-  }
-  std::printf("from rest, median: aligned %.3g, direction %.3g, box %.3g m\n", Median(aligned),
-              Median(direction), Median(box));
-  EXPECT_LT(Median(aligned), Median(direction));
-  EXPECT_LT(Median(aligned), 0.25 * Median(box));
-  const Eigen::Vector3d offset(0.25, -0.2, 0.15);
-  const double aligned_fast = UR10LineDeviation(Lc3Objective::kAligned, q0, fast, offset);
-  const double direction_fast = UR10LineDeviation(Lc3Objective::kDirection, q0, fast, offset);
-  const double box_fast = UR10LineDeviation(Lc3Objective::kBox, q0, fast, offset);
-  std::printf("fast start: aligned %.3g, direction %.3g, box %.3g m\n", aligned_fast,
-              direction_fast, box_fast);
-  EXPECT_LT(aligned_fast, 0.7 * direction_fast);
-  EXPECT_LT(aligned_fast, box_fast);
+  const LineDeviations d = UR10LineDeviationsAgainstDirectionAndBox(Lc3Objective::kAligned);
+  EXPECT_LT(d.rest, d.rest_direction);
+  EXPECT_LT(d.rest, 0.25 * d.rest_box);
+  EXPECT_LT(d.fast, 0.7 * d.fast_direction);
+  EXPECT_LT(d.fast, d.fast_box);
 }
 
 // The linear-first objective's three parts sum to Ẍ_r; the along part is parallel to the
@@ -339,30 +349,10 @@ TEST(Lc3Test, LinearFirstSplitsTheDemandAlongAndAcrossTheWayToTheTarget) {
 // objective keeps it nearer still: its lateral correction has no 10 ms horizon); from a
 // fast start it brakes the excursion like the box, not like the direction objective.
 TEST(Lc3Test, LinearFirstObjectiveKeepsTheLineFromRestAndBrakesLikeTheBoxFromSpeed) {
-  Eigen::VectorXd q0(6), rest = Eigen::VectorXd::Zero(6), fast(6);
-  q0 << 0.0, -1.57, 1.57, -1.57, -1.57, 0.0;
-  fast << 0.68, 0.66, -0.65, -0.2, -1.32, 0.12;
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> offset_component(-0.3, 0.3);
-  std::vector<double> linear_first, direction, box;
-  for (int trial = 0; trial < 9; ++trial) {
-    Eigen::Vector3d offset;
-    for (int j = 0; j < 3; ++j) offset[j] = offset_component(rng);
-    linear_first.push_back(UR10LineDeviation(Lc3Objective::kLinearFirst, q0, rest, offset));
-    direction.push_back(UR10LineDeviation(Lc3Objective::kDirection, q0, rest, offset));
-    box.push_back(UR10LineDeviation(Lc3Objective::kBox, q0, rest, offset));
-  }
-  std::printf("from rest, median: linear_first %.3g, direction %.3g, box %.3g m\n",
-              Median(linear_first), Median(direction), Median(box));
-  EXPECT_LT(Median(linear_first), 0.25 * Median(box));
-  const Eigen::Vector3d offset(0.25, -0.2, 0.15);
-  const double linear_first_fast = UR10LineDeviation(Lc3Objective::kLinearFirst, q0, fast, offset);
-  const double direction_fast = UR10LineDeviation(Lc3Objective::kDirection, q0, fast, offset);
-  const double box_fast = UR10LineDeviation(Lc3Objective::kBox, q0, fast, offset);
-  std::printf("fast start: linear_first %.3g, direction %.3g, box %.3g m\n", linear_first_fast,
-              direction_fast, box_fast);
-  EXPECT_LT(linear_first_fast, 0.7 * direction_fast);
-  EXPECT_LT(linear_first_fast, box_fast);
+  const LineDeviations d = UR10LineDeviationsAgainstDirectionAndBox(Lc3Objective::kLinearFirst);
+  EXPECT_LT(d.rest, 0.25 * d.rest_box);
+  EXPECT_LT(d.fast, 0.7 * d.fast_direction);
+  EXPECT_LT(d.fast, d.fast_box);
 }
 
 // A fast UR10 start in the confining workcell of scenarios/report/ur10_random.yaml whose
@@ -370,7 +360,7 @@ TEST(Lc3Test, LinearFirstObjectiveKeepsTheLineFromRestAndBrakesLikeTheBoxFromSpe
 // r002 of that batch): the direction objective's one scale is then held at zero, Δq̇ = 0,
 // and the arm would coast on at its velocity (without the fallback this rollout ends
 // 0.22 m from the target, still moving at 0.08 rad/s). The blocked steps fall back on the
-// linear-first LP: counted, and the arm ends 27 mm from the target at 0.03 rad/s, within
+// linear-first LP: counted, and the arm ends 26 mm from the target at 0.03 rad/s, within
 // its limits.
 TEST(Lc3Test, BlockedDirectionFallsBackOnTheLinearFirstLpInsteadOfCoasting) {
   auto loaded = Ur10();
@@ -390,15 +380,8 @@ TEST(Lc3Test, BlockedDirectionFallsBackOnTheLinearFirstLpInsteadOfCoasting) {
   kinematics::ForwardKinematics(loaded.chain, input.q, data);
   input.X_BR = data.X_BT;
   input.X_BR.translation() += Eigen::Vector3d(0.1261550737, 0.03547974269, 0.0861915923);
-  for (int k = 0; k < 5000; ++k) {
-    kinematics::ForwardKinematics(loaded.chain, input.q, data);
-    kinematics::ComputeJacobian(loaded.chain, data);
-    input.X_BE = data.X_BT;
-    input.J = data.J_BT_B;
-    lc3.Step(input, output);
-    input.dq = output.dq_command;
-    input.q += 1e-3 * output.dq_command;
-  }
+  for (int k = 0; k < 5000; ++k)
+    test::KinematicServoStep(loaded.chain, data, lc3, input, output, 1e-3);
   kinematics::ForwardKinematics(loaded.chain, input.q, data);
   const double error = (data.X_BT.translation() - input.X_BR.translation()).norm();
   std::printf("blocked steps %lld, final error %.3g m, final speed %.3g rad/s\n",
@@ -426,13 +409,7 @@ ServoResult ServoBaxterArm(Controller& controller, int steps) {
   input.X_BR = data.X_BT;
   input.X_BR.translation() += Eigen::Vector3d(0.15, -0.2, 0.15);
   for (int k = 0; k < steps; ++k) {
-    kinematics::ForwardKinematics(loaded.chain, input.q, data);
-    kinematics::ComputeJacobian(loaded.chain, data);
-    input.X_BE = data.X_BT;
-    input.J = data.J_BT_B;
-    controller.Step(input, output);
-    input.dq = output.dq_command;
-    input.q += 1e-3 * output.dq_command;
+    test::KinematicServoStep(loaded.chain, data, controller, input, output, 1e-3);
   }
   kinematics::ForwardKinematics(loaded.chain, input.q, data);
   return {PositionErrorNorm(data.X_BT, input.X_BR), OrientationErrorAngle(data.X_BT, input.X_BR)};

@@ -167,6 +167,8 @@ class Lc3Controller final : public Controller {
   /// True when the jerk limit binds at least one joint of this controller.
   bool jerk_limited() const { return jerk_limited_; }
   /// The LP of the last step, for independent checks: A (n × cols), c, row bounds, x bounds.
+  /// On a step the direction objective found blocked (counters().direction_blocked), the
+  /// linear-first LP was solved instead and these hold the direction LP, built but unsolved.
   const Eigen::MatrixXd& last_lp_matrix() const { return lp_matrix_; }
   const Eigen::VectorXd& last_lp_objective() const { return lp_objective_; }
   const Eigen::VectorXd& last_lp_row_lower() const { return lp_row_lower_; }
@@ -212,8 +214,10 @@ class Lc3Controller final : public Controller {
   /// what the acceleration limits alone would allow: a joint has no room the way the task
   /// needs it.
   bool DirectionBlocked() const;
-  /// On a blocked direction step, the linear-first LP on the same rows; whether it solved.
-  bool SolveBlockedFallback(const Vector6d& reference_velocity);
+  /// Solves this step's LP: the objective's own or, on a blocked direction step, the
+  /// linear-first LP on the same rows instead (*fallback; the objective's own where that
+  /// one fails). Counts every LP handed to a solver.
+  LpStatus SolveStepLp(const Vector6d& reference_velocity, bool* fallback);
   /// ControllerOutput::task_scale and nullspace_gain from the LP solution of this step
   /// (`fallback`: the blocked direction step's linear-first one).
   void ReportLpSolution(bool fallback, ControllerOutput& output) const;
