@@ -31,13 +31,8 @@ Servo RunServo(const scenario::LoadedChain& loaded, Lc3Controller& lc3, const Ei
                const Eigen::VectorXd& dq0, const Eigen::Vector3d& offset, int steps) {
   const int n = loaded.chain.dof();
   kinematics::ChainData data(loaded.chain);
-  ControllerInput input(n);
+  ControllerInput input = test::ServoStart(loaded.chain, data, q0, dq0, offset);
   ControllerOutput output(n);
-  input.q = q0;
-  input.dq = dq0;
-  kinematics::ForwardKinematics(loaded.chain, input.q, data);
-  input.X_BR = data.X_BT;
-  input.X_BR.translation() += offset;
   lc3.SetCurrentCommand(dq0);
   Servo servo;
   servo.commands.push_back(dq0);

@@ -242,14 +242,9 @@ double UR10LineDeviation(Lc3Objective objective, const Eigen::VectorXd& q0,
   parameters.objective = objective;
   Lc3Controller lc3(parameters, loaded.limits);
   kinematics::ChainData data(loaded.chain);
-  ControllerInput input(6);
+  ControllerInput input = test::ServoStart(loaded.chain, data, q0, dq0, offset);
   ControllerOutput output(6);
-  input.q = q0;
-  input.dq = dq0;
-  kinematics::ForwardKinematics(loaded.chain, input.q, data);
   const Eigen::Vector3d start = data.X_BT.translation(), direction = offset.normalized();
-  input.X_BR = data.X_BT;
-  input.X_BR.translation() += offset;
   double deviation = 0.0;
   for (int k = 0; k < 2000; ++k) {
     test::KinematicServoStep(loaded.chain, data, lc3, input, output, 1e-3);
@@ -373,13 +368,9 @@ TEST(Lc3Test, BlockedDirectionFallsBackOnTheLinearFirstLpInsteadOfCoasting) {
   dq << 0.9311351853, -1.261774935, 0.7755680068, 0.9926117807, -0.6706822446, -0.5653688524;
   Lc3Controller lc3(Lc3Parameters::Robust(), loaded.limits);
   kinematics::ChainData data(loaded.chain);
-  ControllerInput input(6);
+  ControllerInput input = test::ServoStart(
+      loaded.chain, data, q, dq, Eigen::Vector3d(0.1261550737, 0.03547974269, 0.0861915923));
   ControllerOutput output(6);
-  input.q = q;
-  input.dq = dq;
-  kinematics::ForwardKinematics(loaded.chain, input.q, data);
-  input.X_BR = data.X_BT;
-  input.X_BR.translation() += Eigen::Vector3d(0.1261550737, 0.03547974269, 0.0861915923);
   for (int k = 0; k < 5000; ++k)
     test::KinematicServoStep(loaded.chain, data, lc3, input, output, 1e-3);
   kinematics::ForwardKinematics(loaded.chain, input.q, data);
@@ -402,12 +393,11 @@ struct ServoResult {
 ServoResult ServoBaxterArm(Controller& controller, int steps) {
   const auto loaded = BaxterRight();
   kinematics::ChainData data(loaded.chain);
-  ControllerInput input(7);
+  Eigen::VectorXd q0(7);
+  q0 << 0.08, -1.0, 1.19, 1.94, -0.67, 1.03, 0.5;
+  ControllerInput input = test::ServoStart(loaded.chain, data, q0, Eigen::VectorXd::Zero(7),
+                                           Eigen::Vector3d(0.15, -0.2, 0.15));
   ControllerOutput output(7);
-  input.q << 0.08, -1.0, 1.19, 1.94, -0.67, 1.03, 0.5;
-  kinematics::ForwardKinematics(loaded.chain, input.q, data);
-  input.X_BR = data.X_BT;
-  input.X_BR.translation() += Eigen::Vector3d(0.15, -0.2, 0.15);
   for (int k = 0; k < steps; ++k) {
     test::KinematicServoStep(loaded.chain, data, controller, input, output, 1e-3);
   }

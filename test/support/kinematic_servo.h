@@ -6,6 +6,21 @@
 
 namespace lc3sim::test {
 
+// The start of a servo run: the state (q0, dq0) and, as the target, the tool's start pose
+// moved by `offset` [m]; `data` holds that start pose.
+inline control::ControllerInput ServoStart(const kinematics::ChainModel& chain,
+                                           kinematics::ChainData& data, const Eigen::VectorXd& q0,
+                                           const Eigen::VectorXd& dq0,
+                                           const Eigen::Vector3d& offset) {
+  control::ControllerInput input(chain.dof());
+  input.q = q0;
+  input.dq = dq0;
+  kinematics::ForwardKinematics(chain, input.q, data);
+  input.X_BR = data.X_BT;
+  input.X_BR.translation() += offset;
+  return input;
+}
+
 // One loop step: forward kinematics and Jacobian at input.q into `data` (data.X_BT is then
 // the tool pose the step saw), the controller's step, and the integration over `dt` [s].
 inline control::StepStatus KinematicServoStep(const kinematics::ChainModel& chain,
