@@ -92,4 +92,9 @@ std::unique_ptr<LpSolver> MakeSimplexBackend(int rows, int cols);
 /// from x = 0 where that is feasible, `general` (a simplex of rows × 2) for every other LP.
 std::unique_ptr<LpSolver> MakePlanarBackend(int rows, std::unique_ptr<LpSolver> general);
 
+/// Makes the vertex walk of lp_vertex_walk.cpp for (rows × cols) LPs with x = 0 feasible
+/// (sizes 6 or 7 × 4; `general` itself for any other size), `general` for every other LP.
+std::unique_ptr<LpSolver> MakeVertexWalkBackend(int rows, int cols,
+                                                std::unique_ptr<LpSolver> general);
+
 }  // namespace lc3sim::control::internal

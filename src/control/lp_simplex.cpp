@@ -980,8 +980,14 @@ std::unique_ptr<LpSolver> MakeSimplexBackend(int rows, int cols) {
   // the LC³ shapes: 6 or 7 joints, the box (7), linear-first (4) or direction (2) objective
   if (rows == 6 && cols == 7) return std::make_unique<SimplexLpSolver<6, 7>>(rows, cols);
   if (rows == 7 && cols == 7) return std::make_unique<SimplexLpSolver<7, 7>>(rows, cols);
-  if (rows == 6 && cols == 4) return std::make_unique<SimplexLpSolver<6, 4>>(rows, cols);
-  if (rows == 7 && cols == 4) return std::make_unique<SimplexLpSolver<7, 4>>(rows, cols);
+  // Four columns: the walk over the vertices (lp_vertex_walk.cpp), with this simplex for
+  // the LPs it does not take.
+  if (rows == 6 && cols == 4) {
+    return MakeVertexWalkBackend(rows, cols, std::make_unique<SimplexLpSolver<6, 4>>(rows, cols));
+  }
+  if (rows == 7 && cols == 4) {
+    return MakeVertexWalkBackend(rows, cols, std::make_unique<SimplexLpSolver<7, 4>>(rows, cols));
+  }
   // Two columns: the walk in the plane (lp_planar.cpp), with this simplex for the LPs it
   // does not take.
   if (rows == 6 && cols == 2) {

@@ -14,6 +14,7 @@
 #include <atomic>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -416,6 +417,21 @@ Lp RandomLc3Lp(std::mt19937_64& rng, MatrixStyle style) {
   return lp;
 }
 
+/// Row bounds of robust LC³ with recovery, c_min − d₀ ≤ 0 ≤ c_max − d₀, for lp->A's rows:
+/// some at 0 on one side, some held at 0 on both (a joint held by recovery), some free above.
+void RandomRecoveryRowBounds(std::mt19937_64& rng, Lp* lp) {
+  const Eigen::Index joints = lp->A.rows();
+  lp->row_lower.resize(joints);
+  lp->row_upper.resize(joints);
+  for (Eigen::Index i = 0; i < joints; ++i) {
+    const double limit = std::pow(10.0, Uniform(rng, -4.0, -1.0));
+    lp->row_lower(i) = Chance(rng, 0.03) ? 0.0 : -limit * Uniform(rng, 0.0, 1.0);
+    lp->row_upper(i) = Chance(rng, 0.03) ? 0.0 : limit * Uniform(rng, 0.0, 1.0);
+    if (Chance(rng, 0.03)) lp->row_lower(i) = lp->row_upper(i) = 0.0;
+    if (Chance(rng, 0.03)) lp->row_upper(i) = kInfinity;
+  }
+}
+
 /// The direction objective's LP (docs/controllers.md, "Direction objective"): x = [s; k],
 /// rows c_min − d₀ ≤ J⁺Δt Ẍ_r s + N Δq̇_rn k ≤ c_max − d₀ with x = 0 feasible (recovery),
 /// objective ‖Ẍ_r‖² s + C_u k, 0 ≤ s ≤ 1, 0 ≤ k ≤ k_max. Degenerate on purpose: rows fixed
@@ -442,15 +458,54 @@ Lp RandomDirectionLp(std::mt19937_64& rng) {
       Chance(rng, 0.05) ? 0.0 : std::pow(10.0, Uniform(rng, -3.0, 1.0));
   lp.x_upper.resize(2);
   lp.x_upper << 1.0, Chance(rng, 0.05) ? 0.0 : std::pow(10.0, Uniform(rng, -1.0, 1.0));
-  lp.row_lower.resize(joints);
-  lp.row_upper.resize(joints);
-  for (int i = 0; i < joints; ++i) {
-    const double limit = std::pow(10.0, Uniform(rng, -4.0, -1.0));
-    lp.row_lower(i) = Chance(rng, 0.03) ? 0.0 : -limit * Uniform(rng, 0.0, 1.0);
-    lp.row_upper(i) = Chance(rng, 0.03) ? 0.0 : limit * Uniform(rng, 0.0, 1.0);
-    if (Chance(rng, 0.03)) lp.row_lower(i) = lp.row_upper(i) = 0.0;  // a joint held by recovery
-    if (Chance(rng, 0.03)) lp.row_upper(i) = kInfinity;
-  }
+  RandomRecoveryRowBounds(rng, &lp);
+  return lp;
+}
+
+/// The linear-first objective's LP (docs/controllers.md, "Linear-first objective"):
+/// x = [s_a; s_l; s_w; k], columns J⁺Δt times the along, lateral and angular parts of Ẍ_r and
+/// N Δq̇_rn, objective [w‖along‖², w‖lateral‖², ‖angular‖², C_u] (w = 1e4), scales ≤ σ ≤ 1,
+/// k ≤ k_max, rows with x = 0 feasible. Degenerate on purpose like RandomDirectionLp: rows
+/// fixed at 0, bounds at 0, a zero nullspace column, a zero part, repeated rows.
+Lp RandomLinearFirstLp(std::mt19937_64& rng) {
+  constexpr double kTimeStep = 1e-3;  // Δt [s]
+  constexpr double kLinearWeight = 1e4;
+  const int joints = Chance(rng, 0.5) ? 6 : 7;
+  const Eigen::MatrixXd J = RandomArmJacobian(rng, joints, 0.0);
+  const Eigen::MatrixXd J_pinv = RandomlyDampedPseudoInverse(rng, J);
+  Eigen::VectorXd along = Eigen::VectorXd::Zero(6);
+  Eigen::VectorXd lateral = Eigen::VectorXd::Zero(6);
+  Eigen::VectorXd angular = Eigen::VectorXd::Zero(6);
+  Eigen::Vector3d direction(Uniform(rng, -1.0, 1.0), Uniform(rng, -1.0, 1.0),
+                            Uniform(rng, -1.0, 1.0));
+  direction.normalize();
+  Eigen::Vector3d linear;
+  for (int a = 0; a < 3; ++a) linear(a) = SignedLogUniform(rng, -2.0, 3.0);
+  along.head<3>() = linear.dot(direction) * direction;
+  lateral.head<3>() =
+      Chance(rng, 0.1) ? Eigen::Vector3d::Zero() : Eigen::Vector3d(linear - along.head<3>());
+  for (int a = 3; a < 6; ++a)
+    angular(a) = Chance(rng, 0.1) ? 0.0 : SignedLogUniform(rng, -2.0, 3.0);
+  Eigen::VectorXd centring(joints);  // Δq̇_rn
+  for (int i = 0; i < joints; ++i) centring(i) = Uniform(rng, -1.0, 1.0);
+  Lp lp;
+  lp.A.resize(joints, 4);
+  lp.A.col(0) = kTimeStep * J_pinv * along;
+  lp.A.col(1) = kTimeStep * J_pinv * lateral;
+  lp.A.col(2) = kTimeStep * J_pinv * angular;
+  lp.A.col(3) =
+      Chance(rng, 0.2)
+          ? Eigen::VectorXd::Zero(joints)
+          : Eigen::VectorXd((Eigen::MatrixXd::Identity(joints, joints) - J_pinv * J) * centring);
+  if (Chance(rng, 0.1)) lp.A.row(1) = lp.A.row(0);
+  lp.c.resize(4);
+  lp.c << kLinearWeight * along.squaredNorm(), kLinearWeight * lateral.squaredNorm(),
+      angular.squaredNorm(), Chance(rng, 0.05) ? 0.0 : std::pow(10.0, Uniform(rng, -3.0, 1.0));
+  const double scale_max = Chance(rng, 0.5) ? 1.0 : Uniform(rng, 0.05, 1.0);
+  lp.x_upper.resize(4);
+  lp.x_upper << scale_max, scale_max, scale_max,
+      Chance(rng, 0.05) ? 0.0 : std::pow(10.0, Uniform(rng, -1.0, 1.0));
+  RandomRecoveryRowBounds(rng, &lp);
   return lp;
 }
 
@@ -870,20 +925,20 @@ TEST(LpTest, BackendsAgreeOnRandomLc3ShapedLps) {
       count, infeasible, failures, lp_solve_errors, worst, worst_violation);
 }
 
-// The simplex backend walks two-column LPs with x = 0 feasible in the plane
-// (lp_planar.cpp); vertex enumeration with a strict feasibility test is the oracle. (Not
-// lp_solve: on the thinnest of these polygons, rows parallel to 1e-3, its tolerance of
-// ~1e-9 buys a better objective than the exact optimum — seen twice in 200,000 LPs.)
-TEST(LpTest, PlanarWalkFindsTheOptimumOfDirectionObjectiveLps) {
-  std::mt19937_64 rng(0xd1ec);
-  auto walk6 = MakeLpSolver(LpBackend::kSimplex, 6, 2);
-  auto walk7 = MakeLpSolver(LpBackend::kSimplex, 7, 2);
+/// Solves `count` LPs of `generate` (x = 0 feasible, `cols` columns, 6 or 7 rows) on the
+/// simplex backend, whose walk takes them, and compares each with vertex enumeration
+/// under a strict feasibility test.
+void ExpectWalkMatchesVertexEnumeration(int cols, int count, std::uint64_t seed,
+                                        Lp (*generate)(std::mt19937_64&), const char* walk,
+                                        const char* kind) {
+  std::mt19937_64 rng(seed);
+  auto walk6 = MakeLpSolver(LpBackend::kSimplex, 6, cols);
+  auto walk7 = MakeLpSolver(LpBackend::kSimplex, 7, cols);
   int failures = 0;
   int at_zero = 0;
   double worst = 0.0;
-  const int count = 4 * CrossValidationCount();
   for (int n = 0; n < count; ++n) {
-    const Lp lp = RandomDirectionLp(rng);
+    const Lp lp = generate(rng);
     const bool six = lp.A.rows() == 6;
     const Answer answer = SolveWith(six ? *walk6 : *walk7, lp);
     const Answer oracle = BruteForce(lp, VertexViolation, 1e-12);
@@ -893,15 +948,31 @@ TEST(LpTest, PlanarWalkFindsTheOptimumOfDirectionObjectiveLps) {
     const std::string problem = Disagreement(lp, answer, oracle, &difference);
     worst = std::max(worst, difference);
     if (!problem.empty() && ++failures <= kMaxReportedFailures) {
-      ADD_FAILURE() << "direction LP " << n << ": " << problem << "\n" << Describe(lp);
+      ADD_FAILURE() << kind << " LP " << n << ": " << problem << "\n" << Describe(lp);
     }
   }
   EXPECT_EQ(failures, 0);
   EXPECT_LT(at_zero, count / 4);  // the generator must not make trivial LPs only
   std::printf(
-      "planar walk: %d direction LPs, %d optimal at x = 0, worst relative objective "
-      "difference to vertex enumeration %.3g\n",
-      count, at_zero, worst);
+      "%s: %d %s LPs, %d optimal at x = 0, worst relative objective difference to vertex "
+      "enumeration %.3g\n",
+      walk, count, kind, at_zero, worst);
+}
+
+// The simplex backend walks two-column LPs with x = 0 feasible in the plane
+// (lp_planar.cpp); vertex enumeration with a strict feasibility test is the oracle. (Not
+// lp_solve: on the thinnest of these polygons, rows parallel to 1e-3, its tolerance of
+// ~1e-9 buys a better objective than the exact optimum — seen twice in 200,000 LPs.)
+TEST(LpTest, PlanarWalkFindsTheOptimumOfDirectionObjectiveLps) {
+  ExpectWalkMatchesVertexEnumeration(2, 4 * CrossValidationCount(), 0xd1ec, RandomDirectionLp,
+                                     "planar walk", "direction");
+}
+
+// The simplex backend walks four-column LPs with x = 0 feasible over their vertices
+// (lp_vertex_walk.cpp); the same oracle.
+TEST(LpTest, VertexWalkFindsTheOptimumOfLinearFirstObjectiveLps) {
+  ExpectWalkMatchesVertexEnumeration(4, CrossValidationCount(), 0x11f4, RandomLinearFirstLp,
+                                     "vertex walk", "linear-first");
 }
 
 // LPs whose entries are independently ±10^U(−6, 3) are ill-posed: a row like
