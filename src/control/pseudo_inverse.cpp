@@ -99,15 +99,21 @@ void BackwardSubstitute(const Matrix6d& L, Rhs& B) {
 // branches for this size, this about a third of that. Used for the exact projector's
 // factorisations only; the damped pseudo-inverse keeps Eigen's (DLS's bits unchanged).
 bool CholeskyFactor(const Matrix6d& A, Matrix6d& L) {
+  // fully unrolled (the inner trip counts depend on j): loop exits were most of the
+  // mispredicted branches of a rolled version
+#pragma GCC unroll 6
   for (int j = 0; j < 6; ++j) {
     double pivot = A(j, j);
+#pragma GCC unroll 6
     for (int k = 0; k < j; ++k) pivot -= L(j, k) * L(j, k);
     if (!(pivot > 0.0)) return false;  // also false for NaN
     const double diagonal = std::sqrt(pivot);
     L(j, j) = diagonal;
     const double inverse = 1.0 / diagonal;
+#pragma GCC unroll 6
     for (int i = j + 1; i < 6; ++i) {
       double sum = A(i, j);
+#pragma GCC unroll 6
       for (int k = 0; k < j; ++k) sum -= L(i, k) * L(j, k);
       L(i, j) = sum * inverse;
     }
