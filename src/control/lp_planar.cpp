@@ -48,18 +48,17 @@ constexpr double kKeepsActive = 1e-14;
 /// A direction d must raise the objective by more than this · ‖c‖ ‖d‖ to be taken.
 constexpr double kImproving = 1e-12;
 
+/// One side of a row: n·y ≤ upper (kUpper) or −n·y ≤ −lower (kLower).
+enum Side : int { kUpper = 0, kLower = 1 };
+
 /// A two-sided row lower ≤ n·y ≤ upper, with size = |n_x| + |n_y| > 0. The bounds
 /// 0 ≤ y ≤ 1 are rows too (n a unit axis).
 struct Row {
   double nx;
   double ny;
-  double lower;
-  double upper;
+  double bound[2];  ///< [kUpper] = upper, [kLower] = lower
   double size;
 };
-
-/// One side of a row: n·y ≤ upper (kUpper) or −n·y ≤ −lower (kLower).
-enum Side : int { kUpper = 0, kLower = 1 };
 
 class PlanarLpSolver final : public LpSolver {
  public:
@@ -100,7 +99,7 @@ class PlanarLpSolver final : public LpSolver {
   void Add(double nx, double ny, double lower, double upper) {
     const double size = std::fabs(nx) + std::fabs(ny);
     if (!(size > 0.0)) return;
-    rows_in_use_[static_cast<std::size_t>(count_++)] = {nx, ny, lower, upper, size};
+    rows_in_use_[static_cast<std::size_t>(count_++)] = {nx, ny, {upper, lower}, size};
   }
 
   /// The rows and the bounds 0 ≤ y ≤ 1 as rows in y. False unless the walk applies:
@@ -176,7 +175,9 @@ class PlanarLpSolver final : public LpSolver {
   /// it: the smallest slack / rate, compared as products so that only the winner is
   /// divided. A row's rate along d says which of its sides it moves towards; slacks are
   /// computed here, at y (a side a little beyond its bound by rounding gives length 0).
+  /// The slack comes from an indexed bound and a sign rather than a branch on the side.
   int RatioTest(double dx, double dy, double& length) const {
+    constexpr double kSideSign[2] = {1.0, -1.0};  // slack = sign · (bound − n·y)
     double best_slack = 1.0;
     double best_rate = 0.0;
     int blocker = -1;
@@ -187,7 +188,7 @@ class PlanarLpSolver final : public LpSolver {
       const int side = along > 0.0 ? kUpper : kLower;
       if (active_[static_cast<std::size_t>(2 * j + side)]) continue;
       const double activity = row.nx * y_[0] + row.ny * y_[1];
-      const double slack = side == kUpper ? row.upper - activity : activity - row.lower;
+      const double slack = kSideSign[side] * (row.bound[side] - activity);
       const double rate = std::fabs(along);
       if (slack * best_rate < best_slack * rate) {  // never true for a free side (slack ∞)
         best_slack = slack;
@@ -226,8 +227,8 @@ class PlanarLpSolver final : public LpSolver {
       const Row& row = rows_in_use_[static_cast<std::size_t>(j)];
       const std::size_t up = static_cast<std::size_t>(2 * j + kUpper);
       const std::size_t down = static_cast<std::size_t>(2 * j + kLower);
-      const bool up_active = row.upper == 0.0;  // the slack at y = 0 is the bound
-      const bool down_active = row.lower == 0.0;
+      const bool up_active = row.bound[kUpper] == 0.0;  // the slack at y = 0 is the bound
+      const bool down_active = row.bound[kLower] == 0.0;
       active_[up] = up_active ? 1 : 0;
       active_[down] = down_active ? 1 : 0;
       if (up_active) active_list_[static_cast<std::size_t>(active_count_++)] = 2 * j + kUpper;
