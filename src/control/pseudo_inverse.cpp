@@ -92,6 +92,40 @@ void BackwardSubstitute(const Matrix6d& L, Rhs& B) {
   }
 }
 
+// L⁻¹ of a lower 6 × 6 factor: ForwardSubstitute(L, I) without the entries of each column
+// above its diagonal, which stay +0 throughout (0 · a, b − 0 · L and sums of such zeros
+// are +0 or leave b as it is), so the bits are those of ForwardSubstitute(L, I) at about
+// a third of its operations.
+Matrix6d InvertLowerFactor(const Matrix6d& L) {
+  double a[6];
+  for (int i = 0; i < 6; ++i) a[i] = 1.0 / L(i, i);
+  Matrix6d X = Matrix6d::Zero();
+#pragma GCC unroll 6
+  for (int j = 0; j < 6; ++j) {
+    double b[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    b[j] = 1.0;
+#pragma GCC unroll 4
+    for (int i = j; i < 4; ++i) {  // first panel, rows 0–3: column-oriented
+      b[i] *= a[i];
+#pragma GCC unroll 4
+      for (int r = i + 1; r < 4; ++r) b[r] -= b[i] * L(r, i);
+    }
+#pragma GCC unroll 2
+    for (int r = 4; r < 6; ++r) {  // rows 4–5 updated by the panel as one product
+      double sum = 0.0;
+#pragma GCC unroll 4
+      for (int k = j; k < 4; ++k) sum += L(r, k) * b[k];
+      b[r] -= sum;
+    }
+    b[4] *= a[4];  // second panel, rows 4–5
+    b[5] -= b[4] * L(5, 4);
+    b[5] *= a[5];
+#pragma GCC unroll 6
+    for (int i = j; i < 6; ++i) X(i, j) = b[i];
+  }
+  return X;
+}
+
 // The Cholesky factor A = LLᵀ of a symmetric 6 × 6 A (lower triangle of L; its strict
 // upper triangle is left as it was), column by column; false where a pivot is not > 0,
 // i.e. A is not positive definite (what Eigen::LLT reports as NumericalIssue). Written out
@@ -233,8 +267,7 @@ bool DampedPseudoInverse::ComputeWeightFromSmallEigenpairs(const Matrix6d& JJt) 
   }
   Matrix6d L;
   if (below || !CholeskyFactor(lifted, L)) return false;
-  Matrix6d L_inverse = Matrix6d::Identity();
-  ForwardSubstitute(L, L_inverse);
+  const Matrix6d L_inverse = InvertLowerFactor(L);
   nullspace_weight_.noalias() = L_inverse.transpose() * L_inverse;
   return true;
 }
@@ -291,8 +324,7 @@ void DampedPseudoInverse::Compute(const Jacobian& J) {
   // smallest eigenpair or the eigen-decomposition.
   Matrix6d undamped_factor;
   if (CholeskyFactor(JJt, undamped_factor)) {
-    Matrix6d L_inverse = Matrix6d::Identity();
-    ForwardSubstitute(undamped_factor, L_inverse);
+    const Matrix6d L_inverse = InvertLowerFactor(undamped_factor);
     const double floor = singular_threshold_ * singular_threshold_;
     if (L_inverse.squaredNorm() * floor <= 1.0 || EigenvaluesAbove(JJt, floor)) {
       nullspace_weight_.noalias() = L_inverse.transpose() * L_inverse;
