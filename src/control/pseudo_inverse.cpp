@@ -126,6 +126,24 @@ Matrix6d InvertLowerFactor(const Matrix6d& L) {
   return X;
 }
 
+// XᵀX for a lower-triangular 6 × 6 X: (XᵀX)_ij = Σ_{k ≥ max(i, j)} X_ki X_kj, the lower
+// triangle summed and mirrored (a sixth of the general product's multiplications).
+Matrix6d GramOfLower(const Matrix6d& X) {
+  Matrix6d G;
+#pragma GCC unroll 6
+  for (int j = 0; j < 6; ++j) {
+#pragma GCC unroll 6
+    for (int i = j; i < 6; ++i) {
+      double sum = 0.0;
+#pragma GCC unroll 6
+      for (int k = i; k < 6; ++k) sum += X(k, i) * X(k, j);
+      G(i, j) = sum;
+      G(j, i) = sum;
+    }
+  }
+  return G;
+}
+
 // The Cholesky factor A = LLᵀ of a symmetric 6 × 6 A (lower triangle of L; its strict
 // upper triangle is left as it was), column by column; false where a pivot is not > 0,
 // i.e. A is not positive definite (what Eigen::LLT reports as NumericalIssue). Written out
@@ -268,7 +286,7 @@ bool DampedPseudoInverse::ComputeWeightFromSmallEigenpairs(const Matrix6d& JJt) 
   Matrix6d L;
   if (below || !CholeskyFactor(lifted, L)) return false;
   const Matrix6d L_inverse = InvertLowerFactor(L);
-  nullspace_weight_.noalias() = L_inverse.transpose() * L_inverse;
+  nullspace_weight_ = GramOfLower(L_inverse);
   return true;
 }
 
@@ -327,7 +345,7 @@ void DampedPseudoInverse::Compute(const Jacobian& J) {
     const Matrix6d L_inverse = InvertLowerFactor(undamped_factor);
     const double floor = singular_threshold_ * singular_threshold_;
     if (L_inverse.squaredNorm() * floor <= 1.0 || EigenvaluesAbove(JJt, floor)) {
-      nullspace_weight_.noalias() = L_inverse.transpose() * L_inverse;
+      nullspace_weight_ = GramOfLower(L_inverse);
       route_ = ProjectorRoute::kCholesky;
       return;
     }
