@@ -413,33 +413,46 @@ class SimplexLpSolver final : public LpSolver {
   /// Chooses the entering nonbasic position, or −1 if none improves. Sets *direction to
   /// +1 (increase from lower bound) or −1 (decrease from upper bound).
   int ChooseEntering(bool bland, int* direction) const {
+    if (bland) return ChooseEnteringByBland(direction);
+    // Devex: improvement per unit reference length, d_j² / w_j. Written with selects, not
+    // branches: which columns can improve changes from pivot to pivot, and these branches
+    // were the LP's most mispredicted (same choice as a branching loop).
     int best_position = -1;
+    int best_move = 0;
     double best_score = 0.0;
+    for (int j = 0; j < cols_; ++j) {
+      const int variable = nonbasic_variable_[Index(j)];
+      const double reduced_cost = reduced_cost_(j);
+      const bool at_upper = nonbasic_at_upper_[Index(j)] != 0;
+      const bool movable = upper_(variable) > lower_(variable);  // fixed variables never move
+      const bool up = !at_upper & (reduced_cost > kDualTolerance);
+      const bool down = at_upper & (reduced_cost < -kDualTolerance);
+      const double score = reduced_cost * reduced_cost / edge_norm_(j);
+      const bool better = movable & (up | down) & (score > best_score);
+      best_score = better ? score : best_score;
+      best_position = better ? j : best_position;
+      best_move = better ? (up ? 1 : -1) : best_move;
+    }
+    if (best_position >= 0) *direction = best_move;
+    return best_position;
+  }
+
+  /// Bland's rule: the improving nonbasic variable with the smallest index.
+  int ChooseEnteringByBland(int* direction) const {
+    int best_position = -1;
     int best_variable = variables_;
     for (int j = 0; j < cols_; ++j) {
       const int variable = nonbasic_variable_[Index(j)];
       if (!(upper_(variable) > lower_(variable))) continue;  // fixed variables never move
       const double reduced_cost = reduced_cost_(j);
-      const double squared_norm = edge_norm_(j);
       const bool at_upper = nonbasic_at_upper_[Index(j)] != 0;
       int move = 0;
       if (!at_upper && reduced_cost > kDualTolerance) move = 1;
       if (at_upper && reduced_cost < -kDualTolerance) move = -1;
-      if (move == 0) continue;
-      if (bland) {
-        if (variable < best_variable) {
-          best_variable = variable;
-          best_position = j;
-          *direction = move;
-        }
-      } else {
-        // exact steepest edge: improvement per unit length of the edge in (x, r) space
-        const double score = reduced_cost * reduced_cost / squared_norm;
-        if (score > best_score) {
-          best_score = score;
-          best_position = j;
-          *direction = move;
-        }
+      if (move != 0 && variable < best_variable) {
+        best_variable = variable;
+        best_position = j;
+        *direction = move;
       }
     }
     return best_position;
