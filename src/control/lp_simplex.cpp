@@ -185,7 +185,12 @@ class SimplexLpSolver final : public LpSolver {
         residual_(cols),
         last_basic_variable_(rows),
         last_nonbasic_variable_(cols),
-        last_nonbasic_at_upper_(cols) {}
+        last_nonbasic_at_upper_(cols) {
+    bound_side_[0] = {upper_.data(), relaxed_upper_.data(), upper_limit_.data()};
+    bound_side_[1] = {lower_.data(), relaxed_lower_.data(), lower_limit_.data()};
+  }
+  SimplexLpSolver(const SimplexLpSolver&) = delete;  // bound_side_ points into this object
+  SimplexLpSolver& operator=(const SimplexLpSolver&) = delete;
 
   LpStatus Solve(const Eigen::Ref<const Eigen::MatrixXd>& A,
                  const Eigen::Ref<const Eigen::VectorXd>& c,
@@ -500,28 +505,25 @@ class SimplexLpSolver final : public LpSolver {
       const int variable = basic_variable_[Index(i)];
       const double value = basic_value_(i);
       bool blocks = false;
-      if (slope > kZeroSlope) {
+      if (std::fabs(slope) > kZeroSlope) {
+        // The bounds it moves towards and (phase 1) the one behind it, picked by the sign
+        // of the slope as data, not as a branch: that sign changes from row to row and
+        // from pivot to pivot. sign · value turns the lower-bound tests into upper-bound
+        // ones exactly (a negation), so both sides share one set of comparisons.
+        const bool up = slope > 0.0;
+        const double sign = up ? 1.0 : -1.0;
+        const BoundSide& toward = bound_side_[up ? 0 : 1];
+        const BoundSide& behind = bound_side_[up ? 1 : 0];
         const double inverse_slope = 1.0 / slope;
-        if (phase_one && BelowLimit(i, lower_limit_(variable))) {
-          exact_ratio_(i) = relaxed_ratio_(i) = (lower_(variable) - value) * inverse_slope;
-          blocks_at_upper_[Index(i)] = 0;
+        if (phase_one && Violates(i, sign, behind.limit[variable])) {
+          exact_ratio_(i) = relaxed_ratio_(i) = (behind.bound[variable] - value) * inverse_slope;
+          blocks_at_upper_[Index(i)] = up ? 0 : 1;
           blocks = true;
-        } else if (std::isfinite(upper_(variable)) && AtMostLimit(i, upper_limit_(variable))) {
-          exact_ratio_(i) = (upper_(variable) - value) * inverse_slope;
-          relaxed_ratio_(i) = (relaxed_upper_(variable) - value) * inverse_slope;
-          blocks_at_upper_[Index(i)] = 1;
-          blocks = true;
-        }
-      } else if (slope < -kZeroSlope) {
-        const double inverse_slope = 1.0 / slope;
-        if (phase_one && AboveLimit(i, upper_limit_(variable))) {
-          exact_ratio_(i) = relaxed_ratio_(i) = (upper_(variable) - value) * inverse_slope;
-          blocks_at_upper_[Index(i)] = 1;
-          blocks = true;
-        } else if (std::isfinite(lower_(variable)) && AtLeastLimit(i, lower_limit_(variable))) {
-          exact_ratio_(i) = (lower_(variable) - value) * inverse_slope;
-          relaxed_ratio_(i) = (relaxed_lower_(variable) - value) * inverse_slope;
-          blocks_at_upper_[Index(i)] = 0;
+        } else if (std::isfinite(toward.bound[variable]) &&
+                   Within(i, sign, toward.limit[variable])) {
+          exact_ratio_(i) = (toward.bound[variable] - value) * inverse_slope;
+          relaxed_ratio_(i) = (toward.relaxed[variable] - value) * inverse_slope;
+          blocks_at_upper_[Index(i)] = up ? 1 : 0;
           blocks = true;
         }
       }
@@ -531,6 +533,21 @@ class SimplexLpSolver final : public LpSolver {
       }
     }
     return longest;
+  }
+
+  /// sign · basic value i beyond sign · limit by more than its slack: BelowLimit() for
+  /// sign = +1, AboveLimit() for sign = −1.
+  bool Violates(int i, double sign, double limit) {
+    const double value = sign * basic_value_(i);
+    const double bound = sign * limit;
+    return value < bound && value < bound - BasicSlack(i);
+  }
+  /// sign · basic value i at most sign · limit + its slack: AtMostLimit() for sign = +1,
+  /// AtLeastLimit() for sign = −1.
+  bool Within(int i, double sign, double limit) {
+    const double value = sign * basic_value_(i);
+    const double bound = sign * limit;
+    return value <= bound || value <= bound + BasicSlack(i);
   }
 
   /// Bland's rule: the textbook minimum ratio; ties go to the smallest variable index (the
@@ -940,27 +957,34 @@ class SimplexLpSolver final : public LpSolver {
 
   Size<kRows> rows_;
   Size<kCols> cols_;
-  Size<kVariables> variables_;          ///< rows + cols
-  Table scaled_A_;                      ///< (rows × cols) A_ij · column_scale_j / row_scale_i
-  RowValues row_scale_;                 ///< (rows) power-of-two row factors
-  RowValues row_scale_inverse_;         ///< (rows) their reciprocals (also powers of two)
-  ColValues column_scale_;              ///< (cols) power-of-two column factors
-  VariableValues lower_;                ///< (rows + cols) scaled lower bounds, by variable
-  VariableValues upper_;                ///< (rows + cols) scaled upper bounds, by variable
-  VariableValues cost_;                 ///< (rows + cols) scaled objective, by variable
-  VariableValues lower_limit_;          ///< (rows + cols) below this a variable is infeasible
-  VariableValues upper_limit_;          ///< (rows + cols) above this a variable is infeasible
-  VariableValues relaxed_lower_;        ///< (rows + cols) Harris-relaxed lower bounds
-  VariableValues relaxed_upper_;        ///< (rows + cols) Harris-relaxed upper bounds
-  Table tableau_;                       ///< (rows × cols) T: x_B = T x_N
-  RowIndices basic_variable_;           ///< (rows) variable at each basic position
-  ColIndices nonbasic_variable_;        ///< (cols) variable at each nonbasic position
-  ColFlags nonbasic_at_upper_;          ///< (cols) nonbasic variable sits at its upper bound
-  RowValues basic_value_;               ///< (rows) scaled values of the basic variables
-  ColValues nonbasic_value_;            ///< (cols) scaled values of the nonbasic variables
-  RowValues basic_weight_;              ///< (rows) pricing weight of each basic variable
-  ColValues reduced_cost_;              ///< (cols) reduced cost of each nonbasic variable
-  ColValues edge_norm_;                 ///< (cols) 1 + Σ_i T_ij², steepest-edge pricing
+  Size<kVariables> variables_;    ///< rows + cols
+  Table scaled_A_;                ///< (rows × cols) A_ij · column_scale_j / row_scale_i
+  RowValues row_scale_;           ///< (rows) power-of-two row factors
+  RowValues row_scale_inverse_;   ///< (rows) their reciprocals (also powers of two)
+  ColValues column_scale_;        ///< (cols) power-of-two column factors
+  VariableValues lower_;          ///< (rows + cols) scaled lower bounds, by variable
+  VariableValues upper_;          ///< (rows + cols) scaled upper bounds, by variable
+  VariableValues cost_;           ///< (rows + cols) scaled objective, by variable
+  VariableValues lower_limit_;    ///< (rows + cols) below this a variable is infeasible
+  VariableValues upper_limit_;    ///< (rows + cols) above this a variable is infeasible
+  VariableValues relaxed_lower_;  ///< (rows + cols) Harris-relaxed lower bounds
+  VariableValues relaxed_upper_;  ///< (rows + cols) Harris-relaxed upper bounds
+  /// One side's bounds, relaxed bounds and limits, by variable.
+  struct BoundSide {
+    const double* bound;
+    const double* relaxed;
+    const double* limit;
+  };
+  BoundSide bound_side_[2];       ///< [0] upper, [1] lower: into the vectors above (Breakpoints())
+  Table tableau_;                 ///< (rows × cols) T: x_B = T x_N
+  RowIndices basic_variable_;     ///< (rows) variable at each basic position
+  ColIndices nonbasic_variable_;  ///< (cols) variable at each nonbasic position
+  ColFlags nonbasic_at_upper_;    ///< (cols) nonbasic variable sits at its upper bound
+  RowValues basic_value_;         ///< (rows) scaled values of the basic variables
+  ColValues nonbasic_value_;      ///< (cols) scaled values of the nonbasic variables
+  RowValues basic_weight_;        ///< (rows) pricing weight of each basic variable
+  ColValues reduced_cost_;        ///< (cols) reduced cost of each nonbasic variable
+  ColValues edge_norm_;           ///< (cols) 1 + Σ_i T_ij², steepest-edge pricing
   bool reduced_costs_current_ = false;  ///< reduced_cost_ holds phase-2 costs of this T
   bool fresh_tableau_ = false;          ///< T was built from A since the last pivot
   int pivots_since_build_ = 0;          ///< pivots since T was built from A
