@@ -375,9 +375,11 @@ class SimplexLpSolver final : public LpSolver {
   /// or, when all are feasible, to the phase-2 objective weight.
   bool ComputeBasicValuesAndWeights() {
     basic_value_.setZero();
+    // Every column, also those whose nonbasic value is 0: T is finite, so their terms are
+    // ±0 and leave each sum's bits as they are, and skipping them was a branch that the
+    // varying pattern of bounds at 0 made the LP's most mispredicted.
     for (int j = 0; j < cols_; ++j) {
       const double value = nonbasic_value_(j);
-      if (value == 0.0) continue;
       const double* column = tableau_.data() + static_cast<std::ptrdiff_t>(j) * rows_;
       for (int i = 0; i < rows_; ++i) basic_value_(i) += column[i] * value;
     }
@@ -432,9 +434,11 @@ class SimplexLpSolver final : public LpSolver {
       const bool movable = upper_(variable) > lower_(variable);  // fixed variables never move
       const bool up = !at_upper & (reduced_cost > kDualTolerance);
       const bool down = at_upper & (reduced_cost < -kDualTolerance);
-      const double score = reduced_cost * reduced_cost / edge_norm_(j);
-      const bool better = movable & (up | down) & (score > best_score);
-      best_score = better ? score : best_score;
+      // an ineligible column scores 0, which never beats best_score ≥ 0
+      const double eligible = static_cast<double>(movable & (up | down));
+      const double score = eligible * (reduced_cost * reduced_cost / edge_norm_(j));
+      const bool better = score > best_score;
+      best_score = std::max(best_score, score);
       best_position = better ? j : best_position;
       best_move = better ? (up ? 1 : -1) : best_move;
     }
@@ -575,18 +579,21 @@ class SimplexLpSolver final : public LpSolver {
   }
 
   /// Harris pass 2: among the breakpoints within the pass-1 step, the largest pivot.
+  /// Selects, not branches, pick the row (which rows qualify differs from pivot to pivot).
   Step HarrisStep(const double* column, double longest) const {
-    Step step;
     double largest_pivot = 0.0;
+    int leaving = -1;
     for (int i = 0; i < rows_; ++i) {
-      if (!blocks_[Index(i)] || exact_ratio_(i) > longest) continue;
-      const double pivot = std::fabs(column[i]);
-      if (pivot > largest_pivot) {
-        largest_pivot = pivot;
-        step.leaving_position = i;
-        step.leaves_at_upper = blocks_at_upper_[Index(i)] != 0;
-        step.length = std::max(exact_ratio_(i), 0.0);
-      }
+      const bool candidate = blocks_[Index(i)] && exact_ratio_(i) <= longest;
+      const double pivot = candidate ? std::fabs(column[i]) : 0.0;
+      leaving = pivot > largest_pivot ? i : leaving;
+      largest_pivot = std::max(largest_pivot, pivot);
+    }
+    Step step;
+    if (leaving >= 0) {
+      step.leaving_position = leaving;
+      step.leaves_at_upper = blocks_at_upper_[Index(leaving)] != 0;
+      step.length = std::max(exact_ratio_(leaving), 0.0);
     }
     return step;
   }
