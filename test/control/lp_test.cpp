@@ -31,6 +31,8 @@
 #include <vector>
 
 #include "support/allocation_counter.h"
+// the walks' factories, to hand them a general solver that counts what they pass on
+#include "../../src/control/lp_internal.h"
 
 namespace lc3sim::control {
 namespace {
@@ -973,6 +975,56 @@ TEST(LpTest, PlanarWalkFindsTheOptimumOfDirectionObjectiveLps) {
 TEST(LpTest, VertexWalkFindsTheOptimumOfLinearFirstObjectiveLps) {
   ExpectWalkMatchesVertexEnumeration(4, CrossValidationCount(), 0x11f4, RandomLinearFirstLp,
                                      "vertex walk", "linear-first");
+}
+
+/// Passes every LP on to `inner` and counts them: the general solver of a walk under test.
+class CountingLpSolver final : public LpSolver {
+ public:
+  CountingLpSolver(std::unique_ptr<LpSolver> inner, int* calls)
+      : inner_(std::move(inner)), calls_(calls) {}
+  LpStatus Solve(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                 const Eigen::Ref<const Eigen::VectorXd>& c,
+                 const Eigen::Ref<const Eigen::VectorXd>& row_lower,
+                 const Eigen::Ref<const Eigen::VectorXd>& row_upper,
+                 const Eigen::Ref<const Eigen::VectorXd>& x_upper, Eigen::Ref<Eigen::VectorXd> x,
+                 double* objective) override {
+    ++*calls_;
+    return inner_->Solve(A, c, row_lower, row_upper, x_upper, x, objective);
+  }
+  int rows() const override { return inner_->rows(); }
+  int cols() const override { return inner_->cols(); }
+  LpBackend backend() const override { return inner_->backend(); }
+
+ private:
+  std::unique_ptr<LpSolver> inner_;
+  int* calls_;
+};
+
+// The walks take the LPs of their objective themselves: a walk that handed them to the
+// general simplex would pass the two tests above without walking at all. (Each LP of
+// these seeded generators has x = 0 feasible and c >= 0; none needs a tiny pivot.)
+TEST(LpTest, WalksSolveTheirObjectivesLpsWithoutTheGeneralSimplex) {
+  int passed_on = 0;
+  auto general = [&](int rows, int cols) {
+    return std::make_unique<CountingLpSolver>(MakeLpSolver(LpBackend::kSimplex, rows, cols),
+                                              &passed_on);
+  };
+  const int count = CrossValidationCount();
+  std::mt19937_64 rng(0x3a1c);
+  std::unique_ptr<LpSolver> planar[2] = {internal::MakePlanarBackend(6, general(6, 2)),
+                                         internal::MakePlanarBackend(7, general(7, 2))};
+  std::unique_ptr<LpSolver> vertex[2] = {internal::MakeVertexWalkBackend(6, 4, general(6, 4)),
+                                         internal::MakeVertexWalkBackend(7, 4, general(7, 4))};
+  for (int n = 0; n < count; ++n) {
+    const Lp direction = RandomDirectionLp(rng);
+    const Lp linear_first = RandomLinearFirstLp(rng);
+    EXPECT_EQ(SolveWith(*planar[direction.A.rows() - 6], direction).status, LpStatus::kOptimal);
+    EXPECT_EQ(SolveWith(*vertex[linear_first.A.rows() - 6], linear_first).status,
+              LpStatus::kOptimal);
+  }
+  EXPECT_EQ(passed_on, 0);
+  std::printf("walks: %d direction and %d linear-first LPs, %d passed on to the general simplex\n",
+              count, count, passed_on);
 }
 
 // LPs whose entries are independently ±10^U(−6, 3) are ill-posed: a row like
