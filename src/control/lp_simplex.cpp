@@ -375,9 +375,10 @@ class SimplexLpSolver final : public LpSolver {
   /// or, when all are feasible, to the phase-2 objective weight.
   bool ComputeBasicValuesAndWeights() {
     basic_value_.setZero();
-    // Every column, also those whose nonbasic value is 0: T is finite, so their terms are
-    // ±0 and leave each sum's bits as they are, and skipping them was a branch that the
-    // varying pattern of bounds at 0 made the LP's most mispredicted.
+    // Every column, also those whose nonbasic value is 0: with T finite (A is, and every
+    // pivot is bounded away from 0) their terms are ±0 and leave each sum's bits as they
+    // are, and skipping them was a branch that the varying pattern of bounds at 0 made one
+    // of the LP's most mispredicted.
     for (int j = 0; j < cols_; ++j) {
       const double value = nonbasic_value_(j);
       const double* column = tableau_.data() + static_cast<std::ptrdiff_t>(j) * rows_;
@@ -584,7 +585,7 @@ class SimplexLpSolver final : public LpSolver {
     double largest_pivot = 0.0;
     int leaving = -1;
     for (int i = 0; i < rows_; ++i) {
-      const bool candidate = blocks_[Index(i)] && exact_ratio_(i) <= longest;
+      const bool candidate = blocks_[Index(i)] && !(exact_ratio_(i) > longest);
       const double pivot = candidate ? std::fabs(column[i]) : 0.0;
       leaving = pivot > largest_pivot ? i : leaving;
       largest_pivot = std::max(largest_pivot, pivot);

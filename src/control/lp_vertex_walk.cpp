@@ -20,9 +20,10 @@
 ///
 /// Against the tableau simplex of lp_simplex.cpp on the same LPs this needs no scaling,
 /// no phase 1, no refactorisation and no polish (about 4 steps per LP of `lc3sim bench`);
-/// it made robust LC³ with the linear-first objective about a third faster per step
-/// (README, "Performance"). For the seven-column box LP it was slower than the tableau
-/// (6 steps of d² = 49), so that LP stays there.
+/// robust LC³-LU with the linear-first objective went from 3.3× to 2.7× DLS-LU per step on
+/// the UR10 and from 3.6× to 3.2× on a Baxter arm (README, "Performance"). For the
+/// seven-column box LP it was slower than the tableau (6 steps of d² = 49 per LP), so that
+/// LP stays there.
 ///
 /// Every other LP (x = 0 infeasible, negative or infinite bounds or costs), a pivot too
 /// small to trust, a walk that does not end, or an end point that misses a row, is handed

@@ -94,8 +94,8 @@ void BackwardSubstitute(const Matrix6d& L, Rhs& B) {
 
 // L⁻¹ of a lower 6 × 6 factor: ForwardSubstitute(L, I) without the entries of each column
 // above its diagonal, which stay +0 throughout (0 · a, b − 0 · L and sums of such zeros
-// are +0 or leave b as it is), so the bits are those of ForwardSubstitute(L, I) at about
-// a third of its operations.
+// are +0 or leave b as it is), so the bits are those of ForwardSubstitute(L, I) at less
+// than half of its operations.
 Matrix6d InvertLowerFactor(const Matrix6d& L) {
   double a[6];
   for (int i = 0; i < 6; ++i) a[i] = 1.0 / L(i, i);
@@ -127,7 +127,7 @@ Matrix6d InvertLowerFactor(const Matrix6d& L) {
 }
 
 // XᵀX for a lower-triangular 6 × 6 X: (XᵀX)_ij = Σ_{k ≥ max(i, j)} X_ki X_kj, the lower
-// triangle summed and mirrored (a sixth of the general product's multiplications).
+// triangle summed and mirrored (56 multiplications instead of the general product's 216).
 Matrix6d GramOfLower(const Matrix6d& X) {
   Matrix6d G;
 #pragma GCC unroll 6
