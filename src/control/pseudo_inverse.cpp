@@ -49,20 +49,24 @@ using Matrix6d = Eigen::Matrix<double, 6, 6>;
 // operations in the same order (multiplying by the reciprocal of each pivot, each panel's
 // update of the rows below summed as one product), so the results are bit for bit those
 // of Eigen::LLT::solveInPlace and of the triangular solve of the identity (with SSE2,
-// this build's target; shipped batch traces unchanged).
-template <typename Rhs>
+// this build's target; shipped batch traces unchanged). With kLowerRhs, B is lower
+// triangular (the identity, for L⁻¹): the entries of each column above its diagonal are
+// 0 and stay +0 throughout (0 · a, b − 0 · L and sums of such zeros are +0 or leave b as
+// it is), so they are skipped with the same bits, at less than half the operations.
+template <bool kLowerRhs = false, typename Rhs>
 void ForwardSubstitute(const Matrix6d& L, Rhs& B) {
   double a[6];
   for (int i = 0; i < 6; ++i) a[i] = 1.0 / L(i, i);
   for (Eigen::Index j = 0; j < B.cols(); ++j) {
     double* b = &B(0, j);
-    for (int i = 0; i < 4; ++i) {  // first panel, rows 0–3: column-oriented
+    const int first = kLowerRhs ? static_cast<int>(j) : 0;  // the first row that can be ≠ 0
+    for (int i = first; i < 4; ++i) {  // first panel, rows 0–3: column-oriented
       b[i] *= a[i];
       for (int r = i + 1; r < 4; ++r) b[r] -= b[i] * L(r, i);
     }
     for (int r = 4; r < 6; ++r) {  // rows 4–5 updated by the panel as one product
       double sum = 0.0;
-      for (int k = 0; k < 4; ++k) sum += L(r, k) * b[k];
+      for (int k = first; k < 4; ++k) sum += L(r, k) * b[k];
       b[r] -= sum;
     }
     b[4] *= a[4];  // second panel, rows 4–5
@@ -92,37 +96,10 @@ void BackwardSubstitute(const Matrix6d& L, Rhs& B) {
   }
 }
 
-// L⁻¹ of a lower 6 × 6 factor: ForwardSubstitute(L, I) without the entries of each column
-// above its diagonal, which stay +0 throughout (0 · a, b − 0 · L and sums of such zeros
-// are +0 or leave b as it is), so the bits are those of ForwardSubstitute(L, I) at less
-// than half of its operations.
+// L⁻¹ of a lower 6 × 6 factor, ForwardSubstitute(L, I).
 Matrix6d InvertLowerFactor(const Matrix6d& L) {
-  double a[6];
-  for (int i = 0; i < 6; ++i) a[i] = 1.0 / L(i, i);
-  Matrix6d X = Matrix6d::Zero();
-#pragma GCC unroll 6
-  for (int j = 0; j < 6; ++j) {
-    double b[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-    b[j] = 1.0;
-#pragma GCC unroll 4
-    for (int i = j; i < 4; ++i) {  // first panel, rows 0–3: column-oriented
-      b[i] *= a[i];
-#pragma GCC unroll 4
-      for (int r = i + 1; r < 4; ++r) b[r] -= b[i] * L(r, i);
-    }
-#pragma GCC unroll 2
-    for (int r = 4; r < 6; ++r) {  // rows 4–5 updated by the panel as one product
-      double sum = 0.0;
-#pragma GCC unroll 4
-      for (int k = j; k < 4; ++k) sum += L(r, k) * b[k];
-      b[r] -= sum;
-    }
-    b[4] *= a[4];  // second panel, rows 4–5
-    b[5] -= b[4] * L(5, 4);
-    b[5] *= a[5];
-#pragma GCC unroll 6
-    for (int i = j; i < 6; ++i) X(i, j) = b[i];
-  }
+  Matrix6d X = Matrix6d::Identity();
+  ForwardSubstitute<true>(L, X);
   return X;
 }
 
