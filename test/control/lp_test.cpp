@@ -5,6 +5,7 @@
 // The cross-validation count can be raised for a long run without recompiling:
 //   LC3SIM_LP_CROSS_COUNT=1000000 ./lp_test --gtest_filter='*Agree*:*Wild*'
 
+#include "lc3sim/control/lc3.h"  // SplitForLinearFirst(): the linear-first LPs
 #include "lc3sim/control/lp.h"
 
 #include <gtest/gtest.h>
@@ -434,6 +435,17 @@ void RandomRecoveryRowBounds(std::mt19937_64& rng, Lp* lp) {
   }
 }
 
+/// The joint-centring column N Δq̇_rn of a robust LC³ LP, N = I − J⁺J for a random Δq̇_rn
+/// [rad/s]; zero one time in five (as for a 6-joint arm).
+Eigen::VectorXd RandomCentringColumn(std::mt19937_64& rng, const Eigen::MatrixXd& J,
+                                     const Eigen::MatrixXd& J_pinv) {
+  const Eigen::Index joints = J.cols();
+  Eigen::VectorXd centring(joints);  // Δq̇_rn
+  for (Eigen::Index i = 0; i < joints; ++i) centring(i) = Uniform(rng, -1.0, 1.0);
+  if (Chance(rng, 0.2)) return Eigen::VectorXd::Zero(joints);
+  return (Eigen::MatrixXd::Identity(joints, joints) - J_pinv * J) * centring;
+}
+
 /// The direction objective's LP (docs/controllers.md, "Direction objective"): x = [s; k],
 /// rows c_min − d₀ ≤ J⁺Δt Ẍ_r s + N Δq̇_rn k ≤ c_max − d₀ with x = 0 feasible (recovery),
 /// objective ‖Ẍ_r‖² s + C_u k, 0 ≤ s ≤ 1, 0 ≤ k ≤ k_max. Degenerate on purpose: rows fixed
@@ -445,15 +457,10 @@ Lp RandomDirectionLp(std::mt19937_64& rng) {
   const Eigen::MatrixXd J_pinv = RandomlyDampedPseudoInverse(rng, J);
   Eigen::VectorXd reference(6);  // Ẍ_r
   for (int a = 0; a < 6; ++a) reference(a) = SignedLogUniform(rng, -2.0, 3.0);
-  Eigen::VectorXd centring(joints);  // Δq̇_rn
-  for (int i = 0; i < joints; ++i) centring(i) = Uniform(rng, -1.0, 1.0);
   Lp lp;
   lp.A.resize(joints, 2);
   lp.A.col(0) = kTimeStep * J_pinv * reference;
-  lp.A.col(1) =
-      Chance(rng, 0.2)
-          ? Eigen::VectorXd::Zero(joints)
-          : Eigen::VectorXd((Eigen::MatrixXd::Identity(joints, joints) - J_pinv * J) * centring);
+  lp.A.col(1) = RandomCentringColumn(rng, J, J_pinv);
   if (Chance(rng, 0.1)) lp.A.row(1) = lp.A.row(0);
   lp.c.resize(2);
   lp.c << reference.squaredNorm(),
@@ -471,36 +478,28 @@ Lp RandomDirectionLp(std::mt19937_64& rng) {
 /// fixed at 0, bounds at 0, a zero nullspace column, a zero part, repeated rows.
 Lp RandomLinearFirstLp(std::mt19937_64& rng) {
   constexpr double kTimeStep = 1e-3;  // Δt [s]
-  constexpr double kLinearWeight = 1e4;
   const int joints = Chance(rng, 0.5) ? 6 : 7;
   const Eigen::MatrixXd J = RandomArmJacobian(rng, joints, 0.0);
   const Eigen::MatrixXd J_pinv = RandomlyDampedPseudoInverse(rng, J);
-  Eigen::VectorXd along = Eigen::VectorXd::Zero(6);
-  Eigen::VectorXd lateral = Eigen::VectorXd::Zero(6);
-  Eigen::VectorXd angular = Eigen::VectorXd::Zero(6);
-  Eigen::Vector3d direction(Uniform(rng, -1.0, 1.0), Uniform(rng, -1.0, 1.0),
-                            Uniform(rng, -1.0, 1.0));
-  direction.normalize();
-  Eigen::Vector3d linear;
-  for (int a = 0; a < 3; ++a) linear(a) = SignedLogUniform(rng, -2.0, 3.0);
-  along.head<3>() = linear.dot(direction) * direction;
-  lateral.head<3>() =
-      Chance(rng, 0.1) ? Eigen::Vector3d::Zero() : Eigen::Vector3d(linear - along.head<3>());
-  for (int a = 3; a < 6; ++a)
-    angular(a) = Chance(rng, 0.1) ? 0.0 : SignedLogUniform(rng, -2.0, 3.0);
-  Eigen::VectorXd centring(joints);  // Δq̇_rn
-  for (int i = 0; i < joints; ++i) centring(i) = Uniform(rng, -1.0, 1.0);
+  Vector6d reference_velocity;  // Ẋ_r: only its linear part's direction matters
+  Vector6d reference;           // Ẍ_r
+  for (int a = 0; a < 6; ++a) reference_velocity(a) = Uniform(rng, -1.0, 1.0);
+  for (int a = 0; a < 6; ++a) reference(a) = SignedLogUniform(rng, -2.0, 3.0);
+  LinearFirstDemand demand = SplitForLinearFirst(reference_velocity, reference);
+  if (Chance(rng, 0.1)) demand.lateral.setZero();
+  if (Chance(rng, 0.1)) demand.angular.setZero();
+  const Vector6d& along = demand.along;
+  const Vector6d& lateral = demand.lateral;
+  const Vector6d& angular = demand.angular;
   Lp lp;
   lp.A.resize(joints, 4);
   lp.A.col(0) = kTimeStep * J_pinv * along;
   lp.A.col(1) = kTimeStep * J_pinv * lateral;
   lp.A.col(2) = kTimeStep * J_pinv * angular;
-  lp.A.col(3) =
-      Chance(rng, 0.2)
-          ? Eigen::VectorXd::Zero(joints)
-          : Eigen::VectorXd((Eigen::MatrixXd::Identity(joints, joints) - J_pinv * J) * centring);
+  lp.A.col(3) = RandomCentringColumn(rng, J, J_pinv);
   if (Chance(rng, 0.1)) lp.A.row(1) = lp.A.row(0);
   lp.c.resize(4);
+  constexpr double kLinearWeight = 1e4;  // the linear-first objective's
   lp.c << kLinearWeight * along.squaredNorm(), kLinearWeight * lateral.squaredNorm(),
       angular.squaredNorm(), Chance(rng, 0.05) ? 0.0 : std::pow(10.0, Uniform(rng, -3.0, 1.0));
   const double scale_max = Chance(rng, 0.5) ? 1.0 : Uniform(rng, 0.05, 1.0);
