@@ -69,6 +69,20 @@ std::string Choice(const YamlReader& reader, const YAML::Node& node, const std::
   reader.Fail(node, field, "expected one of " + list + ", got '" + value + "'");
 }
 
+// `node` as one of the controller library's `values`, each spelt as its ToString() says
+// (so a name is written once, where the library reports it too).
+template <typename Enum>
+Enum ChooseEnum(const YamlReader& reader, const YAML::Node& node, const std::string& field,
+                std::initializer_list<Enum> values) {
+  const std::string value = reader.String(node, field);
+  std::string list;
+  for (const Enum candidate : values) {
+    if (value == ToString(candidate)) return candidate;
+    list += (list.empty() ? "" : ", ") + std::string(ToString(candidate));
+  }
+  reader.Fail(node, field, "expected one of " + list + ", got '" + value + "'");
+}
+
 // A per-joint list, or one number for every joint.
 std::vector<double> JointValues(const YamlReader& reader, const YAML::Node& node,
                                 const std::string& field, int n) {
@@ -165,20 +179,18 @@ control::NullspaceProjector ParseNullspace(const YamlReader& reader, const YAML:
                                            const std::string& field,
                                            control::NullspaceProjector fallback) {
   if (!c["nullspace"]) return fallback;
-  return Choice(reader, c["nullspace"], Join(field, "nullspace"), {"damped", "exact"}) == "exact"
-             ? control::NullspaceProjector::kExact
-             : control::NullspaceProjector::kDamped;
+  return ChooseEnum(reader, c["nullspace"], Join(field, "nullspace"),
+                    {control::NullspaceProjector::kDamped, control::NullspaceProjector::kExact});
 }
 
 // `controllers[i].velocity_*` of an LC³ controller (docs/controllers.md, "Velocity source").
 void ParseVelocitySource(const YamlReader& reader, const YAML::Node& c, const std::string& field,
                          control::Lc3Parameters& lc3) {
   if (c["velocity_source"]) {
-    const std::string source = Choice(reader, c["velocity_source"], Join(field, "velocity_source"),
-                                      {"measured", "commanded", "filtered"});
-    lc3.velocity_source = source == "measured"    ? control::VelocitySource::kMeasured
-                          : source == "commanded" ? control::VelocitySource::kCommanded
-                                                  : control::VelocitySource::kFiltered;
+    lc3.velocity_source =
+        ChooseEnum(reader, c["velocity_source"], Join(field, "velocity_source"),
+                   {control::VelocitySource::kMeasured, control::VelocitySource::kCommanded,
+                    control::VelocitySource::kFiltered});
   }
   if (c["velocity_tolerance"]) {
     lc3.velocity_tolerance =
@@ -203,12 +215,10 @@ control::Lc3Parameters ParseLc3(const YamlReader& reader, const YAML::Node& c,
   if (c["viability"]) lc3.viability = reader.Bool(c["viability"], Join(field, "viability"));
   if (c["jerk_limit"]) lc3.jerk_limit = reader.Bool(c["jerk_limit"], Join(field, "jerk_limit"));
   if (c["objective"]) {
-    const std::string objective = Choice(reader, c["objective"], Join(field, "objective"),
-                                         {"aligned", "box", "direction", "linear_first"});
-    lc3.objective = objective == "aligned"     ? control::Lc3Objective::kAligned
-                    : objective == "box"       ? control::Lc3Objective::kBox
-                    : objective == "direction" ? control::Lc3Objective::kDirection
-                                               : control::Lc3Objective::kLinearFirst;
+    lc3.objective =
+        ChooseEnum(reader, c["objective"], Join(field, "objective"),
+                   {control::Lc3Objective::kAligned, control::Lc3Objective::kBox,
+                    control::Lc3Objective::kDirection, control::Lc3Objective::kLinearFirst});
   }
   if (c["k_max"]) lc3.k_max = NonNegative(reader, c["k_max"], Join(field, "k_max"));
   if (c["nullspace_weight"])
@@ -302,16 +312,14 @@ control::TaskParameters ParseTaskParameters(const YamlReader& reader, const YAML
     }
   }
   if (node["pose_error"]) {
-    task.pose_error = Choice(reader, node["pose_error"], Join(field, "pose_error"),
-                             {"dual_quaternion_log", "split"}) == "split"
-                          ? control::PoseErrorKind::kSplit
-                          : control::PoseErrorKind::kDualQuaternionLog;
+    task.pose_error =
+        ChooseEnum(reader, node["pose_error"], Join(field, "pose_error"),
+                   {control::PoseErrorKind::kDualQuaternionLog, control::PoseErrorKind::kSplit});
   }
   if (node["pseudo_inverse"]) {
     task.pseudo_inverse =
-        Choice(reader, node["pseudo_inverse"], Join(field, "pseudo_inverse"), {"lu", "svd"}) == "lu"
-            ? control::PseudoInverseMethod::kLu
-            : control::PseudoInverseMethod::kSvd;
+        ChooseEnum(reader, node["pseudo_inverse"], Join(field, "pseudo_inverse"),
+                   {control::PseudoInverseMethod::kLu, control::PseudoInverseMethod::kSvd});
   }
   if (node["damping"]) task.damping = Positive(reader, node["damping"], Join(field, "damping"));
   if (node["singular_threshold"])
