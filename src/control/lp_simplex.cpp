@@ -983,16 +983,19 @@ class SimplexLpSolver final : public LpSolver {
     const double* relaxed;
     const double* limit;
   };
-  BoundSide bound_side_[2];       ///< [0] upper, [1] lower: into the vectors above (Breakpoints())
-  Table tableau_;                 ///< (rows × cols) T: x_B = T x_N
-  RowIndices basic_variable_;     ///< (rows) variable at each basic position
-  ColIndices nonbasic_variable_;  ///< (cols) variable at each nonbasic position
-  ColFlags nonbasic_at_upper_;    ///< (cols) nonbasic variable sits at its upper bound
-  RowValues basic_value_;         ///< (rows) scaled values of the basic variables
-  ColValues nonbasic_value_;      ///< (cols) scaled values of the nonbasic variables
-  RowValues basic_weight_;        ///< (rows) pricing weight of each basic variable
-  ColValues reduced_cost_;        ///< (cols) reduced cost of each nonbasic variable
-  ColValues edge_norm_;           ///< (cols) 1 + Σ_i T_ij², steepest-edge pricing
+  /// [0] upper, [1] lower: into the vectors above, for Breakpoints() to index by the slope's
+  /// sign. Kept rather than built per row: a function returning either side compiled to a
+  /// branch, 21 more mispredicted branches per LP on the bench's UR10 states (cachegrind).
+  BoundSide bound_side_[2];
+  Table tableau_;                       ///< (rows × cols) T: x_B = T x_N
+  RowIndices basic_variable_;           ///< (rows) variable at each basic position
+  ColIndices nonbasic_variable_;        ///< (cols) variable at each nonbasic position
+  ColFlags nonbasic_at_upper_;          ///< (cols) nonbasic variable sits at its upper bound
+  RowValues basic_value_;               ///< (rows) scaled values of the basic variables
+  ColValues nonbasic_value_;            ///< (cols) scaled values of the nonbasic variables
+  RowValues basic_weight_;              ///< (rows) pricing weight of each basic variable
+  ColValues reduced_cost_;              ///< (cols) reduced cost of each nonbasic variable
+  ColValues edge_norm_;                 ///< (cols) 1 + Σ_i T_ij², steepest-edge pricing
   bool reduced_costs_current_ = false;  ///< reduced_cost_ holds phase-2 costs of this T
   bool fresh_tableau_ = false;          ///< T was built from A since the last pivot
   int pivots_since_build_ = 0;          ///< pivots since T was built from A
