@@ -512,22 +512,22 @@ bool Lc3Controller::DirectionBlocked() const {
   return s_rows < kBlockedFraction * s_free;
 }
 
-LpStatus Lc3Controller::SolveStepLp(const Vector6d& reference_velocity, bool* fallback) {
-  *fallback = false;
+LpStatus Lc3Controller::SolveStepLp(const Vector6d& reference_velocity, SolvedLp* solved) {
   if (DirectionBlocked()) {
     BuildLinearFirstColumns(pseudo_inverse_.pinv(), reference_velocity, fallback_matrix_,
                             fallback_objective_, fallback_x_upper_);
     ++counters_.lp_solves;
-    *fallback = fallback_solver_->Solve(fallback_matrix_, fallback_objective_, lp_row_lower_,
-                                        lp_row_upper_, fallback_x_upper_, fallback_solution_,
-                                        nullptr) == LpStatus::kOptimal;
-    if (*fallback) {
+    if (fallback_solver_->Solve(fallback_matrix_, fallback_objective_, lp_row_lower_, lp_row_upper_,
+                                fallback_x_upper_, fallback_solution_,
+                                nullptr) == LpStatus::kOptimal) {
       ++counters_.direction_blocked;
+      *solved = {Lc3Objective::kLinearFirst, &fallback_matrix_, &fallback_solution_};
       return LpStatus::kOptimal;
     }
   }
   // the objective's own LP (also where the linear-first one failed)
   ++counters_.lp_solves;
+  *solved = {parameters_.objective, &lp_matrix_, &lp_solution_};
   return solver_->Solve(lp_matrix_, lp_objective_, lp_row_lower_, lp_row_upper_, lp_x_upper_,
                         lp_solution_, &lp_optimum_);
 }
@@ -614,27 +614,26 @@ StepStatus Lc3Controller::ComputeStep(const ControllerInput& input,
   return status;
 }
 
-void Lc3Controller::ReportLpSolution(bool fallback, ControllerOutput& output) const {
-  switch (parameters_.objective) {
+void Lc3Controller::ReportLpSolution(const SolvedLp& solved, ControllerOutput& output) const {
+  const Eigen::VectorXd& x = *solved.solution;
+  switch (solved.objective) {
     case Lc3Objective::kBox:
       output.task_scale = 1.0;
-      output.nullspace_gain = lp_solution_[6];
+      output.nullspace_gain = x[6];
       break;
     case Lc3Objective::kAligned:
       // The share of the demand along the reference velocity that is commanded.
-      output.task_scale = lp_x_upper_[0] > 0.0 ? lp_solution_[0] / lp_x_upper_[0] : 1.0;
-      output.nullspace_gain = lp_solution_[6];
+      output.task_scale = lp_x_upper_[0] > 0.0 ? x[0] / lp_x_upper_[0] : 1.0;
+      output.nullspace_gain = x[6];
       break;
     case Lc3Objective::kDirection:
-      // on a blocked step, the linear-first LP's share of the along demand (as below)
-      output.task_scale =
-          fallback ? fallback_solution_[0] / linear_first_scale_max_ : lp_solution_[0];
-      output.nullspace_gain = fallback ? fallback_solution_[3] : lp_solution_[1];
+      output.task_scale = x[0];
+      output.nullspace_gain = x[1];
       break;
     case Lc3Objective::kLinearFirst:
       // The share of the along demand commanded, of what the horizon allows.
-      output.task_scale = lp_solution_[0] / linear_first_scale_max_;
-      output.nullspace_gain = lp_solution_[3];
+      output.task_scale = x[0] / linear_first_scale_max_;
+      output.nullspace_gain = x[3];
       break;
   }
 }
@@ -670,8 +669,8 @@ StepStatus Lc3Controller::ComputeCommand(const ControllerInput& input, Controlle
   if (jerk_relaxed_) ++counters_.jerk_relaxed;
   BuildLp(output.V_reference);
 
-  bool fallback = false;
-  const LpStatus lp_status = SolveStepLp(output.V_reference, &fallback);
+  SolvedLp solved;
+  const LpStatus lp_status = SolveStepLp(output.V_reference, &solved);
   if (lp_status != LpStatus::kOptimal) {
     // With recovery x = 0 is feasible by construction, so an "infeasible" verdict there is
     // the solver failing numerically: it is counted, and reported, as a solver failure.
@@ -692,15 +691,11 @@ StepStatus Lc3Controller::ComputeCommand(const ControllerInput& input, Controlle
 
   // Eqs. (3)–(4), (14)–(15): Δq̇_u = d₀ + J̃⁺Δt X̃_u + k N Δq̇_rn; q̇_u = v + Δq̇_u.
   delta_dq_ = recovery_offset_;
-  if (fallback) {
-    delta_dq_.noalias() += fallback_matrix_ * fallback_solution_;
-  } else {
-    delta_dq_.noalias() += lp_matrix_ * lp_solution_;
-  }
+  delta_dq_.noalias() += *solved.matrix * *solved.solution;
   // Remove the solver's feasibility tolerance (≤ 1e-9): the command meets its bounds exactly.
   delta_dq_ = delta_dq_.cwiseMax(c_min_).cwiseMin(c_max_);
   output.dq_command = velocity_ + delta_dq_;
-  ReportLpSolution(fallback, output);
+  ReportLpSolution(solved, output);
   return output.status = recovering ? StepStatus::kRecovered : StepStatus::kOk;
 }
 

@@ -214,13 +214,19 @@ class Lc3Controller final : public Controller {
   /// what the acceleration limits alone would allow: a joint has no room the way the task
   /// needs it.
   bool DirectionBlocked() const;
+  /// The LP a step solved: the objective's own, or the linear-first one of a blocked
+  /// direction step; Δq̇_u = d₀ + matrix · solution.
+  struct SolvedLp {
+    Lc3Objective objective = Lc3Objective::kDirection;
+    const Eigen::MatrixXd* matrix = nullptr;
+    const Eigen::VectorXd* solution = nullptr;
+  };
   /// Solves this step's LP: the objective's own or, on a blocked direction step, the
-  /// linear-first LP on the same rows instead (*fallback; the objective's own where that
-  /// one fails). Counts every LP handed to a solver.
-  LpStatus SolveStepLp(const Vector6d& reference_velocity, bool* fallback);
-  /// ControllerOutput::task_scale and nullspace_gain from the LP solution of this step
-  /// (`fallback`: the blocked direction step's linear-first one).
-  void ReportLpSolution(bool fallback, ControllerOutput& output) const;
+  /// linear-first LP on the same rows instead (the objective's own where that one fails).
+  /// Counts every LP handed to a solver.
+  LpStatus SolveStepLp(const Vector6d& reference_velocity, SolvedLp* solved);
+  /// ControllerOutput::task_scale and nullspace_gain from the solution of the LP solved.
+  void ReportLpSolution(const SolvedLp& solved, ControllerOutput& output) const;
 
   Lc3Parameters parameters_;
   DampedPseudoInverse pseudo_inverse_;
