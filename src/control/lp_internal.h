@@ -85,6 +85,51 @@ inline bool RowsSatisfied(const Eigen::Ref<const Eigen::MatrixXd>& A,
   return true;
 }
 
+/// Whether a walk from x = 0 takes the LP (lp_planar.cpp, lp_vertex_walk.cpp): sizes as the
+/// walk was built for (rows × cols), c and x_upper finite with c ≥ 0 and x_upper ≥ 0, and
+/// x = 0 meeting every row (lower ≤ 0 ≤ upper; false for a NaN bound). A's entries each walk
+/// checks as it reads them.
+inline bool WalkStartsAtZero(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                             const Eigen::Ref<const Eigen::VectorXd>& c,
+                             const Eigen::Ref<const Eigen::VectorXd>& row_lower,
+                             const Eigen::Ref<const Eigen::VectorXd>& row_upper,
+                             const Eigen::Ref<const Eigen::VectorXd>& x_upper,
+                             const Eigen::Ref<const Eigen::VectorXd>& x, int rows, int cols) {
+  if (A.rows() != rows || A.cols() != cols || c.size() != cols || row_lower.size() != rows ||
+      row_upper.size() != rows || x_upper.size() != cols || x.size() != cols) {
+    return false;
+  }
+  for (int j = 0; j < cols; ++j) {
+    if (!(c(j) >= 0.0 && std::isfinite(c(j)) && x_upper(j) >= 0.0 && std::isfinite(x_upper(j)))) {
+      return false;
+    }
+  }
+  for (int i = 0; i < rows; ++i) {
+    if (!(row_lower(i) <= 0.0 && row_upper(i) >= 0.0)) return false;
+  }
+  return true;
+}
+
+/// A walk's end point y (in units of x_upper) as x, clamped into its box. True, with c·x in
+/// *objective (unless null), when x meets every row (RowsSatisfied()); false otherwise, and
+/// the general simplex then solves.
+template <typename Point>
+bool AcceptWalkPoint(const Point& y, const Eigen::Ref<const Eigen::MatrixXd>& A,
+                     const Eigen::Ref<const Eigen::VectorXd>& c,
+                     const Eigen::Ref<const Eigen::VectorXd>& row_lower,
+                     const Eigen::Ref<const Eigen::VectorXd>& row_upper,
+                     const Eigen::Ref<const Eigen::VectorXd>& x_upper,
+                     Eigen::Ref<Eigen::VectorXd> x, double* objective, int rows, int cols) {
+  double value = 0.0;
+  for (int j = 0; j < cols; ++j) {
+    x(j) = std::clamp(y[j] * x_upper(j), 0.0, x_upper(j));
+    value += c(j) * x(j);
+  }
+  if (!RowsSatisfied(A, row_lower, row_upper, x_upper, x, rows, cols)) return false;
+  if (objective != nullptr) *objective = value;
+  return true;
+}
+
 /// Makes the dense bounded-variable simplex backend (lp_simplex.cpp). Sizes must be positive.
 std::unique_ptr<LpSolver> MakeSimplexBackend(int rows, int cols);
 

@@ -76,17 +76,12 @@ class PlanarLpSolver final : public LpSolver {
                  const Eigen::Ref<const Eigen::VectorXd>& row_upper,
                  const Eigen::Ref<const Eigen::VectorXd>& x_upper, Eigen::Ref<Eigen::VectorXd> x,
                  double* objective) override {
-    if (!BuildConstraints(A, c, row_lower, row_upper, x_upper, x)) {
+    if (!WalkStartsAtZero(A, c, row_lower, row_upper, x_upper, x, rows_, 2) ||
+        !BuildConstraints(A, row_lower, row_upper, x_upper) ||
+        !Walk(c(0) * x_upper(0), c(1) * x_upper(1)) ||
+        !AcceptWalkPoint(y_, A, c, row_lower, row_upper, x_upper, x, objective, rows_, 2)) {
       return general_->Solve(A, c, row_lower, row_upper, x_upper, x, objective);
     }
-    if (!Walk(c(0) * x_upper(0), c(1) * x_upper(1))) {
-      return general_->Solve(A, c, row_lower, row_upper, x_upper, x, objective);
-    }
-    for (int j = 0; j < 2; ++j) x(j) = std::clamp(y_[j] * x_upper(j), 0.0, x_upper(j));
-    if (!RowsSatisfied(A, row_lower, row_upper, x_upper, x, rows_, 2)) {
-      return general_->Solve(A, c, row_lower, row_upper, x_upper, x, objective);
-    }
-    if (objective != nullptr) *objective = c(0) * x(0) + c(1) * x(1);
     return LpStatus::kOptimal;
   }
 
@@ -102,31 +97,19 @@ class PlanarLpSolver final : public LpSolver {
     rows_in_use_[static_cast<std::size_t>(count_++)] = {nx, ny, {upper, lower}, size};
   }
 
-  /// The rows and the bounds 0 ≤ y ≤ 1 as rows in y. False unless the walk applies:
-  /// sizes as constructed, A, c and x_upper finite, c ≥ 0, and x = 0 feasible (then no
-  /// bound is NaN either). The general simplex judges every other input.
+  /// The rows and the bounds 0 ≤ y ≤ 1 as rows in y (WalkStartsAtZero() holds). False
+  /// where an entry of A is not finite: the general simplex judges that input.
   bool BuildConstraints(const Eigen::Ref<const Eigen::MatrixXd>& A,
-                        const Eigen::Ref<const Eigen::VectorXd>& c,
                         const Eigen::Ref<const Eigen::VectorXd>& row_lower,
                         const Eigen::Ref<const Eigen::VectorXd>& row_upper,
-                        const Eigen::Ref<const Eigen::VectorXd>& x_upper,
-                        const Eigen::Ref<const Eigen::VectorXd>& x) {
-    if (A.rows() != rows_ || A.cols() != 2 || c.size() != 2 || row_lower.size() != rows_ ||
-        row_upper.size() != rows_ || x_upper.size() != 2 || x.size() != 2) {
-      return false;
-    }
-    for (int j = 0; j < 2; ++j) {
-      if (!(c(j) >= 0.0 && std::isfinite(c(j)) && x_upper(j) >= 0.0 && std::isfinite(x_upper(j)))) {
-        return false;
-      }
-    }
+                        const Eigen::Ref<const Eigen::VectorXd>& x_upper) {
     count_ = 0;
     for (int i = 0; i < rows_; ++i) {
       const double a0 = A(i, 0);
       const double a1 = A(i, 1);
       const double lower = row_lower(i);
       const double upper = row_upper(i);
-      if (!(std::isfinite(a0) && std::isfinite(a1) && lower <= 0.0 && upper >= 0.0)) return false;
+      if (!(std::isfinite(a0) && std::isfinite(a1))) return false;
       Add(a0 * x_upper(0), a1 * x_upper(1), lower, upper);
     }
     Add(1.0, 0.0, 0.0, 1.0);

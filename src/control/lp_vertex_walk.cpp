@@ -74,18 +74,11 @@ class VertexWalkLpSolver final : public LpSolver {
                  const Eigen::Ref<const Eigen::VectorXd>& row_upper,
                  const Eigen::Ref<const Eigen::VectorXd>& x_upper, Eigen::Ref<Eigen::VectorXd> x,
                  double* objective) override {
-    if (!BuildConstraints(A, c, row_lower, row_upper, x_upper, x) || !Walk()) {
+    if (!WalkStartsAtZero(A, c, row_lower, row_upper, x_upper, x, kRows, kCols) ||
+        !BuildConstraints(A, c, row_lower, row_upper, x_upper) || !Walk() ||
+        !AcceptWalkPoint(y_, A, c, row_lower, row_upper, x_upper, x, objective, kRows, kCols)) {
       return general_->Solve(A, c, row_lower, row_upper, x_upper, x, objective);
     }
-    double value = 0.0;
-    for (int j = 0; j < kCols; ++j) {
-      x(j) = std::clamp(y_[j] * x_upper(j), 0.0, x_upper(j));
-      value += c(j) * x(j);
-    }
-    if (!RowsSatisfied(A, row_lower, row_upper, x_upper, x, kRows, kCols)) {
-      return general_->Solve(A, c, row_lower, row_upper, x_upper, x, objective);
-    }
-    if (objective != nullptr) *objective = value;
     return LpStatus::kOptimal;
   }
 
@@ -94,31 +87,17 @@ class VertexWalkLpSolver final : public LpSolver {
   LpBackend backend() const override { return LpBackend::kSimplex; }
 
  private:
-  /// The rows in y and the objective c ∘ x_upper. False unless the walk applies: sizes as
-  /// constructed, A, c and x_upper finite, c ≥ 0, x_upper ≥ 0, and x = 0 feasible.
+  /// The rows in y and the objective c ∘ x_upper (WalkStartsAtZero() holds). False where
+  /// an entry of A ∘ x_upper is not finite: the general simplex judges that input.
   bool BuildConstraints(const Eigen::Ref<const Eigen::MatrixXd>& A,
                         const Eigen::Ref<const Eigen::VectorXd>& c,
                         const Eigen::Ref<const Eigen::VectorXd>& row_lower,
                         const Eigen::Ref<const Eigen::VectorXd>& row_upper,
-                        const Eigen::Ref<const Eigen::VectorXd>& x_upper,
-                        const Eigen::Ref<const Eigen::VectorXd>& x) {
-    if (A.rows() != kRows || A.cols() != kCols || c.size() != kCols || row_lower.size() != kRows ||
-        row_upper.size() != kRows || x_upper.size() != kCols || x.size() != kCols) {
-      return false;
-    }
-    for (int j = 0; j < kCols; ++j) {
-      const double bound = x_upper(j);
-      if (!(c(j) >= 0.0 && std::isfinite(c(j)) && bound >= 0.0 && std::isfinite(bound))) {
-        return false;
-      }
-      cost_[j] = c(j) * bound;
-    }
+                        const Eigen::Ref<const Eigen::VectorXd>& x_upper) {
+    for (int j = 0; j < kCols; ++j) cost_[j] = c(j) * x_upper(j);
     for (int i = 0; i < kRows; ++i) {
-      const double lower = row_lower(i);
-      const double upper = row_upper(i);
-      if (!(lower <= 0.0 && upper >= 0.0)) return false;  // also false for a NaN bound
-      lower_[i] = lower;
-      upper_[i] = upper;
+      lower_[i] = row_lower(i);
+      upper_[i] = row_upper(i);
       double size = 0.0;
       for (int j = 0; j < kCols; ++j) {
         const double entry = A(i, j) * x_upper(j);
