@@ -76,39 +76,4 @@ bool HasLpBackend(LpBackend backend) {
   return index >= 0 && index < kBackendCount && factories[index].load() != nullptr;
 }
 
-namespace internal {
-
-LpInputCheck CheckLpInput(int rows, int cols, const Eigen::Ref<const Eigen::MatrixXd>& A,
-                          const Eigen::Ref<const Eigen::VectorXd>& c,
-                          const Eigen::Ref<const Eigen::VectorXd>& row_lower,
-                          const Eigen::Ref<const Eigen::VectorXd>& row_upper,
-                          const Eigen::Ref<const Eigen::VectorXd>& x_upper,
-                          const Eigen::Ref<const Eigen::VectorXd>& x) {
-  if (A.rows() != rows || A.cols() != cols || c.size() != cols || row_lower.size() != rows ||
-      row_upper.size() != rows || x_upper.size() != cols || x.size() != cols) {
-    return LpInputCheck::kInvalid;
-  }
-  for (int j = 0; j < cols; ++j) {
-    if (!std::isfinite(c(j)) || std::isnan(x_upper(j))) return LpInputCheck::kInvalid;
-    for (int i = 0; i < rows; ++i) {
-      if (!std::isfinite(A(i, j))) return LpInputCheck::kInvalid;
-    }
-  }
-  for (int i = 0; i < rows; ++i) {
-    if (std::isnan(row_lower(i)) || std::isnan(row_upper(i))) return LpInputCheck::kInvalid;
-  }
-  // Contradictions are only checked once every number is known to be usable, so a NaN
-  // anywhere is always reported as invalid input rather than as infeasibility.
-  for (int j = 0; j < cols; ++j) {
-    if (x_upper(j) < 0.0) return LpInputCheck::kInfeasibleBounds;
-  }
-  for (int i = 0; i < rows; ++i) {
-    if (row_lower(i) > row_upper(i) || row_lower(i) == HUGE_VAL || row_upper(i) == -HUGE_VAL) {
-      return LpInputCheck::kInfeasibleBounds;
-    }
-  }
-  return LpInputCheck::kValid;
-}
-
-}  // namespace internal
 }  // namespace lc3sim::control

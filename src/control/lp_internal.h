@@ -48,12 +48,38 @@ enum class LpInputCheck {
 };
 
 /// Checks the inputs of Solve() for a solver built for (rows × cols). Never allocates.
-LpInputCheck CheckLpInput(int rows, int cols, const Eigen::Ref<const Eigen::MatrixXd>& A,
+/// Inline, with the sizes as parameters, so that a fixed-size caller (the simplex's LC³
+/// shapes) unrolls it; the verdicts are accumulated with non-short-circuit `|`, so a
+/// valid LP, the one that matters for speed, takes no data-dependent branch (as loops
+/// with early exits, this check was 13 of the ~140 mispredicted branches of a paper-LP
+/// step on the bench's UR10 states).
+template <typename RowCount, typename ColCount>
+LpInputCheck CheckLpInput(RowCount rows, ColCount cols, const Eigen::Ref<const Eigen::MatrixXd>& A,
                           const Eigen::Ref<const Eigen::VectorXd>& c,
                           const Eigen::Ref<const Eigen::VectorXd>& row_lower,
                           const Eigen::Ref<const Eigen::VectorXd>& row_upper,
                           const Eigen::Ref<const Eigen::VectorXd>& x_upper,
-                          const Eigen::Ref<const Eigen::VectorXd>& x);
+                          const Eigen::Ref<const Eigen::VectorXd>& x) {
+  if (A.rows() != rows || A.cols() != cols || c.size() != cols || row_lower.size() != rows ||
+      row_upper.size() != rows || x_upper.size() != cols || x.size() != cols) {
+    return LpInputCheck::kInvalid;
+  }
+  bool invalid = false;     // a NaN anywhere, or A or c infinite
+  bool infeasible = false;  // a contradictory bound pair
+  for (int j = 0; j < cols; ++j) {
+    invalid |= !std::isfinite(c(j)) | std::isnan(x_upper(j));
+    for (int i = 0; i < rows; ++i) invalid |= !std::isfinite(A(i, j));
+    infeasible |= x_upper(j) < 0.0;
+  }
+  for (int i = 0; i < rows; ++i) {
+    invalid |= std::isnan(row_lower(i)) | std::isnan(row_upper(i));
+    infeasible |=
+        (row_lower(i) > row_upper(i)) | (row_lower(i) == HUGE_VAL) | (row_upper(i) == -HUGE_VAL);
+  }
+  // A NaN anywhere is reported as invalid input, never as infeasibility.
+  if (invalid) return LpInputCheck::kInvalid;
+  return infeasible ? LpInputCheck::kInfeasibleBounds : LpInputCheck::kValid;
+}
 
 /// Final acceptance check of the project's LP solvers, in original units relative to each
 /// row's magnitude: a returned x must violate no row by more than this, otherwise the
