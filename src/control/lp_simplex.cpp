@@ -173,6 +173,7 @@ class SimplexLpSolver final : public LpSolver {
         basic_slack_(rows),
         slack_known_(rows),
         exact_ratio_(rows),
+        entering_column_(rows),
         relaxed_ratio_(rows),
         blocks_(rows),
         blocks_at_upper_(rows),
@@ -186,6 +187,7 @@ class SimplexLpSolver final : public LpSolver {
         last_basic_variable_(rows),
         last_nonbasic_variable_(cols),
         last_nonbasic_at_upper_(cols) {
+    exact_ratio_.setZero();  // read (masked) by HarrisStep() for rows that do not block
     bound_side_[0] = {upper_.data(), relaxed_upper_.data(), upper_limit_.data()};
     bound_side_[1] = {lower_.data(), relaxed_lower_.data(), lower_limit_.data()};
   }
@@ -585,7 +587,8 @@ class SimplexLpSolver final : public LpSolver {
     double largest_pivot = 0.0;
     int leaving = -1;
     for (int i = 0; i < rows_; ++i) {
-      const bool candidate = blocks_[Index(i)] && !(exact_ratio_(i) > longest);
+      // `&`, not `&&`: exact_ratio_ of a row that does not block is stale but set
+      const bool candidate = (blocks_[Index(i)] != 0) & !(exact_ratio_(i) > longest);
       const double pivot = candidate ? std::fabs(column[i]) : 0.0;
       leaving = pivot > largest_pivot ? i : leaving;
       largest_pivot = std::max(largest_pivot, pivot);
@@ -603,28 +606,15 @@ class SimplexLpSolver final : public LpSolver {
   /// leaving variable becomes nonbasic at `leaving_value` (its bound, or where it is
   /// when it already lies slightly beyond it, see Iterate()).
   void Pivot(int r, int s, bool leaves_at_upper, double leaving_value) {
-    const int rows = rows_;
-    double* data = tableau_.data();
-    double* pivot_column = data + static_cast<std::ptrdiff_t>(s) * rows;
-    const double inverse_pivot = 1.0 / pivot_column[r];
-    const double entering_weight = edge_norm_(s);
-    for (int j = 0; j < cols_; ++j) {
-      if (j == s) continue;
-      double* column = data + static_cast<std::ptrdiff_t>(j) * rows;
-      const double row_entry = -column[r] * inverse_pivot;
-      if (row_entry != 0.0) {
-        for (int i = 0; i < rows; ++i) column[i] += pivot_column[i] * row_entry;
-      }
-      column[r] = row_entry;  // overwrites the pivot row's own (meaningless) update
-      // Devex: the reference weight of j grows with its share of the entering edge
-      edge_norm_(j) = std::max(edge_norm_(j), row_entry * row_entry * entering_weight);
-      // phase 2: d'_j = d_j + d_s T'_rj, exactly what recomputing c_N + Tᵀ c_B gives
-      if (reduced_costs_current_) reduced_cost_(j) += reduced_cost_(s) * row_entry;
+    // The entering column is copied first (see ExchangeColumns()): on the stack for the
+    // fixed LC³ shapes, where the compiler then knows no column write can touch it.
+    if constexpr (kRows != Eigen::Dynamic) {
+      const RowValues entering_column = tableau_.col(s);
+      ExchangeColumns(r, s, entering_column.data());
+    } else {
+      entering_column_ = tableau_.col(s);  // same size: a copy, no allocation
+      ExchangeColumns(r, s, entering_column_.data());
     }
-    for (int i = 0; i < rows; ++i) pivot_column[i] *= inverse_pivot;
-    pivot_column[r] = inverse_pivot;
-    edge_norm_(s) = std::max(1.0, entering_weight * inverse_pivot * inverse_pivot);
-    if (reduced_costs_current_) reduced_cost_(s) *= inverse_pivot;
     fresh_tableau_ = false;
     ++pivots_since_build_;
 
@@ -633,6 +623,37 @@ class SimplexLpSolver final : public LpSolver {
     nonbasic_variable_[Index(s)] = leaving;
     nonbasic_at_upper_[Index(s)] = leaves_at_upper ? 1 : 0;
     nonbasic_value_(s) = leaving_value;
+  }
+
+  /// The arithmetic of Pivot(): T, the Devex weights and (phase 2) the reduced costs.
+  /// The loop runs over every column, s too, rather than skipping s: which column enters
+  /// changes from pivot to pivot, and that skip was one of the LP's most mispredicted
+  /// branches. Column s's own pass is meaningless and is replaced from `entering_column`
+  /// (a copy of it) and the saved d_s and w_s afterwards; every other column gets the
+  /// same arithmetic as with the skip.
+  void ExchangeColumns(int r, int s, const double* entering_column) {
+    const int rows = rows_;
+    double* data = tableau_.data();
+    const double entering_cost = reduced_cost_(s);
+    const double inverse_pivot = 1.0 / entering_column[r];
+    const double entering_weight = edge_norm_(s);
+    for (int j = 0; j < cols_; ++j) {
+      double* column = data + static_cast<std::ptrdiff_t>(j) * rows;
+      const double row_entry = -column[r] * inverse_pivot;
+      if (row_entry != 0.0) {
+        for (int i = 0; i < rows; ++i) column[i] += entering_column[i] * row_entry;
+      }
+      column[r] = row_entry;  // overwrites the pivot row's own (meaningless) update
+      // Devex: the reference weight of j grows with its share of the entering edge
+      edge_norm_(j) = std::max(edge_norm_(j), row_entry * row_entry * entering_weight);
+      // phase 2: d'_j = d_j + d_s T'_rj, exactly what recomputing c_N + Tᵀ c_B gives
+      if (reduced_costs_current_) reduced_cost_(j) += entering_cost * row_entry;
+    }
+    double* pivot_column = data + static_cast<std::ptrdiff_t>(s) * rows;
+    for (int i = 0; i < rows; ++i) pivot_column[i] = entering_column[i] * inverse_pivot;
+    pivot_column[r] = inverse_pivot;
+    edge_norm_(s) = std::max(1.0, entering_weight * inverse_pivot * inverse_pivot);
+    if (reduced_costs_current_) reduced_cost_(s) = entering_cost * inverse_pivot;
   }
 
   /// Rebuilds T from the scaled A for the current basis. With S_B the k basic structural
@@ -1002,6 +1023,7 @@ class SimplexLpSolver final : public LpSolver {
   RowValues basic_slack_;               ///< (rows) rounding slack of each basic value …
   RowFlags slack_known_;                ///< (rows) … where already summed (BasicSlack())
   RowValues exact_ratio_;               ///< (rows) ratio test: step to each breakpoint
+  RowValues entering_column_;           ///< (rows) Pivot(), run-time sizes: the entering column
   RowValues relaxed_ratio_;             ///< (rows) ratio test: step to the relaxed bound
   RowFlags blocks_;                     ///< (rows) ratio test: basic position has a breakpoint
   RowFlags blocks_at_upper_;            ///< (rows) ratio test: the breakpoint is an upper bound
