@@ -589,9 +589,11 @@ class SimplexLpSolver final : public LpSolver {
     for (int i = 0; i < rows_; ++i) {
       // `&`, not `&&`: exact_ratio_ of a row that does not block is stale but set
       const bool candidate = (blocks_[Index(i)] != 0) & !(exact_ratio_(i) > longest);
-      const double pivot = candidate ? std::fabs(column[i]) : 0.0;
-      leaving = pivot > largest_pivot ? i : leaving;
-      largest_pivot = std::max(largest_pivot, pivot);
+      // a product, not a select: GCC compiled `candidate ? |T_is| : 0` to a branch
+      const double pivot = static_cast<double>(candidate) * std::fabs(column[i]);
+      const bool larger = pivot > largest_pivot;
+      leaving = larger ? i : leaving;
+      largest_pivot = larger ? pivot : largest_pivot;
     }
     Step step;
     if (leaving >= 0) {
