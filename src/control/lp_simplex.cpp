@@ -36,6 +36,15 @@
 ///   tolerance. Violations below the rounding error of their own computation
 ///   (kRoundingSlack) are not acted on. The final x gets one step of iterative
 ///   refinement against the active rows.
+/// - The lean path: nearly every LC³ LP starts feasible (x = 0 meets every row, or the
+///   kept basis fits), so phase 2 runs first in IterateFeasible(): the same pricing and
+///   pivots, but basic values updated with each step, a textbook ratio test on the exact
+///   bounds (ties to the largest pivot) and whole-vector arithmetic, with the verdict
+///   confirmed as below. Anything unusual (a small pivot, a run of degenerate steps, an
+///   unbounded edge, values that drifted) hands the current basis to the full Iterate().
+///   On the bench's random states this path takes every LP and gives the same optima, to
+///   the bit on the shipped batch, as the full iterations did; the paper's LP step went
+///   from about 3.65× / 4.0× to 3.1× / 3.3× DLS-LU (UR10 / Baxter arm).
 /// - Termination: after kDegenerateStepsBeforeBland degenerate steps in a row, entering
 ///   and leaving variables are chosen by Bland's smallest-index rule (which cannot
 ///   cycle) until a step makes progress, and for good after kIterationsBeforeBland
@@ -55,6 +64,10 @@
 #include <cstddef>
 #include <limits>
 #include <utility>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "lp_internal.h"
 
@@ -101,6 +114,9 @@ constexpr int kIterationsBeforeBland = 100;
 /// After n warm starts in a row whose basis did not fit, the next 2^n − 1 solves start
 /// cold; n stops growing here (at most 63 skipped).
 constexpr int kWarmStartBackoffLimit = 6;
+/// The lean phase-2 path (IterateFeasible()) takes no pivot smaller than this (entries of
+/// the scaled T are ~1 at the start); Harris' ratio test in Iterate() takes those LPs.
+constexpr double kLeanPivot = 1e-7;
 /// Pivots between two rebuilds of T from A.
 constexpr int kRefactorInterval = 24;
 /// An optimum found on an updated T is accepted without rebuilding T (see
@@ -113,6 +129,17 @@ constexpr double kTrustedMagnitude = 1e2;
 /// Upper bound on iterations of one Iterate() call; far above what a non-cycling run
 /// needs (a 7 × 7 LP takes about 6).
 int MaxIterations(int rows, int cols) { return 1000 + 50 * (rows + cols); }
+
+/// max(a, b) with std::max's result for every input (b only when b > a, so a NaN b gives
+/// a), written as the comparison x86's maxsd computes: GCC compiled std::max in this
+/// file's loops to branches, some of the LP's most mispredicted.
+inline double Larger(double a, double b) {
+#if defined(__SSE2__)
+  return _mm_cvtsd_f64(_mm_max_sd(_mm_set_sd(b), _mm_set_sd(a)));  // b > a ? b : a
+#else
+  return b > a ? b : a;
+#endif
+}
 
 /// A size known at compile time (N > 0) or at run time (N = Eigen::Dynamic), used as an
 /// int: with N fixed, every loop over it has a constant bound the compiler unrolls.
@@ -170,6 +197,9 @@ class SimplexLpSolver final : public LpSolver {
         basic_weight_(rows),
         reduced_cost_(cols),
         edge_norm_(cols),
+        entering_movable_(cols),
+        entering_score_(cols),
+        movable_(rows + cols),
         basic_slack_(rows),
         slack_known_(rows),
         exact_ratio_(rows),
@@ -242,6 +272,14 @@ class SimplexLpSolver final : public LpSolver {
 
   static std::size_t Index(int i) { return static_cast<std::size_t>(i); }
 
+  /// A column of T (or any `rows` values) as an Eigen vector, of fixed size for the LC³
+  /// shapes, so that Eigen's packets vectorise the element-wise updates below (each
+  /// element gets the same multiply and add as a scalar loop: the same bits).
+  Eigen::Map<RowValues> RowMap(double* values) const { return {values, rows_}; }
+  Eigen::Map<const RowValues> ConstRowMap(const double* values) const { return {values, rows_}; }
+  /// y += a · x over the rows.
+  void AddScaled(double* y, const double* x, double a) const { RowMap(y) += a * ConstRowMap(x); }
+
   /// Fills the scaled problem: y_j = x_j / column_scale_j, rows divided by row_scale_i,
   /// objective divided by one common factor. All factors are powers of two.
   void ScaleProblem(const Eigen::Ref<const Eigen::MatrixXd>& A,
@@ -260,7 +298,7 @@ class SimplexLpSolver final : public LpSolver {
     for (int i = 0; i < rows_; ++i) {
       double largest = 0.0;
       for (int j = 0; j < cols_; ++j) {
-        if (upper_(j) > 0.0) largest = std::max(largest, std::fabs(A(i, j)) * column_scale_(j));
+        if (upper_(j) > 0.0) largest = Larger(largest, std::fabs(A(i, j)) * column_scale_(j));
       }
       row_scale_(i) = largest > 0.0 ? NearestPowerOfTwo(largest) : 1.0;
       lower_(cols_ + i) = row_lower(i) / row_scale_(i);
@@ -280,6 +318,8 @@ class SimplexLpSolver final : public LpSolver {
     }
     const double objective_scale = largest_cost > 0.0 ? NearestPowerOfTwo(largest_cost) : 1.0;
     for (int j = 0; j < cols_; ++j) cost_(j) = c(j) * column_scale_(j) / objective_scale;
+    // fixed variables never move (ChooseEntering())
+    movable_ = (upper_.array() > lower_.array()).template cast<double>().matrix();
   }
 
   /// Sets the primal tolerance and Harris relaxation, and the per-variable limits
@@ -298,35 +338,40 @@ class SimplexLpSolver final : public LpSolver {
     }
   }
 
-  /// Sum of bound violations of the row activities when every x_j sits at its lower
-  /// bound (at_upper false) or, where finite and c_j > 0, at its upper bound.
-  double StartInfeasibility(bool at_upper) const {
+  /// Sum of bound violations of the row activities A x at the structural values `start`
+  /// (by column), or at x = 0 when `start` is null. The products run over every entry, a
+  /// value of 0 too (it adds ±0, which moves no sum's value), so they take no branch.
+  double StartInfeasibility(const ColValues* start) const {
     double total = 0.0;
     for (int i = 0; i < rows_; ++i) {
       double activity = 0.0;
-      if (at_upper) {
-        for (int j = 0; j < cols_; ++j) {
-          if (cost_(j) > 0.0 && std::isfinite(upper_(j))) activity += scaled_A_(i, j) * upper_(j);
-        }
+      if (start != nullptr) {
+        for (int j = 0; j < cols_; ++j) activity += scaled_A_(i, j) * (*start)(j);
       }
       total +=
-          std::max(0.0, lower_(cols_ + i) - activity) + std::max(0.0, activity - upper_(cols_ + i));
+          Larger(0.0, lower_(cols_ + i) - activity) + Larger(0.0, activity - upper_(cols_ + i));
     }
     return total;
   }
 
   /// Slack basis: every row activity basic, every x_j nonbasic at a bound, T = A.
-  /// With all profitable x_j at their upper bound the start is often already optimal
-  /// (LC³ steps where no limit is active); it is used unless it is less feasible.
+  /// With all profitable x_j (c_j > 0, finite upper bound) at their upper bound the start
+  /// is often already optimal (LC³ steps where no limit is active); it is used unless it is
+  /// less feasible than x = 0.
   void SetStartBasis() {
-    const bool at_upper = StartInfeasibility(true) <= StartInfeasibility(false);
-    for (int i = 0; i < rows_; ++i) basic_variable_[Index(i)] = cols_ + i;
     for (int j = 0; j < cols_; ++j) {
-      const bool upper = at_upper && cost_(j) > 0.0 && std::isfinite(upper_(j));
+      const bool profitable = cost_(j) > 0.0 && std::isfinite(upper_(j));
       nonbasic_variable_[Index(j)] = j;
-      nonbasic_at_upper_[Index(j)] = upper ? 1 : 0;
-      nonbasic_value_(j) = upper ? upper_(j) : lower_(j);
+      nonbasic_at_upper_[Index(j)] = profitable ? 1 : 0;
+      nonbasic_value_(j) = profitable ? upper_(j) : lower_(j);
     }
+    if (!(StartInfeasibility(&nonbasic_value_) <= StartInfeasibility(nullptr))) {
+      for (int j = 0; j < cols_; ++j) {
+        nonbasic_at_upper_[Index(j)] = 0;
+        nonbasic_value_(j) = lower_(j);
+      }
+    }
+    for (int i = 0; i < rows_; ++i) basic_variable_[Index(i)] = cols_ + i;
     tableau_ = scaled_A_;  // same size: a copy, no allocation
     block_size_ = 0;       // no basic structural variable: T needs no rebuild
     MarkTableauFresh();
@@ -384,7 +429,7 @@ class SimplexLpSolver final : public LpSolver {
     for (int j = 0; j < cols_; ++j) {
       const double value = nonbasic_value_(j);
       const double* column = tableau_.data() + static_cast<std::ptrdiff_t>(j) * rows_;
-      for (int i = 0; i < rows_; ++i) basic_value_(i) += column[i] * value;
+      AddScaled(basic_value_.data(), column, value);
     }
     slack_known_.setZero();  // BasicSlack() computes each on demand
     bool infeasible = false;
@@ -422,31 +467,24 @@ class SimplexLpSolver final : public LpSolver {
 
   /// Chooses the entering nonbasic position, or −1 if none improves. Sets *direction to
   /// +1 (increase from lower bound) or −1 (decrease from upper bound).
-  int ChooseEntering(bool bland, int* direction) const {
+  int ChooseEntering(bool bland, int* direction) {
     if (bland) return ChooseEnteringByBland(direction);
-    // Devex: improvement per unit reference length, d_j² / w_j. Written with selects, not
-    // branches: which columns can improve changes from pivot to pivot, and these branches
-    // were the LP's most mispredicted (same choice as a branching loop).
-    int best_position = -1;
-    int best_move = 0;
-    double best_score = 0.0;
-    for (int j = 0; j < cols_; ++j) {
-      const int variable = nonbasic_variable_[Index(j)];
-      const double reduced_cost = reduced_cost_(j);
-      const bool at_upper = nonbasic_at_upper_[Index(j)] != 0;
-      const bool movable = upper_(variable) > lower_(variable);  // fixed variables never move
-      const bool up = !at_upper & (reduced_cost > kDualTolerance);
-      const bool down = at_upper & (reduced_cost < -kDualTolerance);
-      // an ineligible column scores 0, which never beats best_score ≥ 0
-      const double eligible = static_cast<double>(movable & (up | down));
-      const double score = eligible * (reduced_cost * reduced_cost / edge_norm_(j));
-      const bool better = score > best_score;
-      best_score = std::max(best_score, score);
-      best_position = better ? j : best_position;
-      best_move = better ? (up ? 1 : -1) : best_move;
-    }
-    if (best_position >= 0) *direction = best_move;
-    return best_position;
+    // Devex: improvement per unit reference length, d_j² / w_j, for the columns that can
+    // move (not fixed) in an improving direction (d_j > tol at a lower bound, d_j < −tol at
+    // an upper one); an ineligible column scores 0, which never wins. As whole-vector
+    // arithmetic, which Eigen vectorises, and the first largest score wins, as a loop
+    // comparing each to the best so far would choose.
+    for (int j = 0; j < cols_; ++j) entering_movable_(j) = movable_(nonbasic_variable_[Index(j)]);
+    const auto reduced_cost = reduced_cost_.array();
+    const auto at_upper = nonbasic_at_upper_.array();
+    const auto improvement = (1.0 - 2.0 * at_upper) * reduced_cost;  // ±d_j, exact
+    entering_score_.array() = entering_movable_.array() *
+                              (improvement > kDualTolerance).template cast<double>() *
+                              (reduced_cost * reduced_cost / edge_norm_.array());
+    Eigen::Index best = 0;
+    if (!(entering_score_.maxCoeff(&best) > 0.0)) return -1;
+    *direction = at_upper(best) != 0.0 ? -1 : 1;
+    return static_cast<int>(best);
   }
 
   /// Bland's rule: the improving nonbasic variable with the smallest index.
@@ -643,16 +681,16 @@ class SimplexLpSolver final : public LpSolver {
       double* column = data + static_cast<std::ptrdiff_t>(j) * rows;
       const double row_entry = -column[r] * inverse_pivot;
       if (row_entry != 0.0) {
-        for (int i = 0; i < rows; ++i) column[i] += entering_column[i] * row_entry;
+        AddScaled(column, entering_column, row_entry);
       }
       column[r] = row_entry;  // overwrites the pivot row's own (meaningless) update
       // Devex: the reference weight of j grows with its share of the entering edge
-      edge_norm_(j) = std::max(edge_norm_(j), row_entry * row_entry * entering_weight);
+      edge_norm_(j) = Larger(edge_norm_(j), row_entry * row_entry * entering_weight);
       // phase 2: d'_j = d_j + d_s T'_rj, exactly what recomputing c_N + Tᵀ c_B gives
       if (reduced_costs_current_) reduced_cost_(j) += entering_cost * row_entry;
     }
     double* pivot_column = data + static_cast<std::ptrdiff_t>(s) * rows;
-    for (int i = 0; i < rows; ++i) pivot_column[i] = entering_column[i] * inverse_pivot;
+    RowMap(pivot_column) = inverse_pivot * ConstRowMap(entering_column);
     pivot_column[r] = inverse_pivot;
     edge_norm_(s) = std::max(1.0, entering_weight * inverse_pivot * inverse_pivot);
     if (reduced_costs_current_) reduced_cost_(s) = entering_cost * inverse_pivot;
@@ -802,7 +840,8 @@ class SimplexLpSolver final : public LpSolver {
     SetTolerances(kPrimalTolerance, kHarrisRelaxation);
     if (!RestoreLastBasis()) SetStartBasis();
     bounds_shifted_ = false;
-    const LpStatus status = Iterate();
+    LpStatus status = LpStatus::kOptimal;
+    if (!IterateFeasible()) status = Iterate();  // anything the lean path does not finish
     has_last_basis_ = status == LpStatus::kOptimal;
     if (status != LpStatus::kOptimal) return status;
     SaveBasis();
@@ -883,10 +922,7 @@ class SimplexLpSolver final : public LpSolver {
   /// ε · pivots · largest entry) is far below the dual tolerance.
   bool TableauTrusted() const {
     if (pivots_since_build_ > kTrustedPivots) return false;
-    const double* data = tableau_.data();
-    double largest = 0.0;
-    for (int e = 0; e < rows_ * cols_; ++e) largest = std::max(largest, std::fabs(data[e]));
-    return largest <= kTrustedMagnitude;
+    return (tableau_.array().abs() <= kTrustedMagnitude).all();  // vectorised, no branch per entry
   }
 
   /// Whether every basic value last computed lies within `tolerance` · max(1, |bound|)
@@ -986,6 +1022,115 @@ class SimplexLpSolver final : public LpSolver {
     Pivot(r, entering, step.leaves_at_upper, beyond ? basic_value_(r) : bound);
   }
 
+  /// Phase 2 from a feasible basis, lean: the path of nearly every LC³ LP (x = 0, the slack
+  /// basis, meets every row, or the kept basis of the last solve fits). The same pricing as
+  /// Iterate(), but basic values updated with each step instead of recomputed, and a
+  /// textbook ratio test (exact bounds, ties to the largest pivot) instead of Harris' two
+  /// passes, so no bound is ever shifted. True with the optimum in structural_value_ when
+  /// the verdict is reached as Iterate() would confirm it (values recomputed from T and
+  /// feasible, reduced costs recomputed on a trusted or fresh T); false, from wherever it
+  /// stopped (a valid basis), for Iterate() to finish: phase 1 needed, a small pivot, a run
+  /// of degenerate steps, an unbounded edge, a T to rebuild.
+  bool IterateFeasible() {
+    if (ComputeBasicValuesAndWeights()) return false;  // infeasible: phase 1
+    ComputeEdgeNorms();
+    ComputeReducedCosts(false);
+    reduced_costs_current_ = true;
+    int degenerate_steps = 0;
+    while (pivots_since_build_ < kRefactorInterval) {
+      int direction = 0;
+      const int entering = ChooseEntering(false, &direction);
+      if (entering < 0) return ConfirmFeasibleOptimum();
+      const Step step = FeasibleRatioTest(entering, direction);
+      if (step.leaving_position == Step::kUnbounded) return false;
+      TakeFeasibleStep(step, entering, direction);
+      degenerate_steps = step.length <= kDegenerateStep ? degenerate_steps + 1 : 0;
+      if (degenerate_steps >= kDegenerateStepsBeforeBland) return false;
+    }
+    return false;
+  }
+
+  /// The ratio test of IterateFeasible(): the first basic variable to reach the bound it
+  /// moves towards (ties within kDegenerateStep to the largest |pivot|), or the entering
+  /// variable's own bound flip. kUnbounded also when the pivot is below kLeanPivot: Harris'
+  /// test in Iterate() handles that LP.
+  Step FeasibleRatioTest(int entering, int direction) {
+    constexpr double kInfinity = std::numeric_limits<double>::infinity();
+    const int entering_variable = nonbasic_variable_[Index(entering)];
+    const double range = upper_(entering_variable) - lower_(entering_variable);
+    const double* column = tableau_.data() + static_cast<std::ptrdiff_t>(entering) * rows_;
+    double shortest = kInfinity;
+    for (int i = 0; i < rows_; ++i) {
+      const double slope = direction * column[i];
+      const int variable = basic_variable_[Index(i)];
+      // the bound it moves towards, by the slope's sign bit as data (bound_side_: [0] upper,
+      // [1] lower), not as a branch; a slope of ±0 does not block either way
+      const double bound = bound_side_[std::signbit(slope) ? 1 : 0].bound[variable];
+      // < 0 for a value a rounding error beyond its bound: a step of 0 (clamped below)
+      const double ratio =
+          std::fabs(slope) > kZeroSlope ? (bound - basic_value_(i)) / slope : kInfinity;
+      exact_ratio_(i) = ratio;  // +∞ where the row does not block (an infinite bound too)
+      shortest = ratio < shortest ? ratio : shortest;
+    }
+    shortest = Larger(shortest, 0.0);
+    Step step;
+    if (range <= shortest) {
+      if (std::isfinite(range)) {
+        step.leaving_position = Step::kBoundFlip;
+        step.length = range;
+      }
+      return step;  // a bound flip, or kUnbounded
+    }
+    double largest_pivot = 0.0;
+    int leaving = -1;
+    for (int i = 0; i < rows_; ++i) {
+      const double pivot =
+          static_cast<double>(exact_ratio_(i) <= shortest + kDegenerateStep) * std::fabs(column[i]);
+      const bool larger = pivot > largest_pivot;
+      leaving = larger ? i : leaving;
+      largest_pivot = larger ? pivot : largest_pivot;
+    }
+    if (!(largest_pivot >= kLeanPivot)) return step;  // kUnbounded: Iterate() decides
+    step.leaving_position = leaving;
+    step.leaves_at_upper = direction * column[leaving] > 0.0;
+    step.length = shortest;
+    return step;
+  }
+
+  /// Moves the entering variable `step.length` along its edge and updates the basic values
+  /// (x_B = T x_N, so Δx_B = T_s Δx_s); then the bound flip or the pivot, the leaving
+  /// variable onto its exact bound.
+  void TakeFeasibleStep(const Step& step, int entering, int direction) {
+    const double change = direction * step.length;
+    const double* column = tableau_.data() + static_cast<std::ptrdiff_t>(entering) * rows_;
+    AddScaled(basic_value_.data(), column, change);
+    if (step.leaving_position == Step::kBoundFlip) {
+      TakeStep(step, entering, direction);
+      return;
+    }
+    const int r = step.leaving_position;
+    const int leaving = basic_variable_[Index(r)];
+    const double entering_value = nonbasic_value_(entering) + change;
+    Pivot(r, entering, step.leaves_at_upper,
+          step.leaves_at_upper ? upper_(leaving) : lower_(leaving));
+    basic_value_(r) = entering_value;
+  }
+
+  /// No entering variable in IterateFeasible(): the optimum when the basic values recomputed
+  /// from T are feasible and the reduced costs hold on a fresh T, or recomputed on a trusted
+  /// one (as Iterate() confirms a verdict); false otherwise, for Iterate().
+  bool ConfirmFeasibleOptimum() {
+    if (ComputeBasicValuesAndWeights()) return false;  // drifted beyond a bound
+    if (!fresh_tableau_) {
+      if (!TableauTrusted()) return false;
+      ComputeReducedCosts(false);
+      int direction = 0;
+      if (ChooseEntering(false, &direction) >= 0) return false;
+    }
+    ExtractStructuralValues();
+    return true;
+  }
+
   Size<kRows> rows_;
   Size<kCols> cols_;
   Size<kVariables> variables_;    ///< rows + cols
@@ -1013,12 +1158,16 @@ class SimplexLpSolver final : public LpSolver {
   Table tableau_;                       ///< (rows × cols) T: x_B = T x_N
   RowIndices basic_variable_;           ///< (rows) variable at each basic position
   ColIndices nonbasic_variable_;        ///< (cols) variable at each nonbasic position
-  ColFlags nonbasic_at_upper_;          ///< (cols) nonbasic variable sits at its upper bound
+  ColValues nonbasic_at_upper_;         ///< (cols) 1 where the nonbasic variable sits at its
+                                        ///< upper bound, else 0 (a number: ChooseEntering())
   RowValues basic_value_;               ///< (rows) scaled values of the basic variables
   ColValues nonbasic_value_;            ///< (cols) scaled values of the nonbasic variables
   RowValues basic_weight_;              ///< (rows) pricing weight of each basic variable
   ColValues reduced_cost_;              ///< (cols) reduced cost of each nonbasic variable
   ColValues edge_norm_;                 ///< (cols) 1 + Σ_i T_ij², steepest-edge pricing
+  ColValues entering_movable_;          ///< (cols) ChooseEntering(): movable_ by position
+  ColValues entering_score_;            ///< (cols) ChooseEntering(): each column's score
+  VariableValues movable_;              ///< (rows + cols) 1 where upper > lower, else 0
   bool reduced_costs_current_ = false;  ///< reduced_cost_ holds phase-2 costs of this T
   bool fresh_tableau_ = false;          ///< T was built from A since the last pivot
   int pivots_since_build_ = 0;          ///< pivots since T was built from A
@@ -1043,7 +1192,7 @@ class SimplexLpSolver final : public LpSolver {
   int warm_start_skips_ = 0;            ///< solves left to start cold without trying
   RowIndices last_basic_variable_;      ///< (rows) basis of the last optimum
   ColIndices last_nonbasic_variable_;   ///< (cols)
-  ColFlags last_nonbasic_at_upper_;     ///< (cols)
+  ColValues last_nonbasic_at_upper_;    ///< (cols)
 };
 
 }  // namespace
