@@ -535,9 +535,15 @@ LpStatus Lc3Controller::SolveStepLp(const Vector6d& reference_velocity, SolvedLp
 void Lc3Controller::BuildBoxColumns(const Eigen::MatrixXd& pinv, const Vector6d& reference) {
   // §II-C: M = diag(sign Ẍ_r) with sign(0) = +1; J̃⁺ = J⁺M, X̃_r = MẌ_r = |Ẍ_r|.
   const double dt = task_.dt;
+  const int n = dof();
   for (int j = 0; j < 6; ++j) {
     sign_[j] = reference[j] >= 0.0 ? 1.0 : -1.0;
-    lp_matrix_.col(j) = (sign_[j] * dt) * pinv.col(j);  // J̃⁺Δt
+    // J̃⁺Δt, as a plain loop over the n joints: for columns this short, Eigen's
+    // column-wise assignment spent more on its set-up per column than on the products
+    const double scale = sign_[j] * dt;
+    const double* from = pinv.col(j).data();
+    double* to = lp_matrix_.col(j).data();
+    for (int i = 0; i < n; ++i) to[i] = scale * from[i];
     lp_objective_[j] = std::abs(reference[j]);
     lp_x_upper_[j] = lp_objective_[j];  // X̃_u ≤ X̃_r
   }

@@ -42,9 +42,8 @@
 ///   bounds (ties to the largest pivot) and whole-vector arithmetic, with the verdict
 ///   confirmed as below. Anything unusual (a small pivot, a run of degenerate steps, an
 ///   unbounded edge, values that drifted) hands the current basis to the full Iterate().
-///   On the bench's random states this path takes every LP and gives the same optima, to
-///   the bit on the shipped batch, as the full iterations did; the paper's LP step went
-///   from about 3.65× / 4.0× to 3.1× / 3.3× DLS-LU (UR10 / Baxter arm).
+///   On the bench's random states it finishes every LP, with the same optima (to the bit
+///   on the shipped batch) as the full iterations.
 /// - Termination: after kDegenerateStepsBeforeBland degenerate steps in a row, entering
 ///   and leaving variables are chosen by Bland's smallest-index rule (which cannot
 ///   cycle) until a step makes progress, and for good after kIterationsBeforeBland
@@ -294,12 +293,15 @@ class SimplexLpSolver final : public LpSolver {
       lower_(j) = 0.0;
       upper_(j) = bound / column_scale_(j);
     }
-    // rows: largest |A_ij| · column_scale_j over the columns that can move → ~1
+    // rows: largest |A_ij| · column_scale_j over the columns that can move → ~1, column by
+    // column as vectors (a column that cannot move weighs 0: it leaves every maximum ≥ 0)
+    row_scale_.setZero();  // the largest entries, until replaced by their scales
+    for (int j = 0; j < cols_; ++j) {
+      const double weight = upper_(j) > 0.0 ? column_scale_(j) : 0.0;
+      row_scale_ = row_scale_.cwiseMax(weight * ConstRowMap(A.col(j).data()).cwiseAbs());
+    }
     for (int i = 0; i < rows_; ++i) {
-      double largest = 0.0;
-      for (int j = 0; j < cols_; ++j) {
-        if (upper_(j) > 0.0) largest = Larger(largest, std::fabs(A(i, j)) * column_scale_(j));
-      }
+      const double largest = row_scale_(i);
       row_scale_(i) = largest > 0.0 ? NearestPowerOfTwo(largest) : 1.0;
       lower_(cols_ + i) = row_lower(i) / row_scale_(i);
       upper_(cols_ + i) = row_upper(i) / row_scale_(i);
@@ -307,8 +309,9 @@ class SimplexLpSolver final : public LpSolver {
     }
     for (int i = 0; i < rows_; ++i) row_scale_inverse_(i) = 1.0 / row_scale_(i);  // exact
     for (int j = 0; j < cols_; ++j) {
-      for (int i = 0; i < rows_; ++i)
-        scaled_A_(i, j) = A(i, j) * column_scale_(j) * row_scale_inverse_(i);
+      // (A_ij · column_scale_j) · row_scale_inverse_i, as a scalar loop would take it
+      RowMap(&scaled_A_(0, j)) =
+          (ConstRowMap(A.col(j).data()) * column_scale_(j)).cwiseProduct(row_scale_inverse_);
     }
     double largest_cost = 0.0;
     for (int j = 0; j < cols_; ++j) {
@@ -325,17 +328,17 @@ class SimplexLpSolver final : public LpSolver {
   /// Sets the primal tolerance and Harris relaxation, and the per-variable limits
   /// derived from them.
   void SetTolerances(double tolerance, double relaxation) {
-    for (int v = 0; v < variables_; ++v) {
-      // infinite bounds stay infinite (and 0 · ∞ never happens)
-      const double lower = lower_(v);
-      const double upper = upper_(v);
-      const double lower_magnitude = std::isfinite(lower) ? std::max(1.0, std::fabs(lower)) : 0.0;
-      const double upper_magnitude = std::isfinite(upper) ? std::max(1.0, std::fabs(upper)) : 0.0;
-      lower_limit_(v) = lower - tolerance * lower_magnitude;
-      upper_limit_(v) = upper + tolerance * upper_magnitude;
-      relaxed_lower_(v) = lower - relaxation * lower_magnitude;
-      relaxed_upper_(v) = upper + relaxation * upper_magnitude;
-    }
+    // max(1, |bound|) per variable, as vectors; capped at the largest double so that an
+    // infinite bound gets a finite magnitude and stays infinite (∞ − finite), never 0 · ∞
+    constexpr double kLargest = std::numeric_limits<double>::max();
+    const auto lower = lower_.array();
+    const auto upper = upper_.array();
+    const auto lower_magnitude = lower.abs().cwiseMax(1.0).cwiseMin(kLargest);
+    const auto upper_magnitude = upper.abs().cwiseMax(1.0).cwiseMin(kLargest);
+    lower_limit_.array() = lower - tolerance * lower_magnitude;
+    upper_limit_.array() = upper + tolerance * upper_magnitude;
+    relaxed_lower_.array() = lower - relaxation * lower_magnitude;
+    relaxed_upper_.array() = upper + relaxation * upper_magnitude;
   }
 
   /// Sum of bound violations of the row activities A x at the structural values `start`
@@ -354,6 +357,22 @@ class SimplexLpSolver final : public LpSolver {
     return total;
   }
 
+  /// Whether the start with the profitable x_j at their upper bounds (nonbasic_value_) is
+  /// at most as infeasible as x = 0. Where x = 0 is feasible (nearly every LC³ LP) that is
+  /// whether the corner meets every row, decided row by row until one fails instead of
+  /// summing every row's violation: the same answer (a sum of violations ≥ 0 is 0 exactly
+  /// when each is).
+  bool StartAtUpperBounds() const {
+    const double at_zero = StartInfeasibility(nullptr);
+    if (at_zero > 0.0) return StartInfeasibility(&nonbasic_value_) <= at_zero;
+    for (int i = 0; i < rows_; ++i) {
+      double activity = 0.0;
+      for (int j = 0; j < cols_; ++j) activity += scaled_A_(i, j) * nonbasic_value_(j);
+      if (activity < lower_(cols_ + i) || activity > upper_(cols_ + i)) return false;
+    }
+    return true;
+  }
+
   /// Slack basis: every row activity basic, every x_j nonbasic at a bound, T = A.
   /// With all profitable x_j (c_j > 0, finite upper bound) at their upper bound the start
   /// is often already optimal (LC³ steps where no limit is active); it is used unless it is
@@ -365,7 +384,7 @@ class SimplexLpSolver final : public LpSolver {
       nonbasic_at_upper_[Index(j)] = profitable ? 1 : 0;
       nonbasic_value_(j) = profitable ? upper_(j) : lower_(j);
     }
-    if (!(StartInfeasibility(&nonbasic_value_) <= StartInfeasibility(nullptr))) {
+    if (!StartAtUpperBounds()) {
       for (int j = 0; j < cols_; ++j) {
         nonbasic_at_upper_[Index(j)] = 0;
         nonbasic_value_(j) = lower_(j);
@@ -453,6 +472,12 @@ class SimplexLpSolver final : public LpSolver {
   /// Reduced costs of the nonbasic variables for the weights basic_weight_: the phase-1
   /// gradient, or (phase 2) c_N + Tᵀ c_B.
   void ComputeReducedCosts(bool phase_one) {
+    if (!phase_one && (basic_weight_.array() == 0.0).all()) {
+      // every basic variable costs 0 (the slack basis of a cold start): d = c_N, which is
+      // what the sums give (each term is ±0), without the rows × cols products
+      for (int j = 0; j < cols_; ++j) reduced_cost_(j) = cost_(nonbasic_variable_[Index(j)]);
+      return;
+    }
     for (int j = 0; j < cols_; ++j) {
       const double* column = tableau_.data() + static_cast<std::ptrdiff_t>(j) * rows_;
       double reduced_cost = phase_one ? 0.0 : cost_(nonbasic_variable_[Index(j)]);
@@ -1118,11 +1143,16 @@ class SimplexLpSolver final : public LpSolver {
 
   /// No entering variable in IterateFeasible(): the optimum when the basic values recomputed
   /// from T are feasible and the reduced costs hold on a fresh T, or recomputed on a trusted
-  /// one (as Iterate() confirms a verdict); false otherwise, for Iterate().
+  /// or rebuilt one (as Iterate() confirms a verdict); false otherwise, for Iterate().
   bool ConfirmFeasibleOptimum() {
     if (ComputeBasicValuesAndWeights()) return false;  // drifted beyond a bound
     if (!fresh_tableau_) {
-      if (!TableauTrusted()) return false;
+      if (!TableauTrusted()) {
+        // confirmed on T rebuilt from A, as Iterate() would (a singular basis: Iterate())
+        if (!Refactor()) return false;
+        ComputeEdgeNorms();
+        if (ComputeBasicValuesAndWeights()) return false;
+      }
       ComputeReducedCosts(false);
       int direction = 0;
       if (ChooseEntering(false, &direction) >= 0) return false;
