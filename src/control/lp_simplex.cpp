@@ -41,7 +41,7 @@
 ///   pivots, but basic values updated with each step, a textbook ratio test on the exact
 ///   bounds (ties to the largest pivot) and whole-vector arithmetic, with the verdict
 ///   confirmed as below. Anything unusual (a small pivot, a run of degenerate steps, an
-///   unbounded edge, values that drifted) hands the current basis to the full Iterate().
+///   unbounded edge, values that drifted) gets the full Iterate() from the same start.
 ///   On the bench's random states it finishes every LP, with the same optima (to the bit
 ///   on the shipped batch) as the full iterations.
 /// - Termination: after kDegenerateStepsBeforeBland degenerate steps in a row, entering
@@ -863,10 +863,17 @@ class SimplexLpSolver final : public LpSolver {
   /// scaled optimum.
   LpStatus RunSimplex() {
     SetTolerances(kPrimalTolerance, kHarrisRelaxation);
-    if (!RestoreLastBasis()) SetStartBasis();
+    const bool warm = RestoreLastBasis();
+    if (!warm) SetStartBasis();
     bounds_shifted_ = false;
     LpStatus status = LpStatus::kOptimal;
-    if (!IterateFeasible()) status = Iterate();  // anything the lean path does not finish
+    const LeanOutcome lean = IterateFeasible();
+    if (lean != LeanOutcome::kOptimal) {
+      // Anything the lean path does not finish gets the full iterations from the same start
+      // (the kept basis fits again: the same inputs), so its verdict is theirs exactly.
+      if (lean == LeanOutcome::kAbandoned && !(warm && TryLastBasis())) SetStartBasis();
+      status = Iterate();
+    }
     has_last_basis_ = status == LpStatus::kOptimal;
     if (status != LpStatus::kOptimal) return status;
     SaveBasis();
@@ -1047,17 +1054,23 @@ class SimplexLpSolver final : public LpSolver {
     Pivot(r, entering, step.leaves_at_upper, beyond ? basic_value_(r) : bound);
   }
 
+  /// How IterateFeasible() ended: the optimum found, or nothing done (the start is not
+  /// feasible), or stopped after steps (the start must be set again for Iterate()).
+  enum class LeanOutcome { kOptimal, kNotStarted, kAbandoned };
+
   /// Phase 2 from a feasible basis, lean: the path of nearly every LC³ LP (x = 0, the slack
   /// basis, meets every row, or the kept basis of the last solve fits). The same pricing as
   /// Iterate(), but basic values updated with each step instead of recomputed, and a
   /// textbook ratio test (exact bounds, ties to the largest pivot) instead of Harris' two
-  /// passes, so no bound is ever shifted. True with the optimum in structural_value_ when
-  /// the verdict is reached as Iterate() would confirm it (values recomputed from T and
-  /// feasible, reduced costs recomputed on a trusted or fresh T); false, from wherever it
-  /// stopped (a valid basis), for Iterate() to finish: phase 1 needed, a small pivot, a run
-  /// of degenerate steps, an unbounded edge, a T to rebuild.
-  bool IterateFeasible() {
-    if (ComputeBasicValuesAndWeights()) return false;  // infeasible: phase 1
+  /// passes, so no bound is ever shifted. kOptimal, with the optimum in structural_value_,
+  /// when the verdict is reached as Iterate() would confirm it (values recomputed from T
+  /// and feasible, reduced costs recomputed on a fresh, trusted or rebuilt T); kNotStarted
+  /// when phase 1 is needed; kAbandoned after a small pivot, a run of degenerate steps, an
+  /// unbounded edge, or values that drifted beyond a bound (snapping a leaving variable
+  /// onto its bound moves the others by its rounding / pivot), and RunSimplex() then starts
+  /// Iterate() from the start basis again.
+  LeanOutcome IterateFeasible() {
+    if (ComputeBasicValuesAndWeights()) return LeanOutcome::kNotStarted;  // phase 1 needed
     ComputeEdgeNorms();
     ComputeReducedCosts(false);
     reduced_costs_current_ = true;
@@ -1065,14 +1078,16 @@ class SimplexLpSolver final : public LpSolver {
     while (pivots_since_build_ < kRefactorInterval) {
       int direction = 0;
       const int entering = ChooseEntering(false, &direction);
-      if (entering < 0) return ConfirmFeasibleOptimum();
+      if (entering < 0) {
+        return ConfirmFeasibleOptimum() ? LeanOutcome::kOptimal : LeanOutcome::kAbandoned;
+      }
       const Step step = FeasibleRatioTest(entering, direction);
-      if (step.leaving_position == Step::kUnbounded) return false;
+      if (step.leaving_position == Step::kUnbounded) return LeanOutcome::kAbandoned;
       TakeFeasibleStep(step, entering, direction);
       degenerate_steps = step.length <= kDegenerateStep ? degenerate_steps + 1 : 0;
-      if (degenerate_steps >= kDegenerateStepsBeforeBland) return false;
+      if (degenerate_steps >= kDegenerateStepsBeforeBland) return LeanOutcome::kAbandoned;
     }
-    return false;
+    return LeanOutcome::kAbandoned;
   }
 
   /// The ratio test of IterateFeasible(): the first basic variable to reach the bound it
