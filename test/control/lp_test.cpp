@@ -976,6 +976,59 @@ TEST(LpTest, VertexWalkFindsTheOptimumOfLinearFirstObjectiveLps) {
                                      "vertex walk", "linear-first");
 }
 
+/// A seven-column LC³ box LP with x = 0 feasible and degenerate there: row bounds as with
+/// recovery (some at 0 on one side or both), one row in six a copy of another scaled by a
+/// power of ten (a vertex where more sides meet than the dimension needs).
+Lp RandomBoxLpFeasibleAtZero(std::mt19937_64& rng) {
+  Lp lp = RandomLc3Lp(rng);
+  RandomRecoveryRowBounds(rng, &lp);
+  for (Eigen::Index i = 1; i < lp.A.rows(); ++i) {
+    if (Chance(rng, 1.0 / 6.0)) {
+      const Eigen::Index copied = UniformInt(rng, 0, static_cast<int>(i) - 1);
+      lp.A.row(i) = std::pow(10.0, UniformInt(rng, -2, 2)) * lp.A.row(copied);
+    }
+  }
+  return lp;
+}
+
+// The box LP from a feasible start goes through the simplex's lean phase 2, and the LPs it
+// abandons (degenerate runs, small pivots, drift) through the full iterations from the same
+// start; both must end at lp_solve's optimum, or where lp_solve's tolerances show, at
+// vertex enumeration's (too slow for seven columns to be the oracle for all of them).
+TEST(LpTest, SimplexFindsTheOptimumOfDegenerateBoxLpsThatStartFeasible) {
+  const int count = CrossValidationCount();
+  std::mt19937_64 rng(0xb0c5);
+  auto simplex6 = MakeLpSolver(LpBackend::kSimplex, 6, 7);
+  auto simplex7 = MakeLpSolver(LpBackend::kSimplex, 7, 7);
+  auto lp_solve6 = MakeLpSolver(LpBackend::kLpSolve, 6, 7);
+  auto lp_solve7 = MakeLpSolver(LpBackend::kLpSolve, 7, 7);
+  int failures = 0;
+  int oracle_calls = 0;
+  double worst = 0.0;
+  for (int n = 0; n < count; ++n) {
+    const Lp lp = RandomBoxLpFeasibleAtZero(rng);
+    const bool six = lp.A.rows() == 6;
+    const Answer answer = SolveWith(six ? *simplex6 : *simplex7, lp);
+    ASSERT_EQ(answer.status, LpStatus::kOptimal) << "x = 0 is feasible\n" << Describe(lp);
+    double difference = 0.0;
+    std::string problem =
+        Disagreement(lp, answer, SolveWith(six ? *lp_solve6 : *lp_solve7, lp), &difference);
+    if (!problem.empty()) {
+      ++oracle_calls;
+      problem = Disagreement(lp, answer, BruteForce(lp, VertexViolation, 1e-12), &difference);
+    }
+    worst = std::max(worst, difference);
+    if (!problem.empty() && ++failures <= kMaxReportedFailures) {
+      ADD_FAILURE() << "degenerate box LP " << n << ": " << problem << "\n" << Describe(lp);
+    }
+  }
+  EXPECT_EQ(failures, 0);
+  std::printf(
+      "simplex: %d degenerate box LPs with x = 0 feasible, %d judged by vertex enumeration, "
+      "worst relative objective difference %.3g\n",
+      count, oracle_calls, worst);
+}
+
 /// Passes every LP on to `inner` and counts them: the general solver of a walk under test.
 class CountingLpSolver final : public LpSolver {
  public:
