@@ -169,7 +169,6 @@ class SimplexLpSolver final : public LpSolver {
   using RowIndices = Eigen::Matrix<int, kRows, 1>;
   using ColIndices = Eigen::Matrix<int, kCols, 1>;
   using RowFlags = Eigen::Matrix<char, kRows, 1>;
-  using ColFlags = Eigen::Matrix<char, kCols, 1>;
 
  public:
   SimplexLpSolver(int rows, int cols)
@@ -867,7 +866,8 @@ class SimplexLpSolver final : public LpSolver {
     if (!warm) SetStartBasis();
     bounds_shifted_ = false;
     LpStatus status = LpStatus::kOptimal;
-    const LeanOutcome lean = IterateFeasible();
+    // a kept basis that fit has its values and weights computed already (TryLastBasis())
+    const LeanOutcome lean = IterateFeasible(warm);
     if (lean != LeanOutcome::kOptimal) {
       // Anything the lean path does not finish gets the full iterations from the same start
       // (the kept basis fits again: the same inputs), so its verdict is theirs exactly.
@@ -1068,18 +1068,21 @@ class SimplexLpSolver final : public LpSolver {
   /// when phase 1 is needed; kAbandoned after a small pivot, a run of degenerate steps, an
   /// unbounded edge, or values that drifted beyond a bound (snapping a leaving variable
   /// onto its bound moves the others by its rounding / pivot), and RunSimplex() then starts
-  /// Iterate() from the start basis again.
-  LeanOutcome IterateFeasible() {
-    if (ComputeBasicValuesAndWeights()) return LeanOutcome::kNotStarted;  // phase 1 needed
+  /// Iterate() from the start basis again. `values_current`: the basic values and weights
+  /// are those of this basis already, and feasible.
+  LeanOutcome IterateFeasible(bool values_current) {
+    if (!values_current && ComputeBasicValuesAndWeights()) {
+      return LeanOutcome::kNotStarted;  // phase 1 needed
+    }
     ComputeEdgeNorms();
     ComputeReducedCosts(false);
     reduced_costs_current_ = true;
     int degenerate_steps = 0;
-    while (pivots_since_build_ < kRefactorInterval) {
+    for (int steps = 0; pivots_since_build_ < kRefactorInterval; ++steps) {
       int direction = 0;
       const int entering = ChooseEntering(false, &direction);
       if (entering < 0) {
-        return ConfirmFeasibleOptimum() ? LeanOutcome::kOptimal : LeanOutcome::kAbandoned;
+        return ConfirmFeasibleOptimum(steps > 0) ? LeanOutcome::kOptimal : LeanOutcome::kAbandoned;
       }
       const Step step = FeasibleRatioTest(entering, direction);
       if (step.leaving_position == Step::kUnbounded) return LeanOutcome::kAbandoned;
@@ -1159,8 +1162,9 @@ class SimplexLpSolver final : public LpSolver {
   /// No entering variable in IterateFeasible(): the optimum when the basic values recomputed
   /// from T are feasible and the reduced costs hold on a fresh T, or recomputed on a trusted
   /// or rebuilt one (as Iterate() confirms a verdict); false otherwise, for Iterate().
-  bool ConfirmFeasibleOptimum() {
-    if (ComputeBasicValuesAndWeights()) return false;  // drifted beyond a bound
+  /// Without a step since the values were computed (`stepped` false) they stand as they are.
+  bool ConfirmFeasibleOptimum(bool stepped) {
+    if (stepped && ComputeBasicValuesAndWeights()) return false;  // drifted beyond a bound
     if (!fresh_tableau_) {
       if (!TableauTrusted()) {
         // confirmed on T rebuilt from A, as Iterate() would (a singular basis: Iterate())
