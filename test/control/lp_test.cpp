@@ -868,62 +868,77 @@ TEST(LpTest, BothBackendsMatchBruteForceVertexEnumerationOnSmallLps) {
       kBruteForceCount, infeasible, worst_simplex, worst_lp_solve);
 }
 
-TEST(LpTest, BackendsAgreeOnRandomLc3ShapedLps) {
-  const int count = CrossValidationCount();
-  std::mt19937_64 rng(0x1c3);
-  // one solver per shape, reused across LPs as in the controller
+/// What cross-validating the simplex against lp_solve found over a set of LPs.
+struct CrossValidation {
+  int failures = 0;              ///< LPs where the simplex is off (reported as test failures)
+  int infeasible = 0;            ///< LPs lp_solve reports infeasible
+  int lp_solve_errors = 0;       ///< LPs where lp_solve is off and the simplex matches the oracle
+  double worst = 0.0;            ///< largest relative objective difference where they agree
+  double worst_violation = 0.0;  ///< largest scaled row violation of either optimum
+};
+
+/// Solves `count` LC³-shaped LPs of `generate` (6 or 7 × 7; one solver per shape, reused
+/// as in the controller) on the simplex and on lp_solve. Where they disagree, or lp_solve's
+/// x violates a row, vertex enumeration with a strict feasibility test is a third opinion:
+/// the simplex must match it (lp_solve's tolerances show near x = 0, objective off by
+/// ~1e-9); lp_solve's miss is counted, not failed.
+CrossValidation CrossValidateSimplexWithLpSolve(int count, std::uint64_t seed,
+                                                Lp (*generate)(std::mt19937_64&),
+                                                const char* kind) {
+  std::mt19937_64 rng(seed);
   auto simplex6 = MakeLpSolver(LpBackend::kSimplex, 6, 7);
   auto simplex7 = MakeLpSolver(LpBackend::kSimplex, 7, 7);
   auto lp_solve6 = MakeLpSolver(LpBackend::kLpSolve, 6, 7);
   auto lp_solve7 = MakeLpSolver(LpBackend::kLpSolve, 7, 7);
-  int failures = 0;
-  int infeasible = 0;
-  int lp_solve_errors = 0;
-  double worst = 0.0;
-  double worst_violation = 0.0;
+  CrossValidation result;
   for (int n = 0; n < count; ++n) {
-    const Lp lp = RandomLc3Lp(rng);
+    const Lp lp = generate(rng);
     const bool six = lp.A.rows() == 6;
     const Answer reference = SolveWith(six ? *lp_solve6 : *lp_solve7, lp);
     const Answer answer = SolveWith(six ? *simplex6 : *simplex7, lp);
-    if (reference.status == LpStatus::kInfeasible) ++infeasible;
+    if (reference.status == LpStatus::kInfeasible) ++result.infeasible;
     double difference = 0.0;
     std::string problem = Disagreement(lp, answer, reference, &difference);
-    if (problem.empty()) worst = std::max(worst, difference);
+    if (problem.empty()) result.worst = std::max(result.worst, difference);
     if (problem.empty() && reference.status == LpStatus::kOptimal) {
       const double violation = ScaledViolation(lp, reference.x);
-      worst_violation = std::max({worst_violation, violation, ScaledViolation(lp, answer.x)});
+      result.worst_violation =
+          std::max({result.worst_violation, violation, ScaledViolation(lp, answer.x)});
       if (violation > kFeasibilityTolerance) {
         problem = "lp_solve's x violates a constraint by " + std::to_string(violation);
       }
     }
     if (!problem.empty()) {
-      // Third opinion for the rare LPs where lp_solve's tolerances show (objective off
-      // by ~1e-9 near x = 0): vertex enumeration with a strict feasibility test. The
-      // simplex must match it; lp_solve's miss is counted, not failed.
       const Answer oracle = BruteForce(lp, VertexViolation, 1e-12);
       double unused = 0.0;
       if (Disagreement(lp, answer, oracle, &unused).empty()) {
-        if (++lp_solve_errors <= kMaxReportedFailures) {
-          std::printf("LC3 LP %d: lp_solve is off (%s); the simplex matches vertex enumeration\n",
-                      n, problem.c_str());
+        if (++result.lp_solve_errors <= kMaxReportedFailures) {
+          std::printf("%s LP %d: lp_solve is off (%s); the simplex matches vertex enumeration\n",
+                      kind, n, problem.c_str());
         }
         problem.clear();
       }
     }
-    if (!problem.empty() && ++failures <= kMaxReportedFailures) {
-      ADD_FAILURE() << "LC³ LP " << n << ": simplex vs lp_solve: " << problem << "\n"
+    if (!problem.empty() && ++result.failures <= kMaxReportedFailures) {
+      ADD_FAILURE() << kind << " LP " << n << ": simplex vs lp_solve: " << problem << "\n"
                     << Describe(lp);
     }
   }
-  EXPECT_EQ(failures, 0);
-  EXPECT_GT(infeasible, count / 20);
-  EXPECT_LT(infeasible, count / 2);
   std::printf(
-      "cross-validation: %d LC3 LPs, %d infeasible, %d failures, %d where lp_solve is off "
+      "cross-validation: %d %s LPs, %d infeasible, %d failures, %d where lp_solve is off "
       "and the simplex matches vertex enumeration, worst relative objective difference %.3g, "
       "worst scaled violation %.3g\n",
-      count, infeasible, failures, lp_solve_errors, worst, worst_violation);
+      count, kind, result.infeasible, result.failures, result.lp_solve_errors, result.worst,
+      result.worst_violation);
+  return result;
+}
+
+TEST(LpTest, BackendsAgreeOnRandomLc3ShapedLps) {
+  const int count = CrossValidationCount();
+  const CrossValidation result = CrossValidateSimplexWithLpSolve(count, 0x1c3, RandomLc3Lp, "LC3");
+  EXPECT_EQ(result.failures, 0);
+  EXPECT_GT(result.infeasible, count / 20);
+  EXPECT_LT(result.infeasible, count / 2);
 }
 
 /// Solves `count` LPs of `generate` (x = 0 feasible, `cols` columns, 6 or 7 rows) on the
@@ -993,40 +1008,13 @@ Lp RandomBoxLpFeasibleAtZero(std::mt19937_64& rng) {
 
 // The box LP from a feasible start goes through the simplex's lean phase 2, and the LPs it
 // abandons (degenerate runs, small pivots, drift) through the full iterations from the same
-// start; both must end at lp_solve's optimum, or where lp_solve's tolerances show, at
-// vertex enumeration's (too slow for seven columns to be the oracle for all of them).
+// start; both must end at lp_solve's optimum, or vertex enumeration's where lp_solve is off
+// (too slow for seven columns to be the oracle for all of them).
 TEST(LpTest, SimplexFindsTheOptimumOfDegenerateBoxLpsThatStartFeasible) {
-  const int count = CrossValidationCount();
-  std::mt19937_64 rng(0xb0c5);
-  auto simplex6 = MakeLpSolver(LpBackend::kSimplex, 6, 7);
-  auto simplex7 = MakeLpSolver(LpBackend::kSimplex, 7, 7);
-  auto lp_solve6 = MakeLpSolver(LpBackend::kLpSolve, 6, 7);
-  auto lp_solve7 = MakeLpSolver(LpBackend::kLpSolve, 7, 7);
-  int failures = 0;
-  int oracle_calls = 0;
-  double worst = 0.0;
-  for (int n = 0; n < count; ++n) {
-    const Lp lp = RandomBoxLpFeasibleAtZero(rng);
-    const bool six = lp.A.rows() == 6;
-    const Answer answer = SolveWith(six ? *simplex6 : *simplex7, lp);
-    ASSERT_EQ(answer.status, LpStatus::kOptimal) << "x = 0 is feasible\n" << Describe(lp);
-    double difference = 0.0;
-    std::string problem =
-        Disagreement(lp, answer, SolveWith(six ? *lp_solve6 : *lp_solve7, lp), &difference);
-    if (!problem.empty()) {
-      ++oracle_calls;
-      problem = Disagreement(lp, answer, BruteForce(lp, VertexViolation, 1e-12), &difference);
-    }
-    worst = std::max(worst, difference);
-    if (!problem.empty() && ++failures <= kMaxReportedFailures) {
-      ADD_FAILURE() << "degenerate box LP " << n << ": " << problem << "\n" << Describe(lp);
-    }
-  }
-  EXPECT_EQ(failures, 0);
-  std::printf(
-      "simplex: %d degenerate box LPs with x = 0 feasible, %d judged by vertex enumeration, "
-      "worst relative objective difference %.3g\n",
-      count, oracle_calls, worst);
+  const CrossValidation result = CrossValidateSimplexWithLpSolve(
+      CrossValidationCount(), 0xb0c5, RandomBoxLpFeasibleAtZero, "degenerate box");
+  EXPECT_EQ(result.failures, 0);
+  EXPECT_EQ(result.infeasible, 0);  // x = 0 is feasible
 }
 
 /// Passes every LP on to `inner` and counts them: the general solver of a walk under test.
