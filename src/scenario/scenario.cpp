@@ -11,6 +11,7 @@
 #include <mutex>
 #include <random>
 #include <set>
+#include <string_view>
 
 #include "lc3sim/common/input_error.h"
 #include "lc3sim/common/safe_name.h"
@@ -58,15 +59,25 @@ double NonNegative(const YamlReader& reader, const YAML::Node& node, const std::
   return value;
 }
 
-std::string Choice(const YamlReader& reader, const YAML::Node& node, const std::string& field,
-                   std::initializer_list<const char*> choices) {
+// `node` as the one of `values` whose name (name_of(value)) it spells; an error listing
+// every name otherwise.
+template <typename Value, typename NameOf>
+Value ChooseByName(const YamlReader& reader, const YAML::Node& node, const std::string& field,
+                   std::initializer_list<Value> values, NameOf name_of) {
   const std::string value = reader.String(node, field);
   std::string list;
-  for (const char* c : choices) {
-    if (value == c) return value;
-    list += (list.empty() ? "" : ", ") + std::string(c);
+  for (const Value& candidate : values) {
+    const std::string_view name = name_of(candidate);
+    if (value == name) return candidate;
+    list += (list.empty() ? "" : ", ") + std::string(name);
   }
   reader.Fail(node, field, "expected one of " + list + ", got '" + value + "'");
+}
+
+std::string Choice(const YamlReader& reader, const YAML::Node& node, const std::string& field,
+                   std::initializer_list<const char*> choices) {
+  return ChooseByName(reader, node, field, choices,
+                      [](const char* choice) { return std::string_view(choice); });
 }
 
 // `node` as one of the controller library's `values`, each spelt as its ToString() says
@@ -74,13 +85,7 @@ std::string Choice(const YamlReader& reader, const YAML::Node& node, const std::
 template <typename Enum>
 Enum ChooseEnum(const YamlReader& reader, const YAML::Node& node, const std::string& field,
                 std::initializer_list<Enum> values) {
-  const std::string value = reader.String(node, field);
-  std::string list;
-  for (const Enum candidate : values) {
-    if (value == ToString(candidate)) return candidate;
-    list += (list.empty() ? "" : ", ") + std::string(ToString(candidate));
-  }
-  reader.Fail(node, field, "expected one of " + list + ", got '" + value + "'");
+  return ChooseByName(reader, node, field, values, [](Enum value) { return ToString(value); });
 }
 
 // A per-joint list, or one number for every joint.
