@@ -170,6 +170,7 @@ struct TimingLane {
   const std::vector<ControllerInput>* states = nullptr;
   std::size_t next = 0;
   std::vector<double> samples;
+  std::vector<std::size_t> sample_states;  ///< the state index of each sample
 };
 
 // Steps one lane `count` times, each step timed on its own.
@@ -177,11 +178,12 @@ void TimeSteps(TimingLane& lane, ControllerOutput& output, int count) {
   using Clock = std::chrono::steady_clock;
   const std::vector<ControllerInput>& states = *lane.states;
   for (int i = 0; i < count; ++i) {
-    const ControllerInput& input = states[lane.next++ % states.size()];
+    const std::size_t state = lane.next++ % states.size();
     const auto start = Clock::now();
-    lane.controller->Step(input, output);
+    lane.controller->Step(states[state], output);
     const auto stop = Clock::now();
     lane.samples.push_back(std::chrono::duration<double, std::micro>(stop - start).count());
+    lane.sample_states.push_back(state);
   }
 }
 
@@ -199,6 +201,7 @@ void TimeInterleaved(std::vector<TimingLane>& lanes, int iterations) {
       lane.controller->Step((*lane.states)[lane.next++ % lane.states->size()], output);
     }
     lane.samples.reserve(static_cast<std::size_t>(iterations));
+    lane.sample_states.reserve(static_cast<std::size_t>(iterations));
   }
   for (int done = 0; done < iterations; done += kStepsPerRound) {
     if (runner::StopRequested()) throw StopTiming{};  // outside the timed spans
@@ -225,6 +228,25 @@ Timing Summarise(std::vector<double>& samples_us) {
   return timing;
 }
 
+void SummarisePerState(const std::vector<double>& samples_us,
+                       const std::vector<std::size_t>& sample_states, std::size_t state_count,
+                       Timing& timing) {
+  std::vector<std::vector<double>> per_state(state_count);
+  for (std::size_t k = 0; k < samples_us.size() && k < sample_states.size(); ++k) {
+    per_state[sample_states[k]].push_back(samples_us[k]);
+  }
+  std::vector<double> state_medians;
+  for (std::vector<double>& samples : per_state) {
+    if (samples.empty()) continue;
+    std::sort(samples.begin(), samples.end());
+    state_medians.push_back(samples[samples.size() / 2]);
+  }
+  if (state_medians.empty()) return;
+  const Timing over_states = Summarise(state_medians);
+  timing.state_median_us = over_states.median_us;
+  timing.state_p99_us = over_states.p99_us;
+}
+
 }  // namespace internal
 
 namespace {
@@ -246,6 +268,15 @@ BenchResult RunBench(const BenchOptions& options) {
 
 namespace {
 
+Timing SummariseLane(TimingLane& lane) {
+  Timing per_state;  // first: Summarise() sorts the samples, which loses their states
+  internal::SummarisePerState(lane.samples, lane.sample_states, lane.states->size(), per_state);
+  Timing timing = internal::Summarise(lane.samples);
+  timing.state_median_us = per_state.state_median_us;
+  timing.state_p99_us = per_state.state_p99_us;
+  return timing;
+}
+
 // The robots' rows: every method on the random states (and the servo sequence).
 void TimeRobots(const BenchOptions& options, BenchResult& result) {
   const std::vector<BenchMethod> methods = Methods();
@@ -261,7 +292,7 @@ void TimeRobots(const BenchOptions& options, BenchResult& result) {
     for (const std::vector<ControllerInput>* set : {&states, &servo_states}) {
       if (set->empty()) continue;
       for (const BenchMethod& method : methods) {
-        lanes.push_back(TimingLane{method.make(loaded.limits), set, 0, {}});
+        lanes.push_back(TimingLane{method.make(loaded.limits), set, 0, {}, {}});
       }
     }
     TimeInterleaved(lanes, options.iterations);
@@ -273,10 +304,10 @@ void TimeRobots(const BenchOptions& options, BenchResult& result) {
     for (std::size_t k = 0; k < m; ++k) {
       MethodTiming timing{
           robot.key, loaded.chain.dof(), methods[k].key, methods[k].label, {}, 0.0, {}, 0.0};
-      timing.timing = internal::Summarise(lanes[k].samples);
+      timing.timing = SummariseLane(lanes[k]);
       timing.ratio_to_dls_lu = timing.timing.median_us / reference_median;
       if (servo) {
-        timing.servo = internal::Summarise(lanes[m + k].samples);
+        timing.servo = SummariseLane(lanes[m + k]);
         timing.servo_ratio_to_dls_lu = timing.servo.median_us / servo_reference_median;
       }
       result.methods.push_back(timing);
@@ -297,7 +328,7 @@ void TimeGrowth(const BenchOptions& options, BenchResult& result) {
       const std::string key = method.key;
       if (key != "dls_lu" && key != "lc3_lu" && key != "lc3_lu_simplex" && key != "lc3_robust_lu")
         continue;
-      lanes.push_back(TimingLane{method.make(loaded.limits), &states, 0, {}});
+      lanes.push_back(TimingLane{method.make(loaded.limits), &states, 0, {}, {}});
       keys.push_back(key);
     }
     TimeInterleaved(lanes, growth_iterations);
@@ -326,12 +357,16 @@ std::string BenchJson(const BenchResult& result) {
     json["robots"][m.robot]["dof"] = m.dof;
     json["robots"][m.robot][m.method] = {{"median_us", m.timing.median_us},
                                          {"p99_us", m.timing.p99_us},
+                                         {"state_median_us", m.timing.state_median_us},
+                                         {"state_p99_us", m.timing.state_p99_us},
                                          {"mean_us", m.timing.mean_us},
                                          {"max_us", m.timing.max_us},
                                          {"ratio_to_dls_lu", m.ratio_to_dls_lu}};
     if (m.servo.median_us > 0.0) {
       json["robots"][m.robot][m.method]["servo"] = {{"median_us", m.servo.median_us},
                                                     {"p99_us", m.servo.p99_us},
+                                                    {"state_median_us", m.servo.state_median_us},
+                                                    {"state_p99_us", m.servo.state_p99_us},
                                                     {"mean_us", m.servo.mean_us},
                                                     {"max_us", m.servo.max_us},
                                                     {"ratio_to_dls_lu", m.servo_ratio_to_dls_lu}};
@@ -347,21 +382,25 @@ std::string BenchJson(const BenchResult& result) {
 std::string BenchTables(const BenchResult& result) {
   std::string text;
   char line[256];
-  std::snprintf(line, sizeof line, "%-8s %-16s %10s %10s %10s %10s %8s %10s %10s %8s\n", "robot",
-                "method", "median_us", "p99_us", "mean_us", "max_us", "ratio", "servo_us",
-                "servo_p99", "ratio");
+  std::snprintf(line, sizeof line, "%-8s %-16s %10s %10s %10s %10s %8s %8s %10s %10s %8s\n",
+                "robot", "method", "median_us", "p99_us", "mean_us", "max_us", "state*", "ratio",
+                "servo_us", "servo_p99", "ratio");
   text += line;
   for (const MethodTiming& m : result.methods) {
+    const double state_spread =
+        m.timing.state_median_us > 0.0 ? m.timing.state_p99_us / m.timing.state_median_us : 0.0;
     std::snprintf(line, sizeof line,
-                  "%-8s %-16s %10.3f %10.3f %10.3f %10.3f %8.2f %10.3f %10.3f %8.2f\n",
+                  "%-8s %-16s %10.3f %10.3f %10.3f %10.3f %8.2f %8.2f %10.3f %10.3f %8.2f\n",
                   m.robot.c_str(), m.label.c_str(), m.timing.median_us, m.timing.p99_us,
-                  m.timing.mean_us, m.timing.max_us, m.ratio_to_dls_lu, m.servo.median_us,
-                  m.servo.p99_us, m.servo_ratio_to_dls_lu);
+                  m.timing.mean_us, m.timing.max_us, state_spread, m.ratio_to_dls_lu,
+                  m.servo.median_us, m.servo.p99_us, m.servo_ratio_to_dls_lu);
     text += line;
   }
   text +=
       "median..ratio: random states (paper Fig. 3); servo: consecutive control steps (warm start "
-      "applies)\n";
+      "applies)\n"
+      "* p99 / median over the random states of each state's median time: the spread the "
+      "inputs cause, without the host's interruptions\n";
   if (result.growth.empty()) return text;
   // Growth with n on synthetic chains (README "Performance").
   std::snprintf(line, sizeof line, "\n%-8s %10s %10s %16s %16s %10s\n", "joints", "DLS-LU",

@@ -26,6 +26,11 @@ struct BenchOptions {
 /// Wall time of one controller step [µs].
 struct Timing {
   double median_us = 0.0, p99_us = 0.0, mean_us = 0.0, max_us = 0.0;
+  /// The spread that the inputs cause (README "Performance"): each state's median over its
+  /// samples, then the median and the 99th percentile of those over the states. A host
+  /// interruption hits single samples and drops out; a state that costs more every time
+  /// stays. Zero where the samples were not taken per state (the growth rows keep them).
+  double state_median_us = 0.0, state_p99_us = 0.0;
 };
 
 struct MethodTiming {
