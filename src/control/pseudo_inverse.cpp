@@ -121,6 +121,22 @@ Matrix6d GramOfLower(const Matrix6d& X) {
   return G;
 }
 
+// P² for a symmetric 6 × 6 P: the lower triangle (P²)_ij = Σ_k P_ik P_kj = P.col(i) ·
+// P.col(j), i ≥ j, summed and mirrored (126 multiplications instead of 216).
+Matrix6d SquareOfSymmetric(const Matrix6d& P) {
+  Matrix6d S;
+#pragma GCC unroll 6
+  for (int j = 0; j < 6; ++j) {
+#pragma GCC unroll 6
+    for (int i = j; i < 6; ++i) {
+      const double sum = P.col(i).dot(P.col(j));
+      S(i, j) = sum;
+      S(j, i) = sum;
+    }
+  }
+  return S;
+}
+
 // The Cholesky factor A = LLᵀ of a symmetric 6 × 6 A (lower triangle of L; its strict
 // upper triangle is left as it was), column by column; false where a pivot is not > 0,
 // i.e. A is not positive definite (what Eigen::LLT reports as NumericalIssue). Written out
@@ -167,9 +183,17 @@ namespace {
 
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 
-/// Inverse-iteration steps with JJᵀ + s_ε²I before the Rayleigh-quotient iteration, and
-/// the most Rayleigh-quotient steps (each gains about three times the digits).
-constexpr int kInverseSteps = 10;
+/// Squarings of (A + s_ε²I)⁻¹ before the Rayleigh-quotient iteration: 2⁶ = 64 steps of
+/// inverse iteration on every vector at once; and the most Rayleigh-quotient steps (each
+/// gains about three times the digits).
+constexpr int kSquarings = 6;
+/// The squaring stops early where M's powers are rank one but for this share of their
+/// trace (the column's error is about that share; rounding is 6e-16).
+constexpr double kRankOne = 1e-15;
+/// The shift μ = this · trace(A) of the inverse iteration's A + μI: positive definite
+/// (the rounding of A is 1e-16 of its trace), of condition at most 1e6, and small enough
+/// that M's ratio (ρ₁ + μ)/(ρ₂ + μ) is that of A's eigenvalues themselves.
+constexpr double kInverseShift = 1e-6;
 constexpr int kRayleighSteps = 5;
 /// An eigenpair (ρ, u) is taken when ‖JJᵀu − ρu‖ ≤ this · trace(JJᵀ).
 constexpr double kEigenpairResidual = 1e-14;
@@ -189,21 +213,42 @@ bool EigenvaluesAbove(const Matrix6d& A, double floor) {
 }
 
 // The smallest eigenpair (ρ, u) of a symmetric positive semi-definite A, to a residual
-// ‖Au − ρu‖ ≤ tolerance: inverse iteration with A + s_ε²I (positive definite) heads for
-// the smallest eigenvalue, a Rayleigh-quotient iteration settles on it to rounding. False
-// when it does not settle.
-bool SmallestEigenpair(const Matrix6d& A, double floor, double tolerance, const Vector6d& start,
-                       Vector6d& u, double& rho) {
+// ‖Au − ρu‖ ≤ tolerance: inverse iteration with A + μI (positive definite) heads for the
+// smallest eigenvalue, a Rayleigh-quotient iteration settles on it to rounding where it
+// has not yet. False when it does not settle.
+//
+// The inverse iteration runs on the explicit inverse M = (A + μI)⁻¹ = L⁻ᵀL⁻¹, squared up
+// to k times: M^(2^k) = Σ μᵢ^(2^k) uᵢuᵢᵀ tends to u₁u₁ᵀ (times a scale) at the rate
+// ((ρ₁ + μ)/(ρ₂ + μ))^(2^k), i.e. 2^k steps of inverse iteration in k products of
+// independent multiply-adds, where each step of the iteration proper is two dependent
+// triangular solves and a normalisation. Its column of the largest diagonal entry is u₁
+// times (u₁)ᵢ with (u₁)ᵢ² ≥ 1/6, so no start vector is needed (one without a component
+// along u₁ would find another eigenvector), and where ρ₁ is a repeated eigenvalue the
+// column lies in its eigenspace, itself an eigenvector.
+//
+// `inverse`: M where the caller has one ((JJᵀ)⁻¹, μ = 0, from the 7-joint route's undamped
+// factorisation), else nullptr.
+bool SmallestEigenpair(const Matrix6d& A, const Matrix6d* inverse, double tolerance, Vector6d& u,
+                       double& rho) {
   Matrix6d shifted = A;
-  shifted.diagonal().array() += floor;
-  Matrix6d L;
-  if (!CholeskyFactor(shifted, L)) return false;
-  u = start;
-  for (int k = 0; k < kInverseSteps; ++k) {  // u ← (A + s_ε²I)⁻¹ u, normalised
-    ForwardSubstitute(L, u);
-    BackwardSubstitute(L, u);
-    u.normalize();
+  Matrix6d power;
+  if (inverse) {
+    power = *inverse;
+  } else {
+    shifted.diagonal().array() += kInverseShift * A.trace();
+    Matrix6d L;
+    if (!CholeskyFactor(shifted, L)) return false;
+    power = GramOfLower(InvertLowerFactor(L));
   }
+  for (int k = 0; k < kSquarings; ++k) {
+    power /= power.trace();  // trace 1 (Σ μᵢ = 1) before each product: entries stay ≤ 1
+    // ‖P‖_F² = Σ μᵢ² ≤ μ₁: at 1 − ε, P is u₁u₁ᵀ but for ε, and so is its column
+    if (1.0 - power.squaredNorm() <= kRankOne) break;
+    power = SquareOfSymmetric(power);
+  }
+  Eigen::Index column = 0;
+  power.diagonal().maxCoeff(&column);
+  u = power.col(column).normalized();
   rho = u.dot(A * u);
   double residual = Residual(A, u, rho);
   for (int k = 0; k < kRayleighSteps && !(residual <= tolerance); ++k) {
@@ -219,18 +264,6 @@ bool SmallestEigenpair(const Matrix6d& A, double floor, double tolerance, const 
   return residual <= tolerance;
 }
 
-// Where inverse iteration for the k-th small eigenpair starts. Each needs its own: after
-// one eigenvector u₁ of a repeated eigenvalue is found from a start vector, that vector has
-// no component along the other eigenvectors of the same eigenvalue, so it could not find
-// them. The first is (1, …, 1); the k-th flips the sign of every (k + 1)-th entry.
-Vector6d StartVector(int k) {
-  Vector6d start = Vector6d::Ones();
-  if (k > 0) {
-    for (int i = 0; i < 6; i += k + 1) start[i] = -1.0;
-  }
-  return start.normalized();
-}
-
 }  // namespace
 
 // Near a singularity JJᵀ has a few eigenvalues below s_ε² (one, usually). With those
@@ -243,7 +276,8 @@ Vector6d StartVector(int k) {
 // is as accurate as the residuals allow however close the eigenvalues are. False, W
 // untouched, when an iteration does not settle on an eigenvalue below s_ε² (the
 // eigen-decomposition then).
-bool DampedPseudoInverse::ComputeWeightFromSmallEigenpairs(const Matrix6d& JJt) {
+bool DampedPseudoInverse::ComputeWeightFromSmallEigenpairs(const Matrix6d& JJt,
+                                                           const Matrix6d* JJt_inverse) {
   const double floor = singular_threshold_ * singular_threshold_;
   const double tolerance = kEigenpairResidual * JJt.trace();
   Matrix6d deflated = JJt;  // the eigenvalues found so far moved to 2 s_ε²
@@ -252,7 +286,8 @@ bool DampedPseudoInverse::ComputeWeightFromSmallEigenpairs(const Matrix6d& JJt) 
   for (int found = 0; found < 6 && below; ++found) {
     Vector6d u;
     double rho = 0.0;
-    if (!SmallestEigenpair(deflated, floor, tolerance, StartVector(found), u, rho) ||
+    // the first pair's inverse iteration may start from (JJᵀ)⁻¹, the deflated ones not
+    if (!SmallestEigenpair(deflated, found == 0 ? JJt_inverse : nullptr, tolerance, u, rho) ||
         !(rho < floor)) {
       return false;
     }
@@ -267,8 +302,8 @@ bool DampedPseudoInverse::ComputeWeightFromSmallEigenpairs(const Matrix6d& JJt) 
   return true;
 }
 
-void DampedPseudoInverse::ComputeExactWeight(const Matrix6d& JJt) {
-  if (ComputeWeightFromSmallEigenpairs(JJt)) {
+void DampedPseudoInverse::ComputeExactWeight(const Matrix6d& JJt, const Matrix6d* JJt_inverse) {
+  if (ComputeWeightFromSmallEigenpairs(JJt, JJt_inverse)) {
     route_ = ProjectorRoute::kSmallEigenpairs;
     return;
   }
@@ -308,7 +343,7 @@ void DampedPseudoInverse::Compute(const Jacobian& J) {
       empty_nullspace_ = true;
       return;
     }
-    ComputeExactWeight(JJt);
+    ComputeExactWeight(JJt, nullptr);
     return;
   }
   // Where every singular value is ≥ s_ε, J⁺_ε = Jᵀ(JJᵀ)⁻¹, whose W comes
@@ -316,18 +351,22 @@ void DampedPseudoInverse::Compute(const Jacobian& J) {
   // cost. That case is proved, not guessed: Σ 1/sᵢ² = trace((JJᵀ)⁻¹) = ‖L⁻¹‖_F², so
   // ‖L⁻¹‖_F² ≤ 1/s_ε² implies min sᵢ ≥ s_ε; where that bound is too coarse, a Cholesky
   // factorisation of JJᵀ − s_ε²I decides it exactly. Otherwise W is thresholded, from the
-  // smallest eigenpair or the eigen-decomposition.
+  // smallest eigenpair or the eigen-decomposition; the first eigenpair's inverse iteration
+  // starts from the (JJᵀ)⁻¹ = L⁻ᵀL⁻¹ at hand.
   Matrix6d undamped_factor;
   if (CholeskyFactor(JJt, undamped_factor)) {
     const Matrix6d L_inverse = InvertLowerFactor(undamped_factor);
     const double floor = singular_threshold_ * singular_threshold_;
+    const Matrix6d JJt_inverse = GramOfLower(L_inverse);
     if (L_inverse.squaredNorm() * floor <= 1.0 || EigenvaluesAbove(JJt, floor)) {
-      nullspace_weight_ = GramOfLower(L_inverse);
+      nullspace_weight_ = JJt_inverse;
       route_ = ProjectorRoute::kCholesky;
       return;
     }
+    ComputeExactWeight(JJt, &JJt_inverse);
+    return;
   }
-  ComputeExactWeight(JJt);
+  ComputeExactWeight(JJt, nullptr);
 }
 
 void DampedPseudoInverse::ProjectOntoNullspace(const Eigen::VectorXd& v,

@@ -79,8 +79,10 @@ class DampedPseudoInverse {
  private:
   using Matrix6d = Eigen::Matrix<double, 6, 6>;
   void ComputeThresholdedWeight(const Matrix6d& JJt);
-  bool ComputeWeightFromSmallEigenpairs(const Matrix6d& JJt);
-  void ComputeExactWeight(const Matrix6d& JJt);  // W below s_ε: eigenpair, else decomposition
+  // W below s_ε: from the small eigenpairs, else the eigen-decomposition. `JJt_inverse`:
+  // (JJᵀ)⁻¹ where an undamped factorisation already gave it (else nullptr).
+  bool ComputeWeightFromSmallEigenpairs(const Matrix6d& JJt, const Matrix6d* JJt_inverse);
+  void ComputeExactWeight(const Matrix6d& JJt, const Matrix6d* JJt_inverse);
 
   PseudoInverseMethod method_;
   NullspaceProjector projector_;
