@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <functional>
 #include <memory>
@@ -170,7 +171,7 @@ struct TimingLane {
   const std::vector<ControllerInput>* states = nullptr;
   std::size_t next = 0;
   std::vector<double> samples;
-  std::vector<std::size_t> sample_states;  ///< the state index of each sample
+  std::vector<std::uint32_t> sample_states;  ///< the state index of each sample
 };
 
 // Steps one lane `count` times, each step timed on its own.
@@ -183,7 +184,7 @@ void TimeSteps(TimingLane& lane, ControllerOutput& output, int count) {
     lane.controller->Step(states[state], output);
     const auto stop = Clock::now();
     lane.samples.push_back(std::chrono::duration<double, std::micro>(stop - start).count());
-    lane.sample_states.push_back(state);
+    lane.sample_states.push_back(static_cast<std::uint32_t>(state));
   }
 }
 
@@ -229,7 +230,7 @@ Timing Summarise(std::vector<double>& samples_us) {
 }
 
 void SummarisePerState(const std::vector<double>& samples_us,
-                       const std::vector<std::size_t>& sample_states, std::size_t state_count,
+                       const std::vector<std::uint32_t>& sample_states, std::size_t state_count,
                        Timing& timing) {
   std::vector<std::vector<double>> per_state(state_count);
   for (std::size_t k = 0; k < samples_us.size() && k < sample_states.size(); ++k) {
