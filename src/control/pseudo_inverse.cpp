@@ -183,9 +183,9 @@ namespace {
 
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 
-/// Squarings of (A + s_ε²I)⁻¹ before the Rayleigh-quotient iteration: 2⁶ = 64 steps of
-/// inverse iteration on every vector at once; and the most Rayleigh-quotient steps (each
-/// gains about three times the digits).
+/// The most squarings of M = (A + μI)⁻¹ before the Rayleigh-quotient iteration: 2⁶ = 64
+/// steps of inverse iteration on every vector at once; and the most Rayleigh-quotient
+/// steps (each gains about three times the digits).
 constexpr int kSquarings = 6;
 /// The squaring stops early where M's powers are rank one but for this share of their
 /// trace (the column's error is about that share; rounding is 6e-16).
