@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdint>
 #include <cstdio>
 #include <functional>
 #include <memory>
@@ -170,8 +169,7 @@ struct TimingLane {
   std::unique_ptr<Controller> controller;
   const std::vector<ControllerInput>* states = nullptr;
   std::size_t next = 0;
-  std::vector<double> samples;
-  std::vector<std::uint32_t> sample_states;  ///< the state index of each sample
+  std::vector<double> samples;  ///< one per step, the states in turn
 };
 
 // Steps one lane `count` times, each step timed on its own.
@@ -179,12 +177,11 @@ void TimeSteps(TimingLane& lane, ControllerOutput& output, int count) {
   using Clock = std::chrono::steady_clock;
   const std::vector<ControllerInput>& states = *lane.states;
   for (int i = 0; i < count; ++i) {
-    const std::size_t state = lane.next++ % states.size();
+    const ControllerInput& input = states[lane.next++ % states.size()];
     const auto start = Clock::now();
-    lane.controller->Step(states[state], output);
+    lane.controller->Step(input, output);
     const auto stop = Clock::now();
     lane.samples.push_back(std::chrono::duration<double, std::micro>(stop - start).count());
-    lane.sample_states.push_back(static_cast<std::uint32_t>(state));
   }
 }
 
@@ -202,7 +199,6 @@ void TimeInterleaved(std::vector<TimingLane>& lanes, int iterations) {
       lane.controller->Step((*lane.states)[lane.next++ % lane.states->size()], output);
     }
     lane.samples.reserve(static_cast<std::size_t>(iterations));
-    lane.sample_states.reserve(static_cast<std::size_t>(iterations));
   }
   for (int done = 0; done < iterations; done += kStepsPerRound) {
     if (runner::StopRequested()) throw StopTiming{};  // outside the timed spans
@@ -218,7 +214,7 @@ void TimeInterleaved(std::vector<TimingLane>& lanes, int iterations) {
 
 namespace internal {
 
-Timing Summarise(std::vector<double>& samples_us) {
+Timing Summarise(std::vector<double> samples_us) {
   Timing timing{};
   if (samples_us.empty()) return timing;
   for (double s : samples_us) timing.mean_us += s / static_cast<double>(samples_us.size());
@@ -229,12 +225,12 @@ Timing Summarise(std::vector<double>& samples_us) {
   return timing;
 }
 
-void SummarisePerState(const std::vector<double>& samples_us,
-                       const std::vector<std::uint32_t>& sample_states, std::size_t state_count,
+void SummarisePerState(const std::vector<double>& samples_us, std::size_t state_count,
                        Timing& timing) {
+  if (state_count == 0) return;
   std::vector<std::vector<double>> per_state(state_count);
-  for (std::size_t k = 0; k < samples_us.size() && k < sample_states.size(); ++k) {
-    per_state[sample_states[k]].push_back(samples_us[k]);
+  for (std::size_t k = 0; k < samples_us.size(); ++k) {
+    per_state[k % state_count].push_back(samples_us[k]);
   }
   std::vector<double> state_medians;
   for (std::vector<double>& samples : per_state) {
@@ -269,12 +265,9 @@ BenchResult RunBench(const BenchOptions& options) {
 
 namespace {
 
-Timing SummariseLane(TimingLane& lane) {
-  Timing per_state;  // first: Summarise() sorts the samples, which loses their states
-  internal::SummarisePerState(lane.samples, lane.sample_states, lane.states->size(), per_state);
+Timing SummariseLane(const TimingLane& lane) {
   Timing timing = internal::Summarise(lane.samples);
-  timing.state_median_us = per_state.state_median_us;
-  timing.state_p99_us = per_state.state_p99_us;
+  internal::SummarisePerState(lane.samples, lane.states->size(), timing);
   return timing;
 }
 
@@ -293,7 +286,7 @@ void TimeRobots(const BenchOptions& options, BenchResult& result) {
     for (const std::vector<ControllerInput>* set : {&states, &servo_states}) {
       if (set->empty()) continue;
       for (const BenchMethod& method : methods) {
-        lanes.push_back(TimingLane{method.make(loaded.limits), set, 0, {}, {}});
+        lanes.push_back(TimingLane{method.make(loaded.limits), set, 0, {}});
       }
     }
     TimeInterleaved(lanes, options.iterations);
@@ -329,7 +322,7 @@ void TimeGrowth(const BenchOptions& options, BenchResult& result) {
       const std::string key = method.key;
       if (key != "dls_lu" && key != "lc3_lu" && key != "lc3_lu_simplex" && key != "lc3_robust_lu")
         continue;
-      lanes.push_back(TimingLane{method.make(loaded.limits), &states, 0, {}, {}});
+      lanes.push_back(TimingLane{method.make(loaded.limits), &states, 0, {}});
       keys.push_back(key);
     }
     TimeInterleaved(lanes, growth_iterations);

@@ -1,7 +1,6 @@
 // The bench's summaries of step times (src/bench/timing.h), against hand-computed values.
 #include <gtest/gtest.h>
 
-#include <cstdint>
 #include <vector>
 
 #include "../../src/bench/timing.h"
@@ -22,9 +21,8 @@ TEST(TimingSummaryTest, PerStateSpreadIgnoresASingleInterruptedSample) {
   // Two states sampled in turn, three times each: state 0 costs 1 µs, state 1 costs 2 µs,
   // and one sample of state 0 was interrupted (50 µs). Each state's median is its own cost.
   const std::vector<double> samples = {1.0, 2.0, 50.0, 2.0, 1.0, 2.0};
-  const std::vector<std::uint32_t> states = {0, 1, 0, 1, 0, 1};
   Timing timing;
-  SummarisePerState(samples, states, 2, timing);
+  SummarisePerState(samples, 2, timing);
   EXPECT_DOUBLE_EQ(timing.state_median_us, 2.0);  // the medians {1, 2}: index 2 / 2 = 1
   EXPECT_DOUBLE_EQ(timing.state_p99_us, 2.0);
 }
@@ -33,22 +31,18 @@ TEST(TimingSummaryTest, PerStateSpreadKeepsAStateThatAlwaysCostsMore) {
   // 100 states at 1 µs and two at 3 µs (every sample): the p99 over states (index
   // 102 · 99 / 100 = 100 of the sorted medians) is one of the costly ones.
   std::vector<double> samples;
-  std::vector<std::uint32_t> states;
   for (int round = 0; round < 5; ++round) {
-    for (std::uint32_t s = 0; s < 102; ++s) {
-      samples.push_back(s < 100 ? 1.0 : 3.0);
-      states.push_back(s);
-    }
+    for (int s = 0; s < 102; ++s) samples.push_back(s < 100 ? 1.0 : 3.0);
   }
   Timing timing;
-  SummarisePerState(samples, states, 102, timing);
+  SummarisePerState(samples, 102, timing);
   EXPECT_DOUBLE_EQ(timing.state_median_us, 1.0);
   EXPECT_DOUBLE_EQ(timing.state_p99_us, 3.0);
 }
 
 TEST(TimingSummaryTest, PerStateSpreadIsZeroWithoutSamples) {
   Timing timing;
-  SummarisePerState({}, {}, 4, timing);
+  SummarisePerState({}, 4, timing);
   EXPECT_EQ(timing.state_median_us, 0.0);
   EXPECT_EQ(timing.state_p99_us, 0.0);
 }
