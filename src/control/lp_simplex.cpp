@@ -346,10 +346,7 @@ class SimplexLpSolver final : public LpSolver {
   double StartInfeasibility(const ColValues* start) const {
     double total = 0.0;
     for (int i = 0; i < rows_; ++i) {
-      double activity = 0.0;
-      if (start != nullptr) {
-        for (int j = 0; j < cols_; ++j) activity += scaled_A_(i, j) * (*start)(j);
-      }
+      const double activity = start != nullptr ? StartActivity(i, *start) : 0.0;
       total +=
           Larger(0.0, lower_(cols_ + i) - activity) + Larger(0.0, activity - upper_(cols_ + i));
     }
@@ -365,11 +362,17 @@ class SimplexLpSolver final : public LpSolver {
     const double at_zero = StartInfeasibility(nullptr);
     if (at_zero > 0.0) return StartInfeasibility(&nonbasic_value_) <= at_zero;
     for (int i = 0; i < rows_; ++i) {
-      double activity = 0.0;
-      for (int j = 0; j < cols_; ++j) activity += scaled_A_(i, j) * nonbasic_value_(j);
+      const double activity = StartActivity(i, nonbasic_value_);
       if (activity < lower_(cols_ + i) || activity > upper_(cols_ + i)) return false;
     }
     return true;
+  }
+
+  /// Row i's scaled activity Σ_j A_ij x_j at the structural values `start`.
+  double StartActivity(int i, const ColValues& start) const {
+    double activity = 0.0;
+    for (int j = 0; j < cols_; ++j) activity += scaled_A_(i, j) * start(j);
+    return activity;
   }
 
   /// Slack basis: every row activity basic, every x_j nonbasic at a bound, T = A.
@@ -643,20 +646,33 @@ class SimplexLpSolver final : public LpSolver {
     return step;
   }
 
+  /// The row of the largest |column[i]| among those whose exact_ratio_ is at most `limit`
+  /// (with kBlockingOnly, only rows whose blocks_ is set: the others' ratio is stale), −1
+  /// where none is; that |pivot| in *largest_pivot. Selects, not branches, pick the row
+  /// (which rows qualify differs from pivot to pivot); the first of equal pivots wins.
+  template <bool kBlockingOnly>
+  int LargestPivotWithin(const double* column, double limit, double* largest_pivot) const {
+    double largest = 0.0;
+    int row = -1;
+    for (int i = 0; i < rows_; ++i) {
+      // `&`, not `&&`: no branch on which rows qualify
+      const bool within = exact_ratio_(i) <= limit;
+      const bool candidate = kBlockingOnly ? (blocks_[Index(i)] != 0) & within : within;
+      // a product, not a select: GCC compiled `candidate ? |T_is| : 0` to a branch
+      const double pivot = static_cast<double>(candidate) * std::fabs(column[i]);
+      const bool larger = pivot > largest;
+      row = larger ? i : row;
+      largest = larger ? pivot : largest;
+    }
+    *largest_pivot = largest;
+    return row;
+  }
+
   /// Harris pass 2: among the breakpoints within the pass-1 step, the largest pivot.
   /// Selects, not branches, pick the row (which rows qualify differs from pivot to pivot).
   Step HarrisStep(const double* column, double longest) const {
     double largest_pivot = 0.0;
-    int leaving = -1;
-    for (int i = 0; i < rows_; ++i) {
-      // `&`, not `&&`: exact_ratio_ of a row that does not block is stale but set
-      const bool candidate = (blocks_[Index(i)] != 0) & !(exact_ratio_(i) > longest);
-      // a product, not a select: GCC compiled `candidate ? |T_is| : 0` to a branch
-      const double pivot = static_cast<double>(candidate) * std::fabs(column[i]);
-      const bool larger = pivot > largest_pivot;
-      leaving = larger ? i : leaving;
-      largest_pivot = larger ? pivot : largest_pivot;
-    }
+    const int leaving = LargestPivotWithin<true>(column, longest, &largest_pivot);
     Step step;
     if (leaving >= 0) {
       step.leaving_position = leaving;
@@ -1124,15 +1140,10 @@ class SimplexLpSolver final : public LpSolver {
       }
       return step;  // a bound flip, or kUnbounded
     }
+    // every row's ratio is set above (+∞ where it does not block)
     double largest_pivot = 0.0;
-    int leaving = -1;
-    for (int i = 0; i < rows_; ++i) {
-      const double pivot =
-          static_cast<double>(exact_ratio_(i) <= shortest + kDegenerateStep) * std::fabs(column[i]);
-      const bool larger = pivot > largest_pivot;
-      leaving = larger ? i : leaving;
-      largest_pivot = larger ? pivot : largest_pivot;
-    }
+    const int leaving =
+        LargestPivotWithin<false>(column, shortest + kDegenerateStep, &largest_pivot);
     if (!(largest_pivot >= kLeanPivot)) return step;  // kUnbounded: Iterate() decides
     step.leaving_position = leaving;
     step.leaves_at_upper = direction * column[leaving] > 0.0;

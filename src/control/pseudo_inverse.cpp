@@ -122,7 +122,11 @@ Matrix6d GramOfLower(const Matrix6d& X) {
 }
 
 // P² for a symmetric 6 × 6 P: the lower triangle (P²)_ij = Σ_k P_ik P_kj = P.col(i) ·
-// P.col(j), i ≥ j, summed and mirrored (126 multiplications instead of 216).
+// P.col(j), i ≥ j, summed and mirrored (126 multiplications instead of 216). GramOfLower()
+// with its sums run over every k would compute the same, but its scalar sums cost 95 ns
+// more per eigenpair than these vectorised dot products (interleaved harness, UR10 and
+// Baxter states), and GramOfLower() keeps its own order: the Cholesky route's W is in
+// every recorded trace to the bit.
 Matrix6d SquareOfSymmetric(const Matrix6d& P) {
   Matrix6d S;
 #pragma GCC unroll 6
