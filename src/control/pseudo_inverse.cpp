@@ -234,11 +234,11 @@ bool EigenvaluesAbove(const Matrix6d& A, double floor) {
 // factorisation), else nullptr.
 bool SmallestEigenpair(const Matrix6d& A, const Matrix6d* inverse, double tolerance, Vector6d& u,
                        double& rho) {
-  Matrix6d shifted = A;
   Matrix6d power;
   if (inverse) {
     power = *inverse;
   } else {
+    Matrix6d shifted = A;
     shifted.diagonal().array() += kInverseShift * A.trace();
     Matrix6d L;
     if (!CholeskyFactor(shifted, L)) return false;
@@ -256,7 +256,7 @@ bool SmallestEigenpair(const Matrix6d& A, const Matrix6d* inverse, double tolera
   rho = u.dot(A * u);
   double residual = Residual(A, u, rho);
   for (int k = 0; k < kRayleighSteps && !(residual <= tolerance); ++k) {
-    shifted = A;
+    Matrix6d shifted = A;
     shifted.diagonal().array() -= rho;
     const Vector6d next = Eigen::PartialPivLU<Matrix6d>(shifted).solve(u);
     const double norm = next.norm();
