@@ -177,6 +177,60 @@ NoticeLog& Notices() {
   return log;
 }
 
+// A ball at link `l`'s origin and a rod to each child joint, for a link with nothing else
+// to draw.
+void AppendStick(const RobotModel& robot, size_t l, const std::optional<Eigen::Vector4d>& rgba,
+                 std::vector<LinkDrawable>& out) {
+  out.push_back({JointBallShape(rgba), nullptr});
+  for (const kinematics::Joint& joint : robot.joints()) {
+    if (joint.parent_link != static_cast<int>(l)) continue;
+    const Eigen::Vector3d p_LC = joint.X_PJ.translation();
+    if (p_LC.norm() > 1e-6) out.push_back({StickShape(p_LC, rgba), nullptr});
+  }
+}
+
+// The colour of the link's first coloured visual, for the shapes that stand in for it.
+std::optional<Eigen::Vector4d> VisualColour(const kinematics::Link& link) {
+  for (const Shape& visual : link.visuals) {
+    if (visual.rgba) return visual.rgba;
+  }
+  return std::nullopt;
+}
+
+// True when some link that a non-fixed joint moves has a <visual>. When none has (a
+// description written for dynamics or planning only), ResolveRobotGeometry() draws each
+// link without a <visual> by its collision geometry or as a stick, so that the arm does
+// not vanish from the figure. Where the moving links have visuals, a link without one is
+// taken for a frame or a helper body (vendors give those tiny masses and collision
+// stand-ins) and stays invisible.
+bool AnyMovingLinkHasVisual(const RobotModel& robot) {
+  const auto& links = robot.links();
+  const auto& joints = robot.joints();
+  for (const kinematics::Link& link : links) {
+    if (link.visuals.empty()) continue;
+    for (int joint = link.parent_joint; joint >= 0;) {
+      if (joints[static_cast<size_t>(joint)].type != kinematics::JointType::kFixed) return true;
+      joint =
+          links[static_cast<size_t>(joints[static_cast<size_t>(joint)].parent_link)].parent_joint;
+    }
+  }
+  return false;
+}
+
+// Says once per robot model how its links without a <visual> are drawn.
+void NoticeWithoutVisualsOnce(const RobotModel& robot, int links, int sticks) {
+  NoticeLog& log = Notices();
+  std::lock_guard<std::mutex> lock(log.mutex);
+  if (!log.robots_noticed.insert("no visual|" + robot.name() + "|" + robot.source()).second) return;
+  std::ostringstream line;
+  line << "lc3sim: note: " << links << " link" << (links == 1 ? "" : "s") << " of robot '"
+       << robot.name() << "' (" << robot.source() << ") ha" << (links == 1 ? "s" : "ve")
+       << " no <visual>: drawing " << links - sticks << " with collision geometry and " << sticks
+       << " as sticks.";
+  log.lines.push_back(line.str());
+  std::cerr << log.lines.back() << std::endl;
+}
+
 struct MissingMesh {
   std::string uri;
   std::string reason;  // empty: not found
@@ -394,9 +448,22 @@ RobotGeometry ResolveRobotGeometry(const RobotModel& robot, MeshLibrary& meshes,
     return complete;
   };
 
+  int bare_sticks = 0;  // links without a <visual> drawn as sticks
+  const bool stand_ins = set == GeometrySet::kVisual && !AnyMovingLinkHasVisual(robot);
+
   for (size_t l = 0; l < links.size(); ++l) {
     const kinematics::Link& link = links[l];
     std::vector<LinkDrawable>& out = geometry.links[l];
+    if (stand_ins && link.visuals.empty()) {
+      ++geometry.links_without_visual;
+      resolve(link.collisions, out, false);
+      if (out.empty()) {
+        AppendStick(robot, l, std::nullopt, out);
+        ++geometry.links_drawn_as_sticks;
+        ++bare_sticks;
+      }
+      continue;
+    }
     const std::vector<Shape>& primary =
         set == GeometrySet::kVisual ? link.visuals : link.collisions;
     if (primary.empty()) continue;
@@ -404,13 +471,7 @@ RobotGeometry ResolveRobotGeometry(const RobotModel& robot, MeshLibrary& meshes,
 
     // Some shape of the chosen set is missing: fall back for the whole link.
     ++fallback_links;
-    std::optional<Eigen::Vector4d> link_rgba;
-    for (const Shape& visual : link.visuals) {
-      if (visual.rgba) {
-        link_rgba = visual.rgba;
-        break;
-      }
-    }
+    const std::optional<Eigen::Vector4d> link_rgba = VisualColour(link);
     if (set == GeometrySet::kVisual) {
       out.clear();
       resolve(link.collisions, out, false);
@@ -419,18 +480,16 @@ RobotGeometry ResolveRobotGeometry(const RobotModel& robot, MeshLibrary& meshes,
       }
     }
     if (out.empty()) {
+      AppendStick(robot, l, link_rgba, out);
       ++geometry.links_drawn_as_sticks;
-      out.push_back({JointBallShape(link_rgba), nullptr});
-      for (const kinematics::Joint& joint : robot.joints()) {
-        if (joint.parent_link != static_cast<int>(l)) continue;
-        const Eigen::Vector3d p_LC = joint.X_PJ.translation();
-        if (p_LC.norm() > 1e-6) out.push_back({StickShape(p_LC, link_rgba), nullptr});
-      }
     }
   }
   geometry.unresolved_meshes = static_cast<int>(missing.size());
   if (!missing.empty()) {
-    NoticeOnce(robot, set, missing, fallback_links, geometry.links_drawn_as_sticks);
+    NoticeOnce(robot, set, missing, fallback_links, geometry.links_drawn_as_sticks - bare_sticks);
+  }
+  if (geometry.links_without_visual > 0) {
+    NoticeWithoutVisualsOnce(robot, geometry.links_without_visual, bare_sticks);
   }
   return geometry;
 }

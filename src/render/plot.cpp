@@ -101,8 +101,14 @@ Rect LayOutFrame(cairo_t* cr, const Rect& cell, const std::string& title, bool h
   double left = cell.x + pad;
   const double right = cell.x + cell.w - pad - 8.0;  // room for the last x tick label
   if (!title.empty()) {
-    DrawText(cr, title, cell.x + 0.5 * cell.w, top + style.title_font_px,
-             TextStyle{style.title_font_px, true, kTextColour}, TextAlign::kCentre);
+    // A title wider than its cell (a long run name, a note such as "limits off-scale")
+    // is set smaller until it fits, so neither end is cut off.
+    TextStyle title_style{style.title_font_px, true, kTextColour};
+    const double title_width = TextWidth(cr, title, title_style);
+    const double room = cell.w - 2.0 * pad;
+    if (title_width > room) title_style.size_px *= room / title_width;
+    DrawText(cr, title, cell.x + 0.5 * cell.w, top + style.title_font_px, title_style,
+             TextAlign::kCentre);
     top += 1.7 * style.title_font_px;
   } else {
     top += 0.6 * style.tick_font_px;  // half a tick label sticks out above the frame

@@ -347,6 +347,86 @@ TEST(MeshLibraryTest, LoadsEachFileOnceAndRemembersFailures) {
 
 // --- robot snapshots ------------------------------------------------------------------
 
+// A description written for dynamics: links with inertials and no <visual> (the base may
+// have one). When no moving link has a visual, each link without one is drawn by its
+// collision geometry, else as a ball and a rod to each child joint; when a moving link
+// has one, a link without is a frame or helper body and stays invisible.
+constexpr const char* kLinksWithoutVisualsUrdf = R"(<?xml version="1.0"?>
+<robot name="bare">
+  <link name="base">%s</link>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="upper"/>
+    <origin xyz="0 0 0.3"/><axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <link name="upper">
+    <inertial><mass value="2"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
+    <collision><origin xyz="0 0 0.2"/><geometry><box size="0.05 0.05 0.4"/></geometry></collision>
+  </link>
+  <joint name="j2" type="revolute"><parent link="upper"/><child link="fore"/>
+    <origin xyz="0 0 0.4"/><axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <link name="fore">
+    <inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>%s
+  </link>
+  <joint name="tool_fixed" type="fixed"><parent link="fore"/><child link="tool0"/><origin xyz="0 0 0.35"/></joint>
+  <link name="tool0"/>
+</robot>
+)";
+constexpr const char* kCylinderVisual =
+    "<visual><geometry><cylinder radius=\"0.06\" length=\"0.1\"/></geometry></visual>";
+
+RobotModel LinksWithoutVisuals(bool base_visual, bool forearm_visual) {
+  char text[4096];
+  std::snprintf(text, sizeof text, kLinksWithoutVisualsUrdf, base_visual ? kCylinderVisual : "",
+                forearm_visual ? kCylinderVisual : "");
+  return urdf::ParseUrdf(text, "bare.urdf");
+}
+
+TEST(MeshLibraryTest, WithoutVisualsOnMovingLinksLinksAreDrawnByCollisionGeometryOrAsSticks) {
+  const RobotModel robot = LinksWithoutVisuals(/*base_visual=*/true, /*forearm_visual=*/false);
+  MeshLibrary meshes;
+  ForgetMeshNoticesForTesting();
+  testing::internal::CaptureStderr();
+  const RobotGeometry geometry = ResolveRobotGeometry(robot, meshes, GeometrySet::kVisual);
+  testing::internal::GetCapturedStderr();
+  ASSERT_EQ(MeshNotices().size(), 1u);
+  EXPECT_EQ(MeshNotices()[0],
+            "lc3sim: note: 3 links of robot 'bare' (bare.urdf) have no <visual>: drawing 1 with "
+            "collision geometry and 2 as sticks.");
+  const auto drawn = [&](const RobotGeometry& g, const char* name) {
+    return g.links[static_cast<size_t>(robot.FindLink(name))];
+  };
+  ASSERT_EQ(drawn(geometry, "base").size(), 1u);  // its visual
+  EXPECT_EQ(drawn(geometry, "base")[0].shape.geometry.type, kinematics::Geometry::Type::kCylinder);
+  ASSERT_EQ(drawn(geometry, "upper").size(), 1u);  // its collision box
+  EXPECT_EQ(drawn(geometry, "upper")[0].shape.geometry.type, kinematics::Geometry::Type::kBox);
+  const auto fore = drawn(geometry, "fore");  // a ball, and a rod of 0.35 m to tool0's joint
+  ASSERT_EQ(fore.size(), 2u);
+  EXPECT_EQ(fore[0].shape.geometry.type, kinematics::Geometry::Type::kSphere);
+  EXPECT_EQ(fore[1].shape.geometry.type, kinematics::Geometry::Type::kCylinder);
+  EXPECT_NEAR(fore[1].shape.geometry.length, 0.35, 1e-12);
+  EXPECT_EQ(drawn(geometry, "tool0").size(), 1u);  // a ball
+  EXPECT_EQ(geometry.links_without_visual, 3);
+  EXPECT_EQ(geometry.links_drawn_as_sticks, 2);
+
+  // The collision set is drawn as written: nothing for links without <collision>.
+  const RobotGeometry collision = ResolveRobotGeometry(robot, meshes, GeometrySet::kCollision);
+  EXPECT_TRUE(drawn(collision, "fore").empty());
+  EXPECT_EQ(collision.links_without_visual, 0);
+
+  // A moving link with a visual: the others are frames or helpers, as the vendors' are.
+  const RobotModel partial = LinksWithoutVisuals(/*base_visual=*/false, /*forearm_visual=*/true);
+  const RobotGeometry as_written = ResolveRobotGeometry(partial, meshes, GeometrySet::kVisual);
+  EXPECT_EQ(as_written.links_without_visual, 0);
+  EXPECT_TRUE(drawn(as_written, "upper").empty());
+  EXPECT_EQ(drawn(as_written, "fore").size(), 1u);
+}
+
+TEST(RendererTest, ARobotWithoutVisualsIsStillVisible) {
+  const RobotModel robot = LinksWithoutVisuals(/*base_visual=*/false, /*forearm_visual=*/false);
+  Renderer renderer(320, 180);
+  const Image image = renderer.Render(
+      RobotOnly(robot, PoseOf(robot, std::vector<double>{0.4, -0.6})), TestCamera());
+  EXPECT_GT(FractionOfPixelsDifferentFrom(image, kWhite), 0.002);
+}
+
 TEST(RendererTest, Ur10AtABentPoseCoversAPlausibleFractionOfTheImage) {
   const RobotModel robot = LoadUrdf(BuiltInUr10());
   Renderer renderer(640, 360);

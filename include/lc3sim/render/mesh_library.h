@@ -96,12 +96,16 @@ struct RobotGeometry {
   int unresolved_meshes = 0;      ///< meshes of the chosen set that could not be used
   int links_drawn_as_sticks = 0;  ///< links with no usable geometry at all, drawn as a
                                   ///< rod to each child joint so the arm stays visible
+  int links_without_visual = 0;   ///< with kVisual, when no moving link has a <visual>:
+                                  ///< the links without one, drawn by their collision
+                                  ///< geometry or as sticks so that the arm stays visible
 };
 
 /// The shapes to draw for `robot`. With kVisual, a link whose visual mesh cannot be
 /// resolved or loaded is drawn with its collision geometry instead (and as a stick when
-/// that is unusable too); the first time this happens for a robot model (by name and
-/// source file) one notice line is printed to stderr and kept in MeshNotices().
+/// that is unusable too), and so is every link without a <visual> when no moving link has one; the
+/// first time this happens for a robot model (by name and source file) one notice line is printed
+/// to stderr and kept in MeshNotices().
 RobotGeometry ResolveRobotGeometry(const kinematics::RobotModel& robot, MeshLibrary& meshes,
                                    GeometrySet set = GeometrySet::kVisual);
 
