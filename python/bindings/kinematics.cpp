@@ -90,6 +90,15 @@ void BindChain(py::module_& m) {
       .def_property_readonly("limits", &Chain::limits,
                              "the joint limits: the URDF's, with the limits file's accelerations "
                              "for load_chain(); a copy")
+      .def("__repr__",
+           [](const Chain& c) {
+             std::string joints;
+             for (const std::string& name : c.JointNames()) {
+               joints += (joints.empty() ? "" : ", ") + name;
+             }
+             return "Chain('" + c.model().base_link() + "' -> '" + c.model().tip_link() + "', " +
+                    std::to_string(c.model().dof()) + " joints: " + joints + ")";
+           })
       .def("fk", &Chain::Fk, py::arg("q"), "tip pose X_BT (4 × 4) at q (n) [rad]")
       .def("jacobian", &Chain::Jacobian, py::arg("q"),
            "geometric Jacobian of the tip in B (6 × n), rows [v; ω], at q (n) [rad]");
@@ -135,13 +144,18 @@ void BindKinematics(py::module_& m) {
   BindRobot(m);
   m.def(
       "load_chain",
-      [](const std::string& robot, const std::string& base, const std::string& tip) {
+      [](const std::string& robot, const std::string& base, const std::string& tip,
+         const std::string& limits_file) {
         scenario::LoadedChain loaded = scenario::LoadChain(robot, base, tip);
+        if (!limits_file.empty())
+          scenario::ApplyLimitsFile(limits_file, loaded.chain, loaded.limits);
         return Chain(std::move(loaded.chain), std::move(loaded.limits));
       },
-      py::arg("robot"), py::arg("base_link"), py::arg("tip_link"),
+      py::arg("robot"), py::arg("base_link"), py::arg("tip_link"), py::arg("limits_file") = "",
       "a chain of a built-in robot (ur10, baxter, panda) or a URDF path, with the limits of its "
-      "limits.yaml, as scenarios use them (empty base_link: the URDF's root)");
+      "limits.yaml, as scenarios use them (empty base_link: the URDF's root); limits_file: then "
+      "the limits of this file too, lc3sim's format or MoveIt's joint_limits.yaml, as a "
+      "scenario's robots[i].limits_file");
   m.def("builtin_robots", &scenario::BuiltinRobots);
   m.def("robots_directory", &scenario::RobotsDirectory);
 }

@@ -71,7 +71,9 @@ std::string CheckLimits(const JointLimits& limits, int dof,
       return where.str() + "velocity limit must be finite";
     }
     if (!std::isfinite(limits.ddq_min[i]) || !std::isfinite(limits.ddq_max[i])) {
-      return where.str() + "acceleration limit must be finite (set ddq_max in the limits file)";
+      return where.str() +
+             "acceleration limit must be finite (URDF has none: give ddq_min and "
+             "ddq_max, e.g. by a limits file; README, \"Bring your own robot\")";
     }
     if (limits.dq_min[i] > 0.0 || limits.dq_max[i] < 0.0) {
       return where.str() + "velocity limits must satisfy dq_min ≤ 0 ≤ dq_max";

@@ -70,6 +70,26 @@ def test_chains_from_builtin_robots_and_urdf_files_agree(ur10, source_dir):
         robot.chain("base_link", "no_such_link")
 
 
+def test_a_chain_takes_a_moveit_limits_file_and_says_what_it_is(tmp_path):
+    limits_file = tmp_path / "joint_limits.yaml"
+    limits_file.write_text(
+        "joint_limits:\n"
+        "  shoulder_pan_joint: {has_acceleration_limits: true, max_acceleration: 2.5}\n"
+        "  wrist_3_joint: {has_velocity_limits: true, max_velocity: 1.5,"
+        " has_acceleration_limits: false, max_acceleration: 0}\n")
+    chain = lc3sim.load_chain("ur10", "base_link", "tool0", limits_file=str(limits_file))
+    # the file's accelerations over limits.yaml's 5 rad/s²; a false flag sets nothing
+    assert chain.limits.ddq_max[0] == 2.5 and chain.limits.ddq_min[0] == -2.5
+    assert chain.limits.ddq_max[5] == 5.0 and chain.limits.dq_max[5] == 1.5
+    assert repr(chain) == ("Chain('base_link' -> 'tool0', 6 joints: shoulder_pan_joint, "
+                           "shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, "
+                           "wrist_3_joint)")
+    limits_file.write_text("joint_limits:\n  elbow_joint: {has_acceleration_limits: true,"
+                           " max_acceleration: -1}\n")
+    with pytest.raises(lc3sim.InputError, match="joint_limits.yaml:2"):
+        lc3sim.load_chain("ur10", "base_link", "tool0", limits_file=str(limits_file))
+
+
 def test_the_jacobian_is_the_derivative_of_forward_kinematics(ur10):
     q = np.array([0.3, -1.2, 1.1, -0.4, 0.8, 0.2])
     J = ur10.jacobian(q)
