@@ -52,10 +52,11 @@ batch::BatchResult RunBatch(const std::vector<std::string>& paths, const std::st
 
 batch::BatchResult ReplayBatch(const std::string& log, const std::string& scenario_file,
                                const std::string& output_dir, int jobs, bool trace,
-                               const std::string& reference) {
+                               const std::string& reference, std::vector<std::string>* warnings) {
   if (reference != "scenario" && reference != "log")
     throw py::value_error("reference: expected 'scenario' or 'log', got '" + reference + "'");
   const replay::ReplayPlan plan = replay::PlanReplay(log, scenario_file, reference == "log");
+  *warnings = plan.warnings;
   const batch::OutputFolder folder(output_dir);
   batch::BatchInfo info;
   info.inputs = {scenario_file, log};
@@ -82,11 +83,14 @@ void BindBatch(py::module_& m) {
       [](const std::string& log, const std::string& scenario_file, const std::string& output_dir,
          int jobs, bool trace, const std::string& reference) {
         batch::BatchResult result;
+        std::vector<std::string> warnings;
         {
           py::gil_scoped_release release;
-          result = ReplayBatch(log, scenario_file, output_dir, jobs, trace, reference);
+          result = ReplayBatch(log, scenario_file, output_dir, jobs, trace, reference, &warnings);
         }
-        return Result(result, output_dir);
+        py::dict d = Result(result, output_dir);
+        d["warnings"] = warnings;
+        return d;
       },
       py::arg("log"), py::arg("scenario"), py::arg("output_dir"), py::arg("jobs") = 0,
       py::arg("trace") = true, py::arg("reference") = "scenario");

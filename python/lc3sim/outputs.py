@@ -5,6 +5,7 @@ Traces are read by column name, never by position: lc3sim adds columns over time
 import csv as _csv
 import json as _json
 import os as _os
+import warnings as _warnings
 
 import numpy as _np
 
@@ -26,9 +27,14 @@ def run(paths, output_dir, jobs=0, trace=True):
 def replay(log, scenario, output_dir, jobs=0, trace=True, reference="scenario"):
     """Feeds the joint-state log `log` (CSV) open loop through each controller of
     `scenario`, as ``lc3sim replay``; `reference` "scenario" or "log" (its ref_* columns).
-    Returns what :func:`run` returns; raises InputError (file, line, column) for a bad log."""
-    return _lc3sim._replay(_os.fspath(log), _os.fspath(scenario), _os.fspath(output_dir), jobs,
-                           trace, reference)
+    Returns what :func:`run` returns, with "warnings" (also issued as UserWarning: a log
+    whose rows are not the scenario's sim.dt apart); raises InputError (file, line, column)
+    for a bad log."""
+    result = _lc3sim._replay(_os.fspath(log), _os.fspath(scenario), _os.fspath(output_dir), jobs,
+                             trace, reference)
+    for warning in result["warnings"]:
+        _warnings.warn(warning, stacklevel=2)
+    return result
 
 
 class Trace:

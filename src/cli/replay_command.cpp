@@ -1,6 +1,8 @@
 // lc3sim replay (README, "Replaying a robot log").
 #include <CLI/CLI.hpp>
 
+#include <iostream>
+
 #include "cli/commands.h"
 #include "lc3sim/batch/output_folder.h"
 #include "lc3sim/replay/replay.h"
@@ -30,6 +32,9 @@ int RunReplay(const ReplayOptions& options) {
   // the log and the scenario are read and checked before the output folder is touched
   const replay::ReplayPlan plan =
       replay::PlanReplay(options.log, options.scenario, options.reference == "log");
+  for (const std::string& warning : plan.warnings) {
+    std::cerr << "lc3sim: warning: " << warning << "\n";
+  }
   const batch::OutputFolder folder(options.output_dir);  // checked, locked, cleaned
   InstallStopHandlers();
   ProgressBar progress(plan.runs.size());

@@ -1,11 +1,37 @@
 #include "lc3sim/replay/replay.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <set>
+#include <sstream>
 
 #include "lc3sim/common/input_error.h"
 
 namespace lc3sim::replay {
+
+std::vector<std::string> LogRateWarnings(const JointLog& log,
+                                         const std::vector<scenario::RunSpec>& runs) {
+  const std::vector<double>& t = log.states.t;
+  if (t.size() < 2) return {};
+  const double interval = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
+  std::set<double> warned;
+  std::vector<std::string> warnings;
+  for (const scenario::RunSpec& run : runs) {
+    const double dt = run.scenario.sim.dt;
+    if (std::fabs(interval - dt) <= 0.01 * dt || !warned.insert(dt).second) continue;
+    std::ostringstream text;
+    text.precision(3);
+    text << log.file << ": its rows are " << interval * 1e3 << " ms apart on average, "
+         << run.scenario.file << "'s sim.dt is " << dt * 1e3
+         << " ms: each controller takes its command to act for sim.dt, so its acceleration "
+            "bounds and commands are those of "
+         << dt * 1e3 << " ms steps; set sim.dt: " << interval
+         << " in the scenario to replay at the log's rate";
+    warnings.push_back(text.str());
+  }
+  return warnings;
+}
 
 ReplayPlan PlanReplay(const std::string& log_path, const std::string& scenario_path,
                       bool log_reference) {
@@ -13,6 +39,7 @@ ReplayPlan PlanReplay(const std::string& log_path, const std::string& scenario_p
   plan.runs = batch::ExpandScenarioFiles({scenario_path});
   // every run of a file has the same chains and joints; sweeps change numbers only
   plan.log = ReadJointLog(log_path, plan.runs.front().scenario, log_reference);
+  plan.warnings = LogRateWarnings(plan.log, plan.runs);
   if (!plan.log.has_commands()) return plan;
   scenario::RunSpec recorded = plan.runs.front();
   recorded.id = recorded.scenario.name + "-" + kRecordedVariant;

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "lc3sim/replay/joint_log.h"
+#include "lc3sim/replay/replay.h"
 #include "lc3sim/scenario/scenario.h"
 #include "support/input_error_text.h"
 
@@ -83,6 +84,31 @@ TEST_F(JointLogTest, TheLogsReferenceIsAWorldPoseFromRefColumnsWhenAskedFor) {
       1e-15);
   EXPECT_EQ(ErrorOf([] { Parse(std::string(kHeader) + "0,0,0,0,0\n", true); }),
             "log.csv:1: header: missing column 'arm.ref_x' (--reference log)");
+}
+
+// Rows `interval` apart, with ±0.4 % jitter on every other one.
+std::string LogWithRowsApart(double interval, int rows) {
+  std::string text = kHeader;
+  for (int k = 0; k < rows; ++k) {
+    const double t = k * interval + (k % 2 == 1 ? 0.004 * interval : 0.0);
+    text += std::to_string(t) + ",0.1,0.2,0,0\n";
+  }
+  return text;
+}
+
+TEST_F(JointLogTest, ALogWhoseRowsAreNotSimDtApartIsWarnedAbout) {
+  // sim.dt is the default 1 ms
+  EXPECT_TRUE(replay::LogRateWarnings(Parse(LogWithRowsApart(0.001, 50)), runs_).empty());
+  const std::vector<std::string> warnings =
+      replay::LogRateWarnings(Parse(LogWithRowsApart(0.01, 50)), runs_);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("log.csv: its rows are 10 ms apart on average"), std::string::npos)
+      << warnings[0];
+  EXPECT_NE(warnings[0].find("set sim.dt: 0.01 in the scenario"), std::string::npos) << warnings[0];
+  std::vector<scenario::RunSpec> at_log_rate = runs_;
+  at_log_rate.front().scenario.sim.dt = 0.01;
+  EXPECT_TRUE(replay::LogRateWarnings(Parse(LogWithRowsApart(0.01, 50)), at_log_rate).empty());
+  EXPECT_TRUE(replay::LogRateWarnings(Parse(LogWithRowsApart(0.01, 1)), runs_).empty());
 }
 
 TEST_F(JointLogTest, AMissingColumnIsNamed) {

@@ -23,7 +23,17 @@ struct ReplayPlan {
   JointLog log;
   std::vector<scenario::RunSpec> runs;  ///< the scenario's runs, then the recorded one
   std::string recorded_run;             ///< id of the recorded commands' run, or ""
+  /// Why the results may mislead, for the caller to show (without "lc3sim: warning: "):
+  /// a log whose rows are not sim.dt apart (LogRateWarnings()).
+  std::vector<std::string> warnings;
 };
+
+/// A warning for each distinct sim.dt of `runs` that differs by more than 1 % from the
+/// mean interval of the log's rows: each controller takes its command to act for
+/// sim.dt (its acceleration bounds and Ẍ_r are per sim.dt), so a 100 Hz log replayed at
+/// the default 1 ms shows commands ten times as abrupt as they would be at the log's rate.
+std::vector<std::string> LogRateWarnings(const JointLog& log,
+                                         const std::vector<scenario::RunSpec>& runs);
 
 /// Loads the scenario file and the log, checked against each other. Throws InputError
 /// (naming file, line and field or column) before anything runs.
