@@ -248,6 +248,12 @@ void RequireBatchOrReport(const std::string& dir) {
 
 CheckResult CheckAgainstBaseline(const std::string& dir, const std::string& baseline_path) {
   RequireBatchOrReport(dir);
+  if (!fs::exists(baseline_path)) {
+    throw InputError(baseline_path, 0, "",
+                     "no such baseline; to make one from this folder (its values, default "
+                     "tolerances): lc3sim check " +
+                         dir + " --baseline " + baseline_path + " --update");
+  }
   const Baseline baseline = ReadBaseline(baseline_path);
   CheckResult result;
   if (batch::IsBatchFolder(dir)) CheckRuns(dir, baseline, baseline_path, result);

@@ -87,6 +87,12 @@ TEST(ClaimsGateTest, TheCommandExitsThreeOnARegressionAndTwoOnAFolderThatIsNeith
   const fs::path dir = Fresh("command");
   const fs::path baseline = dir / "baseline.json";
   WriteClaims(dir, {Claim{"a", "paper", "A holds", "numbers", "a number", 1.0, true, 0.0, 0.0}});
+  const auto missing =
+      test::RunLc3sim("check " + dir.string() + " --baseline " + baseline.string());
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;
+  EXPECT_NE(missing.output.find("no such baseline; to make one from this folder"),
+            std::string::npos)
+      << missing.output;
   ASSERT_EQ(
       test::RunLc3sim("check " + dir.string() + " --baseline " + baseline.string() + " --update")
           .exit_code,
