@@ -10,12 +10,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <limits>
 #include <map>
 #include <mutex>
 #include <sstream>
 #include <utility>
+#include <vector>
 
 #include "lc3sim/common/input_error.h"
 #include "lc3sim/common/input_file.h"
@@ -38,14 +40,14 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 class CapturingOutputHandler : public console_bridge::OutputHandler {
  public:
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error_.empty()) {
-      first_error_ = text;
-    }
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) errors_.push_back(text);
   }
-  const std::string& first_error() const { return first_error_; }
+  /// Every error in the order urdfdom gave them: the first is the reason, a later one
+  /// often names the element it was parsing ("Could not parse link element for Link [l2]").
+  const std::vector<std::string>& errors() const { return errors_; }
 
  private:
-  std::string first_error_;
+  std::vector<std::string> errors_;
 };
 
 Eigen::Isometry3d ToIsometry(const ::urdf::Pose& pose) {
@@ -167,24 +169,57 @@ ElementLines ReadElementLines(const std::string& xml, const std::string& source)
   return lines;
 }
 
-// urdfdom's model of the text, or InputError with urdfdom's reason.
-::urdf::ModelInterfaceSharedPtr RunUrdfdom(const std::string& xml, const std::string& source) {
+// The element urdfdom's errors name ("Joint [j2] is of type REVOLUTE but…", "Could not
+// parse link element for Link [l2]"), as its field (`joint[j2]`) and line; {"robot", 0}
+// when none names an element of the file.
+std::pair<std::string, int> ElementNamedIn(const std::vector<std::string>& errors,
+                                           const ElementLines& lines) {
+  for (const std::string& error : errors) {
+    for (const char* kind : {"oint [", "ink ["}) {
+      const size_t open = error.find(kind);
+      if (open == std::string::npos) continue;
+      const size_t begin = open + std::strlen(kind);
+      const size_t close = error.find(']', begin);
+      if (close == std::string::npos) continue;
+      const std::string name = error.substr(begin, close - begin);
+      if (kind[0] == 'o') {
+        const auto joint = lines.joint_lines.find(name);
+        if (joint != lines.joint_lines.end()) return {"joint[" + name + "]", joint->second};
+      } else {
+        for (const auto& [link, line] : lines.links) {
+          if (link == name) return {"link[" + name + "]", line};
+        }
+      }
+    }
+  }
+  return {"robot", 0};
+}
+
+// urdfdom's model of the text, or InputError with urdfdom's first error and, where its
+// errors name one, the element's line.
+::urdf::ModelInterfaceSharedPtr RunUrdfdom(const std::string& xml, const std::string& source,
+                                           const ElementLines& lines) {
   // urdfdom reports through a process-wide console_bridge handler: serialise.
   static std::mutex console_mutex;
   ::urdf::ModelInterfaceSharedPtr urdf_model;
-  std::string urdf_error;
+  std::vector<std::string> errors;
   {
     std::lock_guard<std::mutex> lock(console_mutex);
     CapturingOutputHandler handler;
     console_bridge::useOutputHandler(&handler);
     urdf_model = ::urdf::parseURDF(xml);
     console_bridge::restorePreviousOutputHandler();
-    urdf_error = handler.first_error();
+    errors = handler.errors();
   }
-  if (!urdf_model) {
-    throw InputError(source, 0, "robot",
-                     "urdfdom rejected the model: " +
-                         (urdf_error.empty() ? std::string("no reason given") : urdf_error));
+  // urdfdom returns a model after some errors, without the part it could not read (a
+  // collision, an inertial left at zero): that is an error here too, not a silent change.
+  if (!urdf_model || !errors.empty()) {
+    const auto [field, line] = ElementNamedIn(errors, lines);
+    const std::string verdict = urdf_model ? "urdfdom could not read part of the model (and "
+                                             "would drop it): "
+                                           : "urdfdom rejected the model: ";
+    throw InputError(source, line, field,
+                     verdict + (errors.empty() ? std::string("no reason given") : errors.front()));
   }
   return urdf_model;
 }
@@ -352,7 +387,7 @@ RobotModel ParseUrdf(const std::string& xml, const std::string& source) {
   }
   CheckElementCounts(xml, source);
   const ElementLines lines = ReadElementLines(xml, source);
-  const ::urdf::ModelInterfaceSharedPtr urdf_model = RunUrdfdom(xml, source);
+  const ::urdf::ModelInterfaceSharedPtr urdf_model = RunUrdfdom(xml, source, lines);
   std::vector<Link> links = ToLinks(*urdf_model, lines);
   std::vector<Joint> joints = ToJoints(*urdf_model, lines, links, source);
   const int root = CheckTree(*urdf_model, links, joints, source);

@@ -108,13 +108,40 @@ TEST(UrdfTest, EmptyFileIsAnError) {
   ExpectInputError([] { ParseUrdf("  \n", "empty.urdf"); }, "empty.urdf", 0, "empty");
 }
 
-TEST(UrdfTest, ModelUrdfdomRejectsSaysWhy) {
+TEST(UrdfTest, ModelUrdfdomRejectsSaysWhyAtTheElementItNames) {
   const std::string dangling =
-      "<robot name=\"r\"><link name=\"a\"/>"
+      "<robot name=\"r\">\n<link name=\"a\"/>\n"
       "<joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"missing\"/>"
       "<limit lower=\"0\" upper=\"1\" velocity=\"1\" effort=\"1\"/></joint></robot>";
-  ExpectInputError([&] { ParseUrdf(dangling, "dangling.urdf"); }, "dangling.urdf", 0,
-                   "urdfdom rejected the model");
+  ExpectInputError([&] { ParseUrdf(dangling, "dangling.urdf"); }, "dangling.urdf", 3,
+                   "joint[j]: urdfdom rejected the model: Failed to build tree: child link "
+                   "[missing] of joint [j] not found");
+  const std::string no_limit =
+      "<robot name=\"r\">\n<link name=\"a\"/>\n<link name=\"b\"/>\n"
+      "<joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/></joint>"
+      "</robot>";
+  ExpectInputError([&] { ParseUrdf(no_limit, "no_limit.urdf"); }, "no_limit.urdf", 4,
+                   "joint[j]: urdfdom rejected the model: Joint [j] is of type REVOLUTE but it "
+                   "does not specify limits");
+}
+
+// urdfdom logs an error and returns a model without the part it could not read (a
+// collision dropped, an inertia left at zero): that is refused, at the link's line.
+TEST(UrdfTest, APartUrdfdomWouldDropIsAnErrorAtItsLink) {
+  const std::string cylinder =
+      "<robot name=\"r\">\n<link name=\"a\">\n"
+      "  <collision><geometry><cylinder radius=\"0.1\"/></geometry></collision>\n</link>\n"
+      "</robot>";
+  ExpectInputError([&] { ParseUrdf(cylinder, "cylinder.urdf"); }, "cylinder.urdf", 2,
+                   "link[a]: urdfdom could not read part of the model (and would drop it): "
+                   "Cylinder shape must have both length and radius attributes");
+  const std::string inertia =
+      "<robot name=\"r\">\n\n<link name=\"a\"><inertial><mass value=\"1\"/>"
+      "<inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"x\" iyz=\"0\" izz=\"1\"/></inertial>"
+      "</link>\n</robot>";
+  ExpectInputError([&] { ParseUrdf(inertia, "inertia.urdf"); }, "inertia.urdf", 3,
+                   "link[a]: urdfdom could not read part of the model (and would drop it): "
+                   "Inertial: inertia element iyy is not a valid double");
 }
 
 TEST(UrdfTest, UnknownLinkListsTheLinks) {
