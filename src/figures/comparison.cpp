@@ -55,7 +55,7 @@ std::vector<ComparisonBox> ComparisonBoxes(const std::vector<metrics::RunMetrics
   const metrics::MetricDefinition& metric = ScalarMetric(metric_name);
   const std::string path = SweepPath(runs);
   std::vector<std::string> variants;
-  std::map<double, std::map<std::string, std::vector<double>>> values;  // value → variant
+  std::map<double, std::map<std::string, ComparisonBox>> cells;  // sweep value → variant
   for (const metrics::RunMetrics& run : runs) {
     if (std::find(variants.begin(), variants.end(), run.variant) == variants.end())
       variants.push_back(run.variant);
@@ -63,26 +63,32 @@ std::vector<ComparisonBox> ComparisonBoxes(const std::vector<metrics::RunMetrics
     for (const auto& [field, value] : run.sweep) {
       if (field == path) category = value;
     }
+    ComparisonBox& cell = cells[category][run.variant];
     for (const metrics::ChainMetrics& chain : run.chains) {
       const double value = metrics::ValueOf(metric, chain).AsNumber();
-      if (std::isfinite(value)) values[category][run.variant].push_back(value);
+      if (std::isfinite(value)) {
+        cell.values.push_back(value);
+      } else {
+        ++cell.without_value;
+      }
     }
   }
   std::vector<ComparisonBox> boxes;
-  for (auto& [category, by_variant] : values) {
+  for (auto& [category, by_variant] : cells) {
     for (const std::string& variant : variants) {
       auto found = by_variant.find(variant);
       if (found == by_variant.end()) continue;
-      ComparisonBox box;
+      ComparisonBox box = std::move(found->second);
       box.category = path.empty()                                        ? ""
                      : category == std::numeric_limits<double>::lowest() ? "not swept"
                                                                          : FormatValue(category);
       box.variant = variant;
-      box.values = std::move(found->second);
       std::sort(box.values.begin(), box.values.end());
-      box.q1 = Quantile(box.values, 0.25);
-      box.median = Quantile(box.values, 0.5);
-      box.q3 = Quantile(box.values, 0.75);
+      if (!box.values.empty()) {
+        box.q1 = Quantile(box.values, 0.25);
+        box.median = Quantile(box.values, 0.5);
+        box.q3 = Quantile(box.values, 0.75);
+      }
       boxes.push_back(std::move(box));
     }
   }
@@ -120,12 +126,24 @@ void DrawBox(const ComparisonBox& box, double x, double half_width, render::Plot
   }
 }
 
+// " (no value: 20 of 20 chains)" for the legend when some chains of `variant` have none.
+std::string WithoutValueNote(const std::vector<ComparisonBox>& boxes, const std::string& variant) {
+  int without = 0, chains = 0;
+  for (const ComparisonBox& box : boxes) {
+    if (box.variant != variant) continue;
+    without += box.without_value;
+    chains += box.without_value + static_cast<int>(box.values.size());
+  }
+  if (without == 0) return "";
+  return " (no value: " + std::to_string(without) + " of " + std::to_string(chains) + " chains)";
+}
+
 }  // namespace
 
 render::Image RenderComparison(const std::vector<metrics::RunMetrics>& runs,
                                const std::string& metric_name, int width, int height) {
   const std::vector<ComparisonBox> boxes = ComparisonBoxes(runs, metric_name);
-  if (boxes.empty())
+  if (std::all_of(boxes.begin(), boxes.end(), [](const auto& b) { return b.values.empty(); }))
     throw InputError("command line", 0, "--compare",
                      "no chain of the batch has a value of '" + metric_name + "'");
   const metrics::MetricDefinition& metric = ScalarMetric(metric_name);
@@ -147,7 +165,7 @@ render::Image RenderComparison(const std::vector<metrics::RunMetrics>& runs,
   const double slot = 1.0 / static_cast<double>(variants.size() + 1);
   std::vector<render::PlotSeries> outlines(variants.size()), points(variants.size());
   for (size_t v = 0; v < variants.size(); ++v) {
-    outlines[v].name = variants[v];
+    outlines[v].name = variants[v] + WithoutValueNote(boxes, variants[v]);
     outlines[v].colour = render::PaletteColour(static_cast<int>(v));
     points[v].colour = render::PaletteColour(static_cast<int>(v));
     points[v].width_px = 1.5;
@@ -157,7 +175,7 @@ render::Image RenderComparison(const std::vector<metrics::RunMetrics>& runs,
         std::find(categories.begin(), categories.end(), box.category) - categories.begin();
     const size_t v = std::find(variants.begin(), variants.end(), box.variant) - variants.begin();
     const double x = static_cast<double>(c) + (static_cast<double>(v) + 1.0) * slot - 0.5;
-    DrawBox(box, x, 0.3 * slot, outlines[v], points[v]);
+    if (!box.values.empty()) DrawBox(box, x, 0.3 * slot, outlines[v], points[v]);
   }
   for (size_t c = 0; c < categories.size(); ++c) {
     plot.x_categories.emplace_back(static_cast<double>(c),

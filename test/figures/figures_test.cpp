@@ -447,6 +447,32 @@ TEST(ComparisonTest, OneBoxPerSweepValueAndVariantWithItsQuartiles) {
             std::string::npos);
 }
 
+TEST(ComparisonTest, ChainsWithoutAValueAreCountedAndAVariantWithNoneKeepsItsSlot) {
+  std::vector<metrics::RunMetrics> runs = ComparisonRuns();
+  int converged = 0;
+  for (metrics::RunMetrics& run : runs) {
+    // lc3_robust converges in i seconds except in run 5 of each gain; DLS never does
+    if (run.variant == "lc3_robust" && run.run[2] != '5') {
+      run.chains[0].convergence_time_s = static_cast<double>(run.run[2] - '0');
+      ++converged;
+    }
+  }
+  ASSERT_EQ(converged, 8);
+  const std::vector<ComparisonBox> boxes = ComparisonBoxes(runs, "convergence_time_s");
+  ASSERT_EQ(boxes.size(), 4u);
+  EXPECT_EQ(boxes[0].variant, "lc3_robust");
+  EXPECT_EQ(boxes[0].values, (std::vector<double>{1.0, 2.0, 3.0, 4.0}));
+  EXPECT_EQ(boxes[0].without_value, 1);
+  EXPECT_EQ(boxes[1].variant, "dls");
+  EXPECT_TRUE(boxes[1].values.empty());
+  EXPECT_EQ(boxes[1].without_value, 5);
+  EXPECT_GT(DarkFraction(RenderComparison(runs, "convergence_time_s", 900, 600)), 0.003);
+  for (metrics::RunMetrics& run : runs) run.chains[0].convergence_time_s = std::nan("");
+  EXPECT_NE(ErrorOf([&] { RenderComparison(runs, "convergence_time_s", 900, 600); })
+                .find("no chain of the batch has a value of 'convergence_time_s'"),
+            std::string::npos);
+}
+
 TEST(BenchChartTest, NormalisesToDlsLuAndNeedsIt) {
   auto timing = [](const char* method, double median_us) {
     bench::MethodTiming t;

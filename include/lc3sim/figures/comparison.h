@@ -17,14 +17,18 @@ namespace lc3sim::figures {
 struct ComparisonBox {
   std::string category;  ///< the sweep value ("kd = 0.05"), or "" without a sweep
   std::string variant;
-  std::vector<double> values;               ///< sorted
+  std::vector<double> values;               ///< sorted; empty when no chain has a value
   double q1 = 0.0, median = 0.0, q3 = 0.0;  ///< linear between order statistics
+  /// Chains without a value (null in metrics.json: convergence_time_s of a chain that
+  /// never converged, say), so that a box of few values, or none, says why.
+  int without_value = 0;
 };
 
 /// The boxes of `metric` (a scalar of metrics::MetricTable()) over `runs`: categories are
 /// the values of the batch's one grid-sweep path (runs without it, or several paths: one
-/// category), variants in order of first appearance. Throws InputError (`--compare`) naming
-/// the metric when it is not a scalar metric.
+/// category), variants in order of first appearance; a (category, variant) whose chains all
+/// lack a value has a box without values. Throws InputError (`--compare`) naming the metric
+/// when it is not a scalar metric.
 std::vector<ComparisonBox> ComparisonBoxes(const std::vector<metrics::RunMetrics>& runs,
                                            const std::string& metric);
 
