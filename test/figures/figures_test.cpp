@@ -468,8 +468,9 @@ TEST(ComparisonTest, ChainsWithoutAValueAreCountedAndAVariantWithNoneKeepsItsSlo
   EXPECT_EQ(boxes[1].without_value, 5);
   EXPECT_GT(DarkFraction(RenderComparison(runs, "convergence_time_s", 900, 600)), 0.003);
   for (metrics::RunMetrics& run : runs) run.chains[0].convergence_time_s = std::nan("");
-  EXPECT_NE(ErrorOf([&] { RenderComparison(runs, "convergence_time_s", 900, 600); })
-                .find("no chain of the batch has a value of 'convergence_time_s'"),
+  EXPECT_NE(ErrorOf([&] {
+              RenderComparison(runs, "convergence_time_s", 900, 600);
+            }).find("no chain of the batch has a value of 'convergence_time_s'"),
             std::string::npos);
 }
 
