@@ -1143,12 +1143,20 @@ Scenario ParseScenarioAt(const YamlReader& reader, const YAML::Node& document,
     return ParseScenario(reader, document, stem);
   } catch (const InputError& error) {
     if (point.suffix.empty()) throw;
-    std::string values;
-    for (const auto& [path, value] : point.values)
+    std::string values, swept;
+    for (const auto& [path, value] : point.values) {
       values += (values.empty() ? "" : ", ") + path + " = " + Brief(value);
+      // the field is the path or an element of it (chains[0].start.q[3] of chains[0].start.q)
+      const bool sets_field =
+          error.field().rfind(path, 0) == 0 &&
+          (error.field().size() == path.size() || error.field()[path.size()] == '[');
+      if (sets_field) swept = path;
+    }
+    const std::string advice =
+        swept.empty() ? "" : "; the sweep set this value: narrow the sweep's range for " + swept;
     throw InputError(
         error.file(), error.line(), error.field(),
-        error.problem() + " (sweep point " + point.suffix.substr(1) + ": " + values + ")");
+        error.problem() + advice + " (sweep point " + point.suffix.substr(1) + ": " + values + ")");
   }
 }
 

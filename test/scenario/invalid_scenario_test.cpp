@@ -464,8 +464,10 @@ TEST_F(InvalidScenarioTest, RandomStartOutsideTheLimitsNamesTheSweepPoint) {
   } catch (const InputError& error) {
     EXPECT_EQ(error.line(), 9);
     EXPECT_EQ(error.field(), "chains[0].start.q[5]");
-    EXPECT_NE(error.problem().find("(sweep point r000: chains[0].start.q[5] = 7."),
-              std::string::npos)
+    EXPECT_NE(
+        error.problem().find("; the sweep set this value: narrow the sweep's range for "
+                             "chains[0].start.q[5] (sweep point r000: chains[0].start.q[5] = 7."),
+        std::string::npos)
         << error.what();
   }
 }
