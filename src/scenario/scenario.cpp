@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <iterator>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <random>
@@ -1123,15 +1125,24 @@ void AppendRuns(const Scenario& scenario, const SweepPoint& point,
   }
   for (size_t k = 0; k < scenario.controllers.size(); ++k) {
     const ControllerSpec& variant = scenario.controllers[k];
-    std::string setting;
-    for (const auto& [path, value] : values) {
+    // Another controller's fields are not this variant's sweep values either: its runs
+    // record (metrics.json, summary.csv, statistics by sweep value) only what it varied.
+    auto applies = [k](const std::string& path) {
       const long index = ControllerIndexOf(path);
-      if (index >= 0 && static_cast<size_t>(index) != k) continue;
+      return index < 0 || static_cast<size_t>(index) == k;
+    };
+    std::string setting;
+    std::map<std::string, double> own_values;
+    for (const auto& [path, value] : values) {
+      if (!applies(path)) continue;
       setting += path + "=" + FormatNumber(value) + ";";
+      own_values.emplace(path, value);
     }
     if (!seen[variant.name].insert(setting).second) continue;
+    std::vector<std::string> own_grid_paths;
+    std::copy_if(grid_paths.begin(), grid_paths.end(), std::back_inserter(own_grid_paths), applies);
     runs.push_back({scenario.name + point.suffix + "-" + variant.name, variant.name, scenario,
-                    values, grid_paths});
+                    own_values, own_grid_paths});
   }
 }
 

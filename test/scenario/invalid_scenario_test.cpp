@@ -566,8 +566,15 @@ TEST_F(InvalidScenarioTest, ControllerFieldSweepMultipliesOnlyThatControllersRun
                                            "t-g004-robust", "t-g005-robust"}))
       << ::testing::PrintToString(ids);
   for (const RunSpec& run : runs) {
-    if (run.variant == "dls") continue;
+    if (run.variant == "dls") {
+      // robust's k_max is not a sweep value of the DLS runs (no summary column value, no
+      // row of its own in statistics by sweep value); sim.dt is
+      EXPECT_EQ(run.sweep_values.count("controllers[0].k_max"), 0u) << run.id;
+      EXPECT_EQ(run.grid_paths, (std::vector<std::string>{"sim.dt"})) << run.id;
+      continue;
+    }
     EXPECT_EQ(run.scenario.controllers[0].lc3.k_max, run.sweep_values.at("controllers[0].k_max"));
+    EXPECT_EQ(run.grid_paths, (std::vector<std::string>{"controllers[0].k_max", "sim.dt"}));
   }
 }
 

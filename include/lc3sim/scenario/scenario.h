@@ -132,8 +132,9 @@ struct RunSpec {
   std::string id;       ///< stable: <scenario>[-g<i>|-r<i>]-<variant>
   std::string variant;  ///< controller variant of unpinned chains ("" when all are pinned)
   Scenario scenario;
-  std::map<std::string, double> sweep_values;  ///< field path → value
-  std::vector<std::string> grid_paths;         ///< the sweep_values paths of `sweep.grid`, sorted
+  /// field path → value: the sweep point's, without the fields of other controllers
+  std::map<std::string, double> sweep_values;
+  std::vector<std::string> grid_paths;  ///< the sweep_values paths of `sweep.grid`, sorted
 };
 
 /// Loads, validates and expands one scenario file. Throws InputError
