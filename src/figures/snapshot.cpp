@@ -30,7 +30,8 @@ size_t RowAt(const RunData& run, double t) {
 struct PosedChain {
   const RunData* run;
   const RunChain* chain;
-  Eigen::Isometry3d X_WS_root;  // the source run's robot root in the figure's world
+  // The source run's world in the figure's world: its targets and tip path are in it.
+  Eigen::Isometry3d X_W_source;
   std::string label;
 };
 
@@ -52,7 +53,7 @@ std::vector<PosedChain> ChainsOf(const SnapshotRobot& robot) {
   std::vector<PosedChain> posed;
   for (const RunChain& c : run.chains) {
     if (c.robot != robot.robot) continue;
-    PosedChain p{&run, &c, X_W_root, ""};
+    PosedChain p{&run, &c, robot.X_WS, ""};
     for (const ChainSource& source : robot.chains) {
       if (source.chain != c.spec->name) continue;
       p.label = source.label;
@@ -72,10 +73,11 @@ std::vector<PosedChain> ChainsOf(const SnapshotRobot& robot) {
                              "model as in run " +
                              run.id + ", so it cannot pose it");
       }
-      // the other run's tip positions are in its world: take them through its root pose
+      // the other run's targets and tip path are in its world: its robot's root there
+      // goes onto this robot's root in the figure
       p.run = &other;
       p.chain = &oc;
-      p.X_WS_root = X_W_root * other.spec.scenario.robots.at(oc.robot).X_W_root.inverse();
+      p.X_W_source = X_W_root * other.spec.scenario.robots.at(oc.robot).X_W_root.inverse();
     }
     posed.push_back(p);
   }
@@ -133,7 +135,7 @@ Snapshot BuildSnapshot(const std::vector<SnapshotRobot>& robots, double t,
       if (options.targets) {
         for (const Eigen::Isometry3d& X_SR : TargetPoses(*p.run, *p.chain)) {
           render::FrameAxes axes;
-          axes.X_WF = p.X_WS_root * X_SR;
+          axes.X_WF = p.X_W_source * X_SR;
           axes.length_m = options.target_axis_length_m;
           axes.thickness_m = 0.08 * options.target_axis_length_m;
           snapshot.scene.frames.push_back(axes);
@@ -150,9 +152,9 @@ Snapshot BuildSnapshot(const std::vector<SnapshotRobot>& robots, double t,
         render::Polyline path;
         path.dotted = true;
         for (size_t k = 0; k <= row; k += every)
-          path.points_W.push_back(p.X_WS_root * Eigen::Vector3d(x[k], y[k], z[k]));
+          path.points_W.push_back(p.X_W_source * Eigen::Vector3d(x[k], y[k], z[k]));
         if (row % every != 0)
-          path.points_W.push_back(p.X_WS_root * Eigen::Vector3d(x[row], y[row], z[row]));
+          path.points_W.push_back(p.X_W_source * Eigen::Vector3d(x[row], y[row], z[row]));
         if (path.points_W.size() >= 2) snapshot.scene.polylines.push_back(path);
       }
       if (!p.label.empty()) {

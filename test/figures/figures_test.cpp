@@ -241,6 +241,34 @@ TEST(SnapshotTest, SceneHasTargetPathAndGhostsAndChecksTheTime) {
       << message;
 }
 
+// A robot the scenario places away from the origin: its target and path are in the run's
+// world already (metrics and trace), so the snapshot must not move them by the placement
+// again (it did: both stood 1.5 m beyond the arm).
+TEST(SnapshotTest, TargetAndPathOfARobotPlacedAwayFromTheOriginStayAtItsTip) {
+  std::string placed = kScenario;
+  const std::string robot_line = "  - {name: ur10, model: ur10}";
+  placed.replace(placed.find(robot_line), robot_line.size(),
+                 "  - {name: ur10, model: ur10, position: [1.5, 0.5, 0.2], rpy: [0, 0, 0.7]}");
+  placed.replace(placed.find("name: tiny_ur10"), 15, "name: placed_ur10");
+  const fs::path scenario = WorkDir() / "placed_ur10.yaml";
+  WriteText(scenario, placed);
+  const fs::path out = WorkDir() / "placed_runs";
+  const auto result =
+      RunLc3sim("run " + scenario.string() + " --controllers dls -o " + out.string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const auto run = LoadRun((out / "placed_ur10-dls").string());
+  const Eigen::Isometry3d X_WS = Eigen::Isometry3d(Eigen::Translation3d(0.0, -2.0, 0.0));
+  const Snapshot s = BuildSnapshot({SnapshotRobot{run.get(), 0, X_WS, {}, ""}}, 0.1);
+  const Trace& trace = run->trace;
+  const Eigen::Vector3d tip_start_S(trace.Column("arm.ee_x")[0], trace.Column("arm.ee_y")[0],
+                                    trace.Column("arm.ee_z")[0]);
+  ASSERT_EQ(s.scene.polylines.size(), 1u);
+  EXPECT_LT((s.scene.polylines[0].points_W.front() - X_WS * tip_start_S).norm(), 1e-12);
+  ASSERT_EQ(s.scene.frames.size(), 1u);  // the start pose moved by the offset, in world axes
+  const Eigen::Vector3d target_S = tip_start_S + Eigen::Vector3d(-0.3, -0.25, 0.35);
+  EXPECT_LT((s.scene.frames[0].X_WF.translation() - X_WS * target_S).norm(), 1e-9);
+}
+
 TEST(SnapshotTest, ProjectsLikeTheRenderer) {
   render::Camera camera;
   camera.eye = {3.0, 0.0, 0.0};
