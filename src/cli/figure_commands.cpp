@@ -167,6 +167,14 @@ void ApplyPlotOptions(const PlotOptions& options, figures::FigureSpec& figure) {
                        "expected 1-4 rows, got '" + options.rows + "'");
   }
   if (options.rows.empty() && !options.overlay) return;  // the figure's own layout
+  // a run's own plot says what it shows (a figure file's title is the file's)
+  const std::string default_title =
+      figure.plot.columns.empty() ? ""
+                                  : figure.plot.columns[0].run + ": " +
+                                        figures::DescribeRows(figures::JointPlotOptions{}.rows);
+  if (!options.rows.empty() && !figure.title.empty() && figure.title == default_title) {
+    figure.title = figure.plot.columns[0].run + ": " + figures::DescribeRows(plot.rows);
+  }
   const int columns = plot.overlay ? 1 : static_cast<int>(figure.plot.columns.size());
   plot.width = std::max(1280, std::min(4000, 800 * columns));
   plot.height = 320 + 300 * static_cast<int>(plot.rows.size());

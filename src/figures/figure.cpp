@@ -521,7 +521,7 @@ FigureSpec PlotFigureForRun(const std::string& run_dir) {
   figure.kind = FigureSpec::Kind::kPlot;
   figure.file = run_dir;
   figure.batch = batch;
-  figure.title = run->id + ": joint positions and commanded velocities";
+  figure.title = run->id + ": " + DescribeRows(figure.plot.options.rows);
   for (const RunChain& chain : run->chains) {
     figure.plot.columns.push_back(PlotColumnSpec{id, chain.spec->name, "", Origin{run_dir, 0, ""}});
   }

@@ -49,6 +49,25 @@ const char* Symbol(JointQuantity quantity) {
   return "";
 }
 
+// Symbol() without the symbol, for figure titles.
+const char* Words(JointQuantity quantity) {
+  switch (quantity) {
+    case JointQuantity::kPosition:
+      return "joint positions";
+    case JointQuantity::kVelocity:
+      return "joint velocities";
+    case JointQuantity::kCommandedVelocity:
+      return "commanded velocities";
+    case JointQuantity::kCommandedAccelerationRatio:
+      return "commanded acceleration / limit";
+    case JointQuantity::kPositionError:
+      return "position error";
+    case JointQuantity::kOrientationError:
+      return "orientation error";
+  }
+  return "";
+}
+
 render::Colour Lighter(render::Colour c, double amount) {
   c.r += (1.0 - c.r) * amount;
   c.g += (1.0 - c.g) * amount;
@@ -114,6 +133,15 @@ const char* ToString(JointQuantity quantity) {
       return "ori_err";
   }
   return "";
+}
+
+std::string DescribeRows(const std::vector<JointQuantity>& rows) {
+  std::string text;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    if (i > 0) text += i + 1 == rows.size() ? " and " : ", ";
+    text += Words(rows[i]);
+  }
+  return text;
 }
 
 std::optional<JointQuantity> ParseJointQuantity(const std::string& field) {

@@ -423,6 +423,16 @@ TEST(JointPlotTest, ErrorAndAccelerationRatioRowsAndAnOverlay) {
   EXPECT_NE(overlay.rgba, columns.rgba);
 }
 
+TEST(JointPlotTest, TheRowsAreDescribedInWordsForTitles) {
+  EXPECT_EQ(DescribeRows({JointQuantity::kPosition}), "joint positions");
+  EXPECT_EQ(DescribeRows(JointPlotOptions{}.rows), "joint positions and commanded velocities");
+  EXPECT_EQ(DescribeRows({JointQuantity::kPosition, JointQuantity::kCommandedVelocity,
+                          JointQuantity::kPositionError}),
+            "joint positions, commanded velocities and position error");
+  EXPECT_EQ(PlotFigureForRun(RunDir("dls")).title,
+            "tiny_ur10-dls: joint positions and commanded velocities");
+}
+
 TEST(JointPlotTest, EveryRowHasANameThatParsesBack) {
   for (JointQuantity q :
        {JointQuantity::kPosition, JointQuantity::kVelocity, JointQuantity::kCommandedVelocity,

@@ -31,6 +31,10 @@ const char* ToString(JointQuantity quantity);
 /// A row's name (ToString) → the quantity; nullopt for anything else.
 std::optional<JointQuantity> ParseJointQuantity(const std::string& field);
 
+/// What the rows show, in words for a title: "joint positions and commanded velocities",
+/// "joint positions, commanded velocities and position error".
+std::string DescribeRows(const std::vector<JointQuantity>& rows);
+
 /// One column of the plot: a chain of a run.
 struct JointPlotColumn {
   const RunData* run = nullptr;  ///< not owned
