@@ -9,6 +9,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "lc3sim/common/input_error.h"
 #include "lc3sim/control/dls.h"
 #include "lc3sim/control/lc3.h"
 #include "lc3sim/kinematics/robot_model.h"
@@ -24,15 +25,6 @@ using control::Controller;
 using control::ControllerInput;
 using control::ControllerOutput;
 using control::PseudoInverseMethod;
-
-struct BenchRobot {
-  const char* key;
-  const char* robot;
-  const char* base;
-  const char* tip;
-};
-constexpr BenchRobot kRobots[] = {{"ur10", "ur10", "base_link", "tool0"},
-                                  {"baxter", "baxter", "base", "right_hand"}};
 
 struct BenchMethod {
   const char* key;
@@ -263,6 +255,26 @@ BenchResult RunBench(const BenchOptions& options) {
   return result;
 }
 
+std::vector<BenchChain> PaperBenchChains() {
+  return {{"ur10", "ur10", "base_link", "tool0", ""},
+          {"baxter", "baxter", "base", "right_hand", ""}};
+}
+
+scenario::LoadedChain LoadBenchChain(const BenchChain& chain) {
+  scenario::LoadedChain loaded = scenario::LoadChain(chain.robot, chain.base, chain.tip);
+  if (!chain.limits_file.empty()) {
+    scenario::ApplyLimitsFile(chain.limits_file, loaded.chain, loaded.limits);
+  }
+  const std::string problem = kinematics::CheckLimits(loaded.limits, loaded.chain);
+  if (!problem.empty()) {
+    throw InputError(chain.limits_file.empty() ? chain.robot : chain.limits_file, 0, "limits",
+                     problem +
+                         "; give them with --limits-file (lc3sim's limits.yaml or MoveIt's "
+                         "joint_limits.yaml) or a limits.yaml beside the URDF");
+  }
+  return loaded;
+}
+
 namespace {
 
 Timing SummariseLane(const TimingLane& lane) {
@@ -274,8 +286,8 @@ Timing SummariseLane(const TimingLane& lane) {
 // The robots' rows: every method on the random states (and the servo sequence).
 void TimeRobots(const BenchOptions& options, BenchResult& result) {
   const std::vector<BenchMethod> methods = Methods();
-  for (const BenchRobot& robot : kRobots) {
-    const scenario::LoadedChain loaded = scenario::LoadChain(robot.robot, robot.base, robot.tip);
+  for (const BenchChain& robot : options.chains) {
+    const scenario::LoadedChain loaded = LoadBenchChain(robot);
     const std::vector<ControllerInput> states = RandomStates(loaded, options.states, options.seed);
     const std::vector<ControllerInput> servo_states =
         options.servo ? ServoStates(loaded, states, options.servo_segments, options.servo_steps)

@@ -9,6 +9,7 @@
 #include "lc3sim/bench/bench.h"
 #include "lc3sim/bench/sim_bench.h"
 #include "lc3sim/common/atomic_file.h"
+#include "lc3sim/common/input_error.h"
 #include "lc3sim/control/lp.h"
 
 namespace lc3sim::cli {
@@ -40,6 +41,19 @@ void AddBenchCommand(CLI::App& app, BenchOptions& options) {
       ->add_option("--sim-repetitions", options.sim_repetitions,
                    "with --sim: timed runs per engine and robot")
       ->check(CLI::Range(1, 1000));
+  CLI::Option* robot = bench->add_option(
+      "--robot", options.robot,
+      "time this robot's chain instead of UR10 and the Baxter arm: a built-in name or a URDF "
+      "path (with the limits.yaml beside it)");
+  bench->add_option("--tip", options.tip, "with --robot: the chain's tip link")->needs(robot);
+  bench->add_option("--base", options.base, "with --robot: the chain's base link (default: root)")
+      ->needs(robot);
+  bench
+      ->add_option("--limits-file", options.limits_file,
+                   "with --robot: limits over the URDF's (lc3sim's limits.yaml or MoveIt's "
+                   "joint_limits.yaml), e.g. the accelerations a URDF lacks")
+      ->needs(robot);
+  robot->excludes(bench->get_option("--sim"));
 }
 
 namespace {
@@ -63,6 +77,18 @@ int RunSimBench(const BenchOptions& options) {
   return kExitOk;
 }
 
+// --robot's chain, loaded once here so that a bad URDF, link or limit is exit 2 before
+// any timing. Named in the table by the built-in name or the URDF's file stem.
+bench::BenchChain ChainToTime(const BenchOptions& options) {
+  if (options.tip.empty()) {
+    throw InputError("command line", 0, "--tip", "--robot needs the chain's tip link");
+  }
+  const std::string key = std::filesystem::path(options.robot).stem().string();
+  const bench::BenchChain chain{key, options.robot, options.base, options.tip, options.limits_file};
+  bench::LoadBenchChain(chain);
+  return chain;
+}
+
 }  // namespace
 
 int RunBench(const BenchOptions& options) {
@@ -80,6 +106,7 @@ int RunBench(const BenchOptions& options) {
     return kExitBadInput;
   }
   bench::BenchOptions bench_options;
+  if (!options.robot.empty()) bench_options.chains = {ChainToTime(options)};
   bench_options.iterations = options.iterations;
   bench_options.states = options.states;
   bench_options.seed = options.seed;

@@ -82,6 +82,8 @@ struct BenchOptions {
   bool sim = false;           // time the simulation engines instead of the controllers
   double sim_duration = 2.0;  // simulated time per timed run [s]
   int sim_repetitions = 5;
+  // --robot: time this chain instead of UR10 and the Baxter arm
+  std::string robot, base, tip, limits_file;
 };
 void AddBenchCommand(CLI::App& app, BenchOptions& options);
 int RunBench(const BenchOptions& options);

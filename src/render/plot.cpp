@@ -458,8 +458,11 @@ void DrawBars(cairo_t* cr, const BarChart& chart, const Axes& axes, const PlotSt
       const std::string label =
           series.value_labels.empty() ? Format(chart.value_format, v) : series.value_labels[c];
       DrawText(cr, label, x + 0.5 * bar_width, y_top - 5.0, value_style, TextAlign::kCentre);
-      for (double f = 0.0; f <= 1.0; f += 0.1) {
-        data_px.push_back({x + 0.5 * bar_width, y_top - 5.0 + f * (y_bottom - y_top + 5.0)});
+      // a grid over the bar and its label: the legend must not cover a bar's edge either
+      for (double fx : {0.05, 0.275, 0.5, 0.725, 0.95}) {
+        for (double f = 0.0; f <= 1.0; f += 0.1) {
+          data_px.push_back({x + fx * bar_width, y_top - 5.0 + f * (y_bottom - y_top + 5.0)});
+        }
       }
     }
   }

@@ -132,6 +132,43 @@ TEST(CliTest, BenchPrintsTheFourMethodTableAndWritesJson) {
   }
 }
 
+// bench --robot: the user's own arm instead of UR10 and Baxter; a URDF without
+// acceleration limits is exit 2 before any timing, naming the ways to give them.
+TEST(CliTest, BenchTimesTheUsersOwnRobotWithItsLimitsFile) {
+  if (!LC3SIM_WITH_LPSOLVE)
+    GTEST_SKIP() << "this build has no lp_solve, on which bench times the paper's LC³";
+  const std::string dir = testing::TempDir() + "/bench_robot";
+  std::filesystem::create_directories(dir);
+  const std::string urdf = dir + "/my_arm.urdf";  // the UR10 without its limits.yaml
+  std::filesystem::copy_file(std::string(LC3SIM_SOURCE_DIR) + "/robots/ur10/ur10.urdf", urdf,
+                             std::filesystem::copy_options::overwrite_existing);
+  const auto no_limits = RunLc3sim("bench --robot " + urdf + " --tip tool0 --iterations 100");
+  EXPECT_EQ(no_limits.exit_code, 2) << no_limits.output;
+  EXPECT_NE(no_limits.output.find(urdf + ": limits: joint 0 (shoulder_pan_joint): acceleration "
+                                         "limit must be finite"),
+            std::string::npos)
+      << no_limits.output;
+  EXPECT_NE(no_limits.output.find("give them with --limits-file"), std::string::npos);
+  EXPECT_EQ(no_limits.output.find("DLS-LU"), std::string::npos);  // nothing timed
+  std::ofstream(dir + "/joint_limits.yaml") << "joint_limits:\n"
+                                               "  shoulder_pan_joint: {has_acceleration_limits: "
+                                               "true, max_acceleration: 4}\n";
+  const auto one_limit = RunLc3sim("bench --robot " + urdf + " --tip tool0 --limits-file " + dir +
+                                   "/joint_limits.yaml --iterations 100");
+  EXPECT_EQ(one_limit.exit_code, 2) << one_limit.output;
+  EXPECT_NE(one_limit.output.find("joint 1 (shoulder_lift_joint): acceleration limit"),
+            std::string::npos)
+      << one_limit.output;
+  const std::string all = std::string(LC3SIM_SOURCE_DIR) + "/robots/ur10/limits.yaml";
+  const auto timed = RunLc3sim("bench --robot " + urdf + " --base base_link --tip tool0 " +
+                               "--limits-file " + all + " --iterations 100 --states 4");
+  ASSERT_EQ(timed.exit_code, 0) << timed.output;
+  EXPECT_NE(timed.output.find("my_arm   DLS-LU"), std::string::npos) << timed.output;
+  EXPECT_NE(timed.output.find("my_arm   LC3-robust-LU"), std::string::npos) << timed.output;
+  EXPECT_EQ(timed.output.find("baxter"), std::string::npos) << timed.output;
+  EXPECT_EQ(RunLc3sim("bench --tip tool0").exit_code, 2);  // --tip needs --robot
+}
+
 // The configuration-specific behaviour: each test runs in the build it describes
 // (scripts/figures_off_test.sh and README "Building without figures").
 TEST(CliTest, WithoutFiguresRenderPlotAndReportExitTwoSayingSo) {

@@ -11,11 +11,33 @@
 #include <string>
 #include <vector>
 
+#include "lc3sim/scenario/robot_library.h"
+
 namespace lc3sim::bench {
 
+/// A chain to time: a built-in robot or a URDF path (with the limits.yaml beside it), cut
+/// base → tip (empty base: the URDF's root), and a limits file applied over those limits
+/// (lc3sim's or MoveIt's joint_limits.yaml; empty: none).
+struct BenchChain {
+  std::string key;  ///< the robot's name in the table and bench.json
+  std::string robot;
+  std::string base;
+  std::string tip;
+  std::string limits_file;
+};
+
+/// UR10 base_link → tool0 and Baxter base → right_hand: the paper's Fig. 3.
+std::vector<BenchChain> PaperBenchChains();
+
+/// `chain` loaded with its limits. Throws InputError (the URDF's or the limits file's
+/// errors, or a joint without a finite velocity or acceleration limit, naming the ways to
+/// give one) before any timing.
+scenario::LoadedChain LoadBenchChain(const BenchChain& chain);
+
 struct BenchOptions {
-  int iterations = 20000;  ///< timed steps per method
-  int states = 256;        ///< seeded random states cycled through
+  std::vector<BenchChain> chains = PaperBenchChains();  ///< the robots' rows
+  int iterations = 20000;                               ///< timed steps per method
+  int states = 256;                                     ///< seeded random states cycled through
   unsigned seed = 1;
   bool growth = true;      ///< also time the synthetic chains
   bool servo = true;       ///< also time the servo sequence
