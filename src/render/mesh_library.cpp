@@ -327,6 +327,29 @@ struct MeshSearch {
   bool searched = false;
 };
 
+// After the package path: where a description's own layout puts the package, found from
+// the URDF without any environment variable. A folder above the URDF named like the package
+// (PKG/urdf/robot.urdf, the layout of every ROS description package), and a folder PKG
+// beside one above it (a workspace's src/ with the URDF in another package).
+void AddPackageFoldersAroundUrdf(const std::string& package, const std::string& urdf_path,
+                                 std::vector<std::string>& folders) {
+  constexpr int kLevelsUp = 6;
+  if (urdf_path.empty()) return;
+  std::error_code error;
+  fs::path folder = fs::absolute(fs::path(urdf_path), error).parent_path().lexically_normal();
+  auto add = [&folders](const fs::path& candidate) {
+    if (std::find(folders.begin(), folders.end(), candidate.string()) == folders.end())
+      folders.push_back(candidate.string());
+  };
+  for (int level = 0; level < kLevelsUp && !folder.empty(); ++level) {
+    if (folder.filename() == package) add(folder);
+    const fs::path beside = folder / package;
+    if (fs::is_directory(beside, error)) add(beside);
+    if (folder == folder.parent_path()) break;
+    folder = folder.parent_path();
+  }
+}
+
 MeshSearch PlanMeshSearch(const std::string& uri, const std::string& urdf_path) {
   MeshSearch search;
   if (uri.empty()) return search;
@@ -345,6 +368,7 @@ MeshSearch PlanMeshSearch(const std::string& uri, const std::string& urdf_path) 
       if (normal.filename() == package || normal.parent_path().filename() == package)
         search.folders.push_back(normal.string());
     }
+    AddPackageFoldersAroundUrdf(package, urdf_path, search.folders);
     return search;
   }
   std::string path = uri;

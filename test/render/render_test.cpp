@@ -259,6 +259,30 @@ TEST(MeshLibraryTest, ResolvesPackageUrisInSearchOrder) {
   EXPECT_EQ(ResolveMeshUri("http://example.com/part.stl", urdf), std::nullopt);
 }
 
+TEST(MeshLibraryTest, PackageUrisResolveFromTheDescriptionsOwnLayoutAfterThePackagePath) {
+  const fs::path ws = fs::path(TempPath("layout")).lexically_normal() / "ws/src";
+  fs::remove_all(ws.parent_path());
+  WriteTextFile(ws / "arm_description/meshes/link.stl", kTetrahedronStl);
+  WriteTextFile(ws / "gripper_description/meshes/finger.stl", kTetrahedronStl);
+  WriteTextFile(ws / "elsewhere/arm_description/meshes/link.stl", kTetrahedronStl);
+  const std::string urdf = (ws / "arm_description/urdf/robots/arm.urdf").string();
+  NoPackagePath none;
+  // the package folder above the URDF, and another package beside it in the workspace
+  EXPECT_EQ(ResolveMeshUri("package://arm_description/meshes/link.stl", urdf),
+            (ws / "arm_description/meshes/link.stl").string());
+  EXPECT_EQ(ResolveMeshUri("package://gripper_description/meshes/finger.stl", urdf),
+            (ws / "gripper_description/meshes/finger.stl").string());
+  EXPECT_EQ(ResolveMeshUri("package://camera_description/meshes/c.stl", urdf), std::nullopt);
+  // the package path, when set, comes first
+  ScopedEnv lc3sim("LC3SIM_PACKAGE_PATH", (ws / "elsewhere").string());
+  EXPECT_EQ(ResolveMeshUri("package://arm_description/meshes/link.stl", urdf),
+            (ws / "elsewhere/arm_description/meshes/link.stl").string());
+  const std::vector<std::string> folders =
+      MeshSearchFolders("package://arm_description/meshes/link.stl", urdf);
+  EXPECT_EQ(folders, (std::vector<std::string>{(ws / "elsewhere/arm_description").string(),
+                                               (ws / "arm_description").string()}));
+}
+
 TEST(MeshLibraryTest, RelativeMeshesResolveBesideTheUrdfThenOnThePackagePath) {
   const fs::path root = fs::path(TempPath("relative_meshes")).lexically_normal();
   fs::remove_all(root);
@@ -572,11 +596,30 @@ TEST(VendorMeshTest, BaxterRendersItsRealMeshes) {
   EXPECT_GT(FractionOfPixelsDifferentFrom(image, kWhite), 0.02);
 }
 
+TEST(VendorMeshTest, WithoutPackagePathTheVendorsOwnLayoutResolvesTheirMeshes) {
+  LC3SIM_REQUIRE_SHARED();
+  NoPackagePath none;  // ur_description/urdf/ur10.urdf: the package is the URDF's grandparent
+  for (const std::string& urdf : {test::VendorUr10Urdf(), test::VendorBaxterUrdf()}) {
+    const RobotModel robot = LoadUrdf(urdf);
+    const size_t notices_before = NoticesMentioning("'" + robot.name() + "'");
+    Renderer renderer(320, 180);
+    renderer.Render(RobotOnly(robot, std::vector<double>(robot.joints().size(), 0.0)),
+                    TestCamera());
+    EXPECT_GT(renderer.stats().meshes.meshes_loaded, 0) << urdf;
+    EXPECT_EQ(renderer.stats().meshes.load_failures, 0) << urdf;
+    EXPECT_EQ(NoticesMentioning("'" + robot.name() + "'"), notices_before) << urdf;
+  }
+}
+
 TEST(VendorMeshTest, WithoutPackagePathUr10DrawsCollisionGeometryAndSaysSoOnce) {
   LC3SIM_REQUIRE_SHARED();
   NoPackagePath none;
   ForgetMeshNoticesForTesting();
-  const RobotModel robot = LoadUrdf(test::VendorUr10Urdf());
+  // away from its package folder, which would otherwise resolve its package:// meshes
+  const fs::path alone = fs::path(TempPath("ur10_alone")) / "ur10.urdf";
+  fs::create_directories(alone.parent_path());
+  fs::copy_file(test::VendorUr10Urdf(), alone, fs::copy_options::overwrite_existing);
+  const RobotModel robot = LoadUrdf(alone.string());
   testing::internal::CaptureStderr();
   Image image;
   for (int renderer_index = 0; renderer_index < 2; ++renderer_index) {
