@@ -459,6 +459,25 @@ void ParseRobots(const YamlReader& reader, const YAML::Node& root, Scenario& sce
   }
 }
 
+// Why `base_link` cannot be a chain's base, or "": the controller takes the base frame B
+// as fixed in the world, so no moving joint may lie between it and the robot's root.
+std::string MovingBaseProblem(const kinematics::RobotModel& model, const std::string& base_link) {
+  std::string moving, above;  // the moving joints on the way up; the link above the last
+  for (int l = model.FindLink(base_link); l >= 0 && model.links()[l].parent_joint >= 0;) {
+    const kinematics::Joint& joint = model.joints()[model.links()[l].parent_joint];
+    l = joint.parent_link;
+    if (joint.type == kinematics::JointType::kFixed) continue;
+    moving += (moving.empty() ? "" : ", ") + joint.name + " (" + model.source() + ":" +
+              std::to_string(joint.line) + ")";
+    above = model.links()[l].name;
+  }
+  if (moving.empty()) return "";
+  return "link '" + base_link + "' moves with joint " + moving +
+         ", and a chain's base must be fixed to the robot's root (its frame is the task's "
+         "frame); start the chain at '" +
+         above + "', with those joints in it";
+}
+
 // The chain's name, robot, base and tip, cut from the robot's model.
 kinematics::ChainModel ParseChainIdentity(const YamlReader& reader, const YAML::Node& c,
                                           const std::string& field, const Scenario& scenario,
@@ -496,6 +515,10 @@ kinematics::ChainModel ParseChainIdentity(const YamlReader& reader, const YAML::
   if (model->dof() == 0) {
     reader.Fail(c["tip_link"], Join(field, "tip_link"),
                 "the chain " + chain.base_link + " → " + chain.tip_link + " has no moving joint");
+  }
+  if (const std::string problem = MovingBaseProblem(*robot->robot_model, chain.base_link);
+      !problem.empty()) {
+    reader.Fail(c["base_link"], Join(field, "base_link"), problem);
   }
   // The same link frame for one robot's chains keeps their world frames consistent.
   for (const ChainSpec& other : scenario.chains) {
