@@ -260,6 +260,10 @@ std::vector<BenchChain> PaperBenchChains() {
           {"baxter", "baxter", "base", "right_hand", ""}};
 }
 
+namespace {
+
+// `chain` with its limits; InputError (the URDF's or the limits file's, or a joint
+// without a finite velocity or acceleration limit, naming the ways to give one).
 scenario::LoadedChain LoadBenchChain(const BenchChain& chain) {
   scenario::LoadedChain loaded = scenario::LoadChain(chain.robot, chain.base, chain.tip);
   if (!chain.limits_file.empty()) {
@@ -275,8 +279,6 @@ scenario::LoadedChain LoadBenchChain(const BenchChain& chain) {
   return loaded;
 }
 
-namespace {
-
 Timing SummariseLane(const TimingLane& lane) {
   Timing timing = internal::Summarise(lane.samples);
   internal::SummarisePerState(lane.samples, lane.states->size(), timing);
@@ -286,8 +288,12 @@ Timing SummariseLane(const TimingLane& lane) {
 // The robots' rows: every method on the random states (and the servo sequence).
 void TimeRobots(const BenchOptions& options, BenchResult& result) {
   const std::vector<BenchMethod> methods = Methods();
-  for (const BenchChain& robot : options.chains) {
-    const scenario::LoadedChain loaded = LoadBenchChain(robot);
+  // every chain loaded and checked before any is timed: a bad one costs no timing
+  std::vector<scenario::LoadedChain> chains;
+  for (const BenchChain& robot : options.chains) chains.push_back(LoadBenchChain(robot));
+  for (size_t c = 0; c < chains.size(); ++c) {
+    const BenchChain& robot = options.chains[c];
+    const scenario::LoadedChain& loaded = chains[c];
     const std::vector<ControllerInput> states = RandomStates(loaded, options.states, options.seed);
     const std::vector<ControllerInput> servo_states =
         options.servo ? ServoStates(loaded, states, options.servo_segments, options.servo_steps)

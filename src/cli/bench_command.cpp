@@ -77,16 +77,15 @@ int RunSimBench(const BenchOptions& options) {
   return kExitOk;
 }
 
-// --robot's chain, loaded once here so that a bad URDF, link or limit is exit 2 before
-// any timing. Named in the table by the built-in name or the URDF's file stem.
+// --robot's chain, named in the table by the built-in name or the URDF's file stem
+// (bench::RunBench() loads and checks it before timing anything: a bad URDF, link or
+// limit is exit 2 without any timing).
 bench::BenchChain ChainToTime(const BenchOptions& options) {
   if (options.tip.empty()) {
     throw InputError("command line", 0, "--tip", "--robot needs the chain's tip link");
   }
   const std::string key = std::filesystem::path(options.robot).stem().string();
-  const bench::BenchChain chain{key, options.robot, options.base, options.tip, options.limits_file};
-  bench::LoadBenchChain(chain);
-  return chain;
+  return bench::BenchChain{key, options.robot, options.base, options.tip, options.limits_file};
 }
 
 }  // namespace

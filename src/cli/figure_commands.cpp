@@ -133,11 +133,30 @@ int RunCompare(const PlotOptions& options) {
   return kExitOk;
 }
 
-// The joint plot of run folders: one column per chain of each (or one panel per row).
-figures::FigureSpec PlotFigureForRuns(const std::vector<std::string>& run_dirs) {
-  figures::FigureSpec figure = figures::PlotFigureForRun(run_dirs[0]);
+// --rows, or none (empty) to keep the figure's.
+std::vector<figures::JointQuantity> ParseRows(const PlotOptions& options) {
+  std::vector<figures::JointQuantity> rows;
+  if (options.rows.empty()) return rows;
+  for (const std::string& name : SplitList(options.rows)) {
+    const std::optional<figures::JointQuantity> row = figures::ParseJointQuantity(name);
+    if (!row)
+      throw InputError(
+          "command line", 0, "--rows",
+          "expected q, dq, dq_cmd, ddq_cmd_ratio, pos_err or ori_err, got '" + name + "'");
+    rows.push_back(*row);
+  }
+  if (rows.empty() || rows.size() > 4)
+    throw InputError("command line", 0, "--rows", "expected 1-4 rows, got '" + options.rows + "'");
+  return rows;
+}
+
+// The joint plot of run folders with `rows`: one column per chain of each (or one panel
+// per row).
+figures::FigureSpec PlotFigureForRuns(const std::vector<std::string>& run_dirs,
+                                      const std::vector<figures::JointQuantity>& rows) {
+  figures::FigureSpec figure = figures::PlotFigureForRun(run_dirs[0], rows);
   for (size_t i = 1; i < run_dirs.size(); ++i) {
-    const figures::FigureSpec more = figures::PlotFigureForRun(run_dirs[i]);
+    const figures::FigureSpec more = figures::PlotFigureForRun(run_dirs[i], rows);
     if (fs::weakly_canonical(more.batch) != fs::weakly_canonical(figure.batch))
       throw InputError(run_dirs[i], 0, "",
                        "the run folders of one plot must be in one batch folder");
@@ -148,33 +167,13 @@ figures::FigureSpec PlotFigureForRuns(const std::vector<std::string>& run_dirs) 
   return figure;
 }
 
-// --rows and --overlay applied to a figure.
-void ApplyPlotOptions(const PlotOptions& options, figures::FigureSpec& figure) {
+// --rows (parsed: ParseRows()) and --overlay applied to a figure.
+void ApplyPlotOptions(const PlotOptions& options, const std::vector<figures::JointQuantity>& rows,
+                      figures::FigureSpec& figure) {
   figures::JointPlotOptions& plot = figure.plot.options;
   plot.overlay = plot.overlay || options.overlay;
-  if (!options.rows.empty()) {
-    plot.rows.clear();
-    for (const std::string& name : SplitList(options.rows)) {
-      const std::optional<figures::JointQuantity> row = figures::ParseJointQuantity(name);
-      if (!row)
-        throw InputError(
-            "command line", 0, "--rows",
-            "expected q, dq, dq_cmd, ddq_cmd_ratio, pos_err or ori_err, got '" + name + "'");
-      plot.rows.push_back(*row);
-    }
-    if (plot.rows.empty() || plot.rows.size() > 4)
-      throw InputError("command line", 0, "--rows",
-                       "expected 1-4 rows, got '" + options.rows + "'");
-  }
-  if (options.rows.empty() && !options.overlay) return;  // the figure's own layout
-  // a run's own plot says what it shows (a figure file's title is the file's)
-  const std::string default_title =
-      figure.plot.columns.empty() ? ""
-                                  : figure.plot.columns[0].run + ": " +
-                                        figures::DescribeRows(figures::JointPlotOptions{}.rows);
-  if (!options.rows.empty() && !figure.title.empty() && figure.title == default_title) {
-    figure.title = figure.plot.columns[0].run + ": " + figures::DescribeRows(plot.rows);
-  }
+  if (!rows.empty()) plot.rows = rows;
+  if (rows.empty() && !options.overlay) return;  // the figure's own layout
   const int columns = plot.overlay ? 1 : static_cast<int>(figure.plot.columns.size());
   plot.width = std::max(1280, std::min(4000, 800 * columns));
   plot.height = 320 + 300 * static_cast<int>(plot.rows.size());
@@ -183,16 +182,18 @@ void ApplyPlotOptions(const PlotOptions& options, figures::FigureSpec& figure) {
 int RunPlot(const PlotOptions& options) {
   batch::RequireWritableFile(options.output, "-o");  // before any work
   if (!options.compare.empty()) return RunCompare(options);
+  const std::vector<figures::JointQuantity> rows = ParseRows(options);
   figures::FigureSpec figure;
   if (IsRunDir(options.inputs[0])) {
-    figure = PlotFigureForRuns(options.inputs);
+    figure =
+        PlotFigureForRuns(options.inputs, rows.empty() ? figures::JointPlotOptions{}.rows : rows);
   } else {
     if (options.inputs.size() > 1)
       throw InputError(options.inputs[1], 0, "", "a figure file is plotted alone");
     figure = figures::LoadFigure(options.inputs[0]);
     RequireKind(figure, figures::FigureSpec::Kind::kPlot);
   }
-  ApplyPlotOptions(options, figure);
+  ApplyPlotOptions(options, rows, figure);
   const figures::RenderedFigure rendered = figures::RenderFigure(figure, options.runs_dir);
   render::WritePng(options.output, rendered.image);
   std::printf("wrote %s (%d × %d px)\n", options.output.c_str(), rendered.image.width,

@@ -514,14 +514,15 @@ FigureSpec SnapshotFigureForRun(const std::string& run_dir, const std::vector<do
   return figure;
 }
 
-FigureSpec PlotFigureForRun(const std::string& run_dir) {
+FigureSpec PlotFigureForRun(const std::string& run_dir, const std::vector<JointQuantity>& rows) {
   const auto [batch, id] = SplitRunDir(run_dir);
   const std::unique_ptr<RunData> run = LoadRun(run_dir);
   FigureSpec figure;
   figure.kind = FigureSpec::Kind::kPlot;
   figure.file = run_dir;
   figure.batch = batch;
-  figure.title = run->id + ": " + DescribeRows(figure.plot.options.rows);
+  figure.plot.options.rows = rows;
+  figure.title = run->id + ": " + DescribeRows(rows);
   for (const RunChain& chain : run->chains) {
     figure.plot.columns.push_back(PlotColumnSpec{id, chain.spec->name, "", Origin{run_dir, 0, ""}});
   }

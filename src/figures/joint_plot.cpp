@@ -31,41 +31,35 @@ const char* AxisLabel(JointQuantity quantity) {
   return "";
 }
 
-const char* Symbol(JointQuantity quantity) {
+// A row's quantity in words ("joint positions", for figure titles) and its symbol
+// ("q_{a}", markup; "" where the words say it all).
+struct QuantityText {
+  const char* words;
+  const char* symbol;
+};
+
+QuantityText TextOf(JointQuantity quantity) {
   switch (quantity) {
     case JointQuantity::kPosition:
-      return "joint positions q_{a}";
+      return {"joint positions", "q_{a}"};
     case JointQuantity::kVelocity:
-      return "joint velocities q\u0307_{a}";
+      return {"joint velocities", "q\u0307_{a}"};
     case JointQuantity::kCommandedVelocity:
-      return "commanded velocities q\u0307_{u}";
+      return {"commanded velocities", "q\u0307_{u}"};
     case JointQuantity::kCommandedAccelerationRatio:
-      return "commanded acceleration / limit";
+      return {"commanded acceleration / limit", ""};
     case JointQuantity::kPositionError:
-      return "position error";
+      return {"position error", ""};
     case JointQuantity::kOrientationError:
-      return "orientation error";
+      return {"orientation error", ""};
   }
-  return "";
+  return {"", ""};
 }
 
-// Symbol() without the symbol, for figure titles.
-const char* Words(JointQuantity quantity) {
-  switch (quantity) {
-    case JointQuantity::kPosition:
-      return "joint positions";
-    case JointQuantity::kVelocity:
-      return "joint velocities";
-    case JointQuantity::kCommandedVelocity:
-      return "commanded velocities";
-    case JointQuantity::kCommandedAccelerationRatio:
-      return "commanded acceleration / limit";
-    case JointQuantity::kPositionError:
-      return "position error";
-    case JointQuantity::kOrientationError:
-      return "orientation error";
-  }
-  return "";
+// The panel title's quantity: its words and symbol, "joint positions q_{a}".
+std::string Symbol(JointQuantity quantity) {
+  const QuantityText text = TextOf(quantity);
+  return *text.symbol ? std::string(text.words) + " " + text.symbol : text.words;
 }
 
 render::Colour Lighter(render::Colour c, double amount) {
@@ -139,7 +133,7 @@ std::string DescribeRows(const std::vector<JointQuantity>& rows) {
   std::string text;
   for (size_t i = 0; i < rows.size(); ++i) {
     if (i > 0) text += i + 1 == rows.size() ? " and " : ", ";
-    text += Words(rows[i]);
+    text += TextOf(rows[i]).words;
   }
   return text;
 }

@@ -11,8 +11,6 @@
 #include <string>
 #include <vector>
 
-#include "lc3sim/scenario/robot_library.h"
-
 namespace lc3sim::bench {
 
 /// A chain to time: a built-in robot or a URDF path (with the limits.yaml beside it), cut
@@ -28,11 +26,6 @@ struct BenchChain {
 
 /// UR10 base_link → tool0 and Baxter base → right_hand: the paper's Fig. 3.
 std::vector<BenchChain> PaperBenchChains();
-
-/// `chain` loaded with its limits. Throws InputError (the URDF's or the limits file's
-/// errors, or a joint without a finite velocity or acceleration limit, naming the ways to
-/// give one) before any timing.
-scenario::LoadedChain LoadBenchChain(const BenchChain& chain);
 
 struct BenchOptions {
   std::vector<BenchChain> chains = PaperBenchChains();  ///< the robots' rows
@@ -80,6 +73,8 @@ struct BenchResult {
 };
 
 /// Times every method (robots first, then growth). Deterministic inputs; times are not.
+/// Throws InputError for a chain that cannot be loaded or whose limits a controller cannot
+/// use (naming the ways to give them), before timing anything.
 /// A stop request (runner::RequestStop) ends it within a few milliseconds, `interrupted`.
 /// The LC³-LU/SVD rows run on lp_solve: call lpsolve::RegisterLpSolveBackend() first
 /// (std::invalid_argument otherwise).

@@ -107,8 +107,10 @@ FigureSpec LoadFigure(const std::string& path);
 FigureSpec SnapshotFigureForRun(const std::string& run_dir, const std::vector<double>& times = {},
                                 const Origin& times_origin = {});
 
-/// The joint plot of every chain of the run in `run_dir`, one column per chain.
-FigureSpec PlotFigureForRun(const std::string& run_dir);
+/// The joint plot of every chain of the run in `run_dir`, one column per chain, with
+/// `rows`; its title names the run and the rows.
+FigureSpec PlotFigureForRun(const std::string& run_dir,
+                            const std::vector<JointQuantity>& rows = JointPlotOptions{}.rows);
 
 /// A rendered figure and what it took.
 struct RenderedFigure {
