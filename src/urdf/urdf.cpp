@@ -174,22 +174,22 @@ ElementLines ReadElementLines(const std::string& xml, const std::string& source)
 // when none names an element of the file.
 std::pair<std::string, int> ElementNamedIn(const std::vector<std::string>& errors,
                                            const ElementLines& lines) {
+  // The name in brackets after `marker` ("oint [": Joint or joint), or "".
+  auto named = [](const std::string& error, const char* marker) -> std::string {
+    const size_t open = error.find(marker);
+    if (open == std::string::npos) return "";
+    const size_t begin = open + std::strlen(marker);
+    const size_t close = error.find(']', begin);
+    return close == std::string::npos ? "" : error.substr(begin, close - begin);
+  };
   for (const std::string& error : errors) {
-    for (const char* kind : {"oint [", "ink ["}) {
-      const size_t open = error.find(kind);
-      if (open == std::string::npos) continue;
-      const size_t begin = open + std::strlen(kind);
-      const size_t close = error.find(']', begin);
-      if (close == std::string::npos) continue;
-      const std::string name = error.substr(begin, close - begin);
-      if (kind[0] == 'o') {
-        const auto joint = lines.joint_lines.find(name);
-        if (joint != lines.joint_lines.end()) return {"joint[" + name + "]", joint->second};
-      } else {
-        for (const auto& [link, line] : lines.links) {
-          if (link == name) return {"link[" + name + "]", line};
-        }
-      }
+    const std::string joint = named(error, "oint [");
+    if (const auto found = lines.joint_lines.find(joint); found != lines.joint_lines.end()) {
+      return {"joint[" + joint + "]", found->second};
+    }
+    const std::string link = named(error, "ink [");
+    for (const auto& [name, line] : lines.links) {
+      if (!link.empty() && name == link) return {"link[" + link + "]", line};
     }
   }
   return {"robot", 0};
