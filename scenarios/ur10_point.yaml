@@ -3,14 +3,15 @@
 # acceleration limits; both converge in about the same time.
 #
 # Copy this file to make a scenario of your own. Every key is listed here with its
-# default; unknown keys are errors. Units: m, rad, s.
+# default, except where a comment says this scenario sets its own value (duration, gains);
+# unknown keys are errors. Units: m, rad, s.
 name: ur10_point                 # run ids start with this (default: the file name)
 description: UR10 from the zero configuration to a point (paper Fig. 4/5)
 
 sim:
   engine: bullet                 # bullet (dynamics, default) | kinematic (q += dq_cmd dt)
   dt: 0.001                      # control and physics period [s]
-  duration: 8.0                  # [s]
+  duration: 8.0                  # [s] (this scenario's; default 5.0)
   seed: 1                        # seeds the measurement noise
   noise: {q: 0.0, dq: 0.0}       # std. dev. of Gaussian noise on measured q [rad], dq [rad/s]
   delay_steps: 0                 # 1: the controller sees the previous step's state
@@ -31,7 +32,7 @@ controllers:
   - {name: dls, type: dls}                        # damped least squares baseline
   # lc3 options (docs/controllers.md; defaults paper | robust):
   #   recovery, viability: true/false (false | true)
-  #   objective: box | direction | aligned (box | direction)
+  #   objective: box | direction | aligned | linear_first (box | direction)
   #   nullspace: damped | exact (damped | exact): N = I - J+J with the damped J+, or the
   #     exact projector that joint centring cannot move the task through
   #   velocity_source: measured | commanded | filtered (measured | commanded): the joint
@@ -42,6 +43,8 @@ controllers:
   #   k_max: 1, nullspace_weight (C_u): 1
   #   lp_backend: simplex | lpsolve (simplex | simplex): the project's allocation-free
   #     simplex, or lp_solve as in the paper (needs a build with lp_solve, the default one)
+  #   jerk_limit: false (false | false): bound the command's change per step by the chain's
+  #     jerk_max (limits file or chains[i].limits); needs recovery
   # dls options: nullspace_gain (1), nullspace: damped | exact (damped).
 
 chains:
@@ -51,7 +54,7 @@ chains:
     tip_link: tool0
     # controller: lc3_robust     # pin this chain to one variant
     task:
-      gains: 2.0                 # K [1/s]: one number or 6 for [v; ω]
+      gains: 2.0                 # K [1/s]: one number or 6 for [v; ω] (this scenario's; default 1.0)
       pose_error: dual_quaternion_log   # Eq. (16) | split
       pseudo_inverse: lu         # lu: J^T (J J^T + λ² I)^-1 | svd: thresholded singular values
       damping: 0.05              # λ of lu
@@ -68,5 +71,5 @@ chains:
     convergence: {position: 0.001, orientation: 0.01}   # [m], [rad]
 
 # sweep:                         # expand this file into many runs (see ur10_fast_start.yaml)
-#   grid: {chains[0].task.gains: [1.0, 2.0]}
-#   random: {count: 10, seed: 3, ranges: {chains[0].start.dq: [-1, 1]}}
+#   grid: {"chains[0].task.gains": [1.0, 2.0]}      # paths quoted inside { }
+#   random: {count: 10, seed: 3, ranges: {"chains[0].start.dq": [-1, 1]}}

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include "lc3sim/common/decimal.h"
@@ -72,6 +73,19 @@ int TooDeepLine(const std::string& text, std::string& what) {
   return 0;
 }
 
+// A sweep path such as chains[0].start.dq written unquoted inside a flow map {…}: its
+// brackets open a flow sequence there, and yaml-cpp reports only "end of map flow not
+// found". Returns the first such line (1-based), or 0.
+int UnquotedFlowPathLine(const std::string& text) {
+  static const std::regex kUnquotedPath(R"(\{[^#"']*[A-Za-z_]\w*\[[0-9]+\])");
+  std::istringstream lines(text);
+  std::string line;
+  for (int number = 1; std::getline(lines, line); ++number) {
+    if (std::regex_search(line, kUnquotedPath)) return number;
+  }
+  return 0;
+}
+
 }  // namespace
 
 std::string Join(const std::string& path, const std::string& key) {
@@ -96,6 +110,12 @@ YAML::Node YamlReader::Parse(const std::string& text) const {
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& error) {
+    if (const int line = UnquotedFlowPathLine(text); line > 0) {
+      throw InputError(file_, line, "",
+                       "malformed YAML: " + error.msg +
+                           "; a sweep path inside {…} must be quoted, e.g. "
+                           "{\"chains[0].start.dq\": [-1, 1]} (its [ ] would open a list)");
+    }
     throw InputError(file_, error.mark.is_null() ? 0 : error.mark.line + 1, "",
                      "malformed YAML: " + error.msg);
   }
