@@ -101,6 +101,28 @@ TEST(CliTest, UnknownCommandAndMissingArgumentsExitTwo) {
   EXPECT_EQ(RunLc3sim("").exit_code, 2);
 }
 
+// The README's scenario example is what a new user copies first: it must validate (its
+// sweep paths were once unquoted inside {…}, which YAML cannot parse).
+TEST(CliTest, TheReadmesScenarioExampleValidates) {
+  std::ifstream readme(std::string(LC3SIM_SOURCE_DIR) + "/README.md");
+  std::stringstream text;
+  text << readme.rdbuf();
+  const std::string all = text.str();
+  const std::size_t start = all.find("```yaml\n");
+  ASSERT_NE(start, std::string::npos) << "README.md has no ```yaml block";
+  const std::size_t body = start + 8;
+  const std::size_t end = all.find("```", body);
+  ASSERT_NE(end, std::string::npos);
+  const std::string example = all.substr(body, end - body);
+  ASSERT_NE(example.find("chains:"), std::string::npos) << example;
+  const auto path = std::filesystem::temp_directory_path() / "lc3sim_readme_example.yaml";
+  std::ofstream(path) << example;
+  const auto result = RunLc3sim("validate " + path.string());
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("(180 runs)"), std::string::npos) << result.output;
+  std::filesystem::remove(path);
+}
+
 TEST(CliTest, HelpOnEveryCommandExitsZero) {
   for (const char* command :
        {"--help", "fk --help", "bench --help", "run --help", "check --help", "merge --help",
