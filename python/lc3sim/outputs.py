@@ -50,6 +50,28 @@ class Trace:
     def __contains__(self, name):
         return name in self.columns
 
+    def __len__(self):
+        return len(self.columns["t"]) if "t" in self.columns else 0
+
+    def keys(self):
+        """The column names, in the file's order."""
+        return list(self.columns)
+
+    def chains(self):
+        """The chain names, in the file's order (the prefixes of the ``<chain>.q.*`` columns)."""
+        names = []
+        for name in self.columns:
+            parts = name.split(".")
+            if len(parts) == 3 and parts[1] == "q" and parts[0] not in names:
+                names.append(parts[0])
+        return names
+
+    def __repr__(self):
+        steps = len(self)
+        span = f", t {self.t[0]:g}–{self.t[-1]:g} s" if steps else ""
+        chains = ", ".join(f"{c} ({len(self.joint_names(c))} joints)" for c in self.chains())
+        return f"Trace({steps} steps{span}; chains: {chains or 'none'}; {len(self.columns)} columns: .keys())"
+
     @property
     def t(self):
         return self.columns["t"]

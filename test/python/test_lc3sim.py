@@ -161,6 +161,9 @@ def test_traces_and_metrics_load_as_numpy_arrays_by_column_name(exact_batch):
     assert trace.joint_names("arm") == lc3sim.load_chain("ur10", "base_link", "tool0").joint_names
     assert trace.joints("arm", "dq_cmd").shape == (len(trace.t), 6)
     assert trace["arm.status"][0] == "ok"
+    assert trace.keys()[0] == "t" and "arm.q.elbow_joint" in trace.keys()
+    assert len(trace) == len(trace.t) and trace.chains() == ["arm"]
+    assert repr(trace).startswith(f"Trace({len(trace.t)} steps, t 0–") and "arm (6 joints)" in repr(trace)
     metrics = lc3sim.load_metrics(exact_batch / "out" / "py_exact-dls")
     assert isinstance(metrics["chains"]["arm"]["final_q"], np.ndarray)
     summary = lc3sim.load_summary(exact_batch / "out")
