@@ -2,6 +2,7 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include <cstdio>
 #include <memory>
 
 #include "bindings/bindings.h"
@@ -61,6 +62,31 @@ class Chain {
   JointLimits limits_;
 };
 
+// "[a, b, c]" with %g: a limit vector as the repr of JointLimits shows it.
+std::string FormatVector(const Eigen::VectorXd& values) {
+  std::string text = "[";
+  char number[32];
+  for (Eigen::Index i = 0; i < values.size(); ++i) {
+    std::snprintf(number, sizeof number, "%g", values[i]);
+    text += (i ? ", " : "") + std::string(number);
+  }
+  return text + "]";
+}
+
+// Every field, so that a missing limit (±inf) shows before a controller refuses it.
+std::string LimitsRepr(const JointLimits& limits) {
+  std::string text = "JointLimits(" + std::to_string(limits.size()) + " joints";
+  const std::pair<const char*, const Eigen::VectorXd*> fields[] = {
+      {"q_min", &limits.q_min},     {"q_max", &limits.q_max},     {"dq_min", &limits.dq_min},
+      {"dq_max", &limits.dq_max},   {"ddq_min", &limits.ddq_min}, {"ddq_max", &limits.ddq_max},
+      {"effort", &limits.effort},   {"jerk_max", &limits.jerk_max}};
+  for (const auto& [name, values] : fields) {
+    text += std::string(", ") + name + "=" + FormatVector(*values);
+  }
+  const std::string problem = kinematics::CheckLimits(limits, limits.size());
+  return text + (problem.empty() ? ")" : "; not usable by a controller: " + problem + ")");
+}
+
 void BindLimits(py::module_& m) {
   py::class_<JointLimits>(m, "JointLimits",
                           "Per-joint limits, each an array of n: q [rad], dq [rad/s], ddq "
@@ -75,6 +101,7 @@ void BindLimits(py::module_& m) {
       .def_readwrite("effort", &JointLimits::effort)
       .def_readwrite("jerk_max", &JointLimits::jerk_max)
       .def_property_readonly("size", &JointLimits::size)
+      .def("__repr__", &LimitsRepr)
       .def(
           "check",
           [](const JointLimits& limits) { return kinematics::CheckLimits(limits, limits.size()); },

@@ -66,6 +66,11 @@ def test_chains_from_builtin_robots_and_urdf_files_agree(ur10, source_dir):
     # the URDF's limits carry no acceleration; the limits file's do (5 rad/s²)
     assert np.all(np.isinf(chain.limits.ddq_max))
     assert np.all(ur10.limits.ddq_max == 5.0)
+    # the repr shows every field, and why a controller would refuse these limits
+    assert "ddq_max=[inf, inf, inf, inf, inf, inf]" in repr(chain.limits)
+    assert "not usable by a controller: joint 0: acceleration limit" in repr(chain.limits)
+    assert repr(ur10.limits).startswith("JointLimits(6 joints, q_min=[")
+    assert "ddq_max=[5, 5, 5, 5, 5, 5]" in repr(ur10.limits) and "usable" not in repr(ur10.limits)
     with pytest.raises(lc3sim.InputError, match="no_such_link"):
         robot.chain("base_link", "no_such_link")
 
