@@ -77,9 +77,9 @@ std::string FormatVector(const Eigen::VectorXd& values) {
 std::string LimitsRepr(const JointLimits& limits) {
   std::string text = "JointLimits(" + std::to_string(limits.size()) + " joints";
   const std::pair<const char*, const Eigen::VectorXd*> fields[] = {
-      {"q_min", &limits.q_min},     {"q_max", &limits.q_max},     {"dq_min", &limits.dq_min},
-      {"dq_max", &limits.dq_max},   {"ddq_min", &limits.ddq_min}, {"ddq_max", &limits.ddq_max},
-      {"effort", &limits.effort},   {"jerk_max", &limits.jerk_max}};
+      {"q_min", &limits.q_min},   {"q_max", &limits.q_max},      {"dq_min", &limits.dq_min},
+      {"dq_max", &limits.dq_max}, {"ddq_min", &limits.ddq_min},  {"ddq_max", &limits.ddq_max},
+      {"effort", &limits.effort}, {"jerk_max", &limits.jerk_max}};
   for (const auto& [name, values] : fields) {
     text += std::string(", ") + name + "=" + FormatVector(*values);
   }
