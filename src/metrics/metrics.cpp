@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace lc3sim::metrics {
 namespace {
@@ -290,16 +291,21 @@ JerkUsage ComputeJerkUsage(const runner::ChainRecord& c, double dt) {
   return usage;
 }
 
-// Joint centring (Eq. 17's aim) at step k.
+// Joint centring (Eq. 17's aim) at step k: the mean over the joints with a finite range
+// (the ones the centring term acts on; a continuous joint has no centre), NaN (null in
+// metrics.json) when there is none.
 double JointCentringAt(const runner::ChainRecord& c, size_t k) {
   const int n = c.dof;
   double total = 0.0;
+  int ranged = 0;
   for (int i = 0; i < n; ++i) {
     const double half_range = 0.5 * (c.limits.q_max[i] - c.limits.q_min[i]);
+    if (!(half_range > 0.0) || !std::isfinite(half_range)) continue;
     const double centre = 0.5 * (c.limits.q_max[i] + c.limits.q_min[i]);
-    total += half_range > 0.0 ? std::abs(c.true_q[k * n + i] - centre) / half_range : 0.0;
+    total += std::abs(c.true_q[k * n + i] - centre) / half_range;
+    ++ranged;
   }
-  return n > 0 ? total / n : 0.0;
+  return ranged > 0 ? total / ranged : std::numeric_limits<double>::quiet_NaN();
 }
 
 // Controller timing (wall clock; the one non-deterministic group).

@@ -136,6 +136,19 @@ TEST(ComputeMetricsTest, PathJerkCentringCountersAndTiming) {
   // Mean of |q − q_c| / half range (simulated q): (0/1 + 0.5/2)/2 and (0.9/1 + 0.5/2)/2.
   EXPECT_DOUBLE_EQ(m.joint_centring.at_start, 0.125);
   EXPECT_DOUBLE_EQ(m.joint_centring.at_end, 0.575);
+  {
+    // A continuous joint (no range, no centre) is left out of the mean, not made NaN of it:
+    // joint 1 alone, 0.5/2 at both ends; with no ranged joint at all, NaN (null).
+    runner::RunRecord unlimited = TwoJointRecord();
+    unlimited.chains[0].limits.q_min[0] = -std::numeric_limits<double>::infinity();
+    unlimited.chains[0].limits.q_max[0] = std::numeric_limits<double>::infinity();
+    const ChainMetrics one = ComputeMetrics(unlimited, unlimited.chains[0]);
+    EXPECT_DOUBLE_EQ(one.joint_centring.at_start, 0.25);
+    EXPECT_DOUBLE_EQ(one.joint_centring.at_end, 0.25);
+    unlimited.chains[0].limits.q_min[1] = -std::numeric_limits<double>::infinity();
+    unlimited.chains[0].limits.q_max[1] = std::numeric_limits<double>::infinity();
+    EXPECT_TRUE(std::isnan(ComputeMetrics(unlimited, unlimited.chains[0]).joint_centring.at_end));
+  }
   ASSERT_EQ(m.final_q.size(), 2u);
   EXPECT_DOUBLE_EQ(m.final_q[0], 0.9);
   EXPECT_EQ(m.lp.solves, 4);
