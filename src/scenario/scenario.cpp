@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -758,6 +759,32 @@ void CheckRecordSize(const YamlReader& reader, const YAML::Node& root, const Sce
   }
 }
 
+// A variant with jerk_limit: true has a jerk limit to keep on every chain it runs: without
+// a finite jerk_max on some joint of a chain it would run there unlimited, silently.
+void RequireJerkLimitsWhereAsked(const YamlReader& reader, const YAML::Node& root,
+                                 const Scenario& scenario) {
+  for (size_t k = 0; k < scenario.controllers.size(); ++k) {
+    const ControllerSpec& variant = scenario.controllers[k];
+    if (variant.type != ControllerSpec::Type::kLc3 || !variant.lc3.jerk_limit) continue;
+    for (size_t i = 0; i < scenario.chains.size(); ++i) {
+      const ChainSpec& chain = scenario.chains[i];
+      if (!chain.controller.empty() && chain.controller != variant.name) continue;
+      const Eigen::VectorXd& jerk = chain.joint_limits.jerk_max;
+      if (jerk.size() > 0 && (jerk.array() < std::numeric_limits<double>::infinity()).any()) {
+        continue;
+      }
+      const std::string field = Join(Index("controllers", k), "jerk_limit");
+      const YAML::Node controllers = root["controllers"];
+      reader.Fail(controllers && controllers[k] ? controllers[k]["jerk_limit"] : root, field,
+                  "true, but chain '" + chain.name + "' (" + Index("chains", i) +
+                      ") has no jerk limit on any joint, so it would run without one; give "
+                      "jerk_max in its robot's limits file, max_jerk in a MoveIt "
+                      "joint_limits.yaml, or " +
+                      Join(Index("chains", i), "limits.jerk_max") + " in this scenario");
+    }
+  }
+}
+
 Scenario ParseScenario(const YamlReader& reader, const YAML::Node& root,
                        const std::string& default_name) {
   reader.AllowKeys(root, "",
@@ -789,6 +816,7 @@ Scenario ParseScenario(const YamlReader& reader, const YAML::Node& root,
   for (size_t i = 0; i < chains.size(); ++i) {
     scenario.chains.push_back(ParseChain(reader, chains[i], Index("chains", i), scenario));
   }
+  RequireJerkLimitsWhereAsked(reader, root, scenario);
   CheckRecordSize(reader, root, scenario);
   return scenario;
 }

@@ -81,6 +81,10 @@ const std::vector<InvalidCase> kCases = {
      {{2, "sim: {engine: ode}"}},
      ":2: sim.engine: expected one of bullet, kinematic, got 'ode'"},
     {"malformed YAML", {{9, "    start: {q: [0, 0"}}, "malformed YAML"},
+    {"jerk_limit on a chain without jerk limits (ran unlimited, silently)",
+     {{12, "controllers: [{name: smooth, type: lc3, mode: robust, jerk_limit: true}]"}},
+     ":12: controllers[0].jerk_limit: true, but chain 'arm' (chains[0]) has no jerk limit on any "
+     "joint"},
     {"unquoted sweep path in a flow map",
      {{12, "sweep:\n  grid: {chains[0].task.gains: [1.0, 2.0]}"}},
      ":13: malformed YAML: end of map flow not found; a sweep path inside {…} must be quoted"},
