@@ -740,6 +740,16 @@ ChainSpec ParseChain(const YamlReader& reader, const YAML::Node& c, const std::s
   if (!scenario.allow_outside_limits) RequireStartInsideLimits(reader, c, field, model, chain);
   if (scenario.sim.engine == sim::EngineKind::kBullet)
     chain.warnings = EffortWarnings(*robot.robot_model, model, chain.joint_limits);
+  if (const YAML::Node damping = c["task"] ? c["task"]["damping"] : YAML::Node();
+      damping && chain.task.pseudo_inverse == control::PseudoInverseMethod::kSvd) {
+    // e.g. a damping sweep whose runs would all be the same
+    chain.warnings.push_back(InputError(reader.file(), YamlReader::Line(damping),
+                                        Join(field, "task.damping"),
+                                        "has no effect with pseudo_inverse: svd (its J⁺ "
+                                        "thresholds the singular values at singular_threshold "
+                                        "instead)")
+                                 .what());
+  }
   chain.chain_model = std::make_shared<const kinematics::ChainModel>(std::move(model));
   return chain;
 }

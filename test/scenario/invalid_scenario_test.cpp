@@ -448,6 +448,26 @@ TEST_F(InvalidScenarioTest, ZeroEffortIsAWarningInValidateAndInMetricsJson) {
   EXPECT_EQ(kinematic.output.find("warning"), std::string::npos) << kinematic.output;
 }
 
+TEST_F(InvalidScenarioTest, DampingWithTheSvdPseudoInverseIsAWarning) {
+  // e.g. a damping sweep whose runs would all be the same
+  const fs::path file =
+      Write("svd.yaml", Text(InvalidCase{"",
+                                         {{8,
+                                           "    tip_link: tool0\n    task: {pseudo_inverse: svd, "
+                                           "damping: 0.1}"}},
+                                         ""}));
+  const auto validate = test::RunLc3sim("validate " + file.string());
+  EXPECT_EQ(validate.exit_code, 0) << validate.output;
+  EXPECT_NE(validate.output.find("warning: " + file.string() +
+                                 ":9: chains[0].task.damping: has no effect with pseudo_inverse: "
+                                 "svd"),
+            std::string::npos)
+      << validate.output;
+  const fs::path lu = Write(
+      "lu.yaml", Text(InvalidCase{"", {{8, "    tip_link: tool0\n    task: {damping: 0.1}"}}, ""}));
+  EXPECT_EQ(test::RunLc3sim("validate " + lu.string()).output.find("warning"), std::string::npos);
+}
+
 TEST_F(InvalidScenarioTest, AllowOutsideLimitsRunsAStartOutsideTheLimits) {
   const std::string outside =
       "    start: {q: [0, -1.57, 1.57, -1.57, -1.57, 7], dq: [3, 0, 0, 0, 0, 0]}";
