@@ -210,6 +210,19 @@ void ParseVelocitySource(const YamlReader& reader, const YAML::Node& c, const st
     if (lc3.velocity_filter_gain > 1.0)
       reader.Fail(gain, f, "must be in (0, 1], got " + gain.Scalar());
   }
+  // Each tuning belongs to one source: given with another, it would be ignored silently.
+  const char* source = control::ToString(lc3.velocity_source);
+  if (c["velocity_tolerance"] && lc3.velocity_source != control::VelocitySource::kCommanded) {
+    reader.Fail(c["velocity_tolerance"], Join(field, "velocity_tolerance"),
+                std::string("has no effect with velocity_source: ") + source +
+                    " (it bounds how far velocity_source: commanded trusts the previous "
+                    "command)");
+  }
+  if (c["velocity_filter_gain"] && lc3.velocity_source != control::VelocitySource::kFiltered) {
+    reader.Fail(c["velocity_filter_gain"], Join(field, "velocity_filter_gain"),
+                std::string("has no effect with velocity_source: ") + source +
+                    " (it is the α of velocity_source: filtered)");
+  }
 }
 
 // The options of an LC³ controller: its mode's parameters with the keys given overriding.

@@ -85,6 +85,12 @@ const std::vector<InvalidCase> kCases = {
      {{12, "controllers: [{name: smooth, type: lc3, mode: robust, jerk_limit: true}]"}},
      ":12: controllers[0].jerk_limit: true, but chain 'arm' (chains[0]) has no jerk limit on any "
      "joint"},
+    {"a velocity source's tuning with another source (was ignored)",
+     {{12, "controllers: [{name: p, type: lc3, mode: paper, velocity_tolerance: 0.1}]"}},
+     ":12: controllers[0].velocity_tolerance: has no effect with velocity_source: measured"},
+    {"the filter gain without the filtered source (was ignored)",
+     {{12, "controllers: [{name: r, type: lc3, velocity_filter_gain: 0.3}]"}},
+     ":12: controllers[0].velocity_filter_gain: has no effect with velocity_source: commanded"},
     {"unquoted sweep path in a flow map",
      {{12, "sweep:\n  grid: {chains[0].task.gains: [1.0, 2.0]}"}},
      ":13: malformed YAML: end of map flow not found; a sweep path inside {…} must be quoted"},
