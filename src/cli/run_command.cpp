@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <set>
 #include <sstream>
 
 #include "cli/commands.h"
@@ -197,6 +199,45 @@ int RunBatch(const RunOptions& options) {
   return ReportBatchResult(result, options.output_dir);
 }
 
+namespace {
+
+// Run folders in `output_dir` (a metrics.json inside) that are not this batch's: an earlier
+// batch's, kept, but in neither this summary nor batch.json; a glob over the folder would
+// take them in. Sorted.
+std::vector<std::string> OtherBatchesRunFolders(const batch::BatchResult& result,
+                                                const std::string& output_dir) {
+  std::set<std::string> ours;
+  for (const metrics::RunMetrics& run : result.runs) ours.insert(run.run);
+  for (const auto& failure : result.failures) ours.insert(failure.run_id);
+  std::vector<std::string> others;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(output_dir, error)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_directory(error) && !entry.is_symlink(error) && !ours.count(name) &&
+        std::filesystem::exists(entry.path() / "metrics.json", error)) {
+      others.push_back(name);
+    }
+  }
+  std::sort(others.begin(), others.end());
+  return others;
+}
+
+void NoteOtherBatchesRuns(const batch::BatchResult& result, const std::string& output_dir) {
+  const std::vector<std::string> others = OtherBatchesRunFolders(result, output_dir);
+  if (others.empty()) return;
+  std::string names;
+  for (size_t i = 0; i < others.size() && i < 3; ++i) names += (i ? ", " : "") + others[i];
+  if (others.size() > 3) names += ", …";
+  const size_t ours = result.runs.size() + result.failures.size();
+  std::fprintf(stderr,
+               "lc3sim: note: %s/ also holds %zu run folder%s of an earlier batch (%s); "
+               "summary.csv and batch.json list only this batch's %zu run%s\n",
+               output_dir.c_str(), others.size(), others.size() == 1 ? "" : "s", names.c_str(),
+               ours, ours == 1 ? "" : "s");
+}
+
+}  // namespace
+
 int ReportBatchResult(const batch::BatchResult& result, const std::string& output_dir) {
   if (result.interrupted) {
     std::fprintf(stderr,
@@ -207,6 +248,8 @@ int ReportBatchResult(const batch::BatchResult& result, const std::string& outpu
   }
   if (result.summary_error.empty()) {
     std::printf("%s\nOutputs in %s/\n", result.summary_md.c_str(), output_dir.c_str());
+    std::fflush(stdout);
+    NoteOtherBatchesRuns(result, output_dir);
   }
   for (const auto& failure : result.failures) {
     std::fprintf(stderr, "lc3sim: run %s failed: %s\n", failure.run_id.c_str(),

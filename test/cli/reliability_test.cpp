@@ -117,6 +117,21 @@ TEST_F(ReliabilityTest, MergeRefusesARunIdThatLeavesItsFolder) {
   EXPECT_FALSE(fs::exists(dir_ / "merged")) << "nothing is written for bad input";
 }
 
+TEST_F(ReliabilityTest, ABatchRunIntoAFolderOfAnotherBatchNotesItsRunFolders) {
+  // kept (nothing is deleted), but not in this batch's summary: a glob would take them in
+  Scenario("a.yaml", "a");
+  Scenario("b.yaml", "b");
+  ASSERT_EQ(Exit("run a.yaml -o out --no-trace"), 0);
+  const std::string again = Run("run a.yaml -o out --no-trace");
+  EXPECT_EQ(again.find("note:"), std::string::npos) << again;  // the same batch, run again
+  const std::string other = Run("run b.yaml -o out --no-trace");
+  EXPECT_NE(other.find("note: out/ also holds 1 run folder of an earlier batch (a-dls); "
+                       "summary.csv and batch.json list only this batch's 1 run\n"),
+            std::string::npos)
+      << other;
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "a-dls" / "metrics.json"));
+}
+
 TEST_F(ReliabilityTest, ARunIdEqualToABatchOutputFileIsRefused) {
   // with every chain pinned to its controller the run id is the scenario name
   Scenario("s.yaml", "summary.csv", {{"tip_link: tool0", "tip_link: tool0\n    controller: dls"}});
