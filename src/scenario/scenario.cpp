@@ -596,15 +596,21 @@ CircleReference ParseCircle(const YamlReader& reader, const YAML::Node& circle,
   CircleReference reference;
   if (!circle["center"]) reader.Fail(circle, Join(f, "center"), "missing");
   reference.center_offset = Vector3(reader, circle["center"], Join(f, "center"));
-  if (reference.center_offset.norm() < 1e-6) {
-    reader.Fail(circle["center"], Join(f, "center"),
-                "the circle needs a radius: center must differ from the start position");
-  }
   if (circle["normal"]) {
     reference.normal = Vector3(reader, circle["normal"], Join(f, "normal"));
     if (reference.normal.norm() < 1e-9)
       reader.Fail(circle["normal"], Join(f, "normal"), "must not be zero");
     reference.normal.normalize();
+  }
+  // The radius is the start's distance from the centre in the circle's plane: a centre
+  // offset along the normal only would trace a circle of radius 0 (the tip held still).
+  const Eigen::Vector3d& offset = reference.center_offset;
+  const double radius = (offset - offset.dot(reference.normal) * reference.normal).norm();
+  if (radius < 1e-6) {
+    reader.Fail(circle["center"], Join(f, "center"),
+                "the circle needs a radius: center must differ from the start position in the "
+                "circle's plane (normal to normal), got " +
+                    Brief(radius) + " m there (" + Brief(offset.norm()) + " m along normal)");
   }
   if (circle["period"]) reference.period = Positive(reader, circle["period"], Join(f, "period"));
   if (circle["ramp"]) reference.ramp = NonNegative(reader, circle["ramp"], Join(f, "ramp"));

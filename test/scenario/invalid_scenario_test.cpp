@@ -91,6 +91,10 @@ const std::vector<InvalidCase> kCases = {
     {"the filter gain without the filtered source (was ignored)",
      {{12, "controllers: [{name: r, type: lc3, velocity_filter_gain: 0.3}]"}},
      ":12: controllers[0].velocity_filter_gain: has no effect with velocity_source: commanded"},
+    {"a circle centre offset along its normal (traced a circle of radius 0)",
+     {{10, "    circle: {center: [0, 0, 0.1], normal: [0, 0, 1]}"}, {11, "    # no targets"}},
+     ":10: chains[0].circle.center: the circle needs a radius: center must differ from the start "
+     "position in the circle's plane (normal to normal), got 0 m there (0.1 m along normal)"},
     {"unquoted sweep path in a flow map",
      {{12, "sweep:\n  grid: {chains[0].task.gains: [1.0, 2.0]}"}},
      ":13: malformed YAML: end of map flow not found; a sweep path inside {…} must be quoted"},
