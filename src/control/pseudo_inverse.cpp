@@ -170,17 +170,36 @@ bool CholeskyFactor(const Matrix6d& A, Matrix6d& L) {
   return true;
 }
 
+// For a J of n < 6 columns: every one of its n singular values is > √floor exactly when
+// JᵀJ − floor·I (n × n) is positive definite. The Gram matrix summed in plain loops and
+// factorised in a fixed-capacity matrix: no heap memory.
+bool ColumnSingularValuesAbove(const Jacobian& J, double floor) {
+  using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+  const Eigen::Index n = J.cols();
+  Small gram(n, n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    for (Eigen::Index i = j; i < n; ++i) {
+      gram(i, j) = gram(j, i) = J.col(i).dot(J.col(j));
+    }
+    gram(j, j) -= floor;
+  }
+  return Eigen::LLT<Small>(gram).info() == Eigen::Success;
+}
+
 }  // namespace
 
 // W = U diag(1/max(sᵢ², s_ε²)) Uᵀ from JJᵀ = U S² Uᵀ, so that Jᵀ W = J⁺_ε, the
-// thresholded pseudo-inverse of the kSvd method.
+// thresholded pseudo-inverse of the kSvd method. With n ≤ 6 joints the nullspace is empty
+// exactly where J's n singular values, the n largest eigenvalues of JJᵀ (the others are
+// 0), are all ≥ s_ε.
 void DampedPseudoInverse::ComputeThresholdedWeight(const Matrix6d& JJt) {
   const Eigen::SelfAdjointEigenSolver<Matrix6d> eigen(JJt);
   const double floor = singular_threshold_ * singular_threshold_;
   const Eigen::Matrix<double, 6, 1> inverse = eigen.eigenvalues().cwiseMax(floor).cwiseInverse();
   nullspace_weight_.noalias() =
       eigen.eigenvectors() * inverse.asDiagonal() * eigen.eigenvectors().transpose();
-  empty_nullspace_ = jacobian_.cols() == 6 && eigen.eigenvalues().minCoeff() >= floor;
+  const Eigen::Index n = jacobian_.cols();
+  empty_nullspace_ = n <= 6 && eigen.eigenvalues()[6 - n] >= floor;  // ascending order
 }
 
 namespace {
@@ -341,6 +360,18 @@ void DampedPseudoInverse::Compute(const Jacobian& J) {
   // Exact projector of a 6-joint J: N_ε = 0 exactly where every singular value is > s_ε,
   // i.e. where JJᵀ − s_ε²I is positive definite, which one Cholesky factorisation decides;
   // no W is needed then (ProjectOntoNullspace() returns zeros).
+  if (J.cols() < 6) {
+    // Fewer than 6 joints: JJᵀ has 6 − n zero eigenvalues that are no nullspace of J
+    // (N_ε = V diag(1 − min(1, sᵢ²/s_ε²)) Vᵀ over J's own n singular values), so the test
+    // is on the n × n JᵀJ; near a singularity W comes from JJᵀ's small eigenpairs as below.
+    if (ColumnSingularValuesAbove(J, singular_threshold_ * singular_threshold_)) {
+      route_ = ProjectorRoute::kCholesky;
+      empty_nullspace_ = true;
+      return;
+    }
+    ComputeExactWeight(JJt, nullptr);
+    return;
+  }
   if (J.cols() == 6) {
     if (EigenvaluesAbove(JJt, singular_threshold_ * singular_threshold_)) {
       route_ = ProjectorRoute::kCholesky;

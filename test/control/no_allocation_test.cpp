@@ -78,6 +78,25 @@ TEST_F(NoAllocationTest, Lc3StepWithTheSimplexBackendAllocatesNothing) {
   }
 }
 
+// An arm of fewer than 6 joints (the UR10 cut at its first wrist link: 4 joints) takes
+// the n × n test of the exact projector, and the LP solvers' general sizes.
+TEST_F(NoAllocationTest, EveryControllerOnAFourJointChainAllocatesNothing) {
+  const auto loaded = scenario::LoadChain("ur10", "base_link", "wrist_1_link");
+  ASSERT_EQ(loaded.chain.dof(), 4);
+  for (PseudoInverseMethod method : {PseudoInverseMethod::kLu, PseudoInverseMethod::kSvd}) {
+    for (Lc3Parameters parameters : {Lc3Parameters::Paper(), Lc3Parameters::Robust()}) {
+      parameters.task.pseudo_inverse = method;
+      Lc3Controller lc3(parameters, loaded.limits);
+      EXPECT_EQ(AllocationsDuringSteps(lc3, loaded), 0) << lc3.mode() << " " << ToString(method);
+    }
+    DlsParameters dls_parameters;
+    dls_parameters.task.pseudo_inverse = method;
+    dls_parameters.nullspace = NullspaceProjector::kExact;
+    DlsController dls(dls_parameters, loaded.limits);
+    EXPECT_EQ(AllocationsDuringSteps(dls, loaded), 0) << "dls " << ToString(method);
+  }
+}
+
 // The jerk limit's path (windows, ramp-aware bounds, the viability bisection, the prediction,
 // relaxation) on every objective; the random states make it bind and give way, which the
 // counters confirm.

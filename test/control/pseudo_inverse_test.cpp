@@ -233,6 +233,47 @@ TEST(PseudoInverseTest, SixJointProjectionIsExactlyZeroWithoutANullspace) {
   }
 }
 
+// An arm of fewer than 6 joints (J 6 × n, n < 6) has the same rule on its own n singular
+// values: JJᵀ's 6 − n zero eigenvalues are no nullspace of J. Well conditioned, the
+// projection is exactly zero, found by one n × n factorisation (it went through three to
+// five eigenpairs of JJᵀ on every step); below s_ε it is the formula's.
+TEST(PseudoInverseTest, FewerThanSixJointsHaveNoNullspaceWhereWellConditioned) {
+  std::mt19937_64 rng(23);
+  std::normal_distribution<double> normal;
+  const double threshold = 0.05;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int n = 3 + trial % 3;
+    Jacobian J(6, n);
+    for (int r = 0; r < 6; ++r)
+      for (int c = 0; c < n; ++c) J(r, c) = normal(rng);
+    const double s_min = trial % 4 == 0 ? 0.01 : 0.2;
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinU | Eigen::ComputeThinV);
+    Eigen::VectorXd s = svd.singularValues();
+    s[n - 1] = s_min;
+    J = svd.matrixU() * s.asDiagonal() * svd.matrixV().transpose();
+    const Eigen::VectorXd v = Eigen::VectorXd::Random(n);
+    const Eigen::VectorXd expected = test::ExactNullspaceProjector(J, threshold) * v;
+    for (PseudoInverseMethod method : {PseudoInverseMethod::kLu, PseudoInverseMethod::kSvd}) {
+      DampedPseudoInverse pinv(n, method, 0.05, threshold, NullspaceProjector::kExact);
+      pinv.Compute(J);
+      Eigen::VectorXd projected(n);
+      pinv.ProjectOntoNullspace(v, projected);
+      const bool empty = s_min >= threshold;
+      EXPECT_EQ(pinv.has_empty_nullspace(), empty) << ToString(method) << " trial " << trial;
+      EXPECT_LE((projected - expected).norm(), 1e-10 * v.norm())
+          << ToString(method) << " trial " << trial;
+      if (empty) {
+        EXPECT_EQ(projected, Eigen::VectorXd::Zero(n)) << ToString(method);
+        if (method == PseudoInverseMethod::kLu) {
+          EXPECT_EQ(pinv.last_projector_route(), DampedPseudoInverse::ProjectorRoute::kCholesky);
+        }
+      } else {
+        EXPECT_GT(projected.norm(), 1e-6 * v.norm()) << ToString(method) << " trial " << trial;
+      }
+    }
+  }
+}
+
 TEST(PseudoInverseTest, ExactProjectorNeedsAPositiveThreshold) {
   EXPECT_THROW(
       DampedPseudoInverse(6, PseudoInverseMethod::kLu, 0.05, 0.0, NullspaceProjector::kExact),

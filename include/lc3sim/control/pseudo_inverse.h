@@ -71,9 +71,9 @@ class DampedPseudoInverse {
                           ///< the eigenpair iteration did not settle)
   };
   ProjectorRoute last_projector_route() const { return route_; }
-  /// True when the thresholded projector of the last Compute() is the zero matrix: a
-  /// 6-joint J (kSvd, or kLu with kExact) with every singular value ≥ s_ε, where
-  /// I − Jᵀ W J = I − J⁻¹J = 0 and computing it would leave only rounding (1e-15).
+  /// True when the thresholded projector of the last Compute() is the zero matrix: a J of
+  /// at most 6 joints (kSvd, or kLu with kExact) with every one of its singular values
+  /// ≥ s_ε, where I − J⁺_ε J = 0 and computing it would leave only rounding (1e-15).
   bool has_empty_nullspace() const { return empty_nullspace_; }
 
  private:
