@@ -287,7 +287,13 @@ void NoticeOnce(const RobotModel& robot, GeometrySet set, const std::vector<Miss
     const std::vector<std::string> folders = MeshSearchFolders(m.uri, robot.source());
     line << " Searched for " << m.uri << " in: ";
     for (size_t i = 0; i < folders.size(); ++i) line << (i == 0 ? "" : ", ") << folders[i];
-    if (folders.empty()) line << "no folder (an unsupported URI, or no package path set)";
+    if (folders.empty() && !PackageOf(m.uri).empty()) {
+      line << "no folder: no package path is set (LC3SIM_PACKAGE_PATH, ROS_PACKAGE_PATH, "
+              "AMENT_PREFIX_PATH), and no folder named "
+           << PackageOf(m.uri) << " is above the URDF or beside a folder above it";
+    } else if (folders.empty()) {
+      line << "no folder (an unsupported URI)";
+    }
     line << ".";
     break;
   }

@@ -335,6 +335,38 @@ TEST(MeshLibraryTest, NoticeOfAnUnresolvedMeshListsEveryFolderSearched) {
       << notices[0];
 }
 
+// With no package path and no description layout to find the package in, the notice says
+// where it would have looked (it said "no package path set" only).
+TEST(MeshLibraryTest, NoticeOfAnUnfoundPackageSaysWhereItWouldBe) {
+  const fs::path root = fs::path(TempPath("notice_package")).lexically_normal();
+  fs::remove_all(root);
+  fs::create_directories(root / "robot");
+  const RobotModel robot = urdf::ParseUrdf(R"(<?xml version="1.0"?>
+<robot name="lost">
+  <link name="base">
+    <visual><geometry><mesh filename="package://lost_description/meshes/base.stl"/></geometry></visual>
+  </link>
+</robot>
+)",
+                                           (root / "robot/lost.urdf").string());
+  NoPackagePath none;
+  ForgetMeshNoticesForTesting();
+  testing::internal::CaptureStderr();
+  MeshLibrary meshes;
+  ResolveRobotGeometry(robot, meshes, GeometrySet::kVisual);
+  testing::internal::GetCapturedStderr();
+  const std::vector<std::string> notices = MeshNotices();
+  ASSERT_EQ(notices.size(), 1u);
+  EXPECT_NE(notices[0].find("in: no folder: no package path is set (LC3SIM_PACKAGE_PATH, "
+                            "ROS_PACKAGE_PATH, AMENT_PREFIX_PATH), and no folder named "
+                            "lost_description is above the URDF or beside a folder above it."),
+            std::string::npos)
+      << notices[0];
+  EXPECT_NE(notices[0].find("Set LC3SIM_PACKAGE_PATH to the folder that holds lost_description."),
+            std::string::npos)
+      << notices[0];
+}
+
 TEST(MeshLibraryTest, ColladaKeepsItsZUpAxesAndAppliesItsUnit) {
   const fs::path path = TempPath("meshes/millimetre_triangle.dae");
   WriteTextFile(path, kMillimetreCollada);
