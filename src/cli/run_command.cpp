@@ -154,8 +154,21 @@ void AddRunCommands(CLI::App& app, RunOptions& run, CheckOptions& check, MergeOp
   v->add_option("paths", validate.paths, "scenario files or folders")->required();
 }
 
+namespace {
+
+// The scenario files of `paths`, saying which files of their folders are skipped (limits
+// files kept beside the scenarios).
+std::vector<std::string> ScenarioFilesOf(const std::vector<std::string>& paths) {
+  std::vector<std::string> notes;
+  std::vector<std::string> files = scenario::CollectScenarioFiles(paths, &notes);
+  for (const std::string& note : notes) std::fprintf(stderr, "lc3sim: note: %s\n", note.c_str());
+  return files;
+}
+
+}  // namespace
+
 int RunBatch(const RunOptions& options) {
-  const std::vector<std::string> files = scenario::CollectScenarioFiles(options.paths);
+  const std::vector<std::string> files = ScenarioFilesOf(options.paths);
   std::vector<scenario::RunSpec> runs = batch::ExpandScenarioFiles(files);
   for (const std::string& warning : scenario::CollectWarnings(runs))
     std::fprintf(stderr, "lc3sim: warning: %s\n", warning.c_str());
@@ -294,7 +307,7 @@ int RunMerge(const MergeOptions& options) {
 }
 
 int RunValidate(const ValidateOptions& options) {
-  for (const std::string& file : scenario::CollectScenarioFiles(options.paths)) {
+  for (const std::string& file : ScenarioFilesOf(options.paths)) {
     const auto runs = scenario::LoadRuns(file);
     for (const std::string& warning : scenario::CollectWarnings(runs))
       std::fprintf(stderr, "lc3sim: warning: %s\n", warning.c_str());

@@ -1284,18 +1284,50 @@ std::vector<RunSpec> ParseRuns(const std::string& text, const std::string& path)
   return runs;
 }
 
-std::vector<std::string> CollectScenarioFiles(const std::vector<std::string>& paths) {
+namespace {
+
+// A limits file kept in a folder of scenarios (lc3sim's limits.yaml, `robot` and `joints`,
+// beside the URDF it belongs to; MoveIt's joint_limits.yaml): not a scenario. Anything
+// that does not read as one is left to the scenario parser, which names its problem.
+bool IsLimitsFile(const std::string& path) {
+  try {
+    const YAML::Node root = YamlReader(path).Load();
+    if (!root.IsMap() || root["chains"]) return false;
+    return (root["robot"] && root["joints"]) || root["joint_limits"];
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> CollectScenarioFiles(const std::vector<std::string>& paths,
+                                              std::vector<std::string>* notes) {
   std::vector<std::string> files;
   for (const std::string& path : paths) {
     std::error_code error;
     if (fs::is_directory(path, error)) {
       std::vector<std::string> found;
+      int limits_files = 0;
       for (const auto& entry : fs::directory_iterator(path, error)) {
         const std::string extension = entry.path().extension().string();
-        if (entry.is_regular_file() && (extension == ".yaml" || extension == ".yml"))
-          found.push_back(entry.path().string());
+        if (!entry.is_regular_file() || (extension != ".yaml" && extension != ".yml")) continue;
+        if (IsLimitsFile(entry.path().string())) {
+          ++limits_files;
+          if (notes) {
+            notes->push_back(entry.path().string() +
+                             " is a limits file, not a scenario: skipped (the folder's "
+                             "scenarios are its other .yaml files)");
+          }
+          continue;
+        }
+        found.push_back(entry.path().string());
       }
-      if (found.empty()) throw InputError(path, 0, "", "folder holds no .yaml scenario");
+      if (found.empty()) {
+        throw InputError(path, 0, "",
+                         limits_files > 0 ? "folder holds no .yaml scenario, only limits files"
+                                          : "folder holds no .yaml scenario");
+      }
       std::sort(found.begin(), found.end());
       files.insert(files.end(), found.begin(), found.end());
     } else if (fs::is_regular_file(path, error)) {

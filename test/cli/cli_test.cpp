@@ -123,6 +123,40 @@ TEST(CliTest, TheReadmesScenarioExampleValidates) {
   std::filesystem::remove(path);
 }
 
+// A user's project folder: the URDF with its limits.yaml beside it, a MoveIt
+// joint_limits.yaml, and the scenario. `run FOLDER` takes the scenario and skips the limits
+// files, saying so (it failed on limits.yaml: "robot: unknown key").
+TEST(CliTest, AFolderOfScenariosSkipsTheLimitsFilesBesideThem) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(testing::TempDir()) / "project";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string robots = std::string(LC3SIM_SOURCE_DIR) + "/robots/ur10/";
+  fs::copy_file(robots + "ur10.urdf", dir / "arm.urdf");
+  fs::copy_file(robots + "limits.yaml", dir / "limits.yaml");
+  std::ofstream(dir / "joint_limits.yaml")
+      << "joint_limits:\n  elbow_joint: {has_acceleration_limits: true, max_acceleration: 2}\n";
+  std::ofstream(dir / "point.yaml")
+      << "name: point\nsim: {duration: 0.05}\nrobots:\n  - {name: arm, model: arm.urdf}\n"
+         "chains:\n  - {name: arm, base_link: base_link, tip_link: tool0,\n"
+         "     start: {q: [0, -1.2, 1.2, -1.5, -1.5, 0]}, targets: [{position: [0.05, 0, 0]}]}\n";
+  const auto result = RunLc3sim("validate " + dir.string());
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("ok: " + (dir / "point.yaml").string() + " (3 runs)"),
+            std::string::npos)
+      << result.output;
+  for (const char* file : {"limits.yaml", "joint_limits.yaml"}) {
+    EXPECT_NE(result.output.find("note: " + (dir / file).string() +
+                                 " is a limits file, not a scenario: skipped"),
+              std::string::npos)
+        << file << "\n"
+        << result.output;
+  }
+  // named on its own, a file is always read as a scenario
+  const auto named = RunLc3sim("validate " + (dir / "limits.yaml").string());
+  EXPECT_EQ(named.exit_code, 2) << named.output;
+}
+
 TEST(CliTest, HelpOnEveryCommandExitsZero) {
   for (const char* command :
        {"--help", "fk --help", "bench --help", "run --help", "check --help", "merge --help",

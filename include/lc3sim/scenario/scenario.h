@@ -149,8 +149,12 @@ std::vector<RunSpec> ParseRuns(const std::string& text, const std::string& path)
 std::vector<std::string> CollectWarnings(const std::vector<RunSpec>& runs);
 
 /// The .yaml files named by `paths` (files, or folders searched non-recursively), sorted.
-/// Throws InputError for a path that does not exist or holds no scenario.
-std::vector<std::string> CollectScenarioFiles(const std::vector<std::string>& paths);
+/// In a folder, a limits file (a limits.yaml beside a URDF, MoveIt's joint_limits.yaml) is
+/// no scenario: it is skipped, with a line in `notes` (when given) saying so. A file named
+/// on its own is always read as a scenario. Throws InputError for a path that does not
+/// exist or holds no scenario.
+std::vector<std::string> CollectScenarioFiles(const std::vector<std::string>& paths,
+                                              std::vector<std::string>* notes = nullptr);
 
 /// The limits a chain's controller uses: the URDF's, then the robot's limits file, then the
 /// scenario's overrides (the one place they are merged).
