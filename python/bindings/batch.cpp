@@ -41,12 +41,17 @@ batch::BatchOptions Options(const std::string& output_dir, int jobs, bool trace)
 }
 
 batch::BatchResult RunBatch(const std::vector<std::string>& paths, const std::string& output_dir,
-                            int jobs, bool trace) {
+                            int jobs, bool trace, const batch::RunSelection& selection) {
   const std::vector<std::string> files = scenario::CollectScenarioFiles(paths);
-  const std::vector<scenario::RunSpec> runs = batch::ExpandScenarioFiles(files);
+  const std::vector<scenario::RunSpec> runs =
+      batch::SelectRuns(batch::ExpandScenarioFiles(files), selection, "lc3sim.run", "");
   const batch::OutputFolder folder(output_dir);
   batch::BatchInfo info;
   info.inputs = files;
+  for (const std::string& name : selection.controllers) {
+    info.controllers += (info.controllers.empty() ? "" : ",") + name;
+  }
+  info.shard = selection.shard;
   return batch::ExecuteBatch(runs, Options(output_dir, jobs, trace), info);
 }
 
@@ -68,16 +73,17 @@ batch::BatchResult ReplayBatch(const std::string& log, const std::string& scenar
 void BindBatch(py::module_& m) {
   m.def(
       "_run",
-      [](const std::vector<std::string>& paths, const std::string& output_dir, int jobs,
-         bool trace) {
+      [](const std::vector<std::string>& paths, const std::string& output_dir, int jobs, bool trace,
+         const std::vector<std::string>& controllers, const std::string& shard) {
         batch::BatchResult result;
         {
           py::gil_scoped_release release;
-          result = RunBatch(paths, output_dir, jobs, trace);
+          result = RunBatch(paths, output_dir, jobs, trace, {controllers, shard});
         }
         return Result(result, output_dir);
       },
-      py::arg("paths"), py::arg("output_dir"), py::arg("jobs") = 0, py::arg("trace") = true);
+      py::arg("paths"), py::arg("output_dir"), py::arg("jobs") = 0, py::arg("trace") = true,
+      py::arg("controllers") = std::vector<std::string>{}, py::arg("shard") = "");
   m.def(
       "_replay",
       [](const std::string& log, const std::string& scenario_file, const std::string& output_dir,

@@ -14,14 +14,21 @@ from . import _lc3sim
 _TEXT_COLUMNS = (".status",)
 
 
-def run(paths, output_dir, jobs=0, trace=True):
+def run(paths, output_dir, jobs=0, trace=True, controllers=None, shard=None):
     """Runs scenario files or folders (`paths`, one or a list) into `output_dir`, as
-    ``lc3sim run``; the GIL is released meanwhile. Returns a dict with ``run_ids``,
-    ``failures`` (run id → reason), ``summary_md``; raises InputError for a bad scenario
+    ``lc3sim run``; the GIL is released meanwhile. `controllers`: variant names or types to
+    run (a list, or "lc3,dls" as ``--controllers``); `shard`: (i, n) or "i/n", shard i of n
+    of the sorted run list, as ``--shard``. Returns a dict with ``run_ids``, ``failures``
+    (run id → reason), ``summary_md``; raises InputError for a bad scenario or selection
     (nothing is run)."""
     if isinstance(paths, (str, _os.PathLike)):
         paths = [paths]
-    return _lc3sim._run([_os.fspath(p) for p in paths], _os.fspath(output_dir), jobs, trace)
+    if isinstance(controllers, str):
+        controllers = [name for name in controllers.split(",") if name]
+    if isinstance(shard, (tuple, list)):
+        shard = f"{shard[0]}/{shard[1]}"
+    return _lc3sim._run([_os.fspath(p) for p in paths], _os.fspath(output_dir), jobs, trace,
+                        list(controllers or []), shard or "")
 
 
 def replay(log, scenario, output_dir, jobs=0, trace=True, reference="scenario"):

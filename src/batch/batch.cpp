@@ -6,6 +6,7 @@
 #include <mutex>
 #include <optional>
 #include <set>
+#include <sstream>
 #include <thread>
 
 #include "lc3sim/batch/output_folder.h"
@@ -36,6 +37,66 @@ std::vector<scenario::RunSpec> ExpandScenarioFiles(const std::vector<std::string
   }
   std::sort(runs.begin(), runs.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
   return runs;
+}
+
+namespace {
+
+// "I/N" with 0 ≤ I < N.
+std::pair<int, int> ParseShard(const std::string& text, const std::string& source,
+                               const std::string& field) {
+  int index = -1, count = 0;
+  char slash = 0, extra = 0;
+  std::istringstream in(text);
+  if (!(in >> index >> slash >> count) || slash != '/' || (in >> extra) || count < 1 || index < 0 ||
+      index >= count) {
+    throw InputError(source, 0, field, "expected I/N with 0 ≤ I < N, got '" + text + "'");
+  }
+  return {index, count};
+}
+
+bool IsController(const scenario::ControllerSpec& spec, const std::string& name) {
+  return name == spec.name || name == scenario::ToString(spec.type);
+}
+
+// A run of one of the `wanted` variants or types; every run when none is wanted, and a
+// run whose chains are all pinned (no variant) always.
+bool MatchesController(const scenario::RunSpec& run, const std::vector<std::string>& wanted) {
+  if (wanted.empty() || run.variant.empty()) return true;
+  for (const scenario::ControllerSpec& spec : run.scenario.controllers) {
+    if (spec.name != run.variant) continue;
+    for (const std::string& w : wanted) {
+      if (IsController(spec, w)) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+std::vector<scenario::RunSpec> SelectRuns(std::vector<scenario::RunSpec> runs,
+                                          const RunSelection& selection, const std::string& source,
+                                          const std::string& option_prefix) {
+  for (const std::string& w : selection.controllers) {
+    const bool known = std::any_of(runs.begin(), runs.end(), [&](const scenario::RunSpec& run) {
+      return std::any_of(run.scenario.controllers.begin(), run.scenario.controllers.end(),
+                         [&](const auto& spec) { return IsController(spec, w); });
+    });
+    if (!known) {
+      throw InputError(source, 0, option_prefix + "controllers",
+                       "no scenario has a controller '" + w + "'");
+    }
+  }
+  runs.erase(std::remove_if(
+                 runs.begin(), runs.end(),
+                 [&](const auto& run) { return !MatchesController(run, selection.controllers); }),
+             runs.end());
+  if (selection.shard.empty()) return runs;
+  const auto [index, count] = ParseShard(selection.shard, source, option_prefix + "shard");
+  std::vector<scenario::RunSpec> mine;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    if (static_cast<int>(i % count) == index) mine.push_back(std::move(runs[i]));
+  }
+  return mine;
 }
 
 namespace {

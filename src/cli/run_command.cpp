@@ -10,7 +10,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <set>
-#include <sstream>
 
 #include "cli/commands.h"
 #include "lc3sim/batch/batch.h"
@@ -21,33 +20,6 @@
 #include "lc3sim/scenario/scenario.h"
 
 namespace lc3sim::cli {
-namespace {
-
-// Parses "I/N" with 0 ≤ I < N.
-std::pair<int, int> ParseShard(const std::string& text) {
-  int index = -1, count = 0;
-  char slash = 0, extra = 0;
-  std::istringstream in(text);
-  if (!(in >> index >> slash >> count) || slash != '/' || (in >> extra) || count < 1 || index < 0 ||
-      index >= count) {
-    throw InputError("command line", 0, "--shard",
-                     "expected I/N with 0 ≤ I < N, got '" + text + "'");
-  }
-  return {index, count};
-}
-
-bool MatchesController(const scenario::RunSpec& run, const std::vector<std::string>& wanted) {
-  if (wanted.empty() || run.variant.empty()) return true;
-  for (const scenario::ControllerSpec& spec : run.scenario.controllers) {
-    if (spec.name != run.variant) continue;
-    for (const std::string& w : wanted) {
-      if (w == spec.name || w == scenario::ToString(spec.type)) return true;
-    }
-  }
-  return false;
-}
-
-}  // namespace
 
 namespace {
 extern "C" void StopOnSignal(int) { runner::RequestStop(); }
@@ -172,32 +144,12 @@ int RunBatch(const RunOptions& options) {
   std::vector<scenario::RunSpec> runs = batch::ExpandScenarioFiles(files);
   for (const std::string& warning : scenario::CollectWarnings(runs))
     std::fprintf(stderr, "lc3sim: warning: %s\n", warning.c_str());
-  const std::vector<std::string> wanted = SplitList(options.controllers);
-  for (const std::string& w : wanted) {
-    const bool known = std::any_of(runs.begin(), runs.end(), [&](const scenario::RunSpec& run) {
-      return std::any_of(
-          run.scenario.controllers.begin(), run.scenario.controllers.end(),
-          [&](const auto& spec) { return spec.name == w || scenario::ToString(spec.type) == w; });
-    });
-    if (!known)
-      throw InputError("command line", 0, "--controllers",
-                       "no scenario has a controller '" + w + "'");
-  }
-  runs.erase(std::remove_if(runs.begin(), runs.end(),
-                            [&](const auto& run) { return !MatchesController(run, wanted); }),
-             runs.end());
+  runs = batch::SelectRuns(std::move(runs), {SplitList(options.controllers), options.shard},
+                           "command line", "--");
   batch::BatchInfo info;
   info.inputs = files;
   info.controllers = options.controllers;
-  if (!options.shard.empty()) {
-    const auto [index, count] = ParseShard(options.shard);
-    std::vector<scenario::RunSpec> mine;
-    for (size_t i = 0; i < runs.size(); ++i) {
-      if (static_cast<int>(i % count) == index) mine.push_back(std::move(runs[i]));
-    }
-    runs = std::move(mine);
-    info.shard = options.shard;
-  }
+  info.shard = options.shard;
 
   const batch::OutputFolder folder(options.output_dir);  // checked, locked, cleaned
   InstallStopHandlers();

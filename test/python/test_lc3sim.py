@@ -176,6 +176,27 @@ def test_traces_and_metrics_load_as_numpy_arrays_by_column_name(exact_batch):
     assert summary["peak_cmd_acceleration_ratio"].dtype == float
 
 
+def test_a_batch_selects_controllers_and_shards_as_the_command_line_does(exact_batch, tmp_path,
+                                                                         lc3sim_cli):
+    scenario = exact_batch / "py_exact.yaml"
+    lc3 = lc3sim.run(scenario, tmp_path / "lc3", controllers="lc3", trace=False)
+    assert sorted(lc3["run_ids"]) == ["py_exact-custom", "py_exact-lc3_paper", "py_exact-lc3_robust"]
+    halves = [lc3sim.run(scenario, tmp_path / f"s{i}", shard=(i, 2), trace=False)["run_ids"]
+              for i in range(2)]
+    assert sorted(halves[0] + halves[1]) == sorted(f"py_exact-{v}" for v in PYTHON_CONTROLLERS)
+    assert not set(halves[0]) & set(halves[1])
+    # the CLI's shard of the same batch holds the same runs
+    cli = subprocess.run([lc3sim_cli, "run", str(scenario), "--shard", "1/2", "--no-trace",
+                          "-o", str(tmp_path / "cli")], capture_output=True, text=True)
+    assert cli.returncode == 0, cli.stderr
+    assert sorted(p.name for p in (tmp_path / "cli").iterdir() if p.is_dir()) == sorted(halves[1])
+    with pytest.raises(lc3sim.InputError, match="lc3sim.run: controllers: no scenario has a controller 'mpc'"):
+        lc3sim.run(scenario, tmp_path / "bad", controllers=["mpc"])
+    with pytest.raises(lc3sim.InputError, match="shard: expected I/N"):
+        lc3sim.run(scenario, tmp_path / "bad", shard="2/2")
+    assert not (tmp_path / "bad").exists()
+
+
 def test_pandas_is_optional(exact_batch):
     pandas = pytest.importorskip("pandas")
     frame = lc3sim.load_trace(exact_batch / "out" / "py_exact-dls", pandas=True)

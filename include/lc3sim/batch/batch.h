@@ -20,6 +20,22 @@ namespace lc3sim::batch {
 /// InputError for any bad file, or a run id two files produce, before any run starts.
 std::vector<scenario::RunSpec> ExpandScenarioFiles(const std::vector<std::string>& files);
 
+/// Which of a batch's runs to execute: `lc3sim run --controllers … --shard I/N`, and the
+/// same arguments of the Python module's run().
+struct RunSelection {
+  std::vector<std::string> controllers;  ///< variant names or types (lc3, dls); empty: all
+  std::string shard;                     ///< "I/N": every N-th run from the I-th; "": all
+};
+
+/// The runs `selection` keeps, in order: those of the named controller variants or types
+/// (a run whose chains are all pinned is always kept), then shard I of N of what is left.
+/// Throws InputError naming `source` and the option (`option_prefix` + "controllers" or
+/// "shard") for a name no scenario's controller has, or a shard that is not I/N with
+/// 0 ≤ I < N.
+std::vector<scenario::RunSpec> SelectRuns(std::vector<scenario::RunSpec> runs,
+                                          const RunSelection& selection, const std::string& source,
+                                          const std::string& option_prefix);
+
 struct BatchOptions {
   std::string output_dir;
   int jobs = 0;  ///< parallel runs; 0: all cores
