@@ -357,23 +357,14 @@ void DampedPseudoInverse::Compute(const Jacobian& J) {
   pinv_ = scratch_.transpose();
   if (projector_ == NullspaceProjector::kDamped) return;
 
-  // Exact projector of a 6-joint J: N_ε = 0 exactly where every singular value is > s_ε,
-  // i.e. where JJᵀ − s_ε²I is positive definite, which one Cholesky factorisation decides;
-  // no W is needed then (ProjectOntoNullspace() returns zeros).
-  if (J.cols() < 6) {
-    // Fewer than 6 joints: JJᵀ has 6 − n zero eigenvalues that are no nullspace of J
-    // (N_ε = V diag(1 − min(1, sᵢ²/s_ε²)) Vᵀ over J's own n singular values), so the test
-    // is on the n × n JᵀJ; near a singularity W comes from JJᵀ's small eigenpairs as below.
-    if (ColumnSingularValuesAbove(J, singular_threshold_ * singular_threshold_)) {
-      route_ = ProjectorRoute::kCholesky;
-      empty_nullspace_ = true;
-      return;
-    }
-    ComputeExactWeight(JJt, nullptr);
-    return;
-  }
-  if (J.cols() == 6) {
-    if (EigenvaluesAbove(JJt, singular_threshold_ * singular_threshold_)) {
+  // Exact projector of a J of n ≤ 6 joints: N_ε = 0 exactly where every one of its n
+  // singular values is > s_ε; no W is needed then (ProjectOntoNullspace() returns zeros).
+  // One Cholesky factorisation decides it: of JJᵀ − s_ε²I for n = 6; for n < 6 of the
+  // n × n JᵀJ − s_ε²I, since JJᵀ's 6 − n zero eigenvalues are no nullspace of J. Near a
+  // singularity W comes from JJᵀ's small eigenpairs.
+  if (J.cols() <= 6) {
+    const double floor = singular_threshold_ * singular_threshold_;
+    if (J.cols() == 6 ? EigenvaluesAbove(JJt, floor) : ColumnSingularValuesAbove(J, floor)) {
       route_ = ProjectorRoute::kCholesky;
       empty_nullspace_ = true;
       return;
