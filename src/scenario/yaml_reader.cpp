@@ -1,9 +1,9 @@
 #include "scenario/yaml_reader.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "lc3sim/common/decimal.h"
@@ -73,15 +73,33 @@ int TooDeepLine(const std::string& text, std::string& what) {
   return 0;
 }
 
+// True when `line` has, after a '{' and before any quote or comment, a name followed by
+// [digits] (chains[0]): one pass, so that a huge line costs no more than reading it.
+bool HasUnquotedFlowPath(const std::string& line) {
+  bool in_flow_map = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(line[i]);
+    if (c == '#' || c == '"' || c == '\'') return false;
+    if (c == '{') {
+      in_flow_map = true;
+    } else if (in_flow_map && c == '[' && i > 0 &&
+               (std::isalnum(static_cast<unsigned char>(line[i - 1])) || line[i - 1] == '_')) {
+      size_t end = i + 1;
+      while (end < line.size() && std::isdigit(static_cast<unsigned char>(line[end]))) ++end;
+      if (end > i + 1 && end < line.size() && line[end] == ']') return true;
+    }
+  }
+  return false;
+}
+
 // A sweep path such as chains[0].start.dq written unquoted inside a flow map {…}: its
 // brackets open a flow sequence there, and yaml-cpp reports only "end of map flow not
 // found". Returns the first such line (1-based), or 0.
 int UnquotedFlowPathLine(const std::string& text) {
-  static const std::regex kUnquotedPath(R"(\{[^#"']*[A-Za-z_]\w*\[[0-9]+\])");
   std::istringstream lines(text);
   std::string line;
   for (int number = 1; std::getline(lines, line); ++number) {
-    if (std::regex_search(line, kUnquotedPath)) return number;
+    if (HasUnquotedFlowPath(line)) return number;
   }
   return 0;
 }
