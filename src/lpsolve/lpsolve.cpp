@@ -32,6 +32,10 @@ constexpr int kScalingPasses = 4;
 /// Entries of A below this fraction of its largest |entry| do not steer the scaling (below).
 constexpr double kNegligible = 1e-12;
 
+/// lp_solve polls its abort function about once per simplex iteration; a solve that has
+/// polled this often is cycling and is stopped (see the class comment, "Cycling").
+constexpr long kMaxAbortPolls = 20000;
+
 /// lp_solve 5.5 solving LPs of one size; see lp.h for the problem.
 ///
 /// Scaling. The LC³ rows mix entries from 1e-6 to 1e3 and lp_solve's tolerances are
@@ -55,6 +59,13 @@ constexpr double kNegligible = 1e-12;
 ///
 /// Presolve is off: it deletes rows and columns from the model, which would break
 /// updating the same (rows × cols) layout in place; the LPs are tiny anyway.
+///
+/// Cycling. On some degenerate LPs lp_solve 5.5.2 never ends (the controller fuzz found a
+/// 6 × 7 robust LP, three rows fixed at 0 and entries of 1e-8, on which its dual simplex
+/// ran for over ten minutes: test/control/lp_backend_test.cpp). An abort function stops a
+/// solve after kMaxAbortPolls polls (milliseconds; a solve of these LPs polls tens of
+/// times), and Solve() reports kFailed, as for any other solver failure: robust LC³ then
+/// commands its recovery offset, paper LC³ zero. A control step never hangs in it.
 class LpSolveLpSolver final : public LpSolver {
  public:
   /// Builds the (rows × cols) model. Throws std::runtime_error if lp_solve cannot.
@@ -70,6 +81,7 @@ class LpSolveLpSolver final : public LpSolver {
                                std::to_string(cols) + ") failed");
     }
     set_verbose(lp_, NEUTRAL);  // lp_solve must not print from inside the control loop
+    put_abortfunc(lp_, &LpSolveLpSolver::AbortWhenCycling, this);
     set_maxim(lp_);
     set_presolve(lp_, PRESOLVE_NONE, get_presolveloops(lp_));
     set_scaling(lp_, SCALE_NONE);
@@ -120,6 +132,7 @@ class LpSolveLpSolver final : public LpSolver {
     // Start every solve from the slack basis so the result depends on this input only,
     // not on the previous step (reproducible single-step replays).
     default_basis(lp_);
+    abort_polls_ = 0;
     const int result = solve(lp_);
 
     LpStatus status = LpStatus::kFailed;
@@ -160,6 +173,11 @@ class LpSolveLpSolver final : public LpSolver {
   LpBackend backend() const override { return LpBackend::kLpSolve; }
 
  private:
+  /// lp_solve's abort function: true (stop) once a solve has polled kMaxAbortPolls times.
+  static int __WINAPI AbortWhenCycling(lprec* /*lp*/, void* handle) {
+    return ++static_cast<LpSolveLpSolver*>(handle)->abort_polls_ > kMaxAbortPolls;
+  }
+
   /// A(i, j) for computing scale factors, 0 when it is negligible (see the class comment).
   double Entry(const Eigen::Ref<const Eigen::MatrixXd>& A, int i, int j) const {
     return std::fabs(A(i, j)) < negligible_ ? 0.0 : A(i, j);
@@ -258,6 +276,7 @@ class LpSolveLpSolver final : public LpSolver {
   std::vector<double> column_factor_;  ///< (cols) power-of-two column scaling of this LP
   double objective_factor_ = 1.0;      ///< power-of-two scaling of the objective
   double negligible_ = 0.0;            ///< |entries| of A below this do not steer the scaling
+  long abort_polls_ = 0;               ///< abort-function polls of the current solve
 };
 
 std::unique_ptr<LpSolver> MakeLpSolveSolver(int rows, int cols) {

@@ -755,6 +755,50 @@ TEST_P(LpBackendTest, RoundingNoiseInTheMatrixDoesNotMakeAFeasibleLpInfeasible) 
               1e-9 * std::max(1.0, std::abs(answer.objective)));
 }
 
+// A robust LC³ LP from the controller fuzz (6 joints, aligned objective; three rows fixed
+// at 0, entries of 1e-8, the nullspace column 1e8 times larger): lp_solve's dual simplex
+// cycled on it for over ten minutes. Both backends must return, the simplex with the
+// optimum; lp_solve is stopped after a bounded number of iterations and reports a failure
+// (or, should it end, a feasible optimum).
+TEST_P(LpBackendTest, ACyclingLpReturnsInsteadOfHangingTheControlStep) {
+  Eigen::MatrixXd A(6, 7);
+  A << 0x1.15d206e4c9d0ap-27, -0x1.94cf8bd7917b9p-29, -0x1.c40d11be4a95ep-31, 0x1.a45ca47f27a61p-30,
+      0x1.1c625eec940fap-26, 0x1.f6c4183b15368p-29, -0x1.d886f85837934p+1, -0x1.4755190e0ad9ep-30,
+      0x1.073ac60e3c36cp-28, -0x1.31d9559b3a776p-28, 0x1.626b5ebf7bfdcp-27, 0x1.249e57662cee4p-26,
+      -0x1.eebe1b3054434p-29, -0x1.19297bdff35ebp-3, 0x1.82340bc32f6acp-28, -0x1.f92e3a67a51f4p-32,
+      0x1.0097f5c5dad20p-28, -0x1.0bc0b197ad94bp-28, -0x1.9fc08e9ffee99p-27, 0x1.760de2556aacfp-34,
+      -0x1.b10e1fd9b0e7fp-8, 0x1.ef2440b2b526fp-28, 0x1.3e3bb9fac2d02p-30, 0x1.03fd4915621d9p-27,
+      -0x1.327222d5c7373p-28, -0x1.a8c3c23a43a99p-30, 0x1.7942867757137p-28, 0x1.6a8b913ef23d8p-4,
+      0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -0x1.21e5db35c70e2p+0, 0x1.08e1ce9de5f0ap-27,
+      -0x1.0d2fe126b8b20p-27, -0x1.a305187bc6a9ap-31, 0x1.8060e5d3f9667p-29, -0x1.5946dc1100012p-27,
+      0x1.13eb6185086dcp-28, 0x1.9ed6d6e2b138fp-1;
+  Eigen::VectorXd c(7);
+  c << 0x1.194290a3423f1p+15, 0x1.054c600000000p-20, 0x1.054ca00000000p-20, 0x1.001d3577987f6p+8,
+      0x1.1e0f59c63ffb0p+10, 0x1.61acccae0063dp+7, 0x1.0000000000000p+0;
+  Eigen::VectorXd lower(6);
+  lower << 0.0, 0.0, -0x1.b64be8547a60bp-10, -0x1.13a1d41300e5fp-9, -0x1.13f8a9a486ae1p-4, 0.0;
+  Eigen::VectorXd upper(6);
+  upper << 0.0, 0.0, 0x1.b64be8547a60bp-10, 0x1.13a1d41300e5fp-9, 0x1.13f8a9a486ae1p-4, 0.0;
+  Eigen::VectorXd x_upper(7);
+  x_upper << 0x1.194290a3423f1p+15, 0x1.054c600000000p-20, 0x1.054ca00000000p-20,
+      0x1.001d3577987f6p+8, 0x1.1e0f59c63ffb0p+10, 0x1.61acccae0063dp+7, 0x1.0000000000000p+0;
+  const Lp lp = MakeLp(A, c, lower, upper, x_upper);
+  auto solver = MakeLpSolver(GetParam(), 6, 7);
+  const Answer answer = SolveWith(*solver, lp);
+  if (GetParam() == LpBackend::kSimplex) {
+    ASSERT_EQ(answer.status, LpStatus::kOptimal);
+  }
+  ASSERT_TRUE(answer.status == LpStatus::kOptimal || answer.status == LpStatus::kFailed)
+      << ToString(answer.status);
+  if (answer.status == LpStatus::kOptimal) {
+    const Eigen::VectorXd activity = A * answer.x;
+    for (int i = 0; i < 6; ++i) {
+      EXPECT_LE(activity[i], upper[i] + 1e-9) << "row " << i;
+      EXPECT_GE(activity[i], lower[i] - 1e-9) << "row " << i;
+    }
+  }
+}
+
 TEST_P(LpBackendTest, ReportsItsSizeAndBackend) {
   auto solver = MakeLpSolver(GetParam(), 7, 2);
   EXPECT_EQ(solver->rows(), 7);
