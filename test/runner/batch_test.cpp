@@ -418,11 +418,13 @@ TEST(BatchTest, FullDiskFailsTheRunsWithTheReasonAndLeavesNoPartialFile) {
 }
 
 // SIGINT in the middle of a batch: finished runs keep their outputs, the batch files list
-// exactly them, and no temporary (half-written) file is left anywhere.
+// exactly them, and no temporary (half-written) file is left anywhere. The batch is far
+// longer than the 3 s before the interrupt on any machine (800 runs of 5 s; 80 runs were
+// done in under 3 s on an idle host, and the test then failed for lack of an interrupt).
 TEST(BatchTest, InterruptKeepsFinishedRunsAndWritesTheirSummary) {
   const fs::path dir = Fresh("interrupt");
   std::string longer = kShort;
-  longer.replace(longer.find("count: 3"), 8, "count: 40");
+  longer.replace(longer.find("count: 3"), 8, "count: 400");
   longer.replace(longer.find("duration: 0.3"), 13, "duration: 5.0");
   const fs::path scenario = WriteScenario(dir, "long.yaml", longer);
   const fs::path out = dir / "out";
@@ -435,7 +437,7 @@ TEST(BatchTest, InterruptKeepsFinishedRunsAndWritesTheirSummary) {
   const Json batch = Json::parse(Read(out / "batch.json"));
   const size_t listed = batch["runs"].size();
   EXPECT_GT(listed, 0u);
-  EXPECT_LT(listed, 80u);
+  EXPECT_LT(listed, 800u);
   size_t folders = 0;
   for (const auto& entry : fs::recursive_directory_iterator(out)) {
     EXPECT_EQ(entry.path().string().find(".tmp."), std::string::npos) << entry.path();
