@@ -82,7 +82,9 @@ void AddFigureCommands(CLI::App& app, RenderOptions& render, PlotOptions& plot) 
   p->add_option("-o,--output", plot.output, "the PNG to write")->required();
   p->add_option("--rows", plot.rows,
                 "rows, comma-separated, 1-4 of q, dq, dq_cmd, ddq_cmd_ratio (commanded "
-                "acceleration / limit), pos_err, ori_err (default: q,dq_cmd)");
+                "acceleration / limit), ddq_change_ratio (the command's change per step / "
+                "limit, what the actuator sees; the one to read for a replay), pos_err, "
+                "ori_err (default: q,dq_cmd)");
   p->add_flag("--overlay", plot.overlay, "every run chain in one panel per row, one colour each");
   p->add_option("--compare", plot.compare,
                 "a metric (e.g. path.max_deviation_m): box plot of it per controller variant "
@@ -142,7 +144,8 @@ std::vector<figures::JointQuantity> ParseRows(const PlotOptions& options) {
     if (!row)
       throw InputError(
           "command line", 0, "--rows",
-          "expected q, dq, dq_cmd, ddq_cmd_ratio, pos_err or ori_err, got '" + name + "'");
+          "expected q, dq, dq_cmd, ddq_cmd_ratio, ddq_change_ratio, pos_err or ori_err, got '" +
+              name + "'");
     rows.push_back(*row);
   }
   if (rows.empty() || rows.size() > 4)

@@ -23,6 +23,8 @@ const char* AxisLabel(JointQuantity quantity) {
       return "q\u0307_{u} [rad/s]";
     case JointQuantity::kCommandedAccelerationRatio:
       return "q\u0308_{u} / q\u0308_{max} [-]";
+    case JointQuantity::kCommandChangeRatio:
+      return "\u0394q\u0307_{u} / (q\u0308_{max} \u0394t) [-]";
     case JointQuantity::kPositionError:
       return "\u2016p_{R} \u2212 p_{E}\u2016 [mm]";
     case JointQuantity::kOrientationError:
@@ -48,6 +50,8 @@ QuantityText TextOf(JointQuantity quantity) {
       return {"commanded velocities", "q\u0307_{u}"};
     case JointQuantity::kCommandedAccelerationRatio:
       return {"commanded acceleration / limit", ""};
+    case JointQuantity::kCommandChangeRatio:
+      return {"command change / acceleration limit", ""};
     case JointQuantity::kPositionError:
       return {"position error", ""};
     case JointQuantity::kOrientationError:
@@ -67,6 +71,12 @@ render::Colour Lighter(render::Colour c, double amount) {
   c.g += (1.0 - c.g) * amount;
   c.b += (1.0 - c.b) * amount;
   return c;
+}
+
+// The rows drawn as a fraction of the acceleration limit (axis ±kRatioAxis, limits ±1).
+bool IsRatio(JointQuantity quantity) {
+  return quantity == JointQuantity::kCommandedAccelerationRatio ||
+         quantity == JointQuantity::kCommandChangeRatio;
 }
 
 struct Limit {
@@ -91,7 +101,7 @@ std::vector<Limit> LimitsOf(const metrics::ChainMetrics& chain, JointQuantity qu
     const int joint = static_cast<int>(i);
     if (quantity == JointQuantity::kPositionError || quantity == JointQuantity::kOrientationError) {
       continue;  // no limit
-    } else if (quantity == JointQuantity::kCommandedAccelerationRatio) {
+    } else if (IsRatio(quantity)) {
       add(-1.0, joint);
       add(1.0, joint);
     } else if (quantity == JointQuantity::kPosition) {
@@ -121,6 +131,8 @@ const char* ToString(JointQuantity quantity) {
       return "dq_cmd";
     case JointQuantity::kCommandedAccelerationRatio:
       return "ddq_cmd_ratio";
+    case JointQuantity::kCommandChangeRatio:
+      return "ddq_change_ratio";
     case JointQuantity::kPositionError:
       return "pos_err";
     case JointQuantity::kOrientationError:
@@ -141,8 +153,8 @@ std::string DescribeRows(const std::vector<JointQuantity>& rows) {
 std::optional<JointQuantity> ParseJointQuantity(const std::string& field) {
   for (JointQuantity q :
        {JointQuantity::kPosition, JointQuantity::kVelocity, JointQuantity::kCommandedVelocity,
-        JointQuantity::kCommandedAccelerationRatio, JointQuantity::kPositionError,
-        JointQuantity::kOrientationError}) {
+        JointQuantity::kCommandedAccelerationRatio, JointQuantity::kCommandChangeRatio,
+        JointQuantity::kPositionError, JointQuantity::kOrientationError}) {
     if (field == ToString(q)) return q;
   }
   return std::nullopt;
@@ -198,17 +210,22 @@ RowData ValuesOf(const RunData& run, const RunChain& chain, JointQuantity quanti
   for (size_t j = 0; j < m.joints.size(); ++j) {
     const std::string& joint = m.joints[j];
     row.names.push_back(joint);
-    if (quantity != JointQuantity::kCommandedAccelerationRatio) {
+    if (!IsRatio(quantity)) {
       row.ys.push_back(run.trace.Column(prefix + ToString(quantity) + "." + joint));
       continue;
     }
     // Eq. (5)'s commanded acceleration against the measured velocity, as the metrics
-    // count it (README, "Metrics": commanded)
+    // count it (README, "Metrics": commanded), or the command's change from the one before
+    // (command_change; the first from the start velocity, the first row's measurement)
     const std::vector<double>& dq_cmd = run.trace.Column(prefix + "dq_cmd." + joint);
     const std::vector<double>& dq = run.trace.Column(prefix + "dq." + joint);
     const double scale = 1.0 / (m.dt * m.ddq_max.at(j));
+    const bool change = quantity == JointQuantity::kCommandChangeRatio;
     std::vector<double> ratio(dq.size());
-    for (size_t k = 0; k < dq.size(); ++k) ratio[k] = (dq_cmd[k] - dq[k]) * scale;
+    for (size_t k = 0; k < dq.size(); ++k) {
+      const double before = change ? (k > 0 ? dq_cmd[k - 1] : dq[0]) : dq[k];
+      ratio[k] = (dq_cmd[k] - before) * scale;
+    }
     row.ys.push_back(std::move(ratio));
   }
   return row;
@@ -233,7 +250,7 @@ std::array<double, 2> RowRange(const std::vector<RowData>& data,
   if (!(high >= low)) low = -1.0, high = 1.0;
   if (quantity == JointQuantity::kPositionError || quantity == JointQuantity::kOrientationError)
     low = 0.0;  // errors are norms: from zero
-  if (quantity == JointQuantity::kCommandedAccelerationRatio) {
+  if (IsRatio(quantity)) {
     // a spike of hundreds would flatten the ±1 the row is about: clip, the title says so
     low = std::max(low, -kRatioAxis);
     high = std::min(high, kRatioAxis);
@@ -357,6 +374,11 @@ std::vector<std::string> ColumnLabels(const std::vector<JointPlotColumn>& column
 
 }  // namespace
 
+std::vector<std::vector<double>> JointRowValues(const RunData& run, const std::string& chain,
+                                                JointQuantity quantity) {
+  return ValuesOf(run, run.chain(chain), quantity).ys;
+}
+
 render::Image RenderJointPlot(const std::vector<JointPlotColumn>& columns,
                               const JointPlotOptions& options) {
   if (columns.empty()) throw std::invalid_argument("RenderJointPlot: no columns");
@@ -379,7 +401,7 @@ render::Image RenderJointPlot(const std::vector<JointPlotColumn>& columns,
     for (size_t c = 0; c < columns.size(); ++c)
       data.push_back(ValuesOf(*columns[c].run, *chains[c], quantity));
     const std::array<double, 2> y_range = RowRange(data, chains, windows, quantity);
-    const bool ratio = quantity == JointQuantity::kCommandedAccelerationRatio;
+    const bool ratio = IsRatio(quantity);
     for (size_t c = 0; c < columns.size(); ++c) {
       if (!options.overlay || c == 0) {
         panels.push_back(EmptyPanel(quantity, options));

@@ -423,6 +423,33 @@ TEST(JointPlotTest, ErrorAndAccelerationRatioRowsAndAnOverlay) {
   EXPECT_NE(overlay.rgba, columns.rgba);
 }
 
+// The two acceleration rows from the trace, by hand: (q̇_u[k] − q̇_a[k]) / (q̈_max Δt) and
+// (q̇_u[k] − q̇_u[k−1]) / (q̈_max Δt), the first change from the start velocity q̇_a[0].
+TEST(JointPlotTest, TheAccelerationRowsAreTheCommandAgainstTheMeasurementAndItsOwnChange) {
+  const auto run = LoadRun(RunDir("lc3_robust"));
+  const metrics::ChainMetrics& m = run->chain("arm").metrics;
+  const auto commanded = JointRowValues(*run, "arm", JointQuantity::kCommandedAccelerationRatio);
+  const auto change = JointRowValues(*run, "arm", JointQuantity::kCommandChangeRatio);
+  ASSERT_EQ(commanded.size(), m.joints.size());
+  ASSERT_EQ(change.size(), m.joints.size());
+  for (size_t j = 0; j < m.joints.size(); ++j) {
+    const std::vector<double>& dq_cmd = run->trace.Column("arm.dq_cmd." + m.joints[j]);
+    const std::vector<double>& dq = run->trace.Column("arm.dq." + m.joints[j]);
+    const double per_limit = 1.0 / (m.dt * m.ddq_max.at(j));
+    for (size_t k : {size_t{0}, size_t{1}, size_t{7}, dq.size() - 1}) {
+      EXPECT_DOUBLE_EQ(commanded[j][k], (dq_cmd[k] - dq[k]) * per_limit) << j << " " << k;
+      const double before = k == 0 ? dq[0] : dq_cmd[k - 1];
+      EXPECT_DOUBLE_EQ(change[j][k], (dq_cmd[k] - before) * per_limit) << j << " " << k;
+    }
+    // robust LC³ keeps the command's change within the limit on every step
+    for (double ratio : change[j]) EXPECT_LE(std::abs(ratio), 1.0 + 1e-9) << m.joints[j];
+  }
+  JointPlotOptions options;
+  options.rows = {JointQuantity::kCommandChangeRatio};
+  const Image image = RenderJointPlot({{run.get(), "arm", ""}}, options);
+  EXPECT_GT(DarkFraction(image), 0.002);
+}
+
 TEST(JointPlotTest, TheRowsAreDescribedInWordsForTitles) {
   EXPECT_EQ(DescribeRows({JointQuantity::kPosition}), "joint positions");
   EXPECT_EQ(DescribeRows(JointPlotOptions{}.rows), "joint positions and commanded velocities");
@@ -436,11 +463,12 @@ TEST(JointPlotTest, TheRowsAreDescribedInWordsForTitles) {
 TEST(JointPlotTest, EveryRowHasANameThatParsesBack) {
   for (JointQuantity q :
        {JointQuantity::kPosition, JointQuantity::kVelocity, JointQuantity::kCommandedVelocity,
-        JointQuantity::kCommandedAccelerationRatio, JointQuantity::kPositionError,
-        JointQuantity::kOrientationError}) {
+        JointQuantity::kCommandedAccelerationRatio, JointQuantity::kCommandChangeRatio,
+        JointQuantity::kPositionError, JointQuantity::kOrientationError}) {
     EXPECT_EQ(ParseJointQuantity(ToString(q)), q) << ToString(q);
   }
   EXPECT_EQ(std::string(ToString(JointQuantity::kCommandedAccelerationRatio)), "ddq_cmd_ratio");
+  EXPECT_EQ(std::string(ToString(JointQuantity::kCommandChangeRatio)), "ddq_change_ratio");
   EXPECT_FALSE(ParseJointQuantity("ddq"));
 }
 

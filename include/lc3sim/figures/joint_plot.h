@@ -22,11 +22,16 @@ enum class JointQuantity {
   /// commanded acceleration (q̇_u − q̇_a)/Δt (Eq. 5) over the joint's limit q̈_max [-], from
   /// the trace's `dq_cmd` and `dq`; limits ±1
   kCommandedAccelerationRatio,
+  /// the command's own change (q̇_u[k] − q̇_u[k−1])/Δt, what the actuator sees (metrics
+  /// group command_change; before the first command: from the start velocity), over q̈_max
+  /// [-]; limits ±1. In a replay, where the commands are not applied, the row to read.
+  kCommandChangeRatio,
   kPositionError,     ///< ‖p_R − p_E‖, trace `pos_err`, drawn in [mm]
   kOrientationError,  ///< angle of R_Eᵀ R_R [rad], trace `ori_err`
 };
 
-/// The row's name: "q", "dq", "dq_cmd", "ddq_cmd_ratio", "pos_err" or "ori_err".
+/// The row's name: "q", "dq", "dq_cmd", "ddq_cmd_ratio", "ddq_change_ratio", "pos_err" or
+/// "ori_err".
 const char* ToString(JointQuantity quantity);
 /// A row's name (ToString) → the quantity; nullopt for anything else.
 std::optional<JointQuantity> ParseJointQuantity(const std::string& field);
@@ -53,6 +58,12 @@ struct JointPlotOptions {
   /// its colour; the legend names the columns); limits in grey.
   bool overlay = false;
 };
+
+/// The values a row draws for `chain` of `run`, one vector per line (per joint, in chain
+/// order; one for the errors), each the trace's length, before windowing and clipping.
+/// Throws InputError for an unknown chain.
+std::vector<std::vector<double>> JointRowValues(const RunData& run, const std::string& chain,
+                                                JointQuantity quantity);
 
 /// "DLS", "LC³ (robust)", "LC³ (paper)": how a chain's controller is named in figures.
 std::string ControllerLabel(const metrics::ChainMetrics& chain);
