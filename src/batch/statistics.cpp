@@ -92,13 +92,38 @@ GroupStatistics Identity(const std::string& scenario, const std::string& variant
   return g;
 }
 
+// The controller variant a chain ran with: the one it is pinned to, else its run's.
+const std::string& VariantOf(const metrics::RunMetrics& run, const metrics::ChainMetrics& chain) {
+  return chain.variant.empty() ? run.variant : chain.variant;
+}
+
+// The variants the chains of `run` ran with, in chain order (the run's own for a run
+// without chains, e.g. one that failed before its first step).
+std::vector<std::string> VariantsOf(const metrics::RunMetrics& run) {
+  std::vector<std::string> variants;
+  for (const metrics::ChainMetrics& chain : run.chains) {
+    const std::string& variant = VariantOf(run, chain);
+    if (std::find(variants.begin(), variants.end(), variant) == variants.end())
+      variants.push_back(variant);
+  }
+  if (variants.empty()) variants.push_back(run.variant);
+  return variants;
+}
+
 // Collects chains into groups keyed by identity (scenario, variant, sweep path and value),
-// in order of first appearance, then summarises each group's distributions.
+// in order of first appearance, then summarises each group's distributions. A chain goes to
+// the group of the variant it ran with, so that the chains of one run pinned to different
+// controllers (Fig. 7: right LC³, left DLS) are not summarised together.
 class Grouper {
  public:
+  // The chains of `run` that ran with identity.variant; a failed run counts once in the
+  // group of each variant it ran.
   void Add(const metrics::RunMetrics& run, GroupStatistics identity) {
-    const auto key = std::make_tuple(identity.scenario, identity.variant, identity.sweep_path,
-                                     identity.sweep_value);
+    const std::vector<std::string> variants = VariantsOf(run);
+    if (std::find(variants.begin(), variants.end(), identity.variant) == variants.end()) return;
+    const std::string variant = identity.variant;
+    const auto key =
+        std::make_tuple(identity.scenario, variant, identity.sweep_path, identity.sweep_value);
     auto found = index_.find(key);
     if (found == index_.end()) {
       found = index_.emplace(key, groups_.size()).first;
@@ -108,8 +133,9 @@ class Grouper {
     }
     GroupStatistics& g = groups_[found->second];
     if (run.failed) ++g.failed_runs;
-    for (const metrics::ChainMetrics& chain : run.chains)
-      AddChain(chain, g, samples_[found->second]);
+    for (const metrics::ChainMetrics& chain : run.chains) {
+      if (VariantOf(run, chain) == variant) AddChain(chain, g, samples_[found->second]);
+    }
   }
 
   std::vector<GroupStatistics> Finish() {
@@ -135,7 +161,10 @@ class Grouper {
 
 std::vector<GroupStatistics> ComputeStatistics(const std::vector<metrics::RunMetrics>& runs) {
   Grouper grouper;
-  for (const metrics::RunMetrics& run : runs) grouper.Add(run, Identity(run.scenario, run.variant));
+  for (const metrics::RunMetrics& run : runs) {
+    for (const std::string& variant : VariantsOf(run))
+      grouper.Add(run, Identity(run.scenario, variant));
+  }
   return grouper.Finish();
 }
 
@@ -148,8 +177,10 @@ std::vector<GroupStatistics> ComputeSweepStatistics(const std::vector<metrics::R
   for (const metrics::RunMetrics& run : runs) {
     if (std::find(scenarios.begin(), scenarios.end(), run.scenario) == scenarios.end())
       scenarios.push_back(run.scenario);
-    if (std::find(variants.begin(), variants.end(), run.variant) == variants.end())
-      variants.push_back(run.variant);
+    for (const std::string& variant : VariantsOf(run)) {
+      if (std::find(variants.begin(), variants.end(), variant) == variants.end())
+        variants.push_back(variant);
+    }
     for (const auto& [path, value] : run.sweep) {
       if (std::find(run.grid_paths.begin(), run.grid_paths.end(), path) != run.grid_paths.end())
         points[run.scenario][path][value].push_back(&run);
@@ -160,10 +191,8 @@ std::vector<GroupStatistics> ComputeSweepStatistics(const std::vector<metrics::R
     for (const auto& [path, values] : points[scenario]) {
       for (const auto& [value, value_runs] : values) {
         for (const std::string& variant : variants) {
-          for (const metrics::RunMetrics* run : value_runs) {
-            if (run->variant == variant)
-              grouper.Add(*run, Identity(scenario, variant, path, value));
-          }
+          for (const metrics::RunMetrics* run : value_runs)
+            grouper.Add(*run, Identity(scenario, variant, path, value));
         }
       }
     }

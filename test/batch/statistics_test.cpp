@@ -80,6 +80,42 @@ TEST(StatisticsTest, GroupsByScenarioAndVariantAndSummarisesDistributions) {
   EXPECT_EQ(rows, 3);
 }
 
+// A run whose chains are pinned to different controllers (Fig. 7: right LC³, left DLS; the
+// run has no variant of its own): each chain is summarised with its controller, not
+// together with the other (they were: one group "" of both chains).
+TEST(StatisticsTest, ChainsPinnedToDifferentControllersAreGroupedByTheirController) {
+  metrics::RunMetrics run = MakeRun("mirror", "", true, 3.0, 0.002, 0, 0.0, 0);
+  run.chains[0].chain = "right";
+  run.chains[0].variant = "lc3_robust";
+  metrics::ChainMetrics left = run.chains[0];
+  left.chain = "left";
+  left.variant = "dls";
+  left.controller = "dls";
+  left.mode = "baseline";
+  left.commanded.peak_ratio.acceleration = 80.0;
+  left.commanded.violations.acceleration = 12;
+  left.convergence_time_s = 2.0;
+  run.chains.push_back(left);
+  run.failed = true;  // counted once in each controller's group
+  const std::vector<GroupStatistics> groups = ComputeStatistics({run});
+  ASSERT_EQ(groups.size(), 2u);
+  const GroupStatistics& lc3 = FindGroup(groups, "mirror", "lc3_robust");
+  const GroupStatistics& dls = FindGroup(groups, "mirror", "dls");
+  EXPECT_EQ(lc3.chains, 1u);
+  EXPECT_EQ(dls.chains, 1u);
+  EXPECT_EQ(lc3.controller, "lc3");
+  EXPECT_EQ(dls.controller, "dls");
+  EXPECT_DOUBLE_EQ(lc3.peak_commanded_acceleration_ratio.max, 1.0);
+  EXPECT_DOUBLE_EQ(dls.peak_commanded_acceleration_ratio.max, 80.0);
+  EXPECT_EQ(lc3.commanded_acceleration_steps, 0);
+  EXPECT_EQ(dls.commanded_acceleration_steps, 12);
+  EXPECT_DOUBLE_EQ(lc3.convergence_time_s.median, 3.0);
+  EXPECT_DOUBLE_EQ(dls.convergence_time_s.median, 2.0);
+  EXPECT_EQ(lc3.failed_runs, 1u);
+  EXPECT_EQ(dls.failed_runs, 1u);
+  EXPECT_THROW(FindGroup(groups, "mirror", ""), std::out_of_range);
+}
+
 // A sweep of chains[0].task.damping over 0.01 and 0.1 with two random starts each.
 std::vector<metrics::RunMetrics> SweepRuns() {
   std::vector<metrics::RunMetrics> runs;
