@@ -105,8 +105,9 @@ void SummaryRows(const std::vector<const RunMetrics*>& runs, std::string& csv, s
   for (const RunMetrics* run : runs) {
     const std::string failure = FailureCell(*run);
     auto row = [&](const std::string& chain_name, const ChainMetrics* chain) {
-      csv += run->run + "," + run->scenario + "," + run->variant + "," + run->engine + "," +
-             chain_name + "," + (run->failed ? "failed" : "ok") + "," + failure;
+      const std::string& variant = chain ? run->VariantOf(*chain) : run->variant;
+      csv += run->run + "," + run->scenario + "," + variant + "," + run->engine + "," + chain_name +
+             "," + (run->failed ? "failed" : "ok") + "," + failure;
       md += "| " + run->run + " | " + chain_name + " | " +
             (run->failed ? "FAILED: " + failure : "ok");
       const std::string controller = chain ? chain->controller : "",
@@ -145,7 +146,7 @@ std::string TotalsMd(const std::vector<const RunMetrics*>& runs) {
   std::map<std::tuple<std::string, std::string, std::string>, Totals> totals;
   for (const RunMetrics* run : runs) {
     for (const ChainMetrics& chain : run->chains) {
-      Totals& t = totals[{run->scenario, run->variant, chain.chain}];
+      Totals& t = totals[{run->scenario, run->VariantOf(chain), chain.chain}];
       t.counts.resize(totalled.size());
       ++t.runs;
       t.failed += run->failed;

@@ -92,17 +92,12 @@ GroupStatistics Identity(const std::string& scenario, const std::string& variant
   return g;
 }
 
-// The controller variant a chain ran with: the one it is pinned to, else its run's.
-const std::string& VariantOf(const metrics::RunMetrics& run, const metrics::ChainMetrics& chain) {
-  return chain.variant.empty() ? run.variant : chain.variant;
-}
-
 // The variants the chains of `run` ran with, in chain order (the run's own for a run
 // without chains, e.g. one that failed before its first step).
 std::vector<std::string> VariantsOf(const metrics::RunMetrics& run) {
   std::vector<std::string> variants;
   for (const metrics::ChainMetrics& chain : run.chains) {
-    const std::string& variant = VariantOf(run, chain);
+    const std::string& variant = run.VariantOf(chain);
     if (std::find(variants.begin(), variants.end(), variant) == variants.end())
       variants.push_back(variant);
   }
@@ -134,7 +129,7 @@ class Grouper {
     GroupStatistics& g = groups_[found->second];
     if (run.failed) ++g.failed_runs;
     for (const metrics::ChainMetrics& chain : run.chains) {
-      if (VariantOf(run, chain) == variant) AddChain(chain, g, samples_[found->second]);
+      if (run.VariantOf(chain) == variant) AddChain(chain, g, samples_[found->second]);
     }
   }
 

@@ -187,6 +187,38 @@ TEST(BatchTest, RunWritesStatisticsPerVariantAndGridValueThatMatchTheRunsMetrics
   EXPECT_EQ(first["sweep_grid"], Json::array({"chains[0].task.gains"}));
 }
 
+// Two UR10s in one world, each chain pinned to its own controller (as the paper's Fig. 5):
+// summary.csv, the totals and statistics.csv name each chain's controller variant (the
+// run has none of its own; the statistics lumped both chains into one row before).
+TEST(BatchTest, ChainsPinnedToTheirControllersAreReportedWithThem) {
+  const fs::path dir = Fresh("pinned");
+  const fs::path scenario = WriteScenario(dir, "pair.yaml", R"(name: pair
+sim: {engine: kinematic, duration: 0.2}
+robots: [{name: a, model: ur10}, {name: b, model: ur10, position: [0, 1.5, 0]}]
+controllers: [{name: lc3_robust, type: lc3, mode: robust}, {name: dls, type: dls}]
+chains:
+  - {name: left, robot: a, base_link: base_link, tip_link: tool0, controller: lc3_robust,
+     start: {q: [0, -1.57, 1.57, -1.57, -1.57, 0]}, targets: [{position: [0.1, 0, 0]}]}
+  - {name: right, robot: b, base_link: base_link, tip_link: tool0, controller: dls,
+     start: {q: [0, -1.57, 1.57, -1.57, -1.57, 0]}, targets: [{position: [0.1, 0, 0]}]}
+)");
+  const fs::path out = dir / "out";
+  const auto result = test::RunLc3sim("run " + scenario.string() + " -o " + out.string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const auto summary = ReadCsv(out / "summary.csv");
+  ASSERT_EQ(summary.size(), 2u);
+  EXPECT_EQ(summary[0].at("chain"), "left");
+  EXPECT_EQ(summary[0].at("variant"), "lc3_robust");
+  EXPECT_EQ(summary[1].at("variant"), "dls");
+  EXPECT_NE(Read(out / "summary.md").find("| pair | dls | right | 1 |"), std::string::npos);
+  const auto statistics = ReadCsv(out / "statistics.csv");
+  ASSERT_EQ(statistics.size(), 2u);
+  EXPECT_EQ(statistics[0].at("variant"), "lc3_robust");
+  EXPECT_EQ(statistics[0].at("chains"), "1");
+  EXPECT_EQ(statistics[1].at("variant"), "dls");
+  EXPECT_EQ(statistics[1].at("controller"), "dls");
+}
+
 // A circle of radius 0.1 m about the start position + (0, 0.1, 0), one turn per 2 s.
 constexpr const char* kCircle = R"(name: circle
 sim: {engine: kinematic, duration: 3.0}

@@ -163,6 +163,10 @@ struct RunMetrics {
 
   /// The chain `name`, or nullptr.
   const ChainMetrics* FindChain(const std::string& name) const;
+  /// The controller variant `chain` ran with: the one it is pinned to, else the run's.
+  const std::string& VariantOf(const ChainMetrics& chain) const {
+    return chain.variant.empty() ? variant : chain.variant;
+  }
 };
 
 /// Computes the metrics of `chain` (one of record.chains) as README.md defines them.
