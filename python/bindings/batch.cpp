@@ -40,11 +40,15 @@ batch::BatchOptions Options(const std::string& output_dir, int jobs, bool trace)
   return options;
 }
 
+// As `lc3sim run`; `warnings` gets what the CLI prints before the runs: the limits files
+// its folders skip, and the scenarios' warnings (also in each run's metrics.json).
 batch::BatchResult RunBatch(const std::vector<std::string>& paths, const std::string& output_dir,
-                            int jobs, bool trace, const batch::RunSelection& selection) {
-  const std::vector<std::string> files = scenario::CollectScenarioFiles(paths);
+                            int jobs, bool trace, const batch::RunSelection& selection,
+                            std::vector<std::string>* warnings) {
+  const std::vector<std::string> files = scenario::CollectScenarioFiles(paths, warnings);
   const std::vector<scenario::RunSpec> runs =
       batch::SelectRuns(batch::ExpandScenarioFiles(files), selection, "lc3sim.run", "");
+  for (const std::string& warning : scenario::CollectWarnings(runs)) warnings->push_back(warning);
   const batch::OutputFolder folder(output_dir);
   batch::BatchInfo info;
   info.inputs = files;
@@ -76,11 +80,14 @@ void BindBatch(py::module_& m) {
       [](const std::vector<std::string>& paths, const std::string& output_dir, int jobs, bool trace,
          const std::vector<std::string>& controllers, const std::string& shard) {
         batch::BatchResult result;
+        std::vector<std::string> warnings;
         {
           py::gil_scoped_release release;
-          result = RunBatch(paths, output_dir, jobs, trace, {controllers, shard});
+          result = RunBatch(paths, output_dir, jobs, trace, {controllers, shard}, &warnings);
         }
-        return Result(result, output_dir);
+        py::dict d = Result(result, output_dir);
+        d["warnings"] = warnings;
+        return d;
       },
       py::arg("paths"), py::arg("output_dir"), py::arg("jobs") = 0, py::arg("trace") = true,
       py::arg("controllers") = std::vector<std::string>{}, py::arg("shard") = "");

@@ -197,6 +197,23 @@ def test_a_batch_selects_controllers_and_shards_as_the_command_line_does(exact_b
     assert not (tmp_path / "bad").exists()
 
 
+def test_a_batch_issues_the_warnings_the_command_line_prints(tmp_path):
+    # damping with the svd pseudo-inverse does nothing: a scenario warning; a limits file in
+    # the folder is skipped, said too
+    folder = tmp_path / "project"
+    folder.mkdir()
+    (folder / "svd.yaml").write_text(SCENARIO.replace("name: py_exact", "name: svd").replace(
+        "singular_threshold: 0.08}", "singular_threshold: 0.08, damping: 0.1}"))
+    (folder / "joint_limits.yaml").write_text(
+        "joint_limits:\n  elbow_joint: {has_acceleration_limits: true, max_acceleration: 2}\n")
+    with pytest.warns(UserWarning) as caught:
+        result = lc3sim.run(folder, tmp_path / "out", controllers="dls", trace=False)
+    messages = [str(w.message) for w in caught]
+    assert any("task.damping: has no effect with pseudo_inverse: svd" in m for m in messages), messages
+    assert any("joint_limits.yaml is a limits file, not a scenario: skipped" in m for m in messages)
+    assert result["warnings"] == messages and result["run_ids"] == ["svd-dls"]
+
+
 def test_pandas_is_optional(exact_batch):
     pandas = pytest.importorskip("pandas")
     frame = lc3sim.load_trace(exact_batch / "out" / "py_exact-dls", pandas=True)
