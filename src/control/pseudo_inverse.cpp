@@ -170,22 +170,6 @@ bool CholeskyFactor(const Matrix6d& A, Matrix6d& L) {
   return true;
 }
 
-// For a J of n < 6 columns: every one of its n singular values is > √floor exactly when
-// JᵀJ − floor·I (n × n) is positive definite. The Gram matrix summed in plain loops and
-// factorised in a fixed-capacity matrix: no heap memory.
-bool ColumnSingularValuesAbove(const Jacobian& J, double floor) {
-  using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
-  const Eigen::Index n = J.cols();
-  Small gram(n, n);
-  for (Eigen::Index j = 0; j < n; ++j) {
-    for (Eigen::Index i = j; i < n; ++i) {
-      gram(i, j) = gram(j, i) = J.col(i).dot(J.col(j));
-    }
-    gram(j, j) -= floor;
-  }
-  return Eigen::LLT<Small>(gram).info() == Eigen::Success;
-}
-
 }  // namespace
 
 // W = U diag(1/max(sᵢ², s_ε²)) Uᵀ from JJᵀ = U S² Uᵀ, so that Jᵀ W = J⁺_ε, the
@@ -233,6 +217,20 @@ bool EigenvaluesAbove(const Matrix6d& A, double floor) {
   shifted.diagonal().array() -= floor;
   Matrix6d L;
   return CholeskyFactor(shifted, L);
+}
+
+// For a J of n < 6 columns: every one of its n singular values is > √floor exactly when
+// the n × n JᵀJ − floor·I is positive definite; EigenvaluesAbove() decides it on JᵀJ
+// padded to 6 × 6 with floor + 1 on the rest of the diagonal (eigenvalues 1 above the
+// floor, which change nothing). The Gram matrix is summed in plain loops: no heap memory.
+bool ColumnSingularValuesAbove(const Jacobian& J, double floor) {
+  const Eigen::Index n = J.cols();
+  Matrix6d gram = Matrix6d::Zero();
+  gram.diagonal().setConstant(floor + 1.0);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    for (Eigen::Index i = j; i < n; ++i) gram(i, j) = gram(j, i) = J.col(i).dot(J.col(j));
+  }
+  return EigenvaluesAbove(gram, floor);
 }
 
 // The smallest eigenpair (ρ, u) of a symmetric positive semi-definite A, to a residual
