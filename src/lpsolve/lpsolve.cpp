@@ -64,8 +64,9 @@ constexpr long kMaxAbortPolls = 20000;
 /// 6 × 7 robust LP, three rows fixed at 0 and entries of 1e-8, on which its dual simplex
 /// ran for over ten minutes: test/control/lp_test.cpp). An abort function stops a solve
 /// after kMaxAbortPolls polls (milliseconds; every LP of lp_test, the controller fuzz and
-/// `lc3sim bench` polled at most 86 times), and Solve() reports kFailed, as for any other solver failure: robust LC³ then
-/// commands its recovery offset, paper LC³ zero. A control step never hangs in it.
+/// `lc3sim bench` polled at most 86 times), and Solve() reports kFailed, as for any other solver
+/// failure: robust LC³ then commands its recovery offset, paper LC³ zero. A control step never
+/// hangs in it.
 class LpSolveLpSolver final : public LpSolver {
  public:
   /// Builds the (rows × cols) model. Throws std::runtime_error if lp_solve cannot.
