@@ -40,23 +40,21 @@ batch::BatchOptions Options(const std::string& output_dir, int jobs, bool trace)
   return options;
 }
 
-// As `lc3sim run`; `warnings` gets what the CLI prints before the runs: the limits files
-// its folders skip, and the scenarios' warnings (also in each run's metrics.json).
+// As `lc3sim run`; `warnings` gets what the CLI prints: before the runs the limits files its
+// folders skip and the scenarios' warnings (also in each run's metrics.json), after them
+// another batch's run folders in `output_dir`.
 batch::BatchResult RunBatch(const std::vector<std::string>& paths, const std::string& output_dir,
                             int jobs, bool trace, const batch::RunSelection& selection,
                             std::vector<std::string>* warnings) {
-  const std::vector<std::string> files = scenario::CollectScenarioFiles(paths, warnings);
-  const std::vector<scenario::RunSpec> runs =
-      batch::SelectRuns(batch::ExpandScenarioFiles(files), selection, "lc3sim.run", "");
-  for (const std::string& warning : scenario::CollectWarnings(runs)) warnings->push_back(warning);
+  const batch::BatchPlan plan = batch::PlanBatch(paths, selection, "lc3sim.run", "");
+  *warnings = plan.notes;
+  warnings->insert(warnings->end(), plan.warnings.begin(), plan.warnings.end());
   const batch::OutputFolder folder(output_dir);
-  batch::BatchInfo info;
-  info.inputs = files;
-  for (const std::string& name : selection.controllers) {
-    info.controllers += (info.controllers.empty() ? "" : ",") + name;
-  }
-  info.shard = selection.shard;
-  return batch::ExecuteBatch(runs, Options(output_dir, jobs, trace), info);
+  batch::BatchResult result =
+      batch::ExecuteBatch(plan.runs, Options(output_dir, jobs, trace), plan.info);
+  const std::string note = batch::OtherBatchesNote(result, output_dir);
+  if (!note.empty()) warnings->push_back(note);
+  return result;
 }
 
 batch::BatchResult ReplayBatch(const std::string& log, const std::string& scenario_file,

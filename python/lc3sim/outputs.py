@@ -19,9 +19,10 @@ def run(paths, output_dir, jobs=0, trace=True, controllers=None, shard=None):
     ``lc3sim run``; the GIL is released meanwhile. `controllers`: variant names or types to
     run (a list, or "lc3,dls" as ``--controllers``); `shard`: (i, n) or "i/n", shard i of n
     of the sorted run list, as ``--shard``. Returns a dict with ``run_ids``, ``failures``
-    (run id → reason), ``summary_md`` and ``warnings`` (what ``lc3sim run`` prints before
-    the runs: the scenarios' warnings, limits files its folders skip; each also issued as
-    a UserWarning); raises InputError for a bad scenario or selection (nothing is run)."""
+    (run id → reason), ``summary_md`` and ``warnings`` (what ``lc3sim run`` prints as
+    warnings and notes: the scenarios' warnings, limits files its folders skip, another
+    batch's run folders in `output_dir`; each also issued as a UserWarning); raises
+    InputError for a bad scenario or selection (nothing is run)."""
     if isinstance(paths, (str, _os.PathLike)):
         paths = [paths]
     if isinstance(controllers, str):

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
+#include <filesystem>
 #include <mutex>
 #include <optional>
 #include <set>
@@ -99,6 +100,20 @@ std::vector<scenario::RunSpec> SelectRuns(std::vector<scenario::RunSpec> runs,
   return mine;
 }
 
+BatchPlan PlanBatch(const std::vector<std::string>& paths, const RunSelection& selection,
+                    const std::string& source, const std::string& option_prefix) {
+  BatchPlan plan;
+  plan.info.inputs = scenario::CollectScenarioFiles(paths, &plan.notes);
+  std::vector<scenario::RunSpec> runs = ExpandScenarioFiles(plan.info.inputs);
+  plan.warnings = scenario::CollectWarnings(runs);
+  plan.runs = SelectRuns(std::move(runs), selection, source, option_prefix);
+  for (const std::string& name : selection.controllers) {
+    plan.info.controllers += (plan.info.controllers.empty() ? "" : ",") + name;
+  }
+  plan.info.shard = selection.shard;
+  return plan;
+}
+
 namespace {
 
 // Runs one run and writes its outputs; a run whose outputs cannot be written is failed
@@ -166,6 +181,30 @@ BatchResult ExecuteBatch(const std::vector<scenario::RunSpec>& runs, const Batch
     result.summary_error = error.what();
   }
   return result;
+}
+
+std::string OtherBatchesNote(const BatchResult& result, const std::string& output_dir) {
+  std::set<std::string> ours;  // failed runs are among result.runs too
+  for (const metrics::RunMetrics& run : result.runs) ours.insert(run.run);
+  std::vector<std::string> others;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(output_dir, error)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_directory(error) && !entry.is_symlink(error) && !ours.count(name) &&
+        std::filesystem::exists(entry.path() / "metrics.json", error)) {
+      others.push_back(name);
+    }
+  }
+  if (others.empty()) return "";
+  std::sort(others.begin(), others.end());
+  std::string names;
+  for (size_t i = 0; i < others.size() && i < 3; ++i) names += (i ? ", " : "") + others[i];
+  if (others.size() > 3) names += ", …";
+  const size_t n = others.size(), mine = result.runs.size();
+  return output_dir + "/ also holds " + std::to_string(n) + " run folder" + (n == 1 ? "" : "s") +
+         " of an earlier batch (" + names +
+         "); summary.csv and batch.json list only this batch's " + std::to_string(mine) + " run" +
+         (mine == 1 ? "" : "s");
 }
 
 }  // namespace lc3sim::batch

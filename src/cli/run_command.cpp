@@ -8,8 +8,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
-#include <set>
 
 #include "cli/commands.h"
 #include "lc3sim/batch/batch.h"
@@ -128,28 +126,20 @@ void AddRunCommands(CLI::App& app, RunOptions& run, CheckOptions& check, MergeOp
 
 namespace {
 
-// The scenario files of `paths`, saying which files of their folders are skipped (limits
-// files kept beside the scenarios).
-std::vector<std::string> ScenarioFilesOf(const std::vector<std::string>& paths) {
-  std::vector<std::string> notes;
-  std::vector<std::string> files = scenario::CollectScenarioFiles(paths, &notes);
-  for (const std::string& note : notes) std::fprintf(stderr, "lc3sim: note: %s\n", note.c_str());
-  return files;
+// Prints each line on stderr as "lc3sim: KIND: line".
+void PrintAll(const char* kind, const std::vector<std::string>& lines) {
+  for (const std::string& line : lines)
+    std::fprintf(stderr, "lc3sim: %s: %s\n", kind, line.c_str());
 }
 
 }  // namespace
 
 int RunBatch(const RunOptions& options) {
-  const std::vector<std::string> files = ScenarioFilesOf(options.paths);
-  std::vector<scenario::RunSpec> runs = batch::ExpandScenarioFiles(files);
-  for (const std::string& warning : scenario::CollectWarnings(runs))
-    std::fprintf(stderr, "lc3sim: warning: %s\n", warning.c_str());
-  runs = batch::SelectRuns(std::move(runs), {SplitList(options.controllers), options.shard},
-                           "command line", "--");
-  batch::BatchInfo info;
-  info.inputs = files;
-  info.controllers = options.controllers;
-  info.shard = options.shard;
+  const batch::BatchPlan plan = batch::PlanBatch(
+      options.paths, {SplitList(options.controllers), options.shard}, "command line", "--");
+  PrintAll("note", plan.notes);
+  PrintAll("warning", plan.warnings);
+  const std::vector<scenario::RunSpec>& runs = plan.runs;
 
   const batch::OutputFolder folder(options.output_dir);  // checked, locked, cleaned
   InstallStopHandlers();
@@ -159,49 +149,12 @@ int RunBatch(const RunOptions& options) {
   batch_options.jobs = options.jobs;
   if (options.no_trace) batch_options.write_trace = [](const scenario::RunSpec&) { return false; };
   batch_options.progress = [&](size_t done, size_t failed) { progress.Update(done, failed); };
-  const batch::BatchResult result = batch::ExecuteBatch(runs, batch_options, info);
+  const batch::BatchResult result = batch::ExecuteBatch(runs, batch_options, plan.info);
   progress.Finish();
   return ReportBatchResult(result, options.output_dir);
 }
 
-namespace {
-
-// Run folders in `output_dir` (a metrics.json inside) that are not this batch's: an earlier
-// batch's, kept, but in neither this summary nor batch.json; a glob over the folder would
-// take them in. Sorted.
-std::vector<std::string> OtherBatchesRunFolders(const batch::BatchResult& result,
-                                                const std::string& output_dir) {
-  std::set<std::string> ours;
-  for (const metrics::RunMetrics& run : result.runs) ours.insert(run.run);
-  for (const auto& failure : result.failures) ours.insert(failure.run_id);
-  std::vector<std::string> others;
-  std::error_code error;
-  for (const auto& entry : std::filesystem::directory_iterator(output_dir, error)) {
-    const std::string name = entry.path().filename().string();
-    if (entry.is_directory(error) && !entry.is_symlink(error) && !ours.count(name) &&
-        std::filesystem::exists(entry.path() / "metrics.json", error)) {
-      others.push_back(name);
-    }
-  }
-  std::sort(others.begin(), others.end());
-  return others;
-}
-
-void NoteOtherBatchesRuns(const batch::BatchResult& result, const std::string& output_dir) {
-  const std::vector<std::string> others = OtherBatchesRunFolders(result, output_dir);
-  if (others.empty()) return;
-  std::string names;
-  for (size_t i = 0; i < others.size() && i < 3; ++i) names += (i ? ", " : "") + others[i];
-  if (others.size() > 3) names += ", …";
-  const size_t ours = result.runs.size() + result.failures.size();
-  std::fprintf(stderr,
-               "lc3sim: note: %s/ also holds %zu run folder%s of an earlier batch (%s); "
-               "summary.csv and batch.json list only this batch's %zu run%s\n",
-               output_dir.c_str(), others.size(), others.size() == 1 ? "" : "s", names.c_str(),
-               ours, ours == 1 ? "" : "s");
-}
-
-}  // namespace
+namespace {}  // namespace
 
 int ReportBatchResult(const batch::BatchResult& result, const std::string& output_dir) {
   if (result.interrupted) {
@@ -214,7 +167,8 @@ int ReportBatchResult(const batch::BatchResult& result, const std::string& outpu
   if (result.summary_error.empty()) {
     std::printf("%s\nOutputs in %s/\n", result.summary_md.c_str(), output_dir.c_str());
     std::fflush(stdout);
-    NoteOtherBatchesRuns(result, output_dir);
+    const std::string note = batch::OtherBatchesNote(result, output_dir);
+    if (!note.empty()) std::fprintf(stderr, "lc3sim: note: %s\n", note.c_str());
   }
   for (const auto& failure : result.failures) {
     std::fprintf(stderr, "lc3sim: run %s failed: %s\n", failure.run_id.c_str(),
@@ -259,10 +213,12 @@ int RunMerge(const MergeOptions& options) {
 }
 
 int RunValidate(const ValidateOptions& options) {
-  for (const std::string& file : ScenarioFilesOf(options.paths)) {
+  std::vector<std::string> notes;
+  const std::vector<std::string> files = scenario::CollectScenarioFiles(options.paths, &notes);
+  PrintAll("note", notes);
+  for (const std::string& file : files) {
     const auto runs = scenario::LoadRuns(file);
-    for (const std::string& warning : scenario::CollectWarnings(runs))
-      std::fprintf(stderr, "lc3sim: warning: %s\n", warning.c_str());
+    PrintAll("warning", scenario::CollectWarnings(runs));
     std::printf("ok: %s (%zu runs)\n", file.c_str(), runs.size());
   }
   return kExitOk;

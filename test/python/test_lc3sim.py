@@ -212,6 +212,10 @@ def test_a_batch_issues_the_warnings_the_command_line_prints(tmp_path):
     assert any("task.damping: has no effect with pseudo_inverse: svd" in m for m in messages), messages
     assert any("joint_limits.yaml is a limits file, not a scenario: skipped" in m for m in messages)
     assert result["warnings"] == messages and result["run_ids"] == ["svd-dls"]
+    # another batch into the same folder: its run folders are noted, as the CLI notes them
+    (tmp_path / "other.yaml").write_text(SCENARIO.replace("name: py_exact", "name: other"))
+    with pytest.warns(UserWarning, match=r"also holds 1 run folder of an earlier batch \(svd-dls\)"):
+        lc3sim.run(tmp_path / "other.yaml", tmp_path / "out", controllers="dls", trace=False)
 
 
 def test_pandas_is_optional(exact_batch):

@@ -36,6 +36,21 @@ std::vector<scenario::RunSpec> SelectRuns(std::vector<scenario::RunSpec> runs,
                                           const RunSelection& selection, const std::string& source,
                                           const std::string& option_prefix);
 
+/// A batch ready to execute (`lc3sim run`, and the Python module's run()): the runs of the
+/// scenario files of `paths` that a RunSelection keeps, batch.json's identity, and what to
+/// tell the user before it runs.
+struct BatchPlan {
+  std::vector<scenario::RunSpec> runs;
+  BatchInfo info;                     ///< inputs, controller filter (names joined by ","), shard
+  std::vector<std::string> notes;     ///< limits files the folders skip (CollectScenarioFiles)
+  std::vector<std::string> warnings;  ///< the scenarios' (scenario::CollectWarnings)
+};
+
+/// Collects, expands (ExpandScenarioFiles) and selects (SelectRuns, errors naming `source`
+/// and `option_prefix`) the runs of `paths`. Throws InputError before anything runs.
+BatchPlan PlanBatch(const std::vector<std::string>& paths, const RunSelection& selection,
+                    const std::string& source, const std::string& option_prefix);
+
 struct BatchOptions {
   std::string output_dir;
   int jobs = 0;  ///< parallel runs; 0: all cores
@@ -66,5 +81,11 @@ struct BatchResult {
 /// outputs cannot be written counts as failed with the reason.
 BatchResult ExecuteBatch(const std::vector<scenario::RunSpec>& runs, const BatchOptions& options,
                          const BatchInfo& info);
+
+/// What to tell the user when `output_dir` holds run folders (a metrics.json inside, not
+/// a symbolic link) that are not runs of `result`: an earlier batch's, kept, but in neither
+/// its summary nor its batch.json, so a glob over the folder would take them in. "DIR/
+/// also holds 3 run folders of an earlier batch (a, b, c); …"; "" when there are none.
+std::string OtherBatchesNote(const BatchResult& result, const std::string& output_dir);
 
 }  // namespace lc3sim::batch
