@@ -154,8 +154,6 @@ int RunBatch(const RunOptions& options) {
   return ReportBatchResult(result, options.output_dir);
 }
 
-namespace {}  // namespace
-
 int ReportBatchResult(const batch::BatchResult& result, const std::string& output_dir) {
   if (result.interrupted) {
     std::fprintf(stderr,
