@@ -430,6 +430,48 @@ TEST(Lc3Test, ExactNullspaceSettlesOnTheTargetWhereTheDampedOneStaysOff) {
   }
 }
 
+// On a 6-joint arm the target fixes the joints (one inverse-kinematics solution near the
+// start), so joint centring cannot change where an exact controller ends: robust LC³ ends
+// where it ends without the centring term, and its joint_centring is that configuration's.
+// The damped projector ends better centred only by staying off the target — the better
+// centring is the task bias (docs/controllers.md, "Joint centring at the target").
+TEST(Lc3Test, OnASixJointArmTheCentringCannotMoveTheExactEndConfiguration) {
+  const auto loaded = Ur10();
+  auto servo = [&](NullspaceProjector projector, double k_max, Eigen::Vector3d* tip_error) {
+    Lc3Parameters parameters = Lc3Parameters::Robust();
+    parameters.task.gains.setConstant(2.0);  // ur10_point's task
+    parameters.nullspace = projector;
+    parameters.k_max = k_max;
+    Lc3Controller lc3(parameters, loaded.limits);
+    kinematics::ChainData data(loaded.chain);
+    ControllerInput input = test::ServoStart(loaded.chain, data, Eigen::VectorXd::Zero(6),
+                                             Eigen::VectorXd::Zero(6),
+                                             Eigen::Vector3d(-0.3, -0.25, 0.35));
+    ControllerOutput output(6);
+    for (int k = 0; k < 8000; ++k) {
+      test::KinematicServoStep(loaded.chain, data, lc3, input, output, 1e-3);
+    }
+    kinematics::ForwardKinematics(loaded.chain, input.q, data);
+    *tip_error = data.X_BT.translation() - input.X_BR.translation();
+    return input.q;
+  };
+  Eigen::Vector3d exact_error, uncentred_error, damped_error;
+  const Eigen::VectorXd exact = servo(NullspaceProjector::kExact, 1.0, &exact_error);
+  const Eigen::VectorXd uncentred = servo(NullspaceProjector::kExact, 0.0, &uncentred_error);
+  const Eigen::VectorXd damped = servo(NullspaceProjector::kDamped, 1.0, &damped_error);
+  std::printf("tool off the target: exact %.3g m, without centring %.3g m, damped %.3g m; "
+              "joints exact vs without centring %.3g rad, damped vs exact %.3g rad\n",
+              exact_error.norm(), uncentred_error.norm(), damped_error.norm(),
+              (exact - uncentred).lpNorm<Eigen::Infinity>(),
+              (damped - exact).lpNorm<Eigen::Infinity>());
+  EXPECT_LE(exact_error.norm(), 1e-6);
+  EXPECT_LE(uncentred_error.norm(), 1e-6);
+  EXPECT_LE((exact - uncentred).lpNorm<Eigen::Infinity>(), 1e-6);
+  // the damped projector's joints differ from the target's by what holds the tool off it
+  EXPECT_GE(damped_error.norm(), 1e-4);
+  EXPECT_GE((damped - exact).lpNorm<Eigen::Infinity>(), 1e-3);
+}
+
 ControllerInput RestingUr10(const scenario::LoadedChain& loaded) {
   kinematics::ChainData data(loaded.chain);
   ControllerInput input(6);
