@@ -444,9 +444,9 @@ TEST(Lc3Test, OnASixJointArmTheCentringCannotMoveTheExactEndConfiguration) {
     parameters.k_max = k_max;
     Lc3Controller lc3(parameters, loaded.limits);
     kinematics::ChainData data(loaded.chain);
-    ControllerInput input = test::ServoStart(loaded.chain, data, Eigen::VectorXd::Zero(6),
-                                             Eigen::VectorXd::Zero(6),
-                                             Eigen::Vector3d(-0.3, -0.25, 0.35));
+    ControllerInput input =
+        test::ServoStart(loaded.chain, data, Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6),
+                         Eigen::Vector3d(-0.3, -0.25, 0.35));
     ControllerOutput output(6);
     for (int k = 0; k < 8000; ++k) {
       test::KinematicServoStep(loaded.chain, data, lc3, input, output, 1e-3);
@@ -459,11 +459,11 @@ TEST(Lc3Test, OnASixJointArmTheCentringCannotMoveTheExactEndConfiguration) {
   const Eigen::VectorXd exact = servo(NullspaceProjector::kExact, 1.0, &exact_error);
   const Eigen::VectorXd uncentred = servo(NullspaceProjector::kExact, 0.0, &uncentred_error);
   const Eigen::VectorXd damped = servo(NullspaceProjector::kDamped, 1.0, &damped_error);
-  std::printf("tool off the target: exact %.3g m, without centring %.3g m, damped %.3g m; "
-              "joints exact vs without centring %.3g rad, damped vs exact %.3g rad\n",
-              exact_error.norm(), uncentred_error.norm(), damped_error.norm(),
-              (exact - uncentred).lpNorm<Eigen::Infinity>(),
-              (damped - exact).lpNorm<Eigen::Infinity>());
+  std::printf(
+      "tool off the target: exact %.3g m, without centring %.3g m, damped %.3g m; "
+      "joints exact vs without centring %.3g rad, damped vs exact %.3g rad\n",
+      exact_error.norm(), uncentred_error.norm(), damped_error.norm(),
+      (exact - uncentred).lpNorm<Eigen::Infinity>(), (damped - exact).lpNorm<Eigen::Infinity>());
   EXPECT_LE(exact_error.norm(), 1e-6);
   EXPECT_LE(uncentred_error.norm(), 1e-6);
   EXPECT_LE((exact - uncentred).lpNorm<Eigen::Infinity>(), 1e-6);
