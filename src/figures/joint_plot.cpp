@@ -356,27 +356,27 @@ std::string ColumnLabel(const JointPlotColumn& column, const RunChain& chain,
   return same_chain_names ? label : chain.spec->name + ", " + label;
 }
 
-// The columns' labels; in an overlay, runs of the same controller are told apart by run id.
-std::vector<std::string> ColumnLabels(const std::vector<JointPlotColumn>& columns,
-                                      const std::vector<const RunChain*>& chains) {
-  bool same_chain_names = true;
-  for (const JointPlotColumn& column : columns)
-    same_chain_names = same_chain_names && column.chain == columns[0].chain;
-  std::vector<std::string> labels;
-  for (size_t c = 0; c < columns.size(); ++c)
-    labels.push_back(ColumnLabel(columns[c], *chains[c], same_chain_names));
-  for (size_t c = 0; c < columns.size(); ++c) {
-    if (std::count(labels.begin(), labels.end(), labels[c]) > 1 && columns[c].label.empty())
-      labels[c] = columns[c].run->id + " (" + labels[c] + ")";
-  }
-  return labels;
-}
-
 }  // namespace
 
 std::vector<std::vector<double>> JointRowValues(const RunData& run, const std::string& chain,
                                                 JointQuantity quantity) {
   return ValuesOf(run, run.chain(chain), quantity).ys;
+}
+
+std::vector<std::string> JointPlotColumnLabels(const std::vector<JointPlotColumn>& columns) {
+  bool same_chain_names = true;
+  for (const JointPlotColumn& column : columns)
+    same_chain_names = same_chain_names && column.chain == columns[0].chain;
+  std::vector<std::string> names;
+  for (const JointPlotColumn& column : columns)
+    names.push_back(ColumnLabel(column, column.run->chain(column.chain), same_chain_names));
+  // counted on the names before any is prefixed, so that every one of a shared name is
+  std::vector<std::string> labels = names;
+  for (size_t c = 0; c < columns.size(); ++c) {
+    if (std::count(names.begin(), names.end(), names[c]) > 1 && columns[c].label.empty())
+      labels[c] = columns[c].run->id + " (" + names[c] + ")";
+  }
+  return labels;
 }
 
 render::Image RenderJointPlot(const std::vector<JointPlotColumn>& columns,
@@ -386,7 +386,7 @@ render::Image RenderJointPlot(const std::vector<JointPlotColumn>& columns,
   std::vector<const RunChain*> chains;
   for (const JointPlotColumn& column : columns) chains.push_back(&column.run->chain(column.chain));
   const std::vector<Window> windows = TimeWindows(columns, options);
-  const std::vector<std::string> labels = ColumnLabels(columns, chains);
+  const std::vector<std::string> labels = JointPlotColumnLabels(columns);
 
   // one legend for all panels when every column plots the same joints
   bool same_joints = true;

@@ -48,19 +48,22 @@ fs::path WorkDir() {
   return dir;
 }
 
-// A UR10 from a bent pose to a point, LC³ (robust) and DLS, 0.5 s.
+// A UR10 from a bent pose to a point, LC³ (robust), the same with a jerk limit (its mode
+// name is robust too) and DLS, 0.5 s.
 constexpr const char* kScenario = R"(name: tiny_ur10
 sim: {engine: kinematic, duration: 0.5}
 robots:
   - {name: ur10, model: ur10}
 controllers:
   - {name: lc3_robust, type: lc3, mode: robust}
+  - {name: robust_jerk, type: lc3, mode: robust, jerk_limit: true}
   - {name: dls, type: dls}
 chains:
   - name: arm
     base_link: base_link
     tip_link: tool0
     task: {gains: 2.0}
+    limits: {jerk_max: 50.0}
     start: {q: [0, -1.2, 1.5, -1.6, -1.5, 0]}
     targets:
       - {position: [-0.3, -0.25, 0.35], frame: start}
@@ -402,6 +405,23 @@ TEST(JointPlotTest, TwoByTwoGridHasTextAndLines) {
   EXPECT_GT(render::FractionOfPixelsDifferentFrom(image, kWhite), 0.03);
   EXPECT_EQ(ControllerLabel(lc3->chain("arm").metrics), "LC³ (robust)");
   EXPECT_EQ(ControllerLabel(dls->chain("arm").metrics), "DLS");
+}
+
+// Two variants of one mode share a controller label; each is then named by its run id
+// (the first one only, before: the count was taken after it had been renamed).
+TEST(JointPlotTest, ColumnsOfTheSameControllerLabelAreEachNamedByTheirRun) {
+  const auto lc3 = LoadRun(RunDir("lc3_robust"));
+  const auto jerk = LoadRun(RunDir("robust_jerk"));
+  const auto dls = LoadRun(RunDir("dls"));
+  EXPECT_EQ(JointPlotColumnLabels({{dls.get(), "arm", ""}, {lc3.get(), "arm", ""}}),
+            (std::vector<std::string>{"DLS", "LC³ (robust)"}));
+  EXPECT_EQ(JointPlotColumnLabels(
+                {{dls.get(), "arm", ""}, {lc3.get(), "arm", ""}, {jerk.get(), "arm", ""}}),
+            (std::vector<std::string>{"DLS", "tiny_ur10-lc3_robust (LC³ (robust))",
+                                      "tiny_ur10-robust_jerk (LC³ (robust))"}));
+  // a column's own label is kept, and then no name is shared
+  EXPECT_EQ(JointPlotColumnLabels({{lc3.get(), "arm", ""}, {jerk.get(), "arm", "jerk-limited"}}),
+            (std::vector<std::string>{"LC³ (robust)", "jerk-limited"}));
 }
 
 TEST(JointPlotTest, ErrorAndAccelerationRatioRowsAndAnOverlay) {

@@ -68,6 +68,13 @@ std::vector<std::vector<double>> JointRowValues(const RunData& run, const std::s
 /// "DLS", "LC³ (robust)", "LC³ (paper)": how a chain's controller is named in figures.
 std::string ControllerLabel(const metrics::ChainMetrics& chain);
 
+/// The name of each column in the plot's titles and legend: its own label, else
+/// ControllerLabel() (after the chain's name where the columns plot different chains).
+/// Columns that would share a name without a label of their own are each prefixed by
+/// their run id ("ur10_point-robust_jerk (LC³ (robust))"): variants of one mode, such as
+/// robust LC³ with and without `jerk_limit`, carry the same controller label.
+std::vector<std::string> JointPlotColumnLabels(const std::vector<JointPlotColumn>& columns);
+
 /// The plot: rows × columns panels (rows × 1 with `overlay`) lettered (a), (b), … row by
 /// row, axes "t [s]" and "q_{a} [rad]" / "q̇_{a} [rad/s]" / "q̇_{u} [rad/s]" / …, each row on
 /// one y scale so columns compare directly. Limits are dashed in their joint's colour (a
