@@ -250,6 +250,8 @@ Lc3Controller::Lc3Controller(const Lc3Parameters& parameters, const JointLimits&
   nullspace_step_ = Eigen::VectorXd::Zero(n);
   c_min_ = Eigen::VectorXd::Zero(n);
   c_max_ = Eigen::VectorXd::Zero(n);
+  free_min_ = Eigen::VectorXd::Zero(n);
+  free_max_ = Eigen::VectorXd::Zero(n);
   recovery_offset_ = Eigen::VectorXd::Zero(n);
   delta_dq_ = Eigen::VectorXd::Zero(n);
   pinv_in_frame_ = Eigen::MatrixXd::Zero(n, 6);
@@ -259,7 +261,7 @@ Lc3Controller::Lc3Controller(const Lc3Parameters& parameters, const JointLimits&
   lp_row_upper_ = Eigen::VectorXd::Zero(n);
   lp_x_upper_ = Eigen::VectorXd::Zero(columns);
   lp_solution_ = Eigen::VectorXd::Zero(columns);
-  if (parameters.objective == Lc3Objective::kDirection && parameters.recovery && !jerk_limited_) {
+  if (parameters.objective == Lc3Objective::kDirection && parameters.recovery) {
     fallback_solver_ = MakeLpSolver(parameters.lp_backend, n, kLinearFirstColumns);
     fallback_matrix_ = Eigen::MatrixXd::Zero(n, kLinearFirstColumns);
     fallback_objective_ = Eigen::VectorXd::Zero(kLinearFirstColumns);
@@ -308,6 +310,8 @@ void Lc3Controller::ComputeJointBounds(const ControllerInput& input) {
     // to v, the velocity this step builds on (q̇_a in the paper).
     const double acceleration_lo = L.ddq_min[i] * dt;
     const double acceleration_hi = L.ddq_max[i] * dt;
+    free_min_[i] = acceleration_lo;
+    free_max_[i] = acceleration_hi;
     double velocity_lo = L.dq_min[i] - dq;
     double velocity_hi = L.dq_max[i] - dq;
     double position_lo = (L.q_min[i] - q) / dt - 0.5 * L.ddq_max[i] * dt - dq;
@@ -347,7 +351,17 @@ void Lc3Controller::ComputeJointBounds(const ControllerInput& input) {
       hi = std::min(hi, acceleration_hi);
     }
     state_recovery_ |= lo > 0.0 || hi < 0.0;
-    if (jerk) ApplyJerkLimit(i, lo, hi);
+    if (jerk) {
+      ApplyJerkLimit(i, lo, hi);
+      // what the acceleration box and the jerk window alone allow (DirectionBlocked())
+      const VelocityRange window = JerkWindow(i);
+      const double free_lo = std::max(acceleration_lo, window.lo - dq);
+      const double free_hi = std::min(acceleration_hi, window.hi - dq);
+      if (free_lo <= free_hi) {
+        free_min_[i] = free_lo;
+        free_max_[i] = free_hi;
+      }
+    }
     c_min_[i] = lo;
     c_max_[i] = hi;
     // d₀: the point of [lo, hi] closest to Δq̇ = 0, so that x = 0 is LP-feasible. With the
@@ -496,17 +510,19 @@ bool Lc3Controller::DirectionBlocked() const {
   // states of `lc3sim bench` would pay for a second LP, for no gain on the report batches).
   if (!fallback_solver_ || state_recovery_) return false;
   // s_rows: the largest s the rows allow with k = 0 (they contain 0: recovery is on);
-  // s_free: the largest the acceleration bounds alone would allow.
+  // s_free: the largest the acceleration bounds alone would allow, with a jerk limit
+  // within the jerk window (which holds every s small: it is no block). Both are measured
+  // from d₀, as the rows are (d₀ = 0 without the jerk limit, outside recovery).
   double s_rows = 1.0;
   double s_free = 1.0;
   for (int i = 0; i < dof(); ++i) {
     const double a = lp_matrix_(i, 0);
     if (a > 0.0) {
       s_rows = std::min(s_rows, lp_row_upper_[i] / a);
-      s_free = std::min(s_free, limits_.ddq_max[i] * task_.dt / a);
+      s_free = std::min(s_free, (free_max_[i] - recovery_offset_[i]) / a);
     } else if (a < 0.0) {
       s_rows = std::min(s_rows, lp_row_lower_[i] / a);
-      s_free = std::min(s_free, limits_.ddq_min[i] * task_.dt / a);
+      s_free = std::min(s_free, (free_min_[i] - recovery_offset_[i]) / a);
     }
   }
   return s_rows < kBlockedFraction * s_free;

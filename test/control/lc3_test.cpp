@@ -357,19 +357,32 @@ TEST(Lc3Test, LinearFirstObjectiveKeepsTheLineFromRestAndBrakesLikeTheBoxFromSpe
 // 0.22 m from the target, still moving at 0.08 rad/s). The blocked steps fall back on the
 // linear-first LP: counted, and the arm ends 26 mm from the target at 0.03 rad/s, within
 // its limits.
-TEST(Lc3Test, BlockedDirectionFallsBackOnTheLinearFirstLpInsteadOfCoasting) {
-  auto loaded = Ur10();
-  Eigen::VectorXd q_min(6), q_max(6), q(6), dq(6);
-  q_min << -0.6, -2.17, 0.97, -2.17, -2.17, -0.6;
-  q_max << 0.6, -0.97, 2.17, -0.97, -0.97, 0.6;
-  loaded.limits.q_min = q_min;
-  loaded.limits.q_max = q_max;
+struct BlockedStart {
+  scenario::LoadedChain loaded;  ///< the UR10 in the workcell's joint limits
+  ControllerInput input;         ///< start state and target
+};
+BlockedStart Ur10RandomR002Start() {
+  BlockedStart start{Ur10(), ControllerInput(6)};
+  scenario::LoadedChain& loaded = start.loaded;
+  loaded.limits.q_min << -0.6, -2.17, 0.97, -2.17, -2.17, -0.6;
+  loaded.limits.q_max << 0.6, -0.97, 2.17, -0.97, -0.97, 0.6;
+  Eigen::VectorXd q(6), dq(6);
   q << 0.2122993918, -1.821250579, 1.303552865, -1.688274822, -1.805088172, -0.1305140069;
   dq << 0.9311351853, -1.261774935, 0.7755680068, 0.9926117807, -0.6706822446, -0.5653688524;
+  kinematics::ChainData data(loaded.chain);
+  start.input = test::ServoStart(loaded.chain, data, q, dq,
+                                 Eigen::Vector3d(0.1261550737, 0.03547974269, 0.0861915923));
+  return start;
+}
+
+TEST(Lc3Test, BlockedDirectionFallsBackOnTheLinearFirstLpInsteadOfCoasting) {
+  BlockedStart start = Ur10RandomR002Start();
+  const scenario::LoadedChain& loaded = start.loaded;
+  const Eigen::VectorXd& q_min = loaded.limits.q_min;
+  const Eigen::VectorXd& q_max = loaded.limits.q_max;
   Lc3Controller lc3(Lc3Parameters::Robust(), loaded.limits);
   kinematics::ChainData data(loaded.chain);
-  ControllerInput input = test::ServoStart(
-      loaded.chain, data, q, dq, Eigen::Vector3d(0.1261550737, 0.03547974269, 0.0861915923));
+  ControllerInput& input = start.input;
   ControllerOutput output(6);
   for (int k = 0; k < 5000; ++k)
     test::KinematicServoStep(loaded.chain, data, lc3, input, output, 1e-3);
@@ -382,6 +395,48 @@ TEST(Lc3Test, BlockedDirectionFallsBackOnTheLinearFirstLpInsteadOfCoasting) {
   EXPECT_LT(input.dq.norm(), 0.04);
   EXPECT_TRUE(((input.q - q_min).array() >= -1e-9).all());
   EXPECT_TRUE(((q_max - input.q).array() >= -1e-9).all());
+}
+
+// The same start with a jerk limit of 20 rad/s³ (the report's robust_jerk): the jerk
+// window holds every scale small, so a block is measured against what the window allows,
+// and the linear-first LP solves on the same rows, keeping the window on every step that
+// is not a recovery step. Without the fallback this rollout coasts into the limits and ends
+// 0.46 m from the target at 0.09 rad/s; with it 0.32 m at 0.05 rad/s (braking a fast start
+// within 20 rad/s³ still strays far).
+TEST(Lc3Test, BlockedDirectionFallsBackWithinTheJerkLimit) {
+  BlockedStart start = Ur10RandomR002Start();
+  scenario::LoadedChain& loaded = start.loaded;
+  loaded.limits.jerk_max = Eigen::VectorXd::Constant(6, 20.0);
+  Lc3Parameters parameters = Lc3Parameters::Robust();
+  parameters.jerk_limit = true;
+  Lc3Controller lc3(parameters, loaded.limits);
+  kinematics::ChainData data(loaded.chain);
+  ControllerInput& input = start.input;
+  ControllerOutput output(6);
+  const double window = 20.0 * 1e-6 * (1.0 + 1e-9);  // j Δt², with rounding
+  Eigen::VectorXd previous_change = Eigen::VectorXd::Zero(6);
+  Eigen::VectorXd previous_command = input.dq;
+  int beyond_window = 0;
+  for (int k = 0; k < 8000; ++k) {
+    const StepStatus status =
+        test::KinematicServoStep(loaded.chain, data, lc3, input, output, 1e-3);
+    const Eigen::VectorXd change = output.dq_command - previous_command;
+    if (k >= 2 && status == StepStatus::kOk &&
+        (change - previous_change).lpNorm<Eigen::Infinity>() > window) {
+      ++beyond_window;
+    }
+    previous_change = change;
+    previous_command = output.dq_command;
+  }
+  kinematics::ForwardKinematics(loaded.chain, input.q, data);
+  const double error = (data.X_BT.translation() - input.X_BR.translation()).norm();
+  std::printf("jerk limit: blocked steps %lld, final error %.3g m, final speed %.3g rad/s\n",
+              static_cast<long long>(lc3.counters().direction_blocked), error, input.dq.norm());
+  EXPECT_GT(lc3.counters().direction_blocked, 0);
+  EXPECT_LT(error, 0.4);
+  EXPECT_EQ(beyond_window, 0);
+  EXPECT_TRUE(((input.q - loaded.limits.q_min).array() >= -1e-9).all());
+  EXPECT_TRUE(((loaded.limits.q_max - input.q).array() >= -1e-9).all());
 }
 
 // The servo state of a Baxter arm after `steps` of kinematic integration q ← q + q̇_u Δt

@@ -211,8 +211,8 @@ class Lc3Controller final : public Controller {
                                Eigen::MatrixXd& matrix, Eigen::VectorXd& objective,
                                Eigen::VectorXd& x_upper) const;
   /// Outside recovery, the direction objective's scale is held below kBlockedFraction of
-  /// what the acceleration limits alone would allow: a joint has no room the way the task
-  /// needs it.
+  /// what the acceleration limits (and the jerk window) alone would allow: a joint has no
+  /// room the way the task needs it.
   bool DirectionBlocked() const;
   /// The LP a step solved: the objective's own, or the linear-first one of a blocked
   /// direction step; Δq̇_u = d₀ + matrix · solution.
@@ -249,13 +249,14 @@ class Lc3Controller final : public Controller {
   Eigen::VectorXd dq_rn_;                // Eq. (17)
   Eigen::VectorXd nullspace_step_;       // N Δq̇_rn
   Eigen::VectorXd c_min_, c_max_;        // Eqs. (10)–(11)
+  Eigen::VectorXd free_min_, free_max_;  // Δq̇ the acceleration box (∩ jerk window) allows
   Eigen::VectorXd recovery_offset_;      // d₀
   Eigen::VectorXd delta_dq_;             // Δq̇_u
   Eigen::MatrixXd lp_matrix_;
   Eigen::VectorXd lp_objective_, lp_row_lower_, lp_row_upper_, lp_x_upper_, lp_solution_;
   double lp_optimum_ = 0.0;
   // The linear-first LP a blocked direction step falls back on (direction objective with
-  // recovery and without the jerk limit only; docs/controllers.md, "Direction objective").
+  // recovery only; docs/controllers.md, "Direction objective").
   std::unique_ptr<LpSolver> fallback_solver_;
   Eigen::MatrixXd fallback_matrix_;
   Eigen::VectorXd fallback_objective_, fallback_x_upper_, fallback_solution_;
