@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "lc3sim/scenario/robot_library.h"
+#include "support/blocked_start.h"
 #include "support/kinematic_servo.h"
 #include "support/random_states.h"
 #include "support/reference_controllers.h"
@@ -357,26 +358,8 @@ TEST(Lc3Test, LinearFirstObjectiveKeepsTheLineFromRestAndBrakesLikeTheBoxFromSpe
 // 0.22 m from the target, still moving at 0.08 rad/s). The blocked steps fall back on the
 // linear-first LP: counted, and the arm ends 26 mm from the target at 0.03 rad/s, within
 // its limits.
-struct BlockedStart {
-  scenario::LoadedChain loaded;  ///< the UR10 in the workcell's joint limits
-  ControllerInput input;         ///< start state and target
-};
-BlockedStart Ur10RandomR002Start() {
-  BlockedStart start{Ur10(), ControllerInput(6)};
-  scenario::LoadedChain& loaded = start.loaded;
-  loaded.limits.q_min << -0.6, -2.17, 0.97, -2.17, -2.17, -0.6;
-  loaded.limits.q_max << 0.6, -0.97, 2.17, -0.97, -0.97, 0.6;
-  Eigen::VectorXd q(6), dq(6);
-  q << 0.2122993918, -1.821250579, 1.303552865, -1.688274822, -1.805088172, -0.1305140069;
-  dq << 0.9311351853, -1.261774935, 0.7755680068, 0.9926117807, -0.6706822446, -0.5653688524;
-  kinematics::ChainData data(loaded.chain);
-  start.input = test::ServoStart(loaded.chain, data, q, dq,
-                                 Eigen::Vector3d(0.1261550737, 0.03547974269, 0.0861915923));
-  return start;
-}
-
 TEST(Lc3Test, BlockedDirectionFallsBackOnTheLinearFirstLpInsteadOfCoasting) {
-  BlockedStart start = Ur10RandomR002Start();
+  test::BlockedStart start = test::Ur10BlockedStart();
   const scenario::LoadedChain& loaded = start.loaded;
   const Eigen::VectorXd& q_min = loaded.limits.q_min;
   const Eigen::VectorXd& q_max = loaded.limits.q_max;
@@ -404,7 +387,7 @@ TEST(Lc3Test, BlockedDirectionFallsBackOnTheLinearFirstLpInsteadOfCoasting) {
 // 0.46 m from the target at 0.09 rad/s; with it 0.32 m at 0.05 rad/s (braking a fast start
 // within 20 rad/s³ still strays far).
 TEST(Lc3Test, BlockedDirectionFallsBackWithinTheJerkLimit) {
-  BlockedStart start = Ur10RandomR002Start();
+  test::BlockedStart start = test::Ur10BlockedStart();
   scenario::LoadedChain& loaded = start.loaded;
   loaded.limits.jerk_max = Eigen::VectorXd::Constant(6, 20.0);
   Lc3Parameters parameters = Lc3Parameters::Robust();

@@ -6,6 +6,8 @@
 #include "lc3sim/control/lc3.h"
 #include "lc3sim/scenario/robot_library.h"
 #include "support/allocation_counter.h"
+#include "support/blocked_start.h"
+#include "support/kinematic_servo.h"
 #include "support/random_states.h"
 
 namespace lc3sim::control {
@@ -117,6 +119,32 @@ TEST_F(NoAllocationTest, RobustLc3StepWithAJerkLimitAllocatesNothing) {
       EXPECT_GT(lc3.counters().jerk_relaxed, 0) << name;
       EXPECT_LT(lc3.counters().jerk_relaxed, lc3.counters().steps) << name;
     }
+  }
+}
+
+// The blocked direction steps' linear-first LP, with and without the jerk limit: the inputs
+// of a servo rollout from a start that blocks (recorded with one controller), stepped
+// again by a fresh one under the counter; its blocked steps are the same ones.
+TEST_F(NoAllocationTest, BlockedDirectionStepsAllocateNothing) {
+  for (bool jerk_limit : {false, true}) {
+    test::BlockedStart start = test::Ur10BlockedStart();
+    if (jerk_limit) start.loaded.limits.jerk_max = Eigen::VectorXd::Constant(6, 20.0);
+    Lc3Parameters parameters = Lc3Parameters::Robust();
+    parameters.jerk_limit = jerk_limit;
+    Lc3Controller recorder(parameters, start.loaded.limits);
+    kinematics::ChainData data(start.loaded.chain);
+    ControllerOutput output(6);
+    std::vector<ControllerInput> inputs;
+    for (int k = 0; k < 3000; ++k) {
+      test::KinematicServoStep(start.loaded.chain, data, recorder, start.input, output, 1e-3);
+      inputs.push_back(start.input);
+    }
+    Lc3Controller lc3(parameters, start.loaded.limits);
+    lc3.Step(inputs[0], output);  // first touch of lazily initialised statics
+    test::ArmAllocationCounter();
+    for (size_t k = 1; k < inputs.size(); ++k) lc3.Step(inputs[k], output);
+    EXPECT_EQ(test::DisarmAllocationCounter(), 0) << "jerk limit " << jerk_limit;
+    EXPECT_GT(lc3.counters().direction_blocked, 0) << "jerk limit " << jerk_limit;
   }
 }
 
