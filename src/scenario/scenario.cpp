@@ -493,6 +493,26 @@ std::string MovingBaseProblem(const kinematics::RobotModel& model, const std::st
 }
 
 // The chain's name, robot, base and tip, cut from the robot's model.
+// Each chain's controller commands every joint of its chain, so a joint in two chains of one
+// robot (a moving torso under both arms) would get two commands a step, one overwriting the
+// other: the first chain's controller then acts on a state it did not command.
+void FailOnSharedJoint(const YamlReader& reader, const YAML::Node& c, const std::string& field,
+                       const Scenario& scenario, const std::string& robot,
+                       const kinematics::ChainModel& model) {
+  for (const ChainSpec& other : scenario.chains) {
+    if (other.robot != robot || !other.chain_model) continue;
+    for (const kinematics::ChainJoint& joint : model.joints()) {
+      for (const kinematics::ChainJoint& taken : other.chain_model->joints()) {
+        if (joint.name != taken.name) continue;
+        reader.Fail(c["tip_link"], Join(field, "tip_link"),
+                    "joint '" + joint.name + "' is also in chain '" + other.name +
+                        "': two chains cannot share a moving joint (each chain's controller "
+                        "commands all of its joints); give the shared joints to one chain only");
+      }
+    }
+  }
+}
+
 kinematics::ChainModel ParseChainIdentity(const YamlReader& reader, const YAML::Node& c,
                                           const std::string& field, const Scenario& scenario,
                                           ChainSpec& chain) {
@@ -541,6 +561,7 @@ kinematics::ChainModel ParseChainIdentity(const YamlReader& reader, const YAML::
                   "chains of one robot must share a base link ('" + other.base_link + "')");
     }
   }
+  FailOnSharedJoint(reader, c, field, scenario, chain.robot, *model);
   return std::move(*model);
 }
 

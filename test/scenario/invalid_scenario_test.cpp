@@ -101,6 +101,11 @@ const std::vector<InvalidCase> kCases = {
     {"duplicate chain",
      {{12, "  - {name: arm, base_link: base_link, tip_link: tool0}"}},
      ":12: chains[1].name: duplicate chain name 'arm'"},
+    {"two chains of one robot sharing a moving joint (ran, the first chain's commands "
+     "overwritten)",
+     {{12, "  - {name: wrist, base_link: base_link, tip_link: wrist_2_link}"}},
+     ":12: chains[1].tip_link: joint 'shoulder_pan_joint' is also in chain 'arm': two chains "
+     "cannot share a moving joint"},
     {"unknown robot instance",
      {{7, "    robot: ur5\n    base_link: base_link"}},
      ":7: chains[0].robot: no robot named 'ur5'"},
