@@ -351,17 +351,7 @@ void Lc3Controller::ComputeJointBounds(const ControllerInput& input) {
       hi = std::min(hi, acceleration_hi);
     }
     state_recovery_ |= lo > 0.0 || hi < 0.0;
-    if (jerk) {
-      ApplyJerkLimit(i, lo, hi);
-      // what the acceleration box and the jerk window alone allow (DirectionBlocked())
-      const VelocityRange window = JerkWindow(i);
-      const double free_lo = std::max(acceleration_lo, window.lo - dq);
-      const double free_hi = std::min(acceleration_hi, window.hi - dq);
-      if (free_lo <= free_hi) {
-        free_min_[i] = free_lo;
-        free_max_[i] = free_hi;
-      }
-    }
+    if (jerk) ApplyJerkLimit(i, lo, hi);
     c_min_[i] = lo;
     c_max_[i] = hi;
     // d₀: the point of [lo, hi] closest to Δq̇ = 0, so that x = 0 is LP-feasible. With the
@@ -428,6 +418,14 @@ void Lc3Controller::ApplyJerkLimit(int joint, double& lo, double& hi) {
   } else {
     lo = std::max(lo, window_lo);
     hi = std::min(hi, window_hi);
+  }
+  // what the acceleration box (free_min_/free_max_ on entry) and the window alone allow,
+  // for DirectionBlocked()
+  const double free_lo = std::max(free_min_[joint], window_lo);
+  const double free_hi = std::min(free_max_[joint], window_hi);
+  if (free_lo <= free_hi) {
+    free_min_[joint] = free_lo;
+    free_max_[joint] = free_hi;
   }
 }
 

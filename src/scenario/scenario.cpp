@@ -492,7 +492,6 @@ std::string MovingBaseProblem(const kinematics::RobotModel& model, const std::st
          above + "', with those joints in it";
 }
 
-// The chain's name, robot, base and tip, cut from the robot's model.
 // Each chain's controller commands every joint of its chain, so a joint in two chains of one
 // robot (a moving torso under both arms) would get two commands a step, one overwriting the
 // other: the first chain's controller then acts on a state it did not command.
@@ -513,6 +512,7 @@ void FailOnSharedJoint(const YamlReader& reader, const YAML::Node& c, const std:
   }
 }
 
+// The chain's name, robot, base and tip, cut from the robot's model.
 kinematics::ChainModel ParseChainIdentity(const YamlReader& reader, const YAML::Node& c,
                                           const std::string& field, const Scenario& scenario,
                                           ChainSpec& chain) {

@@ -351,6 +351,20 @@ TEST(Lc3Test, LinearFirstObjectiveKeepsTheLineFromRestAndBrakesLikeTheBoxFromSpe
   EXPECT_LT(d.fast, d.fast_box);
 }
 
+// The end of a rollout from the blocking start: the tool's distance from its target
+// (printed with the blocked steps and the final speed), with every joint within its limits.
+double BlockedRolloutEnd(const char* label, const test::BlockedStart& start,
+                         kinematics::ChainData& data, const Lc3Controller& lc3) {
+  const ControllerInput& input = start.input;
+  kinematics::ForwardKinematics(start.loaded.chain, input.q, data);
+  const double error = PositionErrorNorm(data.X_BT, input.X_BR);
+  std::printf("%sblocked steps %lld, final error %.3g m, final speed %.3g rad/s\n", label,
+              static_cast<long long>(lc3.counters().direction_blocked), error, input.dq.norm());
+  EXPECT_TRUE(((input.q - start.loaded.limits.q_min).array() >= -1e-9).all());
+  EXPECT_TRUE(((start.loaded.limits.q_max - input.q).array() >= -1e-9).all());
+  return error;
+}
+
 // A fast UR10 start in the confining workcell of scenarios/report/ur10_random.yaml whose
 // elbow reaches its lower limit while the way to the target needs it further down (run
 // r002 of that batch): the direction objective's one scale is then held at zero, Δq̇ = 0,
@@ -361,23 +375,16 @@ TEST(Lc3Test, LinearFirstObjectiveKeepsTheLineFromRestAndBrakesLikeTheBoxFromSpe
 TEST(Lc3Test, BlockedDirectionFallsBackOnTheLinearFirstLpInsteadOfCoasting) {
   test::BlockedStart start = test::Ur10BlockedStart();
   const scenario::LoadedChain& loaded = start.loaded;
-  const Eigen::VectorXd& q_min = loaded.limits.q_min;
-  const Eigen::VectorXd& q_max = loaded.limits.q_max;
   Lc3Controller lc3(Lc3Parameters::Robust(), loaded.limits);
   kinematics::ChainData data(loaded.chain);
   ControllerInput& input = start.input;
   ControllerOutput output(6);
   for (int k = 0; k < 5000; ++k)
     test::KinematicServoStep(loaded.chain, data, lc3, input, output, 1e-3);
-  kinematics::ForwardKinematics(loaded.chain, input.q, data);
-  const double error = (data.X_BT.translation() - input.X_BR.translation()).norm();
-  std::printf("blocked steps %lld, final error %.3g m, final speed %.3g rad/s\n",
-              static_cast<long long>(lc3.counters().direction_blocked), error, input.dq.norm());
+  const double error = BlockedRolloutEnd("", start, data, lc3);
   EXPECT_GT(lc3.counters().direction_blocked, 0);
   EXPECT_LT(error, 0.05);
   EXPECT_LT(input.dq.norm(), 0.04);
-  EXPECT_TRUE(((input.q - q_min).array() >= -1e-9).all());
-  EXPECT_TRUE(((q_max - input.q).array() >= -1e-9).all());
 }
 
 // The same start with a jerk limit of 20 rad/s³ (the report's robust_jerk): the jerk
@@ -411,15 +418,10 @@ TEST(Lc3Test, BlockedDirectionFallsBackWithinTheJerkLimit) {
     previous_change = change;
     previous_command = output.dq_command;
   }
-  kinematics::ForwardKinematics(loaded.chain, input.q, data);
-  const double error = (data.X_BT.translation() - input.X_BR.translation()).norm();
-  std::printf("jerk limit: blocked steps %lld, final error %.3g m, final speed %.3g rad/s\n",
-              static_cast<long long>(lc3.counters().direction_blocked), error, input.dq.norm());
+  const double error = BlockedRolloutEnd("jerk limit: ", start, data, lc3);
   EXPECT_GT(lc3.counters().direction_blocked, 0);
   EXPECT_LT(error, 0.4);
   EXPECT_EQ(beyond_window, 0);
-  EXPECT_TRUE(((input.q - loaded.limits.q_min).array() >= -1e-9).all());
-  EXPECT_TRUE(((loaded.limits.q_max - input.q).array() >= -1e-9).all());
 }
 
 // The servo state of a Baxter arm after `steps` of kinematic integration q ← q + q̇_u Δt
@@ -475,7 +477,7 @@ TEST(Lc3Test, ExactNullspaceSettlesOnTheTargetWhereTheDampedOneStaysOff) {
 // centring is the task bias (docs/controllers.md, "Joint centring at the target").
 TEST(Lc3Test, OnASixJointArmTheCentringCannotMoveTheExactEndConfiguration) {
   const auto loaded = Ur10();
-  auto servo = [&](NullspaceProjector projector, double k_max, Eigen::Vector3d* tip_error) {
+  auto servo = [&](NullspaceProjector projector, double k_max, double* tip_error) {
     Lc3Parameters parameters = Lc3Parameters::Robust();
     parameters.task.gains.setConstant(2.0);  // ur10_point's task
     parameters.nullspace = projector;
@@ -490,23 +492,23 @@ TEST(Lc3Test, OnASixJointArmTheCentringCannotMoveTheExactEndConfiguration) {
       test::KinematicServoStep(loaded.chain, data, lc3, input, output, 1e-3);
     }
     kinematics::ForwardKinematics(loaded.chain, input.q, data);
-    *tip_error = data.X_BT.translation() - input.X_BR.translation();
+    *tip_error = PositionErrorNorm(data.X_BT, input.X_BR);
     return input.q;
   };
-  Eigen::Vector3d exact_error, uncentred_error, damped_error;
+  double exact_error = 0.0, uncentred_error = 0.0, damped_error = 0.0;
   const Eigen::VectorXd exact = servo(NullspaceProjector::kExact, 1.0, &exact_error);
   const Eigen::VectorXd uncentred = servo(NullspaceProjector::kExact, 0.0, &uncentred_error);
   const Eigen::VectorXd damped = servo(NullspaceProjector::kDamped, 1.0, &damped_error);
   std::printf(
       "tool off the target: exact %.3g m, without centring %.3g m, damped %.3g m; "
       "joints exact vs without centring %.3g rad, damped vs exact %.3g rad\n",
-      exact_error.norm(), uncentred_error.norm(), damped_error.norm(),
-      (exact - uncentred).lpNorm<Eigen::Infinity>(), (damped - exact).lpNorm<Eigen::Infinity>());
-  EXPECT_LE(exact_error.norm(), 1e-6);
-  EXPECT_LE(uncentred_error.norm(), 1e-6);
+      exact_error, uncentred_error, damped_error, (exact - uncentred).lpNorm<Eigen::Infinity>(),
+      (damped - exact).lpNorm<Eigen::Infinity>());
+  EXPECT_LE(exact_error, 1e-6);
+  EXPECT_LE(uncentred_error, 1e-6);
   EXPECT_LE((exact - uncentred).lpNorm<Eigen::Infinity>(), 1e-6);
   // the damped projector's joints differ from the target's by what holds the tool off it
-  EXPECT_GE(damped_error.norm(), 1e-4);
+  EXPECT_GE(damped_error, 1e-4);
   EXPECT_GE((damped - exact).lpNorm<Eigen::Infinity>(), 1e-3);
 }
 

@@ -198,7 +198,8 @@ class Lc3Controller final : public Controller {
   };
   /// The next commands of `joint` within its jerk limit [rad/s].
   VelocityRange JerkWindow(int joint) const;
-  /// Narrows [lo, hi] to the jerk window, or gives the window up when they do not meet.
+  /// Narrows [lo, hi] to the jerk window, or gives the window up when they do not meet;
+  /// narrows the joint's free bounds (the acceleration box) to the window likewise.
   void ApplyJerkLimit(int joint, double& lo, double& hi);
   bool JerkBinds(int joint) const;
   const Eigen::VectorXd& BaseVelocity();
