@@ -13,7 +13,7 @@
 /// one pass over the rows. Each step raises the objective, so the walk reaches the
 /// optimal vertex after a few steps (2–3 on the robust LC³ LPs; the polygon has at most
 /// rows + 2 pairs of sides). Robust LC³-LU got 19 % (UR10) and 13 % (Baxter arm) faster
-/// per step with it than with the general simplex (README, "Performance").
+/// per step with it than with the general simplex (docs/performance.md).
 ///
 /// Every other LP with two columns (x = 0 infeasible, a negative or infinite bound or
 /// cost), and any walk that does not end at a point meeting every row, is handed to the

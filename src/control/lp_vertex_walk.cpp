@@ -21,7 +21,7 @@
 /// Against the tableau simplex of lp_simplex.cpp on the same LPs this needs no scaling,
 /// no phase 1, no refactorisation and no polish (about 4 steps per LP of `lc3sim bench`);
 /// robust LC³-LU with the linear-first objective went from 3.3× to 2.7× DLS-LU per step on
-/// the UR10 and from 3.6× to 3.2× on a Baxter arm (README, "Performance"). For the
+/// the UR10 and from 3.6× to 3.2× on a Baxter arm (docs/performance.md). For the
 /// seven-column box LP it was slower than the tableau (6 steps of d² = 49 per LP), so that
 /// LP stays there.
 ///
