@@ -55,6 +55,7 @@ chains:
     # controller: lc3_robust     # pin this chain to one variant
     task:
       gains: 2.0                 # K [1/s]: one number or 6 for [v; ω] (this scenario's; default 1.0)
+      axes: pose                 # pose: position and orientation | position: the point only, orientation free
       pose_error: dual_quaternion_log   # Eq. (16) | split
       pseudo_inverse: lu         # lu: J^T (J J^T + λ² I)^-1 | svd: thresholded singular values
       damping: 0.05              # λ of lu

@@ -91,6 +91,7 @@ void BindTask(py::module_& m) {
                {PoseErrorKind::kDualQuaternionLog, PoseErrorKind::kSplit});
   EnumProperty(task, "pseudo_inverse", &TaskParameters::pseudo_inverse,
                {PseudoInverseMethod::kLu, PseudoInverseMethod::kSvd});
+  EnumProperty(task, "axes", &TaskParameters::axes, {TaskAxes::kPose, TaskAxes::kPosition});
 }
 
 void BindParameters(py::module_& m) {

@@ -1,7 +1,8 @@
 """DlsController and Lc3Controller with their parameters as keyword arguments.
 
 The names and values are the scenario files' (docs/scenarios.md, docs/controllers.md):
-task options ``dt`` [s], ``gains`` (a number or 6 values [1/s]), ``pose_error``
+task options ``dt`` [s], ``gains`` (a number or 6 values [1/s]), ``axes`` ("pose" |
+"position"), ``pose_error``
 ("dual_quaternion_log" | "split"), ``pseudo_inverse`` ("lu" | "svd"), ``damping``,
 ``singular_threshold``; DLS ``nullspace_gain``, ``nullspace`` ("damped" | "exact"); LC³
 ``nullspace_weight``, ``k_max``, ``recovery``, ``viability``, ``objective`` ("aligned" | "box" |
@@ -13,7 +14,7 @@ import numpy as _np
 
 from ._lc3sim import Controller, DlsParameters, Lc3Parameters
 
-_TASK = ("dt", "gains", "pose_error", "pseudo_inverse", "damping", "singular_threshold")
+_TASK = ("dt", "gains", "axes", "pose_error", "pseudo_inverse", "damping", "singular_threshold")
 
 
 def _apply(parameters, options, kind):

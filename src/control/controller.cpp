@@ -24,6 +24,8 @@ const char* ToString(StepStatus status) {
   return "unknown";
 }
 
+const char* ToString(TaskAxes axes) { return axes == TaskAxes::kPosition ? "position" : "pose"; }
+
 ControllerInput::ControllerInput(int dof)
     : q(Eigen::VectorXd::Zero(dof)), dq(Eigen::VectorXd::Zero(dof)), J(6, dof) {
   J.setZero();
@@ -32,7 +34,7 @@ ControllerInput::ControllerInput(int dof)
 ControllerOutput::ControllerOutput(int dof) : dq_command(Eigen::VectorXd::Zero(dof)) {}
 
 Controller::Controller(const TaskParameters& task, const JointLimits& limits)
-    : task_(task), limits_(limits) {
+    : task_(task), limits_(limits), task_jacobian_(Jacobian::Zero(6, limits.size())) {
   if (!(task.dt > 0.0) || !std::isfinite(task.dt)) {
     throw std::invalid_argument("controller: dt must be a positive number, got " +
                                 std::to_string(task.dt));
@@ -66,8 +68,20 @@ StepStatus Controller::Step(const ControllerInput& input, ControllerOutput& outp
 
 void ComputeReferenceVelocity(const TaskParameters& task, const ControllerInput& input,
                               ControllerOutput& output) {
-  output.pose_error = PoseError(input.X_BE, input.X_BR, task.pose_error);
+  // A position task's error is p_R − p_E (the split error's linear part): the screw of the
+  // dual-quaternion log would couple it to an orientation error that nothing corrects.
+  const bool position_task = task.axes == TaskAxes::kPosition;
+  output.pose_error =
+      PoseError(input.X_BE, input.X_BR, position_task ? PoseErrorKind::kSplit : task.pose_error);
   output.V_reference = input.V_BR_feedforward + task.gains.cwiseProduct(output.pose_error);
+  if (position_task) output.V_reference.tail<3>().setZero();
+}
+
+const Jacobian& Controller::TaskJacobian(const Jacobian& J) {
+  if (task_.axes == TaskAxes::kPose) return J;
+  task_jacobian_.topRows<3>() = J.topRows<3>();  // same size: a copy, no allocation
+  task_jacobian_.bottomRows<3>().setZero();
+  return task_jacobian_;
 }
 
 void JointCentringVelocity(const JointLimits& limits, const Eigen::VectorXd& q,

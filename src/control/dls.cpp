@@ -21,7 +21,7 @@ StepStatus DlsController::ComputeStep(const ControllerInput& input,
     return output.status = StepStatus::kInvalidInput;
   }
   ComputeReferenceVelocity(task_, input, output);
-  pseudo_inverse_.Compute(input.J);
+  pseudo_inverse_.Compute(TaskJacobian(input.J));
   JointCentringVelocity(limits_, input.q, dq_rn_);
   // q̇_u = J⁺ Ẋ_r + g N q̇_rn
   output.dq_command.noalias() = pseudo_inverse_.pinv() * output.V_reference;

@@ -668,7 +668,8 @@ StepStatus Lc3Controller::ComputeCommand(const ControllerInput& input, Controlle
     return output.status = StepStatus::kInvalidInput;
   }
   ComputeReferenceVelocity(task_, input, output);
-  pseudo_inverse_.Compute(input.J);
+  const Jacobian& J = TaskJacobian(input.J);
+  pseudo_inverse_.Compute(J);
   ComputeVelocity(input);
   ComputeJointBounds(input);
 
@@ -677,7 +678,7 @@ StepStatus Lc3Controller::ComputeCommand(const ControllerInput& input, Controlle
   const Eigen::VectorXd& base = jerk_limited_ ? BaseVelocity() : velocity_;
   // §II-A with the sign erratum fixed: Ẍ_r = (Ẋ_r − J v)/Δt; with the jerk limit the
   // error is removed over JerkHorizon() instead of one step (task_horizon_).
-  acceleration_reference_.noalias() = input.J * base;
+  acceleration_reference_.noalias() = J * base;
   acceleration_reference_ = (output.V_reference - acceleration_reference_) / task_horizon_;
   // §II-B: Δq̇_rn = q̇_rn − v, projected: N Δq̇_rn.
   JointCentringVelocity(limits_, input.q, dq_rn_);

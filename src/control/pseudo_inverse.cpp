@@ -303,13 +303,24 @@ bool DampedPseudoInverse::ComputeWeightFromSmallEigenpairs(const Matrix6d& JJt,
   const double tolerance = kEigenpairResidual * JJt.trace();
   Matrix6d deflated = JJt;  // the eigenvalues found so far moved to 2 s_ε²
   Matrix6d lifted = JJt;    // … and to s_ε²
-  bool below = true;        // an eigenvalue of `deflated` is below s_ε² (so on entry)
+  // A zero row of J (a task row left free: TaskAxes::kPosition) is a zero row and column
+  // of JJᵀ, whose eigenpair (0, e_i) is known exactly: lifted here, without iterating.
+  bool zero_rows = false;
+  for (int i = 0; i < 6; ++i) {
+    if (JJt(i, i) == 0.0) {
+      deflated(i, i) = 2.0 * floor;
+      lifted(i, i) = floor;
+      zero_rows = true;
+    }
+  }
+  // an eigenvalue of `deflated` is below s_ε² (so on entry, unless only zero rows were)
+  bool below = !zero_rows || !EigenvaluesAbove(deflated, floor);
   for (int found = 0; found < 6 && below; ++found) {
     Vector6d u;
     double rho = 0.0;
     // the first pair's inverse iteration may start from (JJᵀ)⁻¹, the deflated ones not
-    if (!SmallestEigenpair(deflated, found == 0 ? JJt_inverse : nullptr, tolerance, u, rho) ||
-        !(rho < floor)) {
+    const Matrix6d* start = found == 0 && !zero_rows ? JJt_inverse : nullptr;
+    if (!SmallestEigenpair(deflated, start, tolerance, u, rho) || !(rho < floor)) {
       return false;
     }
     deflated.noalias() += (2.0 * floor - rho) * u * u.transpose();

@@ -122,7 +122,8 @@ void ComputeLimitUsage(const runner::RunRecord& record, const runner::ChainRecor
   }
 }
 
-// Convergence: within both tolerances from some step to the end, on the final target.
+// Convergence: within both tolerances (the position one alone for a position task) from
+// some step to the end, on the final target.
 // Settling: within the position tolerance of where the tip ends, from some step to the end
 // of the final target (a controller with a steady-state offset settles too).
 void ComputeConvergence(const runner::RunRecord& record, const runner::ChainRecord& c,
@@ -133,9 +134,10 @@ void ComputeConvergence(const runner::RunRecord& record, const runner::ChainReco
   const int final_segment = c.segment.back();
   long first_converged = -1;
   for (long k = steps - 1; k >= 0; --k) {
-    const bool within = c.position_error[k] <= c.position_tolerance &&
-                        c.orientation_error[k] <= c.orientation_tolerance &&
-                        c.segment[k] == final_segment;
+    const bool within =
+        c.position_error[k] <= c.position_tolerance &&
+        (!c.orientation_tracked || c.orientation_error[k] <= c.orientation_tolerance) &&
+        c.segment[k] == final_segment;
     if (!within) break;
     first_converged = k;
   }

@@ -318,8 +318,13 @@ control::TaskParameters ParseTaskParameters(const YamlReader& reader, const YAML
   control::TaskParameters task;
   task.dt = dt;
   if (!node) return task;
-  reader.AllowKeys(node, field,
-                   {"gains", "pose_error", "pseudo_inverse", "damping", "singular_threshold"});
+  reader.AllowKeys(
+      node, field,
+      {"axes", "gains", "pose_error", "pseudo_inverse", "damping", "singular_threshold"});
+  if (node["axes"]) {
+    task.axes = ChooseEnum(reader, node["axes"], Join(field, "axes"),
+                           {control::TaskAxes::kPose, control::TaskAxes::kPosition});
+  }
   if (const YAML::Node gains = node["gains"]) {
     const std::string f = Join(field, "gains");
     if (gains.IsScalar()) {
@@ -788,6 +793,14 @@ ChainSpec ParseChain(const YamlReader& reader, const YAML::Node& c, const std::s
                                         "has no effect with pseudo_inverse: svd (its J⁺ "
                                         "thresholds the singular values at singular_threshold "
                                         "instead)")
+                                 .what());
+  }
+  if (const YAML::Node pose_error = c["task"] ? c["task"]["pose_error"] : YAML::Node();
+      pose_error && chain.task.axes == control::TaskAxes::kPosition) {
+    chain.warnings.push_back(InputError(reader.file(), YamlReader::Line(pose_error),
+                                        Join(field, "task.pose_error"),
+                                        "has no effect with axes: position (its error is "
+                                        "p_R − p_E)")
                                  .what());
   }
   chain.chain_model = std::make_shared<const kinematics::ChainModel>(std::move(model));

@@ -11,6 +11,7 @@ endif()
 lc3sim_test(control_test
   SOURCES pose_error_test.cpp pseudo_inverse_test.cpp dls_test.cpp lc3_test.cpp
           lc3_property_test.cpp lc3_fuzz_test.cpp lc3_jerk_test.cpp no_allocation_test.cpp
+          task_axes_test.cpp
           ../support/allocation_counter.cpp ../support/lpsolve_environment.cpp
   DEPENDS lc3sim::control lc3sim::lpsolve lc3sim::scenario)
 

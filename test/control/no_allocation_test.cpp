@@ -80,6 +80,23 @@ TEST_F(NoAllocationTest, Lc3StepWithTheSimplexBackendAllocatesNothing) {
   }
 }
 
+// A position task (TaskAxes::kPosition): the task Jacobian is a copy into the controller's
+// member, and the exact projector lifts the zero rows' eigenpairs.
+TEST_F(NoAllocationTest, EveryControllerOnAPositionTaskAllocatesNothing) {
+  for (const auto& loaded : {scenario::LoadChain("ur10", "base_link", "tool0"),
+                             scenario::LoadChain("baxter", "base", "right_hand")}) {
+    DlsParameters dls_parameters;
+    dls_parameters.task.axes = TaskAxes::kPosition;
+    DlsController dls(dls_parameters, loaded.limits);
+    EXPECT_EQ(AllocationsDuringSteps(dls, loaded), 0);
+    for (Lc3Parameters parameters : {Lc3Parameters::Paper(), Lc3Parameters::Robust()}) {
+      parameters.task.axes = TaskAxes::kPosition;
+      Lc3Controller lc3(parameters, loaded.limits);
+      EXPECT_EQ(AllocationsDuringSteps(lc3, loaded), 0) << lc3.mode();
+    }
+  }
+}
+
 // An arm of fewer than 6 joints (the UR10 cut at its first wrist link: 4 joints) takes
 // the n × n test of the exact projector, and the LP solvers' general sizes.
 TEST_F(NoAllocationTest, EveryControllerOnAFourJointChainAllocatesNothing) {

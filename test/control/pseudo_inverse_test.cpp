@@ -10,14 +10,20 @@
 namespace lc3sim::control {
 namespace {
 
+// A rows × cols matrix of standard normal entries.
+Eigen::MatrixXd NormalMatrix(int rows, int cols, std::mt19937_64& rng) {
+  std::normal_distribution<double> normal;
+  Eigen::MatrixXd A(rows, cols);
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) A(r, c) = normal(rng);
+  return A;
+}
+
 // A random 6 × n J (n ≥ 6); with smallest_singular_value ≥ 0 its smallest singular value
 // set to it, and with second_smallest ≥ 0 the next one too.
 Jacobian RandomJacobian(int n, std::mt19937_64& rng, double smallest_singular_value = -1,
                         double second_smallest = -1) {
-  std::normal_distribution<double> normal;
-  Jacobian J(6, n);
-  for (int r = 0; r < 6; ++r)
-    for (int c = 0; c < n; ++c) J(r, c) = normal(rng);
+  Jacobian J = NormalMatrix(6, n, rng);
   if (smallest_singular_value >= 0) {
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
     Eigen::VectorXd s = svd.singularValues();
@@ -28,6 +34,14 @@ Jacobian RandomJacobian(int n, std::mt19937_64& rng, double smallest_singular_va
     J = svd.matrixU() * S * svd.matrixV().transpose();
   }
   return J;
+}
+
+// A with its smallest singular value set to `value` (the others kept).
+Eigen::MatrixXd WithSmallestSingularValue(const Eigen::MatrixXd& A, double value) {
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  Eigen::VectorXd s = svd.singularValues();
+  s[s.size() - 1] = value;
+  return svd.matrixU() * s.asDiagonal() * svd.matrixV().transpose();
 }
 
 // N_ε v by the kLu pseudo-inverse's exact projector (λ = 0.05), and the route it took.
@@ -206,6 +220,33 @@ TEST(PseudoInverseTest, ExactProjectorMatchesTheFormulaOnEveryRouteBelowTheThres
   EXPECT_GE(two_below, 110);  // of the 120 with two singular values below s_ε (118 here)
 }
 
+// A position task (TaskAxes::kPosition) zeroes J's angular rows. Their eigenpairs (0, e_i)
+// of JJᵀ are lifted without iterating, so the projector is the formula's on the three
+// position rows: for 5, 6 and 7 joints, with the position rows well conditioned and with
+// one of their singular values below s_ε, by the small-eigenpair route.
+TEST(PseudoInverseTest, ZeroTaskRowsGiveTheFormulasProjectorWithoutIterating) {
+  std::mt19937_64 rng(23);
+  const double threshold = 0.05;
+  for (int trial = 0; trial < 150; ++trial) {
+    const int n = 5 + trial % 3;
+    Eigen::MatrixXd position = NormalMatrix(3, n, rng);
+    // in every other trial the smallest position singular value below s_ε
+    if (trial % 2 == 1) position = WithSmallestSingularValue(position, 0.01);
+    Jacobian J = Jacobian::Zero(6, n);
+    J.topRows<3>() = position;
+    const Eigen::VectorXd v = Eigen::VectorXd::Random(n);
+    DampedPseudoInverse::ProjectorRoute route;
+    const Eigen::VectorXd projected = ExactLuProjection(J, v, threshold, &route);
+    EXPECT_LE((projected - test::ExactNullspaceProjector(J, threshold) * v).norm(),
+              1e-10 * v.norm())
+        << "trial " << trial << ", " << n << " joints";
+    EXPECT_EQ(route, DampedPseudoInverse::ProjectorRoute::kSmallEigenpairs) << "trial " << trial;
+    if (trial % 2 == 0) {  // well conditioned: the task cannot see the projection
+      EXPECT_LE((position * projected).norm(), 1e-12 * v.norm()) << "trial " << trial;
+    }
+  }
+}
+
 // A 6-joint J whose singular values are all ≥ s_ε has no thresholded nullspace: the
 // projection is exactly zero (not rounding), on both methods; one singular value below s_ε,
 // or a seventh joint, gives it a nullspace again.
@@ -239,18 +280,11 @@ TEST(PseudoInverseTest, SixJointProjectionIsExactlyZeroWithoutANullspace) {
 // five eigenpairs of JJᵀ on every step); below s_ε it is the formula's.
 TEST(PseudoInverseTest, FewerThanSixJointsHaveNoNullspaceWhereWellConditioned) {
   std::mt19937_64 rng(23);
-  std::normal_distribution<double> normal;
   const double threshold = 0.05;
   for (int trial = 0; trial < 60; ++trial) {
     const int n = 3 + trial % 3;
-    Jacobian J(6, n);
-    for (int r = 0; r < 6; ++r)
-      for (int c = 0; c < n; ++c) J(r, c) = normal(rng);
     const double s_min = trial % 4 == 0 ? 0.01 : 0.2;
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinU | Eigen::ComputeThinV);
-    Eigen::VectorXd s = svd.singularValues();
-    s[n - 1] = s_min;
-    J = svd.matrixU() * s.asDiagonal() * svd.matrixV().transpose();
+    const Jacobian J = WithSmallestSingularValue(NormalMatrix(6, n, rng), s_min);
     const Eigen::VectorXd v = Eigen::VectorXd::Random(n);
     const Eigen::VectorXd expected = test::ExactNullspaceProjector(J, threshold) * v;
     for (PseudoInverseMethod method : {PseudoInverseMethod::kLu, PseudoInverseMethod::kSvd}) {

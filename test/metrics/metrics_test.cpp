@@ -125,6 +125,20 @@ TEST(ComputeMetricsTest, ConvergenceSettlingAndFinalErrors) {
   EXPECT_DOUBLE_EQ(m.final_orientation_error_rad, 0.01);
 }
 
+// A position task leaves the orientation free: convergence is the position tolerance's
+// alone. With the orientation 0.5 rad off throughout, a pose task never converges and a
+// position task converges from step 2 (within 1 cm from there on), as before.
+TEST(ComputeMetricsTest, APositionTaskConvergesOnThePositionAlone) {
+  runner::RunRecord record = TwoJointRecord();
+  record.chains[0].orientation_error = {0.5, 0.5, 0.5, 0.5};
+  EXPECT_FALSE(ComputeMetrics(record, record.chains[0]).converged);
+  record.chains[0].orientation_tracked = false;
+  const ChainMetrics m = ComputeMetrics(record, record.chains[0]);
+  EXPECT_TRUE(m.converged);
+  EXPECT_DOUBLE_EQ(m.convergence_time_s, 0.2);
+  EXPECT_DOUBLE_EQ(m.final_orientation_error_rad, 0.5);  // still reported
+}
+
 TEST(ComputeMetricsTest, PathJerkCentringCountersAndTiming) {
   const runner::RunRecord record = TwoJointRecord();
   const ChainMetrics m = ComputeMetrics(record, record.chains[0]);

@@ -147,6 +147,27 @@ def test_controller_options_are_checked(ur10):
         controller.step(np.zeros(5), np.zeros(6), np.zeros((6, 6)), np.eye(4), np.eye(4))
 
 
+def test_a_position_task_ignores_the_target_orientation(ur10):
+    q = np.array([0.3, -1.2, 1.5, -1.9, -1.4, 0.2])
+    dq = np.full(6, 0.1)
+    X_BE = ur10.fk(q)
+    X_BR = X_BE.copy()
+    X_BR[:3, 3] += [0.1, 0.15, -0.1]
+    turned = X_BR.copy()
+    c, s = np.cos(0.5), np.sin(0.5)
+    turned[:3, :3] = np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]]) @ X_BR[:3, :3]
+    for make in (lc3sim.DlsController, lc3sim.Lc3Controller):
+        commands = {}
+        for axes in ("position", "pose"):
+            for name, target in (("given", X_BR), ("turned", turned)):
+                command, _ = make(ur10.limits, axes=axes).step(q, dq, ur10.jacobian(q), X_BE, target)
+                commands[axes, name] = command
+        assert commands["position", "given"].tobytes() == commands["position", "turned"].tobytes()
+        assert commands["pose", "given"].tobytes() != commands["pose", "turned"].tobytes()
+    with pytest.raises(ValueError, match="axes: expected one of pose, position"):
+        lc3sim.Lc3Controller(ur10.limits, axes="orientation")
+
+
 def ur10_urdf():
     return os.path.join(lc3sim.robots_directory(), "ur10", "ur10.urdf")
 

@@ -128,6 +128,9 @@ const std::vector<InvalidCase> kCases = {
     {"gains wrong length",
      {{12, "    task: {gains: [1, 2, 3, 4, 5]}"}},
      ":12: chains[0].task.gains: expected 6 numbers, got 5"},
+    {"unknown task axes",
+     {{12, "    task: {axes: orientation}"}},
+     ":12: chains[0].task.axes: expected one of pose, position, got 'orientation'"},
     {"target position not numbers",
      {{11, "      - {position: here}"}},
      ":11: chains[0].targets[0].position: expected 3 numbers, got 'here'"},
@@ -481,6 +484,28 @@ TEST_F(InvalidScenarioTest, DampingWithTheSvdPseudoInverseIsAWarning) {
   const fs::path lu = Write(
       "lu.yaml", Text(InvalidCase{"", {{8, "    tip_link: tool0\n    task: {damping: 0.1}"}}, ""}));
   EXPECT_EQ(test::RunLc3sim("validate " + lu.string()).output.find("warning"), std::string::npos);
+}
+
+TEST_F(InvalidScenarioTest, APoseErrorWithAPositionTaskIsAWarning) {
+  // a position task's error is p_R − p_E whatever pose_error says
+  const fs::path file = Write(
+      "position.yaml",
+      Text(InvalidCase{
+          "",
+          {{8, "    tip_link: tool0\n    task: {axes: position, pose_error: dual_quaternion_log}"}},
+          ""}));
+  const auto validate = test::RunLc3sim("validate " + file.string());
+  EXPECT_EQ(validate.exit_code, 0) << validate.output;
+  EXPECT_NE(
+      validate.output.find("warning: " + file.string() +
+                           ":9: chains[0].task.pose_error: has no effect with axes: position"),
+      std::string::npos)
+      << validate.output;
+  const fs::path plain =
+      Write("plain.yaml",
+            Text(InvalidCase{"", {{8, "    tip_link: tool0\n    task: {axes: position}"}}, ""}));
+  EXPECT_EQ(test::RunLc3sim("validate " + plain.string()).output.find("warning"),
+            std::string::npos);
 }
 
 TEST_F(InvalidScenarioTest, AllowOutsideLimitsRunsAStartOutsideTheLimits) {

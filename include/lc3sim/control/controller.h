@@ -79,6 +79,15 @@ struct ControllerCounters {
   std::int64_t direction_blocked = 0;
 };
 
+/// The rows of the task [v; ω] a controller tracks (docs/controllers.md, "Task axes").
+enum class TaskAxes {
+  kPose,      ///< all six: the tip's position and orientation
+  kPosition,  ///< the three linear rows: the tip's point; its orientation is left free
+};
+
+/// "pose", "position".
+const char* ToString(TaskAxes axes);
+
 /// Parameters shared by every controller: the task and the pseudo-inverse.
 struct TaskParameters {
   double dt = 1e-3;                          ///< control period Δt [s]
@@ -87,6 +96,7 @@ struct TaskParameters {
   PseudoInverseMethod pseudo_inverse = PseudoInverseMethod::kLu;
   double damping = 0.05;             ///< λ of the LU pseudo-inverse [-]
   double singular_threshold = 0.05;  ///< s_ε of the SVD pseudo-inverse [-]
+  TaskAxes axes = TaskAxes::kPose;   ///< the rows of [v; ω] tracked
 };
 
 /// A workspace controller for one chain.
@@ -125,12 +135,22 @@ class Controller {
   virtual StepStatus ComputeStep(const ControllerInput& input,
                                  ControllerOutput& output) noexcept = 0;
 
+  /// The task's Jacobian: J itself for TaskAxes::kPose; for kPosition J with its angular
+  /// rows zeroed (a copy into a member sized at construction: no allocation), so that the
+  /// pseudo-inverse, its nullspace and Ẍ_r see only the tracked rows.
+  const Jacobian& TaskJacobian(const Jacobian& J);
+
   TaskParameters task_;
   JointLimits limits_;
   ControllerCounters counters_;
+
+ private:
+  Jacobian task_jacobian_;  ///< TaskJacobian()'s copy (6 × n)
 };
 
 /// Ẋ_r = Ẋ_ff + K ∘ e (docs/controllers.md, "Reference velocity"); writes e and Ẋ_r into `output`.
+/// With TaskAxes::kPosition e is the split error (p_R − p_E and the rotation vector, whatever
+/// `pose_error` says) and the angular rows of Ẋ_r are 0 (e stays whole, for the record).
 void ComputeReferenceVelocity(const TaskParameters& task, const ControllerInput& input,
                               ControllerOutput& output);
 
