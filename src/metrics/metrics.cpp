@@ -338,6 +338,7 @@ ChainMetrics ComputeMetrics(const runner::RunRecord& record, const runner::Chain
   m.controller = c.controller;
   m.mode = c.mode;
   m.variant = c.variant;
+  m.task_axes = c.orientation_tracked ? "pose" : "position";
   m.dt = record.dt;
   m.joints = c.joint_names;
   m.q_min = ToVector(c.limits.q_min);

@@ -36,6 +36,7 @@ Document ChainJson(const ChainMetrics& m) {
   j["controller"] = m.controller;
   j["mode"] = m.mode;
   j["variant"] = m.variant;
+  j["task_axes"] = m.task_axes;
   j["dt"] = m.dt;
   j["joints"] = m.joints;
   j["q_min"] = Numbers(m.q_min);
@@ -89,6 +90,8 @@ ChainMetrics ReadChain(const std::string& name, const json::Value& chain) {
   m.controller = chain["controller"].String();
   m.mode = chain["mode"].String();
   m.variant = chain["variant"].String();
+  // absent in the metrics.json of versions before position tasks
+  if (chain.Has("task_axes")) m.task_axes = chain["task_axes"].String();
   m.dt = chain["dt"].Number();
   m.joints = chain["joints"].Strings();
   const size_t n = m.joints.size();

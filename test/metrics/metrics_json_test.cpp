@@ -36,6 +36,7 @@ RunMetrics SampleRun() {
   c.controller = "lc3";
   c.mode = "robust";
   c.variant = "lc3_robust";
+  c.task_axes = "position";
   c.dt = 0.001;
   c.joints = {"j1", "j2"};
   c.q_min = {-1.0, -NAN};
@@ -95,6 +96,7 @@ TEST(MetricsJsonTest, WritesNestedObjectsAndReadsBackWhatItWrote) {
   const std::vector<std::string> expected = {"controller",
                                              "mode",
                                              "variant",
+                                             "task_axes",
                                              "dt",
                                              "joints",
                                              "q_min",

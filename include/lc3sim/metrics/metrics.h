@@ -109,6 +109,7 @@ struct ChainMetrics {
   std::string controller;            ///< "lc3" or "dls"
   std::string mode;                  ///< "paper", "robust", "custom" or "baseline"
   std::string variant;               ///< controller variant, e.g. "lc3_robust"
+  std::string task_axes = "pose";    ///< "pose" or "position" (`task.axes`)
   double dt = 0.0;                   ///< control period [s]
   std::vector<std::string> joints;   ///< chain order, base → tip
   std::vector<double> q_min, q_max;  ///< (n) [rad]; NaN where not finite
