@@ -1,9 +1,9 @@
 // Controller fuzz (issue "Robustness"): hostile states straight into robust LC³ — random,
 // rank-deficient and badly scaled Jacobians, zero-width joint ranges, huge velocities,
 // states far beyond the limits, far and twisted references, NaN/Inf — and every command
-// must be finite and within the acceleration limits, with and without the jerk limit. The count can
-// be raised without recompiling: LC3SIM_CONTROLLER_FUZZ_COUNT=1000000 ./control_test
-// --gtest_filter='*Fuzz*'
+// must be finite and within the acceleration limits, with and without the jerk limit, on pose
+// and position tasks. The count can be raised without recompiling:
+// LC3SIM_CONTROLLER_FUZZ_COUNT=1000000 ./control_test --gtest_filter='*Fuzz*'
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -78,6 +78,9 @@ TEST(Lc3FuzzTest, RobustCommandIsFiniteAndWithinAccelerationLimitsForHostileStat
         parameters.lp_backend = backend;
         parameters.task.pseudo_inverse =
             (checked / 7) % 2 ? PseudoInverseMethod::kSvd : PseudoInverseMethod::kLu;
+        // half of the cases a position task (task.axes: position): the angular rows of J
+        // zeroed inside the controller, on top of the zero rows drawn below
+        parameters.task.axes = case_index % 4 >= 2 ? TaskAxes::kPosition : TaskAxes::kPose;
         parameters.velocity_source = kSources[case_index++ % 3];
         Lc3Controller lc3(parameters, limits);
         ControllerInput input(dof);
