@@ -79,8 +79,8 @@ void ComputeReferenceVelocity(const TaskParameters& task, const ControllerInput&
 
 const Jacobian& Controller::TaskJacobian(const Jacobian& J) {
   if (task_.axes == TaskAxes::kPose) return J;
-  task_jacobian_.topRows<3>() = J.topRows<3>();  // same size: a copy, no allocation
-  task_jacobian_.bottomRows<3>().setZero();
+  // same size: a copy, no allocation; the angular rows stay the zeros of the constructor
+  task_jacobian_.topRows<3>() = J.topRows<3>();
   return task_jacobian_;
 }
 

@@ -134,10 +134,10 @@ void ComputeConvergence(const runner::RunRecord& record, const runner::ChainReco
   const int final_segment = c.segment.back();
   long first_converged = -1;
   for (long k = steps - 1; k >= 0; --k) {
-    const bool within =
-        c.position_error[k] <= c.position_tolerance &&
-        (!c.orientation_tracked || c.orientation_error[k] <= c.orientation_tolerance) &&
-        c.segment[k] == final_segment;
+    const bool within = c.position_error[k] <= c.position_tolerance &&
+                        (c.task_axes == control::TaskAxes::kPosition ||
+                         c.orientation_error[k] <= c.orientation_tolerance) &&
+                        c.segment[k] == final_segment;
     if (!within) break;
     first_converged = k;
   }
@@ -338,7 +338,7 @@ ChainMetrics ComputeMetrics(const runner::RunRecord& record, const runner::Chain
   m.controller = c.controller;
   m.mode = c.mode;
   m.variant = c.variant;
-  m.task_axes = c.orientation_tracked ? "pose" : "position";
+  m.task_axes = control::ToString(c.task_axes);
   m.dt = record.dt;
   m.joints = c.joint_names;
   m.q_min = ToVector(c.limits.q_min);

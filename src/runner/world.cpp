@@ -70,7 +70,7 @@ ChainRecord DescribeChain(const ChainRuntime& chain, const scenario::ControllerS
   record.limits = spec.joint_limits;
   record.position_tolerance = spec.position_tolerance;
   record.orientation_tolerance = spec.orientation_tolerance;
-  record.orientation_tracked = spec.task.axes == control::TaskAxes::kPose;
+  record.task_axes = spec.task.axes;
   record.dof = chain.chain->dof();
   const control::Vector6d& gains = chain.controller->task().gains;
   if (gains != spec.task.gains) {  // the controller changed a gain the user set: say so

@@ -497,6 +497,17 @@ std::string MovingBaseProblem(const kinematics::RobotModel& model, const std::st
          above + "', with those joints in it";
 }
 
+// A warning `file:line: chains[i].task.KEY: why` where the chain's task gives KEY, which
+// another of its settings makes ineffective.
+void WarnIfTaskKeyGiven(const YamlReader& reader, const YAML::Node& c, const std::string& field,
+                        const std::string& key, const std::string& why,
+                        std::vector<std::string>& warnings) {
+  const YAML::Node given = c["task"] ? c["task"][key] : YAML::Node();
+  if (!given) return;
+  warnings.push_back(
+      InputError(reader.file(), YamlReader::Line(given), Join(field, "task." + key), why).what());
+}
+
 // Each chain's controller commands every joint of its chain, so a joint in two chains of one
 // robot (a moving torso under both arms) would get two commands a step, one overwriting the
 // other: the first chain's controller then acts on a state it did not command.
@@ -785,23 +796,17 @@ ChainSpec ParseChain(const YamlReader& reader, const YAML::Node& c, const std::s
   if (!scenario.allow_outside_limits) RequireStartInsideLimits(reader, c, field, model, chain);
   if (scenario.sim.engine == sim::EngineKind::kBullet)
     chain.warnings = EffortWarnings(*robot.robot_model, model, chain.joint_limits);
-  if (const YAML::Node damping = c["task"] ? c["task"]["damping"] : YAML::Node();
-      damping && chain.task.pseudo_inverse == control::PseudoInverseMethod::kSvd) {
-    // e.g. a damping sweep whose runs would all be the same
-    chain.warnings.push_back(InputError(reader.file(), YamlReader::Line(damping),
-                                        Join(field, "task.damping"),
-                                        "has no effect with pseudo_inverse: svd (its J⁺ "
-                                        "thresholds the singular values at singular_threshold "
-                                        "instead)")
-                                 .what());
+  // e.g. a damping sweep whose runs would all be the same
+  if (chain.task.pseudo_inverse == control::PseudoInverseMethod::kSvd) {
+    WarnIfTaskKeyGiven(reader, c, field, "damping",
+                       "has no effect with pseudo_inverse: svd (its J⁺ thresholds the singular "
+                       "values at singular_threshold instead)",
+                       chain.warnings);
   }
-  if (const YAML::Node pose_error = c["task"] ? c["task"]["pose_error"] : YAML::Node();
-      pose_error && chain.task.axes == control::TaskAxes::kPosition) {
-    chain.warnings.push_back(InputError(reader.file(), YamlReader::Line(pose_error),
-                                        Join(field, "task.pose_error"),
-                                        "has no effect with axes: position (its error is "
-                                        "p_R − p_E)")
-                                 .what());
+  if (chain.task.axes == control::TaskAxes::kPosition) {
+    WarnIfTaskKeyGiven(reader, c, field, "pose_error",
+                       "has no effect with axes: position (its error is p_R − p_E)",
+                       chain.warnings);
   }
   chain.chain_model = std::make_shared<const kinematics::ChainModel>(std::move(model));
   return chain;

@@ -103,9 +103,8 @@ TEST(TaskAxesTest, OnAPositionTaskTheTipReachesThePointWithItsOrientationFree) {
       test::KinematicServoStep(ur10.chain, data, *controller, input, output, dt);
     }
     kinematics::ForwardKinematics(ur10.chain, input.q, data);
-    const double position_error = (input.X_BR.translation() - data.X_BT.translation()).norm();
-    const double orientation_error =
-        Eigen::AngleAxisd(input.X_BR.linear() * data.X_BT.linear().transpose()).angle();
+    const double position_error = PositionErrorNorm(data.X_BT, input.X_BR);
+    const double orientation_error = OrientationErrorAngle(data.X_BT, input.X_BR);
     const bool exact = controller->mode() == "robust";
     EXPECT_LE(position_error, exact ? 1e-6 : 1e-3)
         << controller->name() << " " << controller->mode();

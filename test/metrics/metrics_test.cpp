@@ -132,7 +132,7 @@ TEST(ComputeMetricsTest, APositionTaskConvergesOnThePositionAlone) {
   runner::RunRecord record = TwoJointRecord();
   record.chains[0].orientation_error = {0.5, 0.5, 0.5, 0.5};
   EXPECT_FALSE(ComputeMetrics(record, record.chains[0]).converged);
-  record.chains[0].orientation_tracked = false;
+  record.chains[0].task_axes = control::TaskAxes::kPosition;
   const ChainMetrics m = ComputeMetrics(record, record.chains[0]);
   EXPECT_TRUE(m.converged);
   EXPECT_DOUBLE_EQ(m.convergence_time_s, 0.2);

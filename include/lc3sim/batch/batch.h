@@ -65,7 +65,7 @@ struct BatchOptions {
 };
 
 struct BatchResult {
-  std::vector<metrics::RunMetrics> runs;  ///< the finished runs, in run order
+  std::vector<metrics::RunMetrics> runs;  ///< the finished runs, failed ones too, in run order
   struct Failure {
     std::string run_id, reason;
   };

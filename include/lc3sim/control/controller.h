@@ -145,7 +145,7 @@ class Controller {
   ControllerCounters counters_;
 
  private:
-  Jacobian task_jacobian_;  ///< TaskJacobian()'s copy (6 × n)
+  Jacobian task_jacobian_;  ///< TaskJacobian()'s copy (6 × n); only its linear rows are written
 };
 
 /// Ẋ_r = Ẋ_ff + K ∘ e (docs/controllers.md, "Reference velocity"); writes e and Ẋ_r into `output`.

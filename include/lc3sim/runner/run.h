@@ -27,9 +27,9 @@ struct ChainRecord {
   std::vector<std::string> warnings;
   double position_tolerance = 0.0;     ///< [m]
   double orientation_tolerance = 0.0;  ///< [rad]
-  /// False for a position task (`task.axes: position`): convergence ignores the
-  /// orientation, which the controller leaves free.
-  bool orientation_tracked = true;
+  /// The task's rows (`task.axes`): with kPosition convergence ignores the orientation,
+  /// which the controller leaves free.
+  control::TaskAxes task_axes = control::TaskAxes::kPose;
   int dof = 0;
 
   // Per step k (row-major, k·n + i for joint i):
