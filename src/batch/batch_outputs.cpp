@@ -159,7 +159,10 @@ std::string TotalsMd(const std::vector<const RunMetrics*>& runs) {
       "\n## Totals by scenario, controller variant and chain\n\n`runs`: the runs of that "
       "scenario × variant (every sweep point); `failed`, `converged`: how many of them; every "
       "other column: steps summed over those runs (`cmd`/`actual`: steps beyond that limit, "
-      "once however many joints are beyond; `lp`: the LP's infeasible and recovered steps). "
+      "once however many joints are beyond, of the command against the measured state and of "
+      "the measured state; `true`: of the simulated state, free of measurement noise and "
+      "delay; `cmd change`: of the command's own change per step, what the actuator sees; "
+      "`lp`: the LP's infeasible and recovered steps). "
       "Distributions per variant and per sweep value are in statistics.md.\n\n" +
       header + " |\n" + rule + "|\n";
   for (const auto& [key, t] : totals) {

@@ -57,6 +57,12 @@ void AddChain(const metrics::ChainMetrics& chain, GroupStatistics& g, Samples& s
       {chain.actual.violations.velocity, &g.actual_velocity_chains, &g.actual_velocity_steps},
       {chain.actual.violations.acceleration, &g.actual_acceleration_chains,
        &g.actual_acceleration_steps},
+      {chain.true_state.violations.position, &g.true_position_chains, &g.true_position_steps},
+      {chain.true_state.violations.velocity, &g.true_velocity_chains, &g.true_velocity_steps},
+      {chain.true_state.violations.acceleration, &g.true_acceleration_chains,
+       &g.true_acceleration_steps},
+      {chain.command_change.violations.acceleration, &g.command_change_acceleration_chains,
+       &g.command_change_acceleration_steps},
   };
   for (const Tally& t : tallies) {
     *t.total += t.steps;
@@ -207,33 +213,34 @@ const GroupStatistics& FindGroup(const std::vector<GroupStatistics>& groups,
 const std::vector<GroupField>& GroupFields() {
   using G = GroupStatistics;
   constexpr bool kCount = true, kReal = false;
+// a count column named as the member that holds it
+// clang-format off
+#define LC3SIM_COUNT_FIELD(member) \
+  GroupField{#member, kCount, [](const G& g) { return static_cast<double>(g.member); }}
+  // clang-format on
   static const std::vector<GroupField> fields = {
-      {"chains", kCount, [](const G& g) { return static_cast<double>(g.chains); }},
-      {"failed_runs", kCount, [](const G& g) { return static_cast<double>(g.failed_runs); }},
-      {"commanded_position_chains", kCount,
-       [](const G& g) { return static_cast<double>(g.commanded_position_chains); }},
-      {"commanded_position_steps", kCount,
-       [](const G& g) { return static_cast<double>(g.commanded_position_steps); }},
-      {"commanded_velocity_chains", kCount,
-       [](const G& g) { return static_cast<double>(g.commanded_velocity_chains); }},
-      {"commanded_velocity_steps", kCount,
-       [](const G& g) { return static_cast<double>(g.commanded_velocity_steps); }},
-      {"commanded_acceleration_chains", kCount,
-       [](const G& g) { return static_cast<double>(g.commanded_acceleration_chains); }},
-      {"commanded_acceleration_steps", kCount,
-       [](const G& g) { return static_cast<double>(g.commanded_acceleration_steps); }},
-      {"actual_position_chains", kCount,
-       [](const G& g) { return static_cast<double>(g.actual_position_chains); }},
-      {"actual_position_steps", kCount,
-       [](const G& g) { return static_cast<double>(g.actual_position_steps); }},
-      {"actual_velocity_chains", kCount,
-       [](const G& g) { return static_cast<double>(g.actual_velocity_chains); }},
-      {"actual_velocity_steps", kCount,
-       [](const G& g) { return static_cast<double>(g.actual_velocity_steps); }},
-      {"actual_acceleration_chains", kCount,
-       [](const G& g) { return static_cast<double>(g.actual_acceleration_chains); }},
-      {"actual_acceleration_steps", kCount,
-       [](const G& g) { return static_cast<double>(g.actual_acceleration_steps); }},
+      LC3SIM_COUNT_FIELD(chains),
+      LC3SIM_COUNT_FIELD(failed_runs),
+      LC3SIM_COUNT_FIELD(commanded_position_chains),
+      LC3SIM_COUNT_FIELD(commanded_position_steps),
+      LC3SIM_COUNT_FIELD(commanded_velocity_chains),
+      LC3SIM_COUNT_FIELD(commanded_velocity_steps),
+      LC3SIM_COUNT_FIELD(commanded_acceleration_chains),
+      LC3SIM_COUNT_FIELD(commanded_acceleration_steps),
+      LC3SIM_COUNT_FIELD(actual_position_chains),
+      LC3SIM_COUNT_FIELD(actual_position_steps),
+      LC3SIM_COUNT_FIELD(actual_velocity_chains),
+      LC3SIM_COUNT_FIELD(actual_velocity_steps),
+      LC3SIM_COUNT_FIELD(actual_acceleration_chains),
+      LC3SIM_COUNT_FIELD(actual_acceleration_steps),
+      LC3SIM_COUNT_FIELD(true_position_chains),
+      LC3SIM_COUNT_FIELD(true_position_steps),
+      LC3SIM_COUNT_FIELD(true_velocity_chains),
+      LC3SIM_COUNT_FIELD(true_velocity_steps),
+      LC3SIM_COUNT_FIELD(true_acceleration_chains),
+      LC3SIM_COUNT_FIELD(true_acceleration_steps),
+      LC3SIM_COUNT_FIELD(command_change_acceleration_chains),
+      LC3SIM_COUNT_FIELD(command_change_acceleration_steps),
       {"lp_solves", kCount, [](const G& g) { return static_cast<double>(g.solves); }},
       {"lp_infeasible_chains", kCount,
        [](const G& g) { return static_cast<double>(g.infeasible_chains); }},
@@ -241,8 +248,7 @@ const std::vector<GroupField>& GroupFields() {
        [](const G& g) { return static_cast<double>(g.infeasible_steps); }},
       {"lp_recovered_steps", kCount,
        [](const G& g) { return static_cast<double>(g.recovered_steps); }},
-      {"converged_chains", kCount,
-       [](const G& g) { return static_cast<double>(g.converged_chains); }},
+      LC3SIM_COUNT_FIELD(converged_chains),
       {"converged_percent", kReal,
        [](const G& g) {
          return g.chains > 0 ? 100.0 * static_cast<double>(g.converged_chains) /
@@ -269,11 +275,10 @@ const std::vector<GroupField>& GroupFields() {
       // The jerk limit.
       {"jerk_rms_median", kReal, [](const G& g) { return g.jerk_rms.median; }},
       {"jerk_peak_ratio_max", kReal, [](const G& g) { return g.jerk_peak_ratio.max; }},
-      {"jerk_violation_steps", kCount,
-       [](const G& g) { return static_cast<double>(g.jerk_violation_steps); }},
-      {"jerk_relaxed_steps", kCount,
-       [](const G& g) { return static_cast<double>(g.jerk_relaxed_steps); }},
+      LC3SIM_COUNT_FIELD(jerk_violation_steps),
+      LC3SIM_COUNT_FIELD(jerk_relaxed_steps),
   };
+#undef LC3SIM_COUNT_FIELD
   return fields;
 }
 
@@ -332,8 +337,9 @@ std::string ChainsSteps(size_t chains, long long steps) {
 constexpr const char* kMdHeader =
     "variant | chains | converged | convergence time median (p90) | path deviation median "
     "(p90) | peak cmd acceleration / limit median (max) | peak cmd velocity / limit median "
-    "(max) | cmd acc violations: chains (steps) | actual pos violations: chains (steps) | LP "
-    "infeasible: chains (steps) | failed runs |\n";
+    "(max) | cmd acc violations: chains (steps) | actual pos violations: chains (steps) | true "
+    "pos violations: chains (steps) | true acc violations: chains (steps) | LP infeasible: "
+    "chains (steps) | failed runs |\n";
 
 std::string MdRow(const GroupStatistics& g) {
   const double percent =
@@ -345,6 +351,8 @@ std::string MdRow(const GroupStatistics& g) {
          MedianMax(g.peak_commanded_velocity_ratio) + " | " +
          ChainsSteps(g.commanded_acceleration_chains, g.commanded_acceleration_steps) + " | " +
          ChainsSteps(g.actual_position_chains, g.actual_position_steps) + " | " +
+         ChainsSteps(g.true_position_chains, g.true_position_steps) + " | " +
+         ChainsSteps(g.true_acceleration_chains, g.true_acceleration_steps) + " | " +
          ChainsSteps(g.infeasible_chains, g.infeasible_steps) + " | " +
          std::to_string(g.failed_runs) + " |\n";
 }
@@ -358,7 +366,7 @@ std::string MdRule(int columns) {
 }  // namespace
 
 std::string StatisticsMd(const std::vector<GroupStatistics>& groups) {
-  constexpr int kColumns = 11;
+  constexpr int kColumns = 13;
   std::string md =
       "# lc3sim batch statistics\n\nPer scenario and controller variant, over every chain of "
       "every run (all sweep points); then per value of each grid-sweep field. Medians and p90 "

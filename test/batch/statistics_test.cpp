@@ -80,6 +80,42 @@ TEST(StatisticsTest, GroupsByScenarioAndVariantAndSummarisesDistributions) {
   EXPECT_EQ(rows, 3);
 }
 
+// With measurement noise the measured groups and the simulated state's differ: each group
+// is tallied from its own counts, and statistics.md shows the true ones beside the others.
+TEST(StatisticsTest, TheTrueAndCommandChangeGroupsAreTalliedApartFromTheMeasuredOnes) {
+  std::vector<metrics::RunMetrics> runs;
+  for (int i = 0; i < 3; ++i) {
+    metrics::RunMetrics run = MakeRun("noisy", "lc3_robust", true, 2.0, 0.001, 0, 0.0, 0);
+    metrics::ChainMetrics& chain = run.chains[0];
+    chain.commanded.violations.acceleration = 3900;  // against the noisy measured q̇
+    chain.actual.violations.acceleration = 3950;
+    chain.true_state.violations.position = i == 0 ? 4 : 0;
+    chain.true_state.violations.velocity = i == 1 ? 6 : 0;
+    chain.true_state.violations.acceleration = i == 2 ? 5 : 0;
+    chain.command_change.violations.acceleration = i == 2 ? 2 : 0;
+    runs.push_back(run);
+  }
+  const std::vector<GroupStatistics> groups = ComputeStatistics(runs);
+  const GroupStatistics& g = FindGroup(groups, "noisy", "lc3_robust");
+  EXPECT_EQ(g.commanded_acceleration_chains, 3u);
+  EXPECT_EQ(g.commanded_acceleration_steps, 3 * 3900);
+  EXPECT_EQ(g.true_position_chains, 1u);
+  EXPECT_EQ(g.true_position_steps, 4);
+  EXPECT_EQ(g.true_velocity_chains, 1u);
+  EXPECT_EQ(g.true_velocity_steps, 6);
+  EXPECT_EQ(g.true_acceleration_chains, 1u);
+  EXPECT_EQ(g.true_acceleration_steps, 5);
+  EXPECT_EQ(g.command_change_acceleration_chains, 1u);
+  EXPECT_EQ(g.command_change_acceleration_steps, 2);
+  const std::string csv = StatisticsCsv(groups);
+  EXPECT_NE(csv.find("true_acceleration_steps"), std::string::npos);
+  EXPECT_NE(csv.find("command_change_acceleration_chains"), std::string::npos);
+  // cmd acc 3 (11700), actual pos 0 (0), true pos 1 (4), true acc 1 (5), LP 0 (0), failed 0
+  EXPECT_NE(StatisticsMd(groups).find("| 3 (11700) | 0 (0) | 1 (4) | 1 (5) | 0 (0) | 0 |"),
+            std::string::npos)
+      << StatisticsMd(groups);
+}
+
 // A run whose chains are pinned to different controllers (Fig. 7: right LC³, left DLS; the
 // run has no variant of its own): each chain is summarised with its controller, not
 // together with the other (they were: one group "" of both chains).

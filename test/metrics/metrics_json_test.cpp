@@ -68,6 +68,11 @@ TEST(MetricTableTest, NamesAndSummaryColumnsAreUniqueAndTimingAndPerJointValuesA
     if (metric.in_summary_md || metric.total_column != nullptr) {
       EXPECT_NE(metric.summary_column, nullptr) << metric.name;
     }
+    // README, "Outputs": summary.csv has every gated flag, count and ratio
+    const std::string unit = metric.unit;
+    if (metric.gated && (unit == "bool" || unit == "steps" || unit == "-")) {
+      EXPECT_NE(metric.summary_column, nullptr) << metric.name;
+    }
     const bool timing = std::string(metric.name).rfind("controller_time_us.", 0) == 0;
     // one value per joint: final_q and the per-joint peak ratios
     const bool per_joint = std::string(metric.name) == "final_q" ||
@@ -77,7 +82,8 @@ TEST(MetricTableTest, NamesAndSummaryColumnsAreUniqueAndTimingAndPerJointValuesA
   }
   // + joint_peak_ratio.*, tracking.*, jerk.*, lp.direction_blocked
   EXPECT_EQ(names.size(), 48u + 7u + 5u + 3u + 1u);
-  EXPECT_EQ(columns.size(), 18u + 5u);  // + the tracking columns
+  // + the tracking columns; the true and command-change groups; the other counts and ratios
+  EXPECT_EQ(columns.size(), 18u + 5u + 6u + 11u);
   EXPECT_EQ(FindMetric("violations.true"), nullptr);
   EXPECT_EQ(GatedValues(SampleRun().chains[0]).size(), 43u + 5u + 3u + 1u);
 }

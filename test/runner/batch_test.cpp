@@ -143,6 +143,14 @@ TEST(BatchTest, RunWritesStatisticsPerVariantAndGridValueThatMatchTheRunsMetrics
   const Json first = Metrics(out, "grid-g000-r000-dls");
   EXPECT_NEAR(std::stod(summary[0].at("chains[0].start.dq[0]")),
               first["sweep"]["chains[0].start.dq[0]"].get<double>(), 1e-10);  // 10 digits
+  // the simulated state's and the command change's groups are columns too
+  const Json& first_arm = first["chains"]["arm"];
+  EXPECT_EQ(std::stoll(summary[0].at("true_acceleration_violations")),
+            first_arm["violations"]["true"]["acceleration"].get<long long>());
+  EXPECT_EQ(std::stoll(summary[0].at("command_change_acceleration_violations")),
+            first_arm["violations"]["command_change"]["acceleration"].get<long long>());
+  EXPECT_NEAR(std::stod(summary[0].at("joint_centring_final")),
+              first_arm["joint_centring"]["final"].get<double>(), 1e-6);  // six digits
 
   // statistics.csv: two whole groups (variants as they first appear in run id order: dls
   // first), then gains 1 and 4 × the two variants

@@ -37,6 +37,11 @@ struct GroupStatistics {
   long long commanded_position_steps = 0, commanded_velocity_steps = 0,
             commanded_acceleration_steps = 0;
   long long actual_position_steps = 0, actual_velocity_steps = 0, actual_acceleration_steps = 0;
+  // … of the simulated state (metrics' `true` group) and of the command's own change
+  size_t true_position_chains = 0, true_velocity_chains = 0, true_acceleration_chains = 0,
+         command_change_acceleration_chains = 0;
+  long long true_position_steps = 0, true_velocity_steps = 0, true_acceleration_steps = 0,
+            command_change_acceleration_steps = 0;
   size_t infeasible_chains = 0;
   long long infeasible_steps = 0, recovered_steps = 0, solves = 0;
   size_t converged_chains = 0;
