@@ -83,8 +83,9 @@ void AddFigureCommands(CLI::App& app, RenderOptions& render, PlotOptions& plot) 
   p->add_option("--rows", plot.rows,
                 "rows, comma-separated, 1-4 of q, dq, dq_cmd, ddq_cmd_ratio (commanded "
                 "acceleration / limit), ddq_change_ratio (the command's change per step / "
-                "limit, what the actuator sees; the one to read for a replay), pos_err, "
-                "ori_err (default: q,dq_cmd)");
+                "limit, what the actuator sees; the one to read for a replay), jerk_cmd (the "
+                "command's jerk, rad/s³, with the jerk limits), pos_err, ori_err (default: "
+                "q,dq_cmd)");
   p->add_flag("--overlay", plot.overlay, "every run chain in one panel per row, one colour each");
   p->add_option("--compare", plot.compare,
                 "a metric (e.g. path.max_deviation_m): box plot of it per controller variant "
@@ -142,10 +143,8 @@ std::vector<figures::JointQuantity> ParseRows(const PlotOptions& options) {
   for (const std::string& name : SplitList(options.rows)) {
     const std::optional<figures::JointQuantity> row = figures::ParseJointQuantity(name);
     if (!row)
-      throw InputError(
-          "command line", 0, "--rows",
-          "expected q, dq, dq_cmd, ddq_cmd_ratio, ddq_change_ratio, pos_err or ori_err, got '" +
-              name + "'");
+      throw InputError("command line", 0, "--rows",
+                       "expected " + figures::JointQuantityNames() + ", got '" + name + "'");
     rows.push_back(*row);
   }
   if (rows.empty() || rows.size() > 4)

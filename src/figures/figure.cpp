@@ -470,7 +470,8 @@ FigureSpec LoadFigure(const std::string& path) {
         const std::string name = reader.String(rows[i], Index("rows", i));
         const std::optional<JointQuantity> quantity = ParseJointQuantity(name);
         if (!quantity)
-          reader.Fail(rows[i], Index("rows", i), "expected q, dq or dq_cmd, got '" + name + "'");
+          reader.Fail(rows[i], Index("rows", i),
+                      "expected " + JointQuantityNames() + ", got '" + name + "'");
         p.options.rows.push_back(*quantity);
       }
     }

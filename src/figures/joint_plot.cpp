@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
 
@@ -12,6 +14,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kRatioAxis = 3.0;  // the acceleration ratio row's axis ends at ±3 [-]
+constexpr double kJerkAxis = 4.0;   // the jerk row's at ±4 × the largest jerk limit
 
 const char* AxisLabel(JointQuantity quantity) {
   switch (quantity) {
@@ -25,6 +28,8 @@ const char* AxisLabel(JointQuantity quantity) {
       return "q\u0308_{u} / q\u0308_{max} [-]";
     case JointQuantity::kCommandChangeRatio:
       return "\u0394q\u0307_{u} / (q\u0308_{max} \u0394t) [-]";
+    case JointQuantity::kCommandedJerk:
+      return "\u0394\u00b2q\u0307_{u} / \u0394t\u00b2 [rad/s\u00b3]";
     case JointQuantity::kPositionError:
       return "\u2016p_{R} \u2212 p_{E}\u2016 [mm]";
     case JointQuantity::kOrientationError:
@@ -52,6 +57,8 @@ QuantityText TextOf(JointQuantity quantity) {
       return {"commanded acceleration / limit", ""};
     case JointQuantity::kCommandChangeRatio:
       return {"command change / acceleration limit", ""};
+    case JointQuantity::kCommandedJerk:
+      return {"commanded jerk", ""};
     case JointQuantity::kPositionError:
       return {"position error", ""};
     case JointQuantity::kOrientationError:
@@ -104,6 +111,11 @@ std::vector<Limit> LimitsOf(const metrics::ChainMetrics& chain, JointQuantity qu
     } else if (IsRatio(quantity)) {
       add(-1.0, joint);
       add(1.0, joint);
+    } else if (quantity == JointQuantity::kCommandedJerk) {
+      if (i < chain.jerk_max.size()) {
+        add(-chain.jerk_max[i], joint);
+        add(chain.jerk_max[i], joint);
+      }
     } else if (quantity == JointQuantity::kPosition) {
       add(chain.q_min.at(i), joint);
       add(chain.q_max.at(i), joint);
@@ -133,6 +145,8 @@ const char* ToString(JointQuantity quantity) {
       return "ddq_cmd_ratio";
     case JointQuantity::kCommandChangeRatio:
       return "ddq_change_ratio";
+    case JointQuantity::kCommandedJerk:
+      return "jerk_cmd";
     case JointQuantity::kPositionError:
       return "pos_err";
     case JointQuantity::kOrientationError:
@@ -150,14 +164,27 @@ std::string DescribeRows(const std::vector<JointQuantity>& rows) {
   return text;
 }
 
+constexpr JointQuantity kQuantities[] = {
+    JointQuantity::kPosition,           JointQuantity::kVelocity,
+    JointQuantity::kCommandedVelocity,  JointQuantity::kCommandedAccelerationRatio,
+    JointQuantity::kCommandChangeRatio, JointQuantity::kCommandedJerk,
+    JointQuantity::kPositionError,      JointQuantity::kOrientationError};
+
 std::optional<JointQuantity> ParseJointQuantity(const std::string& field) {
-  for (JointQuantity q :
-       {JointQuantity::kPosition, JointQuantity::kVelocity, JointQuantity::kCommandedVelocity,
-        JointQuantity::kCommandedAccelerationRatio, JointQuantity::kCommandChangeRatio,
-        JointQuantity::kPositionError, JointQuantity::kOrientationError}) {
+  for (JointQuantity q : kQuantities) {
     if (field == ToString(q)) return q;
   }
   return std::nullopt;
+}
+
+std::string JointQuantityNames() {
+  std::string names;
+  constexpr size_t kCount = std::size(kQuantities);
+  for (size_t i = 0; i < kCount; ++i) {
+    if (i > 0) names += i + 1 == kCount ? " or " : ", ";
+    names += ToString(kQuantities[i]);
+  }
+  return names;
 }
 
 std::string ControllerLabel(const metrics::ChainMetrics& chain) {
@@ -194,6 +221,14 @@ struct RowData {
   std::vector<std::vector<double>> ys;  // each the trace's length
 };
 
+// (q̇_u[k] − 2q̇_u[k−1] + q̇_u[k−2])/Δt², the jerk of jerk_rms; NaN (no point) for k < 2
+std::vector<double> CommandJerk(const std::vector<double>& dq_cmd, double dt) {
+  std::vector<double> jerk(dq_cmd.size(), std::nan(""));
+  for (size_t k = 2; k < dq_cmd.size(); ++k)
+    jerk[k] = (dq_cmd[k] - 2.0 * dq_cmd[k - 1] + dq_cmd[k - 2]) / (dt * dt);
+  return jerk;
+}
+
 RowData ValuesOf(const RunData& run, const RunChain& chain, JointQuantity quantity) {
   const std::string prefix = chain.spec->name + ".";
   RowData row;
@@ -210,6 +245,10 @@ RowData ValuesOf(const RunData& run, const RunChain& chain, JointQuantity quanti
   for (size_t j = 0; j < m.joints.size(); ++j) {
     const std::string& joint = m.joints[j];
     row.names.push_back(joint);
+    if (quantity == JointQuantity::kCommandedJerk) {
+      row.ys.push_back(CommandJerk(run.trace.Column(prefix + "dq_cmd." + joint), m.dt));
+      continue;
+    }
     if (!IsRatio(quantity)) {
       row.ys.push_back(run.trace.Column(prefix + ToString(quantity) + "." + joint));
       continue;
@@ -231,6 +270,22 @@ RowData ValuesOf(const RunData& run, const RunChain& chain, JointQuantity quanti
   return row;
 }
 
+// Where a row's axis ends at most (its panels' titles say when data go beyond): a spike of
+// hundreds would flatten the ±1 that a ratio row is about, and a bang-bang command's jerk
+// the jerk limits. None for the other rows, and for jerk where no chain has a jerk limit.
+std::optional<double> AxisCut(JointQuantity quantity, const std::vector<const RunChain*>& chains) {
+  if (IsRatio(quantity)) return kRatioAxis;
+  if (quantity != JointQuantity::kCommandedJerk) return std::nullopt;
+  double largest = 0.0;
+  for (const RunChain* chain : chains) {
+    for (double limit : chain->metrics.jerk_max) {
+      if (std::isfinite(limit)) largest = std::max(largest, limit);
+    }
+  }
+  if (largest > 0.0) return kJerkAxis * largest;
+  return std::nullopt;
+}
+
 // One y range per row: the data of every column, widened to the limits from the nearest
 // outwards while the axis stays within 2.2× the data's span (so limits far away do not
 // squash the data), plus a 6 % margin.
@@ -250,10 +305,9 @@ std::array<double, 2> RowRange(const std::vector<RowData>& data,
   if (!(high >= low)) low = -1.0, high = 1.0;
   if (quantity == JointQuantity::kPositionError || quantity == JointQuantity::kOrientationError)
     low = 0.0;  // errors are norms: from zero
-  if (IsRatio(quantity)) {
-    // a spike of hundreds would flatten the ±1 the row is about: clip, the title says so
-    low = std::max(low, -kRatioAxis);
-    high = std::min(high, kRatioAxis);
+  if (const std::optional<double> cut = AxisCut(quantity, chains)) {
+    low = std::max(low, -*cut);
+    high = std::min(high, *cut);
   }
   const double data_span = std::max(high - low, 1e-3);
   std::vector<double> outside;
@@ -401,7 +455,7 @@ render::Image RenderJointPlot(const std::vector<JointPlotColumn>& columns,
     for (size_t c = 0; c < columns.size(); ++c)
       data.push_back(ValuesOf(*columns[c].run, *chains[c], quantity));
     const std::array<double, 2> y_range = RowRange(data, chains, windows, quantity);
-    const bool ratio = IsRatio(quantity);
+    const std::optional<double> cut = AxisCut(quantity, chains);
     for (size_t c = 0; c < columns.size(); ++c) {
       if (!options.overlay || c == 0) {
         panels.push_back(EmptyPanel(quantity, options));
@@ -409,10 +463,13 @@ render::Image RenderJointPlot(const std::vector<JointPlotColumn>& columns,
                               (options.overlay ? "" : labels[c] + ": ") + Symbol(quantity);
         panels.back().y_range = y_range;
       }
-      // the ratio row clips at ±3; the panel's title says so when its data go beyond
-      if (ratio && Exceeds({data[c]}, {windows[c]}, kRatioAxis) &&
-          panels.back().title.find("clipped") == std::string::npos)
-        panels.back().title += " (clipped at \u00b13)";
+      // the panel's title says when its data go beyond the axis' cut
+      if (cut && Exceeds({data[c]}, {windows[c]}, *cut) &&
+          panels.back().title.find("clipped") == std::string::npos) {
+        char text[48];
+        std::snprintf(text, sizeof text, " (clipped at \u00b1%g)", *cut);
+        panels.back().title += text;
+      }
       const std::optional<int> colour =
           options.overlay ? std::optional<int>(static_cast<int>(c)) : std::nullopt;
       AddSeries(*columns[c].run, data[c], windows[c], colour, labels[c], panels.back());

@@ -43,6 +43,9 @@ Document ChainJson(const ChainMetrics& m) {
   j["q_max"] = Numbers(m.q_max);
   j["dq_max"] = Numbers(m.dq_max);
   j["ddq_max"] = Numbers(m.ddq_max);
+  // none (a ChainMetrics made without limits): no jerk limit on any joint
+  j["jerk_max"] =
+      Numbers(m.jerk_max.empty() ? std::vector<double>(m.joints.size(), std::nan("")) : m.jerk_max);
   j["warnings"] = m.warnings;
   // every metric at its dotted name, nested; a group's object is made by its first metric
   ChainMetrics& readable = const_cast<ChainMetrics&>(m);  // the slots are only read here
@@ -99,6 +102,9 @@ ChainMetrics ReadChain(const std::string& name, const json::Value& chain) {
   m.q_max = JointValues(chain["q_max"], n);
   m.dq_max = JointValues(chain["dq_max"], n);
   m.ddq_max = JointValues(chain["ddq_max"], n);
+  // absent in the metrics.json of versions before it was recorded: no jerk limit
+  m.jerk_max = chain.Has("jerk_max") ? JointValues(chain["jerk_max"], n)
+                                     : std::vector<double>(n, std::nan(""));
   // absent in the metrics.json of versions before it was recorded
   if (chain.Has("warnings")) m.warnings = chain["warnings"].Strings();
   for (const MetricDefinition& metric : MetricTable()) ReadMetric(chain, metric, n, m);

@@ -470,6 +470,39 @@ TEST(JointPlotTest, TheAccelerationRowsAreTheCommandAgainstTheMeasurementAndItsO
   EXPECT_GT(DarkFraction(image), 0.002);
 }
 
+// The jerk row from the trace, by hand: (q̇_u[k] − 2q̇_u[k−1] + q̇_u[k−2]) / Δt², none for
+// the first two steps; its RMS over steps and joints is the run's jerk_rms.
+TEST(JointPlotTest, TheJerkRowIsTheCommandsSecondDifferenceWhoseRmsIsJerkRms) {
+  const auto run = LoadRun(RunDir("lc3_robust"));
+  const metrics::ChainMetrics& m = run->chain("arm").metrics;
+  const auto jerk = JointRowValues(*run, "arm", JointQuantity::kCommandedJerk);
+  ASSERT_EQ(jerk.size(), m.joints.size());
+  double sum_of_squares = 0.0;
+  size_t samples = 0;
+  for (size_t j = 0; j < m.joints.size(); ++j) {
+    const std::vector<double>& dq_cmd = run->trace.Column("arm.dq_cmd." + m.joints[j]);
+    ASSERT_EQ(jerk[j].size(), dq_cmd.size());
+    EXPECT_TRUE(std::isnan(jerk[j][0]) && std::isnan(jerk[j][1]));
+    for (size_t k : {size_t{2}, size_t{9}, dq_cmd.size() - 1}) {
+      EXPECT_DOUBLE_EQ(jerk[j][k],
+                       (dq_cmd[k] - 2.0 * dq_cmd[k - 1] + dq_cmd[k - 2]) / (m.dt * m.dt))
+          << j << " " << k;
+    }
+    for (size_t k = 2; k < jerk[j].size(); ++k, ++samples)
+      sum_of_squares += jerk[j][k] * jerk[j][k];
+  }
+  EXPECT_NEAR(std::sqrt(sum_of_squares / samples), m.jerk_rms, 1e-9 * m.jerk_rms);
+  // with a jerk limit on one joint (its dashed lines, the axis cut at 4× it) and without
+  JointPlotOptions options;
+  options.rows = {JointQuantity::kCommandedJerk};
+  const Image unlimited = RenderJointPlot({{run.get(), "arm", ""}}, options);
+  EXPECT_GT(DarkFraction(unlimited), 0.002);
+  auto limited = LoadRun(RunDir("lc3_robust"));
+  limited->chains[0].metrics.jerk_max.assign(m.joints.size(), std::nan(""));
+  limited->chains[0].metrics.jerk_max[2] = 1.0;
+  EXPECT_NE(RenderJointPlot({{limited.get(), "arm", ""}}, options).rgba, unlimited.rgba);
+}
+
 TEST(JointPlotTest, TheRowsAreDescribedInWordsForTitles) {
   EXPECT_EQ(DescribeRows({JointQuantity::kPosition}), "joint positions");
   EXPECT_EQ(DescribeRows(JointPlotOptions{}.rows), "joint positions and commanded velocities");
@@ -484,9 +517,12 @@ TEST(JointPlotTest, EveryRowHasANameThatParsesBack) {
   for (JointQuantity q :
        {JointQuantity::kPosition, JointQuantity::kVelocity, JointQuantity::kCommandedVelocity,
         JointQuantity::kCommandedAccelerationRatio, JointQuantity::kCommandChangeRatio,
-        JointQuantity::kPositionError, JointQuantity::kOrientationError}) {
+        JointQuantity::kCommandedJerk, JointQuantity::kPositionError,
+        JointQuantity::kOrientationError}) {
     EXPECT_EQ(ParseJointQuantity(ToString(q)), q) << ToString(q);
+    EXPECT_NE(JointQuantityNames().find(ToString(q)), std::string::npos) << ToString(q);
   }
+  EXPECT_EQ(std::string(ToString(JointQuantity::kCommandedJerk)), "jerk_cmd");
   EXPECT_EQ(std::string(ToString(JointQuantity::kCommandedAccelerationRatio)), "ddq_cmd_ratio");
   EXPECT_EQ(std::string(ToString(JointQuantity::kCommandChangeRatio)), "ddq_change_ratio");
   EXPECT_FALSE(ParseJointQuantity("ddq"));
@@ -661,7 +697,8 @@ TEST(FigureFileTest, BadFilesNameFileLineAndField) {
       {"figure: snapshots\ntimes: [0]\n", "robots: missing"},
       {"figure: movie\n", ":1: figure: expected snapshots or plot, got 'movie'"},
       {"figure: plot\ncolumns: [{run: x, chain: arm}]\nrows: [q, ddq]\n",
-       ":3: rows[1]: expected q, dq or dq_cmd, got 'ddq'"},
+       ":3: rows[1]: expected q, dq, dq_cmd, ddq_cmd_ratio, ddq_change_ratio, jerk_cmd, pos_err or "
+       "ori_err, got 'ddq'"},
       {"figure: plot\ncolumns: [{run: x}]\n", ":2: columns[0].chain: missing"},
   };
   for (size_t i = 0; i < std::size(cases); ++i) {

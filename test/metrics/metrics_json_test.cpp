@@ -109,6 +109,7 @@ TEST(MetricsJsonTest, WritesNestedObjectsAndReadsBackWhatItWrote) {
                                              "q_max",
                                              "dq_max",
                                              "ddq_max",
+                                             "jerk_max",
                                              "warnings",
                                              "converged",
                                              "convergence_time_s",

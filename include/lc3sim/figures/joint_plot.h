@@ -26,15 +26,21 @@ enum class JointQuantity {
   /// group command_change; before the first command: from the start velocity), over q̈_max
   /// [-]; limits ±1. In a replay, where the commands are not applied, the row to read.
   kCommandChangeRatio,
+  /// the command's jerk (q̇_u[k] − 2q̇_u[k−1] + q̇_u[k−2])/Δt² [rad/s³], as `jerk_rms` and
+  /// `jerk.*` count it (none for the first two steps); limits ±jerk_max where the chain has
+  /// one, the axis then cut at 4× the largest
+  kCommandedJerk,
   kPositionError,     ///< ‖p_R − p_E‖, trace `pos_err`, drawn in [mm]
   kOrientationError,  ///< angle of R_Eᵀ R_R [rad], trace `ori_err`
 };
 
-/// The row's name: "q", "dq", "dq_cmd", "ddq_cmd_ratio", "ddq_change_ratio", "pos_err" or
-/// "ori_err".
+/// The row's name: "q", "dq", "dq_cmd", "ddq_cmd_ratio", "ddq_change_ratio", "jerk_cmd",
+/// "pos_err" or "ori_err".
 const char* ToString(JointQuantity quantity);
 /// A row's name (ToString) → the quantity; nullopt for anything else.
 std::optional<JointQuantity> ParseJointQuantity(const std::string& field);
+/// Every row's name, for messages: "q, dq, …, pos_err or ori_err".
+std::string JointQuantityNames();
 
 /// What the rows show, in words for a title: "joint positions and commanded velocities",
 /// "joint positions, commanded velocities and position error".
