@@ -190,7 +190,11 @@ render::Image RenderComparison(const std::vector<metrics::RunMetrics>& runs,
   plot.x_range = std::array<double, 2>{-0.5, static_cast<double>(categories.size()) - 0.5};
   for (auto& s : outlines) plot.series.push_back(std::move(s));
   for (auto& s : points) plot.series.push_back(std::move(s));
-  return render::RenderLinePlot(plot, width, height);
+  // the legend above the panel: a corner inside it hid a box wherever every corner had data
+  // (a sweep's value whose boxes all sit at 0, under the legend in the lower right)
+  const std::string title = plot.title;
+  plot.title.clear();
+  return render::RenderPlotGrid(1, 1, {plot}, width, height, title, /*shared_legend=*/true);
 }
 
 }  // namespace lc3sim::figures
