@@ -201,7 +201,7 @@ render::Image RenderNoiseSweep(const std::map<std::string, RunMetrics>& runs) {
   const Panel panels[] = {
       {"final position error", "log_{10} error [m]",
        [](const ChainMetrics& c) { return std::log10(std::max(1e-9, c.final_position_error_m)); }},
-      {"convergence time (1 mm)", "t [s]",
+      {"convergence time (1 mm; no point: not converged)", "t [s]",
        [](const ChainMetrics& c) { return ConvergenceTime(c); }},
       {"steps beyond the true acceleration limit", "steps",
        [](const ChainMetrics& c) {
