@@ -381,23 +381,19 @@ void DampedPseudoInverse::Compute(const Jacobian& J) {
     ComputeExactWeight(JJt, nullptr);
     return;
   }
-  // Where every singular value is ≥ s_ε, J⁺_ε = Jᵀ(JJᵀ)⁻¹, whose W comes
-  // from an undamped Cholesky factor JJᵀ = LLᵀ at a fraction of an eigen-decomposition's
-  // cost. That case is proved, not guessed: Σ 1/sᵢ² = trace((JJᵀ)⁻¹) = ‖L⁻¹‖_F², so
-  // ‖L⁻¹‖_F² ≤ 1/s_ε² implies min sᵢ ≥ s_ε; where that bound is too coarse, a Cholesky
-  // factorisation of JJᵀ − s_ε²I decides it exactly. Otherwise W is thresholded, from the
-  // smallest eigenpair or the eigen-decomposition; the first eigenpair's inverse iteration
-  // starts from the (JJᵀ)⁻¹ = L⁻ᵀL⁻¹ at hand.
-  Matrix6d undamped_factor;
-  if (CholeskyFactor(JJt, undamped_factor)) {
-    const Matrix6d L_inverse = InvertLowerFactor(undamped_factor);
-    const double floor = singular_threshold_ * singular_threshold_;
-    const Matrix6d JJt_inverse = GramOfLower(L_inverse);
-    if (L_inverse.squaredNorm() * floor <= 1.0 || EigenvaluesAbove(JJt, floor)) {
-      nullspace_weight_ = JJt_inverse;
+  // Where every singular value is ≥ s_ε, W = (JJᵀ)⁻¹: J⁺_ε = Jᵀ(JJᵀ)⁻¹, applied through
+  // an undamped Cholesky factor JJᵀ = LLᵀ (ProjectOntoNullspace() solves with it) at a
+  // fraction of an eigen-decomposition's cost. That case is proved, not guessed: every
+  // singular value is ≥ s_ε exactly when JJᵀ − s_ε²I is positive definite, one more
+  // factorisation. Otherwise W is thresholded, from the small eigenpairs or the
+  // eigen-decomposition; the first eigenpair's inverse iteration starts from (JJᵀ)⁻¹ =
+  // L⁻ᵀL⁻¹.
+  if (CholeskyFactor(JJt, undamped_factor_)) {
+    if (EigenvaluesAbove(JJt, singular_threshold_ * singular_threshold_)) {
       route_ = ProjectorRoute::kCholesky;
       return;
     }
+    const Matrix6d JJt_inverse = GramOfLower(InvertLowerFactor(undamped_factor_));
     ComputeExactWeight(JJt, &JJt_inverse);
     return;
   }
@@ -414,8 +410,15 @@ void DampedPseudoInverse::ProjectOntoNullspace(const Eigen::VectorXd& v,
   task.noalias() = jacobian_ * v;
   out = v;
   if (method_ == PseudoInverseMethod::kLu && projector_ == NullspaceProjector::kExact) {
-    // N v = v − Jᵀ W (J v)
-    const Eigen::Matrix<double, 6, 1> weighted = nullspace_weight_ * task;
+    // N v = v − Jᵀ W (J v); on the Cholesky route W (J v) = L⁻ᵀL⁻¹ (J v), two solves
+    Eigen::Matrix<double, 6, 1> weighted;
+    if (route_ == ProjectorRoute::kCholesky) {
+      weighted = task;
+      ForwardSubstitute(undamped_factor_, weighted);
+      BackwardSubstitute(undamped_factor_, weighted);
+    } else {
+      weighted.noalias() = nullspace_weight_ * task;
+    }
     out.noalias() -= jacobian_.transpose() * weighted;
     return;
   }
