@@ -294,9 +294,9 @@ bool SmallestEigenpair(const Matrix6d& A, const Matrix6d* inverse, double tolera
 // Cholesky factorisation of the deflated matrix − s_ε²I proves no eigenvalue below s_ε²
 // is left. An error δu of u moves the lifted matrix by (s_ε² − ρ)·2‖δu‖ ≤ 2‖residual‖
 // (δu ≤ residual / gap, and s_ε² − ρ ≤ the gap to the next eigenvalue above s_ε²), so W
-// is as accurate as the residuals allow however close the eigenvalues are. False, W
-// untouched, when an iteration does not settle on an eigenvalue below s_ε² (the
-// eigen-decomposition then).
+// is as accurate as the residuals allow however close the eigenvalues are; W is kept as
+// the Cholesky factor of the lifted matrix. False when an iteration does not settle on an
+// eigenvalue below s_ε² (the eigen-decomposition then).
 bool DampedPseudoInverse::ComputeWeightFromSmallEigenpairs(const Matrix6d& JJt,
                                                            const Matrix6d* JJt_inverse) {
   const double floor = singular_threshold_ * singular_threshold_;
@@ -327,11 +327,8 @@ bool DampedPseudoInverse::ComputeWeightFromSmallEigenpairs(const Matrix6d& JJt,
     lifted.noalias() += (floor - rho) * u * u.transpose();
     below = !EigenvaluesAbove(deflated, floor);
   }
-  Matrix6d L;
-  if (below || !CholeskyFactor(lifted, L)) return false;
-  const Matrix6d L_inverse = InvertLowerFactor(L);
-  nullspace_weight_ = GramOfLower(L_inverse);
-  return true;
+  // W = lifted⁻¹, applied through this factor (ProjectOntoNullspace())
+  return !below && CholeskyFactor(lifted, weight_factor_);
 }
 
 void DampedPseudoInverse::ComputeExactWeight(const Matrix6d& JJt, const Matrix6d* JJt_inverse) {
@@ -388,12 +385,12 @@ void DampedPseudoInverse::Compute(const Jacobian& J) {
   // factorisation. Otherwise W is thresholded, from the small eigenpairs or the
   // eigen-decomposition; the first eigenpair's inverse iteration starts from (JJᵀ)⁻¹ =
   // L⁻ᵀL⁻¹.
-  if (CholeskyFactor(JJt, undamped_factor_)) {
+  if (CholeskyFactor(JJt, weight_factor_)) {
     if (EigenvaluesAbove(JJt, singular_threshold_ * singular_threshold_)) {
       route_ = ProjectorRoute::kCholesky;
       return;
     }
-    const Matrix6d JJt_inverse = GramOfLower(InvertLowerFactor(undamped_factor_));
+    const Matrix6d JJt_inverse = GramOfLower(InvertLowerFactor(weight_factor_));
     ComputeExactWeight(JJt, &JJt_inverse);
     return;
   }
@@ -410,12 +407,13 @@ void DampedPseudoInverse::ProjectOntoNullspace(const Eigen::VectorXd& v,
   task.noalias() = jacobian_ * v;
   out = v;
   if (method_ == PseudoInverseMethod::kLu && projector_ == NullspaceProjector::kExact) {
-    // N v = v − Jᵀ W (J v); on the Cholesky route W (J v) = L⁻ᵀL⁻¹ (J v), two solves
+    // N v = v − Jᵀ W (J v); W (J v) = L⁻ᵀL⁻¹ (J v), two solves, where W⁻¹ = LLᵀ was
+    // factorised (W⁻¹ = JJᵀ, or the lifted JJᵀ of the small eigenpairs)
     Eigen::Matrix<double, 6, 1> weighted;
-    if (route_ == ProjectorRoute::kCholesky) {
+    if (route_ != ProjectorRoute::kEigenDecomposition) {
       weighted = task;
-      ForwardSubstitute(undamped_factor_, weighted);
-      BackwardSubstitute(undamped_factor_, weighted);
+      ForwardSubstitute(weight_factor_, weighted);
+      BackwardSubstitute(weight_factor_, weighted);
     } else {
       weighted.noalias() = nullspace_weight_ * task;
     }

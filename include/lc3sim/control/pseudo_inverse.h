@@ -91,10 +91,10 @@ class DampedPseudoInverse {
   ProjectorRoute route_ = ProjectorRoute::kNone;
   bool empty_nullspace_ = false;
   Eigen::MatrixXd pinv_;
-  Matrix6d nullspace_weight_ = Matrix6d::Zero();  // W of kExact (not on kCholesky's route)
-  Matrix6d undamped_factor_ = Matrix6d::Zero();  // L of JJᵀ = LLᵀ, kCholesky's W = L⁻ᵀL⁻¹
-  Jacobian jacobian_;                            // the J of the last Compute()
-  Jacobian scratch_;                             // 6 × n
+  Matrix6d nullspace_weight_ = Matrix6d::Zero();  // W of kExact on kEigenDecomposition's route
+  Matrix6d weight_factor_ = Matrix6d::Zero();     // L with W = L⁻ᵀL⁻¹ on the other routes
+  Jacobian jacobian_;                             // the J of the last Compute()
+  Jacobian scratch_;                              // 6 × n
 };
 
 }  // namespace lc3sim::control
