@@ -43,6 +43,7 @@ RunMetrics SampleRun() {
   c.q_max = {1.0, NAN};
   c.dq_max = {2.0, 2.5};
   c.ddq_max = {5.0, 5.0};
+  c.jerk_max = {400.0, NAN};  // a jerk limit on j1 only
   c.warnings = {"arm.urdf:12: joint[j2].limit.effort: no effort limit"};
   c.final_q = {0.5, -0.25};
   int i = 0;
@@ -140,6 +141,15 @@ TEST(MetricsJsonTest, WritesNestedObjectsAndReadsBackWhatItWrote) {
   EXPECT_DOUBLE_EQ(c.joint_centring.at_end, run.chains[0].joint_centring.at_end);
   EXPECT_EQ(c.final_q, run.chains[0].final_q);
   EXPECT_EQ(c.warnings, run.chains[0].warnings);
+  ASSERT_EQ(c.jerk_max.size(), 2u);
+  EXPECT_EQ(c.jerk_max[0], 400.0);
+  EXPECT_TRUE(std::isnan(c.jerk_max[1]));
+  // a metrics.json of a version before jerk_max was recorded reads as no jerk limit
+  Json older = Json::parse(text);
+  older["chains"]["arm"].erase("jerk_max");
+  const ChainMetrics old_chain = ParseMetricsJson(older.dump(), kFile).chains.at(0);
+  ASSERT_EQ(old_chain.jerk_max.size(), 2u);
+  EXPECT_TRUE(std::isnan(old_chain.jerk_max[0]) && std::isnan(old_chain.jerk_max[1]));
 }
 
 TEST(MetricsJsonTest, AGridPathMustBeASweepPath) {
