@@ -680,9 +680,12 @@ StepStatus Lc3Controller::ComputeCommand(const ControllerInput& input, Controlle
   // error is removed over JerkHorizon() instead of one step (task_horizon_).
   acceleration_reference_.noalias() = J * base;
   acceleration_reference_ = (output.V_reference - acceleration_reference_) / task_horizon_;
-  // §II-B: Δq̇_rn = q̇_rn − v, projected: N Δq̇_rn.
+  // §II-B: Δq̇_rn = q̇_rn − v, projected: N Δq̇_rn. With the jerk limit its error too is
+  // removed over the horizon, Δt/T of it per step at k = 1: removed in one step, k swung
+  // between its bounds and the nullspace joints' jerk between ±j (docs/controllers.md).
   JointCentringVelocity(limits_, input.q, dq_rn_);
   delta_dq_ = dq_rn_ - base;
+  if (jerk_limited_) delta_dq_ *= task_.dt / task_horizon_;
   pseudo_inverse_.ProjectOntoNullspace(delta_dq_, nullspace_step_);
 
   const bool recovering = parameters_.recovery && (state_recovery_ || jerk_relaxed_);

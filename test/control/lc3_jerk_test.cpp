@@ -181,6 +181,40 @@ TEST(Lc3JerkTest, TheCentringRewardShrinksWithTheTasksRewardOverTheHorizon) {
   EXPECT_DOUBLE_EQ(lc3.last_lp_objective()[1], JerkLimited().nullspace_weight * ratio * ratio);
 }
 
+// Steps k (both `ok`) where some joint's jerk goes from one bound to the other, within 1 %
+// of j_max: many of them are the command chattering at the Nyquist rate.
+int JerkBoundFlips(const Servo& servo, const Eigen::VectorXd& jerk_max) {
+  int flips = 0;
+  for (size_t k = 1; k + 2 < servo.commands.size(); ++k) {
+    if (servo.status[k] != StepStatus::kOk || servo.status[k + 1] != StepStatus::kOk) continue;
+    const Eigen::VectorXd now =
+        servo.commands[k + 1] - 2.0 * servo.commands[k] + servo.commands[k - 1];
+    const Eigen::VectorXd next =
+        servo.commands[k + 2] - 2.0 * servo.commands[k + 1] + servo.commands[k];
+    const Eigen::ArrayXd bound = 0.99 * jerk_max.array() * kDt * kDt;
+    flips += ((now.array() >= bound && next.array() <= -bound) ||
+              (now.array() <= -bound && next.array() >= bound))
+                 .any();
+  }
+  return flips;
+}
+
+// The centring term's error is removed over the jerk horizon as the task's is: removed in
+// one step (k = 1), the LP swung k between its bounds and a 5-joint position task's wrist
+// between ±j for 1.2 s (docs/controllers.md, "Jerk limit", 7).
+TEST(Lc3JerkTest, TheCentringTermDoesNotMakeTheJerkChatterOnARedundantArm) {
+  auto loaded = scenario::LoadChain("baxter", "base", "right_hand");
+  loaded.limits.jerk_max = Eigen::VectorXd::Constant(7, 5.0);
+  Lc3Controller lc3(JerkLimited(), loaded.limits);
+  Eigen::VectorXd q0(7), dq0 = Eigen::VectorXd::Constant(7, 0.1);
+  q0 << 0.08, -1.0, 1.19, 1.94, -0.67, 1.03, 0.5;
+  const Servo servo = RunServo(loaded, lc3, q0, dq0, Eigen::Vector3d(0.1, 0.0, 0.0), 3000);
+  // a time-optimal jerk profile goes from one bound to the other at a few switching points
+  // (4 here); with the centring error removed in one step: 500 of the 3000 steps
+  EXPECT_LE(JerkBoundFlips(servo, loaded.limits.jerk_max), 10);
+  EXPECT_LE(PeakJerkRatio(servo, 5.0), 1.0 + 1e-9);
+}
+
 TEST(Lc3JerkTest, WithoutAFiniteJerkMaxTheJerkLimitChangesNothing) {
   const auto loaded = scenario::LoadChain("baxter", "base", "right_hand");
   ASSERT_FALSE(std::isfinite(loaded.limits.jerk_max[0]));
