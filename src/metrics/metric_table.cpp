@@ -17,7 +17,7 @@ const MetricDefinition kTable[] = {
      [](M& m) -> MetricSlot { return &m.converged; }},
     {"convergence_time_s", "s", kGated, "convergence_time_s", kInSummaryMd, nullptr,
      [](M& m) -> MetricSlot { return &m.convergence_time_s; }},
-    {"settling_time_s", "s", kGated, nullptr, kNotInSummaryMd, nullptr,
+    {"settling_time_s", "s", kGated, "settling_time_s", kNotInSummaryMd, nullptr,
      [](M& m) -> MetricSlot { return &m.settling_time_s; }},
     {"final_position_error_m", "m", kGated, "final_position_error_m", kInSummaryMd, nullptr,
      [](M& m) -> MetricSlot { return &m.final_position_error_m; }},

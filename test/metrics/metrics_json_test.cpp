@@ -84,7 +84,7 @@ TEST(MetricTableTest, NamesAndSummaryColumnsAreUniqueAndTimingAndPerJointValuesA
   // + joint_peak_ratio.*, tracking.*, jerk.*, lp.direction_blocked
   EXPECT_EQ(names.size(), 48u + 7u + 5u + 3u + 1u);
   // + the tracking columns; the true and command-change groups; the other counts and ratios
-  EXPECT_EQ(columns.size(), 18u + 5u + 6u + 11u);
+  EXPECT_EQ(columns.size(), 18u + 5u + 6u + 11u + 1u);  // + settling_time_s
   EXPECT_EQ(FindMetric("violations.true"), nullptr);
   EXPECT_EQ(GatedValues(SampleRun().chains[0]).size(), 43u + 5u + 3u + 1u);
 }
