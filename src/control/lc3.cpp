@@ -230,8 +230,8 @@ Lc3Controller::Lc3Controller(const Lc3Parameters& parameters, const JointLimits&
   task_horizon_ = jerk_limited_ ? JerkHorizon(limits, parameters.task.dt) : parameters.task.dt;
   // The task's reward scales as ‖Ẍ_r‖², and a horizon T > Δt divides Ẍ_r by T/Δt: C_u is
   // scaled alike, so that the horizon does not hand the joints to the centring term.
-  const double horizon_ratio = parameters.task.dt / task_horizon_;
-  nullspace_reward_ = parameters.nullspace_weight * horizon_ratio * horizon_ratio;
+  horizon_ratio_ = parameters.task.dt / task_horizon_;
+  nullspace_reward_ = parameters.nullspace_weight * horizon_ratio_ * horizon_ratio_;
   // With the velocity loop lagging by T, the position loop Ẋ_r = K e is damped only for
   // K ≤ 1/(2T) (docs/controllers.md, "Jerk limit"): the gain is capped there.
   if (jerk_limited_) task_.gains = task_.gains.cwiseMin(kJerkGainHorizonProduct / task_horizon_);
@@ -685,7 +685,7 @@ StepStatus Lc3Controller::ComputeCommand(const ControllerInput& input, Controlle
   // between its bounds and the nullspace joints' jerk between ±j (docs/controllers.md).
   JointCentringVelocity(limits_, input.q, dq_rn_);
   delta_dq_ = dq_rn_ - base;
-  if (jerk_limited_) delta_dq_ *= task_.dt / task_horizon_;
+  if (jerk_limited_) delta_dq_ *= horizon_ratio_;
   pseudo_inverse_.ProjectOntoNullspace(delta_dq_, nullspace_step_);
 
   const bool recovering = parameters_.recovery && (state_recovery_ || jerk_relaxed_);

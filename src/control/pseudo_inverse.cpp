@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <array>
 #include <stdexcept>
 #include <string>
 
@@ -53,10 +54,16 @@ using Matrix6d = Eigen::Matrix<double, 6, 6>;
 // triangular (the identity, for L⁻¹): the entries of each column above its diagonal are
 // 0 and stay +0 throughout (0 · a, b − 0 · L and sums of such zeros are +0 or leave b as
 // it is), so they are skipped with the same bits, at less than half the operations.
-template <bool kLowerRhs = false, typename Rhs>
-void ForwardSubstitute(const Matrix6d& L, Rhs& B) {
-  double a[6];
+// 1 / L(i, i): what both solves multiply by, computed once for the pair.
+using PivotReciprocals = std::array<double, 6>;
+PivotReciprocals ReciprocalsOf(const Matrix6d& L) {
+  PivotReciprocals a;
   for (int i = 0; i < 6; ++i) a[i] = 1.0 / L(i, i);
+  return a;
+}
+
+template <bool kLowerRhs = false, typename Rhs>
+void ForwardSubstitute(const Matrix6d& L, const PivotReciprocals& a, Rhs& B) {
   for (Eigen::Index j = 0; j < B.cols(); ++j) {
     double* b = &B(0, j);
     const int first = kLowerRhs ? static_cast<int>(j) : 0;  // the first row that can be ≠ 0
@@ -76,9 +83,7 @@ void ForwardSubstitute(const Matrix6d& L, Rhs& B) {
 }
 
 template <typename Rhs>
-void BackwardSubstitute(const Matrix6d& L, Rhs& B) {
-  double a[6];
-  for (int i = 0; i < 6; ++i) a[i] = 1.0 / L(i, i);
+void BackwardSubstitute(const Matrix6d& L, const PivotReciprocals& a, Rhs& B) {
   for (Eigen::Index j = 0; j < B.cols(); ++j) {
     double* b = &B(0, j);
     for (int i = 5; i >= 2; --i) {  // first panel, rows 5–2: row-oriented
@@ -96,10 +101,18 @@ void BackwardSubstitute(const Matrix6d& L, Rhs& B) {
   }
 }
 
+// B ← (LLᵀ)⁻¹ B.
+template <typename Rhs>
+void SolveWithFactor(const Matrix6d& L, Rhs& B) {
+  const PivotReciprocals a = ReciprocalsOf(L);
+  ForwardSubstitute(L, a, B);
+  BackwardSubstitute(L, a, B);
+}
+
 // L⁻¹ of a lower 6 × 6 factor, ForwardSubstitute(L, I).
 Matrix6d InvertLowerFactor(const Matrix6d& L) {
   Matrix6d X = Matrix6d::Identity();
-  ForwardSubstitute<true>(L, X);
+  ForwardSubstitute<true>(L, ReciprocalsOf(L), X);
   return X;
 }
 
@@ -358,8 +371,7 @@ void DampedPseudoInverse::Compute(const Jacobian& J) {
   const Eigen::LLT<Matrix6d> llt(damped);
   const Matrix6d L = llt.matrixL();
   scratch_ = J;
-  ForwardSubstitute(L, scratch_);
-  BackwardSubstitute(L, scratch_);
+  SolveWithFactor(L, scratch_);
   pinv_ = scratch_.transpose();
   if (projector_ == NullspaceProjector::kDamped) return;
 
@@ -412,8 +424,7 @@ void DampedPseudoInverse::ProjectOntoNullspace(const Eigen::VectorXd& v,
     Eigen::Matrix<double, 6, 1> weighted;
     if (route_ != ProjectorRoute::kEigenDecomposition) {
       weighted = task;
-      ForwardSubstitute(weight_factor_, weighted);
-      BackwardSubstitute(weight_factor_, weighted);
+      SolveWithFactor(weight_factor_, weighted);
     } else {
       weighted.noalias() = nullspace_weight_ * task;
     }

@@ -345,9 +345,7 @@ ChainMetrics ComputeMetrics(const runner::RunRecord& record, const runner::Chain
   m.q_max = ToVector(c.limits.q_max);
   m.dq_max = ToVector(c.limits.dq_max);
   m.ddq_max = ToVector(c.limits.ddq_max);
-  m.jerk_max = c.limits.jerk_max.size() == c.limits.ddq_max.size()
-                   ? ToVector(c.limits.jerk_max)
-                   : std::vector<double>(m.ddq_max.size(), std::nan(""));
+  m.jerk_max = ToVector(c.limits.jerk_max);  // none: no jerk limit (metrics.json writes nulls)
   m.lp = {c.counters.lp_solves, c.counters.infeasible, c.counters.recovered,
           c.counters.solver_failed, c.counters.direction_blocked};
   m.invalid_input_steps = c.counters.invalid_input;

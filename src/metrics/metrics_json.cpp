@@ -43,7 +43,7 @@ Document ChainJson(const ChainMetrics& m) {
   j["q_max"] = Numbers(m.q_max);
   j["dq_max"] = Numbers(m.dq_max);
   j["ddq_max"] = Numbers(m.ddq_max);
-  // none (a ChainMetrics made without limits): no jerk limit on any joint
+  // none (limits without jerk_max): no jerk limit on any joint
   j["jerk_max"] =
       Numbers(m.jerk_max.empty() ? std::vector<double>(m.joints.size(), std::nan("")) : m.jerk_max);
   j["warnings"] = m.warnings;

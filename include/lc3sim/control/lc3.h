@@ -241,6 +241,7 @@ class Lc3Controller final : public Controller {
   Eigen::VectorXd previous_change_;   // q̇_u[k−1] − q̇_u[k−2] (0 before a second command)
   bool has_previous_command_ = false;
   bool jerk_limited_ = false;      // jerk_limit on and some jerk_max finite
+  double horizon_ratio_ = 1.0;     // Δt / task_horizon_: the share of an error removed per step
   double task_horizon_ = 0.0;      // [s] Ẍ_r's horizon: Δt, or JerkHorizon() when jerk-limited
   double nullspace_reward_ = 0.0;  // C_u (Δt/T)², the objective weight of k
   double linear_first_scale_max_ = 1.0;  // min(1, T/T_s): the linear-first bound on each scale

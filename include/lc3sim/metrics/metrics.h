@@ -115,7 +115,7 @@ struct ChainMetrics {
   std::vector<double> q_min, q_max;  ///< (n) [rad]; NaN where not finite
   std::vector<double> dq_max;        ///< (n) [rad/s]
   std::vector<double> ddq_max;       ///< (n) [rad/s²]
-  std::vector<double> jerk_max;      ///< (n) [rad/s³]; NaN where the joint has no jerk limit
+  std::vector<double> jerk_max;      ///< (n, or none) [rad/s³]; NaN or none: no jerk limit there
   /// What validation warned about (scenario::ChainSpec::warnings), e.g. a joint the Bullet
   /// engine drives with unlimited effort, then what setting up the controller did
   /// (runner::ChainRecord::warnings, e.g. the jerk limit capping the gains); not gated.
