@@ -86,25 +86,61 @@ LpInputCheck CheckLpInput(RowCount rows, ColCount cols, const Eigen::Ref<const E
 /// solve has failed.
 constexpr double kAcceptTolerance = 1e-7;
 
+/// How far column j of the LP can reach a row: x_upper_j, or |x_j| where x_j is unbounded.
+inline double ColumnReach(const Eigen::Ref<const Eigen::VectorXd>& x_upper,
+                          const Eigen::Ref<const Eigen::VectorXd>& x, int j) {
+  return std::isfinite(x_upper(j)) ? x_upper(j) : std::fabs(x(j));
+}
+
 /// Whether x (original units) meets every row of (rows × cols) A within kAcceptTolerance
-/// of the row's magnitude (largest |A_ij| · x_upper_j, or |A_ij x_j| for an unbounded x_j,
-/// plus |bound|). Sizes are parameters so that fixed-size callers unroll it.
-inline bool RowsSatisfied(const Eigen::Ref<const Eigen::MatrixXd>& A,
-                          const Eigen::Ref<const Eigen::VectorXd>& row_lower,
-                          const Eigen::Ref<const Eigen::VectorXd>& row_upper,
-                          const Eigen::Ref<const Eigen::VectorXd>& x_upper,
-                          const Eigen::Ref<const Eigen::VectorXd>& x, int rows, int cols) {
-  for (int i = 0; i < rows; ++i) {
-    double activity = 0.0;
-    double magnitude = std::numeric_limits<double>::min();
-    for (int j = 0; j < cols; ++j) {
-      activity += A(i, j) * x(j);
-      const double reach = std::isfinite(x_upper(j)) ? x_upper(j) : std::fabs(x(j));
-      magnitude = std::max(magnitude, std::fabs(A(i, j)) * reach);
+/// of the row's magnitude (largest |A_ij| · reach_j, ColumnReach(), plus |bound|).
+///
+/// With both sizes known at compile time (kRows, kCols > 0: the LC³ shapes; rows and cols
+/// must then equal them) it runs column by column, as A is stored: each column's reach is
+/// chosen once, not once per entry, and the rows' updates are independent, so they
+/// vectorise (the paper's 7 × 7 LP on a Baxter arm: 520 fewer instructions per step in
+/// cachegrind's count, docs/performance.md). Each row's activity
+/// is summed over j in ascending order either way: the same bits.
+template <int kRows = Eigen::Dynamic, int kCols = Eigen::Dynamic>
+bool RowsSatisfied(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                   const Eigen::Ref<const Eigen::VectorXd>& row_lower,
+                   const Eigen::Ref<const Eigen::VectorXd>& row_upper,
+                   const Eigen::Ref<const Eigen::VectorXd>& x_upper,
+                   const Eigen::Ref<const Eigen::VectorXd>& x, int rows, int cols) {
+  constexpr bool kFixed = kRows > 0 && kCols > 0;
+  constexpr int kStored = kFixed ? kRows : 1;
+  double activity[kStored];
+  double magnitude[kStored];
+  if constexpr (kFixed) {
+    for (int i = 0; i < kRows; ++i) {
+      activity[i] = 0.0;
+      magnitude[i] = std::numeric_limits<double>::min();
     }
-    const double lower_slack = kAcceptTolerance * (magnitude + std::fabs(row_lower(i)));
-    const double upper_slack = kAcceptTolerance * (magnitude + std::fabs(row_upper(i)));
-    if (activity < row_lower(i) - lower_slack || activity > row_upper(i) + upper_slack) {
+    for (int j = 0; j < kCols; ++j) {
+      const double value = x(j);
+      const double reach = ColumnReach(x_upper, x, j);
+      const double* column = A.col(j).data();
+      for (int i = 0; i < kRows; ++i) {
+        activity[i] += column[i] * value;
+        magnitude[i] = std::max(magnitude[i], std::fabs(column[i]) * reach);
+      }
+    }
+  }
+  for (int i = 0; i < rows; ++i) {
+    double row_activity = 0.0;
+    double row_magnitude = std::numeric_limits<double>::min();
+    if constexpr (kFixed) {
+      row_activity = activity[i];
+      row_magnitude = magnitude[i];
+    } else {
+      for (int j = 0; j < cols; ++j) {
+        row_activity += A(i, j) * x(j);
+        row_magnitude = std::max(row_magnitude, std::fabs(A(i, j)) * ColumnReach(x_upper, x, j));
+      }
+    }
+    const double lower_slack = kAcceptTolerance * (row_magnitude + std::fabs(row_lower(i)));
+    const double upper_slack = kAcceptTolerance * (row_magnitude + std::fabs(row_upper(i)));
+    if (row_activity < row_lower(i) - lower_slack || row_activity > row_upper(i) + upper_slack) {
       return false;
     }
   }
@@ -138,8 +174,9 @@ inline bool WalkStartsAtZero(const Eigen::Ref<const Eigen::MatrixXd>& A,
 
 /// A walk's end point y (in units of x_upper) as x, clamped into its box. True, with c·x in
 /// *objective (unless null), when x meets every row (RowsSatisfied()); false otherwise, and
-/// the general simplex then solves.
-template <typename Point>
+/// the general simplex then solves. kRows, kCols: the sizes when known at compile time
+/// (RowsSatisfied()).
+template <int kRows = Eigen::Dynamic, int kCols = Eigen::Dynamic, typename Point>
 bool AcceptWalkPoint(const Point& y, const Eigen::Ref<const Eigen::MatrixXd>& A,
                      const Eigen::Ref<const Eigen::VectorXd>& c,
                      const Eigen::Ref<const Eigen::VectorXd>& row_lower,
@@ -151,7 +188,9 @@ bool AcceptWalkPoint(const Point& y, const Eigen::Ref<const Eigen::MatrixXd>& A,
     x(j) = std::clamp(y[j] * x_upper(j), 0.0, x_upper(j));
     value += c(j) * x(j);
   }
-  if (!RowsSatisfied(A, row_lower, row_upper, x_upper, x, rows, cols)) return false;
+  if (!RowsSatisfied<kRows, kCols>(A, row_lower, row_upper, x_upper, x, rows, cols)) {
+    return false;
+  }
   if (objective != nullptr) *objective = value;
   return true;
 }

@@ -251,7 +251,7 @@ class SimplexLpSolver final : public LpSolver {
       value += c(j) * x_j;
     }
     if (!std::isfinite(value) ||
-        !RowsSatisfied(A, row_lower, row_upper, x_upper, x, rows_, cols_)) {
+        !RowsSatisfied<kRows, kCols>(A, row_lower, row_upper, x_upper, x, rows_, cols_)) {
       x.setZero();
       return LpStatus::kFailed;
     }

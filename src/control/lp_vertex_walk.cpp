@@ -76,7 +76,8 @@ class VertexWalkLpSolver final : public LpSolver {
                  double* objective) override {
     if (!WalkStartsAtZero(A, c, row_lower, row_upper, x_upper, x, kRows, kCols) ||
         !BuildConstraints(A, c, row_lower, row_upper, x_upper) || !Walk() ||
-        !AcceptWalkPoint(y_, A, c, row_lower, row_upper, x_upper, x, objective, kRows, kCols)) {
+        !AcceptWalkPoint<kRows, kCols>(y_, A, c, row_lower, row_upper, x_upper, x, objective, kRows,
+                                       kCols)) {
       return general_->Solve(A, c, row_lower, row_upper, x_upper, x, objective);
     }
     return LpStatus::kOptimal;
