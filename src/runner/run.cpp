@@ -26,7 +26,8 @@ void ReserveRecord(RunRecord& record, long steps) {
   record.t.reserve(steps);
   for (ChainRecord& r : record.chains) {
     const size_t n = r.dof;
-    for (std::vector<double>* joint_values : {&r.q, &r.dq, &r.dq_cmd, &r.true_q, &r.true_dq}) {
+    for (std::vector<double>* joint_values :
+         {&r.q, &r.dq, &r.dq_cmd, &r.true_q, &r.true_dq, &r.effort}) {
       joint_values->reserve(steps * n);
     }
     r.position_error.reserve(steps);
@@ -50,6 +51,17 @@ void ReadState(const World& world, const scenario::SimSpec& sim, double t, Robot
           robot.model->joints()[j].name + "' speed " + std::to_string(robot.dq[j]) +
           " rad/s exceeds sim.abort_joint_speed " + std::to_string(sim.abort_joint_speed));
     }
+  }
+}
+
+// The motors' effort over the step just taken, one sample per control step.
+void RecordEffort(World& world, RunRecord& record) {
+  for (RobotState& robot : world.robots)
+    world.engine->GetJointEffort(robot.engine_index, robot.effort);
+  for (size_t c = 0; c < world.chains.size(); ++c) {
+    const internal::ChainRuntime& chain = world.chains[c];
+    const RobotState& robot = world.robots[chain.robot];
+    for (const int joint : chain.urdf_joint) record.chains[c].effort.push_back(robot.effort[joint]);
   }
 }
 
@@ -175,6 +187,7 @@ void RunLoop(const scenario::Scenario& s, World& world, RunRecord& record) {
     for (RobotState& robot : world.robots)
       world.engine->SetVelocityCommand(robot.engine_index, robot.command);
     world.engine->Step();
+    RecordEffort(world, record);
   }
   for (size_t c = 0; c < world.chains.size(); ++c)
     record.chains[c].counters = world.chains[c].controller->counters();

@@ -48,6 +48,7 @@ void AddRobots(const scenario::Scenario& s, World& world) {
     robot.q.assign(joints, 0.0);
     robot.dq.assign(joints, 0.0);
     robot.command.assign(joints, 0.0);
+    robot.effort.assign(joints, 0.0);
   }
 }
 

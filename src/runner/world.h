@@ -23,6 +23,7 @@ struct RobotState {
   std::vector<double> measured_q, measured_dq;  // what the controllers see this step
   std::vector<double> previous_q, previous_dq;  // for the one-step delay
   std::vector<double> command;
+  std::vector<double> effort;  // the motors' effort over the last step [N·m]
 };
 
 // One controlled chain: its kinematics at the measured and at the true state, its

@@ -228,6 +228,18 @@ class BulletEngine final : public PhysicsEngine {
     }
   }
 
+  void GetJointEffort(int index, std::vector<double>& effort) const override {
+    const Robot& robot = At(index);
+    RequireJointVectorSize("effort", effort.size(), robot.link_of_joint.size());
+    for (size_t j = 0; j < effort.size(); ++j) {
+      const BulletLink& link = robot.link_of_joint[j];
+      effort[j] =
+          link.subtree < 0
+              ? 0.0
+              : robot.subtrees[link.subtree].motors[link.link]->getAppliedImpulse(0) / options_.dt;
+    }
+  }
+
   Eigen::Isometry3d LinkWorldPose(int index, int link) const override {
     const Robot& robot = At(index);
     RequireLinkIndex(link, robot.tree.body_of_link.size());
@@ -302,7 +314,10 @@ class BulletEngine final : public PhysicsEngine {
     const int fallbacks_before = solver_.getNumFallbacks();
     Step();
     priming_fallbacks_ += solver_.getNumFallbacks() - fallbacks_before;
-    for (size_t r = 0; r < robots_.size(); ++r) SetState(static_cast<int>(r), q[r], dq[r]);
+    for (size_t r = 0; r < robots_.size(); ++r) {
+      SetState(static_cast<int>(r), q[r], dq[r]);
+      for (btMultiBodyConstraint* motor : robots_[r].motors) motor->internalSetAppliedImpulse(0, 0);
+    }
   }
 
   void AddSubtrees(const kinematics::RobotModel& model, Robot& robot);

@@ -1,5 +1,6 @@
 // The kinematic engine (docs/scenarios.md, `sim.engine`): q ← q + q̇_u Δt, q̇ ← q̇_u, exactly; no
 // dynamics.
+#include <algorithm>
 #include <vector>
 
 #include "sim/engines.h"
@@ -60,6 +61,12 @@ class KinematicEngine final : public PhysicsEngine {
     RequireJointVectorSize("dq", dq.size(), robot.q.size());
     q = robot.q;
     dq = robot.dq;
+  }
+
+  void GetJointEffort(int index, std::vector<double>& effort) const override {
+    const Robot& robot = At(index);
+    RequireJointVectorSize("effort", effort.size(), robot.q.size());
+    std::fill(effort.begin(), effort.end(), 0.0);  // exact integration: no motor forces
   }
 
   Eigen::Isometry3d LinkWorldPose(int index, int link) const override {

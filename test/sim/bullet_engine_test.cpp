@@ -148,6 +148,40 @@ TEST(BulletEngineTest, SaturatedMotorLosesAgainstGravity) {
   EXPECT_NEAR(dq[0], acceleration * 0.1, 0.01 * std::abs(acceleration * 0.1));
 }
 
+TEST(BulletEngineTest, JointEffortIsTheMotorTorqueAndSitsAtItsCapWhenSaturated) {
+  Pendulum pendulum;
+  pendulum.effort = 0.5;  // ≪ m g l = 9.81 N·m: the motor saturates
+  auto engine = MakeBullet();
+  const int robot = engine->AddRobot(pendulum.Model(), Eigen::Isometry3d::Identity());
+  std::vector<double> effort(1, -1.0);
+  engine->GetJointEffort(robot, effort);
+  EXPECT_EQ(effort[0], 0.0);  // before the first step (the priming step leaves nothing)
+  engine->SetState(robot, {M_PI / 2}, {0.0});
+  engine->SetVelocityCommand(robot, {1.0});  // up, against gravity
+  engine->Step();
+  engine->GetJointEffort(robot, effort);
+  EXPECT_NEAR(effort[0], pendulum.effort, 1e-12);  // Dantzig clamps exactly at the cap
+  engine->SetVelocityCommand(robot, {-1.0});
+  engine->Step();
+  engine->GetJointEffort(robot, effort);
+  EXPECT_NEAR(effort[0], -pendulum.effort, 1e-12);
+}
+
+TEST(BulletEngineTest, JointEffortBelowItsCapHoldsTheGravityTorque) {
+  Pendulum pendulum;
+  pendulum.effort = 1000.0;
+  auto engine = MakeBullet();
+  const int robot = engine->AddRobot(pendulum.Model(), Eigen::Isometry3d::Identity());
+  engine->SetState(robot, {M_PI / 2}, {0.0});  // horizontal, held at rest: τ = m g l
+  engine->SetVelocityCommand(robot, {0.0});
+  std::vector<double> effort(1), q(1), dq(1);
+  engine->Step();
+  engine->GetJointEffort(robot, effort);
+  EXPECT_NEAR(effort[0], pendulum.mass * kGravity * pendulum.length, 1e-9);
+  engine->GetState(robot, q, dq);
+  EXPECT_NEAR(dq[0], 0.0, 1e-12);
+}
+
 // --- frames: Bullet's multibody against the kinematics module's FK ----------------------
 
 // Max pose distance over all links between Bullet and ComputeLinkPoses, for random q.
@@ -686,6 +720,7 @@ TEST(BulletEngineTest, RejectsWrongSizesAndIndices) {
   EXPECT_THROW(engine->SetVelocityCommand(robot, two), std::invalid_argument);
   EXPECT_THROW(engine->SetState(robot, two, two), std::invalid_argument);
   EXPECT_THROW(engine->GetState(robot, two, two), std::invalid_argument);
+  EXPECT_THROW(engine->GetJointEffort(robot, two), std::invalid_argument);
   EXPECT_THROW(engine->SetVelocityCommand(1, {0.0}), std::out_of_range);
   EXPECT_THROW(engine->LinkWorldPose(robot, 2), std::out_of_range);
 }
@@ -761,6 +796,8 @@ TEST(BulletEngineTest, StepDoesNotAllocate) {
     engine->Step();
     engine->GetState(a, q_a, dq_a);
     engine->GetState(b, q_b, dq_b);
+    engine->GetJointEffort(a, q_a);  // the effort read-back too
+    engine->GetJointEffort(b, q_b);
   }
   EXPECT_EQ(lc3sim::test::DisarmAllocationCounter(), 0);
   EXPECT_EQ(engine->solver_fallbacks(), 0);

@@ -39,6 +39,10 @@ struct ChainRecord {
   /// The simulated state, free of measurement noise and delay [rad], [rad/s]; equal to
   /// q and dq when RunRecord::measurement_is_exact.
   std::vector<double> true_q, true_dq;
+  /// The generalised force each joint's motor applied from this sample to the next
+  /// (sim::PhysicsEngine::GetJointEffort()) [N·m] ([N]); 0 on the kinematic engine. Empty
+  /// for a replay, which steps no engine.
+  std::vector<double> effort;
   // The tip, from the simulated (true) state:
   std::vector<double> position_error;        ///< |p_R − p_E| [m]
   std::vector<double> orientation_error;     ///< angle of R_Eᵀ R_R [rad]

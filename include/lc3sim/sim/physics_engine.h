@@ -89,6 +89,15 @@ class PhysicsEngine {
   /// vectors (size joints().size()). Throws like SetState().
   virtual void GetState(int robot, std::vector<double>& q, std::vector<double>& dq) const = 0;
 
+  /// Reads back the generalised force each joint's motor applied over the last Step()
+  /// [N·m] ([N] for prismatic), signed like q̇, into a caller-sized vector (size
+  /// joints().size()): kBullet the motor's impulse / Δt, whose magnitude is at most the
+  /// joint's effort (its cap); 0 for fixed joints, before the first Step() and on
+  /// kKinematic (no dynamics, no motors). A motor at its cap cannot hold its commanded
+  /// velocity: gravity or inertia wins (metrics: effort.*). Never allocates. Throws like
+  /// SetState().
+  virtual void GetJointEffort(int robot, std::vector<double>& effort) const = 0;
+
   /// World pose X_WL of URDF link `link` (index into RobotModel::links()) in the current
   /// state. For kBullet it is read back from Bullet's own link transforms (links on the
   /// fixed root body: from the root's placement), so it checks the multibodies against
