@@ -1,9 +1,10 @@
 // Per run outputs: trace.csv and metrics.json.
-#include <array>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "lc3sim/batch/output_folder.h"
 #include "lc3sim/batch/outputs.h"
@@ -22,19 +23,31 @@ void Append(std::string& out, double value) {
   out.append(buffer, result.ptr);
 }
 
+// A chain's per-joint columns (trace.csv `<field>.<joint>`) and the record values of each:
+// the measured state and the command; the simulated state only where it differs from the
+// measured one; the motors' effort where an engine was stepped (not in a replay).
+std::vector<std::pair<const char*, const std::vector<double>*>> JointFields(
+    const runner::RunRecord& record, const runner::ChainRecord& c) {
+  std::vector<std::pair<const char*, const std::vector<double>*>> fields = {
+      {"q", &c.q}, {"dq", &c.dq}, {"dq_cmd", &c.dq_cmd}};
+  if (!record.measurement_is_exact) {
+    fields.emplace_back("q_true", &c.true_q);
+    fields.emplace_back("dq_true", &c.true_dq);
+  }
+  if (!c.effort.empty()) fields.emplace_back("effort", &c.effort);
+  return fields;
+}
+
 }  // namespace
 
 std::string TraceCsv(const runner::RunRecord& record) {
   const Eigen::Vector3d kNoPosition = Eigen::Vector3d::Constant(std::nan(""));
   const Eigen::Vector4d kNoQuaternion = Eigen::Vector4d::Constant(std::nan(""));
   std::string out = "t";
-  // the simulated state only when it differs from the measured one
-  const std::vector<const char*> fields =
-      record.measurement_is_exact
-          ? std::vector<const char*>{"q", "dq", "dq_cmd"}
-          : std::vector<const char*>{"q", "dq", "dq_cmd", "q_true", "dq_true"};
+  std::vector<std::vector<std::pair<const char*, const std::vector<double>*>>> fields;
   for (const auto& c : record.chains) {
-    for (const char* field : fields) {
+    fields.push_back(JointFields(record, c));
+    for (const auto& [field, values] : fields.back()) {
       for (const auto& joint : c.joint_names) out += "," + c.name + "." + field + "." + joint;
     }
     for (const char* field : {"pos_err", "ori_err", "ee_x", "ee_y", "ee_z", "ref_x", "ref_y",
@@ -46,16 +59,15 @@ std::string TraceCsv(const runner::RunRecord& record) {
   out.reserve(out.size() + steps * 16 * (1 + record.chains.size() * 30));
   for (size_t k = 0; k < steps; ++k) {
     Append(out, record.t[k]);
-    for (const auto& c : record.chains) {
+    for (size_t chain = 0; chain < record.chains.size(); ++chain) {
+      const runner::ChainRecord& c = record.chains[chain];
       if (k >= c.position_error.size()) break;  // a failed run's last partial step
-      const int n = c.dof;
-      const std::array<const std::vector<double>*, 5> values{&c.q, &c.dq, &c.dq_cmd, &c.true_q,
-                                                             &c.true_dq};
-      for (size_t f = 0; f < fields.size(); ++f) {
-        const std::vector<double>* field = values[f];
-        for (int i = 0; i < n; ++i) {
+      const size_t n = static_cast<size_t>(c.dof);
+      for (const auto& [field, values] : fields[chain]) {
+        for (size_t i = 0; i < n; ++i) {
           out += ',';
-          Append(out, (*field)[k * n + i]);
+          // NaN where a failed run stopped before the step's effort was read
+          Append(out, k * n + i < values->size() ? (*values)[k * n + i] : std::nan(""));
         }
       }
       // a record built without the reference (not by runner::ExecuteRun) writes NaN

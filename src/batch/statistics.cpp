@@ -63,6 +63,7 @@ void AddChain(const metrics::ChainMetrics& chain, GroupStatistics& g, Samples& s
        &g.true_acceleration_steps},
       {chain.command_change.violations.acceleration, &g.command_change_acceleration_chains,
        &g.command_change_acceleration_steps},
+      {chain.effort.saturated_steps, &g.effort_saturated_chains, &g.effort_saturated_steps},
   };
   for (const Tally& t : tallies) {
     *t.total += t.steps;
@@ -241,6 +242,8 @@ const std::vector<GroupField>& GroupFields() {
       LC3SIM_COUNT_FIELD(true_acceleration_steps),
       LC3SIM_COUNT_FIELD(command_change_acceleration_chains),
       LC3SIM_COUNT_FIELD(command_change_acceleration_steps),
+      LC3SIM_COUNT_FIELD(effort_saturated_chains),
+      LC3SIM_COUNT_FIELD(effort_saturated_steps),
       {"lp_solves", kCount, [](const G& g) { return static_cast<double>(g.solves); }},
       {"lp_infeasible_chains", kCount,
        [](const G& g) { return static_cast<double>(g.infeasible_chains); }},
@@ -338,8 +341,8 @@ constexpr const char* kMdHeader =
     "variant | chains | converged | convergence time median (p90) | path deviation median "
     "(p90) | peak cmd acceleration / limit median (max) | peak cmd velocity / limit median "
     "(max) | cmd acc violations: chains (steps) | actual pos violations: chains (steps) | true "
-    "pos violations: chains (steps) | true acc violations: chains (steps) | LP infeasible: "
-    "chains (steps) | failed runs |\n";
+    "pos violations: chains (steps) | true acc violations: chains (steps) | effort saturated: "
+    "chains (steps) | LP infeasible: chains (steps) | failed runs |\n";
 
 std::string MdRow(const GroupStatistics& g) {
   const double percent =
@@ -353,6 +356,7 @@ std::string MdRow(const GroupStatistics& g) {
          ChainsSteps(g.actual_position_chains, g.actual_position_steps) + " | " +
          ChainsSteps(g.true_position_chains, g.true_position_steps) + " | " +
          ChainsSteps(g.true_acceleration_chains, g.true_acceleration_steps) + " | " +
+         ChainsSteps(g.effort_saturated_chains, g.effort_saturated_steps) + " | " +
          ChainsSteps(g.infeasible_chains, g.infeasible_steps) + " | " +
          std::to_string(g.failed_runs) + " |\n";
 }
@@ -366,7 +370,7 @@ std::string MdRule(int columns) {
 }  // namespace
 
 std::string StatisticsMd(const std::vector<GroupStatistics>& groups) {
-  constexpr int kColumns = 13;
+  constexpr int kColumns = 14;
   std::string md =
       "# lc3sim batch statistics\n\nPer scenario and controller variant, over every chain of "
       "every run (all sweep points); then per value of each grid-sweep field. Medians and p90 "

@@ -8,6 +8,7 @@ namespace {
 
 constexpr bool kGated = true, kNotGated = false;
 constexpr bool kInSummaryMd = true, kNotInSummaryMd = false;
+constexpr bool kAbsentInOlderFiles = true;
 
 // One row per metric, in metrics.json's order: name, unit, gated, summary.csv column,
 // also in summary.md, summary.md totals column, where it lives.
@@ -122,6 +123,13 @@ const MetricDefinition kTable[] = {
     {"jerk.relaxed", "steps", kGated, "jerk_relaxed", kNotInSummaryMd, nullptr,
      [](M& m) -> MetricSlot { return &m.jerk.relaxed; }},
 
+    // The motors against their effort limits (EffortUsage).
+    {"effort.saturated_steps", "steps", kGated, "effort_saturated_steps", kNotInSummaryMd,
+     "effort sat", [](M& m) -> MetricSlot { return &m.effort.saturated_steps; },
+     kAbsentInOlderFiles},
+    {"effort.peak_ratio", "-", kGated, "peak_effort_ratio", kNotInSummaryMd, nullptr,
+     [](M& m) -> MetricSlot { return &m.effort.peak_ratio; }, kAbsentInOlderFiles},
+
     {"final_q", "rad", kNotGated, nullptr, kNotInSummaryMd, nullptr,
      [](M& m) -> MetricSlot { return &m.final_q; }},
     {"controller_time_us.mean", "µs", kNotGated, nullptr, kNotInSummaryMd, nullptr,
@@ -149,6 +157,8 @@ const MetricDefinition kTable[] = {
      [](M& m) -> MetricSlot { return &m.joint_peak_ratio.true_acceleration; }},
     {"joint_peak_ratio.command_change.acceleration", "-", kNotGated, nullptr, kNotInSummaryMd,
      nullptr, [](M& m) -> MetricSlot { return &m.joint_peak_ratio.command_change_acceleration; }},
+    {"joint_peak_ratio.effort", "-", kNotGated, nullptr, kNotInSummaryMd, nullptr,
+     [](M& m) -> MetricSlot { return &m.joint_peak_ratio.effort; }, kAbsentInOlderFiles},
     {"tracking.position_rms_m", "m", kGated, "tracking_position_rms_m", kNotInSummaryMd, nullptr,
      [](M& m) -> MetricSlot { return &m.tracking.position_rms_m; }},
     {"tracking.position_max_m", "m", kGated, "tracking_position_max_m", kNotInSummaryMd, nullptr,

@@ -249,11 +249,10 @@ void ComputeTracking(const runner::RunRecord& record, const runner::ChainRecord&
   }
 }
 
-// Commanded jerk of joint i at step k ≥ 2: the second difference of q̇_u over Δt².
-double CommandJerk(const runner::ChainRecord& c, size_t k, int i, double dt) {
+// Commanded jerk of joint i at step k ≥ 2 (metrics::CommandJerk()).
+double JointCommandJerk(const runner::ChainRecord& c, size_t k, int i, double dt) {
   const int n = c.dof;
-  return (c.dq_cmd[k * n + i] - 2 * c.dq_cmd[(k - 1) * n + i] + c.dq_cmd[(k - 2) * n + i]) /
-         (dt * dt);
+  return CommandJerk(c.dq_cmd[k * n + i], c.dq_cmd[(k - 1) * n + i], c.dq_cmd[(k - 2) * n + i], dt);
 }
 
 // RMS of the commanded jerk.
@@ -263,7 +262,7 @@ double JerkRms(const runner::ChainRecord& c, double dt) {
   long count = 0;
   for (size_t k = 2; k < steps; ++k) {
     for (int i = 0; i < c.dof; ++i) {
-      const double jerk = CommandJerk(c, k, i, dt);
+      const double jerk = JointCommandJerk(c, k, i, dt);
       sum += jerk * jerk;
       ++count;
     }
@@ -284,12 +283,34 @@ JerkUsage ComputeJerkUsage(const runner::ChainRecord& c, double dt) {
     bool beyond = false;
     for (int i = 0; i < n; ++i) {
       if (!std::isfinite(jerk_max[i])) continue;
-      const double jerk = CommandJerk(c, k, i, dt);
+      const double jerk = JointCommandJerk(c, k, i, dt);
       beyond |= Beyond(jerk, -jerk_max[i], jerk_max[i]) > 0.0;
       usage.peak_ratio = std::max(usage.peak_ratio, std::abs(jerk) / jerk_max[i]);
     }
     usage.violations += beyond;
   }
+  return usage;
+}
+
+// The motors against their effort caps (EffortUsage), and each joint's peak |τ| / effort.
+EffortUsage ComputeEffortUsage(const runner::ChainRecord& c, std::vector<double>& joint_peak) {
+  const int n = c.dof;
+  EffortUsage usage;
+  joint_peak.assign(n, 0.0);
+  if (c.limits.effort.size() != n) return usage;
+  const size_t steps = c.effort.size() / n;  // 0 for a replay
+  for (size_t k = 0; k < steps; ++k) {
+    bool saturated = false;
+    for (int i = 0; i < n; ++i) {
+      const double effort = c.limits.effort[i];
+      if (!(std::isfinite(effort) && effort > 0.0)) continue;
+      const double ratio = std::abs(c.effort[k * n + i]) / effort;
+      saturated |= ratio >= 1.0 - kViolationTolerance;
+      joint_peak[i] = std::max(joint_peak[i], ratio);
+    }
+    usage.saturated_steps += saturated;
+  }
+  for (const double ratio : joint_peak) usage.peak_ratio = std::max(usage.peak_ratio, ratio);
   return usage;
 }
 
@@ -359,6 +380,7 @@ ChainMetrics ComputeMetrics(const runner::RunRecord& record, const runner::Chain
   ComputeTracking(record, c, m);
   m.joint_centring = {JointCentringAt(c, 0), JointCentringAt(c, steps - 1)};
   m.jerk = ComputeJerkUsage(c, record.dt);
+  m.effort = ComputeEffortUsage(c, m.joint_peak_ratio.effort);
   m.final_q.assign(c.true_q.end() - c.dof, c.true_q.end());
   m.controller_time_us = Timing(c.controller_time_us);
   return m;

@@ -69,11 +69,15 @@ std::vector<double> JointValues(const json::Value& value, size_t joints) {
 }
 
 // The chain value at `metric`'s dotted name, read into its slot; a per-joint metric has
-// one value per joint (none when the run recorded no step).
+// one value per joint (none when the run recorded no step). A metric that older versions
+// did not write (absent_in_older_files) keeps its default where the file has none.
 void ReadMetric(const json::Value& chain, const MetricDefinition& metric, size_t joints,
                 ChainMetrics& m) {
   json::Value node = chain;
-  for (const std::string& part : SplitAt(metric.name, '.')) node = node[part];
+  for (const std::string& part : SplitAt(metric.name, '.')) {
+    if (metric.absent_in_older_files && !node.Has(part)) return;  // keeps its default
+    node = node[part];
+  }
   const MetricSlot slot = metric.slot(m);
   if (auto* flag = std::get_if<bool*>(&slot)) {
     **flag = node.Bool();

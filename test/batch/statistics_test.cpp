@@ -93,6 +93,7 @@ TEST(StatisticsTest, TheTrueAndCommandChangeGroupsAreTalliedApartFromTheMeasured
     chain.true_state.violations.velocity = i == 1 ? 6 : 0;
     chain.true_state.violations.acceleration = i == 2 ? 5 : 0;
     chain.command_change.violations.acceleration = i == 2 ? 2 : 0;
+    chain.effort.saturated_steps = i == 0 ? 0 : 10 * i;  // a weak motor in two runs
     runs.push_back(run);
   }
   const std::vector<GroupStatistics> groups = ComputeStatistics(runs);
@@ -107,11 +108,15 @@ TEST(StatisticsTest, TheTrueAndCommandChangeGroupsAreTalliedApartFromTheMeasured
   EXPECT_EQ(g.true_acceleration_steps, 5);
   EXPECT_EQ(g.command_change_acceleration_chains, 1u);
   EXPECT_EQ(g.command_change_acceleration_steps, 2);
+  EXPECT_EQ(g.effort_saturated_chains, 2u);
+  EXPECT_EQ(g.effort_saturated_steps, 10 + 20);
   const std::string csv = StatisticsCsv(groups);
   EXPECT_NE(csv.find("true_acceleration_steps"), std::string::npos);
   EXPECT_NE(csv.find("command_change_acceleration_chains"), std::string::npos);
-  // cmd acc 3 (11700), actual pos 0 (0), true pos 1 (4), true acc 1 (5), LP 0 (0), failed 0
-  EXPECT_NE(StatisticsMd(groups).find("| 3 (11700) | 0 (0) | 1 (4) | 1 (5) | 0 (0) | 0 |"),
+  EXPECT_NE(csv.find("effort_saturated_chains"), std::string::npos);
+  // cmd acc 3 (11700), actual pos 0 (0), true pos 1 (4), true acc 1 (5), effort 2 (30),
+  // LP 0 (0), failed 0
+  EXPECT_NE(StatisticsMd(groups).find("| 3 (11700) | 0 (0) | 1 (4) | 1 (5) | 2 (30) | 0 (0) | 0 |"),
             std::string::npos)
       << StatisticsMd(groups);
 }

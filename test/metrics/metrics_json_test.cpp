@@ -81,12 +81,13 @@ TEST(MetricTableTest, NamesAndSummaryColumnsAreUniqueAndTimingAndPerJointValuesA
     EXPECT_EQ(metric.gated, !timing && !per_joint) << metric.name;
     EXPECT_EQ(IsScalar(metric), !per_joint) << metric.name;
   }
-  // + joint_peak_ratio.*, tracking.*, jerk.*, lp.direction_blocked
-  EXPECT_EQ(names.size(), 48u + 7u + 5u + 3u + 1u);
-  // + the tracking columns; the true and command-change groups; the other counts and ratios
-  EXPECT_EQ(columns.size(), 18u + 5u + 6u + 11u + 1u);  // + settling_time_s
+  // + joint_peak_ratio.*, tracking.*, jerk.*, lp.direction_blocked, effort.* and its joints
+  EXPECT_EQ(names.size(), 48u + 7u + 5u + 3u + 1u + 3u);
+  // + the tracking columns; the true and command-change groups; the other counts and
+  // ratios; settling_time_s; the effort group
+  EXPECT_EQ(columns.size(), 18u + 5u + 6u + 11u + 1u + 2u);
   EXPECT_EQ(FindMetric("violations.true"), nullptr);
-  EXPECT_EQ(GatedValues(SampleRun().chains[0]).size(), 43u + 5u + 3u + 1u);
+  EXPECT_EQ(GatedValues(SampleRun().chains[0]).size(), 43u + 5u + 3u + 1u + 2u);
 }
 
 TEST(MetricsJsonTest, WritesNestedObjectsAndReadsBackWhatItWrote) {
@@ -127,6 +128,7 @@ TEST(MetricsJsonTest, WritesNestedObjectsAndReadsBackWhatItWrote) {
                                              "jerk_rms",
                                              "joint_centring",
                                              "jerk",
+                                             "effort",
                                              "final_q",
                                              "controller_time_us",
                                              "joint_peak_ratio",
@@ -150,6 +152,22 @@ TEST(MetricsJsonTest, WritesNestedObjectsAndReadsBackWhatItWrote) {
   const ChainMetrics old_chain = ParseMetricsJson(older.dump(), kFile).chains.at(0);
   ASSERT_EQ(old_chain.jerk_max.size(), 2u);
   EXPECT_TRUE(std::isnan(old_chain.jerk_max[0]) && std::isnan(old_chain.jerk_max[1]));
+  // the effort group round-trips, and a metrics.json of a version before it reads as none
+  EXPECT_EQ(c.effort.saturated_steps, run.chains[0].effort.saturated_steps);
+  EXPECT_EQ(c.effort.peak_ratio, run.chains[0].effort.peak_ratio);
+  EXPECT_GT(c.effort.saturated_steps, 0);
+  older["chains"]["arm"].erase("effort");
+  older["chains"]["arm"]["joint_peak_ratio"].erase("effort");
+  const ChainMetrics before_effort = ParseMetricsJson(older.dump(), kFile).chains.at(0);
+  EXPECT_EQ(before_effort.effort.saturated_steps, 0);
+  EXPECT_EQ(before_effort.effort.peak_ratio, 0.0);
+  EXPECT_TRUE(before_effort.joint_peak_ratio.effort.empty());
+  // …but only that group: any other missing metric is still an error
+  older["chains"]["arm"]["jerk"].erase("relaxed");
+  EXPECT_NE(ErrorOf([&] {
+              ParseMetricsJson(older.dump(), kFile);
+            }).find("chains.arm.jerk.relaxed: missing"),
+            std::string::npos);
 }
 
 TEST(MetricsJsonTest, AGridPathMustBeASweepPath) {

@@ -113,6 +113,30 @@ TEST(ComputeMetricsTest, JerkUsageCountsOkStepsAgainstTheJerkLimit) {
   EXPECT_EQ(ComputeMetrics(record, c).jerk.peak_ratio, 0.0);
 }
 
+// The effort block: joint 0 (effort 10 N·m) at −4, 10 (its cap), 9.99999999995 (within
+// the 1e-9 tolerance of it) and 2; joint 1 unlimited (not counted) though its motor
+// pushes 1e3.
+TEST(ComputeMetricsTest, EffortUsageCountsStepsWithAMotorAtItsCap) {
+  runner::RunRecord record = TwoJointRecord();
+  runner::ChainRecord& c = record.chains[0];
+  c.limits.effort = V({10.0, std::numeric_limits<double>::infinity()});
+  c.effort = {-4.0, 1e3, 10.0, 0.0, 9.99999999995, -1e3, 2.0, 0.0};
+  ChainMetrics m = ComputeMetrics(record, c);
+  EXPECT_EQ(m.effort.saturated_steps, 2);
+  EXPECT_DOUBLE_EQ(m.effort.peak_ratio, 1.0);
+  EXPECT_EQ(m.joint_peak_ratio.effort, std::vector<double>({1.0, 0.0}));
+  c.effort[2] = -10.0;  // the cap on the other side
+  c.effort[4] = 9.99;   // below it
+  m = ComputeMetrics(record, c);
+  EXPECT_EQ(m.effort.saturated_steps, 1);
+  // a replay has no effort samples, the kinematic engine only zeros
+  c.effort.clear();
+  m = ComputeMetrics(record, c);
+  EXPECT_EQ(m.effort.saturated_steps, 0);
+  EXPECT_EQ(m.effort.peak_ratio, 0.0);
+  EXPECT_EQ(m.joint_peak_ratio.effort, std::vector<double>({0.0, 0.0}));
+}
+
 TEST(ComputeMetricsTest, ConvergenceSettlingAndFinalErrors) {
   const runner::RunRecord record = TwoJointRecord();
   const ChainMetrics m = ComputeMetrics(record, record.chains[0]);

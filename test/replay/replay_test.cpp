@@ -6,12 +6,15 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "lc3sim/batch/outputs.h"
 #include "lc3sim/metrics/metrics.h"
 #include "lc3sim/replay/replay.h"
 #include "lc3sim/runner/run.h"
 #include "lc3sim/scenario/scenario.h"
+#include "support/csv_text.h"
 #include "support/run_command.h"
 
 namespace lc3sim {
@@ -118,9 +121,13 @@ TEST(ReplayTest, TheCommandWritesTheOutputsOfRunForEveryVariantAndTheRecordedCom
     EXPECT_TRUE(fs::exists(dir / "out" / id / "trace.csv")) << id;
     EXPECT_TRUE(fs::exists(dir / "out" / id / "metrics.json")) << id;
   }
-  // the replayed robust LC³ commands what the run commanded, column for column
-  const std::string ran = Read(trace),
+  // the replayed robust LC³ commands what the run commanded, column for column; the run's
+  // motor effort (an engine's) is the one column a replay, which steps none, does not have
+  const std::string run_trace = Read(trace);
+  EXPECT_NE(run_trace.find(",arm.effort.shoulder_pan_joint,"), std::string::npos);
+  const std::string ran = test::WithoutColumns(run_trace, ".effort."),
                     replayed = Read(dir / "out" / "replayed-lc3_robust" / "trace.csv");
+  EXPECT_EQ(replayed.find(".effort."), std::string::npos);
   EXPECT_EQ(replayed.substr(0, replayed.find('\n')), ran.substr(0, ran.find('\n')));
   EXPECT_EQ(replayed, ran);
   EXPECT_NE(Read(dir / "out" / "summary.csv").find("replayed-recorded"), std::string::npos);

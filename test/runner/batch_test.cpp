@@ -195,6 +195,91 @@ TEST(BatchTest, RunWritesStatisticsPerVariantAndGridValueThatMatchTheRunsMetrics
   EXPECT_EQ(first["sweep_grid"], Json::array({"chains[0].task.gains"}));
 }
 
+// A two-link arm swinging in the vertical plane (the joints turn about y), its shoulder's
+// effort given: 1000 N·m holds it, 5 N·m cannot hold 2 kg at 0.5 m (9.8 N·m) up.
+std::string TwoLinkUrdf(double shoulder_effort) {
+  const std::string link = R"(<inertial><origin xyz="0.25 0 0"/><mass value="2"/>
+      <inertia ixx="0.01" iyy="0.05" izz="0.05" ixy="0" ixz="0" iyz="0"/></inertial>)";
+  return R"(<robot name="two_link">
+  <link name="base"/>
+  <link name="upper">)" +
+         link + R"(</link>
+  <link name="fore">)" +
+         link + R"(</link>
+  <link name="tool"/>
+  <joint name="shoulder" type="revolute"><parent link="base"/><child link="upper"/>
+    <axis xyz="0 1 0"/><limit lower="-3" upper="3" effort=")" +
+         std::to_string(shoulder_effort) + R"(" velocity="2"/></joint>
+  <joint name="elbow" type="revolute"><parent link="upper"/><child link="fore"/>
+    <origin xyz="0.5 0 0"/><axis xyz="0 1 0"/>
+    <limit lower="-3" upper="3" effort="1000" velocity="2"/></joint>
+  <joint name="tip" type="fixed"><parent link="fore"/><child link="tool"/>
+    <origin xyz="0.5 0 0"/></joint>
+</robot>
+)";
+}
+
+constexpr const char* kTwoLinkLimits = R"(joint_limits:
+  shoulder: {has_acceleration_limits: true, max_acceleration: 5.0}
+  elbow: {has_acceleration_limits: true, max_acceleration: 5.0}
+)";
+
+std::string TwoLinkScenario(const std::string& engine) {
+  return R"(name: two_link
+sim: {duration: 0.5, engine: )" +
+         engine + R"(}
+robots: [{name: arm, model: two_link.urdf}]
+controllers: [{name: dls, type: dls}, {name: robust, type: lc3, mode: robust}]
+chains:
+  - name: arm
+    base_link: base
+    tip_link: tool
+    task: {axes: position}
+    start: {q: [-0.3, 0.6]}
+    targets: [{position: [0.05, 0.0, 0.05], frame: start}]
+)";
+}
+
+// The effort group end to end: a shoulder too weak to hold the arm saturates under every
+// controller, a strong one never does, and the kinematic engine has no motors.
+TEST(BatchTest, AMotorTooWeakForItsArmIsCountedAtItsEffortLimit) {
+  for (const double effort : {5.0, 1000.0}) {
+    for (const std::string engine : {"bullet", "kinematic"}) {
+      const fs::path dir = Fresh("effort_" + std::to_string(static_cast<int>(effort)) + engine);
+      std::ofstream(dir / "two_link.urdf") << TwoLinkUrdf(effort);
+      std::ofstream(dir / "limits.yaml") << kTwoLinkLimits;
+      const fs::path scenario = WriteScenario(dir, "two_link.yaml", TwoLinkScenario(engine));
+      const fs::path out = dir / "out";
+      const auto result = test::RunLc3sim("run " + scenario.string() + " -o " + out.string());
+      ASSERT_EQ(result.exit_code, 0) << result.output;
+      const auto summary = ReadCsv(out / "summary.csv");
+      ASSERT_EQ(summary.size(), 2u);
+      for (const auto& row : summary) {
+        const Json arm = Metrics(out, row.at("run"))["chains"]["arm"];
+        const long long saturated = arm["effort"]["saturated_steps"].get<long long>();
+        const double peak = arm["effort"]["peak_ratio"].get<double>();
+        EXPECT_EQ(std::stoll(row.at("effort_saturated_steps")), saturated);
+        EXPECT_NEAR(std::stod(row.at("peak_effort_ratio")), peak, 1e-6 * std::max(1.0, peak));
+        const std::vector<double> joints = arm["joint_peak_ratio"]["effort"];
+        ASSERT_EQ(joints.size(), 2u);
+        EXPECT_DOUBLE_EQ(std::max(joints[0], joints[1]), peak);
+        const std::string what = row.at("run") + " " + engine + " " + std::to_string(effort);
+        if (engine == "kinematic") {
+          EXPECT_EQ(saturated, 0) << what;
+          EXPECT_EQ(peak, 0.0) << what;
+        } else if (effort < 10.0) {
+          EXPECT_GT(saturated, 100) << what;  // of 500 steps: gravity wins
+          EXPECT_NEAR(joints[0], 1.0, 1e-9) << what;
+        } else {
+          EXPECT_EQ(saturated, 0) << what;
+          EXPECT_GT(peak, 0.0) << what;  // the motors do hold the arm
+          EXPECT_LT(peak, 0.5) << what;
+        }
+      }
+    }
+  }
+}
+
 // Two UR10s in one world, each chain pinned to its own controller (as the paper's Fig. 5):
 // summary.csv, the totals and statistics.csv name each chain's controller variant (the
 // run has none of its own; the statistics lumped both chains into one row before).

@@ -42,6 +42,9 @@ struct GroupStatistics {
          command_change_acceleration_chains = 0;
   long long true_position_steps = 0, true_velocity_steps = 0, true_acceleration_steps = 0,
             command_change_acceleration_steps = 0;
+  // … and with a motor at its effort limit (metrics::EffortUsage)
+  size_t effort_saturated_chains = 0;
+  long long effort_saturated_steps = 0;
   size_t infeasible_chains = 0;
   long long infeasible_steps = 0, recovered_steps = 0, solves = 0;
   size_t converged_chains = 0;

@@ -28,6 +28,9 @@ struct MetricDefinition {
   bool in_summary_md;                 ///< also a column of summary.md
   const char* total_column;           ///< column of summary.md's totals (steps summed), or nullptr
   MetricSlot (*slot)(ChainMetrics&);  ///< where the metric lives
+  /// Added after metrics.json files were committed and shared (the effort group): a file
+  /// without it reads as its default (0, none) rather than as an error.
+  bool absent_in_older_files = false;
 };
 
 /// Every metric, in metrics.json's order.

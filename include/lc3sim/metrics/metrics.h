@@ -19,6 +19,13 @@ namespace lc3sim::metrics {
 /// Relative tolerance for calling a value beyond a limit a violation: rounding must not count.
 inline constexpr double kViolationTolerance = 1e-9;
 
+/// The commanded jerk at step k ≥ 2 from three consecutive commands q̇_u[k], q̇_u[k−1],
+/// q̇_u[k−2]: their second difference over Δt² [rad/s³], the quantity of jerk_rms, of the
+/// jerk block and of the plots' jerk row.
+inline double CommandJerk(double now, double before, double before_that, double dt) {
+  return (now - 2.0 * before + before_that) / (dt * dt);
+}
+
 /// Steps in which at least one joint was beyond a limit [steps].
 struct ViolationCounts {
   std::int64_t position = 0, velocity = 0, acceleration = 0;
@@ -77,6 +84,7 @@ struct JointPeakRatios {
   std::vector<double> actual_velocity, actual_acceleration;
   std::vector<double> true_velocity, true_acceleration;
   std::vector<double> command_change_acceleration;
+  std::vector<double> effort;  ///< |τ| / effort (EffortUsage); 0 for a joint without a finite one
 };
 
 /// How closely the tip followed a moving reference (a circle, from the end of its ramp) or
@@ -101,6 +109,18 @@ struct JerkUsage {
   std::int64_t violations = 0;  ///< `ok` steps with a joint beyond its jerk limit [steps]
   double peak_ratio = 0.0;      ///< max over those steps of |jerk| / jerk_max [-]
   std::int64_t relaxed = 0;     ///< steps the controller gave the jerk bound up [steps]
+};
+
+/// The motors against their effort limits (README, "Metrics": effort.*): the generalised
+/// force each joint's motor applied over a step (runner::ChainRecord::effort) against the
+/// joint's effort (the URDF's), which caps it. A motor at its cap cannot hold the commanded
+/// velocity, gravity or inertia wins: an arm too weak for its task, or a command too fast
+/// for its motors, shows here first. Joints without a finite effort are not counted; 0 on
+/// the kinematic engine and in replays, which have no motors.
+struct EffortUsage {
+  /// steps with a motor at its cap, |τ| ≥ (1 − kViolationTolerance) · effort [steps]
+  std::int64_t saturated_steps = 0;
+  double peak_ratio = 0.0;  ///< max over steps and joints of |τ| / effort [-]
 };
 
 /// One chain of a run: what ran it, its limits, and every metric.
@@ -138,6 +158,7 @@ struct ChainMetrics {
 
   // The jerk limit's block.
   JerkUsage jerk;
+  EffortUsage effort;
 
   std::vector<double> final_q;  ///< simulated (true) q at the last step, (n) [rad]
   ControllerTiming controller_time_us;
