@@ -106,6 +106,7 @@ struct PlotOptions {
   std::string rows;      // comma-separated row names; empty: the figure's
   bool overlay = false;  // every run in one panel per row
   std::string compare;   // a metric: the comparison figure of a batch folder
+  std::string time;      // "T0,T1": the x range [s]; empty: the figure's (the whole runs)
 };
 void AddFigureCommands(CLI::App& app, RenderOptions& render, PlotOptions& plot);
 int RunRender(const RenderOptions& options);

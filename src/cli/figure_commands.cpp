@@ -1,4 +1,5 @@
 // lc3sim render / plot: offscreen figures of finished runs (docs/figures.md).
+#include <array>
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
@@ -32,6 +33,16 @@ std::vector<double> ParseTimes(const std::string& text) {
                          std::to_string(times.size()));
   }
   return times;
+}
+
+// --time T0,T1: two finite times, T0 < T1.
+std::array<double, 2> ParseTimeRange(const std::string& text) {
+  const std::vector<double> range = ParseNumberList(text, "--time", "a time [s]");
+  if (range.size() != 2 || !(range[0] < range[1])) {
+    throw InputError("command line", 0, "--time",
+                     "expected T0,T1 [s] with T0 < T1, such as 0,0.6, got '" + text + "'");
+  }
+  return {range[0], range[1]};
 }
 
 bool IsRunDir(const std::string& input) {
@@ -84,9 +95,11 @@ void AddFigureCommands(CLI::App& app, RenderOptions& render, PlotOptions& plot) 
                 "rows, comma-separated, 1-4 of q, dq, dq_cmd, ddq_cmd_ratio (commanded "
                 "acceleration / limit), ddq_change_ratio (the command's change per step / "
                 "limit, what the actuator sees; the one to read for a replay), jerk_cmd (the "
-                "command's jerk, rad/s³, with the jerk limits), pos_err, ori_err (default: "
+                "command's jerk, rad/s³, with the jerk limits), effort_ratio (each motor's "
+                "effort / its URDF effort: at ±1 it cannot follow), pos_err, ori_err (default: "
                 "q,dq_cmd)");
   p->add_flag("--overlay", plot.overlay, "every run chain in one panel per row, one colour each");
+  p->add_option("--time", plot.time, "the time range to draw [s], T0,T1 (default: the whole runs)");
   p->add_option("--compare", plot.compare,
                 "a metric (e.g. path.max_deviation_m): box plot of it per controller variant "
                 "across the batch's sweep");
@@ -174,6 +187,7 @@ void ApplyPlotOptions(const PlotOptions& options, const std::vector<figures::Joi
                       figures::FigureSpec& figure) {
   figures::JointPlotOptions& plot = figure.plot.options;
   plot.overlay = plot.overlay || options.overlay;
+  if (!options.time.empty()) plot.time_range = ParseTimeRange(options.time);
   if (!rows.empty()) plot.rows = rows;
   if (rows.empty() && !options.overlay) return;  // the figure's own layout
   const int columns = plot.overlay ? 1 : static_cast<int>(figure.plot.columns.size());

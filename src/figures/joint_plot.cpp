@@ -7,6 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "lc3sim/common/input_error.h"
 #include "lc3sim/render/plot.h"
 
 namespace lc3sim::figures {
@@ -30,6 +31,8 @@ const char* AxisLabel(JointQuantity quantity) {
       return "\u0394q\u0307_{u} / (q\u0308_{max} \u0394t) [-]";
     case JointQuantity::kCommandedJerk:
       return "\u0394\u00b2q\u0307_{u} / \u0394t\u00b2 [rad/s\u00b3]";
+    case JointQuantity::kEffortRatio:
+      return "\u03c4 / \u03c4_{max} [-]";
     case JointQuantity::kPositionError:
       return "\u2016p_{R} \u2212 p_{E}\u2016 [mm]";
     case JointQuantity::kOrientationError:
@@ -59,6 +62,8 @@ QuantityText TextOf(JointQuantity quantity) {
       return {"command change / acceleration limit", ""};
     case JointQuantity::kCommandedJerk:
       return {"commanded jerk", ""};
+    case JointQuantity::kEffortRatio:
+      return {"motor effort / limit", ""};
     case JointQuantity::kPositionError:
       return {"position error", ""};
     case JointQuantity::kOrientationError:
@@ -80,10 +85,11 @@ render::Colour Lighter(render::Colour c, double amount) {
   return c;
 }
 
-// The rows drawn as a fraction of the acceleration limit (axis ±kRatioAxis, limits ±1).
+// The rows drawn as a fraction of a limit (axis ±kRatioAxis, limits ±1): the acceleration
+// ratios, and the motors' effort over their URDF effort.
 bool IsRatio(JointQuantity quantity) {
   return quantity == JointQuantity::kCommandedAccelerationRatio ||
-         quantity == JointQuantity::kCommandChangeRatio;
+         quantity == JointQuantity::kCommandChangeRatio || quantity == JointQuantity::kEffortRatio;
 }
 
 struct Limit {
@@ -147,6 +153,8 @@ const char* ToString(JointQuantity quantity) {
       return "ddq_change_ratio";
     case JointQuantity::kCommandedJerk:
       return "jerk_cmd";
+    case JointQuantity::kEffortRatio:
+      return "effort_ratio";
     case JointQuantity::kPositionError:
       return "pos_err";
     case JointQuantity::kOrientationError:
@@ -168,7 +176,8 @@ constexpr JointQuantity kQuantities[] = {
     JointQuantity::kPosition,           JointQuantity::kVelocity,
     JointQuantity::kCommandedVelocity,  JointQuantity::kCommandedAccelerationRatio,
     JointQuantity::kCommandChangeRatio, JointQuantity::kCommandedJerk,
-    JointQuantity::kPositionError,      JointQuantity::kOrientationError};
+    JointQuantity::kEffortRatio,        JointQuantity::kPositionError,
+    JointQuantity::kOrientationError};
 
 std::optional<JointQuantity> ParseJointQuantity(const std::string& field) {
   for (JointQuantity q : kQuantities) {
@@ -221,12 +230,28 @@ struct RowData {
   std::vector<std::vector<double>> ys;  // each the trace's length
 };
 
-// (q̇_u[k] − 2q̇_u[k−1] + q̇_u[k−2])/Δt², the jerk of jerk_rms; NaN (no point) for k < 2
-std::vector<double> CommandJerk(const std::vector<double>& dq_cmd, double dt) {
+// One joint's commanded jerk along its trace (metrics::CommandJerk(), the jerk of jerk_rms);
+// NaN (no point) for k < 2
+std::vector<double> CommandJerkOf(const std::vector<double>& dq_cmd, double dt) {
   std::vector<double> jerk(dq_cmd.size(), std::nan(""));
   for (size_t k = 2; k < dq_cmd.size(); ++k)
-    jerk[k] = (dq_cmd[k] - 2.0 * dq_cmd[k - 1] + dq_cmd[k - 2]) / (dt * dt);
+    jerk[k] = metrics::CommandJerk(dq_cmd[k], dq_cmd[k - 1], dq_cmd[k - 2], dt);
   return jerk;
+}
+
+// τ / effort of one joint from the trace's effort column; NaN (no line) without a finite
+// effort. A trace without the column (a replay, which steps no engine, or an lc3sim
+// before the effort metrics) is an error that says so.
+std::vector<double> EffortRatio(const Trace& trace, const std::string& column, double effort) {
+  if (!trace.has_column(column)) {
+    throw InputError(trace.file(), 1, column,
+                     "no motor effort in this trace: replays step no engine, and traces of "
+                     "lc3sim before the effort metrics have none (run the scenario again)");
+  }
+  std::vector<double> ratio = trace.Column(column);
+  const bool limited = std::isfinite(effort) && effort > 0.0;
+  for (double& value : ratio) value = limited ? value / effort : std::nan("");
+  return ratio;
 }
 
 RowData ValuesOf(const RunData& run, const RunChain& chain, JointQuantity quantity) {
@@ -246,7 +271,12 @@ RowData ValuesOf(const RunData& run, const RunChain& chain, JointQuantity quanti
     const std::string& joint = m.joints[j];
     row.names.push_back(joint);
     if (quantity == JointQuantity::kCommandedJerk) {
-      row.ys.push_back(CommandJerk(run.trace.Column(prefix + "dq_cmd." + joint), m.dt));
+      row.ys.push_back(CommandJerkOf(run.trace.Column(prefix + "dq_cmd." + joint), m.dt));
+      continue;
+    }
+    if (quantity == JointQuantity::kEffortRatio) {
+      row.ys.push_back(
+          EffortRatio(run.trace, prefix + "effort." + joint, chain.model.joints().at(j).effort));
       continue;
     }
     if (!IsRatio(quantity)) {
@@ -365,8 +395,8 @@ void AddLimitLines(const RunChain& chain, JointQuantity quantity, bool overlay,
     plot.limits.push_back(line);
   }
   if (off_scale > 0) plot.title += shown > 0 ? " (some limits off-scale)" : " (limits off-scale)";
-  if (shown + off_scale == 0) return;
-  // a legend entry for the dashed limit lines
+  if (shown == 0) return;
+  // a legend entry for the dashed limit lines drawn
   render::PlotSeries limits;
   limits.name = overlay ? "limits" : "limits (joint colours)";
   limits.colour = kGrey;

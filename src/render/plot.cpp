@@ -546,6 +546,30 @@ Image RenderLinePlot(const LinePlot& plot, int width, int height, const PlotStyl
   return canvas.ToImage();
 }
 
+namespace {
+
+// The shared legend's entries: every named series once, in the order the panels first show
+// them, so rows of different quantities (a chain's position error above its joints) each
+// add their own names.
+std::vector<LegendEntry> SharedLegendEntries(const std::vector<LinePlot>& panels) {
+  std::vector<LegendEntry> legend;
+  for (const LinePlot& plot : panels) {
+    for (size_t i = 0; i < plot.series.size(); ++i) {
+      const PlotSeries& s = plot.series[i];
+      if (s.name.empty()) continue;
+      const bool listed = std::any_of(legend.begin(), legend.end(), [&](const LegendEntry& e) {
+        return e.name == s.name && e.dashed == s.dashed;
+      });
+      if (listed) continue;
+      legend.push_back({s.name, s.colour ? *s.colour : PaletteColour(static_cast<int>(i)),
+                        s.width_px, s.dashed, false});
+    }
+  }
+  return legend;
+}
+
+}  // namespace
+
 Image RenderPlotGrid(int rows, int cols, const std::vector<LinePlot>& panels, int width, int height,
                      const std::string& title, bool shared_legend, const PlotStyle& style) {
   CheckSize("RenderPlotGrid", width, height);
@@ -562,18 +586,8 @@ Image RenderPlotGrid(int rows, int cols, const std::vector<LinePlot>& panels, in
              TextStyle{style.figure_title_font_px, true, kTextColour}, TextAlign::kCentre);
     top = 1.8 * style.figure_title_font_px;
   }
-  std::vector<LegendEntry> legend;
-  if (shared_legend) {
-    for (const LinePlot& plot : panels) {
-      for (size_t i = 0; i < plot.series.size(); ++i) {
-        const PlotSeries& s = plot.series[i];
-        if (s.name.empty()) continue;
-        legend.push_back({s.name, s.colour ? *s.colour : PaletteColour(static_cast<int>(i)),
-                          s.width_px, s.dashed, false});
-      }
-      if (!legend.empty()) break;
-    }
-  }
+  const std::vector<LegendEntry> legend =
+      shared_legend ? SharedLegendEntries(panels) : std::vector<LegendEntry>{};
   if (!legend.empty()) {
     // entries in centred rows that wrap at the figure width
     const TextStyle text_style{style.legend_font_px, false, kTextColour};

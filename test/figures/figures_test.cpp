@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "lc3sim/common/input_error.h"
@@ -20,6 +21,7 @@
 #include "lc3sim/figures/trace.h"
 #include "lc3sim/metrics/metrics_json.h"
 #include "lc3sim/render/image.h"
+#include "support/csv_text.h"
 #include "support/run_command.h"
 #include "support/test_paths.h"
 
@@ -84,6 +86,23 @@ fs::path Runs() {
 
 std::string RunDir(const std::string& variant) {
   return (Runs() / ("tiny_ur10-" + variant)).string();
+}
+
+// The tiny scenario on the Bullet engine (its motors' effort in the trace), DLS only.
+std::string BulletRunDir() {
+  static const fs::path run = [] {
+    std::string text = kScenario;
+    text.replace(text.find("engine: kinematic"), std::string("engine: kinematic").size(),
+                 "engine: bullet");
+    const fs::path scenario = WorkDir() / "tiny_ur10_bullet.yaml";
+    WriteText(scenario, text);
+    const fs::path out = WorkDir() / "bullet_runs";
+    const auto result =
+        RunLc3sim("run " + scenario.string() + " --controllers dls -o " + out.string());
+    EXPECT_EQ(result.exit_code, 0) << result.output;
+    return out / "tiny_ur10-dls";
+  }();
+  return run.string();
 }
 
 // Fraction of pixels dark enough to be text or a plotted line.
@@ -503,6 +522,49 @@ TEST(JointPlotTest, TheJerkRowIsTheCommandsSecondDifferenceWhoseRmsIsJerkRms) {
   EXPECT_NE(RenderJointPlot({{limited.get(), "arm", ""}}, options).rgba, unlimited.rgba);
 }
 
+// The effort row from the trace, by hand: each motor's effort over its joint's URDF effort;
+// never beyond ±1 (the motor's cap), its per-joint peak the metrics' joint_peak_ratio.effort.
+// A trace without effort (a replay, or an older lc3sim) says so.
+TEST(JointPlotTest, TheEffortRowIsEachMotorsEffortOverItsLimit) {
+  const auto run = LoadRun(BulletRunDir());
+  const RunChain& chain = run->chain("arm");
+  const metrics::ChainMetrics& m = chain.metrics;
+  const auto ratio = JointRowValues(*run, "arm", JointQuantity::kEffortRatio);
+  ASSERT_EQ(ratio.size(), m.joints.size());
+  ASSERT_EQ(m.joint_peak_ratio.effort.size(), m.joints.size());
+  for (size_t j = 0; j < m.joints.size(); ++j) {
+    const std::vector<double>& effort = run->trace.Column("arm.effort." + m.joints[j]);
+    const double limit = chain.model.joints()[j].effort;
+    ASSERT_TRUE(std::isfinite(limit) && limit > 0.0) << m.joints[j];
+    double peak = 0.0;
+    for (size_t k = 0; k < effort.size(); ++k) {
+      EXPECT_DOUBLE_EQ(ratio[j][k], effort[k] / limit) << j << " " << k;
+      EXPECT_LE(std::abs(ratio[j][k]), 1.0 + 1e-9) << j << " " << k;
+      peak = std::max(peak, std::abs(ratio[j][k]));
+    }
+    EXPECT_GT(peak, 0.0) << m.joints[j];  // gravity: every motor works
+    EXPECT_NEAR(peak, m.joint_peak_ratio.effort[j], 1e-12 * std::max(1.0, peak)) << m.joints[j];
+  }
+  JointPlotOptions options;
+  options.rows = {JointQuantity::kEffortRatio};
+  EXPECT_GT(DarkFraction(RenderJointPlot({{run.get(), "arm", ""}}, options)), 0.002);
+
+  // the same run folder with a trace without the effort columns
+  const fs::path copy = WorkDir() / "no_effort" / "tiny_ur10-dls";
+  fs::create_directories(copy);
+  fs::copy(BulletRunDir(), copy,
+           fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  std::ifstream in(copy / "trace.csv");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  WriteText(copy / "trace.csv", test::WithoutColumns(text, ".effort."));
+  const auto older = LoadRun(copy.string());
+  EXPECT_NE(ErrorOf([&] {
+              JointRowValues(*older, "arm", JointQuantity::kEffortRatio);
+            }).find("trace.csv:1: arm.effort.shoulder_pan_joint: no motor effort in this trace"),
+            std::string::npos);
+}
+
 TEST(JointPlotTest, TheRowsAreDescribedInWordsForTitles) {
   EXPECT_EQ(DescribeRows({JointQuantity::kPosition}), "joint positions");
   EXPECT_EQ(DescribeRows(JointPlotOptions{}.rows), "joint positions and commanded velocities");
@@ -517,7 +579,7 @@ TEST(JointPlotTest, EveryRowHasANameThatParsesBack) {
   for (JointQuantity q :
        {JointQuantity::kPosition, JointQuantity::kVelocity, JointQuantity::kCommandedVelocity,
         JointQuantity::kCommandedAccelerationRatio, JointQuantity::kCommandChangeRatio,
-        JointQuantity::kCommandedJerk, JointQuantity::kPositionError,
+        JointQuantity::kCommandedJerk, JointQuantity::kEffortRatio, JointQuantity::kPositionError,
         JointQuantity::kOrientationError}) {
     EXPECT_EQ(ParseJointQuantity(ToString(q)), q) << ToString(q);
     EXPECT_NE(JointQuantityNames().find(ToString(q)), std::string::npos) << ToString(q);
@@ -697,8 +759,8 @@ TEST(FigureFileTest, BadFilesNameFileLineAndField) {
       {"figure: snapshots\ntimes: [0]\n", "robots: missing"},
       {"figure: movie\n", ":1: figure: expected snapshots or plot, got 'movie'"},
       {"figure: plot\ncolumns: [{run: x, chain: arm}]\nrows: [q, ddq]\n",
-       ":3: rows[1]: expected q, dq, dq_cmd, ddq_cmd_ratio, ddq_change_ratio, jerk_cmd, pos_err or "
-       "ori_err, got 'ddq'"},
+       ":3: rows[1]: expected q, dq, dq_cmd, ddq_cmd_ratio, ddq_change_ratio, jerk_cmd, "
+       "effort_ratio, pos_err or ori_err, got 'ddq'"},
       {"figure: plot\ncolumns: [{run: x}]\n", ":2: columns[0].chain: missing"},
   };
   for (size_t i = 0; i < std::size(cases); ++i) {
@@ -764,6 +826,16 @@ TEST(FigureCommandTest, PlotsErrorRowsOverlaidAndComparesAMetricAcrossABatch) {
   Image image = render::DecodePng(overlay.string());
   EXPECT_EQ(image.width, 1280);
   EXPECT_EQ(image.height, 320 + 3 * 300);
+  // --time draws a window of the runs: another picture of the same size
+  const fs::path window = WorkDir() / "out" / "plot_window.png";
+  result = RunLc3sim("plot " + RunDir("dls") + " " + RunDir("lc3_robust") +
+                     " --overlay --rows pos_err,ori_err,ddq_cmd_ratio --time 0,0.1 -o " +
+                     window.string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const Image windowed = render::DecodePng(window.string());
+  EXPECT_EQ(windowed.width, image.width);
+  EXPECT_EQ(windowed.height, image.height);
+  EXPECT_NE(windowed.rgba, image.rgba);
   const fs::path compare = WorkDir() / "out" / "compare.png";
   result = RunLc3sim("plot " + Runs().string() + " --compare path.max_deviation_m -o " +
                      compare.string());
@@ -808,6 +880,9 @@ robots:
       {"render /no/such/run", "/no/such/run: no such figure file or run folder"},
       {"plot /no/such/run", "/no/such/run: no such figure file or run folder"},
       {"plot " + late + runs, "is a snapshot figure; make it with `lc3sim render`"},
+      {"plot " + RunDir("dls") + " --time 0.4,0.1", "--time: expected T0,T1 [s] with T0 < T1"},
+      {"plot " + RunDir("dls") + " --time 0.1", "--time: expected T0,T1 [s] with T0 < T1"},
+      {"plot " + RunDir("dls") + " --time 0,x", "--time: entry 1 is not a time"},
   };
   for (const Case& c : cases) {
     const auto result = RunLc3sim(c.arguments + " -o " + out.string());

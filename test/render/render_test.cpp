@@ -752,6 +752,33 @@ TEST(PlotTest, PlotGridHasAxesTextAndLines) {
   }
 }
 
+// The shared legend lists every named series once across the panels, not only the first
+// panel's: a row of the chain's error above a row of its joints names both.
+TEST(PlotTest, TheSharedLegendNamesTheSeriesOfEveryPanel) {
+  auto panel = [](const std::string& name, int colour) {
+    LinePlot plot;
+    PlotSeries series;
+    series.name = name;
+    series.colour = PaletteColour(colour);
+    series.xs = {0.0, 1.0, 2.0};
+    series.ys = {0.0, 1.0, 0.5};
+    plot.series.push_back(series);
+    return plot;
+  };
+  const std::vector<LinePlot> named = {panel("position error", 0), panel("joint_1", 1)};
+  std::vector<LinePlot> unnamed = named;
+  unnamed[1].series[0].name = "";
+  const Image both = RenderPlotGrid(2, 1, named, 800, 600, "", true);
+  const Image first_only = RenderPlotGrid(2, 1, unnamed, 800, 600, "", true);
+  EXPECT_NE(both.rgba, first_only.rgba) << "the second panel's name is not in the legend";
+  // a name the first panel has already listed is not listed twice
+  const std::vector<LinePlot> repeated = {panel("joint_1", 1), panel("joint_1", 1)};
+  std::vector<LinePlot> once = repeated;
+  once[1].series[0].name = "";
+  EXPECT_EQ(RenderPlotGrid(2, 1, repeated, 800, 600, "", true).rgba,
+            RenderPlotGrid(2, 1, once, 800, 600, "", true).rgba);
+}
+
 TEST(PlotTest, BarChartHasBarsAndValueLabels) {
   BarChart chart;
   chart.title = "Time per control step, normalised to DLS-LU";

@@ -30,12 +30,17 @@ enum class JointQuantity {
   /// `jerk.*` count it (none for the first two steps); limits ±jerk_max where the chain has
   /// one, the axis then cut at 4× the largest
   kCommandedJerk,
+  /// the effort each joint's motor applied over its joint's URDF effort [-], trace
+  /// `effort` (runs on an engine, not replays); limits ±1, which a motor cannot pass: a line
+  /// along one is a motor at its cap (metrics effort.*). Joints without a finite effort
+  /// draw no line.
+  kEffortRatio,
   kPositionError,     ///< ‖p_R − p_E‖, trace `pos_err`, drawn in [mm]
   kOrientationError,  ///< angle of R_Eᵀ R_R [rad], trace `ori_err`
 };
 
 /// The row's name: "q", "dq", "dq_cmd", "ddq_cmd_ratio", "ddq_change_ratio", "jerk_cmd",
-/// "pos_err" or "ori_err".
+/// "effort_ratio", "pos_err" or "ori_err".
 const char* ToString(JointQuantity quantity);
 /// A row's name (ToString) → the quantity; nullopt for anything else.
 std::optional<JointQuantity> ParseJointQuantity(const std::string& field);
