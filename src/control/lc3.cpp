@@ -680,12 +680,12 @@ StepStatus Lc3Controller::ComputeCommand(const ControllerInput& input, Controlle
   // error is removed over JerkHorizon() instead of one step (task_horizon_).
   acceleration_reference_.noalias() = J * base;
   acceleration_reference_ = (output.V_reference - acceleration_reference_) / task_horizon_;
-  // §II-B: Δq̇_rn = q̇_rn − v, projected: N Δq̇_rn. With the jerk limit its error too is
-  // removed over the horizon, Δt/T of it per step at k = 1: removed in one step, k swung
-  // between its bounds and the nullspace joints' jerk between ±j (docs/controllers.md).
+  // §II-B: Δq̇_rn = q̇_rn − v, projected: N Δq̇_rn. Like the task's, its error is removed
+  // over the horizon, Δt/T of it per step at k = 1 (exactly all of it without a jerk limit,
+  // where T = Δt): removed in one step under the jerk limit, k swung between its bounds and
+  // the nullspace joints' jerk between ±j (docs/controllers.md).
   JointCentringVelocity(limits_, input.q, dq_rn_);
-  delta_dq_ = dq_rn_ - base;
-  if (jerk_limited_) delta_dq_ *= horizon_ratio_;
+  delta_dq_ = (dq_rn_ - base) * horizon_ratio_;
   pseudo_inverse_.ProjectOntoNullspace(delta_dq_, nullspace_step_);
 
   const bool recovering = parameters_.recovery && (state_recovery_ || jerk_relaxed_);
