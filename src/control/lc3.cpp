@@ -40,16 +40,21 @@ double ViableVelocity(double room, double decel, double dt) {
   return -std::sqrt(2.0 * decel * -room);
 }
 
-// True when ViableVelocity(room, decel, dt) is certainly ≥ speed_limit (> 0): the joint is
-// far enough from its limit that viability cannot bind before the velocity limit does.
-// Decided without the square root: √(a²Δt² + 2a·room) ≥ W ⇔ a²Δt² + 2a·room ≥ W², with
-// W = speed_limit + aΔt, and a 1 % margin so that rounding cannot tip the comparison.
-bool ViabilityCannotBind(double room, double decel, double dt, double speed_limit) {
+// The room from which ViableVelocity(room, decel, dt) is certainly ≥ speed_limit (> 0): from
+// there on the joint is far enough from its limit that viability cannot bind before the
+// velocity limit does. √(a²Δt² + 2a·room) ≥ W ⇔ room ≥ (W² − a²Δt²) / (2a), with
+// W = speed_limit + aΔt, and a 1 % margin on W² so that rounding cannot tip the comparison
+// (within the margin viability does not bind either, so both sides of it give the same
+// bounds). +∞ (never certain) without a positive deceleration and reach. A constant of the
+// joint's limits and Δt, computed once (Lc3Controller's constructor).
+double ViabilityFreeRoom(double decel, double dt, double speed_limit) {
   constexpr double kMargin = 1.01;
   const double a_delay = decel * dt;
   const double reach = speed_limit + a_delay;
-  return room >= 0.0 && reach > 0.0 &&
-         a_delay * a_delay + 2.0 * decel * room >= kMargin * reach * reach;
+  if (!(decel > 0.0 && reach > 0.0 && std::isfinite(reach))) {
+    return std::numeric_limits<double>::infinity();
+  }
+  return std::max(0.0, (kMargin * reach * reach - a_delay * a_delay) / (2.0 * decel));
 }
 
 // A joint's motion under constant jerk: position x [rad], velocity v, acceleration a.
@@ -254,6 +259,12 @@ Lc3Controller::Lc3Controller(const Lc3Parameters& parameters, const JointLimits&
   free_max_ = Eigen::VectorXd::Zero(n);
   recovery_offset_ = Eigen::VectorXd::Zero(n);
   delta_dq_ = Eigen::VectorXd::Zero(n);
+  viability_free_room_hi_ = Eigen::VectorXd(n);
+  viability_free_room_lo_ = Eigen::VectorXd(n);
+  for (int i = 0; i < n; ++i) {
+    viability_free_room_hi_[i] = ViabilityFreeRoom(-limits.ddq_min[i], task_.dt, limits.dq_max[i]);
+    viability_free_room_lo_[i] = ViabilityFreeRoom(limits.ddq_max[i], task_.dt, -limits.dq_min[i]);
+  }
   pinv_in_frame_ = Eigen::MatrixXd::Zero(n, 6);
   lp_matrix_ = Eigen::MatrixXd::Zero(n, columns);
   lp_objective_ = Eigen::VectorXd::Zero(columns);
@@ -372,8 +383,8 @@ void Lc3Controller::ApplyViability(int joint, double q, double& lo, double& hi) 
   const bool jerk_binds = JerkBinds(joint);
   // Far from both limits the velocity limits bind first (every bound is then the same
   // bits as with the viability bound applied): most joints of most steps.
-  if (!jerk_binds && ViabilityCannotBind(room_hi, -L.ddq_min[joint], dt, L.dq_max[joint]) &&
-      ViabilityCannotBind(room_lo, L.ddq_max[joint], dt, -L.dq_min[joint])) {
+  if (!jerk_binds && room_hi >= viability_free_room_hi_[joint] &&
+      room_lo >= viability_free_room_lo_[joint]) {
     return;
   }
   double viable_hi = ViableVelocity(room_hi, -L.ddq_min[joint], dt);

@@ -257,6 +257,9 @@ class Lc3Controller final : public Controller {
   Eigen::MatrixXd lp_matrix_;
   Eigen::VectorXd lp_objective_, lp_row_lower_, lp_row_upper_, lp_x_upper_, lp_solution_;
   double lp_optimum_ = 0.0;
+  // ApplyViability()'s shortcut: from these rooms to q_max / q_min on, the viability bound
+  // cannot bind before the velocity limit (ViabilityFreeRoom(); constants of the limits)
+  Eigen::VectorXd viability_free_room_hi_, viability_free_room_lo_;
   // The linear-first LP a blocked direction step falls back on (direction objective with
   // recovery only; docs/controllers.md, "Direction objective").
   std::unique_ptr<LpSolver> fallback_solver_;
