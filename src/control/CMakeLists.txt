@@ -16,3 +16,12 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(lp_simplex.cpp PROPERTIES
     COMPILE_OPTIONS "$<$<CONFIG:Release>:--param=max-completely-peeled-insns=40>")
 endif()
+# Every controller function starts on a 64-byte line, so that a function's loops sit where
+# its own code puts them, not where the code linked before it happens to end: without it a
+# change to lc3.cpp that left the paper LP's instructions as they were (17,060 per UR10
+# step in cachegrind's count) moved its time from 2.99-3.00 to 3.15-3.18x DLS-LU in
+# alternated `lc3sim bench` runs; with it both versions measure alike (docs/performance.md,
+# "Viability's shortcut from constants"). Alignment only: the same bits.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(lc3sim_control PRIVATE $<$<CONFIG:Release>:-falign-functions=64>)
+endif()
