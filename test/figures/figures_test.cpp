@@ -88,17 +88,29 @@ std::string RunDir(const std::string& variant) {
   return (Runs() / ("tiny_ur10-" + variant)).string();
 }
 
+// `text` with its first `from` replaced by `to`.
+std::string Replaced(std::string text, const std::string& from, const std::string& to) {
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return at == std::string::npos ? text : text.replace(at, from.size(), to);
+}
+
+// Writes scenario `text` as WorkDir()/<stem>.yaml and runs its DLS variant through the CLI
+// into WorkDir()/<stem>_runs, the folder returned; the command's outcome in `result`.
+fs::path RunDlsOnly(const std::string& text, const std::string& stem, test::CommandResult& result) {
+  const fs::path scenario = WorkDir() / (stem + ".yaml");
+  WriteText(scenario, text);
+  const fs::path out = WorkDir() / (stem + "_runs");
+  result = RunLc3sim("run " + scenario.string() + " --controllers dls -o " + out.string());
+  return out;
+}
+
 // The tiny scenario on the Bullet engine (its motors' effort in the trace), DLS only.
 std::string BulletRunDir() {
   static const fs::path run = [] {
-    std::string text = kScenario;
-    text.replace(text.find("engine: kinematic"), std::string("engine: kinematic").size(),
-                 "engine: bullet");
-    const fs::path scenario = WorkDir() / "tiny_ur10_bullet.yaml";
-    WriteText(scenario, text);
-    const fs::path out = WorkDir() / "bullet_runs";
-    const auto result =
-        RunLc3sim("run " + scenario.string() + " --controllers dls -o " + out.string());
+    test::CommandResult result;
+    const fs::path out = RunDlsOnly(Replaced(kScenario, "engine: kinematic", "engine: bullet"),
+                                    "tiny_ur10_bullet", result);
     EXPECT_EQ(result.exit_code, 0) << result.output;
     return out / "tiny_ur10-dls";
   }();
@@ -267,16 +279,12 @@ TEST(SnapshotTest, SceneHasTargetPathAndGhostsAndChecksTheTime) {
 // world already (metrics and trace), so the snapshot must not move them by the placement
 // again (it did: both stood 1.5 m beyond the arm).
 TEST(SnapshotTest, TargetAndPathOfARobotPlacedAwayFromTheOriginStayAtItsTip) {
-  std::string placed = kScenario;
-  const std::string robot_line = "  - {name: ur10, model: ur10}";
-  placed.replace(placed.find(robot_line), robot_line.size(),
-                 "  - {name: ur10, model: ur10, position: [1.5, 0.5, 0.2], rpy: [0, 0, 0.7]}");
-  placed.replace(placed.find("name: tiny_ur10"), 15, "name: placed_ur10");
-  const fs::path scenario = WorkDir() / "placed_ur10.yaml";
-  WriteText(scenario, placed);
-  const fs::path out = WorkDir() / "placed_runs";
-  const auto result =
-      RunLc3sim("run " + scenario.string() + " --controllers dls -o " + out.string());
+  const std::string placed = Replaced(
+      Replaced(kScenario, "  - {name: ur10, model: ur10}",
+               "  - {name: ur10, model: ur10, position: [1.5, 0.5, 0.2], rpy: [0, 0, 0.7]}"),
+      "name: tiny_ur10", "name: placed_ur10");
+  test::CommandResult result;
+  const fs::path out = RunDlsOnly(placed, "placed_ur10", result);
   ASSERT_EQ(result.exit_code, 0) << result.output;
   const auto run = LoadRun((out / "placed_ur10-dls").string());
   const Eigen::Isometry3d X_WS = Eigen::Isometry3d(Eigen::Translation3d(0.0, -2.0, 0.0));
