@@ -15,6 +15,28 @@ namespace {
 
 using namespace control;
 
+// "7" for a vector (n × 1 or 1 × n, as numpy's 1-D arrays and row vectors arrive),
+// "r × c" otherwise.
+std::string Shape(const Eigen::MatrixXd& a) {
+  if (a.cols() == 1) return std::to_string(a.rows());
+  return std::to_string(a.rows()) + " × " + std::to_string(a.cols());
+}
+
+bool IsVector(const Eigen::MatrixXd& a, Eigen::Index size) {
+  return a.size() == size && (a.cols() == 1 || a.rows() == 1);
+}
+
+// A pose in the chain's base frame: a 4 × 4 homogeneous transform, last row [0 0 0 1].
+void CheckPose(const Eigen::MatrixXd& X, const char* name) {
+  const std::string prefix = std::string("step: ") + name + ": ";
+  if (X.rows() != 4 || X.cols() != 4) {
+    throw py::value_error(prefix + "expected a 4 × 4 homogeneous transform, got " + Shape(X));
+  }
+  if (X.row(3) != Eigen::RowVector4d(0.0, 0.0, 0.0, 1.0)) {
+    throw py::value_error(prefix + "the last row of a homogeneous transform must be [0 0 0 1]");
+  }
+}
+
 // A controller with its caller-owned input and output, sized once (as the runner does).
 class SteppedController {
  public:
@@ -24,23 +46,31 @@ class SteppedController {
         output_(controller_->dof()) {}
 
   // One Step() on q, q̇ (n), J (6 × n) and the poses X_BE, X_BR (4 × 4) in the chain's
-  // base frame, V_ff (6) [m/s; rad/s]; returns q̇_u (n) [rad/s] and the status name.
-  std::pair<Eigen::VectorXd, std::string> Step(const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
-                                               const Jacobian& J, const Eigen::Matrix4d& X_BE,
-                                               const Eigen::Matrix4d& X_BR, const Vector6d& V_ff) {
+  // base frame, V_ff (6) [m/s; rad/s]; returns q̇_u (n) [rad/s] and the status name. The
+  // arrays arrive at any shape, so that a wrong one is a ValueError naming the argument
+  // instead of pybind11's list of signatures.
+  std::pair<Eigen::VectorXd, std::string> Step(const Eigen::MatrixXd& q, const Eigen::MatrixXd& dq,
+                                               const Eigen::MatrixXd& J,
+                                               const Eigen::MatrixXd& X_BE,
+                                               const Eigen::MatrixXd& X_BR,
+                                               const Eigen::MatrixXd& V_ff) {
     const int n = controller_->dof();
-    if (q.size() != n || dq.size() != n || J.cols() != n) {
+    if (!IsVector(q, n) || !IsVector(dq, n) || J.rows() != 6 || J.cols() != n) {
       throw py::value_error("step: expected q and dq of " + std::to_string(n) +
-                            " values and J of 6 × " + std::to_string(n) + ", got " +
-                            std::to_string(q.size()) + ", " + std::to_string(dq.size()) +
-                            " and 6 × " + std::to_string(J.cols()));
+                            " values and J of 6 × " + std::to_string(n) + ", got " + Shape(q) +
+                            ", " + Shape(dq) + " and " + Shape(J));
     }
-    input_.q = q;
-    input_.dq = dq;
+    CheckPose(X_BE, "X_BE");
+    CheckPose(X_BR, "X_BR");
+    if (!IsVector(V_ff, 6)) {
+      throw py::value_error("step: V_ff: expected 6 values, got " + Shape(V_ff));
+    }
+    input_.q = q.reshaped();
+    input_.dq = dq.reshaped();
     input_.J = J;
     input_.X_BE.matrix() = X_BE;
     input_.X_BR.matrix() = X_BR;
-    input_.V_BR_feedforward = V_ff;
+    input_.V_BR_feedforward = V_ff.reshaped();
     const StepStatus status = controller_->Step(input_, output_);
     return {output_.dq_command, ToString(status)};
   }
@@ -145,10 +175,14 @@ void BindController(py::module_& m) {
            }),
            py::arg("parameters"), py::arg("limits"))
       .def("step", &SteppedController::Step, py::arg("q"), py::arg("dq"), py::arg("J"),
-           py::arg("X_BE"), py::arg("X_BR"), py::arg("V_ff") = Vector6d::Zero().eval())
+           py::arg("X_BE"), py::arg("X_BR"), py::arg("V_ff") = Eigen::MatrixXd::Zero(6, 1).eval())
       .def("set_current_command",
            [](SteppedController& s, const Eigen::VectorXd& dq) {
-             if (dq.size() != s.controller().dof()) throw py::value_error("dq: wrong size");
+             if (dq.size() != s.controller().dof()) {
+               throw py::value_error("set_current_command: dq: expected " +
+                                     std::to_string(s.controller().dof()) + " values, got " +
+                                     std::to_string(dq.size()));
+             }
              s.controller().SetCurrentCommand(dq);
            })
       .def_property_readonly(

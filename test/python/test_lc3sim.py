@@ -147,6 +147,27 @@ def test_controller_options_are_checked(ur10):
         controller.step(np.zeros(5), np.zeros(6), np.zeros((6, 6)), np.eye(4), np.eye(4))
 
 
+def test_step_names_the_argument_of_a_wrong_shape(ur10):
+    q = np.array([0.3, -1.2, 1.5, -1.9, -1.4, 0.2])
+    J, X = ur10.jacobian(q), ur10.fk(q)
+    controller = lc3sim.Lc3Controller(ur10.limits)
+    bad_calls = {
+        "J of 6 × 6, got 6, 6 and 5 × 6": lambda: controller.step(q, q, J[:5], X, X),
+        "X_BE: expected a 4 × 4 homogeneous transform, got 3 × 4": lambda: controller.step(q, q, J, X[:3], X),
+        r"X_BR: the last row of a homogeneous transform must be \[0 0 0 1\]": lambda: controller.step(q, q, J, X, 2 * X),
+        "V_ff: expected 6 values, got 3": lambda: controller.step(q, q, J, X, X, V_ff=np.zeros(3)),
+        "set_current_command: dq: expected 6 values, got 2": lambda: controller.set_current_command(np.zeros(2)),
+    }
+    for message, call in bad_calls.items():
+        with pytest.raises(ValueError, match=message):
+            call()
+    assert controller.counters["steps"] == 0  # no bad call reached Step()
+    # a row vector and a plain list are vectors too, and step as the 1-D arrays do
+    row, _ = lc3sim.Lc3Controller(ur10.limits).step(q.reshape(1, 6), list(q), J, X, X, V_ff=[0.0] * 6)
+    flat, _ = lc3sim.Lc3Controller(ur10.limits).step(q, q, J, X, X)
+    assert row.tobytes() == flat.tobytes()
+
+
 def test_a_position_task_ignores_the_target_orientation(ur10):
     q = np.array([0.3, -1.2, 1.5, -1.9, -1.4, 0.2])
     dq = np.full(6, 0.1)
