@@ -10,6 +10,7 @@ import warnings as _warnings
 import numpy as _np
 
 from . import _lc3sim
+from ._lc3sim import InputError
 
 _TEXT_COLUMNS = (".status",)
 
@@ -104,27 +105,65 @@ class Trace:
         return pandas.DataFrame(self.columns)
 
 
-def _trace_path(path):
+def _run_file(path, name):
+    """`name` (trace.csv, metrics.json) of a run folder, or `path` itself when it is a file.
+    A batch folder (summary.csv, batch.json and one folder per run) is named as such, with
+    its runs, instead of a bare "no such file"."""
     path = _os.fspath(path)
-    return _os.path.join(path, "trace.csv") if _os.path.isdir(path) else path
+    if not _os.path.isdir(path):
+        return path
+    file = _os.path.join(path, name)
+    if _os.path.exists(file):
+        return file
+    runs = sorted(entry for entry in _os.listdir(path)
+                  if _os.path.isfile(_os.path.join(path, entry, "metrics.json")))
+    if runs:
+        shown = ", ".join(runs[:5]) + (", …" if len(runs) > 5 else "")
+        raise FileNotFoundError(
+            f"{path}: a batch folder, not a run: pass one of its {len(runs)} run folders "
+            f"({shown})")
+    hint = " (the run was made with --no-trace)" if name == "trace.csv" and _os.path.exists(
+        _os.path.join(path, "metrics.json")) else ""
+    raise FileNotFoundError(f"{path}: no {name} in this folder{hint}")
 
 
 def load_trace(path, pandas=False):
     """The trace of a run folder (or a trace.csv path): a :class:`Trace` of numpy arrays
-    (``status`` columns as strings), or a pandas DataFrame with ``pandas=True``."""
-    with open(_trace_path(path), newline="") as f:
+    (``status`` columns as strings), or a pandas DataFrame with ``pandas=True``. A row of
+    the wrong length or a number that does not parse is an :class:`InputError` naming the
+    file, line and column."""
+    file = _run_file(path, "trace.csv")
+    with open(file, newline="") as f:
         reader = _csv.reader(f)
-        header = next(reader)
+        header = next(reader, None)
+        if header is None:
+            raise InputError(f"{file}:1: empty file, expected a header row")
         rows = list(reader)
+    for line, row in enumerate(rows, start=2):
+        if len(row) != len(header):
+            raise InputError(f"{file}:{line}: {len(row)} fields, the header has {len(header)}")
     columns = {}
     values = list(zip(*rows)) if rows else [()] * len(header)
-    for name, column in zip(header, values):
+    for index, (name, column) in enumerate(zip(header, values)):
         if name.endswith(_TEXT_COLUMNS):
             columns[name] = _np.array(column, dtype=str)
-        else:
+            continue
+        try:
             columns[name] = _np.array([float(v) for v in column], dtype=float)
+        except ValueError:
+            line = next(k for k, v in enumerate(column, start=2) if not _is_number(v))
+            raise InputError(f"{file}:{line}: {name}: not a number: '{rows[line - 2][index]}'") \
+                from None
     trace = Trace(columns)
     return trace.to_pandas() if pandas else trace
+
+
+def _is_number(text):
+    try:
+        float(text)
+        return True
+    except ValueError:
+        return False
 
 
 def _arrays(value):
@@ -139,11 +178,12 @@ def _arrays(value):
 
 def load_metrics(path):
     """A run's metrics.json (a run folder or the file) as a dict; number lists as arrays."""
-    path = _os.fspath(path)
-    if _os.path.isdir(path):
-        path = _os.path.join(path, "metrics.json")
-    with open(path) as f:
-        return _arrays(_json.load(f))
+    file = _run_file(path, "metrics.json")
+    with open(file) as f:
+        try:
+            return _arrays(_json.load(f))
+        except _json.JSONDecodeError as error:
+            raise InputError(f"{file}:{error.lineno}: not JSON: {error.msg}") from None
 
 
 def load_summary(batch_dir, pandas=False):

@@ -218,6 +218,33 @@ def test_traces_and_metrics_load_as_numpy_arrays_by_column_name(exact_batch):
     assert summary["peak_cmd_acceleration_ratio"].dtype == float
 
 
+def test_a_bad_trace_or_a_batch_folder_is_named_not_misread(exact_batch, tmp_path):
+    with pytest.raises(FileNotFoundError, match="a batch folder, not a run: pass one of its 4 run folders"):
+        lc3sim.load_trace(exact_batch / "out")
+    with pytest.raises(FileNotFoundError, match="a batch folder, not a run"):
+        lc3sim.load_metrics(exact_batch / "out")
+    lines = (exact_batch / "out" / "py_exact-dls" / "trace.csv").read_text().splitlines()
+    header = lines[0].split(",")
+    elbow = header.index("arm.q.elbow_joint")
+    row = lines[3].split(",")
+    row[elbow] = "1.2.3"
+    bad_number = tmp_path / "bad_number.csv"
+    bad_number.write_text("\n".join(lines[:3] + [",".join(row)] + lines[4:]) + "\n")
+    with pytest.raises(lc3sim.InputError, match=r"bad_number.csv:4: arm.q.elbow_joint: not a number: '1.2.3'"):
+        lc3sim.load_trace(bad_number)
+    # a short row (a trace cut off mid-line) is an error, not columns silently dropped
+    short_row = tmp_path / "short_row.csv"
+    short_row.write_text("\n".join(lines[:6] + [lines[6].rsplit(",", 1)[0]]) + "\n")
+    with pytest.raises(lc3sim.InputError, match=f"short_row.csv:7: {len(header) - 1} fields, the header has {len(header)}"):
+        lc3sim.load_trace(short_row)
+    (tmp_path / "no_trace").mkdir()
+    (tmp_path / "no_trace" / "metrics.json").write_text("{\"chains\": \n")
+    with pytest.raises(FileNotFoundError, match="no trace.csv in this folder \\(the run was made with --no-trace\\)"):
+        lc3sim.load_trace(tmp_path / "no_trace")
+    with pytest.raises(lc3sim.InputError, match="metrics.json:2: not JSON"):
+        lc3sim.load_metrics(tmp_path / "no_trace")
+
+
 def test_a_batch_selects_controllers_and_shards_as_the_command_line_does(exact_batch, tmp_path,
                                                                          lc3sim_cli):
     scenario = exact_batch / "py_exact.yaml"
