@@ -189,10 +189,20 @@ def load_metrics(path):
 def load_summary(batch_dir, pandas=False):
     """A batch's summary.csv: column name → numpy array (numbers as float, the rest as
     strings), or a pandas DataFrame with ``pandas=True``."""
-    with open(_os.path.join(_os.fspath(batch_dir), "summary.csv"), newline="") as f:
+    file = _os.path.join(_os.fspath(batch_dir), "summary.csv")
+    if not _os.path.exists(file) and _os.path.exists(_os.path.join(_os.fspath(batch_dir),
+                                                                   "metrics.json")):
+        raise FileNotFoundError(f"{_os.fspath(batch_dir)}: a run folder, not a batch: pass the "
+                                "folder above it (its summary.csv)")
+    with open(file, newline="") as f:
         reader = _csv.reader(f)
-        header = next(reader)
+        header = next(reader, None)
+        if header is None:
+            raise InputError(f"{file}:1: empty file, expected a header row")
         rows = list(reader)
+    for line, row in enumerate(rows, start=2):
+        if len(row) != len(header):
+            raise InputError(f"{file}:{line}: {len(row)} fields, the header has {len(header)}")
     columns = {}
     for i, name in enumerate(header):
         column = [row[i] for row in rows]

@@ -243,6 +243,13 @@ def test_a_bad_trace_or_a_batch_folder_is_named_not_misread(exact_batch, tmp_pat
         lc3sim.load_trace(tmp_path / "no_trace")
     with pytest.raises(lc3sim.InputError, match="metrics.json:2: not JSON"):
         lc3sim.load_metrics(tmp_path / "no_trace")
+    with pytest.raises(FileNotFoundError, match="a run folder, not a batch"):
+        lc3sim.load_summary(exact_batch / "out" / "py_exact-dls")
+    summary_lines = (exact_batch / "out" / "summary.csv").read_text().splitlines()
+    (tmp_path / "batch").mkdir()
+    (tmp_path / "batch" / "summary.csv").write_text("\n".join(summary_lines[:2] + [summary_lines[2] + ",extra"]) + "\n")
+    with pytest.raises(lc3sim.InputError, match="summary.csv:3: .* fields, the header has"):
+        lc3sim.load_summary(tmp_path / "batch")
 
 
 def test_a_batch_selects_controllers_and_shards_as_the_command_line_does(exact_batch, tmp_path,
