@@ -1290,6 +1290,18 @@ Scenario ParseScenarioAt(const YamlReader& reader, const YAML::Node& document,
   }
 }
 
+// After a sweep point failed with `error`: where the file's own values (the document with
+// the sweep's values taken out again) fail on the same field, the error is the file's, and
+// it is reported as the file has it, without the sweep point, which did not cause it.
+void ThrowIfTheFileAloneFails(const YamlReader& reader, const YAML::Node& document,
+                              const std::string& stem, const InputError& error) {
+  try {
+    ParseScenario(reader, document, stem);
+  } catch (const InputError& own) {
+    if (own.field() == error.field()) throw;
+  }
+}
+
 }  // namespace
 
 std::vector<RunSpec> LoadRuns(const std::string& path) {
@@ -1315,10 +1327,19 @@ std::vector<RunSpec> ParseRuns(const std::string& text, const std::string& path)
       originals.emplace_back(target, target.Scalar());
       target = FormatNumber(value);
     }
-    const Scenario scenario = ParseScenarioAt(reader, document, stem, point);
-    for (auto original = originals.rbegin(); original != originals.rend(); ++original)
-      original->first = original->second;
-    AppendRuns(scenario, point, seen, runs);
+    const auto restore = [&originals] {
+      for (auto original = originals.rbegin(); original != originals.rend(); ++original)
+        original->first = original->second;
+    };
+    try {
+      const Scenario scenario = ParseScenarioAt(reader, document, stem, point);
+      restore();
+      AppendRuns(scenario, point, seen, runs);
+    } catch (const InputError& error) {
+      restore();
+      ThrowIfTheFileAloneFails(reader, document, stem, error);
+      throw;
+    }
   }
   return runs;
 }

@@ -542,6 +542,27 @@ TEST_F(InvalidScenarioTest, RandomStartOutsideTheLimitsNamesTheSweepPoint) {
   }
 }
 
+// An error the file's own values give too (a field no sweep path sets) is the file's: it is
+// reported as without a sweep, not as if the sweep point had caused it.
+TEST_F(InvalidScenarioTest, AnErrorOfTheFileItselfDoesNotBlameTheSweepPoint) {
+  const fs::path file =
+      Write("sweep_file_error.yaml",
+            Text(InvalidCase{"",
+                             {{11, "      - {position: [0.1, 0, 0], hold: -1}"},
+                              {12,
+                               "sweep: {random: {count: 2, ranges: {\"chains[0].start.q[5]\": "
+                               "[0, 0.1]}}}"}},
+                             ""}));
+  try {
+    LoadRuns(file.string());
+    FAIL() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.line(), 11);
+    EXPECT_EQ(error.field(), "chains[0].targets[0].hold");
+    EXPECT_EQ(error.problem(), "must be ≥ 0, got -1") << error.what();
+  }
+}
+
 TEST_F(InvalidScenarioTest, XacroModelWithoutXacroOnPathNamesTheFieldAndTheCommand) {
   Write("arm.urdf.xacro", "<robot name=\"arm\"/>\n");
   const fs::path file = Write(
