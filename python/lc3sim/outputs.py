@@ -127,12 +127,9 @@ def _run_file(path, name):
     raise FileNotFoundError(f"{path}: no {name} in this folder{hint}")
 
 
-def load_trace(path, pandas=False):
-    """The trace of a run folder (or a trace.csv path): a :class:`Trace` of numpy arrays
-    (``status`` columns as strings), or a pandas DataFrame with ``pandas=True``. A row of
-    the wrong length or a number that does not parse is an :class:`InputError` naming the
-    file, line and column."""
-    file = _run_file(path, "trace.csv")
+def _read_csv(file):
+    """The header and rows of a CSV file lc3sim wrote; an empty file or a row of another
+    length than the header (a file cut off mid-line) is an InputError with its line."""
     with open(file, newline="") as f:
         reader = _csv.reader(f)
         header = next(reader, None)
@@ -142,6 +139,16 @@ def load_trace(path, pandas=False):
     for line, row in enumerate(rows, start=2):
         if len(row) != len(header):
             raise InputError(f"{file}:{line}: {len(row)} fields, the header has {len(header)}")
+    return header, rows
+
+
+def load_trace(path, pandas=False):
+    """The trace of a run folder (or a trace.csv path): a :class:`Trace` of numpy arrays
+    (``status`` columns as strings), or a pandas DataFrame with ``pandas=True``. A row of
+    the wrong length or a number that does not parse is an :class:`InputError` naming the
+    file, line and column."""
+    file = _run_file(path, "trace.csv")
+    header, rows = _read_csv(file)
     columns = {}
     values = list(zip(*rows)) if rows else [()] * len(header)
     for index, (name, column) in enumerate(zip(header, values)):
@@ -194,15 +201,7 @@ def load_summary(batch_dir, pandas=False):
                                                                    "metrics.json")):
         raise FileNotFoundError(f"{_os.fspath(batch_dir)}: a run folder, not a batch: pass the "
                                 "folder above it (its summary.csv)")
-    with open(file, newline="") as f:
-        reader = _csv.reader(f)
-        header = next(reader, None)
-        if header is None:
-            raise InputError(f"{file}:1: empty file, expected a header row")
-        rows = list(reader)
-    for line, row in enumerate(rows, start=2):
-        if len(row) != len(header):
-            raise InputError(f"{file}:{line}: {len(row)} fields, the header has {len(header)}")
+    header, rows = _read_csv(file)
     columns = {}
     for i, name in enumerate(header):
         column = [row[i] for row in rows]
