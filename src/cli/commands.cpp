@@ -57,7 +57,9 @@ bool IsCommand(CLI::App& app, const std::string& word) {
 }  // namespace
 
 int Main(int argc, char** argv) {
-  CLI::App app{"lc3sim: LC³ and DLS workspace controllers on UR10 and Baxter, in simulation"};
+  CLI::App app{
+      "lc3sim: LC³ and DLS workspace controllers on any URDF arm (UR10, Baxter, Panda built in), "
+      "in simulation or on a recorded log"};
   app.require_subcommand(1);
   bool default_heap = false;
   app.add_flag("--default-heap", default_heap,
