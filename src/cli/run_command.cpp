@@ -209,16 +209,30 @@ int RunMerge(const MergeOptions& options) {
   return kExitOk;
 }
 
+// Every file is checked, a bad one does not hide the next one's problems: each error is
+// printed as `run` would print it, and any makes the exit code 2.
 int RunValidate(const ValidateOptions& options) {
   std::vector<std::string> notes;
   const std::vector<std::string> files = scenario::CollectScenarioFiles(options.paths, &notes);
   PrintAll("note", notes);
+  std::size_t invalid = 0;
   for (const std::string& file : files) {
-    const auto runs = scenario::LoadRuns(file);
-    PrintAll("warning", scenario::CollectWarnings(runs));
-    std::printf("ok: %s (%zu runs)\n", file.c_str(), runs.size());
+    try {
+      const auto runs = scenario::LoadRuns(file);
+      PrintAll("warning", scenario::CollectWarnings(runs));
+      std::printf("ok: %s (%zu runs)\n", file.c_str(), runs.size());
+    } catch (const InputError& error) {
+      std::fflush(stdout);  // the lines in the order of the files
+      std::fprintf(stderr, "lc3sim: %s\n", error.what());
+      ++invalid;
+    }
   }
-  return kExitOk;
+  if (invalid == 0) return kExitOk;
+  if (files.size() > 1) {
+    std::fprintf(stderr, "lc3sim: validate: %zu of %zu scenario files are invalid\n", invalid,
+                 files.size());
+  }
+  return kExitBadInput;
 }
 
 }  // namespace lc3sim::cli

@@ -1346,14 +1346,15 @@ std::vector<RunSpec> ParseRuns(const std::string& text, const std::string& path)
 
 namespace {
 
-// A limits file kept in a folder of scenarios (lc3sim's limits.yaml, `robot` and `joints`,
-// beside the URDF it belongs to; MoveIt's joint_limits.yaml): not a scenario. Anything
-// that does not read as one is left to the scenario parser, which names its problem.
+// A limits file kept in a folder of scenarios (lc3sim's limits.yaml, `joints` and an
+// optional `robot`, beside the URDF it belongs to; MoveIt's joint_limits.yaml): not a
+// scenario, which has neither top-level key. Anything that does not read as one is left to
+// the scenario parser, which names its problem.
 bool IsLimitsFile(const std::string& path) {
   try {
     const YAML::Node root = YamlReader(path).Load();
     if (!root.IsMap() || root["chains"]) return false;
-    return (root["robot"] && root["joints"]) || root["joint_limits"];
+    return root["joints"] || root["joint_limits"];
   } catch (const std::exception&) {
     return false;
   }

@@ -136,6 +136,8 @@ TEST(CliTest, AFolderOfScenariosSkipsTheLimitsFilesBesideThem) {
   fs::copy_file(robots + "limits.yaml", dir / "limits.yaml");
   std::ofstream(dir / "joint_limits.yaml")
       << "joint_limits:\n  elbow_joint: {has_acceleration_limits: true, max_acceleration: 2}\n";
+  // lc3sim's format as the README gives it, without the optional `robot:`
+  std::ofstream(dir / "own_limits.yaml") << "joints:\n  elbow_joint: {ddq_max: 3}\n";
   std::ofstream(dir / "point.yaml")
       << "name: point\nsim: {duration: 0.05}\nrobots:\n  - {name: arm, model: arm.urdf}\n"
          "chains:\n  - {name: arm, base_link: base_link, tip_link: tool0,\n"
@@ -145,7 +147,7 @@ TEST(CliTest, AFolderOfScenariosSkipsTheLimitsFilesBesideThem) {
   EXPECT_NE(result.output.find("ok: " + (dir / "point.yaml").string() + " (3 runs)"),
             std::string::npos)
       << result.output;
-  for (const char* file : {"limits.yaml", "joint_limits.yaml"}) {
+  for (const char* file : {"limits.yaml", "joint_limits.yaml", "own_limits.yaml"}) {
     EXPECT_NE(result.output.find("note: " + (dir / file).string() +
                                  " is a limits file, not a scenario: skipped"),
               std::string::npos)
@@ -155,6 +157,37 @@ TEST(CliTest, AFolderOfScenariosSkipsTheLimitsFilesBesideThem) {
   // named on its own, a file is always read as a scenario
   const auto named = RunLc3sim("validate " + (dir / "limits.yaml").string());
   EXPECT_EQ(named.exit_code, 2) << named.output;
+}
+
+// validate checks every file: one bad scenario does not hide the next one's problems or
+// the good ones' ok lines, and any bad one makes the exit code 2.
+TEST(CliTest, ValidateReportsEveryBadFileOfAFolder) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(testing::TempDir()) / "validate_all";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string scenario =
+      "name: NAME\nsim: {duration: 0.05}\nrobots:\n  - {name: ur10, model: ur10}\n"
+      "chains:\n  - {name: arm, base_link: base_link, tip_link: TIP,\n"
+      "     start: {q: [0, -1.2, 1.2, -1.5, -1.5, 0]}, targets: [{position: [0.05, 0, 0]}]}\n";
+  const auto write = [&](const std::string& name, const std::string& tip) {
+    std::string text = scenario;
+    text.replace(text.find("NAME"), 4, name);
+    text.replace(text.find("TIP"), 3, tip);
+    std::ofstream(dir / (name + ".yaml")) << text;
+  };
+  write("a_bad", "tool9");
+  write("b_good", "tool0");
+  write("c_bad", "flange9");
+  const auto result = RunLc3sim("validate " + dir.string());
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  for (const std::string& expected :
+       std::vector<std::string>{"a_bad.yaml:6: chains[0].tip_link: unknown link 'tool9'",
+                                "ok: " + (dir / "b_good.yaml").string() + " (3 runs)",
+                                "c_bad.yaml:6: chains[0].tip_link: unknown link 'flange9'",
+                                "validate: 2 of 3 scenario files are invalid"}) {
+    EXPECT_NE(result.output.find(expected), std::string::npos) << expected << "\n" << result.output;
+  }
 }
 
 TEST(CliTest, HelpOnEveryCommandExitsZero) {
