@@ -187,6 +187,14 @@ TEST(TraceTest, BadCellsAndRaggedRowsNameFileAndLine) {
               Trace::Load((WorkDir() / "none.csv").string());
             }).find("none.csv: cannot open"),
             std::string::npos);
+  // a run folder made with --no-trace: its metrics.json is there, its trace is not
+  const fs::path untraced = WorkDir() / "untraced_run";
+  fs::create_directories(untraced);
+  WriteText(untraced / "metrics.json", "{}\n");
+  EXPECT_NE(ErrorOf([&] {
+              Trace::Load((untraced / "trace.csv").string());
+            }).find("trace.csv: no trace: the run was made with --no-trace"),
+            std::string::npos);
 }
 
 TEST(RunDataTest, LoadsMetricsTraceAndTheRunSpec) {
