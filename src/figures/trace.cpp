@@ -19,19 +19,21 @@ bool EndsWith(const std::string& text, const std::string& suffix) {
          text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+// Why a trace is not there: a run folder with its metrics.json but no trace was made with
+// --no-trace; anything else has not been run.
+std::string MissingTraceProblem(const std::string& path) {
+  const std::filesystem::path metrics = std::filesystem::path(path).parent_path() / "metrics.json";
+  if (std::filesystem::exists(metrics)) {
+    return "no trace: the run was made with --no-trace; run it again without --no-trace to "
+           "draw it";
+  }
+  return "cannot open the trace (run `lc3sim run` first?)";
+}
+
 }  // namespace
 
 Trace Trace::Load(const std::string& path) {
-  if (!std::filesystem::exists(path)) {
-    // a run folder with its metrics.json but no trace: made with --no-trace
-    const std::filesystem::path metrics =
-        std::filesystem::path(path).parent_path() / "metrics.json";
-    throw InputError(path, 0, "",
-                     std::filesystem::exists(metrics)
-                         ? "no trace: the run was made with --no-trace; run it again without "
-                           "--no-trace to draw it"
-                         : "cannot open the trace (run `lc3sim run` first?)");
-  }
+  if (!std::filesystem::exists(path)) throw InputError(path, 0, "", MissingTraceProblem(path));
   const std::string text = ReadInputFile(path, InputLimits::kTraceBytes, "trace");
 
   Trace trace;
