@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "lc3sim/common/decimal.h"
@@ -138,7 +139,29 @@ YAML::Node YamlReader::Parse(const std::string& text) const {
                      "malformed YAML: " + error.msg);
   }
   if (!root || root.IsNull()) throw InputError(file_, 0, "", "file is empty");
+  RequireUniqueKeys(root, "");
   return root;
+}
+
+// YAML requires a map's keys to be unique, yaml-cpp does not check it, and a key written
+// twice (a block copied and not deleted) would make one of the two silently win.
+void YamlReader::RequireUniqueKeys(const YAML::Node& node, const std::string& field) const {
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) RequireUniqueKeys(node[i], Index(field, i));
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, int> first_lines;
+  for (const auto& entry : node) {
+    const std::string key = entry.first.Scalar();
+    const auto [first, inserted] = first_lines.emplace(key, Line(entry.first));
+    if (!inserted) {
+      Fail(entry.first, Join(field, key),
+           "duplicate key (also on line " + std::to_string(first->second) +
+               "): write each key once");
+    }
+    RequireUniqueKeys(entry.second, Join(field, key));
+  }
 }
 
 int YamlReader::Line(const YAML::Node& node) {

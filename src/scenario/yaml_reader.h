@@ -50,6 +50,9 @@ class YamlReader {
   std::vector<double> Numbers(const YAML::Node& node, const std::string& field, int count) const;
 
  private:
+  // Fails on a key that a map of `node` (at any depth) holds twice.
+  void RequireUniqueKeys(const YAML::Node& node, const std::string& field) const;
+
   std::string file_;
 };
 
