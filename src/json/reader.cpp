@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "lc3sim/common/input_file.h"
@@ -30,12 +31,14 @@ int LineOf(const std::string& text, size_t byte) {
 
 namespace {
 
-// One open array or object of the depth scan, for naming the field that nests too deep.
+// One open array or object of ScanJson(), for naming the field at the scan's position.
 struct Frame {
   bool object = false;
-  bool expect_key = false;  // an object's next string is a key
-  std::string key;          // an object's current key
-  size_t index = 0;         // an array's current element
+  bool expect_key = false;               // an object's next string is a key
+  bool element_pending = false;          // an array's next value character starts an element
+  std::string key;                       // an object's current key
+  size_t index = 0;                      // an array's current element
+  std::map<std::string, int> key_lines;  // an object's keys so far, with their lines
 };
 
 std::string FramePath(const std::vector<Frame>& frames) {
@@ -50,9 +53,16 @@ std::string FramePath(const std::vector<Frame>& frames) {
   return path;
 }
 
-}  // namespace
+bool IsJsonSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 
-void CheckDepth(const std::string& text, const std::string& file, int max_depth) {
+// One pass over the text as the parser will read it (strings and their escapes, nesting;
+// nothing is validated, the parser does that), calling on_open(frames, line) before a
+// '[' or '{' opens a frame and on_field(frames, line, first_line) where an object
+// member's key ends or an array element begins: FramePath(frames) is then that field's
+// path, and first_line the line of the same key earlier in the same object (0 if none).
+// on_field returns false to end the scan. Linear in the text size.
+template <typename OnOpen, typename OnField>
+void ScanJson(const std::string& text, OnOpen on_open, OnField on_field) {
   std::vector<Frame> frames;
   int line = 1;
   bool in_string = false, escaped = false;
@@ -67,33 +77,82 @@ void CheckDepth(const std::string& text, const std::string& file, int max_depth)
       } else if (c == '"') {
         in_string = false;
         if (!frames.empty() && frames.back().expect_key) {
-          frames.back().key = scanned;
-          frames.back().expect_key = false;
+          Frame& frame = frames.back();
+          frame.key = scanned;
+          frame.expect_key = false;
+          const auto [seen, inserted] = frame.key_lines.emplace(scanned, line);
+          if (!on_field(frames, line, inserted ? 0 : seen->second)) return;
         }
       }
       if (in_string) scanned += c;
       continue;
     }
+    if (!frames.empty() && frames.back().element_pending && !IsJsonSpace(c) && c != ']') {
+      frames.back().element_pending = false;
+      if (!on_field(frames, line, 0)) return;
+    }
     if (c == '"') {
       in_string = true;
       scanned.clear();
     } else if (c == '[' || c == '{') {
-      if (static_cast<int>(frames.size()) >= max_depth) {
-        throw InputError(file, line, FramePath(frames),
-                         "JSON nested deeper than " + std::to_string(max_depth) + " levels");
-      }
-      frames.push_back(Frame{c == '{', c == '{', "", 0});
+      on_open(frames, line);
+      Frame frame;
+      frame.object = c == '{';
+      frame.expect_key = frame.object;
+      frame.element_pending = !frame.object;
+      frames.push_back(std::move(frame));
     } else if ((c == ']' || c == '}') && !frames.empty()) {
       frames.pop_back();
     } else if (c == ',' && !frames.empty()) {
-      frames.back().expect_key = frames.back().object;
-      ++frames.back().index;
+      Frame& frame = frames.back();
+      frame.expect_key = frame.object;
+      frame.element_pending = !frame.object;
+      ++frame.index;
     }
   }
 }
 
+// The line of the field `path` (as Value names it) in `text`, the root's ("") where the
+// document begins; 0 where it is not found.
+int LineOfField(const std::string& text, const std::string& path) {
+  if (path.empty()) {
+    const size_t begin = text.find_first_not_of(" \t\r\n");
+    return begin == std::string::npos ? 0 : LineOf(text, begin);
+  }
+  int found = 0;
+  ScanJson(
+      text, [](const std::vector<Frame>&, int) {},
+      [&](const std::vector<Frame>& frames, int line, int) {
+        if (FramePath(frames) != path) return true;
+        found = line;
+        return false;
+      });
+  return found;
+}
+
+}  // namespace
+
+void CheckStructure(const std::string& text, const std::string& file, int max_depth) {
+  ScanJson(
+      text,
+      [&](const std::vector<Frame>& frames, int line) {
+        if (static_cast<int>(frames.size()) >= max_depth) {
+          throw InputError(file, line, FramePath(frames),
+                           "JSON nested deeper than " + std::to_string(max_depth) + " levels");
+        }
+      },
+      [&](const std::vector<Frame>& frames, int line, int first_line) {
+        if (first_line > 0) {
+          throw InputError(file, line, FramePath(frames),
+                           "duplicate key (also on line " + std::to_string(first_line) +
+                               "): write each key once");
+        }
+        return true;
+      });
+}
+
 Document Parse(const std::string& text, const std::string& file) {
-  CheckDepth(text, file);
+  CheckStructure(text, file);
   try {
     return Document::parse(text);
   } catch (const Document::parse_error& error) {
@@ -117,7 +176,19 @@ Document ReadFile(const std::string& path) {
 
 std::string ToText(const Document& document) { return document.dump(2) + "\n"; }
 
-void Value::Fail(const std::string& problem) const { throw InputError(file_, 0, path_, problem); }
+// Found again from the file's text, and only for an error: parsed values carry no
+// position. 0 for a document that is not a file that can be read again.
+int Value::LineInFile() const {
+  try {
+    return LineOfField(ReadInputFile(file_, InputLimits::kJsonBytes, "JSON"), path_);
+  } catch (const std::exception&) {
+    return 0;
+  }
+}
+
+void Value::Fail(const std::string& problem) const {
+  throw InputError(file_, LineInFile(), path_, problem);
+}
 
 void Value::Expected(const std::string& what) const {
   Fail("expected " + what + ", got " + Describe(*value_));
@@ -130,7 +201,7 @@ bool Value::Has(const std::string& key) const {
 
 Value Value::operator[](const std::string& key) const {
   const std::string path = path_.empty() ? key : path_ + "." + key;
-  if (!Has(key)) throw InputError(file_, 0, path, "missing");
+  if (!Has(key)) throw InputError(file_, LineInFile(), path, "missing");  // the object's line
   return Value(value_->at(key), file_, path);
 }
 

@@ -79,7 +79,7 @@ TEST(BatchFileTest, AWrongTypeOrABadRunIdNamesTheFileAndTheField) {
   Rewrite(dir, json);
   EXPECT_NE(ErrorOf([&] {
               ReadBatchFile(dir.string());
-            }).find(file + ": runs[0].seed: expected an integer, got \"x\""),
+            }).find(file + ":18: runs[0].seed: expected an integer, got \"x\""),
             std::string::npos);
   for (const char* id : {"../x", "a/b", "..", ""}) {
     json = original;
@@ -87,7 +87,7 @@ TEST(BatchFileTest, AWrongTypeOrABadRunIdNamesTheFileAndTheField) {
     Rewrite(dir, json);
     EXPECT_NE(ErrorOf([&] {
                 ReadBatchFile(dir.string());
-              }).find(file + ": runs[0].id: expected a run id"),
+              }).find(file + ":15: runs[0].id: expected a run id"),
               std::string::npos)
         << id;
   }
@@ -100,13 +100,14 @@ TEST(BatchFileTest, AMissingKeyNamesTheFileAndTheField) {
   Json json = original;
   json.erase("inputs");
   Rewrite(dir, json);
-  EXPECT_NE(ErrorOf([&] { ReadBatchFile(dir.string()); }).find(file + ": inputs: missing"),
+  EXPECT_NE(ErrorOf([&] { ReadBatchFile(dir.string()); }).find(file + ":1: inputs: missing"),
             std::string::npos);
   json = original;
   json["runs"][0].erase("failed");
   Rewrite(dir, json);
-  EXPECT_NE(ErrorOf([&] { ReadBatchFile(dir.string()); }).find(file + ": runs[0].failed: missing"),
-            std::string::npos);
+  EXPECT_NE(
+      ErrorOf([&] { ReadBatchFile(dir.string()); }).find(file + ":14: runs[0].failed: missing"),
+      std::string::npos);
   fs::remove(dir / "batch.json");
   EXPECT_NE(ErrorOf([&] {
               ReadBatchFile(dir.string());
@@ -141,11 +142,10 @@ TEST(BatchFileTest, ARunsMetricsMustBeTheRunBatchJsonLists) {
   metrics["run"] = "run1";
   metrics["chains"]["arm"]["lp"]["infeasible"] = true;
   std::ofstream(metrics_file) << metrics.dump();
-  EXPECT_NE(
-      ErrorOf([&] {
-        ReadBatchMetrics(dir.string());
-      }).find(metrics_file.string() + ": chains.arm.lp.infeasible: expected an integer, got true"),
-      std::string::npos);
+  EXPECT_NE(ErrorOf([&] { ReadBatchMetrics(dir.string()); })
+                .find(metrics_file.string() +
+                      ":1: chains.arm.lp.infeasible: expected an integer, got true"),
+            std::string::npos);
 }
 
 // merge and check of a shard with a 200,000-deep metrics.json: exit 2 naming the file, no

@@ -112,7 +112,10 @@ TEST_F(ReliabilityTest, MergeRefusesARunIdThatLeavesItsFolder) {
   Write(dir_ / "shard" / "batch.json", batch);
   const auto result = RunLc3sim("merge shard -o merged", dir_.string());
   EXPECT_EQ(result.exit_code, kExitBadInput) << result.output;
-  EXPECT_NE(result.output.find("shard/batch.json: runs[0].id"), std::string::npos) << result.output;
+  // the file, the line of the id and the field
+  EXPECT_TRUE(std::regex_search(result.output,
+                                std::regex(R"(shard/batch\.json:[1-9][0-9]*: runs\[0\]\.id)")))
+      << result.output;
   EXPECT_FALSE(fs::exists(dir_ / "x"));
   EXPECT_FALSE(fs::exists(dir_ / "merged")) << "nothing is written for bad input";
 }

@@ -146,25 +146,23 @@ TEST(BaselineReaderTest, AWrongTypeNamesTheFileAndTheField) {
   Json json = Json::parse(kBaseline);
   json["runs"]["r1"]["chains"]["arm"]["converged"] = "x";
   const fs::path path = WriteJson(dir / "baseline.json", json);
-  EXPECT_NE(
-      ErrorOf([&] { ReadBaseline(path.string()); })
-          .find(
-              path.string() +
-              ": runs.r1.chains.arm.converged: expected true, false, a number or null, got \"x\""),
-      std::string::npos);
+  EXPECT_NE(ErrorOf([&] { ReadBaseline(path.string()); })
+                .find(path.string() + ":17: runs.r1.chains.arm.converged: expected true, false, a "
+                                      "number or null, got \"x\""),
+            std::string::npos);
   json = Json::parse(kBaseline);
   json["claims"]["a"]["reproduced"] = 1;
   WriteJson(path, json);
   EXPECT_NE(ErrorOf([&] {
               ReadBaseline(path.string());
-            }).find(path.string() + ": claims.a.reproduced: expected true or false, got 1"),
+            }).find(path.string() + ":28: claims.a.reproduced: expected true or false, got 1"),
             std::string::npos);
   json = Json::parse(kBaseline);
   json["runs"] = Json::array();
   WriteJson(path, json);
   EXPECT_NE(ErrorOf([&] {
               ReadBaseline(path.string());
-            }).find(path.string() + ": runs: expected an object, got an array"),
+            }).find(path.string() + ":12: runs: expected an object, got an array"),
             std::string::npos);
 }
 
@@ -175,14 +173,14 @@ TEST(BaselineReaderTest, AMissingKeyNamesTheFileAndTheField) {
   const fs::path path = WriteJson(dir / "baseline.json", json);
   EXPECT_NE(ErrorOf([&] {
               ReadBaseline(path.string());
-            }).find(path.string() + ": tolerances.default.abs: missing"),
+            }).find(path.string() + ":3: tolerances.default.abs: missing"),
             std::string::npos);
   json = Json::parse(kBaseline);
   json["runs"]["r1"].erase("failed");
   WriteJson(path, json);
   EXPECT_NE(ErrorOf([&] {
               ReadBaseline(path.string());
-            }).find(path.string() + ": runs.r1.failed: missing"),
+            }).find(path.string() + ":13: runs.r1.failed: missing"),
             std::string::npos);
 }
 
@@ -229,19 +227,19 @@ TEST(ClaimsReaderTest, WrongTypeMissingKeyTooDeepAndMalformedNameTheFileAndTheFi
   WriteJson(path, json);
   EXPECT_NE(ErrorOf([&] {
               ReadClaimsFile(path.string());
-            }).find(path.string() + ": claims.a.value: expected a number or null, got \"x\""),
+            }).find(path.string() + ":9: claims.a.value: expected a number or null, got \"x\""),
             std::string::npos);
   json = ClaimsDocument();
   json["claims"]["b"].erase("reproduced");
   WriteJson(path, json);
   EXPECT_NE(ErrorOf([&] {
               ReadClaimsFile(path.string());
-            }).find(path.string() + ": claims.b.reproduced: missing"),
+            }).find(path.string() + ":14: claims.b.reproduced: missing"),
             std::string::npos);
   json.erase("claims");
   WriteJson(path, json);
   EXPECT_NE(
-      ErrorOf([&] { ReadClaimsFile(path.string()); }).find(path.string() + ": claims: missing"),
+      ErrorOf([&] { ReadClaimsFile(path.string()); }).find(path.string() + ":1: claims: missing"),
       std::string::npos);
   std::ofstream(path) << R"({"claims": {"a": )" << std::string(200000, '{') << "}}";
   const std::string deep = ErrorOf([&] { ReadClaimsFile(path.string()); });
@@ -263,7 +261,7 @@ TEST(ClaimsGateTest, TheCommandExitsTwoOnABaselineOrClaimsFileThatDoesNotMatchIt
   const fs::path path = WriteJson(dir / "baseline.json", baseline);
   const auto wrong = test::RunLc3sim("check " + dir.string() + " --baseline " + path.string());
   EXPECT_EQ(wrong.exit_code, 2) << wrong.output;
-  EXPECT_NE(wrong.output.find(path.string() + ": claims.a.abs: expected a number, got \"wide\""),
+  EXPECT_NE(wrong.output.find(path.string() + ":29: claims.a.abs: expected a number, got \"wide\""),
             std::string::npos)
       << wrong.output;
   std::ofstream(path) << std::string(200000, '[') << std::string(200000, ']');

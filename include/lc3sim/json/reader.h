@@ -4,7 +4,7 @@
 /// claims.json) and writing them in one format. A file is checked for its nesting depth by
 /// a cheap scan before it is parsed (the parser recurses), and every value is read through
 /// a Value that knows its file and field path, so that a wrong type or a missing key is an
-/// InputError `file: field.path: expected an integer, got "x"`.
+/// InputError `file:line: field.path: expected an integer, got "x"`.
 
 #include <cstdint>
 #include <limits>
@@ -22,10 +22,12 @@ using Document = nlohmann::ordered_json;
 inline constexpr int kMaxDepth = 64;
 
 /// Throws InputError `file:line: JSON nested deeper than 64 levels` when `text` nests
-/// arrays and objects deeper than `max_depth`; does not parse. Linear in the text size.
-void CheckDepth(const std::string& text, const std::string& file, int max_depth = kMaxDepth);
+/// arrays and objects deeper than `max_depth`, and `file:line: path: duplicate key (also on
+/// line N)` for a key an object holds twice (JSON's parsers keep one of the two silently);
+/// does not parse. Linear in the text size.
+void CheckStructure(const std::string& text, const std::string& file, int max_depth = kMaxDepth);
 
-/// Parses `text` (after CheckDepth). Throws InputError naming `file` and the line of a
+/// Parses `text` (after CheckStructure). Throws InputError naming `file` and the line of a
 /// syntax error.
 Document Parse(const std::string& text, const std::string& file);
 
@@ -75,14 +77,17 @@ class Value {
   /// An array of numbers or nulls (NaN).
   std::vector<double> NumbersOrNull() const;
 
-  /// Throws InputError `file: path: problem`.
+  /// Throws InputError `file:line: path: problem` (the line found again from the file).
   [[noreturn]] void Fail(const std::string& problem) const;
-  /// Throws InputError `file: path: expected <what>, got <this value>`.
+  /// Throws InputError `file:line: path: expected <what>, got <this value>`.
   [[noreturn]] void Expected(const std::string& what) const;
 
  private:
   Value(const Document& value, std::string file, std::string path)
       : value_(&value), file_(std::move(file)), path_(std::move(path)) {}
+  /// The line of this value in its file (0 when it cannot be read again).
+  int LineInFile() const;
+
   const Document* value_;
   std::string file_;
   std::string path_;
