@@ -53,7 +53,7 @@ metrics::RunMetrics ReadListedRun(const std::string& dir, const std::string& id)
   const std::string path = (fs::path(dir) / id / "metrics.json").string();
   metrics::RunMetrics run = metrics::ReadMetricsJson(path);
   if (run.run != id)
-    throw InputError(path, 0, "run",
+    throw InputError(path, json::FieldLine(path, "run"), "run",
                      "expected '" + id + "' as batch.json lists it, got '" + run.run + "'");
   return run;
 }

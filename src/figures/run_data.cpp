@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "lc3sim/common/input_error.h"
+#include "lc3sim/json/reader.h"
 #include "lc3sim/metrics/metrics_json.h"
 #include "lc3sim/replay/replay.h"
 #include "lc3sim/scenario/robot_library.h"
@@ -31,7 +32,7 @@ std::string FindScenarioFile(const std::string& metrics_file, const std::string&
       if (folder == folder.parent_path()) break;
     }
   }
-  throw InputError(metrics_file, 0, "scenario_file",
+  throw InputError(metrics_file, json::FieldLine(metrics_file, "scenario_file"), "scenario_file",
                    "the scenario file of the run is not found (looked in the current folder and "
                    "above the run folder), got '" +
                        recorded + "'");
@@ -59,7 +60,7 @@ const RunChain& RunData::chain(const std::string& name) const {
     if (c.spec->name == name) return c;
     names += (names.empty() ? "" : ", ") + c.spec->name;
   }
-  throw InputError(metrics_file, 0, "chains",
+  throw InputError(metrics_file, json::FieldLine(metrics_file, "chains"), "chains",
                    "run " + id + " has no chain '" + name + "' (it has " + names + ")");
 }
 
@@ -130,7 +131,7 @@ std::unique_ptr<RunData> LoadRun(const std::string& run_dir) {
     }
   }
   if (!found) {
-    throw InputError(file, 0, "run",
+    throw InputError(file, json::FieldLine(file, "run"), "run",
                      "scenario file " + run->scenario_file +
                          " no longer expands to this run, got '" + run->id + "'");
   }

@@ -168,7 +168,8 @@ void CheckChain(const std::string& where_chain,
 void CheckRuns(const std::string& dir, const Baseline& baseline, const std::string& baseline_path,
                CheckResult& result) {
   if (!baseline.runs)
-    throw InputError(baseline_path, 0, "runs", "a baseline needs a 'runs' object");
+    throw InputError(baseline_path, json::FieldLine(baseline_path, ""), "runs",
+                     "a baseline needs a 'runs' object");
   const CurrentRuns current = ReadCurrentRuns(dir);
   std::map<std::string, bool> in_baseline;
   for (const auto& [run_id, expected_run] : *baseline.runs) {
@@ -201,7 +202,7 @@ void CheckRuns(const std::string& dir, const Baseline& baseline, const std::stri
 void CheckClaims(const std::string& dir, const Baseline& baseline, const std::string& baseline_path,
                  CheckResult& result) {
   if (!baseline.claims) {
-    throw InputError(baseline_path, 0, "claims",
+    throw InputError(baseline_path, json::FieldLine(baseline_path, ""), "claims",
                      "the baseline has no 'claims' object; add one with --update");
   }
   const std::vector<Claim> claims = ReadClaimsFile((fs::path(dir) / "claims.json").string());

@@ -176,15 +176,16 @@ Document ReadFile(const std::string& path) {
 
 std::string ToText(const Document& document) { return document.dump(2) + "\n"; }
 
-// Found again from the file's text, and only for an error: parsed values carry no
-// position. 0 for a document that is not a file that can be read again.
-int Value::LineInFile() const {
+int FieldLine(const std::string& file, const std::string& path) {
   try {
-    return LineOfField(ReadInputFile(file_, InputLimits::kJsonBytes, "JSON"), path_);
+    return LineOfField(ReadInputFile(file, InputLimits::kJsonBytes, "JSON"), path);
   } catch (const std::exception&) {
-    return 0;
+    return 0;  // not a file that can be read again: the error names the field alone
   }
 }
+
+// Found again from the file's text, and only for an error: parsed values carry no position.
+int Value::LineInFile() const { return FieldLine(file_, path_); }
 
 void Value::Fail(const std::string& problem) const {
   throw InputError(file_, LineInFile(), path_, problem);

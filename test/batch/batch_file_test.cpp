@@ -134,11 +134,10 @@ TEST(BatchFileTest, ARunsMetricsMustBeTheRunBatchJsonLists) {
   Json metrics = Json::parse(std::ifstream(metrics_file));
   metrics["run"] = "other";
   std::ofstream(metrics_file) << metrics.dump();
-  EXPECT_NE(
-      ErrorOf([&] {
-        ReadBatchMetrics(dir.string());
-      }).find(metrics_file.string() + ": run: expected 'run1' as batch.json lists it, got 'other'"),
-      std::string::npos);
+  EXPECT_NE(ErrorOf([&] { ReadBatchMetrics(dir.string()); })
+                .find(metrics_file.string() +
+                      ":1: run: expected 'run1' as batch.json lists it, got 'other'"),
+            std::string::npos);
   metrics["run"] = "run1";
   metrics["chains"]["arm"]["lp"]["infeasible"] = true;
   std::ofstream(metrics_file) << metrics.dump();

@@ -35,6 +35,11 @@ Document Parse(const std::string& text, const std::string& file);
 /// opened, is not a regular file, nests too deep or is malformed.
 Document ReadFile(const std::string& path);
 
+/// The line of the field `path` (as Value names it: "runs[0].id", "" for the document) in
+/// the JSON file `file`, found by scanning it again: for errors found after parsing. 0 when
+/// the file cannot be read or has no such field.
+int FieldLine(const std::string& file, const std::string& path);
+
 /// The text lc3sim writes for a document: two-space indentation and a final newline.
 std::string ToText(const Document& document);
 
