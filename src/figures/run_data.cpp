@@ -74,7 +74,7 @@ RunChain LoadChain(const RunData& run, const metrics::RunMetrics& metrics,
   const std::string& file = run.metrics_file;
   const std::string field = "chains." + spec.name;
   const metrics::ChainMetrics* found = metrics.FindChain(spec.name);
-  if (found == nullptr) throw InputError(file, 0, field, "missing");
+  if (found == nullptr) throw InputError(file, json::FieldLine(file, "chains"), field, "missing");
   const scenario::Scenario& s = run.spec.scenario;
   int robot = -1;
   for (size_t r = 0; r < s.robots.size(); ++r) {
@@ -85,13 +85,14 @@ RunChain LoadChain(const RunData& run, const metrics::RunMetrics& metrics,
   const metrics::ChainMetrics& m = *found;
   const size_t n = model.joints().size();
   if (m.joints.size() != n || m.q_min.size() != n || m.q_max.size() != n || m.dq_max.size() != n) {
-    throw InputError(file, 0, field + ".joints",
+    throw InputError(file, json::FieldLine(file, field + ".joints"), field + ".joints",
                      "expected " + std::to_string(n) + " joints with limits as in " +
                          run.scenario_file + ", got " + std::to_string(m.joints.size()));
   }
   for (size_t i = 0; i < n; ++i) {
     if (m.joints[i] != model.joints()[i].name) {
-      throw InputError(file, 0, field + ".joints[" + std::to_string(i) + "]",
+      const std::string joint = field + ".joints[" + std::to_string(i) + "]";
+      throw InputError(file, json::FieldLine(file, joint), joint,
                        "expected '" + model.joints()[i].name + "' as in " + run.scenario_file +
                            ", got '" + m.joints[i] + "'");
     }

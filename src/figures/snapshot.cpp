@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "lc3sim/common/input_error.h"
+#include "lc3sim/json/reader.h"
 
 namespace lc3sim::figures {
 namespace {
@@ -46,8 +47,9 @@ std::vector<PosedChain> ChainsOf(const SnapshotRobot& robot) {
       on_robot = on_robot || (c.spec->name == source.chain && c.robot == robot.robot);
     if (!on_robot) {
       run.chain(source.chain);  // throws for an unknown chain, listing the known ones
-      throw InputError(run.metrics_file, 0, "chains." + source.chain,
-                       "chain is on another robot of run " + run.id);
+      throw InputError(run.metrics_file,
+                       json::FieldLine(run.metrics_file, "chains." + source.chain),
+                       "chains." + source.chain, "chain is on another robot of run " + run.id);
     }
   }
   std::vector<PosedChain> posed;
@@ -67,7 +69,9 @@ std::vector<PosedChain> ChainsOf(const SnapshotRobot& robot) {
         same = oc.model.joints()[i].name == c.model.joints()[i].name;
       }
       if (!same) {
-        throw InputError(other.metrics_file, 0, "chains." + source.chain,
+        throw InputError(other.metrics_file,
+                         json::FieldLine(other.metrics_file, "chains." + source.chain),
+                         "chains." + source.chain,
                          "chain of run " + other.id +
                              " is not the same chain of the same robot "
                              "model as in run " +
