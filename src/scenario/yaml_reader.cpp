@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "lc3sim/common/decimal.h"
@@ -145,14 +146,27 @@ YAML::Node YamlReader::Parse(const std::string& text) const {
 
 // YAML requires a map's keys to be unique, yaml-cpp does not check it, and a key written
 // twice (a block copied and not deleted) would make one of the two silently win.
+// Each collection is checked once: an alias (*name) is the anchored node itself, found by
+// its position in the text, so nested aliases (a "billion laughs" file) cost no more than
+// the text they are written in.
 void YamlReader::RequireUniqueKeys(const YAML::Node& node, const std::string& field) const {
+  std::set<int> checked;
+  RequireUniqueKeys(node, field, checked);
+}
+
+void YamlReader::RequireUniqueKeys(const YAML::Node& node, const std::string& field,
+                                   std::set<int>& checked) const {
+  if (!node.IsSequence() && !node.IsMap()) return;
+  if (!checked.insert(node.Mark().pos).second) return;
   if (node.IsSequence()) {
-    for (std::size_t i = 0; i < node.size(); ++i) RequireUniqueKeys(node[i], Index(field, i));
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      RequireUniqueKeys(node[i], Index(field, i), checked);
+    }
     return;
   }
-  if (!node.IsMap()) return;
   std::map<std::string, int> first_lines;
   for (const auto& entry : node) {
+    if (!entry.first.IsScalar()) continue;  // a complex key (? [a, b]) is no field name
     const std::string key = entry.first.Scalar();
     const auto [first, inserted] = first_lines.emplace(key, Line(entry.first));
     if (!inserted) {
@@ -160,7 +174,7 @@ void YamlReader::RequireUniqueKeys(const YAML::Node& node, const std::string& fi
            "duplicate key (also on line " + std::to_string(first->second) +
                "): write each key once");
     }
-    RequireUniqueKeys(entry.second, Join(field, key));
+    RequireUniqueKeys(entry.second, Join(field, key), checked);
   }
 }
 

@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <initializer_list>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,9 @@ class YamlReader {
  private:
   // Fails on a key that a map of `node` (at any depth) holds twice.
   void RequireUniqueKeys(const YAML::Node& node, const std::string& field) const;
+  // The same, skipping the collections at the text positions in `checked` (and adding its).
+  void RequireUniqueKeys(const YAML::Node& node, const std::string& field,
+                         std::set<int>& checked) const;
 
   std::string file_;
 };

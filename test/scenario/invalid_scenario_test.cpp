@@ -569,6 +569,28 @@ TEST_F(InvalidScenarioTest, AnErrorOfTheFileItselfDoesNotBlameTheSweepPoint) {
   }
 }
 
+// Aliases nested ten deep name 10¹⁰ nodes in a few lines ("billion laughs"); the duplicate
+// key check visits each collection once, so the file is refused for its unknown key at once
+// instead of being walked (its first version would have taken hours).
+TEST_F(InvalidScenarioTest, NestedAliasesAreCheckedOnceAndRefused) {
+  std::string text = "name: bomb\nx0: &a0 [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\n";
+  for (int level = 1; level < 10; ++level) {
+    const std::string previous = "*a" + std::to_string(level - 1);
+    text += "x" + std::to_string(level) + ": &a" + std::to_string(level) + " [";
+    for (int i = 0; i < 10; ++i) text += (i > 0 ? ", " : "") + previous;
+    text += "]\n";
+  }
+  const fs::path file = Write("bomb.yaml", text);
+  try {
+    LoadRuns(file.string());
+    FAIL() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.line(), 2);
+    EXPECT_EQ(error.field(), "x0");
+    EXPECT_NE(error.problem().find("unknown key"), std::string::npos) << error.what();
+  }
+}
+
 TEST_F(InvalidScenarioTest, XacroModelWithoutXacroOnPathNamesTheFieldAndTheCommand) {
   Write("arm.urdf.xacro", "<robot name=\"arm\"/>\n");
   const fs::path file = Write(
