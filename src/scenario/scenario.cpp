@@ -1346,17 +1346,20 @@ std::vector<RunSpec> ParseRuns(const std::string& text, const std::string& path)
 
 namespace {
 
-// A limits file kept in a folder of scenarios (lc3sim's limits.yaml, `joints` and an
-// optional `robot`, beside the URDF it belongs to; MoveIt's joint_limits.yaml): not a
-// scenario, which has neither top-level key. Anything that does not read as one is left to
-// the scenario parser, which names its problem.
-bool IsLimitsFile(const std::string& path) {
+// What a .yaml file kept in a folder of scenarios is when it is not a scenario: "a limits
+// file" (lc3sim's limits.yaml, `joints` and an optional `robot`, beside the URDF it belongs
+// to; MoveIt's joint_limits.yaml) or "a figure file" (`figure:`, for lc3sim render and
+// plot); "" otherwise. A scenario has none of those top-level keys. Anything that does not
+// read as one of them is left to the scenario parser, which names its problem.
+std::string OtherYamlKind(const std::string& path) {
   try {
     const YAML::Node root = YamlReader(path).Load();
-    if (!root.IsMap() || root["chains"]) return false;
-    return root["joints"] || root["joint_limits"];
+    if (!root.IsMap() || root["chains"]) return "";
+    if (root["joints"] || root["joint_limits"]) return "a limits file";
+    if (root["figure"]) return "a figure file (lc3sim render, plot)";
+    return "";
   } catch (const std::exception&) {
-    return false;
+    return "";
   }
 }
 
@@ -1369,16 +1372,17 @@ std::vector<std::string> CollectScenarioFiles(const std::vector<std::string>& pa
     std::error_code error;
     if (fs::is_directory(path, error)) {
       std::vector<std::string> found;
-      int limits_files = 0;
+      int other_files = 0;
       for (const auto& entry : fs::directory_iterator(path, error)) {
         const std::string extension = entry.path().extension().string();
         if (!entry.is_regular_file() || (extension != ".yaml" && extension != ".yml")) continue;
-        if (IsLimitsFile(entry.path().string())) {
-          ++limits_files;
+        const std::string kind = OtherYamlKind(entry.path().string());
+        if (!kind.empty()) {
+          ++other_files;
           if (notes) {
-            notes->push_back(entry.path().string() +
-                             " is a limits file, not a scenario: skipped (the folder's "
-                             "scenarios are its other .yaml files)");
+            notes->push_back(entry.path().string() + " is " + kind +
+                             ", not a scenario: skipped (the folder's scenarios are its other "
+                             ".yaml files)");
           }
           continue;
         }
@@ -1386,8 +1390,9 @@ std::vector<std::string> CollectScenarioFiles(const std::vector<std::string>& pa
       }
       if (found.empty()) {
         throw InputError(path, 0, "",
-                         limits_files > 0 ? "folder holds no .yaml scenario, only limits files"
-                                          : "folder holds no .yaml scenario");
+                         other_files > 0
+                             ? "folder holds no .yaml scenario, only limits or figure files"
+                             : "folder holds no .yaml scenario");
       }
       std::sort(found.begin(), found.end());
       files.insert(files.end(), found.begin(), found.end());

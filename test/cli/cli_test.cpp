@@ -124,8 +124,8 @@ TEST(CliTest, TheReadmesScenarioExampleValidates) {
 }
 
 // A user's project folder: the URDF with its limits.yaml beside it, a MoveIt
-// joint_limits.yaml, and the scenario. `run FOLDER` takes the scenario and skips the limits
-// files, saying so (it failed on limits.yaml: "robot: unknown key").
+// joint_limits.yaml, a figure file and the scenario. `run FOLDER` takes the scenario and
+// skips the others, saying so (it failed on limits.yaml: "robot: unknown key").
 TEST(CliTest, AFolderOfScenariosSkipsTheLimitsFilesBesideThem) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::path(testing::TempDir()) / "project";
@@ -138,6 +138,8 @@ TEST(CliTest, AFolderOfScenariosSkipsTheLimitsFilesBesideThem) {
       << "joint_limits:\n  elbow_joint: {has_acceleration_limits: true, max_acceleration: 2}\n";
   // lc3sim's format as the README gives it, without the optional `robot:`
   std::ofstream(dir / "own_limits.yaml") << "joints:\n  elbow_joint: {ddq_max: 3}\n";
+  // a figure file kept beside the scenarios it draws
+  std::ofstream(dir / "fig.yaml") << "figure: snapshots\nbatch: out\n";
   std::ofstream(dir / "point.yaml")
       << "name: point\nsim: {duration: 0.05}\nrobots:\n  - {name: arm, model: arm.urdf}\n"
          "chains:\n  - {name: arm, base_link: base_link, tip_link: tool0,\n"
@@ -154,6 +156,10 @@ TEST(CliTest, AFolderOfScenariosSkipsTheLimitsFilesBesideThem) {
         << file << "\n"
         << result.output;
   }
+  EXPECT_NE(result.output.find("note: " + (dir / "fig.yaml").string() +
+                               " is a figure file (lc3sim render, plot), not a scenario: skipped"),
+            std::string::npos)
+      << result.output;
   // named on its own, a file is always read as a scenario
   const auto named = RunLc3sim("validate " + (dir / "limits.yaml").string());
   EXPECT_EQ(named.exit_code, 2) << named.output;
