@@ -1299,6 +1299,8 @@ void ThrowIfTheFileAloneFails(const YamlReader& reader, const YAML::Node& docume
     ParseScenario(reader, document, stem);
   } catch (const InputError& own) {
     if (own.field() == error.field()) throw;
+  } catch (const std::exception&) {
+    // anything else of the file alone: the sweep point's error stands as reported
   }
 }
 
