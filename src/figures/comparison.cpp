@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <string>
+#include <vector>
 
 #include "lc3sim/common/input_error.h"
 #include "lc3sim/metrics/metric_table.h"
@@ -13,13 +15,62 @@
 namespace lc3sim::figures {
 namespace {
 
+// Levenshtein distance: single-character insertions, deletions and substitutions.
+size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// What the user may have meant by a name that is no scalar metric: the scalar metrics of
+// that group (`peak_ratio` → `peak_ratio.commanded.acceleration`, …), else the nearest
+// name within a quarter of its length in edits (a typo); "" when neither.
+std::string MetricSuggestion(const std::string& name) {
+  std::vector<std::string> in_group;
+  std::string nearest, per_joint;
+  size_t nearest_distance = std::max<size_t>(2, name.size() / 4) + 1;
+  for (const metrics::MetricDefinition& metric : metrics::MetricTable()) {
+    const std::string candidate = metric.name;
+    if (!metrics::IsScalar(metric)) {
+      if (per_joint.empty() && (candidate == name || candidate.rfind(name + ".", 0) == 0))
+        per_joint = candidate;
+      continue;
+    }
+    if (candidate.rfind(name + ".", 0) == 0) in_group.push_back(candidate);
+    const size_t distance = EditDistance(name, candidate);
+    if (distance < nearest_distance) {
+      nearest = candidate;
+      nearest_distance = distance;
+    }
+  }
+  if (!in_group.empty()) {
+    std::string list;
+    for (size_t i = 0; i < in_group.size() && i < 6; ++i) list += (i ? ", " : "") + in_group[i];
+    if (in_group.size() > 6) list += ", …";
+    return "; '" + name + "' is a group, its scalar metrics are " + list;
+  }
+  if (!per_joint.empty()) {
+    return "; " + per_joint + " holds one value per joint, and --compare draws one value per chain";
+  }
+  return nearest.empty() ? "" : "; did you mean '" + nearest + "'?";
+}
+
 const metrics::MetricDefinition& ScalarMetric(const std::string& name) {
   const metrics::MetricDefinition* metric = metrics::FindMetric(name);
   if (metric == nullptr || !metrics::IsScalar(*metric)) {
     throw InputError("command line", 0, "--compare",
                      "not a scalar metric of metrics.json (README, \"Metrics\"), e.g. "
                      "path.max_deviation_m or peak_ratio.commanded.acceleration, got '" +
-                         name + "'");
+                         name + "'" + MetricSuggestion(name));
   }
   return *metric;
 }

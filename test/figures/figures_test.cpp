@@ -647,6 +647,25 @@ TEST(ComparisonTest, OneBoxPerSweepValueAndVariantWithItsQuartiles) {
             std::string::npos);
 }
 
+// A name that is no scalar metric gets what was probably meant: the nearest name for a
+// typo, a group's scalar metrics, or why a per-joint metric cannot be drawn.
+TEST(ComparisonTest, ANameThatIsNoScalarMetricGetsASuggestion) {
+  const auto error_of = [](const char* name) {
+    return ErrorOf([&] { ComparisonBoxes(ComparisonRuns(), name); });
+  };
+  EXPECT_NE(error_of("path.max_deviaton_m").find("; did you mean 'path.max_deviation_m'?"),
+            std::string::npos);
+  EXPECT_NE(error_of("convergence_time").find("did you mean 'convergence_time_s'?"),
+            std::string::npos);
+  EXPECT_NE(error_of("peak_ratio")
+                .find("'peak_ratio' is a group, its scalar metrics are "
+                      "peak_ratio.commanded.velocity, "),
+            std::string::npos);
+  EXPECT_NE(error_of("final_q").find("final_q holds one value per joint"), std::string::npos);
+  const std::string unrelated = error_of("foo.bar");
+  EXPECT_EQ(unrelated.find("did you mean"), std::string::npos) << unrelated;
+}
+
 TEST(ComparisonTest, ChainsWithoutAValueAreCountedAndAVariantWithNoneKeepsItsSlot) {
   std::vector<metrics::RunMetrics> runs = ComparisonRuns();
   int converged = 0;
