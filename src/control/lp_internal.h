@@ -92,26 +92,32 @@ inline double ColumnReach(const Eigen::Ref<const Eigen::VectorXd>& x_upper,
   return std::isfinite(x_upper(j)) ? x_upper(j) : std::fabs(x(j));
 }
 
-/// Whether x (original units) meets every row of (rows × cols) A within kAcceptTolerance
-/// of the row's magnitude (largest |A_ij| · reach_j, ColumnReach(), plus |bound|).
+/// Whether a row whose activity is `activity` meets [lower, upper] within kAcceptTolerance
+/// of its magnitude (largest |A_ij| · reach_j, ColumnReach(), plus |bound|).
+inline bool RowWithin(double activity, double magnitude, double lower, double upper) {
+  const double lower_slack = kAcceptTolerance * (magnitude + std::fabs(lower));
+  const double upper_slack = kAcceptTolerance * (magnitude + std::fabs(upper));
+  return !(activity < lower - lower_slack || activity > upper + upper_slack);
+}
+
+/// Whether x (original units) meets every row of (rows × cols) A (RowWithin()).
 ///
 /// With both sizes known at compile time (kRows, kCols > 0: the LC³ shapes; rows and cols
 /// must then equal them) it runs column by column, as A is stored: each column's reach is
 /// chosen once, not once per entry, and the rows' updates are independent, so they
 /// vectorise (the paper's 7 × 7 LP on a Baxter arm: 520 fewer instructions per step in
-/// cachegrind's count, docs/performance.md). Each row's activity
-/// is summed over j in ascending order either way: the same bits.
+/// cachegrind's count, docs/performance.md). Each row's activity is summed over j in
+/// ascending order either way: the same bits.
 template <int kRows = Eigen::Dynamic, int kCols = Eigen::Dynamic>
 bool RowsSatisfied(const Eigen::Ref<const Eigen::MatrixXd>& A,
                    const Eigen::Ref<const Eigen::VectorXd>& row_lower,
                    const Eigen::Ref<const Eigen::VectorXd>& row_upper,
                    const Eigen::Ref<const Eigen::VectorXd>& x_upper,
-                   const Eigen::Ref<const Eigen::VectorXd>& x, int rows, int cols) {
-  constexpr bool kFixed = kRows > 0 && kCols > 0;
-  constexpr int kStored = kFixed ? kRows : 1;
-  double activity[kStored];
-  double magnitude[kStored];
-  if constexpr (kFixed) {
+                   const Eigen::Ref<const Eigen::VectorXd>& x, [[maybe_unused]] int rows,
+                   [[maybe_unused]] int cols) {
+  if constexpr (kRows > 0 && kCols > 0) {
+    double activity[kRows];
+    double magnitude[kRows];
     for (int i = 0; i < kRows; ++i) {
       activity[i] = 0.0;
       magnitude[i] = std::numeric_limits<double>::min();
@@ -125,23 +131,18 @@ bool RowsSatisfied(const Eigen::Ref<const Eigen::MatrixXd>& A,
         magnitude[i] = std::max(magnitude[i], std::fabs(column[i]) * reach);
       }
     }
-  }
-  for (int i = 0; i < rows; ++i) {
-    double row_activity = 0.0;
-    double row_magnitude = std::numeric_limits<double>::min();
-    if constexpr (kFixed) {
-      row_activity = activity[i];
-      row_magnitude = magnitude[i];
-    } else {
-      for (int j = 0; j < cols; ++j) {
-        row_activity += A(i, j) * x(j);
-        row_magnitude = std::max(row_magnitude, std::fabs(A(i, j)) * ColumnReach(x_upper, x, j));
-      }
+    for (int i = 0; i < kRows; ++i) {
+      if (!RowWithin(activity[i], magnitude[i], row_lower(i), row_upper(i))) return false;
     }
-    const double lower_slack = kAcceptTolerance * (row_magnitude + std::fabs(row_lower(i)));
-    const double upper_slack = kAcceptTolerance * (row_magnitude + std::fabs(row_upper(i)));
-    if (row_activity < row_lower(i) - lower_slack || row_activity > row_upper(i) + upper_slack) {
-      return false;
+  } else {
+    for (int i = 0; i < rows; ++i) {
+      double activity = 0.0;
+      double magnitude = std::numeric_limits<double>::min();
+      for (int j = 0; j < cols; ++j) {
+        activity += A(i, j) * x(j);
+        magnitude = std::max(magnitude, std::fabs(A(i, j)) * ColumnReach(x_upper, x, j));
+      }
+      if (!RowWithin(activity, magnitude, row_lower(i), row_upper(i))) return false;
     }
   }
   return true;
