@@ -12,6 +12,10 @@
 #include "lc3sim/common/input_error.h"
 
 namespace lc3sim::cli {
+void ReportInputError(const InputError& error) {
+  std::fprintf(stderr, "lc3sim: %s\n", error.what());
+}
+
 std::vector<std::string> SplitList(const std::string& text) {
   std::vector<std::string> items;
   std::stringstream stream(text);
@@ -103,7 +107,7 @@ int Main(int argc, char** argv) {
     if (app.got_subcommand("report")) return RunReport(report);
     if (app.got_subcommand("replay")) return RunReplay(replay);
   } catch (const InputError& error) {
-    std::fprintf(stderr, "lc3sim: %s\n", error.what());
+    ReportInputError(error);
     return kExitBadInput;
   } catch (const std::exception& error) {
     std::fprintf(stderr, "lc3sim: error: %s\n", error.what());

@@ -16,6 +16,10 @@ namespace lc3sim::batch {
 struct BatchResult;
 }
 
+namespace lc3sim {
+class InputError;
+}
+
 namespace lc3sim::cli {
 
 // Exit codes (README, "Using it").
@@ -23,6 +27,9 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitRunFailed = 1;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitRegression = 3;
+
+// Prints a bad input's error on stderr as every command does: `lc3sim: file:line: field: …`.
+void ReportInputError(const InputError& error);
 
 // "a,b,,c" → {a, b, c}: a comma-separated option's items, empty ones dropped.
 std::vector<std::string> SplitList(const std::string& text);

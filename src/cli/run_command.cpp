@@ -223,7 +223,7 @@ int RunValidate(const ValidateOptions& options) {
       std::printf("ok: %s (%zu runs)\n", file.c_str(), runs.size());
     } catch (const InputError& error) {
       std::fflush(stdout);  // the lines in the order of the files
-      std::fprintf(stderr, "lc3sim: %s\n", error.what());
+      ReportInputError(error);
       ++invalid;
     }
   }
