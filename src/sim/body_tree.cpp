@@ -150,17 +150,17 @@ void ValidateForDynamics(const RobotModel& robot, const BodyTree& tree) {
     const auto& inertial = *link.inertial;
     const std::string field = "link[" + link.name + "].inertial";
     if (!std::isfinite(inertial.mass) || inertial.mass < 0.0) {
-      ThrowModelError(robot, 0, field + ".mass",
+      ThrowModelError(robot, link.line, field + ".mass",
                       "mass must be finite and >= 0, got " + Format(inertial.mass));
     }
     const Eigen::Matrix3d& I = inertial.I_C;
     if (!I.allFinite() ||
         (I - I.transpose()).cwiseAbs().maxCoeff() > 1e-12 * (1.0 + I.cwiseAbs().maxCoeff())) {
-      ThrowModelError(robot, 0, field + ".inertia", "inertia must be finite and symmetric");
+      ThrowModelError(robot, link.line, field + ".inertia", "inertia must be finite and symmetric");
     }
     const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
     if (moments.minCoeff() < -1e-12 * (1.0 + moments.cwiseAbs().maxCoeff())) {
-      ThrowModelError(robot, 0, field + ".inertia",
+      ThrowModelError(robot, link.line, field + ".inertia",
                       "inertia must be positive semi-definite, got principal moments " +
                           Format(moments) + " kg m^2");
     }

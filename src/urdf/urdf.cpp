@@ -256,10 +256,10 @@ Link ToLink(const std::string& name, const ::urdf::Link& urdf_link) {
 std::vector<Link> ToLinks(const ::urdf::ModelInterface& urdf_model, const ElementLines& lines) {
   std::vector<Link> links;
   for (const auto& [name, line] : lines.links) {
-    (void)line;
     const auto found = urdf_model.links_.find(name);
     if (found == urdf_model.links_.end()) continue;
     links.push_back(ToLink(name, *found->second));
+    links.back().line = line;
   }
   return links;
 }
@@ -347,7 +347,7 @@ int CheckTree(const ::urdf::ModelInterface& urdf_model, const std::vector<Link>&
     for (size_t steps = 0; link != root; ++steps) {
       const int j = links[link].parent_joint;
       if (j < 0 || steps > links.size()) {
-        throw InputError(source, 0, "link[" + links[start].name + "]",
+        throw InputError(source, links[start].line, "link[" + links[start].name + "]",
                          "does not hang from the root link '" + links[root].name +
                              "' (joints form a loop or a second tree)");
       }

@@ -183,7 +183,7 @@ TEST(BodyTreeTest, RejectsInertiaThatIsNotPositiveDefinite) {
       "revolute",
       R"(<inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="-1"/></inertial>)"));
   EXPECT_NE(indefinite.find(
-                "bad.urdf: link[body].inertial.inertia: inertia must be positive semi-definite"),
+                "bad.urdf:8: link[body].inertial.inertia: inertia must be positive semi-definite"),
             std::string::npos)
       << indefinite;
   // a point mass on the joint axis has no moment about it
@@ -201,8 +201,10 @@ TEST(BodyTreeTest, RejectsNegativeMass) {
   const std::string message = ValidationError(OneJointRobot(
       "revolute",
       R"(<inertial><mass value="-1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>)"));
-  EXPECT_NE(message.find("link[body].inertial.mass: mass must be finite and >= 0, got -1"),
-            std::string::npos)
+  // the line of the <link> element whose <inertial> is wrong
+  EXPECT_NE(
+      message.find("bad.urdf:8: link[body].inertial.mass: mass must be finite and >= 0, got -1"),
+      std::string::npos)
       << message;
 }
 

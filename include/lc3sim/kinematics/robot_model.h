@@ -49,6 +49,7 @@ struct Link {
   std::vector<Shape> visuals;
   std::vector<Shape> collisions;
   int parent_joint = -1;  ///< index into RobotModel::joints(); -1 for the root
+  int line = 0;           ///< line of the <link> element in the URDF, for error messages
 };
 
 /// A URDF joint.
