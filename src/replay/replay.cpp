@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <set>
 #include <sstream>
@@ -10,25 +11,75 @@
 
 namespace lc3sim::replay {
 
+namespace {
+
+// The intervals between the log's rows (t strictly increases: ReadJointLog()).
+std::vector<double> RowIntervals(const std::vector<double>& t) {
+  std::vector<double> intervals(t.size() - 1);
+  for (size_t k = 1; k < t.size(); ++k) intervals[k - 1] = t[k] - t[k - 1];
+  return intervals;
+}
+
+// The median of `values` (not empty): the log's period, which a dropped sample or a pause
+// does not move as it moves the mean.
+double Median(std::vector<double> values) {
+  const size_t middle = values.size() / 2;
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(middle),
+                   values.end());
+  const double upper = values[middle];
+  if (values.size() % 2 == 1) return upper;
+  return 0.5 * (upper + *std::max_element(values.begin(),
+                                          values.begin() + static_cast<std::ptrdiff_t>(middle)));
+}
+
+// A warning when some rows are not about one period apart (dropped samples, a pause, a
+// burst): each row is one controller step of sim.dt however far apart the rows are.
+std::string IrregularRowsWarning(const JointLog& log, const std::vector<double>& intervals,
+                                 double period) {
+  int irregular = 0;
+  size_t worst = 0;
+  for (size_t k = 0; k < intervals.size(); ++k) {
+    const double ratio = intervals[k] / period;
+    if (ratio > 1.5 || ratio < 0.5) ++irregular;
+    if (std::fabs(std::log(ratio)) > std::fabs(std::log(intervals[worst] / period))) worst = k;
+  }
+  if (irregular == 0) return "";
+  std::ostringstream text;
+  text.precision(3);
+  text << log.file << ": " << irregular << " of the " << intervals.size()
+       << " intervals between its rows are not within half of their median " << period * 1e3
+       << " ms (the furthest: " << intervals[worst] * 1e3 << " ms, line " << log.line[worst + 1]
+       << " after line " << log.line[worst]
+       << "); each row is one controller step of sim.dt, so a gap or a burst of rows is "
+          "replayed as if the rows were sim.dt apart";
+  return text.str();
+}
+
+}  // namespace
+
 std::vector<std::string> LogRateWarnings(const JointLog& log,
                                          const std::vector<scenario::RunSpec>& runs) {
   const std::vector<double>& t = log.states.t;
   if (t.size() < 2) return {};
-  const double interval = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
+  const std::vector<double> intervals = RowIntervals(t);
+  const double period = Median(intervals);
   std::set<double> warned;
   std::vector<std::string> warnings;
   for (const scenario::RunSpec& run : runs) {
     const double dt = run.scenario.sim.dt;
-    if (std::fabs(interval - dt) <= 0.01 * dt || !warned.insert(dt).second) continue;
+    if (std::fabs(period - dt) <= 0.01 * dt || !warned.insert(dt).second) continue;
     std::ostringstream text;
     text.precision(3);
-    text << log.file << ": its rows are " << interval * 1e3 << " ms apart on average, "
+    text << log.file << ": its rows are " << period * 1e3 << " ms apart (the median interval), "
          << run.scenario.file << "'s sim.dt is " << dt * 1e3
          << " ms: each controller takes its command to act for sim.dt, so its acceleration "
             "bounds and commands are those of "
-         << dt * 1e3 << " ms steps; set sim.dt: " << interval
+         << dt * 1e3 << " ms steps; set sim.dt: " << period
          << " in the scenario to replay at the log's rate";
     warnings.push_back(text.str());
+  }
+  if (std::string irregular = IrregularRowsWarning(log, intervals, period); !irregular.empty()) {
+    warnings.push_back(std::move(irregular));
   }
   return warnings;
 }

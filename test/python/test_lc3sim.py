@@ -337,7 +337,7 @@ def test_a_log_at_another_rate_than_sim_dt_is_warned_about(exact_batch, tmp_path
     rows = (exact_batch / "out" / "py_exact-dls" / "trace.csv").read_text().splitlines()
     log = tmp_path / "log_100hz.csv"
     log.write_text("\n".join([rows[0]] + rows[1::10]) + "\n")
-    with pytest.warns(UserWarning, match="its rows are 10 ms apart on average"):
+    with pytest.warns(UserWarning, match=r"its rows are 10 ms apart \(the median interval\)"):
         result = lc3sim.replay(log, exact_batch / "py_exact.yaml", tmp_path / "replay")
     assert len(result["warnings"]) == 1 and "set sim.dt: 0.01" in result["warnings"][0]
 

@@ -102,13 +102,36 @@ TEST_F(JointLogTest, ALogWhoseRowsAreNotSimDtApartIsWarnedAbout) {
   const std::vector<std::string> warnings =
       replay::LogRateWarnings(Parse(LogWithRowsApart(0.01, 50)), runs_);
   ASSERT_EQ(warnings.size(), 1u);
-  EXPECT_NE(warnings[0].find("log.csv: its rows are 10 ms apart on average"), std::string::npos)
+  EXPECT_NE(warnings[0].find("log.csv: its rows are 10 ms apart (the median interval)"),
+            std::string::npos)
       << warnings[0];
   EXPECT_NE(warnings[0].find("set sim.dt: 0.01 in the scenario"), std::string::npos) << warnings[0];
   std::vector<scenario::RunSpec> at_log_rate = runs_;
   at_log_rate.front().scenario.sim.dt = 0.01;
   EXPECT_TRUE(replay::LogRateWarnings(Parse(LogWithRowsApart(0.01, 50)), at_log_rate).empty());
   EXPECT_TRUE(replay::LogRateWarnings(Parse(LogWithRowsApart(0.01, 1)), runs_).empty());
+}
+
+// A 100 Hz log that dropped rows: the period is the median interval, not the mean, and the
+// gap is named by its lines. Rows 0–9 are 10 ms apart, then 200 ms to row 10 (file line
+// 12 after line 11), then 10 ms again.
+TEST_F(JointLogTest, ALogWithAGapIsWarnedAboutByItsLines) {
+  std::string text = kHeader;
+  for (int k = 0; k < 30; ++k) {
+    const double t = k < 10 ? 0.01 * k : 0.01 * k + 0.19;
+    text += std::to_string(t) + ",0.1,0.2,0,0\n";
+  }
+  std::vector<scenario::RunSpec> at_log_rate = runs_;
+  at_log_rate.front().scenario.sim.dt = 0.01;
+  const std::vector<std::string> warnings = replay::LogRateWarnings(Parse(text), at_log_rate);
+  ASSERT_EQ(warnings.size(), 1u);  // no rate warning: the median is sim.dt
+  EXPECT_EQ(warnings[0],
+            "log.csv: 1 of the 29 intervals between its rows are not within half of their "
+            "median 10 ms (the furthest: 200 ms, line 12 after line 11); each row is one "
+            "controller step of sim.dt, so a gap or a burst of rows is replayed as if the rows "
+            "were sim.dt apart");
+  // ±0.4 % jitter is no gap
+  EXPECT_TRUE(replay::LogRateWarnings(Parse(LogWithRowsApart(0.01, 50)), at_log_rate).empty());
 }
 
 TEST_F(JointLogTest, AMissingColumnIsNamed) {

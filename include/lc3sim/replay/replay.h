@@ -29,9 +29,11 @@ struct ReplayPlan {
 };
 
 /// A warning for each distinct sim.dt of `runs` that differs by more than 1 % from the
-/// mean interval of the log's rows: each controller takes its command to act for
+/// median interval of the log's rows: each controller takes its command to act for
 /// sim.dt (its acceleration bounds and Ẍ_r are per sim.dt), so a 100 Hz log replayed at
 /// the default 1 ms shows commands ten times as abrupt as they would be at the log's rate.
+/// And one when some intervals are not within half of that median (dropped samples, a
+/// pause, a burst), naming the furthest by its lines: each row is one step of sim.dt.
 std::vector<std::string> LogRateWarnings(const JointLog& log,
                                          const std::vector<scenario::RunSpec>& runs);
 
