@@ -63,7 +63,8 @@ batch::BatchResult ReplayBatch(const std::string& log, const std::string& scenar
   if (reference != "scenario" && reference != "log")
     throw py::value_error("reference: expected 'scenario' or 'log', got '" + reference + "'");
   const replay::ReplayPlan plan = replay::PlanReplay(log, scenario_file, reference == "log");
-  *warnings = plan.warnings;
+  *warnings = plan.notes;
+  warnings->insert(warnings->end(), plan.warnings.begin(), plan.warnings.end());
   const batch::OutputFolder folder(output_dir);
   batch::BatchInfo info;
   info.inputs = {scenario_file, log};

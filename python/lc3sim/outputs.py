@@ -41,8 +41,9 @@ def replay(log, scenario, output_dir, jobs=0, trace=True, reference="scenario"):
     """Feeds the joint-state log `log` (CSV) open loop through each controller of
     `scenario`, as ``lc3sim replay``; `reference` "scenario" or "log" (its ref_* columns).
     Returns what :func:`run` returns, with "warnings" (also issued as UserWarning: a log
-    whose rows are not the scenario's sim.dt apart); raises InputError (file, line, column)
-    for a bad log."""
+    whose rows are not the scenario's sim.dt apart or not evenly spaced, and the note that
+    a log whose t does not start at 0 is replayed from 0); raises InputError (file, line,
+    column) for a bad log."""
     result = _lc3sim._replay(_os.fspath(log), _os.fspath(scenario), _os.fspath(output_dir), jobs,
                              trace, reference)
     for warning in result["warnings"]:

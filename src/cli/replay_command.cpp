@@ -32,6 +32,7 @@ int RunReplay(const ReplayOptions& options) {
   // the log and the scenario are read and checked before the output folder is touched
   const replay::ReplayPlan plan =
       replay::PlanReplay(options.log, options.scenario, options.reference == "log");
+  for (const std::string& note : plan.notes) std::cerr << "lc3sim: note: " << note << "\n";
   for (const std::string& warning : plan.warnings) {
     std::cerr << "lc3sim: warning: " << warning << "\n";
   }

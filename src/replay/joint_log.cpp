@@ -260,6 +260,8 @@ JointLog ParseJointLog(const std::string& text, const std::string& path,
   }
   if (line == 0) throw InputError(path, 1, "header", "the file is empty");
   if (log.states.t.empty()) throw InputError(path, 2, "row", "no rows after the header");
+  log.t0 = log.states.t.front();
+  for (double& t : log.states.t) t -= log.t0;  // exact for a log starting at 0 (a trace)
   return log;
 }
 

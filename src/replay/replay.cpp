@@ -91,6 +91,15 @@ ReplayPlan PlanReplay(const std::string& log_path, const std::string& scenario_p
   // every run of a file has the same chains and joints; sweeps change numbers only
   plan.log = ReadJointLog(log_path, plan.runs.front().scenario, log_reference);
   plan.warnings = LogRateWarnings(plan.log, plan.runs);
+  if (plan.log.t0 != 0.0) {
+    std::ostringstream text;
+    text.precision(17);
+    text << plan.log.file << ": its t starts at " << plan.log.t0
+         << " s; the replay counts time from its first row: the traces' t, the scenario's "
+            "reference and the metrics' times are the log's t - "
+         << plan.log.t0 << " s";
+    plan.notes.push_back(text.str());
+  }
   if (!plan.log.has_commands()) return plan;
   scenario::RunSpec recorded = plan.runs.front();
   recorded.id = recorded.scenario.name + "-" + kRecordedVariant;

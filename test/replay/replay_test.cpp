@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -79,6 +80,62 @@ TEST(ReplayTest, ReplayingAnLc3simTraceReproducesEveryControllersCommandsBitForB
     EXPECT_EQ(replayed.chains[0].status, simulated.chains[0].status) << run.id;
     EXPECT_EQ(replayed.engine, "replay");
   }
+}
+
+// A log of time stamps (ROS time) is replayed from t = 0: the reference's schedule and the
+// metrics' times are those of the run itself, and the caller is told of the shift. The
+// stamps 1.7e9 s + t hold t to their ulp, 2.4e-7 s.
+TEST(ReplayTest, ALogOfTimeStampsIsReplayedFromItsFirstRow) {
+  const fs::path dir = Fresh("stamps");
+  const fs::path scenario = Write(dir / "replayed.yaml", kScenario);
+  const std::vector<scenario::RunSpec> runs = scenario::LoadRuns(scenario.string());
+  const runner::RunRecord robust = runner::ExecuteRun(runs.front());
+  ASSERT_EQ(robust.variant, "lc3_robust");
+  std::string stamped;
+  std::istringstream rows(batch::TraceCsv(robust));
+  for (std::string row; std::getline(rows, row);) {
+    if (stamped.empty()) {
+      stamped = row + "\n";  // the header
+      continue;
+    }
+    const size_t comma = row.find(',');
+    std::ostringstream t;
+    t.precision(17);
+    t << 1.7e9 + std::stod(row.substr(0, comma));
+    stamped += t.str() + row.substr(comma) + "\n";
+  }
+  const fs::path log = Write(dir / "stamped.csv", stamped);
+  const replay::ReplayPlan plan = replay::PlanReplay(log.string(), scenario.string(), false);
+  EXPECT_EQ(plan.log.t0, 1.7e9);
+  EXPECT_EQ(plan.log.states.t.front(), 0.0);
+  ASSERT_EQ(plan.notes.size(), 1u);
+  EXPECT_NE(plan.notes[0].find("stamped.csv: its t starts at 1700000000 s; the replay counts "
+                               "time from its first row"),
+            std::string::npos)
+      << plan.notes[0];
+  const scenario::RunSpec* robust_run = nullptr;
+  for (const scenario::RunSpec& run : plan.runs) {
+    if (run.variant == "lc3_robust") robust_run = &run;
+  }
+  ASSERT_NE(robust_run, nullptr);
+  const runner::RunRecord replayed = runner::ReplayRun(*robust_run, plan.log.states);
+  ASSERT_EQ(replayed.t.size(), robust.t.size());
+  for (size_t k = 0; k < robust.t.size(); ++k) ASSERT_NEAR(replayed.t[k], robust.t[k], 3e-7);
+  const metrics::RunMetrics from_log = metrics::ComputeRunMetrics(*robust_run, replayed);
+  const metrics::RunMetrics from_run = metrics::ComputeRunMetrics(runs.front(), robust);
+  // the second target follows the first after its hold, at the same step (before, a t of
+  // 1.7e9 s had every hold over at once); the error is the recorded motion's
+  EXPECT_NEAR(from_log.chains[0].settling_time_s, from_run.chains[0].settling_time_s, 3e-7);
+  EXPECT_GT(from_run.chains[0].settling_time_s, 0.2);
+  const std::vector<double>& command = replayed.chains[0].dq_cmd;
+  double largest = 0.0, largest_command = 0.0;
+  for (size_t i = 0; i < command.size(); ++i) {
+    largest = std::max(largest, std::fabs(command[i] - robust.chains[0].dq_cmd[i]));
+    largest_command = std::max(largest_command, std::fabs(command[i]));
+  }
+  // to the bit: t − t₀ rounds to the same step index for every schedule change here (a
+  // stamp rounded below a hold's end would switch the target one step later)
+  EXPECT_EQ(largest, 0.0) << "of commands up to " << largest_command << " rad/s";
 }
 
 TEST(ReplayTest, TheRecordedRunHoldsTheLogsCommandsAndTheirLimitUsage) {

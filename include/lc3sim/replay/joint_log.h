@@ -21,7 +21,11 @@ namespace lc3sim::replay {
 /// A log read for the chains of one scenario.
 struct JointLog {
   std::string file;
-  runner::RecordedStates states;  ///< q, dq (and X_WR when asked for) per chain
+  /// q, dq (and X_WR when asked for) per chain; t counts from the first row (the log's t
+  /// − t0), as a run's time does, so that the scenario's reference and the metrics' times
+  /// start at 0 for a log of time stamps (ROS time: seconds since 1970) too.
+  runner::RecordedStates states;
+  double t0 = 0.0;  ///< the log's t of its first row [s]
   /// The recorded command q̇_u per chain (k·n + i) [rad/s]; empty when the log has none.
   std::vector<std::vector<double>> dq_cmd;
   /// Line of the file that holds step k (1 is the header), for messages.

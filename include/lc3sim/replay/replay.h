@@ -26,6 +26,9 @@ struct ReplayPlan {
   /// Why the results may mislead, for the caller to show (without "lc3sim: warning: "):
   /// a log whose rows are not sim.dt apart (LogRateWarnings()).
   std::vector<std::string> warnings;
+  /// What the caller should know to read the results (without "lc3sim: note: "): a log
+  /// whose t does not start at 0 is replayed from 0.
+  std::vector<std::string> notes;
 };
 
 /// A warning for each distinct sim.dt of `runs` that differs by more than 1 % from the
