@@ -342,6 +342,18 @@ def test_a_log_at_another_rate_than_sim_dt_is_warned_about(exact_batch, tmp_path
     assert len(result["warnings"]) == 1 and "set sim.dt: 0.01" in result["warnings"][0]
 
 
+def test_a_log_of_time_stamps_is_replayed_from_its_first_row(exact_batch, tmp_path):
+    rows = (exact_batch / "out" / "py_exact-dls" / "trace.csv").read_text().splitlines()
+    stamped = [rows[0]] + [repr(1.7e9 + float(r.split(",", 1)[0])) + "," + r.split(",", 1)[1]
+                           for r in rows[1:]]
+    log = tmp_path / "stamped.csv"
+    log.write_text("\n".join(stamped) + "\n")
+    with pytest.warns(UserWarning, match=r"stamped.csv: its t starts at 1700000000 s"):
+        lc3sim.replay(log, exact_batch / "py_exact.yaml", tmp_path / "replay")
+    t = lc3sim.load_trace(tmp_path / "replay" / "py_exact-dls").t
+    assert t[0] == 0.0 and abs(t[-1] - float(rows[-1].split(",", 1)[0])) < 3e-7
+
+
 def test_a_bad_log_is_exit_2_naming_file_line_and_column_with_nothing_written(
         exact_batch, tmp_path, lc3sim_cli):
     original = (exact_batch / "out" / "py_exact-dls" / "trace.csv").read_text().splitlines()
