@@ -28,11 +28,40 @@ struct ChainColumns {
 };
 
 struct Layout {
+  char separator = ',';
   size_t columns = 0;
   int t = -1;
   std::vector<std::string> names;
   std::vector<ChainColumns> chains;
 };
+
+// The separator of a log's fields, from its header: a comma, else a tab, else a semicolon
+// (spreadsheet exports in locales with a decimal comma).
+char SeparatorOf(const std::string& header) {
+  for (const char separator : {',', '\t', ';'}) {
+    if (header.find(separator) != std::string::npos) return separator;
+  }
+  return ',';
+}
+
+// The fields of one line: split at `separator`, each without the spaces around it and
+// without one pair of double quotes around it ("t", as R's write.csv and many loggers
+// write names). A quoted field may not hold the separator: no name or number does.
+std::vector<std::string> Fields(const std::string& line, char separator) {
+  std::vector<std::string> fields = SplitAt(line, separator);
+  for (std::string& field : fields) {
+    const size_t first = field.find_first_not_of(" \t");
+    if (first == std::string::npos) {
+      field.clear();
+      continue;
+    }
+    const size_t last = field.find_last_not_of(" \t");
+    if (first > 0 || last + 1 < field.size()) field = field.substr(first, last - first + 1);
+    if (field.size() >= 2 && field.front() == '"' && field.back() == '"')
+      field = field.substr(1, field.size() - 2);
+  }
+  return fields;
+}
 
 std::string Column(size_t index, const std::string& name) {
   return "column " + std::to_string(index + 1) + " (" + name + ")";
@@ -48,7 +77,7 @@ bool IsJointColumn(const std::string& name, const std::string& chain, const char
 }
 
 // Refuses a q, dq or dq_cmd column whose chain or joint the scenario does not have.
-void CheckJointColumn(const std::string& path, size_t index, const std::string& name,
+void CheckJointColumn(const std::string& path, int line, size_t index, const std::string& name,
                       const scenario::Scenario& s) {
   for (const scenario::ChainSpec& chain : s.chains) {
     for (const char* kind : {"q.", "dq.", "dq_cmd."}) {
@@ -60,7 +89,7 @@ void CheckJointColumn(const std::string& path, size_t index, const std::string& 
         joints += (joints.empty() ? "" : ", ") + j.name;
       }
       throw InputError(
-          path, 1, Column(index, name),
+          path, line, Column(index, name),
           "chain '" + chain.name + "' has no joint '" + joint + "' (its joints: " + joints + ")");
     }
   }
@@ -69,7 +98,7 @@ void CheckJointColumn(const std::string& path, size_t index, const std::string& 
     std::string chains;
     for (const auto& chain : s.chains) chains += (chains.empty() ? "" : ", ") + chain.name;
     throw InputError(
-        path, 1, Column(index, name),
+        path, line, Column(index, name),
         "no chain of the scenario is named like this column's (chains: " + chains + ")");
   }
 }
@@ -86,14 +115,14 @@ std::vector<int> Lookup(const std::map<std::string, int>& index,
 }
 
 // All of `columns` present, or (when `optional`) none; else the first missing one is named.
-void RequireAll(const std::string& path, const std::vector<int>& columns,
+void RequireAll(const std::string& path, int line, const std::vector<int>& columns,
                 const std::vector<std::string>& names, bool optional, const std::string& why) {
   bool any = false;
   for (int column : columns) any = any || column >= 0;
   if (optional && !any) return;
   for (size_t i = 0; i < columns.size(); ++i) {
     if (columns[i] < 0)
-      throw InputError(path, 1, "header", "missing column '" + names[i] + "'" + why);
+      throw InputError(path, line, "header", "missing column '" + names[i] + "'" + why);
   }
 }
 
@@ -104,7 +133,8 @@ std::vector<std::string> Prefixed(const std::string& chain, const char* kind,
   return names;
 }
 
-ChainColumns FindChainColumns(const std::string& path, const std::map<std::string, int>& index,
+ChainColumns FindChainColumns(const std::string& path, int line,
+                              const std::map<std::string, int>& index,
                               const scenario::ChainSpec& chain, bool log_reference) {
   ChainColumns columns;
   const std::vector<std::string> q = Prefixed(chain.name, "q.", *chain.chain_model);
@@ -113,43 +143,46 @@ ChainColumns FindChainColumns(const std::string& path, const std::map<std::strin
   columns.q = Lookup(index, q);
   columns.dq = Lookup(index, dq);
   columns.dq_cmd = Lookup(index, cmd);
-  RequireAll(path, columns.q, q, false, "");
-  RequireAll(path, columns.dq, dq, false, "");
-  RequireAll(path, columns.dq_cmd, cmd, true, " (a chain's recorded command needs every joint)");
+  RequireAll(path, line, columns.q, q, false, "");
+  RequireAll(path, line, columns.dq, dq, false, "");
+  RequireAll(path, line, columns.dq_cmd, cmd, true,
+             " (a chain's recorded command needs every joint)");
   if (log_reference) {
     std::vector<std::string> names;
     for (const char* field : kReferenceFields) names.push_back(chain.name + "." + field);
     const std::vector<int> found = Lookup(index, names);
-    RequireAll(path, found, names, false, " (--reference log)");
+    RequireAll(path, line, found, names, false, " (--reference log)");
     std::copy(found.begin(), found.end(), columns.reference.begin());
   }
   return columns;
 }
 
-Layout ReadHeader(const std::string& header, const std::string& path, const scenario::Scenario& s,
-                  bool log_reference) {
+// The header, on line `line` of the file (after any comment lines).
+Layout ReadHeader(const std::string& header, const std::string& path, int line,
+                  const scenario::Scenario& s, bool log_reference) {
   Layout layout;
-  layout.names = SplitAt(header, ',');
+  layout.separator = SeparatorOf(header);
+  layout.names = Fields(header, layout.separator);
   layout.columns = layout.names.size();
   std::map<std::string, int> index;
   for (size_t i = 0; i < layout.names.size(); ++i) {
     const std::string& name = layout.names[i];
     if (!index.emplace(name, static_cast<int>(i)).second)
-      throw InputError(path, 1, Column(i, name), "the column appears twice");
-    CheckJointColumn(path, i, name, s);
+      throw InputError(path, line, Column(i, name), "the column appears twice");
+    CheckJointColumn(path, line, i, name, s);
   }
   const auto t = index.find("t");
-  if (t == index.end()) throw InputError(path, 1, "header", "missing column 't'");
+  if (t == index.end()) throw InputError(path, line, "header", "missing column 't'");
   layout.t = t->second;
   for (const scenario::ChainSpec& chain : s.chains)
-    layout.chains.push_back(FindChainColumns(path, index, chain, log_reference));
+    layout.chains.push_back(FindChainColumns(path, line, index, chain, log_reference));
   // recorded commands for every chain or for none, so that they make one run
   for (size_t c = 1; c < layout.chains.size(); ++c) {
     const bool has = !layout.chains[c].dq_cmd.empty() && layout.chains[c].dq_cmd[0] >= 0;
     const bool first = !layout.chains[0].dq_cmd.empty() && layout.chains[0].dq_cmd[0] >= 0;
     if (has != first) {
       const scenario::ChainSpec& missing = s.chains[has ? 0 : c];
-      throw InputError(path, 1, "header",
+      throw InputError(path, line, "header",
                        "missing column '" +
                            Prefixed(missing.name, "dq_cmd.", *missing.chain_model)[0] +
                            "' (recorded commands are needed for every chain or for none)");
@@ -166,7 +199,7 @@ namespace {
 class Row {
  public:
   Row(const std::string& path, int line, const Layout& layout, const std::string& text)
-      : path_(path), line_(line), layout_(layout), fields_(SplitAt(text, ',')) {
+      : path_(path), line_(line), layout_(layout), fields_(Fields(text, layout.separator)) {
     if (fields_.size() != layout.columns) {
       throw InputError(path, line, "row",
                        "expected " + std::to_string(layout.columns) +
@@ -178,8 +211,10 @@ class Row {
     const std::string& text = fields_[column];
     const std::optional<double> value = ParseDecimal(text);
     if (!value) {
+      const bool decimal_comma = text.find(',') != std::string::npos;  // ';' separates
       throw InputError(path_, line_, Column(column, layout_.names[column]),
-                       "not a finite number, got '" + text + "'");
+                       "not a finite number, got '" + text + "'" +
+                           (decimal_comma ? " (a decimal comma? write numbers with a point)" : ""));
     }
     return *value;
   }
@@ -232,12 +267,22 @@ void ReadRow(const Row& row, int line, const Layout& layout, bool log_reference,
 
 }  // namespace
 
+// A line to skip: a comment (its first character other than a space is '#'), or an empty
+// line after the last row (editors and exporters end files with them).
+bool SkippedLine(const std::string& content, const std::string& text, size_t next) {
+  const size_t first = content.find_first_not_of(" \t");
+  if (first != std::string::npos) return content[first] == '#';
+  return text.find_first_not_of(" \t\r\n", next) == std::string::npos;
+}
+
 JointLog ParseJointLog(const std::string& text, const std::string& path,
                        const scenario::Scenario& scenario, bool log_reference) {
   JointLog log;
   log.file = path;
-  size_t start = 0;
+  // a UTF-8 byte-order mark (spreadsheet exports) is not part of the first column's name
+  size_t start = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
   int line = 0;
+  int header_line = 0;  // 0 until the header is read
   Layout layout;
   while (start < text.size()) {
     size_t end = text.find('\n', start);
@@ -246,8 +291,10 @@ JointLog ParseJointLog(const std::string& text, const std::string& path,
     if (!content.empty() && content.back() == '\r') content.pop_back();
     start = end + 1;
     ++line;
-    if (line == 1) {
-      layout = ReadHeader(content, path, scenario, log_reference);
+    if (SkippedLine(content, text, start)) continue;
+    if (header_line == 0) {
+      layout = ReadHeader(content, path, line, scenario, log_reference);
+      header_line = line;
       log.states.chains.resize(layout.chains.size());
       const auto& first = layout.chains.empty() ? ChainColumns{} : layout.chains[0];
       if (!first.dq_cmd.empty() && first.dq_cmd[0] >= 0) log.dq_cmd.resize(layout.chains.size());
@@ -258,8 +305,10 @@ JointLog ParseJointLog(const std::string& text, const std::string& path,
       throw InputError(path, line, "row", "more than 10⁷ rows (a run's step limit)");
     ReadRow(Row(path, line, layout, content), line, layout, log_reference, log);
   }
-  if (line == 0) throw InputError(path, 1, "header", "the file is empty");
-  if (log.states.t.empty()) throw InputError(path, 2, "row", "no rows after the header");
+  if (header_line == 0)
+    throw InputError(path, 1, "header", "no header: the file is empty or holds only comments");
+  if (log.states.t.empty())
+    throw InputError(path, header_line + 1, "row", "no rows after the header");
   log.t0 = log.states.t.front();
   for (double& t : log.states.t) t -= log.t0;  // exact for a log starting at 0 (a trace)
   return log;

@@ -180,11 +180,49 @@ TEST_F(JointLogTest, RowsOfTheWrongLengthEmptyLinesAndEmptyLogsAreRefused) {
   EXPECT_EQ(ErrorOf([] { Parse(std::string(kHeader) + "0,0,0,0,0\n\n0.1,0,0,0,0\n"); }),
             "log.csv:3: row: empty line");
   EXPECT_EQ(ErrorOf([] { Parse(kHeader); }), "log.csv:2: row: no rows after the header");
-  EXPECT_EQ(ErrorOf([] { Parse(""); }), "log.csv:1: header: the file is empty");
+  EXPECT_EQ(ErrorOf([] { Parse(""); }),
+            "log.csv:1: header: no header: the file is empty or holds only comments");
+  EXPECT_EQ(ErrorOf([] { Parse("# only a comment\n\n"); }),
+            "log.csv:1: header: no header: the file is empty or holds only comments");
   EXPECT_EQ(ErrorOf([] {
               replay::ReadJointLog("/no/such/log.csv", runs_.front().scenario, false);
             }).rfind("/no/such/log.csv", 0),
             0u);
+}
+
+// What spreadsheets, R, pandas and loggers write: a byte-order mark, comment lines,
+// quoted and padded fields, tabs or semicolons, empty lines at the end. Each reads as the
+// plain comma-separated log does.
+TEST_F(JointLogTest, CommonCsvDialectsReadAsThePlainLog) {
+  const std::string plain = std::string(kHeader) + "0,0.1,0.2,0.3,0.4\n0.001,0.5,0.6,0.7,0.8\n";
+  const replay::JointLog expected = Parse(plain);
+  const std::vector<std::string> dialects{
+      "\xEF\xBB\xBF" + plain,
+      "# exported from a bag\n" + plain + "# end\n",
+      plain + "\n\n \r\n",
+      "\"t\",\"arm.q.j1\",\"arm.q.j2\",\"arm.dq.j1\",\"arm.dq.j2\"\n"
+      "0,0.1,0.2,0.3,0.4\n\"0.001\",0.5,0.6,0.7,0.8\n",
+      "t, arm.q.j1, arm.q.j2, arm.dq.j1, arm.dq.j2\n0, 0.1, 0.2, 0.3, 0.4\n0.001, 0.5, 0.6, 0.7, "
+      "0.8\n",
+      "t\tarm.q.j1\tarm.q.j2\tarm.dq.j1\tarm.dq.j2\n0\t0.1\t0.2\t0.3\t0.4\n0.001\t0.5\t0.6\t0.7\t0."
+      "8\n",
+      "t;arm.q.j1;arm.q.j2;arm.dq.j1;arm.dq.j2\n0;0.1;0.2;0.3;0.4\n0.001;0.5;0.6;0.7;0.8\n"};
+  for (const std::string& text : dialects) {
+    const replay::JointLog log = Parse(text);
+    EXPECT_EQ(log.states.t, expected.states.t) << text;
+    EXPECT_EQ(log.states.chains[0].q, expected.states.chains[0].q) << text;
+    EXPECT_EQ(log.states.chains[0].dq, expected.states.chains[0].dq) << text;
+  }
+  // lines are counted as the file has them, comments too
+  EXPECT_EQ(ErrorOf([] { Parse("# a comment\nt,arm.q.j1\n"); }),
+            "log.csv:2: header: missing column 'arm.q.j2'");
+  EXPECT_EQ(Parse("# a comment\n" + plain).line, (std::vector<int>{3, 4}));
+  // an empty line before the last row is still refused
+  EXPECT_EQ(ErrorOf([&] { Parse(std::string(kHeader) + "0,0,0,0,0\n\n0.1,0,0,0,0\n\n"); }),
+            "log.csv:3: row: empty line");
+  EXPECT_EQ(ErrorOf([] { Parse("t;arm.q.j1;arm.q.j2;arm.dq.j1;arm.dq.j2\n0;0,1;0;0;0\n"); }),
+            "log.csv:2: column 2 (arm.q.j1): not a finite number, got '0,1' (a decimal comma? "
+            "write numbers with a point)");
 }
 
 TEST_F(JointLogTest, ANonUnitReferenceQuaternionIsRefused) {

@@ -9,6 +9,9 @@
 ///
 /// in any order; other columns are ignored, so a trace.csv lc3sim wrote is a log. Units:
 /// t [s], q [rad], dq and dq_cmd [rad/s], ref position [m], quaternion unit (w, x, y, z).
+/// Separated by commas, tabs or semicolons (the header's); fields trimmed of spaces and of
+/// one pair of double quotes; '#' comment lines, empty lines at the end and a UTF-8
+/// byte-order mark skipped.
 
 #include <string>
 #include <vector>
