@@ -106,6 +106,82 @@ class Trace:
         return pandas.DataFrame(self.columns)
 
 
+_REFERENCE_FIELDS = ("ref_x", "ref_y", "ref_z", "ref_qw", "ref_qx", "ref_qy", "ref_qz")
+
+
+def _log_array(chain, key, value, shape):
+    """`value` as a float array of `shape`, finite; ValueError naming chains[chain][key]."""
+    array = _np.asarray(value, dtype=float)
+    if array.ndim == 1 and shape[1] == 1:
+        array = array.reshape(-1, 1)
+    if array.shape != shape:
+        raise ValueError(f"write_log: chains[{chain!r}][{key!r}]: expected {shape[0]} × "
+                         f"{shape[1]} (rows of t × joints), got {' × '.join(map(str, array.shape))}")
+    if not _np.isfinite(array).all():
+        row, column = _np.argwhere(~_np.isfinite(array))[0]
+        raise ValueError(f"write_log: chains[{chain!r}][{key!r}]: not finite at row {row}, "
+                         f"column {column}: {array[row, column]}")
+    return array
+
+
+def _log_columns(t, chains):
+    """The log's columns (names, N-value arrays) from write_log's arguments, checked."""
+    names, columns = ["t"], [t]
+    for chain, data in chains.items():
+        joints = list(data.get("joints", ()))
+        if not joints:
+            raise ValueError(f"write_log: chains[{chain!r}]['joints']: the chain's joint names "
+                             "are needed, in the order of the columns of q and dq")
+        unknown = set(data) - {"joints", "q", "dq", "dq_cmd", "ref"}
+        if unknown:
+            raise ValueError(f"write_log: chains[{chain!r}]: unknown key {sorted(unknown)[0]!r} "
+                             "(keys: joints, q, dq, dq_cmd, ref)")
+        for kind in ("q", "dq", "dq_cmd"):
+            if kind not in data:
+                if kind == "dq_cmd":
+                    continue
+                raise ValueError(f"write_log: chains[{chain!r}]: {kind!r} is required")
+            values = _log_array(chain, kind, data[kind], (len(t), len(joints)))
+            names += [f"{chain}.{kind}.{joint}" for joint in joints]
+            columns += list(values.T)
+        if "ref" in data:
+            values = _log_array(chain, "ref", data["ref"], (len(t), 7))
+            names += [f"{chain}.{field}" for field in _REFERENCE_FIELDS]
+            columns += list(values.T)
+    return names, columns
+
+
+def write_log(path, t, chains):
+    """Writes a joint-state log for :func:`replay` and ``lc3sim replay`` (README,
+    "Replaying a robot log") from arrays, e.g. a robot's recorded joint states: `t` the
+    time of each row [s] (strictly increasing; time stamps are fine, the replay counts from
+    the first), `chains` {chain name: {"joints": [names], "q": rows × joints [rad],
+    "dq": rows × joints [rad/s], optional "dq_cmd": the commands sent, rows × joints,
+    optional "ref": the reference pose, rows × 7 (x, y, z [m], qw, qx, qy, qz)}}. Numbers
+    are written in the shortest form that reads back as the same double. A wrong shape, a
+    value that is not finite, or a t that does not increase is a ValueError naming it, and
+    nothing is written; the file is written whole or not at all."""
+    t = _np.asarray(t, dtype=float)
+    if t.ndim != 1 or len(t) == 0:
+        raise ValueError(f"write_log: t: expected a 1-D array of at least one time, got shape {t.shape}")
+    if not _np.isfinite(t).all():
+        raise ValueError(f"write_log: t: not finite at row {int(_np.argmin(_np.isfinite(t)))}")
+    steps = _np.diff(t)
+    if (steps <= 0).any():
+        row = int(_np.argmax(steps <= 0)) + 1
+        raise ValueError(f"write_log: t: does not increase at row {row}: {t[row]!r} after {t[row - 1]!r}")
+    if not chains:
+        raise ValueError("write_log: chains: at least one chain is needed")
+    names, columns = _log_columns(t, chains)
+    path = _os.fspath(path)
+    temporary = f"{path}.part"
+    with open(temporary, "w", newline="") as file:
+        file.write(",".join(names) + "\n")
+        for row in zip(*(column.tolist() for column in columns)):
+            file.write(",".join(map(repr, row)) + "\n")
+    _os.replace(temporary, path)
+
+
 def _run_file(path, name):
     """`name` (trace.csv, metrics.json) of a run folder, or `path` itself when it is a file.
     A batch folder (summary.csv, batch.json and one folder per run) is named as such, with

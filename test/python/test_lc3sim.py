@@ -354,6 +354,43 @@ def test_a_log_of_time_stamps_is_replayed_from_its_first_row(exact_batch, tmp_pa
     assert t[0] == 0.0 and abs(t[-1] - float(rows[-1].split(",", 1)[0])) < 3e-7
 
 
+def test_a_log_written_from_arrays_replays_as_the_trace_it_came_from(exact_batch, tmp_path):
+    run = exact_batch / "out" / "py_exact-lc3_robust"
+    trace = lc3sim.load_trace(run)
+    joints = trace.joint_names("arm", "q")
+    arm = {"joints": joints, "q": trace.joints("arm", "q"), "dq": trace.joints("arm", "dq"),
+           "dq_cmd": trace.joints("arm", "dq_cmd")}
+    log = tmp_path / "from_arrays.csv"
+    lc3sim.write_log(log, trace.t, {"arm": arm})
+    lc3sim.replay(log, exact_batch / "py_exact.yaml", tmp_path / "arrays")
+    lc3sim.replay(run / "trace.csv", exact_batch / "py_exact.yaml", tmp_path / "trace")
+    for variant in ("lc3_robust", "dls", "recorded"):
+        from_arrays = lc3sim.load_trace(tmp_path / "arrays" / f"py_exact-{variant}")
+        from_trace = lc3sim.load_trace(tmp_path / "trace" / f"py_exact-{variant}")
+        assert from_arrays.joints("arm", "dq_cmd").tobytes() == from_trace.joints("arm", "dq_cmd").tobytes()
+    assert not list(tmp_path.glob("*.part"))
+
+
+def test_write_log_names_a_bad_argument_and_writes_nothing(tmp_path):
+    log = tmp_path / "bad.csv"
+    good = {"joints": ["a", "b"], "q": np.zeros((3, 2)), "dq": np.zeros((3, 2))}
+    cases = {
+        r"chains\['arm'\]\['q'\]: expected 3 × 2 \(rows of t × joints\), got 3 × 3":
+            dict(good, q=np.zeros((3, 3))),
+        r"chains\['arm'\]\['dq'\]: not finite at row 1, column 0: nan":
+            dict(good, dq=np.array([[0, 0], [np.nan, 0], [0, 0]])),
+        r"chains\['arm'\]: 'dq' is required": {"joints": ["a", "b"], "q": np.zeros((3, 2))},
+        r"chains\['arm'\]: unknown key 'effort'": dict(good, effort=np.zeros((3, 2))),
+        r"chains\['arm'\]\['joints'\]": dict(good, joints=[]),
+    }
+    for message, arm in cases.items():
+        with pytest.raises(ValueError, match=message):
+            lc3sim.write_log(log, [0.0, 0.1, 0.2], {"arm": arm})
+    with pytest.raises(ValueError, match=r"t: does not increase at row 2: 0.1 after 0.1"):
+        lc3sim.write_log(log, [0.0, 0.1, 0.1], {"arm": good})
+    assert not log.exists() and not list(tmp_path.iterdir())
+
+
 def test_a_bad_log_is_exit_2_naming_file_line_and_column_with_nothing_written(
         exact_batch, tmp_path, lc3sim_cli):
     original = (exact_batch / "out" / "py_exact-dls" / "trace.csv").read_text().splitlines()
