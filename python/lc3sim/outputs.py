@@ -175,11 +175,16 @@ def write_log(path, t, chains):
     names, columns = _log_columns(t, chains)
     path = _os.fspath(path)
     temporary = f"{path}.part"
-    with open(temporary, "w", newline="") as file:
-        file.write(",".join(names) + "\n")
-        for row in zip(*(column.tolist() for column in columns)):
-            file.write(",".join(map(repr, row)) + "\n")
-    _os.replace(temporary, path)
+    try:
+        with open(temporary, "w", newline="") as file:
+            file.write(",".join(names) + "\n")
+            for row in zip(*(column.tolist() for column in columns)):
+                file.write(",".join(map(repr, row)) + "\n")
+        _os.replace(temporary, path)
+    except BaseException:  # a full disk, an interrupt: no partial log is left behind
+        if _os.path.exists(temporary):
+            _os.remove(temporary)
+        raise
 
 
 def _run_file(path, name):
