@@ -265,8 +265,6 @@ void ReadRow(const Row& row, int line, const Layout& layout, bool log_reference,
   }
 }
 
-}  // namespace
-
 // A line to skip: a comment (its first character other than a space is '#'), or an empty
 // line after the last row (editors and exporters end files with them).
 bool SkippedLine(const std::string& content, const std::string& text, size_t next) {
@@ -274,6 +272,8 @@ bool SkippedLine(const std::string& content, const std::string& text, size_t nex
   if (first != std::string::npos) return content[first] == '#';
   return text.find_first_not_of(" \t\r\n", next) == std::string::npos;
 }
+
+}  // namespace
 
 JointLog ParseJointLog(const std::string& text, const std::string& path,
                        const scenario::Scenario& scenario, bool log_reference) {

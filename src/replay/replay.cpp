@@ -47,7 +47,8 @@ std::string IrregularRowsWarning(const JointLog& log, const std::vector<double>&
   std::ostringstream text;
   text.precision(3);
   text << log.file << ": " << irregular << " of the " << intervals.size()
-       << " intervals between its rows are not within half of their median " << period * 1e3
+       << " intervals between its rows " << (irregular == 1 ? "is" : "are")
+       << " not within half of their median " << period * 1e3
        << " ms (the furthest: " << intervals[worst] * 1e3 << " ms, line " << log.line[worst + 1]
        << " after line " << log.line[worst]
        << "); each row is one controller step of sim.dt, so a gap or a burst of rows is "

@@ -126,7 +126,7 @@ TEST_F(JointLogTest, ALogWithAGapIsWarnedAboutByItsLines) {
   const std::vector<std::string> warnings = replay::LogRateWarnings(Parse(text), at_log_rate);
   ASSERT_EQ(warnings.size(), 1u);  // no rate warning: the median is sim.dt
   EXPECT_EQ(warnings[0],
-            "log.csv: 1 of the 29 intervals between its rows are not within half of their "
+            "log.csv: 1 of the 29 intervals between its rows is not within half of their "
             "median 10 ms (the furthest: 200 ms, line 12 after line 11); each row is one "
             "controller step of sim.dt, so a gap or a burst of rows is replayed as if the rows "
             "were sim.dt apart");
