@@ -170,8 +170,9 @@ def write_log(path, t, chains):
     if (steps <= 0).any():
         row = int(_np.argmax(steps <= 0)) + 1
         raise ValueError(f"write_log: t: does not increase at row {row}: {t[row]!r} after {t[row - 1]!r}")
-    if not chains:
-        raise ValueError("write_log: chains: at least one chain is needed")
+    if not isinstance(chains, dict) or not chains:
+        raise ValueError("write_log: chains: expected {chain name: {'joints': [...], 'q': ..., "
+                         f"'dq': ...}} with at least one chain, got {type(chains).__name__}")
     names, columns = _log_columns(t, chains)
     path = _os.fspath(path)
     temporary = f"{path}.part"

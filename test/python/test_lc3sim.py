@@ -386,6 +386,8 @@ def test_write_log_names_a_bad_argument_and_writes_nothing(tmp_path):
     for message, arm in cases.items():
         with pytest.raises(ValueError, match=message):
             lc3sim.write_log(log, [0.0, 0.1, 0.2], {"arm": arm})
+    with pytest.raises(ValueError, match=r"chains: expected \{chain name"):
+        lc3sim.write_log(log, [0.0, 0.1, 0.2], [good])
     with pytest.raises(ValueError, match=r"t: does not increase at row 2: 0.1 after 0.1"):
         lc3sim.write_log(log, [0.0, 0.1, 0.1], {"arm": good})
     assert not log.exists() and not list(tmp_path.iterdir())
