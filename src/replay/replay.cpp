@@ -56,6 +56,18 @@ std::string IrregularRowsWarning(const JointLog& log, const std::vector<double>&
   return text.str();
 }
 
+// A period no sim.dt can have: most likely t is not in seconds (ROS time stamps in
+// nanoseconds, a logger's microseconds), and the rate advice would be nonsense.
+std::string TimeUnitWarning(const JointLog& log, double period) {
+  std::ostringstream text;
+  text.precision(3);
+  text << log.file << ": its rows are " << period << " s apart (the median interval), more "
+       << "than any sim.dt may be (" << scenario::kMaxDt
+       << " s): is t in seconds? Time stamps in nanoseconds or microseconds must be divided "
+          "by 1e9 or 1e6";
+  return text.str();
+}
+
 }  // namespace
 
 std::vector<std::string> LogRateWarnings(const JointLog& log,
@@ -66,6 +78,7 @@ std::vector<std::string> LogRateWarnings(const JointLog& log,
   const double period = Median(intervals);
   std::set<double> warned;
   std::vector<std::string> warnings;
+  if (period > scenario::kMaxDt) return {TimeUnitWarning(log, period)};
   for (const scenario::RunSpec& run : runs) {
     const double dt = run.scenario.sim.dt;
     if (std::fabs(period - dt) <= 0.01 * dt || !warned.insert(dt).second) continue;

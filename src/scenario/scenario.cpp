@@ -118,7 +118,7 @@ SimSpec ParseSim(const YamlReader& reader, const YAML::Node& node) {
   }
   if (node["dt"]) {
     sim.dt = Positive(reader, node["dt"], "sim.dt");
-    if (sim.dt > 0.1)
+    if (sim.dt > kMaxDt)
       reader.Fail(node["dt"], "sim.dt", "must be ≤ 0.1 s, got " + node["dt"].Scalar());
   }
   if (node["duration"]) sim.duration = Positive(reader, node["duration"], "sim.duration");

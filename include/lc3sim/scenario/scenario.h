@@ -29,6 +29,9 @@ struct MeasurementFault {
   bool infinite = false;  ///< Inf instead of NaN
 };
 
+/// The largest `sim.dt` a scenario may set [s].
+constexpr double kMaxDt = 0.1;
+
 /// `sim:` block.
 struct SimSpec {
   sim::EngineKind engine = sim::EngineKind::kBullet;  ///< `sim.engine`: bullet or kinematic
