@@ -68,7 +68,51 @@ std::string TimeUnitWarning(const JointLog& log, double period) {
   return text.str();
 }
 
+// Recorded positions this far beyond a joint's limits [rad] ([m]) are no excursion a robot
+// makes: most likely the log is in other units (degrees, millimetres).
+constexpr double kImplausibleExcess = 0.5;
+
+// A warning for the chain's joint whose recorded q lies furthest beyond its limits, when
+// that is more than kImplausibleExcess; "" otherwise.
+std::string RangeWarning(const JointLog& log, const scenario::ChainSpec& chain, size_t c) {
+  const kinematics::JointLimits& limits = chain.joint_limits;
+  const std::vector<double>& q = log.states.chains[c].q;
+  const size_t n = static_cast<size_t>(limits.size());
+  double worst = kImplausibleExcess;
+  size_t worst_joint = n, worst_row = 0;
+  for (size_t k = 0; k * n < q.size(); ++k) {
+    for (size_t i = 0; i < n; ++i) {
+      const double value = q[k * n + i];
+      const double excess = std::max(value - limits.q_max[i], limits.q_min[i] - value);
+      if (excess > worst) {
+        worst = excess;
+        worst_joint = i;
+        worst_row = k;
+      }
+    }
+  }
+  if (worst_joint == n) return "";
+  const auto& joint = chain.chain_model->joints()[worst_joint];
+  const bool prismatic = joint.type == kinematics::JointType::kPrismatic;
+  std::ostringstream text;
+  text.precision(4);
+  text << log.file << ":" << log.line[worst_row] << ": " << chain.name << ".q." << joint.name
+       << " is " << q[worst_row * n + worst_joint] << ", " << worst << (prismatic ? " m" : " rad")
+       << " beyond its limits [" << limits.q_min[worst_joint] << ", " << limits.q_max[worst_joint]
+       << "]: is q in " << (prismatic ? "m (not mm)" : "rad (not degrees)") << "?";
+  return text.str();
+}
+
 }  // namespace
+
+std::vector<std::string> LogRangeWarnings(const JointLog& log, const scenario::Scenario& scenario) {
+  std::vector<std::string> warnings;
+  for (size_t c = 0; c < scenario.chains.size(); ++c) {
+    if (std::string warning = RangeWarning(log, scenario.chains[c], c); !warning.empty())
+      warnings.push_back(std::move(warning));
+  }
+  return warnings;
+}
 
 std::vector<std::string> LogRateWarnings(const JointLog& log,
                                          const std::vector<scenario::RunSpec>& runs) {
@@ -105,6 +149,8 @@ ReplayPlan PlanReplay(const std::string& log_path, const std::string& scenario_p
   // every run of a file has the same chains and joints; sweeps change numbers only
   plan.log = ReadJointLog(log_path, plan.runs.front().scenario, log_reference);
   plan.warnings = LogRateWarnings(plan.log, plan.runs);
+  for (std::string& warning : LogRangeWarnings(plan.log, plan.runs.front().scenario))
+    plan.warnings.push_back(std::move(warning));
   if (plan.log.t0 != 0.0) {
     std::ostringstream text;
     text.precision(17);

@@ -142,6 +142,20 @@ TEST_F(JointLogTest, ALogWithAGapIsWarnedAboutByItsLines) {
   EXPECT_TRUE(replay::LogRateWarnings(Parse(LogWithRowsApart(0.01, 50)), at_log_rate).empty());
 }
 
+// The planar arm's joints are limited to ±3 rad; a log in degrees lies far beyond.
+TEST_F(JointLogTest, ALogFarBeyondTheLimitsIsAskedAboutItsUnits) {
+  const scenario::Scenario& planar = runs_.front().scenario;
+  EXPECT_TRUE(
+      replay::LogRangeWarnings(Parse(std::string(kHeader) + "0,3.2,-3.4,0,0\n"), planar).empty())
+      << "0.2 and 0.4 rad beyond are excursions, not units";
+  const std::vector<std::string> degrees = replay::LogRangeWarnings(
+      Parse(std::string(kHeader) + "0,5.7,11.5,0,0\n0.001,5.8,-120,0,0\n"), planar);
+  ASSERT_EQ(degrees.size(), 1u);
+  EXPECT_EQ(degrees[0],
+            "log.csv:3: arm.q.j2 is -120, 117 rad beyond its limits [-3, 3]: is q in rad (not "
+            "degrees)?");
+}
+
 TEST_F(JointLogTest, AMissingColumnIsNamed) {
   EXPECT_EQ(ErrorOf([] { Parse("t,arm.q.j1,arm.dq.j1,arm.dq.j2\n0,0,0,0\n"); }),
             "log.csv:1: header: missing column 'arm.q.j2'");

@@ -24,7 +24,8 @@ struct ReplayPlan {
   std::vector<scenario::RunSpec> runs;  ///< the scenario's runs, then the recorded one
   std::string recorded_run;             ///< id of the recorded commands' run, or ""
   /// Why the results may mislead, for the caller to show (without "lc3sim: warning: "):
-  /// a log whose rows are not sim.dt apart (LogRateWarnings()).
+  /// a log whose rows are not sim.dt apart (LogRateWarnings()), or whose q lies far beyond
+  /// the limits (LogRangeWarnings()).
   std::vector<std::string> warnings;
   /// What the caller should know to read the results (without "lc3sim: note: "): a log
   /// whose t does not start at 0 is replayed from 0.
@@ -39,6 +40,10 @@ struct ReplayPlan {
 /// pause, a burst), naming the furthest by its lines: each row is one step of sim.dt.
 std::vector<std::string> LogRateWarnings(const JointLog& log,
                                          const std::vector<scenario::RunSpec>& runs);
+
+/// A warning for each chain whose recorded q lies more than 0.5 rad (m) beyond a joint's
+/// limits, naming the joint and the line: a log in degrees or millimetres, most likely.
+std::vector<std::string> LogRangeWarnings(const JointLog& log, const scenario::Scenario& scenario);
 
 /// Loads the scenario file and the log, checked against each other. Throws InputError
 /// (naming file, line and field or column) before anything runs.
