@@ -140,7 +140,9 @@ def _log_columns(t, chains):
             if kind not in data:
                 if kind == "dq_cmd":
                     continue
-                raise ValueError(f"write_log: chains[{chain!r}]: {kind!r} is required")
+                hint = (" (positions only? numpy.gradient(q, t, axis=0) estimates the velocities)"
+                        if kind == "dq" else "")
+                raise ValueError(f"write_log: chains[{chain!r}]: {kind!r} is required{hint}")
             values = _log_array(chain, kind, data[kind], (len(t), len(joints)))
             names += [f"{chain}.{kind}.{joint}" for joint in joints]
             columns += list(values.T)

@@ -144,7 +144,10 @@ ChainColumns FindChainColumns(const std::string& path, int line,
   columns.dq = Lookup(index, dq);
   columns.dq_cmd = Lookup(index, cmd);
   RequireAll(path, line, columns.q, q, false, "");
-  RequireAll(path, line, columns.dq, dq, false, "");
+  // a driver that publishes positions only: say how to get the velocities the controllers need
+  RequireAll(path, line, columns.dq, dq, false,
+             " (the controllers need the measured velocities; a log of positions only can "
+             "estimate them by central differences of q, e.g. numpy.gradient(q, t, axis=0))");
   RequireAll(path, line, columns.dq_cmd, cmd, true,
              " (a chain's recorded command needs every joint)");
   if (log_reference) {

@@ -379,7 +379,8 @@ def test_write_log_names_a_bad_argument_and_writes_nothing(tmp_path):
             dict(good, q=np.zeros((3, 3))),
         r"chains\['arm'\]\['dq'\]: not finite at row 1, column 0: nan":
             dict(good, dq=np.array([[0, 0], [np.nan, 0], [0, 0]])),
-        r"chains\['arm'\]: 'dq' is required": {"joints": ["a", "b"], "q": np.zeros((3, 2))},
+        r"chains\['arm'\]: 'dq' is required \(positions only\? numpy.gradient":
+            {"joints": ["a", "b"], "q": np.zeros((3, 2))},
         r"chains\['arm'\]: unknown key 'effort'": dict(good, effort=np.zeros((3, 2))),
         r"chains\['arm'\]\['joints'\]": dict(good, joints=[]),
     }

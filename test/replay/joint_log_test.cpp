@@ -166,6 +166,11 @@ TEST_F(JointLogTest, AMissingColumnIsNamed) {
             }),
             "log.csv:1: header: missing column 'arm.dq_cmd.j1' (a chain's recorded command needs "
             "every joint)");
+  // a driver that logs positions only
+  EXPECT_EQ(ErrorOf([] { Parse("t,arm.q.j1,arm.q.j2\n0,0,0\n"); }),
+            "log.csv:1: header: missing column 'arm.dq.j1' (the controllers need the measured "
+            "velocities; a log of positions only can estimate them by central differences of q, "
+            "e.g. numpy.gradient(q, t, axis=0))");
 }
 
 TEST_F(JointLogTest, AWrongJointOrChainNameIsNamedWithItsColumn) {
