@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -248,13 +249,25 @@ class Row {
   std::vector<std::string> fields_;
 };
 
+// A time as the shortest text that reads back as the same double: two times that differ
+// show different digits (six fixed decimals showed 1 µs steps as equal).
+std::string Seconds(double t) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, t);
+  return std::string(buffer, result.ptr) + " s";
+}
+
 void ReadRow(const Row& row, int line, const Layout& layout, bool log_reference, JointLog& log) {
   const double t = row.Value(layout.t);
   if (!log.states.t.empty() && !(t > log.states.t.back())) {
+    const bool repeated = t == log.states.t.back();
     throw InputError(log.file, line, Column(layout.t, "t"),
-                     "time does not increase: " + std::to_string(t) + " s after " +
-                         std::to_string(log.states.t.back()) + " s on line " +
-                         std::to_string(log.line.back()));
+                     "time does not increase: " + Seconds(t) + " after " +
+                         Seconds(log.states.t.back()) + " on line " +
+                         std::to_string(log.line.back()) +
+                         (repeated ? " (a clock coarser than the log's rate? every row needs "
+                                     "its own time)"
+                                   : ""));
   }
   log.states.t.push_back(t);
   log.line.push_back(line);

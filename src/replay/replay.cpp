@@ -68,38 +68,65 @@ std::string TimeUnitWarning(const JointLog& log, double period) {
   return text.str();
 }
 
-// Recorded positions this far beyond a joint's limits [rad] ([m]) are no excursion a robot
-// makes: most likely the log is in other units (degrees, millimetres).
+// Recorded positions this far beyond a joint's limits [rad] ([m]), or velocities this many
+// times a joint's velocity limit, are no excursion a robot makes: most likely the log is in
+// other units (degrees, millimetres). The shipped batch's own traces reach 6.3× (DLS on
+// baxter_joint_limits, which ignores the limits), a log in degrees/s 57× at full speed.
 constexpr double kImplausibleExcess = 0.5;
+constexpr double kImplausibleSpeedRatio = 20.0;
 
-// A warning for the chain's joint whose recorded q lies furthest beyond its limits, when
-// that is more than kImplausibleExcess; "" otherwise.
-std::string RangeWarning(const JointLog& log, const scenario::ChainSpec& chain, size_t c) {
-  const kinematics::JointLimits& limits = chain.joint_limits;
-  const std::vector<double>& q = log.states.chains[c].q;
-  const size_t n = static_cast<size_t>(limits.size());
-  double worst = kImplausibleExcess;
-  size_t worst_joint = n, worst_row = 0;
-  for (size_t k = 0; k * n < q.size(); ++k) {
+// The recorded value (rows × n, row-major) whose `badness` is largest, if above `threshold`.
+struct Outlier {
+  bool found = false;
+  size_t row = 0, joint = 0;
+  double badness = 0.0;
+};
+template <typename Badness>
+Outlier FurthestOutlier(const std::vector<double>& values, size_t n, double threshold,
+                        Badness badness) {
+  Outlier worst;
+  worst.badness = threshold;
+  for (size_t k = 0; k * n < values.size(); ++k) {
     for (size_t i = 0; i < n; ++i) {
-      const double value = q[k * n + i];
-      const double excess = std::max(value - limits.q_max[i], limits.q_min[i] - value);
-      if (excess > worst) {
-        worst = excess;
-        worst_joint = i;
-        worst_row = k;
-      }
+      const double b = badness(values[k * n + i], i);
+      if (b > worst.badness) worst = {true, k, i, b};
     }
   }
-  if (worst_joint == n) return "";
-  const auto& joint = chain.chain_model->joints()[worst_joint];
-  const bool prismatic = joint.type == kinematics::JointType::kPrismatic;
+  return worst;
+}
+
+// A warning for the chain's joint whose recorded q lies furthest beyond its limits, by more
+// than kImplausibleExcess, else for the one whose q̇ is the largest multiple of its velocity
+// limit, above kImplausibleSpeedRatio; "" when neither is.
+std::string RangeWarning(const JointLog& log, const scenario::ChainSpec& chain, size_t c) {
+  const kinematics::JointLimits& L = chain.joint_limits;
+  const runner::RecordedChain& recorded = log.states.chains[c];
+  const size_t n = static_cast<size_t>(L.size());
   std::ostringstream text;
   text.precision(4);
-  text << log.file << ":" << log.line[worst_row] << ": " << chain.name << ".q." << joint.name
-       << " is " << q[worst_row * n + worst_joint] << ", " << worst << (prismatic ? " m" : " rad")
-       << " beyond its limits [" << limits.q_min[worst_joint] << ", " << limits.q_max[worst_joint]
-       << "]: is q in " << (prismatic ? "m (not mm)" : "rad (not degrees)") << "?";
+  const Outlier q = FurthestOutlier(recorded.q, n, kImplausibleExcess, [&](double v, size_t i) {
+    return std::max(v - L.q_max[i], L.q_min[i] - v);
+  });
+  const Outlier dq =
+      FurthestOutlier(recorded.dq, n, kImplausibleSpeedRatio, [&](double v, size_t i) {
+        return std::fabs(v) / std::max(std::fabs(L.dq_min[i]), std::fabs(L.dq_max[i]));
+      });
+  const Outlier& worst = q.found ? q : dq;
+  if (!worst.found) return "";
+  const auto& joint = chain.chain_model->joints()[worst.joint];
+  const bool prismatic = joint.type == kinematics::JointType::kPrismatic;
+  const size_t at = worst.row * n + worst.joint;
+  text << log.file << ":" << log.line[worst.row] << ": " << chain.name;
+  if (q.found) {
+    text << ".q." << joint.name << " is " << recorded.q[at] << ", " << worst.badness
+         << (prismatic ? " m" : " rad") << " beyond its limits [" << L.q_min[worst.joint] << ", "
+         << L.q_max[worst.joint] << "]: is q in "
+         << (prismatic ? "m (not mm)" : "rad (not degrees)") << "?";
+  } else {
+    text << ".dq." << joint.name << " is " << recorded.dq[at] << ", " << worst.badness
+         << "× its velocity limit " << L.dq_max[worst.joint] << ": is dq in "
+         << (prismatic ? "m/s (not mm/s)" : "rad/s (not degrees/s)") << "?";
+  }
   return text.str();
 }
 

@@ -154,6 +154,16 @@ TEST_F(JointLogTest, ALogFarBeyondTheLimitsIsAskedAboutItsUnits) {
   EXPECT_EQ(degrees[0],
             "log.csv:3: arm.q.j2 is -120, 117 rad beyond its limits [-3, 3]: is q in rad (not "
             "degrees)?");
+  // velocities in degrees/s, positions in range (the limit is 2 rad/s)
+  EXPECT_TRUE(
+      replay::LogRangeWarnings(Parse(std::string(kHeader) + "0,0.1,0.2,39,-39\n"), planar).empty())
+      << "19.5× the limit is a spike (DLS's reach 6.3× in the shipped batch), not units";
+  const std::vector<std::string> speed =
+      replay::LogRangeWarnings(Parse(std::string(kHeader) + "0,0.1,0.2,57.3,-28.6\n"), planar);
+  ASSERT_EQ(speed.size(), 1u);
+  EXPECT_EQ(speed[0],
+            "log.csv:2: arm.dq.j1 is 57.3, 28.65× its velocity limit 2: is dq in rad/s (not "
+            "degrees/s)?");
 }
 
 TEST_F(JointLogTest, AMissingColumnIsNamed) {
@@ -187,10 +197,16 @@ TEST_F(JointLogTest, AWrongJointOrChainNameIsNamedWithItsColumn) {
 TEST_F(JointLogTest, TimeThatDoesNotIncreaseIsNamedWithBothLines) {
   EXPECT_EQ(
       ErrorOf([] { Parse(std::string(kHeader) + "0,0,0,0,0\n0.002,0,0,0,0\n0.001,0,0,0,0\n"); }),
-      "log.csv:4: column 1 (t): time does not increase: 0.001000 s after 0.002000 s on line 3");
-  EXPECT_EQ(
-      ErrorOf([] { Parse(std::string(kHeader) + "0,0,0,0,0\n0,0,0,0,0\n"); }),
-      "log.csv:3: column 1 (t): time does not increase: 0.000000 s after 0.000000 s on line 2");
+      "log.csv:4: column 1 (t): time does not increase: 0.001 s after 0.002 s on line 3");
+  EXPECT_EQ(ErrorOf([] { Parse(std::string(kHeader) + "0,0,0,0,0\n0,0,0,0,0\n"); }),
+            "log.csv:3: column 1 (t): time does not increase: 0 s after 0 s on line 2 (a clock "
+            "coarser than the log's rate? every row needs its own time)");
+  // a step of 1 µs below the last: the digits show it
+  EXPECT_EQ(ErrorOf([] {
+              Parse(std::string(kHeader) + "1700000000.002001,0,0,0,0\n1700000000.002,0,0,0,0\n");
+            }),
+            "log.csv:3: column 1 (t): time does not increase: 1700000000.002 s after "
+            "1700000000.002001 s on line 2");
 }
 
 TEST_F(JointLogTest, ANonFiniteOrMalformedNumberIsNamedWithLineAndColumn) {

@@ -42,7 +42,8 @@ std::vector<std::string> LogRateWarnings(const JointLog& log,
                                          const std::vector<scenario::RunSpec>& runs);
 
 /// A warning for each chain whose recorded q lies more than 0.5 rad (m) beyond a joint's
-/// limits, naming the joint and the line: a log in degrees or millimetres, most likely.
+/// limits, or else whose q̇ exceeds 20× a joint's velocity limit, naming the joint and the
+/// line: a log in degrees or millimetres, most likely.
 std::vector<std::string> LogRangeWarnings(const JointLog& log, const scenario::Scenario& scenario);
 
 /// Loads the scenario file and the log, checked against each other. Throws InputError
