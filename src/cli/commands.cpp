@@ -16,6 +16,11 @@ void ReportInputError(const InputError& error) {
   std::fprintf(stderr, "lc3sim: %s\n", error.what());
 }
 
+void PrintAll(const char* kind, const std::vector<std::string>& lines) {
+  for (const std::string& line : lines)
+    std::fprintf(stderr, "lc3sim: %s: %s\n", kind, line.c_str());
+}
+
 std::vector<std::string> SplitList(const std::string& text) {
   std::vector<std::string> items;
   std::stringstream stream(text);

@@ -31,6 +31,9 @@ inline constexpr int kExitRegression = 3;
 // Prints a bad input's error on stderr as every command does: `lc3sim: file:line: field: …`.
 void ReportInputError(const InputError& error);
 
+// Prints each line on stderr as `lc3sim: <kind>: <line>` (kind "note" or "warning").
+void PrintAll(const char* kind, const std::vector<std::string>& lines);
+
 // "a,b,,c" → {a, b, c}: a comma-separated option's items, empty ones dropped.
 std::vector<std::string> SplitList(const std::string& text);
 

@@ -1,8 +1,6 @@
 // lc3sim replay (README, "Replaying a robot log").
 #include <CLI/CLI.hpp>
 
-#include <iostream>
-
 #include "cli/commands.h"
 #include "lc3sim/batch/output_folder.h"
 #include "lc3sim/replay/replay.h"
@@ -32,10 +30,8 @@ int RunReplay(const ReplayOptions& options) {
   // the log and the scenario are read and checked before the output folder is touched
   const replay::ReplayPlan plan =
       replay::PlanReplay(options.log, options.scenario, options.reference == "log");
-  for (const std::string& note : plan.notes) std::cerr << "lc3sim: note: " << note << "\n";
-  for (const std::string& warning : plan.warnings) {
-    std::cerr << "lc3sim: warning: " << warning << "\n";
-  }
+  PrintAll("note", plan.notes);
+  PrintAll("warning", plan.warnings);
   const batch::OutputFolder folder(options.output_dir);  // checked, locked, cleaned
   InstallStopHandlers();
   ProgressBar progress(plan.runs.size());

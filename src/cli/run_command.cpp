@@ -126,11 +126,6 @@ void AddRunCommands(CLI::App& app, RunOptions& run, CheckOptions& check, MergeOp
 namespace {
 
 // Prints each line on stderr as "lc3sim: KIND: line".
-void PrintAll(const char* kind, const std::vector<std::string>& lines) {
-  for (const std::string& line : lines)
-    std::fprintf(stderr, "lc3sim: %s: %s\n", kind, line.c_str());
-}
-
 }  // namespace
 
 int RunBatch(const RunOptions& options) {
