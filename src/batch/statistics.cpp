@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "lc3sim/common/quantile.h"
+
 namespace lc3sim::batch {
 namespace {
 
@@ -16,15 +18,8 @@ Distribution Summarise(std::vector<double> values) {
   d.count = values.size();
   if (values.empty()) return d;
   std::sort(values.begin(), values.end());
-  auto quantile = [&](double p) {  // linear interpolation between order statistics
-    const double position = p * static_cast<double>(values.size() - 1);
-    const size_t below = static_cast<size_t>(std::floor(position));
-    const size_t above = std::min(below + 1, values.size() - 1);
-    return values[below] +
-           (position - static_cast<double>(below)) * (values[above] - values[below]);
-  };
-  d.median = quantile(0.5);
-  d.p90 = quantile(0.9);
+  d.median = QuantileOfSorted(values, 0.5);
+  d.p90 = QuantileOfSorted(values, 0.9);
   d.max = values.back();
   double sum = 0.0;
   for (double v : values) sum += v;

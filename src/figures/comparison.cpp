@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "lc3sim/common/input_error.h"
+#include "lc3sim/common/quantile.h"
 #include "lc3sim/metrics/metric_table.h"
 #include "lc3sim/render/plot.h"
 
@@ -86,13 +87,6 @@ std::string SweepPath(const std::vector<metrics::RunMetrics>& runs) {
   return paths.size() == 1 ? paths.front() : "";
 }
 
-double Quantile(const std::vector<double>& sorted, double p) {
-  const double position = p * static_cast<double>(sorted.size() - 1);
-  const size_t below = static_cast<size_t>(std::floor(position));
-  const size_t above = std::min(below + 1, sorted.size() - 1);
-  return sorted[below] + (position - static_cast<double>(below)) * (sorted[above] - sorted[below]);
-}
-
 std::string FormatValue(double value) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%g", value);
@@ -136,9 +130,9 @@ std::vector<ComparisonBox> ComparisonBoxes(const std::vector<metrics::RunMetrics
       box.variant = variant;
       std::sort(box.values.begin(), box.values.end());
       if (!box.values.empty()) {
-        box.q1 = Quantile(box.values, 0.25);
-        box.median = Quantile(box.values, 0.5);
-        box.q3 = Quantile(box.values, 0.75);
+        box.q1 = QuantileOfSorted(box.values, 0.25);
+        box.median = QuantileOfSorted(box.values, 0.5);
+        box.q3 = QuantileOfSorted(box.values, 0.75);
       }
       boxes.push_back(std::move(box));
     }

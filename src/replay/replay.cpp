@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "lc3sim/common/input_error.h"
+#include "lc3sim/common/quantile.h"
 
 namespace lc3sim::replay {
 
@@ -20,16 +21,11 @@ std::vector<double> RowIntervals(const std::vector<double>& t) {
   return intervals;
 }
 
-// The median of `values` (not empty): the log's period, which a dropped sample or a pause
-// does not move as it moves the mean.
-double Median(std::vector<double> values) {
-  const size_t middle = values.size() / 2;
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(middle),
-                   values.end());
-  const double upper = values[middle];
-  if (values.size() % 2 == 1) return upper;
-  return 0.5 * (upper + *std::max_element(values.begin(),
-                                          values.begin() + static_cast<std::ptrdiff_t>(middle)));
+// The log's period: the median interval, which a dropped sample or a pause does not move
+// as it moves the mean.
+double Period(std::vector<double> intervals) {
+  std::sort(intervals.begin(), intervals.end());
+  return QuantileOfSorted(intervals, 0.5);
 }
 
 // A warning when some rows are not about one period apart (dropped samples, a pause, a
@@ -146,7 +142,7 @@ std::vector<std::string> LogRateWarnings(const JointLog& log,
   const std::vector<double>& t = log.states.t;
   if (t.size() < 2) return {};
   const std::vector<double> intervals = RowIntervals(t);
-  const double period = Median(intervals);
+  const double period = Period(intervals);
   std::set<double> warned;
   std::vector<std::string> warnings;
   if (period > scenario::kMaxDt) return {TimeUnitWarning(log, period)};

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "lc3sim/batch/statistics.h"
+#include "lc3sim/common/quantile.h"
 
 namespace lc3sim::batch {
 namespace {
@@ -245,6 +246,19 @@ TEST(StatisticsTest, CsvAndMarkdownHoldTheSweepValueAndTheNumbers) {
   // DLS at damping 0.1: 0 % converged, deviation median 35 mm (p90 39), peaks 200.5 (201)
   EXPECT_NE(md.find("| 0.1 | dls | 2 | 0% | — | 35 (39) mm | 200.5 (201) |"), std::string::npos)
       << md;
+}
+
+// The one quantile the statistics, the comparison boxes and the replay's period use,
+// against values computed by hand: position p·(n − 1), linear between its neighbours.
+TEST(QuantileTest, IsLinearBetweenTheOrderStatistics) {
+  const std::vector<double> four{1.0, 2.0, 3.0, 4.0};
+  EXPECT_EQ(QuantileOfSorted(four, 0.5), 2.5);         // position 1.5
+  EXPECT_EQ(QuantileOfSorted(four, 0.25), 1.75);       // position 0.75
+  EXPECT_DOUBLE_EQ(QuantileOfSorted(four, 0.9), 3.7);  // position 2.7
+  EXPECT_EQ(QuantileOfSorted(four, 0.0), 1.0);
+  EXPECT_EQ(QuantileOfSorted(four, 1.0), 4.0);
+  EXPECT_EQ(QuantileOfSorted({5.0}, 0.9), 5.0);
+  EXPECT_EQ(QuantileOfSorted({1.0, 2.0, 10.0}, 0.5), 2.0);  // an odd count: the middle value
 }
 
 }  // namespace
