@@ -1,5 +1,4 @@
 // Per run outputs: trace.csv and metrics.json.
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
@@ -9,19 +8,12 @@
 #include "lc3sim/batch/output_folder.h"
 #include "lc3sim/batch/outputs.h"
 #include "lc3sim/common/atomic_file.h"
+#include "lc3sim/common/decimal.h"
 #include "lc3sim/common/safe_name.h"
 #include "lc3sim/metrics/metrics_json.h"
 
 namespace lc3sim::batch {
 namespace {
-
-// The shortest text that reads back as the same double, so that a trace replayed
-// (`lc3sim replay`) or loaded from Python holds exactly the values the run used.
-void Append(std::string& out, double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  out.append(buffer, result.ptr);
-}
 
 // A chain's per-joint columns (trace.csv `<field>.<joint>`) and the record values of each:
 // the measured state and the command; the simulated state only where it differs from the
@@ -58,7 +50,7 @@ std::string TraceCsv(const runner::RunRecord& record) {
   const size_t steps = record.t.size();
   out.reserve(out.size() + steps * 16 * (1 + record.chains.size() * 30));
   for (size_t k = 0; k < steps; ++k) {
-    Append(out, record.t[k]);
+    AppendShortestDecimal(out, record.t[k]);
     for (size_t chain = 0; chain < record.chains.size(); ++chain) {
       const runner::ChainRecord& c = record.chains[chain];
       if (k >= c.position_error.size()) break;  // a failed run's last partial step
@@ -67,7 +59,8 @@ std::string TraceCsv(const runner::RunRecord& record) {
         for (size_t i = 0; i < n; ++i) {
           out += ',';
           // NaN where a failed run stopped before the step's effort was read
-          Append(out, k * n + i < values->size() ? (*values)[k * n + i] : std::nan(""));
+          AppendShortestDecimal(out,
+                                k * n + i < values->size() ? (*values)[k * n + i] : std::nan(""));
         }
       }
       // a record built without the reference (not by runner::ExecuteRun) writes NaN
@@ -78,7 +71,7 @@ std::string TraceCsv(const runner::RunRecord& record) {
            {c.position_error[k], c.orientation_error[k], c.ee_position[k].x(), c.ee_position[k].y(),
             c.ee_position[k].z(), p_R.x(), p_R.y(), p_R.z(), q_R[0], q_R[1], q_R[2], q_R[3]}) {
         out += ',';
-        Append(out, value);
+        AppendShortestDecimal(out, value);
       }
       out += ',';
       out += std::to_string(c.segment[k]);

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -249,12 +248,12 @@ class Row {
   std::vector<std::string> fields_;
 };
 
-// A time as the shortest text that reads back as the same double: two times that differ
+// A time in the shortest digits that read back as the same double: two times that differ
 // show different digits (six fixed decimals showed 1 µs steps as equal).
 std::string Seconds(double t) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, t);
-  return std::string(buffer, result.ptr) + " s";
+  std::string text;
+  AppendShortestDecimal(text, t);
+  return text + " s";
 }
 
 void ReadRow(const Row& row, int line, const Layout& layout, bool log_reference, JointLog& log) {

@@ -12,4 +12,9 @@ namespace lc3sim {
 /// The value of `text` when it is a finite decimal number, else nothing.
 std::optional<double> ParseDecimal(const std::string& text);
 
+/// Appends the shortest text that reads back as the same double (traces, so that a replay
+/// or a Python load holds exactly the values the run used; and times in messages, where
+/// two different values must show different digits).
+void AppendShortestDecimal(std::string& out, double value);
+
 }  // namespace lc3sim
