@@ -136,13 +136,13 @@ def _log_columns(t, chains):
         if unknown:
             raise ValueError(f"write_log: chains[{chain!r}]: unknown key {sorted(unknown)[0]!r} "
                              "(keys: joints, q, dq, dq_cmd, ref)")
+        for kind, hint in (("q", ""), ("dq", " (positions only? numpy.gradient(q, t, axis=0) "
+                                             "estimates the velocities)")):
+            if kind not in data:
+                raise ValueError(f"write_log: chains[{chain!r}]: {kind!r} is required{hint}")
         for kind in ("q", "dq", "dq_cmd"):
             if kind not in data:
-                if kind == "dq_cmd":
-                    continue
-                hint = (" (positions only? numpy.gradient(q, t, axis=0) estimates the velocities)"
-                        if kind == "dq" else "")
-                raise ValueError(f"write_log: chains[{chain!r}]: {kind!r} is required{hint}")
+                continue  # dq_cmd, the optional one
             values = _log_array(chain, kind, data[kind], (len(t), len(joints)))
             names += [f"{chain}.{kind}.{joint}" for joint in joints]
             columns += list(values.T)

@@ -98,20 +98,22 @@ std::string RangeWarning(const JointLog& log, const scenario::ChainSpec& chain, 
   const kinematics::JointLimits& L = chain.joint_limits;
   const runner::RecordedChain& recorded = log.states.chains[c];
   const size_t n = static_cast<size_t>(L.size());
-  std::ostringstream text;
-  text.precision(4);
+  auto speed_limit = [&](size_t i) {
+    return std::max(std::fabs(L.dq_min[i]), std::fabs(L.dq_max[i]));
+  };
   const Outlier q = FurthestOutlier(recorded.q, n, kImplausibleExcess, [&](double v, size_t i) {
     return std::max(v - L.q_max[i], L.q_min[i] - v);
   });
   const Outlier dq =
-      FurthestOutlier(recorded.dq, n, kImplausibleSpeedRatio, [&](double v, size_t i) {
-        return std::fabs(v) / std::max(std::fabs(L.dq_min[i]), std::fabs(L.dq_max[i]));
-      });
+      FurthestOutlier(recorded.dq, n, kImplausibleSpeedRatio,
+                      [&](double v, size_t i) { return std::fabs(v) / speed_limit(i); });
   const Outlier& worst = q.found ? q : dq;
   if (!worst.found) return "";
   const auto& joint = chain.chain_model->joints()[worst.joint];
   const bool prismatic = joint.type == kinematics::JointType::kPrismatic;
   const size_t at = worst.row * n + worst.joint;
+  std::ostringstream text;
+  text.precision(4);
   text << log.file << ":" << log.line[worst.row] << ": " << chain.name;
   if (q.found) {
     text << ".q." << joint.name << " is " << recorded.q[at] << ", " << worst.badness
@@ -120,9 +122,20 @@ std::string RangeWarning(const JointLog& log, const scenario::ChainSpec& chain, 
          << (prismatic ? "m (not mm)" : "rad (not degrees)") << "?";
   } else {
     text << ".dq." << joint.name << " is " << recorded.dq[at] << ", " << worst.badness
-         << "× its velocity limit " << L.dq_max[worst.joint] << ": is dq in "
+         << "× its velocity limit " << speed_limit(worst.joint) << ": is dq in "
          << (prismatic ? "m/s (not mm/s)" : "rad/s (not degrees/s)") << "?";
   }
+  return text.str();
+}
+
+// What a log of time stamps (t0 ≠ 0) must be told: its times are shifted.
+std::string TimeOriginNote(const JointLog& log) {
+  std::ostringstream text;
+  text.precision(17);
+  text << log.file << ": its t starts at " << log.t0
+       << " s; the replay counts time from its first row: the traces' t, the scenario's "
+          "reference and the metrics' times are the log's t - "
+       << log.t0 << " s";
   return text.str();
 }
 
@@ -143,9 +156,9 @@ std::vector<std::string> LogRateWarnings(const JointLog& log,
   if (t.size() < 2) return {};
   const std::vector<double> intervals = RowIntervals(t);
   const double period = Period(intervals);
+  if (period > scenario::kMaxDt) return {TimeUnitWarning(log, period)};
   std::set<double> warned;
   std::vector<std::string> warnings;
-  if (period > scenario::kMaxDt) return {TimeUnitWarning(log, period)};
   for (const scenario::RunSpec& run : runs) {
     const double dt = run.scenario.sim.dt;
     if (std::fabs(period - dt) <= 0.01 * dt || !warned.insert(dt).second) continue;
@@ -174,15 +187,7 @@ ReplayPlan PlanReplay(const std::string& log_path, const std::string& scenario_p
   plan.warnings = LogRateWarnings(plan.log, plan.runs);
   for (std::string& warning : LogRangeWarnings(plan.log, plan.runs.front().scenario))
     plan.warnings.push_back(std::move(warning));
-  if (plan.log.t0 != 0.0) {
-    std::ostringstream text;
-    text.precision(17);
-    text << plan.log.file << ": its t starts at " << plan.log.t0
-         << " s; the replay counts time from its first row: the traces' t, the scenario's "
-            "reference and the metrics' times are the log's t - "
-         << plan.log.t0 << " s";
-    plan.notes.push_back(text.str());
-  }
+  if (plan.log.t0 != 0.0) plan.notes.push_back(TimeOriginNote(plan.log));
   if (!plan.log.has_commands()) return plan;
   scenario::RunSpec recorded = plan.runs.front();
   recorded.id = recorded.scenario.name + "-" + kRecordedVariant;
