@@ -100,18 +100,43 @@ std::filesystem::path RunFolder(const std::string& out_dir, const std::string& i
   return folder;
 }
 
+namespace {
+
+// A run folder holds that run's outputs only: a trace.csv of an earlier run of the same id
+// (a re-run with --no-trace, or one whose trace could not be written) would be drawn by
+// `plot` and `render` as this run's. Where it cannot be removed, the run is failed saying so.
+// Only a file (or a symbolic link, not what it points to) is removed: anything else there
+// is not a trace `plot` could read.
+void RemoveEarlierTrace(const std::filesystem::path& trace, metrics::RunMetrics& run) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  const fs::file_status status = fs::symlink_status(trace, error);
+  if (!fs::is_regular_file(status) && !fs::is_symlink(status)) return;
+  fs::remove(trace, error);
+  if (!error) return;
+  run.failed = true;
+  const std::string problem =
+      "an earlier run's trace.csv could not be removed (" + error.message() + ")";
+  run.failure = run.failure.empty() ? problem : run.failure + "; " + problem;
+}
+
+}  // namespace
+
 void WriteRunOutputs(const std::string& out_dir, metrics::RunMetrics& run,
                      const runner::RunRecord& record, bool write_trace) {
   const std::filesystem::path folder = RunFolder(out_dir, run.run);
+  bool trace_written = false;
   if (write_trace) {
     try {
       WriteFileAtomically((folder / "trace.csv").string(), TraceCsv(record));
+      trace_written = true;
     } catch (const std::exception& error) {
       // the metrics are still worth keeping: the run is failed with the reason
       run.failed = true;
       run.failure = std::string("trace.csv not written: ") + error.what();
     }
   }
+  if (!trace_written) RemoveEarlierTrace(folder / "trace.csv", run);
   metrics::WriteMetricsJson((folder / "metrics.json").string(), run);
 }
 

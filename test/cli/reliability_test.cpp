@@ -267,6 +267,19 @@ TEST_F(ReliabilityTest, MetricsAreWrittenEvenWhenTheTraceCannotBe) {
   EXPECT_NE(Read(dir_ / "out" / "summary.csv").find("s-dls"), std::string::npos);
 }
 
+TEST_F(ReliabilityTest, ARunWithoutATraceRemovesTheTraceOfAnEarlierRunOfItsId) {
+  Scenario("s.yaml", "s");
+  ASSERT_EQ(Exit("run s.yaml -o out"), 0);
+  ASSERT_TRUE(fs::exists(dir_ / "out" / "s-dls" / "trace.csv"));
+  Scenario("s.yaml", "s", {{"position: \\[0.05, 0, 0\\]", "position: [0, 0.05, 0]"}});
+  ASSERT_EQ(Exit("run s.yaml -o out --no-trace"), 0);
+  // the old trace would be drawn as the new run's (another target)
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "s-dls" / "trace.csv"));
+  const auto plot = RunLc3sim("plot out/s-dls -o p.png", dir_.string());
+  EXPECT_EQ(plot.exit_code, kExitBadInput) << plot.output;
+  EXPECT_NE(plot.output.find("--no-trace"), std::string::npos) << plot.output;
+}
+
 TEST_F(ReliabilityTest, EveryRunFailureIsReportedEvenWhenTheSummaryCannotBeWritten) {
   Scenario("s.yaml", "s");
   fs::create_directories(dir_ / "out" / "s-dls" / "trace.csv");  // the run fails
