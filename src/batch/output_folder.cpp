@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 
 #include "lc3sim/common/input_error.h"
 
@@ -85,10 +86,34 @@ OutputFolder::~OutputFolder() {
   if (lock_fd_ >= 0) ::close(lock_fd_);  // closing releases the flock
 }
 
-void RequireWritableFile(const std::string& path, const std::string& option) {
+namespace {
+
+// Whether the file at `path` (which exists) holds `kind`, by its first bytes: an empty file
+// holds nothing to lose.
+bool HoldsKind(const std::string& path, OutputKind kind) {
+  std::ifstream in(path, std::ios::binary);
+  char head[64] = {};
+  in.read(head, sizeof head);
+  const std::string start(head, static_cast<size_t>(in.gcount()));
+  if (start.empty()) return true;
+  if (kind == OutputKind::kPng) return start.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0;
+  const size_t first = start.find_first_not_of(" \t\r\n");
+  return first == std::string::npos || start[first] == '{';
+}
+
+}  // namespace
+
+void RequireWritableFile(const std::string& path, const std::string& option, OutputKind kind) {
   if (path.empty()) throw InputError("command line", 0, option, "the output file is empty");
   std::error_code error;
   if (fs::is_directory(path, error)) throw InputError(path, 0, option, "is a folder, not a file");
+  if (fs::is_regular_file(path, error) && !HoldsKind(path, kind)) {
+    const char* what = kind == OutputKind::kPng ? "a PNG" : "a JSON file";
+    throw InputError(path, 0, option,
+                     std::string("exists and is not ") + what +
+                         ": lc3sim replaces only an earlier output of its kind, never another "
+                         "file (a trace, a batch's file, yours); choose another path");
+  }
   const fs::path parent = fs::path(path).has_parent_path() ? fs::path(path).parent_path() : ".";
   if (fs::exists(parent, error) && !fs::is_directory(parent, error))
     throw InputError(path, 0, option, "its folder " + parent.string() + " is a file");

@@ -93,9 +93,10 @@ bench::BenchChain ChainToTime(const BenchOptions& options) {
 int RunBench(const BenchOptions& options) {
   if (!options.output_dir.empty()) {  // before any work
     batch::RequireWritableFile((std::filesystem::path(options.output_dir) / "bench.json").string(),
-                               "-o");
+                               "-o", batch::OutputKind::kJson);
   }
-  if (!options.json_path.empty()) batch::RequireWritableFile(options.json_path, "--json");
+  if (!options.json_path.empty())
+    batch::RequireWritableFile(options.json_path, "--json", batch::OutputKind::kJson);
   if (options.sim) return RunSimBench(options);
   if (!control::HasLpBackend(control::LpBackend::kLpSolve)) {
     std::fprintf(

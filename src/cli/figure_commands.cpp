@@ -106,7 +106,7 @@ void AddFigureCommands(CLI::App& app, RenderOptions& render, PlotOptions& plot) 
 }
 
 int RunRender(const RenderOptions& options) {
-  batch::RequireWritableFile(options.output, "-o");  // before any work
+  batch::RequireWritableFile(options.output, "-o", batch::OutputKind::kPng);  // before any work
   const figures::Origin at_origin{"command line", 0, "--at"};
   const std::vector<double> times =
       options.at.empty() ? std::vector<double>{} : ParseTimes(options.at);
@@ -196,7 +196,7 @@ void ApplyPlotOptions(const PlotOptions& options, const std::vector<figures::Joi
 }
 
 int RunPlot(const PlotOptions& options) {
-  batch::RequireWritableFile(options.output, "-o");  // before any work
+  batch::RequireWritableFile(options.output, "-o", batch::OutputKind::kPng);  // before any work
   if (!options.compare.empty()) return RunCompare(options);
   const std::vector<figures::JointQuantity> rows = ParseRows(options);
   figures::FigureSpec figure;

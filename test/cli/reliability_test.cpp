@@ -280,6 +280,27 @@ TEST_F(ReliabilityTest, ARunWithoutATraceRemovesTheTraceOfAnEarlierRunOfItsId) {
   EXPECT_NE(plot.output.find("--no-trace"), std::string::npos) << plot.output;
 }
 
+TEST_F(ReliabilityTest, AFigureIsNeverWrittenOverAnInputOrAnotherFile) {
+  Scenario("s.yaml", "s");
+  ASSERT_EQ(Exit("run s.yaml -o out"), 0);
+  const std::string trace = Read(dir_ / "out" / "s-dls" / "trace.csv");
+  const std::string batch = Read(dir_ / "out" / "batch.json");
+  for (const char* command :
+       {"plot out/s-dls -o out/s-dls/trace.csv", "render out/s-dls -o out/batch.json",
+        "bench --iterations 100 --states 1 --json out/s-dls/trace.csv"}) {
+    const auto result = RunLc3sim(command, dir_.string());
+    EXPECT_EQ(result.exit_code, kExitBadInput) << command << "\n" << result.output;
+  }
+  EXPECT_EQ(Read(dir_ / "out" / "s-dls" / "trace.csv"), trace);
+  EXPECT_EQ(Read(dir_ / "out" / "batch.json"), batch);
+  const auto refused = RunLc3sim("plot out/s-dls -o out/s-dls/trace.csv", dir_.string());
+  if (refused.output.find("without figures") == std::string::npos) {
+    EXPECT_NE(refused.output.find("exists and is not a PNG"), std::string::npos) << refused.output;
+    EXPECT_EQ(Exit("plot out/s-dls -o p.png"), 0);
+    EXPECT_EQ(Exit("plot out/s-dls -o p.png"), 0) << "an earlier figure is replaced";
+  }
+}
+
 TEST_F(ReliabilityTest, EveryRunFailureIsReportedEvenWhenTheSummaryCannotBeWritten) {
   Scenario("s.yaml", "s");
   fs::create_directories(dir_ / "out" / "s-dls" / "trace.csv");  // the run fails

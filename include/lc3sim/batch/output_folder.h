@@ -30,8 +30,13 @@ class OutputFolder {
   int stale_files_removed_ = 0;
 };
 
+/// What an output file holds: an existing file at its path is replaced only when it holds
+/// the same kind (an earlier figure or timing), never a trace, a batch's file or the user's.
+enum class OutputKind { kPng, kJson };
+
 /// Checks, before any work, that `path` can be written: its parent is (or can be created
-/// as) a writable folder and `path` is not a folder. Throws InputError(path, 0, `option`).
-void RequireWritableFile(const std::string& path, const std::string& option);
+/// as) a writable folder, `path` is not a folder, and a file already there is of `kind`.
+/// Throws InputError(path, 0, `option`).
+void RequireWritableFile(const std::string& path, const std::string& option, OutputKind kind);
 
 }  // namespace lc3sim::batch
