@@ -65,6 +65,7 @@ batch::BatchResult ReplayBatch(const std::string& log, const std::string& scenar
   const replay::ReplayPlan plan = replay::PlanReplay(log, scenario_file, reference == "log");
   *warnings = plan.notes;
   warnings->insert(warnings->end(), plan.warnings.begin(), plan.warnings.end());
+  replay::CheckReplayOutputFolder(plan, output_dir, "output_dir");
   const batch::OutputFolder folder(output_dir);
   batch::BatchInfo info;
   info.inputs = {scenario_file, log};

@@ -32,6 +32,7 @@ int RunReplay(const ReplayOptions& options) {
       replay::PlanReplay(options.log, options.scenario, options.reference == "log");
   PrintAll("note", plan.notes);
   PrintAll("warning", plan.warnings);
+  replay::CheckReplayOutputFolder(plan, options.output_dir, "-o");
   const batch::OutputFolder folder(options.output_dir);  // checked, locked, cleaned
   InstallStopHandlers();
   ProgressBar progress(plan.runs.size());

@@ -4,11 +4,13 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
 #include <set>
 #include <sstream>
 
 #include "lc3sim/common/input_error.h"
 #include "lc3sim/common/quantile.h"
+#include "lc3sim/metrics/metrics_json.h"
 
 namespace lc3sim::replay {
 
@@ -220,6 +222,34 @@ runner::RunRecord RecordedRun(const ReplayPlan& plan, const scenario::RunSpec& b
     chain.counters.steps = static_cast<std::int64_t>(chain.status.size());
   }
   return record;
+}
+
+void CheckReplayOutputFolder(const ReplayPlan& plan, const std::string& output_dir,
+                             const std::string& field) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  for (const scenario::RunSpec& run : plan.runs) {
+    const fs::path folder = fs::path(output_dir) / run.id;
+    if (fs::equivalent(plan.log.file, folder / "trace.csv", error)) {
+      throw InputError(output_dir, 0, field,
+                       "the replay would write run " + run.id + " over the log it reads (" +
+                           plan.log.file + "); choose another output folder");
+    }
+    const fs::path metrics = folder / "metrics.json";
+    if (!fs::is_regular_file(metrics, error)) continue;
+    std::string engine;
+    try {
+      engine = metrics::ReadMetricsJson(metrics.string()).engine;
+    } catch (const std::exception&) {
+      continue;  // not a run's readable outputs: as `run` does, the replay replaces it
+    }
+    if (engine != "replay") {
+      throw InputError(output_dir, 0, field,
+                       folder.string() + " holds a run of engine '" + engine +
+                           "' (a simulation) with the id of this replay's run, which would "
+                           "replace it; choose another output folder");
+    }
+  }
 }
 
 batch::BatchResult ExecuteReplay(const ReplayPlan& plan, batch::BatchOptions options,

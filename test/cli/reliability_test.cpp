@@ -301,6 +301,26 @@ TEST_F(ReliabilityTest, AFigureIsNeverWrittenOverAnInputOrAnotherFile) {
   }
 }
 
+TEST_F(ReliabilityTest, AReplayNeverReplacesItsLogOrASimulatedRun) {
+  Scenario("s.yaml", "s");
+  ASSERT_EQ(Exit("run s.yaml -o out"), 0);
+  const std::string trace = Read(dir_ / "out" / "s-dls" / "trace.csv");
+  // into the batch it came from: the run ids are the same, the log would be replaced
+  const auto own = RunLc3sim("replay out/s-dls/trace.csv --scenario s.yaml -o out", dir_.string());
+  EXPECT_EQ(own.exit_code, kExitBadInput) << own.output;
+  EXPECT_NE(own.output.find("over the log it reads"), std::string::npos) << own.output;
+  EXPECT_EQ(Read(dir_ / "out" / "s-dls" / "trace.csv"), trace);
+  // a copy of the log, into that batch: the simulated run would be replaced
+  fs::copy_file(dir_ / "out" / "s-dls" / "trace.csv", dir_ / "log.csv");
+  const auto other = RunLc3sim("replay log.csv --scenario s.yaml -o out", dir_.string());
+  EXPECT_EQ(other.exit_code, kExitBadInput) << other.output;
+  EXPECT_NE(other.output.find("holds a run of engine 'bullet'"), std::string::npos) << other.output;
+  EXPECT_EQ(Read(dir_ / "out" / "s-dls" / "trace.csv"), trace);
+  // a replay folder of its own takes the replay again
+  EXPECT_EQ(Exit("replay log.csv --scenario s.yaml -o replayed"), 0);
+  EXPECT_EQ(Exit("replay log.csv --scenario s.yaml -o replayed"), 0);
+}
+
 TEST_F(ReliabilityTest, EveryRunFailureIsReportedEvenWhenTheSummaryCannotBeWritten) {
   Scenario("s.yaml", "s");
   fs::create_directories(dir_ / "out" / "s-dls" / "trace.csv");  // the run fails

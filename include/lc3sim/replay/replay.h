@@ -51,6 +51,14 @@ std::vector<std::string> LogRangeWarnings(const JointLog& log, const scenario::S
 ReplayPlan PlanReplay(const std::string& log_path, const std::string& scenario_path,
                       bool log_reference);
 
+/// Refuses, before the folder is touched, an output folder where the replay would write
+/// over what it must not: the log it reads (a run's trace.csv, replayed into that run's
+/// batch folder), or a run folder of the same id holding a run that is not a replay (a
+/// simulation: `run` and `replay` give a scenario's runs the same ids). Throws InputError
+/// naming the folder (field `field`: the caller's name for the output folder).
+void CheckReplayOutputFolder(const ReplayPlan& plan, const std::string& output_dir,
+                             const std::string& field);
+
 /// The record of the recorded commands' run: the log's states and commands, with the
 /// tip and the reference as a replay of `base` (any run of the scenario) computes them.
 runner::RunRecord RecordedRun(const ReplayPlan& plan, const scenario::RunSpec& base);
