@@ -176,9 +176,16 @@ int ReportBatchResult(const batch::BatchResult& result, const std::string& outpu
 
 int RunCheck(const CheckOptions& options) {
   if (options.update) {
-    gate::UpdateBaseline(options.dir, options.baseline);
+    const std::vector<std::string> kept = gate::UpdateBaseline(options.dir, options.baseline);
     std::printf("check: baseline %s updated from %s\n", options.baseline.c_str(),
                 options.dir.c_str());
+    if (!kept.empty()) {
+      std::printf(
+          "note: kept the baseline's %zu run%s that %s does not have (%s%s); remove "
+          "them from %s by hand if they are gone for good\n",
+          kept.size(), kept.size() == 1 ? "" : "s", options.dir.c_str(), kept.front().c_str(),
+          kept.size() > 1 ? ", …" : "", options.baseline.c_str());
+    }
     return kExitOk;
   }
   const gate::CheckResult result = gate::CheckAgainstBaseline(options.dir, options.baseline);

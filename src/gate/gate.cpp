@@ -280,6 +280,26 @@ Document RunsJson(const std::string& dir) {
   return runs;
 }
 
+// The baseline's runs with those of the batch folder `dir` rewritten (and added): a batch
+// of some of the runs (a shard, one scenario, an interrupted one) updates those and keeps
+// the others, whose ids go to `kept`, so that an update never drops a run's gate unseen.
+// In the order of the ids, as RunsJson() writes them.
+Document MergedRunsJson(const std::string& dir, const Document& old,
+                        std::vector<std::string>& kept) {
+  const Document current = RunsJson(dir);
+  std::map<std::string, Document> merged;
+  if (old.contains("runs") && old.at("runs").is_object()) {
+    for (const auto& [id, run] : old.at("runs").items()) {
+      merged[id] = run;
+      if (!current.contains(id)) kept.push_back(id);
+    }
+  }
+  for (const auto& [id, run] : current.items()) merged[id] = run;
+  Document runs = Document::object();
+  for (const auto& [id, run] : merged) runs[id] = run;
+  return runs;
+}
+
 // The "claims" section from a report folder: a claim keeps the tolerance it had, a new one
 // takes the report's.
 Document ClaimsSectionJson(const std::string& dir, const Baseline& previous) {
@@ -302,7 +322,7 @@ Document ClaimsSectionJson(const std::string& dir, const Baseline& previous) {
 
 }  // namespace
 
-void UpdateBaseline(const std::string& dir, const std::string& baseline_path) {
+std::vector<std::string> UpdateBaseline(const std::string& dir, const std::string& baseline_path) {
   RequireBatchOrReport(dir);
   // The sections this folder does not provide, and the tolerances, are kept as written.
   Document old = Document::object();
@@ -318,7 +338,8 @@ void UpdateBaseline(const std::string& dir, const std::string& baseline_path) {
       "|baseline|; each claim "
       "carries its own abs and rel, and its verdict must not change. Regenerate with --update.";
   baseline["tolerances"] = old.contains("tolerances") ? old.at("tolerances") : DefaultTolerances();
-  baseline["runs"] = batch::IsBatchFolder(dir) ? RunsJson(dir)
+  std::vector<std::string> kept;
+  baseline["runs"] = batch::IsBatchFolder(dir) ? MergedRunsJson(dir, old, kept)
                      : old.contains("runs")    ? old.at("runs")
                                                : Document::object();
   if (IsReportFolder(dir)) {
@@ -327,6 +348,7 @@ void UpdateBaseline(const std::string& dir, const std::string& baseline_path) {
     baseline["claims"] = old.at("claims");
   }
   WriteFileAtomically(baseline_path, json::ToText(baseline));
+  return kept;
 }
 
 }  // namespace lc3sim::gate

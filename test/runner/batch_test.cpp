@@ -483,6 +483,30 @@ TEST(BatchTest, CheckPassesOnItsBaselineAndFailsWithExitThreeWhenAMetricMoves) {
   EXPECT_NE(moved.output.find("REGRESSION"), std::string::npos);
 }
 
+TEST(BatchTest, AnUpdateFromPartOfTheBatchKeepsTheBaselinesOtherRuns) {
+  const fs::path dir = Fresh("update_part");
+  const fs::path scenario = WriteScenario(dir, "short.yaml", kShort);
+  const fs::path baseline = dir / "baseline.json";
+  const std::string check =
+      "check " + (dir / "whole").string() + " --baseline " + baseline.string();
+  ASSERT_EQ(
+      test::RunLc3sim("run " + scenario.string() + " -o " + (dir / "whole").string()).exit_code, 0);
+  ASSERT_EQ(test::RunLc3sim(check + " --update").exit_code, 0);
+  const std::string full = Read(baseline);
+  // one shard of the six runs: its runs are rewritten, the others kept and named
+  ASSERT_EQ(
+      test::RunLc3sim("run " + scenario.string() + " --shard 0/3 -o " + (dir / "part").string())
+          .exit_code,
+      0);
+  const auto update = test::RunLc3sim("check " + (dir / "part").string() + " --baseline " +
+                                      baseline.string() + " --update");
+  EXPECT_EQ(update.exit_code, 0) << update.output;
+  EXPECT_NE(update.output.find("note: kept the baseline's 4 runs that"), std::string::npos)
+      << update.output;
+  EXPECT_EQ(Read(baseline), full) << "the same values, nothing dropped";
+  EXPECT_EQ(test::RunLc3sim(check).exit_code, 0);
+}
+
 TEST(BatchTest, ARunThatFailsAtRunTimeDoesNotStopTheOthers) {
   const fs::path dir = Fresh("failure");
   const fs::path good = WriteScenario(dir, "good.yaml", kShort);

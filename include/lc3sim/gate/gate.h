@@ -65,7 +65,9 @@ CheckResult CheckAgainstBaseline(const std::string& dir, const std::string& base
 
 /// Rewrites the section(s) of the baseline that `dir` provides ("runs" from a batch
 /// folder, "claims" from a report folder), keeping the other section and the tolerances
-/// as they are (defaults for a new file; a new claim takes the report's tolerance).
-void UpdateBaseline(const std::string& dir, const std::string& baseline_path);
+/// as they are (defaults for a new file; a new claim takes the report's tolerance). A batch
+/// folder rewrites the runs it has and keeps the baseline's others: their ids are returned,
+/// for the caller to name (a run gone for good is removed from the file by hand).
+std::vector<std::string> UpdateBaseline(const std::string& dir, const std::string& baseline_path);
 
 }  // namespace lc3sim::gate
