@@ -175,7 +175,9 @@ BatchResult ExecuteBatch(const std::vector<scenario::RunSpec>& runs, const Batch
     result.runs.push_back(std::move(*finished[i]));
   }
   try {
-    result.summary_md = WriteBatchOutputs(options.output_dir, result.runs, info);
+    BatchInfo written = info;
+    if (result.interrupted) written.interrupted_of = runs.size();
+    result.summary_md = WriteBatchOutputs(options.output_dir, result.runs, written);
   } catch (const std::exception& error) {
     // the runs' own outputs are written; the caller still reports every failure
     result.summary_error = error.what();

@@ -100,6 +100,8 @@ BatchFile ReadBatchFile(const std::string& dir) {
     root["shard"].Expected("a shard I/N with 0 ≤ I < N");
   batch.info.controllers = root["controllers"].StringOrNull();
   if (root.Has("merged_from")) batch.info.shards = root["merged_from"].Strings();
+  if (root.Has("interrupted"))
+    batch.info.interrupted_of = static_cast<size_t>(root["interrupted"]["runs_planned"].Integer(1));
   for (const json::Value& entry : root["runs"].Items()) batch.runs.push_back(ReadBatchRun(entry));
   batch.failed = root["failed"].Integer(0);
   return batch;
@@ -113,6 +115,19 @@ std::vector<metrics::RunMetrics> ReadBatchMetrics(const std::string& dir) {
 }
 
 namespace {
+
+// A batch's input files in order (the order they were typed in does not matter).
+std::vector<std::string> SortedInputs(const BatchInfo& info) {
+  std::vector<std::string> inputs = info.inputs;
+  std::sort(inputs.begin(), inputs.end());
+  return inputs;
+}
+
+std::string Listed(const std::vector<std::string>& names) {
+  std::string text;
+  for (const std::string& name : names) text += (text.empty() ? "" : ", ") + name;
+  return "[" + text + "]";
+}
 
 // The shards must make one batch: every I of one N, from one revision, on the same inputs
 // (unless the policy allows otherwise). Names the first folder that breaks it.
@@ -131,11 +146,22 @@ void CheckShardsFormOneBatch(const std::vector<std::string>& dirs,
       differ("git_revision", b.git_revision, first.git_revision);
     if (b.lc3sim_version != first.lc3sim_version)
       differ("lc3sim_version", b.lc3sim_version, first.lc3sim_version);
-    if (b.info.inputs != first.info.inputs) differ("inputs", "…", "…");
+    if (SortedInputs(b.info) != SortedInputs(first.info))
+      differ("inputs", Listed(b.info.inputs), Listed(first.info.inputs));
     if (b.info.controllers != first.info.controllers)
       differ("controllers", b.info.controllers, first.info.controllers);
   }
-  if (policy.allow_incomplete || first.info.shard.empty()) return;
+  if (policy.allow_incomplete) return;
+  for (size_t i = 0; i < batches.size(); ++i) {
+    const BatchFile& b = batches[i];
+    if (b.info.interrupted_of == 0) continue;
+    throw InputError(dirs[i], 0, "interrupted",
+                     "was stopped early: " + std::to_string(b.runs.size()) + " of its " +
+                         std::to_string(b.info.interrupted_of) +
+                         " runs finished, so the merge would be incomplete (run the shard "
+                         "again, or --allow-incomplete merges what is there)");
+  }
+  if (first.info.shard.empty()) return;
   const int count = std::stoi(first.info.shard.substr(first.info.shard.find('/') + 1));
   std::vector<int> seen(static_cast<size_t>(count), 0);
   for (size_t i = 0; i < batches.size(); ++i) {
@@ -159,6 +185,19 @@ void CheckShardsFormOneBatch(const std::vector<std::string>& dirs,
                          " missing: the merge would be incomplete "
                          "(--allow-incomplete merges what is there)");
   }
+}
+
+// For a merge that holds a stopped shard (--allow-incomplete): the runs its shards were to
+// have (a whole shard's are all there), so that the merged summary says what is missing;
+// 0 when none was stopped.
+size_t MergedRunsPlanned(const std::vector<BatchFile>& batches) {
+  size_t planned = 0;
+  bool stopped = false;
+  for (const BatchFile& b : batches) {
+    stopped = stopped || b.info.interrupted_of > 0;
+    planned += b.info.interrupted_of > 0 ? b.info.interrupted_of : b.runs.size();
+  }
+  return stopped ? planned : 0;
 }
 
 // The revision the merged batch ran on: the shards' (all the same unless allowed).
@@ -194,6 +233,7 @@ MergePlan PlanMerge(const std::vector<std::string>& dirs, const MergePolicy& pol
     }
   }
   CheckShardsFormOneBatch(dirs, batches, policy);
+  plan.info.interrupted_of = MergedRunsPlanned(batches);
   std::sort(plan.info.inputs.begin(), plan.info.inputs.end());
   return plan;
 }

@@ -207,6 +207,7 @@ std::string BatchJson(const std::vector<const RunMetrics*>& runs, const BatchInf
   batch["shard"] = info.shard.empty() ? Document(nullptr) : Document(info.shard);
   batch["controllers"] = info.controllers.empty() ? Document(nullptr) : Document(info.controllers);
   if (!info.shards.empty()) batch["merged_from"] = info.shards;
+  if (info.interrupted_of > 0) batch["interrupted"] = {{"runs_planned", info.interrupted_of}};
   Document list = Document::array();
   int failed = 0;
   for (const RunMetrics* run : runs) {
@@ -233,8 +234,13 @@ std::string WriteBatchOutputs(const std::string& out_dir, const std::vector<RunM
   SummaryRows(runs, csv, rows);
   const size_t failed =
       std::count_if(runs.begin(), runs.end(), [](const RunMetrics* run) { return run->failed; });
-  const std::string md = "# lc3sim batch summary\n\n" + std::to_string(runs.size()) + " runs, " +
-                         std::to_string(failed) + " failed.\n\n" + rows + TotalsMd(runs);
+  const std::string stopped = info.interrupted_of > 0
+                                  ? "**Interrupted**: " + std::to_string(runs.size()) + " of the " +
+                                        std::to_string(info.interrupted_of) + " runs finished.\n\n"
+                                  : "";
+  const std::string md = "# lc3sim batch summary\n\n" + stopped + std::to_string(runs.size()) +
+                         " runs, " + std::to_string(failed) + " failed.\n\n" + rows +
+                         TotalsMd(runs);
   WriteFileAtomically((fs::path(out_dir) / "summary.csv").string(), csv);
   WriteFileAtomically((fs::path(out_dir) / "summary.md").string(), md);
   std::vector<RunMetrics> ordered;

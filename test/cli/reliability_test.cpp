@@ -384,6 +384,18 @@ TEST_F(ReliabilityTest, MergeRefusesIncompleteOrMismatchedShardsUnlessTold) {
   EXPECT_NE(mismatch.output.find("shard1: git_revision: is '0123abcd'"), std::string::npos)
       << mismatch.output;
   ASSERT_EQ(Exit("merge shard0 shard1 shard2 --allow-mismatch -o merged2"), 0);
+  // the same inputs typed in another order are one batch; different ones are shown
+  std::string reordered = Read(dir_ / "shard2" / "batch.json");
+  const std::string inputs = "\"inputs\": [\n    \"s.yaml\"\n  ]";
+  ASSERT_NE(reordered.find(inputs), std::string::npos) << reordered;
+  Write(dir_ / "shard2" / "batch.json",
+        std::string(reordered).replace(reordered.find(inputs), inputs.size(),
+                                       "\"inputs\": [\"t.yaml\", \"s.yaml\"]"));
+  const auto other = RunLc3sim("merge shard0 shard2 --allow-incomplete -o merged3", dir_.string());
+  EXPECT_EQ(other.exit_code, kExitBadInput) << other.output;
+  EXPECT_NE(other.output.find("inputs: is '[t.yaml, s.yaml]', in shard0 '[s.yaml]'"),
+            std::string::npos)
+      << other.output;
   EXPECT_NE(Read(dir_ / "merged2" / "batch.json").find("\"git_revision\": \"mixed\""),
             std::string::npos);
 }

@@ -597,6 +597,22 @@ TEST(BatchTest, InterruptKeepsFinishedRunsAndWritesTheirSummary) {
     }
   }
   EXPECT_EQ(folders, listed);
+  // the batch says it was stopped, so that a merge cannot take it for a whole one
+  EXPECT_EQ(batch["interrupted"]["runs_planned"].get<size_t>(), 800u);
+  EXPECT_EQ(Read(out / "summary.md")
+                .find("**Interrupted**: " + std::to_string(listed) + " of the 800 runs finished."),
+            Read(out / "summary.md").find("**Interrupted**"));
+  const auto merge = test::RunLc3sim("merge " + out.string() + " -o " + (dir / "m").string());
+  EXPECT_EQ(merge.exit_code, 2) << merge.output;
+  EXPECT_NE(merge.output.find("interrupted: was stopped early: " + std::to_string(listed) +
+                              " of its 800 runs finished"),
+            std::string::npos)
+      << merge.output;
+  EXPECT_FALSE(fs::exists(dir / "m"));
+  const auto allowed =
+      test::RunLc3sim("merge " + out.string() + " --allow-incomplete -o " + (dir / "m").string());
+  EXPECT_EQ(allowed.exit_code, 0) << allowed.output;
+  EXPECT_NE(Read(dir / "m" / "summary.md").find("of the 800 runs finished"), std::string::npos);
 }
 
 // A NaN measured state (an injected sensor fault): the step reports invalid input, brakes

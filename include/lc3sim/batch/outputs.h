@@ -24,6 +24,10 @@ struct BatchInfo {
   std::string controllers;          ///< the --controllers filter, or ""
   std::vector<std::string> shards;  ///< for a merge: the merged folders (batch.json `merged_from`)
   std::string git_revision;         ///< for a merge: the shards' revision ("" → this build's)
+  /// A batch stopped early (SIGINT, SIGTERM): how many runs it was to have, 0 when it was
+  /// not stopped. batch.json then says `"interrupted": {"runs_planned": N}` and summary.md
+  /// says so, so that `merge` can tell a stopped shard from a whole one.
+  size_t interrupted_of = 0;
 };
 
 /// trace.csv text: t, then per chain <chain>.q.<joint>, <chain>.dq.<joint>,
