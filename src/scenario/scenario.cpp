@@ -1155,6 +1155,49 @@ std::vector<SweepPoint> ExpandRandom(const YamlReader& reader, const YAML::Node&
   return points;
 }
 
+// A path as its steps spell it (chains[0].start.q[0]), however it was written (q[00]).
+std::string CanonicalPath(const std::vector<PathStep>& steps) {
+  std::string path;
+  for (const PathStep& step : steps)
+    path = step.key.empty() ? Index(path, step.index) : Join(path, step.key);
+  return path;
+}
+
+// Each field is swept once: the same path in `grid` and in `random`, or a list and one of
+// its entries, would set one value twice, and the run would record a value it did not use
+// (and the grid would lose runs to the later assignment). Refused at the second entry.
+void CheckEachFieldSweptOnce(const YamlReader& reader, const YAML::Node& root,
+                             const YAML::Node& sweep) {
+  std::map<std::string, std::string> swept;  // each value set → the entry that sets it
+  auto add = [&](const YAML::Node& entries, const std::string& where) {
+    if (!entries || !entries.IsMap()) return;  // ExpandGrid()/ExpandRandom() say why
+    for (const auto& entry : entries) {
+      const std::string path = entry.first.Scalar();
+      const std::string field = Join(where, path);
+      const auto steps = ParsePath(reader, entry.first, field, path);
+      const YAML::Node target = Resolve(reader, YAML::Clone(root), steps, entry.first, field, path);
+      const std::string base = CanonicalPath(steps);
+      std::vector<std::string> values{base};
+      if (target.IsSequence()) {
+        values = {};
+        for (size_t e = 0; e < target.size(); ++e) values.push_back(Index(base, e));
+      }
+      for (const std::string& value : values) {
+        const auto [it, inserted] = swept.emplace(value, field);
+        if (!inserted) {
+          reader.Fail(entry.first, field,
+                      "sweeps " + value + ", which " + it->second +
+                          " sweeps already: sweep each field once (a list whole, or its "
+                          "entries), or the runs would record values they did not use");
+        }
+      }
+    }
+  };
+  add(sweep["grid"], "sweep.grid");
+  if (sweep["random"] && sweep["random"].IsMap())
+    add(sweep["random"]["ranges"], "sweep.random.ranges");
+}
+
 // Expands `sweep:` into the points of its grid × its random samples.
 std::vector<SweepPoint> ExpandSweep(const YamlReader& reader, const YAML::Node& root) {
   const YAML::Node sweep = root["sweep"];
@@ -1162,6 +1205,7 @@ std::vector<SweepPoint> ExpandSweep(const YamlReader& reader, const YAML::Node& 
   reader.AllowKeys(sweep, "sweep", {"grid", "random"});
   if (!sweep["grid"] && !sweep["random"])
     reader.Fail(sweep, "sweep", "expected grid and/or random");
+  CheckEachFieldSweptOnce(reader, root, sweep);
   const std::vector<SweepPoint> grid = sweep["grid"] ? ExpandGrid(reader, root, sweep["grid"])
                                                      : std::vector<SweepPoint>{SweepPoint{}};
   return sweep["random"] ? ExpandRandom(reader, root, sweep["random"], grid) : grid;

@@ -138,6 +138,18 @@ const std::vector<InvalidCase> kCases = {
     {"bad sweep path",
      {{12, "sweep: {grid: {\"chains[0].start.dz\": [0, 1]}}"}},
      ":12: sweep.grid.chains[0].start.dz: the sweep path does not name a field"},
+    {"a field swept in the grid and at random (the run recorded the grid's value, not the one "
+     "it used)",
+     {{12,
+       "sweep:\n  grid: {sim.dt: [0.001, 0.002]}\n  random: {count: 2, ranges: {sim.dt: "
+       "[0.001, 0.002]}}"}},
+     ":14: sweep.random.ranges.sim.dt: sweeps sim.dt, which sweep.grid.sim.dt sweeps already"},
+    {"a list and one of its entries swept (the entry's values were never used)",
+     {{12,
+       "sweep:\n  grid:\n    \"chains[0].start.q[00]\": [0, 0.1]\n    \"chains[0].start.q\": "
+       "[[0, -1.57, 1.57, -1.57, -1.57, 0]]"}},
+     ":15: sweep.grid.chains[0].start.q: sweeps chains[0].start.q[0], which "
+     "sweep.grid.chains[0].start.q[00] sweeps already"},
     {"bad sweep range",
      {{12, "sweep: {random: {count: 3, ranges: {sim.dt: [0.002, 0.001]}}}"}},
      ":12: sweep.random.ranges.sim.dt: range [lo, hi] needs lo ≤ hi"},
