@@ -1271,7 +1271,8 @@ long ControllerIndexOf(const std::string& path) {
 
 // The runs of one sweep point: one per controller variant, or one when every chain is
 // pinned to its own. A variant runs once per distinct setting of what affects it: the
-// fields of other controllers (controllers[k]...) do not, so sweeping one controller's
+// fields of other controllers (controllers[k]...) do not, unless a chain is pinned to that
+// controller (it runs in every run), so sweeping one controller's
 // field does not repeat the other variants' runs; the run keeps the suffix of the first
 // point with its setting. `seen` holds, per variant, the settings already run.
 void AppendRuns(const Scenario& scenario, const SweepPoint& point,
@@ -1286,13 +1287,23 @@ void AppendRuns(const Scenario& scenario, const SweepPoint& point,
     runs.push_back({scenario.name + point.suffix, "", scenario, values, grid_paths});
     return;
   }
+  // A controller a chain is pinned to runs in every run that chain is in: its fields
+  // affect every variant's runs.
+  std::set<size_t> pinned;
+  for (const ChainSpec& chain : scenario.chains) {
+    for (size_t j = 0; j < scenario.controllers.size(); ++j) {
+      if (scenario.controllers[j].name == chain.controller) pinned.insert(j);
+    }
+  }
   for (size_t k = 0; k < scenario.controllers.size(); ++k) {
     const ControllerSpec& variant = scenario.controllers[k];
-    // Another controller's fields are not this variant's sweep values either: its runs
-    // record (metrics.json, summary.csv, statistics by sweep value) only what it varied.
-    auto applies = [k](const std::string& path) {
+    // Another controller's fields are not this variant's sweep values either (unless a
+    // chain is pinned to it): its runs record (metrics.json, summary.csv, statistics by
+    // sweep value) only what it varied.
+    auto applies = [k, &pinned](const std::string& path) {
       const long index = ControllerIndexOf(path);
-      return index < 0 || static_cast<size_t>(index) == k;
+      return index < 0 || static_cast<size_t>(index) == k ||
+             pinned.count(static_cast<size_t>(index));
     };
     std::string setting;
     std::map<std::string, double> own_values;

@@ -709,6 +709,30 @@ TEST_F(InvalidScenarioTest, ControllerFieldSweepMultipliesOnlyThatControllersRun
   }
 }
 
+TEST_F(InvalidScenarioTest, AFieldOfAControllerAChainIsPinnedToMultipliesEveryVariantsRuns) {
+  // the second chain runs on dls in every run, so dls's gain changes the robust runs too
+  const auto runs = LoadRuns(
+      Write("pinned.yaml",
+            "name: t\nsim: {dt: 0.001, duration: 0.05}\nrobots: [{name: b, model: baxter}]\n"
+            "controllers: [{name: robust, type: lc3}, {name: dls, type: dls, nullspace_gain: 1}]\n"
+            "chains:\n"
+            "  - {name: right, base_link: base, tip_link: right_hand}\n"
+            "  - {name: left, base_link: base, tip_link: left_hand, controller: dls}\n"
+            "sweep: {grid: {\"controllers[1].nullspace_gain\": [0, 5]}}\n")
+          .string());
+  std::vector<std::string> ids;
+  for (const RunSpec& run : runs) {
+    ids.push_back(run.id);
+    EXPECT_EQ(run.sweep_values.at("controllers[1].nullspace_gain"),
+              run.scenario.controllers[1].dls.nullspace_gain)
+        << run.id;
+  }
+  std::sort(ids.begin(), ids.end());
+  EXPECT_EQ(
+      ids, (std::vector<std::string>{"t-g000-dls", "t-g000-robust", "t-g001-dls", "t-g001-robust"}))
+      << ::testing::PrintToString(ids);
+}
+
 TEST_F(InvalidScenarioTest, ShippedScenariosAreValid) {
   const auto result = test::RunLc3sim("validate " + std::string(LC3SIM_SOURCE_DIR) + "/scenarios");
   EXPECT_EQ(result.exit_code, 0) << result.output;
