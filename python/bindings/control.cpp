@@ -35,6 +35,18 @@ void CheckPose(const Eigen::MatrixXd& X, const char* name) {
   if (X.row(3) != Eigen::RowVector4d(0.0, 0.0, 0.0, 1.0)) {
     throw py::value_error(prefix + "the last row of a homogeneous transform must be [0 0 0 1]");
   }
+  // A rigid transform: its 3 × 3 block a rotation (RᵀR = I, det R = +1), to 1e-6 (a pose
+  // through float32 passes). Non-finite entries are the step's invalid input, not this.
+  const Eigen::Matrix3d R = X.topLeftCorner<3, 3>();
+  if (!R.allFinite()) return;
+  const double orthogonality =
+      (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  if (orthogonality > 1e-6 || R.determinant() < 0.0) {
+    throw py::value_error(prefix + "the 3 × 3 block is not a rotation (|RᵀR − I| up to " +
+                          std::to_string(orthogonality) + ", det " +
+                          std::to_string(R.determinant()) +
+                          "): expected a rigid transform, e.g. chain.fk(q)");
+  }
 }
 
 // A controller with its caller-owned input and output, sized once (as the runner does).

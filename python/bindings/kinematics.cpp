@@ -114,9 +114,10 @@ void BindChain(py::module_& m) {
       .def_property_readonly("base_link", [](const Chain& c) { return c.model().base_link(); })
       .def_property_readonly("tip_link", [](const Chain& c) { return c.model().tip_link(); })
       .def_property_readonly("joint_names", &Chain::JointNames)
-      .def_property_readonly("limits", &Chain::limits,
-                             "the joint limits: the URDF's, with the limits file's accelerations "
-                             "for load_chain(); a copy")
+      .def_property_readonly(
+          "limits", [](const Chain& c) { return JointLimits(c.limits()); },
+          "the joint limits: the URDF's, with the limits file's accelerations "
+          "for load_chain(); a copy")
       .def("__repr__",
            [](const Chain& c) {
              std::string joints;

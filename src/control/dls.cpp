@@ -1,5 +1,9 @@
 #include "lc3sim/control/dls.h"
 
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
 namespace lc3sim::control {
 
 DlsController::DlsController(const DlsParameters& parameters, const JointLimits& limits)
@@ -8,7 +12,13 @@ DlsController::DlsController(const DlsParameters& parameters, const JointLimits&
       pseudo_inverse_(limits.size(), parameters.task.pseudo_inverse, parameters.task.damping,
                       parameters.task.singular_threshold, parameters.nullspace),
       dq_rn_(Eigen::VectorXd::Zero(limits.size())),
-      nullspace_step_(Eigen::VectorXd::Zero(limits.size())) {}
+      nullspace_step_(Eigen::VectorXd::Zero(limits.size())) {
+  // a NaN gain made every command NaN, reported as "ok"
+  if (!std::isfinite(parameters.nullspace_gain)) {
+    throw std::invalid_argument("dls: nullspace_gain must be finite, got " +
+                                std::to_string(parameters.nullspace_gain));
+  }
+}
 
 StepStatus DlsController::ComputeStep(const ControllerInput& input,
                                       ControllerOutput& output) noexcept {

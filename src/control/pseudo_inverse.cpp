@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <array>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -27,15 +28,16 @@ DampedPseudoInverse::DampedPseudoInverse(int dof, PseudoInverseMethod method, do
       jacobian_(Jacobian::Zero(6, dof)),
       scratch_(6, dof) {
   if (dof <= 0) throw std::invalid_argument("pseudo-inverse: dof must be positive");
-  if (method == PseudoInverseMethod::kLu && !(damping > 0.0)) {
-    throw std::invalid_argument("pseudo-inverse: damping λ must be > 0, got " +
+  // Both checked even where the method does not use one, as a scenario file checks them:
+  // a bad value is a mistake however this controller is set up.
+  if (!(damping > 0.0) || !std::isfinite(damping)) {
+    throw std::invalid_argument("pseudo-inverse: damping λ must be finite and > 0, got " +
                                 std::to_string(damping));
   }
-  const bool uses_threshold =
-      method == PseudoInverseMethod::kSvd || projector == NullspaceProjector::kExact;
-  if (uses_threshold && !(singular_threshold > 0.0)) {
-    throw std::invalid_argument("pseudo-inverse: singular_threshold s_ε must be > 0, got " +
-                                std::to_string(singular_threshold));
+  if (!(singular_threshold > 0.0) || !std::isfinite(singular_threshold)) {
+    throw std::invalid_argument(
+        "pseudo-inverse: singular_threshold s_ε must be finite and > 0, got " +
+        std::to_string(singular_threshold));
   }
 }
 

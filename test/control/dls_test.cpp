@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <stdexcept>
+
 #include "lc3sim/scenario/robot_library.h"
 #include "support/random_states.h"
 
@@ -27,6 +30,21 @@ TEST(DlsTest, CommandIsPseudoInverseTimesReferencePlusNullspaceCentring) {
     const Eigen::VectorXd expected = pinv.pinv() * V_r + N * dq_rn;
     EXPECT_LE((output.dq_command - expected).cwiseAbs().maxCoeff(), 1e-12);
   }
+}
+
+TEST(DlsTest, ParametersAScenarioFileRefusesAreRefusedByTheConstructor) {
+  const scenario::LoadedChain ur10 = scenario::LoadChain("ur10", "base_link", "tool0");
+  DlsParameters nan_gain;
+  nan_gain.nullspace_gain = std::numeric_limits<double>::quiet_NaN();  // every command was NaN
+  EXPECT_THROW(DlsController(nan_gain, ur10.limits), std::invalid_argument);
+  DlsParameters threshold;  // s_ε of no use with the damped projector: still a mistake
+  threshold.task.singular_threshold = -1.0;
+  EXPECT_THROW(DlsController(threshold, ur10.limits), std::invalid_argument);
+  DlsParameters damping;
+  damping.task.pseudo_inverse = PseudoInverseMethod::kSvd;
+  damping.task.damping = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(DlsController(damping, ur10.limits), std::invalid_argument);
+  EXPECT_NO_THROW(DlsController(DlsParameters{}, ur10.limits));
 }
 
 TEST(DlsTest, IgnoresMeasuredVelocity) {

@@ -335,3 +335,38 @@ def test_the_modes_defaults_and_consistent_options_are_taken(ur10):
     limits = ur10.limits
     limits.jerk_max = np.array([np.inf, np.inf, 20.0, np.inf, np.inf, np.inf])
     assert lc3sim.Lc3Controller(limits, jerk_limit=True).mode == "robust"
+
+
+def test_a_chains_limits_are_a_copy():
+    arm = lc3sim.load_chain("ur10", "base_link", "tool0")
+    limits = arm.limits
+    limits.ddq_max = np.full(6, 1.0)
+    limits.q_min = np.zeros(2)  # a bad edit of the copy must not break the chain
+    assert np.all(arm.limits.ddq_max == 5.0)
+    lc3sim.DlsController(arm.limits)
+
+
+def test_a_pose_that_is_not_rigid_is_named():
+    arm = lc3sim.load_chain("ur10", "base_link", "tool0")
+    q = np.array([0.3, -1.2, 1.5, -1.9, -1.4, 0.2])
+    X = arm.fk(q)
+    target = X.copy()
+    target[:3, 3] += [0.1, 0, 0]
+    controller = lc3sim.Lc3Controller(arm.limits)
+    for bad in (np.zeros((3, 3)), np.diag([-1.0, 1.0, 1.0]) @ X[:3, :3]):
+        wrong = target.copy()
+        wrong[:3, :3] = bad
+        with pytest.raises(ValueError, match="X_BR: the 3 × 3 block is not a rotation"):
+            controller.step(q, np.zeros(6), arm.jacobian(q), X, wrong)
+    nan = target.copy()
+    nan[0, 0] = np.nan  # a non-finite pose is the step's invalid input, as before
+    assert controller.step(q, np.zeros(6), arm.jacobian(q), X, nan)[1] == "invalid_input"
+    assert controller.step(q, np.zeros(6), arm.jacobian(q), X, target.astype(np.float32))[1] == "ok"
+
+
+def test_dls_refuses_a_gain_or_threshold_a_scenario_refuses():
+    limits = lc3sim.load_chain("ur10", "base_link", "tool0").limits
+    with pytest.raises(ValueError, match="nullspace_gain must be finite"):
+        lc3sim.DlsController(limits, nullspace_gain=float("nan"))
+    with pytest.raises(ValueError, match="singular_threshold"):
+        lc3sim.DlsController(limits, singular_threshold=-1.0)
