@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "lc3sim/common/decimal.h"
 #include "lc3sim/common/input_error.h"
@@ -126,9 +127,9 @@ YAML::Node YamlReader::Parse(const std::string& text) const {
   std::string too_deep;
   if (const int line = TooDeepLine(text, too_deep); line > 0)
     throw InputError(file_, line, "", "YAML " + too_deep);
-  YAML::Node root;
+  std::vector<YAML::Node> documents;
   try {
-    root = YAML::Load(text);
+    documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& error) {
     if (const int line = UnquotedFlowPathLine(text); line > 0) {
       throw InputError(file_, line, "",
@@ -139,6 +140,15 @@ YAML::Node YamlReader::Parse(const std::string& text) const {
     throw InputError(file_, error.mark.is_null() ? 0 : error.mark.line + 1, "",
                      "malformed YAML: " + error.msg);
   }
+  // One document per file: what follows a `---` (or a `...`) was dropped unread, even
+  // where it did not parse; an empty one there holds nothing to drop.
+  for (size_t d = 1; d < documents.size(); ++d) {
+    if (documents[d].IsNull()) continue;
+    throw InputError(file_, documents[d].Mark().is_null() ? 0 : documents[d].Mark().line + 1, "",
+                     "a second YAML document (after ---): lc3sim reads one per file; put each "
+                     "scenario in its own file");
+  }
+  YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
   if (!root || root.IsNull()) throw InputError(file_, 0, "", "file is empty");
   RequireUniqueKeys(root, "");
   return root;

@@ -150,6 +150,9 @@ const std::vector<InvalidCase> kCases = {
        "[[0, -1.57, 1.57, -1.57, -1.57, 0]]"}},
      ":15: sweep.grid.chains[0].start.q: sweeps chains[0].start.q[0], which "
      "sweep.grid.chains[0].start.q[00] sweeps already"},
+    {"a second YAML document (it was dropped unread)",
+     {{12, "---\nname: second\nno_such_key: 1"}},
+     ":13: a second YAML document (after ---): lc3sim reads one per file"},
     {"bad sweep range",
      {{12, "sweep: {random: {count: 3, ranges: {sim.dt: [0.002, 0.001]}}}"}},
      ":12: sweep.random.ranges.sim.dt: range [lo, hi] needs lo ≤ hi"},
