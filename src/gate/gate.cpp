@@ -31,8 +31,14 @@ Document DefaultTolerances() {
           {"invalid_input_steps", {{"abs", 0}, {"rel", 0}}}};
 }
 
+// abs and rel, each finite and ≥ 0: a negative one made equal values "moved".
 Tolerance ReadTolerance(const json::Value& value) {
-  return Tolerance{value["abs"].Number(), value["rel"].Number()};
+  auto part = [&value](const char* key) {
+    const double number = value[key].Number();
+    if (!(number >= 0.0) || !std::isfinite(number)) value[key].Expected("a number ≥ 0");
+    return number;
+  };
+  return Tolerance{part("abs"), part("rel")};
 }
 
 // A gated value as the baseline holds it: true/false, an integer count, a number, or null

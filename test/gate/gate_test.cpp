@@ -264,6 +264,14 @@ TEST(ClaimsGateTest, TheCommandExitsTwoOnABaselineOrClaimsFileThatDoesNotMatchIt
   EXPECT_NE(wrong.output.find(path.string() + ":29: claims.a.abs: expected a number, got \"wide\""),
             std::string::npos)
       << wrong.output;
+  baseline = Json::parse(kBaseline);
+  baseline["tolerances"]["default"]["abs"] = -1;  // made equal values "moved"
+  WriteJson(path, baseline);
+  const auto negative = test::RunLc3sim("check " + dir.string() + " --baseline " + path.string());
+  EXPECT_EQ(negative.exit_code, 2) << negative.output;
+  EXPECT_NE(negative.output.find("tolerances.default.abs: expected a number ≥ 0, got -1"),
+            std::string::npos)
+      << negative.output;
   std::ofstream(path) << std::string(200000, '[') << std::string(200000, ']');
   const auto deep = test::RunLc3sim("check " + dir.string() + " --baseline " + path.string());
   EXPECT_EQ(deep.exit_code, 2) << deep.output.substr(0, 300);
