@@ -58,6 +58,11 @@ OutputFolder::OutputFolder(const std::string& dir) {
   std::error_code error;
   if (fs::exists(dir, error) && !fs::is_directory(dir, error))
     throw InputError(dir, 0, "-o", "the output folder is a file");
+  if (fs::is_symlink(fs::symlink_status(dir, error)) && !fs::exists(dir, error)) {
+    throw InputError(dir, 0, "-o",
+                     "is a symbolic link to " + fs::read_symlink(dir, error).string() +
+                         ", which does not exist: create that folder, or choose another -o");
+  }
   fs::create_directories(dir, error);
   if (error)
     throw InputError(dir, 0, "-o",

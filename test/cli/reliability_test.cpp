@@ -93,6 +93,17 @@ TEST_F(ReliabilityTest, NamesThatWouldLeaveTheOutputFolderAreRefusedBeforeAnyRun
   EXPECT_FALSE(fs::exists("/.lc3sim-write-test"));
 }
 
+TEST_F(ReliabilityTest, AnOutputFolderThatIsADanglingLinkIsNamedAsSuch) {
+  Scenario("s.yaml", "s");
+  fs::create_symlink("nowhere", dir_ / "dangling");
+  const auto result = RunLc3sim("run s.yaml -o dangling --no-trace", dir_.string());
+  EXPECT_EQ(result.exit_code, kExitBadInput) << result.output;
+  EXPECT_NE(result.output.find("dangling: -o: is a symbolic link to nowhere, which does not exist"),
+            std::string::npos)
+      << result.output;  // was "not writable: cannot create it: File exists"
+  EXPECT_FALSE(fs::exists(dir_ / "nowhere"));
+}
+
 TEST_F(ReliabilityTest, ARunFolderThatIsASymbolicLinkIsNotFollowed) {
   Scenario("s.yaml", "s");
   fs::create_directories(dir_ / "out");
