@@ -187,7 +187,10 @@ void ApplyPlotOptions(const PlotOptions& options, const std::vector<figures::Joi
                       figures::FigureSpec& figure) {
   figures::JointPlotOptions& plot = figure.plot.options;
   plot.overlay = plot.overlay || options.overlay;
-  if (!options.time.empty()) plot.time_range = ParseTimeRange(options.time);
+  if (!options.time.empty()) {
+    plot.time_range = ParseTimeRange(options.time);
+    figure.plot.time_origin = figures::Origin{"command line", 0, "--time"};
+  }
   if (!rows.empty()) plot.rows = rows;
   if (rows.empty() && !options.overlay) return;  // the figure's own layout
   const int columns = plot.overlay ? 1 : static_cast<int>(figure.plot.columns.size());

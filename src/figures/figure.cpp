@@ -364,6 +364,22 @@ RenderedFigure RenderSnapshots(const FigureSpec& figure, RunCache& runs) {
   return result;
 }
 
+// A time range that misses a run's trace would draw its column empty, as if there were no
+// data: refused, as a snapshot time outside a trace is (ResolveTimes()).
+void RequireTimeInEveryRun(const PlotFigureSpec& spec,
+                           const std::vector<JointPlotColumn>& columns) {
+  if (!spec.options.time_range) return;
+  const auto [from, to] = *spec.options.time_range;
+  for (const JointPlotColumn& column : columns) {
+    const Trace& trace = column.run->trace;
+    if (to >= trace.start_time() && from <= trace.end_time()) continue;
+    Fail(spec.time_origin, FormatSeconds(from) + "–" + FormatSeconds(to) +
+                               " s is outside the trace of run " + column.run->id + " (" +
+                               FormatSeconds(trace.start_time()) + "–" +
+                               FormatSeconds(trace.end_time()) + " s)");
+  }
+}
+
 RenderedFigure RenderPlot(const FigureSpec& figure, RunCache& runs) {
   std::vector<JointPlotColumn> columns;
   for (const PlotColumnSpec& c : figure.plot.columns) {
@@ -380,6 +396,7 @@ RenderedFigure RenderPlot(const FigureSpec& figure, RunCache& runs) {
   }
   JointPlotOptions options = figure.plot.options;
   options.title = figure.title;
+  RequireTimeInEveryRun(figure.plot, columns);
   RenderedFigure result;
   result.image = RenderJointPlot(columns, options);
   return result;
@@ -480,6 +497,7 @@ FigureSpec LoadFigure(const std::string& path) {
       if (!(range[1] > range[0]))
         reader.Fail(root["time"], "time", "expected [start, end] with end > start [s]");
       p.options.time_range = std::array<double, 2>{range[0], range[1]};
+      p.time_origin = OriginOf(reader, root["time"], "time");
     }
   }
   return figure;

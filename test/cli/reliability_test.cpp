@@ -332,6 +332,19 @@ TEST_F(ReliabilityTest, AReplayNeverReplacesItsLogOrASimulatedRun) {
   EXPECT_EQ(Exit("replay log.csv --scenario s.yaml -o replayed"), 0);
 }
 
+TEST_F(ReliabilityTest, APlotTimeRangeOutsideTheRunIsRefused) {
+  Scenario("s.yaml", "s");
+  ASSERT_EQ(Exit("run s.yaml -o out"), 0);
+  const auto outside = RunLc3sim("plot out/s-dls --time 10,20 -o p.png", dir_.string());
+  EXPECT_EQ(outside.exit_code, kExitBadInput) << outside.output;  // drew empty axes, exit 0
+  EXPECT_FALSE(fs::exists(dir_ / "p.png"));
+  if (outside.output.find("without figures") != std::string::npos) return;
+  EXPECT_NE(outside.output.find("command line: --time: 10–20 s is outside the trace of run s-dls"),
+            std::string::npos)
+      << outside.output;
+  EXPECT_EQ(Exit("plot out/s-dls --time 0.01,20 -o p.png"), 0) << "a range that overlaps it";
+}
+
 TEST_F(ReliabilityTest, EveryRunFailureIsReportedEvenWhenTheSummaryCannotBeWritten) {
   Scenario("s.yaml", "s");
   fs::create_directories(dir_ / "out" / "s-dls" / "trace.csv");  // the run fails

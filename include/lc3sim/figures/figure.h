@@ -82,6 +82,7 @@ struct PlotColumnSpec {
 struct PlotFigureSpec {
   std::vector<PlotColumnSpec> columns;  ///< empty: every chain of `run_dir`'s run
   JointPlotOptions options;             ///< title is FigureSpec::title
+  Origin time_origin;                   ///< where options.time_range was given
 };
 
 /// A whole figure definition.
