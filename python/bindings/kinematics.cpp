@@ -174,16 +174,19 @@ void BindKinematics(py::module_& m) {
       "load_chain",
       [](const std::string& robot, const std::string& base, const std::string& tip,
          const std::string& limits_file) {
-        scenario::LoadedChain loaded = scenario::LoadChain(robot, base, tip);
-        if (!limits_file.empty())
-          scenario::ApplyLimitsFile(limits_file, loaded.chain, loaded.limits);
+        scenario::LoadedChain loaded = scenario::LoadChain(robot, base, tip, limits_file);
+        for (const std::string& warning : loaded.warnings) {
+          if (PyErr_WarnEx(PyExc_UserWarning, warning.c_str(), 1) != 0)
+            throw py::error_already_set();
+        }
         return Chain(std::move(loaded.chain), std::move(loaded.limits));
       },
       py::arg("robot"), py::arg("base_link"), py::arg("tip_link"), py::arg("limits_file") = "",
       "a chain of a built-in robot (ur10, baxter, panda) or a URDF path, with the limits of its "
-      "limits.yaml, as scenarios use them (empty base_link: the URDF's root); limits_file: then "
-      "the limits of this file too, lc3sim's format or MoveIt's joint_limits.yaml, as a "
-      "scenario's robots[i].limits_file");
+      "limits.yaml, as scenarios use them (empty base_link: the URDF's root); limits_file: this "
+      "file's limits instead, lc3sim's format or MoveIt's joint_limits.yaml, as a scenario's "
+      "robots[i].limits_file (a joint the robot does not have: an error in lc3sim's format, a "
+      "UserWarning in MoveIt's)");
   m.def("builtin_robots", &scenario::BuiltinRobots);
   m.def("robots_directory", &scenario::RobotsDirectory);
 }

@@ -287,15 +287,24 @@ def _log_columns(t, chains):
     return names, columns
 
 
-def _log_distinct(names):
-    """Two chains whose names run into each other (chain 'a' with joint 'q.b', chain 'a.q'
-    with joint 'b') would give one column twice, which the replay refuses."""
+def _first_repeat(names):
+    """(earlier index, index, name) of the first name that appears twice, or None."""
     first = {}
     for index, name in enumerate(names):
         if name in first:
-            raise ValueError(f"write_log: chains: the column {name!r} would appear twice (columns "
-                             f"{first[name] + 1} and {index + 1}): rename a chain or a joint")
+            return first[name], index, name
         first[name] = index
+    return None
+
+
+def _log_distinct(names):
+    """Two chains whose names run into each other (chain 'a' with joint 'q.b', chain 'a.q'
+    with joint 'b') would give one column twice, which the replay refuses."""
+    repeat = _first_repeat(names)
+    if repeat:
+        earlier, index, name = repeat
+        raise ValueError(f"write_log: chains: the column {name!r} would appear twice (columns "
+                         f"{earlier + 1} and {index + 1}): rename a chain or a joint")
 
 
 def write_log(path, t, chains):
@@ -398,12 +407,11 @@ def _read_csv(file):
 def _distinct_columns(file, header):
     """A column twice would leave one of them unread, silently: refused as ``lc3sim
     replay`` refuses it."""
-    first = {}
-    for index, name in enumerate(header):
-        if name in first:
-            raise InputError(f"{file}:1: column {index + 1} ({name}): the column appears twice "
-                             f"(also column {first[name] + 1})")
-        first[name] = index
+    repeat = _first_repeat(header)
+    if repeat:
+        earlier, index, name = repeat
+        raise InputError(f"{file}:1: column {index + 1} ({name}): the column appears twice "
+                         f"(also column {earlier + 1})")
 
 
 def _run_chains(path, columns):

@@ -149,7 +149,7 @@ scenario::LoadedChain SyntheticChain(int n) {
   kinematics::JointLimits limits = kinematics::LimitsFromChain(chain);
   limits.ddq_max.setConstant(5.0);
   limits.ddq_min.setConstant(-5.0);
-  return scenario::LoadedChain{std::move(robot), std::move(chain), std::move(limits)};
+  return scenario::LoadedChain{std::move(robot), std::move(chain), std::move(limits), {}};
 }
 
 // Thrown out of the timing loops when a stop is requested; RunBench catches it.
@@ -265,10 +265,10 @@ namespace {
 // `chain` with its limits; InputError (the URDF's or the limits file's, or a joint
 // without a finite velocity or acceleration limit, naming the ways to give one).
 scenario::LoadedChain LoadBenchChain(const BenchChain& chain) {
-  scenario::LoadedChain loaded = scenario::LoadChain(chain.robot, chain.base, chain.tip);
-  if (!chain.limits_file.empty()) {
-    scenario::ApplyLimitsFile(chain.limits_file, loaded.chain, loaded.limits);
-  }
+  scenario::LoadedChain loaded =
+      scenario::LoadChain(chain.robot, chain.base, chain.tip, chain.limits_file);
+  for (const std::string& warning : loaded.warnings)
+    std::fprintf(stderr, "lc3sim: warning: %s\n", warning.c_str());
   const std::string problem = kinematics::CheckLimits(loaded.limits, loaded.chain);
   if (!problem.empty()) {
     throw InputError(chain.limits_file.empty() ? chain.robot : chain.limits_file, 0, "limits",

@@ -50,8 +50,9 @@ void AddBenchCommand(CLI::App& app, BenchOptions& options) {
       ->needs(robot);
   bench
       ->add_option("--limits-file", options.limits_file,
-                   "with --robot: limits over the URDF's (lc3sim's limits.yaml or MoveIt's "
-                   "joint_limits.yaml), e.g. the accelerations a URDF lacks")
+                   "with --robot: limits over the URDF's, instead of a limits.yaml beside it "
+                   "(lc3sim's format or MoveIt's joint_limits.yaml), e.g. the accelerations a "
+                   "URDF lacks")
       ->needs(robot);
   robot->excludes(bench->get_option("--sim"));
 }

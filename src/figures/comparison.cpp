@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "lc3sim/common/edit_distance.h"
 #include "lc3sim/common/input_error.h"
 #include "lc3sim/common/quantile.h"
 #include "lc3sim/metrics/metric_table.h"
@@ -15,22 +16,6 @@
 
 namespace lc3sim::figures {
 namespace {
-
-// Levenshtein distance: single-character insertions, deletions and substitutions.
-size_t EditDistance(const std::string& a, const std::string& b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diagonal = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
 
 // What the user may have meant by a name that is no scalar metric: the scalar metrics of
 // that group (`peak_ratio` → `peak_ratio.commanded.acceleration`, …), else the nearest

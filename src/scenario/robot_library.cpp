@@ -6,6 +6,7 @@
 #include <limits>
 #include <optional>
 
+#include "lc3sim/common/edit_distance.h"
 #include "lc3sim/common/input_error.h"
 #include "lc3sim/urdf/urdf.h"
 #include "scenario/yaml_reader.h"
@@ -208,8 +209,57 @@ void ApplyLimitsFile(const std::string& path, const kinematics::ChainModel& chai
     ApplyLc3simLimits(reader, root, chain, limits);
 }
 
+namespace {
+
+// The robot's joint names, for a message, and the one nearest `name` (a typo's fix).
+std::string JointsAndNearest(const kinematics::RobotModel& robot, const std::string& name) {
+  std::string joints, nearest;
+  size_t best = std::string::npos;
+  for (const kinematics::Joint& joint : robot.joints()) {
+    joints += (joints.empty() ? "" : ", ") + joint.name;
+    const size_t distance = EditDistance(name, joint.name);
+    if (distance < best) best = distance, nearest = joint.name;
+  }
+  const bool close = best <= std::max<size_t>(2, name.size() / 4);
+  return (close ? "; did you mean '" + nearest + "'?" : "") + " (its joints: " + joints + ")";
+}
+
+}  // namespace
+
+std::vector<std::string> CheckLimitsFileJoints(const std::string& path,
+                                               const kinematics::RobotModel& robot) {
+  const YamlReader reader(path);
+  const YAML::Node root = reader.Load();
+  std::vector<std::string> warnings;
+  if (!root.IsMap()) return warnings;  // ApplyLimitsFile() names what is wrong with it
+  const bool moveit = static_cast<bool>(root["joint_limits"]);
+  const YAML::Node joints = moveit ? root["joint_limits"] : root["joints"];
+  if (joints && joints.IsMap()) {
+    for (const auto& entry : joints) {
+      const std::string name = entry.first.Scalar();
+      if (robot.FindJoint(name) >= 0) continue;
+      const std::string field = Join(moveit ? "joint_limits" : "joints", name);
+      const std::string problem = "the robot '" + robot.name() + "' has no joint '" + name + "'" +
+                                  JointsAndNearest(robot, name);
+      if (!moveit) reader.Fail(entry.first, field, problem);
+      warnings.push_back(InputError(path, YamlReader::Line(entry.first), field,
+                                    problem + "; its limits are not used")
+                             .what());
+    }
+  }
+  if (!moveit && root["robot"] && root["robot"].IsScalar() &&
+      root["robot"].Scalar() != robot.name()) {
+    warnings.push_back(InputError(path, YamlReader::Line(root["robot"]), "robot",
+                                  "names '" + root["robot"].Scalar() +
+                                      "', but the URDF's robot is '" + robot.name() +
+                                      "': the limits file of another robot?")
+                           .what());
+  }
+  return warnings;
+}
+
 LoadedChain LoadChain(const std::string& robot, const std::string& base_link,
-                      const std::string& tip_link) {
+                      const std::string& tip_link, const std::string& limits_file) {
   const std::string urdf = ResolveUrdfPath(robot);
   if (!IsBuiltin(robot) && !fs::exists(urdf)) {
     throw InputError(robot, 0, "",
@@ -221,10 +271,13 @@ LoadedChain LoadChain(const std::string& robot, const std::string& base_link,
                                : base_link;
   kinematics::ChainModel chain = kinematics::MakeChain(model, base, tip_link);
   kinematics::JointLimits limits = kinematics::LimitsFromChain(chain);
-  if (const std::string limits_path = LimitsPathFor(robot); !limits_path.empty()) {
+  std::vector<std::string> warnings;
+  const std::string limits_path = limits_file.empty() ? LimitsPathFor(robot) : limits_file;
+  if (!limits_path.empty()) {
     ApplyLimitsFile(limits_path, chain, limits);
+    warnings = CheckLimitsFileJoints(limits_path, model);
   }
-  return LoadedChain{std::move(model), std::move(chain), std::move(limits)};
+  return LoadedChain{std::move(model), std::move(chain), std::move(limits), std::move(warnings)};
 }
 
 }  // namespace lc3sim::scenario

@@ -448,6 +448,9 @@ RobotSpec ParseRobot(const YamlReader& reader, const YAML::Node& r, const std::s
                                 "needs no masses"
                               : ""));
   }
+  const std::string limits =
+      robot.limits_file.empty() ? LimitsPathFor(robot.model) : robot.limits_file;
+  if (!limits.empty()) robot.warnings = CheckLimitsFileJoints(limits, *robot.robot_model);
   return robot;
 }
 
@@ -794,8 +797,12 @@ ChainSpec ParseChain(const YamlReader& reader, const YAML::Node& c, const std::s
     reader.Fail(c["limits"] ? c["limits"] : c, Join(field, "limits"), problem);
   }
   if (!scenario.allow_outside_limits) RequireStartInsideLimits(reader, c, field, model, chain);
-  if (scenario.sim.engine == sim::EngineKind::kBullet)
-    chain.warnings = EffortWarnings(*robot.robot_model, model, chain.joint_limits);
+  chain.warnings = robot.warnings;  // its limits file's, said with each chain of the robot
+  if (scenario.sim.engine == sim::EngineKind::kBullet) {
+    const std::vector<std::string> effort =
+        EffortWarnings(*robot.robot_model, model, chain.joint_limits);
+    chain.warnings.insert(chain.warnings.end(), effort.begin(), effort.end());
+  }
   // e.g. a damping sweep whose runs would all be the same
   if (chain.task.pseudo_inverse == control::PseudoInverseMethod::kSvd) {
     WarnIfTaskKeyGiven(reader, c, field, "damping",

@@ -370,3 +370,21 @@ def test_dls_refuses_a_gain_or_threshold_a_scenario_refuses():
         lc3sim.DlsController(limits, nullspace_gain=float("nan"))
     with pytest.raises(ValueError, match="singular_threshold"):
         lc3sim.DlsController(limits, singular_threshold=-1.0)
+
+
+def test_a_limits_file_replaces_the_one_beside_the_urdf_as_in_a_scenario(tmp_path):
+    limits = tmp_path / "joint_limits.yaml"
+    limits.write_text("joint_limits:\n  shoulder_pan_joint: {has_acceleration_limits: true, "
+                      "max_acceleration: 2.5}\n")
+    chain = lc3sim.load_chain("ur10", "base_link", "tool0", limits_file=str(limits))
+    assert chain.limits.ddq_max[0] == 2.5
+    assert not np.isfinite(chain.limits.ddq_max[1:]).any()  # not the built-in limits.yaml's 5
+    with pytest.raises(ValueError, match="joint 1: acceleration limit must be finite"):
+        lc3sim.DlsController(chain.limits)  # as lc3sim run refuses the same file
+    limits.write_text("robot: ur10\njoints:\n  elbow_jiont: {ddq_max: 1.0}\n")
+    with pytest.raises(lc3sim.InputError, match="did you mean 'elbow_joint'"):
+        lc3sim.load_chain("ur10", "base_link", "tool0", limits_file=str(limits))
+    limits.write_text("joint_limits:\n  finger: {has_acceleration_limits: true, "
+                      "max_acceleration: 1.0}\n")
+    with pytest.warns(UserWarning, match="has no joint 'finger'"):
+        lc3sim.load_chain("ur10", "base_link", "tool0", limits_file=str(limits))

@@ -83,9 +83,10 @@ def test_a_chain_takes_a_moveit_limits_file_and_says_what_it_is(tmp_path):
         "  wrist_3_joint: {has_velocity_limits: true, max_velocity: 1.5,"
         " has_acceleration_limits: false, max_acceleration: 0}\n")
     chain = lc3sim.load_chain("ur10", "base_link", "tool0", limits_file=str(limits_file))
-    # the file's accelerations over limits.yaml's 5 rad/s²; a false flag sets nothing
+    # the file instead of limits.yaml, as a scenario's robots[i].limits_file: its
+    # accelerations, and a false flag sets nothing (wrist_3 has none, not limits.yaml's 5)
     assert chain.limits.ddq_max[0] == 2.5 and chain.limits.ddq_min[0] == -2.5
-    assert chain.limits.ddq_max[5] == 5.0 and chain.limits.dq_max[5] == 1.5
+    assert not np.isfinite(chain.limits.ddq_max[5]) and chain.limits.dq_max[5] == 1.5
     assert repr(chain) == ("Chain('base_link' -> 'tool0', 6 joints: shoulder_pan_joint, "
                            "shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, "
                            "wrist_3_joint)")

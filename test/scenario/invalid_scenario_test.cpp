@@ -398,6 +398,46 @@ TEST_F(InvalidScenarioTest, MoveItLimitsFileErrorsNameItsFileLineAndField) {
       << result.output;
 }
 
+TEST_F(InvalidScenarioTest, ALimitsFileJointTheRobotDoesNotHaveIsNamed) {
+  CopyUr10Urdf(dir_ / "arm.urdf");
+  const fs::path scenario =
+      Write("limits.yaml_user.yaml",
+            Text(InvalidCase{
+                "", {{4, "  - {name: ur10, model: arm.urdf, limits_file: mine.yaml}"}}, ""}));
+  std::string joints;
+  for (const char* joint : {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
+                            "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"})
+    joints += std::string("  ") + joint + ": {ddq_max: 5.0}\n";
+  // lc3sim's own format: a typo, whose tighter limits were dropped without a word
+  Write("mine.yaml", "robot: ur10\njoints:\n" + joints + "  elbow_jiont: {ddq_max: 1.0}\n");
+  auto result = test::RunLc3sim("validate " + scenario.string());
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("mine.yaml:9: joints.elbow_jiont: the robot 'ur10' has no joint "
+                               "'elbow_jiont'; did you mean 'elbow_joint'?"),
+            std::string::npos)
+      << result.output;
+  // another robot's file: said, and run
+  Write("mine.yaml", "robot: panda\njoints:\n" + joints);
+  result = test::RunLc3sim("validate " + scenario.string());
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("mine.yaml:1: robot: names 'panda', but the URDF's robot is 'ur10'"),
+            std::string::npos)
+      << result.output;
+  // MoveIt's file may cover a larger description (a gripper): a warning
+  std::string moveit = "joint_limits:\n";
+  for (const char* joint : {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
+                            "wrist_1_joint", "wrist_2_joint", "wrist_3_joint", "finger_joint"})
+    moveit +=
+        std::string("  ") + joint + ": {has_acceleration_limits: true, max_acceleration: 5.0}\n";
+  Write("mine.yaml", moveit);
+  result = test::RunLc3sim("validate " + scenario.string());
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("mine.yaml:8: joint_limits.finger_joint: the robot 'ur10' has no "
+                               "joint 'finger_joint'"),
+            std::string::npos)
+      << result.output;
+}
+
 TEST_F(InvalidScenarioTest, MissingAccelerationLimitNamesTheThreeWaysToGiveOne) {
   CopyUr10Urdf(dir_ / "arm.urdf");  // no limits.yaml beside it
   const fs::path file =

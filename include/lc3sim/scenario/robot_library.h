@@ -45,16 +45,26 @@ std::string LimitsPathFor(const std::string& robot);
 void ApplyLimitsFile(const std::string& path, const kinematics::ChainModel& chain,
                      kinematics::JointLimits& limits);
 
+/// The limits file `path` against the whole robot it is for: a joint the robot does not
+/// have is a typo in lc3sim's own format (InputError naming its line, the robot's joints and
+/// the nearest name) and a warning in a MoveIt file (which may cover joints of a larger
+/// description, e.g. a gripper); `robot:` naming another robot than the URDF's is a warning.
+/// Returns the warnings, as `file:line: field: problem`.
+std::vector<std::string> CheckLimitsFileJoints(const std::string& path,
+                                               const kinematics::RobotModel& robot);
+
 /// A chain ready for a controller.
 struct LoadedChain {
   kinematics::RobotModel robot;
   kinematics::ChainModel chain;
   kinematics::JointLimits limits;
+  std::vector<std::string> warnings;  ///< the limits file's (CheckLimitsFileJoints())
 };
 
 /// Loads `robot` (name or URDF path), cuts base → tip (empty base: the URDF's root link)
-/// and applies its limits file. Throws InputError.
+/// and applies its limits file: `limits_file` when given, instead of the one beside the
+/// URDF, as a scenario's `robots[i].limits_file` is. Throws InputError.
 LoadedChain LoadChain(const std::string& robot, const std::string& base_link,
-                      const std::string& tip_link);
+                      const std::string& tip_link, const std::string& limits_file = "");
 
 }  // namespace lc3sim::scenario

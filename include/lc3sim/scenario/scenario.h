@@ -58,6 +58,9 @@ struct RobotSpec {
   /// The loaded description, shared by every run that names the same URDF (loaded once
   /// per process).
   std::shared_ptr<const kinematics::RobotModel> robot_model;
+  /// What its limits file gives that the robot cannot use (CheckLimitsFileJoints()),
+  /// reported with each of its chains.
+  std::vector<std::string> warnings;
 };
 
 /// A pose target of a chain, held for `hold` seconds (the last one until the end).
