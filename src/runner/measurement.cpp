@@ -13,7 +13,7 @@ MeasurementModel::MeasurementModel(const scenario::SimSpec& sim)
       q_noise_(0.0, sim.q_noise > 0 ? sim.q_noise : 1.0),
       dq_noise_(0.0, sim.dq_noise > 0 ? sim.dq_noise : 1.0) {}
 
-void MeasurementModel::Measure(double t, RobotState& robot) {
+void MeasurementModel::Measure(double t, int robot_index, RobotState& robot) {
   // noise on the true state, optionally one step late (draws interleaved per joint, q then q̇)
   const std::vector<double>& source_q = sim_.delay_steps == 1 ? robot.previous_q : robot.q;
   const std::vector<double>& source_dq = sim_.delay_steps == 1 ? robot.previous_dq : robot.dq;
@@ -27,6 +27,7 @@ void MeasurementModel::Measure(double t, RobotState& robot) {
   }
   // injected measurement faults (sim.faults)
   for (const scenario::MeasurementFault& fault : sim_.faults) {
+    if (fault.robot != robot_index) continue;
     if (t < fault.at - 1e-12 || t >= fault.at + fault.duration - 1e-12) continue;
     const int j = robot.model->FindJoint(fault.joint);
     if (j < 0) continue;

@@ -17,7 +17,8 @@ class MeasurementModel {
   bool exact() const { return exact_; }
   // Fills robot.measured_q/dq at time t [s] from robot.q/dq (and the previous step's
   // state under a delay), then remembers this step's state for the next.
-  void Measure(double t, RobotState& robot);
+  // `robot_index`: the robot's index in the scenario (the faults name theirs).
+  void Measure(double t, int robot_index, RobotState& robot);
 
  private:
   const scenario::SimSpec& sim_;

@@ -173,9 +173,9 @@ void RunLoop(const scenario::Scenario& s, World& world, RunRecord& record) {
   for (long k = 0; k < steps; ++k) {
     const double t = k * s.sim.dt;
     if (StopRequested()) throw std::runtime_error("interrupted at t = " + std::to_string(t) + " s");
-    for (RobotState& robot : world.robots) {
-      ReadState(world, s.sim, t, robot);
-      measurement.Measure(t, robot);
+    for (size_t r = 0; r < world.robots.size(); ++r) {
+      ReadState(world, s.sim, t, world.robots[r]);
+      measurement.Measure(t, static_cast<int>(r), world.robots[r]);
     }
     record.t.push_back(t);
     for (size_t c = 0; c < world.chains.size(); ++c) {

@@ -156,7 +156,7 @@ SimSpec ParseSim(const YamlReader& reader, const YAML::Node& node) {
     reader.RequireSequence(faults, "sim.faults");
     for (size_t i = 0; i < faults.size(); ++i) {
       const std::string field = Index("sim.faults", i);
-      reader.AllowKeys(faults[i], field, {"at", "duration", "joint", "kind"});
+      reader.AllowKeys(faults[i], field, {"at", "duration", "joint", "kind", "robot"});
       MeasurementFault fault;
       for (const char* key : {"at", "duration", "joint"}) {
         if (!faults[i][key]) reader.Fail(faults[i], Join(field, key), "missing");
@@ -164,6 +164,8 @@ SimSpec ParseSim(const YamlReader& reader, const YAML::Node& node) {
       fault.at = NonNegative(reader, faults[i]["at"], Join(field, "at"));
       fault.duration = Positive(reader, faults[i]["duration"], Join(field, "duration"));
       fault.joint = reader.String(faults[i]["joint"], Join(field, "joint"));
+      if (faults[i]["robot"])
+        fault.robot_name = reader.String(faults[i]["robot"], Join(field, "robot"));
       if (faults[i]["kind"])
         fault.infinite =
             Choice(reader, faults[i]["kind"], Join(field, "kind"), {"nan", "inf"}) == "inf";
@@ -454,6 +456,35 @@ RobotSpec ParseRobot(const YamlReader& reader, const YAML::Node& r, const std::s
   return robot;
 }
 
+// The robot a measurement fault is on: the one it names, else the only one with its joint.
+// Two robots with the joint (two of one model) must be told apart: the fault hit both.
+void ResolveFaultRobot(const YamlReader& reader, const YAML::Node& node, const std::string& field,
+                       const Scenario& scenario, MeasurementFault& fault) {
+  std::string having;
+  for (size_t r = 0; r < scenario.robots.size(); ++r) {
+    const RobotSpec& robot = scenario.robots[r];
+    if (!fault.robot_name.empty() && robot.name != fault.robot_name) continue;
+    if (robot.robot_model->FindJoint(fault.joint) < 0) continue;
+    having += (having.empty() ? "" : " and ") + robot.name;
+    if (fault.robot >= 0) {
+      reader.Fail(node["joint"], Join(field, "joint"),
+                  "robots " + having + " both have a joint '" + fault.joint + "': say which with " +
+                      Join(field, "robot"));
+    }
+    fault.robot = static_cast<int>(r);
+  }
+  if (fault.robot >= 0) return;
+  if (!fault.robot_name.empty() &&
+      std::none_of(scenario.robots.begin(), scenario.robots.end(),
+                   [&](const RobotSpec& r) { return r.name == fault.robot_name; })) {
+    reader.Fail(node["robot"], Join(field, "robot"), "no robot named '" + fault.robot_name + "'");
+  }
+  reader.Fail(
+      node["joint"], Join(field, "joint"),
+      (fault.robot_name.empty() ? "no robot has" : "robot '" + fault.robot_name + "' has no") +
+          std::string(fault.robot_name.empty() ? " a" : "") + " joint '" + fault.joint + "'");
+}
+
 void ParseRobots(const YamlReader& reader, const YAML::Node& root, Scenario& scenario) {
   const YAML::Node robots = root["robots"];
   if (!robots) reader.Fail(root, "robots", "missing: a scenario needs at least one robot");
@@ -467,18 +498,9 @@ void ParseRobots(const YamlReader& reader, const YAML::Node& root, Scenario& sce
   for (size_t i = 0; i < robots.size(); ++i) {
     scenario.robots.push_back(ParseRobot(reader, robots[i], Index("robots", i), scenario));
   }
-  // measurement faults name a joint of some robot
-  for (size_t i = 0; i < scenario.sim.faults.size(); ++i) {
-    const bool known =
-        std::any_of(scenario.robots.begin(), scenario.robots.end(), [&](const RobotSpec& robot) {
-          return robot.robot_model->FindJoint(scenario.sim.faults[i].joint) >= 0;
-        });
-    if (!known) {
-      const YAML::Node node = root["sim"]["faults"][i]["joint"];
-      reader.Fail(node, Join(Index("sim.faults", i), "joint"),
-                  "no robot has a joint '" + scenario.sim.faults[i].joint + "'");
-    }
-  }
+  for (size_t i = 0; i < scenario.sim.faults.size(); ++i)
+    ResolveFaultRobot(reader, root["sim"]["faults"][i], Index("sim.faults", i), scenario,
+                      scenario.sim.faults[i]);
 }
 
 // Why `base_link` cannot be a chain's base, or "": the controller takes the base frame B

@@ -645,6 +645,41 @@ TEST(BatchTest, NanMeasurementsAreCountedAndTheRunContinues) {
       << rejected.output;
 }
 
+// Two robots of one model share their joint names: a fault says which robot, and hits
+// only that one (it hit both).
+TEST(BatchTest, AFaultOnAJointTwoRobotsHaveNamesItsRobot) {
+  const fs::path dir = Fresh("fault_robot");
+  const std::string two = R"(name: two
+sim: {engine: kinematic, dt: 0.01, duration: 0.3, faults: [{at: 0.1, duration: 0.05, joint: elbow_joint FAULT_ROBOT}]}
+robots: [{name: left, model: ur10}, {name: right, model: ur10, position: [2, 0, 0]}]
+controllers: [{name: dls, type: dls}]
+chains:
+  - {name: a, robot: left, base_link: base_link, tip_link: tool0, start: {q: [0, -1.57, 1.57, -1.57, -1.57, 0]}}
+  - {name: b, robot: right, base_link: base_link, tip_link: tool0, start: {q: [0, -1.57, 1.57, -1.57, -1.57, 0]}}
+)";
+  auto with = [&](const std::string& robot) {
+    std::string text = two;
+    return text.replace(text.find(" FAULT_ROBOT"), 12, robot);
+  };
+  const auto ambiguous =
+      test::RunLc3sim("validate " + WriteScenario(dir, "ambiguous.yaml", with("")).string());
+  EXPECT_EQ(ambiguous.exit_code, 2) << ambiguous.output;
+  EXPECT_NE(ambiguous.output.find("sim.faults[0].joint: robots left and right both have a joint "
+                                  "'elbow_joint': say which with sim.faults[0].robot"),
+            std::string::npos)
+      << ambiguous.output;
+  const fs::path right = WriteScenario(dir, "right.yaml", with(", robot: right"));
+  ASSERT_EQ(test::RunLc3sim("run " + right.string() + " -o " + (dir / "out").string()).exit_code,
+            0);
+  const Json metrics = Metrics(dir / "out", "two-dls");
+  EXPECT_EQ(metrics["chains"]["a"]["invalid_input_steps"].get<int>(), 0);
+  EXPECT_EQ(metrics["chains"]["b"]["invalid_input_steps"].get<int>(), 5);
+  const auto unknown =
+      test::RunLc3sim("validate " + WriteScenario(dir, "x.yaml", with(", robot: middle")).string());
+  EXPECT_NE(unknown.output.find("sim.faults[0].robot: no robot named 'middle'"), std::string::npos)
+      << unknown.output;
+}
+
 // Golden runs of the paper's figures (scenarios/) with their claims held by tolerance.
 class PaperFigureTest : public ::testing::Test {
  protected:

@@ -23,10 +23,12 @@ namespace lc3sim::scenario {
 /// `sim.faults[i]`: a measurement fault injected for robustness studies: from `at` for
 /// `duration` seconds the measured position and velocity of `joint` read NaN (or Inf).
 struct MeasurementFault {
-  double at = 0.0;        ///< [s]
-  double duration = 0.0;  ///< [s]
-  std::string joint;      ///< a joint name of some robot of the scenario
-  bool infinite = false;  ///< Inf instead of NaN
+  double at = 0.0;         ///< [s]
+  double duration = 0.0;   ///< [s]
+  std::string joint;       ///< a joint name of some robot of the scenario
+  bool infinite = false;   ///< Inf instead of NaN
+  std::string robot_name;  ///< `robot:` as written (needed where robots share joint names)
+  int robot = -1;          ///< index into Scenario::robots of the robot whose joint it is
 };
 
 /// The largest `sim.dt` a scenario may set [s].
