@@ -789,6 +789,18 @@ std::vector<std::string> EffortWarnings(const kinematics::RobotModel& robot,
   return warnings;
 }
 
+// Whether a controller the chain runs (its pinned one, else every variant) uses s_ε with
+// the lu pseudo-inverse: the exact nullspace projector does.
+bool ThresholdUsed(const Scenario& scenario, const ChainSpec& chain) {
+  return std::any_of(scenario.controllers.begin(), scenario.controllers.end(),
+                     [&](const ControllerSpec& c) {
+                       if (!chain.controller.empty() && c.name != chain.controller) return false;
+                       const control::NullspaceProjector projector =
+                           c.type == ControllerSpec::Type::kLc3 ? c.lc3.nullspace : c.dls.nullspace;
+                       return projector == control::NullspaceProjector::kExact;
+                     });
+}
+
 ChainSpec ParseChain(const YamlReader& reader, const YAML::Node& c, const std::string& field,
                      const Scenario& scenario) {
   reader.AllowKeys(c, field,
@@ -836,9 +848,66 @@ ChainSpec ParseChain(const YamlReader& reader, const YAML::Node& c, const std::s
     WarnIfTaskKeyGiven(reader, c, field, "pose_error",
                        "has no effect with axes: position (its error is p_R − p_E)",
                        chain.warnings);
+    if (c["task"] && c["task"]["gains"] && c["task"]["gains"].IsSequence()) {
+      WarnIfTaskKeyGiven(reader, c, field, "gains",
+                         "its angular gains (the last three) have no effect with axes: position",
+                         chain.warnings);
+    }
+  }
+  if (chain.task.pseudo_inverse == control::PseudoInverseMethod::kLu &&
+      !ThresholdUsed(scenario, chain)) {
+    WarnIfTaskKeyGiven(reader, c, field, "singular_threshold",
+                       "has no effect here: it is s_ε of pseudo_inverse: svd and of nullspace: "
+                       "exact, and every controller this chain runs uses lu with nullspace: damped",
+                       chain.warnings);
   }
   chain.chain_model = std::make_shared<const kinematics::ChainModel>(std::move(model));
   return chain;
+}
+
+// Faults and targets the run never reaches, or that no controller sees, change nothing:
+// said (with every chain, recorded in metrics.json) rather than run as if they had acted.
+void WarnAboutWhatNeverActs(const YamlReader& reader, const YAML::Node& root, Scenario& scenario) {
+  std::vector<std::string> warnings;
+  auto warn = [&](const YAML::Node& node, const std::string& field, const std::string& why) {
+    warnings.push_back(InputError(reader.file(), YamlReader::Line(node), field, why).what());
+  };
+  const double end = scenario.sim.duration;
+  for (size_t i = 0; i < scenario.sim.faults.size(); ++i) {
+    const MeasurementFault& fault = scenario.sim.faults[i];
+    const YAML::Node node = root["sim"]["faults"][i];
+    if (fault.at >= end - 1e-12)
+      warn(node["at"], Join(Index("sim.faults", i), "at"),
+           "starts at " + Brief(fault.at) + " s, when the run (" + Brief(end) + " s) is over");
+    const bool measured =
+        std::any_of(scenario.chains.begin(), scenario.chains.end(), [&](const ChainSpec& chain) {
+          if (chain.robot != scenario.robots[static_cast<size_t>(fault.robot)].name) return false;
+          const auto& joints = chain.chain_model->joints();
+          return std::any_of(joints.begin(), joints.end(), [&](const kinematics::ChainJoint& j) {
+            return j.name == fault.joint;
+          });
+        });
+    if (!measured)
+      warn(node["joint"], Join(Index("sim.faults", i), "joint"),
+           "'" + fault.joint +
+               "' is a joint of no chain: no controller measures it, so the "
+               "fault changes nothing");
+  }
+  for (size_t c = 0; c < scenario.chains.size(); ++c) {
+    double active_from = 0.0;
+    const std::vector<Target>& targets = scenario.chains[c].targets;
+    for (size_t k = 0; k < targets.size(); ++k) {
+      if (k > 0 && active_from >= end - 1e-12) {
+        warn(root["chains"][c]["targets"][k], Index(Join(Index("chains", c), "targets"), k),
+             "becomes active at " + Brief(active_from) + " s, when the run (" + Brief(end) +
+                 " s) is over: the metrics are against the targets before it");
+        break;
+      }
+      active_from += targets[k].hold;
+    }
+  }
+  for (ChainSpec& chain : scenario.chains)
+    chain.warnings.insert(chain.warnings.end(), warnings.begin(), warnings.end());
 }
 
 // A run keeps every step in memory (runner::RunRecord: per chain and step q, q̇, q̇_u and
@@ -915,6 +984,7 @@ Scenario ParseScenario(const YamlReader& reader, const YAML::Node& root,
   }
   RequireJerkLimitsWhereAsked(reader, root, scenario);
   CheckRecordSize(reader, root, scenario);
+  WarnAboutWhatNeverActs(reader, root, scenario);
   return scenario;
 }
 

@@ -438,6 +438,32 @@ TEST_F(InvalidScenarioTest, ALimitsFileJointTheRobotDoesNotHaveIsNamed) {
       << result.output;
 }
 
+TEST_F(InvalidScenarioTest, SettingsThatCannotActAreWarnedAbout) {
+  const fs::path file =
+      Write("idle.yaml",
+            "name: idle\n"
+            "sim:\n  engine: kinematic\n  duration: 0.5\n  faults:\n"
+            "    - {at: 0.1, duration: 0.1, joint: wrist_3_joint}\n"  // in no chain
+            "    - {at: 0.9, duration: 0.1, joint: elbow_joint}\n"    // after the end
+            "robots: [{name: ur10, model: ur10}]\n"
+            "controllers: [{name: paper, type: lc3, mode: paper}, {name: dls, type: dls}]\n"
+            "chains:\n  - name: arm\n    base_link: base_link\n    tip_link: wrist_2_link\n"
+            "    task: {axes: position, gains: [1, 1, 1, 50, 50, 50], singular_threshold: 0.5}\n"
+            "    start: {q: [0, -1.57, 1.57, -1.57, -1.57]}\n"
+            "    targets:\n      - {position: [0.05, 0, 0], hold: 2.0}\n"
+            "      - {position: [0, 0.05, 0]}\n");
+  const auto result = test::RunLc3sim("validate " + file.string());
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  for (const char* expected :
+       {":6: sim.faults[0].joint: 'wrist_3_joint' is a joint of no chain",
+        ":7: sim.faults[1].at: starts at 0.9 s, when the run (0.5 s) is over",
+        ":14: chains[0].task.gains: its angular gains (the last three) have no effect",
+        ":14: chains[0].task.singular_threshold: has no effect here",
+        ":18: chains[0].targets[1]: becomes active at 2 s, when the run (0.5 s) is over"}) {
+    EXPECT_NE(result.output.find(expected), std::string::npos) << expected << "\n" << result.output;
+  }
+}
+
 TEST_F(InvalidScenarioTest, MissingAccelerationLimitNamesTheThreeWaysToGiveOne) {
   CopyUr10Urdf(dir_ / "arm.urdf");  // no limits.yaml beside it
   const fs::path file =
