@@ -17,24 +17,30 @@
 
 namespace lc3sim::batch {
 
+void CheckRunIds(const std::string& file, const std::vector<scenario::RunSpec>& runs,
+                 std::map<std::string, std::string>& ids) {
+  for (const scenario::RunSpec& run : runs) {
+    if (IsReservedOutputName(run.id)) {
+      throw InputError(
+          file, 0, "name",
+          "run id '" + run.id + "' is the name of a batch output file; rename the scenario");
+    }
+    const auto [it, inserted] = ids.emplace(run.id, file);
+    if (!inserted) {
+      throw InputError(file, 0, "name",
+                       "run id '" + run.id + "' is also produced by " + it->second +
+                           "; give the scenarios distinct names (name:, default the file's stem)");
+    }
+  }
+}
+
 std::vector<scenario::RunSpec> ExpandScenarioFiles(const std::vector<std::string>& files) {
   std::vector<scenario::RunSpec> runs;
-  std::set<std::string> ids;
+  std::map<std::string, std::string> ids;
   for (const std::string& file : files) {
-    for (scenario::RunSpec& run : scenario::LoadRuns(file)) {
-      if (IsReservedOutputName(run.id)) {
-        throw InputError(
-            file, 0, "name",
-            "run id '" + run.id + "' is the name of a batch output file; rename the scenario");
-      }
-      if (!ids.insert(run.id).second) {
-        throw InputError(
-            file, 0, "name",
-            "run id '" + run.id +
-                "' is also produced by another scenario file; give the scenarios distinct names");
-      }
-      runs.push_back(std::move(run));
-    }
+    std::vector<scenario::RunSpec> loaded = scenario::LoadRuns(file);
+    CheckRunIds(file, loaded, ids);
+    for (scenario::RunSpec& run : loaded) runs.push_back(std::move(run));
   }
   std::sort(runs.begin(), runs.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
   return runs;

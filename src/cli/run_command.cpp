@@ -1,4 +1,5 @@
 // lc3sim run / validate / check / merge.
+#include <map>
 #include <unistd.h>
 
 #include <csignal>
@@ -218,9 +219,11 @@ int RunValidate(const ValidateOptions& options) {
   const std::vector<std::string> files = scenario::CollectScenarioFiles(options.paths, &notes);
   PrintAll("note", notes);
   std::size_t invalid = 0;
+  std::map<std::string, std::string> ids;  // as `run` checks the batch's files together
   for (const std::string& file : files) {
     try {
       const auto runs = scenario::LoadRuns(file);
+      batch::CheckRunIds(file, runs, ids);
       PrintAll("warning", scenario::CollectWarnings(runs));
       std::printf("ok: %s (%zu runs)\n", file.c_str(), runs.size());
     } catch (const InputError& error) {

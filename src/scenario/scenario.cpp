@@ -527,7 +527,8 @@ std::string MovingBaseProblem(const kinematics::RobotModel& model, const std::st
 void WarnIfTaskKeyGiven(const YamlReader& reader, const YAML::Node& c, const std::string& field,
                         const std::string& key, const std::string& why,
                         std::vector<std::string>& warnings) {
-  const YAML::Node given = c["task"] ? c["task"][key] : YAML::Node();
+  if (!c["task"]) return;  // (a default YAML::Node() is a defined null: it tests true)
+  const YAML::Node given = c["task"][key];
   if (!given) return;
   warnings.push_back(
       InputError(reader.file(), YamlReader::Line(given), Join(field, "task." + key), why).what());
@@ -1521,6 +1522,29 @@ std::string OtherYamlKind(const std::string& path) {
 
 }  // namespace
 
+namespace {
+
+// `files` with each file once: one given twice (also as a folder's, or by another path)
+// would produce its runs twice, which a batch must refuse as two files of one name.
+std::vector<std::string> WithoutRepeats(const std::vector<std::string>& files,
+                                        std::vector<std::string>* notes) {
+  std::vector<std::string> once;
+  for (const std::string& file : files) {
+    std::error_code error;
+    const auto same = std::find_if(once.begin(), once.end(), [&](const std::string& kept) {
+      return fs::equivalent(kept, file, error);
+    });
+    if (same == once.end()) {
+      once.push_back(file);
+    } else if (notes) {
+      notes->push_back(file + " is given twice (also as " + *same + "): read once");
+    }
+  }
+  return once;
+}
+
+}  // namespace
+
 std::vector<std::string> CollectScenarioFiles(const std::vector<std::string>& paths,
                                               std::vector<std::string>* notes) {
   std::vector<std::string> files;
@@ -1558,7 +1582,7 @@ std::vector<std::string> CollectScenarioFiles(const std::vector<std::string>& pa
       throw InputError(path, 0, "", "no such scenario file or folder");
     }
   }
-  return files;
+  return WithoutRepeats(files, notes);
 }
 
 std::vector<std::string> CollectWarnings(const std::vector<RunSpec>& runs) {

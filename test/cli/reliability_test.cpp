@@ -156,6 +156,25 @@ TEST_F(ReliabilityTest, ARunIdEqualToABatchOutputFileIsRefused) {
 
 // --- resource limits, checked before anything runs --------------------------------------
 
+TEST_F(ReliabilityTest, ValidateRefusesTheRunIdsRunRefusesAndAFileTwiceIsReadOnce) {
+  Scenario("a.yaml", "same");
+  Scenario("b.yaml", "same");
+  const auto validate = RunLc3sim("validate a.yaml b.yaml", dir_.string());
+  EXPECT_EQ(validate.exit_code, kExitBadInput) << validate.output;  // ok, ok before
+  EXPECT_NE(validate.output.find("b.yaml: name: run id 'same-dls' is also produced by a.yaml"),
+            std::string::npos)
+      << validate.output;
+  const auto run = RunLc3sim("run a.yaml b.yaml -o out --no-trace", dir_.string());
+  EXPECT_EQ(run.exit_code, kExitBadInput) << run.output;
+  EXPECT_NE(run.output.find("is also produced by a.yaml"), std::string::npos) << run.output;
+  // one file given twice is not two files of one name
+  const auto twice = RunLc3sim("run a.yaml ./a.yaml -o out --no-trace", dir_.string());
+  EXPECT_EQ(twice.exit_code, 0) << twice.output;
+  EXPECT_NE(twice.output.find("./a.yaml is given twice (also as a.yaml): read once"),
+            std::string::npos)
+      << twice.output;
+}
+
 TEST_F(ReliabilityTest, RunsTooLongToRecordAreRefusedNamingTheDuration) {
   Scenario("long.yaml", "long", {{"duration: 0.05", "duration: 8000"}});
   const auto result = RunLc3sim("validate long.yaml", dir_.string());

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,12 @@ namespace lc3sim::batch {
 /// Every run of every scenario file (scenario::LoadRuns of each), sorted by run id. Throws
 /// InputError for any bad file, or a run id two files produce, before any run starts.
 std::vector<scenario::RunSpec> ExpandScenarioFiles(const std::vector<std::string>& files);
+
+/// Refuses (InputError naming `file`) a run id of `runs` that names a batch output file or
+/// that an earlier file of the batch produces (`ids`: each id so far → its file; `runs`'
+/// ids are added). `lc3sim run` and `lc3sim validate` check a batch's files alike.
+void CheckRunIds(const std::string& file, const std::vector<scenario::RunSpec>& runs,
+                 std::map<std::string, std::string>& ids);
 
 /// Which of a batch's runs to execute: `lc3sim run --controllers … --shard I/N`, and the
 /// same arguments of the Python module's run().
