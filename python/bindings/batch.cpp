@@ -1,7 +1,10 @@
 // Scenario batches (as `lc3sim run`) and log replays (as `lc3sim replay`) from Python; the
-// GIL is released while they run, so other Python threads go on.
+// GIL is released while they run, so other Python threads go on, and Ctrl-C stops them as
+// it stops `lc3sim run`.
 #include <pybind11/stl.h>
 
+#include <chrono>
+#include <future>
 #include <string>
 #include <vector>
 
@@ -9,6 +12,7 @@
 #include "lc3sim/batch/batch.h"
 #include "lc3sim/batch/output_folder.h"
 #include "lc3sim/replay/replay.h"
+#include "lc3sim/runner/run.h"
 #include "lc3sim/scenario/scenario.h"
 
 namespace py = pybind11;
@@ -72,6 +76,36 @@ batch::BatchResult ReplayBatch(const std::string& log, const std::string& scenar
   return replay::ExecuteReplay(plan, Options(output_dir, jobs, trace), info);
 }
 
+// Runs `batch` (returning a BatchResult) on a thread of its own, the GIL released, while
+// this thread lets Python handle its signals every 50 ms: a Ctrl-C (or any signal handler
+// that raises) stops the batch as SIGINT stops `lc3sim run` (runs in progress stop,
+// finished runs keep their outputs, batch.json and summary.md say it was interrupted),
+// and its exception is raised once the batch has returned. Signals reach only the main
+// thread, so a batch run from another Python thread runs to its end.
+template <typename Batch>
+batch::BatchResult RunInterruptibly(Batch batch) {
+  std::future<batch::BatchResult> done = std::async(std::launch::async, std::move(batch));
+  bool interrupted = false;
+  {
+    py::gil_scoped_release release;
+    while (done.wait_for(std::chrono::milliseconds(50)) != std::future_status::ready) {
+      if (interrupted) continue;
+      py::gil_scoped_acquire acquire;
+      if (PyErr_CheckSignals() != 0) {
+        interrupted = true;  // the exception stays set until it is raised below
+        runner::RequestStop();
+      }
+    }
+  }
+  if (!interrupted) return done.get();
+  runner::ClearStopRequest();  // the next batch runs
+  try {
+    done.get();  // the batch's own error, if it had one, gives way to the interrupt
+  } catch (...) {
+  }
+  throw py::error_already_set();
+}
+
 }  // namespace
 
 void BindBatch(py::module_& m) {
@@ -79,12 +113,10 @@ void BindBatch(py::module_& m) {
       "_run",
       [](const std::vector<std::string>& paths, const std::string& output_dir, int jobs, bool trace,
          const std::vector<std::string>& controllers, const std::string& shard) {
-        batch::BatchResult result;
         std::vector<std::string> warnings;
-        {
-          py::gil_scoped_release release;
-          result = RunBatch(paths, output_dir, jobs, trace, {controllers, shard}, &warnings);
-        }
+        const batch::BatchResult result = RunInterruptibly([&] {
+          return RunBatch(paths, output_dir, jobs, trace, {controllers, shard}, &warnings);
+        });
         py::dict d = Result(result, output_dir);
         d["warnings"] = warnings;
         return d;
@@ -95,12 +127,10 @@ void BindBatch(py::module_& m) {
       "_replay",
       [](const std::string& log, const std::string& scenario_file, const std::string& output_dir,
          int jobs, bool trace, const std::string& reference) {
-        batch::BatchResult result;
         std::vector<std::string> warnings;
-        {
-          py::gil_scoped_release release;
-          result = ReplayBatch(log, scenario_file, output_dir, jobs, trace, reference, &warnings);
-        }
+        const batch::BatchResult result = RunInterruptibly([&] {
+          return ReplayBatch(log, scenario_file, output_dir, jobs, trace, reference, &warnings);
+        });
         py::dict d = Result(result, output_dir);
         d["warnings"] = warnings;
         return d;

@@ -197,6 +197,7 @@ void RunLoop(const scenario::Scenario& s, World& world, RunRecord& record) {
 
 void RequestStop() { g_stop_requested.store(true, std::memory_order_relaxed); }
 bool StopRequested() { return g_stop_requested.load(std::memory_order_relaxed); }
+void ClearStopRequest() { g_stop_requested.store(false, std::memory_order_relaxed); }
 
 RunRecord ExecuteRun(const scenario::RunSpec& run) {
   return internal::RecordRun(run, sim::ToString(run.scenario.sim.engine), [&](RunRecord& record) {

@@ -388,3 +388,36 @@ def test_a_limits_file_replaces_the_one_beside_the_urdf_as_in_a_scenario(tmp_pat
                       "max_acceleration: 1.0}\n")
     with pytest.warns(UserWarning, match="has no joint 'finger'"):
         lc3sim.load_chain("ur10", "base_link", "tool0", limits_file=str(limits))
+
+
+LONG = """name: long
+sim: {engine: kinematic, duration: 60.0}
+robots: [{name: ur10, model: ur10}]
+sweep: {random: {count: 40, ranges: {"chains[0].task.gains": [1, 2]}}}
+controllers: [{name: dls, type: dls}]
+chains:
+  - {name: arm, base_link: base_link, tip_link: tool0, task: {gains: 1},
+     start: {q: [0, -1.57, 1.57, -1.57, -1.57, 0]}, targets: [{position: [0.1, 0.1, 0]}]}
+"""
+
+
+def test_ctrl_c_stops_a_batch_as_it_stops_the_command_and_the_next_one_runs(tmp_path):
+    import signal
+    import threading
+    (tmp_path / "long.yaml").write_text(LONG)
+    # Ctrl-C while the first of 40 one-minute runs goes on (each takes far longer than this)
+    threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+    with pytest.raises(KeyboardInterrupt):
+        lc3sim.run(tmp_path / "long.yaml", tmp_path / "out", jobs=1, trace=False)
+    batch = json.loads((tmp_path / "out" / "batch.json").read_text())
+    assert batch["interrupted"] == {"runs_planned": 40}
+    assert len(batch["runs"]) < 40
+    # the stop is withdrawn: the next batch runs whole
+    result = lc3sim.run(_short_scenario(tmp_path), tmp_path / "next", jobs=1, trace=False)
+    assert result["runs"] == 1 and not result["failures"]
+
+
+def _short_scenario(folder):
+    path = folder / "short.yaml"
+    path.write_text(LONG.replace("duration: 60.0", "duration: 0.05").replace("count: 40", "count: 1"))
+    return path

@@ -90,6 +90,9 @@ struct RunRecord {
 void RequestStop();
 /// True once RequestStop() was called.
 bool StopRequested();
+/// Withdraws a stop request once the batch it stopped has returned, for a process that
+/// runs batch after batch (lc3sim from Python, after a Ctrl-C); the CLI exits instead.
+void ClearStopRequest();
 
 /// Runs `run` to the end (or to a run-time failure, recorded in the result: a failing run
 /// never throws). Deterministic: the same RunSpec gives the same samples bit for bit
