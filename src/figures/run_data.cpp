@@ -103,6 +103,43 @@ RunChain LoadChain(const RunData& run, const metrics::RunMetrics& metrics,
   return RunChain{&spec, robot, std::move(model), m};
 }
 
+// The scenario file found for a run must be the one it ran (FindScenarioFile() resolves a
+// relative path from the current folder first, where another file of that name may be, and
+// the file may have changed since): the trace's first tool position is the true state's,
+// so the file's robot placement and kinematics at the trace's first (true) q must give it,
+// to 1 mm (a trace written by hand may round; another placement is metres off).
+void RequireScenarioOfTheTrace(const RunData& run) {
+  if (run.trace.rows() == 0) return;
+  for (const RunChain& chain : run.chains) {
+    const kinematics::RobotModel& robot = run.robots.at(chain.robot);
+    std::vector<double> q(robot.joints().size(), 0.0);
+    for (const kinematics::ChainJoint& joint : chain.model.joints()) {
+      const std::string name = chain.spec->name + ".q_true." + joint.name;
+      const std::string column =
+          run.trace.has_column(name) ? name : chain.spec->name + ".q." + joint.name;
+      q.at(joint.urdf_joint) = run.trace.Column(column).front();
+    }
+    const Eigen::Vector3d computed =
+        (run.spec.scenario.robots.at(chain.robot).X_W_root *
+         kinematics::ComputeLinkPoses(robot, q).at(robot.FindLink(chain.spec->tip_link)))
+            .translation();
+    const std::string prefix = chain.spec->name + ".ee_";
+    const Eigen::Vector3d traced(run.trace.Column(prefix + "x").front(),
+                                 run.trace.Column(prefix + "y").front(),
+                                 run.trace.Column(prefix + "z").front());
+    const double apart = (computed - traced).norm();
+    if (apart <= 1e-3) continue;
+    throw InputError(run.metrics_file, json::FieldLine(run.metrics_file, "scenario_file"),
+                     "scenario_file",
+                     run.scenario_file + " does not describe run " + run.id + ": its chain '" +
+                         chain.spec->name + "' puts the tool " + std::to_string(apart) +
+                         " m from where the trace has it at its first row (the file changed "
+                         "since the run, or another file of that name was found: a relative "
+                         "path is looked up from the current folder first; start from the "
+                         "folder the batch ran in)");
+  }
+}
+
 }  // namespace
 
 std::unique_ptr<RunData> LoadRun(const std::string& run_dir) {
@@ -142,6 +179,7 @@ std::unique_ptr<RunData> LoadRun(const std::string& run_dir) {
   run->trace = Trace::Load((fs::path(run_dir) / "trace.csv").string());
   for (const scenario::ChainSpec& spec : run->spec.scenario.chains)
     run->chains.push_back(LoadChain(*run, metrics, spec));
+  RequireScenarioOfTheTrace(*run);
   return run;
 }
 

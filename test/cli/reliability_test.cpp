@@ -364,6 +364,24 @@ TEST_F(ReliabilityTest, APlotTimeRangeOutsideTheRunIsRefused) {
   EXPECT_EQ(Exit("plot out/s-dls --time 0.01,20 -o p.png"), 0) << "a range that overlaps it";
 }
 
+TEST_F(ReliabilityTest, AFigureOfARunRefusesAScenarioFileThatIsNotTheRunsOwn) {
+  Scenario("s.yaml", "s");
+  ASSERT_EQ(Exit("run s.yaml -o out"), 0);  // metrics.json records "s.yaml", relative
+  // another folder with another s.yaml (the robot placed elsewhere): from there, the
+  // relative path finds that file first, and the figure drew the run on it
+  Scenario("elsewhere/s.yaml", "s", {{"model: ur10\\}", "model: ur10, position: [0, 0, 1]}"}});
+  const auto wrong =
+      RunLc3sim("render ../out/s-dls --at 0 -o ../w.png", (dir_ / "elsewhere").string());
+  EXPECT_EQ(wrong.exit_code, kExitBadInput) << wrong.output;
+  EXPECT_FALSE(fs::exists(dir_ / "w.png"));
+  if (wrong.output.find("without figures") != std::string::npos) return;
+  EXPECT_NE(
+      wrong.output.find("s.yaml does not describe run s-dls: its chain 'arm' puts the tool 1"),
+      std::string::npos)
+      << wrong.output;
+  EXPECT_EQ(Exit("render out/s-dls --at 0 -o right.png"), 0) << "from the folder it ran in";
+}
+
 TEST_F(ReliabilityTest, EveryRunFailureIsReportedEvenWhenTheSummaryCannotBeWritten) {
   Scenario("s.yaml", "s");
   fs::create_directories(dir_ / "out" / "s-dls" / "trace.csv");  // the run fails
