@@ -20,3 +20,10 @@ def lc3sim_cli():
 @pytest.fixture(scope="session")
 def source_dir():
     return SOURCE_DIR
+
+
+@pytest.fixture(scope="module")
+def ur10():
+    """The built-in UR10's chain base_link → tool0, with its limits.yaml."""
+    import lc3sim
+    return lc3sim.load_chain("ur10", "base_link", "tool0")

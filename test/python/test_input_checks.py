@@ -41,11 +41,6 @@ chains:
 
 
 @pytest.fixture(scope="module")
-def ur10():
-    return lc3sim.load_chain("ur10", "base_link", "tool0")
-
-
-@pytest.fixture(scope="module")
 def dotted(tmp_path_factory):
     folder = tmp_path_factory.mktemp("dotted")
     (folder / "dotted.yaml").write_text(DOTTED)

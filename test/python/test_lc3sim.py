@@ -41,11 +41,6 @@ PYTHON_CONTROLLERS = {
 
 
 @pytest.fixture(scope="module")
-def ur10():
-    return lc3sim.load_chain("ur10", "base_link", "tool0")
-
-
-@pytest.fixture(scope="module")
 def exact_batch(tmp_path_factory):
     folder = tmp_path_factory.mktemp("exact")
     scenario = folder / "py_exact.yaml"
