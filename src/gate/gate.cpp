@@ -161,7 +161,9 @@ void CheckChain(const std::string& where_chain,
     ++result.compared;
     const MetricValue actual = metrics::ValueOf(*definition, actual_chain);
     const Tolerance tolerance = baseline.ToleranceFor(metric);
-    const double allowed = tolerance.abs + tolerance.rel * std::abs(expected.AsNumber());
+    // a null baseline (NaN) matches only null, whatever the tolerance: its abs part is shown
+    const double magnitude = std::isnan(expected.AsNumber()) ? 0.0 : std::abs(expected.AsNumber());
+    const double allowed = tolerance.abs + tolerance.rel * magnitude;
     if (!Within(actual.AsNumber(), expected.AsNumber(), allowed)) {
       char line[512];
       std::snprintf(line, sizeof line, "%s: %s → %s (tolerance ±%.3g)", where.c_str(),

@@ -467,6 +467,17 @@ TEST(BatchTest, CheckPassesOnItsBaselineAndFailsWithExitThreeWhenAMetricMoves) {
   const auto same =
       test::RunLc3sim("check " + (dir / "base").string() + " --baseline " + baseline.string());
   EXPECT_EQ(same.exit_code, 0) << same.output;
+  // a null baseline value against a number: moved, with the tolerance shown as a number
+  Json nulled = Json::parse(Read(baseline));
+  nulled["runs"]["short-r000-dls"]["chains"]["arm"]["path.length_m"] = nullptr;
+  const fs::path nulled_path = dir / "nulled.json";
+  std::ofstream(nulled_path) << nulled.dump(2);
+  const auto null_moved =
+      test::RunLc3sim("check " + (dir / "base").string() + " --baseline " + nulled_path.string());
+  EXPECT_EQ(null_moved.exit_code, 3) << null_moved.output;
+  EXPECT_NE(null_moved.output.find("short-r000-dls/arm/path.length_m: null → "), std::string::npos)
+      << null_moved.output;
+  EXPECT_EQ(null_moved.output.find("±nan"), std::string::npos) << null_moved.output;
   // Perturb the scenario: a different target moves convergence and path metrics.
   std::string perturbed = kShort;
   perturbed.replace(perturbed.find("[0.1, 0.05, 0.0]"), 16, "[0.2, 0.05, 0.0]");
