@@ -20,4 +20,17 @@ size_t EditDistance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
+std::string NearestName(const std::string& name, const std::vector<std::string>& candidates) {
+  std::string nearest;
+  size_t nearest_distance = std::max<size_t>(2, name.size() / 4) + 1;
+  for (const std::string& candidate : candidates) {
+    const size_t distance = EditDistance(name, candidate);
+    if (distance < nearest_distance) {
+      nearest = candidate;
+      nearest_distance = distance;
+    }
+  }
+  return nearest;
+}
+
 }  // namespace lc3sim

@@ -21,9 +21,8 @@ namespace {
 // that group (`peak_ratio` → `peak_ratio.commanded.acceleration`, …), else the nearest
 // name within a quarter of its length in edits (a typo); "" when neither.
 std::string MetricSuggestion(const std::string& name) {
-  std::vector<std::string> in_group;
-  std::string nearest, per_joint;
-  size_t nearest_distance = std::max<size_t>(2, name.size() / 4) + 1;
+  std::vector<std::string> in_group, scalars;
+  std::string per_joint;
   for (const metrics::MetricDefinition& metric : metrics::MetricTable()) {
     const std::string candidate = metric.name;
     if (!metrics::IsScalar(metric)) {
@@ -32,12 +31,9 @@ std::string MetricSuggestion(const std::string& name) {
       continue;
     }
     if (candidate.rfind(name + ".", 0) == 0) in_group.push_back(candidate);
-    const size_t distance = EditDistance(name, candidate);
-    if (distance < nearest_distance) {
-      nearest = candidate;
-      nearest_distance = distance;
-    }
+    scalars.push_back(candidate);
   }
+  const std::string nearest = NearestName(name, scalars);
   if (!in_group.empty()) {
     std::string list;
     for (size_t i = 0; i < in_group.size() && i < 6; ++i) list += (i ? ", " : "") + in_group[i];

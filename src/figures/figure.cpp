@@ -298,6 +298,12 @@ std::vector<SnapshotRobot> ResolveRobots(const SnapshotFigureSpec& spec, RunCach
   return robots;
 }
 
+// "`when` s is outside the trace of run ID (start–end s)": a time or a range a figure asked for.
+std::string OutsideTheTrace(const std::string& when, const RunData& run) {
+  return when + " s is outside the trace of run " + run.id + " (" +
+         FormatSeconds(run.trace.start_time()) + "–" + FormatSeconds(run.trace.end_time()) + " s)";
+}
+
 // The figure's times (default: the first robot's run's start, middle and end), each
 // checked to lie in the trace of every run used.
 std::vector<FigureTime> ResolveTimes(const SnapshotFigureSpec& spec,
@@ -313,11 +319,8 @@ std::vector<FigureTime> ResolveTimes(const SnapshotFigureSpec& spec,
   }
   for (const FigureTime& time : times) {
     for (const RunData* run : used) {
-      if (!run->trace.FindRow(time.t)) {
-        Fail(time.origin, FormatSeconds(time.t) + " s is outside the trace of run " + run->id +
-                              " (" + FormatSeconds(run->trace.start_time()) + "–" +
-                              FormatSeconds(run->trace.end_time()) + " s)");
-      }
+      if (!run->trace.FindRow(time.t))
+        Fail(time.origin, OutsideTheTrace(FormatSeconds(time.t), *run));
     }
   }
   return times;
@@ -373,10 +376,8 @@ void RequireTimeInEveryRun(const PlotFigureSpec& spec,
   for (const JointPlotColumn& column : columns) {
     const Trace& trace = column.run->trace;
     if (to >= trace.start_time() && from <= trace.end_time()) continue;
-    Fail(spec.time_origin, FormatSeconds(from) + "–" + FormatSeconds(to) +
-                               " s is outside the trace of run " + column.run->id + " (" +
-                               FormatSeconds(trace.start_time()) + "–" +
-                               FormatSeconds(trace.end_time()) + " s)");
+    Fail(spec.time_origin,
+         OutsideTheTrace(FormatSeconds(from) + "–" + FormatSeconds(to), *column.run));
   }
 }
 

@@ -213,15 +213,15 @@ namespace {
 
 // The robot's joint names, for a message, and the one nearest `name` (a typo's fix).
 std::string JointsAndNearest(const kinematics::RobotModel& robot, const std::string& name) {
-  std::string joints, nearest;
-  size_t best = std::string::npos;
+  std::vector<std::string> names;
+  std::string joints;
   for (const kinematics::Joint& joint : robot.joints()) {
+    names.push_back(joint.name);
     joints += (joints.empty() ? "" : ", ") + joint.name;
-    const size_t distance = EditDistance(name, joint.name);
-    if (distance < best) best = distance, nearest = joint.name;
   }
-  const bool close = best <= std::max<size_t>(2, name.size() / 4);
-  return (close ? "; did you mean '" + nearest + "'?" : "") + " (its joints: " + joints + ")";
+  const std::string nearest = NearestName(name, names);
+  return (nearest.empty() ? "" : "; did you mean '" + nearest + "'?") + " (its joints: " + joints +
+         ")";
 }
 
 }  // namespace

@@ -479,10 +479,9 @@ void ResolveFaultRobot(const YamlReader& reader, const YAML::Node& node, const s
                    [&](const RobotSpec& r) { return r.name == fault.robot_name; })) {
     reader.Fail(node["robot"], Join(field, "robot"), "no robot named '" + fault.robot_name + "'");
   }
-  reader.Fail(
-      node["joint"], Join(field, "joint"),
-      (fault.robot_name.empty() ? "no robot has" : "robot '" + fault.robot_name + "' has no") +
-          std::string(fault.robot_name.empty() ? " a" : "") + " joint '" + fault.joint + "'");
+  const std::string who =
+      fault.robot_name.empty() ? "no robot has a" : "robot '" + fault.robot_name + "' has no";
+  reader.Fail(node["joint"], Join(field, "joint"), who + " joint '" + fault.joint + "'");
 }
 
 void ParseRobots(const YamlReader& reader, const YAML::Node& root, Scenario& scenario) {
