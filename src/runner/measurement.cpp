@@ -27,10 +27,10 @@ void MeasurementModel::Measure(double t, int robot_index, RobotState& robot) {
   }
   // injected measurement faults (sim.faults)
   for (const scenario::MeasurementFault& fault : sim_.faults) {
+    // the robot and joint resolved when the scenario was read, not by name each step
     if (fault.robot != robot_index) continue;
     if (t < fault.at - 1e-12 || t >= fault.at + fault.duration - 1e-12) continue;
-    const int j = robot.model->FindJoint(fault.joint);
-    if (j < 0) continue;
+    const size_t j = static_cast<size_t>(fault.joint_index);
     const double bad = fault.infinite ? std::numeric_limits<double>::infinity() : std::nan("");
     robot.measured_q[j] = bad;
     robot.measured_dq[j] = bad;

@@ -464,7 +464,8 @@ void ResolveFaultRobot(const YamlReader& reader, const YAML::Node& node, const s
   for (size_t r = 0; r < scenario.robots.size(); ++r) {
     const RobotSpec& robot = scenario.robots[r];
     if (!fault.robot_name.empty() && robot.name != fault.robot_name) continue;
-    if (robot.robot_model->FindJoint(fault.joint) < 0) continue;
+    const int joint = robot.robot_model->FindJoint(fault.joint);
+    if (joint < 0) continue;
     having += (having.empty() ? "" : " and ") + robot.name;
     if (fault.robot >= 0) {
       reader.Fail(node["joint"], Join(field, "joint"),
@@ -472,6 +473,7 @@ void ResolveFaultRobot(const YamlReader& reader, const YAML::Node& node, const s
                       Join(field, "robot"));
     }
     fault.robot = static_cast<int>(r);
+    fault.joint_index = joint;
   }
   if (fault.robot >= 0) return;
   if (!fault.robot_name.empty() &&

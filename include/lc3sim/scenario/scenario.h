@@ -29,6 +29,7 @@ struct MeasurementFault {
   bool infinite = false;   ///< Inf instead of NaN
   std::string robot_name;  ///< `robot:` as written (needed where robots share joint names)
   int robot = -1;          ///< index into Scenario::robots of the robot whose joint it is
+  int joint_index = -1;    ///< and the joint's index in that robot's model (RobotModel::joints())
 };
 
 /// The largest `sim.dt` a scenario may set [s].
