@@ -6,7 +6,6 @@ import csv as _csv
 import json as _json
 import numbers as _numbers
 import os as _os
-import re as _re
 import warnings as _warnings
 
 import numpy as _np
@@ -180,7 +179,6 @@ def _owner(name, chains):
 _REFERENCE_FIELDS = ("ref_x", "ref_y", "ref_z", "ref_qw", "ref_qx", "ref_qy", "ref_qz")
 
 
-_CHAIN_NAME = _re.compile(r"[A-Za-z0-9_-][A-Za-z0-9_.-]{0,99}")
 
 
 def _log_array(chain, key, value, shape):
@@ -208,7 +206,7 @@ def _log_chain_name(chain):
     if not isinstance(chain, str):
         raise TypeError(f"write_log: chains: chain names are strings, got {chain!r} "
                         f"({type(chain).__name__})")
-    if not _CHAIN_NAME.fullmatch(chain):
+    if not _lc3sim._is_safe_name(chain):  # the scenario files' own rule (safe_name.h)
         raise ValueError(f"write_log: chains[{chain!r}]: chain names (as a scenario's) hold "
                          "letters, digits, '_', '-', '.', do not start with '.' and have at "
                          "most 100 characters")
