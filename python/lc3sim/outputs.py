@@ -13,7 +13,6 @@ import numpy as _np
 from . import _lc3sim
 from ._lc3sim import InputError
 
-_TEXT_COLUMNS = (".status",)
 _MAX_JOBS = 1024  # as `lc3sim run --jobs`
 
 
@@ -440,17 +439,26 @@ def load_trace(path, pandas=False):
     columns = {}
     values = list(zip(*rows)) if rows else [()] * len(header)
     for index, (name, column) in enumerate(zip(header, values)):
-        if name.endswith(_TEXT_COLUMNS):
-            columns[name] = _np.array(column, dtype=str)
-            continue
         try:
             columns[name] = _np.array([float(v) for v in column], dtype=float)
         except ValueError:
+            if _is_status_column(name, column):
+                columns[name] = _np.array(column, dtype=str)
+                continue
             line = next(k for k, v in enumerate(column, start=2) if not _is_number(v))
             raise InputError(f"{file}:{line}: {name}: not a number: '{rows[line - 2][index]}'") \
                 from None
     trace = Trace(columns, _run_chains(path, columns) if file != path else None)
     return trace.to_pandas() if pandas else trace
+
+
+def _is_status_column(name, column):
+    """A step-status column ``<chain>.status``: the name, and a first cell that is not a
+    number (as lc3sim's own reader decides). The name alone is not enough: a joint named
+    ``status`` has the column ``<chain>.q.status`` of numbers, and a chain's name may hold
+    '.'. A step status is a word (``ok``, ``recovered``, …), never a number."""
+    return name.endswith(".status") and len(column) > 0 and column[0] != "" \
+        and not _is_number(column[0])
 
 
 def _is_number(text):

@@ -19,6 +19,36 @@ bool EndsWith(const std::string& text, const std::string& suffix) {
          text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+// The first non-empty line after `position` (the first row of data), split at commas.
+std::vector<std::string> FirstRow(const std::string& text, size_t position) {
+  while (position < text.size()) {
+    size_t end = text.find('\n', position);
+    if (end == std::string::npos) end = text.size();
+    std::string line(text, position, end - position);
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (!line.empty()) return SplitAt(line, ',');
+    position = end + 1;
+  }
+  return {};
+}
+
+// Which columns are the text column `<chain>.status`: a name ending in `.status` whose first
+// cell is not a number. The name alone is not enough: a joint named `status` has the numeric
+// column `<chain>.q.status`, and a chain's name may hold '.', so the kinds cannot tell them
+// apart either. A step status is a word (`ok`, `recovered`, …), never a number.
+std::vector<bool> StatusColumns(const std::vector<std::string>& names,
+                                const std::vector<std::string>& first_row) {
+  std::vector<bool> text(names.size(), false);
+  for (size_t c = 0; c < names.size(); ++c) {
+    if (!EndsWith(names[c], ".status")) continue;
+    const std::string cell = c < first_row.size() ? first_row[c] : "";
+    char* end = nullptr;
+    std::strtod(cell.c_str(), &end);
+    text[c] = !cell.empty() && end != cell.c_str() + cell.size();
+  }
+  return text;
+}
+
 // Why a trace is not there: a run folder with its metrics.json but no trace was made with
 // --no-trace; anything else has not been run.
 std::string MissingTraceProblem(const std::string& path) {
@@ -59,9 +89,11 @@ Trace Trace::Load(const std::string& path) {
                      "the first column must be 't', got '" + trace.names_.front() + "'");
   }
   // numeric columns in file order; text columns map to nullptr
+  const std::vector<bool> text_columns = StatusColumns(trace.names_, FirstRow(text, position));
   std::vector<std::vector<double>*> targets;
-  for (const std::string& name : trace.names_) {
-    if (EndsWith(name, ".status")) {
+  for (size_t c = 0; c < trace.names_.size(); ++c) {
+    const std::string& name = trace.names_[c];
+    if (text_columns[c]) {
       targets.push_back(nullptr);
       continue;
     }

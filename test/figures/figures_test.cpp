@@ -163,6 +163,27 @@ TEST(TraceTest, ReadsColumnsByNameAndFindsRowsByTime) {
   EXPECT_FALSE(trace.FindRow(-0.1));
 }
 
+// A joint named `status` has the number column `<chain>.q.status`; the step status column
+// `<chain>.status` (here of a chain whose name ends in `.q`) holds words.
+TEST(TraceTest, AJointNamedStatusIsANumberColumnAndTheStepStatusIsText) {
+  const fs::path file = WorkDir() / "trace_status_joint.csv";
+  WriteText(file,
+            "t,arm.q.status,arm.dq.status,arm.status,arm.q.status2,b.q.status\n"
+            "0,0.25,-1,ok,3,recovered\n0.001,0.5,-2,lp_infeasible,4,ok\n");
+  const Trace trace = Trace::Load(file.string());
+  EXPECT_EQ(trace.Column("arm.q.status"), (std::vector<double>{0.25, 0.5}));
+  EXPECT_EQ(trace.Column("arm.dq.status"), (std::vector<double>{-1, -2}));
+  EXPECT_FALSE(trace.has_column("arm.status"));
+  EXPECT_FALSE(trace.has_column("b.q.status"));  // chain "b.q"'s step status
+  // a later row's word in a number column is still an error naming its line
+  const fs::path bad = WorkDir() / "trace_status_joint_bad.csv";
+  WriteText(bad, "t,arm.q.status\n0,0.25\n0.001,ok\n");
+  EXPECT_NE(ErrorOf([&] {
+              Trace::Load(bad.string());
+            }).find(":3: arm.q.status: expected a number, got 'ok'"),
+            std::string::npos);
+}
+
 TEST(TraceTest, MissingColumnNamesTheFileTheColumnAndWhatTheChainHas) {
   const fs::path file = WorkDir() / "trace_columns.csv";
   WriteText(file, "t,arm.q.j1,arm.dq.j1\n0,1,2\n");

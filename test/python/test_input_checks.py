@@ -1,6 +1,7 @@
 """The module's checks of what it is given: chain and joint names with '.', write_log's
 names, paths of every kind, jobs, metrics.json's lists, a trace that is not UTF-8 or has a
-column twice, and controller options of the wrong kind or that a scenario file refuses."""
+column twice, a joint named status, and controller options of the wrong kind or that a
+scenario file refuses."""
 import json
 import os
 import pathlib
@@ -416,3 +417,17 @@ def _short_scenario(folder):
     path = folder / "short.yaml"
     path.write_text(LONG.replace("duration: 60.0", "duration: 0.05").replace("count: 40", "count: 1"))
     return path
+
+
+def test_a_joint_named_status_loads_as_numbers_and_the_step_status_as_text(tmp_path):
+    # `arm.q.status` is a joint's positions; `b.q.status` is chain "b.q"'s step status
+    trace = tmp_path / "status_joint.csv"
+    trace.write_text("t,arm.q.status,arm.status,b.q.status\n0,0.25,ok,recovered\n"
+                     "0.001,0.5,lp_infeasible,ok\n")
+    loaded = lc3sim.load_trace(trace)
+    assert loaded["arm.q.status"].tolist() == [0.25, 0.5]
+    assert loaded["arm.status"].tolist() == ["ok", "lp_infeasible"]
+    assert loaded["b.q.status"].tolist() == ["recovered", "ok"]
+    trace.write_text("t,arm.q.status\n0,0.25\n0.001,ok\n")
+    with pytest.raises(lc3sim.InputError, match=f"{trace}:3: arm.q.status: not a number: 'ok'"):
+        lc3sim.load_trace(trace)

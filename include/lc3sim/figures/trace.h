@@ -17,7 +17,8 @@ class Trace {
  public:
   /// Reads `path`. Throws InputError naming the file (and line) when it is missing, has no
   /// `t` column, a row with the wrong number of cells, or a cell that is not a number
-  /// (columns whose name ends in `.status` hold text and are not kept).
+  /// (the step-status columns, a name ending in `.status` and a first cell that is not a
+  /// number, hold text and are not kept; a joint named `status` stays a number column).
   static Trace Load(const std::string& path);
 
   const std::string& file() const { return file_; }
