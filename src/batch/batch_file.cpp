@@ -67,6 +67,20 @@ bool IsShard(const std::string& text) {
          text == std::to_string(index) + "/" + std::to_string(count);
 }
 
+// A shard's metrics.json for its copy in `target`: `scenario_file_from_run` is a path from
+// the run folder, so it is made again from the new folder (shards often sit at another
+// depth than the merged batch); everything else as it was (ordered, so the same text).
+std::string MetricsTextFor(const fs::path& source, const fs::path& target) {
+  const std::string path = (source / "metrics.json").string();
+  const std::string text = ReadText(path);
+  json::Document document = json::Parse(text, path);
+  const auto from_run = document.find("scenario_file_from_run");
+  if (from_run == document.end() || !from_run->is_string() || from_run->get<std::string>().empty())
+    return text;
+  *from_run = PathFromFolder(target, (source / from_run->get<std::string>()).string());
+  return json::ToText(document);
+}
+
 // Copies a run's files from a shard into out_dir (unless they are the same folder),
 // into a folder of its own (RunFolder refuses a symbolic link there).
 void CopyRunFolder(const std::string& dir, const std::string& out_dir, const std::string& id) {
@@ -74,10 +88,10 @@ void CopyRunFolder(const std::string& dir, const std::string& out_dir, const std
   const fs::path target = RunFolder(out_dir, id);
   std::error_code error;
   if (fs::weakly_canonical(source, error) == fs::weakly_canonical(target, error)) return;
-  for (const char* file : {"trace.csv", "metrics.json"}) {
-    if (fs::exists(source / file))
-      WriteFileAtomically((target / file).string(), ReadText((source / file).string()));
-  }
+  if (fs::exists(source / "trace.csv"))
+    WriteFileAtomically((target / "trace.csv").string(), ReadText((source / "trace.csv").string()));
+  if (fs::exists(source / "metrics.json"))
+    WriteFileAtomically((target / "metrics.json").string(), MetricsTextFor(source, target));
 }
 
 }  // namespace

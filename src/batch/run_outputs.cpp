@@ -122,6 +122,16 @@ void RemoveEarlierTrace(const std::filesystem::path& trace, metrics::RunMetrics&
 
 }  // namespace
 
+// Lexical, so a run folder reached through a link may give a path that does not lead back:
+// `plot` and `render` check the file they find against the trace.
+std::string PathFromFolder(const std::filesystem::path& folder, const std::string& file) {
+  std::error_code from_error, to_error;
+  const std::filesystem::path from = std::filesystem::absolute(folder, from_error);
+  const std::filesystem::path to = std::filesystem::absolute(file, to_error);
+  if (from_error || to_error) return "";
+  return to.lexically_normal().lexically_relative(from.lexically_normal()).generic_string();
+}
+
 void WriteRunOutputs(const std::string& out_dir, metrics::RunMetrics& run,
                      const runner::RunRecord& record, bool write_trace) {
   const std::filesystem::path folder = RunFolder(out_dir, run.run);
@@ -137,6 +147,7 @@ void WriteRunOutputs(const std::string& out_dir, metrics::RunMetrics& run,
     }
   }
   if (!trace_written) RemoveEarlierTrace(folder / "trace.csv", run);
+  run.scenario_file_from_run = PathFromFolder(folder, run.scenario_file);
   metrics::WriteMetricsJson((folder / "metrics.json").string(), run);
 }
 

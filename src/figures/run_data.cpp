@@ -14,13 +14,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// metrics.json `scenario_file` is written as given to `lc3sim run`: relative to the
-// folder it ran in. Try that folder (the current one, usually), then each folder above
-// the run folder (results/run/<id> sits in the project).
+// metrics.json `scenario_file_from_run` is the scenario file's path from the run folder;
+// `scenario_file` is the path as given to `lc3sim run`, relative to the folder it ran in.
+// Try the first, then the second from the current folder, then from each folder above the
+// run folder (results/run/<id> sits in the project; metrics.json of earlier versions has
+// no `scenario_file_from_run`).
 std::string FindScenarioFile(const std::string& metrics_file, const std::string& run_dir,
-                             const std::string& recorded) {
-  const fs::path path(recorded);
+                             const metrics::RunMetrics& metrics) {
   std::error_code error;
+  const fs::path from_run = fs::path(run_dir) / metrics.scenario_file_from_run;
+  if (!metrics.scenario_file_from_run.empty() && fs::is_regular_file(from_run, error))
+    return from_run.lexically_normal().string();
+  const std::string& recorded = metrics.scenario_file;
+  const fs::path path(recorded);
   if (path.is_absolute()) {
     if (fs::is_regular_file(path, error)) return recorded;
   } else {
@@ -103,9 +109,9 @@ RunChain LoadChain(const RunData& run, const metrics::RunMetrics& metrics,
   return RunChain{&spec, robot, std::move(model), m};
 }
 
-// The scenario file found for a run must be the one it ran (FindScenarioFile() resolves a
-// relative path from the current folder first, where another file of that name may be, and
-// the file may have changed since): the trace's first tool position is the true state's,
+// The scenario file found for a run must be the one it ran (the file may have changed since,
+// or FindScenarioFile() may have found another file of that name, from the current folder,
+// for a run folder that was moved): the trace's first tool position is the true state's,
 // so the file's robot placement and kinematics at the trace's first (true) q must give it,
 // to 1 mm (a trace written by hand may round; another placement is metres off).
 void RequireScenarioOfTheTrace(const RunData& run) {
@@ -134,9 +140,10 @@ void RequireScenarioOfTheTrace(const RunData& run) {
                      run.scenario_file + " does not describe run " + run.id + ": its chain '" +
                          chain.spec->name + "' puts the tool " + std::to_string(apart) +
                          " m from where the trace has it at its first row (the file changed "
-                         "since the run, or another file of that name was found: a relative "
-                         "path is looked up from the current folder first; start from the "
-                         "folder the batch ran in)");
+                         "since the run, or another file of that name was found: a run "
+                         "folder that was moved is looked up by its relative scenario_file, "
+                         "from the current folder first; start from the folder the batch ran "
+                         "in)");
   }
 }
 
@@ -155,7 +162,7 @@ std::unique_ptr<RunData> LoadRun(const std::string& run_dir) {
     throw InputError(file, 0, "", "cannot open (is this a run folder of `lc3sim run`?)");
   const metrics::RunMetrics metrics = metrics::ReadMetricsJson(file);
   run->id = metrics.run;
-  run->scenario_file = FindScenarioFile(file, run_dir, metrics.scenario_file);
+  run->scenario_file = FindScenarioFile(file, run_dir, metrics);
 
   // the run as its scenario file expands it; a replay's recorded commands (README,
   // "Replaying a robot log") have the robots and chains of the scenario's first run

@@ -122,6 +122,7 @@ std::string MetricsJson(const RunMetrics& run) {
   j["run"] = run.run;
   j["scenario"] = run.scenario;
   j["scenario_file"] = run.scenario_file;
+  j["scenario_file_from_run"] = run.scenario_file_from_run;
   j["variant"] = run.variant;
   j["engine"] = run.engine;
   j["seed"] = run.seed;
@@ -147,6 +148,9 @@ RunMetrics ReadRun(const Document& document, const std::string& file) {
   run.run = root["run"].String();
   run.scenario = root["scenario"].String();
   run.scenario_file = root["scenario_file"].String();
+  // absent in the metrics.json of versions before it was recorded
+  if (root.Has("scenario_file_from_run"))
+    run.scenario_file_from_run = root["scenario_file_from_run"].String();
   run.variant = root["variant"].String();
   run.engine = root["engine"].String();
   run.seed = static_cast<std::uint32_t>(

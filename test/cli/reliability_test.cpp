@@ -364,22 +364,49 @@ TEST_F(ReliabilityTest, APlotTimeRangeOutsideTheRunIsRefused) {
   EXPECT_EQ(Exit("plot out/s-dls --time 0.01,20 -o p.png"), 0) << "a range that overlaps it";
 }
 
-TEST_F(ReliabilityTest, AFigureOfARunRefusesAScenarioFileThatIsNotTheRunsOwn) {
+TEST_F(ReliabilityTest, AFigureOfARunFindsItsScenarioFileFromAnyFolderAndRefusesAnother) {
   Scenario("s.yaml", "s");
-  ASSERT_EQ(Exit("run s.yaml -o out"), 0);  // metrics.json records "s.yaml", relative
-  // another folder with another s.yaml (the robot placed elsewhere): from there, the
-  // relative path finds that file first, and the figure drew the run on it
+  ASSERT_EQ(Exit("run s.yaml -o out"), 0);  // metrics.json: "s.yaml", and "../../s.yaml"
+  // another folder with another s.yaml (the robot placed elsewhere): from there the path as
+  // given finds that file first, and the figure drew the run on it; the path from the run
+  // folder finds the run's own
   Scenario("elsewhere/s.yaml", "s", {{"model: ur10\\}", "model: ur10, position: [0, 0, 1]}"}});
-  const auto wrong =
-      RunLc3sim("render ../out/s-dls --at 0 -o ../w.png", (dir_ / "elsewhere").string());
+  const auto right =
+      RunLc3sim("render ../out/s-dls --at 0 -o ../right.png", (dir_ / "elsewhere").string());
+  if (right.output.find("without figures") != std::string::npos) return;
+  EXPECT_EQ(right.exit_code, 0) << right.output;
+  // a run folder moved beside the other file: both paths lead to it, and it is refused
+  fs::create_directories(dir_ / "elsewhere" / "moved");
+  fs::copy(dir_ / "out" / "s-dls", dir_ / "elsewhere" / "moved" / "s-dls");
+  const auto wrong = RunLc3sim("render elsewhere/moved/s-dls --at 0 -o w.png", dir_.string());
   EXPECT_EQ(wrong.exit_code, kExitBadInput) << wrong.output;
   EXPECT_FALSE(fs::exists(dir_ / "w.png"));
-  if (wrong.output.find("without figures") != std::string::npos) return;
   EXPECT_NE(
       wrong.output.find("s.yaml does not describe run s-dls: its chain 'arm' puts the tool 1"),
       std::string::npos)
       << wrong.output;
-  EXPECT_EQ(Exit("render out/s-dls --at 0 -o right.png"), 0) << "from the folder it ran in";
+}
+
+// Shards usually sit at another depth than the merged batch: merge makes each run's path
+// to its scenario file again from the run's new folder; the rest of metrics.json is copied.
+TEST_F(ReliabilityTest, AMergedRunFindsItsScenarioFileFromItsNewFolder) {
+  Scenario("s.yaml", "s");
+  ASSERT_EQ(Exit("run s.yaml --shard 0/1 -o shards/deep/s0"), 0);
+  const std::string shard = Read(dir_ / "shards" / "deep" / "s0" / "s-dls" / "metrics.json");
+  EXPECT_NE(shard.find("\"scenario_file_from_run\": \"../../../../s.yaml\""), std::string::npos)
+      << shard;
+  ASSERT_EQ(Exit("merge shards/deep/s0 -o merged"), 0);
+  std::string merged = Read(dir_ / "merged" / "s-dls" / "metrics.json");
+  const std::string from_run = "\"scenario_file_from_run\": \"../../s.yaml\"";
+  ASSERT_NE(merged.find(from_run), std::string::npos) << merged;
+  EXPECT_EQ(merged.replace(merged.find(from_run), from_run.size(),
+                           "\"scenario_file_from_run\": \"../../../../s.yaml\""),
+            shard);
+  fs::create_directories(dir_ / "elsewhere");
+  const auto figure =
+      RunLc3sim("render ../merged/s-dls --at 0 -o ../m.png", (dir_ / "elsewhere").string());
+  if (figure.output.find("without figures") != std::string::npos) return;
+  EXPECT_EQ(figure.exit_code, 0) << figure.output;
 }
 
 TEST_F(ReliabilityTest, EveryRunFailureIsReportedEvenWhenTheSummaryCannotBeWritten) {

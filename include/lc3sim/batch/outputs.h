@@ -42,6 +42,10 @@ std::string TraceCsv(const runner::RunRecord& record);
 /// safe folder name (batch/output_folder.h) or the folder is a symbolic link or a file.
 std::filesystem::path RunFolder(const std::string& out_dir, const std::string& id);
 
+/// `file` (absolute, or relative to the current folder) as a path from `folder`, lexically
+/// (metrics.json `scenario_file_from_run`); "" when either cannot be made absolute.
+std::string PathFromFolder(const std::filesystem::path& folder, const std::string& file);
+
 /// Writes <out_dir>/<run id>/metrics.json and (unless `write_trace` is false) trace.csv,
 /// atomically. When the trace cannot be written, `run` becomes failed with the reason and
 /// metrics.json is still written. Throws std::runtime_error when the folder is not safe

@@ -173,8 +173,11 @@ struct RunMetrics {
   std::string run;            ///< run id
   std::string scenario;       ///< scenario name
   std::string scenario_file;  ///< as given to `lc3sim run`
-  std::string variant;        ///< controller variant of unpinned chains ("" when all are pinned)
-  std::string engine;         ///< "bullet" or "kinematic"
+  /// scenario_file relative to the run's folder, so that `plot` and `render` find it from
+  /// any working folder ("" where unknown: metrics.json of versions before it was recorded)
+  std::string scenario_file_from_run;
+  std::string variant;  ///< controller variant of unpinned chains ("" when all are pinned)
+  std::string engine;   ///< "bullet" or "kinematic"
   std::uint32_t seed = 0;
   std::int64_t steps = 0;  ///< control steps recorded
   bool failed = false;
