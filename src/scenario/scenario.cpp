@@ -1478,16 +1478,25 @@ std::vector<RunSpec> ParseRuns(const std::string& text, const std::string& path)
   for (const SweepPoint& point : points) {
     // The point's values go into the one parsed document (its nodes keep their line
     // marks, which errors need) and are taken out again after parsing it.
-    std::vector<std::pair<YAML::Node, std::string>> originals;
+    // (a swept field's own !degrees tag would convert the swept value, already read
+    // in its own unit, again: it is taken off meanwhile)
+    struct Original {
+      YAML::Node node;
+      std::string text, tag;
+    };
+    std::vector<Original> originals;
     for (const auto& [field_path, value] : point.values) {
       const auto steps = ParsePath(reader, document, "sweep", field_path);
       YAML::Node target = Resolve(reader, document, steps, document, "sweep", field_path);
-      originals.emplace_back(target, target.Scalar());
+      originals.push_back({target, target.Scalar(), target.Tag()});
       target = FormatNumber(value);
+      target.SetTag("?");
     }
     const auto restore = [&originals] {
-      for (auto original = originals.rbegin(); original != originals.rend(); ++original)
-        original->first = original->second;
+      for (auto original = originals.rbegin(); original != originals.rend(); ++original) {
+        original->node = original->text;
+        original->node.SetTag(original->tag);
+      }
     };
     try {
       const Scenario scenario = ParseScenarioAt(reader, document, stem, point);

@@ -107,6 +107,29 @@ int UnquotedFlowPathLine(const std::string& text) {
   return 0;
 }
 
+// "?" (plain) and "!" (quoted) are yaml-cpp's marks of a node without a tag.
+bool HasTag(const YAML::Node& node) {
+  const std::string& tag = node.Tag();
+  return !tag.empty() && tag != "?" && tag != "!";
+}
+
+// A standard tag as written (yaml-cpp expands !!str to tag:yaml.org,2002:str).
+std::string ShownTag(const std::string& tag) {
+  const std::string standard = "tag:yaml.org,2002:";
+  return tag.rfind(standard, 0) == 0 ? "!!" + tag.substr(standard.size()) : tag;
+}
+
+bool IsAngleTag(const std::string& tag) { return tag == "!degrees" || tag == "!radians"; }
+
+// A tagged scalar where a string or flag is read: the tag would be dropped.
+void RequireNoAngleTag(const YamlReader& reader, const YAML::Node& node, const std::string& field,
+                       const char* expected) {
+  if (node.IsDefined() && HasTag(node)) {
+    reader.Fail(node, field,
+                "a " + node.Tag() + " tag is for a number, and this field is " + expected);
+  }
+}
+
 }  // namespace
 
 std::string Join(const std::string& path, const std::string& key) {
@@ -151,7 +174,33 @@ YAML::Node YamlReader::Parse(const std::string& text) const {
   YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
   if (!root || root.IsNull()) throw InputError(file_, 0, "", "file is empty");
   RequireUniqueKeys(root, "");
+  std::set<int> checked;
+  RequireKnownTags(root, "", checked);
   return root;
+}
+
+// UR's joint_limits.yaml (ROS's xacro convention) writes `max_velocity: !degrees 120.0`;
+// yaml-cpp keeps the tag beside the text and reads "120.0", so a tag that nothing reads
+// would turn degrees into radians, or `!!str 0.3` into a number, in silence.
+void YamlReader::RequireKnownTags(const YAML::Node& node, const std::string& field,
+                                  std::set<int>& checked) const {
+  if (HasTag(node) && !(node.IsScalar() && IsAngleTag(node.Tag()))) {
+    Fail(node, field,
+         "YAML tag '" + ShownTag(node.Tag()) +
+             "' is not read by lc3sim (only !degrees and !radians, on a number); remove it");
+  }
+  if (!node.IsSequence() && !node.IsMap()) return;
+  if (!checked.insert(node.Mark().pos).second) return;
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i)
+      RequireKnownTags(node[i], Index(field, i), checked);
+    return;
+  }
+  for (const auto& entry : node) {
+    const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "?";
+    if (HasTag(entry.first)) RequireKnownTags(entry.first, Join(field, key), checked);
+    RequireKnownTags(entry.second, Join(field, key), checked);
+  }
 }
 
 // YAML requires a map's keys to be unique, yaml-cpp does not check it, and a key written
@@ -264,10 +313,14 @@ double YamlReader::Number(const YAML::Node& node, const std::string& field) cons
   if (!std::isfinite(value)) {
     Fail(node, field, "expected a finite number, got " + Describe(node));
   }
+  // ROS's convention (xacro, UR's joint_limits.yaml): the number times π/180, as
+  // Python's math.radians
+  if (node.Tag() == "!degrees") return value * (M_PI / 180.0);
   return value;
 }
 
 long long YamlReader::Integer(const YAML::Node& node, const std::string& field) const {
+  RequireNoAngleTag(*this, node, field, "a count");
   const double value = Number(node, field);
   if (value != std::floor(value) || std::abs(value) > 9.0e15) {
     Fail(node, field, "expected an integer, got " + Describe(node));
@@ -276,6 +329,7 @@ long long YamlReader::Integer(const YAML::Node& node, const std::string& field) 
 }
 
 bool YamlReader::Bool(const YAML::Node& node, const std::string& field) const {
+  RequireNoAngleTag(*this, node, field, "true or false");
   if (node.IsDefined() && node.IsScalar()) {
     const std::string& s = node.Scalar();
     if (s == "true" || s == "True" || s == "yes" || s == "on") return true;
@@ -285,6 +339,7 @@ bool YamlReader::Bool(const YAML::Node& node, const std::string& field) const {
 }
 
 std::string YamlReader::String(const YAML::Node& node, const std::string& field) const {
+  RequireNoAngleTag(*this, node, field, "a string");
   if (!node.IsDefined() || !node.IsScalar() || node.Scalar().empty()) {
     Fail(node, field, "expected a non-empty string, got " + Describe(node));
   }

@@ -14,6 +14,7 @@
 #include "lc3sim/common/input_error.h"
 #include "lc3sim/scenario/robot_library.h"
 #include "lc3sim/scenario/scenario.h"
+#include "support/input_error_text.h"
 #include "support/run_command.h"
 
 namespace lc3sim::scenario {
@@ -369,6 +370,64 @@ TEST_F(InvalidScenarioTest, MoveItJointLimitsFileGivesVelocityAccelerationJerkAn
   EXPECT_EQ(limits.jerk_max[2], 100.0);
   EXPECT_EQ(limits.q_min[2], 1.0);
   EXPECT_EQ(limits.q_max[2], 2.5);
+}
+
+// UR's own joint_limits.yaml writes `max_velocity: !degrees 120.0` (ROS's xacro
+// convention): read as degrees; any tag that nothing reads is an error, not dropped.
+TEST_F(InvalidScenarioTest, DegreesTagsAreConvertedAndOtherYamlTagsRefused) {
+  CopyUr10Urdf(dir_ / "arm.urdf");
+  std::string moveit = "joint_limits:\n";
+  for (const std::string joint : kUr10Joints) {
+    moveit += "  " + joint + ":\n    has_acceleration_limits: true\n";
+    moveit += joint != "elbow_joint"
+                  ? "    max_acceleration: 4.0\n"
+                  : "    max_acceleration: !radians 2.5\n    has_velocity_limits: true\n"
+                    "    max_velocity: !degrees 120.0\n    has_position_limits: true\n"
+                    "    min_position: !degrees -90\n    max_position: !degrees 180\n";
+  }
+  Write("joint_limits.yaml", moveit);
+  const auto with = [&](const std::string& start, const std::string& sweep = "") {
+    InvalidCase c{"",
+                  {{4, "  - {name: ur10, model: arm.urdf, limits_file: joint_limits.yaml}"},
+                   {9, "    start: {q: " + start + "}"}},
+                  ""};
+    if (!sweep.empty()) c.lines[12] = sweep;
+    return Text(c);
+  };
+  const auto runs =
+      LoadRuns(Write("deg.yaml", with("[0, -1.57, !degrees 90, -1.57, -1.57, 0]")).string());
+  const Scenario& scenario = runs[0].scenario;
+  const kinematics::JointLimits& limits = scenario.chains[0].joint_limits;
+  EXPECT_EQ(limits.dq_max[2], 120.0 * (M_PI / 180.0));
+  EXPECT_EQ(limits.ddq_max[2], 2.5);
+  EXPECT_EQ(limits.q_min[2], -M_PI / 2);
+  EXPECT_EQ(limits.q_max[2], M_PI);
+  EXPECT_EQ(scenario.chains[0].start_q[2], M_PI / 2);
+  // a sweep of a tagged field: the swept values in their own unit, each converted once
+  const auto swept = LoadRuns(
+      Write("deg_sweep.yaml", with("[0, -1.57, !degrees 90, -1.57, -1.57, 0]",
+                                   "sweep: {grid: {\"chains[0].start.q[2]\": [!degrees 45, 1]}}"))
+          .string());
+  ASSERT_EQ(swept.size(), 6u);
+  EXPECT_EQ(swept.front().scenario.chains[0].start_q[2], M_PI / 4);
+  EXPECT_EQ(swept.back().scenario.chains[0].start_q[2], 1.0);
+  for (const auto& [start, expected] : std::vector<std::pair<std::string, std::string>>{
+           {"[0, -1.57, !!str 0.3, -1.57, -1.57, 0]",
+            ":9: chains[0].start.q[2]: YAML tag '!!str' is not read by lc3sim"},
+           {"[0, -1.57, !deg 90, -1.57, -1.57, 0]",
+            ":9: chains[0].start.q[2]: YAML tag '!deg' is not read by lc3sim (only !degrees and "
+            "!radians, on a number)"},
+           {"!degrees [0, -1.57, 90, -1.57, -1.57, 0]",
+            ":9: chains[0].start.q: YAML tag '!degrees' is not read"}}) {
+    const std::string message =
+        test::ErrorOf([&] { LoadRuns(Write("tag.yaml", with(start)).string()); });
+    EXPECT_NE(message.find(expected), std::string::npos) << message;
+  }
+  InvalidCase name{"", {{6, "  - name: !degrees arm"}}, ""};
+  EXPECT_NE(test::ErrorOf([&] { LoadRuns(Write("tag_name.yaml", Text(name)).string()); })
+                .find(":6: chains[0].name: a !degrees tag is for a number, and this field is a "
+                      "string"),
+            std::string::npos);
 }
 
 TEST_F(InvalidScenarioTest, MoveItLimitsFileErrorsNameItsFileLineAndField) {
