@@ -32,9 +32,9 @@ for signal in INT TERM KILL; do
     cmp -s "$work/reference/summary.csv" "$out/summary.csv" || {
       echo "interrupt test: summary.csv after SIG$signal at ${delay} s differs from the reference" >&2
       diff "$work/reference/summary.csv" "$out/summary.csv" >&2 || true; exit 1; }
-    if find "$out" -name '*.tmp.*' | grep -q .; then
+    if find "$out" -name '*.lc3sim-tmp.*' | grep -q .; then
       echo "interrupt test: temporary files left after SIG$signal at ${delay} s:" >&2
-      find "$out" -name '*.tmp.*' >&2; exit 1
+      find "$out" -name '*.lc3sim-tmp.*' >&2; exit 1
     fi
     for run in $(cut -d, -f1 "$out/summary.csv" | tail -n +2 | sort -u); do
       [ -s "$out/$run/metrics.json" ] || { echo "interrupt test: $run has no metrics.json" >&2; exit 1; }

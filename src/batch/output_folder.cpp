@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "lc3sim/common/atomic_file.h"
 #include "lc3sim/common/input_error.h"
 
 namespace lc3sim::batch {
@@ -17,15 +18,23 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// `name.tmp.<pid>`: what WriteFileAtomically writes before renaming it.
+// `name.lc3sim-tmp.<pid>`: what WriteFileAtomically writes before renaming it (and no
+// other program: a user's `log.tmp.17` is theirs).
 bool IsTemporaryFile(const std::string& name) {
-  const size_t marker = name.rfind(".tmp.");
-  if (marker == std::string::npos || marker + 5 == name.size()) return false;
-  for (size_t i = marker + 5; i < name.size(); ++i) {
+  const std::string marker_text = kTemporaryMarker;
+  const size_t marker = name.rfind(marker_text);
+  const size_t digits = marker + marker_text.size();
+  if (marker == std::string::npos || digits == name.size()) return false;
+  for (size_t i = digits; i < name.size(); ++i) {
     if (!std::isdigit(static_cast<unsigned char>(name[i]))) return false;
   }
   return true;
 }
+
+// lc3sim writes at most this many folders below `-o` (a run's files in `<run>/`, the
+// report's in `.staging/runs/<run>/`). A deeper folder is not lc3sim's, and `-o ~` must not
+// walk the home folder.
+constexpr int kMaxOutputDepth = 3;
 
 // Under the lock no other lc3sim writes here, so every temporary file is stale. Symbolic
 // links are not followed.
@@ -34,10 +43,9 @@ int RemoveTemporaryFiles(const fs::path& dir) {
   std::error_code error;
   fs::recursive_directory_iterator it(dir, fs::directory_options::skip_permission_denied, error);
   for (; !error && it != fs::recursive_directory_iterator(); it.increment(error)) {
-    if (it->is_symlink(error)) {
-      it.disable_recursion_pending();
-      continue;
-    }
+    const bool link = it->is_symlink(error);
+    if (link || it.depth() >= kMaxOutputDepth) it.disable_recursion_pending();
+    if (link) continue;
     if (it->is_regular_file(error) && IsTemporaryFile(it->path().filename().string())) {
       std::error_code ignored;
       removed += fs::remove(it->path(), ignored) ? 1 : 0;

@@ -10,6 +10,10 @@
 
 namespace lc3sim {
 
+std::string TemporaryPath(const std::string& path, long pid) {
+  return path + kTemporaryMarker + std::to_string(pid);
+}
+
 void WriteFileAtomically(const std::string& path, const std::string& content) {
   namespace fs = std::filesystem;
   const fs::path target(path);
@@ -19,7 +23,7 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
     throw std::runtime_error("cannot create folder " + target.parent_path().string() + ": " +
                              error.message());
   }
-  const std::string temporary = path + ".tmp." + std::to_string(::getpid());
+  const std::string temporary = TemporaryPath(path, ::getpid());
   std::FILE* file = std::fopen(temporary.c_str(), "wb");
   if (file == nullptr) {
     throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));

@@ -435,13 +435,23 @@ TEST_F(ReliabilityTest, ASecondRunIntoTheSameFolderStopsAtOnce) {
   EXPECT_EQ(Exit("run s.yaml -o out --no-trace"), 0) << "the lock is released with its holder";
 }
 
-TEST_F(ReliabilityTest, TemporaryFilesOfAKilledRunAreRemovedByTheNextOne) {
+TEST_F(ReliabilityTest, TemporaryFilesOfAKilledRunAreRemovedByTheNextOneAndNoOtherFile) {
   Scenario("s.yaml", "s");
-  Write(dir_ / "out" / "s-dls" / "metrics.json.tmp.4242", "{half");
-  Write(dir_ / "out" / "summary.csv.tmp.17", "half");
+  Write(dir_ / "out" / "s-dls" / "metrics.json.lc3sim-tmp.4242", "{half");
+  Write(dir_ / "out" / "summary.csv.lc3sim-tmp.17", "half");
+  Write(dir_ / "out" / ".staging" / "runs" / "r" / "trace.csv.lc3sim-tmp.9", "half");
+  // the user's files: a log named like a temporary (it was removed, and replayed from), and
+  // lc3sim's marker deeper than lc3sim writes
+  Write(dir_ / "out" / "raw" / "robot_log.tmp.1700000000", "t\n");
+  Write(dir_ / "out" / "raw" / "calib.tmp.2", "x");
+  Write(dir_ / "out" / "a" / "b" / "c" / "d" / "e.lc3sim-tmp.5", "x");
   ASSERT_EQ(Exit("run s.yaml -o out --no-trace"), 0);
-  EXPECT_FALSE(fs::exists(dir_ / "out" / "s-dls" / "metrics.json.tmp.4242"));
-  EXPECT_FALSE(fs::exists(dir_ / "out" / "summary.csv.tmp.17"));
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "s-dls" / "metrics.json.lc3sim-tmp.4242"));
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "summary.csv.lc3sim-tmp.17"));
+  EXPECT_FALSE(fs::exists(dir_ / "out" / ".staging" / "runs" / "r" / "trace.csv.lc3sim-tmp.9"));
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "raw" / "robot_log.tmp.1700000000"));
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "raw" / "calib.tmp.2"));
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "a" / "b" / "c" / "d" / "e.lc3sim-tmp.5"));
 }
 
 // --- nothing silently wrong -------------------------------------------------------------

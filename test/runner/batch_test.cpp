@@ -570,7 +570,7 @@ TEST(BatchTest, FullDiskFailsTheRunsWithTheReasonAndLeavesNoPartialFile) {
   EXPECT_NE(output.find("trace.csv: File too large"), std::string::npos) << output;
   size_t traces = 0;
   for (const auto& entry : fs::recursive_directory_iterator(out)) {
-    EXPECT_EQ(entry.path().string().find(".tmp."), std::string::npos) << entry.path();
+    EXPECT_EQ(entry.path().string().find(".lc3sim-tmp."), std::string::npos) << entry.path();
     if (entry.path().filename() == "trace.csv") ++traces;
   }
   EXPECT_EQ(traces, 0u) << "a trace that could not be written completely must not exist";
@@ -600,7 +600,7 @@ TEST(BatchTest, InterruptKeepsFinishedRunsAndWritesTheirSummary) {
   EXPECT_LT(listed, 800u);
   size_t folders = 0;
   for (const auto& entry : fs::recursive_directory_iterator(out)) {
-    EXPECT_EQ(entry.path().string().find(".tmp."), std::string::npos) << entry.path();
+    EXPECT_EQ(entry.path().string().find(".lc3sim-tmp."), std::string::npos) << entry.path();
     if (entry.is_directory()) {
       ++folders;
       EXPECT_TRUE(fs::exists(entry.path() / "metrics.json")) << entry.path();

@@ -13,7 +13,8 @@ bool IsReservedOutputName(const std::string& name);
 /// Holds `-o` for a command's lifetime. The constructor checks the path (not empty, not a
 /// file), creates the folder, takes its lock (`.lc3sim.lock`, so a second lc3sim writing
 /// into the same folder stops at once instead of orphaning the first one's runs) and
-/// removes the temporary files (`*.tmp.<pid>`) a process killed mid-write left. Throws
+/// removes the temporary files (`*.lc3sim-tmp.<pid>`, at most three folders deep) that a
+/// process killed mid-write left, and no other file. Throws
 /// InputError(dir, 0, "-o", problem). The destructor releases the lock.
 class OutputFolder {
  public:

@@ -7,6 +7,13 @@
 
 namespace lc3sim {
 
+/// What marks a temporary: `<path>.lc3sim-tmp.<pid>`, a name no user's file has, so that
+/// the next lc3sim to take an output folder removes what a killed one left and nothing else.
+inline constexpr const char* kTemporaryMarker = ".lc3sim-tmp.";
+
+/// The temporary WriteFileAtomically writes `path` to first, in process `pid`.
+std::string TemporaryPath(const std::string& path, long pid);
+
 /// Writes `content` to `path` atomically, creating parent folders. Throws
 /// std::runtime_error naming the path and the system's reason when it cannot.
 void WriteFileAtomically(const std::string& path, const std::string& content);
