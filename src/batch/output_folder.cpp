@@ -54,6 +54,39 @@ int RemoveTemporaryFiles(const fs::path& dir) {
   return removed;
 }
 
+// How each batch file lc3sim writes into `-o` begins (batch_outputs.cpp, statistics.cpp).
+struct BatchFileSignature {
+  const char* name;
+  const char* start;
+};
+constexpr BatchFileSignature kBatchFileSignatures[] = {
+    {"summary.csv", "run,scenario,variant,"},
+    {"summary.md", "# lc3sim batch summary\n"},
+    {"statistics.csv", "scenario,variant,controller,"},
+    {"statistics.md", "# lc3sim batch statistics\n"},
+    {"batch.json", "{\n  \"lc3sim_version\": "},
+};
+
+// A batch writes its files over an earlier batch's and nothing else: a user's summary.csv
+// (a robot log replayed from there, once) is refused before any work. An empty file holds
+// nothing to lose; a folder of that name fails the batch's writing, saying so.
+void RequireBatchFilesAreLc3sims(const fs::path& dir) {
+  for (const BatchFileSignature& file : kBatchFileSignatures) {
+    const fs::path path = dir / file.name;
+    std::error_code error;
+    if (!fs::is_regular_file(path, error)) continue;
+    std::ifstream in(path, std::ios::binary);
+    const std::string signature = file.start;
+    std::string start(signature.size(), '\0');
+    in.read(start.data(), static_cast<std::streamsize>(start.size()));
+    start.resize(static_cast<size_t>(in.gcount()));
+    if (start.empty() || start == signature) continue;
+    throw InputError(path.string(), 0, "-o",
+                     "exists and is not a batch file of lc3sim: lc3sim replaces only its own "
+                     "earlier outputs, never another file; move it, or choose another -o");
+  }
+}
+
 }  // namespace
 
 bool IsReservedOutputName(const std::string& name) {
@@ -92,6 +125,7 @@ OutputFolder::OutputFolder(const std::string& dir) {
     throw InputError(dir, 0, "-o",
                      std::string("output folder is not writable: ") + std::strerror(errno));
   }
+  RequireBatchFilesAreLc3sims(dir);
   stale_files_removed_ = RemoveTemporaryFiles(dir);
 }
 

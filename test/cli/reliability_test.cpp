@@ -435,6 +435,36 @@ TEST_F(ReliabilityTest, ASecondRunIntoTheSameFolderStopsAtOnce) {
   EXPECT_EQ(Exit("run s.yaml -o out --no-trace"), 0) << "the lock is released with its holder";
 }
 
+// summary.csv, summary.md, statistics.*, batch.json in -o are replaced only when they are an
+// earlier batch's: a robot log kept as session/summary.csv was replaced by the replay's
+// summary, exit 0.
+TEST_F(ReliabilityTest, ABatchFileOfTheUsersInTheOutputFolderIsRefusedBeforeAnyWork) {
+  Scenario("s.yaml", "s");
+  ASSERT_EQ(Exit("run s.yaml -o out"), 0);
+  fs::create_directories(dir_ / "session");
+  fs::copy_file(dir_ / "out" / "s-dls" / "trace.csv", dir_ / "session" / "summary.csv");
+  const std::string log = Read(dir_ / "session" / "summary.csv");
+  const auto replay =
+      RunLc3sim("replay session/summary.csv --scenario s.yaml -o session", dir_.string());
+  EXPECT_EQ(replay.exit_code, kExitBadInput) << replay.output;
+  EXPECT_NE(replay.output.find("session/summary.csv: -o: exists and is not a batch file of lc3sim"),
+            std::string::npos)
+      << replay.output;
+  EXPECT_EQ(Read(dir_ / "session" / "summary.csv"), log);
+  EXPECT_FALSE(fs::exists(dir_ / "session" / "s-dls"));
+  for (const char* name : {"summary.md", "statistics.csv", "statistics.md", "batch.json"}) {
+    fs::remove_all(dir_ / "notes");
+    Write(dir_ / "notes" / name, "my notes\n");
+    EXPECT_EQ(Exit("run s.yaml -o notes"), kExitBadInput) << name;
+    EXPECT_EQ(Read(dir_ / "notes" / name), "my notes\n") << name;
+  }
+  // an earlier batch's files, and empty ones, are replaced
+  Write(dir_ / "out" / "statistics.md", "");
+  EXPECT_EQ(Exit("run s.yaml -o out"), 0);
+  EXPECT_EQ(Exit("replay session/summary.csv --scenario s.yaml -o replayed"), 0);
+  EXPECT_EQ(Exit("replay session/summary.csv --scenario s.yaml -o replayed"), 0);
+}
+
 TEST_F(ReliabilityTest, TemporaryFilesOfAKilledRunAreRemovedByTheNextOneAndNoOtherFile) {
   Scenario("s.yaml", "s");
   Write(dir_ / "out" / "s-dls" / "metrics.json.lc3sim-tmp.4242", "{half");
