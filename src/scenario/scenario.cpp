@@ -555,6 +555,24 @@ void FailOnSharedJoint(const YamlReader& reader, const YAML::Node& c, const std:
   }
 }
 
+// trace.csv names a column after each joint of a chain (`<chain>.q.<joint>`), unquoted as
+// lc3sim's and Python's readers read it: a ',' or a line break in a joint's name would
+// shift every column after it (URDF allows any name).
+std::string JointNameForCsvProblem(const RobotSpec& robot, const kinematics::ChainModel& model) {
+  for (const kinematics::ChainJoint& joint : model.joints()) {
+    const size_t bad = joint.name.find_first_of(",\"\r\n");
+    if (bad == std::string::npos) continue;
+    const int line = robot.robot_model->joints().at(joint.urdf_joint).line;
+    return "joint '" + joint.name + "' (" + robot.model +
+           (line > 0 ? ":" + std::to_string(line) : "") + ") has " +
+           (joint.name[bad] == ','   ? "a ','"
+            : joint.name[bad] == '"' ? "a '\"'"
+                                     : "a line break") +
+           " in its name, which a trace.csv column cannot carry; rename it in the URDF";
+  }
+  return "";
+}
+
 // The chain's name, robot, base and tip, cut from the robot's model.
 kinematics::ChainModel ParseChainIdentity(const YamlReader& reader, const YAML::Node& c,
                                           const std::string& field, const Scenario& scenario,
@@ -597,6 +615,8 @@ kinematics::ChainModel ParseChainIdentity(const YamlReader& reader, const YAML::
       !problem.empty()) {
     reader.Fail(c["base_link"], Join(field, "base_link"), problem);
   }
+  if (const std::string problem = JointNameForCsvProblem(*robot, *model); !problem.empty())
+    reader.Fail(c["tip_link"], Join(field, "tip_link"), problem);
   // The same link frame for one robot's chains keeps their world frames consistent.
   for (const ChainSpec& other : scenario.chains) {
     if (other.robot == chain.robot && other.base_link != chain.base_link) {

@@ -430,6 +430,28 @@ TEST_F(InvalidScenarioTest, DegreesTagsAreConvertedAndOtherYamlTagsRefused) {
             std::string::npos);
 }
 
+// URDF names may hold anything; a trace.csv column named after a joint cannot hold a ',' or
+// a line break (the file was written, exit 0, and could not be read back).
+TEST_F(InvalidScenarioTest, AChainJointWhoseNameACsvHeaderCannotCarryIsRefused) {
+  int file = 0;  // a file name per case: a URDF is loaded once per process
+  for (const std::string name : {"elbow,joint", "elbow&#10;joint", "elbow&quot;joint"}) {
+    const std::string urdf_name = "odd" + std::to_string(++file) + ".urdf";
+    std::ifstream in(fs::path(LC3SIM_SOURCE_DIR) / "robots/ur10/ur10.urdf");
+    std::string urdf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (size_t at = urdf.find("\"elbow_joint\""); at != std::string::npos;
+         at = urdf.find("\"elbow_joint\"", at))
+      urdf.replace(at, 13, "\"" + name + "\"");
+    Write(urdf_name, urdf);
+    const std::string text =
+        Text(InvalidCase{"", {{4, "  - {name: ur10, model: " + urdf_name + "}"}}, ""});
+    const std::string message = test::ErrorOf([&] { LoadRuns(Write("odd.yaml", text).string()); });
+    EXPECT_NE(message.find(":8: chains[0].tip_link: joint 'elbow"), std::string::npos) << message;
+    EXPECT_NE(message.find(urdf_name + ":218) has a"), std::string::npos) << message;
+    EXPECT_NE(message.find("in its name, which a trace.csv column cannot carry"), std::string::npos)
+        << message;
+  }
+}
+
 TEST_F(InvalidScenarioTest, MoveItLimitsFileErrorsNameItsFileLineAndField) {
   CopyUr10Urdf(dir_ / "arm.urdf");
   const std::string scenario = Text(InvalidCase{
