@@ -12,6 +12,14 @@ function(lc3sim_module name)
     PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_compile_features(lc3sim_${name} PUBLIC cxx_std_17)
+  # The public structs hold fixed-size Eigen members, whose alignment (so every struct's
+  # layout) Eigen takes from the instruction set, and dynamic ones allocated in the library
+  # and freed in the user's inline code, whose allocator Eigen picks by the flags too
+  # (-mavx, -march=native, -fsanitize=address). Pinned here and for every user (the
+  # exported targets, lc3sim.pc): the values Eigen chooses on x86-64 without such flags, so
+  # lc3sim's own code is the same.
+  target_compile_definitions(lc3sim_${name} PUBLIC EIGEN_MAX_ALIGN_BYTES=16
+                                                   EIGEN_MALLOC_ALREADY_ALIGNED=1)
   target_link_libraries(lc3sim_${name} PUBLIC ${ARG_DEPENDS} PRIVATE ${ARG_PRIVATE_DEPENDS})
   lc3sim_warnings(lc3sim_${name})
   if(ARG_EXPORT)

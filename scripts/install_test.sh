@@ -30,11 +30,34 @@ cmake --build "$work/example" -j "${JOBS:-$(nproc)}" > "$work/example-build.log"
 "$work/example/minimal_control"
 "$work/example/urdf_control" "$prefix/share/lc3sim/robots/ur10/ur10.urdf" base_link tool0 0,-1.57,1.57,-1.57,-1.57,0
 
+# A user's own flags must not change the structs' layout or Eigen's allocator across the
+# library's boundary (they crashed, or read the UR10 as 5 joints, before Eigen's alignment
+# was pinned for every user).
+echo "== the same example built with -march=native and with -fsanitize=address"
+for extra in "-march=native" "-fsanitize=address,undefined"; do
+  cmake -S examples/minimal_control -B "$work/example-flags" -DCMAKE_PREFIX_PATH="$prefix" \
+    -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS="$extra" \
+    -DCMAKE_EXE_LINKER_FLAGS="$extra" > "$work/example-flags.log"
+  cmake --build "$work/example-flags" -j "${JOBS:-$(nproc)}" > "$work/example-flags-build.log" \
+    || { cat "$work/example-flags-build.log"; exit 1; }
+  ASAN_OPTIONS=detect_leaks=0 "$work/example-flags/minimal_control" > "$work/flags.out"
+  ASAN_OPTIONS=detect_leaks=0 "$work/example-flags/urdf_control" \
+    "$prefix/share/lc3sim/robots/ur10/ur10.urdf" base_link tool0 0,-1.57,1.57,-1.57,-1.57,0 >> "$work/flags.out"
+  "$work/example/minimal_control" > "$work/plain.out"
+  "$work/example/urdf_control" "$prefix/share/lc3sim/robots/ur10/ur10.urdf" base_link tool0 \
+    0,-1.57,1.57,-1.57,-1.57,0 >> "$work/plain.out"
+  cmp "$work/plain.out" "$work/flags.out" || { echo "install: $extra changed the example's output" >&2; exit 1; }
+  echo "built with $extra: the same output"
+  rm -rf "$work/example-flags"
+done
+
 echo "== examples/pkg_config/dls_step.cpp with pkg-config lc3sim"
 flags=$(PKG_CONFIG_PATH="$prefix/lib/pkgconfig" pkg-config --cflags --libs lc3sim)
 echo "pkg-config --cflags --libs lc3sim: $flags"
 g++ -std=c++17 -Wall -Wextra -Werror examples/pkg_config/dls_step.cpp $flags -o "$work/dls_step"
 "$work/dls_step"
+g++ -std=c++17 -march=native examples/pkg_config/dls_step.cpp $flags -o "$work/dls_step_native"
+[ "$("$work/dls_step_native")" = "$("$work/dls_step")" ] || { echo "install: -march=native changed dls_step" >&2; exit 1; }
 
 echo "== the installed Python module, from another folder (PYTHONPATH=PREFIX/lib/python3/dist-packages)"
 if [ -d "$build_dir/python/lc3sim" ]; then
