@@ -16,8 +16,6 @@
 namespace lc3sim::replay {
 namespace {
 
-// A run records at most 10⁷ steps (README, "What lc3sim guarantees"); so does a replay.
-constexpr size_t kMaxRows = 10'000'000;
 constexpr std::array<const char*, 7> kReferenceFields{"ref_x",  "ref_y",  "ref_z", "ref_qw",
                                                       "ref_qx", "ref_qy", "ref_qz"};
 
@@ -298,6 +296,8 @@ JointLog ParseJointLog(const std::string& text, const std::string& path,
   size_t start = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
   int line = 0;
   int header_line = 0;  // 0 until the header is read
+  // a replay records every row as a run records its steps, within the same limit
+  const size_t max_rows = static_cast<size_t>(scenario::MaxRecordedSteps(scenario));
   Layout layout;
   while (start < text.size()) {
     size_t end = text.find('\n', start);
@@ -316,8 +316,12 @@ JointLog ParseJointLog(const std::string& text, const std::string& path,
       continue;
     }
     if (content.empty()) throw InputError(path, line, "row", "empty line");
-    if (log.states.t.size() == kMaxRows)
-      throw InputError(path, line, "row", "more than 10⁷ rows (a run's step limit)");
+    if (log.states.t.size() == max_rows) {
+      throw InputError(path, line, "row",
+                       "more than " + std::to_string(max_rows) +
+                           " rows: a run of this scenario records at most that many steps "
+                           "(10⁷, and 5·10⁷ values, 400 MB, over its joints); split the log");
+    }
     ReadRow(Row(path, line, layout, content), line, layout, log_reference, log);
   }
   if (header_line == 0)

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "lc3sim/common/input_error.h"
+#include "lc3sim/common/input_file.h"
 #include "lc3sim/common/quantile.h"
 #include "lc3sim/metrics/metrics_json.h"
 
@@ -180,10 +181,72 @@ std::vector<std::string> LogRateWarnings(const JointLog& log,
   return warnings;
 }
 
+namespace {
+
+// Whether a replay uses the scenario field at sweep path `path`: it starts from the log's
+// first row (not chains[i].start), runs as long as the log and steps no engine
+// (runner::ReplayRun), so none of the simulation's own settings act.
+bool ReplayIgnores(const std::string& path) {
+  for (const std::string prefix :
+       {"sim.engine", "sim.duration", "sim.seed", "sim.noise", "sim.delay_steps",
+        "sim.abort_joint_speed", "sim.gravity", "sim.faults"}) {
+    if (path.compare(0, prefix.size(), prefix) == 0 &&
+        (path.size() == prefix.size() || path[prefix.size()] == '.' || path[prefix.size()] == '['))
+      return true;
+  }
+  const size_t start = path.find("].start.");
+  return path.compare(0, 7, "chains[") == 0 && start != std::string::npos &&
+         path.find('.') == start + 1;
+}
+
+// The first line from `sweep:` on that holds `text` (0 when none does).
+int SweepLineHolding(const std::string& file, const std::string& text) {
+  std::istringstream lines(ReadInputFile(file, InputLimits::kScenarioBytes, "YAML"));
+  bool in_sweep = false;
+  int number = 0;
+  for (std::string line; std::getline(lines, line);) {
+    ++number;
+    in_sweep = in_sweep || line.compare(0, 6, "sweep:") == 0;
+    if (in_sweep && line.find(text) != std::string::npos) return number;
+  }
+  return 0;
+}
+
+// A sweep over what a replay ignores would give runs that are one and the same, each
+// labelled with its own sweep value: refused, naming the path and its line.
+void RequireSweepsThatAReplayUses(const std::string& scenario_path,
+                                  const std::vector<scenario::RunSpec>& runs) {
+  for (const scenario::RunSpec& run : runs) {
+    for (const auto& [path, value] : run.sweep_values) {
+      if (!ReplayIgnores(path)) continue;
+      const std::string written = path.substr(0, path.find('[', path.find('.')));
+      throw InputError(scenario_path, SweepLineHolding(scenario_path, written), "sweep",
+                       "sweeps " + path +
+                           ", which a replay does not use (it starts from the log's first row, "
+                           "runs as long as the log and simulates nothing): its runs would be "
+                           "one and the same; remove it from the sweep to replay the file");
+    }
+  }
+}
+
+// The run the log's recorded commands are measured in: the file's own limits and targets,
+// not one sweep point's (the first of a grid over ddq_max judged them against its 0.5).
+scenario::RunSpec RecordedRunSpec(const std::string& scenario_path) {
+  std::vector<scenario::RunSpec> runs = scenario::LoadRunsWithoutSweep(scenario_path);
+  std::sort(runs.begin(), runs.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+  scenario::RunSpec recorded = runs.front();
+  recorded.id = recorded.scenario.name + "-" + kRecordedVariant;
+  recorded.variant = kRecordedVariant;
+  return recorded;
+}
+
+}  // namespace
+
 ReplayPlan PlanReplay(const std::string& log_path, const std::string& scenario_path,
                       bool log_reference) {
   ReplayPlan plan;
   plan.runs = batch::ExpandScenarioFiles({scenario_path});
+  RequireSweepsThatAReplayUses(scenario_path, plan.runs);
   // every run of a file has the same chains and joints; sweeps change numbers only
   plan.log = ReadJointLog(log_path, plan.runs.front().scenario, log_reference);
   plan.warnings = LogRateWarnings(plan.log, plan.runs);
@@ -191,10 +254,7 @@ ReplayPlan PlanReplay(const std::string& log_path, const std::string& scenario_p
     plan.warnings.push_back(std::move(warning));
   if (plan.log.t0 != 0.0) plan.notes.push_back(TimeOriginNote(plan.log));
   if (!plan.log.has_commands()) return plan;
-  scenario::RunSpec recorded = plan.runs.front();
-  recorded.id = recorded.scenario.name + "-" + kRecordedVariant;
-  recorded.variant = kRecordedVariant;
-  recorded.sweep_values.clear();
+  scenario::RunSpec recorded = RecordedRunSpec(scenario_path);
   for (const scenario::RunSpec& run : plan.runs) {
     if (run.id == recorded.id) {
       throw InputError(scenario_path, 0, "controllers",

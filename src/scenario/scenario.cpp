@@ -934,9 +934,14 @@ void WarnAboutWhatNeverActs(const YamlReader& reader, const YAML::Node& root, Sc
 
 // A run keeps every step in memory (runner::RunRecord: per chain and step q, q̇, q̇_u and
 // the true q, q̇ of each joint, and seven scalars), bounded by kMaxRecordedValues.
-void CheckRecordSize(const YamlReader& reader, const YAML::Node& root, const Scenario& scenario) {
+double RecordedValuesPerStep(const Scenario& scenario) {
   double per_step = 1.0;
   for (const ChainSpec& chain : scenario.chains) per_step += 5.0 * chain.chain_model->dof() + 7.0;
+  return per_step;
+}
+
+void CheckRecordSize(const YamlReader& reader, const YAML::Node& root, const Scenario& scenario) {
+  const double per_step = RecordedValuesPerStep(scenario);
   const double steps = std::ceil(scenario.sim.duration / scenario.sim.dt);
   if (steps * per_step > kMaxRecordedValues) {
     const YAML::Node sim = root["sim"];
@@ -1480,18 +1485,13 @@ void ThrowIfTheFileAloneFails(const YamlReader& reader, const YAML::Node& docume
   }
 }
 
-}  // namespace
-
-std::vector<RunSpec> LoadRuns(const std::string& path) {
-  return ParseRuns(YamlReader(path).ReadText(), path);
-}
-
-std::vector<RunSpec> ParseRuns(const std::string& text, const std::string& path) {
+std::vector<RunSpec> ParseRunsOf(const std::string& text, const std::string& path, bool sweep) {
   const YamlReader reader(path);
   YAML::Node document = reader.Parse(text);
   reader.RequireMap(document, "");
   const std::string stem = fs::path(path).stem().string();
-  const std::vector<SweepPoint> points = ExpandSweep(reader, document);
+  const std::vector<SweepPoint> points =
+      sweep ? ExpandSweep(reader, document) : std::vector<SweepPoint>{SweepPoint{}};
   document.remove("sweep");
   std::vector<RunSpec> runs;
   std::map<std::string, std::set<std::string>> seen;  // per variant (AppendRuns)
@@ -1529,6 +1529,25 @@ std::vector<RunSpec> ParseRuns(const std::string& text, const std::string& path)
     }
   }
   return runs;
+}
+
+}  // namespace
+
+long long MaxRecordedSteps(const Scenario& scenario) {
+  return std::min(kMaxSteps,
+                  static_cast<long long>(kMaxRecordedValues / RecordedValuesPerStep(scenario)));
+}
+
+std::vector<RunSpec> LoadRuns(const std::string& path) {
+  return ParseRuns(YamlReader(path).ReadText(), path);
+}
+
+std::vector<RunSpec> ParseRuns(const std::string& text, const std::string& path) {
+  return ParseRunsOf(text, path, true);
+}
+
+std::vector<RunSpec> LoadRunsWithoutSweep(const std::string& path) {
+  return ParseRunsOf(YamlReader(path).ReadText(), path, false);
 }
 
 namespace {

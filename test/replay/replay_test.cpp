@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "lc3sim/batch/outputs.h"
+#include "lc3sim/common/input_error.h"
 #include "lc3sim/metrics/metrics.h"
 #include "lc3sim/replay/replay.h"
 #include "lc3sim/runner/run.h"
@@ -159,6 +160,56 @@ TEST(ReplayTest, TheRecordedRunHoldsTheLogsCommandsAndTheirLimitUsage) {
             from_run.chains[0].commanded.peak_ratio.acceleration);
   EXPECT_EQ(from_log.chains[0].commanded.violations.acceleration,
             from_run.chains[0].commanded.violations.acceleration);
+}
+
+// A sweep of a replayed scenario: each point's controllers replay the log, the recorded
+// commands are measured against the file's own limits (they were against the grid's first
+// point: 0.5 instead of 3), and a sweep over what a replay does not use is refused.
+TEST(ReplayTest, ASweptScenarioMeasuresTheRecordedCommandsOnTheFilesOwnLimits) {
+  const fs::path dir = Fresh("swept");
+  const fs::path scenario = Write(dir / "replayed.yaml", kScenario);
+  const std::vector<scenario::RunSpec> runs = scenario::LoadRuns(scenario.string());
+  const fs::path log = Write(dir / "dls.csv", batch::TraceCsv(runner::ExecuteRun(runs.back())));
+  std::string text = kScenario;
+  text.replace(text.find("    targets:"), 0, "    limits: {ddq_max: [3, 3, 3, 3, 3, 3]}\n");
+  const fs::path swept =
+      Write(dir / "swept.yaml", text +
+                                    "sweep: {grid: {\"chains[0].limits.ddq_max\": "
+                                    "[[0.5, 0.5, 0.5, 0.5, 0.5, 0.5], "
+                                    "[10, 10, 10, 10, 10, 10]]}}\n");
+  const replay::ReplayPlan plan = replay::PlanReplay(log.string(), swept.string(), false);
+  ASSERT_EQ(plan.runs.size(), 7u);  // 2 points × 3 variants, and the recorded commands
+  const scenario::RunSpec& recorded = plan.runs.back();
+  ASSERT_EQ(recorded.id, "replayed-recorded");
+  EXPECT_EQ(recorded.scenario.chains[0].joint_limits.ddq_max[0], 3.0);
+  EXPECT_TRUE(recorded.sweep_values.empty());
+  EXPECT_EQ(plan.runs.front().scenario.chains[0].joint_limits.ddq_max[0], 0.5);
+  for (const std::string& sweep :
+       {std::string("sweep: {random: {count: 2, ranges: {\"chains[0].start.dq\": [-1, 1]}}}"),
+        std::string("sweep:\n  grid:\n    sim.duration: [0.3, 0.4]\n")}) {
+    const fs::path ignored = Write(dir / "ignored.yaml", std::string(kScenario) + sweep + "\n");
+    try {
+      replay::PlanReplay(log.string(), ignored.string(), false);
+      ADD_FAILURE() << "a sweep a replay ignores was accepted: " << sweep;
+    } catch (const InputError& error) {
+      const std::string line = sweep.rfind("sweep: {", 0) == 0
+                                   ? ":16: sweep: sweeps chains[0].start.dq"
+                                   : ":18: sweep: sweeps sim.duration";
+      EXPECT_NE(std::string(error.what()).find(ignored.string() + line), std::string::npos)
+          << error.what();
+      EXPECT_NE(std::string(error.what()).find("which a replay does not use"), std::string::npos);
+    }
+  }
+}
+
+// A replay records every row of its log as a run records its steps, within the same bound:
+// 5·10⁷ values (400 MB), here 1 + 5 · 6 + 7 = 38 per step of a UR10 chain. A 2·10⁶-row log
+// took 1.2 GB before.
+TEST(ReplayTest, ALogHasAtMostTheRowsARunOfItsScenarioMayRecord) {
+  const fs::path dir = Fresh("rows");
+  const fs::path scenario = Write(dir / "replayed.yaml", kScenario);
+  EXPECT_EQ(scenario::MaxRecordedSteps(scenario::LoadRuns(scenario.string()).front().scenario),
+            static_cast<long long>(5e7 / 38));
 }
 
 TEST(ReplayTest, TheCommandWritesTheOutputsOfRunForEveryVariantAndTheRecordedCommands) {

@@ -154,6 +154,15 @@ std::vector<RunSpec> LoadRuns(const std::string& path);
 /// folder). Throws InputError only.
 std::vector<RunSpec> ParseRuns(const std::string& text, const std::string& path);
 
+/// The runs of `path` with the file's own values, as if it had no `sweep:` (a replay's
+/// recorded commands are measured against them). Throws InputError as LoadRuns.
+std::vector<RunSpec> LoadRunsWithoutSweep(const std::string& path);
+
+/// The most steps a run of `scenario` may record: 10⁷, and at most 5·10⁷ recorded values
+/// (400 MB) over its chains' joints (README, "What lc3sim guarantees"); a replay's log rows
+/// too.
+long long MaxRecordedSteps(const Scenario& scenario);
+
 /// Every distinct warning of `runs`' chains (ChainSpec::warnings), in order.
 std::vector<std::string> CollectWarnings(const std::vector<RunSpec>& runs);
 
