@@ -72,7 +72,7 @@ batch::BatchResult ReplayBatch(const std::string& log, const std::string& scenar
   replay::CheckReplayOutputFolder(plan, output_dir, "output_dir");
   const batch::OutputFolder folder(output_dir);
   batch::BatchInfo info;
-  info.inputs = {scenario_file, log};
+  batch::SetInputs(info, {scenario_file, log});
   return replay::ExecuteReplay(plan, Options(output_dir, jobs, trace), info);
 }
 

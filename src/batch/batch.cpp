@@ -109,7 +109,7 @@ std::vector<scenario::RunSpec> SelectRuns(std::vector<scenario::RunSpec> runs,
 BatchPlan PlanBatch(const std::vector<std::string>& paths, const RunSelection& selection,
                     const std::string& source, const std::string& option_prefix) {
   BatchPlan plan;
-  plan.info.inputs = scenario::CollectScenarioFiles(paths, &plan.notes);
+  SetInputs(plan.info, scenario::CollectScenarioFiles(paths, &plan.notes));
   std::vector<scenario::RunSpec> runs = ExpandScenarioFiles(plan.info.inputs);
   plan.warnings = scenario::CollectWarnings(runs);
   plan.runs = SelectRuns(std::move(runs), selection, source, option_prefix);

@@ -109,6 +109,10 @@ BatchFile ReadBatchFile(const std::string& dir) {
   for (const auto& [library, version] : root["versions"].Members())
     batch.versions.emplace_back(library, version.String());
   batch.info.inputs = root["inputs"].Strings();
+  if (root.Has("input_digests")) {  // absent in the batch.json of versions before it was recorded
+    for (const auto& [file, digest] : root["input_digests"].Members())
+      batch.info.input_digests[file] = digest.String();
+  }
   batch.info.shard = root["shard"].StringOrNull();
   if (!batch.info.shard.empty() && !IsShard(batch.info.shard))
     root["shard"].Expected("a shard I/N with 0 ≤ I < N");
@@ -130,16 +134,30 @@ std::vector<metrics::RunMetrics> ReadBatchMetrics(const std::string& dir) {
 
 namespace {
 
-// A batch's input files in order (the order they were typed in does not matter).
+// A batch's input files in order (the order they were typed in does not matter), each as
+// its path or, where batch.json has it, its digest: the same file typed ./s.yaml, or from
+// another folder, is the same input, and a file edited between shards is not.
 std::vector<std::string> SortedInputs(const BatchInfo& info) {
-  std::vector<std::string> inputs = info.inputs;
+  std::vector<std::string> inputs;
+  for (const std::string& file : info.inputs) {
+    const auto digest = info.input_digests.find(file);
+    const bool known = digest != info.input_digests.end() && !digest->second.empty();
+    inputs.push_back(known ? digest->second : fs::path(file).lexically_normal().string());
+  }
   std::sort(inputs.begin(), inputs.end());
   return inputs;
 }
 
-std::string Listed(const std::vector<std::string>& names) {
+// The inputs as a message shows them: each path, and its digest where it has one.
+std::string ListedInputs(const BatchInfo& info) {
   std::string text;
-  for (const std::string& name : names) text += (text.empty() ? "" : ", ") + name;
+  for (const std::string& file : info.inputs) {
+    const auto digest = info.input_digests.find(file);
+    text +=
+        (text.empty() ? "" : ", ") + file +
+        (digest != info.input_digests.end() && !digest->second.empty() ? " (" + digest->second + ")"
+                                                                       : "");
+  }
   return "[" + text + "]";
 }
 
@@ -161,7 +179,7 @@ void CheckShardsFormOneBatch(const std::vector<std::string>& dirs,
     if (b.lc3sim_version != first.lc3sim_version)
       differ("lc3sim_version", b.lc3sim_version, first.lc3sim_version);
     if (SortedInputs(b.info) != SortedInputs(first.info))
-      differ("inputs", Listed(b.info.inputs), Listed(first.info.inputs));
+      differ("inputs", ListedInputs(b.info), ListedInputs(first.info));
     if (b.info.controllers != first.info.controllers)
       differ("controllers", b.info.controllers, first.info.controllers);
   }
@@ -223,6 +241,21 @@ std::string MergedRevision(const std::vector<BatchFile>& batches) {
   return revision;
 }
 
+// Adds `file` of a shard to the merged inputs, once: the same path, or the same content
+// under another path (./s.yaml), is there already.
+void AddInput(const BatchInfo& shard, const std::string& file, BatchInfo& merged) {
+  const auto digest = shard.input_digests.find(file);
+  const bool known = digest != shard.input_digests.end() && !digest->second.empty();
+  for (const std::string& input : merged.inputs) {
+    const auto other = merged.input_digests.find(input);
+    if (input == file ||
+        (known && other != merged.input_digests.end() && other->second == digest->second))
+      return;
+  }
+  merged.inputs.push_back(file);
+  if (digest != shard.input_digests.end()) merged.input_digests.emplace(file, digest->second);
+}
+
 }  // namespace
 
 MergePlan PlanMerge(const std::vector<std::string>& dirs, const MergePolicy& policy) {
@@ -231,11 +264,8 @@ MergePlan PlanMerge(const std::vector<std::string>& dirs, const MergePolicy& pol
   MergePlan plan;
   plan.info.git_revision = MergedRevision(batches);
   for (size_t d = 0; d < dirs.size(); ++d) {
-    for (const std::string& file : batches[d].info.inputs) {
-      if (std::find(plan.info.inputs.begin(), plan.info.inputs.end(), file) ==
-          plan.info.inputs.end())
-        plan.info.inputs.push_back(file);
-    }
+    for (const std::string& file : batches[d].info.inputs)
+      AddInput(batches[d].info, file, plan.info);
     if (!batches[d].info.controllers.empty()) plan.info.controllers = batches[d].info.controllers;
     plan.info.shards.push_back(dirs[d]);
     for (const BatchRun& listed : batches[d].runs) {

@@ -2,8 +2,10 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <tuple>
 
@@ -195,6 +197,23 @@ Document Sweep(const std::vector<std::pair<std::string, double>>& sweep) {
   return object;
 }
 
+// FNV-1a, 64 bits, of a file's bytes: to tell one text from another, not a secure hash.
+std::string FileDigest(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "";
+  std::uint64_t hash = 14695981039346656037ull;
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    for (std::streamsize i = 0; i < in.gcount(); ++i) {
+      hash ^= static_cast<unsigned char>(buffer[i]);
+      hash *= 1099511628211ull;
+    }
+  }
+  char text[32];
+  std::snprintf(text, sizeof text, "fnv1a64:%016llx", static_cast<unsigned long long>(hash));
+  return text;
+}
+
 std::string BatchJson(const std::vector<const RunMetrics*>& runs, const BatchInfo& info) {
   Document batch;
   batch["lc3sim_version"] = LC3SIM_VERSION;
@@ -204,6 +223,7 @@ std::string BatchJson(const std::vector<const RunMetrics*>& runs, const BatchInf
                     "." + std::to_string(EIGEN_MINOR_VERSION)},
       {"compiler", __VERSION__}};
   batch["inputs"] = info.inputs;
+  if (!info.input_digests.empty()) batch["input_digests"] = info.input_digests;
   batch["shard"] = info.shard.empty() ? Document(nullptr) : Document(info.shard);
   batch["controllers"] = info.controllers.empty() ? Document(nullptr) : Document(info.controllers);
   if (!info.shards.empty()) batch["merged_from"] = info.shards;
@@ -226,6 +246,12 @@ std::string BatchJson(const std::vector<const RunMetrics*>& runs, const BatchInf
 }
 
 }  // namespace
+
+void SetInputs(BatchInfo& info, std::vector<std::string> files) {
+  info.input_digests.clear();
+  for (const std::string& file : files) info.input_digests[file] = FileDigest(file);
+  info.inputs = std::move(files);
+}
 
 std::string WriteBatchOutputs(const std::string& out_dir, const std::vector<RunMetrics>& unsorted,
                               const BatchInfo& info) {

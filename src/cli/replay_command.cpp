@@ -42,7 +42,7 @@ int RunReplay(const ReplayOptions& options) {
   if (options.no_trace) batch_options.write_trace = [](const scenario::RunSpec&) { return false; };
   batch_options.progress = [&](size_t done, size_t failed) { progress.Update(done, failed); };
   batch::BatchInfo info;
-  info.inputs = {options.scenario, options.log};
+  batch::SetInputs(info, {options.scenario, options.log});
   const batch::BatchResult result = replay::ExecuteReplay(plan, batch_options, info);
   progress.Finish();
   return ReportBatchResult(result, options.output_dir);

@@ -406,7 +406,7 @@ batch::BatchResult RunReportBatch(const ReportInputs& inputs, const ReportOption
     };
   }
   batch::BatchInfo info;
-  info.inputs = inputs.files;
+  batch::SetInputs(info, inputs.files);
   return batch::ExecuteBatch(inputs.runs, batch_options, info);
 }
 

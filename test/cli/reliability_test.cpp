@@ -521,11 +521,34 @@ TEST_F(ReliabilityTest, MergeRefusesIncompleteOrMismatchedShardsUnlessTold) {
                                        "\"inputs\": [\"t.yaml\", \"s.yaml\"]"));
   const auto other = RunLc3sim("merge shard0 shard2 --allow-incomplete -o merged3", dir_.string());
   EXPECT_EQ(other.exit_code, kExitBadInput) << other.output;
-  EXPECT_NE(other.output.find("inputs: is '[t.yaml, s.yaml]', in shard0 '[s.yaml]'"),
-            std::string::npos)
+  EXPECT_NE(other.output.find("inputs: is '[t.yaml, s.yaml (fnv1a64:"), std::string::npos)
+      << other.output;
+  EXPECT_NE(other.output.find(")]', in shard0 '[s.yaml (fnv1a64:"), std::string::npos)
       << other.output;
   EXPECT_NE(Read(dir_ / "merged2" / "batch.json").find("\"git_revision\": \"mixed\""),
             std::string::npos);
+}
+
+// Shards are compared by what their scenario files held: one edited between two shards
+// merged, exit 0, into a batch of two task gains; the same file typed ./s.yaml was refused.
+TEST_F(ReliabilityTest, MergeComparesTheShardsScenarioFilesByTheirContent) {
+  Scenario("s.yaml", "s",
+           {{"  - \\{name: dls, type: dls\\}",
+             "  - {name: dls, type: dls}\n  - {name: dls2, type: dls}"}});
+  ASSERT_EQ(Exit("run s.yaml --no-trace --shard 0/2 -o shard0"), 0);
+  ASSERT_EQ(Exit("run ./s.yaml --no-trace --shard 1/2 -o shard1"), 0);
+  EXPECT_EQ(Exit("merge shard0 shard1 -o same"), 0) << "the same file, typed otherwise";
+  EXPECT_NE(Read(dir_ / "same" / "batch.json").find("\"inputs\": [\n    \"s.yaml\"\n  ]"),
+            std::string::npos)
+      << "listed once";
+  std::string text = Read(dir_ / "s.yaml");
+  Write(dir_ / "s.yaml", text + "# edited\n");
+  ASSERT_EQ(Exit("run s.yaml --no-trace --shard 1/2 -o shard1"), 0);
+  const auto edited = RunLc3sim("merge shard0 shard1 -o edited", dir_.string());
+  EXPECT_EQ(edited.exit_code, kExitBadInput) << edited.output;
+  EXPECT_NE(edited.output.find("shard1: inputs: is '[s.yaml (fnv1a64:"), std::string::npos)
+      << edited.output;
+  EXPECT_FALSE(fs::exists(dir_ / "edited"));
 }
 
 }  // namespace

@@ -19,7 +19,11 @@ namespace lc3sim::batch {
 
 /// Identity of a batch, for batch.json.
 struct BatchInfo {
-  std::vector<std::string> inputs;  ///< scenario files
+  std::vector<std::string> inputs;  ///< scenario files (and a replay's log)
+  /// input file → "fnv1a64:<16 hex digits>" of its bytes when the batch was planned
+  /// (SetInputs), so that `merge` can tell an edited file from the same one typed otherwise;
+  /// empty in the batch.json of versions before it was recorded.
+  std::map<std::string, std::string> input_digests;
   std::string shard;                ///< "I/N", or "" for a whole batch
   std::string controllers;          ///< the --controllers filter, or ""
   std::vector<std::string> shards;  ///< for a merge: the merged folders (batch.json `merged_from`)
@@ -29,6 +33,10 @@ struct BatchInfo {
   /// says so, so that `merge` can tell a stopped shard from a whole one.
   size_t interrupted_of = 0;
 };
+
+/// Sets info.inputs to `files` and info.input_digests to their contents' digests ("" for a
+/// file that cannot be read).
+void SetInputs(BatchInfo& info, std::vector<std::string> files);
 
 /// trace.csv text: t, then per chain <chain>.q.<joint>, <chain>.dq.<joint>,
 /// <chain>.dq_cmd.<joint>, (when the measurement is not exact) <chain>.q_true.<joint>,
