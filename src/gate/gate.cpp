@@ -332,6 +332,18 @@ Document ClaimsSectionJson(const std::string& dir, const Baseline& previous) {
 
 std::vector<std::string> UpdateBaseline(const std::string& dir, const std::string& baseline_path) {
   RequireBatchOrReport(dir);
+  // a batch stopped by SIGINT or SIGTERM: its finished runs would update the baseline, and
+  // the rest keep their old values, a mixture nobody chose
+  if (batch::IsBatchFolder(dir)) {
+    const batch::BatchFile batch = batch::ReadBatchFile(dir);
+    if (batch.info.interrupted_of > 0) {
+      throw InputError(dir, 0, "interrupted",
+                       "was stopped early: " + std::to_string(batch.runs.size()) + " of its " +
+                           std::to_string(batch.info.interrupted_of) +
+                           " runs finished; run the batch again before updating a baseline from "
+                           "it");
+    }
+  }
   // The sections this folder does not provide, and the tolerances, are kept as written.
   Document old = Document::object();
   if (fs::exists(baseline_path)) old = json::ReadFile(baseline_path);
