@@ -184,6 +184,15 @@ std::unique_ptr<RunData> LoadRun(const std::string& run_dir) {
     run->robots.push_back(urdf::LoadUrdf(scenario::ResolveUrdfPath(robot.model)));
   }
   run->trace = Trace::Load((fs::path(run_dir) / "trace.csv").string());
+  // lc3sim writes a trace whole or not at all; a copy cut at a line end would be drawn as a
+  // run that stopped early
+  if (static_cast<std::int64_t>(run->trace.rows()) != metrics.steps) {
+    throw InputError(run->trace.file(), static_cast<int>(run->trace.rows()) + 1, "",
+                     "the trace has " + std::to_string(run->trace.rows()) + " rows, and " + file +
+                         " says the run recorded " + std::to_string(metrics.steps) +
+                         " steps: the trace was cut short (a partial copy?); copy it again, or "
+                         "run again");
+  }
   for (const scenario::ChainSpec& spec : run->spec.scenario.chains)
     run->chains.push_back(LoadChain(*run, metrics, spec));
   RequireScenarioOfTheTrace(*run);

@@ -529,6 +529,41 @@ TEST_F(ReliabilityTest, MergeRefusesIncompleteOrMismatchedShardsUnlessTold) {
             std::string::npos);
 }
 
+// A trace cut at a line end (a partial copy) was drawn as a run that stopped halfway.
+TEST_F(ReliabilityTest, AFigureOfATraceCutShortIsRefused) {
+  Scenario("s.yaml", "s");
+  ASSERT_EQ(Exit("run s.yaml -o out"), 0);
+  const std::string trace = Read(dir_ / "out" / "s-dls" / "trace.csv");
+  size_t cut = 0;
+  for (int line = 0; line < 11; ++line) cut = trace.find('\n', cut) + 1;  // header, 10 rows
+  Write(dir_ / "out" / "s-dls" / "trace.csv", trace.substr(0, cut));
+  const auto plot = RunLc3sim("plot out/s-dls -o p.png", dir_.string());
+  EXPECT_EQ(plot.exit_code, kExitBadInput) << plot.output;
+  EXPECT_FALSE(fs::exists(dir_ / "p.png"));
+  if (plot.output.find("without figures") != std::string::npos) return;
+  EXPECT_NE(plot.output.find("trace.csv:11: the trace has 10 rows, and "), std::string::npos)
+      << plot.output;
+  EXPECT_NE(plot.output.find("steps: the trace was cut short"), std::string::npos) << plot.output;
+}
+
+// An interrupted batch (batch.json `interrupted`) updated a baseline from its finished runs,
+// exit 0, keeping the others' old values.
+TEST_F(ReliabilityTest, ABaselineIsNotUpdatedFromAnInterruptedBatch) {
+  Scenario("s.yaml", "s");
+  ASSERT_EQ(Exit("run s.yaml --no-trace -o out"), 0);
+  std::string batch = Read(dir_ / "out" / "batch.json");
+  const std::string runs = "  \"runs\": [";
+  ASSERT_NE(batch.find(runs), std::string::npos) << batch;
+  Write(dir_ / "out" / "batch.json",
+        batch.replace(batch.find(runs), 0, "  \"interrupted\": {\"runs_planned\": 5},\n"));
+  const auto update = RunLc3sim("check out --baseline b.json --update", dir_.string());
+  EXPECT_EQ(update.exit_code, kExitBadInput) << update.output;
+  EXPECT_NE(update.output.find("out: interrupted: was stopped early: 1 of its 5 runs finished"),
+            std::string::npos)
+      << update.output;
+  EXPECT_FALSE(fs::exists(dir_ / "b.json"));
+}
+
 // Shards are compared by what their scenario files held: one edited between two shards
 // merged, exit 0, into a batch of two task gains; the same file typed ./s.yaml was refused.
 TEST_F(ReliabilityTest, MergeComparesTheShardsScenarioFilesByTheirContent) {
