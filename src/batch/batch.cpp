@@ -147,6 +147,7 @@ BatchResult ExecuteBatch(const std::vector<scenario::RunSpec>& runs, const Batch
   const int jobs = options.jobs > 0
                        ? options.jobs
                        : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  RemoveEarlierBatchFiles(options.output_dir);
   std::vector<std::optional<metrics::RunMetrics>> finished(runs.size());
   std::atomic<size_t> next{0};
   size_t done = 0, failed = 0;

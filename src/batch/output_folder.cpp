@@ -89,6 +89,14 @@ void RequireBatchFilesAreLc3sims(const fs::path& dir) {
 
 }  // namespace
 
+void RemoveEarlierBatchFiles(const std::string& dir) {
+  for (const BatchFileSignature& file : kBatchFileSignatures) {
+    std::error_code error;
+    const fs::path path = fs::path(dir) / file.name;
+    if (fs::is_regular_file(fs::symlink_status(path, error))) fs::remove(path, error);
+  }
+}
+
 bool IsReservedOutputName(const std::string& name) {
   return name == "summary.csv" || name == "summary.md" || name == "batch.json" ||
          name == "statistics.csv" || name == "statistics.md";

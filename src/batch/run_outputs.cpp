@@ -135,6 +135,11 @@ std::string PathFromFolder(const std::filesystem::path& folder, const std::strin
 void WriteRunOutputs(const std::string& out_dir, metrics::RunMetrics& run,
                      const runner::RunRecord& record, bool write_trace) {
   const std::filesystem::path folder = RunFolder(out_dir, run.run);
+  // an earlier run's metrics.json goes first: killed between the two files, the folder
+  // holds a trace without metrics (which plot and check refuse), never the new trace
+  // under the old metrics
+  std::error_code ignored;
+  std::filesystem::remove(folder / "metrics.json", ignored);
   bool trace_written = false;
   if (write_trace) {
     try {

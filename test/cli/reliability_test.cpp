@@ -529,6 +529,32 @@ TEST_F(ReliabilityTest, MergeRefusesIncompleteOrMismatchedShardsUnlessTold) {
             std::string::npos);
 }
 
+// A batch killed (SIGKILL) once its first run has begun, in a folder of an earlier batch:
+// the earlier batch's summary and batch.json listed its runs over the new runs' files, and
+// plot took them. Now the folder has none, and check refuses it until the batch runs again.
+TEST_F(ReliabilityTest, ABatchKilledMidwayLeavesNoEarlierBatchsSummary) {
+  Scenario("s.yaml", "s");
+  Scenario("t.yaml", "t",
+           {{"duration: 0.05", "duration: 2.0"},
+            {"    targets:", "    targets:\n      - {position: [0, 0, 0.05]}"}});
+  Write(
+      dir_ / "t.yaml", Read(dir_ / "t.yaml") + "sweep: {grid: {sim.dt: [" + [] {
+        std::string dts;
+        for (int i = 0; i < 60; ++i) dts += (i ? ", " : "") + std::to_string(0.001 + i * 1e-6);
+        return dts;
+      }() + "]}}\n");
+  ASSERT_EQ(Exit("run s.yaml -o out"), 0);
+  ASSERT_TRUE(fs::exists(dir_ / "out" / "batch.json"));
+  const std::string script = "cd '" + dir_.string() + "' && (" + LC3SIM_EXECUTABLE +
+                             " run t.yaml -o out -j 1 > killed.log 2>&1 & pid=$!; "
+                             "while [ ! -d out/t-g000-dls ]; do sleep 0.01; done; "
+                             "kill -9 $pid; wait $pid; true)";
+  ASSERT_EQ(std::system(script.c_str()), 0);
+  for (const char* name : {"batch.json", "summary.csv", "summary.md", "statistics.csv"})
+    EXPECT_FALSE(fs::exists(dir_ / "out" / name)) << name;
+  EXPECT_EQ(Exit("check out --baseline b.json"), kExitBadInput);
+}
+
 // A trace cut at a line end (a partial copy) was drawn as a run that stopped halfway.
 TEST_F(ReliabilityTest, AFigureOfATraceCutShortIsRefused) {
   Scenario("s.yaml", "s");

@@ -10,6 +10,12 @@ namespace lc3sim::batch {
 /// The names a batch folder keeps for itself (summary.csv, summary.md, batch.json).
 bool IsReservedOutputName(const std::string& name);
 
+/// Removes the batch files (summary.csv, summary.md, statistics.*, batch.json) of an earlier
+/// batch in `dir` (OutputFolder has checked that they are lc3sim's), when a batch starts:
+/// one killed before it writes its own then leaves none, instead of the earlier batch's
+/// summary over its runs, and `check` and `merge` refuse the folder.
+void RemoveEarlierBatchFiles(const std::string& dir);
+
 /// Holds `-o` for a command's lifetime. The constructor checks the path (not empty, not a
 /// file), creates the folder, takes its lock (`.lc3sim.lock`, so a second lc3sim writing
 /// into the same folder stops at once instead of orphaning the first one's runs) and
