@@ -45,6 +45,17 @@ namespace {
 
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
+// Compute() and ProjectOntoNullspace() on sizes other than the dof: a J of another width
+// was silently taken (pinv() resized, an allocation), a v or out of another size was read
+// or written past its end. One compare each; the message only on a mismatch.
+void RequireSize(const char* function, const char* what, Eigen::Index given,
+                 Eigen::Index expected) {
+  if (given == expected) return;
+  throw std::invalid_argument(std::string("DampedPseudoInverse::") + function + ": " + what +
+                              " has " + std::to_string(given) + " entries, expected " +
+                              std::to_string(expected) + " (the dof)");
+}
+
 // The Cholesky solves of the LU pseudo-inverse, B ← L⁻¹ B and B ← L⁻ᵀ B for the 6 × 6
 // lower factor L and B (6 × cols), written out for six rows. Eigen solves a matrix
 // right-hand side with its blocked kernel (panels of four rows, the rest by a GEMM
@@ -356,6 +367,7 @@ void DampedPseudoInverse::ComputeExactWeight(const Matrix6d& JJt, const Matrix6d
 }
 
 void DampedPseudoInverse::Compute(const Jacobian& J) {
+  RequireSize("Compute", "J's column count", J.cols(), pinv_.rows());
   Matrix6d JJt;
   JJt.noalias() = J * J.transpose();
   jacobian_ = J;
@@ -413,6 +425,8 @@ void DampedPseudoInverse::Compute(const Jacobian& J) {
 
 void DampedPseudoInverse::ProjectOntoNullspace(const Eigen::VectorXd& v,
                                                Eigen::VectorXd& out) const {
+  RequireSize("ProjectOntoNullspace", "v", v.size(), pinv_.rows());
+  RequireSize("ProjectOntoNullspace", "out", out.size(), pinv_.rows());
   if (empty_nullspace_) {
     out.setZero();  // N = 0 exactly: the task takes every direction of a 6-joint arm
     return;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <sstream>
+#include <stdexcept>
 #include <utility>
 
 #include "lc3sim/common/input_error.h"
@@ -134,6 +135,27 @@ ChainModel MakeChain(const RobotModel& robot, const std::string& base_link,
   return ChainModel(base_link, tip_link, std::move(joints), X_accumulated);
 }
 
+namespace {
+
+// The size checks of ForwardKinematics() and ComputeJacobian(): a compare each on the hot
+// path; the message is built only on a mismatch (a ChainData of another chain, or a q of
+// the wrong size, wrote past the end of X_BJ and J_BT_B or read past the end of q).
+void RequireSize(const char* function, const char* what, Eigen::Index given, int expected) {
+  if (given == expected) return;
+  throw std::invalid_argument(std::string(function) + ": " + what + " has " +
+                              std::to_string(given) + " entries, expected " +
+                              std::to_string(expected) + " (the chain's joints)");
+}
+
+void RequireData(const char* function, const ChainModel& model, const ChainData& data) {
+  RequireSize(function, "data.X_BJ (ChainData made for another chain?)",
+              static_cast<Eigen::Index>(data.X_BJ.size()), model.dof());
+  RequireSize(function, "data.J_BT_B's column count (ChainData made for another chain?)",
+              data.J_BT_B.cols(), model.dof());
+}
+
+}  // namespace
+
 ChainData::ChainData(const ChainModel& model)
     : X_BJ(model.dof(), Eigen::Isometry3d::Identity()), J_BT_B(6, model.dof()) {
   J_BT_B.setZero();
@@ -141,6 +163,8 @@ ChainData::ChainData(const ChainModel& model)
 
 void ForwardKinematics(const ChainModel& model, const Eigen::Ref<const Eigen::VectorXd>& q,
                        ChainData& data) {
+  RequireSize("ForwardKinematics", "q", q.size(), model.dof());
+  RequireData("ForwardKinematics", model, data);
   Eigen::Isometry3d X_BP = Eigen::Isometry3d::Identity();
   const auto& joints = model.joints();
   for (size_t i = 0; i < joints.size(); ++i) {
@@ -160,6 +184,7 @@ void ForwardKinematics(const ChainModel& model, const Eigen::Ref<const Eigen::Ve
 }
 
 void ComputeJacobian(const ChainModel& model, ChainData& data) {
+  RequireData("ComputeJacobian", model, data);
   const Eigen::Vector3d p_BT = data.X_BT.translation();
   for (int i = 0; i < model.dof(); ++i) {
     const Eigen::Vector3d a = data.X_BJ[i].linear() * model.joints()[i].axis;

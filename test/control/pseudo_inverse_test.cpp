@@ -4,6 +4,8 @@
 
 #include <Eigen/SVD>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include "support/reference_controllers.h"
 
@@ -317,6 +319,48 @@ TEST(PseudoInverseTest, ExactProjectorNeedsAPositiveThreshold) {
 TEST(PseudoInverseTest, RejectsNonPositiveDamping) {
   EXPECT_THROW(DampedPseudoInverse(6, PseudoInverseMethod::kLu, 0.0, 0.1), std::invalid_argument);
   EXPECT_THROW(DampedPseudoInverse(6, PseudoInverseMethod::kSvd, 0.1, -1.0), std::invalid_argument);
+}
+
+// The message of the std::invalid_argument `call` throws ("" when it throws none).
+template <typename Call>
+std::string InvalidArgumentMessage(Call call) {
+  try {
+    call();
+  } catch (const std::invalid_argument& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(PseudoInverseTest, ComputeRefusesAJacobianOfTheWrongWidth) {
+  // A 6 × 7 J for dof 3 silently resized pinv() to 7 × 6: an allocation, and another dof.
+  DampedPseudoInverse pinv(3, PseudoInverseMethod::kLu, 0.05, 0.05);
+  const Jacobian J = Jacobian::Ones(6, 7);
+  const std::string message = InvalidArgumentMessage([&] { pinv.Compute(J); });
+  EXPECT_NE(
+      message.find("DampedPseudoInverse::Compute: J's column count has 7 entries, expected 3"),
+      std::string::npos)
+      << message;
+  EXPECT_EQ(pinv.pinv().rows(), 3);
+  EXPECT_EQ(pinv.pinv().cols(), 6);
+}
+
+TEST(PseudoInverseTest, ProjectOntoNullspaceRefusesVectorsOfTheWrongSize) {
+  // A 3-vector v for dof 7 was read past its end.
+  DampedPseudoInverse pinv(7, PseudoInverseMethod::kLu, 0.05, 0.05);
+  pinv.Compute(Jacobian::Identity(6, 7));
+  Eigen::VectorXd out(7);
+  const std::string short_v =
+      InvalidArgumentMessage([&] { pinv.ProjectOntoNullspace(Eigen::VectorXd::Ones(3), out); });
+  EXPECT_NE(short_v.find("ProjectOntoNullspace: v has 3 entries, expected 7"), std::string::npos)
+      << short_v;
+  Eigen::VectorXd short_out(2);
+  const std::string message = InvalidArgumentMessage(
+      [&] { pinv.ProjectOntoNullspace(Eigen::VectorXd::Ones(7), short_out); });
+  EXPECT_NE(message.find("ProjectOntoNullspace: out has 2 entries, expected 7"), std::string::npos)
+      << message;
+  pinv.ProjectOntoNullspace(Eigen::VectorXd::Ones(7), out);  // the right sizes still work
+  EXPECT_NEAR(out[6], 1.0, 1e-12);  // joint 7 is outside the identity's row space
 }
 
 }  // namespace

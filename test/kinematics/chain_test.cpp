@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include "lc3sim/kinematics/chain.h"
 #include "lc3sim/scenario/robot_library.h"
@@ -176,6 +178,56 @@ TEST(ChainTest, PrismaticForwardKinematicsEqualsTheLinkPosesOfTheWholeModel) {
   const Eigen::Vector3d axis =
       robot.joints()[robot.FindJoint("slide_1")].X_PJ.linear() * chain.joints()[0].axis;
   EXPECT_LT((shifted.X_BT.translation() - data.X_BT.translation() - 0.25 * axis).norm(), 1e-14);
+}
+
+// A planar chain of `n` revolute joints about z, 0.5 m links along x, built in code.
+ChainModel PlanarChain(int n) {
+  std::vector<ChainJoint> joints(n);
+  for (int i = 0; i < n; ++i) {
+    joints[i].name = "joint" + std::to_string(i);
+    if (i > 0) joints[i].X_PJ.translation() = Eigen::Vector3d(0.5, 0.0, 0.0);
+  }
+  Eigen::Isometry3d X_LT = Eigen::Isometry3d::Identity();
+  X_LT.translation() = Eigen::Vector3d(0.5, 0.0, 0.0);
+  return ChainModel("base", "tip", joints, X_LT);
+}
+
+// The message of the std::invalid_argument `call` throws ("" when it throws none).
+template <typename Call>
+std::string InvalidArgumentMessage(Call call) {
+  try {
+    call();
+  } catch (const std::invalid_argument& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(ChainTest, ForwardKinematicsRefusesAChainDataOfAnotherChain) {
+  // A ChainData of a 2-joint chain used with a 6-joint one wrote past the end of X_BJ.
+  const ChainModel six = PlanarChain(6);
+  ChainData small(PlanarChain(2));
+  const Eigen::VectorXd q = Eigen::VectorXd::Zero(6);
+  const std::string message = InvalidArgumentMessage([&] { ForwardKinematics(six, q, small); });
+  EXPECT_NE(message.find("ForwardKinematics"), std::string::npos) << message;
+  EXPECT_NE(message.find("has 2 entries, expected 6"), std::string::npos) << message;
+  const std::string jacobian = InvalidArgumentMessage([&] { ComputeJacobian(six, small); });
+  EXPECT_NE(jacobian.find("ComputeJacobian"), std::string::npos) << jacobian;
+  EXPECT_NE(jacobian.find("has 2 entries, expected 6"), std::string::npos) << jacobian;
+}
+
+TEST(ChainTest, ForwardKinematicsRefusesAJointVectorOfTheWrongSize) {
+  // A 3-vector q for 6 joints was read past its end, and gave a pose of garbage.
+  const ChainModel six = PlanarChain(6);
+  ChainData data(six);
+  const Eigen::VectorXd q = Eigen::VectorXd::Zero(3);
+  const std::string message = InvalidArgumentMessage([&] { ForwardKinematics(six, q, data); });
+  EXPECT_NE(message.find("ForwardKinematics: q has 3 entries, expected 6"), std::string::npos)
+      << message;
+  // the right sizes still work
+  EXPECT_NO_THROW(ForwardKinematics(six, Eigen::VectorXd::Zero(6), data));
+  EXPECT_NO_THROW(ComputeJacobian(six, data));
+  EXPECT_NEAR(data.X_BT.translation().x(), 3.0, 1e-15);
 }
 
 }  // namespace

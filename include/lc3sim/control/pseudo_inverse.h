@@ -50,14 +50,18 @@ class DampedPseudoInverse {
                       double singular_threshold,
                       NullspaceProjector projector = NullspaceProjector::kDamped);
 
-  /// Recomputes pinv() and the projector for J (6 × n). Never allocates.
+  /// Recomputes pinv() and the projector for J (6 × n). Never allocates. Throws
+  /// std::invalid_argument (naming the function, the expected and the given size) for a
+  /// J of another width than the dof n (a size compare; the controllers' Step() checks
+  /// their inputs before they get here).
   void Compute(const Jacobian& J);
 
   const Eigen::MatrixXd& pinv() const { return pinv_; }  ///< J⁺ (n × 6)
   /// out = N v, in O(6n) without forming the n × n matrix N: v − J⁺(J v) for kDamped,
   /// v − Jᵀ W (J v) with W = U diag(1/max(sᵢ², s_ε²)) Uᵀ for kExact; exactly zero where
   /// that projector is the zero matrix (see has_empty_nullspace()). `out` must not alias
-  /// `v`. Never allocates.
+  /// `v`. Never allocates. Throws std::invalid_argument, as Compute() does, unless `v` and
+  /// `out` both have n entries.
   void ProjectOntoNullspace(const Eigen::VectorXd& v, Eigen::VectorXd& out) const;
   PseudoInverseMethod method() const { return method_; }
   NullspaceProjector projector() const { return projector_; }

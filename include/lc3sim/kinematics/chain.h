@@ -75,13 +75,17 @@ struct ChainData {
 };
 
 /// Forward kinematics: fills data.X_BJ and data.X_BT for joint positions q (n) [rad]
-/// ([m] for prismatic joints, which translate J_i along their axis).
+/// ([m] for prismatic joints, which translate J_i along their axis). Throws
+/// std::invalid_argument (naming the function, the expected and the given size) when q or
+/// `data` does not have the chain's n entries (a ChainData made for another chain): a size
+/// compare, nothing more; Controller::Step() checks its own inputs separately.
 void ForwardKinematics(const ChainModel& model, const Eigen::Ref<const Eigen::VectorXd>& q,
                        ChainData& data);
 
 /// Geometric Jacobian of the tip at the configuration of the last ForwardKinematics():
 /// column i = [a_i × (p_T − p_i); a_i] for a revolute joint, [a_i; 0] for a prismatic
-/// one, with a_i the axis of joint i in B (docs/kinematics.md).
+/// one, with a_i the axis of joint i in B (docs/kinematics.md). Throws
+/// std::invalid_argument, as ForwardKinematics() does, for a `data` of another chain.
 void ComputeJacobian(const ChainModel& model, ChainData& data);
 
 }  // namespace lc3sim::kinematics
