@@ -1,6 +1,7 @@
 #include "lc3sim/kinematics/chain.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -70,6 +71,31 @@ void RequireUsableInChain(const RobotModel& robot, const Joint& joint) {
   }
 }
 
+// How far an axis's norm may be from 1: a URDF axis normalised in double (urdf.cpp) is
+// within 1e-15; FK's rotation is orthonormal only for a unit axis.
+constexpr double kAxisNormTolerance = 1e-9;
+
+// ChainModel's check of one joint built in code (MakeChain's come checked from the URDF):
+// a zero, non-finite or non-unit axis gave a singular or non-orthonormal FK, and a fixed,
+// floating or planar joint was counted as a DOF and moved as a revolute one, all silently.
+void RequireValidJoint(const ChainJoint& joint, int index) {
+  const std::string where = "ChainModel: joint " + std::to_string(index) + " (" + joint.name + ")";
+  if (joint.type != JointType::kRevolute && joint.type != JointType::kContinuous &&
+      joint.type != JointType::kPrismatic) {
+    throw std::invalid_argument(where + ": type " + ToString(joint.type) +
+                                " is not a moving joint (supported: revolute, continuous, "
+                                "prismatic; fold a fixed joint into the next X_PJ)");
+  }
+  const Eigen::Vector3d& a = joint.axis;
+  const std::string axis = "(" + Number(a.x()) + ", " + Number(a.y()) + ", " + Number(a.z()) + ")";
+  if (!a.allFinite()) throw std::invalid_argument(where + ": axis " + axis + " is not finite");
+  if (a.isZero(0.0)) throw std::invalid_argument(where + ": axis " + axis + " is zero");
+  if (std::abs(a.norm() - 1.0) > kAxisNormTolerance) {
+    throw std::invalid_argument(where + ": axis " + axis + " has norm " + Number(a.norm()) +
+                                ", not 1: normalise it");
+  }
+}
+
 }  // namespace
 
 ChainModel::ChainModel(std::string base_link, std::string tip_link, std::vector<ChainJoint> joints,
@@ -77,7 +103,9 @@ ChainModel::ChainModel(std::string base_link, std::string tip_link, std::vector<
     : base_link_(std::move(base_link)),
       tip_link_(std::move(tip_link)),
       joints_(std::move(joints)),
-      X_LT_(X_LT) {}
+      X_LT_(X_LT) {
+  for (size_t i = 0; i < joints_.size(); ++i) RequireValidJoint(joints_[i], static_cast<int>(i));
+}
 
 ChainModel MakeChain(const RobotModel& robot, const std::string& base_link,
                      const std::string& tip_link) {

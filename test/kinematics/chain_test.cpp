@@ -1,6 +1,7 @@
 // The geometric Jacobian against central finite differences of forward kinematics.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -228,6 +229,61 @@ TEST(ChainTest, ForwardKinematicsRefusesAJointVectorOfTheWrongSize) {
   EXPECT_NO_THROW(ForwardKinematics(six, Eigen::VectorXd::Zero(6), data));
   EXPECT_NO_THROW(ComputeJacobian(six, data));
   EXPECT_NEAR(data.X_BT.translation().x(), 3.0, 1e-15);
+}
+
+// The message of ChainModel's constructor for joint 1 of PlanarChain(2) changed by `edit`.
+template <typename Edit>
+std::string ChainModelMessage(Edit edit) {
+  std::vector<ChainJoint> joints = PlanarChain(2).joints();
+  joints[1].name = "elbow";
+  edit(joints[1]);
+  return InvalidArgumentMessage(
+      [&] { ChainModel("base", "tip", joints, Eigen::Isometry3d::Identity()); });
+}
+
+TEST(ChainTest, ChainModelRefusesAnAxisThatIsNotAUnitVector) {
+  // An axis of length 2 gave a non-orthonormal FK "rotation", a zero axis a singular one.
+  const std::string long_axis = ChainModelMessage([](ChainJoint& j) { j.axis = {0, 0, 2}; });
+  EXPECT_NE(long_axis.find("joint 1 (elbow): axis (0, 0, 2) has norm 2, not 1: normalise it"),
+            std::string::npos)
+      << long_axis;
+  const std::string zero = ChainModelMessage([](ChainJoint& j) { j.axis.setZero(); });
+  EXPECT_NE(zero.find("joint 1 (elbow): axis (0, 0, 0) is zero"), std::string::npos) << zero;
+  const std::string nan = ChainModelMessage(
+      [](ChainJoint& j) { j.axis.x() = std::numeric_limits<double>::quiet_NaN(); });
+  EXPECT_NE(nan.find("joint 1 (elbow): axis (nan, 0, 1) is not finite"), std::string::npos) << nan;
+  const std::string off = ChainModelMessage([](ChainJoint& j) { j.axis = {0, 0, 1 + 1e-8}; });
+  EXPECT_NE(off.find("normalise it"), std::string::npos) << off;
+  // within 1e-9 of unit length, as a normalised URDF axis is: accepted
+  EXPECT_EQ(
+      ChainModelMessage([](ChainJoint& j) { j.axis = Eigen::Vector3d(1, 2, 3).normalized(); }), "");
+  EXPECT_EQ(ChainModelMessage([](ChainJoint& j) { j.axis = {0, 0, 1 + 1e-12}; }), "");
+}
+
+TEST(ChainTest, ChainModelRefusesJointTypesThatDoNotMove) {
+  // A kFixed joint was counted as a DOF and moved like a revolute one.
+  for (JointType type : {JointType::kFixed, JointType::kFloating, JointType::kPlanar}) {
+    const std::string message = ChainModelMessage([&](ChainJoint& j) { j.type = type; });
+    EXPECT_NE(message.find(std::string("joint 1 (elbow): type ") + ToString(type) +
+                           " is not a moving joint"),
+              std::string::npos)
+        << message;
+  }
+  for (JointType type : {JointType::kRevolute, JointType::kContinuous, JointType::kPrismatic}) {
+    EXPECT_EQ(ChainModelMessage([&](ChainJoint& j) { j.type = type; }), "") << ToString(type);
+  }
+}
+
+TEST(ChainTest, UrdfChainsWithUnnormalisedAxesStillLoad) {
+  // The URDF's axis is normalised when it is read, so MakeChain's ChainModel takes it.
+  const RobotModel robot = urdf::ParseUrdf(kMixedUrdf, "mixed.urdf");
+  const ChainModel chain = MakeChain(robot, "base", "tip");
+  for (const ChainJoint& joint : chain.joints()) EXPECT_NEAR(joint.axis.norm(), 1.0, 1e-15);
+  for (const char* robot_name : {"ur10", "panda"}) {
+    const char* tip = std::string(robot_name) == "ur10" ? "tool0" : "panda_link8";
+    const char* base = std::string(robot_name) == "ur10" ? "base_link" : "panda_link0";
+    EXPECT_NO_THROW(scenario::LoadChain(robot_name, base, tip)) << robot_name;
+  }
 }
 
 }  // namespace

@@ -38,6 +38,10 @@ struct ChainJoint {
 /// The immutable kinematic model of a chain.
 class ChainModel {
  public:
+  /// Throws std::invalid_argument (naming the joint's index, its name and the field) for a
+  /// joint whose type is not kRevolute, kContinuous or kPrismatic (fold fixed joints into
+  /// the next joint's X_PJ or into X_LT), or whose axis is not finite, is zero or has a norm
+  /// more than 1e-9 from 1 (normalise it). MakeChain() builds only valid joints.
   ChainModel(std::string base_link, std::string tip_link, std::vector<ChainJoint> joints,
              const Eigen::Isometry3d& X_LT);
 
