@@ -37,6 +37,14 @@ StepStatus DlsController::ComputeStep(const ControllerInput& input,
   output.dq_command.noalias() = pseudo_inverse_.pinv() * output.V_reference;
   pseudo_inverse_.ProjectOntoNullspace(dq_rn_, nullspace_step_);
   output.dq_command.noalias() += parameters_.nullspace_gain * nullspace_step_;
+  if (!output.dq_command.allFinite()) {
+    // Finite but extreme inputs (J entries of 1e160: JJᵀ overflows) gave a NaN command
+    // reported as ok; LC³ reports kSolverFailed there, and so does DLS, braking instead.
+    ++counters_.solver_failed;
+    BrakingCommand(limits_, task_.dt, input.dq, output.dq_command);
+    output.nullspace_gain = 0.0;
+    return output.status = StepStatus::kSolverFailed;
+  }
   output.nullspace_gain = parameters_.nullspace_gain;
   return output.status = StepStatus::kOk;
 }

@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "lc3sim/control/lc3.h"
 #include "lc3sim/scenario/robot_library.h"
 #include "support/random_states.h"
 
@@ -74,6 +75,29 @@ TEST(DlsTest, NonFiniteStateBrakesWithinAccelerationLimits) {
     EXPECT_LE(std::abs(output.dq_command[i] - input.dq[i]), ur10.limits.ddq_max[i] * 1e-3 + 1e-15);
   }
   EXPECT_EQ(dls.counters().invalid_input, 1);
+}
+
+TEST(DlsTest, NonFiniteCommandFromFiniteInputBrakesAndReportsSolverFailed) {
+  // J entries of 1e160 are finite, but JJᵀ overflows: the command was NaN, status ok.
+  const scenario::LoadedChain ur10 = scenario::LoadChain("ur10", "base_link", "tool0");
+  test::RandomStateGenerator states(ur10, {2, 4}, 23);
+  DlsController dls(DlsParameters{}, ur10.limits);
+  ControllerInput input(6);
+  ControllerOutput output(6);
+  states.Fill(test::StateKind::kOrdinary, input);
+  input.dq << 0.5, -0.5, 0.2, 0.0, 1e-4, -1.0;
+  input.J *= 1e160;
+  ASSERT_TRUE(IsFinite(input));
+  EXPECT_EQ(dls.Step(input, output), StepStatus::kSolverFailed);
+  Eigen::VectorXd braking(6);
+  BrakingCommand(ur10.limits, dls.task().dt, input.dq, braking);
+  EXPECT_EQ(output.dq_command, braking);
+  EXPECT_EQ(output.nullspace_gain, 0.0);
+  EXPECT_EQ(dls.counters().solver_failed, 1);
+  // LC³ reports the same on this input
+  Lc3Controller lc3(Lc3Parameters::Paper(), ur10.limits);
+  ControllerOutput lc3_output(6);
+  EXPECT_EQ(lc3.Step(input, lc3_output), StepStatus::kSolverFailed);
 }
 
 }  // namespace

@@ -26,7 +26,8 @@ enum class StepStatus {
   kRecovered,     ///< robust LC³: the state was outside its envelope, or the jerk bound
                   ///< had to give way; recovery was used
   kInfeasible,    ///< paper LC³: the LP was infeasible; the command is zero (as the original)
-  kSolverFailed,  ///< the LP solver failed; a safe fallback command was used
+  kSolverFailed,  ///< the LP solver failed (DLS: its command was not finite); a safe
+                  ///< fallback command was used
   kInvalidInput,  ///< NaN/Inf in the measured state (a safe braking command was used), or
                   ///< an input or output of the wrong size (the output is left as it was)
 };
@@ -65,7 +66,7 @@ struct ControllerCounters {
   std::int64_t lp_solves = 0;      ///< LPs handed to the solver
   std::int64_t infeasible = 0;     ///< LPs the solver found infeasible
   std::int64_t recovered = 0;      ///< steps where robust recovery moved a violated joint
-  std::int64_t solver_failed = 0;  ///< LPs the solver gave up on
+  std::int64_t solver_failed = 0;  ///< LPs the solver gave up on (DLS: non-finite commands)
   std::int64_t invalid_input = 0;  ///< steps with a non-finite measured state
   /// LC³ with the commanded velocity source: steps where some joint's measurement was
   /// more than the tolerance away from its previous command, so v followed the measurement

@@ -22,7 +22,10 @@ struct DlsParameters {
 /// The DLS baseline controller.
 class DlsController final : public Controller {
  public:
-  /// Limits are used only for joint centring (Eq. 17) and for braking on bad input.
+  /// Limits are used only for joint centring (Eq. 17) and for braking: on a non-finite
+  /// input (kInvalidInput), and where finite but extreme inputs (J entries of 1e160, whose
+  /// JJᵀ overflows) give a non-finite command (kSolverFailed, counted in solver_failed,
+  /// as LC³ reports its solver failing on them; BrakingCommand()).
   DlsController(const DlsParameters& parameters, const JointLimits& limits);
 
   std::string_view name() const override { return "dls"; }
