@@ -294,8 +294,15 @@ void Lc3Controller::SetCurrentCommand(const Eigen::VectorXd& dq_command) {
 }
 
 void Lc3Controller::Reset() {
+  // Everything a step carries to the next, as the constructor leaves it: the previous
+  // command and change (velocity source, jerk window) and the simplex's warm-start basis,
+  // whose vertex and last bits the next solves depend on. The rest of the scratch is
+  // written by each step before it is read.
   has_previous_command_ = false;
+  previous_command_.setZero();
   previous_change_.setZero();
+  solver_->Reset();
+  if (fallback_solver_) fallback_solver_->Reset();
   ResetCounters();
 }
 

@@ -88,6 +88,8 @@ class PlanarLpSolver final : public LpSolver {
   int rows() const override { return rows_; }
   int cols() const override { return 2; }
   LpBackend backend() const override { return LpBackend::kSimplex; }
+  // The walk keeps nothing between solves; the general simplex keeps its basis.
+  void Reset() override { general_->Reset(); }
 
  private:
   /// Adds lower ≤ n·y ≤ upper, unless n = 0 (then lower ≤ 0 ≤ upper holds).

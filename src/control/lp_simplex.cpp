@@ -222,6 +222,13 @@ class SimplexLpSolver final : public LpSolver {
   SimplexLpSolver(const SimplexLpSolver&) = delete;  // bound_side_ points into this object
   SimplexLpSolver& operator=(const SimplexLpSolver&) = delete;
 
+  // Every other member is set from the inputs by each Solve() before it is read.
+  void Reset() override {
+    has_last_basis_ = false;
+    warm_start_misses_ = 0;
+    warm_start_skips_ = 0;
+  }
+
   LpStatus Solve(const Eigen::Ref<const Eigen::MatrixXd>& A,
                  const Eigen::Ref<const Eigen::VectorXd>& c,
                  const Eigen::Ref<const Eigen::VectorXd>& row_lower,

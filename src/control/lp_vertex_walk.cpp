@@ -86,6 +86,8 @@ class VertexWalkLpSolver final : public LpSolver {
   int rows() const override { return kRows; }
   int cols() const override { return kCols; }
   LpBackend backend() const override { return LpBackend::kSimplex; }
+  // The walk keeps nothing between solves; the general simplex keeps its basis.
+  void Reset() override { general_->Reset(); }
 
  private:
   /// The rows in y and the objective c ∘ x_upper (WalkStartsAtZero() holds). False where

@@ -76,22 +76,20 @@ class LpSolveLpSolver final : public LpSolver {
         column_(static_cast<std::size_t>(rows) + 1, 0.0),
         row_factor_(static_cast<std::size_t>(rows), 1.0),
         column_factor_(static_cast<std::size_t>(cols), 1.0) {
-    lp_ = make_lp(rows, cols);
-    if (lp_ == nullptr) {
-      throw std::runtime_error("lp_solve make_lp(" + std::to_string(rows) + ", " +
-                               std::to_string(cols) + ") failed");
-    }
-    set_verbose(lp_, NEUTRAL);  // lp_solve must not print from inside the control loop
-    put_abortfunc(lp_, &LpSolveLpSolver::AbortWhenCycling, this);
-    set_maxim(lp_);
-    set_presolve(lp_, PRESOLVE_NONE, get_presolveloops(lp_));
-    set_scaling(lp_, SCALE_NONE);
-    infinity_ = get_infinite(lp_);
-    for (int i = 1; i <= rows_; ++i) set_constr_type(lp_, i, LE);
-    for (int j = 1; j <= cols_; ++j) set_bounds(lp_, j, 0.0, infinity_);
+    BuildModel();
   }
 
   ~LpSolveLpSolver() override { delete_lp(lp_); }
+
+  // Even from the slack basis, a solve's last bits depend on the model's history (the
+  // order its sparse storage took the entries in, rows negated by LE/GE changes): after
+  // 1500 LC³ steps, every one of the next 1500 differed from a fresh model's. A fresh
+  // model is the one way back.
+  void Reset() override {
+    delete_lp(lp_);
+    lp_ = nullptr;
+    BuildModel();
+  }
 
   LpSolveLpSolver(const LpSolveLpSolver&) = delete;
   LpSolveLpSolver& operator=(const LpSolveLpSolver&) = delete;
@@ -174,6 +172,23 @@ class LpSolveLpSolver final : public LpSolver {
   LpBackend backend() const override { return LpBackend::kLpSolve; }
 
  private:
+  /// Makes the (rows × cols) model. Throws std::runtime_error if lp_solve cannot.
+  void BuildModel() {
+    lp_ = make_lp(rows_, cols_);
+    if (lp_ == nullptr) {
+      throw std::runtime_error("lp_solve make_lp(" + std::to_string(rows_) + ", " +
+                               std::to_string(cols_) + ") failed");
+    }
+    set_verbose(lp_, NEUTRAL);  // lp_solve must not print from inside the control loop
+    put_abortfunc(lp_, &LpSolveLpSolver::AbortWhenCycling, this);
+    set_maxim(lp_);
+    set_presolve(lp_, PRESOLVE_NONE, get_presolveloops(lp_));
+    set_scaling(lp_, SCALE_NONE);
+    infinity_ = get_infinite(lp_);
+    for (int i = 1; i <= rows_; ++i) set_constr_type(lp_, i, LE);
+    for (int j = 1; j <= cols_; ++j) set_bounds(lp_, j, 0.0, infinity_);
+  }
+
   /// lp_solve's abort function: true (stop) once a solve has polled kMaxAbortPolls times.
   static int __WINAPI AbortWhenCycling(lprec* /*lp*/, void* handle) {
     return ++static_cast<LpSolveLpSolver*>(handle)->abort_polls_ > kMaxAbortPolls;

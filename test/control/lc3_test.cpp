@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "lc3sim/scenario/robot_library.h"
@@ -586,6 +587,65 @@ TEST(Lc3Test, PaperModeBuildsOnTheMeasurement) {
   input.dq = output.dq_command + Eigen::VectorXd::Constant(6, 0.05);
   lc3.Step(input, output);
   EXPECT_EQ(lc3.last_velocity(), input.dq);
+}
+
+// The commands of a closed kinematic loop on the UR10 from a random start (`seed`) towards
+// a random target 0.3 m away, with velocity noise of 0.02 rad/s on the joints.
+std::vector<Eigen::VectorXd> NoisyUr10Run(Lc3Controller& controller, int seed, int steps) {
+  const auto loaded = Ur10();
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  kinematics::ChainData data(loaded.chain);
+  Eigen::VectorXd q0(6), dq0(6);
+  q0 << 0.0, -1.57, 1.57, -1.57, -1.57, 0.0;
+  for (int i = 0; i < 6; ++i) q0[i] += 0.5 * u(rng), dq0[i] = 1.5 * u(rng);
+  const Eigen::Vector3d offset(0.3 * u(rng), 0.3 * u(rng), 0.3 * u(rng));
+  ControllerInput input = test::ServoStart(loaded.chain, data, q0, dq0, offset);
+  ControllerOutput output(6);
+  std::vector<Eigen::VectorXd> commands;
+  for (int k = 0; k < steps; ++k) {
+    test::KinematicServoStep(loaded.chain, data, controller, input, output, controller.task().dt);
+    commands.push_back(output.dq_command);
+    for (int i = 0; i < 6; ++i) input.dq[i] += 0.02 * u(rng);
+  }
+  return commands;
+}
+
+// Reset() gives a fresh controller: the simplex's warm start survived it, and 3997 of
+// 4000 paper-mode commands after a Reset() differed from a fresh controller's (by 1e-14).
+TEST(Lc3Test, ResetGivesTheCommandsOfAFreshControllerBitForBit) {
+  auto loaded = Ur10();
+  loaded.limits.jerk_max = Eigen::VectorXd::Constant(6, 200.0);
+  std::vector<std::pair<const char*, Lc3Parameters>> variants = {
+      {"paper", Lc3Parameters::Paper()}, {"robust", Lc3Parameters::Robust()}};
+  const std::pair<const char*, Lc3Objective> objectives[] = {
+      {"box", Lc3Objective::kBox},
+      {"aligned", Lc3Objective::kAligned},
+      {"linear_first", Lc3Objective::kLinearFirst}};
+  for (const auto& [name, objective] : objectives) {
+    variants.push_back({name, Lc3Parameters::Robust()});
+    variants.back().second.objective = objective;
+  }
+  variants.push_back({"jerk limit", Lc3Parameters::Robust()});
+  variants.back().second.jerk_limit = true;
+  variants.push_back({"filtered", Lc3Parameters::Robust()});
+  variants.back().second.velocity_source = VelocitySource::kFiltered;
+  variants.push_back({"paper lp_solve", Lc3Parameters::Paper()});
+  variants.back().second.lp_backend = LpBackend::kLpSolve;
+  for (const auto& [name, parameters] : variants) {
+    Lc3Controller fresh(parameters, loaded.limits);
+    const std::vector<Eigen::VectorXd> expected = NoisyUr10Run(fresh, 1, 1500);
+    Lc3Controller reused(parameters, loaded.limits);
+    NoisyUr10Run(reused, 2, 1500);
+    reused.Reset();
+    EXPECT_EQ(reused.counters().steps, 0) << name;
+    const std::vector<Eigen::VectorXd> after_reset = NoisyUr10Run(reused, 1, 1500);
+    int differing = 0;
+    for (size_t k = 0; k < expected.size(); ++k) differing += expected[k] != after_reset[k];
+    EXPECT_EQ(differing, 0) << name;
+    EXPECT_EQ(reused.counters().lp_solves, fresh.counters().lp_solves) << name;
+    EXPECT_EQ(reused.counters().recovered, fresh.counters().recovered) << name;
+  }
 }
 
 TEST(Lc3Test, RejectsBadVelocitySourceTuning) {

@@ -183,7 +183,10 @@ class Lc3Controller final : public Controller {
   void SetCurrentCommand(const Eigen::VectorXd& dq_command) override;
 
   /// Forgets the previous command (the next step starts from the measurement, as the
-  /// first one does unless SetCurrentCommand() is called) and resets the counters.
+  /// first one does unless SetCurrentCommand() is called), the LP solvers' warm start
+  /// (LpSolver::Reset()) and the counters: the steps that follow give, bit for bit, the
+  /// commands of a controller constructed afresh with the same parameters and limits.
+  /// Never allocates with the simplex backend (lp_solve's model is made anew).
   void Reset();
 
  private:

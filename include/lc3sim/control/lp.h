@@ -76,9 +76,9 @@ class LpSolver {
   /// objective do not depend on the start (up to rounding), but x may: where the
   /// optimum is not unique the optimal vertex reached can differ, and otherwise x can
   /// differ in the last bits. So the output depends on the inputs of every earlier call;
-  /// the same sequence of inputs, to a solver made afresh, always gives the same outputs,
-  /// bit for bit. kLpSolve starts every solve from the slack basis: its output depends
-  /// on the current input only.
+  /// the same sequence of inputs, to a solver made afresh (or Reset()), always gives the
+  /// same outputs, bit for bit. kLpSolve starts every solve from the slack basis: its
+  /// output depends on the current input, but for the last bits (Reset()).
   /// Never throws; must not allocate on the heap for the kSimplex backend.
   virtual LpStatus Solve(const Eigen::Ref<const Eigen::MatrixXd>& A,
                          const Eigen::Ref<const Eigen::VectorXd>& c,
@@ -86,6 +86,13 @@ class LpSolver {
                          const Eigen::Ref<const Eigen::VectorXd>& row_upper,
                          const Eigen::Ref<const Eigen::VectorXd>& x_upper,
                          Eigen::Ref<Eigen::VectorXd> x, double* objective) = 0;
+
+  /// Forgets what earlier Solve() calls left behind, so that the solves that follow give,
+  /// bit for bit, the outputs of a solver made afresh: kSimplex clears its warm-start
+  /// basis and back-off (no allocation); kLpSolve makes its lp_solve model anew (the last
+  /// bits of a solve depend on the model's history; allocates, std::runtime_error if
+  /// lp_solve cannot). The default does nothing.
+  virtual void Reset() {}
 
   /// Number of rows and columns this solver was built for.
   virtual int rows() const = 0;
