@@ -66,6 +66,10 @@ std::string CheckLimits(const JointLimits& limits, int dof,
     for (double value : values) {
       if (std::isnan(value)) return where.str() + "limit is NaN";
     }
+    // ±inf is no limit on its own side (continuous joints); on the other side, no position
+    // satisfies it (paper LC³ was infeasible on every step, robust LC³ always recovering).
+    if (limits.q_min[i] == HUGE_VAL) return where.str() + "q_min is +inf: no position is ≥ it";
+    if (limits.q_max[i] == -HUGE_VAL) return where.str() + "q_max is -inf: no position is ≤ it";
     if (limits.q_min[i] > limits.q_max[i]) return problem("q", limits.q_min[i], limits.q_max[i]);
     if (!std::isfinite(limits.dq_min[i]) || !std::isfinite(limits.dq_max[i])) {
       return where.str() + "velocity limit must be finite";

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "lc3sim/kinematics/chain.h"
+#include "lc3sim/kinematics/joint_limits.h"
 #include "lc3sim/scenario/robot_library.h"
 #include "lc3sim/urdf/urdf.h"
 
@@ -284,6 +285,27 @@ TEST(ChainTest, UrdfChainsWithUnnormalisedAxesStillLoad) {
     const char* base = std::string(robot_name) == "ur10" ? "base_link" : "panda_link0";
     EXPECT_NO_THROW(scenario::LoadChain(robot_name, base, tip)) << robot_name;
   }
+}
+
+TEST(ChainTest, CheckLimitsRefusesPositionLimitsNoStateSatisfies) {
+  // q_min = q_max = +inf passed (min ≤ max): paper LC³ was then infeasible on every step.
+  const ChainModel chain = PlanarChain(3);
+  JointLimits limits = LimitsFromChain(chain);
+  limits.ddq_min.setConstant(-5.0);
+  limits.ddq_max.setConstant(5.0);
+  ASSERT_EQ(CheckLimits(limits, chain), "");
+  const double inf = std::numeric_limits<double>::infinity();
+  JointLimits high = limits;
+  high.q_min[1] = high.q_max[1] = inf;
+  EXPECT_EQ(CheckLimits(high, chain), "joint 1 (joint1): q_min is +inf: no position is ≥ it");
+  JointLimits low = limits;
+  low.q_min[2] = low.q_max[2] = -inf;
+  EXPECT_EQ(CheckLimits(low, chain), "joint 2 (joint2): q_max is -inf: no position is ≤ it");
+  // a continuous joint's ±inf is no limit, and still accepted
+  JointLimits continuous = limits;
+  continuous.q_min[0] = -inf;
+  continuous.q_max[0] = inf;
+  EXPECT_EQ(CheckLimits(continuous, chain), "");
 }
 
 }  // namespace

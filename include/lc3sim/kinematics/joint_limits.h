@@ -31,7 +31,8 @@ JointLimits LimitsFromChain(const ChainModel& chain);
 /// Empty when `limits` is usable by a controller of `dof` joints; otherwise the first
 /// problem, e.g. "joint 3 (elbow_joint): q_min 1 > q_max 0" (the name when `joint_names`
 /// has one). Requires `dof` entries in every vector, finite velocity and acceleration
-/// limits, min ≤ max, min ≤ 0 ≤ max for velocity, min < 0 < max for acceleration, no NaN;
+/// limits, min ≤ max, q_min < +inf and q_max > −inf (±inf only on its own side: no limit),
+/// min ≤ 0 ≤ max for velocity, min < 0 < max for acceleration, no NaN;
 /// `jerk_max` empty or `dof` entries, each > 0 (+inf allowed).
 /// The one limits check: scenario validation and every controller's constructor use it.
 std::string CheckLimits(const JointLimits& limits, int dof,
