@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include "parameter_checks.h"
 
 namespace lc3sim::control {
 
@@ -26,12 +29,28 @@ const char* ToString(StepStatus status) {
 
 const char* ToString(TaskAxes axes) { return axes == TaskAxes::kPosition ? "position" : "pose"; }
 
+namespace {
+
+// A negative dof threw std::bad_alloc from Eigen, which names nothing.
+int RequireDof(const char* owner, int dof) {
+  if (dof < 0) {
+    throw std::invalid_argument(std::string(owner) + ": dof must be ≥ 0, got " +
+                                std::to_string(dof));
+  }
+  return dof;
+}
+
+}  // namespace
+
 ControllerInput::ControllerInput(int dof)
-    : q(Eigen::VectorXd::Zero(dof)), dq(Eigen::VectorXd::Zero(dof)), J(6, dof) {
+    : q(Eigen::VectorXd::Zero(RequireDof("ControllerInput", dof))),
+      dq(Eigen::VectorXd::Zero(dof)),
+      J(6, dof) {
   J.setZero();
 }
 
-ControllerOutput::ControllerOutput(int dof) : dq_command(Eigen::VectorXd::Zero(dof)) {}
+ControllerOutput::ControllerOutput(int dof)
+    : dq_command(Eigen::VectorXd::Zero(RequireDof("ControllerOutput", dof))) {}
 
 Controller::Controller(const TaskParameters& task, const JointLimits& limits)
     : task_(task), limits_(limits), task_jacobian_(Jacobian::Zero(6, limits.size())) {
@@ -39,6 +58,16 @@ Controller::Controller(const TaskParameters& task, const JointLimits& limits)
     throw std::invalid_argument("controller: dt must be a positive number, got " +
                                 std::to_string(task.dt));
   }
+  // the scenario loader's bound on sim.dt, in its words: dt = 1e6 s was taken
+  if (task.dt > kMaxDt) {
+    std::ostringstream message;
+    message << "controller: dt must be ≤ " << kMaxDt << " s, got " << task.dt;
+    throw std::invalid_argument(message.str());
+  }
+  internal::RequireKnown("controller", "pose_error", task.pose_error, PoseErrorKind::kSplit);
+  internal::RequireKnown("controller", "pseudo_inverse", task.pseudo_inverse,
+                         PseudoInverseMethod::kSvd);
+  internal::RequireKnown("controller", "axes", task.axes, TaskAxes::kPosition);
   if (!task.gains.allFinite() || (task.gains.array() < 0.0).any()) {
     throw std::invalid_argument("controller: gains must be finite and ≥ 0");
   }

@@ -13,9 +13,10 @@ DlsController::DlsController(const DlsParameters& parameters, const JointLimits&
                       parameters.task.singular_threshold, parameters.nullspace),
       dq_rn_(Eigen::VectorXd::Zero(limits.size())),
       nullspace_step_(Eigen::VectorXd::Zero(limits.size())) {
-  // a NaN gain made every command NaN, reported as "ok"
-  if (!std::isfinite(parameters.nullspace_gain)) {
-    throw std::invalid_argument("dls: nullspace_gain must be finite, got " +
+  // a NaN gain made every command NaN, reported as "ok"; a negative one drives the joints
+  // away from the centres of their ranges (Eq. 17)
+  if (!(parameters.nullspace_gain >= 0.0) || !std::isfinite(parameters.nullspace_gain)) {
+    throw std::invalid_argument("dls: nullspace_gain must be finite and ≥ 0, got " +
                                 std::to_string(parameters.nullspace_gain));
   }
 }

@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "parameter_checks.h"
+
 namespace lc3sim::control {
 namespace {
 
@@ -214,9 +216,15 @@ Lc3Controller::Lc3Controller(const Lc3Parameters& parameters, const JointLimits&
   if (!(parameters.k_max >= 0.0) || !std::isfinite(parameters.k_max)) {
     throw std::invalid_argument("lc3: k_max must be finite and ≥ 0");
   }
-  if (!std::isfinite(parameters.nullspace_weight)) {
-    throw std::invalid_argument("lc3: nullspace_weight C_u must be finite");
+  // C_u rewards the centring gain k (Eq. 13): a negative one penalised it, and ±1e300 drove
+  // the task scale to 0 with status ok.
+  if (!(parameters.nullspace_weight >= 0.0) || !std::isfinite(parameters.nullspace_weight)) {
+    throw std::invalid_argument("lc3: nullspace_weight C_u must be finite and ≥ 0, got " +
+                                std::to_string(parameters.nullspace_weight));
   }
+  internal::RequireKnown("lc3", "objective", parameters.objective, Lc3Objective::kLinearFirst);
+  internal::RequireKnown("lc3", "velocity_source", parameters.velocity_source,
+                         VelocitySource::kFiltered);
   if (!(parameters.velocity_tolerance > 0.0)) {
     throw std::invalid_argument("lc3: velocity_tolerance must be > 0 [rad/s], got " +
                                 std::to_string(parameters.velocity_tolerance));

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "parameter_checks.h"
+
 namespace lc3sim::control {
 
 const char* ToString(PseudoInverseMethod method) {
@@ -28,6 +30,9 @@ DampedPseudoInverse::DampedPseudoInverse(int dof, PseudoInverseMethod method, do
       jacobian_(Jacobian::Zero(6, dof)),
       scratch_(6, dof) {
   if (dof <= 0) throw std::invalid_argument("pseudo-inverse: dof must be positive");
+  internal::RequireKnown("pseudo-inverse", "method", method, PseudoInverseMethod::kSvd);
+  internal::RequireKnown("pseudo-inverse", "nullspace projector", projector,
+                         NullspaceProjector::kExact);
   // Both checked even where the method does not use one, as a scenario file checks them:
   // a bad value is a mistake however this controller is set up.
   if (!(damping > 0.0) || !std::isfinite(damping)) {

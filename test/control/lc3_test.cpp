@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <random>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -712,6 +713,95 @@ TEST(ControllerTest, ConstructorsNameTheJointWithBadLimits) {
   loaded = Ur10();
   loaded.limits.ddq_max.conservativeResize(5);
   EXPECT_THROW(Lc3Controller(Lc3Parameters::Robust(), loaded.limits), std::invalid_argument);
+}
+
+// The message of the std::invalid_argument `make` throws ("" when it throws none).
+template <typename Make>
+std::string ConstructionError(Make make) {
+  try {
+    make();
+  } catch (const std::invalid_argument& error) {
+    return error.what();
+  }
+  return "";
+}
+
+// An enum cast from an out-of-range integer was accepted: an objective of 9 commanded zero
+// with status ok, a pose error of 7 was the dual-quaternion log.
+TEST(ControllerTest, ConstructorsRefuseEnumValuesOutOfRange) {
+  const auto loaded = Ur10();
+  const auto lc3 = [&](auto edit) {
+    Lc3Parameters parameters = Lc3Parameters::Robust();
+    edit(parameters);
+    return ConstructionError([&] { Lc3Controller(parameters, loaded.limits); });
+  };
+  EXPECT_EQ(lc3([](Lc3Parameters& p) { p.objective = static_cast<Lc3Objective>(9); }),
+            "lc3: unknown objective 9");
+  EXPECT_EQ(lc3([](Lc3Parameters& p) { p.velocity_source = static_cast<VelocitySource>(-1); }),
+            "lc3: unknown velocity_source -1");
+  EXPECT_EQ(lc3([](Lc3Parameters& p) { p.nullspace = static_cast<NullspaceProjector>(2); }),
+            "pseudo-inverse: unknown nullspace projector 2");
+  EXPECT_EQ(lc3([](Lc3Parameters& p) { p.task.pose_error = static_cast<PoseErrorKind>(7); }),
+            "controller: unknown pose_error 7");
+  EXPECT_EQ(
+      lc3([](Lc3Parameters& p) { p.task.pseudo_inverse = static_cast<PseudoInverseMethod>(4); }),
+      "controller: unknown pseudo_inverse 4");
+  EXPECT_EQ(lc3([](Lc3Parameters& p) { p.task.axes = static_cast<TaskAxes>(3); }),
+            "controller: unknown axes 3");
+  EXPECT_EQ(lc3([](Lc3Parameters& p) { p.lp_backend = static_cast<LpBackend>(5); }),
+            "lp_backend: unknown backend 5");
+  DlsParameters dls;
+  dls.nullspace = static_cast<NullspaceProjector>(6);
+  EXPECT_EQ(ConstructionError([&] { DlsController(dls, loaded.limits); }),
+            "pseudo-inverse: unknown nullspace projector 6");
+  EXPECT_EQ(lc3([](Lc3Parameters& p) { p.objective = Lc3Objective::kLinearFirst; }), "");
+}
+
+// C_u < 0 penalised the centring gain, and ±1e300 drove the task scale to 0, status ok; a
+// negative DLS gain drives the joints away from the centres of their ranges.
+TEST(ControllerTest, ConstructorsRefuseANegativeNullspaceWeightOrGain) {
+  const auto loaded = Ur10();
+  Lc3Parameters lc3 = Lc3Parameters::Robust();
+  lc3.nullspace_weight = -1.0;
+  EXPECT_NE(ConstructionError([&] {
+              Lc3Controller(lc3, loaded.limits);
+            }).find("lc3: nullspace_weight C_u must be finite and ≥ 0, got -1"),
+            std::string::npos);
+  DlsParameters dls;
+  dls.nullspace_gain = -0.5;
+  EXPECT_NE(ConstructionError([&] {
+              DlsController(dls, loaded.limits);
+            }).find("dls: nullspace_gain must be finite and ≥ 0, got -0.5"),
+            std::string::npos);
+  lc3.nullspace_weight = 0.0;
+  dls.nullspace_gain = 0.0;
+  EXPECT_EQ(ConstructionError([&] { Lc3Controller(lc3, loaded.limits); }), "");
+  EXPECT_EQ(ConstructionError([&] { DlsController(dls, loaded.limits); }), "");
+}
+
+// dt = 1e6 s was accepted; the bound and the words are the scenario loader's for sim.dt.
+TEST(ControllerTest, ConstructorsRefuseAPeriodAboveTheScenarioBound) {
+  const auto loaded = Ur10();
+  DlsParameters dls;
+  dls.task.dt = 1e6;
+  EXPECT_EQ(ConstructionError([&] { DlsController(dls, loaded.limits); }),
+            "controller: dt must be ≤ 0.1 s, got 1e+06");
+  Lc3Parameters lc3 = Lc3Parameters::Paper();
+  lc3.task.dt = 0.1000001;
+  EXPECT_NE(ConstructionError([&] { Lc3Controller(lc3, loaded.limits); }).find("must be ≤ 0.1 s"),
+            std::string::npos);
+  lc3.task.dt = kMaxDt;
+  EXPECT_EQ(ConstructionError([&] { Lc3Controller(lc3, loaded.limits); }), "");
+  EXPECT_EQ(kMaxDt, 0.1);
+}
+
+// A negative dof threw std::bad_alloc, which names nothing.
+TEST(ControllerTest, InputsAndOutputsRefuseANegativeDof) {
+  EXPECT_EQ(ConstructionError([] { ControllerInput input(-1); }),
+            "ControllerInput: dof must be ≥ 0, got -1");
+  EXPECT_EQ(ConstructionError([] { ControllerOutput output(-1); }),
+            "ControllerOutput: dof must be ≥ 0, got -1");
+  EXPECT_EQ(ControllerInput(0).q.size(), 0);
 }
 
 }  // namespace

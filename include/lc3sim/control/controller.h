@@ -37,6 +37,7 @@ const char* ToString(StepStatus status);
 
 /// Measured state and task, given to Step(). Poses and twists in the chain's base frame B.
 struct ControllerInput {
+  /// Throws std::invalid_argument for dof < 0.
   explicit ControllerInput(int dof);
 
   Eigen::VectorXd q;   ///< measured joint positions q_a (n) [rad]
@@ -49,6 +50,7 @@ struct ControllerInput {
 
 /// Result of Step().
 struct ControllerOutput {
+  /// Throws std::invalid_argument for dof < 0.
   explicit ControllerOutput(int dof);
 
   Eigen::VectorXd dq_command;               ///< commanded joint velocity q̇_u (n) [rad/s]
@@ -89,9 +91,12 @@ enum class TaskAxes {
 /// "pose", "position".
 const char* ToString(TaskAxes axes);
 
+/// The longest control period Δt a controller takes [s] (a scenario's sim.dt, alike).
+constexpr double kMaxDt = 0.1;
+
 /// Parameters shared by every controller: the task and the pseudo-inverse.
 struct TaskParameters {
-  double dt = 1e-3;                          ///< control period Δt [s]
+  double dt = 1e-3;                          ///< control period Δt, in (0, kMaxDt] [s]
   Vector6d gains = Vector6d::Constant(1.0);  ///< K per axis of [v; ω] [1/s]
   PoseErrorKind pose_error = PoseErrorKind::kDualQuaternionLog;
   PseudoInverseMethod pseudo_inverse = PseudoInverseMethod::kLu;
@@ -128,8 +133,9 @@ class Controller {
   virtual void SetCurrentCommand(const Eigen::VectorXd& dq_command) { (void)dq_command; }
 
  protected:
-  /// Throws std::invalid_argument for bad parameters or limits (kinematics::CheckLimits,
-  /// naming the joint and the field).
+  /// Throws std::invalid_argument for bad parameters (dt not in (0, kMaxDt], a gain
+  /// negative or not finite, an enum value out of range: "unknown pose_error 7") or limits
+  /// (kinematics::CheckLimits, naming the joint and the field).
   Controller(const TaskParameters& task, const JointLimits& limits);
 
   /// The controller's step, on inputs of the right size; sets output.status.

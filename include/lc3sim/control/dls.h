@@ -14,7 +14,7 @@ namespace lc3sim::control {
 /// DLS parameters.
 struct DlsParameters {
   TaskParameters task;
-  double nullspace_gain = 1.0;  ///< g, scale of the joint-centring term [-]
+  double nullspace_gain = 1.0;  ///< g ≥ 0, scale of the joint-centring term [-]
   /// N of the joint-centring term: kDamped (the paper's N = I − J⁺J) or kExact.
   NullspaceProjector nullspace = NullspaceProjector::kDamped;
 };

@@ -96,7 +96,7 @@ const char* ToString(VelocitySource source);
 /// LC³ parameters. Use Paper() or Robust() and adjust.
 struct Lc3Parameters {
   TaskParameters task;
-  double nullspace_weight = 1.0;                ///< C_u, objective weight of k [-]
+  double nullspace_weight = 1.0;                ///< C_u ≥ 0, objective weight of k [-]
   double k_max = 1.0;                           ///< upper bound of the nullspace gain k [-]
   bool recovery = false;                        ///< always feasible
   bool viability = false;                       ///< viable position limits

@@ -32,8 +32,8 @@ struct MeasurementFault {
   int joint_index = -1;    ///< and the joint's index in that robot's model (RobotModel::joints())
 };
 
-/// The largest `sim.dt` a scenario may set [s].
-constexpr double kMaxDt = 0.1;
+/// The largest `sim.dt` a scenario may set [s]: the controllers' bound on their period.
+constexpr double kMaxDt = control::kMaxDt;
 
 /// `sim:` block.
 struct SimSpec {
