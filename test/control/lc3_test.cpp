@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <random>
+#include <type_traits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -646,6 +647,33 @@ TEST(Lc3Test, ResetGivesTheCommandsOfAFreshControllerBitForBit) {
     EXPECT_EQ(differing, 0) << name;
     EXPECT_EQ(reused.counters().lp_solves, fresh.counters().lp_solves) << name;
     EXPECT_EQ(reused.counters().recovered, fresh.counters().recovered) << name;
+  }
+}
+
+// Lc3Controller was neither copyable nor movable, so std::vector<Lc3Controller> (one per
+// arm) did not compile. A move carries every piece of state, the warm start among them.
+static_assert(std::is_nothrow_move_constructible_v<Lc3Controller>);
+static_assert(std::is_nothrow_move_assignable_v<Lc3Controller>);
+static_assert(!std::is_copy_constructible_v<Lc3Controller>);
+static_assert(std::is_copy_constructible_v<DlsController>);
+
+TEST(Lc3Test, AMovedControllerStepsOnAsTheOriginalWouldHave) {
+  const auto loaded = Ur10();
+  for (const Lc3Parameters& parameters : {Lc3Parameters::Paper(), Lc3Parameters::Robust()}) {
+    Lc3Controller original(parameters, loaded.limits);
+    NoisyUr10Run(original, 2, 500);
+    const std::vector<Eigen::VectorXd> expected = NoisyUr10Run(original, 1, 1000);
+
+    Lc3Controller moved_from(parameters, loaded.limits);
+    NoisyUr10Run(moved_from, 2, 500);
+    std::vector<Lc3Controller> arms;
+    arms.push_back(std::move(moved_from));
+    arms.emplace_back(parameters, loaded.limits);  // may reallocate: moves arms[0] again
+    EXPECT_EQ(NoisyUr10Run(arms[0], 1, 1000), expected);
+    EXPECT_EQ(arms[0].counters().steps, 1500);
+    Lc3Controller assigned(parameters, loaded.limits);
+    assigned = std::move(arms[1]);
+    EXPECT_EQ(NoisyUr10Run(assigned, 2, 10).size(), 10u);
   }
 }
 

@@ -1,8 +1,17 @@
 #pragma once
 /// \file
 /// The one controller interface (docs/controllers.md): DLS and LC³ both implement
-/// `StepStatus Step(const ControllerInput&, ControllerOutput&)`, which never throws,
-/// allocates, logs or does I/O. Inputs and outputs are caller-owned and sized once.
+/// `StepStatus Step(const ControllerInput&, ControllerOutput&)`, which never throws, logs
+/// or does I/O, and never allocates with the built-in simplex LP backend (the default; LC³
+/// with lp_backend = kLpSolve allocates inside lp_solve's own solve).
+/// Inputs and outputs are caller-owned and sized once.
+///
+/// Threads: a controller is not thread-safe (Step() updates its state and scratch), so
+/// one thread at a time may use it; independent controllers on separate threads are fine
+/// (they share no mutable state: two threads give the same commands, bit for bit, as a
+/// serial run). DlsController is copyable and movable; Lc3Controller is movable but not
+/// copyable (it owns its LP solvers): hold one per arm in a std::vector or a
+/// std::unique_ptr.
 ///
 /// Frames: B is the chain's base frame, the frame the paper's Eq. (16) writes the poses
 /// in; E the end effector (tip), R the reference. The Jacobian, poses and twists are all
@@ -111,8 +120,9 @@ class Controller {
   virtual ~Controller() = default;
 
   /// One control step: checks the sizes (kInvalidInput on a mismatch), times itself into
-  /// output.step_duration_us and runs ComputeStep(). Never throws, allocates, logs or
-  /// does I/O.
+  /// output.step_duration_us and runs ComputeStep(). Never throws, logs or does I/O; never
+  /// allocates with the simplex LP backend (lp_solve allocates in its solve). Not
+  /// thread-safe: one Step() at a time per controller (see the file comment).
   StepStatus Step(const ControllerInput& input, ControllerOutput& output) noexcept;
 
   /// "dls" or "lc3".
@@ -133,6 +143,12 @@ class Controller {
   virtual void SetCurrentCommand(const Eigen::VectorXd& dq_command) { (void)dq_command; }
 
  protected:
+  // Copies and moves are the derived classes' to allow (no slicing through a Controller&).
+  Controller(const Controller&) = default;
+  Controller& operator=(const Controller&) = default;
+  Controller(Controller&&) = default;
+  Controller& operator=(Controller&&) = default;
+
   /// Throws std::invalid_argument for bad parameters (dt not in (0, kMaxDt], a gain
   /// negative or not finite, an enum value out of range: "unknown pose_error 7") or limits
   /// (kinematics::CheckLimits, naming the joint and the field).

@@ -146,12 +146,16 @@ struct LinearFirstDemand {
 LinearFirstDemand SplitForLinearFirst(const Vector6d& reference_velocity,
                                       const Vector6d& acceleration_reference);
 
-/// The LC³ controller. The LP is built once here; Step() only updates it.
+/// The LC³ controller. The LP is built once here; Step() only updates it. Movable (its LP
+/// solvers live on the heap, behind unique_ptrs, and nothing points into the controller),
+/// not copyable; a moved-from controller may only be destroyed or assigned to.
 class Lc3Controller final : public Controller {
  public:
   /// Throws std::invalid_argument for bad parameters or limits (CheckLimits()).
   Lc3Controller(const Lc3Parameters& parameters, const JointLimits& limits);
   ~Lc3Controller() override;
+  Lc3Controller(Lc3Controller&&) = default;
+  Lc3Controller& operator=(Lc3Controller&&) = default;
 
   std::string_view name() const override { return "lc3"; }
   std::string_view mode() const override;
