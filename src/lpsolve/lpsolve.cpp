@@ -128,8 +128,9 @@ class LpSolveLpSolver final : public LpSolver {
       set_upbo(lp_, j + 1, std::isinf(x_upper(j)) ? infinity_ : x_upper(j) / factor);
     }
 
-    // Start every solve from the slack basis so the result depends on this input only,
-    // not on the previous step (reproducible single-step replays).
+    // Start every solve from the slack basis so the result depends on this input, not on
+    // the previous step's basis (reproducible single-step replays); its last bits still
+    // depend on the model's history (Reset()).
     default_basis(lp_);
     abort_polls_ = 0;
     const int result = solve(lp_);
