@@ -245,7 +245,8 @@ control::Lc3Parameters ParseLc3(const YamlReader& reader, const YAML::Node& c,
   }
   if (c["k_max"]) lc3.k_max = NonNegative(reader, c["k_max"], Join(field, "k_max"));
   if (c["nullspace_weight"])
-    lc3.nullspace_weight = reader.Number(c["nullspace_weight"], Join(field, "nullspace_weight"));
+    lc3.nullspace_weight =
+        NonNegative(reader, c["nullspace_weight"], Join(field, "nullspace_weight"));
   if (c["lp_backend"]) {
     lc3.lp_backend = Choice(reader, c["lp_backend"], Join(field, "lp_backend"),
                             {"lpsolve", "simplex"}) == "lpsolve"
@@ -298,7 +299,8 @@ ControllerSpec ParseController(const YamlReader& reader, const YAML::Node& c,
     spec.lc3 = ParseLc3(reader, c, field);
   } else {
     if (c["nullspace_gain"])
-      spec.dls.nullspace_gain = reader.Number(c["nullspace_gain"], Join(field, "nullspace_gain"));
+      spec.dls.nullspace_gain =
+          NonNegative(reader, c["nullspace_gain"], Join(field, "nullspace_gain"));
     spec.dls.nullspace = ParseNullspace(reader, c, field, spec.dls.nullspace);
   }
   return spec;

@@ -14,6 +14,7 @@
 
 #include "lc3sim/scenario/robot_library.h"
 #include "support/blocked_start.h"
+#include "support/invalid_argument_text.h"
 #include "support/kinematic_servo.h"
 #include "support/random_states.h"
 #include "support/reference_controllers.h"
@@ -743,17 +744,6 @@ TEST(ControllerTest, ConstructorsNameTheJointWithBadLimits) {
   EXPECT_THROW(Lc3Controller(Lc3Parameters::Robust(), loaded.limits), std::invalid_argument);
 }
 
-// The message of the std::invalid_argument `make` throws ("" when it throws none).
-template <typename Make>
-std::string ConstructionError(Make make) {
-  try {
-    make();
-  } catch (const std::invalid_argument& error) {
-    return error.what();
-  }
-  return "";
-}
-
 // An enum cast from an out-of-range integer was accepted: an objective of 9 commanded zero
 // with status ok, a pose error of 7 was the dual-quaternion log.
 TEST(ControllerTest, ConstructorsRefuseEnumValuesOutOfRange) {
@@ -761,7 +751,7 @@ TEST(ControllerTest, ConstructorsRefuseEnumValuesOutOfRange) {
   const auto lc3 = [&](auto edit) {
     Lc3Parameters parameters = Lc3Parameters::Robust();
     edit(parameters);
-    return ConstructionError([&] { Lc3Controller(parameters, loaded.limits); });
+    return test::InvalidArgumentMessage([&] { Lc3Controller(parameters, loaded.limits); });
   };
   EXPECT_EQ(lc3([](Lc3Parameters& p) { p.objective = static_cast<Lc3Objective>(9); }),
             "lc3: unknown objective 9");
@@ -780,7 +770,7 @@ TEST(ControllerTest, ConstructorsRefuseEnumValuesOutOfRange) {
             "lp_backend: unknown backend 5");
   DlsParameters dls;
   dls.nullspace = static_cast<NullspaceProjector>(6);
-  EXPECT_EQ(ConstructionError([&] { DlsController(dls, loaded.limits); }),
+  EXPECT_EQ(test::InvalidArgumentMessage([&] { DlsController(dls, loaded.limits); }),
             "pseudo-inverse: unknown nullspace projector 6");
   EXPECT_EQ(lc3([](Lc3Parameters& p) { p.objective = Lc3Objective::kLinearFirst; }), "");
 }
@@ -791,20 +781,20 @@ TEST(ControllerTest, ConstructorsRefuseANegativeNullspaceWeightOrGain) {
   const auto loaded = Ur10();
   Lc3Parameters lc3 = Lc3Parameters::Robust();
   lc3.nullspace_weight = -1.0;
-  EXPECT_NE(ConstructionError([&] {
+  EXPECT_NE(test::InvalidArgumentMessage([&] {
               Lc3Controller(lc3, loaded.limits);
             }).find("lc3: nullspace_weight C_u must be finite and ≥ 0, got -1"),
             std::string::npos);
   DlsParameters dls;
   dls.nullspace_gain = -0.5;
-  EXPECT_NE(ConstructionError([&] {
+  EXPECT_NE(test::InvalidArgumentMessage([&] {
               DlsController(dls, loaded.limits);
             }).find("dls: nullspace_gain must be finite and ≥ 0, got -0.5"),
             std::string::npos);
   lc3.nullspace_weight = 0.0;
   dls.nullspace_gain = 0.0;
-  EXPECT_EQ(ConstructionError([&] { Lc3Controller(lc3, loaded.limits); }), "");
-  EXPECT_EQ(ConstructionError([&] { DlsController(dls, loaded.limits); }), "");
+  EXPECT_EQ(test::InvalidArgumentMessage([&] { Lc3Controller(lc3, loaded.limits); }), "");
+  EXPECT_EQ(test::InvalidArgumentMessage([&] { DlsController(dls, loaded.limits); }), "");
 }
 
 // dt = 1e6 s was accepted; the bound and the words are the scenario loader's for sim.dt.
@@ -812,22 +802,24 @@ TEST(ControllerTest, ConstructorsRefuseAPeriodAboveTheScenarioBound) {
   const auto loaded = Ur10();
   DlsParameters dls;
   dls.task.dt = 1e6;
-  EXPECT_EQ(ConstructionError([&] { DlsController(dls, loaded.limits); }),
+  EXPECT_EQ(test::InvalidArgumentMessage([&] { DlsController(dls, loaded.limits); }),
             "controller: dt must be ≤ 0.1 s, got 1e+06");
   Lc3Parameters lc3 = Lc3Parameters::Paper();
   lc3.task.dt = 0.1000001;
-  EXPECT_NE(ConstructionError([&] { Lc3Controller(lc3, loaded.limits); }).find("must be ≤ 0.1 s"),
+  EXPECT_NE(test::InvalidArgumentMessage([&] {
+              Lc3Controller(lc3, loaded.limits);
+            }).find("must be ≤ 0.1 s"),
             std::string::npos);
   lc3.task.dt = kMaxDt;
-  EXPECT_EQ(ConstructionError([&] { Lc3Controller(lc3, loaded.limits); }), "");
+  EXPECT_EQ(test::InvalidArgumentMessage([&] { Lc3Controller(lc3, loaded.limits); }), "");
   EXPECT_EQ(kMaxDt, 0.1);
 }
 
 // A negative dof threw std::bad_alloc, which names nothing.
 TEST(ControllerTest, InputsAndOutputsRefuseANegativeDof) {
-  EXPECT_EQ(ConstructionError([] { ControllerInput input(-1); }),
+  EXPECT_EQ(test::InvalidArgumentMessage([] { ControllerInput input(-1); }),
             "ControllerInput: dof must be ≥ 0, got -1");
-  EXPECT_EQ(ConstructionError([] { ControllerOutput output(-1); }),
+  EXPECT_EQ(test::InvalidArgumentMessage([] { ControllerOutput output(-1); }),
             "ControllerOutput: dof must be ≥ 0, got -1");
   EXPECT_EQ(ControllerInput(0).q.size(), 0);
 }

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "support/reference_controllers.h"
+#include "support/invalid_argument_text.h"
 
 namespace lc3sim::control {
 namespace {
@@ -321,16 +322,7 @@ TEST(PseudoInverseTest, RejectsNonPositiveDamping) {
   EXPECT_THROW(DampedPseudoInverse(6, PseudoInverseMethod::kSvd, 0.1, -1.0), std::invalid_argument);
 }
 
-// The message of the std::invalid_argument `call` throws ("" when it throws none).
-template <typename Call>
-std::string InvalidArgumentMessage(Call call) {
-  try {
-    call();
-  } catch (const std::invalid_argument& error) {
-    return error.what();
-  }
-  return "";
-}
+using test::InvalidArgumentMessage;
 
 TEST(PseudoInverseTest, ComputeRefusesAJacobianOfTheWrongWidth) {
   // A 6 × 7 J for dof 3 silently resized pinv() to 7 × 6: an allocation, and another dof.

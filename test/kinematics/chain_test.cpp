@@ -10,6 +10,7 @@
 #include "lc3sim/kinematics/joint_limits.h"
 #include "lc3sim/scenario/robot_library.h"
 #include "lc3sim/urdf/urdf.h"
+#include "support/invalid_argument_text.h"
 
 namespace lc3sim::kinematics {
 namespace {
@@ -194,16 +195,7 @@ ChainModel PlanarChain(int n) {
   return ChainModel("base", "tip", joints, X_LT);
 }
 
-// The message of the std::invalid_argument `call` throws ("" when it throws none).
-template <typename Call>
-std::string InvalidArgumentMessage(Call call) {
-  try {
-    call();
-  } catch (const std::invalid_argument& error) {
-    return error.what();
-  }
-  return "";
-}
+using test::InvalidArgumentMessage;
 
 TEST(ChainTest, ForwardKinematicsRefusesAChainDataOfAnotherChain) {
   // A ChainData of a 2-joint chain used with a 6-joint one wrote past the end of X_BJ.

@@ -294,7 +294,7 @@ def test_dls_options_are_checked_alike_and_numbers_of_numpy_are_numbers(ur10):
         lc3sim.DlsController(ur10.limits, nullspace_gain="1")
     with pytest.raises(TypeError, match="DlsController: unknown option 'recovery'"):
         lc3sim.DlsController(ur10.limits, recovery=True)
-    assert lc3sim.DlsController(ur10.limits, nullspace_gain=np.float32(0.5), dt=np.int64(1)).mode == "baseline"
+    assert lc3sim.DlsController(ur10.limits, nullspace_gain=np.int64(1), dt=np.float32(0.002)).mode == "baseline"
     assert lc3sim.Lc3Controller(ur10.limits, gains=np.arange(6), viability=np.bool_(False)).mode == "custom"
     assert lc3sim.Lc3Controller(ur10.limits, gains=(1, 2, 3, 4, 5, 6), k_max=1).mode == "robust"
 
