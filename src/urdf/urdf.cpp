@@ -19,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "lc3sim/common/edit_distance.h"
 #include "lc3sim/common/input_error.h"
 #include "lc3sim/common/input_file.h"
 #include "urdf/xacro.h"
@@ -126,6 +127,62 @@ int DeclarationLine(const std::string& xml) {
   return 0;
 }
 
+// The children URDF gives an element: each of `once` at most once (urdfdom reads the first
+// and drops the rest), `many` any number of times.
+struct ChildRule {
+  const char* element;
+  std::vector<std::string> once, many;
+};
+const std::vector<ChildRule>& ChildRules() {
+  static const std::vector<ChildRule> rules = {
+      {"joint",
+       {"origin", "parent", "child", "axis", "calibration", "dynamics", "limit", "mimic",
+        "safety_controller"},
+       {}},
+      {"link", {"inertial"}, {"visual", "collision"}},
+      {"inertial", {"origin", "mass", "inertia"}, {}},
+      {"visual", {"origin", "geometry", "material"}, {}},
+      {"collision", {"origin", "geometry"}, {}},
+  };
+  return rules;
+}
+
+// urdfdom skips an element it does not know and keeps the first of one written twice, both
+// in silence: a joint's <orgin> lost its offset (the tool 0.2 m lower), a second <mass> was
+// dropped. Refused: a repeated single element, and an unknown one within a typo of a
+// known one; other unknown elements are extensions (pybullet's <contact>) and stay.
+void CheckChildren(const TiXmlElement& element, const std::string& source,
+                   const std::string& field) {
+  const auto rule = std::find_if(ChildRules().begin(), ChildRules().end(), [&](const ChildRule& r) {
+    return element.ValueStr() == r.element;
+  });
+  if (rule == ChildRules().end()) return;
+  std::vector<std::string> known = rule->once;
+  known.insert(known.end(), rule->many.begin(), rule->many.end());
+  std::map<std::string, int> seen;
+  for (const TiXmlElement* c = element.FirstChildElement(); c; c = c->NextSiblingElement()) {
+    const std::string name = c->ValueStr();
+    const std::string at = field + "." + name;
+    const bool is_known = std::find(known.begin(), known.end(), name) != known.end();
+    if (!is_known && name.find(':') == std::string::npos) {
+      const std::string nearest = NearestName(name, known);
+      if (!nearest.empty()) {
+        throw InputError(source, c->Row(), at,
+                         "unknown element <" + name + ">: did you mean <" + nearest +
+                             ">? (urdfdom would skip it, and the " + element.ValueStr() +
+                             " would go without it)");
+      }
+    }
+    const bool once = std::find(rule->once.begin(), rule->once.end(), name) != rule->once.end();
+    if (once && !seen.emplace(name, c->Row()).second) {
+      throw InputError(source, c->Row(), at,
+                       "written twice (also on line " + std::to_string(seen.at(name)) +
+                           "): urdfdom reads the first and drops this one; write it once");
+    }
+    if (is_known) CheckChildren(*c, source, at);
+  }
+}
+
 ElementLines ReadElementLines(const std::string& xml, const std::string& source) {
   if (const int line = DeclarationLine(xml); line > 0) {
     throw InputError(source, line, "",
@@ -145,6 +202,8 @@ ElementLines ReadElementLines(const std::string& xml, const std::string& source)
   for (const TiXmlElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const char* name = e->Attribute("name");
     if (name == nullptr) continue;
+    if (e->ValueStr() == "link" || e->ValueStr() == "joint")
+      CheckChildren(*e, source, e->ValueStr() + "[" + name + "]");
     if (e->ValueStr() == "link") lines.links.emplace_back(name, e->Row());
     if (e->ValueStr() == "joint") {
       lines.joint_lines[name] = e->Row();

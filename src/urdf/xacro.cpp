@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -54,8 +55,41 @@ std::string ReadAll(const std::string& path) {
   return text.str();
 }
 
+// How long xacro may take: a description expands in a second or two; one blocked (a
+// `$(find pkg)` lookup in a broken environment) would hang validate and run for good.
+// LC3SIM_XACRO_TIMEOUT_S (whole seconds, 1 to 3600) sets another limit.
+constexpr int kDefaultXacroTimeoutS = 60;
+constexpr int kTimedOut = -2;
+
+int XacroTimeoutS() {
+  const char* text = std::getenv("LC3SIM_XACRO_TIMEOUT_S");
+  if (text == nullptr) return kDefaultXacroTimeoutS;
+  char* end = nullptr;
+  const long seconds = std::strtol(text, &end, 10);
+  return end != text && *end == '\0' && seconds >= 1 && seconds <= 3600 ? static_cast<int>(seconds)
+                                                                        : kDefaultXacroTimeoutS;
+}
+
+// Waits for `pid` up to `timeout_s`, then kills it: its exit status, -1 when it did not
+// exit normally, kTimedOut when it was killed for taking too long.
+int WaitWithTimeout(pid_t pid, int timeout_s) {
+  int status = 0;
+  for (int waited_ms = 0;; waited_ms += 10) {
+    const pid_t done = waitpid(pid, &status, WNOHANG);
+    if (done == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    if (done < 0 && errno != EINTR) return -1;
+    if (waited_ms >= timeout_s * 1000) {
+      kill(pid, SIGKILL);
+      while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+      }
+      return kTimedOut;
+    }
+    usleep(10'000);
+  }
+}
+
 // Runs `program file` with standard output and error into the two files; the exit status
-// (-1 if it could not be started or did not exit normally).
+// (-1 if it could not be started or did not exit normally, kTimedOut).
 int RunProgram(const std::string& program, const std::string& file, const std::string& out,
                const std::string& err) {
   posix_spawn_file_actions_t actions;
@@ -69,11 +103,7 @@ int RunProgram(const std::string& program, const std::string& file, const std::s
   const int spawned = posix_spawn(&pid, program.c_str(), &actions, nullptr, argv, environ);
   posix_spawn_file_actions_destroy(&actions);
   if (spawned != 0) return -1;
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) return -1;
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return WaitWithTimeout(pid, XacroTimeoutS());
 }
 
 }  // namespace
@@ -112,11 +142,14 @@ std::string ExpandXacro(const std::string& path) {
   if (status != 0) {
     std::string reason = ReadAll(err.path());
     while (!reason.empty() && (reason.back() == '\n' || reason.back() == '\r')) reason.pop_back();
-    throw InputError(path, 0, "model",
-                     xacro + " failed (" +
-                         (status < 0 ? std::string("did not run to its end")
-                                     : "exit status " + std::to_string(status)) +
-                         ")" + (reason.empty() ? std::string() : ": " + reason));
+    throw InputError(
+        path, 0, "model",
+        xacro + " failed (" +
+            (status == kTimedOut ? "did not finish within " + std::to_string(XacroTimeoutS()) +
+                                       " s (LC3SIM_XACRO_TIMEOUT_S), and was stopped"
+             : status < 0 ? std::string("did not run to its end")
+                          : "exit status " + std::to_string(status)) +
+            ")" + (reason.empty() ? std::string() : ": " + reason));
   }
   return ReadInputFile(out.path(), InputLimits::kUrdfBytes, "URDF from xacro");
 }

@@ -144,6 +144,42 @@ TEST(UrdfTest, APartUrdfdomWouldDropIsAnErrorAtItsLink) {
                    "Inertial: inertia element iyy is not a valid double");
 }
 
+// urdfdom skips an element it does not know and reads the first of two: a joint's <orgin>
+// lost its offset (the tool 0.2 m lower), a second <mass> or <parent> was dropped, silently.
+TEST(UrdfTest, AMisspelledOrRepeatedElementIsAnErrorAtItsLine) {
+  const std::string two_link = kTwoLinkUrdf;
+  const auto edited = [&](const std::string& from, const std::string& to) {
+    std::string xml = two_link;
+    xml.replace(xml.find(from), from.size(), to);
+    return xml;
+  };
+  ExpectInputError(
+      [&] { ParseUrdf(edited("<origin xyz=\"0 0 0.1\"", "<orgin xyz=\"0 0 0.1\""), "typo.urdf"); },
+      "typo.urdf", 14,
+      "joint[shoulder].orgin: unknown element <orgin>: did you mean <origin>? (urdfdom would "
+      "skip it, and the joint would go without it)");
+  ExpectInputError(
+      [&] {
+        ParseUrdf(edited("<mass value=\"2.0\"/>", "<mass value=\"2.0\"/><mass value=\"200\"/>"),
+                  "mass.urdf");
+      },
+      "mass.urdf", 5,
+      "link[upper].inertial.mass: written twice (also on line 5): urdfdom reads the first and "
+      "drops this one; write it once");
+  ExpectInputError(
+      [&] {
+        ParseUrdf(
+            edited("<parent link=\"base\"/>", "<parent link=\"base\"/><parent link=\"tip\"/>"),
+            "parent.urdf");
+      },
+      "parent.urdf", 13, "joint[shoulder].parent: written twice");
+  // an element of an extension (pybullet's <contact>, a namespaced one) is no typo
+  EXPECT_NO_THROW(ParseUrdf(edited("<link name=\"lower\"/>",
+                                   "<link name=\"lower\"><contact><lateral_friction "
+                                   "value=\"1\"/></contact><drake:x/></link>"),
+                            "extension.urdf"));
+}
+
 TEST(UrdfTest, UnknownLinkListsTheLinks) {
   const RobotModel robot = ParseUrdf(kTwoLinkUrdf, "two_link.urdf");
   ExpectInputError([&] { MakeChain(robot, "base", "hand"); }, "two_link.urdf", 0,
@@ -303,6 +339,20 @@ TEST(UrdfTest, XacroWithoutXacroOnPathSaysWhichCommandToRun) {
   ExpectInputError([&] { LoadUrdf(xacro); }, xacro, 0,
                    "model: a .xacro description needs the xacro program, and none is on PATH");
   ExpectInputError([&] { LoadUrdf(xacro); }, xacro, 0, "`xacro " + xacro + " > " + "robot.urdf`");
+}
+
+// A xacro that never returns hung validate and run for good.
+TEST(UrdfTest, AXacroThatDoesNotFinishIsStoppedAndNamed) {
+  const fs::path folder = FreshFolder("xacro_blocked");
+  fs::create_directories(folder / "bin");
+  WriteExecutable(folder / "bin/xacro", "#!/bin/sh\nexec sleep 30\n");
+  const std::string xacro = (folder / "robot.urdf.xacro").string();
+  std::ofstream(xacro) << TwoLinkXacro();
+  const ScopedPath path((folder / "bin").string() + ":" + std::getenv("PATH"));
+  ::setenv("LC3SIM_XACRO_TIMEOUT_S", "1", 1);
+  ExpectInputError([&] { LoadUrdf(xacro); }, xacro, 0,
+                   "failed (did not finish within 1 s (LC3SIM_XACRO_TIMEOUT_S), and was stopped)");
+  ::unsetenv("LC3SIM_XACRO_TIMEOUT_S");
 }
 
 TEST(UrdfTest, XacroOnPathIsRunWithTheFileAndItsOutputParsed) {
