@@ -262,13 +262,16 @@ std::vector<BenchChain> PaperBenchChains() {
 
 namespace {
 
-// `chain` with its limits; InputError (the URDF's or the limits file's, or a joint
-// without a finite velocity or acceleration limit, naming the ways to give one).
-scenario::LoadedChain LoadBenchChain(const BenchChain& chain) {
+// `chain` with its limits; InputError (the URDF's or the limits file's, a base that a
+// joint moves, which `run` refuses too, or a joint without a finite velocity or
+// acceleration limit, naming the ways to give one).
+scenario::LoadedChain LoadCheckedChain(const BenchChain& chain) {
   scenario::LoadedChain loaded =
       scenario::LoadChain(chain.robot, chain.base, chain.tip, chain.limits_file);
-  for (const std::string& warning : loaded.warnings)
-    std::fprintf(stderr, "lc3sim: warning: %s\n", warning.c_str());
+  if (const std::string moving =
+          scenario::MovingBaseProblem(loaded.robot, loaded.chain.base_link());
+      !moving.empty())
+    throw InputError("command line", 0, "--base", moving);
   const std::string problem = kinematics::CheckLimits(loaded.limits, loaded.chain);
   if (!problem.empty()) {
     throw InputError(chain.limits_file.empty() ? chain.robot : chain.limits_file, 0, "limits",
@@ -276,6 +279,13 @@ scenario::LoadedChain LoadBenchChain(const BenchChain& chain) {
                          "; give them with --limits-file (lc3sim's limits.yaml or MoveIt's "
                          "joint_limits.yaml) or a limits.yaml beside the URDF");
   }
+  return loaded;
+}
+
+scenario::LoadedChain LoadBenchChain(const BenchChain& chain) {
+  scenario::LoadedChain loaded = LoadCheckedChain(chain);
+  for (const std::string& warning : loaded.warnings)
+    std::fprintf(stderr, "lc3sim: warning: %s\n", warning.c_str());
   return loaded;
 }
 
@@ -351,6 +361,8 @@ void TimeGrowth(const BenchOptions& options, BenchResult& result) {
 }
 
 }  // namespace
+
+void CheckBenchChain(const BenchChain& chain) { LoadCheckedChain(chain); }
 
 const MethodTiming& Find(const BenchResult& result, const std::string& robot,
                          const std::string& method) {

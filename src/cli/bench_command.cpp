@@ -92,6 +92,11 @@ bench::BenchChain ChainToTime(const BenchOptions& options) {
 }  // namespace
 
 int RunBench(const BenchOptions& options) {
+  bench::BenchOptions bench_options;
+  if (!options.robot.empty()) {  // a bad chain is exit 2 before -o is made
+    bench_options.chains = {ChainToTime(options)};
+    bench::CheckBenchChain(bench_options.chains.front());
+  }
   if (!options.output_dir.empty()) {  // before any work
     batch::RequireWritableFile((std::filesystem::path(options.output_dir) / "bench.json").string(),
                                "-o", batch::OutputKind::kJson);
@@ -106,8 +111,6 @@ int RunBench(const BenchOptions& options) {
         "LC³ (configure with -DLC3SIM_WITH_LPSOLVE=ON)\n");
     return kExitBadInput;
   }
-  bench::BenchOptions bench_options;
-  if (!options.robot.empty()) bench_options.chains = {ChainToTime(options)};
   bench_options.iterations = options.iterations;
   bench_options.states = options.states;
   bench_options.seed = options.seed;

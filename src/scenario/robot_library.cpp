@@ -258,6 +258,23 @@ std::vector<std::string> CheckLimitsFileJoints(const std::string& path,
   return warnings;
 }
 
+std::string MovingBaseProblem(const kinematics::RobotModel& model, const std::string& base_link) {
+  std::string moving, above;  // the moving joints on the way up; the link above the last
+  for (int l = model.FindLink(base_link); l >= 0 && model.links()[l].parent_joint >= 0;) {
+    const kinematics::Joint& joint = model.joints()[model.links()[l].parent_joint];
+    l = joint.parent_link;
+    if (joint.type == kinematics::JointType::kFixed) continue;
+    moving += (moving.empty() ? "" : ", ") + joint.name + " (" + model.source() + ":" +
+              std::to_string(joint.line) + ")";
+    above = model.links()[l].name;
+  }
+  if (moving.empty()) return "";
+  return "link '" + base_link + "' moves with joint " + moving +
+         ", and a chain's base must be fixed to the robot's root (its frame is the task's "
+         "frame); start the chain at '" +
+         above + "', with those joints in it";
+}
+
 LoadedChain LoadChain(const std::string& robot, const std::string& base_link,
                       const std::string& tip_link, const std::string& limits_file) {
   const std::string urdf = ResolveUrdfPath(robot);
@@ -270,6 +287,10 @@ LoadedChain LoadChain(const std::string& robot, const std::string& base_link,
                                ? model.links()[model.root_link()].name
                                : base_link;
   kinematics::ChainModel chain = kinematics::MakeChain(model, base, tip_link);
+  if (chain.dof() == 0) {  // a controller would refuse it, naming nothing of the chain
+    throw InputError(urdf, 0, "tip_link",
+                     "the chain " + base + " → " + tip_link + " has no moving joint");
+  }
   kinematics::JointLimits limits = kinematics::LimitsFromChain(chain);
   std::vector<std::string> warnings;
   const std::string limits_path = limits_file.empty() ? LimitsPathFor(robot) : limits_file;

@@ -506,25 +506,6 @@ void ParseRobots(const YamlReader& reader, const YAML::Node& root, Scenario& sce
                       scenario.sim.faults[i]);
 }
 
-// Why `base_link` cannot be a chain's base, or "": the controller takes the base frame B
-// as fixed in the world, so no moving joint may lie between it and the robot's root.
-std::string MovingBaseProblem(const kinematics::RobotModel& model, const std::string& base_link) {
-  std::string moving, above;  // the moving joints on the way up; the link above the last
-  for (int l = model.FindLink(base_link); l >= 0 && model.links()[l].parent_joint >= 0;) {
-    const kinematics::Joint& joint = model.joints()[model.links()[l].parent_joint];
-    l = joint.parent_link;
-    if (joint.type == kinematics::JointType::kFixed) continue;
-    moving += (moving.empty() ? "" : ", ") + joint.name + " (" + model.source() + ":" +
-              std::to_string(joint.line) + ")";
-    above = model.links()[l].name;
-  }
-  if (moving.empty()) return "";
-  return "link '" + base_link + "' moves with joint " + moving +
-         ", and a chain's base must be fixed to the robot's root (its frame is the task's "
-         "frame); start the chain at '" +
-         above + "', with those joints in it";
-}
-
 // A warning `file:line: chains[i].task.KEY: why` where the chain's task gives KEY, which
 // another of its settings makes ineffective.
 void WarnIfTaskKeyGiven(const YamlReader& reader, const YAML::Node& c, const std::string& field,
@@ -813,6 +794,49 @@ std::vector<std::string> EffortWarnings(const kinematics::RobotModel& robot,
   return warnings;
 }
 
+// What keeps a chain from its targets that the run would only show as "converged: no":
+// a joint whose range has zero width (URDF lower = upper, or a <limit> without them, which
+// URDF reads as [0, 0]; or limits q_min = q_max) cannot move, and robust LC³ moves no other
+// joint that would move it (every step blocked); a pose task on fewer than six joints has
+// more axes than joints.
+void AppendReachWarnings(const YamlReader& reader, const YAML::Node& c, const std::string& field,
+                         const kinematics::RobotModel& robot, const kinematics::ChainModel& model,
+                         ChainSpec& chain) {
+  const kinematics::JointLimits& limits = chain.joint_limits;
+  for (int i = 0; i < model.dof(); ++i) {
+    if (limits.q_min[i] != limits.q_max[i]) continue;
+    const kinematics::ChainJoint& joint = model.joints()[i];
+    const kinematics::Joint& urdf_joint = robot.joints()[joint.urdf_joint];
+    const std::string what = "joint '" + joint.name + "' of chain '" + chain.name +
+                             "' has a position range of zero width [" + Brief(limits.q_min[i]) +
+                             ", " + Brief(limits.q_max[i]) + "]";
+    const std::string why = ": it cannot move, and a task that needs it stalls; ";
+    chain.warnings.push_back(
+        urdf_joint.lower == urdf_joint.upper
+            ? InputError(robot.source(), urdf_joint.line, "joint[" + joint.name + "].limit",
+                         what +
+                             " (lower = upper, or a <limit> without them, which URDF reads as "
+                             "0)" +
+                             why + "make it a fixed joint in the URDF, or give it a range")
+                  .what()
+            : InputError(reader.file(), YamlReader::Line(c["limits"] ? c["limits"] : c),
+                         Join(field, "limits"),
+                         what + " (from the limits file or chains[].limits)" + why +
+                             "give it a range, or make it a fixed joint in the URDF")
+                  .what());
+  }
+  if (chain.task.axes == control::TaskAxes::kPose && model.dof() < 6) {
+    chain.warnings.push_back(
+        InputError(reader.file(), YamlReader::Line(c), field,
+                   "chain '" + chain.name + "' has " + std::to_string(model.dof()) +
+                       (model.dof() == 1 ? " joint" : " joints") +
+                       " for a pose task's 6 axes: most targets are out of its reach "
+                       "(it ends short, 'converged: no'); task: {axes: position} controls the "
+                       "tip's position alone")
+            .what());
+  }
+}
+
 // Whether a controller the chain runs (its pinned one, else every variant) uses s_ε with
 // the lu pseudo-inverse: the exact nullspace projector does.
 bool ThresholdUsed(const Scenario& scenario, const ChainSpec& chain) {
@@ -861,6 +885,7 @@ ChainSpec ParseChain(const YamlReader& reader, const YAML::Node& c, const std::s
         EffortWarnings(*robot.robot_model, model, chain.joint_limits);
     chain.warnings.insert(chain.warnings.end(), effort.begin(), effort.end());
   }
+  AppendReachWarnings(reader, c, field, *robot.robot_model, model, chain);
   // e.g. a damping sweep whose runs would all be the same
   if (chain.task.pseudo_inverse == control::PseudoInverseMethod::kSvd) {
     WarnIfTaskKeyGiven(reader, c, field, "damping",

@@ -244,6 +244,15 @@ int YamlReader::Line(const YAML::Node& node) {
 }
 
 std::string YamlReader::Describe(const YAML::Node& node) {
+  // a whole file read as one scalar (a CSV log given as the scenario) was quoted in full
+  constexpr size_t kShown = 80;
+  if (node.IsDefined() && node.IsScalar() && node.Scalar().size() > kShown) {
+    std::string start = node.Scalar().substr(0, kShown);
+    while (!start.empty() && (static_cast<unsigned char>(start.back()) & 0xC0) == 0x80)
+      start.pop_back();  // no UTF-8 sequence cut in two
+    if (!start.empty() && static_cast<unsigned char>(start.back()) >= 0xC0) start.pop_back();
+    return "'" + start + "…' (" + std::to_string(node.Scalar().size()) + " characters)";
+  }
   if (node.IsDefined() && node.IsScalar()) return "'" + node.Scalar() + "'";
   if (node.IsDefined() && node.IsSequence()) {
     return "a sequence of " + std::to_string(node.size());

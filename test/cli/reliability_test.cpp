@@ -555,6 +555,26 @@ TEST_F(ReliabilityTest, ABatchKilledMidwayLeavesNoEarlierBatchsSummary) {
   EXPECT_EQ(Exit("check out --baseline b.json"), kExitBadInput);
 }
 
+// bench --robot with a chain that run refuses: a tip at the base was exit 1 ("controller:
+// chain has no joints") with an empty -o made; a base that a joint moves was timed.
+TEST_F(ReliabilityTest, BenchRefusesAChainThatRunRefusesBeforeMakingItsOutputFolder) {
+  const auto no_joint =
+      RunLc3sim("bench --robot ur10 --base base_link --tip base_link -o b1", dir_.string());
+  EXPECT_EQ(no_joint.exit_code, kExitBadInput) << no_joint.output;
+  EXPECT_NE(no_joint.output.find("tip_link: the chain base_link → base_link has no moving joint"),
+            std::string::npos)
+      << no_joint.output;
+  EXPECT_FALSE(fs::exists(dir_ / "b1"));
+  const auto moving =
+      RunLc3sim("bench --robot ur10 --base shoulder_link --tip tool0 -o b2", dir_.string());
+  EXPECT_EQ(moving.exit_code, kExitBadInput) << moving.output;
+  EXPECT_NE(moving.output.find("command line: --base: link 'shoulder_link' moves with joint "
+                               "shoulder_pan_joint"),
+            std::string::npos)
+      << moving.output;
+  EXPECT_FALSE(fs::exists(dir_ / "b2"));
+}
+
 // A trace cut at a line end (a partial copy) was drawn as a run that stopped halfway.
 TEST_F(ReliabilityTest, AFigureOfATraceCutShortIsRefused) {
   Scenario("s.yaml", "s");

@@ -276,6 +276,17 @@ TEST_F(InvalidScenarioTest, MissingAndEmptyFilesExitTwo) {
   EXPECT_NE(empty.output.find("empty.yaml: file is empty"), std::string::npos) << empty.output;
 }
 
+// A CSV log given as the scenario is one long scalar: the message quoted all 1.2 MB of it.
+TEST_F(InvalidScenarioTest, ALongValueIsQuotedShortInAnError) {
+  const auto result = test::RunLc3sim(
+      "validate " + Write("log.yaml", "t,a.q.j1\n" + std::string(5000, '1') + "\n").string());
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("expected a map, got 't,a.q.j1 1111"), std::string::npos)
+      << result.output;
+  EXPECT_NE(result.output.find("…' (5009 characters)"), std::string::npos) << result.output;
+  EXPECT_LT(result.output.size(), 400u) << result.output;
+}
+
 TEST_F(InvalidScenarioTest, SweepsExpandWithStableIds) {
   InvalidCase grid{
       "",
@@ -593,7 +604,32 @@ std::string HingeScenario(const char* engine) {
   return std::string("name: hinge\nsim: {engine: ") + engine +
          ", duration: 0.01}\n"
          "robots:\n  - {name: r, model: hinge.urdf}\n"
-         "chains:\n  - {name: arm, base_link: base, tip_link: tip, limits: {ddq_max: 2.0}}\n";
+         "chains:\n  - {name: arm, base_link: base, tip_link: tip, limits: {ddq_max: 2.0}, task: "
+         "{axes: position}}\n";
+}
+
+// What keeps a chain from its targets, which the run showed only as "converged: no": a
+// joint whose range has zero width (robust LC³ stalled, every step blocked), a pose task on
+// fewer than six joints.
+TEST_F(InvalidScenarioTest, AJointThatCannotMoveAndAPoseTaskOnTooFewJointsAreWarnedAbout) {
+  std::string urdf = HingeUrdf(true, "5");
+  urdf.replace(urdf.find("lower=\"-1\""), 10, "lower=\"0.5\" upper=\"0.5\"");
+  urdf.erase(urdf.find(" upper=\"1\""), 10);
+  Write("locked.urdf", urdf);
+  std::string text = HingeScenario("kinematic");
+  text.replace(text.find("hinge.urdf"), 10, "locked.urdf");
+  text.replace(text.find(", task: {axes: position}"), 24, "");
+  text.replace(text.find("tip_link: tip,"), 14, "tip_link: tip, start: {q: [0.5]},");
+  const auto validate = test::RunLc3sim("validate " + Write("locked.yaml", text).string());
+  EXPECT_EQ(validate.exit_code, 0) << validate.output;
+  EXPECT_NE(validate.output.find("locked.urdf:8: joint[hinge].limit: joint 'hinge' of chain 'arm' "
+                                 "has a position range of zero width [0.5, 0.5]"),
+            std::string::npos)
+      << validate.output;
+  EXPECT_NE(validate.output.find("locked.yaml:6: chains[0]: chain 'arm' has 1 joint for a pose "
+                                 "task's 6 axes"),
+            std::string::npos)
+      << validate.output;
 }
 
 TEST_F(InvalidScenarioTest, MasslessLinkSuggestsAnInertialOrTheKinematicEngine) {

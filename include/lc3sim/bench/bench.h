@@ -72,6 +72,10 @@ struct BenchResult {
   bool interrupted = false;           ///< runner::RequestStop() (SIGINT/SIGTERM) ended it early
 };
 
+/// Loads and checks `chain` as RunBench() does before timing it (InputError), so that a
+/// command can refuse a bad one before it creates any output.
+void CheckBenchChain(const BenchChain& chain);
+
 /// Times every method (robots first, then growth). Deterministic inputs; times are not.
 /// Throws InputError for a chain that cannot be loaded or whose limits a controller cannot
 /// use (naming the ways to give them), before timing anything.

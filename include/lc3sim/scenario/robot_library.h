@@ -53,6 +53,10 @@ void ApplyLimitsFile(const std::string& path, const kinematics::ChainModel& chai
 std::vector<std::string> CheckLimitsFileJoints(const std::string& path,
                                                const kinematics::RobotModel& robot);
 
+/// Why `base_link` cannot be a chain's base, or "": the controller takes the base frame B
+/// as fixed in the world, so no moving joint may lie between it and the robot's root.
+std::string MovingBaseProblem(const kinematics::RobotModel& model, const std::string& base_link);
+
 /// A chain ready for a controller.
 struct LoadedChain {
   kinematics::RobotModel robot;
@@ -63,7 +67,8 @@ struct LoadedChain {
 
 /// Loads `robot` (name or URDF path), cuts base → tip (empty base: the URDF's root link)
 /// and applies its limits file: `limits_file` when given, instead of the one beside the
-/// URDF, as a scenario's `robots[i].limits_file` is. Throws InputError.
+/// URDF, as a scenario's `robots[i].limits_file` is. Throws InputError (also for a chain
+/// without a moving joint).
 LoadedChain LoadChain(const std::string& robot, const std::string& base_link,
                       const std::string& tip_link, const std::string& limits_file = "");
 
