@@ -84,8 +84,31 @@ BaselineRun ReadRun(const json::Value& value) {
   return run;
 }
 
+// A tolerance key must be "default" or begin some metric's name: a misspelt one
+// (`violationz`) left its metrics on the default tolerance, unsaid.
+void RequireTolerancesThatApply(const json::Value& tolerances, const Baseline& baseline) {
+  if (!baseline.runs || baseline.runs->empty()) return;  // a claims-only baseline
+  for (const auto& [key, tolerance] : tolerances.Members()) {
+    if (key == "default") continue;
+    bool applies = false;
+    for (const auto& [id, run] : *baseline.runs) {
+      for (const auto& [chain, values] : run.chains) {
+        for (const auto& [name, value] : values) applies = applies || name.rfind(key, 0) == 0;
+      }
+    }
+    if (!applies)
+      tolerance.Fail(
+          "begins no metric's name in the baseline's runs (a typo?), so it applies "
+          "to none");
+  }
+}
+
 Baseline ReadBaselineDocument(const Document& document, const std::string& path) {
   const json::Value root(document, path);
+  for (const auto& [key, value] : root.Members()) {  // a misspelt section would be unread
+    if (key != "comment" && key != "tolerances" && key != "runs" && key != "claims")
+      value.Fail("unknown key (allowed: comment, tolerances, runs, claims)");
+  }
   Baseline baseline;
   const Document defaults = DefaultTolerances();
   const json::Value tolerances =
@@ -97,6 +120,7 @@ Baseline ReadBaselineDocument(const Document& document, const std::string& path)
     for (const auto& [id, run] : root["runs"].Members())
       baseline.runs->emplace_back(id, ReadRun(run));
   }
+  if (root.Has("tolerances")) RequireTolerancesThatApply(tolerances, baseline);
   if (root.Has("claims")) {
     baseline.claims.emplace();
     for (const auto& [id, claim] : root["claims"].Members()) {

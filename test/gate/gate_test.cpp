@@ -116,7 +116,7 @@ TEST(ClaimsGateTest, TheCommandExitsThreeOnARegressionAndTwoOnAFolderThatIsNeith
 constexpr const char* kBaseline =
     R"({"tolerances": {"default": {"abs": 0, "rel": 0}, "lp": {"abs": 1, "rel": 0}},
   "runs": {"r1": {"failed": false, "chains": {"arm": {"converged": true, "convergence_time_s": null,
-    "violations.true.position": 3, "path.length_m": 0.25}}}},
+    "violations.true.position": 3, "path.length_m": 0.25, "lp.solves": 7}}}},
   "claims": {"a": {"value": 1.5, "reproduced": true, "abs": 0.1, "rel": 0.0}}})";
 
 fs::path WriteJson(const fs::path& path, const Json& json) {
@@ -130,7 +130,7 @@ TEST(BaselineReaderTest, ReadsEverySectionInFileOrder) {
   ASSERT_TRUE(baseline.runs && baseline.claims);
   ASSERT_EQ(baseline.runs->size(), 1u);
   const auto& metrics = baseline.runs->at(0).second.chains.at(0).second;
-  ASSERT_EQ(metrics.size(), 4u);
+  ASSERT_EQ(metrics.size(), 5u);
   EXPECT_EQ(metrics[0].first, "converged");
   EXPECT_EQ(metrics[0].second.AsNumber(), 1.0);
   EXPECT_TRUE(std::isnan(metrics[1].second.AsNumber()));
@@ -155,7 +155,7 @@ TEST(BaselineReaderTest, AWrongTypeNamesTheFileAndTheField) {
   WriteJson(path, json);
   EXPECT_NE(ErrorOf([&] {
               ReadBaseline(path.string());
-            }).find(path.string() + ":28: claims.a.reproduced: expected true or false, got 1"),
+            }).find(path.string() + ":29: claims.a.reproduced: expected true or false, got 1"),
             std::string::npos);
   json = Json::parse(kBaseline);
   json["runs"] = Json::array();
@@ -164,6 +164,27 @@ TEST(BaselineReaderTest, AWrongTypeNamesTheFileAndTheField) {
               ReadBaseline(path.string());
             }).find(path.string() + ":12: runs: expected an object, got an array"),
             std::string::npos);
+}
+
+// A misspelt section or tolerance key was read as nothing: its metrics stayed on the
+// default tolerance, unsaid.
+TEST(BaselineReaderTest, AnUnknownKeyOrAToleranceThatAppliesToNoMetricIsRefused) {
+  const fs::path dir = Fresh("baseline_keys");
+  Json json = Json::parse(kBaseline);
+  json["tolerances"]["violationz"] = {{"abs", 0}, {"rel", 0}};
+  const fs::path path = WriteJson(dir / "baseline.json", json);
+  const std::string typo = ErrorOf([&] { ReadBaseline(path.string()); });
+  EXPECT_NE(typo.find(path.string() + ":11: tolerances.violationz: begins no metric's name in "
+                                      "the baseline's runs (a typo?)"),
+            std::string::npos)
+      << typo;
+  json = Json::parse(kBaseline);
+  json["tolerance"] = Json::object();
+  WriteJson(path, json);
+  const std::string unknown = ErrorOf([&] { ReadBaseline(path.string()); });
+  EXPECT_NE(unknown.find("tolerance: unknown key (allowed: comment, tolerances, runs, claims)"),
+            std::string::npos)
+      << unknown;
 }
 
 TEST(BaselineReaderTest, AMissingKeyNamesTheFileAndTheField) {
@@ -261,7 +282,7 @@ TEST(ClaimsGateTest, TheCommandExitsTwoOnABaselineOrClaimsFileThatDoesNotMatchIt
   const fs::path path = WriteJson(dir / "baseline.json", baseline);
   const auto wrong = test::RunLc3sim("check " + dir.string() + " --baseline " + path.string());
   EXPECT_EQ(wrong.exit_code, 2) << wrong.output;
-  EXPECT_NE(wrong.output.find(path.string() + ":29: claims.a.abs: expected a number, got \"wide\""),
+  EXPECT_NE(wrong.output.find(path.string() + ":30: claims.a.abs: expected a number, got \"wide\""),
             std::string::npos)
       << wrong.output;
   baseline = Json::parse(kBaseline);
