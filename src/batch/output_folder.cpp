@@ -118,6 +118,11 @@ OutputFolder::OutputFolder(const std::string& dir) {
                      "output folder is not writable: cannot create it: " + error.message());
   const std::string lock = (fs::path(dir) / ".lc3sim.lock").string();
   lock_fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
+  if (lock_fd_ < 0 && errno == ELOOP) {
+    throw InputError(dir, 0, "-o",
+                     "its lock file .lc3sim.lock is a symbolic link, which lc3sim does not follow "
+                     "(it would write where the link points); remove the link");
+  }
   if (lock_fd_ < 0) {
     throw InputError(dir, 0, "-o",
                      std::string("output folder is not writable: ") + std::strerror(errno));

@@ -286,6 +286,30 @@ bool SkippedLine(const std::string& content, const std::string& text, size_t nex
   return text.find_first_not_of(" \t\r\n", next) == std::string::npos;
 }
 
+// numpy.savetxt(…, header=…) writes the header as a comment, "# t,arm.q.…": lc3sim skips it
+// and reads the first row as the header.
+bool LooksLikeACommentedHeader(const std::string& line) {
+  const size_t hash = line.find('#');
+  const size_t t = line.find_first_not_of("# \t", hash);
+  return t != std::string::npos && line.compare(t, 2, "t,") == 0 &&
+         line.find(".q.") != std::string::npos;
+}
+
+// ReadHeader(), with a hint when the line before looked like the header in a comment.
+Layout ReadHeaderAfter(const std::string& content, const std::string& path, int line,
+                       int commented_header, const scenario::Scenario& scenario,
+                       bool log_reference) {
+  try {
+    return ReadHeader(content, path, line, scenario, log_reference);
+  } catch (const InputError& error) {
+    if (commented_header == 0) throw;
+    throw InputError(error.file(), error.line(), error.field(),
+                     error.problem() + " (line " + std::to_string(commented_header) +
+                         " looks like the header, written as a comment, as numpy.savetxt "
+                         "writes it: remove its '# ')");
+  }
+}
+
 }  // namespace
 
 JointLog ParseJointLog(const std::string& text, const std::string& path,
@@ -295,7 +319,8 @@ JointLog ParseJointLog(const std::string& text, const std::string& path,
   // a UTF-8 byte-order mark (spreadsheet exports) is not part of the first column's name
   size_t start = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
   int line = 0;
-  int header_line = 0;  // 0 until the header is read
+  int header_line = 0;   // 0 until the header is read
+  int last_comment = 0;  // a comment line before it that reads like a header (numpy's)
   // a replay records every row as a run records its steps, within the same limit
   const size_t max_rows = static_cast<size_t>(scenario::MaxRecordedSteps(scenario));
   Layout layout;
@@ -306,9 +331,13 @@ JointLog ParseJointLog(const std::string& text, const std::string& path,
     if (!content.empty() && content.back() == '\r') content.pop_back();
     start = end + 1;
     ++line;
-    if (SkippedLine(content, text, start)) continue;
+    if (SkippedLine(content, text, start)) {
+      if (header_line == 0 && last_comment == 0 && LooksLikeACommentedHeader(content))
+        last_comment = line;
+      continue;
+    }
     if (header_line == 0) {
-      layout = ReadHeader(content, path, line, scenario, log_reference);
+      layout = ReadHeaderAfter(content, path, line, last_comment, scenario, log_reference);
       header_line = line;
       log.states.chains.resize(layout.chains.size());
       const auto& first = layout.chains.empty() ? ChainColumns{} : layout.chains[0];

@@ -137,8 +137,8 @@ std::string TimeOriginNote(const JointLog& log) {
   text.precision(17);
   text << log.file << ": its t starts at " << log.t0
        << " s; the replay counts time from its first row: the traces' t, the scenario's "
-          "reference and the metrics' times are the log's t - "
-       << log.t0 << " s";
+          "reference and the metrics' times are the log's t "
+       << (log.t0 < 0 ? "+ " : "- ") << std::abs(log.t0) << " s";
   return text.str();
 }
 

@@ -575,6 +575,19 @@ TEST_F(ReliabilityTest, BenchRefusesAChainThatRunRefusesBeforeMakingItsOutputFol
   EXPECT_FALSE(fs::exists(dir_ / "b2"));
 }
 
+// A lock file that is a symbolic link is not followed; the message said only "Too many
+// levels of symbolic links".
+TEST_F(ReliabilityTest, ALockFileThatIsALinkIsNamedAsSuch) {
+  Scenario("s.yaml", "s");
+  fs::create_directories(dir_ / "out");
+  fs::create_symlink(dir_ / "elsewhere.lock", dir_ / "out" / ".lc3sim.lock");
+  const auto result = RunLc3sim("run s.yaml -o out", dir_.string());
+  EXPECT_EQ(result.exit_code, kExitBadInput) << result.output;
+  EXPECT_NE(result.output.find("its lock file .lc3sim.lock is a symbolic link"), std::string::npos)
+      << result.output;
+  EXPECT_FALSE(fs::exists(dir_ / "elsewhere.lock"));
+}
+
 // A trace cut at a line end (a partial copy) was drawn as a run that stopped halfway.
 TEST_F(ReliabilityTest, AFigureOfATraceCutShortIsRefused) {
   Scenario("s.yaml", "s");

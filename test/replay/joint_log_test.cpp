@@ -217,6 +217,21 @@ TEST_F(JointLogTest, ANonFiniteOrMalformedNumberIsNamedWithLineAndColumn) {
   }
 }
 
+// numpy.savetxt(…, header=…, delimiter=',') writes "# t,…": skipped as a comment, its first
+// row was read as the header ("column 2 (0): the column appears twice"), with no hint.
+TEST_F(JointLogTest, AHeaderWrittenAsACommentIsPointedAt) {
+  const std::string message =
+      ErrorOf([] { Parse("# " + std::string(kHeader) + "0,0,0,0,0\n0.001,0,0,0,0\n"); });
+  EXPECT_NE(message.find("log.csv:2: "), std::string::npos) << message;
+  EXPECT_NE(message.find("(line 1 looks like the header, written as a comment, as numpy.savetxt "
+                         "writes it: remove its '# ')"),
+            std::string::npos)
+      << message;
+  // a comment that is no header gives the error alone
+  EXPECT_EQ(ErrorOf([] { Parse("# robot log\n0,0,0,0,0\n"); }).find("looks like the header"),
+            std::string::npos);
+}
+
 TEST_F(JointLogTest, RowsOfTheWrongLengthEmptyLinesAndEmptyLogsAreRefused) {
   EXPECT_EQ(ErrorOf([] { Parse(std::string(kHeader) + "0,0,0,0\n"); }),
             "log.csv:2: row: expected 5 fields like the header, got 4");

@@ -114,6 +114,16 @@ TEST(ReplayTest, ALogOfTimeStampsIsReplayedFromItsFirstRow) {
                                "time from its first row"),
             std::string::npos)
       << plan.notes[0];
+  EXPECT_NE(plan.notes[0].find("the log's t - 1700000000 s"), std::string::npos) << plan.notes[0];
+  // a log that starts before 0 (it read "t - -5 s")
+  std::string early = stamped;
+  early.replace(early.find("\n1700000000") + 1, 10, "-5");
+  const replay::ReplayPlan before = replay::PlanReplay(
+      Write(dir / "early.csv", early.substr(0, early.find('\n', early.find('\n') + 1) + 1))
+          .string(),
+      scenario.string(), false);
+  ASSERT_EQ(before.notes.size(), 1u);
+  EXPECT_NE(before.notes[0].find("the log's t + 5 s"), std::string::npos) << before.notes[0];
   const scenario::RunSpec* robust_run = nullptr;
   for (const scenario::RunSpec& run : plan.runs) {
     if (run.variant == "lc3_robust") robust_run = &run;
