@@ -183,6 +183,25 @@ void CheckChildren(const TiXmlElement& element, const std::string& source,
   }
 }
 
+// A robot is one tree: a second link that no joint has as its child (urdfdom: "Two root links
+// found", without a line) is named with its line, and the way on.
+void RequireOneRoot(const ElementLines& lines,
+                    const std::map<std::string, std::pair<std::string, int>>& parent_of,
+                    const std::string& source) {
+  const std::pair<std::string, int>* root = nullptr;
+  for (const auto& link : lines.links) {
+    if (parent_of.count(link.first)) continue;
+    if (root == nullptr) {
+      root = &link;
+      continue;
+    }
+    throw InputError(source, link.second, "link[" + link.first + "]",
+                     "a second root: no joint has it as its child, and link '" + root->first +
+                         "' (line " + std::to_string(root->second) +
+                         ") is the root already; attach it with a joint, or remove it");
+  }
+}
+
 ElementLines ReadElementLines(const std::string& xml, const std::string& source) {
   if (const int line = DeclarationLine(xml); line > 0) {
     throw InputError(source, line, "",
@@ -199,11 +218,22 @@ ElementLines ReadElementLines(const std::string& xml, const std::string& source)
   if (robot == nullptr) throw InputError(source, 1, "robot", "no <robot> element");
   ElementLines lines;
   std::map<std::string, std::pair<std::string, int>> parent_of;  // child link → (parent, line)
+  std::map<std::string, int> first_line;                         // "link[a]" → its line
+  bool every_joint_linked = true;  // else urdfdom names the joint without a parent or child
   for (const TiXmlElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const char* name = e->Attribute("name");
     if (name == nullptr) continue;
-    if (e->ValueStr() == "link" || e->ValueStr() == "joint")
-      CheckChildren(*e, source, e->ValueStr() + "[" + name + "]");
+    if (e->ValueStr() == "link" || e->ValueStr() == "joint") {
+      const std::string field = e->ValueStr() + "[" + name + "]";
+      CheckChildren(*e, source, field);
+      // urdfdom says "joint 'j3' is not unique" without a line
+      if (const auto [first, added] = first_line.emplace(field, e->Row()); !added) {
+        throw InputError(source, e->Row(), field,
+                         "a second " + e->ValueStr() + " named '" + name +
+                             "' (the first is on line " + std::to_string(first->second) +
+                             "): names must be unique");
+      }
+    }
     if (e->ValueStr() == "link") lines.links.emplace_back(name, e->Row());
     if (e->ValueStr() == "joint") {
       lines.joint_lines[name] = e->Row();
@@ -212,8 +242,10 @@ ElementLines ReadElementLines(const std::string& xml, const std::string& source)
       const char* parent_link = parent ? parent->Attribute("link") : nullptr;
       const char* child_link = child ? child->Attribute("link") : nullptr;
       if (parent_link && child_link) parent_of[child_link] = {parent_link, e->Row()};
+      every_joint_linked = every_joint_linked && parent_link && child_link;
     }
   }
+  if (every_joint_linked) RequireOneRoot(lines, parent_of, source);
   // Joints that form a loop: say so here, before urdfdom builds (and leaks) a cyclic tree.
   for (const auto& [child, parent] : parent_of) {
     std::string link = child;

@@ -144,40 +144,66 @@ TEST(UrdfTest, APartUrdfdomWouldDropIsAnErrorAtItsLink) {
                    "Inertial: inertia element iyy is not a valid double");
 }
 
+// kTwoLinkUrdf with the first `from` replaced by `to`.
+std::string TwoLinkEdited(const std::string& from, const std::string& to) {
+  std::string xml = kTwoLinkUrdf;
+  xml.replace(xml.find(from), from.size(), to);
+  return xml;
+}
+
 // urdfdom skips an element it does not know and reads the first of two: a joint's <orgin>
 // lost its offset (the tool 0.2 m lower), a second <mass> or <parent> was dropped, silently.
 TEST(UrdfTest, AMisspelledOrRepeatedElementIsAnErrorAtItsLine) {
-  const std::string two_link = kTwoLinkUrdf;
-  const auto edited = [&](const std::string& from, const std::string& to) {
-    std::string xml = two_link;
-    xml.replace(xml.find(from), from.size(), to);
-    return xml;
-  };
   ExpectInputError(
-      [&] { ParseUrdf(edited("<origin xyz=\"0 0 0.1\"", "<orgin xyz=\"0 0 0.1\""), "typo.urdf"); },
+      [&] {
+        ParseUrdf(TwoLinkEdited("<origin xyz=\"0 0 0.1\"", "<orgin xyz=\"0 0 0.1\""), "typo.urdf");
+      },
       "typo.urdf", 14,
       "joint[shoulder].orgin: unknown element <orgin>: did you mean <origin>? (urdfdom would "
       "skip it, and the joint would go without it)");
   ExpectInputError(
       [&] {
-        ParseUrdf(edited("<mass value=\"2.0\"/>", "<mass value=\"2.0\"/><mass value=\"200\"/>"),
-                  "mass.urdf");
+        ParseUrdf(
+            TwoLinkEdited("<mass value=\"2.0\"/>", "<mass value=\"2.0\"/><mass value=\"200\"/>"),
+            "mass.urdf");
       },
       "mass.urdf", 5,
       "link[upper].inertial.mass: written twice (also on line 5): urdfdom reads the first and "
       "drops this one; write it once");
   ExpectInputError(
       [&] {
-        ParseUrdf(
-            edited("<parent link=\"base\"/>", "<parent link=\"base\"/><parent link=\"tip\"/>"),
-            "parent.urdf");
+        ParseUrdf(TwoLinkEdited("<parent link=\"base\"/>",
+                                "<parent link=\"base\"/><parent link=\"tip\"/>"),
+                  "parent.urdf");
       },
       "parent.urdf", 13, "joint[shoulder].parent: written twice");
   // an element of an extension (pybullet's <contact>, a namespaced one) is no typo
-  EXPECT_NO_THROW(ParseUrdf(edited("<link name=\"lower\"/>",
-                                   "<link name=\"lower\"><contact><lateral_friction "
-                                   "value=\"1\"/></contact><drake:x/></link>"),
+  EXPECT_NO_THROW(ParseUrdf(TwoLinkEdited("<link name=\"lower\"/>",
+                                          "<link name=\"lower\"><contact><lateral_friction "
+                                          "value=\"1\"/></contact><drake:x/></link>"),
                             "extension.urdf"));
+}
+
+// urdfdom names these without a line ("Two root links found", "joint 'j3' is not unique").
+TEST(UrdfTest, ASecondRootOrANameWrittenTwiceIsNamedWithItsLine) {
+  ExpectInputError(
+      [&] {
+        ParseUrdf(
+            TwoLinkEdited("<link name=\"tip\"/>", "<link name=\"tip\"/><link name=\"spare\"/>"),
+            "root.urdf");
+      },
+      "root.urdf", 11,
+      "link[spare]: a second root: no joint has it as its child, and link 'base' (line 3) is the "
+      "root already");
+  ExpectInputError(
+      [&] {
+        ParseUrdf(TwoLinkEdited("<link name=\"tip\"/>", "<link name=\"upper\"/>"), "twice.urdf");
+      },
+      "twice.urdf", 11,
+      "link[upper]: a second link named 'upper' (the first is on line 4): names must be unique");
+  ExpectInputError(
+      [&] { ParseUrdf(TwoLinkEdited("name=\"elbow\"", "name=\"shoulder\""), "joint.urdf"); },
+      "joint.urdf", 17, "joint[shoulder]: a second joint named 'shoulder'");
 }
 
 TEST(UrdfTest, UnknownLinkListsTheLinks) {
