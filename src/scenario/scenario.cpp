@@ -454,7 +454,14 @@ RobotSpec ParseRobot(const YamlReader& reader, const YAML::Node& r, const std::s
   }
   const std::string limits =
       robot.limits_file.empty() ? LimitsPathFor(robot.model) : robot.limits_file;
-  if (!limits.empty()) robot.warnings = CheckLimitsFileJoints(limits, *robot.robot_model);
+  try {
+    if (!limits.empty()) robot.warnings = CheckLimitsFileJoints(limits, *robot.robot_model);
+  } catch (const InputError& error) {
+    // said where the scenario names the robot, so that `validate FOLDER` tells which
+    // scenario file the broken limits file breaks
+    const char* key = r["limits_file"] ? "limits_file" : "model";
+    reader.Fail(r[key], Join(field, key), std::string("its limits file: ") + error.what());
+  }
   return robot;
 }
 
@@ -872,7 +879,14 @@ ChainSpec ParseChain(const YamlReader& reader, const YAML::Node& c, const std::s
   // Limits as the controller will see them: the robot's own, the limits file, overrides.
   const RobotSpec& robot = *std::find_if(scenario.robots.begin(), scenario.robots.end(),
                                          [&](const RobotSpec& r) { return r.name == chain.robot; });
-  chain.joint_limits = ResolveLimits(robot, chain, model);
+  try {
+    chain.joint_limits = ResolveLimits(robot, chain, model);
+  } catch (const InputError& error) {  // the limits file's, said where the robot is named
+    const size_t index = static_cast<size_t>(&robot - scenario.robots.data());
+    reader.Fail(robot.line,
+                Join(Index("robots", index), robot.limits_file.empty() ? "model" : "limits_file"),
+                std::string("its limits file: ") + error.what());
+  }
   RequireGivenLimits(reader, c, field, scenario, robot, model, chain.joint_limits);
   if (const std::string problem = kinematics::CheckLimits(chain.joint_limits, model);
       !problem.empty()) {

@@ -469,6 +469,21 @@ TEST_F(InvalidScenarioTest, AChainJointWhoseNameACsvHeaderCannotCarryIsRefused) 
   }
 }
 
+// A broken limits.yaml beside the URDF: the error named the limits file alone, so
+// `validate FOLDER` did not say which scenario it broke.
+TEST_F(InvalidScenarioTest, ALimitsFileErrorIsSaidWhereTheScenarioNamesTheRobot) {
+  CopyUr10Urdf(dir_ / "arm.urdf");
+  Write("limits.yaml", "joints:\n  elbow_joint: {ddq_max: fast}\n");
+  const std::string text = Text(InvalidCase{"", {{4, "  - {name: ur10, model: arm.urdf}"}}, ""});
+  const std::string message = test::ErrorOf([&] { LoadRuns(Write("uses.yaml", text).string()); });
+  EXPECT_NE(message.find("uses.yaml:4: robots[0].model: its limits file: "), std::string::npos)
+      << message;
+  EXPECT_NE(message.find("limits.yaml:2: joints.elbow_joint.ddq_max: expected a number, got "
+                         "'fast'"),
+            std::string::npos)
+      << message;
+}
+
 TEST_F(InvalidScenarioTest, MoveItLimitsFileErrorsNameItsFileLineAndField) {
   CopyUr10Urdf(dir_ / "arm.urdf");
   const std::string scenario = Text(InvalidCase{
