@@ -173,17 +173,23 @@ YAML::Node YamlReader::Parse(const std::string& text) const {
   }
   YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
   if (!root || root.IsNull()) throw InputError(file_, 0, "", "file is empty");
-  RequireUniqueKeys(root, "");
   std::set<int> checked;
-  RequireKnownTags(root, "", checked);
+  CheckTree(root, "", checked);
   return root;
 }
 
-// UR's joint_limits.yaml (ROS's xacro convention) writes `max_velocity: !degrees 120.0`;
-// yaml-cpp keeps the tag beside the text and reads "120.0", so a tag that nothing reads
-// would turn degrees into radians, or `!!str 0.3` into a number, in silence.
-void YamlReader::RequireKnownTags(const YAML::Node& node, const std::string& field,
-                                  std::set<int>& checked) const {
+// What yaml-cpp lets pass in silence, checked in one walk over the tree:
+// - a key written twice (a block copied and not deleted): YAML requires a map's keys to be
+//   unique, yaml-cpp does not check it, and one of the two would silently win;
+// - a tag that nothing reads: UR's joint_limits.yaml (ROS's xacro convention) writes
+//   `max_velocity: !degrees 120.0`, and yaml-cpp keeps the tag beside the text "120.0", so
+//   degrees would become radians, or `!!str 0.3` a number. Number() reads !degrees and
+//   !radians on a scalar; any other tag is refused.
+// Each collection is walked once: an alias (*name) is the anchored node itself, found by
+// its position in the text, so nested aliases (a "billion laughs" file) cost no more than
+// the text they are written in.
+void YamlReader::CheckTree(const YAML::Node& node, const std::string& field,
+                           std::set<int>& checked) const {
   if (HasTag(node) && !(node.IsScalar() && IsAngleTag(node.Tag()))) {
     Fail(node, field,
          "YAML tag '" + ShownTag(node.Tag()) +
@@ -192,48 +198,23 @@ void YamlReader::RequireKnownTags(const YAML::Node& node, const std::string& fie
   if (!node.IsSequence() && !node.IsMap()) return;
   if (!checked.insert(node.Mark().pos).second) return;
   if (node.IsSequence()) {
-    for (std::size_t i = 0; i < node.size(); ++i)
-      RequireKnownTags(node[i], Index(field, i), checked);
-    return;
-  }
-  for (const auto& entry : node) {
-    const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "?";
-    if (HasTag(entry.first)) RequireKnownTags(entry.first, Join(field, key), checked);
-    RequireKnownTags(entry.second, Join(field, key), checked);
-  }
-}
-
-// YAML requires a map's keys to be unique, yaml-cpp does not check it, and a key written
-// twice (a block copied and not deleted) would make one of the two silently win.
-// Each collection is checked once: an alias (*name) is the anchored node itself, found by
-// its position in the text, so nested aliases (a "billion laughs" file) cost no more than
-// the text they are written in.
-void YamlReader::RequireUniqueKeys(const YAML::Node& node, const std::string& field) const {
-  std::set<int> checked;
-  RequireUniqueKeys(node, field, checked);
-}
-
-void YamlReader::RequireUniqueKeys(const YAML::Node& node, const std::string& field,
-                                   std::set<int>& checked) const {
-  if (!node.IsSequence() && !node.IsMap()) return;
-  if (!checked.insert(node.Mark().pos).second) return;
-  if (node.IsSequence()) {
-    for (std::size_t i = 0; i < node.size(); ++i) {
-      RequireUniqueKeys(node[i], Index(field, i), checked);
-    }
+    for (std::size_t i = 0; i < node.size(); ++i) CheckTree(node[i], Index(field, i), checked);
     return;
   }
   std::map<std::string, int> first_lines;
   for (const auto& entry : node) {
-    if (!entry.first.IsScalar()) continue;  // a complex key (? [a, b]) is no field name
-    const std::string key = entry.first.Scalar();
-    const auto [first, inserted] = first_lines.emplace(key, Line(entry.first));
-    if (!inserted) {
-      Fail(entry.first, Join(field, key),
-           "duplicate key (also on line " + std::to_string(first->second) +
-               "): write each key once");
+    const bool named = entry.first.IsScalar();  // a complex key (? [a, b]) is no field name
+    const std::string key = named ? entry.first.Scalar() : "?";
+    if (named) {
+      const auto [first, inserted] = first_lines.emplace(key, Line(entry.first));
+      if (!inserted) {
+        Fail(entry.first, Join(field, key),
+             "duplicate key (also on line " + std::to_string(first->second) +
+                 "): write each key once");
+      }
     }
-    RequireUniqueKeys(entry.second, Join(field, key), checked);
+    if (HasTag(entry.first)) CheckTree(entry.first, Join(field, key), checked);
+    CheckTree(entry.second, Join(field, key), checked);
   }
 }
 

@@ -51,15 +51,10 @@ class YamlReader {
   std::vector<double> Numbers(const YAML::Node& node, const std::string& field, int count) const;
 
  private:
-  // Fails on a node (at any depth) with a YAML tag other than !degrees or !radians on a
-  // scalar (Number() reads those two; any other tag would be dropped unread).
-  void RequireKnownTags(const YAML::Node& node, const std::string& field,
-                        std::set<int>& checked) const;
-  // Fails on a key that a map of `node` (at any depth) holds twice.
-  void RequireUniqueKeys(const YAML::Node& node, const std::string& field) const;
-  // The same, skipping the collections at the text positions in `checked` (and adding its).
-  void RequireUniqueKeys(const YAML::Node& node, const std::string& field,
-                         std::set<int>& checked) const;
+  // Fails on a key that a map (at any depth) holds twice, and on a YAML tag other than
+  // !degrees or !radians on a scalar; skips the collections at the text positions in
+  // `checked` (and adds its).
+  void CheckTree(const YAML::Node& node, const std::string& field, std::set<int>& checked) const;
 
   std::string file_;
 };
