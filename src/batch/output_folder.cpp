@@ -4,11 +4,13 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "lc3sim/common/atomic_file.h"
 #include "lc3sim/common/input_error.h"
@@ -54,6 +56,16 @@ int RemoveTemporaryFiles(const fs::path& dir) {
   return removed;
 }
 
+// The first `count` bytes of the file at `path` (fewer when it is shorter): what the
+// checks that lc3sim replaces only its own earlier outputs read.
+std::string FileStart(const fs::path& path, size_t count) {
+  std::ifstream in(path, std::ios::binary);
+  std::string start(count, '\0');
+  in.read(start.data(), static_cast<std::streamsize>(count));
+  start.resize(static_cast<size_t>(in.gcount()));
+  return start;
+}
+
 // How each batch file lc3sim writes into `-o` begins (batch_outputs.cpp, statistics.cpp).
 struct BatchFileSignature {
   const char* name;
@@ -75,11 +87,8 @@ void RequireBatchFilesAreLc3sims(const fs::path& dir) {
     const fs::path path = dir / file.name;
     std::error_code error;
     if (!fs::is_regular_file(path, error)) continue;
-    std::ifstream in(path, std::ios::binary);
     const std::string signature = file.start;
-    std::string start(signature.size(), '\0');
-    in.read(start.data(), static_cast<std::streamsize>(start.size()));
-    start.resize(static_cast<size_t>(in.gcount()));
+    const std::string start = FileStart(path, signature.size());
     if (start.empty() || start == signature) continue;
     throw InputError(path.string(), 0, "-o",
                      "exists and is not a batch file of lc3sim: lc3sim replaces only its own "
@@ -98,8 +107,8 @@ void RemoveEarlierBatchFiles(const std::string& dir) {
 }
 
 bool IsReservedOutputName(const std::string& name) {
-  return name == "summary.csv" || name == "summary.md" || name == "batch.json" ||
-         name == "statistics.csv" || name == "statistics.md";
+  return std::any_of(std::begin(kBatchFileSignatures), std::end(kBatchFileSignatures),
+                     [&](const BatchFileSignature& file) { return name == file.name; });
 }
 
 OutputFolder::OutputFolder(const std::string& dir) {
@@ -151,10 +160,7 @@ namespace {
 // Whether the file at `path` (which exists) holds `kind`, by its first bytes: an empty file
 // holds nothing to lose.
 bool HoldsKind(const std::string& path, OutputKind kind) {
-  std::ifstream in(path, std::ios::binary);
-  char head[64] = {};
-  in.read(head, sizeof head);
-  const std::string start(head, static_cast<size_t>(in.gcount()));
+  const std::string start = FileStart(path, 64);
   if (start.empty()) return true;
   if (kind == OutputKind::kPng) return start.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0;
   const size_t first = start.find_first_not_of(" \t\r\n");

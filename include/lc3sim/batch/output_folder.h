@@ -7,7 +7,8 @@
 
 namespace lc3sim::batch {
 
-/// The names a batch folder keeps for itself (summary.csv, summary.md, batch.json).
+/// The names a batch folder keeps for itself (summary.csv, summary.md, statistics.csv,
+/// statistics.md, batch.json).
 bool IsReservedOutputName(const std::string& name);
 
 /// Removes the batch files (summary.csv, summary.md, statistics.*, batch.json) of an earlier
