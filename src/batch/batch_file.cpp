@@ -134,15 +134,21 @@ std::vector<metrics::RunMetrics> ReadBatchMetrics(const std::string& dir) {
 
 namespace {
 
+// The digest batch.json records for `file`, "" where it has none (an earlier version's
+// batch.json, a file that could not be read).
+std::string DigestOf(const BatchInfo& info, const std::string& file) {
+  const auto digest = info.input_digests.find(file);
+  return digest == info.input_digests.end() ? "" : digest->second;
+}
+
 // A batch's input files in order (the order they were typed in does not matter), each as
 // its path or, where batch.json has it, its digest: the same file typed ./s.yaml, or from
 // another folder, is the same input, and a file edited between shards is not.
 std::vector<std::string> SortedInputs(const BatchInfo& info) {
   std::vector<std::string> inputs;
   for (const std::string& file : info.inputs) {
-    const auto digest = info.input_digests.find(file);
-    const bool known = digest != info.input_digests.end() && !digest->second.empty();
-    inputs.push_back(known ? digest->second : fs::path(file).lexically_normal().string());
+    const std::string digest = DigestOf(info, file);
+    inputs.push_back(!digest.empty() ? digest : fs::path(file).lexically_normal().string());
   }
   std::sort(inputs.begin(), inputs.end());
   return inputs;
@@ -152,11 +158,8 @@ std::vector<std::string> SortedInputs(const BatchInfo& info) {
 std::string ListedInputs(const BatchInfo& info) {
   std::string text;
   for (const std::string& file : info.inputs) {
-    const auto digest = info.input_digests.find(file);
-    text +=
-        (text.empty() ? "" : ", ") + file +
-        (digest != info.input_digests.end() && !digest->second.empty() ? " (" + digest->second + ")"
-                                                                       : "");
+    const std::string digest = DigestOf(info, file);
+    text += (text.empty() ? "" : ", ") + file + (digest.empty() ? "" : " (" + digest + ")");
   }
   return "[" + text + "]";
 }
@@ -244,16 +247,12 @@ std::string MergedRevision(const std::vector<BatchFile>& batches) {
 // Adds `file` of a shard to the merged inputs, once: the same path, or the same content
 // under another path (./s.yaml), is there already.
 void AddInput(const BatchInfo& shard, const std::string& file, BatchInfo& merged) {
-  const auto digest = shard.input_digests.find(file);
-  const bool known = digest != shard.input_digests.end() && !digest->second.empty();
+  const std::string digest = DigestOf(shard, file);
   for (const std::string& input : merged.inputs) {
-    const auto other = merged.input_digests.find(input);
-    if (input == file ||
-        (known && other != merged.input_digests.end() && other->second == digest->second))
-      return;
+    if (input == file || (!digest.empty() && DigestOf(merged, input) == digest)) return;
   }
   merged.inputs.push_back(file);
-  if (digest != shard.input_digests.end()) merged.input_digests.emplace(file, digest->second);
+  if (!digest.empty()) merged.input_digests.emplace(file, digest);
 }
 
 }  // namespace
