@@ -84,19 +84,23 @@ BaselineRun ReadRun(const json::Value& value) {
   return run;
 }
 
+bool BeginsAMetricName(const Baseline& baseline, const std::string& key) {
+  for (const auto& [id, run] : *baseline.runs) {
+    for (const auto& [chain, values] : run.chains) {
+      for (const auto& [name, value] : values) {
+        if (name.rfind(key, 0) == 0) return true;
+      }
+    }
+  }
+  return false;
+}
+
 // A tolerance key must be "default" or begin some metric's name: a misspelt one
 // (`violationz`) left its metrics on the default tolerance, unsaid.
 void RequireTolerancesThatApply(const json::Value& tolerances, const Baseline& baseline) {
   if (!baseline.runs || baseline.runs->empty()) return;  // a claims-only baseline
   for (const auto& [key, tolerance] : tolerances.Members()) {
-    if (key == "default") continue;
-    bool applies = false;
-    for (const auto& [id, run] : *baseline.runs) {
-      for (const auto& [chain, values] : run.chains) {
-        for (const auto& [name, value] : values) applies = applies || name.rfind(key, 0) == 0;
-      }
-    }
-    if (!applies)
+    if (key != "default" && !BeginsAMetricName(baseline, key))
       tolerance.Fail(
           "begins no metric's name in the baseline's runs (a typo?), so it applies "
           "to none");
