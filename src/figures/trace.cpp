@@ -19,18 +19,23 @@ bool EndsWith(const std::string& text, const std::string& suffix) {
          text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-// The first non-empty line after `position` (the first row of data), split at commas.
-std::vector<std::string> FirstRow(const std::string& text, size_t position) {
-  while (position < text.size()) {
+// The lines of a text, one at a time, without their '\r' (files written on Windows).
+struct LineReader {
+  const std::string& text;
+  size_t position = 0;
+  int number = 0;  ///< of the line last read, 1-based
+
+  bool Next(std::string& line) {
+    if (position >= text.size()) return false;
     size_t end = text.find('\n', position);
     if (end == std::string::npos) end = text.size();
-    std::string line(text, position, end - position);
+    line.assign(text, position, end - position);
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (!line.empty()) return SplitAt(line, ',');
     position = end + 1;
+    ++number;
+    return true;
   }
-  return {};
-}
+};
 
 // Which columns are the text column `<chain>.status`: a name ending in `.status` whose first
 // cell is not a number. The name alone is not enough: a joint named `status` has the numeric
@@ -68,28 +73,21 @@ Trace Trace::Load(const std::string& path) {
 
   Trace trace;
   trace.file_ = path;
-  size_t position = 0;
-  int line_number = 0;
-  auto next_line = [&](std::string& line) {
-    if (position >= text.size()) return false;
-    size_t end = text.find('\n', position);
-    if (end == std::string::npos) end = text.size();
-    line.assign(text, position, end - position);
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    position = end + 1;
-    ++line_number;
-    return true;
-  };
-
+  LineReader lines{text};
   std::string line;
-  if (!next_line(line) || line.empty()) throw InputError(path, 1, "", "no header line");
+  if (!lines.Next(line) || line.empty()) throw InputError(path, 1, "", "no header line");
   trace.names_ = SplitAt(line, ',');
   if (trace.names_.front() != "t") {
     throw InputError(path, 1, "t",
                      "the first column must be 't', got '" + trace.names_.front() + "'");
   }
-  // numeric columns in file order; text columns map to nullptr
-  const std::vector<bool> text_columns = StatusColumns(trace.names_, FirstRow(text, position));
+  // numeric columns in file order; text columns map to nullptr, told by the first row of
+  // data (read ahead on a copy of the reader)
+  std::vector<std::string> first_row;
+  for (LineReader ahead = lines; first_row.empty() && ahead.Next(line);) {
+    if (!line.empty()) first_row = SplitAt(line, ',');
+  }
+  const std::vector<bool> text_columns = StatusColumns(trace.names_, first_row);
   std::vector<std::vector<double>*> targets;
   for (size_t c = 0; c < trace.names_.size(); ++c) {
     const std::string& name = trace.names_[c];
@@ -105,7 +103,7 @@ Trace Trace::Load(const std::string& path) {
     if (column != nullptr) column->reserve(expected_rows);
   }
 
-  while (next_line(line)) {
+  while (lines.Next(line)) {
     if (line.empty()) continue;
     size_t start = 0;
     size_t cell = 0;
@@ -113,7 +111,7 @@ Trace Trace::Load(const std::string& path) {
       const size_t comma = line.find(',', start);
       const size_t stop = comma == std::string::npos ? line.size() : comma;
       if (cell >= targets.size()) {
-        throw InputError(path, line_number, "",
+        throw InputError(path, lines.number, "",
                          "more than " + std::to_string(targets.size()) + " cells (the header has " +
                              std::to_string(targets.size()) + " columns)");
       }
@@ -122,7 +120,7 @@ Trace Trace::Load(const std::string& path) {
         char* end = nullptr;
         const double number = std::strtod(value.c_str(), &end);
         if (value.empty() || end != value.c_str() + value.size()) {
-          throw InputError(path, line_number, trace.names_[cell],
+          throw InputError(path, lines.number, trace.names_[cell],
                            "expected a number, got '" + value + "'");
         }
         targets[cell]->push_back(number);
@@ -133,7 +131,7 @@ Trace Trace::Load(const std::string& path) {
     }
     if (cell != targets.size()) {
       throw InputError(
-          path, line_number, "",
+          path, lines.number, "",
           "expected " + std::to_string(targets.size()) + " cells, got " + std::to_string(cell));
     }
     ++trace.rows_;
