@@ -51,6 +51,16 @@ for extra in "-march=native" "-fsanitize=address,undefined"; do
   rm -rf "$work/example-flags"
 done
 
+echo "== find_package(lc3sim COMPONENTS …) names a component it does not have"
+mkdir "$work/bogus"
+printf 'cmake_minimum_required(VERSION 3.16)\nproject(bogus CXX)\nfind_package(lc3sim REQUIRED COMPONENTS control bogus)\n' \
+  > "$work/bogus/CMakeLists.txt"
+if cmake -S "$work/bogus" -B "$work/bogus/build" -DCMAKE_PREFIX_PATH="$prefix" > "$work/bogus.log" 2>&1; then
+  echo "install: find_package with an unknown component succeeded" >&2; exit 1
+fi
+grep -q "unknown component 'bogus'" "$work/bogus.log" || { cat "$work/bogus.log"; exit 1; }
+echo "COMPONENTS bogus: refused, naming it"
+
 echo "== examples/pkg_config/dls_step.cpp with pkg-config lc3sim"
 flags=$(PKG_CONFIG_PATH="$prefix/lib/pkgconfig" pkg-config --cflags --libs lc3sim)
 echo "pkg-config --cflags --libs lc3sim: $flags"

@@ -22,12 +22,12 @@ void CheckRunIds(const std::string& file, const std::vector<scenario::RunSpec>& 
   for (const scenario::RunSpec& run : runs) {
     if (IsReservedOutputName(run.id)) {
       throw InputError(
-          file, 0, "name",
+          file, run.scenario.name_line, "name",
           "run id '" + run.id + "' is the name of a batch output file; rename the scenario");
     }
     const auto [it, inserted] = ids.emplace(run.id, file);
     if (!inserted) {
-      throw InputError(file, 0, "name",
+      throw InputError(file, run.scenario.name_line, "name",
                        "run id '" + run.id + "' is also produced by " + it->second +
                            "; give the scenarios distinct names (name:, default the file's stem)");
     }

@@ -10,6 +10,7 @@
 #include "lc3sim/common/decimal.h"
 #include "lc3sim/common/heap.h"
 #include "lc3sim/common/input_error.h"
+#include "lc3sim/common/split.h"
 
 namespace lc3sim::cli {
 void ReportInputError(const InputError& error) {
@@ -37,7 +38,7 @@ std::vector<double> ParseNumberList(const std::string& text, const std::string& 
   std::stringstream list(text);
   std::string item;
   while (std::getline(list, item, ',')) {
-    const std::optional<double> value = ParseDecimal(item);
+    const std::optional<double> value = ParseDecimal(TrimSpaces(item));  // "0, 0.1 ,0" too
     if (!value) {
       throw InputError(
           "command line", 0, option,

@@ -14,4 +14,11 @@ std::vector<std::string> SplitAt(const std::string& text, char separator) {
   return parts;
 }
 
+std::string TrimSpaces(const std::string& text) {
+  const size_t first = text.find_first_not_of(" \t");
+  if (first == std::string::npos) return "";
+  const size_t last = text.find_last_not_of(" \t");
+  return text.substr(first, last - first + 1);
+}
+
 }  // namespace lc3sim

@@ -305,10 +305,16 @@ void Lc3Controller::Reset() {
   // Everything a step carries to the next, as the constructor leaves it: the previous
   // command and change (velocity source, jerk window) and the simplex's warm-start basis,
   // whose vertex and last bits the next solves depend on. The rest of the scratch is
-  // written by each step before it is read.
+  // written by each step before it is read; what last_*() report is zeroed as in a fresh
+  // controller, so that they do not show a step of the run before the reset.
   has_previous_command_ = false;
   previous_command_.setZero();
   previous_change_.setZero();
+  for (Eigen::VectorXd* reported : {&velocity_, &c_min_, &c_max_, &recovery_offset_, &lp_objective_,
+                                    &lp_row_lower_, &lp_row_upper_, &lp_x_upper_, &lp_solution_})
+    reported->setZero();
+  lp_matrix_.setZero();
+  lp_optimum_ = 0.0;
   solver_->Reset();
   if (fallback_solver_) fallback_solver_->Reset();
   ResetCounters();

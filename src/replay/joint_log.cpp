@@ -48,13 +48,7 @@ char SeparatorOf(const std::string& header) {
 std::vector<std::string> Fields(const std::string& line, char separator) {
   std::vector<std::string> fields = SplitAt(line, separator);
   for (std::string& field : fields) {
-    const size_t first = field.find_first_not_of(" \t");
-    if (first == std::string::npos) {
-      field.clear();
-      continue;
-    }
-    const size_t last = field.find_last_not_of(" \t");
-    if (first > 0 || last + 1 < field.size()) field = field.substr(first, last - first + 1);
+    field = TrimSpaces(field);
     if (field.size() >= 2 && field.front() == '"' && field.back() == '"')
       field = field.substr(1, field.size() - 2);
   }

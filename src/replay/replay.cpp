@@ -56,15 +56,17 @@ std::string IrregularRowsWarning(const JointLog& log, const std::vector<double>&
 }
 
 // A period no sim.dt can have: most likely t is not in seconds (ROS time stamps in
-// nanoseconds, a logger's microseconds), and the rate advice would be nonsense.
-std::string TimeUnitWarning(const JointLog& log, double period) {
+// nanoseconds, a logger's microseconds). Refused rather than warned about, because the
+// log's t becomes the traces' t and every time in metrics.json (convergence_time_s, a
+// target's hold), which would all be off by the unit's factor.
+[[noreturn]] void ThrowTimeUnitError(const JointLog& log, double period) {
   std::ostringstream text;
   text.precision(3);
-  text << log.file << ": its rows are " << period << " s apart (the median interval), more "
-       << "than any sim.dt may be (" << scenario::kMaxDt
-       << " s): is t in seconds? Time stamps in nanoseconds or microseconds must be divided "
-          "by 1e9 or 1e6";
-  return text.str();
+  text << "its rows are " << period << " s apart (the median interval), more than any "
+       << "sim.dt may be (" << scenario::kMaxDt
+       << " s): t must be in seconds; divide time stamps in nanoseconds or microseconds by "
+          "1e9 or 1e6";
+  throw InputError(log.file, log.line.size() > 1 ? log.line[1] : 0, "t", text.str());
 }
 
 // Recorded positions this far beyond a joint's limits [rad] ([m]), or velocities this many
@@ -159,7 +161,7 @@ std::vector<std::string> LogRateWarnings(const JointLog& log,
   if (t.size() < 2) return {};
   const std::vector<double> intervals = RowIntervals(t);
   const double period = Period(intervals);
-  if (period > scenario::kMaxDt) return {TimeUnitWarning(log, period)};
+  if (period > scenario::kMaxDt) ThrowTimeUnitError(log, period);
   std::set<double> warned;
   std::vector<std::string> warnings;
   for (const scenario::RunSpec& run : runs) {
@@ -257,7 +259,11 @@ ReplayPlan PlanReplay(const std::string& log_path, const std::string& scenario_p
   scenario::RunSpec recorded = RecordedRunSpec(scenario_path);
   for (const scenario::RunSpec& run : plan.runs) {
     if (run.id == recorded.id) {
-      throw InputError(scenario_path, 0, "controllers",
+      const auto& controllers = run.scenario.controllers;
+      const auto variant = std::find_if(controllers.begin(), controllers.end(),
+                                        [&](const auto& c) { return c.name == run.variant; });
+      throw InputError(scenario_path, variant != controllers.end() ? variant->line : 0,
+                       "controllers",
                        "run id '" + run.id + "' is the one of the log's recorded commands; " +
                            "rename the controller variant");
     }

@@ -275,6 +275,7 @@ ControllerSpec ParseController(const YamlReader& reader, const YAML::Node& c,
                     "nullspace_weight", "lp_backend", "nullspace_gain", "nullspace",
                     "velocity_source", "velocity_tolerance", "velocity_filter_gain", "jerk_limit"});
   ControllerSpec spec;
+  spec.line = YamlReader::Line(c);
   if (!c["name"]) reader.Fail(c, Join(field, "name"), "missing");
   spec.name = Name(reader, c["name"], Join(field, "name"));
   for (const ControllerSpec& other : earlier) {
@@ -595,7 +596,8 @@ kinematics::ChainModel ParseChainIdentity(const YamlReader& reader, const YAML::
   } catch (const InputError& error) {
     const bool on_joint = error.field().rfind("joint[", 0) == 0;
     const char* key = on_joint || error.field() != "base_link" ? "tip_link" : "base_link";
-    reader.Fail(on_joint ? c : c[key], Join(field, key), error.problem());
+    // a joint's problem is the URDF's: said with its file, line and field
+    reader.Fail(on_joint ? c : c[key], Join(field, key), on_joint ? error.what() : error.problem());
   }
   if (model->dof() == 0) {
     reader.Fail(c["tip_link"], Join(field, "tip_link"),
@@ -898,6 +900,11 @@ ChainSpec ParseChain(const YamlReader& reader, const YAML::Node& c, const std::s
     const std::vector<std::string> effort =
         EffortWarnings(*robot.robot_model, model, chain.joint_limits);
     chain.warnings.insert(chain.warnings.end(), effort.begin(), effort.end());
+    for (const kinematics::ChainJoint& joint : model.joints()) {
+      const int link = robot.robot_model->joints()[joint.urdf_joint].child_link;
+      std::string inertia = sim::ImplausibleInertiaWarning(*robot.robot_model, link);
+      if (!inertia.empty()) chain.warnings.push_back(std::move(inertia));
+    }
   }
   AppendReachWarnings(reader, c, field, *robot.robot_model, model, chain);
   // e.g. a damping sweep whose runs would all be the same
@@ -1027,6 +1034,7 @@ Scenario ParseScenario(const YamlReader& reader, const YAML::Node& root,
   Scenario scenario;
   scenario.file = reader.file();
   scenario.name = root["name"] ? Name(reader, root["name"], "name") : default_name;
+  if (root["name"]) scenario.name_line = YamlReader::Line(root["name"]);
   if (!root["name"] && !IsSafeName(default_name)) {
     reader.Fail(root, "name",
                 "missing, and the file name '" + default_name + "' is not a valid default (" +

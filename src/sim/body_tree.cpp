@@ -168,19 +168,39 @@ void ValidateForDynamics(const RobotModel& robot, const BodyTree& tree) {
   for (size_t b = 1; b < tree.bodies.size(); ++b) {
     const MergedBody& body = tree.bodies[b];
     const auto& joint = joints[body.joint];
-    const std::string field = "link[" + links[body.anchor_link].name + "].inertial";
+    // the field and its line are those of the link the joint moves, where the fix goes
+    const auto& anchor = links[body.anchor_link];
+    const std::string field = "link[" + anchor.name + "].inertial";
     const std::string what = "the body moved by joint '" + joint.name + "'" +
                              (body.links.size() > 1 ? " (with the links fixed to it)" : "");
     if (!(body.mass > 0.0)) {
-      ThrowModelError(robot, joint.line, field + ".mass",
+      ThrowModelError(robot, anchor.line, field + ".mass",
                       what + " needs a total mass > 0, got " + Format(body.mass) + " kg");
     }
     if (!(body.principal_inertia.minCoeff() > 0.0)) {
-      ThrowModelError(robot, joint.line, field + ".inertia",
+      ThrowModelError(robot, anchor.line, field + ".inertia",
                       what + " needs a positive definite inertia, got principal moments " +
                           Format(body.principal_inertia) + " kg m^2");
     }
   }
+}
+
+std::string ImplausibleInertiaWarning(const RobotModel& robot, int link_index) {
+  const auto& link = robot.links()[static_cast<size_t>(link_index)];
+  if (!link.inertial || !link.inertial->I_C.allFinite()) return "";
+  // ascending; a thin rod has I1 = 0 and I2 = I3, on the bound itself
+  const Eigen::Vector3d moments =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(link.inertial->I_C).eigenvalues();
+  constexpr double kRoundingOfUrdfValues = 1e-3;
+  if (!(moments[2] > (moments[0] + moments[1]) * (1.0 + kRoundingOfUrdfValues) && moments[2] > 0.0))
+    return "";
+  std::string message = robot.source().empty() ? robot.name() : robot.source();
+  if (link.line > 0) message += ":" + std::to_string(link.line);
+  return message + ": link[" + link.name + "].inertial.inertia: principal moments " +
+         Format(moments) +
+         " kg m^2 break the triangle inequality (the largest exceeds the sum of the other "
+         "two), which holds for every rigid body: Bullet simulates them as given; check the "
+         "link's <inertia> (a typo, or a moment about another axis)";
 }
 
 }  // namespace lc3sim::sim

@@ -211,8 +211,12 @@ ElementLines ReadElementLines(const std::string& xml, const std::string& source)
   TiXmlDocument document;
   document.Parse(xml.c_str());
   if (document.Error()) {
+    // the row where the parser gave up, which for an unclosed tag or a missing end tag is
+    // past the mistake (as any XML parser's is)
     throw InputError(source, document.ErrorRow(), "",
-                     std::string("malformed XML: ") + document.ErrorDesc());
+                     std::string("malformed XML: ") + document.ErrorDesc() +
+                         " (found here; the mistake may be on an earlier line, e.g. a tag "
+                         "without its '>' or an element never closed)");
   }
   const TiXmlElement* robot = document.FirstChildElement("robot");
   if (robot == nullptr) throw InputError(source, 1, "robot", "no <robot> element");
@@ -343,14 +347,53 @@ Link ToLink(const std::string& name, const ::urdf::Link& urdf_link) {
   return link;
 }
 
+// urdfdom takes any number as a size: a negative or non-finite one describes no shape
+// (the renderer would draw it inside out, Bullet's collision shape would be invalid).
+void RequireValidSizes(const Link& link, const char* kind, const std::vector<Shape>& shapes,
+                       const std::string& source) {
+  for (size_t i = 0; i < shapes.size(); ++i) {
+    const Geometry& g = shapes[i].geometry;
+    const std::string field =
+        "link[" + link.name + "]." + kind + "[" + std::to_string(i) + "].geometry.";
+    auto require = [&](double value, const char* attribute) {
+      if (std::isfinite(value) && value >= 0.0) return;
+      std::ostringstream got;
+      got << value;
+      throw InputError(source, link.line, field + attribute,
+                       "a size must be finite and >= 0 [m], got " + got.str());
+    };
+    switch (g.type) {
+      case Geometry::Type::kBox:
+        for (int axis = 0; axis < 3; ++axis) require(g.box_size[axis], "box.size");
+        break;
+      case Geometry::Type::kCylinder:
+        require(g.radius, "cylinder.radius");
+        require(g.length, "cylinder.length");
+        break;
+      case Geometry::Type::kSphere:
+        require(g.radius, "sphere.radius");
+        break;
+      case Geometry::Type::kMesh:
+        for (int axis = 0; axis < 3; ++axis) {
+          if (!std::isfinite(g.mesh_scale[axis]))
+            throw InputError(source, link.line, field + "mesh.scale", "must be finite");
+        }
+        break;
+    }
+  }
+}
+
 // The links urdfdom built, in document order (the order users read them in).
-std::vector<Link> ToLinks(const ::urdf::ModelInterface& urdf_model, const ElementLines& lines) {
+std::vector<Link> ToLinks(const ::urdf::ModelInterface& urdf_model, const ElementLines& lines,
+                          const std::string& source) {
   std::vector<Link> links;
   for (const auto& [name, line] : lines.links) {
     const auto found = urdf_model.links_.find(name);
     if (found == urdf_model.links_.end()) continue;
     links.push_back(ToLink(name, *found->second));
     links.back().line = line;
+    RequireValidSizes(links.back(), "visual", links.back().visuals, source);
+    RequireValidSizes(links.back(), "collision", links.back().collisions, source);
   }
   return links;
 }
@@ -479,7 +522,7 @@ RobotModel ParseUrdf(const std::string& xml, const std::string& source) {
   CheckElementCounts(xml, source);
   const ElementLines lines = ReadElementLines(xml, source);
   const ::urdf::ModelInterfaceSharedPtr urdf_model = RunUrdfdom(xml, source, lines);
-  std::vector<Link> links = ToLinks(*urdf_model, lines);
+  std::vector<Link> links = ToLinks(*urdf_model, lines, source);
   std::vector<Joint> joints = ToJoints(*urdf_model, lines, links, source);
   const int root = CheckTree(*urdf_model, links, joints, source);
   return RobotModel(urdf_model->getName(), source, std::move(links), std::move(joints), root);

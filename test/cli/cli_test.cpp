@@ -45,6 +45,12 @@ TEST(CliTest, FkPrintsTheUr10ZeroPoseAsFourRowsOfFour) {
   EXPECT_GE(longest, 17u) << result.output;
 }
 
+TEST(CliTest, FkReadsAListWithSpacesAroundItsEntries) {
+  const auto spaced = RunLc3sim("fk ur10 --tip tool0 --q '0, 0.1 ,0,0,0,0'");
+  ASSERT_EQ(spaced.exit_code, 0) << spaced.output;
+  EXPECT_EQ(spaced.output, RunLc3sim("fk ur10 --tip tool0 --q 0,0.1,0,0,0,0").output);
+}
+
 TEST(CliTest, FkOfBaxterRightHand) {
   const auto result =
       RunLc3sim("fk baxter --tip right_hand --q 0.08,-1.0,1.19,1.94,-0.67,1.03,0.5");

@@ -151,7 +151,10 @@ TEST_F(ReliabilityTest, ARunIdEqualToABatchOutputFileIsRefused) {
   Scenario("s.yaml", "summary.csv", {{"tip_link: tool0", "tip_link: tool0\n    controller: dls"}});
   const auto result = RunLc3sim("run s.yaml -o out --no-trace", dir_.string());
   EXPECT_EQ(result.exit_code, kExitBadInput) << result.output;
-  EXPECT_NE(result.output.find("name of a batch output file"), std::string::npos) << result.output;
+  EXPECT_NE(
+      result.output.find("s.yaml:1: name: run id 'summary.csv' is the name of a batch output file"),
+      std::string::npos)
+      << result.output;
 }
 
 // --- resource limits, checked before anything runs --------------------------------------
@@ -161,7 +164,7 @@ TEST_F(ReliabilityTest, ValidateRefusesTheRunIdsRunRefusesAndAFileTwiceIsReadOnc
   Scenario("b.yaml", "same");
   const auto validate = RunLc3sim("validate a.yaml b.yaml", dir_.string());
   EXPECT_EQ(validate.exit_code, kExitBadInput) << validate.output;  // ok, ok before
-  EXPECT_NE(validate.output.find("b.yaml: name: run id 'same-dls' is also produced by a.yaml"),
+  EXPECT_NE(validate.output.find("b.yaml:1: name: run id 'same-dls' is also produced by a.yaml"),
             std::string::npos)
       << validate.output;
   const auto run = RunLc3sim("run a.yaml b.yaml -o out --no-trace", dir_.string());

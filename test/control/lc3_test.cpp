@@ -638,10 +638,17 @@ TEST(Lc3Test, ResetGivesTheCommandsOfAFreshControllerBitForBit) {
   for (const auto& [name, parameters] : variants) {
     Lc3Controller fresh(parameters, loaded.limits);
     const std::vector<Eigen::VectorXd> expected = NoisyUr10Run(fresh, 1, 1500);
+    const Lc3Controller fresh_before(parameters, loaded.limits);
     Lc3Controller reused(parameters, loaded.limits);
     NoisyUr10Run(reused, 2, 1500);
     reused.Reset();
     EXPECT_EQ(reused.counters().steps, 0) << name;
+    // what the accessors report is a fresh controller's, not the step before the reset
+    EXPECT_EQ(reused.last_upper_bound(), fresh_before.last_upper_bound()) << name;
+    EXPECT_EQ(reused.last_lp_solution(), fresh_before.last_lp_solution()) << name;
+    EXPECT_EQ(reused.last_lp_matrix(), fresh_before.last_lp_matrix()) << name;
+    EXPECT_EQ(reused.last_velocity(), fresh_before.last_velocity()) << name;
+    EXPECT_EQ(reused.last_lp_optimum(), fresh_before.last_lp_optimum()) << name;
     const std::vector<Eigen::VectorXd> after_reset = NoisyUr10Run(reused, 1, 1500);
     int differing = 0;
     for (size_t k = 0; k < expected.size(); ++k) differing += expected[k] != after_reset[k];

@@ -110,14 +110,12 @@ TEST_F(JointLogTest, ALogWhoseRowsAreNotSimDtApartIsWarnedAbout) {
   at_log_rate.front().scenario.sim.dt = 0.01;
   EXPECT_TRUE(replay::LogRateWarnings(Parse(LogWithRowsApart(0.01, 50)), at_log_rate).empty());
   EXPECT_TRUE(replay::LogRateWarnings(Parse(LogWithRowsApart(0.01, 1)), runs_).empty());
-  // nanosecond time stamps: no sim.dt advice, the unit is asked about
-  const std::vector<std::string> nanoseconds =
-      replay::LogRateWarnings(Parse(LogWithRowsApart(1e7, 50)), runs_);
-  ASSERT_EQ(nanoseconds.size(), 1u);
-  EXPECT_EQ(nanoseconds[0],
-            "log.csv: its rows are 1e+07 s apart (the median interval), more than any sim.dt may "
-            "be (0.1 s): is t in seconds? Time stamps in nanoseconds or microseconds must be "
-            "divided by 1e9 or 1e6");
+  // nanosecond time stamps: refused, at the second row (line 3), since every time in the
+  // outputs would be in the log's unit
+  EXPECT_EQ(ErrorOf([&] { replay::LogRateWarnings(Parse(LogWithRowsApart(1e7, 50)), runs_); }),
+            "log.csv:3: t: its rows are 1e+07 s apart (the median interval), more than any "
+            "sim.dt may be (0.1 s): t must be in seconds; divide time stamps in nanoseconds or "
+            "microseconds by 1e9 or 1e6");
 }
 
 // A 100 Hz log that dropped rows: the period is the median interval, not the mean, and the

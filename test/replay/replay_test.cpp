@@ -17,6 +17,7 @@
 #include "lc3sim/runner/run.h"
 #include "lc3sim/scenario/scenario.h"
 #include "support/csv_text.h"
+#include "support/input_error_text.h"
 #include "support/run_command.h"
 
 namespace lc3sim {
@@ -170,6 +171,14 @@ TEST(ReplayTest, TheRecordedRunHoldsTheLogsCommandsAndTheirLimitUsage) {
             from_run.chains[0].commanded.peak_ratio.acceleration);
   EXPECT_EQ(from_log.chains[0].commanded.violations.acceleration,
             from_run.chains[0].commanded.violations.acceleration);
+  // a variant of that name would write over it: refused at its line
+  std::string text = kScenario;
+  text.replace(text.find("name: dls, type: dls"), 9, "name: recorded");
+  const fs::path clash = Write(dir / "clash.yaml", text);
+  EXPECT_EQ(test::ErrorOf([&] { replay::PlanReplay(log.string(), clash.string(), false); }),
+            clash.string() +
+                ":7: controllers: run id 'replayed-recorded' is the one of the log's recorded "
+                "commands; rename the controller variant");
 }
 
 // A sweep of a replayed scenario: each point's controllers replay the log, the recorded

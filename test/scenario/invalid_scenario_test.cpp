@@ -656,7 +656,7 @@ TEST_F(InvalidScenarioTest, MasslessLinkSuggestsAnInertialOrTheKinematicEngine) 
       result.output.find(bullet.string() + ":4: robots[0].model: cannot simulate the robot: "),
       std::string::npos)
       << result.output;
-  EXPECT_NE(result.output.find("hinge.urdf:7: link[arm].inertial.mass: the body moved by joint "
+  EXPECT_NE(result.output.find("hinge.urdf:4: link[arm].inertial.mass: the body moved by joint "
                                "'hinge' (with the links fixed to it) needs a total mass > 0, got "
                                "0 kg; add an <inertial> (mass > 0, positive definite inertia) to "
                                "that link, or run the robot as it is with sim.engine: kinematic"),
@@ -665,6 +665,33 @@ TEST_F(InvalidScenarioTest, MasslessLinkSuggestsAnInertialOrTheKinematicEngine) 
   // as it says: the kinematic engine runs it
   const fs::path kinematic = Write("kinematic.yaml", HingeScenario("kinematic"));
   EXPECT_EQ(test::RunLc3sim("validate " + kinematic.string()).exit_code, 0);
+}
+
+// A chain's joint the kinematics cannot move is the URDF's error: said with its file and
+// line (the scenario's message had dropped both). An inertia no rigid body has is warned of.
+TEST_F(InvalidScenarioTest, AFloatingJointIsNamedAtItsUrdfLineAndAnOddInertiaIsWarnedOf) {
+  std::string urdf = HingeUrdf(true, "5");
+  urdf.replace(urdf.find("type=\"revolute\""), 15, "type=\"floating\"");
+  Write("hinge.urdf", urdf);
+  const fs::path floating = Write("floating.yaml", HingeScenario("kinematic"));
+  const auto refused = test::RunLc3sim("validate " + floating.string());
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find(floating.string() +
+                                ":6: chains[0].tip_link: " + (dir_ / "hinge.urdf").string() +
+                                ":8: joint[hinge].type: unsupported joint type in chain base → "
+                                "tip, got floating"),
+            std::string::npos)
+      << refused.output;
+  urdf = HingeUrdf(true, "5");
+  urdf.replace(urdf.find("izz=\"0.01\""), 10, "izz=\"0.05\"");
+  Write("hinge.urdf", urdf);
+  const fs::path odd = Write("odd.yaml", HingeScenario("bullet"));
+  const auto warned = test::RunLc3sim("validate " + odd.string());
+  EXPECT_EQ(warned.exit_code, 0) << warned.output;
+  EXPECT_NE(warned.output.find("hinge.urdf:4: link[arm].inertial.inertia: principal moments "
+                               "[0.01, 0.01, 0.05] kg m^2 break the triangle inequality"),
+            std::string::npos)
+      << warned.output;
 }
 
 TEST_F(InvalidScenarioTest, ZeroEffortIsAWarningInValidateAndInMetricsJson) {

@@ -173,7 +173,7 @@ TEST(BodyTreeTest, RejectsFloatingAndPlanarJointsNamingTheJoint) {
 
 TEST(BodyTreeTest, RejectsMovingBodyWithoutMass) {
   const std::string message = ValidationError(OneJointRobot("revolute", ""));
-  EXPECT_NE(message.find("bad.urdf:4: link[body].inertial.mass"), std::string::npos) << message;
+  EXPECT_NE(message.find("bad.urdf:8: link[body].inertial.mass"), std::string::npos) << message;
   EXPECT_NE(message.find("joint 'j' needs a total mass > 0, got 0 kg"), std::string::npos)
       << message;
 }
@@ -195,6 +195,26 @@ TEST(BodyTreeTest, RejectsInertiaThatIsNotPositiveDefinite) {
                       "definite inertia, got principal moments [0, 0, 0]"),
       std::string::npos)
       << point_mass;
+}
+
+// Positive definite yet no rigid body's: Ixx = Iyy = 0.01 and Izz = 0.5 > Ixx + Iyy. A
+// thin rod (0, 1, 1) lies on the bound and is plausible.
+TEST(BodyTreeTest, WarnsOfAnInertiaThatBreaksTheTriangleInequality) {
+  auto warning = [](const char* moments) {
+    const RobotModel robot = ParseUrdf(
+        OneJointRobot("revolute", std::string(R"(<inertial><mass value="1"/><inertia )") + moments +
+                                      R"( ixy="0" ixz="0" iyz="0"/></inertial>)"),
+        "bad.urdf");
+    return ImplausibleInertiaWarning(robot, 1);
+  };
+  EXPECT_EQ(warning(R"(ixx="0.01" iyy="0.01" izz="0.5")"),
+            "bad.urdf:8: link[body].inertial.inertia: principal moments [0.01, 0.01, 0.5] kg m^2 "
+            "break the triangle inequality (the largest exceeds the sum of the other two), which "
+            "holds for every rigid body: Bullet simulates them as given; check the link's "
+            "<inertia> (a typo, or a moment about another axis)");
+  EXPECT_EQ(warning(R"(ixx="0" iyy="1" izz="1")"), "");
+  EXPECT_EQ(warning(R"(ixx="1" iyy="1" izz="1")"), "");
+  EXPECT_EQ(ImplausibleInertiaWarning(ParseUrdf(OneJointRobot("revolute", ""), "bad.urdf"), 1), "");
 }
 
 TEST(BodyTreeTest, RejectsNegativeMass) {

@@ -707,7 +707,7 @@ TEST(BulletEngineTest, RejectsModelItCannotSimulateWithClearMessage) {
   } catch (const std::invalid_argument& error) {
     EXPECT_STREQ(
         error.what(),
-        "massless.urdf:4: link[frame].inertial.mass: the body moved by joint 'hinge' needs a "
+        "massless.urdf:8: link[frame].inertial.mass: the body moved by joint 'hinge' needs a "
         "total mass > 0, got 0 kg");
   }
   EXPECT_EQ(engine->robot_count(), 0);

@@ -184,6 +184,26 @@ TEST(UrdfTest, AMisspelledOrRepeatedElementIsAnErrorAtItsLine) {
                             "extension.urdf"));
 }
 
+// urdfdom takes any number as a size; a negative cylinder radius was drawn inside out.
+TEST(UrdfTest, ANegativeShapeSizeIsAnErrorAtItsLink) {
+  ExpectInputError(
+      [&] { ParseUrdf(TwoLinkEdited("radius=\"0.05\"", "radius=\"-0.05\""), "radius.urdf"); },
+      "radius.urdf", 4,
+      "link[upper].visual[0].geometry.cylinder.radius: a size must be finite and >= 0 [m], got "
+      "-0.05");
+  ExpectInputError(
+      [&] {
+        ParseUrdf(TwoLinkEdited("<link name=\"tip\"/>",
+                                "<link name=\"tip\"><collision><geometry><box size=\"0.1 -0.2 "
+                                "0.1\"/></geometry></collision></link>"),
+                  "box.urdf");
+      },
+      "box.urdf", 11,
+      "link[tip].collision[0].geometry.box.size: a size must be finite and >= 0 [m], got -0.2");
+  EXPECT_NO_THROW(ParseUrdf(TwoLinkEdited("radius=\"0.05\"", "radius=\"0\""),
+                            "zero.urdf"));  // drawn as nothing
+}
+
 // urdfdom names these without a line ("Two root links found", "joint 'j3' is not unique").
 TEST(UrdfTest, ASecondRootOrANameWrittenTwiceIsNamedWithItsLine) {
   ExpectInputError(

@@ -11,4 +11,7 @@ namespace lc3sim {
 /// "" → {""}. For lines of a CSV file lc3sim writes (never quoted) and metric paths.
 std::vector<std::string> SplitAt(const std::string& text, char separator);
 
+/// `text` without the spaces and tabs around it: " 0.1 " → "0.1", "  " → "".
+std::string TrimSpaces(const std::string& text);
+
 }  // namespace lc3sim

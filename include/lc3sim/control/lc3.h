@@ -188,7 +188,8 @@ class Lc3Controller final : public Controller {
 
   /// Forgets the previous command (the next step starts from the measurement, as the
   /// first one does unless SetCurrentCommand() is called), the LP solvers' warm start
-  /// (LpSolver::Reset()) and the counters: the steps that follow give, bit for bit, the
+  /// (LpSolver::Reset()), the counters and the last_*() values (zero, as before a first
+  /// step): the steps that follow give, bit for bit, the
   /// commands of a controller constructed afresh with the same parameters and limits.
   /// Never allocates with the simplex backend (lp_solve's model is made anew).
   void Reset();

@@ -38,6 +38,8 @@ struct ReplayPlan {
 /// the default 1 ms shows commands ten times as abrupt as they would be at the log's rate.
 /// And one when some intervals are not within half of that median (dropped samples, a
 /// pause, a burst), naming the furthest by its lines: each row is one step of sim.dt.
+/// Throws InputError (field `t`) when that median exceeds scenario::kMaxDt: the log's t
+/// is then not in seconds.
 std::vector<std::string> LogRateWarnings(const JointLog& log,
                                          const std::vector<scenario::RunSpec>& runs);
 

@@ -95,6 +95,7 @@ struct ControllerSpec {
   enum class Type { kLc3, kDls } type = Type::kLc3;
   control::Lc3Parameters lc3 = control::Lc3Parameters::Robust();  ///< task part unused
   control::DlsParameters dls;                                     ///< task part unused
+  int line = 0;  ///< line of its `controllers[i]` entry, for error messages
 };
 const char* ToString(ControllerSpec::Type type);
 
@@ -125,6 +126,7 @@ struct ChainSpec {
 /// A whole scenario after validation.
 struct Scenario {
   std::string name;
+  int name_line = 0;  ///< line of `name:`; 0 when the name is the file's stem
   std::string file;
   std::string description;
   SimSpec sim;

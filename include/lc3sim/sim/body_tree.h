@@ -58,4 +58,11 @@ BodyTree BuildBodyTree(const kinematics::RobotModel& robot);
 /// positive definite.
 void ValidateForDynamics(const kinematics::RobotModel& robot, const BodyTree& tree);
 
+/// A warning `file:line: link[name].inertial.inertia: …` when the link's principal moments
+/// of inertia break the triangle inequality (the largest exceeds the sum of the other two
+/// by more than 0.1 %), which every rigid body's satisfies: the URDF's values are not
+/// those of any body (a typo, a moment about the wrong axis), though positive definite
+/// and simulated as given. "" for a link without an <inertial>, or a plausible one.
+std::string ImplausibleInertiaWarning(const kinematics::RobotModel& robot, int link);
+
 }  // namespace lc3sim::sim
