@@ -63,7 +63,8 @@ run_parallel() {
   echo "== scale-out: $shards shards through GNU parallel"
   local out=$work/parallel start=$SECONDS
   mkdir -p "$out"
-  if ! seq 0 $((shards - 1)) | parallel --will-cite --halt now,fail=1 -j "$(nproc)" \
+  # the README's recipe: no --halt, so that a shard with a failed run does not kill the others
+  if ! seq 0 $((shards - 1)) | parallel --will-cite -j "$(nproc)" \
       "$lc3sim" run scenarios -j 1 --shard {}/"$shards" -o "$out"/{} > "$out/parallel.log" 2>&1; then
     tail -20 "$out/parallel.log" >&2
     echo "scale-out: FAILED: GNU parallel: a shard failed" >&2

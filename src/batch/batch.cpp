@@ -111,9 +111,12 @@ BatchPlan PlanBatch(const std::vector<std::string>& paths, const RunSelection& s
   BatchPlan plan;
   SetInputs(plan.info, scenario::CollectScenarioFiles(paths, &plan.notes));
   std::vector<scenario::RunSpec> runs = ExpandScenarioFiles(plan.info.inputs);
+  SetModelFiles(plan.info, runs);  // of every run, so that each shard records the same
   plan.warnings = scenario::CollectWarnings(runs);
   plan.runs = SelectRuns(std::move(runs), selection, source, option_prefix);
-  for (const std::string& name : selection.controllers) {
+  // as the set of names it is: "dls,lc3" selects what "lc3,dls" does
+  std::set<std::string> names(selection.controllers.begin(), selection.controllers.end());
+  for (const std::string& name : names) {
     plan.info.controllers += (plan.info.controllers.empty() ? "" : ",") + name;
   }
   plan.info.shard = selection.shard;
@@ -171,7 +174,6 @@ BatchResult ExecuteBatch(const std::vector<scenario::RunSpec>& runs, const Batch
 
   BatchResult result;
   result.requested = runs.size();
-  result.interrupted = runner::StopRequested();
   // Only finished runs go into the batch files (all of them, unless interrupted).
   for (size_t i = 0; i < runs.size(); ++i) {
     if (!finished[i]) continue;
@@ -181,6 +183,8 @@ BatchResult ExecuteBatch(const std::vector<scenario::RunSpec>& runs, const Batch
     }
     result.runs.push_back(std::move(*finished[i]));
   }
+  // a signal after the last run finished stopped nothing: the batch is whole
+  result.interrupted = runner::StopRequested() && result.runs.size() < runs.size();
   try {
     BatchInfo written = info;
     if (result.interrupted) written.interrupted_of = runs.size();

@@ -10,6 +10,7 @@
 #include "lc3sim/batch/output_folder.h"
 #include "lc3sim/common/input_file.h"
 #include "lc3sim/common/safe_name.h"
+#include "lc3sim/common/split.h"
 #include "lc3sim/batch/outputs.h"
 #include "lc3sim/common/atomic_file.h"
 #include "lc3sim/common/input_error.h"
@@ -113,6 +114,12 @@ BatchFile ReadBatchFile(const std::string& dir) {
     for (const auto& [file, digest] : root["input_digests"].Members())
       batch.info.input_digests[file] = digest.String();
   }
+  if (root.Has("model_digests")) {  // absent before it was recorded
+    for (const auto& [file, digest] : root["model_digests"].Members())
+      batch.info.model_digests[file] = digest.String();
+  }
+  if (root.Has("no_trace")) batch.info.no_trace = root["no_trace"].Bool();
+  if (root.Has("missing_shards")) batch.info.missing_shards = root["missing_shards"].Strings();
   batch.info.shard = root["shard"].StringOrNull();
   if (!batch.info.shard.empty() && !IsShard(batch.info.shard))
     root["shard"].Expected("a shard I/N with 0 ≤ I < N");
@@ -164,12 +171,38 @@ std::string ListedInputs(const BatchInfo& info) {
   return "[" + text + "]";
 }
 
-// The shards must make one batch: every I of one N, from one revision, on the same inputs
-// (unless the policy allows otherwise). Names the first folder that breaks it.
-void CheckShardsFormOneBatch(const std::vector<std::string>& dirs,
-                             const std::vector<BatchFile>& batches, const MergePolicy& policy) {
+// The digests of the robot files, sorted: the same files under other install prefixes
+// are the same robots.
+std::vector<std::string> SortedModelDigests(const BatchInfo& info) {
+  std::vector<std::string> digests;
+  for (const auto& [file, digest] : info.model_digests) digests.push_back(digest);
+  std::sort(digests.begin(), digests.end());
+  return digests;
+}
+
+std::string ListedModelFiles(const BatchInfo& info) {
+  std::string text;
+  for (const auto& [file, digest] : info.model_digests)
+    text += (text.empty() ? "" : ", ") + file + " (" + digest + ")";
+  return "[" + text + "]";
+}
+
+// The --controllers filter as the set of names it is: "dls,lc3" selects what "lc3,dls" does.
+std::string NormalisedFilter(const std::string& controllers) {
+  std::vector<std::string> names = SplitAt(controllers, ',');
+  std::sort(names.begin(), names.end());
+  names.erase(std::unique(names.begin(), names.end()), names.end());
+  std::string text;
+  for (const std::string& name : names) text += (text.empty() ? "" : ",") + name;
+  return text;
+}
+
+// Every field that makes shards one batch: one revision and version, the same scenario
+// and robot files, the same controller filter and trace option. Names the first folder
+// that differs from the first.
+void CheckShardsMatch(const std::vector<std::string>& dirs, const std::vector<BatchFile>& batches) {
   const BatchFile& first = batches.front();
-  for (size_t i = 1; i < batches.size() && !policy.allow_mismatch; ++i) {
+  for (size_t i = 1; i < batches.size(); ++i) {
     const BatchFile& b = batches[i];
     auto differ = [&](const char* field, const std::string& mine, const std::string& theirs) {
       throw InputError(dirs[i], 0, field,
@@ -183,20 +216,26 @@ void CheckShardsFormOneBatch(const std::vector<std::string>& dirs,
       differ("lc3sim_version", b.lc3sim_version, first.lc3sim_version);
     if (SortedInputs(b.info) != SortedInputs(first.info))
       differ("inputs", ListedInputs(b.info), ListedInputs(first.info));
-    if (b.info.controllers != first.info.controllers)
+    if (SortedModelDigests(b.info) != SortedModelDigests(first.info))
+      differ("model_digests", ListedModelFiles(b.info), ListedModelFiles(first.info));
+    if (NormalisedFilter(b.info.controllers) != NormalisedFilter(first.info.controllers))
       differ("controllers", b.info.controllers, first.info.controllers);
+    if (b.info.no_trace != first.info.no_trace)
+      differ("no_trace", b.info.no_trace ? "true" : "false",
+             first.info.no_trace ? "true" : "false");
   }
-  if (policy.allow_incomplete) return;
-  for (size_t i = 0; i < batches.size(); ++i) {
-    const BatchFile& b = batches[i];
-    if (b.info.interrupted_of == 0) continue;
-    throw InputError(dirs[i], 0, "interrupted",
-                     "was stopped early: " + std::to_string(b.runs.size()) + " of its " +
-                         std::to_string(b.info.interrupted_of) +
-                         " runs finished, so the merge would be incomplete (run the shard "
-                         "again, or --allow-incomplete merges what is there)");
-  }
-  if (first.info.shard.empty()) return;
+}
+
+// The shards of the first folder's N that no folder is, "I/N" each; and those a folder
+// merged with --allow-incomplete lacked already. Throws for folders that are not shards
+// of one N.
+std::vector<std::string> MissingShards(const std::vector<std::string>& dirs,
+                                       const std::vector<BatchFile>& batches) {
+  std::vector<std::string> missing;
+  for (const BatchFile& b : batches)
+    missing.insert(missing.end(), b.info.missing_shards.begin(), b.info.missing_shards.end());
+  const BatchFile& first = batches.front();
+  if (first.info.shard.empty()) return missing;
   const int count = std::stoi(first.info.shard.substr(first.info.shard.find('/') + 1));
   std::vector<int> seen(static_cast<size_t>(count), 0);
   for (size_t i = 0; i < batches.size(); ++i) {
@@ -209,17 +248,48 @@ void CheckShardsFormOneBatch(const std::vector<std::string>& dirs,
     }
     ++seen[static_cast<size_t>(std::stoi(shard.substr(0, slash)))];
   }
-  std::string missing;
   for (int k = 0; k < count; ++k) {
     if (seen[static_cast<size_t>(k)] == 0)
-      missing += (missing.empty() ? "" : ", ") + std::to_string(k) + "/" + std::to_string(count);
+      missing.push_back(std::to_string(k) + "/" + std::to_string(count));
+  }
+  return missing;
+}
+
+// The shards must make one batch: every I of one N, none stopped early, from one revision,
+// on the same inputs (unless the policy allows otherwise). Names the first folder that
+// breaks it. Returns the missing shards a merge --allow-incomplete records.
+std::vector<std::string> CheckShardsFormOneBatch(const std::vector<std::string>& dirs,
+                                                 const std::vector<BatchFile>& batches,
+                                                 const MergePolicy& policy) {
+  if (!policy.allow_mismatch) CheckShardsMatch(dirs, batches);
+  const std::vector<std::string> missing = MissingShards(dirs, batches);
+  if (policy.allow_incomplete) return missing;
+  for (size_t i = 0; i < batches.size(); ++i) {
+    const BatchFile& b = batches[i];
+    if (b.info.interrupted_of > 0) {
+      throw InputError(dirs[i], 0, "interrupted",
+                       "was stopped early: " + std::to_string(b.runs.size()) + " of its " +
+                           std::to_string(b.info.interrupted_of) +
+                           " runs finished, so the merge would be incomplete (run the shard "
+                           "again, or --allow-incomplete merges what is there)");
+    }
+    if (!b.info.missing_shards.empty()) {
+      throw InputError(dirs[i], 0, "missing_shards",
+                       "is a merge made with --allow-incomplete, without shard " +
+                           b.info.missing_shards.front() +
+                           (b.info.missing_shards.size() > 1 ? " and others" : "") +
+                           ": merge the whole set of shards (or --allow-incomplete again)");
+    }
   }
   if (!missing.empty()) {
+    std::string list;
+    for (const std::string& shard : missing) list += (list.empty() ? "" : ", ") + shard;
     throw InputError(dirs[0], 0, "shard",
-                     "shard " + missing +
+                     "shard " + list +
                          " missing: the merge would be incomplete "
                          "(--allow-incomplete merges what is there)");
   }
+  return missing;
 }
 
 // For a merge that holds a stopped shard (--allow-incomplete): the runs its shards were to
@@ -245,14 +315,26 @@ std::string MergedRevision(const std::vector<BatchFile>& batches) {
 }
 
 // Adds `file` of a shard to the merged inputs, once: the same path, or the same content
-// under another path (./s.yaml), is there already.
+// under another path (./s.yaml), is there already. The same path with other content (a
+// merge --allow-mismatch) records the digest "mixed", as git_revision does.
 void AddInput(const BatchInfo& shard, const std::string& file, BatchInfo& merged) {
   const std::string digest = DigestOf(shard, file);
   for (const std::string& input : merged.inputs) {
-    if (input == file || (!digest.empty() && DigestOf(merged, input) == digest)) return;
+    if (!digest.empty() && DigestOf(merged, input) == digest) return;
+    if (input == file) {
+      if (DigestOf(merged, input) != digest) merged.input_digests[input] = "mixed";
+      return;
+    }
   }
   merged.inputs.push_back(file);
   if (!digest.empty()) merged.input_digests.emplace(file, digest);
+}
+
+void AddModelFiles(const BatchInfo& shard, BatchInfo& merged) {
+  for (const auto& [file, digest] : shard.model_digests) {
+    const auto [it, inserted] = merged.model_digests.emplace(file, digest);
+    if (!inserted && it->second != digest) it->second = "mixed";
+  }
 }
 
 }  // namespace
@@ -265,6 +347,8 @@ MergePlan PlanMerge(const std::vector<std::string>& dirs, const MergePolicy& pol
   for (size_t d = 0; d < dirs.size(); ++d) {
     for (const std::string& file : batches[d].info.inputs)
       AddInput(batches[d].info, file, plan.info);
+    AddModelFiles(batches[d].info, plan.info);
+    plan.info.no_trace = plan.info.no_trace || batches[d].info.no_trace;
     if (!batches[d].info.controllers.empty()) plan.info.controllers = batches[d].info.controllers;
     plan.info.shards.push_back(dirs[d]);
     for (const BatchRun& listed : batches[d].runs) {
@@ -275,7 +359,7 @@ MergePlan PlanMerge(const std::vector<std::string>& dirs, const MergePolicy& pol
       plan.runs.push_back(ReadListedRun(dirs[d], listed.id));
     }
   }
-  CheckShardsFormOneBatch(dirs, batches, policy);
+  plan.info.missing_shards = CheckShardsFormOneBatch(dirs, batches, policy);
   plan.info.interrupted_of = MergedRunsPlanned(batches);
   std::sort(plan.info.inputs.begin(), plan.info.inputs.end());
   return plan;

@@ -14,6 +14,7 @@
 #include "lc3sim/common/atomic_file.h"
 #include "lc3sim/json/reader.h"
 #include "lc3sim/metrics/metric_table.h"
+#include "lc3sim/scenario/robot_library.h"
 
 namespace lc3sim::batch {
 namespace {
@@ -224,10 +225,13 @@ std::string BatchJson(const std::vector<const RunMetrics*>& runs, const BatchInf
       {"compiler", __VERSION__}};
   batch["inputs"] = info.inputs;
   if (!info.input_digests.empty()) batch["input_digests"] = info.input_digests;
+  if (!info.model_digests.empty()) batch["model_digests"] = info.model_digests;
+  batch["no_trace"] = info.no_trace;
   batch["shard"] = info.shard.empty() ? Document(nullptr) : Document(info.shard);
   batch["controllers"] = info.controllers.empty() ? Document(nullptr) : Document(info.controllers);
   if (!info.shards.empty()) batch["merged_from"] = info.shards;
   if (info.interrupted_of > 0) batch["interrupted"] = {{"runs_planned", info.interrupted_of}};
+  if (!info.missing_shards.empty()) batch["missing_shards"] = info.missing_shards;
   Document list = Document::array();
   int failed = 0;
   for (const RunMetrics* run : runs) {
@@ -253,6 +257,21 @@ void SetInputs(BatchInfo& info, std::vector<std::string> files) {
   info.inputs = std::move(files);
 }
 
+void SetModelFiles(BatchInfo& info, const std::vector<scenario::RunSpec>& runs) {
+  info.model_digests.clear();
+  for (const scenario::RunSpec& run : runs) {
+    for (const scenario::RobotSpec& robot : run.scenario.robots) {
+      const std::string limits =
+          robot.limits_file.empty() ? scenario::LimitsPathFor(robot.model) : robot.limits_file;
+      for (const std::string& file :
+           {robot.robot_model ? robot.robot_model->source() : "", limits}) {
+        if (!file.empty() && !info.model_digests.count(file))
+          info.model_digests[file] = FileDigest(file);
+      }
+    }
+  }
+}
+
 std::string WriteBatchOutputs(const std::string& out_dir, const std::vector<RunMetrics>& unsorted,
                               const BatchInfo& info) {
   const std::vector<const RunMetrics*> runs = SortedById(unsorted);
@@ -260,10 +279,18 @@ std::string WriteBatchOutputs(const std::string& out_dir, const std::vector<RunM
   SummaryRows(runs, csv, rows);
   const size_t failed =
       std::count_if(runs.begin(), runs.end(), [](const RunMetrics* run) { return run->failed; });
-  const std::string stopped = info.interrupted_of > 0
-                                  ? "**Interrupted**: " + std::to_string(runs.size()) + " of the " +
-                                        std::to_string(info.interrupted_of) + " runs finished.\n\n"
-                                  : "";
+  std::string stopped = info.interrupted_of > 0
+                            ? "**Interrupted**: " + std::to_string(runs.size()) + " of the " +
+                                  std::to_string(info.interrupted_of) + " runs finished.\n\n"
+                            : "";
+  if (!info.missing_shards.empty()) {
+    std::string shards;
+    for (const std::string& shard : info.missing_shards)
+      shards += (shards.empty() ? "" : ", ") + shard;
+    stopped += "**Incomplete**: merged without shard" +
+               std::string(info.missing_shards.size() == 1 ? " " : "s ") + shards +
+               " (--allow-incomplete).\n\n";
+  }
   const std::string md = "# lc3sim batch summary\n\n" + stopped + std::to_string(runs.size()) +
                          " runs, " + std::to_string(failed) + " failed.\n\n" + rows +
                          TotalsMd(runs);

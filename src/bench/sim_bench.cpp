@@ -236,6 +236,14 @@ std::string SimBenchTable(const SimBenchResult& result) {
       "kinematics, reference, recording); loop/phys: loop / median physics; over/phys: over / "
       "mean physics;\n"
       "realtime: simulated / wall time of the loop\n";
+  // over is a difference of three medians and means: below their noise it comes out < 0
+  for (const SimTiming& t : result.timings) {
+    if (t.overhead_us >= 0.0) continue;
+    text += "note: over is negative (" + t.engine + ", " + t.robot +
+            "): the loop overhead is below the timing noise of this run; a longer "
+            "--sim-duration or more --sim-repetitions measure it\n";
+    break;
+  }
   return text;
 }
 

@@ -61,7 +61,10 @@ namespace {
 
 // Writes `text` to --json and to DIR/`file_name` when asked.
 void WriteJson(const BenchOptions& options, const std::string& text, const char* file_name) {
-  if (!options.json_path.empty()) WriteFileAtomically(options.json_path, text);
+  if (!options.json_path.empty()) {
+    WriteFileAtomically(options.json_path, text);
+    std::printf("wrote %s\n", options.json_path.c_str());
+  }
   if (options.output_dir.empty()) return;
   const std::string json_file = (std::filesystem::path(options.output_dir) / file_name).string();
   WriteFileAtomically(json_file, text);

@@ -135,6 +135,7 @@ struct CheckOptions {
   std::string dir;
   std::string baseline;
   bool update = false;
+  bool allow_failed = false;
 };
 struct MergeOptions {
   std::vector<std::string> dirs;

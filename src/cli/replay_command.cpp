@@ -43,6 +43,8 @@ int RunReplay(const ReplayOptions& options) {
   batch_options.progress = [&](size_t done, size_t failed) { progress.Update(done, failed); };
   batch::BatchInfo info;
   batch::SetInputs(info, {options.scenario, options.log});
+  batch::SetModelFiles(info, plan.runs);
+  info.no_trace = options.no_trace;
   const batch::BatchResult result = replay::ExecuteReplay(plan, batch_options, info);
   progress.Finish();
   return ReportBatchResult(result, options.output_dir);

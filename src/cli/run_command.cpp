@@ -1,4 +1,6 @@
 // lc3sim run / validate / check / merge.
+#include <algorithm>
+#include <filesystem>
 #include <map>
 #include <unistd.h>
 
@@ -111,6 +113,8 @@ void AddRunCommands(CLI::App& app, RunOptions& run, CheckOptions& check, MergeOp
   c->add_option("--baseline", check.baseline, "baseline JSON (e.g. results/baseline.json)")
       ->required();
   c->add_flag("--update", check.update, "rewrite the baseline's values from this batch");
+  c->add_flag("--allow-failed", check.allow_failed,
+              "with --update: take failed runs into the baseline (their failure is expected)");
 
   CLI::App* m = app.add_subcommand("merge", "Merge shard output folders into one batch");
   m->add_option("dirs", merge.dirs, "shard output folders")->required();
@@ -144,7 +148,9 @@ int RunBatch(const RunOptions& options) {
   batch_options.jobs = options.jobs;
   if (options.no_trace) batch_options.write_trace = [](const scenario::RunSpec&) { return false; };
   batch_options.progress = [&](size_t done, size_t failed) { progress.Update(done, failed); };
-  const batch::BatchResult result = batch::ExecuteBatch(runs, batch_options, plan.info);
+  batch::BatchInfo info = plan.info;
+  info.no_trace = options.no_trace;
+  const batch::BatchResult result = batch::ExecuteBatch(runs, batch_options, info);
   progress.Finish();
   return ReportBatchResult(result, options.output_dir);
 }
@@ -177,9 +183,14 @@ int ReportBatchResult(const batch::BatchResult& result, const std::string& outpu
 
 int RunCheck(const CheckOptions& options) {
   if (options.update) {
-    const std::vector<std::string> kept = gate::UpdateBaseline(options.dir, options.baseline);
-    std::printf("check: baseline %s updated from %s\n", options.baseline.c_str(),
-                options.dir.c_str());
+    const gate::UpdateResult update =
+        gate::UpdateBaseline(options.dir, options.baseline, options.allow_failed);
+    for (const std::string& line : update.changed) std::printf("changed: %s\n", line.c_str());
+    for (const std::string& line : update.added) std::printf("added: %s\n", line.c_str());
+    std::printf("check: baseline %s updated from %s: %zu value%s changed, %zu added\n",
+                options.baseline.c_str(), options.dir.c_str(), update.changed.size(),
+                update.changed.size() == 1 ? "" : "s", update.added.size());
+    const std::vector<std::string>& kept = update.kept;
     if (!kept.empty()) {
       std::printf(
           "note: kept the baseline's %zu run%s that %s does not have (%s%s); remove "
@@ -196,20 +207,61 @@ int RunCheck(const CheckOptions& options) {
     std::printf("note: %s is not in the baseline\n", line.c_str());
   std::printf("check: %d metrics compared, %zu moved, %zu missing: %s\n", result.compared,
               result.moved.size(), result.missing.size(),
-              result.regression() ? "REGRESSION" : "ok");
+              result.compared == 0  ? "REGRESSION: nothing was compared (no run or claim of the "
+                                      "folder is in the baseline)"
+              : result.regression() ? "REGRESSION"
+                                    : "ok");
   return result.regression() ? kExitRegression : kExitOk;
 }
+
+namespace {
+
+// A merge into one of its shards (or into a folder inside one) rewrote that shard's
+// batch.json, and the shard could not be merged again. A shard inside -o is fine.
+void RequireOutputOutsideShards(const MergeOptions& options) {
+  namespace fs = std::filesystem;
+  auto resolved = [](const std::string& dir) {
+    std::error_code error;
+    fs::path path = fs::weakly_canonical(fs::absolute(dir), error);
+    return path.filename().empty() ? path.parent_path() : path;  // "shards/0/"
+  };
+  const fs::path out = resolved(options.output_dir);
+  for (const std::string& dir : options.dirs) {
+    const fs::path shard = resolved(dir);
+    const auto [shard_end, out_at] =
+        std::mismatch(shard.begin(), shard.end(), out.begin(), out.end());
+    if (shard_end == shard.end()) {
+      throw InputError(
+          "command line", 0, "-o",
+          "'" + options.output_dir + "' is " +
+              (out_at == out.end() ? "the shard folder " : "inside the shard folder ") + dir +
+              ": the merge would write over that shard's batch files; choose "
+              "another -o");
+    }
+  }
+}
+
+}  // namespace
 
 int RunMerge(const MergeOptions& options) {
   batch::MergePolicy policy;
   policy.allow_incomplete = options.allow_incomplete;
   policy.allow_mismatch = options.allow_mismatch;
+  RequireOutputOutsideShards(options);
   const batch::MergePlan plan = batch::PlanMerge(options.dirs, policy);  // nothing written yet
   const batch::OutputFolder folder(options.output_dir);
   const std::string summary = batch::WriteMerge(plan, options.output_dir);
   std::printf("%s\nMerged %zu folders into %s/\n", summary.c_str(), options.dirs.size(),
               options.output_dir.c_str());
-  return kExitOk;
+  // as `run` of the whole batch would exit
+  size_t failed = 0;
+  for (const metrics::RunMetrics& run : plan.runs) {
+    if (!run.failed) continue;
+    std::fprintf(stderr, "lc3sim: run %s failed: %s\n", run.run.c_str(),
+                 run.failure.empty() ? "failed" : run.failure.c_str());
+    ++failed;
+  }
+  return failed == 0 ? kExitOk : kExitRunFailed;
 }
 
 // Every file is checked, a bad one does not hide the next one's problems: each error is

@@ -1,6 +1,13 @@
 #include "lc3sim/gate/gate.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -88,22 +95,27 @@ bool BeginsAMetricName(const Baseline& baseline, const std::string& key) {
   for (const auto& [id, run] : *baseline.runs) {
     for (const auto& [chain, values] : run.chains) {
       for (const auto& [name, value] : values) {
-        if (name.rfind(key, 0) == 0) return true;
+        if (KeyCovers(key, name)) return true;
       }
     }
   }
   return false;
 }
 
-// A tolerance key must be "default" or begin some metric's name: a misspelt one
-// (`violationz`) left its metrics on the default tolerance, unsaid.
+// A tolerance key must be "default" or cover some metric (KeyCovers): a misspelt one
+// (`violationz`) left its metrics on the default tolerance, unsaid. Each is an object of
+// abs and rel alone: a misspelt `rell` beside them was ignored.
 void RequireTolerancesThatApply(const json::Value& tolerances, const Baseline& baseline) {
-  if (!baseline.runs || baseline.runs->empty()) return;  // a claims-only baseline
   for (const auto& [key, tolerance] : tolerances.Members()) {
+    for (const auto& [field, value] : tolerance.Members()) {
+      if (field != "abs" && field != "rel") value.Fail("unknown key (allowed: abs, rel)");
+    }
+    if (key.empty()) tolerance.Fail("an empty key names no metric");
+    if (!baseline.runs || baseline.runs->empty()) continue;  // a claims-only baseline
     if (key != "default" && !BeginsAMetricName(baseline, key))
       tolerance.Fail(
-          "begins no metric's name in the baseline's runs (a typo?), so it applies "
-          "to none");
+          "names no metric of the baseline's runs, nor a group of them (a typo?), so it "
+          "applies to none");
   }
 }
 
@@ -143,13 +155,18 @@ bool Within(double actual, double expected, double allowed) {
 
 }  // namespace
 
+bool KeyCovers(const std::string& key, const std::string& metric) {
+  return !key.empty() && metric.rfind(key, 0) == 0 &&
+         (metric.size() == key.size() || metric[key.size()] == '.');
+}
+
 Tolerance Baseline::ToleranceFor(const std::string& metric) const {
   Tolerance best = kDefaultTolerance;
   size_t best_length = 0;
   for (const auto& [key, tolerance] : tolerances) {
     if (key == "default") {
       if (best_length == 0) best = tolerance;
-    } else if (metric.rfind(key, 0) == 0 && key.size() > best_length) {
+    } else if (KeyCovers(key, metric) && key.size() > best_length) {
       best = tolerance;
       best_length = key.size();
     }
@@ -172,6 +189,19 @@ CurrentRuns ReadCurrentRuns(const std::string& dir) {
     runs.emplace(id, std::move(run));
   }
   return runs;
+}
+
+// The gated metrics of `actual_chain` that the baseline's chain does not hold, counted per
+// name into `ungated` (a baseline written before a metric was added, or edited by hand).
+void CountUngatedMetrics(const std::vector<std::pair<std::string, MetricValue>>& expected_metrics,
+                         const metrics::ChainMetrics& actual_chain,
+                         std::map<std::string, int>& ungated) {
+  for (const auto& [definition, value] : metrics::GatedValues(actual_chain)) {
+    const bool held =
+        std::any_of(expected_metrics.begin(), expected_metrics.end(),
+                    [&](const auto& expected) { return expected.first == definition->name; });
+    if (!held) ++ungated[definition->name];
+  }
 }
 
 // One chain of a run: every metric of the baseline against the batch's value.
@@ -208,6 +238,7 @@ void CheckRuns(const std::string& dir, const Baseline& baseline, const std::stri
                      "a baseline needs a 'runs' object");
   const CurrentRuns current = ReadCurrentRuns(dir);
   std::map<std::string, bool> in_baseline;
+  std::map<std::string, int> ungated;  // metric → chains of the batch without it
   for (const auto& [run_id, expected_run] : *baseline.runs) {
     in_baseline[run_id] = true;
     const auto found = current.find(run_id);
@@ -227,10 +258,21 @@ void CheckRuns(const std::string& dir, const Baseline& baseline, const std::stri
         continue;
       }
       CheckChain(run_id + "/" + chain, expected_metrics, *actual_chain, baseline, result);
+      CountUngatedMetrics(expected_metrics, *actual_chain, ungated);
+    }
+    for (const metrics::ChainMetrics& chain : actual_run.chains) {
+      const bool held =
+          std::any_of(expected_run.chains.begin(), expected_run.chains.end(),
+                      [&](const auto& expected) { return expected.first == chain.chain; });
+      if (!held) result.added.push_back("chain " + run_id + "/" + chain.chain);
     }
   }
   for (const auto& entry : current) {
     if (!in_baseline.count(entry.first)) result.added.push_back("run " + entry.first);
+  }
+  for (const auto& [name, chains] : ungated) {
+    result.added.push_back("metric " + name + " (of " + std::to_string(chains) + " chain" +
+                           (chains == 1 ? "" : "s") + " the baseline has)");
   }
 }
 
@@ -358,36 +400,103 @@ Document ClaimsSectionJson(const std::string& dir, const Baseline& previous) {
 
 }  // namespace
 
-std::vector<std::string> UpdateBaseline(const std::string& dir, const std::string& baseline_path) {
-  RequireBatchOrReport(dir);
-  // a batch stopped by SIGINT or SIGTERM: its finished runs would update the baseline, and
-  // the rest keep their old values, a mixture nobody chose
-  if (batch::IsBatchFolder(dir)) {
-    const batch::BatchFile batch = batch::ReadBatchFile(dir);
-    if (batch.info.interrupted_of > 0) {
-      throw InputError(dir, 0, "interrupted",
-                       "was stopped early: " + std::to_string(batch.runs.size()) + " of its " +
-                           std::to_string(batch.info.interrupted_of) +
-                           " runs finished; run the batch again before updating a baseline from "
-                           "it");
+namespace {
+
+constexpr const char* kBaselineComment =
+    "lc3sim regression baseline: `lc3sim check DIR --baseline FILE` compares a batch folder's "
+    "gated run metrics with 'runs' and a report folder's claims with 'claims'. A tolerance "
+    "applies to every run metric it names, or whose dotted name begins with it and a dot "
+    "(longest key wins): allowed |actual - baseline| <= abs + rel * |baseline|; each claim "
+    "carries its own abs and rel, and its verdict must not change. Regenerate with --update.";
+
+// Serialises the read-modify-write of baselines in one folder (a CI job per shard updates
+// one file at once; each had read the old file, and the last rename won): an flock on the
+// folder, which the rename does not replace, so a waiter reads the file its predecessor
+// wrote. Closing the descriptor releases it.
+class FolderLock {
+ public:
+  explicit FolderLock(const fs::path& folder) {
+    std::error_code error;
+    fs::create_directories(folder, error);
+    fd_ = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd_ < 0 || ::flock(fd_, LOCK_EX) != 0) {
+      const std::string reason = std::strerror(errno);
+      if (fd_ >= 0) ::close(fd_);
+      throw InputError(folder.string(), 0, "",
+                       "cannot lock the baseline's folder for the update: " + reason);
     }
   }
-  // The sections this folder does not provide, and the tolerances, are kept as written.
+  ~FolderLock() { ::close(fd_); }
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+// A batch with failed runs would make their failure the baseline, and the gate would pass
+// them from then on: refused unless asked for.
+void RequireNoFailedRuns(const std::string& dir, const batch::BatchFile& batch) {
+  std::vector<const batch::BatchRun*> failed;
+  for (const batch::BatchRun& run : batch.runs) {
+    if (run.failed) failed.push_back(&run);
+  }
+  if (failed.empty()) return;
+  throw InputError(dir, 0, "failed",
+                   "run " + failed.front()->id + " failed (" + failed.front()->failure + ")" +
+                       (failed.size() > 1 ? " and " + std::to_string(failed.size() - 1) + " more"
+                                          : std::string()) +
+                       ": the baseline would take the failure as expected and the gate pass it; "
+                       "fix the run, or add --allow-failed when failing is what it should do");
+}
+
+// Refuses a batch folder an update must not take its values from.
+void RequireUpdatableBatch(const std::string& dir, bool allow_failed) {
+  const batch::BatchFile batch = batch::ReadBatchFile(dir);
+  // a batch stopped by SIGINT or SIGTERM: its finished runs would update the baseline, and
+  // the rest keep their old values, a mixture nobody chose
+  if (batch.info.interrupted_of > 0) {
+    throw InputError(dir, 0, "interrupted",
+                     "was stopped early: " + std::to_string(batch.runs.size()) + " of its " +
+                         std::to_string(batch.info.interrupted_of) +
+                         " runs finished; run the batch again before updating a baseline from "
+                         "it");
+  }
+  if (!allow_failed) RequireNoFailedRuns(dir, batch);
+}
+
+// What the update changes in the baseline `previous`, as check would say it: the values
+// that moved and what is new.
+CheckResult ChangesOf(const std::string& dir, const Baseline& previous,
+                      const std::string& baseline_path) {
+  CheckResult result;
+  if (batch::IsBatchFolder(dir) && previous.runs) CheckRuns(dir, previous, baseline_path, result);
+  if (IsReportFolder(dir) && previous.claims) CheckClaims(dir, previous, baseline_path, result);
+  return result;
+}
+
+}  // namespace
+
+UpdateResult UpdateBaseline(const std::string& dir, const std::string& baseline_path,
+                            bool allow_failed) {
+  RequireBatchOrReport(dir);
+  if (batch::IsBatchFolder(dir)) RequireUpdatableBatch(dir, allow_failed);
+  // a symbolic link's target is rewritten (a link shared by several checkouts stays one)
+  std::error_code error;
+  const fs::path file = fs::weakly_canonical(fs::absolute(baseline_path), error);
+  const FolderLock lock(file.parent_path());
+  // The sections this folder does not provide, the tolerances and the comment are kept.
   Document old = Document::object();
-  if (fs::exists(baseline_path)) old = json::ReadFile(baseline_path);
+  if (fs::exists(file)) old = json::ReadFile(baseline_path);
   const Baseline previous = ReadBaselineDocument(old, baseline_path);
+  UpdateResult update;
+  const CheckResult changes = ChangesOf(dir, previous, baseline_path);
+  update.changed = changes.moved;
+  update.added = changes.added;
   Document baseline;
-  baseline["comment"] =
-      "lc3sim regression baseline: `lc3sim check DIR --baseline FILE` compares a batch folder's "
-      "gated run metrics "
-      "with 'runs' and a report folder's claims with 'claims'. A tolerance applies to every run "
-      "metric whose name "
-      "starts with its key (longest key wins): allowed |actual - baseline| <= abs + rel * "
-      "|baseline|; each claim "
-      "carries its own abs and rel, and its verdict must not change. Regenerate with --update.";
+  baseline["comment"] = old.contains("comment") ? old.at("comment") : Document(kBaselineComment);
   baseline["tolerances"] = old.contains("tolerances") ? old.at("tolerances") : DefaultTolerances();
-  std::vector<std::string> kept;
-  baseline["runs"] = batch::IsBatchFolder(dir) ? MergedRunsJson(dir, old, kept)
+  baseline["runs"] = batch::IsBatchFolder(dir) ? MergedRunsJson(dir, old, update.kept)
                      : old.contains("runs")    ? old.at("runs")
                                                : Document::object();
   if (IsReportFolder(dir)) {
@@ -395,8 +504,8 @@ std::vector<std::string> UpdateBaseline(const std::string& dir, const std::strin
   } else if (old.contains("claims")) {
     baseline["claims"] = old.at("claims");
   }
-  WriteFileAtomically(baseline_path, json::ToText(baseline));
-  return kept;
+  WriteFileAtomically(file.string(), json::ToText(baseline));
+  return update;
 }
 
 }  // namespace lc3sim::gate

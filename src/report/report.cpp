@@ -407,6 +407,7 @@ batch::BatchResult RunReportBatch(const ReportInputs& inputs, const ReportOption
   }
   batch::BatchInfo info;
   batch::SetInputs(info, inputs.files);
+  batch::SetModelFiles(info, inputs.runs);
   return batch::ExecuteBatch(inputs.runs, batch_options, info);
 }
 

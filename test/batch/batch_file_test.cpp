@@ -79,7 +79,7 @@ TEST(BatchFileTest, AWrongTypeOrABadRunIdNamesTheFileAndTheField) {
   Rewrite(dir, json);
   EXPECT_NE(ErrorOf([&] {
               ReadBatchFile(dir.string());
-            }).find(file + ":18: runs[0].seed: expected an integer, got \"x\""),
+            }).find(file + ":19: runs[0].seed: expected an integer, got \"x\""),
             std::string::npos);
   for (const char* id : {"../x", "a/b", "..", ""}) {
     json = original;
@@ -87,7 +87,7 @@ TEST(BatchFileTest, AWrongTypeOrABadRunIdNamesTheFileAndTheField) {
     Rewrite(dir, json);
     EXPECT_NE(ErrorOf([&] {
                 ReadBatchFile(dir.string());
-              }).find(file + ":15: runs[0].id: expected a run id"),
+              }).find(file + ":16: runs[0].id: expected a run id"),
               std::string::npos)
         << id;
   }
@@ -106,7 +106,7 @@ TEST(BatchFileTest, AMissingKeyNamesTheFileAndTheField) {
   json["runs"][0].erase("failed");
   Rewrite(dir, json);
   EXPECT_NE(
-      ErrorOf([&] { ReadBatchFile(dir.string()); }).find(file + ":14: runs[0].failed: missing"),
+      ErrorOf([&] { ReadBatchFile(dir.string()); }).find(file + ":15: runs[0].failed: missing"),
       std::string::npos);
   fs::remove(dir / "batch.json");
   EXPECT_NE(ErrorOf([&] {

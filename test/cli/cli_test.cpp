@@ -219,6 +219,7 @@ TEST(CliTest, BenchPrintsTheFourMethodTableAndWritesJson) {
   std::filesystem::remove(json);
   const auto result = RunLc3sim("bench --iterations 300 --json " + json);
   ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("wrote " + json), std::string::npos) << result.output;
   for (const char* label : {"DLS-LU", "DLS-SVD", "LC3-LU", "LC3-SVD", "ur10", "baxter"}) {
     EXPECT_NE(result.output.find(label), std::string::npos) << label;
   }

@@ -530,6 +530,64 @@ TEST_F(ReliabilityTest, MergeRefusesIncompleteOrMismatchedShardsUnlessTold) {
       << other.output;
   EXPECT_NE(Read(dir_ / "merged2" / "batch.json").find("\"git_revision\": \"mixed\""),
             std::string::npos);
+  // a merge --allow-incomplete says what it lacks, and a merge of it without the flag is
+  // refused as the shards were (it had looked whole)
+  EXPECT_NE(Read(dir_ / "merged" / "summary.md")
+                .find("**Incomplete**: merged without shards 1/3, 2/3 (--allow-incomplete)."),
+            std::string::npos);
+  const auto laundered = RunLc3sim("merge merged -o final", dir_.string());
+  EXPECT_EQ(laundered.exit_code, kExitBadInput) << laundered.output;
+  EXPECT_NE(laundered.output.find("merged: missing_shards: is a merge made with "
+                                  "--allow-incomplete, without shard 1/3 and others"),
+            std::string::npos)
+      << laundered.output;
+  // a merge into one of its shards rewrote that shard's batch.json
+  const auto into_shard = RunLc3sim("merge shard0 shard1 shard2 -o shard0/", dir_.string());
+  EXPECT_EQ(into_shard.exit_code, kExitBadInput) << into_shard.output;
+  EXPECT_NE(into_shard.output.find("-o: 'shard0/' is the shard folder shard0"), std::string::npos)
+      << into_shard.output;
+  EXPECT_EQ(Exit("merge shard0 shard1 shard2 -o shard1/inner --allow-mismatch"), kExitBadInput);
+}
+
+// What else makes shards one batch: the robot files the runs load (a limits file edited
+// between shards had merged, with one run at the old limits), the trace option, and the
+// controller filter as the set of names it is ("dls,lc3" was refused against "lc3,dls").
+// A merge with a failed run exits 1, as the unsharded run does.
+TEST_F(ReliabilityTest, MergeComparesTheRobotFilesTheTraceOptionAndTheFilterAsASet) {
+  Write(dir_ / "arm" / "arm.urdf", Read(fs::path(LC3SIM_SOURCE_DIR) / "robots/ur10/ur10.urdf"));
+  Write(dir_ / "arm" / "limits.yaml",
+        Read(fs::path(LC3SIM_SOURCE_DIR) / "robots/ur10/limits.yaml"));
+  Scenario("s.yaml", "s",
+           {{"model: ur10", "model: arm/arm.urdf"},
+            {"  - \\{name: dls, type: dls\\}",
+             "  - {name: dls, type: dls}\n  - {name: lc3, type: lc3, mode: robust}"}});
+  ASSERT_EQ(Exit("run s.yaml --no-trace --controllers lc3,dls --shard 0/2 -o shard0"), 0);
+  ASSERT_EQ(Exit("run s.yaml --no-trace --controllers dls,lc3 --shard 1/2 -o shard1"), 0);
+  EXPECT_EQ(Exit("merge shard0 shard1 -o same"), 0);
+  EXPECT_NE(Read(dir_ / "shard0" / "batch.json").find("\"arm/limits.yaml\": \"fnv1a64:"),
+            std::string::npos);
+  ASSERT_EQ(Exit("run s.yaml --controllers lc3,dls --shard 1/2 -o traced"), 0);
+  const auto traces = RunLc3sim("merge shard0 traced -o mixed", dir_.string());
+  EXPECT_EQ(traces.exit_code, kExitBadInput) << traces.output;
+  EXPECT_NE(traces.output.find("traced: no_trace: is 'false', in shard0 'true'"), std::string::npos)
+      << traces.output;
+  Write(dir_ / "arm" / "limits.yaml", Read(dir_ / "arm" / "limits.yaml") + "# edited\n");
+  ASSERT_EQ(Exit("run s.yaml --no-trace --controllers lc3,dls --shard 1/2 -o shard1"), 0);
+  const auto edited = RunLc3sim("merge shard0 shard1 -o edited", dir_.string());
+  EXPECT_EQ(edited.exit_code, kExitBadInput) << edited.output;
+  EXPECT_NE(edited.output.find("shard1: model_digests: is '[arm/arm.urdf (fnv1a64:"),
+            std::string::npos)
+      << edited.output;
+  EXPECT_EQ(Exit("merge shard0 shard1 --allow-mismatch -o edited"), 0);
+  EXPECT_NE(Read(dir_ / "edited" / "batch.json").find("\"arm/limits.yaml\": \"mixed\""),
+            std::string::npos);
+  // a failed run: merge exits 1 and names it
+  Scenario("f.yaml", "f", {{"duration: 0.05\\}", "duration: 0.05, abort_joint_speed: 0.001}"}});
+  ASSERT_EQ(Exit("run f.yaml --shard 0/1 -o failing"), 1);
+  const auto failed = RunLc3sim("merge failing -o failing_merged", dir_.string());
+  EXPECT_EQ(failed.exit_code, 1) << failed.output;
+  EXPECT_NE(failed.output.find("run f-dls failed: simulation unstable"), std::string::npos)
+      << failed.output;
 }
 
 // A batch killed (SIGKILL) once its first run has begun, in a folder of an earlier batch:

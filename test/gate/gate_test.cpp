@@ -141,6 +141,22 @@ TEST(BaselineReaderTest, ReadsEverySectionInFileOrder) {
   EXPECT_DOUBLE_EQ(baseline.ToleranceFor("jerk_rms").abs, 0.0);
 }
 
+// A tolerance key names a metric or a group of them by whole dotted components: "jerk"
+// had loosened "jerk_rms" too, and "violations.commanded.pos" the position count.
+TEST(BaselineReaderTest, AToleranceKeyCoversWholeDottedComponents) {
+  EXPECT_TRUE(KeyCovers("jerk", "jerk.violations"));
+  EXPECT_TRUE(KeyCovers("jerk_rms", "jerk_rms"));
+  EXPECT_FALSE(KeyCovers("jerk", "jerk_rms"));
+  EXPECT_FALSE(KeyCovers("violations.commanded.pos", "violations.commanded.position"));
+  EXPECT_FALSE(KeyCovers("converge", "converged"));
+  EXPECT_FALSE(KeyCovers("", "converged"));
+  Baseline baseline;
+  baseline.tolerances = {{"default", {1, 0}}, {"jerk", {2, 0}}, {"jerk.violations", {3, 0}}};
+  EXPECT_EQ(baseline.ToleranceFor("jerk_rms").abs, 1.0);
+  EXPECT_EQ(baseline.ToleranceFor("jerk.peak_ratio").abs, 2.0);
+  EXPECT_EQ(baseline.ToleranceFor("jerk.violations").abs, 3.0);
+}
+
 TEST(BaselineReaderTest, AWrongTypeNamesTheFileAndTheField) {
   const fs::path dir = Fresh("baseline_type");
   Json json = Json::parse(kBaseline);
@@ -174,10 +190,30 @@ TEST(BaselineReaderTest, AnUnknownKeyOrAToleranceThatAppliesToNoMetricIsRefused)
   json["tolerances"]["violationz"] = {{"abs", 0}, {"rel", 0}};
   const fs::path path = WriteJson(dir / "baseline.json", json);
   const std::string typo = ErrorOf([&] { ReadBaseline(path.string()); });
-  EXPECT_NE(typo.find(path.string() + ":11: tolerances.violationz: begins no metric's name in "
-                                      "the baseline's runs (a typo?)"),
+  EXPECT_NE(typo.find(path.string() + ":11: tolerances.violationz: names no metric of the "
+                                      "baseline's runs, nor a group of them (a typo?)"),
             std::string::npos)
       << typo;
+  // a key covers whole dotted components: "violations.true.pos" is no group
+  json = Json::parse(kBaseline);
+  json["tolerances"]["violations.true.pos"] = {{"abs", 0}, {"rel", 0}};
+  WriteJson(path, json);
+  EXPECT_NE(ErrorOf([&] {
+              ReadBaseline(path.string());
+            }).find("tolerances.violations.true.pos: names no metric"),
+            std::string::npos);
+  // a misspelt field beside abs and rel, and an empty key
+  json = Json::parse(kBaseline);
+  json["tolerances"]["lp"]["rell"] = 0.5;
+  WriteJson(path, json);
+  const std::string field = ErrorOf([&] { ReadBaseline(path.string()); });
+  EXPECT_NE(field.find("tolerances.lp.rell: unknown key (allowed: abs, rel)"), std::string::npos)
+      << field;
+  json = Json::parse(kBaseline);
+  json["tolerances"][""] = {{"abs", 1}, {"rel", 0}};
+  WriteJson(path, json);
+  EXPECT_NE(ErrorOf([&] { ReadBaseline(path.string()); }).find("an empty key names no metric"),
+            std::string::npos);
   json = Json::parse(kBaseline);
   json["tolerance"] = Json::object();
   WriteJson(path, json);

@@ -478,6 +478,31 @@ TEST(BatchTest, CheckPassesOnItsBaselineAndFailsWithExitThreeWhenAMetricMoves) {
   EXPECT_NE(null_moved.output.find("short-r000-dls/arm/path.length_m: null → "), std::string::npos)
       << null_moved.output;
   EXPECT_EQ(null_moved.output.find("±nan"), std::string::npos) << null_moved.output;
+  // a gate that compared nothing has shown nothing; a chain or a metric the baseline does
+  // not hold is named (they had been skipped unsaid)
+  Json hollow = Json::parse(Read(baseline));
+  hollow["runs"]["short-r000-dls"]["chains"].erase("arm");
+  hollow["runs"]["short-r001-lc3_robust"]["chains"]["arm"].erase("jerk_rms");
+  std::ofstream(nulled_path) << hollow.dump(2);
+  const auto partial =
+      test::RunLc3sim("check " + (dir / "base").string() + " --baseline " + nulled_path.string());
+  EXPECT_EQ(partial.exit_code, 0) << partial.output;
+  EXPECT_NE(partial.output.find("note: chain short-r000-dls/arm is not in the baseline"),
+            std::string::npos)
+      << partial.output;
+  EXPECT_NE(partial.output.find("note: metric jerk_rms (of 1 chain the baseline has) is not in "
+                                "the baseline"),
+            std::string::npos)
+      << partial.output;
+  hollow["runs"] = Json::object();
+  std::ofstream(nulled_path) << hollow.dump(2);
+  const auto nothing =
+      test::RunLc3sim("check " + (dir / "base").string() + " --baseline " + nulled_path.string());
+  EXPECT_EQ(nothing.exit_code, 3) << nothing.output;
+  EXPECT_NE(nothing.output.find("0 metrics compared, 0 moved, 0 missing: REGRESSION: nothing was "
+                                "compared"),
+            std::string::npos)
+      << nothing.output;
   // Perturb the scenario: a different target moves convergence and path metrics.
   std::string perturbed = kShort;
   perturbed.replace(perturbed.find("[0.1, 0.05, 0.0]"), 16, "[0.2, 0.05, 0.0]");
@@ -536,6 +561,60 @@ TEST(BatchTest, ARunThatFailsAtRunTimeDoesNotStopTheOthers) {
   EXPECT_FALSE(Metrics(out, "short-r001-lc3_robust")["failed"].get<bool>());
   EXPECT_TRUE(Metrics(out, "unstable-r001-lc3_robust")["failed"].get<bool>());
   EXPECT_NE(Read(out / "summary.csv").find("failed"), std::string::npos);
+  // a baseline would take the failures as expected, and the gate pass them: refused
+  const std::string update =
+      "check " + out.string() + " --baseline " + (dir / "baseline.json").string() + " --update";
+  const auto refused = test::RunLc3sim(update);
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find(out.string() + ": failed: run unstable-r000-dls failed (simulation "
+                                               "unstable"),
+            std::string::npos)
+      << refused.output;
+  EXPECT_FALSE(fs::exists(dir / "baseline.json"));
+  EXPECT_EQ(test::RunLc3sim(update + " --allow-failed").exit_code, 0);
+}
+
+// Updates from shards at once (a CI job each) had each read the old file, and the last
+// rename won: the others' values were lost, with exit 0. They wait for each other now. An
+// update says what it changed, keeps the baseline's comment and writes through a link.
+TEST(BatchTest, UpdatesFromShardsAtOnceAllLandAndSayWhatTheyChanged) {
+  const fs::path dir = Fresh("update_race");
+  const fs::path scenario = WriteScenario(dir, "short.yaml", kShort);
+  ASSERT_EQ(
+      test::RunLc3sim("run " + scenario.string() + " -o " + (dir / "whole").string()).exit_code, 0);
+  const fs::path target = dir / "shared.json";
+  ASSERT_EQ(test::RunLc3sim("check " + (dir / "whole").string() + " --baseline " + target.string() +
+                            " --update")
+                .exit_code,
+            0);
+  Json edited = Json::parse(Read(target));
+  edited["comment"] = "our lab's gate";
+  for (auto& [id, run] : edited["runs"].items()) run["chains"]["arm"]["path.length_m"] = 9.0;
+  std::ofstream(target) << edited.dump(2);
+  const fs::path link = dir / "baseline.json";
+  fs::create_symlink(target.filename(), link);
+  std::string shards;
+  for (int i = 0; i < 3; ++i) {
+    const std::string out = (dir / ("s" + std::to_string(i))).string();
+    ASSERT_EQ(test::RunLc3sim("run " + scenario.string() + " --no-trace --shard " +
+                              std::to_string(i) + "/3 -o " + out)
+                  .exit_code,
+              0);
+    shards += "'" + out + "' ";
+  }
+  const std::string at_once = "for s in " + shards + "; do '" + LC3SIM_EXECUTABLE +
+                              "' check \"$s\" --baseline '" + link.string() +
+                              "' --update > \"$s.log\" 2>&1 & done; wait";
+  ASSERT_EQ(std::system(at_once.c_str()), 0) << at_once;
+  EXPECT_TRUE(fs::is_symlink(link));
+  const Json updated = Json::parse(Read(target));
+  EXPECT_EQ(updated["comment"], "our lab's gate");
+  for (const auto& [id, run] : updated["runs"].items())
+    EXPECT_NE(run["chains"]["arm"]["path.length_m"], 9.0) << id << ": an update was lost";
+  const std::string log = Read(dir / "s0.log");
+  EXPECT_NE(log.find("changed: short-r000-dls/arm/path.length_m: 9.0 → "), std::string::npos)
+      << log;
+  EXPECT_NE(log.find(": 2 values changed, 0 added"), std::string::npos) << log;
 }
 
 TEST(BatchTest, UnwritableOutputFolderIsAClearErrorBeforeAnyRun) {

@@ -24,6 +24,12 @@ struct BatchInfo {
   /// (SetInputs), so that `merge` can tell an edited file from the same one typed otherwise;
   /// empty in the batch.json of versions before it was recorded.
   std::map<std::string, std::string> input_digests;
+  /// The robot files the runs load (each URDF or xacro, and its limits file) → digest, as
+  /// input_digests (SetModelFiles): a URDF or limits file edited between two shards is an
+  /// input changed as much as a scenario file. Merges compare the digests, not the paths
+  /// (nodes may install lc3sim's built-in robots under other prefixes).
+  std::map<std::string, std::string> model_digests;
+  bool no_trace = false;            ///< run with --no-trace: no run has a trace.csv
   std::string shard;                ///< "I/N", or "" for a whole batch
   std::string controllers;          ///< the --controllers filter, or ""
   std::vector<std::string> shards;  ///< for a merge: the merged folders (batch.json `merged_from`)
@@ -32,11 +38,19 @@ struct BatchInfo {
   /// not stopped. batch.json then says `"interrupted": {"runs_planned": N}` and summary.md
   /// says so, so that `merge` can tell a stopped shard from a whole one.
   size_t interrupted_of = 0;
+  /// A merge made with --allow-incomplete while shards were missing: those shards ("I/N"),
+  /// batch.json `missing_shards`, so that a later merge of the folder without the flag
+  /// refuses it as it refused the shards.
+  std::vector<std::string> missing_shards;
 };
 
 /// Sets info.inputs to `files` and info.input_digests to their contents' digests ("" for a
 /// file that cannot be read).
 void SetInputs(BatchInfo& info, std::vector<std::string> files);
+
+/// Sets info.model_digests from the robots of `runs` (every run the inputs expand to, so
+/// that each shard of a batch records the same files).
+void SetModelFiles(BatchInfo& info, const std::vector<scenario::RunSpec>& runs);
 
 /// trace.csv text: t, then per chain <chain>.q.<joint>, <chain>.dq.<joint>,
 /// <chain>.dq_cmd.<joint>, (when the measurement is not exact) <chain>.q_true.<joint>,
