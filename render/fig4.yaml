@@ -9,11 +9,11 @@
 #
 # Plot files: every key is listed here; unknown keys are errors.
 figure: plot                   # plot (lc3sim plot) | snapshots (lc3sim render, see fig5.yaml)
-title: "UR10 servoing to a point: DLS (left) and LC³ (right)"
+title: "UR10 servoing to a point: DLS (left) and robust LC³ (right)"
 batch: .                       # run folders are in <--runs DIR>/<batch>/<run id>
 size: [1600, 1000]             # [px], at least 1280 × 720
 rows: [q, dq_cmd]              # per joint, top to bottom: q (q_a), dq (q̇_a), dq_cmd (q̇_u)
 time: [0, 6]                   # x range [s] (default: the whole run)
 columns:                       # one run chain per column, left to right
   - {run: ur10_point-dls, chain: arm, label: DLS}
-  - {run: ur10_point-lc3_robust, chain: arm, label: "LC³"}
+  - {run: ur10_point-lc3_robust, chain: arm, label: "robust LC³"}

@@ -9,7 +9,7 @@
 #
 # Figure files: every key is listed here; unknown keys are errors. Units: m, rad, s, deg.
 figure: snapshots               # snapshots (lc3sim render) | plot (lc3sim plot)
-title: "UR10 servoing to a point: LC³ (left) and DLS (right)"
+title: "UR10 servoing to a point: robust LC³ (left) and DLS (right)"
 batch: .                        # run folders are in <--runs DIR>/<batch>/<run id>
 size: [1600, 720]               # each panel [px], at least 1280 × 720
 supersampling: 2                # anti-aliasing: drawn at 2× and filtered down (1–4)
@@ -33,7 +33,7 @@ robots:                         # each drawn from its run's scenario (model, bas
     # robot: ur10               # robot instance of the run (default: its only robot)
     position: [-0.85, 0, 0]     # moved by this in the figure [m], with its target and path
     rpy: [0, 0, -0.35]          # and turned by this [rad] (towards the camera)
-    label: "LC³"                # set above the robot
+    label: "robust LC³"         # set above the robot
     # chains:                   # pose chains from other runs (see fig7.yaml) or label them
     #   - {chain: arm, run: ur10_point-lc3_paper, label: "LC³ paper"}
   - run: ur10_point-dls

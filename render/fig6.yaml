@@ -8,11 +8,11 @@
 #   lc3sim run scenarios/baxter_mirror.yaml -o results/run
 #   lc3sim plot render/fig6.yaml -o results/figures/fig6.png
 figure: plot
-title: "Baxter right arm servoing to a point: DLS (left) and LC³ (right)"
+title: "Baxter right arm servoing to a point: DLS (left) and robust LC³ (right)"
 batch: .
 size: [1600, 1000]
 rows: [q, dq_cmd]
 time: [0, 5]
 columns:
   - {run: baxter_mirror-dls, chain: right, label: DLS}
-  - {run: baxter_mirror-lc3_robust, chain: right, label: "LC³"}
+  - {run: baxter_mirror-lc3_robust, chain: right, label: "robust LC³"}

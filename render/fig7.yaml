@@ -15,14 +15,14 @@
 #
 # The format is explained in fig5.yaml.
 figure: snapshots
-title: "Baxter servoing both hands to mirrored points: right arm LC³, left arm DLS"
+title: "Baxter servoing both hands to mirrored points: right arm robust LC³, left arm DLS"
 batch: .
 size: [1280, 720]
 supersampling: 2
 panels_per_row: 2
 times:
   - {t: 0.4, label: "(a) t = 0.4 s: the DLS arm (right in the picture) has already moved far"}
-  - {t: 5.0, label: "(b) t = 5 s: both arms converged"}
+  - {t: 5.0, label: "(b) t = 5 s: both hands near their targets"}
 camera:                          # straight in front of Baxter (it faces +x): the mirror symmetry shows
   eye: [2.7, 0.0, 1.9]
   target: [0.4, 0.0, 0.45]
@@ -33,5 +33,5 @@ robots:
   - run: baxter_mirror-lc3_robust   # places the robot (and poses chains not listed below)
     robot: baxter
     chains:
-      - {chain: right, run: baxter_mirror-lc3_robust, label: "LC³ (right arm)"}
+      - {chain: right, run: baxter_mirror-lc3_robust, label: "robust LC³ (right arm)"}
       - {chain: left, run: baxter_mirror-dls, label: "DLS (left arm)"}

@@ -555,7 +555,8 @@ claims:
       true position or acceleration violation for velocity noise up to
       σ_q̇ = {setting baxter_noisy-g004-lc3_robust/sim.noise.dq} rad/s with a
       {setting baxter_noisy-g004-lc3_robust/sim.delay_steps}-step delay, within
-      {about_the_same}× DLS's time
+      {about_the_same}× the settling time of DLS with the exact nullspace projector
+      (dls_exact; with the damped one DLS does not converge at all here)
     metric: >-
       largest convergence time of robust LC³ / DLS (exact projector),
       σ_q̇ ≤ {setting baxter_noisy-g004-lc3_robust/sim.noise.dq} rad/s with delay

@@ -56,6 +56,9 @@ rm -rf build/ci-report
 ./build/lc3sim report -o build/ci-report -j "$(nproc)" > build/ci-report.log
 cat build/ci-report.log
 ./build/lc3sim check build/ci-report --baseline results/baseline.json
+# a report run's figure from another folder: the run finds its scenario by the path it
+# records from its folder (which had been that of the staging folder, one level deeper)
+(cd build && ./lc3sim plot ci-report/runs/ur10_point-dls -o ci-report-plot.png > /dev/null)
 
 # The sanitizer subset: everything but the figure and CLI tests, whose OpenGL and font
 # libraries would double the build time (they ran above; see README "Sanitizers").

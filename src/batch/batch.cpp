@@ -135,7 +135,7 @@ metrics::RunMetrics ExecuteAndWrite(const scenario::RunSpec& run, const BatchOpt
   metrics::RunMetrics result = metrics::ComputeRunMetrics(run, record);
   try {
     WriteRunOutputs(options.output_dir, result, record,
-                    !options.write_trace || options.write_trace(run));
+                    !options.write_trace || options.write_trace(run), options.final_output_dir);
   } catch (const std::exception& error) {
     result.failed = true;
     result.failure = error.what();

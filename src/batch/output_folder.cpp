@@ -173,21 +173,37 @@ void RequireWritableFile(const std::string& path, const std::string& option, Out
   if (path.empty()) throw InputError("command line", 0, option, "the output file is empty");
   std::error_code error;
   if (fs::is_directory(path, error)) throw InputError(path, 0, option, "is a folder, not a file");
+  const fs::file_status status = fs::symlink_status(path, error);
+  if (fs::exists(status) && !fs::is_regular_file(status) && !fs::is_symlink(status)) {
+    throw InputError(path, 0, option,
+                     "is a device, a FIFO or a socket, not a file: lc3sim writes an output to a "
+                     "temporary and renames it over the path, which would replace it; choose a "
+                     "file");
+  }
   if (fs::is_regular_file(path, error) && !HoldsKind(path, kind)) {
     const char* what = kind == OutputKind::kPng ? "a PNG" : "a JSON file";
     throw InputError(path, 0, option,
                      std::string("exists and is not ") + what +
-                         ": lc3sim replaces only an earlier output of its kind, never another "
-                         "file (a trace, a batch's file, yours); choose another path");
+                         ": lc3sim replaces only a file of the kind it writes there (a PNG, "
+                         "an earlier figure or one of yours, as any figure tool does; a JSON "
+                         "file), never a trace, a batch's file or another file; choose another "
+                         "path");
   }
   const fs::path parent = fs::path(path).has_parent_path() ? fs::path(path).parent_path() : ".";
   if (fs::exists(parent, error) && !fs::is_directory(parent, error))
     throw InputError(path, 0, option, "its folder " + parent.string() + " is a file");
   fs::create_directories(parent, error);
   if (error) throw InputError(path, 0, option, "cannot create its folder: " + error.message());
-  if (::access(parent.c_str(), W_OK) != 0)
+  // a file made and removed there, as the write will: access(W_OK) said yes to root on
+  // /proc and /sys, and on a read-only mount, where the write failed after the rendering
+  const std::string probe = TemporaryPath((parent / ".lc3sim-probe").string(), ::getpid());
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+  if (fd < 0) {
     throw InputError(path, 0, option,
                      "its folder is not writable: " + std::string(std::strerror(errno)));
+  }
+  ::close(fd);
+  ::unlink(probe.c_str());
 }
 
 }  // namespace lc3sim::batch

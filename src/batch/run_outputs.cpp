@@ -133,7 +133,8 @@ std::string PathFromFolder(const std::filesystem::path& folder, const std::strin
 }
 
 void WriteRunOutputs(const std::string& out_dir, metrics::RunMetrics& run,
-                     const runner::RunRecord& record, bool write_trace) {
+                     const runner::RunRecord& record, bool write_trace,
+                     const std::string& final_out_dir) {
   const std::filesystem::path folder = RunFolder(out_dir, run.run);
   // an earlier run's metrics.json goes first: killed between the two files, the folder
   // holds a trace without metrics (which plot and check refuse), never the new trace
@@ -152,7 +153,10 @@ void WriteRunOutputs(const std::string& out_dir, metrics::RunMetrics& run,
     }
   }
   if (!trace_written) RemoveEarlierTrace(folder / "trace.csv", run);
-  run.scenario_file_from_run = PathFromFolder(folder, run.scenario_file);
+  // from where the folder will be read: a report moves its staging folder into place
+  run.scenario_file_from_run = PathFromFolder(
+      final_out_dir.empty() ? folder : std::filesystem::path(final_out_dir) / run.run,
+      run.scenario_file);
   metrics::WriteMetricsJson((folder / "metrics.json").string(), run);
 }
 

@@ -23,6 +23,14 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
     throw std::runtime_error("cannot create folder " + target.parent_path().string() + ": " +
                              error.message());
   }
+  // the rename would replace a device or a FIFO (as root, -o /dev/null replaced the
+  // machine's /dev/null with a file); a file, or a link (replaced, not followed), is fine
+  const fs::file_status status = fs::symlink_status(target, error);
+  if (fs::exists(status) && !fs::is_regular_file(status) && !fs::is_symlink(status)) {
+    throw std::runtime_error("cannot write " + path +
+                             ": it is a device, a FIFO or a socket, not a file; lc3sim writes "
+                             "regular files only");
+  }
   const std::string temporary = TemporaryPath(path, ::getpid());
   std::FILE* file = std::fopen(temporary.c_str(), "wb");
   if (file == nullptr) {

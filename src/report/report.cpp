@@ -40,11 +40,14 @@ const std::string kFig8Prefix = "baxter_noisy-g001-";
 const FigureFile kFigures[] = {
     {"fig4",
      "Fig. 4: UR10 to a point from the zero configuration; q_a (top) and q̇_u (bottom), DLS left, "
-     "LC³ right."},
-    {"fig5", "Fig. 5: UR10, LC³ left and DLS right, (a) at DLS's start spike, (b) converged."},
+     "robust LC³ right."},
+    {"fig5",
+     "Fig. 5: UR10, robust LC³ left and DLS right, (a) at DLS's start spike, (b) converged."},
     {"fig6",
-     "Fig. 6: Baxter right arm to a mirrored point from the untucked pose; DLS left, LC³ right."},
-    {"fig7", "Fig. 7: Baxter, right arm LC³ and left arm DLS, (a) at the start, (b) converged."},
+     "Fig. 6: Baxter right arm to a mirrored point from the untucked pose; DLS left, robust LC³ "
+     "right."},
+    {"fig7",
+     "Fig. 7: Baxter, right arm robust LC³ and left arm DLS, (a) at the start, (b) at 5 s."},
     {"fig8",
      "Fig. 8 analogue: Baxter with measurement noise and a one-step delay; q_a, q̇_a, q̇_u; DLS, "
      "paper LC³, robust LC³."},
@@ -239,10 +242,13 @@ render::Image RenderJerkFigure(const fs::path& runs_dir, double acceleration_lim
                                double jerk_limit) {
   const std::string column = std::string("arm.dq_cmd.") + kJerkJoint;
   std::vector<render::LinePlot> plots(3);
-  const char* titles[] = {"commanded velocity q̇_u", "acceleration (q̇_u[k] − q̇_u[k−1])/Δt",
-                          "jerk (second difference of q̇_u)/Δt²"};
-  const char* units[] = {"rad/s", "rad/s²", "rad/s³"};
   const double cuts[] = {0.0, 3.0 * acceleration_limit, 4.0 * jerk_limit};
+  const std::string titles[] = {
+      "commanded velocity q̇_u",
+      "acceleration (q̇_u[k] − q̇_u[k−1])/Δt, q̇_u[−1] the start velocity; cut at ±" +
+          Number(cuts[1]) + " rad/s²",
+      "jerk (second difference of q̇_u)/Δt²; cut at ±" + Number(cuts[2]) + " rad/s³"};
+  const char* units[] = {"rad/s", "rad/s²", "rad/s³"};
   const double limits[] = {0.0, acceleration_limit, jerk_limit};
   for (int p = 0; p < 3; ++p) {
     plots[p].title = titles[p];
@@ -259,14 +265,20 @@ render::Image RenderJerkFigure(const fs::path& runs_dir, double acceleration_lim
     const std::vector<double>& t = trace.times();
     const std::vector<double>& dq = trace.Column(column);
     const double dt = trace.step();
+    // before the first command the actuator holds the simulated start velocity, as the
+    // metrics' command change takes it: DLS's start spike is the first point
+    const std::string start_column =
+        std::string(trace.has_column("arm.dq_true." + std::string(kJerkJoint)) ? "arm.dq_true."
+                                                                               : "arm.dq.") +
+        kJerkJoint;
+    const double start_velocity = trace.Column(start_column).front();
     render::PlotSeries series[3];
     for (size_t k = 0; k < dq.size(); ++k) {
       series[0].xs.push_back(t[k]);
       series[0].ys.push_back(dq[k]);
-      if (k >= 1) {
-        series[1].xs.push_back(t[k]);
-        series[1].ys.push_back(std::clamp((dq[k] - dq[k - 1]) / dt, -cuts[1], cuts[1]));
-      }
+      const double previous = k >= 1 ? dq[k - 1] : start_velocity;
+      series[1].xs.push_back(t[k]);
+      series[1].ys.push_back(std::clamp((dq[k] - previous) / dt, -cuts[1], cuts[1]));
       if (k >= 2) {
         series[2].xs.push_back(t[k]);
         series[2].ys.push_back(
@@ -316,6 +328,10 @@ ReportInputs LoadInputs() {
     }
   }
   for (const char* variant : kJerkVariants) inputs.traced.insert(kJerkPrefix + variant);
+  // the figures draw robust LC³: the paper mode's runs keep their traces, for a reader to
+  // draw the paper's controller the same way (report.md says so)
+  for (const char* run : {"ur10_point-lc3_paper", "baxter_mirror-lc3_paper"})
+    inputs.traced.insert(run);
   return inputs;
 }
 
@@ -396,6 +412,8 @@ batch::BatchResult RunReportBatch(const ReportInputs& inputs, const ReportOption
                                   const fs::path& out) {
   batch::BatchOptions batch_options;
   batch_options.output_dir = (out / "runs").string();
+  // ReplaceReport moves .staging/runs to <output_dir>/runs
+  batch_options.final_output_dir = (fs::path(options.output_dir) / "runs").string();
   batch_options.jobs = options.jobs;
   batch_options.write_trace = [&inputs](const scenario::RunSpec& run) {
     return inputs.traced.count(run.id) > 0;
@@ -484,7 +502,12 @@ std::string Fig3Section(const bench::BenchResult& bench) {
 // Figs. 4–8 with their key numbers, and the velocity noise sweep.
 std::string FigureSections(const std::map<std::string, RunMetrics>& runs) {
   std::string md;
-  md += "## Figs. 4 and 5: UR10 to a point\n\n![Fig. 4](fig4.png)\n\n![Fig. 5](fig5.png)\n\n";
+  md +=
+      "## Figs. 4 and 5: UR10 to a point\n\n"
+      "The figures draw robust LC³ (lc3sim's default); the paper's own controller is the "
+      "`lc3_paper` row of each table, and its runs keep their traces in `runs/` "
+      "(`lc3sim plot runs/ur10_point-lc3_paper`) to draw it the same way.\n\n"
+      "![Fig. 4](fig4.png)\n\n![Fig. 5](fig5.png)\n\n";
   md += KeyNumbers(runs, {{"ur10_point-dls", "arm"},
                           {"ur10_point-lc3_paper", "arm"},
                           {"ur10_point-lc3_robust", "arm"}});
@@ -494,7 +517,9 @@ std::string FigureSections(const std::map<std::string, RunMetrics>& runs) {
   md += KeyNumbers(runs, {{"baxter_mirror-dls", "right"},
                           {"baxter_mirror-dls", "left"},
                           {"baxter_mirror-lc3_paper", "right"},
-                          {"baxter_mirror-lc3_robust", "right"}});
+                          {"baxter_mirror-lc3_paper", "left"},
+                          {"baxter_mirror-lc3_robust", "right"},
+                          {"baxter_mirror-lc3_robust", "left"}});
   md +=
       "\n## Fig. 8 analogue: Baxter with measurement noise and delay\n\n"
       "The paper's Fig. 8 is the physical Baxter. `scenarios/report/baxter_noisy.yaml` adds what a "

@@ -332,6 +332,24 @@ TEST_F(ReliabilityTest, AFigureIsNeverWrittenOverAnInputOrAnotherFile) {
     EXPECT_EQ(Exit("plot out/s-dls -o p.png"), 0);
     EXPECT_EQ(Exit("plot out/s-dls -o p.png"), 0) << "an earlier figure is replaced";
   }
+  // A FIFO (as a device) was replaced by a regular file: as root `-o /dev/null` replaced
+  // the machine's. And a folder where no file can be made (/proc, also for root) was found
+  // out only after the rendering, with exit 1.
+  ASSERT_EQ(::mkfifo((dir_ / "pipe").c_str(), 0600), 0);
+  for (const char* command :
+       {"plot out/s-dls -o pipe", "render out/s-dls -o pipe", "bench --iterations 100 --json pipe",
+        "plot out/s-dls -o /proc/lc3sim.png", "bench --iterations 100 --json /proc/b.json"}) {
+    const auto result = RunLc3sim(command, dir_.string());
+    EXPECT_EQ(result.exit_code, kExitBadInput) << command << "\n" << result.output;
+    if (result.output.find("without figures") != std::string::npos) continue;
+    EXPECT_NE(result.output.find(std::string(command).find("pipe") != std::string::npos
+                                     ? "is a device, a FIFO or a socket, not a file"
+                                     : "its folder is not writable"),
+              std::string::npos)
+        << command << "\n"
+        << result.output;
+  }
+  EXPECT_TRUE(fs::is_fifo(dir_ / "pipe"));
 }
 
 TEST_F(ReliabilityTest, AReplayNeverReplacesItsLogOrASimulatedRun) {

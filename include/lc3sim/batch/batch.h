@@ -60,6 +60,9 @@ BatchPlan PlanBatch(const std::vector<std::string>& paths, const RunSelection& s
 
 struct BatchOptions {
   std::string output_dir;
+  /// Where output_dir ends up when the caller moves it afterwards (the report's staging
+  /// folder), for each run's `scenario_file_from_run`; empty: output_dir itself.
+  std::string final_output_dir;
   int jobs = 0;  ///< parallel runs; 0: all cores
   /// Which runs also get a trace.csv (default: all); the others write metrics.json only
   /// (large statistical sweeps).

@@ -70,10 +70,13 @@ std::string PathFromFolder(const std::filesystem::path& folder, const std::strin
 
 /// Writes <out_dir>/<run id>/metrics.json and (unless `write_trace` is false) trace.csv,
 /// atomically. When the trace cannot be written, `run` becomes failed with the reason and
-/// metrics.json is still written. Throws std::runtime_error when the folder is not safe
-/// (RunFolder) or metrics.json cannot be written.
+/// metrics.json is still written. `scenario_file_from_run` is the path from
+/// `final_out_dir`/<run id> when given (where the caller moves out_dir to), else from the run
+/// folder. Throws std::runtime_error when the folder is not safe (RunFolder) or
+/// metrics.json cannot be written.
 void WriteRunOutputs(const std::string& out_dir, metrics::RunMetrics& run,
-                     const runner::RunRecord& record, bool write_trace = true);
+                     const runner::RunRecord& record, bool write_trace = true,
+                     const std::string& final_out_dir = "");
 
 /// Writes summary.csv, summary.md, statistics.csv, statistics.md (batch/statistics.h) and
 /// batch.json into out_dir for `runs` (any order: they are sorted by id). Returns summary.md.
