@@ -40,7 +40,7 @@ batch::BatchOptions Options(const std::string& output_dir, int jobs, bool trace)
   batch::BatchOptions options;
   options.output_dir = output_dir;
   options.jobs = jobs;
-  if (!trace) options.write_trace = [](const scenario::RunSpec&) { return false; };
+  options.no_trace = !trace;
   return options;
 }
 
@@ -71,9 +71,7 @@ batch::BatchResult ReplayBatch(const std::string& log, const std::string& scenar
   warnings->insert(warnings->end(), plan.warnings.begin(), plan.warnings.end());
   replay::CheckReplayOutputFolder(plan, output_dir, "output_dir");
   const batch::OutputFolder folder(output_dir);
-  batch::BatchInfo info;
-  batch::SetInputs(info, {scenario_file, log});
-  return replay::ExecuteReplay(plan, Options(output_dir, jobs, trace), info);
+  return replay::ExecuteReplay(plan, Options(output_dir, jobs, trace));
 }
 
 // Runs `batch` (returning a BatchResult) on a thread of its own, the GIL released, while

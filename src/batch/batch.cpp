@@ -134,8 +134,8 @@ metrics::RunMetrics ExecuteAndWrite(const scenario::RunSpec& run, const BatchOpt
   if (stopped) return {};  // an interrupted run leaves no outputs
   metrics::RunMetrics result = metrics::ComputeRunMetrics(run, record);
   try {
-    WriteRunOutputs(options.output_dir, result, record,
-                    !options.write_trace || options.write_trace(run), options.final_output_dir);
+    const bool trace = !options.no_trace && (!options.write_trace || options.write_trace(run));
+    WriteRunOutputs(options.output_dir, result, record, trace, options.final_output_dir);
   } catch (const std::exception& error) {
     result.failed = true;
     result.failure = error.what();
@@ -187,6 +187,7 @@ BatchResult ExecuteBatch(const std::vector<scenario::RunSpec>& runs, const Batch
   result.interrupted = runner::StopRequested() && result.runs.size() < runs.size();
   try {
     BatchInfo written = info;
+    written.no_trace = options.no_trace;
     if (result.interrupted) written.interrupted_of = runs.size();
     result.summary_md = WriteBatchOutputs(options.output_dir, result.runs, written);
   } catch (const std::exception& error) {

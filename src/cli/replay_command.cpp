@@ -39,13 +39,9 @@ int RunReplay(const ReplayOptions& options) {
   batch::BatchOptions batch_options;
   batch_options.output_dir = options.output_dir;
   batch_options.jobs = options.jobs;
-  if (options.no_trace) batch_options.write_trace = [](const scenario::RunSpec&) { return false; };
+  batch_options.no_trace = options.no_trace;
   batch_options.progress = [&](size_t done, size_t failed) { progress.Update(done, failed); };
-  batch::BatchInfo info;
-  batch::SetInputs(info, {options.scenario, options.log});
-  batch::SetModelFiles(info, plan.runs);
-  info.no_trace = options.no_trace;
-  const batch::BatchResult result = replay::ExecuteReplay(plan, batch_options, info);
+  const batch::BatchResult result = replay::ExecuteReplay(plan, batch_options);
   progress.Finish();
   return ReportBatchResult(result, options.output_dir);
 }

@@ -247,6 +247,7 @@ scenario::RunSpec RecordedRunSpec(const std::string& scenario_path) {
 ReplayPlan PlanReplay(const std::string& log_path, const std::string& scenario_path,
                       bool log_reference) {
   ReplayPlan plan;
+  plan.scenario_file = scenario_path;
   plan.runs = batch::ExpandScenarioFiles({scenario_path});
   RequireSweepsThatAReplayUses(scenario_path, plan.runs);
   // every run of a file has the same chains and joints; sweeps change numbers only
@@ -318,8 +319,10 @@ void CheckReplayOutputFolder(const ReplayPlan& plan, const std::string& output_d
   }
 }
 
-batch::BatchResult ExecuteReplay(const ReplayPlan& plan, batch::BatchOptions options,
-                                 const batch::BatchInfo& info) {
+batch::BatchResult ExecuteReplay(const ReplayPlan& plan, batch::BatchOptions options) {
+  batch::BatchInfo info;
+  batch::SetInputs(info, {plan.scenario_file, plan.log.file});
+  batch::SetModelFiles(info, plan.runs);
   options.execute = [&plan](const scenario::RunSpec& run) {
     if (run.id == plan.recorded_run) return RecordedRun(plan, plan.runs.front());
     return runner::ReplayRun(run, plan.log.states);

@@ -165,6 +165,9 @@ def test_every_path_argument_takes_str_bytes_and_path_like(dotted, tmp_path):
     scenario = os.fsencode(dotted / "one_arm.yaml")
     result = lc3sim.run(scenario, os.fsencode(tmp_path / "bytes"), trace=False)
     assert result["run_ids"] == ["one_arm-dls"]
+    # recorded as `lc3sim run --no-trace` records it, so that merge tells such shards apart
+    assert json.loads((tmp_path / "bytes" / "batch.json").read_text())["no_trace"] is True
+    assert not (tmp_path / "bytes" / "one_arm-dls" / "trace.csv").exists()
     result = lc3sim.run([scenario, pathlib.Path(dotted / "dotted.yaml")], tmp_path / "list", trace=False)
     assert sorted(result["run_ids"]) == ["dotted-dls", "one_arm-dls"]
     trace = lc3sim.load_trace(out / "one_arm-dls")

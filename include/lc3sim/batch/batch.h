@@ -64,6 +64,9 @@ struct BatchOptions {
   /// folder), for each run's `scenario_file_from_run`; empty: output_dir itself.
   std::string final_output_dir;
   int jobs = 0;  ///< parallel runs; 0: all cores
+  /// No run gets a trace.csv (`--no-trace`), which batch.json records (`no_trace`), so that
+  /// merge can tell such shards from traced ones.
+  bool no_trace = false;
   /// Which runs also get a trace.csv (default: all); the others write metrics.json only
   /// (large statistical sweeps).
   std::function<bool(const scenario::RunSpec&)> write_trace;

@@ -20,6 +20,7 @@ inline constexpr const char* kRecordedVariant = "recorded";
 
 /// A replay read and checked; nothing written yet.
 struct ReplayPlan {
+  std::string scenario_file;  ///< as given
   JointLog log;
   std::vector<scenario::RunSpec> runs;  ///< the scenario's runs, then the recorded one
   std::string recorded_run;             ///< id of the recorded commands' run, or ""
@@ -66,8 +67,8 @@ void CheckReplayOutputFolder(const ReplayPlan& plan, const std::string& output_d
 runner::RunRecord RecordedRun(const ReplayPlan& plan, const scenario::RunSpec& base);
 
 /// Replays every run of `plan` with batch::ExecuteBatch (its threads, outputs and batch
-/// files, `options.execute` set here).
-batch::BatchResult ExecuteReplay(const ReplayPlan& plan, batch::BatchOptions options,
-                                 const batch::BatchInfo& info);
+/// files, `options.execute` set here); batch.json's inputs are the scenario file and the
+/// log, and the robot files its runs load.
+batch::BatchResult ExecuteReplay(const ReplayPlan& plan, batch::BatchOptions options);
 
 }  // namespace lc3sim::replay
