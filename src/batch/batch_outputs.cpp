@@ -265,8 +265,9 @@ void SetModelFiles(BatchInfo& info, const std::vector<scenario::RunSpec>& runs) 
           robot.limits_file.empty() ? scenario::LimitsPathFor(robot.model) : robot.limits_file;
       for (const std::string& file :
            {robot.robot_model ? robot.robot_model->source() : "", limits}) {
-        if (!file.empty() && !info.model_digests.count(file))
-          info.model_digests[file] = FileDigest(file);
+        const std::string path = fs::path(file).lexically_normal().string();  // a/../b: b
+        if (!file.empty() && !info.model_digests.count(path))
+          info.model_digests[path] = FileDigest(file);
       }
     }
   }
