@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "cairo_canvas.h"
+#include "lc3sim/common/utf8.h"
 
 namespace lc3sim::render {
 namespace {
@@ -17,6 +18,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 const Colour kAxisColour{0.25, 0.25, 0.25, 1.0};
 const Colour kGridColour{0.90, 0.90, 0.90, 1.0};
 const Colour kTextColour{0.10, 0.10, 0.10, 1.0};
+// px from the plot area's right edge to its cell's, that the last x tick label may use
+constexpr double kRightRoom = 18.0;
 
 struct Rect {
   double x = 0, y = 0, w = 0, h = 0;
@@ -92,6 +95,26 @@ struct Axes {
   double Y(double v) const { return area.y + area.h - (v - y.low) / (y.high - y.low) * area.h; }
 };
 
+// `text` drawn in `room` px from `left`: centred where it fits; else set smaller, down to
+// kMinTitleScale of its size, and where that is not enough, left-aligned and cut at its end
+// with "…". The start of a title names the run ("ur10_point-dls: …"), so the start is what
+// must survive; centred text wider than its room lost both ends.
+constexpr double kMinTitleScale = 0.8;
+
+void DrawFittedTitle(cairo_t* cr, std::string text, TextStyle style, double left, double room,
+                     double baseline) {
+  const double width = TextWidth(cr, text, style);
+  if (width > room) style.size_px *= std::max(kMinTitleScale, room / width);
+  if (TextWidth(cr, text, style) <= room) {
+    DrawText(cr, text, left + 0.5 * room, baseline, style, TextAlign::kCentre);
+    return;
+  }
+  const std::string ellipsis = "\u2026";
+  size_t chars = Utf8Length(text);
+  while (chars > 1 && TextWidth(cr, Utf8Prefix(text, chars) + ellipsis, style) > room) --chars;
+  DrawText(cr, Utf8Prefix(text, chars) + ellipsis, left, baseline, style, TextAlign::kLeft);
+}
+
 // Title, axis labels and tick labels around a plot area; returns the area left for data.
 Rect LayOutFrame(cairo_t* cr, const Rect& cell, const std::string& title, bool has_x_label,
                  const std::string& y_label, const std::vector<std::string>& y_tick_labels,
@@ -99,16 +122,11 @@ Rect LayOutFrame(cairo_t* cr, const Rect& cell, const std::string& title, bool h
   const double pad = 10.0;
   double top = cell.y + pad, bottom = cell.y + cell.h - pad;
   double left = cell.x + pad;
-  const double right = cell.x + cell.w - pad - 8.0;  // room for the last x tick label
+  const double right = cell.x + cell.w - pad - (kRightRoom - pad);  // the last x tick label
   if (!title.empty()) {
-    // A title wider than its cell (a long run name, a note such as "limits off-scale")
-    // is set smaller until it fits, so neither end is cut off.
-    TextStyle title_style{style.title_font_px, true, kTextColour};
-    const double title_width = TextWidth(cr, title, title_style);
-    const double room = cell.w - 2.0 * pad;
-    if (title_width > room) title_style.size_px *= room / title_width;
-    DrawText(cr, title, cell.x + 0.5 * cell.w, top + style.title_font_px, title_style,
-             TextAlign::kCentre);
+    const TextStyle title_style{style.title_font_px, true, kTextColour};
+    DrawFittedTitle(cr, title, title_style, cell.x + pad, cell.w - 2.0 * pad,
+                    top + style.title_font_px);
     top += 1.7 * style.title_font_px;
   } else {
     top += 0.6 * style.tick_font_px;  // half a tick label sticks out above the frame
@@ -158,11 +176,19 @@ void DrawGridAndTicks(cairo_t* cr, const Axes& axes, const std::vector<double>& 
              TextAlign::kRight);
   }
   const double x_spacing = x_ticks.size() > 1 ? x_ticks[1] - x_ticks[0] : 1.0;
+  // a label centred on a tick at the right end would stick out of the cell (LayOutFrame
+  // leaves kRightRoom px): it is right-aligned at the cell's edge instead
+  const double right_edge = a.x + a.w + kRightRoom - 2.0;
   for (size_t i = 0; i < x_ticks.size(); ++i) {
     const double x = Snap(axes.X(x_ticks[i]));
     StrokeLine(cr, x, a.y + a.h, x, a.y + a.h + 5.0);
-    DrawText(cr, i < x_labels.size() ? x_labels[i] : FormatNumber(x_ticks[i], x_spacing), x,
-             a.y + a.h + 6.0 + style.tick_font_px, tick_style, TextAlign::kCentre);
+    const std::string label =
+        i < x_labels.size() ? x_labels[i] : FormatNumber(x_ticks[i], x_spacing);
+    const double baseline = a.y + a.h + 6.0 + style.tick_font_px;
+    if (x + 0.5 * TextWidth(cr, label, tick_style) > right_edge)
+      DrawText(cr, label, right_edge, baseline, tick_style, TextAlign::kRight);
+    else
+      DrawText(cr, label, x, baseline, tick_style, TextAlign::kCentre);
   }
 }
 
@@ -307,6 +333,43 @@ PlotTicks ComputeTicks(const LinePlot& plot) {
   return ticks;
 }
 
+// A series' line through its finite points, broken at non-finite ones. A finite point with
+// no finite neighbour would be a line of no length, so it gets a dot instead (e.g. the one
+// sweep value where a controller converged, between two where it did not; or a run of one
+// step): every finite value is seen. Its pixels are added to `data_px` for the legend.
+void DrawSeries(cairo_t* cr, const Axes& axes, const PlotSeries& s, const Colour& colour,
+                std::vector<std::array<double, 2>>& data_px) {
+  const auto finite = [&](size_t k) {
+    return k < s.xs.size() && std::isfinite(s.xs[k]) && std::isfinite(s.ys[k]);
+  };
+  std::vector<std::array<double, 2>> isolated;
+  for (size_t k = 0; k < s.xs.size(); ++k) {
+    if (!finite(k)) continue;
+    const double px = axes.X(s.xs[k]), py = axes.Y(s.ys[k]);
+    const bool after_gap = k == 0 || !finite(k - 1);
+    if (after_gap)
+      cairo_move_to(cr, px, py);
+    else
+      cairo_line_to(cr, px, py);
+    if (after_gap && !finite(k + 1)) isolated.push_back({px, py});
+    data_px.push_back({px, py});
+  }
+  SetColour(cr, colour);
+  cairo_set_line_width(cr, s.width_px);
+  if (s.dashed) {
+    const double dash[2] = {6.0, 4.0};
+    cairo_set_dash(cr, dash, 2, 0.0);
+  }
+  cairo_stroke(cr);
+  cairo_set_dash(cr, nullptr, 0, 0.0);
+  const double radius = std::max(3.5, 1.75 * s.width_px);
+  for (const auto& [px, py] : isolated) {
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, px, py, radius, 0.0, 2.0 * M_PI);
+    cairo_fill(cr);
+  }
+}
+
 // `aligned_labels`: extra y tick labels to leave room for, so panels of one grid column
 // share their left edge.
 void DrawLinePlotIn(cairo_t* cr, const LinePlot& plot, const Rect& cell, const PlotStyle& style,
@@ -349,28 +412,7 @@ void DrawLinePlotIn(cairo_t* cr, const LinePlot& plot, const Rect& cell, const P
   for (size_t i = 0; i < plot.series.size(); ++i) {
     const PlotSeries& s = plot.series[i];
     const Colour colour = s.colour ? *s.colour : PaletteColour(static_cast<int>(i));
-    bool pen_down = false;
-    for (size_t k = 0; k < s.xs.size(); ++k) {
-      if (!std::isfinite(s.xs[k]) || !std::isfinite(s.ys[k])) {
-        pen_down = false;
-        continue;
-      }
-      const double px = axes.X(s.xs[k]), py = axes.Y(s.ys[k]);
-      if (pen_down)
-        cairo_line_to(cr, px, py);
-      else
-        cairo_move_to(cr, px, py);
-      pen_down = true;
-      data_px.push_back({px, py});
-    }
-    SetColour(cr, colour);
-    cairo_set_line_width(cr, s.width_px);
-    if (s.dashed) {
-      const double dash[2] = {6.0, 4.0};
-      cairo_set_dash(cr, dash, 2, 0.0);
-    }
-    cairo_stroke(cr);
-    cairo_set_dash(cr, nullptr, 0, 0.0);
+    DrawSeries(cr, axes, s, colour, data_px);
     if (!s.name.empty()) legend.push_back({s.name, colour, s.width_px, s.dashed, false});
   }
   const TextStyle limit_style{style.tick_font_px, false, kTextColour};
@@ -582,8 +624,8 @@ Image RenderPlotGrid(int rows, int cols, const std::vector<LinePlot>& panels, in
   cairo_t* cr = canvas.context();
   double top = 4.0;
   if (!title.empty()) {
-    DrawText(cr, title, 0.5 * width, 8.0 + style.figure_title_font_px,
-             TextStyle{style.figure_title_font_px, true, kTextColour}, TextAlign::kCentre);
+    DrawFittedTitle(cr, title, TextStyle{style.figure_title_font_px, true, kTextColour}, 10.0,
+                    width - 20.0, 8.0 + style.figure_title_font_px);
     top = 1.8 * style.figure_title_font_px;
   }
   const std::vector<LegendEntry> legend =
@@ -611,8 +653,13 @@ Image RenderPlotGrid(int rows, int cols, const std::vector<LinePlot>& panels, in
       for (const auto& [entry, w] : lines[l]) {
         SetColour(cr, entry->colour);
         cairo_set_line_width(cr, entry->width_px + 0.5);
+        if (entry->dashed) {  // as the series draws it (a limit, a variant past the palette)
+          const double dash[2] = {6.0, 4.0};
+          cairo_set_dash(cr, dash, 2, 0.0);
+        }
         StrokeLine(cr, x, baseline - 0.33 * style.legend_font_px, x + sample,
                    baseline - 0.33 * style.legend_font_px);
+        cairo_set_dash(cr, nullptr, 0, 0.0);
         DrawText(cr, entry->name, x + sample + gap, baseline, text_style);
         x += w + spacing;
       }

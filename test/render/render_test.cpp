@@ -779,6 +779,65 @@ TEST(PlotTest, TheSharedLegendNamesTheSeriesOfEveryPanel) {
             RenderPlotGrid(2, 1, once, 800, 600, "", true).rgba);
 }
 
+// Pixels within 30 (of 255) per channel of `colour`.
+size_t PixelsOfColour(const Image& image, const Colour& colour) {
+  size_t count = 0;
+  for (size_t i = 0; i < image.rgba.size(); i += 4) {
+    if (std::abs(image.rgba[i] - 255.0 * colour.r) <= 30.0 &&
+        std::abs(image.rgba[i + 1] - 255.0 * colour.g) <= 30.0 &&
+        std::abs(image.rgba[i + 2] - 255.0 * colour.b) <= 30.0)
+      ++count;
+  }
+  return count;
+}
+
+// A finite value between two non-finite neighbours (the red team's noise figure: paper
+// LC³ converged at one noise level only) is a line of no length; it is drawn as a dot, so
+// every finite value appears. A value with a finite neighbour stays a line, no dot.
+TEST(PlotTest, AnIsolatedFinitePointIsDrawnAsADot) {
+  const double nan = std::nan("");
+  const Colour green{0.0, 0.8, 0.0, 1.0};
+  LinePlot plot;
+  plot.legend = LegendPlacement::kNone;
+  plot.series.push_back(PlotSeries{"other", {0, 1, 2, 3}, {0, 5, 1, 4}, PaletteColour(0)});
+  plot.series.push_back(PlotSeries{"isolated", {0, 1, 2, 3}, {nan, 2.0, nan, nan}, green});
+  const size_t dot = PixelsOfColour(RenderLinePlot(plot, 400, 300), green);
+  EXPECT_GT(dot, 20u);
+  plot.series[1].ys = {nan, nan, nan, nan};
+  EXPECT_EQ(PixelsOfColour(RenderLinePlot(plot, 400, 300), green), 0u);
+  // a single sample is isolated too; two neighbours draw their line and no dot
+  plot.series[1].xs = {1.5};
+  plot.series[1].ys = {2.0};
+  EXPECT_GT(PixelsOfColour(RenderLinePlot(plot, 400, 300), green), 20u);
+  plot.series[1].xs = {1.0, 1.01};
+  plot.series[1].ys = {2.0, 2.0};
+  EXPECT_LT(PixelsOfColour(RenderLinePlot(plot, 400, 300), green), dot / 2);
+}
+
+// A title too long for its room keeps its start (a single-run plot's only mention of the
+// run id) and is cut at its end with "…", after shrinking at most to 0.8 of its size: a
+// centred title lost both ends, and a panel title shrank until unreadable.
+TEST(PlotTest, ALongTitleKeepsItsStartAndIsCutAtItsEnd) {
+  std::string tail;
+  for (int i = 0; i < 40; ++i) tail += " joint positions";
+  const std::vector<LinePlot> panel = {JointPlot("(a) q", "q_{a} [rad]", 1.0)};
+  // the figure's title: its first characters are drawn
+  EXPECT_NE(RenderPlotGrid(1, 1, panel, 800, 600, "A" + tail).rgba,
+            RenderPlotGrid(1, 1, panel, 800, 600, "B" + tail).rgba);
+  // a panel's title: the end is cut, so titles differing only there look alike
+  LinePlot a = panel[0], b = panel[0];
+  a.title = "run" + tail + " end A";
+  b.title = "run" + tail + " end B";
+  EXPECT_EQ(RenderLinePlot(a, 800, 600).rgba, RenderLinePlot(b, 800, 600).rgba);
+  a.title = "A" + tail;
+  b.title = "B" + tail;
+  EXPECT_NE(RenderLinePlot(a, 800, 600).rgba, RenderLinePlot(b, 800, 600).rgba);
+  // a title that fits is drawn whole, its end too
+  a.title = "short A";
+  b.title = "short B";
+  EXPECT_NE(RenderLinePlot(a, 800, 600).rgba, RenderLinePlot(b, 800, 600).rgba);
+}
+
 TEST(PlotTest, BarChartHasBarsAndValueLabels) {
   BarChart chart;
   chart.title = "Time per control step, normalised to DLS-LU";
