@@ -138,12 +138,25 @@ void WriteBenchChart(const std::string& png, const bench::BenchResult& result) {
 
 // The comparison figure of one batch folder.
 int RunCompare(const PlotOptions& options) {
-  if (options.inputs.size() != 1 || !batch::IsBatchFolder(options.inputs[0])) {
+  if (options.inputs.size() != 1) {
     throw InputError("command line", 0, "--compare",
-                     "expects one batch folder (of `lc3sim run -o`) as input");
+                     "expects one batch folder (of `lc3sim run -o`) as input, got " +
+                         std::to_string(options.inputs.size()));
   }
-  const std::vector<metrics::RunMetrics> runs = batch::ReadBatchMetrics(options.inputs[0]);
+  const std::string& folder = options.inputs[0];
+  std::error_code error;
+  if (!fs::exists(folder, error))
+    throw InputError(folder, 0, "", "no such batch folder (run `lc3sim run … -o DIR` first)");
+  if (!batch::IsBatchFolder(folder)) {
+    throw InputError(folder, 0, "--compare",
+                     "not a batch folder of `lc3sim run -o` (it has no batch.json); "
+                     "--compare expects one as input");
+  }
+  const std::vector<metrics::RunMetrics> runs = batch::ReadBatchMetrics(folder);
   const render::Image image = figures::RenderComparison(runs, options.compare);
+  // what the boxes leave out or pool, as the figure's note says
+  for (const std::string& note : figures::ComparisonNotes(runs))
+    std::fprintf(stderr, "lc3sim: note: --compare: %s\n", note.c_str());
   render::WritePng(options.output, image);
   std::printf("wrote %s (%d × %d px)\n", options.output.c_str(), image.width, image.height);
   return kExitOk;

@@ -1,5 +1,6 @@
 #include "lc3sim/figures/figure.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -20,6 +21,7 @@ using scenario::Join;
 using scenario::YamlReader;
 
 constexpr int kMinWidth = 1280, kMinHeight = 720, kMaxSize = 8192;
+constexpr int kPanelsPerRow = 4;  // snapshot panels per row when the figure does not say
 
 Eigen::Vector3d Vector3(const YamlReader& reader, const YAML::Node& node,
                         const std::string& field) {
@@ -272,6 +274,9 @@ std::vector<SnapshotRobot> ResolveRobots(const SnapshotFigureSpec& spec, RunCach
     }
     robot.X_WS = r.X_WS;
     robot.label = r.label;
+    // a failed run's robot is labelled so: its poses are those of a run that stopped early
+    // (briefly: the label sits over the robot; the reason is in a run folder's title)
+    if (robot.run->failed) robot.label = r.label.empty() ? "failed" : r.label + " (failed)";
     used.push_back(robot.run);
     for (const FigureChainSpec& c : r.chains) {
       ChainSource source;
@@ -312,8 +317,12 @@ std::vector<FigureTime> ResolveTimes(const SnapshotFigureSpec& spec,
   std::vector<FigureTime> times = spec.times;
   if (times.empty()) {
     const Trace& trace = robots.front().run->trace;
+    std::vector<size_t> rows;  // a run of one or two steps has fewer distinct rows
     for (double t :
          {trace.start_time(), 0.5 * (trace.start_time() + trace.end_time()), trace.end_time()}) {
+      const std::optional<size_t> row = trace.FindRow(t);
+      if (row && std::find(rows.begin(), rows.end(), *row) != rows.end()) continue;
+      if (row) rows.push_back(*row);
       times.push_back(FigureTime{t, "", {}});
     }
   }
@@ -349,15 +358,23 @@ RenderedFigure RenderSnapshots(const FigureSpec& figure, RunCache& runs) {
   RenderedFigure result;
   std::vector<render::Panel> panels;
   double total_ms = 0.0;
+  const Trace& first = robots.front().run->trace;
   for (size_t i = 0; i < snapshots.size(); ++i) {
     const render::Image image = renderer.Render(snapshots[i].scene, camera);
     total_ms += renderer.stats().last_render_ms;
+    // the time of the trace row drawn (the nearest to the one asked for): --at 0.005 on a
+    // 10 ms run draws the row at 0, and says so
+    const double drawn = first.times().at(*first.FindRow(times[i].t));
     const std::string label =
-        times[i].label.empty() ? "t = " + FormatSeconds(times[i].t) + " s" : times[i].label;
+        times[i].label.empty() ? "t = " + FormatSeconds(drawn) + " s" : times[i].label;
     panels.push_back({AddLabels(image, camera, snapshots[i].labels), label});
   }
   render::CompositionLayout layout;
-  layout.columns = spec.panels_per_row;
+  // one row up to kPanelsPerRow panels, then rows of that many (12 --at times made one
+  // row of 15 000 px); a figure's panels_per_row is kept
+  layout.columns = spec.panels_per_row > 0
+                       ? spec.panels_per_row
+                       : std::min(static_cast<int>(panels.size()), kPanelsPerRow);
   layout.title = figure.title;
   result.image = render::ComposePanels(panels, layout);
   result.panels = static_cast<int>(panels.size());
@@ -369,15 +386,30 @@ RenderedFigure RenderSnapshots(const FigureSpec& figure, RunCache& runs) {
 
 // A time range that misses a run's trace would draw its column empty, as if there were no
 // data: refused, as a snapshot time outside a trace is (ResolveTimes()).
+// A range that reaches more than a step past either end of a run's trace would draw it in
+// a corner of an axis that is mostly empty (--time 0,100 on a 3 s run): refused, saying
+// how long the run is. A run of one step has no curve to draw: refused too.
 void RequireTimeInEveryRun(const PlotFigureSpec& spec,
                            const std::vector<JointPlotColumn>& columns) {
-  if (!spec.options.time_range) return;
-  const auto [from, to] = *spec.options.time_range;
   for (const JointPlotColumn& column : columns) {
     const Trace& trace = column.run->trace;
-    if (to >= trace.start_time() && from <= trace.end_time()) continue;
+    if (trace.rows() < 2) {
+      throw InputError(column.run->metrics_file, 0, "steps",
+                       "run " + column.run->id + FailedNote(*column.run) + " recorded " +
+                           std::to_string(trace.rows()) +
+                           " step(s): a plot over time needs at least 2 (render it with `lc3sim "
+                           "render`, or run it for longer)");
+    }
+    if (!spec.options.time_range) continue;
+    const auto [from, to] = *spec.options.time_range;
+    const double step = column.run->chain(column.chain).metrics.dt;
+    const double slack = step + 1e-9;
+    const bool overlaps = to >= trace.start_time() && from <= trace.end_time();
+    if (overlaps && from >= trace.start_time() - slack && to <= trace.end_time() + slack) continue;
     Fail(spec.time_origin,
-         OutsideTheTrace(FormatSeconds(from) + "–" + FormatSeconds(to), *column.run));
+         OutsideTheTrace(FormatSeconds(from) + "–" + FormatSeconds(to), *column.run) +
+             ": the run lasted " + FormatSeconds(trace.end_time() - trace.start_time() + step) +
+             " s; give a range within it");
   }
 }
 
@@ -459,8 +491,9 @@ FigureSpec LoadFigure(const std::string& path) {
       }
       s.supersampling = static_cast<int>(factor);
     }
-    if (!root["times"]) reader.Fail(root, "times", "missing (one panel per time [s])");
-    ReadTimes(reader, root["times"], s.times);
+    // without times: the first robot's run's start, middle and end (ResolveTimes()), as
+    // `lc3sim render RUN-DIR` without --at (docs/figures.md)
+    if (root["times"]) ReadTimes(reader, root["times"], s.times);
     if (root["panels_per_row"]) {
       const long long columns = reader.Integer(root["panels_per_row"], "panels_per_row");
       if (columns < 0 || columns > 16) {
@@ -517,7 +550,7 @@ FigureSpec SnapshotFigureForRun(const std::string& run_dir, const std::vector<do
     controllers += (controllers.empty() ? "" : ", ") + chain.spec->name + ": " +
                    ControllerLabel(chain.metrics);
   }
-  figure.title = run->id + " (" + controllers + ")";
+  figure.title = run->id + FailedNote(*run) + " (" + controllers + ")";
   for (double t : times) figure.snapshots.times.push_back(FigureTime{t, "", times_origin});
   for (size_t r = 0; r < run->robots.size(); ++r) {
     FigureRobotSpec robot;
@@ -542,7 +575,7 @@ FigureSpec PlotFigureForRun(const std::string& run_dir, const std::vector<JointQ
   figure.file = run_dir;
   figure.batch = batch;
   figure.plot.options.rows = rows;
-  figure.title = run->id + ": " + DescribeRows(rows);
+  figure.title = run->id + FailedNote(*run) + ": " + DescribeRows(rows);
   for (const RunChain& chain : run->chains) {
     figure.plot.columns.push_back(PlotColumnSpec{id, chain.spec->name, "", Origin{run_dir, 0, ""}});
   }

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "lc3sim/common/input_error.h"
+#include "lc3sim/json/reader.h"
 #include "lc3sim/render/plot.h"
 
 namespace lc3sim::figures {
@@ -17,20 +18,64 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kRatioAxis = 3.0;  // the acceleration ratio row's axis ends at ±3 [-]
 constexpr double kJerkAxis = 4.0;   // the jerk row's at ±4 × the largest jerk limit
 
-const char* AxisLabel(JointQuantity quantity) {
+std::string AxisSymbolAndUnit(JointQuantity quantity);
+
+// The unit of a per-joint row's values for a revolute and for a prismatic joint (README,
+// "Outputs": trace values are m and m/s for a prismatic joint); none for the rows that are
+// ratios or the chain's errors.
+struct JointUnits {
+  const char* revolute;
+  const char* prismatic;
+};
+
+std::optional<JointUnits> UnitsOf(JointQuantity quantity) {
   switch (quantity) {
     case JointQuantity::kPosition:
-      return "q_{a} [rad]";
+      return JointUnits{"rad", "m"};
     case JointQuantity::kVelocity:
-      return "q\u0307_{a} [rad/s]";
     case JointQuantity::kCommandedVelocity:
-      return "q\u0307_{u} [rad/s]";
+      return JointUnits{"rad/s", "m/s"};
+    case JointQuantity::kCommandedJerk:
+      return JointUnits{"rad/s\u00b3", "m/s\u00b3"};
+    default:
+      return std::nullopt;
+  }
+}
+
+bool IsPrismatic(const kinematics::ChainJoint& joint) {
+  return joint.type == kinematics::JointType::kPrismatic;
+}
+
+// The y axis label of a row: its symbol and the units of the chains' joints, "[rad]",
+// "[m]" or, where revolute and prismatic joints share the axis, "[rad, m]".
+std::string AxisLabel(JointQuantity quantity, const std::vector<const RunChain*>& chains) {
+  const std::optional<JointUnits> units = UnitsOf(quantity);
+  if (!units) return AxisSymbolAndUnit(quantity);
+  bool revolute = false, prismatic = false;
+  for (const RunChain* chain : chains) {
+    for (const kinematics::ChainJoint& joint : chain->model.joints())
+      (IsPrismatic(joint) ? prismatic : revolute) = true;
+  }
+  std::string unit = prismatic && !revolute ? units->prismatic : units->revolute;
+  if (prismatic && revolute) unit += std::string(", ") + units->prismatic;
+  return AxisSymbolAndUnit(quantity) + " [" + unit + "]";
+}
+
+// A row's axis symbol, with its unit for the rows that are not per-joint lengths or angles.
+std::string AxisSymbolAndUnit(JointQuantity quantity) {
+  switch (quantity) {
+    case JointQuantity::kPosition:
+      return "q_{a}";
+    case JointQuantity::kVelocity:
+      return "q\u0307_{a}";
+    case JointQuantity::kCommandedVelocity:
+      return "q\u0307_{u}";
     case JointQuantity::kCommandedAccelerationRatio:
       return "q\u0308_{u} / q\u0308_{max} [-]";
     case JointQuantity::kCommandChangeRatio:
       return "\u0394q\u0307_{u} / (q\u0308_{max} \u0394t) [-]";
     case JointQuantity::kCommandedJerk:
-      return "\u0394\u00b2q\u0307_{u} / \u0394t\u00b2 [rad/s\u00b3]";
+      return "\u0394\u00b2q\u0307_{u} / \u0394t\u00b2";
     case JointQuantity::kEffortRatio:
       return "\u03c4 / \u03c4_{max} [-]";
     case JointQuantity::kPositionError:
@@ -125,8 +170,8 @@ std::vector<Limit> LimitsOf(const metrics::ChainMetrics& chain, JointQuantity qu
     } else if (quantity == JointQuantity::kPosition) {
       add(chain.q_min.at(i), joint);
       add(chain.q_max.at(i), joint);
-    } else {
-      add(-chain.dq_max.at(i), joint);
+    } else {  // the velocity rows: each side's own limit (asymmetric in a limits file)
+      add(chain.dq_min.at(i), joint);
       add(chain.dq_max.at(i), joint);
     }
   }
@@ -241,17 +286,33 @@ std::vector<double> CommandJerkOf(const std::vector<double>& dq_cmd, double dt) 
 
 // τ / effort of one joint from the trace's effort column; NaN (no line) without a finite
 // effort. A trace without the column (a replay, which steps no engine, or an lc3sim
-// before the effort metrics) is an error that says so.
-std::vector<double> EffortRatio(const Trace& trace, const std::string& column, double effort) {
+// before the effort metrics), and a run on the kinematic engine, are errors that say so.
+std::vector<double> EffortRatio(const RunData& run, const std::string& column, double effort) {
+  const Trace& trace = run.trace;
   if (!trace.has_column(column)) {
     throw InputError(trace.file(), 1, column,
                      "no motor effort in this trace: replays step no engine, and traces of "
                      "lc3sim before the effort metrics have none (run the scenario again)");
   }
+  // the kinematic engine sets the joints' velocities with no motors: its trace's effort is
+  // 0 throughout, which a plot would show as an arm that needs no torque
+  if (run.engine == "kinematic") {
+    throw InputError(run.metrics_file, json::FieldLine(run.metrics_file, "engine"), "engine",
+                     "run " + run.id +
+                         " ran on the kinematic engine, which has no motors, so it has no "
+                         "motor effort to plot (effort_ratio needs a run on engine: bullet)");
+  }
   std::vector<double> ratio = trace.Column(column);
   const bool limited = std::isfinite(effort) && effort > 0.0;
   for (double& value : ratio) value = limited ? value / effort : std::nan("");
   return ratio;
+}
+
+// metrics::SignedLimitRatio(), and NaN (no point) where the value's side has no finite
+// limit (metrics.json's null): a ratio to an absent limit is not 0.
+double SideRatio(double value, double lo, double hi) {
+  const double limit = value >= 0.0 ? hi : lo;
+  return std::isfinite(limit) ? metrics::SignedLimitRatio(value, lo, hi) : std::nan("");
 }
 
 RowData ValuesOf(const RunData& run, const RunChain& chain, JointQuantity quantity) {
@@ -267,16 +328,21 @@ RowData ValuesOf(const RunData& run, const RunChain& chain, JointQuantity quanti
     return row;
   }
   const metrics::ChainMetrics& m = chain.metrics;
+  // where revolute and prismatic joints share a chain, the legend marks the latter's
+  // entries "[m]": the axis says "[rad, m]" and cannot say which line is which
+  const std::vector<kinematics::ChainJoint>& joints = chain.model.joints();
+  const bool mixed = std::any_of(joints.begin(), joints.end(), IsPrismatic) &&
+                     !std::all_of(joints.begin(), joints.end(), IsPrismatic);
   for (size_t j = 0; j < m.joints.size(); ++j) {
     const std::string& joint = m.joints[j];
-    row.names.push_back(joint);
+    row.names.push_back(joint + (mixed && IsPrismatic(joints.at(j)) ? " [m]" : ""));
     if (quantity == JointQuantity::kCommandedJerk) {
       row.ys.push_back(CommandJerkOf(run.trace.Column(prefix + "dq_cmd." + joint), m.dt));
       continue;
     }
     if (quantity == JointQuantity::kEffortRatio) {
       row.ys.push_back(
-          EffortRatio(run.trace, prefix + "effort." + joint, chain.model.joints().at(j).effort));
+          EffortRatio(run, prefix + "effort." + joint, chain.model.joints().at(j).effort));
       continue;
     }
     if (!IsRatio(quantity)) {
@@ -288,12 +354,13 @@ RowData ValuesOf(const RunData& run, const RunChain& chain, JointQuantity quanti
     // (command_change; the first from the start velocity, the first row's measurement)
     const std::vector<double>& dq_cmd = run.trace.Column(prefix + "dq_cmd." + joint);
     const std::vector<double>& dq = run.trace.Column(prefix + "dq." + joint);
-    const double scale = 1.0 / (m.dt * m.ddq_max.at(j));
+    // over the limit on the value's side, as the metrics count it: a joint braking at an
+    // asymmetric ddq_min is at −1, not at ddq_min / ddq_max
     const bool change = quantity == JointQuantity::kCommandChangeRatio;
     std::vector<double> ratio(dq.size());
     for (size_t k = 0; k < dq.size(); ++k) {
       const double before = change ? (k > 0 ? dq_cmd[k - 1] : dq[0]) : dq[k];
-      ratio[k] = (dq_cmd[k] - before) * scale;
+      ratio[k] = SideRatio((dq_cmd[k] - before) / m.dt, m.ddq_min.at(j), m.ddq_max.at(j));
     }
     row.ys.push_back(std::move(ratio));
   }
@@ -423,10 +490,11 @@ void AddSeries(const RunData& run, const RowData& row, Window window,
   }
 }
 
-render::LinePlot EmptyPanel(JointQuantity quantity, const JointPlotOptions& options) {
+render::LinePlot EmptyPanel(JointQuantity quantity, const std::vector<const RunChain*>& chains,
+                            const JointPlotOptions& options) {
   render::LinePlot plot;
   plot.x_label = "t [s]";
-  plot.y_label = AxisLabel(quantity);
+  plot.y_label = AxisLabel(quantity, chains);
   if (options.time_range) plot.x_range = *options.time_range;
   return plot;
 }
@@ -447,6 +515,15 @@ std::vector<std::vector<double>> JointRowValues(const RunData& run, const std::s
   return ValuesOf(run, run.chain(chain), quantity).ys;
 }
 
+std::vector<std::string> JointRowNames(const RunData& run, const std::string& chain,
+                                       JointQuantity quantity) {
+  return ValuesOf(run, run.chain(chain), quantity).names;
+}
+
+std::string JointRowAxisLabel(JointQuantity quantity, const std::vector<const RunChain*>& chains) {
+  return AxisLabel(quantity, chains);
+}
+
 std::vector<std::string> JointPlotColumnLabels(const std::vector<JointPlotColumn>& columns) {
   bool same_chain_names = true;
   for (const JointPlotColumn& column : columns)
@@ -460,6 +537,8 @@ std::vector<std::string> JointPlotColumnLabels(const std::vector<JointPlotColumn
     if (std::count(names.begin(), names.end(), names[c]) > 1 && columns[c].label.empty())
       labels[c] = columns[c].run->id + " (" + names[c] + ")";
   }
+  // a failed run's column says so in its titles and legend entry: its curves stop early
+  for (size_t c = 0; c < columns.size(); ++c) labels[c] += FailedNote(*columns[c].run);
   return labels;
 }
 
@@ -472,10 +551,6 @@ render::Image RenderJointPlot(const std::vector<JointPlotColumn>& columns,
   const std::vector<Window> windows = TimeWindows(columns, options);
   const std::vector<std::string> labels = JointPlotColumnLabels(columns);
 
-  // one legend for all panels when every column plots the same joints
-  bool same_joints = true;
-  for (const RunChain* chain : chains)
-    same_joints = same_joints && chain->metrics.joints == chains[0]->metrics.joints;
   const size_t panel_columns = options.overlay ? 1 : columns.size();
 
   std::vector<render::LinePlot> panels;
@@ -488,7 +563,10 @@ render::Image RenderJointPlot(const std::vector<JointPlotColumn>& columns,
     const std::optional<double> cut = AxisCut(quantity, chains);
     for (size_t c = 0; c < columns.size(); ++c) {
       if (!options.overlay || c == 0) {
-        panels.push_back(EmptyPanel(quantity, options));
+        // one column's joints, or in an overlay every column's
+        const std::vector<const RunChain*> shown =
+            options.overlay ? chains : std::vector<const RunChain*>{chains[c]};
+        panels.push_back(EmptyPanel(quantity, shown, options));
         panels.back().title = Letter(r * panel_columns + c) + " " +
                               (options.overlay ? "" : labels[c] + ": ") + Symbol(quantity);
         panels.back().y_range = y_range;
@@ -509,7 +587,11 @@ render::Image RenderJointPlot(const std::vector<JointPlotColumn>& columns,
   }
   return render::RenderPlotGrid(static_cast<int>(options.rows.size()),
                                 static_cast<int>(panel_columns), panels, options.width,
-                                options.height, options.title, same_joints || options.overlay);
+                                options.height, options.title,
+                                // one legend under the title, also for columns of different
+                                // joints (a Baxter's two arms): a legend inside each panel
+                                // covered its curves
+                                /*shared_legend=*/true);
 }
 
 }  // namespace lc3sim::figures

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "lc3sim/common/input_error.h"
+#include "lc3sim/common/utf8.h"
 #include "lc3sim/json/reader.h"
 #include "lc3sim/metrics/metrics_json.h"
 #include "lc3sim/replay/replay.h"
@@ -38,9 +39,17 @@ std::string FindScenarioFile(const std::string& metrics_file, const std::string&
       if (folder == folder.parent_path()) break;
     }
   }
+  // every place looked, the first being where scenario_file_from_run pointed: the path
+  // that is wrong when a run folder was moved
+  const std::string tried = metrics.scenario_file_from_run.empty()
+                                ? "metrics.json has no scenario_file_from_run; "
+                                : "scenario_file_from_run '" + metrics.scenario_file_from_run +
+                                      "' points to " + from_run.lexically_normal().string() +
+                                      ", which is not a file; ";
   throw InputError(metrics_file, json::FieldLine(metrics_file, "scenario_file"), "scenario_file",
-                   "the scenario file of the run is not found (looked in the current folder and "
-                   "above the run folder), got '" +
+                   "the scenario file of the run is not found (" + tried +
+                       "then looked for scenario_file in the current folder and above the run "
+                       "folder), got '" +
                        recorded + "'");
 }
 
@@ -149,6 +158,14 @@ void RequireScenarioOfTheTrace(const RunData& run) {
 
 }  // namespace
 
+std::string FailedNote(const RunData& run) {
+  if (!run.failed) return "";
+  constexpr size_t kShort = 60;  // characters of the reason a title has room for
+  std::string why = run.failure.empty() ? "no reason recorded" : run.failure;
+  if (Utf8Length(why) > kShort) why = Utf8Prefix(why, kShort - 1) + "\u2026";
+  return " (failed: " + why + ")";
+}
+
 std::unique_ptr<RunData> LoadRun(const std::string& run_dir) {
   std::error_code error;
   if (!fs::is_directory(run_dir, error)) {
@@ -162,6 +179,9 @@ std::unique_ptr<RunData> LoadRun(const std::string& run_dir) {
     throw InputError(file, 0, "", "cannot open (is this a run folder of `lc3sim run`?)");
   const metrics::RunMetrics metrics = metrics::ReadMetricsJson(file);
   run->id = metrics.run;
+  run->failed = metrics.failed;
+  run->failure = metrics.failure;
+  run->engine = metrics.engine;
   run->scenario_file = FindScenarioFile(file, run_dir, metrics);
 
   // the run as its scenario file expands it; a replay's recorded commands (README,

@@ -18,8 +18,7 @@ double Beyond(double value, double lo, double hi) {
 
 // |value| over the limit on its side.
 double Ratio(double value, double lo, double hi) {
-  if (value >= 0.0) return hi > 0.0 ? value / hi : 0.0;
-  return lo < 0.0 ? value / lo : 0.0;
+  return std::abs(SignedLimitRatio(value, lo, hi));
 }
 
 double DistanceToSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
@@ -364,7 +363,9 @@ ChainMetrics ComputeMetrics(const runner::RunRecord& record, const runner::Chain
   m.joints = c.joint_names;
   m.q_min = ToVector(c.limits.q_min);
   m.q_max = ToVector(c.limits.q_max);
+  m.dq_min = ToVector(c.limits.dq_min);
   m.dq_max = ToVector(c.limits.dq_max);
+  m.ddq_min = ToVector(c.limits.ddq_min);
   m.ddq_max = ToVector(c.limits.ddq_max);
   m.jerk_max = ToVector(c.limits.jerk_max);  // none: no jerk limit (metrics.json writes nulls)
   m.lp = {c.counters.lp_solves, c.counters.infeasible, c.counters.recovered,

@@ -41,7 +41,9 @@ Document ChainJson(const ChainMetrics& m) {
   j["joints"] = m.joints;
   j["q_min"] = Numbers(m.q_min);
   j["q_max"] = Numbers(m.q_max);
+  j["dq_min"] = Numbers(m.dq_min);
   j["dq_max"] = Numbers(m.dq_max);
+  j["ddq_min"] = Numbers(m.ddq_min);
   j["ddq_max"] = Numbers(m.ddq_max);
   // none (limits without jerk_max): no jerk limit on any joint
   j["jerk_max"] =
@@ -91,6 +93,12 @@ void ReadMetric(const json::Value& chain, const MetricDefinition& metric, size_t
   }
 }
 
+// −values, each: a lower limit where only the upper one was recorded.
+std::vector<double> Negated(std::vector<double> values) {
+  for (double& value : values) value = -value;
+  return values;
+}
+
 ChainMetrics ReadChain(const std::string& name, const json::Value& chain) {
   ChainMetrics m;
   m.chain = name;
@@ -106,6 +114,12 @@ ChainMetrics ReadChain(const std::string& name, const json::Value& chain) {
   m.q_max = JointValues(chain["q_max"], n);
   m.dq_max = JointValues(chain["dq_max"], n);
   m.ddq_max = JointValues(chain["ddq_max"], n);
+  // dq_min and ddq_min are absent in the metrics.json of versions before they were
+  // recorded; those versions wrote only the upper limits, so the lower ones read as −max
+  // (right for the symmetric limits of a URDF; an asymmetric limits file's lower limit is
+  // then lost, as it was in that file)
+  m.dq_min = chain.Has("dq_min") ? JointValues(chain["dq_min"], n) : Negated(m.dq_max);
+  m.ddq_min = chain.Has("ddq_min") ? JointValues(chain["ddq_min"], n) : Negated(m.ddq_max);
   // absent in the metrics.json of versions before it was recorded: no jerk limit
   m.jerk_max = chain.Has("jerk_max") ? JointValues(chain["jerk_max"], n)
                                      : std::vector<double>(n, std::nan(""));

@@ -382,7 +382,12 @@ TEST_F(ReliabilityTest, APlotTimeRangeOutsideTheRunIsRefused) {
   EXPECT_NE(outside.output.find("command line: --time: 10–20 s is outside the trace of run s-dls"),
             std::string::npos)
       << outside.output;
-  EXPECT_EQ(Exit("plot out/s-dls --time 0.01,20 -o p.png"), 0) << "a range that overlaps it";
+  // a range that overlaps the run but reaches far beyond it drew the run in a corner of
+  // the axis: refused too, saying how long the run lasted; one within it is drawn
+  const auto beyond = RunLc3sim("plot out/s-dls --time 0.01,20 -o p.png", dir_.string());
+  EXPECT_EQ(beyond.exit_code, kExitBadInput) << beyond.output;
+  EXPECT_NE(beyond.output.find("the run lasted 0.05 s"), std::string::npos) << beyond.output;
+  EXPECT_EQ(Exit("plot out/s-dls --time 0.01,0.05 -o p.png"), 0) << "a range within it";
 }
 
 TEST_F(ReliabilityTest, AFigureOfARunFindsItsScenarioFileFromAnyFolderAndRefusesAnother) {

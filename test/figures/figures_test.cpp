@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "lc3sim/common/input_error.h"
+#include "lc3sim/common/utf8.h"
 #include "lc3sim/figures/bench_chart.h"
 #include "lc3sim/figures/comparison.h"
 #include "lc3sim/figures/figure.h"
@@ -112,6 +113,20 @@ std::string BulletRunDir() {
     const fs::path out = RunDlsOnly(Replaced(kScenario, "engine: kinematic", "engine: bullet"),
                                     "tiny_ur10_bullet", result);
     EXPECT_EQ(result.exit_code, 0) << result.output;
+    return out / "tiny_ur10-dls";
+  }();
+  return run.string();
+}
+
+// The tiny scenario's DLS run aborted after its first step (its first command is faster
+// than sim.abort_joint_speed): metrics.json `failed: true`, one trace row.
+std::string FailedRunDir() {
+  static const fs::path run = [] {
+    test::CommandResult result;
+    const fs::path out =
+        RunDlsOnly(Replaced(kScenario, "duration: 0.5}", "duration: 0.5, abort_joint_speed: 0.3}"),
+                   "tiny_ur10_failed", result);
+    EXPECT_EQ(result.exit_code, 1) << result.output;  // a failed run: exit 1, its folder kept
     return out / "tiny_ur10-dls";
   }();
   return run.string();
@@ -255,6 +270,28 @@ TEST(RunDataTest, MissingRunFolderOrFilesAreInputErrors) {
 
 // --- snapshots ------------------------------------------------------------------------
 
+// A run folder whose scenario file cannot be found: the message says where
+// scenario_file_from_run pointed, the path that is wrong when a folder was moved.
+TEST(RunDataTest, AScenarioFileNotFoundSaysWhereScenarioFileFromRunPointed) {
+  const fs::path copy = WorkDir() / "lost" / "tiny_ur10-dls";
+  fs::create_directories(copy);
+  fs::copy(RunDir("dls"), copy, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  std::ifstream in(copy / "metrics.json");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  const metrics::RunMetrics recorded = metrics::ReadMetricsJson((copy / "metrics.json").string());
+  text = Replaced(text, "\"" + recorded.scenario_file_from_run + "\"", "\"../gone/s.yaml\"");
+  text = Replaced(text, "\"" + recorded.scenario_file + "\"", "\"gone.yaml\"");
+  WriteText(copy / "metrics.json", text);
+  const std::string message = ErrorOf([&] { LoadRun(copy.string()); });
+  EXPECT_NE(
+      message.find("scenario_file_from_run '../gone/s.yaml' points to " +
+                   (copy / "../gone/s.yaml").lexically_normal().string() + ", which is not a file"),
+      std::string::npos)
+      << message;
+  EXPECT_NE(message.find("got 'gone.yaml'"), std::string::npos) << message;
+}
+
 TEST(SnapshotTest, RobotCoversAPlausibleAreaOfEachPanel) {
   const auto run = LoadRun(RunDir("lc3_robust"));
   for (double t : {0.0, 0.25, 0.499}) {
@@ -375,7 +412,9 @@ chains:
   arm.q_min = {-6.28, -6.28, -3.14, -6.28, -6.28, -6.28};
   arm.q_max = {6.28, 6.28, 3.14, 6.28, 6.28, 6.28};
   arm.dq_max = {2.09, 2.09, 3.14, 3.14, 3.14, 3.14};
+  arm.dq_min = {-2.09, -2.09, -3.14, -3.14, -3.14, -3.14};
   arm.ddq_max = {5, 5, 5, 5, 5, 5};
+  arm.ddq_min = {-5, -5, -5, -5, -5, -5};
   run_metrics.chains.push_back(arm);
   metrics::WriteMetricsJson((run / "metrics.json").string(), run_metrics);
   std::string trace = "t";
@@ -526,6 +565,46 @@ TEST(JointPlotTest, TheAccelerationRowsAreTheCommandAgainstTheMeasurementAndItsO
   EXPECT_GT(DarkFraction(image), 0.002);
 }
 
+// With asymmetric limits (a limits file's ddq_min, dq_min) the ratio rows divide by the
+// limit on the value's side, as the metrics' ratios do: a joint braking at ddq_min is at
+// −1, not at ddq_min / ddq_max (the red team's j3 at its −0.5 limit was drawn at −0.125).
+TEST(JointPlotTest, RatioRowsDivideByTheLimitOnTheValuesSide) {
+  auto run = LoadRun(RunDir("dls"));
+  metrics::ChainMetrics& m = run->chains[0].metrics;
+  const size_t n = m.joints.size();
+  m.ddq_min.assign(n, -0.5);
+  m.ddq_max.assign(n, 4.0);
+  const auto commanded = JointRowValues(*run, "arm", JointQuantity::kCommandedAccelerationRatio);
+  const auto change = JointRowValues(*run, "arm", JointQuantity::kCommandChangeRatio);
+  int negative = 0, positive = 0;
+  for (size_t j = 0; j < n; ++j) {
+    const std::vector<double>& dq_cmd = run->trace.Column("arm.dq_cmd." + m.joints[j]);
+    const std::vector<double>& dq = run->trace.Column("arm.dq." + m.joints[j]);
+    for (size_t k = 0; k < dq.size(); ++k) {
+      const double acceleration = (dq_cmd[k] - dq[k]) / m.dt;
+      const double limit = acceleration >= 0.0 ? 4.0 : 0.5;
+      EXPECT_DOUBLE_EQ(commanded[j][k], acceleration / limit) << j << " " << k;
+      const double changed = (dq_cmd[k] - (k == 0 ? dq[0] : dq_cmd[k - 1])) / m.dt;
+      EXPECT_DOUBLE_EQ(change[j][k], changed / (changed >= 0.0 ? 4.0 : 0.5)) << j << " " << k;
+      negative += acceleration < 0.0;
+      positive += acceleration > 0.0;
+    }
+  }
+  EXPECT_GT(negative, 0);
+  EXPECT_GT(positive, 0);
+  // a side without a finite limit (metrics.json's null) draws no point rather than 0
+  m.ddq_min.assign(n, std::nan(""));
+  const auto unlimited_below =
+      JointRowValues(*run, "arm", JointQuantity::kCommandedAccelerationRatio);
+  for (double ratio : unlimited_below[0]) EXPECT_TRUE(ratio >= 0.0 || std::isnan(ratio)) << ratio;
+  // the velocity rows' dashed lower limits are dq_min, not −dq_max
+  JointPlotOptions options;
+  options.rows = {JointQuantity::kCommandedVelocity};
+  const Image symmetric = RenderJointPlot({{run.get(), "arm", ""}}, options);
+  m.dq_min.assign(n, -0.01);
+  EXPECT_NE(RenderJointPlot({{run.get(), "arm", ""}}, options).rgba, symmetric.rgba);
+}
+
 // The jerk row from the trace, by hand: (q̇_u[k] − 2q̇_u[k−1] + q̇_u[k−2]) / Δt², none for
 // the first two steps; its RMS over steps and joints is the run's jerk_rms.
 TEST(JointPlotTest, TheJerkRowIsTheCommandsSecondDifferenceWhoseRmsIsJerkRms) {
@@ -602,6 +681,99 @@ TEST(JointPlotTest, TheEffortRowIsEachMotorsEffortOverItsLimit) {
             std::string::npos);
 }
 
+// The kinematic engine has no motors: its trace's effort is 0 throughout, which would be
+// drawn as an arm that needs no torque; the row is refused, naming the engine.
+TEST(JointPlotTest, TheEffortRowOfAKinematicRunIsRefused) {
+  const auto run = LoadRun(RunDir("dls"));
+  ASSERT_TRUE(run->trace.has_column("arm.effort.shoulder_pan_joint"));
+  const std::string error =
+      ErrorOf([&] { JointRowValues(*run, "arm", JointQuantity::kEffortRatio); });
+  EXPECT_EQ(error.rfind(run->metrics_file + ":", 0), 0u) << error;
+  EXPECT_NE(error.find(": engine: run tiny_ur10-dls ran on the kinematic engine, which has no "
+                       "motors"),
+            std::string::npos)
+      << error;
+  const fs::path out = WorkDir() / "out" / "never_effort.png";
+  const auto result =
+      RunLc3sim("plot " + RunDir("dls") + " --rows effort_ratio -o " + out.string());
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("kinematic engine, which has no motors"), std::string::npos)
+      << result.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// The shipped rail arm (a prismatic rail joint, then six revolute ones), DLS, 0.1 s at a
+// 10 ms step on the kinematic engine.
+std::string RailRunDir() {
+  static const fs::path run = [] {
+    test::CommandResult result;
+    const fs::path runs = RunDlsOnly(R"(name: rail
+sim: {engine: kinematic, dt: 0.01, duration: 0.1}
+robots:
+    - {name: rail_arm, model: )" + test::SourceDir() +
+                                         R"(/robots/rail_arm/rail_arm.urdf}
+chains:
+    - name: arm
+      base_link: base_link
+      tip_link: tool0
+      start: {q: [-0.4, 0, 0.5, 1.2, 0.6, 0, 0]}
+      targets: [{position: [0.9, 0.0, -0.1], frame: start}]
+)",
+                                     "rail", result);
+    EXPECT_EQ(result.exit_code, 0) << result.output;
+    return runs / "rail-dls";
+  }();
+  return run.string();
+}
+
+// A prismatic joint's values are m and m/s (README, "Outputs"): a chain of revolute joints
+// and a prismatic rail is drawn on "[rad, m]" axes with the rail's legend entry "[m]", a
+// revolute chain on "[rad]"; ratio rows stay "[-]".
+TEST(JointPlotTest, APrismaticJointIsDrawnInMetres) {
+  const auto rail = LoadRun(RailRunDir());
+  const auto ur10 = LoadRun(RunDir("dls"));
+  const std::vector<const RunChain*> mixed = {&rail->chain("arm")};
+  const std::vector<const RunChain*> revolute = {&ur10->chain("arm")};
+  EXPECT_EQ(JointRowAxisLabel(JointQuantity::kPosition, mixed), "q_{a} [rad, m]");
+  EXPECT_EQ(JointRowAxisLabel(JointQuantity::kCommandedVelocity, mixed),
+            "q\u0307_{u} [rad/s, m/s]");
+  EXPECT_NE(
+      JointRowAxisLabel(JointQuantity::kCommandedJerk, mixed).find("[rad/s\u00b3, m/s\u00b3]"),
+      std::string::npos);
+  EXPECT_EQ(JointRowAxisLabel(JointQuantity::kPosition, revolute), "q_{a} [rad]");
+  EXPECT_EQ(JointRowAxisLabel(JointQuantity::kVelocity, revolute), "q\u0307_{a} [rad/s]");
+  EXPECT_EQ(JointRowAxisLabel(JointQuantity::kCommandedAccelerationRatio, mixed),
+            "q\u0308_{u} / q\u0308_{max} [-]");
+  const std::vector<std::string> names = JointRowNames(*rail, "arm", JointQuantity::kPosition);
+  ASSERT_FALSE(names.empty());
+  EXPECT_EQ(names.front(), rail->chain("arm").metrics.joints.front() + " [m]");
+  for (size_t j = 1; j < names.size(); ++j)
+    EXPECT_EQ(names[j].find("[m]"), std::string::npos) << names[j];
+  for (const std::string& name : JointRowNames(*ur10, "arm", JointQuantity::kPosition))
+    EXPECT_EQ(name.find("[m]"), std::string::npos) << name;
+}
+
+// Columns of different joints (a Baxter's two arms; here the UR10 and the rail arm) get
+// the legend under the title, as one chain's plot does, not one inside each panel over
+// its curves: the legend's coloured samples are in the figure's top rows.
+TEST(JointPlotTest, ColumnsOfDifferentJointsShareTheLegendUnderTheTitle) {
+  const auto ur10 = LoadRun(RunDir("dls"));
+  const auto rail = LoadRun(RailRunDir());
+  JointPlotOptions options;
+  options.width = 1600;
+  options.height = 900;
+  const Image image =
+      RenderJointPlot({{ur10.get(), "arm", "UR10"}, {rail.get(), "arm", "rail"}}, options);
+  size_t coloured = 0;  // saturated pixels: legend samples, not the dark title text
+  for (int y = 0; y < 60; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const uint8_t* p = &image.rgba[4 * (static_cast<size_t>(y) * image.width + x)];
+      coloured += std::max({p[0], p[1], p[2]}) - std::min({p[0], p[1], p[2]}) > 80;
+    }
+  }
+  EXPECT_GT(coloured, 200u);
+}
+
 TEST(JointPlotTest, TheRowsAreDescribedInWordsForTitles) {
   EXPECT_EQ(DescribeRows({JointQuantity::kPosition}), "joint positions");
   EXPECT_EQ(DescribeRows(JointPlotOptions{}.rows), "joint positions and commanded velocities");
@@ -625,6 +797,40 @@ TEST(JointPlotTest, EveryRowHasANameThatParsesBack) {
   EXPECT_EQ(std::string(ToString(JointQuantity::kCommandedAccelerationRatio)), "ddq_cmd_ratio");
   EXPECT_EQ(std::string(ToString(JointQuantity::kCommandChangeRatio)), "ddq_change_ratio");
   EXPECT_FALSE(ParseJointQuantity("ddq"));
+}
+
+// A failed run (metrics.json `failed`) says so in every title and label of its figures:
+// the plot's column labels and title, the snapshot figure's title and robot label; the
+// reason is cut at 60 characters so that a title keeps room.
+TEST(JointPlotTest, AFailedRunIsMarkedInTitlesAndLabels) {
+  const auto failed = LoadRun(FailedRunDir());
+  ASSERT_TRUE(failed->failed);
+  EXPECT_EQ(failed->failure.rfind("simulation unstable at t = 0.001000 s", 0), 0u)
+      << failed->failure;
+  const std::string note = FailedNote(*failed);
+  EXPECT_EQ(note.rfind(" (failed: simulation unstable at t = 0.001000 s: joint", 0), 0u) << note;
+  EXPECT_EQ(note.substr(note.size() - 4), "\u2026)") << note;
+  EXPECT_EQ(Utf8Length(note), std::string(" (failed: )").size() + 60) << note;
+  const auto finished = LoadRun(RunDir("dls"));
+  EXPECT_EQ(FailedNote(*finished), "");
+  EXPECT_EQ(JointPlotColumnLabels({{finished.get(), "arm", ""}, {failed.get(), "arm", "X"}}),
+            (std::vector<std::string>{"DLS", "X" + note}));
+  EXPECT_EQ(SnapshotFigureForRun(FailedRunDir()).title, "tiny_ur10-dls" + note + " (arm: DLS)");
+  // a run of one step cannot be plotted over time: refused, saying it failed
+  const fs::path out = WorkDir() / "out" / "never_failed.png";
+  auto result = RunLc3sim("plot " + FailedRunDir() + " -o " + out.string());
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("steps: run tiny_ur10-dls (failed: simulation unstable"),
+            std::string::npos)
+      << result.output;
+  EXPECT_NE(result.output.find("recorded 1 step(s): a plot over time needs at least 2"),
+            std::string::npos)
+      << result.output;
+  // render draws its one row once, not three identical panels of t = 0
+  const fs::path render = WorkDir() / "out" / "failed_render.png";
+  result = RunLc3sim("render " + FailedRunDir() + " -o " + render.string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find(": 1 panel of 1280 × 720"), std::string::npos) << result.output;
 }
 
 // A gains sweep of two variants, five chains each per value, with made-up deviations.
@@ -712,6 +918,63 @@ TEST(ComparisonTest, ChainsWithoutAValueAreCountedAndAVariantWithNoneKeepsItsSlo
               RenderComparison(runs, "convergence_time_s", 900, 600);
             }).find("no chain of the batch has a value of 'convergence_time_s'"),
             std::string::npos);
+}
+
+// Failed runs are left out of the boxes and counted (per box, in the legend and in the
+// figure's note); several scenarios or grid paths pooled into one box are said so.
+TEST(ComparisonTest, FailedRunsAreLeftOutAndWhatIsPooledIsSaid) {
+  std::vector<metrics::RunMetrics> runs = ComparisonRuns();
+  runs[0].failed = runs[1].failed = true;  // two lc3_robust runs at gain 1
+  runs[0].chains[0].path.max_deviation_m = runs[1].chains[0].path.max_deviation_m = 1e6;
+  const std::vector<ComparisonBox> boxes = ComparisonBoxes(runs, "path.max_deviation_m");
+  ASSERT_EQ(boxes.size(), 4u);
+  EXPECT_EQ(boxes[0].variant, "lc3_robust");
+  EXPECT_EQ(boxes[0].values, (std::vector<double>{3.0, 4.0, 5.0}));
+  EXPECT_EQ(boxes[0].failed_runs, 2);
+  EXPECT_EQ(boxes[1].failed_runs, 0);
+  EXPECT_EQ(ComparisonNotes(runs), (std::vector<std::string>{"2 failed runs left out"}));
+  EXPECT_TRUE(ComparisonNotes(ComparisonRuns()).empty());
+  EXPECT_NE(RenderComparison(runs, "path.max_deviation_m", 900, 600).rgba,
+            RenderComparison(ComparisonRuns(), "path.max_deviation_m", 900, 600).rgba);
+  // every run failed: no box, and the error says why
+  for (metrics::RunMetrics& run : runs) run.failed = true;
+  EXPECT_NE(ErrorOf([&] {
+              RenderComparison(runs, "path.max_deviation_m", 900, 600);
+            }).find("every run of the batch failed"),
+            std::string::npos);
+  // two scenarios and two grid paths: one box per controller, pooled, and said so
+  runs = ComparisonRuns();
+  for (size_t i = 0; i < runs.size(); ++i) {
+    runs[i].scenario = i % 2 ? "ur10_point" : "baxter_mirror";
+    if (i % 3 == 0) runs[i].grid_paths.push_back("sim.noise.dq");
+  }
+  EXPECT_EQ(ComparisonNotes(runs),
+            (std::vector<std::string>{
+                "2 scenarios pooled into each box (baxter_mirror, ur10_point)",
+                "2 sweep paths pooled into one box per controller (chains[0].task.gains, "
+                "sim.noise.dq)"}));
+  EXPECT_EQ(ComparisonBoxes(runs, "path.max_deviation_m").size(), 2u);
+}
+
+// More variants than the palette's ten colours: the later ones are darker and dashed, so no
+// two boxes look alike; names too long for their slot become numbers the legend explains.
+TEST(ComparisonTest, ManyVariantsGetDistinctStylesAndNumberedLabels) {
+  std::vector<metrics::RunMetrics> runs;
+  for (int v = 0; v < 12; ++v) {
+    metrics::RunMetrics run;
+    run.run = "s-" + std::to_string(v);
+    run.variant = "robust_variant_with_a_long_name_" + std::to_string(v);
+    metrics::ChainMetrics chain;
+    chain.path.max_deviation_m = 1.0 + v;
+    run.chains.push_back(chain);
+    runs.push_back(run);
+  }
+  const Image many = RenderComparison(runs, "path.max_deviation_m", 1400, 800);
+  // the 11th variant drawn in the 1st's colour and style would look like it
+  std::vector<metrics::RunMetrics> alike = runs;
+  alike[10].variant = alike[0].variant;
+  EXPECT_NE(many.rgba, RenderComparison(alike, "path.max_deviation_m", 1400, 800).rgba);
+  EXPECT_GT(DarkFraction(many), 0.003);
 }
 
 TEST(BenchChartTest, NormalisesToDlsLuAndNeedsIt) {
@@ -947,6 +1210,66 @@ robots:
                                                                  << result.output;
     EXPECT_FALSE(fs::exists(out)) << c.arguments;
   }
+}
+
+// docs/figures.md: a snapshots file's `times` defaults to the first robot's run's start,
+// middle and end, as `render RUN-DIR` without --at does (such a file was refused).
+TEST(FigureCommandTest, ASnapshotFileWithoutTimesDrawsStartMiddleAndEnd) {
+  const std::string figure = FigureFile("no_times.yaml", R"(figure: snapshots
+supersampling: 1
+robots: [{run: tiny_ur10-dls}]
+)");
+  EXPECT_TRUE(LoadFigure(figure).snapshots.times.empty());
+  const fs::path out = WorkDir() / "out" / "no_times.png";
+  const auto result =
+      RunLc3sim("render " + figure + " --runs " + Runs().string() + " -o " + out.string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("3 panels of 1280 × 720"), std::string::npos) << result.output;
+}
+
+// A panel is labelled with the time of the trace row it draws (the nearest to the one
+// asked for), and many panels wrap into rows of four rather than one row of 15 000 px.
+TEST(FigureCommandTest, RenderLabelsTheRowDrawnAndWrapsManyPanels) {
+  // 10 ms steps: --at 0.024 draws the row at 0.02 s, the same picture as --at 0.02
+  const fs::path asked = WorkDir() / "out" / "at_0.024.png";
+  const fs::path row = WorkDir() / "out" / "at_0.02.png";
+  ASSERT_EQ(RunLc3sim("render " + RailRunDir() + " --at 0.024 -o " + asked.string()).exit_code, 0);
+  ASSERT_EQ(RunLc3sim("render " + RailRunDir() + " --at 0.02 -o " + row.string()).exit_code, 0);
+  EXPECT_EQ(render::DecodePng(asked.string()).rgba, render::DecodePng(row.string()).rgba);
+  const fs::path many = WorkDir() / "out" / "six_panels.png";
+  const auto result =
+      RunLc3sim("render " + RunDir("dls") + " --at 0,0.1,0.2,0.3,0.4,0.45 -o " + many.string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const Image image = render::DecodePng(many.string());
+  EXPECT_GE(image.width, 4 * 1280);
+  EXPECT_LT(image.width, 5 * 1280);
+  EXPECT_GE(image.height, 2 * 720);
+}
+
+// --time beyond the run by more than a step draws the run in a corner of an empty axis:
+// refused with the run's duration, as a range before its start is.
+TEST(FigureCommandTest, ATimeRangeBeyondTheRunIsRefused) {
+  const fs::path out = WorkDir() / "out" / "never_time.png";
+  auto result = RunLc3sim("plot " + RunDir("dls") + " --time 0,100 -o " + out.string());
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("--time: 0–100 s is outside the trace of run tiny_ur10-dls "
+                               "(0–0.499 s): the run lasted 0.5 s"),
+            std::string::npos)
+      << result.output;
+  EXPECT_FALSE(fs::exists(out));
+  // within a step of the end is the whole run
+  result = RunLc3sim("plot " + RunDir("dls") + " --time 0,0.5 -o " + out.string());
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+}
+
+// --compare on a folder that is not there says so, not "expects one batch folder".
+TEST(FigureCommandTest, CompareOnAMissingFolderSaysItDoesNotExist) {
+  const fs::path out = WorkDir() / "out" / "never_compare_missing.png";
+  const auto result = RunLc3sim("plot " + (WorkDir() / "no_such_batch").string() +
+                                " --compare jerk_rms -o " + out.string());
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("no_such_batch: no such batch folder"), std::string::npos)
+      << result.output;
 }
 
 TEST(FigureCommandTest, EveryCommandHasHelp) {

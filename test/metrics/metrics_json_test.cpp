@@ -41,7 +41,9 @@ RunMetrics SampleRun() {
   c.joints = {"j1", "j2"};
   c.q_min = {-1.0, -NAN};
   c.q_max = {1.0, NAN};
+  c.dq_min = {-2.0, -1.0};  // asymmetric on j2
   c.dq_max = {2.0, 2.5};
+  c.ddq_min = {-5.0, -0.5};
   c.ddq_max = {5.0, 5.0};
   c.jerk_max = {400.0, NAN};  // a jerk limit on j1 only
   c.warnings = {"arm.urdf:12: joint[j2].limit.effort: no effort limit"};
@@ -109,7 +111,9 @@ TEST(MetricsJsonTest, WritesNestedObjectsAndReadsBackWhatItWrote) {
                                              "joints",
                                              "q_min",
                                              "q_max",
+                                             "dq_min",
                                              "dq_max",
+                                             "ddq_min",
                                              "ddq_max",
                                              "jerk_max",
                                              "warnings",
@@ -146,8 +150,16 @@ TEST(MetricsJsonTest, WritesNestedObjectsAndReadsBackWhatItWrote) {
   ASSERT_EQ(c.jerk_max.size(), 2u);
   EXPECT_EQ(c.jerk_max[0], 400.0);
   EXPECT_TRUE(std::isnan(c.jerk_max[1]));
-  // a metrics.json of a version before jerk_max was recorded reads as no jerk limit
+  // the lower limits are recorded, and those of a version before they were read as −max
+  EXPECT_EQ(c.dq_min, run.chains[0].dq_min);
+  EXPECT_EQ(c.ddq_min, run.chains[0].ddq_min);
   Json older = Json::parse(text);
+  older["chains"]["arm"].erase("dq_min");
+  older["chains"]["arm"].erase("ddq_min");
+  const ChainMetrics symmetric = ParseMetricsJson(older.dump(), kFile).chains.at(0);
+  EXPECT_EQ(symmetric.dq_min, (std::vector<double>{-2.0, -2.5}));
+  EXPECT_EQ(symmetric.ddq_min, (std::vector<double>{-5.0, -5.0}));
+  // a metrics.json of a version before jerk_max was recorded reads as no jerk limit
   older["chains"]["arm"].erase("jerk_max");
   const ChainMetrics old_chain = ParseMetricsJson(older.dump(), kFile).chains.at(0);
   ASSERT_EQ(old_chain.jerk_max.size(), 2u);

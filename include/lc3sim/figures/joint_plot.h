@@ -16,9 +16,9 @@ namespace lc3sim::figures {
 
 /// What a row of the plot shows: per joint, or (the errors) one line per chain.
 enum class JointQuantity {
-  kPosition,           ///< measured q_a [rad], trace `q`; limits q_min, q_max
-  kVelocity,           ///< measured q̇_a [rad/s], trace `dq`; limits ±dq_max
-  kCommandedVelocity,  ///< commanded q̇_u [rad/s], trace `dq_cmd`; limits ±dq_max
+  kPosition,           ///< measured q_a [rad] ([m] prismatic), trace `q`; limits q_min, q_max
+  kVelocity,           ///< measured q̇_a [rad/s] ([m/s]), trace `dq`; limits dq_min, dq_max
+  kCommandedVelocity,  ///< commanded q̇_u [rad/s] ([m/s]), trace `dq_cmd`; limits dq_min, dq_max
   /// commanded acceleration (q̇_u − q̇_a)/Δt (Eq. 5) over the joint's limit q̈_max [-], from
   /// the trace's `dq_cmd` and `dq`; limits ±1
   kCommandedAccelerationRatio,
@@ -76,6 +76,18 @@ struct JointPlotOptions {
 std::vector<std::vector<double>> JointRowValues(const RunData& run, const std::string& chain,
                                                 JointQuantity quantity);
 
+/// The names of a row's lines for `chain` of `run`, as its legend lists them: the joint
+/// names (a prismatic joint's marked "[m]" where the chain also has revolute ones), or
+/// "position error" / "orientation error". Throws InputError for an unknown chain.
+std::vector<std::string> JointRowNames(const RunData& run, const std::string& chain,
+                                       JointQuantity quantity);
+
+/// A row's y axis label (markup) for the joints of `chains`: the quantity's symbol and its
+/// unit, "[rad]" for revolute joints, "[m]" for prismatic ones (m/s, m/s³ for their
+/// derivatives), "[rad, m]" where both share the axis; "[-]" for ratios, "[mm]" and "[rad]"
+/// for the errors.
+std::string JointRowAxisLabel(JointQuantity quantity, const std::vector<const RunChain*>& chains);
+
 /// "DLS", "LC³ (robust)", "LC³ (paper)": how a chain's controller is named in figures.
 std::string ControllerLabel(const metrics::ChainMetrics& chain);
 
@@ -87,7 +99,7 @@ std::string ControllerLabel(const metrics::ChainMetrics& chain);
 std::vector<std::string> JointPlotColumnLabels(const std::vector<JointPlotColumn>& columns);
 
 /// The plot: rows × columns panels (rows × 1 with `overlay`) lettered (a), (b), … row by
-/// row, axes "t [s]" and "q_{a} [rad]" / "q̇_{a} [rad/s]" / "q̇_{u} [rad/s]" / …, each row on
+/// row, axes "t [s]" and JointRowAxisLabel() ("q_{a} [rad]", "q̇_{u} [rad, m/s]", …), each row on
 /// one y scale so columns compare directly. Limits are dashed in their joint's colour (a
 /// limit several joints share alternates their colours), taken onto the axis from the
 /// nearest outwards while it spans at most 2.2× the data (farther ones would squash the

@@ -28,11 +28,17 @@ struct RunChain {
 
 /// Everything known about one finished run. Not copyable (chains point into `spec`).
 struct RunData {
-  std::string dir;                             ///< the run folder as given
-  std::string id;                              ///< run id (metrics.json `run`)
-  std::string metrics_file;                    ///< dir/metrics.json
-  std::string scenario_file;                   ///< the scenario file found for it
-  scenario::RunSpec spec;                      ///< the run as LoadRuns(scenario_file) expands it
+  std::string dir;            ///< the run folder as given
+  std::string id;             ///< run id (metrics.json `run`)
+  std::string metrics_file;   ///< dir/metrics.json
+  std::string scenario_file;  ///< the scenario file found for it
+  /// metrics.json `failed` and `failure`: a run that stopped early (e.g. "simulation
+  /// unstable at t = 0.002 s"); its figures say so (FailedNote()), as its numbers are not
+  /// those of a finished run
+  bool failed = false;
+  std::string failure;
+  std::string engine;      ///< metrics.json `engine`: "bullet" or "kinematic" ("" in a replay)
+  scenario::RunSpec spec;  ///< the run as LoadRuns(scenario_file) expands it
   std::vector<kinematics::RobotModel> robots;  ///< like spec.scenario.robots
   std::vector<RunChain> chains;                ///< like spec.scenario.chains
   Trace trace;
@@ -47,6 +53,11 @@ struct RunData {
   /// The chain `name`. Throws InputError listing the run's chains.
   const RunChain& chain(const std::string& name) const;
 };
+
+/// " (failed: <why, cut at 60 characters>)" for a failed run, "" for one that finished:
+/// what titles and labels of its figures carry, so that a run stopped after two steps is
+/// not read as a finished one.
+std::string FailedNote(const RunData& run);
 
 /// Loads `run_dir`/metrics.json and trace.csv and re-expands the scenario file the run
 /// came from (metrics.json `scenario_file`; a relative path is looked up from the current

@@ -26,6 +26,15 @@ inline double CommandJerk(double now, double before, double before_that, double 
   return (now - 2.0 * before + before_that) / (dt * dt);
 }
 
+/// `value` over the limit on its side, signed: value / hi when ≥ 0, value / |lo| below
+/// (0 where that side has no positive limit). The ratio of peak_ratio.* and
+/// joint_peak_ratio.* is its magnitude; the plots' ratio rows draw it, so that a joint at
+/// an asymmetric lower limit is drawn at −1 as the metrics count it.
+inline double SignedLimitRatio(double value, double lo, double hi) {
+  if (value >= 0.0) return hi > 0.0 ? value / hi : 0.0;
+  return lo < 0.0 ? value / -lo : 0.0;
+}
+
 /// Steps in which at least one joint was beyond a limit [steps].
 struct ViolationCounts {
   std::int64_t position = 0, velocity = 0, acceleration = 0;
@@ -133,9 +142,11 @@ struct ChainMetrics {
   double dt = 0.0;                   ///< control period [s]
   std::vector<std::string> joints;   ///< chain order, base → tip
   std::vector<double> q_min, q_max;  ///< (n) [rad]; NaN where not finite
-  std::vector<double> dq_max;        ///< (n) [rad/s]
-  std::vector<double> ddq_max;       ///< (n) [rad/s²]
-  std::vector<double> jerk_max;      ///< (n, or none) [rad/s³]; NaN or none: no jerk limit there
+  /// (n) [rad/s]; dq_min ≤ 0 ≤ dq_max, asymmetric where the limits file says so
+  std::vector<double> dq_min, dq_max;
+  /// (n) [rad/s²]; a ratio divides by the limit on the value's side (README, "Metrics")
+  std::vector<double> ddq_min, ddq_max;
+  std::vector<double> jerk_max;  ///< (n, or none) [rad/s³]; NaN or none: no jerk limit there
   /// What validation warned about (scenario::ChainSpec::warnings), e.g. a joint the Bullet
   /// engine drives with unlimited effort, then what setting up the controller did
   /// (runner::ChainRecord::warnings, e.g. the jerk limit capping the gains); not gated.
