@@ -289,6 +289,9 @@ render::Image RenderJerkFigure(const fs::path& runs_dir, double acceleration_lim
       series[p].name = variant;
       series[p].width_px = 1.5;
       plots[p].series.push_back(series[p]);
+      // a little room before t = 0: the first command's spike is drawn there, not on the
+      // axis line
+      plots[p].x_range = std::array<double, 2>{-0.02 * trace.end_time(), trace.end_time()};
     }
   }
   return render::RenderPlotGrid(3, 1, plots, 1600, 1500,
