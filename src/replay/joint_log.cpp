@@ -31,6 +31,7 @@ struct Layout {
   int t = -1;
   std::vector<std::string> names;
   std::vector<ChainColumns> chains;
+  std::string note;  ///< columns of chains the scenario does not have, or ""
 };
 
 // The separator of a log's fields, from its header: a comma, else a tab, else a semicolon
@@ -68,16 +69,18 @@ bool IsJointColumn(const std::string& name, const std::string& chain, const char
   return true;
 }
 
-// Refuses a q, dq or dq_cmd column whose chain or joint the scenario does not have.
-void CheckJointColumn(const std::string& path, int line, size_t index, const std::string& name,
-                      const scenario::Scenario& s) {
+// Refuses a q, dq or dq_cmd column of a scenario chain whose joint that chain does not
+// have. A joint column of another chain (the other arm of a two-arm log replayed on one
+// arm's scenario) is no error: its chain's name is returned, for a note; "" otherwise.
+std::string OtherChainOf(const std::string& path, int line, size_t index, const std::string& name,
+                         const scenario::Scenario& s) {
   for (const scenario::ChainSpec& chain : s.chains) {
     for (const char* kind : {"q.", "dq.", "dq_cmd."}) {
       std::string joint;
       if (!IsJointColumn(name, chain.name, kind, joint)) continue;
       std::string joints;
       for (const auto& j : chain.chain_model->joints()) {
-        if (j.name == joint) return;
+        if (j.name == joint) return "";
         joints += (joints.empty() ? "" : ", ") + j.name;
       }
       throw InputError(
@@ -86,13 +89,27 @@ void CheckJointColumn(const std::string& path, int line, size_t index, const std
     }
   }
   for (const char* kind : {".q.", ".dq.", ".dq_cmd."}) {
-    if (name.find(kind) == std::string::npos) continue;
-    std::string chains;
-    for (const auto& chain : s.chains) chains += (chains.empty() ? "" : ", ") + chain.name;
-    throw InputError(
-        path, line, Column(index, name),
-        "no chain of the scenario is named like this column's (chains: " + chains + ")");
+    const size_t at = name.find(kind);
+    if (at != std::string::npos && at > 0) return name.substr(0, at);
   }
+  return "";
+}
+
+// "log.csv:1: header: the columns of chain 'left' (21), which the scenario does not have
+// (its chains: right), are not replayed": a chain misspelt in the scenario is then also
+// named by the error for its own missing columns.
+std::string OtherChainsNote(const std::string& path, int line,
+                            const std::map<std::string, int>& other_chains,
+                            const scenario::Scenario& s) {
+  std::string names, chains;
+  for (const auto& [chain, columns] : other_chains)
+    names += (names.empty() ? "'" : ", '") + chain + "' (" + std::to_string(columns) + ")";
+  for (const auto& chain : s.chains) chains += (chains.empty() ? "" : ", ") + chain.name;
+  return InputError(path, line, "header",
+                    std::string("the columns of chain") + (other_chains.size() == 1 ? " " : "s ") +
+                        names + ", which the scenario does not have (its chains: " + chains +
+                        "), are not replayed")
+      .what();
 }
 
 // The column of each name; -1 for the absent ones.
@@ -160,12 +177,15 @@ Layout ReadHeader(const std::string& header, const std::string& path, int line,
   layout.names = Fields(header, layout.separator);
   layout.columns = layout.names.size();
   std::map<std::string, int> index;
+  std::map<std::string, int> other_chains;  // chain → its joint columns
   for (size_t i = 0; i < layout.names.size(); ++i) {
     const std::string& name = layout.names[i];
     if (!index.emplace(name, static_cast<int>(i)).second)
       throw InputError(path, line, Column(i, name), "the column appears twice");
-    CheckJointColumn(path, line, i, name, s);
+    const std::string other = OtherChainOf(path, line, i, name, s);
+    if (!other.empty()) ++other_chains[other];
   }
+  if (!other_chains.empty()) layout.note = OtherChainsNote(path, line, other_chains, s);
   const auto t = index.find("t");
   if (t == index.end()) throw InputError(path, line, "header", "missing column 't'");
   layout.t = t->second;
@@ -333,6 +353,7 @@ JointLog ParseJointLog(const std::string& text, const std::string& path,
     if (header_line == 0) {
       layout = ReadHeaderAfter(content, path, line, last_comment, scenario, log_reference);
       header_line = line;
+      if (!layout.note.empty()) log.notes.push_back(layout.note);
       log.states.chains.resize(layout.chains.size());
       const auto& first = layout.chains.empty() ? ChainColumns{} : layout.chains[0];
       if (!first.dq_cmd.empty() && first.dq_cmd[0] >= 0) log.dq_cmd.resize(layout.chains.size());

@@ -255,6 +255,7 @@ ReplayPlan PlanReplay(const std::string& log_path, const std::string& scenario_p
   plan.warnings = LogRateWarnings(plan.log, plan.runs);
   for (std::string& warning : LogRangeWarnings(plan.log, plan.runs.front().scenario))
     plan.warnings.push_back(std::move(warning));
+  plan.notes = plan.log.notes;
   if (plan.log.t0 != 0.0) plan.notes.push_back(TimeOriginNote(plan.log));
   if (!plan.log.has_commands()) return plan;
   scenario::RunSpec recorded = RecordedRunSpec(scenario_path);

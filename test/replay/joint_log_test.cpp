@@ -185,9 +185,17 @@ TEST_F(JointLogTest, AWrongJointOrChainNameIsNamedWithItsColumn) {
   EXPECT_EQ(ErrorOf([] { Parse("t,arm.q.j1,arm.q.j2,arm.q.elbow,arm.dq.j1,arm.dq.j2\n"); }),
             "log.csv:1: column 4 (arm.q.elbow): chain 'arm' has no joint 'elbow' (its joints: j1, "
             "j2)");
-  EXPECT_EQ(ErrorOf([] { Parse("t,left.q.j1,arm.q.j1\n"); }),
-            "log.csv:1: column 2 (left.q.j1): no chain of the scenario is named like this "
-            "column's (chains: arm)");
+  // the other arm of a two-arm log is not replayed, and said so; a misspelt chain is then
+  // named by its own missing columns
+  const replay::JointLog two_arms =
+      Parse("t,left.q.j1,left.dq.j1,arm.q.j1,arm.q.j2,arm.dq.j1,arm.dq.j2\n0,9,9,0.1,0.2,0,0\n");
+  EXPECT_EQ(two_arms.notes,
+            std::vector<std::string>{"log.csv:1: header: the columns of chain 'left' (2), which "
+                                     "the scenario does not have (its chains: arm), are not "
+                                     "replayed"});
+  EXPECT_EQ(two_arms.states.chains[0].q, (std::vector<double>{0.1, 0.2}));
+  EXPECT_EQ(ErrorOf([] { Parse("t,amr.q.j1,amr.q.j2,amr.dq.j1,amr.dq.j2\n0,0,0,0,0\n"); }),
+            ErrorOf([] { Parse("t\n0\n"); }));
   EXPECT_EQ(ErrorOf([] { Parse("t,t,arm.q.j1\n"); }),
             "log.csv:1: column 2 (t): the column appears twice");
 }

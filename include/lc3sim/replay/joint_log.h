@@ -33,6 +33,9 @@ struct JointLog {
   std::vector<std::vector<double>> dq_cmd;
   /// Line of the file that holds step k (1 is the header), for messages.
   std::vector<int> line;
+  /// What reading it found worth saying (`file:line: field: text`): the columns of chains
+  /// the scenario does not have, which are not replayed.
+  std::vector<std::string> notes;
 
   bool has_commands() const { return !dq_cmd.empty(); }
 };
