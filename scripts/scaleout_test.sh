@@ -15,6 +15,8 @@
 # A daemon that does not come up is a failure: its log is printed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# mungekey and the daemons are in /usr/sbin, which is on root's PATH and not on a user's
+PATH=$PATH:/usr/sbin:/sbin
 reference=${1:?usage: scripts/scaleout_test.sh UNSHARDED_BATCH_DIR}
 shards=${LC3SIM_SCALEOUT_SHARDS:-4}
 lc3sim=$PWD/build/lc3sim
