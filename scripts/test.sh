@@ -27,7 +27,9 @@ ctest --test-dir build --output-on-failure -j "$(nproc)"
 
 # README "lc3sim from Python": the module's tests and the example, with the Debian Python.
 phase "Python module (pytest)"
-PYTHONPATH="$PWD/build/python" /usr/bin/python3 -m pytest -q -p no:cacheprovider test/python
+# no __pycache__ in the source tree (root's environment here sets PYTHONDONTWRITEBYTECODE; a
+# user's does not)
+PYTHONDONTWRITEBYTECODE=1 PYTHONPATH="$PWD/build/python" /usr/bin/python3 -m pytest -q -p no:cacheprovider test/python
 phase "examples/python/compare_controllers.py"
 PYTHONPATH="$PWD/build/python" /usr/bin/python3 examples/python/compare_controllers.py -o build/ci-python
 
