@@ -68,6 +68,10 @@ std::string FormatDuration(double seconds);
 // SIGINT/SIGTERM: runs in progress stop, finished ones keep their outputs, and the batch
 // files are written for them (WriteFileAtomically never leaves a partial file).
 void InstallStopHandlers();
+// True, after saying so, when a SIGINT or SIGTERM came while the batch was planned: the
+// caller then exits 1 with -o untouched (before the handlers, the signal had ended the
+// process with 128 + its number).
+bool StoppedBeforeAnyRun();
 
 // Parses the command line and runs the chosen subcommand.
 int Main(int argc, char** argv);

@@ -27,14 +27,15 @@ void AddReplayCommand(CLI::App& app, ReplayOptions& options) {
 }
 
 int RunReplay(const ReplayOptions& options) {
+  InstallStopHandlers();
   // the log and the scenario are read and checked before the output folder is touched
   const replay::ReplayPlan plan =
       replay::PlanReplay(options.log, options.scenario, options.reference == "log");
   PrintAll("note", plan.notes);
   PrintAll("warning", plan.warnings);
   replay::CheckReplayOutputFolder(plan, options.output_dir, "-o");
+  if (StoppedBeforeAnyRun()) return kExitRunFailed;
   const batch::OutputFolder folder(options.output_dir);  // checked, locked, cleaned
-  InstallStopHandlers();
   ProgressBar progress(plan.runs.size());
   batch::BatchOptions batch_options;
   batch_options.output_dir = options.output_dir;

@@ -35,6 +35,12 @@ void InstallStopHandlers() {
   sigaction(SIGTERM, &action, nullptr);
 }
 
+bool StoppedBeforeAnyRun() {
+  if (!runner::StopRequested()) return false;
+  std::fprintf(stderr, "lc3sim: interrupted before any run began: nothing was written\n");
+  return true;
+}
+
 std::string FormatDuration(double seconds) {
   const long s = std::lround(std::max(0.0, seconds));
   char text[32];
@@ -134,14 +140,15 @@ namespace {
 }  // namespace
 
 int RunBatch(const RunOptions& options) {
+  InstallStopHandlers();
   const batch::BatchPlan plan = batch::PlanBatch(
       options.paths, {SplitList(options.controllers), options.shard}, "command line", "--");
   PrintAll("note", plan.notes);
   PrintAll("warning", plan.warnings);
   const std::vector<scenario::RunSpec>& runs = plan.runs;
+  if (StoppedBeforeAnyRun()) return kExitRunFailed;
 
   const batch::OutputFolder folder(options.output_dir);  // checked, locked, cleaned
-  InstallStopHandlers();
   ProgressBar progress(runs.size());
   batch::BatchOptions batch_options;
   batch_options.output_dir = options.output_dir;
@@ -183,6 +190,8 @@ int RunCheck(const CheckOptions& options) {
   if (options.update) {
     const gate::UpdateResult update =
         gate::UpdateBaseline(options.dir, options.baseline, options.allow_failed);
+    if (!update.warning.empty())
+      std::fprintf(stderr, "lc3sim: warning: %s\n", update.warning.c_str());
     for (const std::string& line : update.changed) std::printf("changed: %s\n", line.c_str());
     for (const std::string& line : update.added) std::printf("added: %s\n", line.c_str());
     std::printf("check: baseline %s updated from %s: %zu value%s changed, %zu added\n",

@@ -412,23 +412,26 @@ constexpr const char* kBaselineComment =
 // Serialises the read-modify-write of baselines in one folder (a CI job per shard updates
 // one file at once; each had read the old file, and the last rename won): an flock on the
 // folder, which the rename does not replace, so a waiter reads the file its predecessor
-// wrote. Closing the descriptor releases it.
+// wrote. Closing the descriptor releases it. A file system without flock on folders (NFS
+// emulates flock with write locks, which a folder opened for reading cannot take) gets the
+// update unlocked, and `problem` says so for the caller's warning.
 class FolderLock {
  public:
   explicit FolderLock(const fs::path& folder) {
     std::error_code error;
     fs::create_directories(folder, error);
     fd_ = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (fd_ < 0 || ::flock(fd_, LOCK_EX) != 0) {
-      const std::string reason = std::strerror(errno);
-      if (fd_ >= 0) ::close(fd_);
-      throw InputError(folder.string(), 0, "",
-                       "cannot lock the baseline's folder for the update: " + reason);
-    }
+    if (fd_ >= 0 && ::flock(fd_, LOCK_EX) == 0) return;
+    problem = "could not lock " + folder.string() + " (" + std::strerror(errno) +
+              "): an update of the baseline from elsewhere at the same time may be lost";
   }
-  ~FolderLock() { ::close(fd_); }
+  ~FolderLock() {
+    if (fd_ >= 0) ::close(fd_);
+  }
   FolderLock(const FolderLock&) = delete;
   FolderLock& operator=(const FolderLock&) = delete;
+
+  std::string problem;  ///< why the folder is not locked, or ""
 
  private:
   int fd_ = -1;
@@ -485,11 +488,12 @@ UpdateResult UpdateBaseline(const std::string& dir, const std::string& baseline_
   std::error_code error;
   const fs::path file = fs::weakly_canonical(fs::absolute(baseline_path), error);
   const FolderLock lock(file.parent_path());
+  UpdateResult update;
+  update.warning = lock.problem;
   // The sections this folder does not provide, the tolerances and the comment are kept.
   Document old = Document::object();
   if (fs::exists(file)) old = json::ReadFile(baseline_path);
   const Baseline previous = ReadBaselineDocument(old, baseline_path);
-  UpdateResult update;
   const CheckResult changes = ChangesOf(dir, previous, baseline_path);
   update.changed = changes.moved;
   update.added = changes.added;

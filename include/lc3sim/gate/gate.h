@@ -79,14 +79,16 @@ struct UpdateResult {
   std::vector<std::string> kept;
   std::vector<std::string> changed;  ///< the values it changed, as CheckResult::moved says them
   std::vector<std::string> added;    ///< what it added, as CheckResult::added says it
+  std::string warning;  ///< the folder could not be locked (updated all the same), or ""
 };
 
 /// Rewrites the section(s) of the baseline that `dir` provides ("runs" from a batch
 /// folder, "claims" from a report folder), keeping the other section, the tolerances and
 /// the comment as they are (defaults for a new file; a new claim takes the report's
 /// tolerance). A batch folder rewrites the runs it has and keeps the baseline's others.
-/// Updates of baselines in one folder wait for each other (an flock on the folder); a
-/// symbolic link's target is rewritten. Throws InputError for a folder that is neither a
+/// Updates of baselines in one folder wait for each other (an flock on the folder; where
+/// the file system has none, the update goes on and `warning` says so); a symbolic link's
+/// target is rewritten. Throws InputError for a folder that is neither a
 /// batch nor a report, a batch stopped early, or one with failed runs unless
 /// `allow_failed`.
 UpdateResult UpdateBaseline(const std::string& dir, const std::string& baseline_path,
