@@ -114,11 +114,7 @@ BatchPlan PlanBatch(const std::vector<std::string>& paths, const RunSelection& s
   SetModelFiles(plan.info, runs);  // of every run, so that each shard records the same
   plan.warnings = scenario::CollectWarnings(runs);
   plan.runs = SelectRuns(std::move(runs), selection, source, option_prefix);
-  // as the set of names it is: "dls,lc3" selects what "lc3,dls" does
-  std::set<std::string> names(selection.controllers.begin(), selection.controllers.end());
-  for (const std::string& name : names) {
-    plan.info.controllers += (plan.info.controllers.empty() ? "" : ",") + name;
-  }
+  plan.info.controllers = FilterText(selection.controllers);
   plan.info.shard = selection.shard;
   return plan;
 }

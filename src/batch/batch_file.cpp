@@ -187,16 +187,6 @@ std::string ListedModelFiles(const BatchInfo& info) {
   return "[" + text + "]";
 }
 
-// The --controllers filter as the set of names it is: "dls,lc3" selects what "lc3,dls" does.
-std::string NormalisedFilter(const std::string& controllers) {
-  std::vector<std::string> names = SplitAt(controllers, ',');
-  std::sort(names.begin(), names.end());
-  names.erase(std::unique(names.begin(), names.end()), names.end());
-  std::string text;
-  for (const std::string& name : names) text += (text.empty() ? "" : ",") + name;
-  return text;
-}
-
 // Every field that makes shards one batch: one revision and version, the same scenario
 // and robot files, the same controller filter and trace option. Names the first folder
 // that differs from the first.
@@ -218,7 +208,9 @@ void CheckShardsMatch(const std::vector<std::string>& dirs, const std::vector<Ba
       differ("inputs", ListedInputs(b.info), ListedInputs(first.info));
     if (SortedModelDigests(b.info) != SortedModelDigests(first.info))
       differ("model_digests", ListedModelFiles(b.info), ListedModelFiles(first.info));
-    if (NormalisedFilter(b.info.controllers) != NormalisedFilter(first.info.controllers))
+    // as a set, also for batch.json files of versions that recorded the names as typed
+    if (FilterText(SplitAt(b.info.controllers, ',')) !=
+        FilterText(SplitAt(first.info.controllers, ',')))
       differ("controllers", b.info.controllers, first.info.controllers);
     if (b.info.no_trace != first.info.no_trace)
       differ("no_trace", b.info.no_trace ? "true" : "false",

@@ -14,7 +14,7 @@
 #include "lc3sim/common/atomic_file.h"
 #include "lc3sim/json/reader.h"
 #include "lc3sim/metrics/metric_table.h"
-#include "lc3sim/scenario/robot_library.h"
+#include "lc3sim/scenario/scenario.h"
 
 namespace lc3sim::batch {
 namespace {
@@ -251,6 +251,14 @@ std::string BatchJson(const std::vector<const RunMetrics*>& runs, const BatchInf
 
 }  // namespace
 
+std::string FilterText(std::vector<std::string> names) {
+  std::sort(names.begin(), names.end());
+  names.erase(std::unique(names.begin(), names.end()), names.end());
+  std::string text;
+  for (const std::string& name : names) text += (text.empty() ? "" : ",") + name;
+  return text;
+}
+
 void SetInputs(BatchInfo& info, std::vector<std::string> files) {
   info.input_digests.clear();
   for (const std::string& file : files) info.input_digests[file] = FileDigest(file);
@@ -261,10 +269,8 @@ void SetModelFiles(BatchInfo& info, const std::vector<scenario::RunSpec>& runs) 
   info.model_digests.clear();
   for (const scenario::RunSpec& run : runs) {
     for (const scenario::RobotSpec& robot : run.scenario.robots) {
-      const std::string limits =
-          robot.limits_file.empty() ? scenario::LimitsPathFor(robot.model) : robot.limits_file;
       for (const std::string& file :
-           {robot.robot_model ? robot.robot_model->source() : "", limits}) {
+           {robot.robot_model ? robot.robot_model->source() : "", scenario::LimitsFileOf(robot)}) {
         const std::string path = fs::path(file).lexically_normal().string();  // a/../b: b
         if (!file.empty() && !info.model_digests.count(path))
           info.model_digests[path] = FileDigest(file);

@@ -453,8 +453,7 @@ RobotSpec ParseRobot(const YamlReader& reader, const YAML::Node& r, const std::s
                                 "needs no masses"
                               : ""));
   }
-  const std::string limits =
-      robot.limits_file.empty() ? LimitsPathFor(robot.model) : robot.limits_file;
+  const std::string limits = LimitsFileOf(robot);
   try {
     if (!limits.empty()) robot.warnings = CheckLimitsFileJoints(limits, *robot.robot_model);
   } catch (const InputError& error) {
@@ -726,8 +725,7 @@ void RequireGivenLimits(const YamlReader& reader, const YAML::Node& c, const std
                         const kinematics::ChainModel& model,
                         const kinematics::JointLimits& limits) {
   const size_t r = static_cast<size_t>(&robot - scenario.robots.data());
-  const std::string file =
-      robot.limits_file.empty() ? LimitsPathFor(robot.model) : robot.limits_file;
+  const std::string file = LimitsFileOf(robot);
   const std::string beside =
       file.empty() ? "a limits.yaml beside the URDF (there is none)" : "the limits file " + file;
   for (int i = 0; i < model.dof(); ++i) {
@@ -1407,6 +1405,10 @@ Eigen::Isometry3d TargetPose(const Target& target, const Eigen::Isometry3d& X_WE
   return X_WR;
 }
 
+std::string LimitsFileOf(const RobotSpec& robot) {
+  return robot.limits_file.empty() ? LimitsPathFor(robot.model) : robot.limits_file;
+}
+
 const char* ToString(ControllerSpec::Type type) {
   return type == ControllerSpec::Type::kLc3 ? "lc3" : "dls";
 }
@@ -1414,8 +1416,7 @@ const char* ToString(ControllerSpec::Type type) {
 kinematics::JointLimits ResolveLimits(const RobotSpec& robot, const ChainSpec& chain,
                                       const kinematics::ChainModel& model) {
   kinematics::JointLimits limits = kinematics::LimitsFromChain(model);
-  const std::string path =
-      robot.limits_file.empty() ? LimitsPathFor(robot.model) : robot.limits_file;
+  const std::string path = LimitsFileOf(robot);
   if (!path.empty()) ApplyLimitsFile(path, model, limits);
   const LimitOverrides& o = chain.limits;
   if (!o.q_min.empty())

@@ -44,6 +44,10 @@ struct BatchInfo {
   std::vector<std::string> missing_shards;
 };
 
+/// The --controllers filter as batch.json records it and merge compares it: the names
+/// sorted, each once, joined by "," ("dls,lc3" selects what "lc3,dls" does).
+std::string FilterText(std::vector<std::string> names);
+
 /// Sets info.inputs to `files` and info.input_digests to their contents' digests ("" for a
 /// file that cannot be read).
 void SetInputs(BatchInfo& info, std::vector<std::string> files);

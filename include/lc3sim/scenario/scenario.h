@@ -123,6 +123,10 @@ struct ChainSpec {
   std::vector<std::string> warnings;
 };
 
+/// The limits file a robot's chains use: `limits_file`, else LimitsPathFor(model); "" for
+/// none.
+std::string LimitsFileOf(const RobotSpec& robot);
+
 /// A whole scenario after validation.
 struct Scenario {
   std::string name;
