@@ -173,8 +173,7 @@ void RequireWritableFile(const std::string& path, const std::string& option, Out
   if (path.empty()) throw InputError("command line", 0, option, "the output file is empty");
   std::error_code error;
   if (fs::is_directory(path, error)) throw InputError(path, 0, option, "is a folder, not a file");
-  const fs::file_status status = fs::symlink_status(path, error);
-  if (fs::exists(status) && !fs::is_regular_file(status) && !fs::is_symlink(status)) {
+  if (IsSpecialFile(path)) {
     throw InputError(path, 0, option,
                      "is a device, a FIFO or a socket, not a file: lc3sim writes an output to a "
                      "temporary and renames it over the path, which would replace it; choose a "

@@ -14,6 +14,13 @@ std::string TemporaryPath(const std::string& path, long pid) {
   return path + kTemporaryMarker + std::to_string(pid);
 }
 
+bool IsSpecialFile(const std::string& path) {
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::symlink_status(path, error);
+  return std::filesystem::exists(status) && !std::filesystem::is_regular_file(status) &&
+         !std::filesystem::is_symlink(status);
+}
+
 void WriteFileAtomically(const std::string& path, const std::string& content) {
   namespace fs = std::filesystem;
   const fs::path target(path);
@@ -23,10 +30,7 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
     throw std::runtime_error("cannot create folder " + target.parent_path().string() + ": " +
                              error.message());
   }
-  // the rename would replace a device or a FIFO (as root, -o /dev/null replaced the
-  // machine's /dev/null with a file); a file, or a link (replaced, not followed), is fine
-  const fs::file_status status = fs::symlink_status(target, error);
-  if (fs::exists(status) && !fs::is_regular_file(status) && !fs::is_symlink(status)) {
+  if (IsSpecialFile(path)) {
     throw std::runtime_error("cannot write " + path +
                              ": it is a device, a FIFO or a socket, not a file; lc3sim writes "
                              "regular files only");

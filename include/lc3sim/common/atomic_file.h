@@ -14,8 +14,13 @@ inline constexpr const char* kTemporaryMarker = ".lc3sim-tmp.";
 /// The temporary WriteFileAtomically writes `path` to first, in process `pid`.
 std::string TemporaryPath(const std::string& path, long pid);
 
-/// Writes `content` to `path` atomically, creating parent folders. Throws
-/// std::runtime_error naming the path and the system's reason when it cannot.
+/// True when `path` is a device, a FIFO or a socket: what the rename of a temporary would
+/// replace (as root, `-o /dev/null` replaced the machine's). A file, a link (replaced, not
+/// followed) or nothing is not.
+bool IsSpecialFile(const std::string& path);
+
+/// Writes `content` to `path` atomically, creating parent folders; refuses an IsSpecialFile().
+/// Throws std::runtime_error naming the path and the system's reason when it cannot.
 void WriteFileAtomically(const std::string& path, const std::string& content);
 
 }  // namespace lc3sim
