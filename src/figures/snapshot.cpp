@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "lc3sim/common/input_error.h"
+#include "lc3sim/common/utf8.h"
 #include "lc3sim/json/reader.h"
 
 namespace lc3sim::figures {
@@ -219,8 +220,7 @@ render::Image AddLabels(const render::Image& image, const render::Camera& camera
   // labels whose points project close together are pushed apart so their text does not
   // overlap (width estimated from the number of characters)
   auto half_width = [&](const std::string& text) {
-    size_t characters = 0;
-    for (unsigned char c : text) characters += (c & 0xC0) != 0x80;
+    const double characters = static_cast<double>(Utf8Length(text));
     return 0.5 * (0.6 * label_size_px * characters + label_size_px);
   };
   for (size_t i = 1; i < placed.size(); ++i) {

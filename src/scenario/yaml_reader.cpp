@@ -11,6 +11,7 @@
 
 #include "lc3sim/common/decimal.h"
 #include "lc3sim/common/input_error.h"
+#include "lc3sim/common/utf8.h"
 #include "lc3sim/common/input_file.h"
 
 namespace lc3sim::scenario {
@@ -228,10 +229,7 @@ std::string YamlReader::Describe(const YAML::Node& node) {
   // a whole file read as one scalar (a CSV log given as the scenario) was quoted in full
   constexpr size_t kShown = 80;
   if (node.IsDefined() && node.IsScalar() && node.Scalar().size() > kShown) {
-    std::string start = node.Scalar().substr(0, kShown);
-    while (!start.empty() && (static_cast<unsigned char>(start.back()) & 0xC0) == 0x80)
-      start.pop_back();  // no UTF-8 sequence cut in two
-    if (!start.empty() && static_cast<unsigned char>(start.back()) >= 0xC0) start.pop_back();
+    const std::string start = Utf8Prefix(node.Scalar(), kShown);  // no character cut in two
     return "'" + start + "…' (" + std::to_string(node.Scalar().size()) + " characters)";
   }
   if (node.IsDefined() && node.IsScalar()) return "'" + node.Scalar() + "'";
