@@ -351,17 +351,18 @@ RowData ValuesOf(const RunData& run, const RunChain& chain, JointQuantity quanti
     }
     // Eq. (5)'s commanded acceleration against the measured velocity, as the metrics
     // count it (README, "Metrics": commanded), or the command's change from the one before
-    // (command_change; the first from the start velocity, the first row's measurement)
-    const std::vector<double>& dq_cmd = run.trace.Column(prefix + "dq_cmd." + joint);
-    const std::vector<double>& dq = run.trace.Column(prefix + "dq." + joint);
+    // (command_change, Trace::CommandChange)
+    std::vector<double> ratio;
+    if (quantity == JointQuantity::kCommandChangeRatio) {
+      ratio = run.trace.CommandChange(chain.spec->name, joint, m.dt);
+    } else {
+      const std::vector<double>& dq_cmd = run.trace.Column(prefix + "dq_cmd." + joint);
+      const std::vector<double>& dq = run.trace.Column(prefix + "dq." + joint);
+      for (size_t k = 0; k < dq.size(); ++k) ratio.push_back((dq_cmd[k] - dq[k]) / m.dt);
+    }
     // over the limit on the value's side, as the metrics count it: a joint braking at an
     // asymmetric ddq_min is at −1, not at ddq_min / ddq_max
-    const bool change = quantity == JointQuantity::kCommandChangeRatio;
-    std::vector<double> ratio(dq.size());
-    for (size_t k = 0; k < dq.size(); ++k) {
-      const double before = change ? (k > 0 ? dq_cmd[k - 1] : dq[0]) : dq[k];
-      ratio[k] = SideRatio((dq_cmd[k] - before) / m.dt, m.ddq_min.at(j), m.ddq_max.at(j));
-    }
+    for (double& value : ratio) value = SideRatio(value, m.ddq_min.at(j), m.ddq_max.at(j));
     row.ys.push_back(std::move(ratio));
   }
   return row;

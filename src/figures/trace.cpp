@@ -167,6 +167,17 @@ double Trace::start_time() const { return times().front(); }
 double Trace::end_time() const { return times().back(); }
 double Trace::step() const { return rows_ > 1 ? times()[1] - times()[0] : 0.0; }
 
+std::vector<double> Trace::CommandChange(const std::string& chain, const std::string& joint,
+                                         double dt) const {
+  const std::vector<double>& dq_cmd = Column(chain + ".dq_cmd." + joint);
+  const std::string true_dq = chain + ".dq_true." + joint;
+  const double start = Column(has_column(true_dq) ? true_dq : chain + ".dq." + joint).front();
+  std::vector<double> change(dq_cmd.size());
+  for (size_t k = 0; k < dq_cmd.size(); ++k)
+    change[k] = (dq_cmd[k] - (k > 0 ? dq_cmd[k - 1] : start)) / dt;
+  return change;
+}
+
 std::optional<size_t> Trace::FindRow(double t) const {
   const std::vector<double>& time = times();
   const double tolerance = 1e-9 * std::max(1.0, std::abs(t));

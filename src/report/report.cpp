@@ -265,24 +265,19 @@ render::Image RenderJerkFigure(const fs::path& runs_dir, double acceleration_lim
     const std::vector<double>& t = trace.times();
     const std::vector<double>& dq = trace.Column(column);
     const double dt = trace.step();
-    // before the first command the actuator holds the simulated start velocity, as the
-    // metrics' command change takes it: DLS's start spike is the first point
-    const std::string start_column =
-        std::string(trace.has_column("arm.dq_true." + std::string(kJerkJoint)) ? "arm.dq_true."
-                                                                               : "arm.dq.") +
-        kJerkJoint;
-    const double start_velocity = trace.Column(start_column).front();
+    // the first against the start velocity, as the metrics take it: DLS's start spike is
+    // the first point
+    const std::vector<double> change = trace.CommandChange("arm", kJerkJoint, dt);
     render::PlotSeries series[3];
     for (size_t k = 0; k < dq.size(); ++k) {
       series[0].xs.push_back(t[k]);
       series[0].ys.push_back(dq[k]);
-      const double previous = k >= 1 ? dq[k - 1] : start_velocity;
       series[1].xs.push_back(t[k]);
-      series[1].ys.push_back(std::clamp((dq[k] - previous) / dt, -cuts[1], cuts[1]));
+      series[1].ys.push_back(std::clamp(change[k], -cuts[1], cuts[1]));
       if (k >= 2) {
         series[2].xs.push_back(t[k]);
         series[2].ys.push_back(
-            std::clamp((dq[k] - 2.0 * dq[k - 1] + dq[k - 2]) / (dt * dt), -cuts[2], cuts[2]));
+            std::clamp(metrics::CommandJerk(dq[k], dq[k - 1], dq[k - 2], dt), -cuts[2], cuts[2]));
       }
     }
     for (int p = 0; p < 3; ++p) {

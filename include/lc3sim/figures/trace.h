@@ -38,6 +38,13 @@ class Trace {
   /// Control period: time between the first two rows [s] (0 for a single row).
   double step() const;
 
+  /// The change of `chain`'s command of `joint` per step of `dt`, (q̇_u[k] − q̇_u[k−1]) / dt,
+  /// what the actuator sees: the first against the start velocity, as the metrics'
+  /// command_change takes it (the simulated state's, `dq_true`, where the measurement was
+  /// not exact; else `dq`'s first row). [rad/s²] (rows())
+  std::vector<double> CommandChange(const std::string& chain, const std::string& joint,
+                                    double dt) const;
+
   /// The row nearest to time `t` [s], or nullopt when t lies before the first row or more
   /// than one step after the last.
   std::optional<size_t> FindRow(double t) const;
