@@ -218,30 +218,50 @@ void CheckShardsMatch(const std::vector<std::string>& dirs, const std::vector<Ba
   }
 }
 
-// The shards of the first folder's N that no folder is, "I/N" each; and those a folder
-// merged with --allow-incomplete lacked already. Throws for folders that are not shards
-// of one N.
+// "I/N" → {I, N}; {-1, -1} for anything else.
+std::pair<int, int> ShardIndex(const std::string& shard) {
+  const size_t slash = shard.find('/');
+  if (slash == std::string::npos) return {-1, -1};
+  return {std::stoi(shard.substr(0, slash)), std::stoi(shard.substr(slash + 1))};
+}
+
+// The shards of N that no folder holds, "I/N" each: a shard folder holds its own, a merge
+// made with --allow-incomplete every shard but its missing_shards (so that the missing shard
+// merged in later completes it). N is that of the first folder that tells it. Throws for
+// folders that are not shards of one N.
 std::vector<std::string> MissingShards(const std::vector<std::string>& dirs,
                                        const std::vector<BatchFile>& batches) {
-  std::vector<std::string> missing;
-  for (const BatchFile& b : batches)
-    missing.insert(missing.end(), b.info.missing_shards.begin(), b.info.missing_shards.end());
-  const BatchFile& first = batches.front();
-  if (first.info.shard.empty()) return missing;
-  const int count = std::stoi(first.info.shard.substr(first.info.shard.find('/') + 1));
-  std::vector<int> seen(static_cast<size_t>(count), 0);
-  for (size_t i = 0; i < batches.size(); ++i) {
-    const std::string& shard = batches[i].info.shard;
-    const size_t slash = shard.find('/');
-    if (slash == std::string::npos || std::stoi(shard.substr(slash + 1)) != count) {
-      throw InputError(
-          dirs[i], 0, "shard",
-          "is '" + shard + "', not a shard of " + std::to_string(count) + " like " + dirs[0]);
-    }
-    ++seen[static_cast<size_t>(std::stoi(shard.substr(0, slash)))];
+  int count = -1;
+  for (const BatchFile& b : batches) {
+    const std::string& told = !b.info.shard.empty()
+                                  ? b.info.shard
+                                  : (b.info.missing_shards.empty() ? "" : b.info.missing_shards[0]);
+    if (count < 0 && !told.empty()) count = ShardIndex(told).second;
   }
+  if (count <= 0) return {};  // whole batches only
+  std::vector<int> held(static_cast<size_t>(count), 0);
+  for (size_t i = 0; i < batches.size(); ++i) {
+    const BatchInfo& info = batches[i].info;
+    if (info.shard.empty() && info.missing_shards.empty()) continue;  // a whole batch
+    const std::string& told = info.shard.empty() ? info.missing_shards[0] : info.shard;
+    if (ShardIndex(told).second != count) {
+      throw InputError(
+          dirs[i], 0, info.shard.empty() ? "missing_shards" : "shard",
+          "is '" + told + "', not a shard of " + std::to_string(count) + " like " + dirs[0]);
+    }
+    if (!info.shard.empty()) {
+      ++held[static_cast<size_t>(ShardIndex(info.shard).first)];
+      continue;
+    }
+    std::vector<int> lacks(static_cast<size_t>(count), 0);
+    for (const std::string& shard : info.missing_shards)
+      lacks[static_cast<size_t>(ShardIndex(shard).first)] = 1;
+    for (int k = 0; k < count; ++k)
+      held[static_cast<size_t>(k)] += 1 - lacks[static_cast<size_t>(k)];
+  }
+  std::vector<std::string> missing;
   for (int k = 0; k < count; ++k) {
-    if (seen[static_cast<size_t>(k)] == 0)
+    if (held[static_cast<size_t>(k)] == 0)
       missing.push_back(std::to_string(k) + "/" + std::to_string(count));
   }
   return missing;
@@ -265,12 +285,16 @@ std::vector<std::string> CheckShardsFormOneBatch(const std::vector<std::string>&
                            " runs finished, so the merge would be incomplete (run the shard "
                            "again, or --allow-incomplete merges what is there)");
     }
-    if (!b.info.missing_shards.empty()) {
+    const bool still_missing = std::any_of(
+        b.info.missing_shards.begin(), b.info.missing_shards.end(), [&](const std::string& shard) {
+          return std::find(missing.begin(), missing.end(), shard) != missing.end();
+        });
+    if (still_missing) {
       throw InputError(dirs[i], 0, "missing_shards",
                        "is a merge made with --allow-incomplete, without shard " +
                            b.info.missing_shards.front() +
                            (b.info.missing_shards.size() > 1 ? " and others" : "") +
-                           ": merge the whole set of shards (or --allow-incomplete again)");
+                           ": merge the missing shards in with it (or --allow-incomplete again)");
     }
   }
   if (!missing.empty()) {

@@ -58,10 +58,13 @@ const metrics::MetricDefinition& ScalarMetric(const std::string& name) {
   return *metric;
 }
 
-// The one grid-sweep path of the batch, or "" when there are none or several.
+// The one grid-sweep path of a batch of one scenario, or "" when there are none or several,
+// or when the batch holds several scenarios (one scenario's sweep values would otherwise
+// split the boxes, and the other scenarios' runs fill a box "not swept").
 std::string SweepPath(const std::vector<metrics::RunMetrics>& runs) {
   std::vector<std::string> paths;
   for (const metrics::RunMetrics& run : runs) {
+    if (run.scenario != runs.front().scenario) return "";
     for (const std::string& path : run.grid_paths) {
       if (std::find(paths.begin(), paths.end(), path) == paths.end()) paths.push_back(path);
     }

@@ -17,6 +17,7 @@
 #include <string_view>
 
 #include "lc3sim/common/input_error.h"
+#include "lc3sim/common/input_file.h"
 #include "lc3sim/common/safe_name.h"
 #include "lc3sim/kinematics/chain.h"
 #include "lc3sim/scenario/robot_library.h"
@@ -1677,6 +1678,8 @@ std::vector<std::string> CollectScenarioFiles(const std::vector<std::string>& pa
       files.insert(files.end(), found.begin(), found.end());
     } else if (fs::is_regular_file(path, error)) {
       files.push_back(path);
+    } else if (fs::exists(path, error)) {
+      RequireInputFile(path, InputLimits::kScenarioBytes, "scenario");  // names what it is
     } else {
       throw InputError(path, 0, "", "no such scenario file or folder");
     }

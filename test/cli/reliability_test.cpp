@@ -529,7 +529,9 @@ TEST_F(ReliabilityTest, MergeRefusesIncompleteOrMismatchedShardsUnlessTold) {
   EXPECT_FALSE(fs::exists(dir_ / "merged"));
   EXPECT_EQ(Exit("merge shard0 --allow-incomplete -o merged"), 0);
 
-  std::string batch = Read(dir_ / "shard1" / "batch.json");
+  const std::string shard1_batch = Read(dir_ / "shard1" / "batch.json");
+  const std::string shard2_batch = Read(dir_ / "shard2" / "batch.json");
+  std::string batch = shard1_batch;
   batch = std::regex_replace(batch, std::regex("\"git_revision\": \"[^\"]*\""),
                              "\"git_revision\": \"0123abcd\"");
   Write(dir_ / "shard1" / "batch.json", batch);
@@ -564,6 +566,17 @@ TEST_F(ReliabilityTest, MergeRefusesIncompleteOrMismatchedShardsUnlessTold) {
                                   "--allow-incomplete, without shard 1/3 and others"),
             std::string::npos)
       << laundered.output;
+  // the missing shards merged in later complete it: the result says nothing is missing (it
+  // had kept missing_shards, and was refused by every later merge)
+  Write(dir_ / "shard1" / "batch.json", shard1_batch);
+  Write(dir_ / "shard2" / "batch.json", shard2_batch);
+  const auto partly = RunLc3sim("merge merged shard1 -o partly", dir_.string());
+  EXPECT_EQ(partly.exit_code, kExitBadInput) << partly.output;
+  EXPECT_NE(partly.output.find("without shard 1/3 and others"), std::string::npos) << partly.output;
+  ASSERT_EQ(Exit("merge merged shard1 shard2 -o completed"), 0);
+  EXPECT_EQ(Read(dir_ / "completed" / "batch.json").find("missing_shards"), std::string::npos);
+  EXPECT_EQ(Read(dir_ / "completed" / "summary.md").find("Incomplete"), std::string::npos);
+  EXPECT_EQ(Read(dir_ / "completed" / "summary.csv"), Read(dir_ / "merged2" / "summary.csv"));
   // a merge into one of its shards rewrote that shard's batch.json
   const auto into_shard = RunLc3sim("merge shard0 shard1 shard2 -o shard0/", dir_.string());
   EXPECT_EQ(into_shard.exit_code, kExitBadInput) << into_shard.output;

@@ -954,6 +954,21 @@ TEST(ComparisonTest, FailedRunsAreLeftOutAndWhatIsPooledIsSaid) {
                 "2 sweep paths pooled into one box per controller (chains[0].task.gains, "
                 "sim.noise.dq)"}));
   EXPECT_EQ(ComparisonBoxes(runs, "path.max_deviation_m").size(), 2u);
+  // two scenarios, only one of them swept (the shipped batch: ur10_circle's gains): still
+  // one box per controller, holding every run of it, as the note says
+  runs = ComparisonRuns();
+  for (size_t i = 0; i < runs.size(); ++i) {
+    if (i % 2) {
+      runs[i].scenario = "ur10_point";
+      runs[i].sweep.clear();
+      runs[i].grid_paths.clear();
+    }
+  }
+  const std::vector<ComparisonBox> pooled = ComparisonBoxes(runs, "path.max_deviation_m");
+  ASSERT_EQ(pooled.size(), 2u);
+  EXPECT_EQ(pooled[0].category, "");
+  EXPECT_EQ(pooled[0].values.size() + pooled[1].values.size(), runs.size());
+  EXPECT_EQ(ComparisonNotes(runs).size(), 1u);
 }
 
 // More variants than the palette's ten colours: the later ones are darker and dashed, so no

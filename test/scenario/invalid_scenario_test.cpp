@@ -271,6 +271,13 @@ TEST_F(InvalidScenarioTest, MissingAndEmptyFilesExitTwo) {
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.output.find("nope.yaml: no such scenario file or folder"), std::string::npos)
       << missing.output;
+  // a path that exists but is no file or folder is named for what it is (it was "no such
+  // scenario file or folder")
+  const auto device = test::RunLc3sim("validate /dev/zero");
+  EXPECT_EQ(device.exit_code, 2);
+  EXPECT_NE(device.output.find("/dev/zero: the scenario file must be a regular file, got a device"),
+            std::string::npos)
+      << device.output;
   const auto empty = test::RunLc3sim("validate " + Write("empty.yaml", "\n").string());
   EXPECT_EQ(empty.exit_code, 2);
   EXPECT_NE(empty.output.find("empty.yaml: file is empty"), std::string::npos) << empty.output;
