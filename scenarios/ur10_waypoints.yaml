@@ -1,7 +1,9 @@
 # ur10_waypoints: a workspace path through four poses, each held 2 s. path.max_deviation_m
 # measures how far the tool strays from the straight segment to each waypoint: the box
 # objective of the paper lets each axis saturate on its own; the direction objective
-# keeps the commanded acceleration on the line.
+# keeps the commanded acceleration on the line. The holds are shorter than reaching the
+# 1 mm tolerance of the longer moves takes at K = 3: every controller misses two of the four
+# targets (tracking.targets_missed 2), and the tracking metrics cover the other two.
 name: ur10_waypoints
 description: UR10 through a sequence of workspace waypoints
 sim: {engine: bullet, dt: 0.001, duration: 10.0}

@@ -169,6 +169,8 @@ const MetricDefinition kTable[] = {
      nullptr, [](M& m) -> MetricSlot { return &m.tracking.orientation_max_rad; }},
     {"tracking.mean_lag_s", "s", kGated, "tracking_mean_lag_s", kNotInSummaryMd, nullptr,
      [](M& m) -> MetricSlot { return &m.tracking.mean_lag_s; }},
+    {"tracking.targets_missed", "targets", kGated, "tracking_targets_missed", kNotInSummaryMd,
+     nullptr, [](M& m) -> MetricSlot { return &m.tracking.targets_missed; }, kAbsentInOlderFiles},
 };
 
 }  // namespace

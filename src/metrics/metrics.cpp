@@ -233,6 +233,7 @@ void TrackTargets(const runner::RunRecord& record, const runner::ChainRecord& c,
       }
       tracked[k] = on_target;
     }
+    if (!on_target) ++t.targets_missed;
   }
   TrackingErrors(c, tracked, t);
   if (reached > 0) t.mean_lag_s = lag / reached;

@@ -358,6 +358,22 @@ TEST(ComputeMetricsTest, TrackingATargetSequenceFromWhenEachTargetIsReached) {
   EXPECT_NEAR(m.tracking.orientation_max_rad, 0.02, 1e-12);
   // target 0: active from 0 s, reached at 0.1 s; target 1: from 0.2 s, reached at 0.3 s
   EXPECT_NEAR(m.tracking.mean_lag_s, 0.1, 1e-12);
+  EXPECT_EQ(m.tracking.targets_missed, 0);
+}
+
+// A target never reached is left out of the tracking values, and counted: missing it had
+// given a better RMS than reaching it, and nothing said so.
+TEST(ComputeMetricsTest, ATargetNeverReachedIsCountedAsMissed) {
+  runner::RunRecord record = TwoTargetRecord();
+  runner::ChainRecord& c = record.chains[0];
+  c.position_error = {0.3, 0.02, 0.2, 0.004};  // target 0 never within 0.01 m, 1 at 0.3 s
+  c.orientation_error = {0.5, 0.02, 0.3, 0.01};
+  const ChainMetrics m = ComputeMetrics(record, c);
+  EXPECT_EQ(m.tracking.targets_missed, 1);
+  EXPECT_NEAR(m.tracking.position_rms_m, 0.004, 1e-12);  // step 3 alone
+  EXPECT_NEAR(m.tracking.mean_lag_s, 0.1, 1e-12);        // target 1's lag alone
+  c.position_error = {0.3, 0.02, 0.2, 0.04};
+  EXPECT_EQ(ComputeMetrics(record, c).tracking.targets_missed, 2);
 }
 
 TEST(ComputeMetricsTest, OneFixedTargetHasNoTrackingMetrics) {

@@ -108,6 +108,9 @@ struct TrackingMetrics {
   /// circle: mean of (p_R − p_E)·v_R / |v_R|², how far the tip trails along the path;
   /// targets: mean time from a target's switch until the tip is first within tolerance [s]
   double mean_lag_s = std::numeric_limits<double>::quiet_NaN();
+  /// targets: how many of the sequence the tip never came within tolerance of (their steps
+  /// are not in the values above); 0 for a circle and without a sequence [targets]
+  std::int64_t targets_missed = 0;
 };
 
 /// The jerk limit (docs/controllers.md, "Jerk limit"): the commanded jerk
