@@ -165,7 +165,9 @@ std::string TotalsMd(const std::vector<const RunMetrics*>& runs) {
       "once however many joints are beyond, of the command against the measured state and of "
       "the measured state; `true`: of the simulated state, free of measurement noise and "
       "delay; `cmd change`: of the command's own change per step, what the actuator sees; "
-      "`lp`: the LP's infeasible and recovered steps; `effort sat`: steps with a motor at its "
+      "`lp`: the LP's infeasible and recovered steps, and the steps robust LC³ found blocked (a "
+      "joint at a bound the task needs crossed; docs/controllers.md, \"Blocked steps\"); "
+      "`effort sat`: steps with a motor at its "
       "effort limit, where the arm cannot follow its command). "
       "Distributions per variant and per sweep value are in statistics.md.\n\n" +
       header + " |\n" + rule + "|\n";

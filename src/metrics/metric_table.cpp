@@ -98,7 +98,9 @@ const MetricDefinition kTable[] = {
      [](M& m) -> MetricSlot { return &m.lp.recovered; }},
     {"lp.solver_failed", "steps", kGated, "lp_solver_failed", kNotInSummaryMd, nullptr,
      [](M& m) -> MetricSlot { return &m.lp.solver_failed; }},
-    {"lp.direction_blocked", "steps", kGated, "lp_direction_blocked", kNotInSummaryMd, nullptr,
+    // in summary.md: the steps on which robust LC³ could not move the way the task needs (a
+    // joint at a bound it must cross), the first thing to look at when it does not converge
+    {"lp.direction_blocked", "steps", kGated, "lp_direction_blocked", kInSummaryMd, "lp blocked",
      [](M& m) -> MetricSlot { return &m.lp.direction_blocked; }},
     {"invalid_input_steps", "steps", kGated, "invalid_input_steps", kNotInSummaryMd, nullptr,
      [](M& m) -> MetricSlot { return &m.invalid_input_steps; }},
