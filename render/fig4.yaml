@@ -4,7 +4,7 @@
 # a velocity spike at t = 0 (c); LC³ ramps up within the acceleration limits (d); both
 # converge in about the same time.
 #
-#   lc3sim run scenarios/ur10_point.yaml -o results/run
+#   lc3sim run scenarios -o results/run    # the shipped batch, which has these runs
 #   lc3sim plot render/fig4.yaml -o results/figures/fig4.png
 #
 # Plot files: every key is listed here; unknown keys are errors.

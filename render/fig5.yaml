@@ -4,7 +4,7 @@
 # arm far while LC³ is still ramping up within the acceleration limits; (b) both
 # converged to about the same configuration.
 #
-#   lc3sim run scenarios/ur10_point.yaml -o results/run
+#   lc3sim run scenarios -o results/run    # the shipped batch, which has these runs
 #   lc3sim render render/fig5.yaml -o results/figures/fig5.png
 #
 # Figure files: every key is listed here; unknown keys are errors. Units: m, rad, s, deg.

@@ -5,7 +5,7 @@
 # 7-DOF arm also centres its joints in the nullspace (Eq. 17). The format is explained in
 # fig4.yaml.
 #
-#   lc3sim run scenarios/baxter_mirror.yaml -o results/run
+#   lc3sim run scenarios -o results/run    # the shipped batch, which has these runs
 #   lc3sim plot render/fig6.yaml -o results/figures/fig6.png
 figure: plot
 title: "Baxter right arm servoing to a point: DLS (left) and robust LC³ (right)"

@@ -10,7 +10,7 @@
 # controller does, and the combined pose is exactly what one Baxter with one controller
 # per arm would show.
 #
-#   lc3sim run scenarios/baxter_mirror.yaml -o results/run
+#   lc3sim run scenarios -o results/run    # the shipped batch, which has these runs
 #   lc3sim render render/fig7.yaml -o results/figures/fig7.png
 #
 # The format is explained in fig5.yaml.

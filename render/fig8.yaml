@@ -6,8 +6,8 @@
 # with a spike; LC³ ramps. Paper LC³'s command carries the measurement noise because it
 # feeds q̇_a back; robust LC³ builds on its previous command, so its command is smooth.
 #
-#   lc3sim run scenarios/report/baxter_noisy.yaml -o results/run
-#   lc3sim plot render/fig8.yaml -o results/figures/fig8.png
+#   lc3sim run scenarios/report/baxter_noisy.yaml -o results/noise
+#   lc3sim plot render/fig8.yaml --runs results/noise -o results/figures/fig8.png
 figure: plot
 title: "Baxter right arm with measurement noise and delay: DLS, paper LC³, robust LC³"
 batch: .

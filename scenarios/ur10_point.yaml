@@ -3,8 +3,10 @@
 # acceleration limits; both converge in about the same time.
 #
 # Copy this file to make a scenario of your own. Every key is listed here with its
-# default, except where a comment says this scenario sets its own value (duration, gains);
-# unknown keys are errors. Units: m, rad, s.
+# default, except where a comment says this scenario sets its own value (duration, gains).
+# Not listed here, and described in docs/scenarios.md: a robot's `limits_file`, the
+# top-level `allow_outside_limits`, `sim.faults`, and a chain's `circle` (center, normal,
+# period, ramp) in place of `targets`. Unknown keys are errors. Units: m, rad, s.
 name: ur10_point                 # run ids start with this (default: the file name)
 description: UR10 from the zero configuration to a point (paper Fig. 4/5)
 

@@ -273,11 +273,32 @@ int RunMerge(const MergeOptions& options) {
 
 // Every file is checked, a bad one does not hide the next one's problems: each error is
 // printed as `run` would print it, and any makes the exit code 2.
-int RunValidate(const ValidateOptions& options) {
+// The scenario files of each path, in order; a path that names none (missing, a device, an
+// empty folder) is reported and counted in *invalid, and the others are still checked.
+std::vector<std::string> ValidatedFiles(const std::vector<std::string>& paths,
+                                        std::size_t* invalid) {
   std::vector<std::string> notes;
-  const std::vector<std::string> files = scenario::CollectScenarioFiles(options.paths, &notes);
+  std::vector<std::string> files;
+  for (const std::string& path : paths) {
+    try {
+      const std::vector<std::string> found = scenario::CollectScenarioFiles({path}, &notes);
+      files.insert(files.end(), found.begin(), found.end());
+    } catch (const InputError& error) {
+      ReportInputError(error);
+      ++*invalid;
+    }
+  }
+  // a file given twice (also through a folder) is read once, as `run` reads it; the files
+  // are those already found, so this throws nothing
+  files = scenario::CollectScenarioFiles(files, &notes);
   PrintAll("note", notes);
+  return files;
+}
+
+int RunValidate(const ValidateOptions& options) {
   std::size_t invalid = 0;
+  const std::vector<std::string> files = ValidatedFiles(options.paths, &invalid);
+  const std::size_t paths_invalid = invalid;
   std::map<std::string, std::string> ids;  // as `run` checks the batch's files together
   for (const std::string& file : files) {
     try {
@@ -292,9 +313,9 @@ int RunValidate(const ValidateOptions& options) {
     }
   }
   if (invalid == 0) return kExitOk;
-  if (files.size() > 1) {
+  if (files.size() + paths_invalid > 1) {
     std::fprintf(stderr, "lc3sim: validate: %zu of %zu scenario files are invalid\n", invalid,
-                 files.size());
+                 files.size() + paths_invalid);
   }
   return kExitBadInput;
 }

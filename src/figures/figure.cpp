@@ -223,6 +223,7 @@ void ReadPlotColumns(const YamlReader& reader, const YAML::Node& node,
     column.run = RunId(reader, item["run"], Join(field, "run"));
     column.chain = reader.String(item["chain"], Join(field, "chain"));
     column.origin = OriginOf(reader, item["run"], Join(field, "run"));
+    column.chain_origin = OriginOf(reader, item["chain"], Join(field, "chain"));
     if (item["label"]) column.label = reader.String(item["label"], Join(field, "label"));
     columns.push_back(column);
   }
@@ -421,7 +422,7 @@ RenderedFigure RenderPlot(const FigureSpec& figure, RunCache& runs) {
     try {
       column.run->chain(c.chain);
     } catch (const InputError& error) {
-      Fail(c.origin, error.problem());
+      Fail(c.chain_origin, error.problem());
     }
     column.chain = c.chain;
     column.label = c.label;
@@ -577,7 +578,8 @@ FigureSpec PlotFigureForRun(const std::string& run_dir, const std::vector<JointQ
   figure.plot.options.rows = rows;
   figure.title = run->id + FailedNote(*run) + ": " + DescribeRows(rows);
   for (const RunChain& chain : run->chains) {
-    figure.plot.columns.push_back(PlotColumnSpec{id, chain.spec->name, "", Origin{run_dir, 0, ""}});
+    const Origin origin{run_dir, 0, ""};
+    figure.plot.columns.push_back(PlotColumnSpec{id, chain.spec->name, "", origin, origin});
   }
   if (figure.plot.columns.size() > 6) figure.plot.columns.resize(6);
   figure.plot.options.width = std::max(1280, 800 * static_cast<int>(figure.plot.columns.size()));

@@ -1,5 +1,6 @@
 #include "lc3sim/figures/run_data.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "lc3sim/common/input_error.h"
@@ -175,8 +176,22 @@ std::unique_ptr<RunData> LoadRun(const std::string& run_dir) {
   run->dir = run_dir;
   run->metrics_file = (fs::path(run_dir) / "metrics.json").string();
   const std::string& file = run->metrics_file;
-  if (!fs::exists(file, error))
-    throw InputError(file, 0, "", "cannot open (is this a run folder of `lc3sim run`?)");
+  if (!fs::exists(file, error)) {
+    std::vector<std::string> runs;  // a batch folder: its run folders, to name a few
+    for (const auto& entry : fs::directory_iterator(run_dir, error)) {
+      if (fs::exists(entry.path() / "metrics.json", error))
+        runs.push_back(entry.path().filename().string());
+    }
+    if (runs.empty())
+      throw InputError(file, 0, "", "cannot open (is this a run folder of `lc3sim run`?)");
+    std::sort(runs.begin(), runs.end());
+    std::string shown;
+    for (size_t i = 0; i < runs.size() && i < 3; ++i) shown += (i ? ", " : "") + runs[i];
+    throw InputError(run_dir, 0, "",
+                     "a batch folder, not a run: pass one of its " + std::to_string(runs.size()) +
+                         " run folders (" + shown + (runs.size() > 3 ? ", \u2026" : "") +
+                         "); `plot DIR --compare METRIC` compares a metric across it");
+  }
   const metrics::RunMetrics metrics = metrics::ReadMetricsJson(file);
   run->id = metrics.run;
   run->failed = metrics.failed;

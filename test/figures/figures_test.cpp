@@ -1150,6 +1150,28 @@ columns:
   EXPECT_EQ(image.width, 1400);
   EXPECT_EQ(image.height, 900);
   EXPECT_GT(DarkFraction(image), 0.003);
+  // a batch folder given as a run says so, and what to pass instead
+  result = RunLc3sim("plot " + Runs().string() + " -o " + (WorkDir() / "out" / "b.png").string());
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find(Runs().string() + ": a batch folder, not a run: pass one of its "),
+            std::string::npos)
+      << result.output;
+  EXPECT_NE(result.output.find("`plot DIR --compare METRIC` compares a metric across it"),
+            std::string::npos)
+      << result.output;
+  // a chain the run does not have is named at the column's `chain` (it was named `run`)
+  const std::string bad_chain = FigureFile("bad_chain.yaml", R"(figure: plot
+columns:
+  - {run: tiny_ur10-dls,
+     chain: armm}
+)");
+  result = RunLc3sim("plot " + bad_chain + " --runs " + Runs().string() + " -o " +
+                     (WorkDir() / "out" / "bad_chain.png").string());
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find(bad_chain + ":4: columns[0].chain: run tiny_ur10-dls has no chain "
+                                           "'armm' (it has arm)"),
+            std::string::npos)
+      << result.output;
 }
 
 TEST(FigureCommandTest, PlotsErrorRowsOverlaidAndComparesAMetricAcrossABatch) {

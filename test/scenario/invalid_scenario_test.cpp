@@ -281,6 +281,17 @@ TEST_F(InvalidScenarioTest, MissingAndEmptyFilesExitTwo) {
   const auto empty = test::RunLc3sim("validate " + Write("empty.yaml", "\n").string());
   EXPECT_EQ(empty.exit_code, 2);
   EXPECT_NE(empty.output.find("empty.yaml: file is empty"), std::string::npos) << empty.output;
+  // a missing path among others: every file is still checked (validate stopped at it)
+  const std::string good = std::string(LC3SIM_SOURCE_DIR) + "/scenarios/ur10_point.yaml";
+  const auto mixed = test::RunLc3sim("validate " + (dir_ / "empty.yaml").string() + " " +
+                                     (dir_ / "nope.yaml").string() + " " + good);
+  EXPECT_EQ(mixed.exit_code, 2);
+  EXPECT_NE(mixed.output.find("empty.yaml: file is empty"), std::string::npos) << mixed.output;
+  EXPECT_NE(mixed.output.find("nope.yaml: no such scenario file or folder"), std::string::npos)
+      << mixed.output;
+  EXPECT_NE(mixed.output.find("ok: " + good), std::string::npos) << mixed.output;
+  EXPECT_NE(mixed.output.find("validate: 2 of 3 scenario files are invalid"), std::string::npos)
+      << mixed.output;
 }
 
 // A CSV log given as the scenario is one long scalar: the message quoted all 1.2 MB of it.

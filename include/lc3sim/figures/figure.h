@@ -75,7 +75,8 @@ struct PlotColumnSpec {
   std::string run;
   std::string chain;
   std::string label;
-  Origin origin;
+  Origin origin;        ///< of `run`
+  Origin chain_origin;  ///< of `chain`
 };
 
 /// A joint plot figure (Figs. 4, 6, 8).
