@@ -942,6 +942,16 @@ void WarnAboutWhatNeverActs(const YamlReader& reader, const YAML::Node& root, Sc
     warnings.push_back(InputError(reader.file(), YamlReader::Line(node), field, why).what());
   };
   const double end = scenario.sim.duration;
+  // the run takes round(duration / dt) steps, the last at (steps − 1) dt
+  const double steps = end / scenario.sim.dt;
+  if (std::abs(steps - std::round(steps)) > 1e-6 * std::max(1.0, steps)) {
+    const YAML::Node sim = root["sim"];
+    const double taken = std::round(steps);
+    warn(sim && sim["duration"] ? sim["duration"] : root, "sim.duration",
+         Brief(end) + " s is not a whole number of control steps of sim.dt = " +
+             Brief(scenario.sim.dt) + " s (" + Brief(steps) + "): the run takes " + Brief(taken) +
+             " steps, to " + Brief((taken - 1.0) * scenario.sim.dt) + " s");
+  }
   for (size_t i = 0; i < scenario.sim.faults.size(); ++i) {
     const MeasurementFault& fault = scenario.sim.faults[i];
     const YAML::Node node = root["sim"]["faults"][i];

@@ -573,7 +573,7 @@ TEST_F(InvalidScenarioTest, SettingsThatCannotActAreWarnedAbout) {
   const fs::path file =
       Write("idle.yaml",
             "name: idle\n"
-            "sim:\n  engine: kinematic\n  duration: 0.5\n  faults:\n"
+            "sim:\n  engine: kinematic\n  duration: 0.5004\n  faults:\n"
             "    - {at: 0.1, duration: 0.1, joint: wrist_3_joint}\n"  // in no chain
             "    - {at: 0.9, duration: 0.1, joint: elbow_joint}\n"    // after the end
             "robots: [{name: ur10, model: ur10}]\n"
@@ -587,10 +587,12 @@ TEST_F(InvalidScenarioTest, SettingsThatCannotActAreWarnedAbout) {
   EXPECT_EQ(result.exit_code, 0) << result.output;
   for (const char* expected :
        {":6: sim.faults[0].joint: 'wrist_3_joint' is a joint of no chain",
-        ":7: sim.faults[1].at: starts at 0.9 s, when the run (0.5 s) is over",
+        ":7: sim.faults[1].at: starts at 0.9 s, when the run (0.5004 s) is over",
+        ":4: sim.duration: 0.5004 s is not a whole number of control steps of sim.dt = 0.001 s "
+        "(500.4): the run takes 500 steps, to 0.499 s",
         ":14: chains[0].task.gains: its angular gains (the last three) have no effect",
         ":14: chains[0].task.singular_threshold: has no effect here",
-        ":18: chains[0].targets[1]: becomes active at 2 s, when the run (0.5 s) is over"}) {
+        ":18: chains[0].targets[1]: becomes active at 2 s, when the run (0.5004 s) is over"}) {
     EXPECT_NE(result.output.find(expected), std::string::npos) << expected << "\n" << result.output;
   }
 }
