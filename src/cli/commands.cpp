@@ -3,9 +3,10 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
-#include <sstream>
 #include <exception>
 #include <functional>
+#include <sstream>
+#include <string>
 
 #include "lc3sim/common/decimal.h"
 #include "lc3sim/common/heap.h"
@@ -96,8 +97,12 @@ int Main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
-    const int code = app.exit(error);
-    return code == 0 ? kExitOk : kExitBadInput;
+    if (error.get_exit_code() == 0)
+      return app.exit(error) == 0 ? kExitOk : kExitBadInput;  // --help
+    // a bad command line, said like every other error of lc3sim
+    std::fprintf(stderr, "lc3sim: %s (see lc3sim %s--help)\n", error.what(),
+                 argc > 1 && argv[1][0] != '-' ? (std::string(argv[1]) + " ").c_str() : "");
+    return kExitBadInput;
   }
   if (!default_heap) KeepHeapTop();
 

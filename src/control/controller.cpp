@@ -55,8 +55,9 @@ ControllerOutput::ControllerOutput(int dof)
 Controller::Controller(const TaskParameters& task, const JointLimits& limits)
     : task_(task), limits_(limits), task_jacobian_(Jacobian::Zero(6, limits.size())) {
   if (!(task.dt > 0.0) || !std::isfinite(task.dt)) {
-    throw std::invalid_argument("controller: dt must be a positive number, got " +
-                                std::to_string(task.dt));
+    std::ostringstream message;  // the number as written (-1, not -1.000000)
+    message << "controller: dt must be a positive number, got " << task.dt;
+    throw std::invalid_argument(message.str());
   }
   // the scenario loader's bound on sim.dt, in its words: dt = 1e6 s was taken
   if (task.dt > kMaxDt) {

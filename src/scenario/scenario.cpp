@@ -642,7 +642,7 @@ void ParseStartAndLimits(const YamlReader& reader, const YAML::Node& c, const st
     std::vector<double> values = JointValues(reader, limits[key], Join(f, key), n);
     for (size_t j = 0; j < values.size(); ++j) {
       if (!(values[j] > 0.0))
-        reader.Fail(limits[key], Join(f, key), "must be > 0, got " + std::to_string(values[j]));
+        reader.Fail(limits[key], Join(f, key), "must be > 0, got " + Brief(values[j]));
     }
     (key == "dq_max"    ? chain.limits.dq_max
      : key == "ddq_max" ? chain.limits.ddq_max

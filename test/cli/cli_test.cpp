@@ -212,6 +212,23 @@ TEST(CliTest, HelpOnEveryCommandExitsZero) {
   }
 }
 
+// A bad command line is exit 2, said as every other error is ("lc3sim: …"), with the
+// command's help to read.
+TEST(CliTest, ABadCommandLineIsSaidLikeEveryOtherError) {
+  auto result = RunLc3sim("run -j 0");
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("lc3sim: --jobs: Value 0 not in range 1 to 1024 (see lc3sim run "
+                               "--help)"),
+            std::string::npos)
+      << result.output;
+  result = RunLc3sim("validate x.yaml --bogus");
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("lc3sim: The following argument was not expected: --bogus (see "
+                               "lc3sim validate --help)"),
+            std::string::npos)
+      << result.output;
+}
+
 TEST(CliTest, BenchPrintsTheFourMethodTableAndWritesJson) {
   if (!LC3SIM_WITH_LPSOLVE)
     GTEST_SKIP() << "this build has no lp_solve, on which bench times the paper's LC³";
