@@ -24,6 +24,9 @@ const MetricDefinition kTable[] = {
      [](M& m) -> MetricSlot { return &m.final_position_error_m; }},
     {"final_orientation_error_rad", "rad", kGated, "final_orientation_error_rad", kNotInSummaryMd,
      nullptr, [](M& m) -> MetricSlot { return &m.final_orientation_error_rad; }},
+    {"final_jacobian_min_singular_value", "-", kGated, "final_jacobian_min_singular_value",
+     kNotInSummaryMd, nullptr,
+     [](M& m) -> MetricSlot { return &m.final_jacobian_min_singular_value; }, kAbsentInOlderFiles},
 
     {"violations.commanded.position", "steps", kGated, "cmd_position_violations", kNotInSummaryMd,
      "cmd pos", [](M& m) -> MetricSlot { return &m.commanded.violations.position; }},

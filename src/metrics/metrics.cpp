@@ -130,6 +130,7 @@ void ComputeConvergence(const runner::RunRecord& record, const runner::ChainReco
   const long steps = static_cast<long>(c.position_error.size());
   m.final_position_error_m = c.position_error.back();
   m.final_orientation_error_rad = c.orientation_error.back();
+  m.final_jacobian_min_singular_value = c.final_jacobian_min_singular_value;
   const int final_segment = c.segment.back();
   long first_converged = -1;
   for (long k = steps - 1; k >= 0; --k) {

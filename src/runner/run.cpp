@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <Eigen/SVD>
+
 #include "runner/measurement.h"
 #include "runner/world.h"
 
@@ -165,6 +167,20 @@ RunRecord RecordRun(const scenario::RunSpec& run, const std::string& engine,
 
 namespace {
 
+// ChainRecord::final_jacobian_min_singular_value, from the last recorded simulated q.
+void RecordFinalSingularValue(ChainRuntime& chain, ChainRecord& r) {
+  const int n = chain.chain->dof();
+  if (r.true_q.size() < static_cast<size_t>(n)) return;  // no step
+  chain.true_q = Eigen::Map<const Eigen::VectorXd>(r.true_q.data() + r.true_q.size() - n, n);
+  kinematics::ForwardKinematics(*chain.chain, chain.true_q, *chain.true_data);
+  kinematics::ComputeJacobian(*chain.chain, *chain.true_data);
+  const int rows = r.task_axes == control::TaskAxes::kPosition ? 3 : 6;
+  const Eigen::MatrixXd task = chain.true_data->J_BT_B.topRows(rows);
+  // fewer joints than task rows: J Jᵀ is singular, the task has a direction no joint moves
+  r.final_jacobian_min_singular_value =
+      n < rows ? 0.0 : Eigen::JacobiSVD<Eigen::MatrixXd>(task).singularValues().minCoeff();
+}
+
 void RunLoop(const scenario::Scenario& s, World& world, RunRecord& record) {
   internal::MeasurementModel measurement(s.sim);
   record.measurement_is_exact = measurement.exact();
@@ -189,8 +205,10 @@ void RunLoop(const scenario::Scenario& s, World& world, RunRecord& record) {
     world.engine->Step();
     RecordEffort(world, record);
   }
-  for (size_t c = 0; c < world.chains.size(); ++c)
+  for (size_t c = 0; c < world.chains.size(); ++c) {
     record.chains[c].counters = world.chains[c].controller->counters();
+    RecordFinalSingularValue(world.chains[c], record.chains[c]);
+  }
 }
 
 }  // namespace

@@ -84,12 +84,12 @@ TEST(MetricTableTest, NamesAndSummaryColumnsAreUniqueAndTimingAndPerJointValuesA
     EXPECT_EQ(IsScalar(metric), !per_joint) << metric.name;
   }
   // + joint_peak_ratio.*, tracking.*, jerk.*, lp.direction_blocked, effort.* and its joints
-  EXPECT_EQ(names.size(), 48u + 7u + 6u + 3u + 1u + 3u);
+  EXPECT_EQ(names.size(), 49u + 7u + 6u + 3u + 1u + 3u);
   // + the tracking columns; the true and command-change groups; the other counts and
   // ratios; settling_time_s; the effort group
-  EXPECT_EQ(columns.size(), 18u + 6u + 6u + 11u + 1u + 2u);
+  EXPECT_EQ(columns.size(), 19u + 6u + 6u + 11u + 1u + 2u);
   EXPECT_EQ(FindMetric("violations.true"), nullptr);
-  EXPECT_EQ(GatedValues(SampleRun().chains[0]).size(), 43u + 6u + 3u + 1u + 2u);
+  EXPECT_EQ(GatedValues(SampleRun().chains[0]).size(), 44u + 6u + 3u + 1u + 2u);
 }
 
 TEST(MetricsJsonTest, WritesNestedObjectsAndReadsBackWhatItWrote) {
@@ -122,6 +122,7 @@ TEST(MetricsJsonTest, WritesNestedObjectsAndReadsBackWhatItWrote) {
                                              "settling_time_s",
                                              "final_position_error_m",
                                              "final_orientation_error_rad",
+                                             "final_jacobian_min_singular_value",
                                              "violations",
                                              "max_violation",
                                              "peak_ratio",

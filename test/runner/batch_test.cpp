@@ -17,6 +17,10 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/SVD>
+
+#include "lc3sim/kinematics/robot_model.h"
+#include "lc3sim/scenario/robot_library.h"
 #include "support/run_command.h"
 
 namespace lc3sim {
@@ -400,6 +404,38 @@ TEST(BatchTest, AJerkLimitThatCapsTheTaskGainSaysSoInTheRunsWarnings) {
   EXPECT_NE(warning.find("[3, 3, 3, 3, 3, 3] -> [1, 1, 1, 1, 1, 1] 1/s"), std::string::npos)
       << warning;  // T = 5 rad/s² / 10 rad/s³ = 0.5 s
   EXPECT_TRUE(Metrics(out, "jerkcap-robust")["chains"]["arm"]["warnings"].empty());
+}
+
+// final_jacobian_min_singular_value is J's smallest singular value at final_q: tells a
+// chain stopped at a singularity (a stretched UR10 held where it starts) from one that is not.
+TEST(BatchTest, TheFinalJacobiansSmallestSingularValueSaysWhetherTheArmEndsSingular) {
+  const fs::path dir = Fresh("singular");
+  const fs::path scenario = WriteScenario(dir, "sv.yaml", R"(name: sv
+sim: {engine: kinematic, duration: 0.2}
+robots: [{name: a, model: ur10}, {name: b, model: ur10, position: [0, 2, 0]}]
+controllers: [{name: dls, type: dls}]
+chains:
+  - {name: arm, robot: a, base_link: base_link, tip_link: tool0,
+     start: {q: [0, 0, 0, 0, 0, 0]}, targets: [{position: [0, 0, 0]}]}
+  - {name: bent, robot: b, base_link: base_link, tip_link: tool0,
+     start: {q: [0, -1.57, 1.57, -1.57, -1.57, 0]}, targets: [{position: [0.05, 0, 0]}]}
+)");
+  ASSERT_EQ(test::RunLc3sim("run " + scenario.string() + " -o " + (dir / "out").string()).exit_code,
+            0);
+  const Json chains = Metrics(dir / "out", "sv-dls")["chains"];
+  const scenario::LoadedChain ur10 = scenario::LoadChain("ur10", "base_link", "tool0");
+  kinematics::ChainData data(ur10.chain);
+  for (const char* name : {"arm", "bent"}) {
+    const std::vector<double> q = chains[name]["final_q"].get<std::vector<double>>();
+    kinematics::ForwardKinematics(ur10.chain, Eigen::Map<const Eigen::VectorXd>(q.data(), 6), data);
+    kinematics::ComputeJacobian(ur10.chain, data);
+    const double expected =
+        Eigen::JacobiSVD<Eigen::MatrixXd>(Eigen::MatrixXd(data.J_BT_B)).singularValues().minCoeff();
+    EXPECT_NEAR(chains[name]["final_jacobian_min_singular_value"].get<double>(), expected, 1e-12)
+        << name;
+  }
+  EXPECT_LT(chains["arm"]["final_jacobian_min_singular_value"].get<double>(), 1e-9);
+  EXPECT_GT(chains["bent"]["final_jacobian_min_singular_value"].get<double>(), 0.05);
 }
 
 TEST(BatchTest, TwoRunsGiveByteIdenticalTracesAndMetrics) {

@@ -162,6 +162,10 @@ struct ChainMetrics {
   double settling_time_s = 0.0;
   double final_position_error_m = 0.0;       ///< [m]
   double final_orientation_error_rad = 0.0;  ///< [rad]
+  /// runner::ChainRecord::final_jacobian_min_singular_value: below the damping λ the damped
+  /// pseudo-inverse no longer follows the task, so a chain that stops short with a small
+  /// value stopped at a singularity [m per rad for the position rows]
+  double final_jacobian_min_singular_value = std::numeric_limits<double>::quiet_NaN();
   LimitUsage commanded, actual, true_state, command_change;
   LpCounts lp;
   std::int64_t invalid_input_steps = 0;      ///< steps with a non-finite measured state

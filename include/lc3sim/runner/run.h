@@ -5,6 +5,7 @@
 /// metrics are both computed from this record (README, "Outputs": "from the same samples").
 
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -66,6 +67,9 @@ struct ChainRecord {
   bool moving_reference = false;
   double tracking_start_s = 0.0;
   control::ControllerCounters counters;
+  /// The smallest singular value of the task Jacobian (its `task_axes` rows) at the last
+  /// step's simulated q; NaN where no engine stepped (a replay).
+  double final_jacobian_min_singular_value = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// One run's record.
