@@ -218,44 +218,58 @@ void CheckShardsMatch(const std::vector<std::string>& dirs, const std::vector<Ba
   }
 }
 
-// "I/N" → {I, N}; {-1, -1} for anything else.
+// "I/N" → {I, N} with 0 ≤ I < N; {-1, -1} for anything else.
 std::pair<int, int> ShardIndex(const std::string& shard) {
-  const size_t slash = shard.find('/');
-  if (slash == std::string::npos) return {-1, -1};
-  return {std::stoi(shard.substr(0, slash)), std::stoi(shard.substr(slash + 1))};
+  int index = -1, count = -1;
+  char end = 0;
+  if (std::sscanf(shard.c_str(), "%d/%d%c", &index, &count, &end) != 2) return {-1, -1};
+  if (index < 0 || index >= count) return {-1, -1};
+  return {index, count};
 }
 
 // The shards of N that no folder holds, "I/N" each: a shard folder holds its own, a merge
 // made with --allow-incomplete every shard but its missing_shards (so that the missing shard
-// merged in later completes it). N is that of the first folder that tells it. Throws for
+// merged in later completes it), a whole batch every shard. N is that of the first folder
+// that tells it. Throws for
 // folders that are not shards of one N.
 std::vector<std::string> MissingShards(const std::vector<std::string>& dirs,
                                        const std::vector<BatchFile>& batches) {
   int count = -1;
-  for (const BatchFile& b : batches) {
-    const std::string& told = !b.info.shard.empty()
-                                  ? b.info.shard
-                                  : (b.info.missing_shards.empty() ? "" : b.info.missing_shards[0]);
-    if (count < 0 && !told.empty()) count = ShardIndex(told).second;
+  size_t teller = 0;  // the folder that told N
+  for (size_t i = 0; i < batches.size() && count < 0; ++i) {
+    const BatchInfo& info = batches[i].info;
+    const std::string told = !info.shard.empty()           ? info.shard
+                             : info.missing_shards.empty() ? ""
+                                                           : info.missing_shards[0];
+    count = ShardIndex(told).second;
+    teller = i;
   }
   if (count <= 0) return {};  // whole batches only
   std::vector<int> held(static_cast<size_t>(count), 0);
   for (size_t i = 0; i < batches.size(); ++i) {
     const BatchInfo& info = batches[i].info;
-    if (info.shard.empty() && info.missing_shards.empty()) continue;  // a whole batch
+    if (info.shard.empty() && info.missing_shards.empty()) {  // a whole batch holds every shard
+      for (int& shard : held) ++shard;
+      continue;
+    }
     const std::string& told = info.shard.empty() ? info.missing_shards[0] : info.shard;
     if (ShardIndex(told).second != count) {
       throw InputError(
           dirs[i], 0, info.shard.empty() ? "missing_shards" : "shard",
-          "is '" + told + "', not a shard of " + std::to_string(count) + " like " + dirs[0]);
+          "is '" + told + "', not a shard of " + std::to_string(count) + " like " + dirs[teller]);
     }
     if (!info.shard.empty()) {
       ++held[static_cast<size_t>(ShardIndex(info.shard).first)];
       continue;
     }
     std::vector<int> lacks(static_cast<size_t>(count), 0);
-    for (const std::string& shard : info.missing_shards)
+    for (const std::string& shard : info.missing_shards) {
+      if (ShardIndex(shard).second != count) {
+        throw InputError(dirs[i], 0, "missing_shards",
+                         "holds '" + shard + "', not a shard of " + std::to_string(count));
+      }
       lacks[static_cast<size_t>(ShardIndex(shard).first)] = 1;
+    }
     for (int k = 0; k < count; ++k)
       held[static_cast<size_t>(k)] += 1 - lacks[static_cast<size_t>(k)];
   }

@@ -271,8 +271,6 @@ int RunMerge(const MergeOptions& options) {
   return failed == 0 ? kExitOk : kExitRunFailed;
 }
 
-// Every file is checked, a bad one does not hide the next one's problems: each error is
-// printed as `run` would print it, and any makes the exit code 2.
 // The scenario files of each path, in order; a path that names none (missing, a device, an
 // empty folder) is reported and counted in *invalid, and the others are still checked.
 std::vector<std::string> ValidatedFiles(const std::vector<std::string>& paths,
@@ -295,6 +293,8 @@ std::vector<std::string> ValidatedFiles(const std::vector<std::string>& paths,
   return files;
 }
 
+// Every file is checked, a bad one does not hide the next one's problems: each error is
+// printed as `run` would print it, and any makes the exit code 2.
 int RunValidate(const ValidateOptions& options) {
   std::size_t invalid = 0;
   const std::vector<std::string> files = ValidatedFiles(options.paths, &invalid);

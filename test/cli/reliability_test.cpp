@@ -577,6 +577,16 @@ TEST_F(ReliabilityTest, MergeRefusesIncompleteOrMismatchedShardsUnlessTold) {
   EXPECT_EQ(Read(dir_ / "completed" / "batch.json").find("missing_shards"), std::string::npos);
   EXPECT_EQ(Read(dir_ / "completed" / "summary.md").find("Incomplete"), std::string::npos);
   EXPECT_EQ(Read(dir_ / "completed" / "summary.csv"), Read(dir_ / "merged2" / "summary.csv"));
+  // a missing shard that is no shard of the batch's N is refused, not counted out of range
+  std::string merged_batch = Read(dir_ / "merged" / "batch.json");
+  const size_t listed = merged_batch.find("\"2/3\"");
+  ASSERT_NE(listed, std::string::npos) << merged_batch;
+  Write(dir_ / "merged" / "batch.json", merged_batch.replace(listed, 5, "\"7/3\""));
+  const auto beyond = RunLc3sim("merge merged shard1 shard2 -o beyond", dir_.string());
+  EXPECT_EQ(beyond.exit_code, kExitBadInput) << beyond.output;
+  EXPECT_NE(beyond.output.find("merged: missing_shards: holds '7/3', not a shard of 3"),
+            std::string::npos)
+      << beyond.output;
   // a merge into one of its shards rewrote that shard's batch.json
   const auto into_shard = RunLc3sim("merge shard0 shard1 shard2 -o shard0/", dir_.string());
   EXPECT_EQ(into_shard.exit_code, kExitBadInput) << into_shard.output;
