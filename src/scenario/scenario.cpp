@@ -944,7 +944,7 @@ void WarnAboutWhatNeverActs(const YamlReader& reader, const YAML::Node& root, Sc
   const double end = scenario.sim.duration;
   // the run takes round(duration / dt) steps, the last at (steps − 1) dt
   const double steps = end / scenario.sim.dt;
-  if (std::abs(steps - std::round(steps)) > 1e-6 * std::max(1.0, steps)) {
+  if (std::abs(steps - std::round(steps)) > 1e-6) {  // a millionth of a step: not rounding
     const YAML::Node sim = root["sim"];
     const double taken = std::round(steps);
     warn(sim && sim["duration"] ? sim["duration"] : root, "sim.duration",
