@@ -275,15 +275,6 @@ struct RowData {
   std::vector<std::vector<double>> ys;  // each the trace's length
 };
 
-// One joint's commanded jerk along its trace (metrics::CommandJerk(), the jerk of jerk_rms);
-// NaN (no point) for k < 2
-std::vector<double> CommandJerkOf(const std::vector<double>& dq_cmd, double dt) {
-  std::vector<double> jerk(dq_cmd.size(), std::nan(""));
-  for (size_t k = 2; k < dq_cmd.size(); ++k)
-    jerk[k] = metrics::CommandJerk(dq_cmd[k], dq_cmd[k - 1], dq_cmd[k - 2], dt);
-  return jerk;
-}
-
 // τ / effort of one joint from the trace's effort column; NaN (no line) without a finite
 // effort. A trace without the column (a replay, which steps no engine, or an lc3sim
 // before the effort metrics), and a run on the kinematic engine, are errors that say so.
@@ -337,7 +328,7 @@ RowData ValuesOf(const RunData& run, const RunChain& chain, JointQuantity quanti
     const std::string& joint = m.joints[j];
     row.names.push_back(joint + (mixed && IsPrismatic(joints.at(j)) ? " [m]" : ""));
     if (quantity == JointQuantity::kCommandedJerk) {
-      row.ys.push_back(CommandJerkOf(run.trace.Column(prefix + "dq_cmd." + joint), m.dt));
+      row.ys.push_back(run.trace.CommandJerk(chain.spec->name, joint, m.dt));
       continue;
     }
     if (quantity == JointQuantity::kEffortRatio) {

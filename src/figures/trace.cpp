@@ -10,6 +10,7 @@
 #include "lc3sim/common/input_file.h"
 #include "lc3sim/common/input_error.h"
 #include "lc3sim/common/split.h"
+#include "lc3sim/metrics/metrics.h"
 
 namespace lc3sim::figures {
 namespace {
@@ -176,6 +177,15 @@ std::vector<double> Trace::CommandChange(const std::string& chain, const std::st
   for (size_t k = 0; k < dq_cmd.size(); ++k)
     change[k] = (dq_cmd[k] - (k > 0 ? dq_cmd[k - 1] : start)) / dt;
   return change;
+}
+
+std::vector<double> Trace::CommandJerk(const std::string& chain, const std::string& joint,
+                                       double dt) const {
+  const std::vector<double>& dq_cmd = Column(chain + ".dq_cmd." + joint);
+  std::vector<double> jerk(dq_cmd.size(), std::nan(""));
+  for (size_t k = 2; k < dq_cmd.size(); ++k)
+    jerk[k] = metrics::CommandJerk(dq_cmd[k], dq_cmd[k - 1], dq_cmd[k - 2], dt);
+  return jerk;
 }
 
 std::optional<size_t> Trace::FindRow(double t) const {

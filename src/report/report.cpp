@@ -268,17 +268,15 @@ render::Image RenderJerkFigure(const fs::path& runs_dir, double acceleration_lim
     // the first against the start velocity, as the metrics take it: DLS's start spike is
     // the first point
     const std::vector<double> change = trace.CommandChange("arm", kJerkJoint, dt);
+    const std::vector<double> jerk = trace.CommandJerk("arm", kJerkJoint, dt);  // NaN k < 2
     render::PlotSeries series[3];
     for (size_t k = 0; k < dq.size(); ++k) {
       series[0].xs.push_back(t[k]);
       series[0].ys.push_back(dq[k]);
       series[1].xs.push_back(t[k]);
       series[1].ys.push_back(std::clamp(change[k], -cuts[1], cuts[1]));
-      if (k >= 2) {
-        series[2].xs.push_back(t[k]);
-        series[2].ys.push_back(
-            std::clamp(metrics::CommandJerk(dq[k], dq[k - 1], dq[k - 2], dt), -cuts[2], cuts[2]));
-      }
+      series[2].xs.push_back(t[k]);
+      series[2].ys.push_back(std::clamp(jerk[k], -cuts[2], cuts[2]));  // NaN stays NaN
     }
     for (int p = 0; p < 3; ++p) {
       series[p].name = variant;

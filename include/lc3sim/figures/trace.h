@@ -44,6 +44,10 @@ class Trace {
   /// not exact; else `dq`'s first row). [rad/s²] (rows())
   std::vector<double> CommandChange(const std::string& chain, const std::string& joint,
                                     double dt) const;
+  /// The command's jerk, metrics::CommandJerk() (the jerk of jerk_rms): the second
+  /// difference of q̇_u over dt², NaN for the first two rows. [rad/s³] (rows())
+  std::vector<double> CommandJerk(const std::string& chain, const std::string& joint,
+                                  double dt) const;
 
   /// The row nearest to time `t` [s], or nullopt when t lies before the first row or more
   /// than one step after the last.
