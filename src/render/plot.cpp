@@ -88,6 +88,23 @@ struct LegendEntry {
   bool bar;  // a filled square instead of a line sample
 };
 
+// The dash of a dashed series (PlotSeries::dashed), and of its legend sample.
+void SetSeriesDash(cairo_t* cr, bool dashed) {
+  const double dash[2] = {6.0, 4.0};
+  cairo_set_dash(cr, dash, dashed ? 2 : 0, 0.0);
+}
+
+// A legend entry's line sample from x0 to x1 at y, drawn as its series is (colour, dash),
+// `extra_px` wider.
+void StrokeLegendSample(cairo_t* cr, const LegendEntry& e, double x0, double x1, double y,
+                        double extra_px) {
+  SetColour(cr, e.colour);
+  cairo_set_line_width(cr, e.width_px + extra_px);
+  SetSeriesDash(cr, e.dashed);
+  StrokeLine(cr, x0, y, x1, y);
+  SetSeriesDash(cr, false);
+}
+
 struct Axes {
   Rect area;
   Range x, y;
@@ -266,13 +283,7 @@ void DrawLegend(cairo_t* cr, const Rect& area, const std::vector<LegendEntry>& e
                       0.5 * sample, 0.7 * style.legend_font_px);
       cairo_fill(cr);
     } else {
-      cairo_set_line_width(cr, e.width_px);
-      if (e.dashed) {
-        const double dash[2] = {5.0, 3.0};
-        cairo_set_dash(cr, dash, 2, 0.0);
-      }
-      StrokeLine(cr, box.x + pad, middle, box.x + pad + sample, middle);
-      cairo_set_dash(cr, nullptr, 0, 0.0);
+      StrokeLegendSample(cr, e, box.x + pad, box.x + pad + sample, middle, 0.0);
     }
     DrawText(cr, e.name, box.x + pad + sample + gap, baseline, text_style);
   }
@@ -356,12 +367,9 @@ void DrawSeries(cairo_t* cr, const Axes& axes, const PlotSeries& s, const Colour
   }
   SetColour(cr, colour);
   cairo_set_line_width(cr, s.width_px);
-  if (s.dashed) {
-    const double dash[2] = {6.0, 4.0};
-    cairo_set_dash(cr, dash, 2, 0.0);
-  }
+  SetSeriesDash(cr, s.dashed);
   cairo_stroke(cr);
-  cairo_set_dash(cr, nullptr, 0, 0.0);
+  SetSeriesDash(cr, false);
   const double radius = std::max(3.5, 1.75 * s.width_px);
   for (const auto& [px, py] : isolated) {
     cairo_new_sub_path(cr);
@@ -651,15 +659,7 @@ Image RenderPlotGrid(int rows, int cols, const std::vector<LinePlot>& panels, in
       double x = 0.5 * (width - line_width[l]);
       const double baseline = top + 0.4 * style.legend_font_px + (l + 0.8) * row_height;
       for (const auto& [entry, w] : lines[l]) {
-        SetColour(cr, entry->colour);
-        cairo_set_line_width(cr, entry->width_px + 0.5);
-        if (entry->dashed) {  // as the series draws it (a limit, a variant past the palette)
-          const double dash[2] = {6.0, 4.0};
-          cairo_set_dash(cr, dash, 2, 0.0);
-        }
-        StrokeLine(cr, x, baseline - 0.33 * style.legend_font_px, x + sample,
-                   baseline - 0.33 * style.legend_font_px);
-        cairo_set_dash(cr, nullptr, 0, 0.0);
+        StrokeLegendSample(cr, *entry, x, x + sample, baseline - 0.33 * style.legend_font_px, 0.5);
         DrawText(cr, entry->name, x + sample + gap, baseline, text_style);
         x += w + spacing;
       }
