@@ -46,19 +46,20 @@ bool IsPrismatic(const kinematics::ChainJoint& joint) {
   return joint.type == kinematics::JointType::kPrismatic;
 }
 
-// The y axis label of a row: its symbol and the units of the chains' joints, "[rad]",
-// "[m]" or, where revolute and prismatic joints share the axis, "[rad, m]".
-std::string AxisLabel(JointQuantity quantity, const std::vector<const RunChain*>& chains) {
-  const std::optional<JointUnits> units = UnitsOf(quantity);
-  if (!units) return AxisSymbolAndUnit(quantity);
+// Which kinds of joint the chains have: where both share an axis, its unit says both and
+// the legend marks the prismatic joints.
+struct JointKinds {
   bool revolute = false, prismatic = false;
+  bool mixed() const { return revolute && prismatic; }
+};
+
+JointKinds KindsOf(const std::vector<const RunChain*>& chains) {
+  JointKinds kinds;
   for (const RunChain* chain : chains) {
     for (const kinematics::ChainJoint& joint : chain->model.joints())
-      (IsPrismatic(joint) ? prismatic : revolute) = true;
+      (IsPrismatic(joint) ? kinds.prismatic : kinds.revolute) = true;
   }
-  std::string unit = prismatic && !revolute ? units->prismatic : units->revolute;
-  if (prismatic && revolute) unit += std::string(", ") + units->prismatic;
-  return AxisSymbolAndUnit(quantity) + " [" + unit + "]";
+  return kinds;
 }
 
 // A row's axis symbol, with its unit for the rows that are not per-joint lengths or angles.
@@ -322,8 +323,7 @@ RowData ValuesOf(const RunData& run, const RunChain& chain, JointQuantity quanti
   // where revolute and prismatic joints share a chain, the legend marks the latter's
   // entries "[m]": the axis says "[rad, m]" and cannot say which line is which
   const std::vector<kinematics::ChainJoint>& joints = chain.model.joints();
-  const bool mixed = std::any_of(joints.begin(), joints.end(), IsPrismatic) &&
-                     !std::all_of(joints.begin(), joints.end(), IsPrismatic);
+  const bool mixed = KindsOf({&chain}).mixed();
   for (size_t j = 0; j < m.joints.size(); ++j) {
     const std::string& joint = m.joints[j];
     row.names.push_back(joint + (mixed && IsPrismatic(joints.at(j)) ? " [m]" : ""));
@@ -486,7 +486,7 @@ render::LinePlot EmptyPanel(JointQuantity quantity, const std::vector<const RunC
                             const JointPlotOptions& options) {
   render::LinePlot plot;
   plot.x_label = "t [s]";
-  plot.y_label = AxisLabel(quantity, chains);
+  plot.y_label = JointRowAxisLabel(quantity, chains);
   if (options.time_range) plot.x_range = *options.time_range;
   return plot;
 }
@@ -513,7 +513,12 @@ std::vector<std::string> JointRowNames(const RunData& run, const std::string& ch
 }
 
 std::string JointRowAxisLabel(JointQuantity quantity, const std::vector<const RunChain*>& chains) {
-  return AxisLabel(quantity, chains);
+  const std::optional<JointUnits> units = UnitsOf(quantity);
+  if (!units) return AxisSymbolAndUnit(quantity);
+  const JointKinds kinds = KindsOf(chains);
+  std::string unit = kinds.prismatic && !kinds.revolute ? units->prismatic : units->revolute;
+  if (kinds.mixed()) unit += std::string(", ") + units->prismatic;
+  return AxisSymbolAndUnit(quantity) + " [" + unit + "]";
 }
 
 std::vector<std::string> JointPlotColumnLabels(const std::vector<JointPlotColumn>& columns) {
