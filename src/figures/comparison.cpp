@@ -265,8 +265,8 @@ bool NumberTheBoxes(const std::vector<std::string>& variants, int width) {
 render::Image RenderComparison(const std::vector<metrics::RunMetrics>& runs,
                                const std::string& metric_name, int width, int height) {
   const std::vector<ComparisonBox> boxes = ComparisonBoxes(runs, metric_name);
-  const int failed = static_cast<int>(
-      std::count_if(runs.begin(), runs.end(), [](const auto& run) { return run.failed; }));
+  int failed = 0;  // every failed run is counted in its box
+  for (const ComparisonBox& box : boxes) failed += box.failed_runs;
   if (std::all_of(boxes.begin(), boxes.end(), [](const auto& b) { return b.values.empty(); }))
     throw InputError(
         "command line", 0, "--compare",
