@@ -455,4 +455,50 @@ void DampedPseudoInverse::ProjectOntoNullspace(const Eigen::VectorXd& v,
   out.noalias() -= pinv_ * task;  // N v = v − J⁺ (J v)
 }
 
+PriorityPseudoInverse::PriorityPseudoInverse(int dof, double damping, double singular_threshold)
+    : damping_(damping),
+      singular_threshold_(singular_threshold),
+      jacobian_(Jacobian::Zero(6, dof)),
+      linear_(Eigen::MatrixXd::Zero(dof, 3)),
+      angular_(Eigen::MatrixXd::Zero(dof, 3)),
+      orientation_(Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, dof)) {}
+
+void PriorityPseudoInverse::Compute(const Jacobian& J,
+                                    const Eigen::Array<bool, Eigen::Dynamic, 1>& excluded) {
+  jacobian_ = J;
+  for (Eigen::Index i = 0; i < J.cols(); ++i) {
+    if (excluded[i]) jacobian_.col(i).setZero();
+  }
+  const auto linear_rows = jacobian_.topRows<3>();      // J_p
+  const auto angular_rows = jacobian_.bottomRows<3>();  // J_w
+  const Eigen::Matrix3d identity = Eigen::Matrix3d::Identity();
+  const double lambda2 = damping_ * damping_;
+  // J_p⁺, damped as the task's J⁺ is
+  const Eigen::Matrix3d gram = linear_rows * linear_rows.transpose();
+  linear_.noalias() = linear_rows.transpose() * (gram + lambda2 * identity).llt().solve(identity);
+  // A = J_w N_p = J_w − (J_w J_pᵀ W) J_p, W thresholded at s_ε as the exact projector's:
+  // (J_p J_pᵀ)⁻¹ where every σᵢ² > s_ε² (a Cholesky factorisation of J_pJ_pᵀ − s_ε²I proves
+  // it), else through the eigen-decomposition
+  const double floor = singular_threshold_ * singular_threshold_;
+  Eigen::Matrix3d weight;
+  if ((gram - floor * identity).llt().info() == Eigen::Success) {
+    weight = gram.llt().solve(identity);
+  } else {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(gram);
+    weight = eigen.eigenvectors() *
+             eigen.eigenvalues().cwiseMax(floor).cwiseInverse().asDiagonal() *
+             eigen.eigenvectors().transpose();
+  }
+  const Eigen::Matrix3d coupling = angular_rows * linear_rows.transpose() * weight;
+  orientation_.noalias() = angular_rows;
+  orientation_.noalias() -= coupling * linear_rows;
+  // A⁺, damped
+  const Eigen::Matrix3d orientation_gram = orientation_ * orientation_.transpose();
+  angular_.noalias() =
+      orientation_.transpose() * (orientation_gram + lambda2 * identity).llt().solve(identity);
+  // the position's own turn of the tool J_w J_p⁺, taken back by A⁺ as far as A reaches
+  const Eigen::Matrix3d turn = angular_rows * linear_;
+  linear_.noalias() -= angular_ * turn;
+}
+
 }  // namespace lc3sim::control

@@ -311,6 +311,76 @@ TEST(PseudoInverseTest, FewerThanSixJointsHaveNoNullspaceWhereWellConditioned) {
   }
 }
 
+// The damped pseudo-inverse V diag(σ/(σ² + λ²)) Uᵀ of any matrix, from a full SVD.
+Eigen::MatrixXd SvdDampedInverse(const Eigen::MatrixXd& A, double lambda) {
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const Eigen::VectorXd s = svd.singularValues();
+  const Eigen::VectorXd d = s.cwiseQuotient((s.array().square() + lambda * lambda).matrix());
+  return svd.matrixV() * d.asDiagonal() * svd.matrixU().transpose();
+}
+
+// The priority maps against an independent computation through SVDs (J_p's thresholded
+// projector, A's damped inverse), on random 6- and 7-joint J with one or two joints
+// excluded, some of them with a rank-deficient J_p (no blow-up: ‖A⁺‖ ≤ 1/(2λ)); the
+// excluded joints' rows are exactly 0, and where J_p is well conditioned the angular map
+// does not move the position.
+TEST(PseudoInverseTest, PriorityMapsMatchTheSvdFormulasAndKeepThePositionFirst) {
+  std::mt19937_64 rng(11);
+  const double lambda = 0.05, threshold = 0.05;
+  int well_conditioned = 0, rank_deficient = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int n = 6 + trial % 2;
+    Jacobian J = NormalMatrix(6, n, rng);
+    Eigen::Array<bool, Eigen::Dynamic, 1> excluded =
+        Eigen::Array<bool, Eigen::Dynamic, 1>::Constant(n, false);
+    excluded[trial % n] = true;
+    if (trial % 3 == 0) excluded[(trial / 3) % n] = true;
+    // every fifth: the linear rows of the joints left of rank 2 (J_p singular)
+    Jacobian J_B = J;
+    for (int i = 0; i < n; ++i)
+      if (excluded[i]) J_B.col(i).setZero();
+    if (trial % 5 == 0) {
+      J_B.row(2) = 0.5 * J_B.row(0) - 2.0 * J_B.row(1);
+      J.row(2) = J_B.row(2);
+      for (int i = 0; i < n; ++i)
+        if (excluded[i]) J(2, i) = 7.0;  // what an excluded column holds must not matter
+    }
+    PriorityPseudoInverse maps(n, lambda, threshold);
+    maps.Compute(J, excluded);
+
+    const Eigen::MatrixXd Jp = J_B.topRows<3>(), Jw = J_B.bottomRows<3>();
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(Jp, Eigen::ComputeFullV);
+    const Eigen::VectorXd s = svd.singularValues();
+    Eigen::MatrixXd projector = Eigen::MatrixXd::Identity(n, n);
+    for (int k = 0; k < 3; ++k) {
+      const double share = s[k] * s[k] / std::max(s[k] * s[k], threshold * threshold);
+      projector -= share * svd.matrixV().col(k) * svd.matrixV().col(k).transpose();
+    }
+    const Eigen::MatrixXd A = Jw * projector;
+    const Eigen::MatrixXd angular = SvdDampedInverse(A, lambda);
+    const Eigen::MatrixXd linear =
+        (Eigen::MatrixXd::Identity(n, n) - angular * Jw) * SvdDampedInverse(Jp, lambda);
+    EXPECT_LE((maps.angular() - angular).norm(), 1e-9 * (1.0 + angular.norm())) << trial;
+    EXPECT_LE((maps.linear() - linear).norm(), 1e-9 * (1.0 + linear.norm())) << trial;
+    Eigen::JacobiSVD<Eigen::MatrixXd> angular_svd(maps.angular());
+    EXPECT_LE(angular_svd.singularValues()[0], (1.0 + 1e-12) / (2.0 * lambda)) << trial;
+    for (int i = 0; i < n; ++i) {
+      if (!excluded[i]) continue;
+      EXPECT_EQ(maps.linear().row(i).norm(), 0.0) << trial;
+      EXPECT_EQ(maps.angular().row(i).norm(), 0.0) << trial;
+    }
+    if (s[2] >= threshold) {
+      // rounding of the order ε‖J_p‖‖A⁺‖κ(J_p); the damped projector's N would leave λ²‖A⁺‖
+      EXPECT_LE((Jp * maps.angular()).norm(), 1e-9 * Jp.norm() * maps.angular().norm()) << trial;
+      ++well_conditioned;
+    } else {
+      ++rank_deficient;
+    }
+  }
+  EXPECT_GT(well_conditioned, 150);
+  EXPECT_GE(rank_deficient, 60);
+}
+
 TEST(PseudoInverseTest, ExactProjectorNeedsAPositiveThreshold) {
   EXPECT_THROW(
       DampedPseudoInverse(6, PseudoInverseMethod::kLu, 0.05, 0.0, NullspaceProjector::kExact),

@@ -101,4 +101,34 @@ class DampedPseudoInverse {
   Jacobian scratch_;                              // 6 × n
 };
 
+/// The task-priority maps of a task the joints left cannot carry (docs/controllers.md,
+/// "Where the joints left cannot carry the task"): with J_B = J with the columns of the
+/// excluded joints zeroed, J_p and J_w its linear and angular rows,
+///
+///     linear()  = (I − A⁺ J_w) J_p⁺,  J_p⁺ = J_pᵀ (J_p J_pᵀ + λ² I)⁻¹   (n × 3)
+///     angular() = A⁺ = Aᵀ (A Aᵀ + λ² I)⁻¹,  A = J_w N_p                 (n × 3)
+///     N_p = I − J_pᵀ W J_p,  W = U diag(1/max(σᵢ², s_ε²)) Uᵀ,  J_p J_pᵀ = U diag(σᵢ²) Uᵀ
+///
+/// The position first: angular() moves the tool's orientation where J_p cannot see it
+/// (J_p A⁺ = 0 wherever every σᵢ ≥ s_ε), and linear() moves the position as J_p⁺ does with
+/// its own turn of the tool taken back as far as A reaches. An excluded joint's rows of both
+/// are 0. Buffers sized once; Compute() never allocates.
+class PriorityPseudoInverse {
+ public:
+  /// `damping` λ and `singular_threshold` s_ε as DampedPseudoInverse's, both > 0 (not
+  /// checked here: the controller that owns this has checked them).
+  PriorityPseudoInverse(int dof, double damping, double singular_threshold);
+  /// `excluded`: n flags, true for the joints the maps must not move.
+  void Compute(const Jacobian& J, const Eigen::Array<bool, Eigen::Dynamic, 1>& excluded);
+  const Eigen::MatrixXd& linear() const { return linear_; }    ///< (n × 3)
+  const Eigen::MatrixXd& angular() const { return angular_; }  ///< (n × 3)
+
+ private:
+  double damping_;
+  double singular_threshold_;
+  Jacobian jacobian_;                                     // J_B
+  Eigen::MatrixXd linear_, angular_;                      // the maps
+  Eigen::Matrix<double, 3, Eigen::Dynamic> orientation_;  // A = J_w N_p (3 × n)
+};
+
 }  // namespace lc3sim::control
