@@ -107,6 +107,7 @@ py::dict Counters(const ControllerCounters& c) {
   d["velocity_fallbacks"] = c.velocity_fallbacks;
   d["jerk_relaxed"] = c.jerk_relaxed;
   d["direction_blocked"] = c.direction_blocked;
+  d["task_priority"] = c.task_priority;
   return d;
 }
 

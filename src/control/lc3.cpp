@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
 #include "parameter_checks.h"
@@ -281,12 +282,19 @@ Lc3Controller::Lc3Controller(const Lc3Parameters& parameters, const JointLimits&
   lp_x_upper_ = Eigen::VectorXd::Zero(columns);
   lp_solution_ = Eigen::VectorXd::Zero(columns);
   if (parameters.objective == Lc3Objective::kDirection && parameters.recovery) {
-    fallback_solver_ = MakeLpSolver(parameters.lp_backend, n, kLinearFirstColumns);
-    fallback_matrix_ = Eigen::MatrixXd::Zero(n, kLinearFirstColumns);
-    fallback_objective_ = Eigen::VectorXd::Zero(kLinearFirstColumns);
-    fallback_x_upper_ = Eigen::VectorXd::Zero(kLinearFirstColumns);
-    fallback_solution_ = Eigen::VectorXd::Zero(kLinearFirstColumns);
+    SizeFallbackLp(parameters.lp_backend, n);
   }
+}
+
+void Lc3Controller::SizeFallbackLp(LpBackend backend, int n) {
+  fallback_solver_ = MakeLpSolver(backend, n, kLinearFirstColumns);
+  fallback_matrix_ = Eigen::MatrixXd::Zero(n, kLinearFirstColumns);
+  fallback_objective_ = Eigen::VectorXd::Zero(kLinearFirstColumns);
+  fallback_x_upper_ = Eigen::VectorXd::Zero(kLinearFirstColumns);
+  fallback_solution_ = Eigen::VectorXd::Zero(kLinearFirstColumns);
+  blocked_ = Eigen::Array<bool, Eigen::Dynamic, 1>::Constant(n, false);
+  priority_pseudo_inverse_ = std::make_unique<PriorityPseudoInverse>(
+      n, parameters_.task.damping, parameters_.task.singular_threshold);
 }
 
 Lc3Controller::~Lc3Controller() = default;
@@ -515,16 +523,16 @@ LinearFirstDemand SplitForLinearFirst(const Vector6d& reference_velocity,
   return demand;
 }
 
-void Lc3Controller::BuildLinearFirstColumns(const Eigen::MatrixXd& pinv,
+void Lc3Controller::BuildLinearFirstColumns(const PartMap& linear_map, const PartMap& angular_map,
                                             const Vector6d& reference_velocity,
                                             Eigen::MatrixXd& matrix, Eigen::VectorXd& objective,
                                             Eigen::VectorXd& x_upper) const {
   const LinearFirstDemand demand = SplitForLinearFirst(reference_velocity, acceleration_reference_);
   const double dt = task_.dt;
   // J⁺Δt times each part; the parts live in three (linear) or three (angular) components
-  matrix.col(0).noalias() = dt * (pinv.leftCols<3>() * demand.along.head<3>());
-  matrix.col(1).noalias() = dt * (pinv.leftCols<3>() * demand.lateral.head<3>());
-  matrix.col(2).noalias() = dt * (pinv.rightCols<3>() * demand.angular.tail<3>());
+  matrix.col(0).noalias() = dt * (linear_map * demand.along.head<3>());
+  matrix.col(1).noalias() = dt * (linear_map * demand.lateral.head<3>());
+  matrix.col(2).noalias() = dt * (angular_map * demand.angular.tail<3>());
   matrix.col(3) = nullspace_step_;
   objective[0] = kLinearFirstWeight * demand.along.squaredNorm();
   objective[1] = kLinearFirstWeight * demand.lateral.squaredNorm();
@@ -534,7 +542,7 @@ void Lc3Controller::BuildLinearFirstColumns(const Eigen::MatrixXd& pinv,
   x_upper[3] = parameters_.k_max;
 }
 
-bool Lc3Controller::DirectionBlocked() const {
+bool Lc3Controller::DirectionBlocked() {
   // Not on recovery steps: a recovering joint's row has one side at 0 by construction, a
   // block that lasts only until the joint is back in its envelope (3 in 10 random Baxter
   // states of `lc3sim bench` would pay for a second LP, for no gain on the report batches).
@@ -555,13 +563,42 @@ bool Lc3Controller::DirectionBlocked() const {
       s_free = std::min(s_free, (free_min_[i] - recovery_offset_[i]) / a);
     }
   }
-  return s_rows < kBlockedFraction * s_free;
+  if (!(s_rows < kBlockedFraction * s_free)) return false;
+  // The joints that hold s there: the fallback's task goes to the others where they are too
+  // few for it (BuildFallbackColumns()).
+  for (int i = 0; i < dof(); ++i) {
+    const double a = lp_matrix_(i, 0);
+    const double s = a > 0.0 ? lp_row_upper_[i] / a : a < 0.0 ? lp_row_lower_[i] / a : 1.0;
+    blocked_[i] = s < kBlockedFraction * s_free;
+  }
+  return true;
 }
 
-LpStatus Lc3Controller::SolveStepLp(const Vector6d& reference_velocity, SolvedLp* solved) {
+void Lc3Controller::BuildFallbackColumns(const Jacobian& J, const Vector6d& reference_velocity) {
+  const int task_rows = task_.axes == TaskAxes::kPose ? 6 : 3;
+  if (dof() - blocked_.count() >= task_rows) {
+    // Joints enough to carry the whole task without the blocked ones: J⁺'s columns, which
+    // the LP combines around the blocked joints' rows.
+    const Eigen::MatrixXd& pinv = pseudo_inverse_.pinv();
+    BuildLinearFirstColumns(pinv.leftCols<3>(), pinv.rightCols<3>(), reference_velocity,
+                            fallback_matrix_, fallback_objective_, fallback_x_upper_);
+    return;
+  }
+  // Too few: the task cannot be met on the joints left, and each of J⁺'s columns may need a
+  // blocked joint (the LP then leaves Δq̇ at 0 and the other joints coast), so the task is
+  // traded on the joints left, the position first (docs/controllers.md, "Where the joints
+  // left cannot carry the task").
+  ++counters_.task_priority;
+  priority_pseudo_inverse_->Compute(J, blocked_);
+  BuildLinearFirstColumns(priority_pseudo_inverse_->linear(), priority_pseudo_inverse_->angular(),
+                          reference_velocity, fallback_matrix_, fallback_objective_,
+                          fallback_x_upper_);
+}
+
+LpStatus Lc3Controller::SolveStepLp(const Jacobian& J, const Vector6d& reference_velocity,
+                                    SolvedLp* solved) {
   if (DirectionBlocked()) {
-    BuildLinearFirstColumns(pseudo_inverse_.pinv(), reference_velocity, fallback_matrix_,
-                            fallback_objective_, fallback_x_upper_);
+    BuildFallbackColumns(J, reference_velocity);
     ++counters_.lp_solves;
     if (fallback_solver_->Solve(fallback_matrix_, fallback_objective_, lp_row_lower_, lp_row_upper_,
                                 fallback_x_upper_, fallback_solution_,
@@ -615,7 +652,8 @@ void Lc3Controller::BuildLp(const Vector6d& reference_velocity) {
       break;
     }
     case Lc3Objective::kLinearFirst:
-      BuildLinearFirstColumns(pinv, reference_velocity, lp_matrix_, lp_objective_, lp_x_upper_);
+      BuildLinearFirstColumns(pinv.leftCols<3>(), pinv.rightCols<3>(), reference_velocity,
+                              lp_matrix_, lp_objective_, lp_x_upper_);
       break;
     case Lc3Objective::kDirection:
       // Ẍ_u = s Ẍ_r, so the column of s is J⁺ Δt Ẍ_r and its reward ‖Ẍ_r‖².
@@ -726,7 +764,7 @@ StepStatus Lc3Controller::ComputeCommand(const ControllerInput& input, Controlle
   BuildLp(output.V_reference);
 
   SolvedLp solved;
-  const LpStatus lp_status = SolveStepLp(output.V_reference, &solved);
+  const LpStatus lp_status = SolveStepLp(J, output.V_reference, &solved);
   if (lp_status != LpStatus::kOptimal) {
     // With recovery x = 0 is feasible by construction, so an "infeasible" verdict there is
     // the solver failing numerically: it is counted, and reported, as a solver failure.

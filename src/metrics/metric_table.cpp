@@ -105,6 +105,8 @@ const MetricDefinition kTable[] = {
     // joint at a bound it must cross), the first thing to look at when it does not converge
     {"lp.direction_blocked", "steps", kGated, "lp_direction_blocked", kInSummaryMd, "lp blocked",
      [](M& m) -> MetricSlot { return &m.lp.direction_blocked; }},
+    {"lp.task_priority", "steps", kGated, "lp_task_priority", kNotInSummaryMd, nullptr,
+     [](M& m) -> MetricSlot { return &m.lp.task_priority; }},
     {"invalid_input_steps", "steps", kGated, "invalid_input_steps", kNotInSummaryMd, nullptr,
      [](M& m) -> MetricSlot { return &m.invalid_input_steps; }},
     {"velocity_fallback_steps", "steps", kGated, "velocity_fallback_steps", kNotInSummaryMd,

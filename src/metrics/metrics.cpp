@@ -370,8 +370,8 @@ ChainMetrics ComputeMetrics(const runner::RunRecord& record, const runner::Chain
   m.ddq_min = ToVector(c.limits.ddq_min);
   m.ddq_max = ToVector(c.limits.ddq_max);
   m.jerk_max = ToVector(c.limits.jerk_max);  // none: no jerk limit (metrics.json writes nulls)
-  m.lp = {c.counters.lp_solves, c.counters.infeasible, c.counters.recovered,
-          c.counters.solver_failed, c.counters.direction_blocked};
+  m.lp = {c.counters.lp_solves,     c.counters.infeasible,        c.counters.recovered,
+          c.counters.solver_failed, c.counters.direction_blocked, c.counters.task_priority};
   m.invalid_input_steps = c.counters.invalid_input;
   m.velocity_fallback_steps = c.counters.velocity_fallbacks;
   const size_t steps = c.position_error.size();

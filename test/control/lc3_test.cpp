@@ -22,6 +22,8 @@
 namespace lc3sim::control {
 namespace {
 
+constexpr double kPi = 3.14159265358979323846;
+
 scenario::LoadedChain Ur10() { return scenario::LoadChain("ur10", "base_link", "tool0"); }
 scenario::LoadedChain BaxterRight() { return scenario::LoadChain("baxter", "base", "right_hand"); }
 
@@ -374,8 +376,9 @@ double BlockedRolloutEnd(const char* label, const test::BlockedStart& start,
 // r002 of that batch): the direction objective's one scale is then held at zero, Δq̇ = 0,
 // and the arm would coast on at its velocity (without the fallback this rollout ends
 // 0.22 m from the target, still moving at 0.08 rad/s). The blocked steps fall back on the
-// linear-first LP: counted, and the arm ends 26 mm from the target at 0.03 rad/s, within
-// its limits.
+// linear-first LP, here on the five joints left, the position first: counted, and the arm
+// ends 2.5 mm from the target at 0.018 rad/s, within its limits (26 mm at 0.03 rad/s with
+// the linear-first LP on J⁺, whose every column needs the elbow).
 TEST(Lc3Test, BlockedDirectionFallsBackOnTheLinearFirstLpInsteadOfCoasting) {
   test::BlockedStart start = test::Ur10BlockedStart();
   const scenario::LoadedChain& loaded = start.loaded;
@@ -387,16 +390,17 @@ TEST(Lc3Test, BlockedDirectionFallsBackOnTheLinearFirstLpInsteadOfCoasting) {
     test::KinematicServoStep(loaded.chain, data, lc3, input, output, 1e-3);
   const double error = BlockedRolloutEnd("", start, data, lc3);
   EXPECT_GT(lc3.counters().direction_blocked, 0);
-  EXPECT_LT(error, 0.05);
-  EXPECT_LT(input.dq.norm(), 0.04);
+  EXPECT_GT(lc3.counters().task_priority, 0);
+  EXPECT_LT(error, 0.01);
+  EXPECT_LT(input.dq.norm(), 0.03);
 }
 
 // The same start with a jerk limit of 20 rad/s³ (the report's robust_jerk): the jerk
 // window holds every scale small, so a block is measured against what the window allows,
 // and the linear-first LP solves on the same rows, keeping the window on every step that
 // is not a recovery step. Without the fallback this rollout coasts into the limits and ends
-// 0.46 m from the target at 0.09 rad/s; with it 0.32 m at 0.05 rad/s (braking a fast start
-// within 20 rad/s³ still strays far).
+// 0.46 m from the target at 0.09 rad/s; with it 0.27 m at 0.06 rad/s (0.32 m with the
+// linear-first LP on J⁺; braking a fast start within 20 rad/s³ still strays far).
 TEST(Lc3Test, BlockedDirectionFallsBackWithinTheJerkLimit) {
   test::BlockedStart start = test::Ur10BlockedStart();
   scenario::LoadedChain& loaded = start.loaded;
@@ -424,8 +428,52 @@ TEST(Lc3Test, BlockedDirectionFallsBackWithinTheJerkLimit) {
   }
   const double error = BlockedRolloutEnd("jerk limit: ", start, data, lc3);
   EXPECT_GT(lc3.counters().direction_blocked, 0);
-  EXPECT_LT(error, 0.4);
+  EXPECT_LT(error, 0.3);
   EXPECT_EQ(beyond_window, 0);
+}
+
+// A UR10 whose wrist 1 may turn only ±0.5 rad about its start, sent to its start pose
+// turned by π about world x: the wrist reaches its limit short of the target orientation,
+// and from then on every column of J⁺ needs it further. With the linear-first LP on J⁺ the
+// other wrist joints kept their velocities (the LP left their Δq̇ at 0): the tool coasted
+// away from both the position and the orientation it had reached (on Bullet: 0.41 m and
+// 0.66 rad at 8 s). On the five joints left the LP keeps the position first and turns the
+// tool with what is left: the position is held to 1e-7 m, the arm comes to rest, and the
+// orientation error ends where the rollout took it, not growing back.
+TEST(Lc3Test, AWristAtItsLimitKeepsThePositionAndStopsInsteadOfCoasting) {
+  auto loaded = Ur10();
+  Eigen::VectorXd q0(6);
+  q0 << 0.3, -1.2, 1.5, -1.5, -1.2, 0.4;
+  loaded.limits.q_min[3] = q0[3] - 0.5;
+  loaded.limits.q_max[3] = q0[3] + 0.5;
+  kinematics::ChainData data(loaded.chain);
+  ControllerInput input =
+      test::ServoStart(loaded.chain, data, q0, Eigen::VectorXd::Zero(6), Eigen::Vector3d::Zero());
+  input.X_BR.linear() = Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX()) * input.X_BR.linear();
+  Lc3Parameters parameters = Lc3Parameters::Robust();
+  parameters.task.gains.setConstant(2.0);
+  Lc3Controller lc3(parameters, loaded.limits);
+  ControllerOutput output(6);
+  double smallest_orientation_error = kPi;
+  for (int k = 0; k < 8000; ++k) {
+    test::KinematicServoStep(loaded.chain, data, lc3, input, output, 1e-3);
+    smallest_orientation_error =
+        std::min(smallest_orientation_error, OrientationErrorAngle(data.X_BT, input.X_BR));
+  }
+  kinematics::ForwardKinematics(loaded.chain, input.q, data);
+  const double position_error = PositionErrorNorm(data.X_BT, input.X_BR);
+  const double orientation_error = OrientationErrorAngle(data.X_BT, input.X_BR);
+  std::printf(
+      "task-priority steps %lld, final error %.3g m, %.3g rad (smallest %.3g rad), "
+      "final speed %.3g rad/s\n",
+      static_cast<long long>(lc3.counters().task_priority), position_error, orientation_error,
+      smallest_orientation_error, input.dq.norm());
+  EXPECT_GT(lc3.counters().task_priority, 0);
+  EXPECT_LT(position_error, 1e-5);
+  EXPECT_LT(orientation_error, 1.0);
+  EXPECT_LT(input.dq.norm(), 1e-3);
+  EXPECT_TRUE(((input.q - loaded.limits.q_min).array() >= -1e-9).all());
+  EXPECT_TRUE(((loaded.limits.q_max - input.q).array() >= -1e-9).all());
 }
 
 // The servo state of a Baxter arm after `steps` of kinematic integration q ← q + q̇_u Δt

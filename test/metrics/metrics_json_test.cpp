@@ -83,13 +83,14 @@ TEST(MetricTableTest, NamesAndSummaryColumnsAreUniqueAndTimingAndPerJointValuesA
     EXPECT_EQ(metric.gated, !timing && !per_joint) << metric.name;
     EXPECT_EQ(IsScalar(metric), !per_joint) << metric.name;
   }
-  // + joint_peak_ratio.*, tracking.*, jerk.*, lp.direction_blocked, effort.* and its joints
-  EXPECT_EQ(names.size(), 49u + 7u + 6u + 3u + 1u + 3u);
+  // + joint_peak_ratio.*, tracking.*, jerk.*, lp.direction_blocked and lp.task_priority,
+  // effort.* and its joints
+  EXPECT_EQ(names.size(), 49u + 7u + 6u + 3u + 2u + 3u);
   // + the tracking columns; the true and command-change groups; the other counts and
   // ratios; settling_time_s; the effort group
-  EXPECT_EQ(columns.size(), 19u + 6u + 6u + 11u + 1u + 2u);
+  EXPECT_EQ(columns.size(), 19u + 6u + 6u + 12u + 1u + 2u);
   EXPECT_EQ(FindMetric("violations.true"), nullptr);
-  EXPECT_EQ(GatedValues(SampleRun().chains[0]).size(), 44u + 6u + 3u + 1u + 2u);
+  EXPECT_EQ(GatedValues(SampleRun().chains[0]).size(), 44u + 6u + 3u + 2u + 2u);
 }
 
 TEST(MetricsJsonTest, WritesNestedObjectsAndReadsBackWhatItWrote) {

@@ -55,6 +55,7 @@ runner::RunRecord TwoJointRecord() {
   c.counters.infeasible = 1;
   c.counters.recovered = 2;
   c.counters.direction_blocked = 4;
+  c.counters.task_priority = 3;
   c.counters.velocity_fallbacks = 1;
   record.chains.push_back(c);
   return record;
@@ -193,6 +194,7 @@ TEST(ComputeMetricsTest, PathJerkCentringCountersAndTiming) {
   EXPECT_EQ(m.lp.infeasible, 1);
   EXPECT_EQ(m.lp.recovered, 2);
   EXPECT_EQ(m.lp.direction_blocked, 4);
+  EXPECT_EQ(m.lp.task_priority, 3);
   EXPECT_EQ(m.velocity_fallback_steps, 1);
   EXPECT_DOUBLE_EQ(m.controller_time_us.mean, 4.0);
   EXPECT_DOUBLE_EQ(m.controller_time_us.p50, 3.0);  // sorted 1, 2, 3, 10

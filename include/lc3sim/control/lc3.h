@@ -197,6 +197,9 @@ class Lc3Controller final : public Controller {
  private:
   StepStatus ComputeStep(const ControllerInput& input, ControllerOutput& output) noexcept override;
   StepStatus ComputeCommand(const ControllerInput& input, ControllerOutput& output);
+  /// Sizes the blocked-step fallback's LP and the task-priority buffers (direction
+  /// objective with recovery).
+  void SizeFallbackLp(LpBackend backend, int n);
   void ComputeVelocity(const ControllerInput& input);
   void ComputeJointBounds(const ControllerInput& input);
   /// Narrows the position bounds [lo, hi] on Δq̇ of `joint` at q [rad] to viability.
@@ -216,13 +219,19 @@ class Lc3Controller final : public Controller {
   void BuildBoxColumns(const Eigen::MatrixXd& pinv, const Vector6d& reference);
   /// The linear-first objective's columns [s_a; s_l; s_w; k], rewards and bounds
   /// (docs/controllers.md, "Linear-first objective").
-  void BuildLinearFirstColumns(const Eigen::MatrixXd& pinv, const Vector6d& reference_velocity,
-                               Eigen::MatrixXd& matrix, Eigen::VectorXd& objective,
-                               Eigen::VectorXd& x_upper) const;
+  /// `linear_map` and `angular_map` (n × 3 each) take the linear and the angular parts to
+  /// Δq̇: J⁺'s left and right columns, or the maps of PriorityPseudoInverse.
+  using PartMap = Eigen::Ref<const Eigen::MatrixXd>;
+  void BuildLinearFirstColumns(const PartMap& linear_map, const PartMap& angular_map,
+                               const Vector6d& reference_velocity, Eigen::MatrixXd& matrix,
+                               Eigen::VectorXd& objective, Eigen::VectorXd& x_upper) const;
+  /// The fallback LP of a blocked direction step: linear-first on J⁺, or, where the joints
+  /// that are not blocked are fewer than the task's rows, on the task-priority maps.
+  void BuildFallbackColumns(const Jacobian& J, const Vector6d& reference_velocity);
   /// Outside recovery, the direction objective's scale is held below kBlockedFraction of
   /// what the acceleration limits (and the jerk window) alone would allow: a joint has no
-  /// room the way the task needs it.
-  bool DirectionBlocked() const;
+  /// room the way the task needs it. On a blocked step, marks those joints in blocked_.
+  bool DirectionBlocked();
   /// The LP a step solved: the objective's own, or the linear-first one of a blocked
   /// direction step; Δq̇_u = d₀ + matrix · solution.
   struct SolvedLp {
@@ -233,7 +242,7 @@ class Lc3Controller final : public Controller {
   /// Solves this step's LP: the objective's own or, on a blocked direction step, the
   /// linear-first LP on the same rows instead (the objective's own where that one fails).
   /// Counts every LP handed to a solver.
-  LpStatus SolveStepLp(const Vector6d& reference_velocity, SolvedLp* solved);
+  LpStatus SolveStepLp(const Jacobian& J, const Vector6d& reference_velocity, SolvedLp* solved);
   /// ControllerOutput::task_scale and nullspace_gain from the solution of the LP solved.
   void ReportLpSolution(const SolvedLp& solved, ControllerOutput& output) const;
 
@@ -273,6 +282,9 @@ class Lc3Controller final : public Controller {
   std::unique_ptr<LpSolver> fallback_solver_;
   Eigen::MatrixXd fallback_matrix_;
   Eigen::VectorXd fallback_objective_, fallback_x_upper_, fallback_solution_;
+  Eigen::Array<bool, Eigen::Dynamic, 1> blocked_;  // the joints each holding s < 5 % s_free
+  // the fallback's maps where the joints left are too few for the task
+  std::unique_ptr<PriorityPseudoInverse> priority_pseudo_inverse_;
 };
 
 }  // namespace lc3sim::control

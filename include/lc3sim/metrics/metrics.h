@@ -66,6 +66,8 @@ struct LpCounts {
   std::int64_t solver_failed = 0;  ///< LP solver failures
   /// direction objective: blocked steps the linear-first LP commanded
   std::int64_t direction_blocked = 0;
+  /// of those, steps where the joints left kept the position first (too few for the task)
+  std::int64_t task_priority = 0;
 };
 
 /// The tip's path [m].
