@@ -574,39 +574,50 @@ bool Lc3Controller::DirectionBlocked() {
   return true;
 }
 
-void Lc3Controller::BuildFallbackColumns(const Jacobian& J, const Vector6d& reference_velocity) {
+bool Lc3Controller::SolveFallbackLp() {
+  ++counters_.lp_solves;
+  return fallback_solver_->Solve(fallback_matrix_, fallback_objective_, lp_row_lower_,
+                                 lp_row_upper_, fallback_x_upper_, fallback_solution_,
+                                 nullptr) == LpStatus::kOptimal;
+}
+
+bool Lc3Controller::FallbackHeldInEveryPart() const {
+  for (int part = 0; part < 3; ++part) {
+    if (fallback_objective_[part] > 0.0 &&
+        !(fallback_solution_[part] < kBlockedFraction * fallback_x_upper_[part])) {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool Lc3Controller::SolveBlockedStepLp(const Jacobian& J, const Vector6d& reference_velocity) {
   const int task_rows = task_.axes == TaskAxes::kPose ? 6 : 3;
   if (dof() - blocked_.count() >= task_rows) {
     // Joints enough to carry the whole task without the blocked ones: J⁺'s columns, which
-    // the LP combines around the blocked joints' rows.
+    // the LP combines around the blocked joints' rows where it can.
     const Eigen::MatrixXd& pinv = pseudo_inverse_.pinv();
     BuildLinearFirstColumns(pinv.leftCols<3>(), pinv.rightCols<3>(), reference_velocity,
                             fallback_matrix_, fallback_objective_, fallback_x_upper_);
-    return;
+    if (SolveFallbackLp() && !FallbackHeldInEveryPart()) return true;
   }
-  // Too few: the task cannot be met on the joints left, and each of J⁺'s columns may need a
-  // blocked joint (the LP then leaves Δq̇ at 0 and the other joints coast), so the task is
-  // traded on the joints left, the position first (docs/controllers.md, "Where the joints
-  // left cannot carry the task").
+  // Too few joints, or J⁺'s every column needs a blocked joint (the LP then leaves Δq̇ at 0
+  // and the other joints coast): the task on the joints left, the position first
+  // (docs/controllers.md, "Where the joints left cannot carry the task").
   ++counters_.task_priority;
   priority_pseudo_inverse_->Compute(J, blocked_);
   BuildLinearFirstColumns(priority_pseudo_inverse_->linear(), priority_pseudo_inverse_->angular(),
                           reference_velocity, fallback_matrix_, fallback_objective_,
                           fallback_x_upper_);
+  return SolveFallbackLp();
 }
 
 LpStatus Lc3Controller::SolveStepLp(const Jacobian& J, const Vector6d& reference_velocity,
                                     SolvedLp* solved) {
-  if (DirectionBlocked()) {
-    BuildFallbackColumns(J, reference_velocity);
-    ++counters_.lp_solves;
-    if (fallback_solver_->Solve(fallback_matrix_, fallback_objective_, lp_row_lower_, lp_row_upper_,
-                                fallback_x_upper_, fallback_solution_,
-                                nullptr) == LpStatus::kOptimal) {
-      ++counters_.direction_blocked;
-      *solved = {Lc3Objective::kLinearFirst, &fallback_matrix_, &fallback_solution_};
-      return LpStatus::kOptimal;
-    }
+  if (DirectionBlocked() && SolveBlockedStepLp(J, reference_velocity)) {
+    ++counters_.direction_blocked;
+    *solved = {Lc3Objective::kLinearFirst, &fallback_matrix_, &fallback_solution_};
+    return LpStatus::kOptimal;
   }
   // the objective's own LP (also where the linear-first one failed)
   ++counters_.lp_solves;

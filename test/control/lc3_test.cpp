@@ -432,6 +432,55 @@ TEST(Lc3Test, BlockedDirectionFallsBackWithinTheJerkLimit) {
   EXPECT_EQ(beyond_window, 0);
 }
 
+// The start of the narrowed-joint tests below, and a UR10 whose `joint` may turn only
+// ±`half_range` [rad] about its value there.
+Eigen::VectorXd NarrowedJointStart() {
+  Eigen::VectorXd q0(6);
+  q0 << 0.3, -1.2, 1.5, -1.5, -1.2, 0.4;
+  return q0;
+}
+scenario::LoadedChain Ur10WithANarrowedJoint(int joint, double half_range) {
+  auto loaded = Ur10();
+  loaded.limits.q_min[joint] = NarrowedJointStart()[joint] - half_range;
+  loaded.limits.q_max[joint] = NarrowedJointStart()[joint] + half_range;
+  return loaded;
+}
+
+// A UR10 on a position task whose shoulder lift may turn only ±0.1 rad about its start,
+// sent 0.3 m sideways and 0.3 m down, farther than the limit lets it reach: five joints are
+// left for three rows, but every column of J⁺ needs the shoulder further, so the LP on J⁺
+// left Δq̇ at 0 and the arm coasted at constant joint velocities (on Bullet 0.26 m from the
+// target after 10 s, still moving at 0.1 rad/s). Where that LP holds every part, the LP on
+// the task-priority maps of the joints left takes over: the arm settles 0.2248 m from the
+// target (the joint centring still moving it at 0.02 rad/s), where a bounded least squares
+// over the joint box from its final q finds 0.2244 m.
+TEST(Lc3Test, APositionTaskWithAJointAtItsLimitSettlesInsteadOfCoasting) {
+  const auto loaded = Ur10WithANarrowedJoint(1, 0.1);
+  const Eigen::VectorXd q0 = NarrowedJointStart();
+  kinematics::ChainData data(loaded.chain);
+  ControllerInput input = test::ServoStart(loaded.chain, data, q0, Eigen::VectorXd::Zero(6),
+                                           Eigen::Vector3d(0.0, 0.3, -0.3));
+  Lc3Parameters parameters = Lc3Parameters::Robust();
+  parameters.task.gains.setConstant(2.0);
+  parameters.task.axes = TaskAxes::kPosition;
+  Lc3Controller lc3(parameters, loaded.limits);
+  ControllerOutput output(6);
+  for (int k = 0; k < 10000; ++k) {
+    test::KinematicServoStep(loaded.chain, data, lc3, input, output, 1e-3);
+  }
+  kinematics::ForwardKinematics(loaded.chain, input.q, data);
+  const double error = PositionErrorNorm(data.X_BT, input.X_BR);
+  std::printf(
+      "blocked steps %lld, task-priority steps %lld, final error %.4g m, final speed %.3g rad/s\n",
+      static_cast<long long>(lc3.counters().direction_blocked),
+      static_cast<long long>(lc3.counters().task_priority), error, input.dq.norm());
+  EXPECT_GT(lc3.counters().task_priority, 0);
+  EXPECT_LT(error, 0.2254);          // within 1 mm of the bounded least squares' 0.2244 m
+  EXPECT_LT(input.dq.norm(), 0.05);  // the centring's slow settling, not a coast
+  EXPECT_TRUE(((input.q - loaded.limits.q_min).array() >= -1e-9).all());
+  EXPECT_TRUE(((loaded.limits.q_max - input.q).array() >= -1e-9).all());
+}
+
 // A UR10 whose wrist 1 may turn only ±0.5 rad about its start, sent to its start pose
 // turned by π about world x: the wrist reaches its limit short of the target orientation,
 // and from then on every column of J⁺ needs it further. With the linear-first LP on J⁺ the
@@ -441,11 +490,8 @@ TEST(Lc3Test, BlockedDirectionFallsBackWithinTheJerkLimit) {
 // tool with what is left: the position is held to 1e-7 m, the arm comes to rest, and the
 // orientation error ends where the rollout took it, not growing back.
 TEST(Lc3Test, AWristAtItsLimitKeepsThePositionAndStopsInsteadOfCoasting) {
-  auto loaded = Ur10();
-  Eigen::VectorXd q0(6);
-  q0 << 0.3, -1.2, 1.5, -1.5, -1.2, 0.4;
-  loaded.limits.q_min[3] = q0[3] - 0.5;
-  loaded.limits.q_max[3] = q0[3] + 0.5;
+  const auto loaded = Ur10WithANarrowedJoint(3, 0.5);
+  const Eigen::VectorXd q0 = NarrowedJointStart();
   kinematics::ChainData data(loaded.chain);
   ControllerInput input =
       test::ServoStart(loaded.chain, data, q0, Eigen::VectorXd::Zero(6), Eigen::Vector3d::Zero());

@@ -225,9 +225,14 @@ class Lc3Controller final : public Controller {
   void BuildLinearFirstColumns(const PartMap& linear_map, const PartMap& angular_map,
                                const Vector6d& reference_velocity, Eigen::MatrixXd& matrix,
                                Eigen::VectorXd& objective, Eigen::VectorXd& x_upper) const;
-  /// The fallback LP of a blocked direction step: linear-first on J⁺, or, where the joints
-  /// that are not blocked are fewer than the task's rows, on the task-priority maps.
-  void BuildFallbackColumns(const Jacobian& J, const Vector6d& reference_velocity);
+  /// Builds and solves the fallback LP of a blocked direction step: linear-first on J⁺; on
+  /// the task-priority maps instead where the joints that are not blocked are fewer than
+  /// the task's rows, or where J⁺'s LP holds every part (FallbackHeldInEveryPart()).
+  /// False where the solver failed.
+  bool SolveBlockedStepLp(const Jacobian& J, const Vector6d& reference_velocity);
+  bool SolveFallbackLp();
+  /// Each part with a demand held below kBlockedFraction of its scale's bound.
+  bool FallbackHeldInEveryPart() const;
   /// Outside recovery, the direction objective's scale is held below kBlockedFraction of
   /// what the acceleration limits (and the jerk window) alone would allow: a joint has no
   /// room the way the task needs it. On a blocked step, marks those joints in blocked_.
