@@ -22,7 +22,9 @@ const MetricDefinition kTable[] = {
      [](M& m) -> MetricSlot { return &m.settling_time_s; }},
     {"final_position_error_m", "m", kGated, "final_position_error_m", kInSummaryMd, nullptr,
      [](M& m) -> MetricSlot { return &m.final_position_error_m; }},
-    {"final_orientation_error_rad", "rad", kGated, "final_orientation_error_rad", kNotInSummaryMd,
+    // in summary.md beside the position: a pose task that keeps the position and gives up
+    // the orientation (a wrist at its limit) reads "not converged" with a tiny position error
+    {"final_orientation_error_rad", "rad", kGated, "final_orientation_error_rad", kInSummaryMd,
      nullptr, [](M& m) -> MetricSlot { return &m.final_orientation_error_rad; }},
     {"final_jacobian_min_singular_value", "-", kGated, "final_jacobian_min_singular_value",
      kNotInSummaryMd, nullptr,
