@@ -70,6 +70,29 @@ def _checked(name, value, kind):
     return float(value) if name in _NUMBERS else value
 
 
+# The C++ checks name their component ("lc3: k_max must be …"); a Python user named the
+# class, so the class's name replaces it, as in the checks made here.
+_COMPONENTS = ("lc3: ", "dls: ", "controller: ", "pseudo-inverse: ")
+
+
+def _as_option_error(error, kind):
+    """`error` (a ValueError of the parameters or of a constructor) with `kind` in front."""
+    message = str(error)
+    for component in _COMPONENTS:
+        if message.startswith(component):
+            message = message[len(component):]
+            break
+    return ValueError(f"{kind}: {message}")
+
+
+def _constructed(parameters, limits, kind):
+    """Controller(parameters, limits), its ValueErrors named by `kind`."""
+    try:
+        return Controller(parameters, limits)
+    except ValueError as error:
+        raise _as_option_error(error, kind) from None
+
+
 def _apply(parameters, options, kind):
     """Sets each option on `parameters` (its task's for the task options); TypeError for
     an option the controller does not have."""
@@ -78,12 +101,15 @@ def _apply(parameters, options, kind):
         if not known:
             raise TypeError(f"{kind}: unknown option '{name}'")
         value = _checked(name, value, kind)
-        if name in _TASK:
-            task = parameters.task  # a copy: set it back whole
-            setattr(task, name, value)
-            parameters.task = task
-        else:
-            setattr(parameters, name, value)
+        try:
+            if name in _TASK:
+                task = parameters.task  # a copy: set it back whole
+                setattr(task, name, value)
+                parameters.task = task
+            else:
+                setattr(parameters, name, value)
+        except ValueError as error:  # a name outside its choices
+            raise _as_option_error(error, kind) from None
     return parameters
 
 
@@ -113,7 +139,7 @@ def _check_jerk_limit(limits, options):
 
 def DlsController(limits, **options):
     """The DLS baseline q̇_u = J⁺Ẋ_r + g N q̇_rn for a chain with `limits` (JointLimits)."""
-    return Controller(_apply(DlsParameters(), options, "DlsController"), limits)
+    return _constructed(_apply(DlsParameters(), options, "DlsController"), limits, "DlsController")
 
 
 def Lc3Controller(limits, mode="robust", **options):
@@ -125,6 +151,7 @@ def Lc3Controller(limits, mode="robust", **options):
     parameters = Lc3Parameters.paper() if mode == "paper" else Lc3Parameters.robust()
     parameters = _apply(parameters, options, "Lc3Controller")
     _check_velocity_source(parameters, options)
-    controller = Controller(parameters, limits)  # checks the limits and jerk_limit's recovery
+    # checks the limits and jerk_limit's recovery
+    controller = _constructed(parameters, limits, "Lc3Controller")
     _check_jerk_limit(limits, options)
     return controller

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "parameter_checks.h"
+
 namespace lc3sim::control {
 
 DlsController::DlsController(const DlsParameters& parameters, const JointLimits& limits)
@@ -17,7 +19,7 @@ DlsController::DlsController(const DlsParameters& parameters, const JointLimits&
   // away from the centres of their ranges (Eq. 17)
   if (!(parameters.nullspace_gain >= 0.0) || !std::isfinite(parameters.nullspace_gain)) {
     throw std::invalid_argument("dls: nullspace_gain must be finite and ≥ 0, got " +
-                                std::to_string(parameters.nullspace_gain));
+                                internal::NumberText(parameters.nullspace_gain));
   }
 }
 

@@ -215,24 +215,25 @@ Lc3Controller::Lc3Controller(const Lc3Parameters& parameters, const JointLimits&
                       parameters.task.singular_threshold, parameters.nullspace) {
   const int n = limits.size();
   if (!(parameters.k_max >= 0.0) || !std::isfinite(parameters.k_max)) {
-    throw std::invalid_argument("lc3: k_max must be finite and ≥ 0");
+    throw std::invalid_argument("lc3: k_max must be finite and ≥ 0, got " +
+                                internal::NumberText(parameters.k_max));
   }
   // C_u rewards the centring gain k (Eq. 13): a negative one penalised it, and ±1e300 drove
   // the task scale to 0 with status ok.
   if (!(parameters.nullspace_weight >= 0.0) || !std::isfinite(parameters.nullspace_weight)) {
     throw std::invalid_argument("lc3: nullspace_weight C_u must be finite and ≥ 0, got " +
-                                std::to_string(parameters.nullspace_weight));
+                                internal::NumberText(parameters.nullspace_weight));
   }
   internal::RequireKnown("lc3", "objective", parameters.objective, Lc3Objective::kLinearFirst);
   internal::RequireKnown("lc3", "velocity_source", parameters.velocity_source,
                          VelocitySource::kFiltered);
   if (!(parameters.velocity_tolerance > 0.0)) {
     throw std::invalid_argument("lc3: velocity_tolerance must be > 0 [rad/s], got " +
-                                std::to_string(parameters.velocity_tolerance));
+                                internal::NumberText(parameters.velocity_tolerance));
   }
   if (!(parameters.velocity_filter_gain > 0.0 && parameters.velocity_filter_gain <= 1.0)) {
     throw std::invalid_argument("lc3: velocity_filter_gain α must be in (0, 1], got " +
-                                std::to_string(parameters.velocity_filter_gain));
+                                internal::NumberText(parameters.velocity_filter_gain));
   }
   if (parameters.jerk_limit && !parameters.recovery) {
     throw std::invalid_argument(

@@ -37,12 +37,12 @@ DampedPseudoInverse::DampedPseudoInverse(int dof, PseudoInverseMethod method, do
   // a bad value is a mistake however this controller is set up.
   if (!(damping > 0.0) || !std::isfinite(damping)) {
     throw std::invalid_argument("pseudo-inverse: damping λ must be finite and > 0, got " +
-                                std::to_string(damping));
+                                internal::NumberText(damping));
   }
   if (!(singular_threshold > 0.0) || !std::isfinite(singular_threshold)) {
     throw std::invalid_argument(
         "pseudo-inverse: singular_threshold s_ε must be finite and > 0, got " +
-        std::to_string(singular_threshold));
+        internal::NumberText(singular_threshold));
   }
 }
 

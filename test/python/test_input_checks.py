@@ -302,6 +302,27 @@ def test_dls_options_are_checked_alike_and_numbers_of_numpy_are_numbers(ur10):
     assert lc3sim.Lc3Controller(ur10.limits, gains=(1, 2, 3, 4, 5, 6), k_max=1).mode == "robust"
 
 
+# 7b. a value outside its range, or a name outside its choices: the class's name first,
+# whichever check finds it (the C++ constructors', the parameters' or this module's), and
+# the number as it was given (not -1.000000, nor 0.000000 for 1e-09)
+
+@pytest.mark.parametrize("make, options, message", [
+    ("Lc3Controller", dict(k_max=-1), "Lc3Controller: k_max must be finite and ≥ 0, got -1$"),
+    ("Lc3Controller", dict(nullspace_weight=-1e-09), "Lc3Controller: nullspace_weight C_u must be finite and ≥ 0, got -1e-09$"),
+    ("Lc3Controller", dict(velocity_source="filtered", velocity_filter_gain=1.0000001),
+     r"Lc3Controller: velocity_filter_gain α must be in \(0, 1\], got 1.0000001$"),
+    ("Lc3Controller", dict(damping=-1), "Lc3Controller: damping λ must be finite and > 0, got -1$"),
+    ("Lc3Controller", dict(dt=0), "Lc3Controller: dt must be a positive number, got 0$"),
+    ("Lc3Controller", dict(objective="fastest"), "Lc3Controller: objective: expected one of box, direction, aligned, linear_first, got 'fastest'$"),
+    ("DlsController", dict(nullspace_gain=-2.5), "DlsController: nullspace_gain must be finite and ≥ 0, got -2.5$"),
+    ("DlsController", dict(singular_threshold=-1), "DlsController: singular_threshold s_ε must be finite and > 0, got -1$"),
+    ("DlsController", dict(nullspace="none"), "DlsController: nullspace: expected one of damped, exact, got 'none'$"),
+])
+def test_out_of_range_values_are_named_by_the_class(ur10, make, options, message):
+    with pytest.raises(ValueError, match=message):
+        getattr(lc3sim, make)(ur10.limits, **options)
+
+
 # 8. options a scenario file refuses together
 
 @pytest.mark.parametrize("mode, options, message", [
