@@ -565,8 +565,8 @@ bool Lc3Controller::DirectionBlocked() {
     }
   }
   if (!(s_rows < kBlockedFraction * s_free)) return false;
-  // The joints that hold s there: the fallback's task goes to the others where they are too
-  // few for it (BuildFallbackColumns()).
+  // The joints that hold s there: where the fallback on J⁺ cannot do without them, its task
+  // goes to the others (SolveBlockedStepLp()).
   for (int i = 0; i < dof(); ++i) {
     const double a = lp_matrix_(i, 0);
     const double s = a > 0.0 ? lp_row_upper_[i] / a : a < 0.0 ? lp_row_lower_[i] / a : 1.0;

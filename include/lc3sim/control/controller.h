@@ -89,9 +89,10 @@ struct ControllerCounters {
   /// LC³ with the direction objective: steps where a joint with no room the way the task
   /// needs it held the scale s near zero and the linear-first LP commanded instead
   std::int64_t direction_blocked = 0;
-  /// Of those, the steps where the joints left without the blocked ones were fewer than
-  /// the task's rows: the linear-first LP then kept the position first and turned the tool
-  /// with what was left (docs/controllers.md, "Where the joints left cannot carry the task")
+  /// Of those, the steps where the task went to the joints that are not blocked (they were
+  /// fewer than the task's rows, or the linear-first LP on J⁺ could move no part): the
+  /// linear-first LP then kept the position first and turned the tool with what was left
+  /// (docs/controllers.md, "Where the joints left cannot carry the task")
   std::int64_t task_priority = 0;
 };
 

@@ -288,7 +288,7 @@ class Lc3Controller final : public Controller {
   Eigen::MatrixXd fallback_matrix_;
   Eigen::VectorXd fallback_objective_, fallback_x_upper_, fallback_solution_;
   Eigen::Array<bool, Eigen::Dynamic, 1> blocked_;  // the joints each holding s < 5 % s_free
-  // the fallback's maps where the joints left are too few for the task
+  // the fallback's maps on the joints that are not blocked (SolveBlockedStepLp())
   std::unique_ptr<PriorityPseudoInverse> priority_pseudo_inverse_;
 };
 

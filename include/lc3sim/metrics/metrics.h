@@ -66,7 +66,7 @@ struct LpCounts {
   std::int64_t solver_failed = 0;  ///< LP solver failures
   /// direction objective: blocked steps the linear-first LP commanded
   std::int64_t direction_blocked = 0;
-  /// of those, steps where the joints left kept the position first (too few for the task)
+  /// of those, steps where the joints not blocked took the task, the position first
   std::int64_t task_priority = 0;
 };
 
