@@ -46,4 +46,10 @@ void AppendShortestDecimal(std::string& out, double value) {
   out.append(buffer, result.ptr);
 }
 
+std::string ShortestDecimal(double value) {
+  std::string text;
+  AppendShortestDecimal(text, value);
+  return text;
+}
+
 }  // namespace lc3sim

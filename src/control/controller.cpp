@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "lc3sim/common/decimal.h"
 #include "parameter_checks.h"
 
 namespace lc3sim::control {
@@ -55,15 +55,13 @@ ControllerOutput::ControllerOutput(int dof)
 Controller::Controller(const TaskParameters& task, const JointLimits& limits)
     : task_(task), limits_(limits), task_jacobian_(Jacobian::Zero(6, limits.size())) {
   if (!(task.dt > 0.0) || !std::isfinite(task.dt)) {
-    std::ostringstream message;  // the number as written (-1, not -1.000000)
-    message << "controller: dt must be a positive number, got " << task.dt;
-    throw std::invalid_argument(message.str());
+    throw std::invalid_argument("controller: dt must be a positive number, got " +
+                                ShortestDecimal(task.dt));
   }
   // the scenario loader's bound on sim.dt, in its words: dt = 1e6 s was taken
   if (task.dt > kMaxDt) {
-    std::ostringstream message;
-    message << "controller: dt must be ≤ " << kMaxDt << " s, got " << task.dt;
-    throw std::invalid_argument(message.str());
+    throw std::invalid_argument("controller: dt must be ≤ " + ShortestDecimal(kMaxDt) + " s, got " +
+                                ShortestDecimal(task.dt));
   }
   internal::RequireKnown("controller", "pose_error", task.pose_error, PoseErrorKind::kSplit);
   internal::RequireKnown("controller", "pseudo_inverse", task.pseudo_inverse,

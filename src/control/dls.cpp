@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "parameter_checks.h"
+#include "lc3sim/common/decimal.h"
 
 namespace lc3sim::control {
 
@@ -19,7 +19,7 @@ DlsController::DlsController(const DlsParameters& parameters, const JointLimits&
   // away from the centres of their ranges (Eq. 17)
   if (!(parameters.nullspace_gain >= 0.0) || !std::isfinite(parameters.nullspace_gain)) {
     throw std::invalid_argument("dls: nullspace_gain must be finite and ≥ 0, got " +
-                                internal::NumberText(parameters.nullspace_gain));
+                                ShortestDecimal(parameters.nullspace_gain));
   }
 }
 

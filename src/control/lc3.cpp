@@ -6,6 +6,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "lc3sim/common/decimal.h"
 #include "parameter_checks.h"
 
 namespace lc3sim::control {
@@ -216,24 +217,24 @@ Lc3Controller::Lc3Controller(const Lc3Parameters& parameters, const JointLimits&
   const int n = limits.size();
   if (!(parameters.k_max >= 0.0) || !std::isfinite(parameters.k_max)) {
     throw std::invalid_argument("lc3: k_max must be finite and ≥ 0, got " +
-                                internal::NumberText(parameters.k_max));
+                                ShortestDecimal(parameters.k_max));
   }
   // C_u rewards the centring gain k (Eq. 13): a negative one penalised it, and ±1e300 drove
   // the task scale to 0 with status ok.
   if (!(parameters.nullspace_weight >= 0.0) || !std::isfinite(parameters.nullspace_weight)) {
     throw std::invalid_argument("lc3: nullspace_weight C_u must be finite and ≥ 0, got " +
-                                internal::NumberText(parameters.nullspace_weight));
+                                ShortestDecimal(parameters.nullspace_weight));
   }
   internal::RequireKnown("lc3", "objective", parameters.objective, Lc3Objective::kLinearFirst);
   internal::RequireKnown("lc3", "velocity_source", parameters.velocity_source,
                          VelocitySource::kFiltered);
   if (!(parameters.velocity_tolerance > 0.0)) {
     throw std::invalid_argument("lc3: velocity_tolerance must be > 0 [rad/s], got " +
-                                internal::NumberText(parameters.velocity_tolerance));
+                                ShortestDecimal(parameters.velocity_tolerance));
   }
   if (!(parameters.velocity_filter_gain > 0.0 && parameters.velocity_filter_gain <= 1.0)) {
     throw std::invalid_argument("lc3: velocity_filter_gain α must be in (0, 1], got " +
-                                internal::NumberText(parameters.velocity_filter_gain));
+                                ShortestDecimal(parameters.velocity_filter_gain));
   }
   if (parameters.jerk_limit && !parameters.recovery) {
     throw std::invalid_argument(
@@ -593,7 +594,7 @@ bool Lc3Controller::FallbackHeldInEveryPart() const {
 }
 
 bool Lc3Controller::SolveBlockedStepLp(const Jacobian& J, const Vector6d& reference_velocity) {
-  const int task_rows = task_.axes == TaskAxes::kPose ? 6 : 3;
+  const int task_rows = TaskRows(task_.axes);
   if (dof() - blocked_.count() >= task_rows) {
     // Joints enough to carry the whole task without the blocked ones: J⁺'s columns, which
     // the LP combines around the blocked joints' rows where it can.

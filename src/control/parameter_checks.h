@@ -2,19 +2,10 @@
 /// \file
 /// A check the controllers' constructors and the pseudo-inverse's share. Not installed.
 
-#include <charconv>
 #include <stdexcept>
 #include <string>
 
 namespace lc3sim::control::internal {
-
-/// `value` as the shortest text that reads back as it: -1, 1e-09, 1.0000001 (std::to_string
-/// wrote -1.000000, -0.000000 and 1.000000, the last two hiding why a value was refused).
-inline std::string NumberText(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
-}
 
 /// Throws std::invalid_argument ("<owner>: unknown <field> <value>", as MakeLpSolver()'s
 /// "unknown backend") unless `value` is an enumerator from the first to `last`: a value cast

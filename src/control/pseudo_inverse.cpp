@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "lc3sim/common/decimal.h"
 #include "parameter_checks.h"
 
 namespace lc3sim::control {
@@ -37,12 +38,12 @@ DampedPseudoInverse::DampedPseudoInverse(int dof, PseudoInverseMethod method, do
   // a bad value is a mistake however this controller is set up.
   if (!(damping > 0.0) || !std::isfinite(damping)) {
     throw std::invalid_argument("pseudo-inverse: damping λ must be finite and > 0, got " +
-                                internal::NumberText(damping));
+                                ShortestDecimal(damping));
   }
   if (!(singular_threshold > 0.0) || !std::isfinite(singular_threshold)) {
     throw std::invalid_argument(
         "pseudo-inverse: singular_threshold s_ε must be finite and > 0, got " +
-        internal::NumberText(singular_threshold));
+        ShortestDecimal(singular_threshold));
   }
 }
 

@@ -174,7 +174,7 @@ void RecordFinalSingularValue(ChainRuntime& chain, ChainRecord& r) {
   chain.true_q = Eigen::Map<const Eigen::VectorXd>(r.true_q.data() + r.true_q.size() - n, n);
   kinematics::ForwardKinematics(*chain.chain, chain.true_q, *chain.true_data);
   kinematics::ComputeJacobian(*chain.chain, *chain.true_data);
-  const int rows = r.task_axes == control::TaskAxes::kPosition ? 3 : 6;
+  const int rows = control::TaskRows(r.task_axes);
   const Eigen::MatrixXd task = chain.true_data->J_BT_B.topRows(rows);
   // fewer joints than task rows: J Jᵀ is singular, the task has a direction no joint moves
   r.final_jacobian_min_singular_value =

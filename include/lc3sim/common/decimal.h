@@ -17,4 +17,8 @@ std::optional<double> ParseDecimal(const std::string& text);
 /// two different values must show different digits).
 void AppendShortestDecimal(std::string& out, double value);
 
+/// The same text as a string: -1, 1e-09, 1.0000001 (std::to_string writes -1.000000,
+/// -0.000000 and 1.000000, the last two hiding why a value was refused).
+std::string ShortestDecimal(double value);
+
 }  // namespace lc3sim

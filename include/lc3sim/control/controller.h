@@ -102,6 +102,9 @@ enum class TaskAxes {
   kPosition,  ///< the three linear rows: the tip's point; its orientation is left free
 };
 
+/// 6 for kPose, 3 for kPosition.
+inline int TaskRows(TaskAxes axes) { return axes == TaskAxes::kPosition ? 3 : 6; }
+
 /// "pose", "position".
 const char* ToString(TaskAxes axes);
 
